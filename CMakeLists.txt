@@ -1,0 +1,68 @@
+cmake_minimum_required(VERSION 3.25)
+project(tdbn VERSION 0.1.0 LANGUAGES CXX)
+
+# Temporal Deep Belief Network gait synthesis: engine library, `tdbn` CLI, viewer, tests.
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(TDBN_WERROR "Treat warnings as errors on project targets" ON)
+option(TDBN_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+option(TDBN_FUZZ "Build libFuzzer targets (needs clang)" OFF)
+option(TDBN_BUILD_TESTS "Build the tests" ON)
+option(TDBN_BUILD_VIEWER "Build tdbn-viewer (GLFW, OpenGL, Dear ImGui, OSMesa)" ON)
+set(TDBN_ARCH "x86-64-v3" CACHE STRING "Value for -march (empty: compiler default). Models are byte-reproducible for one value.")
+set(TDBN_CMU_DIR "${PROJECT_SOURCE_DIR}/../shared/data/cmu" CACHE PATH "CMU data used by tests and benchmarks when present")
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(Threads REQUIRED)
+
+# Flags shared by every target of ours.
+add_library(tdbn_options INTERFACE)
+target_compile_options(tdbn_options INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wno-unused-parameter
+  $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)  # GCC 12 false positives in std::string (PR 105329)
+if(TDBN_WERROR)
+  target_compile_options(tdbn_options INTERFACE -Werror)
+endif()
+if(TDBN_ARCH)
+  target_compile_options(tdbn_options INTERFACE -march=${TDBN_ARCH})
+endif()
+# Same code generation on every run: no fast-math; contractions left to FMA as -march allows.
+if(TDBN_SANITIZE)
+  target_compile_options(tdbn_options INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  target_link_options(tdbn_options INTERFACE -fsanitize=address,undefined)
+endif()
+
+add_subdirectory(engine)
+add_subdirectory(cli)
+
+if(TDBN_BUILD_VIEWER AND EXISTS "${PROJECT_SOURCE_DIR}/viewer/CMakeLists.txt")
+  add_subdirectory(viewer)
+endif()
+
+if(TDBN_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+  add_subdirectory(bench)
+endif()
+
+if(TDBN_FUZZ)
+  add_subdirectory(tests/fuzz)
+endif()
+
+find_program(CLANG_FORMAT NAMES clang-format clang-format-14)
+if(CLANG_FORMAT)
+  file(GLOB_RECURSE TDBN_FORMAT_SOURCES CONFIGURE_DEPENDS
+       ${PROJECT_SOURCE_DIR}/engine/*.cpp ${PROJECT_SOURCE_DIR}/engine/*.h
+       ${PROJECT_SOURCE_DIR}/cli/*.cpp ${PROJECT_SOURCE_DIR}/cli/*.h
+       ${PROJECT_SOURCE_DIR}/viewer/*.cpp ${PROJECT_SOURCE_DIR}/viewer/*.h
+       ${PROJECT_SOURCE_DIR}/tests/*.cpp ${PROJECT_SOURCE_DIR}/tests/*.h)
+  add_custom_target(format COMMAND ${CLANG_FORMAT} -i ${TDBN_FORMAT_SOURCES} COMMENT "clang-format")
+endif()

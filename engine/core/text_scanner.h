@@ -1,0 +1,58 @@
+#pragma once
+// Line-oriented scanning of text files for the motion parsers.
+// Handles LF and CRLF, tabs and runs of spaces; reports failures with a 1-based line number.
+
+#include <cstddef>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "core/result.h"
+
+namespace tdbn {
+
+// Thrown inside a parser for bad input; parsers catch it and return Error "path:line: what".
+struct ParseFailure {
+    std::size_t line;
+    std::string what;
+};
+
+// Reads a whole file into memory. Refuses files larger than `max_bytes`.
+Result<std::string> file_read_all(const std::string& path, std::size_t max_bytes = std::size_t(1) << 31);
+
+// Walks a text buffer line by line. Lines exclude the terminator (and a trailing '\r').
+class TextScanner {
+public:
+    explicit TextScanner(std::string_view text) : text_(text) {}
+
+    // Next line, or false at end of buffer. Empty and comment lines are returned too.
+    bool next_line(std::string_view& line);
+    // Number of the line last returned by next_line (1-based); 0 before the first.
+    std::size_t line_number() const { return line_; }
+    // Puts the last line back so the next call returns it again.
+    void unread() { pos_ = last_start_; --line_; }
+    bool at_end() const { return pos_ >= text_.size(); }
+
+private:
+    std::string_view text_;
+    std::size_t pos_ = 0;
+    std::size_t last_start_ = 0;
+    std::size_t line_ = 0;
+};
+
+// Splits `line` at spaces and tabs into `out` (cleared first); no allocation when `out` has room.
+void split_fields(std::string_view line, std::vector<std::string_view>& out);
+
+// Strips leading and trailing spaces, tabs and '\r'.
+std::string_view trim(std::string_view s);
+
+// Parses a finite double from the whole token; throws ParseFailure naming the token otherwise.
+double parse_finite(std::string_view token, std::size_t line, std::string_view what);
+
+// Parses a non-negative integer from the whole token, at most `max`; throws ParseFailure.
+long parse_count(std::string_view token, std::size_t line, std::string_view what, long max);
+
+// Quotes a token for an error message, shortened and with control bytes escaped.
+std::string quote_token(std::string_view token);
+
+}  // namespace tdbn

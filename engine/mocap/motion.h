@@ -1,0 +1,19 @@
+#pragma once
+// Motion: channel values over time for one skeleton.
+// Layout: one column per frame, one row per skeleton channel (Skeleton::channel(c)).
+// Rotations in degrees, translations in the skeleton's file length units.
+
+#include <Eigen/Core>
+
+namespace tdbn {
+
+struct Motion {
+    Eigen::MatrixXd values;   // channel_count x frame_count
+    double fps = 120.0;       // frames per second
+
+    int frame_count() const { return static_cast<int>(values.cols()); }
+    int channel_count() const { return static_cast<int>(values.rows()); }
+    double duration_seconds() const { return fps > 0 ? frame_count() / fps : 0.0; }
+};
+
+}  // namespace tdbn

@@ -1,0 +1,167 @@
+#include "mocap/motion_convert.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "mocap/forward_kinematics.h"
+
+namespace tdbn {
+namespace {
+
+constexpr std::array<int, 3> kZyx = {2, 1, 0};
+
+// Outer-to-inner Euler axes for a joint's rotation channels (application order `applied`),
+// completed to a permutation of xyz with the missing axes (whose angles come out ~0).
+std::array<int, 3> completed_axes(const std::vector<int>& applied) {
+    std::array<int, 3> out{};
+    bool used[3] = {false, false, false};
+    for (int a : applied) used[a] = true;
+    std::vector<int> missing;
+    for (int a = 0; a < 3; ++a)
+        if (!used[a]) missing.push_back(a);
+    if (applied.size() == 3) out = {applied[2], applied[1], applied[0]};
+    else if (applied.size() == 2) out = {applied[1], missing[0], applied[0]};
+    else out = {missing[0], missing[1], applied[0]};
+    return out;
+}
+
+}  // namespace
+
+BvhData bvh_from_acclaim(const Skeleton& asf, const Motion& motion, double metres_per_unit_out) {
+    const double k = asf.metres_per_unit() / metres_per_unit_out;
+    SkeletonDesc d;
+    d.name = asf.name();
+    d.metres_per_unit = metres_per_unit_out;
+    d.convention = EulerConvention::kFirstOutermost;
+    std::vector<bool> translated(asf.joint_count(), false);
+    for (int j = 0; j < asf.joint_count(); ++j) {
+        JointDesc jd;
+        jd.name = asf.joint_name(j);
+        jd.parent = asf.parent(j);
+        jd.offset = asf.offset(j) * k;
+        if (asf.has_end_site(j)) jd.end_site = asf.end_site(j) * k;
+        for (int c = asf.channel_begin(j); c < asf.channel_begin(j + 1); ++c)
+            if (!channel_is_rotation(asf.channel(c))) translated[j] = true;
+        if (translated[j]) jd.channels = {Channel::kTx, Channel::kTy, Channel::kTz};
+        jd.channels.insert(jd.channels.end(), {Channel::kRz, Channel::kRy, Channel::kRx});
+        d.joints.push_back(std::move(jd));
+    }
+    BvhData out;
+    out.skeleton = skeleton_build(d, "bvh_from_acclaim").value();
+    const Skeleton& b = out.skeleton;
+    out.motion.fps = motion.fps;
+    out.motion.values.resize(b.channel_count(), motion.frame_count());
+    for (int f = 0; f < motion.frame_count(); ++f) {
+        std::span<const double> frame(motion.values.col(f).data(), motion.channel_count());
+        for (int j = 0; j < asf.joint_count(); ++j) {
+            int c = b.channel_begin(j);
+            if (translated[j]) {
+                Vec3 local = asf.offset(j);
+                for (int a = asf.channel_begin(j); a < asf.channel_begin(j + 1); ++a)
+                    if (!channel_is_rotation(asf.channel(a))) local[channel_axis(asf.channel(a))] = frame[a];
+                for (int i = 0; i < 3; ++i) out.motion.values(c++, f) = local[i] * k;
+            }
+            const Mat3 local_rot = asf.axis(j) * joint_rotation(asf, j, frame) * asf.axis(j).transpose();
+            const Vec3 zyx = euler_from_matrix(kZyx, local_rot);
+            for (int i = 0; i < 3; ++i, ++c) {
+                const double prev = f > 0 ? out.motion.values(c, f - 1) : 0.0;
+                out.motion.values(c, f) = angle_unwrap_near(zyx[i], prev);
+            }
+        }
+    }
+    return out;
+}
+
+Result<Motion> acclaim_from_bvh(const Skeleton& asf, const BvhData& bvh, double tolerance_m) {
+    const Skeleton& b = bvh.skeleton;
+    const int nj = asf.joint_count();
+    std::vector<int> match(nj, -1);
+    for (int j = 0; j < nj; ++j) {
+        match[j] = b.find_joint(asf.joint_name(j));
+        if (match[j] < 0 && asf.joint_channel_count(j) > 0)
+            return Error{"BVH has no joint '" + asf.joint_name(j) + "' for the ASF bone of that name"};
+        for (int c = asf.channel_begin(j); c < asf.channel_begin(j + 1); ++c)
+            if (j > 0 && !channel_is_rotation(asf.channel(c)))
+                return Error{"ASF bone '" + asf.joint_name(j) + "' has translation DOFs; BVH import supports them on the root only"};
+    }
+    // Rest poses must agree where joints match.
+    {
+        std::vector<double> za(asf.channel_count(), 0.0), zb(b.channel_count(), 0.0);
+        std::vector<Vec3> pa(nj), pb(b.joint_count());
+        std::vector<Mat3> ra(nj), rb(b.joint_count());
+        fk_pose(asf, za, pa, ra);
+        fk_pose(b, zb, pb, rb);
+        const Vec3 shift_a = pa[0], shift_b = pb[0];
+        for (int j = 0; j < nj; ++j) {
+            if (match[j] < 0) continue;
+            const double err = ((pa[j] - shift_a) - (pb[match[j]] - shift_b)).norm();
+            if (err > tolerance_m)
+                return Error{"skeletons do not match: joint '" + asf.joint_name(j) + "' rest position differs by " +
+                             std::to_string(err * 1000.0) + " mm"};
+        }
+    }
+    Motion out;
+    out.fps = bvh.motion.fps;
+    out.values.setZero(asf.channel_count(), bvh.motion.frame_count());
+    std::vector<Vec3> pb(b.joint_count());
+    std::vector<Mat3> rb(b.joint_count()), ra(nj);
+    std::vector<std::vector<int>> applied(nj);
+    for (int j = 0; j < nj; ++j)
+        for (int c = asf.channel_begin(j); c < asf.channel_begin(j + 1); ++c)
+            if (channel_is_rotation(asf.channel(c))) applied[j].push_back(channel_axis(asf.channel(c)));
+    for (int f = 0; f < bvh.motion.frame_count(); ++f) {
+        std::span<const double> frame(bvh.motion.values.col(f).data(), b.channel_count());
+        fk_pose(b, frame, pb, rb);
+        std::span<double> dst(out.values.col(f).data(), asf.channel_count());
+        for (int j = 0; j < nj; ++j) {
+            const Mat3 parent_world = j == 0 ? Mat3::Identity() : ra[asf.parent(j)];
+            const Mat3 target = match[j] >= 0 ? rb[match[j]] : parent_world;
+            const Mat3& axis = asf.axis(j);
+            const Mat3 m = axis.transpose() * parent_world.transpose() * target * axis;
+            if (!applied[j].empty()) {
+                const std::array<int, 3> axes = completed_axes(applied[j]);
+                const Vec3 ang = euler_from_matrix(axes, m);
+                for (int c = asf.channel_begin(j); c < asf.channel_begin(j + 1); ++c) {
+                    const Channel ch = asf.channel(c);
+                    if (!channel_is_rotation(ch)) continue;
+                    const int slot = static_cast<int>(std::find(axes.begin(), axes.end(), channel_axis(ch)) - axes.begin());
+                    const double prev = f > 0 ? out.values(c, f - 1) : 0.0;
+                    dst[c] = angle_unwrap_near(ang[slot], prev);
+                }
+            }
+            if (j == 0)
+                for (int c = asf.channel_begin(0); c < asf.channel_begin(1); ++c)
+                    if (!channel_is_rotation(asf.channel(c)))
+                        dst[c] = pb[0][channel_axis(asf.channel(c))] / asf.metres_per_unit();
+            ra[j] = parent_world * axis * joint_rotation(asf, j, dst) * axis.transpose();
+        }
+    }
+    return out;
+}
+
+Motion motion_resample(const Skeleton& s, const Motion& m, double fps) {
+    Motion out;
+    out.fps = fps;
+    if (m.frame_count() == 0) {
+        out.values.resize(m.channel_count(), 0);
+        return out;
+    }
+    const double span = (m.frame_count() - 1) / m.fps;
+    const int n = static_cast<int>(std::floor(span * fps + 1e-9)) + 1;
+    out.values.resize(m.channel_count(), n);
+    for (int k = 0; k < n; ++k) {
+        const double src = k * m.fps / fps;
+        const int i0 = std::min(static_cast<int>(std::floor(src)), m.frame_count() - 1);
+        const int i1 = std::min(i0 + 1, m.frame_count() - 1);
+        const double w = src - i0;
+        for (int c = 0; c < m.channel_count(); ++c) {
+            const double a = m.values(c, i0);
+            double bval = m.values(c, i1);
+            if (channel_is_rotation(s.channel(c))) bval = angle_unwrap_near(bval, a);
+            out.values(c, k) = a + w * (bval - a);
+        }
+    }
+    return out;
+}
+
+}  // namespace tdbn

@@ -1,0 +1,24 @@
+#pragma once
+// Conversions between the Acclaim (ASF/AMC) and BVH kinds of skeleton, and frame-rate resampling.
+
+#include "core/result.h"
+#include "mocap/bvh_io.h"
+#include "mocap/motion.h"
+#include "mocap/skeleton.h"
+
+namespace tdbn {
+
+// The same joints as an Acclaim skeleton, as BVH: identity axis frames, offsets and translations
+// scaled to `metres_per_unit_out` (0.01: centimetres), root X/Y/Zposition + Z/Y/Xrotation and
+// Z/Y/Xrotation on every other joint, angles chosen continuous from frame to frame.
+BvhData bvh_from_acclaim(const Skeleton& asf, const Motion& motion, double metres_per_unit_out = 0.01);
+
+// AMC channel values for `asf` that reproduce the BVH motion, matching joints by name. Fails when
+// a joint with DOFs has no BVH counterpart or the rest poses differ by more than `tolerance_m`.
+Result<Motion> acclaim_from_bvh(const Skeleton& asf, const BvhData& bvh, double tolerance_m = 1e-3);
+
+// Linear resampling to `fps` (rotations along the shorter way round). The first frame is kept;
+// the last output frame is the last one not after the input's end.
+Motion motion_resample(const Skeleton& skeleton, const Motion& motion, double fps);
+
+}  // namespace tdbn

@@ -1,0 +1,35 @@
+# Tests: one doctest executable per engine module, registered with CTest.
+find_package(doctest REQUIRED)
+
+add_library(tdbn_test_main OBJECT test_main.cpp)
+target_link_libraries(tdbn_test_main PUBLIC doctest::doctest tdbn_options)
+
+function(tdbn_add_test name)
+  add_executable(${name} ${ARGN} $<TARGET_OBJECTS:tdbn_test_main>)
+  target_link_libraries(${name} PRIVATE tdbn::engine doctest::doctest)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(${name} PRIVATE
+    TDBN_TEST_FIXTURES="${CMAKE_CURRENT_SOURCE_DIR}/fixtures"
+    TDBN_CMU_DIR_DEFAULT="${TDBN_CMU_DIR}"
+    TDBN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_test(NAME ${name} COMMAND ${name})
+endfunction()
+
+file(GLOB TDBN_TEST_CORE CONFIGURE_DEPENDS core/*.cpp)
+file(GLOB TDBN_TEST_MOCAP CONFIGURE_DEPENDS mocap/*.cpp)
+tdbn_add_test(test_core ${TDBN_TEST_CORE})
+tdbn_add_test(test_mocap ${TDBN_TEST_MOCAP})
+
+foreach(module features models synthesis metrics)
+  file(GLOB sources CONFIGURE_DEPENDS ${module}/*.cpp)
+  if(sources)
+    tdbn_add_test(test_${module} ${sources})
+  endif()
+endforeach()
+
+# The engine must not depend on GL, GLFW or ImGui.
+add_test(NAME engine_has_no_gl_includes
+         COMMAND sh -c "! grep -rnE '#[[:space:]]*include[[:space:]]*[<\"](GL/|GLFW/|GLES|glad|imgui|osmesa|KHR/)' '${PROJECT_SOURCE_DIR}/engine'")
+
+# The command-line tool on real and bad input.
+add_test(NAME cli_smoke COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_smoke.sh $<TARGET_FILE:tdbn> ${CMAKE_CURRENT_SOURCE_DIR}/fixtures ${TDBN_CMU_DIR})

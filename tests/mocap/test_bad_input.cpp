@@ -1,0 +1,158 @@
+// Every parser on truncated and corrupted input: a clear "file:line: what" error, never a crash.
+#include <doctest/doctest.h>
+
+#include <random>
+#include <regex>
+
+#include "core/text_scanner.h"
+#include "mocap/amc_io.h"
+#include "mocap/asf_reader.h"
+#include "mocap/bvh_io.h"
+#include "test_support.h"
+
+using namespace tdbn;
+
+namespace {
+
+std::string read_fixture(const std::string& name) { return file_read_all(test::fixture(name)).value(); }
+
+std::string replace_once(std::string text, const std::string& from, const std::string& to) {
+    const auto at = text.find(from);
+    REQUIRE_MESSAGE(at != std::string::npos, "fixture lacks '" << from << "'");
+    return text.replace(at, from.size(), to);
+}
+
+// The error names the source and a line: "<source>:<n>: <what>".
+void check_error_format(const Error& e, const std::string& source) {
+    static const std::regex pattern("^[^:]+:[0-9]+: .+");
+    CHECK_MESSAGE(std::regex_search(e.message, pattern), e.message);
+    CHECK_MESSAGE(e.message.rfind(source, 0) == 0, e.message);
+}
+
+template <class Parse>
+void expect_error(Parse parse, const std::string& text, const std::string& needle) {
+    auto r = parse(text);
+    REQUIRE_MESSAGE(!r.ok(), "accepted input that should fail with '" << needle << "'");
+    check_error_format(r.error(), "bad");
+    CHECK_MESSAGE(r.error().message.find(needle) != std::string::npos, r.error().message << " lacks " << needle);
+}
+
+const Skeleton& tiny() {
+    static const Skeleton s = asf_read(test::fixture("tiny.asf")).value();
+    return s;
+}
+
+auto parse_asf = [](const std::string& t) { return asf_parse(t, "bad"); };
+auto parse_amc = [](const std::string& t) { return amc_parse(t, tiny(), "bad"); };
+auto parse_bvh = [](const std::string& t) { return bvh_parse(t, "bad"); };
+
+}  // namespace
+
+TEST_CASE("ASF cut at every byte: accepted only when complete, otherwise a located error") {
+    const std::string full = read_fixture("tiny.asf");
+    const std::size_t hierarchy_end = full.rfind("end");
+    for (std::size_t n = 0; n < full.size(); ++n) {
+        auto r = asf_parse(full.substr(0, n), "cut.asf");
+        if (n < hierarchy_end) {
+            REQUIRE_MESSAGE(!r.ok(), "accepted an ASF cut at byte " << n);
+            check_error_format(r.error(), "cut.asf");
+        }
+    }
+}
+
+TEST_CASE("AMC cut at every byte: a prefix of whole frames or a located error") {
+    const std::string full = read_fixture("tiny.amc");
+    for (std::size_t n = 0; n < full.size(); ++n) {
+        auto r = amc_parse(full.substr(0, n), tiny(), "cut.amc");
+        if (r.ok()) CHECK(r.value().frame_count() <= 3);
+        else check_error_format(r.error(), "cut.amc");
+    }
+}
+
+TEST_CASE("BVH cut at every byte: only the complete file is accepted") {
+    const std::string full = read_fixture("tiny.bvh");
+    const std::size_t last_value = full.find_last_not_of("\n\r ");
+    for (std::size_t n = 0; n < last_value; ++n) {
+        auto r = bvh_parse(full.substr(0, n), "cut.bvh");
+        REQUIRE_MESSAGE(!r.ok(), "accepted a BVH cut at byte " << n);
+        check_error_format(r.error(), "cut.bvh");
+    }
+}
+
+TEST_CASE("ASF corrupted tokens") {
+    const std::string t = read_fixture("tiny.asf");
+    expect_error(parse_asf, "", "missing :root");
+    expect_error(parse_asf, replace_once(t, "length 4", "length four"), "expected a number for length, found 'four'");
+    expect_error(parse_asf, replace_once(t, "length 4", "length nan"), "not finite");
+    expect_error(parse_asf, replace_once(t, "length 4", "length 1e300"), "absurd");
+    expect_error(parse_asf, replace_once(t, "direction 0 1 0", "direction 0 1"), "direction needs 3 numbers");
+    expect_error(parse_asf, replace_once(t, "dof rx ry rz", "dof rx rw rz"), "unknown dof 'rw'");
+    expect_error(parse_asf, replace_once(t, "dof rx ry rz", "dof rx rx"), "listed twice");
+    expect_error(parse_asf, replace_once(t, "name spine", "name shin"), "duplicate bone 'shin'");
+    expect_error(parse_asf, replace_once(t, "thigh shin", "thigh shn"), "unknown bone 'shn'");
+    expect_error(parse_asf, replace_once(t, "root hip spine", "root spine\n    shin hip"), "cycle");
+    expect_error(parse_asf, replace_once(t, "hip thigh", "hip thigh\n    spine thigh"), "two parents");
+    expect_error(parse_asf, replace_once(t, "       (-70.0 70.0)\n", ""), "limit");
+    expect_error(parse_asf, replace_once(t, "angle deg", "angle grad"), "angle unit");
+    expect_error(parse_asf, replace_once(t, "length 0.5", "length -2"), "length unit must be positive");
+    expect_error(parse_asf, replace_once(t, "axis 0 0 90  XYZ", "axis 0 0 90 XYY"), "not a permutation");
+    expect_error(parse_asf, t.substr(0, t.find(":hierarchy")), "missing :hierarchy");
+    expect_error(parse_asf, replace_once(t, "  begin\n     id 1", "  begin\n     id 1\n     colour red"), "unknown bone field 'colour'");
+    expect_error(parse_asf, replace_once(t, "    thigh shin\n", ""), "'shin' does not appear in :hierarchy");
+}
+
+TEST_CASE("AMC corrupted tokens") {
+    const std::string t = read_fixture("tiny.amc");
+    expect_error(parse_amc, "", "no frames");
+    expect_error(parse_amc, replace_once(t, "shin 0\nspine", "shin 0 0\nspine"), "has 2 values, the skeleton gives it 1");
+    expect_error(parse_amc, replace_once(t, "thigh 90 0", "thigh 90 x"), "found 'x'");
+    expect_error(parse_amc, replace_once(t, "thigh 90 0", "thigh nan 0"), "not finite");
+    expect_error(parse_amc, replace_once(t, "spine 0 0 90", "spline 0 0 90"), "unknown bone 'spline'");
+    expect_error(parse_amc, replace_once(t, "shin 90\n", "shin 90\nshin 90\n"), "appears twice");
+    expect_error(parse_amc, replace_once(t, "2\nroot 1 2 3 0 90 0\nthigh 90 0\n", "2\nroot 1 2 3 0 90 0\n"), "no line for bone 'thigh'");
+    expect_error(parse_amc, replace_once(t, "\n3\n", "\n7\n"), "frame number 7 where 3 was expected");
+    expect_error(parse_amc, replace_once(t, ":DEGREES", ":DEGREES\nroot 0 0 0 0 0 0"), "expected a frame number");
+    expect_error(parse_amc, replace_once(t, ":DEGREES", ":FURLONGS"), "unknown keyword");
+    auto huge = amc_parse(t, tiny(), "bad", {.fps = 120.0, .max_frames = 2});
+    REQUIRE(!huge.ok());
+    CHECK(huge.error().message.find("more than 2 frames") != std::string::npos);
+}
+
+TEST_CASE("BVH corrupted tokens") {
+    const std::string t = read_fixture("tiny.bvh");
+    expect_error(parse_bvh, "", "ends inside HIERARCHY");
+    expect_error(parse_bvh, replace_once(t, "CHANNELS 3 Zrotation Xrotation Yrotation", "CHANNELS 3 Zrotation Wrotation Yrotation"), "unknown channel 'Wrotation'");
+    expect_error(parse_bvh, replace_once(t, "CHANNELS 3", "CHANNELS 99"), "outside 0..6");
+    expect_error(parse_bvh, replace_once(t, "OFFSET 0 -10 0", "OFFSET 0 -10 zero"), "found 'zero'");
+    expect_error(parse_bvh, replace_once(t, "0 100 0 90 0 0 90 0 0", "0 100 0 90 0 0 90 0"), "has 8 values");
+    expect_error(parse_bvh, replace_once(t, "Frames: 2", "Frames: 3"), "before all frames are read");
+    expect_error(parse_bvh, replace_once(t, "Frames: 2", "Frames: 1"), "data after the last frame");
+    expect_error(parse_bvh, replace_once(t, "Frame Time: 0.0333333", "Frame Time: 0"), "frame time must be positive");
+    expect_error(parse_bvh, replace_once(t, "JOINT knee", "JOINT hips"), "duplicate joint name 'hips'");
+    expect_error(parse_bvh, replace_once(t, "Frames: 2", "Frames: 99999999999"), "frame count");
+}
+
+TEST_CASE("binary garbage is refused by every parser without crashing") {
+    std::mt19937 rng(1234);
+    for (int trial = 0; trial < 200; ++trial) {
+        std::string junk(1 + rng() % 400, '\0');
+        for (char& c : junk) c = static_cast<char>(rng() & 0xff);
+        if (trial % 2) junk.erase(std::remove(junk.begin(), junk.end(), '\0'), junk.end());
+        auto a = asf_parse(junk, "junk");
+        auto m = amc_parse(junk, tiny(), "junk");
+        auto b = bvh_parse(junk, "junk");
+        CHECK(!a.ok());
+        CHECK(!b.ok());
+        if (!a.ok()) check_error_format(a.error(), "junk");
+        if (!m.ok()) check_error_format(m.error(), "junk");
+        if (!b.ok()) check_error_format(b.error(), "junk");
+    }
+}
+
+TEST_CASE("missing files are reported by path") {
+    auto a = asf_read("/nonexistent/x.asf");
+    REQUIRE(!a.ok());
+    CHECK(a.error().message.find("/nonexistent/x.asf") != std::string::npos);
+    CHECK(!amc_read("/nonexistent/x.amc", tiny()).ok());
+    CHECK(!bvh_read("/nonexistent/x.bvh").ok());
+}
