@@ -1,1 +1,8 @@
-# benchmarks (added below)
+# Benchmarks: print JSON figures; run by hand or by scripts/bench.sh, never as timed tests.
+file(GLOB TDBN_BENCH_SOURCES CONFIGURE_DEPENDS *.cpp)
+foreach(src ${TDBN_BENCH_SOURCES})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE tdbn::engine)
+  target_compile_definitions(${name} PRIVATE TDBN_CMU_DIR_DEFAULT="${TDBN_CMU_DIR}")
+endforeach()

@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
     int exit_code = 0;
     tdbn::cli::register_info(app, exit_code);
     tdbn::cli::register_convert(app, exit_code);
+    tdbn::cli::register_train(app, exit_code);
     CLI11_PARSE(app, argc, argv);
     return exit_code;
 }

@@ -1,0 +1,31 @@
+#pragma once
+// Seeded pseudo-random numbers that are identical on every platform and standard library:
+// xoshiro256** seeded through splitmix64; normals by the Marsaglia polar method.
+
+#include <cstdint>
+
+namespace tdbn {
+
+class Rng {
+public:
+    // Stream `stream` of seed `seed`: different streams are independent for parallel workers.
+    explicit Rng(std::uint64_t seed, std::uint64_t stream = 0);
+
+    // 64 random bits.
+    std::uint64_t next_u64();
+    // Uniform in [0, 1) with 53 random bits.
+    double uniform() { return static_cast<double>(next_u64() >> 11) * 0x1.0p-53; }
+    // Uniform in [0, 1) with 24 random bits (for Bernoulli draws against float probabilities).
+    float uniform_float() { return static_cast<float>(next_u64() >> 40) * 0x1.0p-24f; }
+    // Uniform integer in [0, n), n > 0, without modulo bias.
+    std::uint64_t below(std::uint64_t n);
+    // Standard normal.
+    double normal();
+
+private:
+    std::uint64_t s_[4];
+    double spare_ = 0.0;
+    bool has_spare_ = false;
+};
+
+}  // namespace tdbn

@@ -1,0 +1,222 @@
+#include "gait/gait_config.h"
+
+#include <set>
+
+#include "core/text_scanner.h"
+
+namespace tdbn {
+namespace {
+
+struct ConfigError {
+    std::string what;
+};
+
+// Reads keys of one JSON object, remembering which were used, so leftovers can be reported.
+class Section {
+public:
+    Section(const nlohmann::json& j, std::string path) : j_(j), path_(std::move(path)) {
+        if (!j_.is_object()) throw ConfigError{path_ + " must be an object"};
+    }
+    template <class T>
+    void get(const char* key, T& out) {
+        used_.insert(key);
+        if (!j_.contains(key)) return;
+        try {
+            out = j_.at(key).get<T>();
+        } catch (const nlohmann::json::exception&) {
+            throw ConfigError{path_ + "." + key + " has the wrong type"};
+        }
+    }
+    const nlohmann::json* child(const char* key) {
+        used_.insert(key);
+        return j_.contains(key) ? &j_.at(key) : nullptr;
+    }
+    std::string path(const char* key) const { return path_ + "." + key; }
+    void finish() const {
+        for (const auto& [k, v] : j_.items())
+            if (!used_.count(k)) throw ConfigError{"unknown key " + path_ + "." + k};
+    }
+
+private:
+    const nlohmann::json& j_;
+    std::string path_;
+    std::set<std::string> used_;
+};
+
+void require(bool ok, const std::string& what) {
+    if (!ok) throw ConfigError{what};
+}
+
+void read_schedule(Section& s, TrainingSchedule& t, const std::string& name) {
+    s.get("epochs", t.epochs);
+    s.get("batch_size", t.batch_size);
+    s.get("samples_per_epoch", t.samples_per_epoch);
+    s.get("learning_rate", t.learning_rate);
+    s.get("momentum_initial", t.momentum_initial);
+    s.get("momentum_final", t.momentum_final);
+    s.get("momentum_switch_epoch", t.momentum_switch_epoch);
+    s.get("decay", t.decay);
+    s.get("init_sd", t.init_sd);
+    s.get("temperature_initial", t.temperature_initial);
+    s.get("temperature_factor", t.temperature_factor);
+    s.get("temperature_every", t.temperature_every);
+    require(t.epochs >= 0 && t.epochs <= 1000000, name + ".epochs must be in 0..1000000");
+    require(t.batch_size >= 1 && t.batch_size <= 100000, name + ".batch_size must be in 1..100000");
+    require(t.samples_per_epoch >= 0, name + ".samples_per_epoch must be >= 0");
+    require(t.learning_rate > 0 && t.learning_rate < 10, name + ".learning_rate must be in (0, 10)");
+    require(t.momentum_initial >= 0 && t.momentum_initial < 1, name + ".momentum_initial must be in [0, 1)");
+    require(t.momentum_final >= 0 && t.momentum_final < 1, name + ".momentum_final must be in [0, 1)");
+    require(t.momentum_switch_epoch >= 0, name + ".momentum_switch_epoch must be >= 0");
+    require(t.decay >= 0 && t.decay < 1, name + ".decay must be in [0, 1)");
+    require(t.init_sd >= 0 && t.init_sd < 10, name + ".init_sd must be in [0, 10)");
+    require(t.temperature_initial > 0, name + ".temperature_initial must be positive");
+    require(t.temperature_factor > 0 && t.temperature_factor <= 1, name + ".temperature_factor must be in (0, 1]");
+    require(t.temperature_every >= 1, name + ".temperature_every must be >= 1");
+}
+
+nlohmann::json schedule_json(const TrainingSchedule& t) {
+    return {{"epochs", t.epochs}, {"batch_size", t.batch_size}, {"samples_per_epoch", t.samples_per_epoch},
+            {"learning_rate", t.learning_rate}, {"momentum_initial", t.momentum_initial},
+            {"momentum_final", t.momentum_final}, {"momentum_switch_epoch", t.momentum_switch_epoch},
+            {"decay", t.decay}, {"init_sd", t.init_sd}, {"temperature_initial", t.temperature_initial},
+            {"temperature_factor", t.temperature_factor}, {"temperature_every", t.temperature_every}};
+}
+
+GaitConfig parse(const nlohmann::json& j) {
+    GaitConfig c;
+    Section top(j, "config");
+    if (const auto* d = top.child("data")) {
+        Section s(*d, "config.data");
+        s.get("skeleton", c.data.skeleton);
+        s.get("fps", c.data.fps);
+        s.get("walk", c.data.walk);
+        s.get("run", c.data.run);
+        s.get("held_out_walk", c.data.held_out_walk);
+        s.get("held_out_run", c.data.held_out_run);
+        s.finish();
+        require(c.data.fps > 0 && c.data.fps <= 10000, "config.data.fps must be in (0, 10000]");
+        require(!c.data.walk.empty() || !c.data.run.empty(), "config.data lists no training files");
+    }
+    if (const auto* f = top.child("features")) {
+        Section s(*f, "config.features");
+        s.get("sd_guard", c.sd_guard);
+        if (const auto* parts = s.child("parts")) {
+            require(parts->is_array() && !parts->empty(), "config.features.parts must be a non-empty array");
+            c.parts.clear();
+            for (const auto& p : *parts) {
+                Section ps(p, "config.features.parts[]");
+                BodyPart bp;
+                ps.get("name", bp.name);
+                ps.get("bones", bp.bones);
+                ps.finish();
+                require(!bp.name.empty() && !bp.bones.empty(), "every body part needs a name and bones");
+                c.parts.push_back(bp);
+            }
+        }
+        s.finish();
+        require(c.sd_guard >= 0, "config.features.sd_guard must be >= 0");
+    }
+    TdbnConfig& m = c.model;
+    if (const auto* l1 = top.child("layer1")) {
+        Section s(*l1, "config.layer1");
+        s.get("hidden", m.hidden_per_part);
+        read_schedule(s, m.layer1, "config.layer1");
+        s.finish();
+        require(m.hidden_per_part >= 1 && m.hidden_per_part <= 10000, "config.layer1.hidden must be in 1..10000");
+    }
+    if (const auto* l2 = top.child("layer2")) {
+        Section s(*l2, "config.layer2");
+        std::string mode = m.top_mode == TopLayerMode::kClamped ? "clamped" : "free";
+        s.get("mode", mode);
+        require(mode == "clamped" || mode == "free", "config.layer2.mode must be \"clamped\" or \"free\"");
+        m.top_mode = mode == "clamped" ? TopLayerMode::kClamped : TopLayerMode::kFree;
+        s.get("history", m.history);
+        s.get("frame_step", m.frame_step);
+        s.get("label_units", m.label_units);
+        s.get("free_hidden", m.free_hidden);
+        s.get("free_gibbs_steps", m.free_gibbs_steps);
+        s.get("feature_temperature", m.feature_temperature);
+        read_schedule(s, m.layer2, "config.layer2");
+        s.finish();
+        require(m.history >= 1 && m.history <= 64, "config.layer2.history must be in 1..64");
+        require(m.frame_step >= 1 && m.frame_step <= 1000, "config.layer2.frame_step must be in 1..1000");
+        require(m.label_units >= 1 && m.label_units <= 1000, "config.layer2.label_units must be in 1..1000");
+        require(m.free_hidden >= 1 && m.free_hidden <= 10000, "config.layer2.free_hidden must be in 1..10000");
+        require(m.free_gibbs_steps >= 1 && m.free_gibbs_steps <= 1000, "config.layer2.free_gibbs_steps must be in 1..1000");
+        require(m.feature_temperature > 0, "config.layer2.feature_temperature must be positive");
+    }
+    if (const auto* se = top.child("sesm")) {
+        Section s(*se, "config.sesm");
+        s.get("alpha_r", m.alpha_r);
+        s.get("alpha_s", m.alpha_s);
+        s.get("gain", m.sesm_gain);
+        s.finish();
+        require(m.alpha_r >= 0 && m.alpha_r < 1, "config.sesm.alpha_r must be in [0, 1)");
+        require(m.alpha_s >= 0 && m.alpha_s < 1, "config.sesm.alpha_s must be in [0, 1)");
+        require(m.sesm_gain > 0, "config.sesm.gain must be positive");
+    }
+    if (const auto* g = top.child("generation")) {
+        Section s(*g, "config.generation");
+        s.get("temperature", c.generation.temperature);
+        s.get("seed_clip", c.generation.seed_clip);
+        s.get("seed_frames", c.generation.seed_frames);
+        s.finish();
+        require(c.generation.temperature > 0, "config.generation.temperature must be positive");
+        require(static_cast<int>(c.generation.seed_frames.size()) == m.history,
+                "config.generation.seed_frames must list layer2.history frames");
+        for (int f : c.generation.seed_frames) require(f >= 0, "config.generation.seed_frames must be >= 0");
+    }
+    top.finish();
+    return c;
+}
+
+}  // namespace
+
+Result<GaitConfig> gait_config_parse(const nlohmann::json& j, const std::string& source) {
+    try {
+        return parse(j);
+    } catch (const ConfigError& e) {
+        return Error{source + ": " + e.what};
+    }
+}
+
+Result<GaitConfig> gait_config_load(const std::string& path) {
+    auto text = file_read_all(path, 16u << 20);
+    if (!text) return text.error();
+    nlohmann::json j;
+    try {
+        j = nlohmann::json::parse(text.value());
+    } catch (const nlohmann::json::parse_error& e) {
+        const std::size_t byte = e.byte;
+        const std::string& t = text.value();
+        const std::size_t line = 1 + std::count(t.begin(), t.begin() + std::min(byte, t.size()), '\n');
+        return Error{path + ":" + std::to_string(line) + ": invalid JSON: " + e.what()};
+    }
+    return gait_config_parse(j, path);
+}
+
+nlohmann::json gait_config_to_json(const GaitConfig& c) {
+    nlohmann::json parts = nlohmann::json::array();
+    for (const auto& p : c.parts) parts.push_back({{"name", p.name}, {"bones", p.bones}});
+    const TdbnConfig& m = c.model;
+    nlohmann::json l1 = schedule_json(m.layer1);
+    l1["hidden"] = m.hidden_per_part;
+    nlohmann::json l2 = schedule_json(m.layer2);
+    l2["mode"] = m.top_mode == TopLayerMode::kClamped ? "clamped" : "free";
+    l2["history"] = m.history;
+    l2["frame_step"] = m.frame_step;
+    l2["label_units"] = m.label_units;
+    l2["free_hidden"] = m.free_hidden;
+    l2["free_gibbs_steps"] = m.free_gibbs_steps;
+    l2["feature_temperature"] = m.feature_temperature;
+    return {{"data", {{"skeleton", c.data.skeleton}, {"fps", c.data.fps}, {"walk", c.data.walk}, {"run", c.data.run},
+                      {"held_out_walk", c.data.held_out_walk}, {"held_out_run", c.data.held_out_run}}},
+            {"features", {{"parts", parts}, {"sd_guard", c.sd_guard}}},
+            {"layer1", l1},
+            {"layer2", l2},
+            {"sesm", {{"alpha_r", m.alpha_r}, {"alpha_s", m.alpha_s}, {"gain", m.sesm_gain}}},
+            {"generation", {{"temperature", c.generation.temperature}, {"seed_clip", c.generation.seed_clip},
+                            {"seed_frames", c.generation.seed_frames}}}};
+}
+
+}  // namespace tdbn

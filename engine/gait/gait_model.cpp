@@ -1,0 +1,213 @@
+#include "gait/gait_model.h"
+
+#include "models/model_file.h"
+
+namespace tdbn {
+namespace {
+
+Eigen::MatrixXd to_d(const Mat& m) { return m.cast<double>(); }
+Eigen::MatrixXd to_d(const Vec& v) { return v.cast<double>(); }
+
+nlohmann::json vec3_json(const Vec3& v) { return {v[0], v[1], v[2]}; }
+Vec3 vec3_from(const nlohmann::json& j) { return Vec3(j.at(0).get<double>(), j.at(1).get<double>(), j.at(2).get<double>()); }
+
+}  // namespace
+
+nlohmann::json skeleton_to_json(const Skeleton& s) {
+    const SkeletonDesc d = s.describe();
+    nlohmann::json joints = nlohmann::json::array();
+    for (const JointDesc& j : d.joints) {
+        nlohmann::json jj;
+        jj["name"] = j.name;
+        jj["parent"] = j.parent;
+        jj["offset"] = vec3_json(j.offset);
+        std::vector<double> axis(j.axis.data(), j.axis.data() + 9);
+        jj["axis"] = axis;
+        std::vector<std::string> ch;
+        for (Channel c : j.channels) ch.emplace_back(channel_name(c));
+        jj["channels"] = ch;
+        if (!j.limits.empty()) {
+            nlohmann::json lim = nlohmann::json::array();
+            for (const auto& l : j.limits) lim.push_back({l.min, l.max});
+            jj["limits"] = lim;
+        }
+        if (j.end_site) jj["end_site"] = vec3_json(*j.end_site);
+        joints.push_back(jj);
+    }
+    return {{"name", d.name}, {"metres_per_unit", d.metres_per_unit},
+            {"convention", d.convention == EulerConvention::kFirstAppliedFirst ? "acclaim" : "bvh"},
+            {"joints", joints}};
+}
+
+Result<Skeleton> skeleton_from_json(const nlohmann::json& j, const std::string& source) {
+    SkeletonDesc d;
+    try {
+        d.name = j.at("name").get<std::string>();
+        d.metres_per_unit = j.at("metres_per_unit").get<double>();
+        d.convention = j.at("convention").get<std::string>() == "acclaim" ? EulerConvention::kFirstAppliedFirst
+                                                                          : EulerConvention::kFirstOutermost;
+        for (const auto& jj : j.at("joints")) {
+            JointDesc jd;
+            jd.name = jj.at("name").get<std::string>();
+            jd.parent = jj.at("parent").get<int>();
+            jd.offset = vec3_from(jj.at("offset"));
+            const auto axis = jj.at("axis").get<std::vector<double>>();
+            if (axis.size() != 9) return Error{source + ": skeleton axis needs 9 numbers"};
+            jd.axis = Eigen::Map<const Mat3>(axis.data());
+            for (const auto& c : jj.at("channels").get<std::vector<std::string>>()) {
+                static const char* kNames[] = {"TX", "TY", "TZ", "RX", "RY", "RZ"};
+                int k = 0;
+                while (k < 6 && c != kNames[k]) ++k;
+                if (k == 6) return Error{source + ": unknown channel '" + c + "' in skeleton"};
+                jd.channels.push_back(static_cast<Channel>(k));
+            }
+            if (jj.contains("limits"))
+                for (const auto& l : jj.at("limits")) jd.limits.push_back({l.at(0).get<double>(), l.at(1).get<double>()});
+            if (jj.contains("end_site")) jd.end_site = vec3_from(jj.at("end_site"));
+            d.joints.push_back(std::move(jd));
+        }
+    } catch (const nlohmann::json::exception& e) {
+        return Error{source + ": skeleton metadata is malformed: " + e.what()};
+    }
+    return skeleton_build(d, source);
+}
+
+ModelFileContents gait_model_to_file(const GaitModel& m) {
+    ModelFileContents c;
+    auto& meta = c.metadata;
+    meta["kind"] = "tdbn-gait";
+    meta["variant"] = variant_name(m.variant);
+    meta["seed"] = m.seed;
+    meta["config"] = gait_config_to_json(m.config);
+    meta["skeleton"] = skeleton_to_json(m.skeleton);
+    nlohmann::json parts = nlohmann::json::array();
+    for (std::size_t p = 0; p < m.layout.part_names.size(); ++p) {
+        std::vector<std::string> labels;
+        int begin = 0;
+        for (std::size_t q = 0; q < p; ++q) begin += m.layout.part_sizes[q];
+        for (int k = begin; k < begin + m.layout.part_sizes[p]; ++k) labels.push_back(m.skeleton.channel_label(m.layout.channel[k]));
+        parts.push_back({{"name", m.layout.part_names[p]}, {"channels", labels}});
+    }
+    meta["parts"] = parts;
+    meta["fps"] = m.fps;
+    meta["frame_step"] = m.network.top.frame_step;
+    meta["history"] = m.network.top.history;
+    meta["label_units"] = m.network.top.label_units;
+    meta["top_mode"] = m.network.top.mode == TopLayerMode::kClamped ? "clamped" : "free";
+    meta["gibbs_steps"] = m.network.top.gibbs_steps;
+    meta["feature_temperature"] = m.network.feature_temperature;
+    meta["normaliser_guard"] = m.normaliser.guard;
+    meta["provenance"] = m.provenance;
+    meta["created_by"] = "tdbn 0.1.0";
+    for (std::size_t p = 0; p < m.network.rbms.size(); ++p) {
+        const std::string k = "rbm." + std::to_string(p) + ".";
+        c.tensors.push_back({k + "W", to_d(m.network.rbms[p].W), true});
+        c.tensors.push_back({k + "b", to_d(m.network.rbms[p].b), true});
+        c.tensors.push_back({k + "c", to_d(m.network.rbms[p].c), true});
+    }
+    const TopLayer& t = m.network.top;
+    c.tensors.push_back({"top.A", to_d(t.A), true});
+    c.tensors.push_back({"top.b", to_d(t.b), true});
+    if (t.mode == TopLayerMode::kClamped) {
+        c.tensors.push_back({"top.W", to_d(t.W), true});
+    } else {
+        c.tensors.push_back({"top.B", to_d(t.B), true});
+        c.tensors.push_back({"top.V", to_d(t.V), true});
+        c.tensors.push_back({"top.c", to_d(t.c), true});
+    }
+    c.tensors.push_back({"normaliser.mean", m.normaliser.mean, false});
+    c.tensors.push_back({"normaliser.sd", m.normaliser.sd, false});
+    c.tensors.push_back({"decode.fill", m.fill, false});
+    c.tensors.push_back({"seed.features", m.seed_features, false});
+    return c;
+}
+
+Result<GaitModel> gait_model_from_file(const ModelFileContents& c, const std::string& src) {
+    auto fail = [&](const std::string& what) { return Error{src + ": " + what}; };
+    const auto& meta = c.metadata;
+    if (meta.value("kind", "") != "tdbn-gait") return fail("not a gait model (metadata kind is not tdbn-gait)");
+    GaitModel m;
+    try {
+        if (!variant_parse(meta.at("variant").get<std::string>(), m.variant)) return fail("unknown variant");
+        m.seed = meta.at("seed").get<std::uint64_t>();
+        auto cfg = gait_config_parse(meta.at("config"), src + " (config)");
+        if (!cfg) return cfg.error();
+        m.config = cfg.value();
+        auto skel = skeleton_from_json(meta.at("skeleton"), src);
+        if (!skel) return skel.error();
+        m.skeleton = skel.value();
+        auto layout = feature_layout_build(m.skeleton, m.config.parts);
+        if (!layout) return fail(layout.error().message);
+        m.layout = layout.value();
+        m.fps = meta.at("fps").get<double>();
+        m.provenance = meta.value("provenance", nlohmann::json::object());
+        TopLayer& t = m.network.top;
+        t.frame_step = meta.at("frame_step").get<int>();
+        t.history = meta.at("history").get<int>();
+        t.label_units = meta.at("label_units").get<int>();
+        t.gibbs_steps = meta.value("gibbs_steps", 10);
+        t.mode = meta.at("top_mode").get<std::string>() == "free" ? TopLayerMode::kFree : TopLayerMode::kClamped;
+        m.network.feature_temperature = meta.at("feature_temperature").get<Real>();
+        m.normaliser.guard = meta.at("normaliser_guard").get<double>();
+    } catch (const nlohmann::json::exception& e) {
+        return fail(std::string("metadata is incomplete: ") + e.what());
+    }
+    auto tensor = [&](const std::string& name, Eigen::Index rows, Eigen::Index cols) -> const Eigen::MatrixXd* {
+        const NamedTensor* t = c.find(name);
+        if (!t || t->values.rows() != rows || t->values.cols() != cols) return nullptr;
+        return &t->values;
+    };
+    const int nf = m.layout.feature_count();
+    const int nh = m.config.model.hidden_per_part;
+    m.network.part_sizes = m.layout.part_sizes;
+    for (std::size_t p = 0; p < m.layout.part_sizes.size(); ++p) {
+        const std::string k = "rbm." + std::to_string(p) + ".";
+        const int nv = m.layout.part_sizes[p];
+        const auto *W = tensor(k + "W", nv, nh), *b = tensor(k + "b", nv, 1), *cc = tensor(k + "c", nh, 1);
+        if (!W || !b || !cc) return fail("tensor " + k + "* is missing or has the wrong shape");
+        m.network.rbms.push_back({W->cast<Real>(), b->cast<Real>(), cc->cast<Real>()});
+    }
+    const int nv = m.network.hidden_count();
+    TopLayer& t = m.network.top;
+    const int nx = t.history * nv;
+    if (t.mode == TopLayerMode::kClamped) {
+        const auto *A = tensor("top.A", nv, nx), *W = tensor("top.W", nv, t.label_units), *b = tensor("top.b", nv, 1);
+        if (!A || !W || !b) return fail("top-layer tensors are missing or have the wrong shape");
+        t.A = A->cast<Real>();
+        t.W = W->cast<Real>();
+        t.b = b->cast<Real>();
+    } else {
+        const NamedTensor* B = c.find("top.B");
+        if (!B) return fail("tensor top.B is missing");
+        const int fh = static_cast<int>(B->values.rows());
+        const auto *A = tensor("top.A", nv, nx + t.label_units), *Bv = tensor("top.B", fh, nx + t.label_units),
+                   *V = tensor("top.V", nv, fh), *b = tensor("top.b", nv, 1), *cc = tensor("top.c", fh, 1);
+        if (!A || !Bv || !V || !b || !cc) return fail("free top-layer tensors are missing or have the wrong shape");
+        t.A = A->cast<Real>();
+        t.B = Bv->cast<Real>();
+        t.V = V->cast<Real>();
+        t.b = b->cast<Real>();
+        t.c = cc->cast<Real>();
+    }
+    const auto *mean = tensor("normaliser.mean", nf, 1), *sd = tensor("normaliser.sd", nf, 1),
+               *fill = tensor("decode.fill", m.skeleton.channel_count(), 1),
+               *seedf = tensor("seed.features", nf, t.history);
+    if (!mean || !sd || !fill || !seedf) return fail("normaliser, fill or seed tensors are missing or have the wrong shape");
+    m.normaliser.mean = *mean;
+    m.normaliser.sd = *sd;
+    m.fill = *fill;
+    m.seed_features = *seedf;
+    return m;
+}
+
+Status gait_model_save(const std::string& path, const GaitModel& model, bool overwrite) {
+    return model_file_write(path, gait_model_to_file(model), overwrite);
+}
+
+Result<GaitModel> gait_model_load(const std::string& path) {
+    auto c = model_file_read(path);
+    if (!c) return c.error();
+    return gait_model_from_file(c.value(), path);
+}
+
+}  // namespace tdbn

@@ -1,0 +1,52 @@
+#pragma once
+// A trained gait model: the network plus everything needed to turn its output into motion
+// without the training data (skeleton, feature layout, normaliser, seed history), and its
+// provenance. Saved as a .tdbn file (models/model_file.h) with these tensors:
+//   rbm.<p>.W / .b / .c          layer-1 RBM of part p (f32)
+//   top.A / .W / .b (clamped), top.A / .B / .V / .b / .c (free)   (f32)
+//   normaliser.mean / .sd        per feature (f64)
+//   decode.fill                  a full skeleton frame for unmodelled channels (f64)
+//   seed.features                raw features of the seed clip's history frames (f64)
+// and metadata keys: "kind" = "tdbn-gait", "variant", "seed", "threads", "config" (full),
+// "skeleton", "parts", "training_files" ([{file, label, frames, sha256}]), "fps", "frame_step",
+// "top_mode", "label_units", "history", "feature_temperature", "created_by".
+
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "features/pose_features.h"
+#include "gait/gait_config.h"
+#include "mocap/skeleton.h"
+#include "models/model_file.h"
+#include "models/tdbn.h"
+
+namespace tdbn {
+
+struct GaitModel {
+    Skeleton skeleton;
+    FeatureLayout layout;
+    Normaliser normaliser;
+    Eigen::VectorXd fill;            // skeleton channel values for unmodelled channels
+    Eigen::MatrixXd seed_features;   // feature_count x history: raw seed frames, oldest first
+    Tdbn network;
+    GaitConfig config;
+    Variant variant = Variant::kOriginal;
+    std::uint64_t seed = 0;
+    double fps = 120.0;              // rate of the training data; the model steps at fps / frame_step
+    nlohmann::json provenance = nlohmann::json::object();  // training files, threads, ...
+
+    double step_rate() const { return fps / network.top.frame_step; }
+};
+
+ModelFileContents gait_model_to_file(const GaitModel& model);
+Result<GaitModel> gait_model_from_file(const ModelFileContents& contents, const std::string& source);
+
+Status gait_model_save(const std::string& path, const GaitModel& model, bool overwrite);
+Result<GaitModel> gait_model_load(const std::string& path);
+
+// Skeleton <-> JSON (for model metadata).
+nlohmann::json skeleton_to_json(const Skeleton& skeleton);
+Result<Skeleton> skeleton_from_json(const nlohmann::json& j, const std::string& source);
+
+}  // namespace tdbn

@@ -1,0 +1,80 @@
+#pragma once
+// Gaussian-Bernoulli RBM with temperature T (method.md section 3).
+// Visible units are Gaussian with unit variance, hidden units binary:
+//   p(h_j = 1 | v) = sigmoid((c_j + sum_i W_ij v_i) / T),   E[v | h] = b + W h
+//   F(v) = sum_i (v_i - b_i)^2 / 2 - T sum_j softplus((c_j + W_j^T v) / T)
+
+#include <functional>
+
+#include "core/random.h"
+#include "models/linear_algebra.h"
+#include "models/sesm.h"
+#include "models/training_schedule.h"
+
+namespace tdbn {
+
+struct Rbm {
+    Mat W;  // visible x hidden
+    Vec b;  // visible biases
+    Vec c;  // hidden biases
+
+    int visible_count() const { return static_cast<int>(W.rows()); }
+    int hidden_count() const { return static_cast<int>(W.cols()); }
+};
+
+// All parameters drawn from N(0, sd^2).
+Rbm rbm_create(int visible, int hidden, Real sd, Rng& rng);
+
+// p(h | v) for each column of V.
+Mat rbm_hidden_probs(const Rbm& rbm, const Mat& v, Real temperature);
+
+// E[v | h] for each column of H.
+Mat rbm_visible_mean(const Rbm& rbm, const Mat& h);
+
+// F(v) for each column of V (double precision).
+Eigen::VectorXd rbm_free_energy(const Rbm& rbm, const Mat& v, Real temperature);
+
+// Gradient of the mean free energy over the columns of V with respect to W, b and c.
+struct RbmGradient {
+    Mat dW;
+    Vec db, dc;
+};
+RbmGradient rbm_free_energy_grad(const Rbm& rbm, const Mat& v, Real temperature);
+
+// Ascent direction of one reference CD sample scheme on the batch V0 (columns), batch-mean,
+// with the SESM terms: h0 ~ p(h|v0); v1 = b + W h0 + N(0, I); h1 ~ p(h|v1); v2 = b + W h1;
+// h2 = p(h|v2); direction = <v0 h0'> - <v2 h2'> (+ biases) - 2 alpha_r W - alpha_s dh/dtheta,
+// with the sparsity on z = c + W' v0.
+RbmGradient rbm_cd_direction(const Rbm& rbm, const Mat& v0, Real temperature, const SesmTerms& sesm, Rng& rng);
+
+// Per-epoch figures, over the monitoring data (method.md section 6).
+struct EpochStats {
+    int epoch = 0;
+    double temperature = 0;
+    double free_energy = 0;     // mean F(v) (top layer: mean clamped energy)
+    double recon_error = 0;     // mean squared error per unit, mean-field (top layer: one-step prediction)
+    double sparsity = 0;        // alpha_s * mean h(z) per sample
+    double regulariser = 0;     // alpha_r * sum W^2
+    double objective = 0;       // recon_error + sparsity + regulariser
+    double seconds = 0;         // elapsed since training began
+};
+
+// Evaluates the monitoring figures of `rbm` on `data`; the SESM terms use `constants` (always
+// the configured alphas, so variants are comparable).
+EpochStats rbm_evaluate(const Rbm& rbm, const Mat& data, Real temperature, const SesmTerms& constants);
+
+// Draws training samples: a segment (file) uniformly, then a column in it uniformly.
+struct SegmentSampler {
+    std::vector<int> begin, length;  // column ranges of the data matrix
+    int draw(Rng& rng) const;
+};
+
+// Called after every epoch; return false to stop (the caller reports why).
+using EpochCallback = std::function<bool(const EpochStats&)>;
+
+// Trains `rbm` in place on the columns of `data` with the reference scheme. Returns false when
+// a parameter became NaN or Inf (at the epoch reported to `on_epoch` last) or the callback stopped.
+bool rbm_train(Rbm& rbm, const Mat& data, const SegmentSampler& sampler, const TrainingSchedule& schedule,
+               const SesmTerms& sesm, const SesmTerms& monitor_constants, Rng& rng, const EpochCallback& on_epoch);
+
+}  // namespace tdbn

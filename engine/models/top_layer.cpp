@@ -1,0 +1,258 @@
+#include "models/top_layer.h"
+
+#include <chrono>
+#include <limits>
+
+namespace tdbn {
+namespace {
+
+void fill_normal(Mat& m, Real sd, Rng& rng) {
+    for (Eigen::Index i = 0; i < m.size(); ++i) m.data()[i] = sd * static_cast<Real>(rng.normal());
+}
+void fill_normal(Vec& v, Real sd, Rng& rng) {
+    for (Eigen::Index i = 0; i < v.size(); ++i) v[i] = sd * static_cast<Real>(rng.normal());
+}
+
+// [x; y y ... y] for the free layer's conditioning input.
+Mat free_conditioning(const TopLayer& l, const Mat& x, const Vec& y) {
+    Mat c(x.rows() + l.label_units, x.cols());
+    c.topRows(x.rows()) = x;
+    c.bottomRows(l.label_units) = Vec::Ones(l.label_units) * y.transpose();
+    return c;
+}
+
+// Clamped pre-activation b + A x + W y (W y = rowsum(W) y, all label units carry y).
+Mat clamped_preactivation(const TopLayer& l, const Mat& x, const Vec& y) {
+    Mat z = l.A * x;
+    z.colwise() += l.b;
+    z.noalias() += l.W.rowwise().sum() * y.transpose();
+    return z;
+}
+
+bool layer_finite(const TopLayer& l) {
+    return l.A.allFinite() && l.W.allFinite() && l.b.allFinite() && l.B.allFinite() && l.V.allFinite() &&
+           l.c.allFinite();
+}
+
+}  // namespace
+
+TopLayer top_layer_create(TopLayerMode mode, int visible, int history, int frame_step, int label_units,
+                          int free_hidden, Real sd, Rng& rng) {
+    TopLayer l;
+    l.mode = mode;
+    l.history = history;
+    l.frame_step = frame_step;
+    l.label_units = label_units;
+    const int nx = history * visible;
+    l.b.resize(visible);
+    if (mode == TopLayerMode::kClamped) {
+        l.A.resize(visible, nx);
+        l.W.resize(visible, label_units);
+        fill_normal(l.A, sd, rng);
+        fill_normal(l.W, sd, rng);
+        fill_normal(l.b, sd, rng);
+    } else {
+        l.A.resize(visible, nx + label_units);
+        l.B.resize(free_hidden, nx + label_units);
+        l.V.resize(visible, free_hidden);
+        l.c.resize(free_hidden);
+        fill_normal(l.A, sd, rng);
+        fill_normal(l.B, sd, rng);
+        fill_normal(l.V, sd, rng);
+        fill_normal(l.b, sd, rng);
+        fill_normal(l.c, sd, rng);
+    }
+    return l;
+}
+
+Mat top_layer_predict(const TopLayer& l, const Mat& x, const Vec& y, Real t, const Mat& start) {
+    if (l.mode == TopLayerMode::kClamped) return sigmoid(clamped_preactivation(l, x, y).array() / t).matrix();
+    const Mat cond = free_conditioning(l, x, y);
+    Mat vbias = l.A * cond;
+    vbias.colwise() += l.b;
+    Mat hbias = l.B * cond;
+    hbias.colwise() += l.c;
+    Mat v = start;
+    for (int k = 0; k < l.gibbs_steps; ++k) {
+        const Mat h = sigmoid((hbias + l.V.transpose() * v).array() / t).matrix();
+        v = sigmoid((vbias + l.V * h).array() / t).matrix();
+    }
+    return v;
+}
+
+void window_fill(const std::vector<LabelledSequence>& seqs, int history, int step,
+                 const std::vector<std::pair<int, int>>& picks, WindowBatch& out) {
+    const int nv = static_cast<int>(seqs.front().frames.rows());
+    const int n = static_cast<int>(picks.size());
+    out.x.resize(history * nv, n);
+    out.v.resize(nv, n);
+    out.start.resize(nv, n);
+    out.y.resize(n);
+    for (int k = 0; k < n; ++k) {
+        const auto& [s, t] = picks[k];
+        const Mat& f = seqs[s].frames;
+        for (int h = 0; h < history; ++h) out.x.block(h * nv, k, nv, 1) = f.col(t + h * step);
+        out.v.col(k) = f.col(t + history * step);
+        out.start.col(k) = f.col(t + (history - 1) * step);
+        out.y[k] = seqs[s].label;
+    }
+}
+
+std::vector<std::pair<int, int>> window_all(const std::vector<LabelledSequence>& seqs, int history, int step) {
+    std::vector<std::pair<int, int>> all;
+    for (int s = 0; s < static_cast<int>(seqs.size()); ++s) {
+        const int limit = static_cast<int>(seqs[s].frames.cols()) - history * step - 1;
+        for (int t = 0; t < limit; ++t) all.emplace_back(s, t);
+    }
+    return all;
+}
+
+ClampedDirection clamped_direction(const TopLayer& l, const WindowBatch& b, Real t, const SesmTerms& sesm) {
+    const Mat z = clamped_preactivation(l, b.x, b.y);
+    Mat e = b.v - sigmoid(z.array() / t).matrix();
+    if (sesm.alpha_s != 0) e -= sesm.alpha_s * sesm_sparsity_grad(z, sesm.gain);
+    const Real inv_n = Real(1) / static_cast<Real>(b.x.cols());
+    ClampedDirection d;
+    d.dA.noalias() = (e * b.x.transpose()) * inv_n;
+    const Vec ey = (e * b.y) * inv_n;
+    d.dW = ey.replicate(1, l.label_units);
+    d.db = e.rowwise().sum() * inv_n;
+    if (sesm.alpha_r != 0) {
+        d.dA -= (2 * sesm.alpha_r) * l.A;
+        d.dW -= (2 * sesm.alpha_r) * l.W;
+    }
+    return d;
+}
+
+EpochStats top_layer_evaluate(const TopLayer& l, const WindowBatch& b, Real t, const SesmTerms& k) {
+    EpochStats s;
+    s.temperature = t;
+    const double n = static_cast<double>(b.x.cols());
+    if (l.mode == TopLayerMode::kClamped) {
+        const Mat z = clamped_preactivation(l, b.x, b.y);
+        // Energy of the clamped configuration: -(b + A x)' v - y' W' v.
+        s.free_energy = -static_cast<double>(z.cwiseProduct(b.v).sum()) / n;
+        const Mat p = sigmoid(z.array() / t).matrix();
+        s.recon_error = static_cast<double>((p - b.v).squaredNorm()) / static_cast<double>(b.v.size());
+        s.sparsity = k.alpha_s * sesm_sparsity(z, k.gain) / n;
+        s.regulariser = k.alpha_r * static_cast<double>(l.A.squaredNorm() + l.W.squaredNorm());
+    } else {
+        const Mat cond = free_conditioning(l, b.x, b.y);
+        Mat vb = l.A * cond;
+        vb.colwise() += l.b;
+        Mat zh = l.B * cond + l.V.transpose() * b.v;
+        zh.colwise() += l.c;
+        const Eigen::ArrayXXd x = (zh.array() / t).cast<double>();
+        const Eigen::ArrayXXd sp = x.max(0.0) + (-(x.abs())).exp().log1p();
+        s.free_energy = (-static_cast<double>(vb.cwiseProduct(b.v).sum()) - static_cast<double>(t) * sp.sum()) / n;
+        const Mat p = top_layer_predict(l, b.x, b.y, t, b.start);
+        s.recon_error = static_cast<double>((p - b.v).squaredNorm()) / static_cast<double>(b.v.size());
+        s.sparsity = k.alpha_s * sesm_sparsity(zh, k.gain) / n;
+        s.regulariser = k.alpha_r * static_cast<double>(l.A.squaredNorm() + l.B.squaredNorm() + l.V.squaredNorm());
+    }
+    s.objective = s.recon_error + s.sparsity + s.regulariser;
+    return s;
+}
+
+namespace {
+
+// One CD-1 direction of the free conditional RBM on a batch.
+struct FreeDirection {
+    Mat dA, dB, dV;
+    Vec db, dc;
+};
+FreeDirection free_direction(const TopLayer& l, const WindowBatch& b, Real t, const SesmTerms& sesm, Rng& rng) {
+    const Mat cond = free_conditioning(l, b.x, b.y);
+    Mat vbias = l.A * cond;
+    vbias.colwise() += l.b;
+    Mat hbias = l.B * cond;
+    hbias.colwise() += l.c;
+    const Mat z0 = hbias + l.V.transpose() * b.v;
+    const Mat p0 = sigmoid(z0.array() / t).matrix();
+    Mat h0(p0.rows(), p0.cols());
+    for (Eigen::Index i = 0; i < p0.size(); ++i) h0.data()[i] = rng.uniform_float() < p0.data()[i] ? 1.0f : 0.0f;
+    const Mat v1 = sigmoid((vbias + l.V * h0).array() / t).matrix();
+    const Mat p1 = sigmoid((hbias + l.V.transpose() * v1).array() / t).matrix();
+    Mat pos = p0;
+    if (sesm.alpha_s != 0) pos -= sesm.alpha_s * sesm_sparsity_grad(z0, sesm.gain);
+    const Real inv_n = Real(1) / static_cast<Real>(b.x.cols());
+    FreeDirection d;
+    const Mat ev = b.v - v1, eh = pos - p1;
+    d.dV = (b.v * pos.transpose() - v1 * p1.transpose()) * inv_n;
+    d.dA = (ev * cond.transpose()) * inv_n;
+    d.dB = (eh * cond.transpose()) * inv_n;
+    d.db = ev.rowwise().sum() * inv_n;
+    d.dc = eh.rowwise().sum() * inv_n;
+    if (sesm.alpha_r != 0) {
+        d.dA -= (2 * sesm.alpha_r) * l.A;
+        d.dB -= (2 * sesm.alpha_r) * l.B;
+        d.dV -= (2 * sesm.alpha_r) * l.V;
+    }
+    return d;
+}
+
+}  // namespace
+
+bool top_layer_train(TopLayer& l, const std::vector<LabelledSequence>& seqs, const TrainingSchedule& s,
+                     const SesmTerms& sesm, const SesmTerms& monitor, Rng& rng, int threads,
+                     const EpochCallback& on_epoch) {
+    const auto start = std::chrono::steady_clock::now();
+    const int span = l.history * l.frame_step;
+    std::vector<int> usable;
+    int total_frames = 0;
+    for (int i = 0; i < static_cast<int>(seqs.size()); ++i) {
+        total_frames += static_cast<int>(seqs[i].frames.cols());
+        if (seqs[i].frames.cols() > span + 1) usable.push_back(i);
+    }
+    if (usable.empty()) return false;
+    const int per_epoch = s.samples_per_epoch > 0 ? s.samples_per_epoch : total_frames;
+    WindowBatch monitor_batch;
+    window_fill(seqs, l.history, l.frame_step, window_all(seqs, l.history, l.frame_step), monitor_batch);
+    Mat vA = Mat::Zero(l.A.rows(), l.A.cols()), vW = Mat::Zero(l.W.rows(), l.W.cols());
+    Mat vB = Mat::Zero(l.B.rows(), l.B.cols()), vV = Mat::Zero(l.V.rows(), l.V.cols());
+    Vec vb = Vec::Zero(l.b.size()), vc = Vec::Zero(l.c.size());
+    WindowBatch batch;
+    std::vector<std::pair<int, int>> picks;
+    for (int epoch = 0; epoch < s.epochs; ++epoch) {
+        const Real t = s.temperature(epoch);
+        const Real m = s.momentum(epoch);
+        for (int done = 0; done < per_epoch; done += s.batch_size) {
+            const int n = std::min(s.batch_size, per_epoch - done);
+            picks.clear();
+            for (int k = 0; k < n; ++k) {
+                const int seq = usable[rng.below(usable.size())];
+                const int limit = static_cast<int>(seqs[seq].frames.cols()) - span - 1;
+                picks.emplace_back(seq, static_cast<int>(rng.below(static_cast<std::uint64_t>(limit))));
+            }
+            window_fill(seqs, l.history, l.frame_step, picks, batch);
+            if (l.mode == TopLayerMode::kClamped) {
+                const ClampedDirection d = clamped_direction(l, batch, t, sesm);
+                sgd_apply(l.A, vA, d.dA, s, m);
+                sgd_apply(l.W, vW, d.dW, s, m);
+                sgd_apply(l.b, vb, d.db, s, m);
+            } else {
+                const FreeDirection d = free_direction(l, batch, t, sesm, rng);
+                sgd_apply(l.A, vA, d.dA, s, m);
+                sgd_apply(l.B, vB, d.dB, s, m);
+                sgd_apply(l.V, vV, d.dV, s, m);
+                sgd_apply(l.b, vb, d.db, s, m);
+                sgd_apply(l.c, vc, d.dc, s, m);
+            }
+        }
+        const bool finite = layer_finite(l);
+        EpochStats st = finite ? top_layer_evaluate(l, monitor_batch, t, monitor) : EpochStats{};
+        st.epoch = epoch;
+        st.temperature = t;
+        st.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        if (!finite) {
+            st.free_energy = st.recon_error = st.objective = std::numeric_limits<double>::quiet_NaN();
+            if (on_epoch) on_epoch(st);
+            return false;
+        }
+        if (on_epoch && !on_epoch(st)) return false;
+    }
+    (void)threads;
+    return true;
+}
+
+}  // namespace tdbn

@@ -1,0 +1,88 @@
+#pragma once
+// The temporal layer of the TDBN (method.md section 4), over the concatenated hidden
+// probabilities of the body-part RBMs. Conditioning: the `history` previous model steps
+// x = [p_{t-H}; ...; p_{t-1}] (oldest first, each `frame_step` raw frames apart) and the gait
+// command y, copied onto `label_units` clamped units.
+//
+// clamped (the reproduction): no free hidden units; with the control units clamped CD reduces to
+//   prediction  p_t = sigmoid((b + A x + W y) / T)
+//   update      d theta = lr * (v_t - p_t) [x; y; 1]   (logistic regression)
+// free (for comparison): a conditional RBM with binary hidden units h, past-to-visible A and
+//   past-to-hidden B weights on [x; y], visible-hidden weights V, trained by CD-1:
+//   p(h | v, x) = sigmoid((c + B [x;y] + V' v) / T),  p(v | h, x) = sigmoid((b + A [x;y] + V h) / T)
+
+#include <vector>
+
+#include "core/random.h"
+#include "models/rbm.h"
+
+namespace tdbn {
+
+// A trajectory of visible vectors (one column per raw frame) and its gait label in [0, 1].
+struct LabelledSequence {
+    Mat frames;
+    Real label = 0;
+};
+
+enum class TopLayerMode { kClamped, kFree };
+
+struct TopLayer {
+    TopLayerMode mode = TopLayerMode::kClamped;
+    int history = 3;
+    int frame_step = 3;
+    int label_units = 15;
+    int gibbs_steps = 10;  // free mode: mean-field iterations per prediction
+    Mat A;                 // visible x (history * visible) [+ label_units in free mode]
+    Mat W;                 // clamped: visible x label_units
+    Vec b;                 // visible biases
+    Mat B;                 // free: hidden x conditioning
+    Mat V;                 // free: visible x hidden
+    Vec c;                 // free: hidden biases
+
+    int visible_count() const { return static_cast<int>(b.size()); }
+    int conditioning_count() const { return history * visible_count(); }
+};
+
+// Parameters drawn from N(0, sd^2); `free_hidden` is used in free mode only.
+TopLayer top_layer_create(TopLayerMode mode, int visible, int history, int frame_step, int label_units,
+                          int free_hidden, Real sd, Rng& rng);
+
+// Predicted visible vectors for conditioning X (history*visible x n) and labels y (n). In free
+// mode `start` (visible x n) seeds the mean-field iterations; typically the latest frame.
+Mat top_layer_predict(const TopLayer& layer, const Mat& x, const Vec& y, Real temperature, const Mat& start);
+
+// Training windows: frames t, t+step, ..., target t + history*step, with t drawn in
+// [0, len - history*step - 1) of a sequence drawn uniformly.
+struct WindowBatch {
+    Mat x;      // conditioning
+    Mat v;      // targets
+    Vec y;      // labels
+    Mat start;  // the frame before each target
+};
+void window_fill(const std::vector<LabelledSequence>& seqs, int history, int step,
+                 const std::vector<std::pair<int, int>>& picks, WindowBatch& out);
+// Every window of every sequence, in order (for monitoring).
+std::vector<std::pair<int, int>> window_all(const std::vector<LabelledSequence>& seqs, int history, int step);
+
+// Monitoring figures on `batch` (method.md section 6): free energy = mean energy of the clamped
+// configuration (free mode: mean conditional free energy), recon_error = one-step prediction
+// MSE per unit, and the SESM terms with `constants`.
+EpochStats top_layer_evaluate(const TopLayer& layer, const WindowBatch& batch, Real temperature,
+                              const SesmTerms& constants);
+
+// Trains in place with the reference scheme. `threads` splits the visible units (the rows of a
+// clamped layer are independent logistic regressions). False when parameters became non-finite
+// or the callback stopped.
+bool top_layer_train(TopLayer& layer, const std::vector<LabelledSequence>& seqs, const TrainingSchedule& schedule,
+                     const SesmTerms& sesm, const SesmTerms& monitor_constants, Rng& rng, int threads,
+                     const EpochCallback& on_epoch);
+
+// Direction of one clamped update on a batch (exposed for the gradient tests).
+struct ClampedDirection {
+    Mat dA, dW;
+    Vec db;
+};
+ClampedDirection clamped_direction(const TopLayer& layer, const WindowBatch& batch, Real temperature,
+                                   const SesmTerms& sesm);
+
+}  // namespace tdbn
