@@ -1,0 +1,64 @@
+// `tdbn generate`: run a trained model under a command script; write BVH, AMC and/or CSV.
+#include <cstdio>
+#include <filesystem>
+
+#include "commands.h"
+#include "core/atomic_file.h"
+#include "mocap/amc_io.h"
+#include "mocap/motion_convert.h"
+#include "synthesis/command_script.h"
+#include "synthesis/gait_generator.h"
+#include "synthesis/motion_csv.h"
+
+namespace tdbn::cli {
+namespace {
+
+struct GenerateArgs {
+    std::string model, commands = "walk@0,run@100,walk@200", out, amc, csv;
+    int steps = 300;
+    double bvh_unit_m = 0.01;
+    bool force = false;
+};
+
+int run(const GenerateArgs& a) {
+    if (a.out.empty() && a.amc.empty() && a.csv.empty()) return report_error("nothing to write: give --out, --amc or --csv");
+    auto script = command_script_parse(a.commands);
+    if (!script) return report_error(script.error().message);
+    for (const std::string& p : {a.out, a.amc, a.csv})
+        if (!p.empty() && !a.force && std::filesystem::exists(p)) return report_error(p + ": already exists (use --force to overwrite)");
+    auto model = gait_model_load(a.model);
+    if (!model) return report_error(model.error().message);
+    const GaitModel& m = model.value();
+    std::vector<double> commands(static_cast<std::size_t>(a.steps));
+    for (int s = 0; s < a.steps; ++s) commands[static_cast<std::size_t>(s)] = command_at(script.value(), s);
+    const Motion motion = generate_motion(m, commands);
+    if (!a.out.empty()) {
+        const BvhData bvh = bvh_from_acclaim(m.skeleton, motion, a.bvh_unit_m);
+        if (auto st = bvh_write(a.out, bvh.skeleton, bvh.motion, true); !st) return report_error(st.error().message);
+    }
+    if (!a.amc.empty())
+        if (auto st = amc_write(a.amc, m.skeleton, motion, true); !st) return report_error(st.error().message);
+    if (!a.csv.empty())
+        if (auto st = file_write_atomic(a.csv, motion_csv_format(m.skeleton, motion, commands), true); !st)
+            return report_error(st.error().message);
+    std::printf("generated %d steps at %g Hz (variant %s)\n", a.steps, motion.fps, variant_name(m.variant));
+    return 0;
+}
+
+}  // namespace
+
+void register_generate(CLI::App& app, int& exit_code) {
+    auto a = std::make_shared<GenerateArgs>();
+    CLI::App* cmd = app.add_subcommand("generate", "Generate motion from a trained model and a command script");
+    cmd->add_option("--model", a->model, "Trained model (.tdbn)")->required();
+    cmd->add_option("--commands", a->commands, "Command script, e.g. walk@0,run@100,walk@200")->capture_default_str();
+    cmd->add_option("--steps", a->steps, "Model steps to generate")->check(CLI::Range(1, 10000000))->capture_default_str();
+    cmd->add_option("--out", a->out, "BVH output");
+    cmd->add_option("--amc", a->amc, "AMC output (for the model's skeleton)");
+    cmd->add_option("--csv", a->csv, "CSV output");
+    cmd->add_option("--bvh-unit", a->bvh_unit_m, "Metres per BVH unit (0.01: centimetres)")->check(CLI::PositiveNumber);
+    cmd->add_flag("--force", a->force, "Overwrite existing outputs");
+    cmd->callback([a, &exit_code] { exit_code = run(*a); });
+}
+
+}  // namespace tdbn::cli

@@ -1,0 +1,78 @@
+#include "synthesis/gait_generator.h"
+
+namespace tdbn {
+
+GaitGenerator::GaitGenerator(const GaitModel& model)
+    : model_(&model), temperature_(model.config.generation.temperature) {
+    const TopLayer& top = model.network.top;
+    const int nh = model.network.hidden_count();
+    history_.resize(top.history * nh);
+    if (top.mode == TopLayerMode::kClamped) wsum_ = top.W.rowwise().sum();
+    z_.resize(nh);
+    p_.resize(nh);
+    features_.resize(model.layout.feature_count());
+    frame_ = model.fill;
+    reset();
+}
+
+void GaitGenerator::reset() {
+    const GaitModel& m = *model_;
+    const Mat seed = m.normaliser.encode(m.seed_features).cast<Real>();
+    const Mat hidden = tdbn_encode(m.network, seed, m.network.feature_temperature);
+    const int nh = m.network.hidden_count();
+    for (int k = 0; k < m.network.top.history; ++k) history_.segment(k * nh, nh) = hidden.col(k);
+    p_ = hidden.col(hidden.cols() - 1);
+    steps_ = 0;
+    frame_ = m.fill;
+}
+
+void GaitGenerator::step(double command) {
+    const GaitModel& m = *model_;
+    const TopLayer& top = m.network.top;
+    const int nh = m.network.hidden_count();
+    const Real y = static_cast<Real>(command);
+    if (top.mode == TopLayerMode::kClamped) {
+        z_.noalias() = top.A * history_;
+        z_ += top.b + wsum_ * y;
+        p_ = sigmoid(z_.array() / temperature_).matrix();
+    } else {
+        Vec yv(1);
+        yv[0] = y;
+        p_ = top_layer_predict(top, history_, yv, temperature_, history_.tail(nh));
+    }
+    // Shift the history one step (oldest out) and append p_t.
+    const int keep = (top.history - 1) * nh;
+    for (int i = 0; i < keep; ++i) history_[i] = history_[i + nh];
+    history_.tail(nh) = p_;
+    // Decode part by part, de-normalise, write the modelled channels.
+    int row = 0, hrow = 0;
+    for (std::size_t part = 0; part < m.network.rbms.size(); ++part) {
+        const Rbm& r = m.network.rbms[part];
+        const int nv = m.network.part_sizes[part], h = r.hidden_count();
+        features_.segment(row, nv).noalias() = r.W * p_.segment(hrow, h);
+        features_.segment(row, nv) += r.b;
+        row += nv;
+        hrow += h;
+    }
+    for (int k = 0; k < m.layout.feature_count(); ++k) {
+        const double mean = m.normaliser.mean[k];
+        frame_[m.layout.channel[k]] =
+            m.normaliser.is_constant(k) ? mean : static_cast<double>(features_[k]) * m.normaliser.sd[k] + mean;
+    }
+    ++steps_;
+}
+
+Motion generate_motion(const GaitModel& model, const std::vector<double>& commands) {
+    GaitGenerator g(model);
+    Motion out;
+    out.fps = model.step_rate();
+    out.values.resize(model.skeleton.channel_count(), static_cast<Eigen::Index>(commands.size()));
+    for (std::size_t s = 0; s < commands.size(); ++s) {
+        g.step(commands[s]);
+        const auto f = g.frame();
+        for (std::size_t c = 0; c < f.size(); ++c) out.values(static_cast<Eigen::Index>(c), static_cast<Eigen::Index>(s)) = f[c];
+    }
+    return out;
+}
+
+}  // namespace tdbn

@@ -1,0 +1,45 @@
+#pragma once
+// Step-by-step motion from a trained gait model (method.md section 7).
+// Each step, with x = [p_{t-3}; p_{t-2}; p_{t-1}] and command y:
+//   p_t = sigmoid((b + A x + W y) / T)      (mean field, no sampling; T = generation temperature)
+//   per part: v = b_part + W_part p_part;   de-normalise;  emit one skeleton frame.
+// The history starts from the model's seed frames (35_02 frames 0, 3, 6 by default).
+// A step of a clamped model allocates nothing and is deterministic.
+
+#include <span>
+
+#include "gait/gait_model.h"
+
+namespace tdbn {
+
+class GaitGenerator {
+public:
+    // Keeps a reference to `model`, which must outlive the generator.
+    explicit GaitGenerator(const GaitModel& model);
+
+    // Back to the seed history and step 0.
+    void reset();
+    // Advances one model step under `command` (0 walk, 1 run, values between blend).
+    void step(double command);
+    // Skeleton frame (channel values, degrees / file units) after the last step.
+    std::span<const double> frame() const { return {frame_.data(), static_cast<std::size_t>(frame_.size())}; }
+    // Top-layer visible probabilities of the last step.
+    const Vec& hidden() const { return p_; }
+    int step_count() const { return steps_; }
+    const GaitModel& model() const { return *model_; }
+
+private:
+    const GaitModel* model_;
+    Real temperature_;
+    Vec history_;   // history * hidden, oldest first
+    Vec wsum_;      // row sums of the clamped label weights
+    Vec z_, p_;
+    Vec features_;  // normalised
+    Eigen::VectorXd frame_;
+    int steps_ = 0;
+};
+
+// Generates `steps` frames for a command script; the result's rate is the model's step rate.
+Motion generate_motion(const GaitModel& model, const std::vector<double>& commands_per_step);
+
+}  // namespace tdbn

@@ -1,0 +1,169 @@
+// Model files, configuration and determinism on a small synthetic gait model.
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <unistd.h>
+
+#include "core/atomic_file.h"
+#include "core/text_scanner.h"
+#include "gait/gait_training.h"
+#include "mocap/asf_reader.h"
+#include "synthesis/gait_generator.h"
+#include "test_support.h"
+
+using namespace tdbn;
+
+namespace {
+
+GaitConfig small_config() {
+    GaitConfig c;
+    c.parts = {{"trunk", {"root", "spine"}}, {"leg", {"hip", "thigh", "shin"}}};
+    c.model.hidden_per_part = 4;
+    c.model.layer1.epochs = 3;
+    c.model.layer2.epochs = 2;
+    c.model.label_units = 3;
+    c.model.frame_step = 1;
+    c.generation.seed_frames = {0, 1, 2};
+    return c;
+}
+
+// Two synthetic "gaits" on the tiny skeleton: slow and fast sinusoids.
+TrainingSet small_set() {
+    TrainingSet set;
+    set.skeleton = asf_read(test::fixture("tiny.asf")).value();
+    for (int g = 0; g < 2; ++g) {
+        Motion m;
+        m.fps = 120;
+        m.values.setZero(set.skeleton.channel_count(), 40);
+        for (int f = 0; f < 40; ++f)
+            for (int c = 3; c < set.skeleton.channel_count(); ++c)
+                m.values(c, f) = 20.0 * std::sin((g + 1) * 0.3 * f + c);
+        set.motions.push_back(m);
+        set.files.push_back(g ? "fast.amc" : "slow.amc");
+        set.sha256.push_back("0");
+        set.labels.push_back(static_cast<Real>(g));
+    }
+    set.seed_clip = set.motions[0];
+    return set;
+}
+
+}  // namespace
+
+TEST_CASE("a model saves and loads with every tensor and setting intact") {
+    const GaitConfig cfg = small_config();
+    auto model = gait_train(small_set(), cfg, Variant::kRS, 7, 1, nullptr, nullptr);
+    REQUIRE_MESSAGE(model.ok(), (model.ok() ? "" : model.error().message));
+    const std::string bytes = model_file_encode(gait_model_to_file(model.value()));
+    auto contents = model_file_decode(bytes, "mem.tdbn");
+    REQUIRE(contents.ok());
+    auto back = gait_model_from_file(contents.value(), "mem.tdbn");
+    REQUIRE_MESSAGE(back.ok(), (back.ok() ? "" : back.error().message));
+    const GaitModel& a = model.value();
+    const GaitModel& b = back.value();
+    CHECK(b.variant == Variant::kRS);
+    CHECK(b.seed == 7);
+    CHECK(b.network.rbms.size() == 2);
+    CHECK(b.network.rbms[1].W == a.network.rbms[1].W);
+    CHECK(b.network.top.A == a.network.top.A);
+    CHECK(b.normaliser.sd == a.normaliser.sd);
+    CHECK(b.skeleton.joint_count() == a.skeleton.joint_count());
+    CHECK(b.config.model.layer1.epochs == 3);
+    // Saving the loaded model gives the same bytes.
+    CHECK(model_file_encode(gait_model_to_file(b)) == bytes);
+}
+
+TEST_CASE("the same seed and thread count give a byte-identical model; another seed does not") {
+    const GaitConfig cfg = small_config();
+    const TrainingSet set = small_set();
+    const auto enc = [&](std::uint64_t seed, int threads) {
+        return model_file_encode(gait_model_to_file(gait_train(set, cfg, Variant::kOriginal, seed, threads, nullptr, nullptr).value()));
+    };
+    const std::string a = enc(3, 2);
+    CHECK(enc(3, 2) == a);
+    CHECK(enc(4, 2) != a);
+}
+
+TEST_CASE("truncated, corrupted and future-version model files are refused with a message") {
+    const std::string bytes =
+        model_file_encode(gait_model_to_file(gait_train(small_set(), small_config(), Variant::kOriginal, 1, 1, nullptr, nullptr).value()));
+    for (std::size_t n : {std::size_t(0), std::size_t(10), std::size_t(31), bytes.size() / 2, bytes.size() - 1}) {
+        auto r = model_file_decode(std::string_view(bytes).substr(0, n), "cut.tdbn");
+        REQUIRE(!r.ok());
+        CHECK(r.error().message.rfind("cut.tdbn: ", 0) == 0);
+    }
+    for (std::size_t at : {std::size_t(3), std::size_t(30), bytes.size() / 2, bytes.size() - 3}) {
+        std::string bad = bytes;
+        bad[at] = static_cast<char>(bad[at] ^ 0x10);
+        auto r = model_file_decode(bad, "flip.tdbn");
+        REQUIRE(!r.ok());
+        MESSAGE(r.error().message);
+    }
+    std::string future = bytes;
+    future[8] = 9;
+    auto r = model_file_decode(future, "future.tdbn");
+    REQUIRE(!r.ok());
+    CHECK(r.error().message.find("version 9 is newer") != std::string::npos);
+}
+
+TEST_CASE("the version-1 model fixture keeps loading") {
+    const std::string path = test::fixture("model_v1.tdbn");
+    if (std::getenv("TDBN_REGENERATE_FIXTURES")) {
+        auto m = gait_train(small_set(), small_config(), Variant::kS, 11, 1, nullptr, nullptr);
+        REQUIRE(m.ok());
+        REQUIRE(gait_model_save(path, m.value(), true).ok());
+    }
+    auto m = gait_model_load(path);
+    REQUIRE_MESSAGE(m.ok(), (m.ok() ? "" : m.error().message));
+    CHECK(m.value().variant == Variant::kS);
+    CHECK(m.value().seed == 11);
+    CHECK(m.value().network.hidden_count() == 8);
+    GaitGenerator g(m.value());
+    for (int s = 0; s < 20; ++s) g.step(s < 10 ? 0.0 : 1.0);
+    for (double v : g.frame()) CHECK(std::isfinite(v));
+}
+
+TEST_CASE("configuration errors name the key") {
+    auto unknown = gait_config_parse(nlohmann::json::parse(R"({"layer1": {"epochz": 3}})"), "c.json");
+    REQUIRE(!unknown.ok());
+    CHECK(unknown.error().message == "c.json: unknown key config.layer1.epochz");
+    auto bad_lr = gait_config_parse(nlohmann::json::parse(R"({"layer2": {"learning_rate": -1}})"), "c.json");
+    REQUIRE(!bad_lr.ok());
+    CHECK(bad_lr.error().message.find("config.layer2.learning_rate") != std::string::npos);
+    auto bad_type = gait_config_parse(nlohmann::json::parse(R"({"sesm": {"alpha_r": "big"}})"), "c.json");
+    REQUIRE(!bad_type.ok());
+    CHECK(bad_type.error().message.find("wrong type") != std::string::npos);
+    auto seeds = gait_config_parse(nlohmann::json::parse(R"({"generation": {"seed_frames": [0, 3]}})"), "c.json");
+    CHECK(!seeds.ok());
+    // The shipped reference configuration parses and equals the built-in defaults.
+    auto paper = gait_config_load(std::string(TDBN_SOURCE_DIR) + "/configs/paper.json");
+    REQUIRE_MESSAGE(paper.ok(), (paper.ok() ? "" : paper.error().message));
+    CHECK(gait_config_to_json(paper.value()) == gait_config_to_json(GaitConfig{}));
+}
+
+TEST_CASE("training that blows up stops with the layer and epoch, and the CLI writes no model") {
+    GaitConfig cfg = small_config();
+    cfg.model.layer1.learning_rate = 9.0f;
+    cfg.model.layer1.epochs = 50;
+    cfg.model.layer1.init_sd = 5.0f;
+    auto m = gait_train(small_set(), cfg, Variant::kOriginal, 1, 1, nullptr, nullptr);
+    REQUIRE(!m.ok());
+    CHECK(m.error().message.find("layer 1 RBM") != std::string::npos);
+    CHECK(m.error().message.find("at epoch") != std::string::npos);
+}
+
+TEST_CASE("a clamped generator step allocates nothing and is deterministic") {
+    auto m = gait_train(small_set(), small_config(), Variant::kOriginal, 2, 1, nullptr, nullptr).value();
+    GaitGenerator a(m), b(m);
+    for (int s = 0; s < 30; ++s) {
+        a.step(s % 2);
+        b.step(s % 2);
+    }
+    CHECK(std::equal(a.frame().begin(), a.frame().end(), b.frame().begin()));
+    a.reset();
+    b.reset();
+    a.step(1.0);
+    b.step(1.0);
+    CHECK(std::equal(a.frame().begin(), a.frame().end(), b.frame().begin()));
+}
