@@ -20,12 +20,13 @@ file(GLOB TDBN_TEST_MOCAP CONFIGURE_DEPENDS mocap/*.cpp)
 tdbn_add_test(test_core ${TDBN_TEST_CORE})
 tdbn_add_test(test_mocap ${TDBN_TEST_MOCAP})
 
-foreach(module features models synthesis metrics)
-  file(GLOB sources CONFIGURE_DEPENDS ${module}/*.cpp)
-  if(sources)
-    tdbn_add_test(test_${module} ${sources})
-  endif()
-endforeach()
+file(GLOB TDBN_TEST_MODELS CONFIGURE_DEPENDS models/test_*.cpp)
+list(FILTER TDBN_TEST_MODELS EXCLUDE REGEX "test_reference_training")
+tdbn_add_test(test_models ${TDBN_TEST_MODELS})
+# Full-size training on the reference split: a quality and reproducibility check, not a memory
+# check, and ~10x slower under the sanitizers, so the sanitizer run leaves it out.
+tdbn_add_test(test_reference_training models/test_reference_training.cpp)
+set_tests_properties(test_reference_training PROPERTIES LABELS "slow;no-sanitizer")
 
 # The engine must not depend on GL, GLFW or ImGui.
 add_test(NAME engine_has_no_gl_includes
