@@ -1,5 +1,6 @@
 #include "core/text_scanner.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -55,6 +56,19 @@ std::string_view trim(std::string_view s) {
     while (a < b && (s[a] == ' ' || s[a] == '\t' || s[a] == '\r')) ++a;
     while (b > a && (s[b - 1] == ' ' || s[b - 1] == '\t' || s[b - 1] == '\r')) --b;
     return s.substr(a, b - a);
+}
+
+void append_shortest(std::string& out, double v) {
+    char buf[32];
+    const auto [ptr, ec] = std::to_chars(buf, buf + sizeof buf, v);
+    out.append(buf, ptr);
+}
+
+std::optional<Error> text_reject_binary(std::string_view text, const std::string& source) {
+    const std::size_t at = text.find('\0');
+    if (at == std::string_view::npos) return std::nullopt;
+    const auto line = 1 + std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(at), '\n');
+    return Error{source + ":" + std::to_string(line) + ": binary data (NUL byte) in a text file"};
 }
 
 std::string quote_token(std::string_view token) {

@@ -3,6 +3,7 @@
 // Handles LF and CRLF, tabs and runs of spaces; reports failures with a 1-based line number.
 
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -51,6 +52,12 @@ double parse_finite(std::string_view token, std::size_t line, std::string_view w
 
 // Parses a non-negative integer from the whole token, at most `max`; throws ParseFailure.
 long parse_count(std::string_view token, std::size_t line, std::string_view what, long max);
+
+// Appends the shortest decimal text that reads back to exactly `v`.
+void append_shortest(std::string& out, double v);
+
+// An Error "source:line: binary data" when `text` holds a NUL byte (it is no text file).
+std::optional<Error> text_reject_binary(std::string_view text, const std::string& source);
 
 // Quotes a token for an error message, shortened and with control bytes escaped.
 std::string quote_token(std::string_view token);

@@ -112,10 +112,7 @@ Motion parse(std::string_view text, const Skeleton& s, const AmcReadOptions& opt
 Result<Motion> amc_parse(std::string_view text, const Skeleton& skeleton, const std::string& source,
                          const AmcReadOptions& options) {
     if (!(options.fps > 0)) return Error{source + ": frame rate must be positive"};
-    if (text.find('\0') != std::string_view::npos) {
-        const std::size_t line = 1 + std::count(text.begin(), text.begin() + text.find('\0'), '\n');
-        return Error{source + ":" + std::to_string(line) + ": binary data (NUL byte) in a text file"};
-    }
+    if (auto binary = text_reject_binary(text, source)) return *binary;
     try {
         return parse(text, skeleton, options);
     } catch (const ParseFailure& f) {
@@ -130,15 +127,6 @@ Result<Motion> amc_read(const std::string& path, const Skeleton& skeleton, const
     return amc_parse(text.value(), skeleton, path, options);
 }
 
-namespace {
-void append_number(std::string& out, double v) {
-    char buf[32];
-    // Shortest text that reads back to the same double.
-    auto [ptr, ec] = std::to_chars(buf, buf + sizeof buf, v);
-    out.append(buf, ptr);
-}
-}  // namespace
-
 std::string amc_format(const Skeleton& s, const Motion& m) {
     std::string out;
     out.reserve(static_cast<std::size_t>(m.frame_count()) * (s.channel_count() * 12 + 200));
@@ -152,7 +140,7 @@ std::string amc_format(const Skeleton& s, const Motion& m) {
             out += s.joint_name(j);
             for (int k = 0; k < n; ++k) {
                 out += ' ';
-                append_number(out, m.values(s.channel_begin(j) + k, f));
+                append_shortest(out, m.values(s.channel_begin(j) + k, f));
             }
             out += '\n';
         }

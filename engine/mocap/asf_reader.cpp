@@ -219,7 +219,6 @@ private:
                 axis_frame(Vec3::Zero(), b.axis_order, ln);
                 b.axis_angles = Vec3(angle_to_deg(b.axis_angles[0]), angle_to_deg(b.axis_angles[1]),
                                      angle_to_deg(b.axis_angles[2]));
-                bone_axis_line_.push_back(ln);
             } else if (key == "dof") {
                 b.dofs.clear();
                 if (f_.size() < 2) fail(ln, "dof lists no channels");
@@ -382,17 +381,13 @@ private:
     Vec3 root_position_ = Vec3::Zero(), root_orientation_ = Vec3::Zero();
     std::size_t root_orientation_line_ = 0;
     std::vector<RawBone> bones_;
-    std::vector<std::size_t> bone_axis_line_;
     std::vector<std::pair<std::size_t, std::vector<std::string>>> links_;
 };
 
 }  // namespace
 
 Result<Skeleton> asf_parse(std::string_view text, const std::string& source) {
-    if (text.find('\0') != std::string_view::npos) {
-        const std::size_t line = 1 + std::count(text.begin(), text.begin() + text.find('\0'), '\n');
-        return Error{source + ":" + std::to_string(line) + ": binary data (NUL byte) in a text file"};
-    }
+    if (auto binary = text_reject_binary(text, source)) return *binary;
     try {
         AsfParser parser(text);
         SkeletonDesc desc = parser.parse();

@@ -166,12 +166,6 @@ BvhData parse(std::string_view text, const std::string& source, const BvhReadOpt
     return out;
 }
 
-void append_number(std::string& out, double v) {
-    char buf[32];
-    auto [ptr, ec] = std::to_chars(buf, buf + sizeof buf, v);
-    out.append(buf, ptr);
-}
-
 std::string_view bvh_channel_name(Channel c) {
     static constexpr std::string_view kNames[] = {"Xposition", "Yposition", "Zposition",
                                                   "Xrotation", "Yrotation", "Zrotation"};
@@ -182,7 +176,7 @@ void format_joint(const Skeleton& s, int j, int depth, std::string& out) {
     const std::string pad(static_cast<std::size_t>(depth) * 2, ' ');
     out += pad + (j == 0 ? "ROOT " : "JOINT ") + s.joint_name(j) + "\n" + pad + "{\n";
     out += pad + "  OFFSET";
-    for (int k = 0; k < 3; ++k) { out += ' '; append_number(out, s.offset(j)[k]); }
+    for (int k = 0; k < 3; ++k) { out += ' '; append_shortest(out, s.offset(j)[k]); }
     out += "\n" + pad + "  CHANNELS " + std::to_string(s.joint_channel_count(j));
     for (int c = s.channel_begin(j); c < s.channel_begin(j + 1); ++c) {
         out += ' ';
@@ -193,7 +187,7 @@ void format_joint(const Skeleton& s, int j, int depth, std::string& out) {
         if (s.parent(k) == j) format_joint(s, k, depth + 1, out);
     if (s.has_end_site(j)) {
         out += pad + "  End Site\n" + pad + "  {\n" + pad + "    OFFSET";
-        for (int k = 0; k < 3; ++k) { out += ' '; append_number(out, s.end_site(j)[k]); }
+        for (int k = 0; k < 3; ++k) { out += ' '; append_shortest(out, s.end_site(j)[k]); }
         out += "\n" + pad + "  }\n";
     }
     out += pad + "}\n";
@@ -203,10 +197,7 @@ void format_joint(const Skeleton& s, int j, int depth, std::string& out) {
 
 Result<BvhData> bvh_parse(std::string_view text, const std::string& source, const BvhReadOptions& options) {
     if (!(options.metres_per_unit > 0)) return Error{source + ": unit must be positive"};
-    if (text.find('\0') != std::string_view::npos) {
-        const std::size_t line = 1 + std::count(text.begin(), text.begin() + text.find('\0'), '\n');
-        return Error{source + ":" + std::to_string(line) + ": binary data (NUL byte) in a text file"};
-    }
+    if (auto binary = text_reject_binary(text, source)) return *binary;
     try {
         return parse(text, source, options);
     } catch (const ParseFailure& f) {
@@ -231,12 +222,12 @@ Result<std::string> bvh_format(const Skeleton& s, const Motion& m) {
     std::string out = "HIERARCHY\n";
     format_joint(s, 0, 0, out);
     out += "MOTION\nFrames: " + std::to_string(m.frame_count()) + "\nFrame Time: ";
-    append_number(out, 1.0 / m.fps);
+    append_shortest(out, 1.0 / m.fps);
     out += '\n';
     for (int f = 0; f < m.frame_count(); ++f) {
         for (int c = 0; c < m.channel_count(); ++c) {
             if (c) out += ' ';
-            append_number(out, m.values(c, f));
+            append_shortest(out, m.values(c, f));
         }
         out += '\n';
     }

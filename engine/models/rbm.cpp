@@ -1,26 +1,12 @@
 #include "models/rbm.h"
 
 #include <chrono>
+#include <limits>
+
+#include "models/sampling.h"
 
 namespace tdbn {
 namespace {
-
-void fill_normal(Mat& m, Real sd, Rng& rng) {
-    Real* p = m.data();
-    for (Eigen::Index i = 0; i < m.size(); ++i) p[i] = sd * static_cast<Real>(rng.normal());
-}
-
-void fill_normal(Vec& v, Real sd, Rng& rng) {
-    for (Eigen::Index i = 0; i < v.size(); ++i) v[i] = sd * static_cast<Real>(rng.normal());
-}
-
-// Bernoulli draws: out_ij = 1 if u < p_ij.
-void sample_bernoulli(const Mat& p, Mat& out, Rng& rng) {
-    out.resize(p.rows(), p.cols());
-    const Real* src = p.data();
-    Real* dst = out.data();
-    for (Eigen::Index i = 0; i < p.size(); ++i) dst[i] = rng.uniform_float() < src[i] ? Real(1) : Real(0);
-}
 
 bool all_finite(const Rbm& r) { return r.W.allFinite() && r.b.allFinite() && r.c.allFinite(); }
 
@@ -121,6 +107,16 @@ EpochStats rbm_evaluate(const Rbm& r, const Mat& data, Real t, const SesmTerms& 
     return s;
 }
 
+bool epoch_report(EpochStats st, bool finite, int epoch, Real t, std::chrono::steady_clock::time_point start,
+                  const EpochCallback& on_epoch) {
+    st.epoch = epoch;
+    st.temperature = t;
+    st.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (!finite) st.free_energy = st.recon_error = st.objective = std::numeric_limits<double>::quiet_NaN();
+    const bool go_on = on_epoch ? on_epoch(st) : true;
+    return finite && go_on;
+}
+
 int SegmentSampler::draw(Rng& rng) const {
     const std::size_t seg = static_cast<std::size_t>(rng.below(begin.size()));
     return begin[seg] + static_cast<int>(rng.below(static_cast<std::uint64_t>(length[seg])));
@@ -146,16 +142,8 @@ bool rbm_train(Rbm& r, const Mat& data, const SegmentSampler& sampler, const Tra
             sgd_apply(r.c, vc, g.dc, s, m);
         }
         const bool finite = all_finite(r);
-        EpochStats st = finite ? rbm_evaluate(r, data, t, monitor) : EpochStats{};
-        st.epoch = epoch;
-        st.temperature = t;
-        st.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        if (!finite) {
-            st.free_energy = st.recon_error = st.objective = std::numeric_limits<double>::quiet_NaN();
-            if (on_epoch) on_epoch(st);
+        if (!epoch_report(finite ? rbm_evaluate(r, data, t, monitor) : EpochStats{}, finite, epoch, t, start, on_epoch))
             return false;
-        }
-        if (on_epoch && !on_epoch(st)) return false;
     }
     return true;
 }

@@ -4,6 +4,7 @@
 //   p(h_j = 1 | v) = sigmoid((c_j + sum_i W_ij v_i) / T),   E[v | h] = b + W h
 //   F(v) = sum_i (v_i - b_i)^2 / 2 - T sum_j softplus((c_j + W_j^T v) / T)
 
+#include <chrono>
 #include <functional>
 
 #include "core/random.h"
@@ -63,14 +64,19 @@ struct EpochStats {
 // the configured alphas, so variants are comparable).
 EpochStats rbm_evaluate(const Rbm& rbm, const Mat& data, Real temperature, const SesmTerms& constants);
 
+// Called after every epoch; return false to stop (the caller reports why).
+using EpochCallback = std::function<bool(const EpochStats&)>;
+
+// Completes `st` (epoch, temperature, seconds since `start`; NaN figures when the parameters
+// are not finite), hands it to `on_epoch`, and says whether training may go on.
+bool epoch_report(EpochStats st, bool finite, int epoch, Real temperature,
+                  std::chrono::steady_clock::time_point start, const EpochCallback& on_epoch);
+
 // Draws training samples: a segment (file) uniformly, then a column in it uniformly.
 struct SegmentSampler {
     std::vector<int> begin, length;  // column ranges of the data matrix
     int draw(Rng& rng) const;
 };
-
-// Called after every epoch; return false to stop (the caller reports why).
-using EpochCallback = std::function<bool(const EpochStats&)>;
 
 // Trains `rbm` in place on the columns of `data` with the reference scheme. Returns false when
 // a parameter became NaN or Inf (at the epoch reported to `on_epoch` last) or the callback stopped.

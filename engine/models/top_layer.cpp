@@ -3,15 +3,10 @@
 #include <chrono>
 #include <limits>
 
+#include "models/sampling.h"
+
 namespace tdbn {
 namespace {
-
-void fill_normal(Mat& m, Real sd, Rng& rng) {
-    for (Eigen::Index i = 0; i < m.size(); ++i) m.data()[i] = sd * static_cast<Real>(rng.normal());
-}
-void fill_normal(Vec& v, Real sd, Rng& rng) {
-    for (Eigen::Index i = 0; i < v.size(); ++i) v[i] = sd * static_cast<Real>(rng.normal());
-}
 
 // [x; y y ... y] for the free layer's conditioning input.
 Mat free_conditioning(const TopLayer& l, const Mat& x, const Vec& y) {
@@ -169,8 +164,8 @@ FreeDirection free_direction(const TopLayer& l, const WindowBatch& b, Real t, co
     hbias.colwise() += l.c;
     const Mat z0 = hbias + l.V.transpose() * b.v;
     const Mat p0 = sigmoid(z0.array() / t).matrix();
-    Mat h0(p0.rows(), p0.cols());
-    for (Eigen::Index i = 0; i < p0.size(); ++i) h0.data()[i] = rng.uniform_float() < p0.data()[i] ? 1.0f : 0.0f;
+    Mat h0;
+    sample_bernoulli(p0, h0, rng);
     const Mat v1 = sigmoid((vbias + l.V * h0).array() / t).matrix();
     const Mat p1 = sigmoid((hbias + l.V.transpose() * v1).array() / t).matrix();
     Mat pos = p0;
@@ -240,16 +235,9 @@ bool top_layer_train(TopLayer& l, const std::vector<LabelledSequence>& seqs, con
             }
         }
         const bool finite = layer_finite(l);
-        EpochStats st = finite ? top_layer_evaluate(l, monitor_batch, t, monitor) : EpochStats{};
-        st.epoch = epoch;
-        st.temperature = t;
-        st.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        if (!finite) {
-            st.free_energy = st.recon_error = st.objective = std::numeric_limits<double>::quiet_NaN();
-            if (on_epoch) on_epoch(st);
+        if (!epoch_report(finite ? top_layer_evaluate(l, monitor_batch, t, monitor) : EpochStats{}, finite, epoch, t,
+                          start, on_epoch))
             return false;
-        }
-        if (on_epoch && !on_epoch(st)) return false;
     }
     (void)threads;
     return true;

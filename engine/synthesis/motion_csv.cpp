@@ -1,6 +1,6 @@
 #include "synthesis/motion_csv.h"
 
-#include <charconv>
+#include "core/text_scanner.h"
 
 namespace tdbn {
 
@@ -8,11 +8,7 @@ std::string motion_csv_format(const Skeleton& s, const Motion& m, const std::vec
     std::string out = "step,time_s,command";
     for (int c = 0; c < s.channel_count(); ++c) out += "," + s.channel_label(c);
     out += '\n';
-    char buf[32];
-    auto num = [&](double v) {
-        auto [p, ec] = std::to_chars(buf, buf + sizeof buf, v);
-        out.append(buf, p);
-    };
+    auto num = [&](double v) { append_shortest(out, v); };
     for (int f = 0; f < m.frame_count(); ++f) {
         out += std::to_string(f);
         out += ',';
