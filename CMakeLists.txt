@@ -40,7 +40,9 @@ if(TDBN_FUZZ)
   target_link_options(tdbn_options INTERFACE -fsanitize=address,undefined)
 endif()
 if(TDBN_SANITIZE)
-  target_compile_options(tdbn_options INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  target_compile_options(tdbn_options INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all
+    # GCC's flow analysis gives false positives inside libstdc++ under the sanitizers.
+    $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
   target_link_options(tdbn_options INTERFACE -fsanitize=address,undefined)
 endif()
 

@@ -1,8 +1,8 @@
 // Every parser on truncated and corrupted input: a clear "file:line: what" error, never a crash.
 #include <doctest/doctest.h>
 
+#include <cctype>
 #include <random>
-#include <regex>
 
 #include "core/text_scanner.h"
 #include "mocap/amc_io.h"
@@ -24,8 +24,12 @@ std::string replace_once(std::string text, const std::string& from, const std::s
 
 // The error names the source and a line: "<source>:<n>: <what>".
 void check_error_format(const Error& e, const std::string& source) {
-    static const std::regex pattern("^[^:]+:[0-9]+: .+");
-    CHECK_MESSAGE(std::regex_search(e.message, pattern), e.message);
+    const std::size_t colon = e.message.find(':');
+    std::size_t digits = colon == std::string::npos ? 0 : colon + 1;
+    while (digits < e.message.size() && std::isdigit(static_cast<unsigned char>(e.message[digits]))) ++digits;
+    const bool located = colon != std::string::npos && digits > colon + 1 &&
+                         e.message.compare(digits, 2, ": ") == 0 && e.message.size() > digits + 2;
+    CHECK_MESSAGE(located, e.message);
     CHECK_MESSAGE(e.message.rfind(source, 0) == 0, e.message);
 }
 
