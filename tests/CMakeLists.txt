@@ -34,3 +34,6 @@ add_test(NAME engine_has_no_gl_includes
 
 # The command-line tool on real and bad input.
 add_test(NAME cli_smoke COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_smoke.sh $<TARGET_FILE:tdbn> ${CMAKE_CURRENT_SOURCE_DIR}/fixtures ${TDBN_CMU_DIR})
+
+file(GLOB TDBN_TEST_METRICS CONFIGURE_DEPENDS metrics/*.cpp)
+tdbn_add_test(test_metrics ${TDBN_TEST_METRICS})

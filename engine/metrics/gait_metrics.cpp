@@ -1,0 +1,147 @@
+#include "metrics/gait_metrics.h"
+
+#include <cmath>
+#include <numbers>
+
+namespace tdbn {
+namespace {
+
+constexpr double kRad = std::numbers::pi / 180.0;
+
+int find_labelled_channel(const Skeleton& s, const std::string& label) {
+    const auto dot = label.find('.');
+    if (dot == std::string::npos) return -1;
+    const std::string bone = label.substr(0, dot), ch = label.substr(dot + 1);
+    for (Channel c : {Channel::kTx, Channel::kTy, Channel::kTz, Channel::kRx, Channel::kRy, Channel::kRz})
+        if (channel_name(c) == ch) return s.find_channel(bone, c);
+    return -1;
+}
+
+double sample_sd(const Eigen::ArrayXd& x) {
+    if (x.size() < 2) return 0.0;
+    return std::sqrt((x - x.mean()).square().sum() / static_cast<double>(x.size() - 1));
+}
+
+// Mean |step change| of each recogniser channel over frames (t - window, t].
+Eigen::VectorXd window_feature(const GaitRecogniser& r, const Motion& m, int t) {
+    Eigen::VectorXd f(static_cast<Eigen::Index>(r.channels.size()));
+    for (std::size_t k = 0; k < r.channels.size(); ++k) {
+        double sum = 0;
+        for (int i = t - r.window + 1; i <= t; ++i) sum += std::abs(m.values(r.channels[k], i) - m.values(r.channels[k], i - 1));
+        f[static_cast<Eigen::Index>(k)] = sum / r.window;
+    }
+    return f;
+}
+
+}  // namespace
+
+std::vector<std::string> table1_channels() {
+    return {"root.RX", "root.RY", "root.RZ", "lhand.RX", "lhand.RZ", "rhand.RX",
+            "rhand.RZ", "lfoot.RX", "lfoot.RZ", "rfoot.RX", "rfoot.RZ"};
+}
+
+Result<Smoothness> smoothness_measure(const Skeleton& s, const Motion& m, const std::vector<std::string>& channels,
+                                      int begin, int end) {
+    if (end < 0) end = m.frame_count();
+    if (begin < 0 || end > m.frame_count() || end - begin < 3) return Error{"smoothness needs at least 3 frames"};
+    Smoothness out;
+    out.channels = channels;
+    for (const auto& label : channels) {
+        const int c = find_labelled_channel(s, label);
+        if (c < 0) return Error{"no channel '" + label + "' in the skeleton"};
+        const Eigen::ArrayXd x = m.values.row(c).segment(begin, end - begin).transpose().array() * kRad;
+        const Eigen::ArrayXd d = x.tail(x.size() - 1) - x.head(x.size() - 1);
+        out.step_change_sd.push_back(sample_sd(d));
+        out.angle_sd.push_back(sample_sd(x));
+    }
+    for (std::size_t k = 0; k < channels.size(); ++k) {
+        out.mean_step_change_sd += out.step_change_sd[k] / static_cast<double>(channels.size());
+        out.mean_angle_sd += out.angle_sd[k] / static_cast<double>(channels.size());
+    }
+    return out;
+}
+
+Result<GaitRecogniser> gait_recogniser_fit(const Skeleton& s, const std::vector<Motion>& walks,
+                                           const std::vector<Motion>& runs, int window) {
+    GaitRecogniser r;
+    r.window = window;
+    for (const char* label : {"lfemur.RX", "rfemur.RX", "ltibia.RX", "rtibia.RX", "lfoot.RX", "rfoot.RX"}) {
+        const int c = find_labelled_channel(s, label);
+        if (c < 0) return Error{std::string("recogniser needs channel ") + label};
+        r.channels.push_back(c);
+    }
+    auto features = [&](const std::vector<Motion>& ms) {
+        std::vector<Eigen::VectorXd> out;
+        for (const Motion& m : ms)
+            for (int t = window; t < m.frame_count(); ++t) out.push_back(window_feature(r, m, t));
+        return out;
+    };
+    const auto fw = features(walks), fr = features(runs);
+    if (fw.empty() || fr.empty()) return Error{"recogniser needs walk and run motions longer than its window"};
+    const Eigen::Index n = static_cast<Eigen::Index>(r.channels.size());
+    r.walk_centroid = Eigen::VectorXd::Zero(n);
+    r.run_centroid = Eigen::VectorXd::Zero(n);
+    for (const auto& f : fw) r.walk_centroid += f / static_cast<double>(fw.size());
+    for (const auto& f : fr) r.run_centroid += f / static_cast<double>(fr.size());
+    Eigen::VectorXd var = Eigen::VectorXd::Zero(n);
+    for (const auto& f : fw) var += (f - r.walk_centroid).cwiseAbs2();
+    for (const auto& f : fr) var += (f - r.run_centroid).cwiseAbs2();
+    r.scale = (var / static_cast<double>(fw.size() + fr.size())).cwiseSqrt().cwiseMax(1e-9).cwiseInverse();
+    return r;
+}
+
+std::vector<int> gait_recognise(const GaitRecogniser& r, const Motion& m) {
+    std::vector<int> labels(static_cast<std::size_t>(m.frame_count()), -1);
+    for (int t = r.window; t < m.frame_count(); ++t) {
+        const Eigen::VectorXd f = window_feature(r, m, t);
+        const double dw = (f - r.walk_centroid).cwiseProduct(r.scale).squaredNorm();
+        const double dr = (f - r.run_centroid).cwiseProduct(r.scale).squaredNorm();
+        labels[static_cast<std::size_t>(t)] = dr < dw ? 1 : 0;
+    }
+    return labels;
+}
+
+int responsiveness_steps(const std::vector<int>& labels, int from, int target, int hold) {
+    int run = 0;
+    for (int t = from; t < static_cast<int>(labels.size()); ++t) {
+        run = labels[static_cast<std::size_t>(t)] == target ? run + 1 : 0;
+        if (run == hold) return t - hold + 1 - from;
+    }
+    return -1;
+}
+
+std::vector<double> cycle_amplitudes(const Motion& m, int channel, int min_period, int begin, int end) {
+    if (end < 0) end = m.frame_count();
+    std::vector<int> peaks;
+    for (int t = begin + 1; t + 1 < end; ++t) {
+        const double v = m.values(channel, t);
+        if (v < m.values(channel, t - 1) || v < m.values(channel, t + 1)) continue;
+        // A peak is the largest value within half a minimum period on each side.
+        bool top = true;
+        for (int k = std::max(begin, t - min_period / 2); k <= std::min(end - 1, t + min_period / 2) && top; ++k)
+            top = m.values(channel, k) <= v;
+        if (top && (peaks.empty() || t - peaks.back() >= min_period)) peaks.push_back(t);
+    }
+    std::vector<double> amps;
+    for (std::size_t k = 1; k < peaks.size(); ++k) {
+        const auto seg = m.values.row(channel).segment(peaks[k - 1], peaks[k] - peaks[k - 1] + 1);
+        amps.push_back(seg.maxCoeff() - seg.minCoeff());
+    }
+    return amps;
+}
+
+double heldout_prediction_error(const GaitModel& model, const std::vector<Motion>& motions,
+                                const std::vector<double>& labels) {
+    std::vector<LabelledSequence> seqs;
+    for (std::size_t i = 0; i < motions.size(); ++i) {
+        const Motion& m = motions[i];
+        const Mat z = model.normaliser.encode(features_from_motion(model.layout, m)).cast<Real>();
+        seqs.push_back({tdbn_encode(model.network, z, model.network.feature_temperature), static_cast<Real>(labels[i])});
+    }
+    const TopLayer& top = model.network.top;
+    WindowBatch batch;
+    window_fill(seqs, top.history, top.frame_step, window_all(seqs, top.history, top.frame_step), batch);
+    return top_layer_evaluate(model.network.top, batch, model.config.generation.temperature, SesmTerms{}).recon_error;
+}
+
+}  // namespace tdbn

@@ -1,0 +1,63 @@
+#pragma once
+// Measures of generated motion (method.md section 8).
+//   smoothness: per channel, the SD over time of the step-to-step change in radians (the size of
+//     the paper's Table 1 values), and the SD of the angle itself in radians; with their means
+//   recogniser: a nearest-centroid walk/run classifier fitted on training data, on the mean
+//     absolute step-to-step change of the leg angles over a short trailing window (running has
+//     the faster cadence and the larger swing)
+//   responsiveness: steps from a command change until the recogniser names the commanded gait
+//     for `hold` steps in a row
+//   stability: the amplitude of each gait cycle of a channel, against the training data's
+//   held-out error: the top layer's one-step prediction error on motions it was not trained on
+// All motions here are at the model's step rate.
+
+#include <string>
+#include <vector>
+
+#include "core/result.h"
+#include "gait/gait_model.h"
+#include "mocap/motion.h"
+#include "mocap/skeleton.h"
+
+namespace tdbn {
+
+// root RX RY RZ, lhand RX RZ, rhand RX RZ, lfoot RX RZ, rfoot RX RZ (the paper's Table 1).
+std::vector<std::string> table1_channels();
+
+struct Smoothness {
+    std::vector<std::string> channels;
+    std::vector<double> step_change_sd;  // radians per step
+    std::vector<double> angle_sd;        // radians
+    double mean_step_change_sd = 0, mean_angle_sd = 0;
+};
+
+// Smoothness of frames [begin, end) of `motion` for the named channels ("bone.RX").
+Result<Smoothness> smoothness_measure(const Skeleton& skeleton, const Motion& motion,
+                                      const std::vector<std::string>& channels, int begin = 0, int end = -1);
+
+struct GaitRecogniser {
+    std::vector<int> channels;  // skeleton channels of the feature
+    int window = 16;            // trailing steps
+    Eigen::VectorXd walk_centroid, run_centroid, scale;
+};
+
+// Fits on walk and run motions already resampled to the step rate.
+Result<GaitRecogniser> gait_recogniser_fit(const Skeleton& skeleton, const std::vector<Motion>& walks,
+                                           const std::vector<Motion>& runs, int window = 16);
+
+// Per frame: -1 before the window is full, else 0 walk or 1 run.
+std::vector<int> gait_recognise(const GaitRecogniser& recogniser, const Motion& motion);
+
+// Steps after `from` until `labels` equal `target` for `hold` consecutive steps; -1 if never.
+int responsiveness_steps(const std::vector<int>& labels, int from, int target, int hold = 10);
+
+// Amplitudes (max - min) of the successive cycles of a channel in frames [begin, end): a cycle
+// runs from one local maximum to the next at least `min_period` frames later.
+std::vector<double> cycle_amplitudes(const Motion& motion, int channel, int min_period, int begin = 0, int end = -1);
+
+// Top-layer one-step prediction error (MSE per unit, at the generation temperature) of `model`
+// on `motions` (raw rate) with gait labels `labels` (0 walk, 1 run).
+double heldout_prediction_error(const GaitModel& model, const std::vector<Motion>& motions,
+                                const std::vector<double>& labels);
+
+}  // namespace tdbn
