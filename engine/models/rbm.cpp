@@ -58,50 +58,71 @@ RbmGradient rbm_free_energy_grad(const Rbm& r, const Mat& v, Real t) {
     return g;
 }
 
-RbmGradient rbm_cd_direction(const Rbm& r, const Mat& v0, Real t, const SesmTerms& sesm, Rng& rng) {
+void rbm_cd_direction(const Rbm& r, const Mat& v0, Real t, const SesmTerms& sesm, Rng& rng, RbmWorkspace& w,
+                      RbmGradient& g) {
     const Eigen::Index n = v0.cols();
-    Mat z0 = r.W.transpose() * v0;
-    z0.colwise() += r.c;
-    const Mat p0 = sigmoid(z0.array() / t).matrix();
-    Mat h0;
-    sample_bernoulli(p0, h0, rng);
-    Mat v1 = rbm_visible_mean(r, h0);
-    for (Eigen::Index i = 0; i < v1.size(); ++i) v1.data()[i] += static_cast<Real>(rng.normal());
-    Mat h1;
-    sample_bernoulli(rbm_hidden_probs(r, v1, t), h1, rng);
-    const Mat v2 = rbm_visible_mean(r, h1);
-    const Mat h2 = rbm_hidden_probs(r, v2, t);
+    const Real inv_t = Real(1) / t;
+    // The matrices are a few dozen rows by `n` columns: lazy (unpacked) products beat GEMM here.
+    w.z0.noalias() = r.W.transpose() * v0;
+    w.z0.colwise() += r.c;
+    w.p.array() = sigmoid(w.z0.array() * inv_t);
+    sample_bernoulli(w.p, w.h0, rng);
+    w.v.noalias() = r.W * w.h0;
+    w.v.colwise() += r.b;
+    for (Eigen::Index i = 0; i < w.v.size(); ++i) w.v.data()[i] += static_cast<Real>(rng.normal());
+    w.z.noalias() = r.W.transpose() * w.v;
+    w.z.colwise() += r.c;
+    w.p.array() = sigmoid(w.z.array() * inv_t);
+    sample_bernoulli(w.p, w.h1, rng);
+    w.v.noalias() = r.W * w.h1;  // v2
+    w.v.colwise() += r.b;
+    w.z.noalias() = r.W.transpose() * w.v;
+    w.z.colwise() += r.c;
+    w.p.array() = sigmoid(w.z.array() * inv_t);  // h2
     // Positive hidden statistics, with the sparsity term folded in: dh/dc_j = dh/dz_j.
-    Mat pos = h0;
-    if (sesm.alpha_s != 0) pos -= sesm.alpha_s * sesm_sparsity_grad(z0, sesm.gain);
+    if (sesm.alpha_s != 0) w.h0 -= sesm.alpha_s * sesm_sparsity_grad(w.z0, sesm.gain);
     const Real inv_n = Real(1) / static_cast<Real>(n);
-    RbmGradient g;
-    g.dW.noalias() = v0 * pos.transpose();
-    g.dW.noalias() -= v2 * h2.transpose();
+    g.dW.noalias() = v0 * w.h0.transpose();
+    g.dW.noalias() -= w.v * w.p.transpose();
     g.dW *= inv_n;
     if (sesm.alpha_r != 0) g.dW -= (2 * sesm.alpha_r) * r.W;
-    g.db = (v0 - v2).rowwise().sum() * inv_n;
-    g.dc = (pos - h2).rowwise().sum() * inv_n;
+    g.db = (v0 - w.v).rowwise().sum() * inv_n;
+    g.dc = (w.h0 - w.p).rowwise().sum() * inv_n;
+}
+
+RbmGradient rbm_cd_direction(const Rbm& r, const Mat& v0, Real t, const SesmTerms& sesm, Rng& rng) {
+    RbmWorkspace w;
+    RbmGradient g;
+    rbm_cd_direction(r, v0, t, sesm, rng, w, g);
     return g;
 }
 
 EpochStats rbm_evaluate(const Rbm& r, const Mat& data, Real t, const SesmTerms& k) {
+    // Column chunks keep the temporaries small (no heap churn per epoch) and cache-resident.
+    constexpr Eigen::Index kChunk = 256;
+    double softplus_sum = 0, quad = 0, sq_err = 0, sparsity = 0;
+    Mat z, recon;
+    for (Eigen::Index c0 = 0; c0 < data.cols(); c0 += kChunk) {
+        const Eigen::Index n = std::min(kChunk, data.cols() - c0);
+        const auto v = data.middleCols(c0, n);
+        z.noalias() = r.W.transpose() * v;
+        z.colwise() += r.c;
+        const Eigen::ArrayXXf x = z.array() / t;
+        const Eigen::ArrayXXf sp = softplus(x);  // evaluated in float first so it vectorises
+        softplus_sum += sp.template cast<double>().sum();
+        quad += 0.5 * (v.colwise() - r.b).array().square().template cast<double>().sum();
+        const Mat p = sigmoid(x).matrix();
+        recon.noalias() = r.W * p;
+        recon.colwise() += r.b;
+        sq_err += (recon - v).array().square().template cast<double>().sum();
+        sparsity += sesm_sparsity(z, k.gain);
+    }
     EpochStats s;
     s.temperature = t;
     const double n = static_cast<double>(data.cols());
-    Mat z = r.W.transpose() * data;
-    z.colwise() += r.c;
-    // Free energy: vectorised float terms, summed in double.
-    const auto x = (z.array() / t).eval();
-    const Eigen::ArrayXXf sp = softplus(x);  // evaluated in float first so it vectorises
-    const double softplus_sum = sp.template cast<double>().sum();
-    const double quad = 0.5 * (data.colwise() - r.b).array().square().template cast<double>().sum();
     s.free_energy = (quad - static_cast<double>(t) * softplus_sum) / n;
-    const Mat p = sigmoid(x).matrix();
-    Mat recon = r.W * p;
-    recon.colwise() += r.b;
-    s.recon_error = (recon - data).array().square().template cast<double>().sum() / static_cast<double>(data.size());
-    s.sparsity = k.alpha_s * sesm_sparsity(z, k.gain) / n;
+    s.recon_error = sq_err / static_cast<double>(data.size());
+    s.sparsity = k.alpha_s * sparsity / n;
     s.regulariser = k.alpha_r * static_cast<double>(r.W.squaredNorm());
     s.objective = s.recon_error + s.sparsity + s.regulariser;
     return s;
@@ -129,6 +150,8 @@ bool rbm_train(Rbm& r, const Mat& data, const SegmentSampler& sampler, const Tra
     Mat vW = Mat::Zero(r.W.rows(), r.W.cols());
     Vec vb = Vec::Zero(r.b.size()), vc = Vec::Zero(r.c.size());
     Mat batch(data.rows(), s.batch_size);
+    RbmWorkspace work;
+    RbmGradient g;
     for (int epoch = 0; epoch < s.epochs; ++epoch) {
         const Real t = s.temperature(epoch);
         const Real m = s.momentum(epoch);
@@ -136,7 +159,7 @@ bool rbm_train(Rbm& r, const Mat& data, const SegmentSampler& sampler, const Tra
             const int n = std::min(s.batch_size, per_epoch - done);
             batch.resize(data.rows(), n);
             for (int k = 0; k < n; ++k) batch.col(k) = data.col(sampler.draw(rng));
-            const RbmGradient g = rbm_cd_direction(r, batch, t, sesm, rng);
+            rbm_cd_direction(r, batch, t, sesm, rng, work, g);
             sgd_apply(r.W, vW, g.dW, s, m);
             sgd_apply(r.b, vb, g.db, s, m);
             sgd_apply(r.c, vc, g.dc, s, m);

@@ -48,6 +48,14 @@ RbmGradient rbm_free_energy_grad(const Rbm& rbm, const Mat& v, Real temperature)
 // with the sparsity on z = c + W' v0.
 RbmGradient rbm_cd_direction(const Rbm& rbm, const Mat& v0, Real temperature, const SesmTerms& sesm, Rng& rng);
 
+// Scratch of rbm_cd_direction, reused from batch to batch (no allocation once sized).
+struct RbmWorkspace {
+    Mat z0, z, p, h0, h1, v;
+};
+// The same direction written into `out`, with caller-owned scratch.
+void rbm_cd_direction(const Rbm& rbm, const Mat& v0, Real temperature, const SesmTerms& sesm, Rng& rng,
+                      RbmWorkspace& work, RbmGradient& out);
+
 // Per-epoch figures, over the monitoring data (method.md section 6).
 struct EpochStats {
     int epoch = 0;

@@ -1,5 +1,6 @@
 #include "models/top_layer.h"
 
+#include <algorithm>
 #include <chrono>
 #include <limits>
 
@@ -119,32 +120,62 @@ ClampedDirection clamped_direction(const TopLayer& l, const WindowBatch& b, Real
     return d;
 }
 
-EpochStats top_layer_evaluate(const TopLayer& l, const WindowBatch& b, Real t, const SesmTerms& k) {
-    EpochStats s;
-    s.temperature = t;
-    const double n = static_cast<double>(b.x.cols());
+namespace {
+
+// Sums of the monitoring figures over one chunk of windows.
+struct EvalSums {
+    double energy = 0, sq_err = 0, sparsity = 0;
+};
+
+EvalSums evaluate_chunk(const TopLayer& l, const WindowBatch& b, Real t, Real gain) {
+    EvalSums e;
     if (l.mode == TopLayerMode::kClamped) {
         const Mat z = clamped_preactivation(l, b.x, b.y);
         // Energy of the clamped configuration: -(b + A x)' v - y' W' v.
-        s.free_energy = -static_cast<double>(z.cwiseProduct(b.v).sum()) / n;
+        e.energy = -static_cast<double>(z.cwiseProduct(b.v).sum());
         const Mat p = sigmoid(z.array() / t).matrix();
-        s.recon_error = static_cast<double>((p - b.v).squaredNorm()) / static_cast<double>(b.v.size());
-        s.sparsity = k.alpha_s * sesm_sparsity(z, k.gain) / n;
-        s.regulariser = k.alpha_r * static_cast<double>(l.A.squaredNorm() + l.W.squaredNorm());
+        e.sq_err = static_cast<double>((p - b.v).squaredNorm());
+        e.sparsity = sesm_sparsity(z, gain);
     } else {
         const Mat cond = free_conditioning(l, b.x, b.y);
         Mat vb = l.A * cond;
         vb.colwise() += l.b;
         Mat zh = l.B * cond + l.V.transpose() * b.v;
         zh.colwise() += l.c;
-        const Eigen::ArrayXXd x = (zh.array() / t).cast<double>();
-        const Eigen::ArrayXXd sp = x.max(0.0) + (-(x.abs())).exp().log1p();
-        s.free_energy = (-static_cast<double>(vb.cwiseProduct(b.v).sum()) - static_cast<double>(t) * sp.sum()) / n;
+        const Eigen::ArrayXXf sp = softplus((zh.array() / t).eval());
+        e.energy = -static_cast<double>(vb.cwiseProduct(b.v).sum()) - static_cast<double>(t) * sp.template cast<double>().sum();
         const Mat p = top_layer_predict(l, b.x, b.y, t, b.start);
-        s.recon_error = static_cast<double>((p - b.v).squaredNorm()) / static_cast<double>(b.v.size());
-        s.sparsity = k.alpha_s * sesm_sparsity(zh, k.gain) / n;
-        s.regulariser = k.alpha_r * static_cast<double>(l.A.squaredNorm() + l.B.squaredNorm() + l.V.squaredNorm());
+        e.sq_err = static_cast<double>((p - b.v).squaredNorm());
+        e.sparsity = sesm_sparsity(zh, gain);
     }
+    return e;
+}
+
+}  // namespace
+
+EpochStats top_layer_evaluate(const TopLayer& l, const WindowBatch& b, Real t, const SesmTerms& k) {
+    // Small column chunks: no large temporaries per epoch (heap churn costs page faults).
+    constexpr Eigen::Index kChunk = 64;
+    EvalSums total;
+    WindowBatch chunk;
+    for (Eigen::Index c0 = 0; c0 < b.x.cols(); c0 += kChunk) {
+        const Eigen::Index n = std::min(kChunk, b.x.cols() - c0);
+        chunk.x = b.x.middleCols(c0, n);
+        chunk.v = b.v.middleCols(c0, n);
+        chunk.start = b.start.middleCols(c0, n);
+        chunk.y = b.y.segment(c0, n);
+        const EvalSums e = evaluate_chunk(l, chunk, t, k.gain);
+        total.energy += e.energy;
+        total.sq_err += e.sq_err;
+        total.sparsity += e.sparsity;
+    }
+    EpochStats s;
+    s.temperature = t;
+    const double n = static_cast<double>(b.x.cols());
+    s.free_energy = total.energy / n;
+    s.recon_error = total.sq_err / static_cast<double>(b.v.size());
+    s.sparsity = k.alpha_s * total.sparsity / n;
+    s.regulariser = k.alpha_r * static_cast<double>(l.A.squaredNorm() + l.W.squaredNorm() + l.B.squaredNorm() + l.V.squaredNorm());
     s.objective = s.recon_error + s.sparsity + s.regulariser;
     return s;
 }
@@ -188,8 +219,27 @@ FreeDirection free_direction(const TopLayer& l, const WindowBatch& b, Real t, co
 
 }  // namespace
 
+namespace {
+
+// Velocities of the clamped layer's parameters.
+struct ClampedVelocity {
+    Mat A, W;
+    Vec b;
+};
+
+// One clamped update on a batch (the direction of clamped_direction, then the SGD step).
+void clamped_update(TopLayer& l, ClampedVelocity& vel, const WindowBatch& b, Real t, Real m, const SesmTerms& sesm,
+                    const TrainingSchedule& s) {
+    const ClampedDirection d = clamped_direction(l, b, t, sesm);
+    sgd_apply(l.A, vel.A, d.dA, s, m);
+    sgd_apply(l.W, vel.W, d.dW, s, m);
+    sgd_apply(l.b, vel.b, d.db, s, m);
+}
+
+}  // namespace
+
 bool top_layer_train(TopLayer& l, const std::vector<LabelledSequence>& seqs, const TrainingSchedule& s,
-                     const SesmTerms& sesm, const SesmTerms& monitor, Rng& rng, int threads,
+                     const SesmTerms& sesm, const SesmTerms& monitor, Rng& rng,
                      const EpochCallback& on_epoch) {
     const auto start = std::chrono::steady_clock::now();
     const int span = l.history * l.frame_step;
@@ -203,11 +253,13 @@ bool top_layer_train(TopLayer& l, const std::vector<LabelledSequence>& seqs, con
     const int per_epoch = s.samples_per_epoch > 0 ? s.samples_per_epoch : total_frames;
     WindowBatch monitor_batch;
     window_fill(seqs, l.history, l.frame_step, window_all(seqs, l.history, l.frame_step), monitor_batch);
-    Mat vA = Mat::Zero(l.A.rows(), l.A.cols()), vW = Mat::Zero(l.W.rows(), l.W.cols());
+    Mat vA = Mat::Zero(l.A.rows(), l.A.cols());
     Mat vB = Mat::Zero(l.B.rows(), l.B.cols()), vV = Mat::Zero(l.V.rows(), l.V.cols());
     Vec vb = Vec::Zero(l.b.size()), vc = Vec::Zero(l.c.size());
     WindowBatch batch;
     std::vector<std::pair<int, int>> picks;
+    ClampedVelocity clamped_vel{Mat::Zero(l.A.rows(), l.A.cols()), Mat::Zero(l.W.rows(), l.W.cols()),
+                                Vec::Zero(l.b.size())};
     for (int epoch = 0; epoch < s.epochs; ++epoch) {
         const Real t = s.temperature(epoch);
         const Real m = s.momentum(epoch);
@@ -221,10 +273,7 @@ bool top_layer_train(TopLayer& l, const std::vector<LabelledSequence>& seqs, con
             }
             window_fill(seqs, l.history, l.frame_step, picks, batch);
             if (l.mode == TopLayerMode::kClamped) {
-                const ClampedDirection d = clamped_direction(l, batch, t, sesm);
-                sgd_apply(l.A, vA, d.dA, s, m);
-                sgd_apply(l.W, vW, d.dW, s, m);
-                sgd_apply(l.b, vb, d.db, s, m);
+                clamped_update(l, clamped_vel, batch, t, m, sesm, s);
             } else {
                 const FreeDirection d = free_direction(l, batch, t, sesm, rng);
                 sgd_apply(l.A, vA, d.dA, s, m);
@@ -239,7 +288,6 @@ bool top_layer_train(TopLayer& l, const std::vector<LabelledSequence>& seqs, con
                           start, on_epoch))
             return false;
     }
-    (void)threads;
     return true;
 }
 
