@@ -15,7 +15,7 @@ namespace tdbn::cli {
 namespace {
 
 struct TrainArgs {
-    std::string config = "configs/paper.json", data, variant = "original", out, log;
+    std::string config, data, variant = "original", out, log;
     std::uint64_t seed = 1;
     int threads = 2;
     bool force = false, quiet = false;
@@ -40,7 +40,7 @@ std::string curves_csv(const TrainingCurves& c, const std::vector<std::string>& 
 int run(const TrainArgs& a) {
     Variant variant;
     if (!variant_parse(a.variant, variant)) return report_error("unknown variant '" + a.variant + "' (original, r, s, rs)");
-    auto cfg = gait_config_load(a.config);
+    auto cfg = a.config.empty() ? Result<GaitConfig>(GaitConfig{}) : gait_config_load(a.config);
     if (!cfg) return report_error(cfg.error().message);
     GaitConfig config = cfg.value();
     if (!a.walk.empty()) config.data.walk = a.walk;
@@ -56,7 +56,7 @@ int run(const TrainArgs& a) {
     std::vector<double> err_of(parts, 0.0);
     int last_printed = -1;
     auto progress = [&](int layer, int unit, const EpochStats& s) {
-        if (a.quiet) return;
+        if (a.quiet || unit < 0) return;
         if (layer == 1) {
             epoch_of[unit] = s.epoch;
             err_of[unit] = s.recon_error;
@@ -97,7 +97,7 @@ int run(const TrainArgs& a) {
 void register_train(CLI::App& app, int& exit_code) {
     auto a = std::make_shared<TrainArgs>();
     CLI::App* cmd = app.add_subcommand("train", "Train a TDBN variant on CMU walk/run data");
-    cmd->add_option("--config", a->config, "Configuration (JSON)")->capture_default_str();
+    cmd->add_option("--config", a->config, "Configuration (JSON); default: the built-in reference values of configs/paper.json");
     cmd->add_option("--data", a->data, "Folder with the skeleton and motion files")->required();
     cmd->add_option("--variant", a->variant, "original | r | s | rs")->capture_default_str();
     cmd->add_option("--seed", a->seed, "Random seed")->capture_default_str();

@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
     tdbn::cli::register_convert(app, exit_code);
     tdbn::cli::register_train(app, exit_code);
     tdbn::cli::register_generate(app, exit_code);
+    tdbn::cli::register_experiment(app, exit_code);
     CLI11_PARSE(app, argc, argv);
     return exit_code;
 }

@@ -125,6 +125,7 @@ Result<Tdbn> tdbn_train(const TdbnTrainingData& data, const TdbnConfig& cfg, Var
     for (const auto& f : failures)
         if (!f.empty()) return Error{f};
 
+    if (progress) progress(2, -1, EpochStats{});
     // Layer 2 on the hidden probabilities at the feature temperature.
     std::vector<LabelledSequence> top_seqs;
     for (const auto& s : data.sequences) top_seqs.push_back({tdbn_encode(model, s.frames, cfg.feature_temperature), s.label});

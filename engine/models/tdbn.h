@@ -60,7 +60,8 @@ struct TrainingCurves {
 };
 
 // Progress report: layer 1 or 2, the part index (layer 1) or 0, and that unit's epoch figures.
-// Called from worker threads, serialised.
+// Called from worker threads, serialised. Once, between the layers, it is called with
+// (2, -1, {}) to say that layer 2 begins (layer 1 is finished).
 using TrainingProgress = std::function<void(int layer, int unit, const EpochStats&)>;
 
 // Trains both layers with the reference scheme; same seed and thread count give the same

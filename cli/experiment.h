@@ -1,0 +1,54 @@
+#pragma once
+// `tdbn experiment`: the paper's evaluation (method.md section 8) over several seeds.
+// Each (variant, seed) is trained in a child process, so its peak memory is its own; the parent
+// then runs the bifurcation tests both ways, the 10,000-step stability run and the held-out
+// prediction error, and writes the report (experiment_report.cpp).
+
+#include <string>
+#include <vector>
+
+#include "gait/gait_training.h"
+#include "metrics/gait_metrics.h"
+
+namespace tdbn::cli {
+
+struct ExperimentOptions {
+    std::string data, out;
+    int seeds = 5;
+    int threads = 2;
+    int stability_steps = 10000;
+    int stability_period = 150;
+};
+
+struct RunResult {
+    Variant variant = Variant::kOriginal;
+    std::uint64_t seed = 0;
+    double layer1_seconds = 0, layer2_seconds = 0;
+    double rss_layer1_mb = 0, rss_peak_mb = 0;  // process high-water marks at the end of each stage
+    TrainingCurves curves;
+    Smoothness wrw, rwr;                        // walk-run-walk and run-walk-run, 300 steps
+    int resp_walk_to_run = -1, resp_run_to_walk = -1;        // walk-run-walk at steps 100 and 200
+    int resp_rwr_run_to_walk = -1, resp_rwr_walk_to_run = -1;  // run-walk-run
+    double stability_min = 0, stability_max = 0, stability_within = 0;  // cycle amplitude / data's
+    double heldout_error = 0;
+    Motion wrw_motion;
+    std::vector<int> wrw_labels;
+};
+
+struct ExperimentResults {
+    GaitConfig config;
+    ExperimentOptions options;
+    std::vector<RunResult> runs;        // variant-major, then seed
+    double data_cycle_amplitude = 0;    // mean foot RX cycle amplitude of the training data, degrees
+    double data_heldout_frames = 0;
+    double total_seconds = 0;
+    Skeleton skeleton;
+};
+
+// Trains and evaluates everything; progress lines go to stderr.
+Result<ExperimentResults> experiment_run(const GaitConfig& config, const ExperimentOptions& options);
+
+// Writes report.md, summary.json, runs.csv, curves/*.csv and the figures into options.out.
+Status experiment_write_report(const ExperimentResults& results);
+
+}  // namespace tdbn::cli

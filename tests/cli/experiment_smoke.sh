@@ -1,0 +1,26 @@
+#!/bin/sh
+# `tdbn experiment` end to end on a shortened schedule (20 + 5 epochs, one seed), when the CMU
+# data is present: the report, its tables, figures and machine-readable copies must all appear,
+# and an existing report is not overwritten without --force.
+set -u
+tdbn="$1"; fixtures="$2"; cmu="$3"
+if [ ! -f "$cmu/35/35.asf" ]; then echo "CMU data not found; skipped"; exit 0; fi
+out=$(mktemp -d); trap 'rm -rf "$out"' EXIT
+fail() { echo "FAIL: $*"; exit 1; }
+"$tdbn" experiment --config "$fixtures/quick.json" --data "$cmu/35" --seeds 1 --stability-steps 600 --out "$out/r" \
+    > "$out/log.txt" 2>&1 || { cat "$out/log.txt"; fail "experiment exited non-zero"; }
+for f in report.md summary.json runs.csv table1.csv fig6_rbm_training.png fig7_top_layer_training.png \
+         fig8_rhand_rz_transition.png channels_original.png channels_rs.png curves/original_seed1.csv; do
+    [ -s "$out/r/$f" ] || fail "missing $f"
+done
+grep -q "^| \*\*mean\*\* | 0.02313 |" "$out/r/report.md" || fail "Table 1 mean row with the paper's value"
+grep -q "Responsiveness" "$out/r/report.md" || fail "responsiveness section"
+grep -q "Tables 2 and 3" "$out/r/report.md" || fail "cost section"
+[ "$(wc -l < "$out/r/runs.csv")" -eq 5 ] || fail "runs.csv should have a header and 4 runs"
+head -c 8 "$out/r/fig8_rhand_rz_transition.png" | od -An -c | grep -q "P   N   G" || fail "figure is not a PNG"
+if "$tdbn" experiment --config "$fixtures/quick.json" --data "$cmu/35" --seeds 1 --out "$out/r" 2>/dev/null; then
+    fail "overwrote a report without --force"
+fi
+if "$tdbn" experiment --data /nonexistent --out "$out/x" 2>"$out/err.txt"; then fail "missing data accepted"; fi
+grep -q "/nonexistent/35.asf" "$out/err.txt" || fail "error does not name the file"
+echo "experiment_smoke: all checks passed"
