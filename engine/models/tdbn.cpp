@@ -137,7 +137,7 @@ Result<Tdbn> tdbn_train(const TdbnTrainingData& data, const TdbnConfig& cfg, Var
     const int span = cfg.history * cfg.frame_step;
     if (std::none_of(top_seqs.begin(), top_seqs.end(), [&](const auto& s) { return s.frames.cols() > span + 1; }))
         return Error{"no training sequence is longer than " + std::to_string(span + 1) + " frames (the history span)"};
-    const bool ok = top_layer_train(model.top, top_seqs, cfg.layer2, sesm, constants, rng,
+    const bool ok = top_layer_train(model.top, top_seqs, cfg.layer2, sesm, constants, rng, threads,
                                     [&](const EpochStats& st) {
                                         last_epoch = st.epoch;
                                         if (curves) curves->top.push_back(st);

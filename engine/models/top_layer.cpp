@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <thread>
 #include <limits>
 
 #include "models/sampling.h"
@@ -239,7 +240,7 @@ void clamped_update(TopLayer& l, ClampedVelocity& vel, const WindowBatch& b, Rea
 }  // namespace
 
 bool top_layer_train(TopLayer& l, const std::vector<LabelledSequence>& seqs, const TrainingSchedule& s,
-                     const SesmTerms& sesm, const SesmTerms& monitor, Rng& rng,
+                     const SesmTerms& sesm, const SesmTerms& monitor, Rng& rng, int threads,
                      const EpochCallback& on_epoch) {
     const auto start = std::chrono::steady_clock::now();
     const int span = l.history * l.frame_step;
@@ -253,13 +254,26 @@ bool top_layer_train(TopLayer& l, const std::vector<LabelledSequence>& seqs, con
     const int per_epoch = s.samples_per_epoch > 0 ? s.samples_per_epoch : total_frames;
     WindowBatch monitor_batch;
     window_fill(seqs, l.history, l.frame_step, window_all(seqs, l.history, l.frame_step), monitor_batch);
-    Mat vA = Mat::Zero(l.A.rows(), l.A.cols());
-    Mat vB = Mat::Zero(l.B.rows(), l.B.cols()), vV = Mat::Zero(l.V.rows(), l.V.cols());
-    Vec vb = Vec::Zero(l.b.size()), vc = Vec::Zero(l.c.size());
-    WindowBatch batch;
-    std::vector<std::pair<int, int>> picks;
+    const bool clamped = l.mode == TopLayerMode::kClamped;
     ClampedVelocity clamped_vel{Mat::Zero(l.A.rows(), l.A.cols()), Mat::Zero(l.W.rows(), l.W.cols()),
                                 Vec::Zero(l.b.size())};
+    Mat vB = Mat::Zero(l.B.rows(), l.B.cols()), vV = Mat::Zero(l.V.rows(), l.V.cols());
+    Vec vc = Vec::Zero(l.c.size());
+    WindowBatch batch;
+    std::vector<std::pair<int, int>> picks;
+    // With a second thread, an epoch's monitoring (a third of the work) runs on a snapshot of the
+    // parameters while the next epoch trains; it never feeds back, so the result is unchanged.
+    const bool async_monitor = threads > 1;
+    TopLayer snapshot;
+    EpochStats pending;
+    int pending_epoch = 0;
+    Real pending_t = 0;
+    std::thread monitor_thread;
+    auto flush = [&]() -> bool {
+        if (!monitor_thread.joinable()) return true;
+        monitor_thread.join();
+        return epoch_report(pending, true, pending_epoch, pending_t, start, on_epoch);
+    };
     for (int epoch = 0; epoch < s.epochs; ++epoch) {
         const Real t = s.temperature(epoch);
         const Real m = s.momentum(epoch);
@@ -272,23 +286,34 @@ bool top_layer_train(TopLayer& l, const std::vector<LabelledSequence>& seqs, con
                 picks.emplace_back(seq, static_cast<int>(rng.below(static_cast<std::uint64_t>(limit))));
             }
             window_fill(seqs, l.history, l.frame_step, picks, batch);
-            if (l.mode == TopLayerMode::kClamped) {
+            if (clamped) {
                 clamped_update(l, clamped_vel, batch, t, m, sesm, s);
             } else {
                 const FreeDirection d = free_direction(l, batch, t, sesm, rng);
-                sgd_apply(l.A, vA, d.dA, s, m);
+                sgd_apply(l.A, clamped_vel.A, d.dA, s, m);
                 sgd_apply(l.B, vB, d.dB, s, m);
                 sgd_apply(l.V, vV, d.dV, s, m);
-                sgd_apply(l.b, vb, d.db, s, m);
+                sgd_apply(l.b, clamped_vel.b, d.db, s, m);
                 sgd_apply(l.c, vc, d.dc, s, m);
             }
         }
-        const bool finite = layer_finite(l);
-        if (!epoch_report(finite ? top_layer_evaluate(l, monitor_batch, t, monitor) : EpochStats{}, finite, epoch, t,
-                          start, on_epoch))
+        if (!layer_finite(l)) {
+            flush();
+            epoch_report(EpochStats{}, false, epoch, t, start, on_epoch);
             return false;
+        }
+        if (!async_monitor) {
+            if (!epoch_report(top_layer_evaluate(l, monitor_batch, t, monitor), true, epoch, t, start, on_epoch))
+                return false;
+            continue;
+        }
+        if (!flush()) return false;
+        snapshot = l;
+        pending_epoch = epoch;
+        pending_t = t;
+        monitor_thread = std::thread([&] { pending = top_layer_evaluate(snapshot, monitor_batch, pending_t, monitor); });
     }
-    return true;
+    return flush();
 }
 
 }  // namespace tdbn

@@ -70,11 +70,13 @@ std::vector<std::pair<int, int>> window_all(const std::vector<LabelledSequence>&
 EpochStats top_layer_evaluate(const TopLayer& layer, const WindowBatch& batch, Real temperature,
                               const SesmTerms& constants);
 
-// Trains in place with the reference scheme, on the calling thread (a batch is ~0.15 ms of work:
-// splitting it across threads costs more in synchronisation than it saves on this class of
-// machine). False when parameters became non-finite or the callback stopped.
+// Trains in place with the reference scheme. The updates run on the calling thread (a batch is
+// ~0.15 ms of work: splitting it across threads costs more in synchronisation than it saves);
+// with threads > 1 each epoch's monitoring runs on a second thread while the next epoch trains,
+// and `on_epoch` is called once that evaluation is done (in epoch order). The parameters do not
+// depend on `threads`. False when parameters became non-finite or the callback stopped.
 bool top_layer_train(TopLayer& layer, const std::vector<LabelledSequence>& seqs, const TrainingSchedule& schedule,
-                     const SesmTerms& sesm, const SesmTerms& monitor_constants, Rng& rng,
+                     const SesmTerms& sesm, const SesmTerms& monitor_constants, Rng& rng, int threads,
                      const EpochCallback& on_epoch);
 
 // Direction of one clamped update on a batch (exposed for the gradient tests).

@@ -1,6 +1,7 @@
 // Model files, configuration and determinism on a small synthetic gait model.
 #include <doctest/doctest.h>
 
+#include <atomic>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -153,13 +154,22 @@ TEST_CASE("training that blows up stops with the layer and epoch, and the CLI wr
     CHECK(m.error().message.find("at epoch") != std::string::npos);
 }
 
+extern std::atomic<long> g_test_allocations;
+
 TEST_CASE("a clamped generator step allocates nothing and is deterministic") {
     auto m = gait_train(small_set(), small_config(), Variant::kOriginal, 2, 1, nullptr, nullptr).value();
     GaitGenerator a(m), b(m);
-    for (int s = 0; s < 30; ++s) {
-        a.step(s % 2);
-        b.step(s % 2);
+    a.step(0.0);
+    b.step(0.0);
+    {
+        const long probe = g_test_allocations.load();
+        std::vector<int> v(10);  // the counter sees allocations
+        CHECK(g_test_allocations.load() > probe);
     }
+    const long before = g_test_allocations.load();
+    for (int s = 1; s < 30; ++s) a.step(s % 2);
+    CHECK(g_test_allocations.load() == before);
+    for (int s = 1; s < 30; ++s) b.step(s % 2);
     CHECK(std::equal(a.frame().begin(), a.frame().end(), b.frame().begin()));
     a.reset();
     b.reset();
