@@ -23,10 +23,38 @@ cmp -s "$tmp/t.bvh" "$tmp/t0.bvh" || fail "existing output changed"
 "$tdbn" convert --asf "$fixtures/tiny.asf" --bvh "$tmp/t.bvh" --out "$tmp/t.amc" > /dev/null || fail "convert back"
 "$tdbn" info "$fixtures/tiny.asf" "$tmp/t.amc" | grep -q "3 frames" || fail "converted AMC unreadable"
 
+# Generation from the bundled model, and its bad input.
+model="$fixtures/../../assets/models/original.tdbn"
+"$tdbn" generate --model "$model" --steps 120 --commands "walk@0,run@60" --out "$tmp/g.bvh" --amc "$tmp/g.amc" --csv "$tmp/g.csv" > /dev/null || fail "generate"
+grep -q "Frames: 120" "$tmp/g.bvh" || fail "generated BVH frame count"
+grep -q "Frame Time: 0.025" "$tmp/g.bvh" || fail "generated BVH is not at 40 Hz"
+[ "$(wc -l < "$tmp/g.csv")" -eq 121 ] || fail "generated CSV rows"
+head -1 "$tmp/g.csv" | grep -q "^step,time_s,command,root.TX" || fail "CSV header"
+check_error() {  # expected-substring, then the command
+    want="$1"; shift
+    if "$@" > /dev/null 2> "$tmp/err.txt"; then fail "accepted: $*"; fi
+    grep -q -- "$want" "$tmp/err.txt" || fail "message for '$*' lacks '$want': $(cat "$tmp/err.txt")"
+}
+check_error "is not after step 100" "$tdbn" generate --model "$model" --commands "walk@0,run@100,walk@50" --out "$tmp/x.bvh"
+check_error "unknown command 'jog'" "$tdbn" generate --model "$model" --commands "walk@0,jog@10" --out "$tmp/x.bvh"
+check_error "already exists" "$tdbn" generate --model "$model" --out "$tmp/g.bvh"
+check_error "/nonexistent/dir/x.bvh" "$tdbn" generate --model "$model" --out /nonexistent/dir/x.bvh
+check_error "cannot open" "$tdbn" generate --model "$tmp/none.tdbn" --out "$tmp/x.bvh"
+head -c 1000 "$model" > "$tmp/cut.tdbn"
+check_error "cut.tdbn" "$tdbn" generate --model "$tmp/cut.tdbn" --out "$tmp/x.bvh"
+[ ! -e "$tmp/x.bvh" ] || fail "a failed run left an output file"
+ls "$tmp" | grep -q "tmp-" && fail "a temporary file was left behind"
+
 if [ -f "$cmu/35/35.asf" ]; then
     "$tdbn" info "$cmu/35/35.asf" "$cmu/35/35_01.amc" > "$tmp/35.txt" || fail "info on 35_01"
     grep -q "358 frames at 120 fps" "$tmp/35.txt" || fail "35_01 frames"
     "$tdbn" convert --asf "$cmu/35/35.asf" --amc "$cmu/35/35_01.amc" --fps 30 --out "$tmp/35_01.bvh" > /dev/null || fail "convert 35_01"
     grep -q "Frames: 90" "$tmp/35_01.bvh" || fail "resampled frame count"
+    # Training refuses a skeleton that does not match the motions, naming the file.
+    mkdir "$tmp/mismatch" && cp "$fixtures/tiny.asf" "$tmp/mismatch/35.asf" && ln -s "$cmu"/35/*.amc "$tmp/mismatch/"
+    check_error "35_01.amc:.*does the skeleton match the motions" "$tdbn" train --data "$tmp/mismatch" --out "$tmp/m.tdbn"
+    printf '{"layer1": {"epochz": 3}}' > "$tmp/bad.json"
+    check_error "unknown key config.layer1.epochz" "$tdbn" train --config "$tmp/bad.json" --data "$cmu/35" --out "$tmp/m.tdbn"
+    [ ! -e "$tmp/m.tdbn" ] || fail "a failed training left a model"
 fi
 echo "cli_smoke: all checks passed"
