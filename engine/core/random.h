@@ -17,6 +17,12 @@ public:
     double uniform() { return static_cast<double>(next_u64() >> 11) * 0x1.0p-53; }
     // Uniform in [0, 1) with 24 random bits (for Bernoulli draws against float probabilities).
     float uniform_float() { return static_cast<float>(next_u64() >> 40) * 0x1.0p-24f; }
+    // Two independent uniforms in [0, 1) with 24 random bits each, from one 64-bit draw.
+    void uniform_float_pair(float& a, float& b) {
+        const std::uint64_t r = next_u64();
+        a = static_cast<float>(r >> 40) * 0x1.0p-24f;
+        b = static_cast<float>((r >> 8) & 0xffffffu) * 0x1.0p-24f;
+    }
     // Uniform integer in [0, n), n > 0, without modulo bias.
     std::uint64_t below(std::uint64_t n);
     // Standard normal.

@@ -18,7 +18,15 @@ inline void sample_bernoulli(const Mat& p, Mat& out, Rng& rng) {
     out.resize(p.rows(), p.cols());
     const Real* src = p.data();
     Real* dst = out.data();
-    for (Eigen::Index i = 0; i < p.size(); ++i) dst[i] = rng.uniform_float() < src[i] ? Real(1) : Real(0);
+    const Eigen::Index n = p.size();
+    Eigen::Index i = 0;
+    for (; i + 1 < n; i += 2) {  // two draws per 64 random bits
+        float u0, u1;
+        rng.uniform_float_pair(u0, u1);
+        dst[i] = u0 < src[i] ? Real(1) : Real(0);
+        dst[i + 1] = u1 < src[i + 1] ? Real(1) : Real(0);
+    }
+    if (i < n) dst[i] = rng.uniform_float() < src[i] ? Real(1) : Real(0);
 }
 
 }  // namespace tdbn
