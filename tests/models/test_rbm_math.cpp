@@ -181,3 +181,25 @@ TEST_CASE("temperature and momentum schedules follow the reference scheme") {
     CHECK(s.momentum(5) == 0.0f);
     CHECK(s.momentum(6) == doctest::Approx(0.9));
 }
+
+TEST_CASE("SESM regulariser derivative: d(alpha_r sum W^2)/dW = 2 alpha_r W, by finite differences") {
+    Rng rng(31);
+    Rbm r = rbm_create(3, 4, 0.5f, rng);
+    const Real alpha = 0.01f;
+    const SesmTerms constants{alpha, 0.0f, 1.0f};
+    const Mat v = random_mat(3, 5, 1.0, rng);
+    const Real h = 1e-2f;
+    for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 4; ++j) {
+            Rbm a = r, b = r;
+            a.W(i, j) += h;
+            b.W(i, j) -= h;
+            const double fd = (rbm_evaluate(a, v, 1.0f, constants).regulariser - rbm_evaluate(b, v, 1.0f, constants).regulariser) / (2 * h);
+            CHECK(2 * alpha * r.W(i, j) == doctest::Approx(fd).epsilon(1e-3).scale(1.0));
+        }
+    // And the CD direction subtracts exactly that gradient.
+    Rng r1(8), r2(8);
+    const RbmGradient plain = rbm_cd_direction(r, v, 1.0f, SesmTerms{}, r1);
+    const RbmGradient reg = rbm_cd_direction(r, v, 1.0f, constants, r2);
+    CHECK(((plain.dW - reg.dW) - 2 * alpha * r.W).cwiseAbs().maxCoeff() < 1e-6);
+}
