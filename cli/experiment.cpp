@@ -104,14 +104,12 @@ Result<ExperimentResults> experiment_run(const GaitConfig& cfg, const Experiment
         (set.value().labels[i] > 0.5f ? runs : walks).push_back(motion_resample(skel, set.value().motions[i], step_rate));
     auto recogniser = gait_recogniser_fit(skel, walks, runs);
     if (!recogniser) return recogniser.error();
-    const int lfoot = skel.find_channel("lfoot", Channel::kRx), rfoot = skel.find_channel("rfoot", Channel::kRx);
-    if (lfoot < 0 || rfoot < 0) return Error{"the skeleton has no lfoot/rfoot RX channels"};
     double amp_sum = 0;
     int amp_n = 0;
     for (const auto* group : {&walks, &runs})
         for (const Motion& m : *group)
-            for (int ch : {lfoot, rfoot})
-                for (double a : cycle_amplitudes(m, ch, 20)) amp_sum += a, ++amp_n;
+            for (double a : stride_foot_amplitudes(skel, m)) amp_sum += a, ++amp_n;
+    if (amp_n == 0) return Error{"no strides found in the training data (are lfoot/rfoot/lfemur/rfemur RX there?)"};
     res.data_cycle_amplitude = amp_n ? amp_sum / amp_n : 0;
     std::vector<Motion> heldout;
     std::vector<double> heldout_labels;
@@ -178,8 +176,7 @@ Result<ExperimentResults> experiment_run(const GaitConfig& cfg, const Experiment
             for (int t = 0; t < opt.stability_steps; ++t) alt[static_cast<std::size_t>(t)] = (t / opt.stability_period) % 2;
             const Motion long_run = generate_motion(m, alt);
             std::vector<double> ratios;
-            for (int ch : {lfoot, rfoot})
-                for (double a : cycle_amplitudes(long_run, ch, 20, 50)) ratios.push_back(a / res.data_cycle_amplitude);
+            for (double a : stride_foot_amplitudes(skel, long_run, 50)) ratios.push_back(a / res.data_cycle_amplitude);
             if (!ratios.empty()) {
                 r.stability_min = *std::min_element(ratios.begin(), ratios.end());
                 r.stability_max = *std::max_element(ratios.begin(), ratios.end());

@@ -110,16 +110,16 @@ int responsiveness_steps(const std::vector<int>& labels, int from, int target, i
     return -1;
 }
 
-std::vector<double> cycle_amplitudes(const Motion& m, int channel, int min_period, int begin, int end) {
+std::vector<double> cycle_amplitudes(const Motion& m, int channel, int cycle_channel, int min_period, int begin, int end) {
     if (end < 0) end = m.frame_count();
     std::vector<int> peaks;
     for (int t = begin + 1; t + 1 < end; ++t) {
-        const double v = m.values(channel, t);
-        if (v < m.values(channel, t - 1) || v < m.values(channel, t + 1)) continue;
+        const double v = m.values(cycle_channel, t);
+        if (v < m.values(cycle_channel, t - 1) || v < m.values(cycle_channel, t + 1)) continue;
         // A peak is the largest value within half a minimum period on each side.
         bool top = true;
         for (int k = std::max(begin, t - min_period / 2); k <= std::min(end - 1, t + min_period / 2) && top; ++k)
-            top = m.values(channel, k) <= v;
+            top = m.values(cycle_channel, k) <= v;
         if (top && (peaks.empty() || t - peaks.back() >= min_period)) peaks.push_back(t);
     }
     std::vector<double> amps;
@@ -128,6 +128,17 @@ std::vector<double> cycle_amplitudes(const Motion& m, int channel, int min_perio
         amps.push_back(seg.maxCoeff() - seg.minCoeff());
     }
     return amps;
+}
+
+std::vector<double> stride_foot_amplitudes(const Skeleton& s, const Motion& m, int begin) {
+    std::vector<double> out;
+    for (const auto& [foot, femur] : {std::pair{"lfoot", "lfemur"}, std::pair{"rfoot", "rfemur"}}) {
+        const int f = s.find_channel(foot, Channel::kRx), h = s.find_channel(femur, Channel::kRx);
+        if (f < 0 || h < 0) return {};
+        const auto a = cycle_amplitudes(m, f, h, 20, begin);
+        out.insert(out.end(), a.begin(), a.end());
+    }
+    return out;
 }
 
 double heldout_prediction_error(const GaitModel& model, const std::vector<Motion>& motions,

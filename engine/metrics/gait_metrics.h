@@ -51,9 +51,17 @@ std::vector<int> gait_recognise(const GaitRecogniser& recogniser, const Motion& 
 // Steps after `from` until `labels` equal `target` for `hold` consecutive steps; -1 if never.
 int responsiveness_steps(const std::vector<int>& labels, int from, int target, int hold = 10);
 
-// Amplitudes (max - min) of the successive cycles of a channel in frames [begin, end): a cycle
-// runs from one local maximum to the next at least `min_period` frames later.
-std::vector<double> cycle_amplitudes(const Motion& motion, int channel, int min_period, int begin = 0, int end = -1);
+// Amplitudes (max - min) of `channel` over the successive cycles of `cycle_channel` in frames
+// [begin, end): a cycle runs from one local maximum of `cycle_channel` to the next at least
+// `min_period` frames later. Segmenting foot RX by the femur RX of the same leg (one clean peak
+// per stride) keeps the foot's secondary hump from splitting a stride in two.
+std::vector<double> cycle_amplitudes(const Motion& motion, int channel, int cycle_channel, int min_period,
+                                     int begin = 0, int end = -1);
+
+// lfoot RX and rfoot RX amplitude of every stride from frame `begin` on, both legs, strides cut
+// at the femur RX peaks of the same leg (at least 20 steps apart at 40 Hz). Empty when the
+// skeleton lacks those channels.
+std::vector<double> stride_foot_amplitudes(const Skeleton& skeleton, const Motion& motion, int begin = 0);
 
 // Top-layer one-step prediction error (MSE per unit, at the generation temperature) of `model`
 // on `motions` (raw rate) with gait labels `labels` (0 walk, 1 run).

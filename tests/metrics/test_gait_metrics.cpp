@@ -46,9 +46,18 @@ TEST_CASE("cycle amplitudes and responsiveness on known signals") {
     const Skeleton s = tiny();
     const int c = s.find_channel("spine", Channel::kRx);
     const Motion m = sine_motion(s, c, 15.0, 45.0, 460);
-    const auto amps = cycle_amplitudes(m, c, 20);
+    const auto amps = cycle_amplitudes(m, c, c, 20);
     REQUIRE(amps.size() == 9);
     for (double a : amps) CHECK(a == doctest::Approx(30.0).epsilon(0.01));
+    // A second, smaller hump per cycle splits cycles when segmenting on the channel itself, not
+    // when segmenting on a clean reference channel of the same period.
+    Motion humped = m;
+    const int ref = s.find_channel("spine", Channel::kRy);
+    for (int t = 0; t < humped.frame_count(); ++t) {
+        humped.values(c, t) += 8.0 * std::sin(4 * std::numbers::pi * t / 45.0 + 1.0);
+        humped.values(ref, t) = std::sin(2 * std::numbers::pi * t / 45.0);
+    }
+    CHECK(cycle_amplitudes(humped, c, ref, 20).size() == 9);
     CHECK(responsiveness_steps({0, 0, 1, 0, 1, 1, 1}, 0, 1, 3) == 4);
     CHECK(responsiveness_steps({0, 0, 1, 1}, 1, 1, 2) == 1);
     CHECK(responsiveness_steps({0, 0, 0}, 0, 1, 2) == -1);
@@ -100,8 +109,7 @@ Reference reference_from(const std::string& dir) {
     int n = 0;
     for (const auto* group : {&walks, &runs})
         for (const Motion& m : *group)
-            for (const char* bone : {"lfoot", "rfoot"})
-                for (double a : cycle_amplitudes(m, set.skeleton.find_channel(bone, Channel::kRx), 20)) sum += a, ++n;
+            for (double a : stride_foot_amplitudes(set.skeleton, m)) sum += a, ++n;
     r.cycle_amplitude = sum / n;
     return r;
 }
@@ -121,7 +129,6 @@ TEST_CASE("bundled models: walk-run-walk is recognised and 10,000 alternating st
     }
     const Reference ref = reference_from(*dir + "/35");
     const Skeleton& skel = ref.skeleton;
-    const int lfoot = skel.find_channel("lfoot", Channel::kRx), rfoot = skel.find_channel("rfoot", Channel::kRx);
     const double reference = ref.cycle_amplitude;
     for (const char* v : {"original", "r", "s", "rs"}) {
         auto model = gait_model_load(std::string(TDBN_SOURCE_DIR) + "/assets/models/" + v + ".tdbn");
@@ -144,11 +151,10 @@ TEST_CASE("bundled models: walk-run-walk is recognised and 10,000 alternating st
         for (int t = 0; t < 10000; ++t) alt[static_cast<std::size_t>(t)] = (t / 150) % 2;
         const Motion long_run = generate_motion(model.value(), alt);
         double lo = 1e9, hi = 0;
-        for (int ch : {lfoot, rfoot})
-            for (double a : cycle_amplitudes(long_run, ch, 20, 50)) {
-                lo = std::min(lo, a / reference);
-                hi = std::max(hi, a / reference);
-            }
+        for (double a : stride_foot_amplitudes(skel, long_run, 50)) {
+            lo = std::min(lo, a / reference);
+            hi = std::max(hi, a / reference);
+        }
         std::printf("%-8s 10,000 steps: cycle amplitude %.2fx .. %.2fx of the training data's (%.1f deg)\n", v, lo, hi,
                     reference);
         CHECK(lo >= 0.5);
