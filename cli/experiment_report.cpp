@@ -256,7 +256,9 @@ Status experiment_write_report(const ExperimentResults& r) {
 
     md << "\n## Tables 2 and 3: cost of training\n\nWall time per stage with " << r.options.threads
        << " threads on this machine; peak resident memory of the training process (each run in its own process) at the end of "
-          "layer 1 and at the end (the paper: 8-thread i7-3770, its Table 2 and 3 values).\n\n";
+          "layer 1 and at the end (the paper: 8-thread i7-3770, its Table 2 and 3 values). The child process is forked from the "
+          "experiment, so its resident memory includes the loaded data (about 6 MB) and what the parent held at that moment; "
+          "`bench_training` measures a lone training process.\n\n";
     md << "| stage | ours original | paper | ours R | paper | ours S | paper | ours R+S | paper |\n|---|---|---|---|---|---|---|---|---|\n";
     const char* stages[] = {"layer 1 (RBMs), s", "layer 2 (temporal), s", "total, s"};
     for (int k = 0; k < 3; ++k) {
