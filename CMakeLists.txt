@@ -23,6 +23,9 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
+find_package(PkgConfig REQUIRED)
+# Debian's compiled stb (PNG writing, glyphs): link it; never define the implementation macros.
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET GLOBAL stb)
 
 # Flags shared by every target of ours.
 add_library(tdbn_options INTERFACE)

@@ -3,7 +3,5 @@ file(GLOB TDBN_CLI_SOURCES CONFIGURE_DEPENDS *.cpp report/*.cpp)
 add_executable(tdbn ${TDBN_CLI_SOURCES})
 target_link_libraries(tdbn PRIVATE tdbn::engine CLI11::CLI11)
 # PNG figures: Debian's compiled stb (link it; never define the implementation macros).
-find_package(PkgConfig REQUIRED)
-pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 target_link_libraries(tdbn PRIVATE PkgConfig::STB)
 target_include_directories(tdbn PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

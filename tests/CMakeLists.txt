@@ -40,3 +40,10 @@ tdbn_add_test(test_metrics ${TDBN_TEST_METRICS})
 
 # `tdbn experiment` end to end on a shortened schedule.
 add_test(NAME experiment_smoke COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/experiment_smoke.sh $<TARGET_FILE:tdbn> ${CMAKE_CURRENT_SOURCE_DIR}/fixtures ${TDBN_CMU_DIR})
+
+# The viewer in a real window under Xvfb (software GL). Not under the sanitizers: the system GL
+# driver's own allocations would be reported as leaks.
+if(TARGET tdbn-viewer)
+  add_test(NAME viewer_smoke COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/viewer/viewer_smoke.sh $<TARGET_FILE:tdbn-viewer>)
+  set_tests_properties(viewer_smoke PROPERTIES LABELS "no-sanitizer" TIMEOUT 300)
+endif()

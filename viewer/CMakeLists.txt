@@ -1,0 +1,28 @@
+# tdbn-viewer: GLFW window, OpenGL 3.3 core through a run-time function table (no libGL link),
+# Dear ImGui 1.86 from Debian (its GLFW backend prebuilt; its OpenGL3 backend compiled here from
+# the source Debian ships, with our loader), GLM for camera maths.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(GLFW3 IMPORTED_TARGET glfw3)
+pkg_check_modules(IMGUI IMPORTED_TARGET imgui)
+find_package(glm QUIET)
+set(TDBN_IMGUI_BACKENDS /usr/share/doc/libimgui-dev/examples/backends)
+if(NOT GLFW3_FOUND OR NOT IMGUI_FOUND OR NOT glm_FOUND OR NOT EXISTS ${TDBN_IMGUI_BACKENDS}/imgui_impl_opengl3.cpp)
+  message(WARNING "tdbn-viewer not built: needs libglfw3-dev, libimgui-dev, libglm-dev (run scripts/setup.sh)")
+  return()
+endif()
+find_package(Freetype REQUIRED)
+
+# The ImGui OpenGL3 backend, with every gl* call going through render/gl_api.h.
+add_library(tdbn_imgui_gl3 STATIC ${TDBN_IMGUI_BACKENDS}/imgui_impl_opengl3.cpp)
+target_include_directories(tdbn_imgui_gl3 PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} /usr/include/imgui/backends)
+target_compile_definitions(tdbn_imgui_gl3 PRIVATE IMGUI_IMPL_OPENGL_LOADER_CUSTOM)
+target_compile_options(tdbn_imgui_gl3 PRIVATE -include ${CMAKE_CURRENT_SOURCE_DIR}/render/gl_api.h -w)
+target_link_libraries(tdbn_imgui_gl3 PUBLIC PkgConfig::IMGUI)
+
+file(GLOB TDBN_VIEWER_SOURCES CONFIGURE_DEPENDS main.cpp app/*.cpp platform/*.cpp render/*.cpp ui/*.cpp)
+add_executable(tdbn-viewer ${TDBN_VIEWER_SOURCES})
+target_include_directories(tdbn-viewer PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(tdbn-viewer PRIVATE
+  TDBN_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets" TDBN_SHADERS_DIR="${PROJECT_SOURCE_DIR}/shaders")
+target_link_libraries(tdbn-viewer PRIVATE tdbn::engine tdbn_imgui_gl3 PkgConfig::GLFW3 PkgConfig::IMGUI
+                      PkgConfig::STB Freetype::Freetype glm::glm CLI11::CLI11)

@@ -1,0 +1,80 @@
+#include "app/character.h"
+
+#include <algorithm>
+
+#include "mocap/forward_kinematics.h"
+
+namespace tdbn::viewer {
+
+Character::Character(GaitModel model, std::string label, int capacity)
+    : model_(std::make_unique<GaitModel>(std::move(model))), generator_(*model_), label_(std::move(label)), capacity_(capacity) {
+    const Skeleton& s = model_->skeleton;
+    const int nj = s.joint_count(), nc = s.channel_count();
+    rest_.resize(nj);
+    positions_.resize(nj);
+    rotations_.resize(nj);
+    std::vector<double> zero(static_cast<std::size_t>(nc), 0.0);
+    fk_pose(s, zero, rest_, rotations_);
+    std::vector<Vec3> ends(static_cast<std::size_t>(end_site_count(s)));
+    fk_end_sites(s, rest_, rotations_, ends);
+    mesh_ = body_mesh_build(s, rest_, ends);
+    skin_.assign(static_cast<std::size_t>(16 * nj), 0.0f);
+    previous_.assign(static_cast<std::size_t>(nc), 0.0);
+    current_ = previous_;
+    blended_ = previous_;
+    history_.assign(static_cast<std::size_t>(capacity_) * nc, 0.0);
+    commands_.assign(static_cast<std::size_t>(capacity_), 0.0);
+    // Ground: the lowest point reached while walking from the seed (then start afresh).
+    double low = 1e9;
+    std::vector<Vec3> e(ends.size());
+    for (int t = 0; t < 120; ++t) {
+        generator_.step(0.0);
+        fk_pose(s, generator_.frame(), positions_, rotations_);
+        fk_end_sites(s, positions_, rotations_, e);
+        for (const Vec3& p : positions_) low = std::min(low, p.y());
+        for (const Vec3& p : e) low = std::min(low, p.y());
+    }
+    ground_ = low - 0.02;  // the capsules' radius below the toe joints
+    generator_.reset();
+    step(0.0);
+    previous_ = current_;
+    pose(1.0);
+}
+
+void Character::step(double command) {
+    std::copy(current_.begin(), current_.end(), previous_.begin());
+    generator_.step(command);
+    const auto f = generator_.frame();
+    std::copy(f.begin(), f.end(), current_.begin());
+    const std::size_t nc = current_.size();
+    const std::size_t slot = static_cast<std::size_t>(steps_ % capacity_);
+    std::copy(current_.begin(), current_.end(), history_.begin() + static_cast<std::ptrdiff_t>(slot * nc));
+    commands_[slot] = command;
+    ++steps_;
+}
+
+void Character::pose(double alpha) {
+    const Skeleton& s = model_->skeleton;
+    for (std::size_t c = 0; c < blended_.size(); ++c) blended_[c] = previous_[c] + alpha * (current_[c] - previous_[c]);
+    fk_pose(s, blended_, positions_, rotations_);
+    skin_matrices(positions_, rotations_, rest_, skin_.data());
+}
+
+void Character::pose_history(int steps_back) {
+    const int back = std::clamp(steps_back, 0, std::min(steps_ - 1, capacity_ - 1));
+    const int step = steps_ - 1 - back;
+    for (std::size_t c = 0; c < blended_.size(); ++c) blended_[c] = history(step, static_cast<int>(c));
+    fk_pose(model_->skeleton, blended_, positions_, rotations_);
+    skin_matrices(positions_, rotations_, rest_, skin_.data());
+}
+
+double Character::history(int step, int channel) const {
+    const std::size_t slot = static_cast<std::size_t>(((step % capacity_) + capacity_) % capacity_);
+    return history_[slot * current_.size() + static_cast<std::size_t>(channel)];
+}
+
+double Character::command_history(int step) const {
+    return commands_[static_cast<std::size_t>(((step % capacity_) + capacity_) % capacity_)];
+}
+
+}  // namespace tdbn::viewer

@@ -1,0 +1,58 @@
+#pragma once
+// One steered character: a gait model, its generator, the last two generated frames (for
+// interpolation at the display rate), the pose, skin matrices, and a history of steps for plots
+// and scrubbing. All buffers are sized at creation; stepping and posing allocate nothing.
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "gait/gait_model.h"
+#include "render/body_mesh.h"
+#include "synthesis/gait_generator.h"
+
+namespace tdbn::viewer {
+
+class Character {
+public:
+    // Takes the model by value (it must outlive the generator, which points into it).
+    Character(GaitModel model, std::string label, int history_capacity);
+    Character(const Character&) = delete;
+    Character& operator=(const Character&) = delete;
+
+    void step(double command);
+    // Interpolated pose between the last two steps (alpha in [0, 1]) -> positions, skin matrices.
+    void pose(double alpha);
+    // Pose of a recorded step `steps_back` steps before the latest (scrubbing).
+    void pose_history(int steps_back);
+
+    const GaitModel& model() const { return *model_; }
+    const std::string& label() const { return label_; }
+    const BodyMesh& mesh() const { return mesh_; }
+    const std::vector<float>& skin() const { return skin_; }
+    const std::vector<Vec3>& positions() const { return positions_; }
+    int step_count() const { return steps_; }
+    // Channel value `channel` at step `step` (must be within the last history_capacity steps).
+    double history(int step, int channel) const;
+    double command_history(int step) const;
+    int history_capacity() const { return capacity_; }
+    // Lowest point of the body over the seed motion (metres), for the ground height.
+    double ground_height() const { return ground_; }
+    const std::vector<double>& frame() const { return current_; }
+
+private:
+    std::unique_ptr<GaitModel> model_;
+    GaitGenerator generator_;
+    std::string label_;
+    BodyMesh mesh_;
+    std::vector<Vec3> rest_, positions_;
+    std::vector<Mat3> rotations_;
+    std::vector<float> skin_;
+    std::vector<double> previous_, current_, blended_;
+    std::vector<double> history_, commands_;  // capacity_ x channels, ring
+    int capacity_;
+    int steps_ = 0;
+    double ground_ = 0.0;
+};
+
+}  // namespace tdbn::viewer

@@ -1,0 +1,288 @@
+#include "app/viewer_app.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+
+#include <glm/gtc/matrix_transform.hpp>
+#include <stb/stb_image_write.h>
+
+namespace tdbn::viewer {
+namespace {
+
+constexpr const char* kVariants[] = {"original", "r", "s", "rs"};
+constexpr const char* kVariantLabels[] = {"original", "R", "S", "R+S"};
+constexpr std::array<float, 3> kColours[] = {{0.18f, 0.45f, 0.75f}, {0.80f, 0.22f, 0.20f}, {0.20f, 0.62f, 0.25f}, {0.55f, 0.38f, 0.72f}};
+constexpr const char* kPlotNames[kPlotChannels] = {"root.RX", "root.RY", "root.RZ", "lhand.RX", "lhand.RZ", "rhand.RX",
+                                                   "rhand.RZ", "lfoot.RX", "lfoot.RZ", "rfoot.RX", "rfoot.RZ"};
+
+int labelled_channel(const Skeleton& s, const char* label) {
+    const std::string l(label);
+    const auto dot = l.find('.');
+    const std::string ch = l.substr(dot + 1);
+    const Channel c = ch == "RX" ? Channel::kRx : ch == "RY" ? Channel::kRy : Channel::kRz;
+    return s.find_channel(l.substr(0, dot), c);
+}
+
+}  // namespace
+
+bool ViewerApp::init(const ViewerOptions& o, std::string& error) {
+    options_ = o;
+    if (!o.commands.empty()) {
+        auto script = command_script_parse(o.commands);
+        if (!script) {
+            error = script.error().message;
+            return false;
+        }
+        script_ = script.value();
+    }
+    std::vector<std::pair<std::string, std::string>> sources;  // path, label
+    if (!o.model.empty()) {
+        sources.push_back({o.model, o.model.substr(o.model.find_last_of('/') + 1)});
+    } else {
+        for (int i = 0; i < 4; ++i) sources.push_back({o.assets + "/models/" + kVariants[i] + ".tdbn", kVariantLabels[i]});
+    }
+    for (const auto& [path, label] : sources) {
+        auto m = gait_model_load(path);
+        if (!m) {
+            error = m.error().message;
+            return false;
+        }
+        characters_.push_back(std::make_unique<Character>(std::move(m).value(), label, 4096));
+        view_.variant_names.push_back(label);
+    }
+    if (!renderer_.init(o.shaders, error)) return false;
+    for (const auto& c : characters_) meshes_.push_back(renderer_.upload(c->mesh()));
+    ground_ = static_cast<float>(characters_.front()->ground_height());
+    for (int i = 0; i < static_cast<int>(sources.size()); ++i)
+        if (o.model.empty() && o.variant == kVariants[i]) state_.variant = i;
+    state_.side_by_side = o.side_by_side && characters_.size() > 1;
+    if (state_.side_by_side) distance_ = 7.5;
+    state_.speed = static_cast<float>(std::clamp(o.speed, 0.1, 4.0));
+    state_.show_plots = !o.no_plots;
+    command_ = script_.empty() ? 0.0 : script_.front().value;
+    state_.command_target = static_cast<float>(command_);
+    const Skeleton& s = characters_.front()->model().skeleton;
+    for (int k = 0; k < kPlotChannels; ++k) view_.channel_names[static_cast<std::size_t>(k)] = kPlotNames[k];
+    log_channels_ = {labelled_channel(s, "root.RY"), labelled_channel(s, "lfoot.RX"), labelled_channel(s, "rfoot.RX")};
+    if (o.frames > 0) log_.reserve(static_cast<std::size_t>(o.frames));
+    view_.step_rate = characters_.front()->model().step_rate();
+    return true;
+}
+
+void ViewerApp::step_all() {
+    const int step = characters_.front()->step_count();
+    if (!script_.empty()) {
+        command_ = command_at(script_, step);
+        state_.command_target = static_cast<float>(command_);
+    } else {
+        // Buttons and keys set a target; the command moves towards it smoothly.
+        const double d = std::clamp(static_cast<double>(state_.command_target) - command_, -options_.blend_rate, options_.blend_rate);
+        command_ += d;
+    }
+    const auto t0 = std::chrono::steady_clock::now();
+    for (auto& c : characters_) c->step(command_);
+    step_seconds_total_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    steps_timed_ += static_cast<long>(characters_.size());
+}
+
+void ViewerApp::update(double dt, const InputState& in, bool ui_has_mouse) {
+    const auto t0 = std::chrono::steady_clock::now();
+    if (frame_ > 0) wall_seconds_ += dt;
+    if (in.walk) state_.command_target = 0.0f;
+    if (in.run) state_.command_target = 1.0f;
+    if (in.pause) state_.paused = !state_.paused;
+    if (in.step) state_.step_once = true;
+    if (in.screenshot) state_.screenshot = true;
+    if (in.reset_camera) state_.reset_camera = true;
+    // Camera: left drag orbits, right drag pans, the wheel zooms.
+    if (!ui_has_mouse && (in.left || in.right)) {
+        if (dragging_) {
+            const double dx = in.mouse_x - last_x_, dy = in.mouse_y - last_y_;
+            if (in.left) {
+                yaw_ -= dx * 0.008;
+                pitch_ = std::clamp(pitch_ + dy * 0.006, -0.2, 1.45);
+            } else {
+                const glm::vec3 right(std::cos(yaw_), 0.0f, -std::sin(yaw_));
+                pan_ += right * static_cast<float>(-dx * 0.004 * distance_ / 4) + glm::vec3(0, 1, 0) * static_cast<float>(dy * 0.004 * distance_ / 4);
+            }
+        }
+        dragging_ = true;
+    } else {
+        dragging_ = false;
+    }
+    last_x_ = in.mouse_x;
+    last_y_ = in.mouse_y;
+    if (!ui_has_mouse && in.scroll != 0) distance_ = std::clamp(distance_ * std::pow(0.9, in.scroll), 1.0, 30.0);
+    if (state_.reset_camera) {
+        yaw_ = 0.6;
+        pitch_ = 0.25;
+        distance_ = state_.side_by_side ? 7.0 : 4.5;
+        pan_ = glm::vec3(0.0f);
+        state_.reset_camera = false;
+    }
+    // Simulation: fixed steps at the model's rate; a scripted run takes one step per frame.
+    const double step_dt = 1.0 / characters_.front()->model().step_rate();
+    if (options_.frames > 0) {
+        step_all();
+        accumulator_ = 0;
+    } else if (!state_.paused && state_.scrub == 0) {
+        accumulator_ += dt * state_.speed;
+        int guard = 0;
+        while (accumulator_ >= step_dt && guard++ < 8) {
+            step_all();
+            accumulator_ -= step_dt;
+        }
+        accumulator_ = std::min(accumulator_, step_dt);
+    } else if (state_.step_once) {
+        step_all();
+    }
+    state_.step_once = false;
+    const double alpha = options_.frames > 0 || state_.paused ? 1.0 : accumulator_ / step_dt;
+    for (auto& c : characters_) {
+        if (state_.scrub > 0) c->pose_history(state_.scrub);
+        else c->pose(alpha);
+    }
+    if (state_.follow_root) {
+        const Vec3& root = characters_[state_.side_by_side ? 0 : static_cast<std::size_t>(state_.variant)]->positions()[0];
+        // With the plot panel open on the right, aim right of the characters so they sit in the
+        // free part of the window.
+        const float aside = state_.show_plots ? (state_.side_by_side ? 1.3f : 0.5f) : 0.0f;
+        const float x = (state_.side_by_side ? 0.0f : static_cast<float>(root.x())) + aside;
+        target_ = glm::vec3(x, static_cast<float>(root.y()) - 0.05f, static_cast<float>(root.z()));
+    }
+    if (options_.frames > 0) {
+        const auto& f = characters_.front()->frame();
+        log_.push_back({static_cast<double>(frame_), static_cast<double>(characters_.front()->step_count()), command_,
+                        f[static_cast<std::size_t>(log_channels_[0])], f[static_cast<std::size_t>(log_channels_[1])],
+                        f[static_cast<std::size_t>(log_channels_[2])]});
+    }
+    fill_view();
+    ++frame_;
+    frame_seconds_total_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    view_.fps = dt > 0 ? 0.9 * view_.fps + 0.1 / dt : view_.fps;
+    view_.frame_ms = 0.9 * view_.frame_ms + 0.1 * dt * 1000.0;
+}
+
+void ViewerApp::fill_view() {
+    view_.command = command_;
+    view_.step = characters_.front()->step_count();
+    view_.step_us = steps_timed_ ? step_seconds_total_ / static_cast<double>(steps_timed_) * 1e6 : 0;
+    view_.series = 0;
+    for (std::size_t i = 0; i < characters_.size() && view_.series < kMaxSeries; ++i) {
+        if (!state_.side_by_side && static_cast<int>(i) != state_.variant) continue;
+        const Character& c = *characters_[i];
+        const int s = view_.series++;
+        if (view_.labels[static_cast<std::size_t>(s)] != c.label()) view_.labels[static_cast<std::size_t>(s)] = c.label();
+        view_.colours[static_cast<std::size_t>(s)] = kColours[i % 4];
+        const int latest = c.step_count() - 1 - state_.scrub;
+        view_.valid_steps = std::min(kPlotSteps, latest + 1);
+        for (int k = 0; k < kPlotChannels; ++k) {
+            const int ch = labelled_channel(c.model().skeleton, kPlotNames[k]);
+            for (int j = 0; j < kPlotSteps; ++j) {
+                const int step = latest - (kPlotSteps - 1 - j);
+                view_.values[static_cast<std::size_t>(s)][static_cast<std::size_t>(k)][static_cast<std::size_t>(j)] =
+                    step >= 0 && ch >= 0 ? static_cast<float>(c.history(step, ch)) : 0.0f;
+            }
+        }
+        if (s == 0) {
+            view_.marker_count = 0;
+            for (int j = 1; j < kPlotSteps && view_.marker_count < 16; ++j) {
+                const int step = latest - (kPlotSteps - 1 - j);
+                if (step >= 1 && std::abs(c.command_history(step) - c.command_history(step - 1)) > 0.25)
+                    view_.markers[static_cast<std::size_t>(view_.marker_count++)] = j;
+            }
+        }
+    }
+}
+
+glm::mat4 ViewerApp::camera(int w, int h, glm::vec3& eye) const {
+    const glm::vec3 centre = target_ + pan_;
+    eye = centre + static_cast<float>(distance_) * glm::vec3(std::cos(pitch_) * std::sin(yaw_), std::sin(pitch_), std::cos(pitch_) * std::cos(yaw_));
+    const glm::mat4 view = glm::lookAt(eye, centre, glm::vec3(0, 1, 0));
+    const glm::mat4 proj = glm::perspective(glm::radians(40.0f), static_cast<float>(w) / std::max(h, 1), 0.05f, 100.0f);
+    return proj * view;
+}
+
+void ViewerApp::render(int w, int h) {
+    glm::vec3 eye;
+    const glm::mat4 vp = camera(w, h, eye);
+    renderer_.begin(w, h, vp, eye);
+    std::array<Shadow, 8> shadows{};
+    int n_shadows = 0;
+    for (std::size_t i = 0; i < characters_.size(); ++i) {
+        if (!state_.side_by_side && static_cast<int>(i) != state_.variant) continue;
+        const float off = state_.side_by_side ? (static_cast<float>(i) - 1.5f) * 1.3f : 0.0f;
+        const Vec3& root = characters_[i]->positions()[0];
+        shadows[static_cast<std::size_t>(n_shadows++)] = {static_cast<float>(root.x()) + off, static_cast<float>(root.z()), 0.45f};
+    }
+    shadow_scratch_.assign(shadows.begin(), shadows.begin() + n_shadows);
+    renderer_.draw_ground(ground_, shadow_scratch_);
+    for (std::size_t i = 0; i < characters_.size(); ++i) {
+        if (!state_.side_by_side && static_cast<int>(i) != state_.variant) continue;
+        CharacterDraw d;
+        d.mesh = &meshes_[i];
+        d.skin = characters_[i]->skin().data();
+        d.joint_count = characters_[i]->model().skeleton.joint_count();
+        const auto& c = kColours[i % 4];
+        d.colour = glm::vec3(c[0], c[1], c[2]);
+        d.offset = glm::vec3(state_.side_by_side ? (static_cast<float>(i) - 1.5f) * 1.3f : 0.0f, 0.0f, 0.0f);
+        renderer_.draw_character(d);
+        // Label position: above the head, projected to pixels (top-left origin).
+        const Vec3& head = characters_[i]->positions().back();
+        const glm::vec4 clip = vp * glm::vec4(static_cast<float>(head.x()) + d.offset.x, static_cast<float>(characters_[i]->positions()[0].y()) + 0.95f,
+                                              static_cast<float>(head.z()), 1.0f);
+        for (int s = 0; s < view_.series; ++s)
+            if (view_.labels[static_cast<std::size_t>(s)] == characters_[i]->label() && clip.w > 0)
+                view_.label_at[static_cast<std::size_t>(s)] = {(clip.x / clip.w * 0.5f + 0.5f) * static_cast<float>(w),
+                                                               (0.5f - clip.y / clip.w * 0.5f) * static_cast<float>(h)};
+    }
+}
+
+bool ViewerApp::finished() const { return options_.frames > 0 && frame_ >= options_.frames; }
+
+bool ViewerApp::screenshot_requested() {
+    const bool r = state_.screenshot;
+    state_.screenshot = false;
+    return r;
+}
+
+bool ViewerApp::save_screenshot(const std::string& path, int w, int h, std::string& error) {
+    std::vector<unsigned char> rgb;
+    renderer_.read_pixels(w, h, rgb);
+    if (!stbi_write_png(path.c_str(), w, h, 3, rgb.data(), w * 3)) {
+        error = path + ": cannot write the screenshot";
+        return false;
+    }
+    return true;
+}
+
+bool ViewerApp::write_outputs(int w, int h, std::string& error) {
+    if (!options_.screenshot.empty() && !save_screenshot(options_.screenshot, w, h, error)) return false;
+    if (!options_.frame_log.empty()) {
+        std::ofstream out(options_.frame_log);
+        if (!out) {
+            error = options_.frame_log + ": cannot write the frame log";
+            return false;
+        }
+        out << "frame,step,command,root.RY,lfoot.RX,rfoot.RX\n";
+        for (const auto& r : log_) out << r[0] << ',' << r[1] << ',' << r[2] << ',' << r[3] << ',' << r[4] << ',' << r[5] << '\n';
+    }
+    if (options_.benchmark) {
+        std::printf("{\n  \"benchmark\": \"viewer\",\n  \"frames\": %d,\n  \"characters\": %d,\n  \"size\": \"%dx%d\",\n"
+                    "  \"mean_update_ms\": %.3f,\n  \"mean_fps\": %.1f,\n  \"model_step_us\": %.2f\n}\n",
+                    frame_, state_.side_by_side ? static_cast<int>(characters_.size()) : 1, w, h,
+                    frame_ ? frame_seconds_total_ / frame_ * 1000.0 : 0.0, wall_seconds_ > 0 ? (frame_ - 1) / wall_seconds_ : 0.0,
+                    view_.step_us);
+    }
+    return true;
+}
+
+void ViewerApp::shutdown() {
+    for (auto& m : meshes_) renderer_.release(m);
+    renderer_.shutdown();
+}
+
+}  // namespace tdbn::viewer

@@ -1,0 +1,80 @@
+#pragma once
+// The viewer application: characters driven by the gait models, a fixed-timestep loop that
+// steps them at the model's rate while rendering interpolates between steps, the camera, and the
+// glue between the UI state and the engine. Knows neither GLFW nor ImGui (see app/run.cpp).
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "app/character.h"
+#include "platform/window.h"
+#include "render/renderer.h"
+#include "synthesis/command_script.h"
+#include "ui/panels.h"
+
+namespace tdbn::viewer {
+
+struct ViewerOptions {
+    std::string assets = TDBN_ASSETS_DIR;     // holds models/{original,r,s,rs}.tdbn
+    std::string shaders = TDBN_SHADERS_DIR;
+    std::string model;                        // a .tdbn file instead of the bundled variants
+    std::string variant = "original";
+    std::string commands;                     // command script, steps at the model's rate
+    std::string screenshot;                   // PNG written after the last frame
+    std::string frame_log;                    // CSV: one row per rendered frame
+    bool side_by_side = false;
+    bool quit = false;                        // exit after --frames
+    bool benchmark = false;                   // print frame timing as JSON at exit
+    bool no_plots = false;
+    int frames = 0;                           // 0: run until closed
+    int width = 1280, height = 720;
+    double speed = 1.0;
+    double blend_rate = 0.1;                  // command change per step for buttons and keys
+};
+
+class ViewerApp {
+public:
+    bool init(const ViewerOptions& options, std::string& error);
+    // Input, UI state and simulation for one displayed frame of length `dt` seconds.
+    void update(double dt, const InputState& input, bool ui_has_mouse);
+    void render(int width, int height);
+    // Numbers for the panels (fixed storage, no allocation).
+    UiView& view() { return view_; }
+    UiState& state() { return state_; }
+    bool finished() const;
+    void shutdown();
+    // After the last frame: screenshot, frame log, benchmark.
+    bool write_outputs(int width, int height, std::string& error);
+    bool screenshot_requested();
+    bool save_screenshot(const std::string& path, int width, int height, std::string& error);
+
+private:
+    void step_all();
+    void fill_view();
+    glm::mat4 camera(int width, int height, glm::vec3& eye) const;
+
+    ViewerOptions options_;
+    Renderer renderer_;
+    std::vector<std::unique_ptr<Character>> characters_;
+    std::vector<GpuMesh> meshes_;
+    std::vector<CommandChange> script_;
+    UiState state_;
+    UiView view_;
+    double accumulator_ = 0, command_ = 0;
+    int frame_ = 0;
+    double yaw_ = 0.6, pitch_ = 0.25, distance_ = 4.5;
+    glm::vec3 target_{0.0f, 0.9f, 0.0f}, pan_{0.0f};
+    double last_x_ = 0, last_y_ = 0;
+    bool dragging_ = false;
+    float ground_ = 0;
+    double step_seconds_total_ = 0, frame_seconds_total_ = 0, wall_seconds_ = 0;
+    long steps_timed_ = 0;
+    std::vector<std::array<double, 6>> log_;  // frame, step, command, root.RY, lfoot.RX, rfoot.RX
+    std::array<int, 3> log_channels_{};
+    std::vector<Shadow> shadow_scratch_ = std::vector<Shadow>(8);
+};
+
+}  // namespace tdbn::viewer

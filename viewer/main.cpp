@@ -1,0 +1,31 @@
+// tdbn-viewer: steer a trained TDBN live and watch the gait transitions.
+#include <CLI/CLI.hpp>
+
+#include "app/run.h"
+
+int main(int argc, char** argv) {
+    tdbn::viewer::ViewerOptions o;
+    CLI::App cli{"tdbn-viewer: real-time gait steering with Temporal Deep Belief Networks"};
+    cli.add_option("--model", o.model, "A .tdbn model instead of the four bundled variants");
+    cli.add_option("--variant", o.variant, "Bundled variant to show: original, r, s, rs")->check(CLI::IsMember({"original", "r", "s", "rs"}));
+    cli.add_flag("--side-by-side", o.side_by_side, "Drive all four variants with the same commands");
+    cli.add_option("--commands", o.commands, "Command script, e.g. walk@0,run@100,walk@200 (model steps)");
+    cli.add_option("--frames", o.frames, "Render this many frames (one model step each), then stop")->check(CLI::NonNegativeNumber);
+    cli.add_flag("--quit", o.quit, "Exit after --frames (the default when --frames is given)");
+    cli.add_option("--speed", o.speed, "Playback speed 0.1 .. 4")->check(CLI::Range(0.1, 4.0));
+    cli.add_option("--blend-rate", o.blend_rate, "Command change per step when steering by keys")->check(CLI::Range(0.001, 1.0));
+    std::string size = "1280x720";
+    cli.add_option("--size", size, "Window size WxH");
+    cli.add_option("--screenshot", o.screenshot, "Write a PNG of the last frame");
+    cli.add_option("--frame-log", o.frame_log, "Write a CSV row per frame (step, command, channels)");
+    cli.add_flag("--benchmark", o.benchmark, "Print frame timing as JSON at exit");
+    cli.add_flag("--no-plots", o.no_plots, "Start with the plot panel closed");
+    cli.add_option("--assets", o.assets, "Folder with models/*.tdbn");
+    cli.add_option("--shaders", o.shaders, "Folder with the GLSL shaders");
+    CLI11_PARSE(cli, argc, argv);
+    if (std::sscanf(size.c_str(), "%dx%d", &o.width, &o.height) != 2 || o.width < 64 || o.height < 64) {
+        std::fprintf(stderr, "tdbn-viewer: error: --size must be WxH, e.g. 1280x720\n");
+        return 1;
+    }
+    return tdbn::viewer::run_window(o);
+}

@@ -1,0 +1,171 @@
+#include "render/renderer.h"
+
+#include <fstream>
+#include <sstream>
+
+#include <glm/gtc/type_ptr.hpp>
+
+#include "render/gl_api.h"
+
+namespace tdbn::viewer {
+namespace {
+
+bool read_text(const std::string& path, std::string& out) {
+    std::ifstream in(path);
+    if (!in) return false;
+    std::stringstream ss;
+    ss << in.rdbuf();
+    out = ss.str();
+    return true;
+}
+
+unsigned compile(GLenum type, const std::string& source, const std::string& name, std::string& error) {
+    const unsigned s = glCreateShader(type);
+    const char* src = source.c_str();
+    glShaderSource(s, 1, &src, nullptr);
+    glCompileShader(s);
+    GLint ok = 0;
+    glGetShaderiv(s, GL_COMPILE_STATUS, &ok);
+    if (!ok) {
+        char log[2048];
+        glGetShaderInfoLog(s, sizeof log, nullptr, log);
+        error = name + ": " + log;
+        glDeleteShader(s);
+        return 0;
+    }
+    return s;
+}
+
+unsigned program_from(const std::string& dir, const std::string& stem, std::string& error) {
+    std::string vs, fs;
+    if (!read_text(dir + "/" + stem + ".vert", vs) || !read_text(dir + "/" + stem + ".frag", fs)) {
+        error = dir + "/" + stem + ".vert|frag: cannot read shader (use --shaders DIR)";
+        return 0;
+    }
+    const unsigned v = compile(GL_VERTEX_SHADER, vs, stem + ".vert", error);
+    if (!v) return 0;
+    const unsigned f = compile(GL_FRAGMENT_SHADER, fs, stem + ".frag", error);
+    if (!f) return 0;
+    const unsigned p = glCreateProgram();
+    glAttachShader(p, v);
+    glAttachShader(p, f);
+    glLinkProgram(p);
+    glDeleteShader(v);
+    glDeleteShader(f);
+    GLint ok = 0;
+    glGetProgramiv(p, GL_LINK_STATUS, &ok);
+    if (!ok) {
+        char log[2048];
+        glGetProgramInfoLog(p, sizeof log, nullptr, log);
+        error = stem + " program: " + log;
+        return 0;
+    }
+    return p;
+}
+
+}  // namespace
+
+bool Renderer::init(const std::string& dir, std::string& error) {
+    body_program_ = program_from(dir, "body", error);
+    if (!body_program_) return false;
+    ground_program_ = program_from(dir, "ground", error);
+    if (!ground_program_) return false;
+    const float quad[] = {-50, -50, 50, -50, 50, 50, -50, -50, 50, 50, -50, 50};
+    glGenVertexArrays(1, &ground_vao_);
+    glGenBuffers(1, &ground_vbo_);
+    glBindVertexArray(ground_vao_);
+    glBindBuffer(GL_ARRAY_BUFFER, ground_vbo_);
+    glBufferData(GL_ARRAY_BUFFER, sizeof quad, quad, GL_STATIC_DRAW);
+    glEnableVertexAttribArray(0);
+    glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 8, nullptr);
+    glBindVertexArray(0);
+    return true;
+}
+
+void Renderer::shutdown() {
+    if (ground_vbo_) glDeleteBuffers(1, &ground_vbo_);
+    if (ground_vao_) glDeleteVertexArrays(1, &ground_vao_);
+    if (body_program_) glDeleteProgram(body_program_);
+    if (ground_program_) glDeleteProgram(ground_program_);
+    ground_vbo_ = ground_vao_ = body_program_ = ground_program_ = 0;
+}
+
+GpuMesh Renderer::upload(const BodyMesh& m) {
+    GpuMesh g;
+    glGenVertexArrays(1, &g.vao);
+    glGenBuffers(1, &g.vbo);
+    glGenBuffers(1, &g.ebo);
+    glBindVertexArray(g.vao);
+    glBindBuffer(GL_ARRAY_BUFFER, g.vbo);
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(m.vertices.size() * sizeof(BodyVertex)), m.vertices.data(), GL_STATIC_DRAW);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, g.ebo);
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(m.indices.size() * 4), m.indices.data(), GL_STATIC_DRAW);
+    for (GLuint a = 0; a < 4; ++a) {
+        glEnableVertexAttribArray(a);
+        glVertexAttribPointer(a, 3, GL_FLOAT, GL_FALSE, sizeof(BodyVertex), reinterpret_cast<const void*>(static_cast<std::size_t>(12 * a)));
+    }
+    glBindVertexArray(0);
+    g.index_count = static_cast<int>(m.indices.size());
+    return g;
+}
+
+void Renderer::release(GpuMesh& g) {
+    if (g.ebo) glDeleteBuffers(1, &g.ebo);
+    if (g.vbo) glDeleteBuffers(1, &g.vbo);
+    if (g.vao) glDeleteVertexArrays(1, &g.vao);
+    g = GpuMesh{};
+}
+
+void Renderer::begin(int w, int h, const glm::mat4& vp, const glm::vec3& eye) {
+    view_projection_ = vp;
+    eye_ = eye;
+    glViewport(0, 0, w, h);
+    glClearColor(0.86f, 0.88f, 0.91f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LEQUAL);
+    glDisable(GL_BLEND);
+    glEnable(GL_CULL_FACE);
+    glCullFace(GL_BACK);
+}
+
+void Renderer::draw_ground(float y, const std::vector<Shadow>& shadows) {
+    glDisable(GL_CULL_FACE);
+    glUseProgram(ground_program_);
+    glUniformMatrix4fv(glGetUniformLocation(ground_program_, "u_view_projection"), 1, GL_FALSE, glm::value_ptr(view_projection_));
+    glUniform1f(glGetUniformLocation(ground_program_, "u_ground_y"), y);
+    glUniform3fv(glGetUniformLocation(ground_program_, "u_eye"), 1, glm::value_ptr(eye_));
+    const int n = static_cast<int>(std::min<std::size_t>(shadows.size(), 8));
+    glUniform1i(glGetUniformLocation(ground_program_, "u_shadow_count"), n);
+    if (n > 0) glUniform3fv(glGetUniformLocation(ground_program_, "u_shadows"), n, &shadows[0].x);
+    glBindVertexArray(ground_vao_);
+    glDrawArrays(GL_TRIANGLES, 0, 6);
+    glBindVertexArray(0);
+    glEnable(GL_CULL_FACE);
+}
+
+void Renderer::draw_character(const CharacterDraw& c) {
+    glUseProgram(body_program_);
+    glUniformMatrix4fv(glGetUniformLocation(body_program_, "u_view_projection"), 1, GL_FALSE, glm::value_ptr(view_projection_));
+    glUniformMatrix4fv(glGetUniformLocation(body_program_, "u_skin"), std::min(c.joint_count, 64), GL_FALSE, c.skin);
+    glUniform3fv(glGetUniformLocation(body_program_, "u_offset"), 1, glm::value_ptr(c.offset));
+    glUniform3fv(glGetUniformLocation(body_program_, "u_colour"), 1, glm::value_ptr(c.colour));
+    const glm::vec3 light = glm::normalize(glm::vec3(0.4f, 0.9f, 0.5f));
+    glUniform3fv(glGetUniformLocation(body_program_, "u_light_dir"), 1, glm::value_ptr(light));
+    glUniform3fv(glGetUniformLocation(body_program_, "u_eye"), 1, glm::value_ptr(eye_));
+    glBindVertexArray(c.mesh->vao);
+    glDrawElements(GL_TRIANGLES, c.mesh->index_count, GL_UNSIGNED_INT, nullptr);
+    glBindVertexArray(0);
+}
+
+void Renderer::read_pixels(int w, int h, std::vector<unsigned char>& rgb) {
+    rgb.resize(static_cast<std::size_t>(w) * h * 3);
+    std::vector<unsigned char> raw(rgb.size());
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(0, 0, w, h, GL_RGB, GL_UNSIGNED_BYTE, raw.data());
+    // glReadPixels is bottom-up; images are top-down.
+    for (int y = 0; y < h; ++y)
+        std::copy_n(&raw[static_cast<std::size_t>(h - 1 - y) * w * 3], static_cast<std::size_t>(w) * 3, &rgb[static_cast<std::size_t>(y) * w * 3]);
+}
+
+}  // namespace tdbn::viewer

@@ -1,0 +1,121 @@
+#include "ui/panels.h"
+
+#include <algorithm>
+#include <cstdio>
+
+#include <imgui.h>
+
+namespace tdbn::viewer {
+namespace {
+
+ImU32 colour_of(const std::array<float, 3>& c, float a = 1.0f) { return ImGui::ColorConvertFloat4ToU32(ImVec4(c[0], c[1], c[2], a)); }
+
+// One channel plot with axes, labels, command markers and a series per character.
+void channel_plot(const UiView& v, int channel, float width, float height) {
+    ImDrawList* dl = ImGui::GetWindowDrawList();
+    const ImVec2 p0 = ImGui::GetCursorScreenPos();
+    const float left = 44, bottom = 14;
+    const ImVec2 a(p0.x + left, p0.y + 14), b(p0.x + width - 6, p0.y + height - bottom);
+    float lo = 1e9f, hi = -1e9f;
+    const int first = kPlotSteps - v.valid_steps;
+    for (int s = 0; s < v.series; ++s)
+        for (int k = first; k < kPlotSteps; ++k) {
+            lo = std::min(lo, v.values[s][channel][k]);
+            hi = std::max(hi, v.values[s][channel][k]);
+        }
+    if (!(hi > lo)) {
+        lo -= 1;
+        hi += 1;
+    }
+    const float pad = (hi - lo) * 0.08f;
+    lo -= pad;
+    hi += pad;
+    dl->AddRectFilled(a, b, IM_COL32(255, 255, 255, 255));
+    dl->AddRect(a, b, IM_COL32(120, 120, 120, 255));
+    auto X = [&](int k) { return a.x + (b.x - a.x) * static_cast<float>(k) / (kPlotSteps - 1); };
+    auto Y = [&](float val) { return b.y - (b.y - a.y) * (val - lo) / (hi - lo); };
+    for (int m = 0; m < v.marker_count; ++m) dl->AddLine(ImVec2(X(v.markers[m]), a.y), ImVec2(X(v.markers[m]), b.y), IM_COL32(200, 80, 40, 200));
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.1f", hi);
+    dl->AddText(ImVec2(p0.x, a.y - 2), IM_COL32(60, 60, 60, 255), buf);
+    std::snprintf(buf, sizeof buf, "%.1f", lo);
+    dl->AddText(ImVec2(p0.x, b.y - 12), IM_COL32(60, 60, 60, 255), buf);
+    std::snprintf(buf, sizeof buf, "%s (deg)", v.channel_names[channel]);
+    dl->AddText(ImVec2(a.x + 2, p0.y), IM_COL32(20, 20, 20, 255), buf);
+    dl->AddText(ImVec2(b.x - 70, b.y + 1), IM_COL32(90, 90, 90, 255), "last 300 steps");
+    for (int s = 0; s < v.series; ++s)
+        for (int k = std::max(first, 0) + 1; k < kPlotSteps; ++k)
+            dl->AddLine(ImVec2(X(k - 1), Y(v.values[s][channel][k - 1])), ImVec2(X(k), Y(v.values[s][channel][k])), colour_of(v.colours[s]), 1.5f);
+    ImGui::Dummy(ImVec2(width, height));
+}
+
+}  // namespace
+
+bool ui_draw(UiState& st, const UiView& v) {
+    ImGui::SetNextWindowPos(ImVec2(10, 10), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowSize(ImVec2(300, 0), ImGuiCond_FirstUseEver);
+    ImGui::Begin("Gait");
+    if (ImGui::Button("Walk (W)", ImVec2(135, 0))) st.command_target = 0.0f;
+    ImGui::SameLine();
+    if (ImGui::Button("Run (R)", ImVec2(135, 0))) st.command_target = 1.0f;
+    ImGui::SliderFloat("blend", &st.command_target, 0.0f, 1.0f, "%.2f");
+    ImGui::Text("command %.2f  (%s)", v.command, v.command < 0.5 ? "walk" : "run");
+    ImGui::Text("step %d at %.0f Hz", v.step, v.step_rate);
+    ImGui::Separator();
+    ImGui::Checkbox("pause (space)", &st.paused);
+    ImGui::SameLine();
+    if (ImGui::Button("step (.)")) st.step_once = true;
+    ImGui::SliderFloat("speed", &st.speed, 0.1f, 4.0f, "%.1fx", ImGuiSliderFlags_Logarithmic);
+    ImGui::SliderInt("scrub", &st.scrub, 0, 1000, st.scrub == 0 ? "live" : "%d steps back");
+    ImGui::End();
+
+    // Character labels over their heads.
+    ImDrawList* fg = ImGui::GetBackgroundDrawList();
+    for (int s = 0; s < v.series; ++s) {
+        const ImVec2 at(v.label_at[s][0], v.label_at[s][1]);
+        const ImVec2 size = ImGui::CalcTextSize(v.labels[s].c_str());
+        fg->AddRectFilled(ImVec2(at.x - size.x / 2 - 4, at.y - 2), ImVec2(at.x + size.x / 2 + 4, at.y + size.y + 2), colour_of(v.colours[s], 0.85f), 3.0f);
+        fg->AddText(ImVec2(at.x - size.x / 2, at.y), IM_COL32(255, 255, 255, 255), v.labels[s].c_str());
+    }
+
+    ImGui::SetNextWindowPos(ImVec2(10, 250), ImGuiCond_FirstUseEver);
+    ImGui::Begin("Model", nullptr, ImGuiWindowFlags_AlwaysAutoResize);
+    for (int i = 0; i < static_cast<int>(v.variant_names.size()); ++i) {
+        ImGui::RadioButton(v.variant_names[static_cast<std::size_t>(i)].c_str(), &st.variant, i);
+        if (i + 1 < static_cast<int>(v.variant_names.size())) ImGui::SameLine();
+    }
+    ImGui::Checkbox("side by side (all variants)", &st.side_by_side);
+    ImGui::Checkbox("follow root", &st.follow_root);
+    ImGui::SameLine();
+    if (ImGui::Button("reset camera")) st.reset_camera = true;
+    ImGui::Checkbox("plots", &st.show_plots);
+    ImGui::SameLine();
+    if (ImGui::Button("screenshot (F12)")) st.screenshot = true;
+    for (int s = 0; s < v.series; ++s) {
+        ImGui::ColorButton("##c", ImVec4(v.colours[s][0], v.colours[s][1], v.colours[s][2], 1), ImGuiColorEditFlags_NoTooltip, ImVec2(12, 12));
+        ImGui::SameLine();
+        ImGui::TextUnformatted(v.labels[s].c_str());
+    }
+    if (!v.message.empty()) ImGui::TextWrapped("%s", v.message.c_str());
+    ImGui::End();
+
+    ImGui::SetNextWindowPos(ImVec2(10, ImGui::GetIO().DisplaySize.y - 70), ImGuiCond_FirstUseEver);
+    ImGui::Begin("Stats", nullptr, ImGuiWindowFlags_AlwaysAutoResize);
+    ImGui::Text("%.0f frames/s, frame %.2f ms", v.fps, v.frame_ms);
+    ImGui::Text("model step %.1f us per character", v.step_us);
+    ImGui::End();
+
+    if (st.show_plots) {
+        const ImGuiIO& io = ImGui::GetIO();
+        ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x - 470, 10), ImGuiCond_FirstUseEver);
+        ImGui::SetNextWindowSize(ImVec2(460, io.DisplaySize.y - 20), ImGuiCond_FirstUseEver);
+        ImGui::Begin("Plots: the 11 channels of Table 1");
+        const float w = ImGui::GetContentRegionAvail().x;
+        const float h = std::max(40.0f, (ImGui::GetContentRegionAvail().y - 8) / kPlotChannels - 4);
+        for (int c = 0; c < kPlotChannels; ++c) channel_plot(v, c, w, h);
+        ImGui::End();
+    }
+    return ImGui::GetIO().WantCaptureMouse;
+}
+
+}  // namespace tdbn::viewer

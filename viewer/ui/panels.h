@@ -1,0 +1,61 @@
+#pragma once
+// The viewer's Dear ImGui panels. They edit a plain UiState and read plain figures; the app
+// applies the state to the engine. The only module that includes imgui.h (with the backends'
+// frame calls in ui/imgui_frame.cpp).
+
+#include <array>
+#include <string>
+#include <vector>
+
+namespace tdbn::viewer {
+
+struct UiState {
+    float command_target = 0.0f;  // 0 walk, 1 run; buttons and keys set 0 or 1
+    bool paused = false;
+    bool step_once = false;
+    float speed = 1.0f;           // 0.1x .. 4x
+    int scrub = 0;                // steps behind live (0: live)
+    int variant = 0;              // bundled variant shown in single mode
+    bool side_by_side = false;
+    bool follow_root = true;
+    bool reset_camera = false;
+    bool show_plots = true;
+    bool screenshot = false;
+};
+
+inline constexpr int kPlotChannels = 11;
+inline constexpr int kPlotSteps = 300;
+inline constexpr int kMaxSeries = 4;
+
+// What the panels show; filled by the app each frame into fixed-size storage.
+struct UiView {
+    double command = 0;           // command in force (after smoothing)
+    int step = 0;                 // model steps so far
+    double step_rate = 40;
+    double fps = 0, frame_ms = 0, step_us = 0;
+    int series = 0;
+    std::array<std::string, kMaxSeries> labels;
+    std::array<std::array<float, 3>, kMaxSeries> colours{};
+    std::array<const char*, kPlotChannels> channel_names{};
+    // values[series][channel][k], k = 0 oldest .. kPlotSteps-1 newest (degrees)
+    std::array<std::array<std::array<float, kPlotSteps>, kPlotChannels>, kMaxSeries> values{};
+    int valid_steps = 0;          // how many of the kPlotSteps are filled
+    std::array<int, 16> markers{};  // positions (0..kPlotSteps-1) of command changes
+    int marker_count = 0;
+    std::array<std::array<float, 2>, kMaxSeries> label_at{};  // screen position of each label (pixels)
+    std::vector<std::string> variant_names;
+    std::string message;          // last error or notice
+};
+
+// Draws every panel; returns true if the UI wants the mouse (the camera should ignore it).
+bool ui_draw(UiState& state, const UiView& view);
+
+// ImGui context and the OpenGL3 backend, around the platform's own backend calls.
+void ui_create();
+bool ui_gl_init();
+void ui_new_frame();   // after the platform's new frame
+void ui_render();      // draws ImGui over the scene
+void ui_gl_shutdown();  // before the platform backend's shutdown
+void ui_destroy();     // last
+
+}  // namespace tdbn::viewer
