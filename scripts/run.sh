@@ -1,13 +1,20 @@
 #!/usr/bin/env bash
-# Set-up, build, and the main job. Until the viewer lands (issues 4 and 5) the main job is the
-# command-line demo: the bundled original model walks, runs and walks again (300 steps at 40 Hz),
-# written as BVH (opens in Blender), AMC and CSV under results/demo/.
+# Set-up, build, and the main job: with a display, tdbn-viewer with the bundled models; without
+# one, the command-line demo (until the OSMesa headless renderer lands): the bundled original
+# model walks, runs and walks again (300 steps at 40 Hz), written as BVH (opens in Blender), AMC
+# and CSV under results/demo/.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
 bash scripts/setup.sh
 cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release
 cmake --build build -j "$(nproc)"
+
+if [ -n "${DISPLAY:-}" ] && [ -x build/viewer/tdbn-viewer ]; then
+    echo "starting tdbn-viewer (W walk, R run, space pause, F12 screenshot, Esc quit)"
+    exec ./build/viewer/tdbn-viewer "$@"
+fi
+echo "no display: running the command-line demo instead of the viewer"
 
 out=results/demo
 mkdir -p "$out"
