@@ -1,6 +1,7 @@
 #version 330 core
-// Checkerboard with half-metre squares, fine grid lines, distance fade, and a soft contact
-// shadow under each character (u_shadows: x, z, radius).
+// Checkerboard with half-metre squares, metre grid lines, distance fade, and a soft contact
+// shadow under each character (u_shadows: x, z, radius). Kept cheap: it covers most pixels and
+// software renderers pay per fragment. Colours are display-referred (no gamma step).
 in vec3 v_world;
 uniform vec3 u_eye;
 uniform int u_shadow_count;
@@ -9,19 +10,17 @@ out vec4 frag_colour;
 
 void main() {
     vec2 p = v_world.xz;
-    vec2 cell = floor(p / 0.5);
+    vec2 cell = floor(p * 2.0);
     float checker = mod(cell.x + cell.y, 2.0);
-    vec3 c = mix(vec3(0.78, 0.80, 0.83), vec3(0.70, 0.72, 0.76), checker);
+    vec3 c = mix(vec3(0.90, 0.91, 0.93), vec3(0.85, 0.86, 0.89), checker);
     vec2 g = abs(fract(p) - 0.5);
-    float line = 1.0 - smoothstep(0.0, 0.015, 0.5 - max(g.x, g.y));
-    c = mix(c, vec3(0.55, 0.57, 0.62), line * 0.6);
+    c = mix(c, vec3(0.76, 0.78, 0.82), step(0.488, max(g.x, g.y)));
     float shadow = 0.0;
     for (int i = 0; i < u_shadow_count; ++i) {
-        float d = length(p - u_shadows[i].xy) / u_shadows[i].z;
-        shadow = max(shadow, 0.55 * (1.0 - smoothstep(0.2, 1.0, d)));
+        vec2 d = (p - u_shadows[i].xy) / u_shadows[i].z;
+        shadow = max(shadow, 0.45 * (1.0 - smoothstep(0.04, 1.0, dot(d, d))));
     }
-    c *= 1.0 - shadow;
-    float fade = smoothstep(6.0, 22.0, length(v_world - u_eye));
-    c = mix(c, vec3(0.86, 0.88, 0.91), fade);
-    frag_colour = vec4(pow(c, vec3(1.0 / 2.2)), 1.0);
+    vec3 e = v_world - u_eye;
+    float fade = clamp((dot(e, e) - 36.0) / 450.0, 0.0, 1.0);
+    frag_colour = vec4(mix(c * (1.0 - shadow), vec3(0.93, 0.94, 0.95), fade), 1.0);
 }

@@ -219,7 +219,6 @@ void ViewerApp::render(int w, int h) {
         shadows[static_cast<std::size_t>(n_shadows++)] = {static_cast<float>(root.x()) + off, static_cast<float>(root.z()), 0.45f};
     }
     shadow_scratch_.assign(shadows.begin(), shadows.begin() + n_shadows);
-    renderer_.draw_ground(ground_, shadow_scratch_);
     for (std::size_t i = 0; i < characters_.size(); ++i) {
         if (!state_.side_by_side && static_cast<int>(i) != state_.variant) continue;
         CharacterDraw d;
@@ -239,6 +238,8 @@ void ViewerApp::render(int w, int h) {
                 view_.label_at[static_cast<std::size_t>(s)] = {(clip.x / clip.w * 0.5f + 0.5f) * static_cast<float>(w),
                                                                (0.5f - clip.y / clip.w * 0.5f) * static_cast<float>(h)};
     }
+    // The ground last: the depth test then skips its fragments behind the bodies.
+    renderer_.draw_ground(ground_, shadow_scratch_);
 }
 
 bool ViewerApp::finished() const { return options_.frames > 0 && frame_ >= options_.frames; }
