@@ -21,7 +21,7 @@ void add_capsule(BodyMesh& mesh, const Vec3& a, const Vec3& b, double r, int dri
     const Vec3 d = axis / len;
     const Vec3 helper = std::abs(d.y()) < 0.9 ? Vec3::UnitY() : Vec3::UnitX();
     const Vec3 u = d.cross(helper).normalized(), v = d.cross(u);
-    constexpr int kAround = 14, kBody = 8, kCap = 5;
+    constexpr int kAround = 10, kBody = 4, kCap = 3;  // ~3k vertices a body: software GL skins on one thread
     const std::uint32_t base = static_cast<std::uint32_t>(mesh.vertices.size());
     // Profile: (position along the axis in [-r, len + r], radius factor, normal's axial part).
     std::vector<std::array<double, 3>> rings;
