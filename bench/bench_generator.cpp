@@ -1,36 +1,11 @@
 // Benchmark: one generator step (clamped top layer, one character, one core) on a bundled model,
 // and the heap allocations made by steps once running (counted by a replaced operator new).
 // Prints JSON.   ./build/bench/bench_generator [MODEL.tdbn]
-#include <atomic>
 #include <chrono>
 #include <cstdio>
-#include <cstdlib>
-#include <new>
 
+#include "support/allocation_counter.h"
 #include "synthesis/gait_generator.h"
-
-// Every form of operator new/delete is replaced so memory returns to the allocator it came from.
-static std::atomic<long> g_allocations{0};
-static void* counted(std::size_t n) {
-    g_allocations.fetch_add(1, std::memory_order_relaxed);
-    return std::malloc(n ? n : 1);
-}
-void* operator new(std::size_t n) {
-    if (void* p = counted(n)) return p;
-    throw std::bad_alloc();
-}
-void* operator new[](std::size_t n) {
-    if (void* p = counted(n)) return p;
-    throw std::bad_alloc();
-}
-void* operator new(std::size_t n, const std::nothrow_t&) noexcept { return counted(n); }
-void* operator new[](std::size_t n, const std::nothrow_t&) noexcept { return counted(n); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
-void operator delete(void* p, const std::nothrow_t&) noexcept { std::free(p); }
-void operator delete[](void* p, const std::nothrow_t&) noexcept { std::free(p); }
 
 int main(int argc, char** argv) {
     const std::string path = argc > 1 ? argv[1] : std::string(TDBN_SOURCE_DIR) + "/assets/models/original.tdbn";
@@ -41,7 +16,7 @@ int main(int argc, char** argv) {
     }
     tdbn::GaitGenerator g(model.value());
     for (int s = 0; s < 200; ++s) g.step(s % 2);  // warm up
-    const long before = g_allocations.load();
+    const long before = allocation_count();
     const int steps = 200000;
     double checksum = 0;
     const auto t0 = std::chrono::steady_clock::now();
@@ -50,7 +25,7 @@ int main(int argc, char** argv) {
         checksum += g.frame()[5];
     }
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    const long allocations = g_allocations.load() - before;
+    const long allocations = allocation_count() - before;
     std::printf("{\n  \"benchmark\": \"generator_step\",\n  \"model\": \"%s\",\n  \"steps\": %d,\n  \"seconds\": %.4f,\n"
                 "  \"microseconds_per_step\": %.3f,\n  \"allocations_while_stepping\": %ld,\n  \"checksum\": %.6f,\n  \"threads\": 1\n}\n",
                 path.c_str(), steps, seconds, seconds / steps * 1e6, allocations, checksum);

@@ -22,7 +22,7 @@ tdbn_add_test(test_mocap ${TDBN_TEST_MOCAP})
 
 file(GLOB TDBN_TEST_MODELS CONFIGURE_DEPENDS models/test_*.cpp)
 list(FILTER TDBN_TEST_MODELS EXCLUDE REGEX "test_reference_training")
-tdbn_add_test(test_models ${TDBN_TEST_MODELS} models/allocation_counter.cpp)
+tdbn_add_test(test_models ${TDBN_TEST_MODELS} support/allocation_counter.cpp)
 # Full-size training on the reference split: a quality and reproducibility check, not a memory
 # check, and ~10x slower under the sanitizers, so the sanitizer run leaves it out.
 tdbn_add_test(test_reference_training models/test_reference_training.cpp)

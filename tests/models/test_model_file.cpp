@@ -12,6 +12,7 @@
 #include "gait/gait_training.h"
 #include "mocap/asf_reader.h"
 #include "synthesis/gait_generator.h"
+#include "support/allocation_counter.h"
 #include "test_support.h"
 
 using namespace tdbn;
@@ -154,7 +155,6 @@ TEST_CASE("training that blows up stops with the layer and epoch, and the CLI wr
     CHECK(m.error().message.find("at epoch") != std::string::npos);
 }
 
-extern std::atomic<long> g_test_allocations;
 
 TEST_CASE("a clamped generator step allocates nothing and is deterministic") {
     auto m = gait_train(small_set(), small_config(), Variant::kOriginal, 2, 1, nullptr, nullptr).value();
@@ -162,13 +162,13 @@ TEST_CASE("a clamped generator step allocates nothing and is deterministic") {
     a.step(0.0);
     b.step(0.0);
     {
-        const long probe = g_test_allocations.load();
+        const long probe = allocation_count();
         std::vector<int> v(10);  // the counter sees allocations
-        CHECK(g_test_allocations.load() > probe);
+        CHECK(allocation_count() > probe);
     }
-    const long before = g_test_allocations.load();
+    const long before = allocation_count();
     for (int s = 1; s < 30; ++s) a.step(s % 2);
-    CHECK(g_test_allocations.load() == before);
+    CHECK(allocation_count() == before);
     for (int s = 1; s < 30; ++s) b.step(s % 2);
     CHECK(std::equal(a.frame().begin(), a.frame().end(), b.frame().begin()));
     a.reset();

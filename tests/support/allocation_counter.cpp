@@ -5,9 +5,11 @@
 #include <cstdlib>
 #include <new>
 
-std::atomic<long> g_test_allocations{0};
+#include "allocation_counter.h"
 
 namespace {
+std::atomic<long> g_test_allocations{0};
+
 void* counted(std::size_t n) {
     g_test_allocations.fetch_add(1, std::memory_order_relaxed);
     return std::malloc(n ? n : 1);
@@ -18,6 +20,8 @@ void* counted_aligned(std::size_t n, std::align_val_t a) {
     return std::aligned_alloc(al, (n + al - 1) / al * al);
 }
 }  // namespace
+
+long allocation_count() { return g_test_allocations.load(std::memory_order_relaxed); }
 
 void* operator new(std::size_t n) {
     if (void* p = counted(n)) return p;
