@@ -47,3 +47,11 @@ if(TARGET tdbn-viewer)
   add_test(NAME viewer_smoke COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/viewer/viewer_smoke.sh $<TARGET_FILE:tdbn-viewer>)
   set_tests_properties(viewer_smoke PROPERTIES LABELS "no-sanitizer" TIMEOUT 300)
 endif()
+
+# Headless (OSMesa) frame capture against golden images, and joints in the image against FK.
+# Not under the sanitizers, for the same reason as viewer_smoke.
+if(TARGET tdbn_viewer)
+  tdbn_add_test(test_frame_capture viewer/test_frame_capture.cpp)
+  target_link_libraries(test_frame_capture PRIVATE tdbn_viewer)
+  set_tests_properties(test_frame_capture PROPERTIES LABELS "no-sanitizer")
+endif()

@@ -6,7 +6,7 @@
 int main(int argc, char** argv) {
     tdbn::viewer::ViewerOptions o;
     CLI::App cli{"tdbn-viewer: real-time gait steering with Temporal Deep Belief Networks"};
-    cli.add_option("--model", o.model, "A .tdbn model instead of the four bundled variants");
+    cli.add_option("--model", o.models, "A .tdbn model instead of the bundled variants (repeat for several)");
     cli.add_option("--variant", o.variant, "Bundled variant to show: original, r, s, rs")->check(CLI::IsMember({"original", "r", "s", "rs"}));
     cli.add_flag("--side-by-side", o.side_by_side, "Drive all four variants with the same commands");
     cli.add_option("--commands", o.commands, "Command script, e.g. walk@0,run@100,walk@200 (model steps)");
@@ -20,6 +20,13 @@ int main(int argc, char** argv) {
     cli.add_option("--frame-log", o.frame_log, "Write a CSV row per frame (step, command, channels)");
     cli.add_flag("--benchmark", o.benchmark, "Print frame timing as JSON at exit");
     cli.add_flag("--no-plots", o.no_plots, "Start with the plot panel closed");
+    cli.add_flag("--joints", o.joints, "Mark the joints over the bodies");
+    cli.add_flag("--headless", o.headless, "Render offscreen (OSMesa, no display) into PNG frames");
+    cli.add_option("--out", o.out, "Headless: folder for frame_NNNNN.png (and frames.mp4 with ffmpeg)");
+    cli.add_flag("--ui", o.ui, "Headless: draw the panels too");
+    cli.add_flag("!--no-video", o.video, "Headless: no MP4 even when ffmpeg is installed");
+    cli.add_option("--contact-sheet", o.contact_sheet, "Headless: write the walk/run transition contact sheet (PNG)");
+    cli.add_option("--threads", o.threads, "Headless: PNG encoder threads")->check(CLI::Range(1, 16));
     cli.add_option("--assets", o.assets, "Folder with models/*.tdbn");
     cli.add_option("--shaders", o.shaders, "Folder with the GLSL shaders");
     CLI11_PARSE(cli, argc, argv);
@@ -27,5 +34,6 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "tdbn-viewer: error: --size must be WxH, e.g. 1280x720\n");
         return 1;
     }
-    return tdbn::viewer::run_window(o);
+    if (!o.contact_sheet.empty()) o.headless = true;
+    return o.headless ? tdbn::viewer::run_headless(o) : tdbn::viewer::run_window(o);
 }

@@ -31,6 +31,8 @@ public:
     const BodyMesh& mesh() const { return mesh_; }
     const std::vector<float>& skin() const { return skin_; }
     const std::vector<Vec3>& positions() const { return positions_; }
+    // Rest-pose joint positions (every channel zero), metres.
+    const std::vector<Vec3>& rest() const { return rest_; }
     int step_count() const { return steps_; }
     // Channel value `channel` at step `step` (must be within the last history_capacity steps).
     double history(int step, int channel) const;

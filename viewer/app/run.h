@@ -1,7 +1,15 @@
 #pragma once
-// Runs the viewer in a window until it is closed (or --frames are done). Returns the exit code.
+// The viewer's main loops: the same ViewerApp, renderer and UI on two platforms.
 #include "app/viewer_app.h"
 
 namespace tdbn::viewer {
+
+// In a GLFW window until it is closed (or --frames are done). Returns the exit code.
 int run_window(const ViewerOptions& options);
-}
+
+// Offscreen (OSMesa, no display): --frames frames (300 when 0), one model step each, written as
+// PNG to options.out (and frames.mp4 when ffmpeg is installed), or the contact sheet when
+// options.contact_sheet is set. Returns the exit code.
+int run_headless(const ViewerOptions& options);
+
+}  // namespace tdbn::viewer

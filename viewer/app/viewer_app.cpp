@@ -7,7 +7,7 @@
 #include <fstream>
 
 #include <glm/gtc/matrix_transform.hpp>
-#include <stb/stb_image_write.h>
+#include "capture/png_file.h"
 
 namespace tdbn::viewer {
 namespace {
@@ -39,8 +39,8 @@ bool ViewerApp::init(const ViewerOptions& o, std::string& error) {
         script_ = script.value();
     }
     std::vector<std::pair<std::string, std::string>> sources;  // path, label
-    if (!o.model.empty()) {
-        sources.push_back({o.model, o.model.substr(o.model.find_last_of('/') + 1)});
+    if (!o.models.empty()) {
+        for (const auto& m : o.models) sources.push_back({m, m.substr(m.find_last_of('/') + 1)});
     } else {
         for (int i = 0; i < 4; ++i) sources.push_back({o.assets + "/models/" + kVariants[i] + ".tdbn", kVariantLabels[i]});
     }
@@ -54,14 +54,18 @@ bool ViewerApp::init(const ViewerOptions& o, std::string& error) {
         view_.variant_names.push_back(label);
     }
     if (!renderer_.init(o.shaders, error)) return false;
-    for (const auto& c : characters_) meshes_.push_back(renderer_.upload(c->mesh()));
+    for (const auto& c : characters_) {
+        meshes_.push_back(renderer_.upload(c->mesh()));
+        joint_meshes_.push_back(renderer_.upload_joints(c->rest()));
+    }
     ground_ = static_cast<float>(characters_.front()->ground_height());
     for (int i = 0; i < static_cast<int>(sources.size()); ++i)
-        if (o.model.empty() && o.variant == kVariants[i]) state_.variant = i;
+        if (o.models.empty() && o.variant == kVariants[i]) state_.variant = i;
     state_.side_by_side = o.side_by_side && characters_.size() > 1;
     if (state_.side_by_side) distance_ = 7.5;
     state_.speed = static_cast<float>(std::clamp(o.speed, 0.1, 4.0));
     state_.show_plots = !o.no_plots;
+    state_.show_joints = o.joints;
     command_ = script_.empty() ? 0.0 : script_.front().value;
     state_.command_target = static_cast<float>(command_);
     const Skeleton& s = characters_.front()->model().skeleton;
@@ -229,6 +233,7 @@ void ViewerApp::render(int w, int h) {
         d.colour = glm::vec3(c[0], c[1], c[2]);
         d.offset = glm::vec3(state_.side_by_side ? (static_cast<float>(i) - 1.5f) * 1.3f : 0.0f, 0.0f, 0.0f);
         renderer_.draw_character(d);
+        renderer_.draw_joints(d, joint_meshes_[i], markers());
         // Label position: above the head, projected to pixels (top-left origin).
         const Vec3& head = characters_[i]->positions().back();
         const glm::vec4 clip = vp * glm::vec4(static_cast<float>(head.x()) + d.offset.x, static_cast<float>(characters_[i]->positions()[0].y()) + 0.95f,
@@ -239,6 +244,44 @@ void ViewerApp::render(int w, int h) {
                                                                (0.5f - clip.y / clip.w * 0.5f) * static_cast<float>(h)};
     }
     // The ground last: the depth test then skips its fragments behind the bodies.
+    renderer_.draw_ground(ground_, shadow_scratch_);
+}
+
+JointMarkers ViewerApp::markers() const {
+    if (forced_markers_ != JointMarkers::kOff) return forced_markers_;
+    return state_.show_joints ? JointMarkers::kDots : JointMarkers::kOff;
+}
+
+void ViewerApp::joint_pixels(int w, int h, std::vector<glm::vec2>& out) const {
+    glm::vec3 eye;
+    const glm::mat4 vp = camera(w, h, eye);
+    const Character& c = *characters_[state_.side_by_side ? 0 : static_cast<std::size_t>(state_.variant)];
+    const float off = state_.side_by_side ? -1.5f * 1.3f : 0.0f;
+    out.clear();
+    for (const Vec3& p : c.positions()) {
+        const glm::vec4 clip = vp * glm::vec4(static_cast<float>(p.x()) + off, static_cast<float>(p.y()), static_cast<float>(p.z()), 1.0f);
+        out.emplace_back((clip.x / clip.w * 0.5f + 0.5f) * static_cast<float>(w), (0.5f - clip.y / clip.w * 0.5f) * static_cast<float>(h));
+    }
+}
+
+void ViewerApp::render_tile(int i, int x, int y, int w, int h) {
+    const Character& c = *characters_[static_cast<std::size_t>(i)];
+    const Vec3& root = c.positions()[0];
+    const glm::vec3 centre(static_cast<float>(root.x()), static_cast<float>(root.y()) - 0.1f, static_cast<float>(root.z()));
+    const float yaw = 1.5708f, pitch = 0.12f, distance = 4.6f;
+    const glm::vec3 eye = centre + distance * glm::vec3(std::cos(pitch) * std::sin(yaw), std::sin(pitch), std::cos(pitch) * std::cos(yaw));
+    const glm::mat4 vp = glm::perspective(glm::radians(30.0f), static_cast<float>(w) / std::max(h, 1), 0.05f, 100.0f) *
+                         glm::lookAt(eye, centre, glm::vec3(0, 1, 0));
+    renderer_.begin_tile(x, y, w, h, vp, eye);
+    CharacterDraw d;
+    d.mesh = &meshes_[static_cast<std::size_t>(i)];
+    d.skin = c.skin().data();
+    d.joint_count = c.model().skeleton.joint_count();
+    const auto& colour = kColours[i % 4];
+    d.colour = glm::vec3(colour[0], colour[1], colour[2]);
+    renderer_.draw_character(d);
+    renderer_.draw_joints(d, joint_meshes_[static_cast<std::size_t>(i)], markers());
+    shadow_scratch_.assign(1, Shadow{static_cast<float>(root.x()), static_cast<float>(root.z()), 0.45f});
     renderer_.draw_ground(ground_, shadow_scratch_);
 }
 
@@ -253,11 +296,7 @@ bool ViewerApp::screenshot_requested() {
 bool ViewerApp::save_screenshot(const std::string& path, int w, int h, std::string& error) {
     std::vector<unsigned char> rgb;
     renderer_.read_pixels(w, h, rgb);
-    if (!stbi_write_png(path.c_str(), w, h, 3, rgb.data(), w * 3)) {
-        error = path + ": cannot write the screenshot";
-        return false;
-    }
-    return true;
+    return png_write_rgb(path, w, h, rgb.data(), error);
 }
 
 bool ViewerApp::write_outputs(int w, int h, std::string& error) {
@@ -283,6 +322,7 @@ bool ViewerApp::write_outputs(int w, int h, std::string& error) {
 
 void ViewerApp::shutdown() {
     for (auto& m : meshes_) renderer_.release(m);
+    for (auto& m : joint_meshes_) renderer_.release(m);
     renderer_.shutdown();
 }
 

@@ -20,7 +20,7 @@ namespace tdbn::viewer {
 struct ViewerOptions {
     std::string assets = TDBN_ASSETS_DIR;     // holds models/{original,r,s,rs}.tdbn
     std::string shaders = TDBN_SHADERS_DIR;
-    std::string model;                        // a .tdbn file instead of the bundled variants
+    std::vector<std::string> models;          // .tdbn files instead of the bundled variants
     std::string variant = "original";
     std::string commands;                     // command script, steps at the model's rate
     std::string screenshot;                   // PNG written after the last frame
@@ -29,6 +29,12 @@ struct ViewerOptions {
     bool quit = false;                        // exit after --frames
     bool benchmark = false;                   // print frame timing as JSON at exit
     bool no_plots = false;
+    bool joints = false;                      // joint markers over the bodies
+    // Headless (OSMesa, no display): PNG frames into `out`, with the UI drawn when `ui`.
+    bool headless = false, ui = false, video = true;
+    std::string out = "frames";
+    std::string contact_sheet;                // headless: write the transition contact sheet here
+    int threads = 2;                          // headless PNG encoders
     int frames = 0;                           // 0: run until closed
     int width = 1280, height = 720;
     double speed = 1.0;
@@ -50,16 +56,31 @@ public:
     bool write_outputs(int width, int height, std::string& error);
     bool screenshot_requested();
     bool save_screenshot(const std::string& path, int width, int height, std::string& error);
+    // The framebuffer as RGB, top row first.
+    void read_pixels(int width, int height, std::vector<unsigned char>& rgb) { renderer_.read_pixels(width, height, rgb); }
+
+    // For image tests and the contact sheet.
+    void set_joint_markers(JointMarkers mode) { forced_markers_ = mode; }
+    // Where FK puts each joint of the shown (single mode) character in a width x height image:
+    // pixel coordinates from the top left, as the camera of the last render projects them.
+    void joint_pixels(int width, int height, std::vector<glm::vec2>& out) const;
+    int character_count() const { return static_cast<int>(characters_.size()); }
+    const Character& character(int i) const { return *characters_[static_cast<std::size_t>(i)]; }
+    // Draws character i alone, seen from its side, into a rectangle of the framebuffer (x, y
+    // from the bottom left).
+    void render_tile(int i, int x, int y, int width, int height);
 
 private:
     void step_all();
     void fill_view();
     glm::mat4 camera(int width, int height, glm::vec3& eye) const;
+    JointMarkers markers() const;
 
     ViewerOptions options_;
     Renderer renderer_;
     std::vector<std::unique_ptr<Character>> characters_;
-    std::vector<GpuMesh> meshes_;
+    std::vector<GpuMesh> meshes_, joint_meshes_;
+    JointMarkers forced_markers_ = JointMarkers::kOff;
     std::vector<CommandChange> script_;
     UiState state_;
     UiView view_;

@@ -70,6 +70,8 @@ bool Renderer::init(const std::string& dir, std::string& error) {
     if (!body_program_) return false;
     ground_program_ = program_from(dir, "ground", error);
     if (!ground_program_) return false;
+    joint_program_ = program_from(dir, "joints", error);
+    if (!joint_program_) return false;
     const float quad[] = {-50, -50, 50, -50, 50, 50, -50, -50, 50, 50, -50, 50};
     glGenVertexArrays(1, &ground_vao_);
     glGenBuffers(1, &ground_vbo_);
@@ -87,7 +89,8 @@ void Renderer::shutdown() {
     if (ground_vao_) glDeleteVertexArrays(1, &ground_vao_);
     if (body_program_) glDeleteProgram(body_program_);
     if (ground_program_) glDeleteProgram(ground_program_);
-    ground_vbo_ = ground_vao_ = body_program_ = ground_program_ = 0;
+    if (joint_program_) glDeleteProgram(joint_program_);
+    ground_vbo_ = ground_vao_ = body_program_ = ground_program_ = joint_program_ = 0;
 }
 
 GpuMesh Renderer::upload(const BodyMesh& m) {
@@ -109,6 +112,25 @@ GpuMesh Renderer::upload(const BodyMesh& m) {
     return g;
 }
 
+GpuMesh Renderer::upload_joints(const std::vector<Vec3>& rest) {
+    std::vector<float> points;
+    for (std::size_t j = 0; j < rest.size(); ++j)
+        points.insert(points.end(), {static_cast<float>(rest[j].x()), static_cast<float>(rest[j].y()), static_cast<float>(rest[j].z()), static_cast<float>(j)});
+    GpuMesh g;
+    glGenVertexArrays(1, &g.vao);
+    glGenBuffers(1, &g.vbo);
+    glBindVertexArray(g.vao);
+    glBindBuffer(GL_ARRAY_BUFFER, g.vbo);
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(points.size() * sizeof(float)), points.data(), GL_STATIC_DRAW);
+    glEnableVertexAttribArray(0);
+    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 16, nullptr);
+    glEnableVertexAttribArray(1);
+    glVertexAttribPointer(1, 1, GL_FLOAT, GL_FALSE, 16, reinterpret_cast<const void*>(std::size_t{12}));
+    glBindVertexArray(0);
+    g.index_count = static_cast<int>(rest.size());
+    return g;
+}
+
 void Renderer::release(GpuMesh& g) {
     if (g.ebo) glDeleteBuffers(1, &g.ebo);
     if (g.vbo) glDeleteBuffers(1, &g.vbo);
@@ -117,10 +139,17 @@ void Renderer::release(GpuMesh& g) {
 }
 
 void Renderer::begin(int w, int h, const glm::mat4& vp, const glm::vec3& eye) {
+    glDisable(GL_SCISSOR_TEST);
+    begin_tile(0, 0, w, h, vp, eye);
+}
+
+void Renderer::begin_tile(int x, int y, int w, int h, const glm::mat4& vp, const glm::vec3& eye) {
     view_projection_ = vp;
     eye_ = eye;
-    glViewport(0, 0, w, h);
+    glViewport(x, y, w, h);
+    glScissor(x, y, w, h);
     glClearColor(0.86f, 0.88f, 0.91f, 1.0f);
+    if (x != 0 || y != 0) glEnable(GL_SCISSOR_TEST);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LEQUAL);
@@ -158,14 +187,38 @@ void Renderer::draw_character(const CharacterDraw& c) {
     glBindVertexArray(0);
 }
 
+void Renderer::draw_joints(const CharacterDraw& c, const GpuMesh& joints, JointMarkers mode) {
+    if (mode == JointMarkers::kOff) return;
+    glDisable(GL_DEPTH_TEST);
+    glEnable(GL_PROGRAM_POINT_SIZE);
+    glUseProgram(joint_program_);
+    glUniformMatrix4fv(glGetUniformLocation(joint_program_, "u_view_projection"), 1, GL_FALSE, glm::value_ptr(view_projection_));
+    glUniformMatrix4fv(glGetUniformLocation(joint_program_, "u_skin"), std::min(c.joint_count, 64), GL_FALSE, c.skin);
+    glUniform3fv(glGetUniformLocation(joint_program_, "u_offset"), 1, glm::value_ptr(c.offset));
+    const glm::vec3 dark(0.12f, 0.12f, 0.14f);
+    glUniform3fv(glGetUniformLocation(joint_program_, "u_colour"), 1, glm::value_ptr(dark));
+    glUniform1f(glGetUniformLocation(joint_program_, "u_point_size"), mode == JointMarkers::kIds ? 3.0f : 6.0f);
+    glUniform1i(glGetUniformLocation(joint_program_, "u_id_colours"), mode == JointMarkers::kIds ? 1 : 0);
+    glBindVertexArray(joints.vao);
+    glDrawArrays(GL_POINTS, 0, joints.index_count);
+    glBindVertexArray(0);
+    glEnable(GL_DEPTH_TEST);
+}
+
 void Renderer::read_pixels(int w, int h, std::vector<unsigned char>& rgb) {
-    rgb.resize(static_cast<std::size_t>(w) * h * 3);
-    std::vector<unsigned char> raw(rgb.size());
+    const std::size_t row = static_cast<std::size_t>(w) * 3;
+    rgb.resize(row * static_cast<std::size_t>(h));
+    row_.resize(row);
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
-    glReadPixels(0, 0, w, h, GL_RGB, GL_UNSIGNED_BYTE, raw.data());
+    glReadPixels(0, 0, w, h, GL_RGB, GL_UNSIGNED_BYTE, rgb.data());
     // glReadPixels is bottom-up; images are top-down.
-    for (int y = 0; y < h; ++y)
-        std::copy_n(&raw[static_cast<std::size_t>(h - 1 - y) * w * 3], static_cast<std::size_t>(w) * 3, &rgb[static_cast<std::size_t>(y) * w * 3]);
+    for (int y = 0; y < h / 2; ++y) {
+        unsigned char* a = &rgb[static_cast<std::size_t>(y) * row];
+        unsigned char* b = &rgb[static_cast<std::size_t>(h - 1 - y) * row];
+        std::copy_n(a, row, row_.data());
+        std::copy_n(b, row, a);
+        std::copy_n(row_.data(), row, b);
+    }
 }
 
 }  // namespace tdbn::viewer

@@ -11,11 +11,14 @@
 
 namespace tdbn::viewer {
 
-// GPU copy of one body mesh.
+// GPU copy of one body mesh (or of a skeleton's joint markers: index_count points, no ebo).
 struct GpuMesh {
     unsigned vao = 0, vbo = 0, ebo = 0;
     int index_count = 0;
 };
+
+// How joints are marked on top of the bodies.
+enum class JointMarkers { kOff, kDots, kIds };
 
 struct CharacterDraw {
     const GpuMesh* mesh = nullptr;
@@ -35,16 +38,24 @@ public:
     bool init(const std::string& shader_dir, std::string& error);
     void shutdown();
     GpuMesh upload(const BodyMesh& mesh);
+    // One point per joint at its rest position (metres), for draw_joints.
+    GpuMesh upload_joints(const std::vector<Vec3>& rest);
     void release(GpuMesh& mesh);
     // Clears and sets the camera for the frame.
     void begin(int width, int height, const glm::mat4& view_projection, const glm::vec3& eye);
+    // Clears and draws into the rectangle (x, y from the bottom left) of a larger framebuffer.
+    void begin_tile(int x, int y, int width, int height, const glm::mat4& view_projection, const glm::vec3& eye);
     void draw_ground(float y, const std::vector<Shadow>& shadows);
     void draw_character(const CharacterDraw& c);
-    // RGB pixels of the framebuffer, top row first.
+    // Markers on every joint, drawn over everything: dark dots, or (kIds) colour (j + 1, 0, 255)
+    // for joint j, 3 pixels square, for image tests.
+    void draw_joints(const CharacterDraw& c, const GpuMesh& joints, JointMarkers mode);
+    // RGB pixels of the framebuffer, top row first, into `rgb` (resized to width * height * 3).
     void read_pixels(int width, int height, std::vector<unsigned char>& rgb);
 
 private:
-    unsigned body_program_ = 0, ground_program_ = 0;
+    unsigned body_program_ = 0, ground_program_ = 0, joint_program_ = 0;
+    std::vector<unsigned char> row_;
     unsigned ground_vao_ = 0, ground_vbo_ = 0;
     glm::mat4 view_projection_{1.0f};
     glm::vec3 eye_{0.0f};

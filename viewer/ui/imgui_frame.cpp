@@ -17,6 +17,13 @@ void ui_new_frame() {
     ImGui_ImplOpenGL3_NewFrame();
     ImGui::NewFrame();
 }
+void ui_new_frame_headless(int width, int height, double dt) {
+    ImGuiIO& io = ImGui::GetIO();
+    io.DisplaySize = ImVec2(static_cast<float>(width), static_cast<float>(height));
+    io.DisplayFramebufferScale = ImVec2(1.0f, 1.0f);
+    io.DeltaTime = dt > 0 ? static_cast<float>(dt) : 1.0f / 60.0f;
+    ui_new_frame();
+}
 void ui_render() {
     ImGui::Render();
     ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());

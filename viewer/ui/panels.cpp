@@ -14,7 +14,8 @@ ImU32 colour_of(const std::array<float, 3>& c, float a = 1.0f) { return ImGui::C
 void channel_plot(const UiView& v, int channel, float width, float height) {
     ImDrawList* dl = ImGui::GetWindowDrawList();
     const ImVec2 p0 = ImGui::GetCursorScreenPos();
-    const float left = 44, bottom = 14;
+    const bool roomy = height >= 56;
+    const float left = roomy ? 44.0f : 6.0f, bottom = roomy ? 14.0f : 2.0f;
     const ImVec2 a(p0.x + left, p0.y + 14), b(p0.x + width - 6, p0.y + height - bottom);
     float lo = 1e9f, hi = -1e9f;
     const int first = kPlotSteps - v.valid_steps;
@@ -35,29 +36,47 @@ void channel_plot(const UiView& v, int channel, float width, float height) {
     auto X = [&](int k) { return a.x + (b.x - a.x) * static_cast<float>(k) / (kPlotSteps - 1); };
     auto Y = [&](float val) { return b.y - (b.y - a.y) * (val - lo) / (hi - lo); };
     for (int m = 0; m < v.marker_count; ++m) dl->AddLine(ImVec2(X(v.markers[m]), a.y), ImVec2(X(v.markers[m]), b.y), IM_COL32(200, 80, 40, 200));
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.1f", hi);
-    dl->AddText(ImVec2(p0.x, a.y - 2), IM_COL32(60, 60, 60, 255), buf);
-    std::snprintf(buf, sizeof buf, "%.1f", lo);
-    dl->AddText(ImVec2(p0.x, b.y - 12), IM_COL32(60, 60, 60, 255), buf);
-    std::snprintf(buf, sizeof buf, "%s (deg)", v.channel_names[channel]);
+    char buf[64];
+    if (roomy) {  // room for the axis limits at the top and bottom of the axis
+        std::snprintf(buf, sizeof buf, "%.1f", hi);
+        dl->AddText(ImVec2(p0.x, a.y - 2), IM_COL32(60, 60, 60, 255), buf);
+        std::snprintf(buf, sizeof buf, "%.1f", lo);
+        dl->AddText(ImVec2(p0.x, b.y - 12), IM_COL32(60, 60, 60, 255), buf);
+        std::snprintf(buf, sizeof buf, "%s (deg)", v.channel_names[channel]);
+    } else {
+        std::snprintf(buf, sizeof buf, "%s (deg, %.0f to %.0f)", v.channel_names[channel], lo, hi);
+    }
     dl->AddText(ImVec2(a.x + 2, p0.y), IM_COL32(20, 20, 20, 255), buf);
-    dl->AddText(ImVec2(b.x - 70, b.y + 1), IM_COL32(90, 90, 90, 255), "last 300 steps");
-    for (int s = 0; s < v.series; ++s)
-        for (int k = std::max(first, 0) + 1; k < kPlotSteps; ++k)
-            dl->AddLine(ImVec2(X(k - 1), Y(v.values[s][channel][k - 1])), ImVec2(X(k), Y(v.values[s][channel][k])), colour_of(v.colours[s]), 1.5f);
+    if (roomy) dl->AddText(ImVec2(b.x - 70, b.y + 1), IM_COL32(90, 90, 90, 255), "last 300 steps");
+    // One polyline per series (integer width: ImGui's cheap textured anti-aliasing).
+    static std::array<ImVec2, kPlotSteps> points;
+    for (int s = 0; s < v.series; ++s) {
+        int n = 0;
+        for (int k = std::max(first, 0); k < kPlotSteps; ++k) points[static_cast<std::size_t>(n++)] = ImVec2(X(k), Y(v.values[s][channel][k]));
+        if (n > 1) dl->AddPolyline(points.data(), n, colour_of(v.colours[s]), ImDrawFlags_None, 1.0f);
+    }
     ImGui::Dummy(ImVec2(width, height));
 }
 
 }  // namespace
 
+void ui_draw_overlay(const std::vector<OverlayRect>& rects, const std::vector<OverlayText>& texts) {
+    ImDrawList* dl = ImGui::GetBackgroundDrawList();
+    for (const auto& r : rects) dl->AddRectFilled(ImVec2(r.x0, r.y0), ImVec2(r.x1, r.y1), colour_of(r.colour));
+    for (const auto& t : texts) dl->AddText(ImVec2(t.x, t.y), colour_of(t.colour), t.text.c_str());
+}
+
 bool ui_draw(UiState& st, const UiView& v) {
+    // Small displays (headless captures, small windows) get narrower panels.
+    const ImVec2 display = ImGui::GetIO().DisplaySize;
+    const bool compact = display.x < 1000;
     ImGui::SetNextWindowPos(ImVec2(10, 10), ImGuiCond_FirstUseEver);
-    ImGui::SetNextWindowSize(ImVec2(300, 0), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowSize(ImVec2(compact ? 230.0f : 300.0f, 0), ImGuiCond_FirstUseEver);
     ImGui::Begin("Gait");
-    if (ImGui::Button("Walk (W)", ImVec2(135, 0))) st.command_target = 0.0f;
+    const float button = (ImGui::GetContentRegionAvail().x - ImGui::GetStyle().ItemSpacing.x) / 2;
+    if (ImGui::Button("Walk (W)", ImVec2(button, 0))) st.command_target = 0.0f;
     ImGui::SameLine();
-    if (ImGui::Button("Run (R)", ImVec2(135, 0))) st.command_target = 1.0f;
+    if (ImGui::Button("Run (R)", ImVec2(button, 0))) st.command_target = 1.0f;
     ImGui::SliderFloat("blend", &st.command_target, 0.0f, 1.0f, "%.2f");
     ImGui::Text("command %.2f  (%s)", v.command, v.command < 0.5 ? "walk" : "run");
     ImGui::Text("step %d at %.0f Hz", v.step, v.step_rate);
@@ -79,6 +98,7 @@ bool ui_draw(UiState& st, const UiView& v) {
     }
 
     ImGui::SetNextWindowPos(ImVec2(10, 250), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowCollapsed(compact, ImGuiCond_FirstUseEver);
     ImGui::Begin("Model", nullptr, ImGuiWindowFlags_AlwaysAutoResize);
     for (int i = 0; i < static_cast<int>(v.variant_names.size()); ++i) {
         ImGui::RadioButton(v.variant_names[static_cast<std::size_t>(i)].c_str(), &st.variant, i);
@@ -89,6 +109,8 @@ bool ui_draw(UiState& st, const UiView& v) {
     ImGui::SameLine();
     if (ImGui::Button("reset camera")) st.reset_camera = true;
     ImGui::Checkbox("plots", &st.show_plots);
+    ImGui::SameLine();
+    ImGui::Checkbox("joints", &st.show_joints);
     ImGui::SameLine();
     if (ImGui::Button("screenshot (F12)")) st.screenshot = true;
     for (int s = 0; s < v.series; ++s) {
@@ -107,11 +129,12 @@ bool ui_draw(UiState& st, const UiView& v) {
 
     if (st.show_plots) {
         const ImGuiIO& io = ImGui::GetIO();
-        ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x - 470, 10), ImGuiCond_FirstUseEver);
-        ImGui::SetNextWindowSize(ImVec2(460, io.DisplaySize.y - 20), ImGuiCond_FirstUseEver);
+        const float width = std::clamp(io.DisplaySize.x * 0.36f, 220.0f, 460.0f);
+        ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x - width - 10, 10), ImGuiCond_FirstUseEver);
+        ImGui::SetNextWindowSize(ImVec2(width, io.DisplaySize.y - 20), ImGuiCond_FirstUseEver);
         ImGui::Begin("Plots: the 11 channels of Table 1");
         const float w = ImGui::GetContentRegionAvail().x;
-        const float h = std::max(40.0f, (ImGui::GetContentRegionAvail().y - 8) / kPlotChannels - 4);
+        const float h = std::max(34.0f, (ImGui::GetContentRegionAvail().y - 8) / kPlotChannels - 4);
         for (int c = 0; c < kPlotChannels; ++c) channel_plot(v, c, w, h);
         ImGui::End();
     }

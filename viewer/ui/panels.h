@@ -21,6 +21,7 @@ struct UiState {
     bool reset_camera = false;
     bool show_plots = true;
     bool screenshot = false;
+    bool show_joints = false;
 };
 
 inline constexpr int kPlotChannels = 11;
@@ -50,10 +51,24 @@ struct UiView {
 // Draws every panel; returns true if the UI wants the mouse (the camera should ignore it).
 bool ui_draw(UiState& state, const UiView& view);
 
+// Text and plain rectangles at pixel positions over the scene (figures such as the contact sheet).
+struct OverlayText {
+    float x = 0, y = 0;             // top left, pixels from the top left of the image
+    std::string text;
+    std::array<float, 3> colour{0.1f, 0.1f, 0.1f};
+};
+struct OverlayRect {
+    float x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+    std::array<float, 3> colour{1.0f, 1.0f, 1.0f};
+};
+void ui_draw_overlay(const std::vector<OverlayRect>& rects, const std::vector<OverlayText>& texts);
+
 // ImGui context and the OpenGL3 backend, around the platform's own backend calls.
 void ui_create();
 bool ui_gl_init();
 void ui_new_frame();   // after the platform's new frame
+// Without a platform backend (headless): display size and frame time set here.
+void ui_new_frame_headless(int width, int height, double dt);
 void ui_render();      // draws ImGui over the scene
 void ui_gl_shutdown();  // before the platform backend's shutdown
 void ui_destroy();     // last

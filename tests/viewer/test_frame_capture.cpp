@@ -1,0 +1,159 @@
+// Headless frame capture (OSMesa, software GL): the bundled original model on a fixed command
+// script, fixed frames compared with golden PNGs in tests/golden, and the joints in the image
+// against forward kinematics. TDBN_REGENERATE_GOLDEN=1 rewrites the goldens (then look at them).
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include <stb/stb_image.h>
+
+#include "app/viewer_app.h"
+#include "capture/png_file.h"
+#include "platform/offscreen.h"
+#include "render/gl_api.h"
+
+using namespace tdbn::viewer;
+
+namespace {
+
+constexpr int kWidth = 320, kHeight = 240;
+constexpr int kChannelTolerance = 4;  // llvmpipe edge pixels can differ by a unit or so between CPUs
+constexpr double kMaxDifferingFraction = 0.005;
+
+struct Headless {
+    Offscreen context;
+    ViewerApp app;
+    std::string error;
+    bool ok = false;
+
+    explicit Headless(const std::string& commands) {
+        ViewerOptions o;
+        o.commands = commands;
+        o.frames = 1000;
+        o.no_plots = true;
+        ok = context.open(kWidth, kHeight, error) && tdbn::gl::gl_load(&Offscreen::proc_address).empty() && app.init(o, error);
+    }
+    ~Headless() {
+        if (ok) app.shutdown();
+    }
+    // Steps until the app has made `step` model steps, rendering each frame.
+    void run_to(int step) {
+        const InputState none;
+        while (app.view().step < step) {
+            app.update(1.0 / 40.0, none, false);
+            app.render(kWidth, kHeight);
+        }
+    }
+    std::vector<unsigned char> pixels() {
+        std::vector<unsigned char> rgb;
+        app.read_pixels(kWidth, kHeight, rgb);
+        return rgb;
+    }
+};
+
+struct Comparison {
+    double differing_fraction = 0;
+    int largest_difference = 0;
+};
+
+Comparison compare(const std::vector<unsigned char>& a, const std::vector<unsigned char>& b, std::vector<unsigned char>& diff) {
+    Comparison c;
+    diff.assign(a.size(), 0);
+    int differing = 0;
+    for (std::size_t p = 0; p + 2 < a.size(); p += 3) {
+        int worst = 0;
+        for (int k = 0; k < 3; ++k) worst = std::max(worst, std::abs(int(a[p + k]) - int(b[p + k])));
+        c.largest_difference = std::max(c.largest_difference, worst);
+        if (worst > kChannelTolerance) {
+            ++differing;
+            diff[p] = 255;  // red where outside the tolerance, grey where within
+        } else {
+            diff[p] = diff[p + 1] = diff[p + 2] = static_cast<unsigned char>(std::min(255, 40 + worst * 16));
+        }
+    }
+    c.differing_fraction = static_cast<double>(differing) / static_cast<double>(a.size() / 3);
+    return c;
+}
+
+}  // namespace
+
+TEST_CASE("headless frames of the bundled original model match the golden images") {
+    Headless h("walk@0,run@100,walk@200");
+    REQUIRE_MESSAGE(h.ok, h.error);
+    const bool regenerate = std::getenv("TDBN_REGENERATE_GOLDEN") != nullptr;
+    for (const int step : {90, 110, 190, 210}) {
+        h.run_to(step);
+        REQUIRE(h.app.view().step == step);
+        const auto actual = h.pixels();
+        char name[64];
+        std::snprintf(name, sizeof name, "frame_step%03d", step);
+        const std::string golden = std::string(TDBN_SOURCE_DIR) + "/tests/golden/" + name + ".png";
+        std::string error;
+        if (regenerate) {
+            REQUIRE_MESSAGE(png_write_rgb(golden, kWidth, kHeight, actual.data(), error), error);
+            MESSAGE("regenerated " << golden);
+            continue;
+        }
+        int w = 0, hh = 0, channels = 0;
+        unsigned char* loaded = stbi_load(golden.c_str(), &w, &hh, &channels, 3);
+        REQUIRE_MESSAGE(loaded != nullptr, golden << ": missing or unreadable (TDBN_REGENERATE_GOLDEN=1 makes it)");
+        const std::vector<unsigned char> expected(loaded, loaded + static_cast<std::size_t>(w) * hh * 3);
+        stbi_image_free(loaded);
+        REQUIRE(w == kWidth);
+        REQUIRE(hh == kHeight);
+        std::vector<unsigned char> diff;
+        const Comparison c = compare(actual, expected, diff);
+        INFO("step " << step << ": " << c.differing_fraction * 100 << "% of pixels differ by more than " << kChannelTolerance
+                     << " (largest " << c.largest_difference << ")");
+        if (c.differing_fraction > kMaxDifferingFraction) {
+            png_write_rgb(std::string(name) + ".actual.png", kWidth, kHeight, actual.data(), error);
+            png_write_rgb(std::string(name) + ".diff.png", kWidth, kHeight, diff.data(), error);
+            MESSAGE("wrote " << name << ".actual.png and " << name << ".diff.png in the test's working folder");
+        }
+        CHECK(c.differing_fraction <= kMaxDifferingFraction);
+    }
+}
+
+TEST_CASE("every joint appears in the image where forward kinematics and the camera put it") {
+    Headless h("walk@0,run@100");
+    REQUIRE_MESSAGE(h.ok, h.error);
+    h.app.set_joint_markers(JointMarkers::kIds);
+    for (const int step : {60, 130}) {
+        h.run_to(step);
+        const auto rgb = h.pixels();
+        std::vector<glm::vec2> expected;
+        h.app.joint_pixels(kWidth, kHeight, expected);
+        const int n = static_cast<int>(expected.size());
+        REQUIRE(n > 20);
+        // Centroid of each joint's marker (colour (j + 1, 0, 255)); pixel centres at +0.5.
+        std::vector<glm::dvec3> sum(static_cast<std::size_t>(n), glm::dvec3(0));
+        for (int y = 0; y < kHeight; ++y)
+            for (int x = 0; x < kWidth; ++x) {
+                const unsigned char* p = &rgb[(static_cast<std::size_t>(y) * kWidth + x) * 3];
+                if (p[1] == 0 && p[2] == 255 && p[0] >= 1 && p[0] <= n) sum[p[0] - 1u] += glm::dvec3(x + 0.5, y + 0.5, 1);
+            }
+        int found = 0;
+        double worst = 0;
+        for (int j = 0; j < n; ++j) {
+            // A later marker within a few pixels may cover this one (it is drawn on top).
+            bool covered = false;
+            for (int k = j + 1; k < n; ++k)
+                covered |= std::abs(expected[k].x - expected[j].x) < 4 && std::abs(expected[k].y - expected[j].y) < 4;
+            const glm::dvec3 s = sum[static_cast<std::size_t>(j)];
+            if (s.z == 0) {
+                CHECK_MESSAGE(covered, "joint " << j << " is missing from the image (expected at " << expected[j].x << ", " << expected[j].y << ")");
+                continue;
+            }
+            ++found;
+            const double error = std::hypot(s.x / s.z - expected[j].x, s.y / s.z - expected[j].y);
+            worst = std::max(worst, covered ? 0.0 : error);
+            CHECK_MESSAGE(error <= (covered ? 2.0 : 1.0), "joint " << j << " at step " << step << " is " << error << " px from FK");
+        }
+        MESSAGE("step " << step << ": " << found << " of " << n << " joints visible, largest error of an uncovered one " << worst << " px");
+        CHECK(found >= n * 3 / 4);
+    }
+}

@@ -1,0 +1,27 @@
+#pragma once
+// The paper's Figure 5 as one image: for every loaded variant (a row), skeleton snapshots at
+// chosen steps of a walk-run-walk command script (columns), each seen from the side.
+
+#include <string>
+#include <vector>
+
+#include "app/viewer_app.h"
+
+namespace tdbn::viewer {
+
+struct ContactSheetLayout {
+    std::vector<int> steps{92, 100, 108, 116, 124, 132, 192, 200, 208, 216, 224, 232};
+    int tile_width = 120, tile_height = 200;
+    int label_width = 80, header_height = 44;
+    int gap = 16;  // between the walk-to-run and the run-to-walk strips
+    int switch_step = 100, switch_back_step = 200;
+    int width() const;
+    int height(int rows) const;
+};
+
+// Steps `app` (all variants side by side, driven by its command script) through the layout's
+// steps and draws the sheet into the current framebuffer (layout.width() x layout.height(rows)),
+// labels by Dear ImGui; `rgb` gets the image. The app must have been initialised side by side.
+void contact_sheet_render(ViewerApp& app, const ContactSheetLayout& layout, std::vector<unsigned char>& rgb);
+
+}  // namespace tdbn::viewer

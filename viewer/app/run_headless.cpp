@@ -1,0 +1,111 @@
+#include <chrono>
+#include <cstdio>
+#include <thread>
+
+#include "app/contact_sheet.h"
+#include "app/run.h"
+#include "capture/png_file.h"
+#include "capture/png_sequence.h"
+#include "capture/video_pipe.h"
+#include "platform/offscreen.h"
+#include "render/gl_api.h"
+
+namespace tdbn::viewer {
+namespace {
+
+int fail(const std::string& message) {
+    std::fprintf(stderr, "tdbn-viewer: error: %s\n", message.c_str());
+    return 1;
+}
+
+// The sheet: the four variants side by side through walk-run-walk, snapshots at fixed steps.
+int contact_sheet(ViewerOptions o) {
+    ContactSheetLayout layout;
+    o.side_by_side = true;
+    if (o.commands.empty()) o.commands = "walk@0,run@100,walk@200";
+    o.frames = layout.steps.back() + 1;
+    ViewerApp app;
+    std::string error;
+    if (!app.init(o, error)) return fail(error);
+    if (o.joints) app.set_joint_markers(JointMarkers::kDots);
+    std::vector<unsigned char> rgb;
+    contact_sheet_render(app, layout, rgb);
+    const int w = layout.width(), h = layout.height(app.character_count());
+    const bool ok = png_write_rgb(o.contact_sheet, w, h, rgb.data(), error);
+    app.shutdown();
+    if (!ok) return fail(error);
+    std::fprintf(stderr, "tdbn-viewer: contact sheet (%dx%d) written to %s\n", w, h, o.contact_sheet.c_str());
+    return 0;
+}
+
+int frames(ViewerOptions o) {
+    if (o.frames <= 0) o.frames = 300;
+    const bool benchmark = o.benchmark;
+    o.benchmark = false;  // the app's own (window) figures do not apply
+    ViewerApp app;
+    std::string error;
+    if (!app.init(o, error)) return fail(error);
+    PngSequence pngs;
+    if (!pngs.open(o.out, "frame", o.width, o.height, o.threads, error)) return fail(error);
+    VideoPipe video;
+    if (o.video && ffmpeg_available() && !video.open(o.out + "/frames.mp4", o.width, o.height, app.view().step_rate, error))
+        return fail(error);
+    const InputState no_input;
+    const auto start = std::chrono::steady_clock::now();
+    auto last = start;
+    double render_seconds = 0;
+    for (int f = 0; !app.finished(); ++f) {
+        const auto now = std::chrono::steady_clock::now();
+        const double dt = f == 0 ? 1.0 / app.view().step_rate : std::chrono::duration<double>(now - last).count();
+        last = now;
+        if (o.ui) {
+            ui_new_frame_headless(o.width, o.height, dt);
+            ui_draw(app.state(), app.view());
+        }
+        app.update(dt, no_input, false);
+        app.render(o.width, o.height);
+        if (o.ui) ui_render();
+        std::vector<unsigned char>& rgb = pngs.acquire();
+        app.read_pixels(o.width, o.height, rgb);
+        render_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - now).count();
+        if (video.is_open() && !video.write(rgb.data(), error)) return fail(error);
+        pngs.submit(f);
+    }
+    const bool pngs_ok = pngs.close(error);
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (!pngs_ok) return fail(error);
+    if (!video.close(error)) return fail(error);
+    if (!app.write_outputs(o.width, o.height, error)) return fail(error);
+    app.shutdown();
+    if (benchmark)
+        std::printf("{\n  \"benchmark\": \"headless_capture\",\n  \"frames\": %d,\n  \"size\": \"%dx%d\",\n  \"ui\": %s,\n"
+                    "  \"characters\": %d,\n  \"encoder_threads\": %d,\n  \"seconds\": %.3f,\n  \"fps_written\": %.1f,\n"
+                    "  \"render_ms_per_frame\": %.3f\n}\n",
+                    pngs.written(), o.width, o.height, o.ui ? "true" : "false", o.side_by_side ? app.character_count() : 1, o.threads,
+                    seconds, pngs.written() / seconds, render_seconds / o.frames * 1000.0);
+    std::fprintf(stderr, "tdbn-viewer: %d frames written to %s/frame_*.png%s\n", pngs.written(), o.out.c_str(),
+                 video.is_open() || (o.video && ffmpeg_available()) ? " and frames.mp4" : "");
+    return 0;
+}
+
+}  // namespace
+
+int run_headless(const ViewerOptions& o) {
+    ContactSheetLayout layout;
+    const int w = o.contact_sheet.empty() ? o.width : layout.width();
+    const int h = o.contact_sheet.empty() ? o.height : layout.height(o.models.empty() ? 4 : static_cast<int>(o.models.size()));
+    Offscreen context;
+    std::string error;
+    if (!context.open(w, h, error)) return fail(error);
+    if (const std::string missing = gl::gl_load(&Offscreen::proc_address); !missing.empty())
+        return fail("OpenGL functions missing: " + missing);
+    ui_create();
+    ui_gl_init();
+    const int code = o.contact_sheet.empty() ? frames(o) : contact_sheet(o);
+    ui_gl_shutdown();
+    ui_destroy();
+    context.close();
+    return code;
+}
+
+}  // namespace tdbn::viewer
