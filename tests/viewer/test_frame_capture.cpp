@@ -21,7 +21,7 @@ using namespace tdbn::viewer;
 namespace {
 
 constexpr int kWidth = 320, kHeight = 240;
-constexpr int kChannelTolerance = 4;  // llvmpipe edge pixels can differ by a unit or so between CPUs
+constexpr int kChannelTolerance = 3;  // llvmpipe edge pixels can differ by a unit or so between CPUs
 constexpr double kMaxDifferingFraction = 0.005;
 
 struct Headless {
@@ -109,6 +109,7 @@ TEST_CASE("headless frames of the bundled original model match the golden images
         const Comparison c = compare(actual, expected, diff);
         INFO("step " << step << ": " << c.differing_fraction * 100 << "% of pixels differ by more than " << kChannelTolerance
                      << " (largest " << c.largest_difference << ")");
+        MESSAGE("step " << step << ": " << c.differing_fraction * 100 << "% of pixels outside the tolerance, largest difference " << c.largest_difference);
         if (c.differing_fraction > kMaxDifferingFraction) {
             png_write_rgb(std::string(name) + ".actual.png", kWidth, kHeight, actual.data(), error);
             png_write_rgb(std::string(name) + ".diff.png", kWidth, kHeight, diff.data(), error);
