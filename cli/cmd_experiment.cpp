@@ -39,6 +39,7 @@ void register_experiment(CLI::App& app, int& exit_code) {
     cmd->add_option("--threads", a->options.threads, "Threads per training")->check(CLI::Range(1, 64))->capture_default_str();
     cmd->add_option("--stability-steps", a->options.stability_steps, "Length of the stability run")->check(CLI::Range(300, 10000000))->capture_default_str();
     cmd->add_option("--out", a->options.out, "Output folder")->capture_default_str();
+    cmd->add_option("--viewer", a->options.viewer, "tdbn-viewer, for the contact sheet (default: found beside tdbn)");
     cmd->add_flag("--force", a->force, "Overwrite an existing report");
     cmd->callback([a, &exit_code] { exit_code = run(*a); });
 }

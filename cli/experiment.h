@@ -18,6 +18,7 @@ struct ExperimentOptions {
     int threads = 2;
     int stability_steps = 10000;
     int stability_period = 150;
+    std::string viewer;  // tdbn-viewer for Figure 5; empty: look beside this program
 };
 
 struct RunResult {

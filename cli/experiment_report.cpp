@@ -1,5 +1,6 @@
 // Writes the experiment's report: report.md with the paper's tables side by side, every number
 // as CSV and JSON, and the figures as PNG (readable alone: title, axes, units, legend).
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <cmath>
@@ -78,6 +79,40 @@ std::vector<double> iota_d(std::size_t n, double start = 0) {
     std::vector<double> x(n);
     for (std::size_t i = 0; i < n; ++i) x[i] = start + static_cast<double>(i);
     return x;
+}
+
+// Figure 5 comes from the viewer's offscreen renderer, run as a separate program (the command
+// line links no GL). Returns "" on success, else why not.
+std::string contact_sheet(const ExperimentResults& r, const std::string& dir) {
+    namespace fs = std::filesystem;
+    std::string viewer = r.options.viewer;
+    if (viewer.empty()) {
+        std::error_code ec;
+        const fs::path self = fs::read_symlink("/proc/self/exe", ec).parent_path();
+        for (const fs::path& candidate : {self / "../viewer/tdbn-viewer", self / "tdbn-viewer"})
+            if (!ec && fs::exists(candidate)) viewer = candidate.lexically_normal().string();
+    }
+    if (viewer.empty()) return "tdbn-viewer was not found beside tdbn (build it, or pass --viewer)";
+    std::vector<std::string> args{viewer, "--contact-sheet", dir + "/fig5_contact_sheet.png"};
+    for (Variant v : kVariants) {
+        const std::string model = dir + "/models/" + variant_name(v) + "_seed1.tdbn";
+        if (!fs::exists(model)) return model + " is missing";
+        args.insert(args.end(), {"--model", model});
+    }
+    std::vector<char*> argv;
+    for (auto& a : args) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    std::fflush(stdout);
+    std::fflush(stderr);
+    const pid_t pid = ::fork();
+    if (pid == 0) {
+        ::execv(argv[0], argv.data());
+        ::_exit(127);
+    }
+    int status = 0;
+    if (pid < 0 || ::waitpid(pid, &status, 0) < 0 || !WIFEXITED(status) || WEXITSTATUS(status) != 0)
+        return viewer + " failed (see its message above)";
+    return "";
 }
 
 Status write_figures(const ExperimentResults& r, const std::string& dir) {
@@ -278,6 +313,12 @@ Status experiment_write_report(const ExperimentResults& r) {
     }
 
     md << "\n## Figures\n\n";
+    const std::string sheet = contact_sheet(r, dir);
+    if (sheet.empty())
+        md << "Figure 5, snapshots across the transitions: ![Figure 5](fig5_contact_sheet.png)\n\n"
+              "(seed 1 of each variant, drawn by `tdbn-viewer --contact-sheet`; walk-run-walk with the commands at steps 100 and 200)\n\n";
+    else
+        md << "Figure 5 (the contact sheet) was not drawn: " << sheet << ".\n\n";
     md << "Figure 6, layer-1 training (free energy: mean over frames and over the five RBMs of the Gaussian-Bernoulli free energy at the epoch's temperature; "
           "reconstruction: mean-field v -> p(h|v) -> E[v|h]):\n\n![Figure 6](fig6_rbm_training.png)\n\n";
     md << "Figure 7, temporal-layer training (energy of the clamped configuration; one-step prediction error, log scale):\n\n![Figure 7](fig7_top_layer_training.png)\n\n";

@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Set-up, build, and the main job: with a display, tdbn-viewer with the bundled models; without
-# one, the command-line demo (until the OSMesa headless renderer lands): the bundled original
-# model walks, runs and walks again (300 steps at 40 Hz), written as BVH (opens in Blender), AMC
-# and CSV under results/demo/.
+# one, the headless demo: the viewer renders offscreen (OSMesa) the four bundled variants walking,
+# running and walking again (300 steps at 40 Hz) as PNG frames (and an MP4 when ffmpeg is
+# installed), plus the transition contact sheet, and the command line writes the same motion as
+# BVH (opens in Blender), AMC and CSV. Everything goes under results/demo/.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -14,10 +15,16 @@ if [ -n "${DISPLAY:-}" ] && [ -x build/viewer/tdbn-viewer ]; then
     echo "starting tdbn-viewer (W walk, R run, space pause, F12 screenshot, Esc quit)"
     exec ./build/viewer/tdbn-viewer "$@"
 fi
-echo "no display: running the command-line demo instead of the viewer"
+echo "no display: running the headless demo instead of the viewer"
 
 out=results/demo
 mkdir -p "$out"
+if [ -x build/viewer/tdbn-viewer ]; then
+    ./build/viewer/tdbn-viewer --headless --side-by-side --ui --commands "walk@0,run@100,walk@200" --frames 300 \
+        --size 1280x720 --out "$out/frames"
+    ./build/viewer/tdbn-viewer --contact-sheet "$out/contact_sheet.png"
+    echo "headless frames: $out/frames/frame_00000.png .. frame_00299.png; contact sheet: $out/contact_sheet.png"
+fi
 ./build/cli/tdbn generate --model assets/models/original.tdbn --commands "walk@0,run@100,walk@200" \
     --steps 300 --out "$out/walk_run_walk.bvh" --amc "$out/walk_run_walk.amc" --csv "$out/walk_run_walk.csv" --force
 echo "demo motion written to $out/ (walk_run_walk.bvh: centimetres, Y up, 40 fps)"

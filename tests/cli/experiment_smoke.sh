@@ -17,6 +17,14 @@ grep -q "^| \*\*mean\*\* | 0.02313 |" "$out/r/report.md" || fail "Table 1 mean r
 grep -q "Responsiveness" "$out/r/report.md" || fail "responsiveness section"
 grep -q "Tables 2 and 3" "$out/r/report.md" || fail "cost section"
 [ "$(wc -l < "$out/r/runs.csv")" -eq 5 ] || fail "runs.csv should have a header and 4 runs"
+# Figure 5 comes from tdbn-viewer when it is built beside tdbn.
+viewer="$(dirname "$tdbn")/../viewer/tdbn-viewer"
+if [ -x "$viewer" ]; then
+    [ -s "$out/r/fig5_contact_sheet.png" ] || { cat "$out/log.txt"; fail "missing the contact sheet fig5_contact_sheet.png"; }
+    grep -q "!\[Figure 5\](fig5_contact_sheet.png)" "$out/r/report.md" || fail "the report does not show Figure 5"
+else
+    grep -q "Figure 5 (the contact sheet) was not drawn" "$out/r/report.md" || fail "the report does not say why Figure 5 is missing"
+fi
 head -c 8 "$out/r/fig8_rhand_rz_transition.png" | od -An -c | grep -q "P   N   G" || fail "figure is not a PNG"
 if "$tdbn" experiment --config "$fixtures/quick.json" --data "$cmu/35" --seeds 1 --out "$out/r" 2>/dev/null; then
     fail "overwrote a report without --force"

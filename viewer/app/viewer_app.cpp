@@ -40,7 +40,11 @@ bool ViewerApp::init(const ViewerOptions& o, std::string& error) {
     }
     std::vector<std::pair<std::string, std::string>> sources;  // path, label
     if (!o.models.empty()) {
-        for (const auto& m : o.models) sources.push_back({m, m.substr(m.find_last_of('/') + 1)});
+        for (const auto& m : o.models) {
+            std::string label = m.substr(m.find_last_of('/') + 1);
+            if (label.size() > 5 && label.ends_with(".tdbn")) label.resize(label.size() - 5);
+            sources.push_back({m, label});
+        }
     } else {
         for (int i = 0; i < 4; ++i) sources.push_back({o.assets + "/models/" + kVariants[i] + ".tdbn", kVariantLabels[i]});
     }
