@@ -89,6 +89,7 @@ std::string gl_load(ProcLookup lookup);
 #define glUniform1f ::tdbn::gl::api.Uniform1f
 #define glUniform1i ::tdbn::gl::api.Uniform1i
 #define glUniform2fv ::tdbn::gl::api.Uniform2fv
+#define glUniform3f ::tdbn::gl::api.Uniform3f
 #define glUniform3fv ::tdbn::gl::api.Uniform3fv
 #define glUniform4fv ::tdbn::gl::api.Uniform4fv
 #define glUniformMatrix4fv ::tdbn::gl::api.UniformMatrix4fv

@@ -72,12 +72,16 @@ bool Renderer::init(const std::string& dir, std::string& error) {
     if (!ground_program_) return false;
     joint_program_ = program_from(dir, "joints", error);
     if (!joint_program_) return false;
-    const float quad[] = {-50, -50, 50, -50, 50, 50, -50, -50, 50, 50, -50, 50};
+    shadow_program_ = program_from(dir, "shadow", error);
+    if (!shadow_program_) return false;
+    // The ground (100 m square) and the unit square for shadows, in one buffer.
+    const float quads[] = {-50, -50, 50, -50, 50, 50, -50, -50, 50, 50, -50, 50,
+                           -1, -1, 1, -1, 1, 1, -1, -1, 1, 1, -1, 1};
     glGenVertexArrays(1, &ground_vao_);
     glGenBuffers(1, &ground_vbo_);
     glBindVertexArray(ground_vao_);
     glBindBuffer(GL_ARRAY_BUFFER, ground_vbo_);
-    glBufferData(GL_ARRAY_BUFFER, sizeof quad, quad, GL_STATIC_DRAW);
+    glBufferData(GL_ARRAY_BUFFER, sizeof quads, quads, GL_STATIC_DRAW);
     glEnableVertexAttribArray(0);
     glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 8, nullptr);
     glBindVertexArray(0);
@@ -90,7 +94,8 @@ void Renderer::shutdown() {
     if (body_program_) glDeleteProgram(body_program_);
     if (ground_program_) glDeleteProgram(ground_program_);
     if (joint_program_) glDeleteProgram(joint_program_);
-    ground_vbo_ = ground_vao_ = body_program_ = ground_program_ = joint_program_ = 0;
+    if (shadow_program_) glDeleteProgram(shadow_program_);
+    ground_vbo_ = ground_vao_ = body_program_ = ground_program_ = joint_program_ = shadow_program_ = 0;
 }
 
 GpuMesh Renderer::upload(const BodyMesh& m) {
@@ -164,11 +169,22 @@ void Renderer::draw_ground(float y, const std::vector<Shadow>& shadows) {
     glUniformMatrix4fv(glGetUniformLocation(ground_program_, "u_view_projection"), 1, GL_FALSE, glm::value_ptr(view_projection_));
     glUniform1f(glGetUniformLocation(ground_program_, "u_ground_y"), y);
     glUniform3fv(glGetUniformLocation(ground_program_, "u_eye"), 1, glm::value_ptr(eye_));
-    const int n = static_cast<int>(std::min<std::size_t>(shadows.size(), 8));
-    glUniform1i(glGetUniformLocation(ground_program_, "u_shadow_count"), n);
-    if (n > 0) glUniform3fv(glGetUniformLocation(ground_program_, "u_shadows"), n, &shadows[0].x);
     glBindVertexArray(ground_vao_);
     glDrawArrays(GL_TRIANGLES, 0, 6);
+    // Shadows: small quads just above the ground, multiplying it by (1 - alpha).
+    glUseProgram(shadow_program_);
+    glUniformMatrix4fv(glGetUniformLocation(shadow_program_, "u_view_projection"), 1, GL_FALSE, glm::value_ptr(view_projection_));
+    glUniform1f(glGetUniformLocation(shadow_program_, "u_ground_y"), y);
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_ZERO, GL_ONE_MINUS_SRC_ALPHA);
+    glDepthMask(GL_FALSE);
+    const GLint at = glGetUniformLocation(shadow_program_, "u_shadow");
+    for (const Shadow& s : shadows) {
+        glUniform3f(at, s.x, s.z, s.radius);
+        glDrawArrays(GL_TRIANGLES, 6, 6);
+    }
+    glDepthMask(GL_TRUE);
+    glDisable(GL_BLEND);
     glBindVertexArray(0);
     glEnable(GL_CULL_FACE);
 }

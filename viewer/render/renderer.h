@@ -54,7 +54,7 @@ public:
     void read_pixels(int width, int height, std::vector<unsigned char>& rgb);
 
 private:
-    unsigned body_program_ = 0, ground_program_ = 0, joint_program_ = 0;
+    unsigned body_program_ = 0, ground_program_ = 0, joint_program_ = 0, shadow_program_ = 0;
     std::vector<unsigned char> row_;
     unsigned ground_vao_ = 0, ground_vbo_ = 0;
     glm::mat4 view_projection_{1.0f};
