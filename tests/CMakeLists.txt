@@ -51,7 +51,7 @@ endif()
 # Headless (OSMesa) frame capture against golden images, and joints in the image against FK.
 # Not under the sanitizers, for the same reason as viewer_smoke.
 if(TARGET tdbn_viewer)
-  tdbn_add_test(test_frame_capture viewer/test_frame_capture.cpp)
+  tdbn_add_test(test_frame_capture viewer/test_frame_capture.cpp support/allocation_counter.cpp)
   target_link_libraries(test_frame_capture PRIVATE tdbn_viewer)
   set_tests_properties(test_frame_capture PROPERTIES LABELS "no-sanitizer")
 endif()

@@ -9,12 +9,15 @@
 #include <string>
 #include <vector>
 
+#include <imgui.h>
 #include <stb/stb_image.h>
 
 #include "app/viewer_app.h"
 #include "capture/png_file.h"
 #include "platform/offscreen.h"
 #include "render/gl_api.h"
+#include "support/allocation_counter.h"
+#include "ui/panels.h"
 
 using namespace tdbn::viewer;
 
@@ -24,30 +27,58 @@ constexpr int kWidth = 320, kHeight = 240;
 constexpr int kChannelTolerance = 3;  // llvmpipe edge pixels can differ by a unit or so between CPUs
 constexpr double kMaxDifferingFraction = 0.005;
 
+// Dear ImGui's heap use, counted like operator new's.
+long g_imgui_allocations = 0;
+void* counted_alloc(std::size_t size, void*) {
+    ++g_imgui_allocations;
+    return std::malloc(size);
+}
+void counted_free(void* p, void*) { std::free(p); }
+
 struct Headless {
     Offscreen context;
     ViewerApp app;
     std::string error;
-    bool ok = false;
+    bool ok = false, ui = false;
 
-    explicit Headless(const std::string& commands) {
+    Headless(const std::string& commands, bool with_ui = false, bool side_by_side = false, int width = kWidth, int height = kHeight)
+        : ui(with_ui), width_(width), height_(height) {
         ViewerOptions o;
         o.commands = commands;
-        o.frames = 1000;
-        o.no_plots = true;
-        ok = context.open(kWidth, kHeight, error) && tdbn::gl::gl_load(&Offscreen::proc_address).empty() && app.init(o, error);
+        o.frames = 100000;
+        o.no_plots = !with_ui;
+        o.side_by_side = side_by_side;
+        ok = context.open(width, height, error) && tdbn::gl::gl_load(&Offscreen::proc_address).empty();
+        if (ok && ui) {
+            ImGui::SetAllocatorFunctions(counted_alloc, counted_free);
+            ui_create();
+            ok = ui_gl_init();
+        }
+        ok = ok && app.init(o, error);
     }
     ~Headless() {
         if (ok) app.shutdown();
+        if (ui) {
+            ui_gl_shutdown();
+            ui_destroy();
+        }
+    }
+    // One displayed frame, as tdbn-viewer --headless draws it.
+    void frame() {
+        const InputState none;
+        if (ui) {
+            ui_new_frame_headless(width_, height_, 1.0 / 40.0);
+            ui_draw(app.state(), app.view());
+        }
+        app.update(1.0 / 40.0, none, false);
+        app.render(width_, height_);
+        if (ui) ui_render();
     }
     // Steps until the app has made `step` model steps, rendering each frame.
     void run_to(int step) {
-        const InputState none;
-        while (app.view().step < step) {
-            app.update(1.0 / 40.0, none, false);
-            app.render(kWidth, kHeight);
-        }
+        while (app.view().step < step) frame();
     }
+    int width_, height_;
     std::vector<unsigned char> pixels() {
         std::vector<unsigned char> rgb;
         app.read_pixels(kWidth, kHeight, rgb);
@@ -156,5 +187,25 @@ TEST_CASE("every joint appears in the image where forward kinematics and the cam
         }
         MESSAGE("step " << step << ": " << found << " of " << n << " joints visible, largest error of an uncovered one " << worst << " px");
         CHECK(found >= n * 3 / 4);
+    }
+}
+
+TEST_CASE("once running, a frame (model steps, scene, panels and plots) allocates nothing") {
+    for (const bool side_by_side : {false, true}) {
+        Headless h("walk@0,run@100,walk@200,run@400,walk@500", true, side_by_side, 1280, 720);
+        REQUIRE_MESSAGE(h.ok, h.error);
+        // Warm-up: until the plots hold their 300 steps, ImGui's draw buffers still grow.
+        h.run_to(320);
+        const long before = allocation_count(), imgui_before = g_imgui_allocations;
+        h.run_to(560);  // across two command changes
+        glFinish();
+        INFO(std::string(side_by_side ? "four characters" : "one character"));
+        CHECK(allocation_count() - before == 0);
+        CHECK(g_imgui_allocations - imgui_before == 0);
+        // The counter is live: this allocation is seen.
+        const long probe = allocation_count();
+        auto* p = new std::vector<int>(1000);
+        CHECK(allocation_count() > probe);
+        delete p;
     }
 }
