@@ -21,6 +21,9 @@ int main(int argc, char** argv) {
     cli.add_flag("--benchmark", o.benchmark, "Print frame timing as JSON at exit");
     cli.add_flag("--no-plots", o.no_plots, "Start with the plot panel closed");
     cli.add_flag("--joints", o.joints, "Mark the joints over the bodies");
+    cli.add_option("--data", o.data, "CMU subject folder (35.asf and the AMC files) for the recogniser and training");
+    cli.add_option("--train", o.train, "Start training this variant at launch (original, r, s, rs)");
+    cli.add_option("--export-dir", o.export_dir, "Folder for the Export panel's files");
     cli.add_flag("--headless", o.headless, "Render offscreen (OSMesa, no display) into PNG frames");
     cli.add_option("--out", o.out, "Headless: folder for frame_NNNNN.png (and frames.mp4 with ffmpeg)");
     cli.add_flag("--ui", o.ui, "Headless: draw the panels too");

@@ -92,12 +92,8 @@ Result<GaitRecogniser> gait_recogniser_fit(const Skeleton& s, const std::vector<
 
 std::vector<int> gait_recognise(const GaitRecogniser& r, const Motion& m) {
     std::vector<int> labels(static_cast<std::size_t>(m.frame_count()), -1);
-    for (int t = r.window; t < m.frame_count(); ++t) {
-        const Eigen::VectorXd f = window_feature(r, m, t);
-        const double dw = (f - r.walk_centroid).cwiseProduct(r.scale).squaredNorm();
-        const double dr = (f - r.run_centroid).cwiseProduct(r.scale).squaredNorm();
-        labels[static_cast<std::size_t>(t)] = dr < dw ? 1 : 0;
-    }
+    const auto value = [&m](int channel, int step) { return m.values(channel, step); };
+    for (int t = r.window; t < m.frame_count(); ++t) labels[static_cast<std::size_t>(t)] = gait_recognise_at(r, value, t);
     return labels;
 }
 

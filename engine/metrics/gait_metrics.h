@@ -11,6 +11,7 @@
 //   held-out error: the top layer's one-step prediction error on motions it was not trained on
 // All motions here are at the model's step rate.
 
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -47,6 +48,21 @@ Result<GaitRecogniser> gait_recogniser_fit(const Skeleton& skeleton, const std::
 
 // Per frame: -1 before the window is full, else 0 walk or 1 run.
 std::vector<int> gait_recognise(const GaitRecogniser& recogniser, const Motion& motion);
+
+// The label (0 walk, 1 run) of the window ending at step t (t >= window), reading channel c of
+// step i as value(c, i). Allocates nothing, for live use on a history ring.
+template <class Value>
+int gait_recognise_at(const GaitRecogniser& r, const Value& value, int t) {
+    double dw = 0, dr = 0;
+    for (std::size_t k = 0; k < r.channels.size(); ++k) {
+        double sum = 0;
+        for (int i = t - r.window + 1; i <= t; ++i) sum += std::abs(value(r.channels[k], i) - value(r.channels[k], i - 1));
+        const double f = sum / r.window, s = r.scale[static_cast<Eigen::Index>(k)];
+        dw += (f - r.walk_centroid[static_cast<Eigen::Index>(k)]) * (f - r.walk_centroid[static_cast<Eigen::Index>(k)]) * s * s;
+        dr += (f - r.run_centroid[static_cast<Eigen::Index>(k)]) * (f - r.run_centroid[static_cast<Eigen::Index>(k)]) * s * s;
+    }
+    return dr < dw ? 1 : 0;
+}
 
 // Steps after `from` until `labels` equal `target` for `hold` consecutive steps; -1 if never.
 int responsiveness_steps(const std::vector<int>& labels, int from, int target, int hold = 10);

@@ -9,82 +9,18 @@
 #include <string>
 #include <vector>
 
-#include <imgui.h>
 #include <stb/stb_image.h>
 
-#include "app/viewer_app.h"
 #include "capture/png_file.h"
-#include "platform/offscreen.h"
-#include "render/gl_api.h"
 #include "support/allocation_counter.h"
-#include "ui/panels.h"
+#include "viewer/headless_app.h"
 
 using namespace tdbn::viewer;
 
 namespace {
 
-constexpr int kWidth = 320, kHeight = 240;
 constexpr int kChannelTolerance = 3;  // llvmpipe edge pixels can differ by a unit or so between CPUs
 constexpr double kMaxDifferingFraction = 0.005;
-
-// Dear ImGui's heap use, counted like operator new's.
-long g_imgui_allocations = 0;
-void* counted_alloc(std::size_t size, void*) {
-    ++g_imgui_allocations;
-    return std::malloc(size);
-}
-void counted_free(void* p, void*) { std::free(p); }
-
-struct Headless {
-    Offscreen context;
-    ViewerApp app;
-    std::string error;
-    bool ok = false, ui = false;
-
-    Headless(const std::string& commands, bool with_ui = false, bool side_by_side = false, int width = kWidth, int height = kHeight)
-        : ui(with_ui), width_(width), height_(height) {
-        ViewerOptions o;
-        o.commands = commands;
-        o.frames = 100000;
-        o.no_plots = !with_ui;
-        o.side_by_side = side_by_side;
-        ok = context.open(width, height, error) && tdbn::gl::gl_load(&Offscreen::proc_address).empty();
-        if (ok && ui) {
-            ImGui::SetAllocatorFunctions(counted_alloc, counted_free);
-            ui_create();
-            ok = ui_gl_init();
-        }
-        ok = ok && app.init(o, error);
-    }
-    ~Headless() {
-        if (ok) app.shutdown();
-        if (ui) {
-            ui_gl_shutdown();
-            ui_destroy();
-        }
-    }
-    // One displayed frame, as tdbn-viewer --headless draws it.
-    void frame() {
-        const InputState none;
-        if (ui) {
-            ui_new_frame_headless(width_, height_, 1.0 / 40.0);
-            ui_draw(app.state(), app.view());
-        }
-        app.update(1.0 / 40.0, none, false);
-        app.render(width_, height_);
-        if (ui) ui_render();
-    }
-    // Steps until the app has made `step` model steps, rendering each frame.
-    void run_to(int step) {
-        while (app.view().step < step) frame();
-    }
-    int width_, height_;
-    std::vector<unsigned char> pixels() {
-        std::vector<unsigned char> rgb;
-        app.read_pixels(kWidth, kHeight, rgb);
-        return rgb;
-    }
-};
 
 struct Comparison {
     double differing_fraction = 0;

@@ -73,6 +73,19 @@ double Character::history(int step, int channel) const {
     return history_[slot * current_.size() + static_cast<std::size_t>(channel)];
 }
 
+Motion Character::recorded(std::vector<double>& commands) const {
+    const int n = std::min(steps_, capacity_), first = steps_ - n, nc = static_cast<int>(current_.size());
+    Motion m;
+    m.fps = model_->step_rate();
+    m.values.resize(nc, n);
+    commands.resize(static_cast<std::size_t>(n));
+    for (int t = 0; t < n; ++t) {
+        for (int c = 0; c < nc; ++c) m.values(c, t) = history(first + t, c);
+        commands[static_cast<std::size_t>(t)] = command_history(first + t);
+    }
+    return m;
+}
+
 double Character::command_history(int step) const {
     return commands_[static_cast<std::size_t>(((step % capacity_) + capacity_) % capacity_)];
 }

@@ -41,6 +41,9 @@ public:
     // Lowest point of the body over the seed motion (metres), for the ground height.
     double ground_height() const { return ground_; }
     const std::vector<double>& frame() const { return current_; }
+    // The recorded steps (the last history_capacity at most) as a motion at the model's rate,
+    // and the command of each step.
+    Motion recorded(std::vector<double>& commands) const;
 
 private:
     std::unique_ptr<GaitModel> model_;

@@ -43,6 +43,7 @@ int run_window(const ViewerOptions& o) {
             window.framebuffer_size(w, h);
             app.render(w, h);
             ui_render();
+            app.capture_frame(w, h);
             if (app.screenshot_requested()) {
                 const std::string path = "tdbn-screenshot-" + std::to_string(app.view().step) + ".png";
                 if (app.save_screenshot(path, w, h, error)) app.view().message = "saved " + path;

@@ -4,17 +4,27 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 
 #include <glm/gtc/matrix_transform.hpp>
 #include "capture/png_file.h"
+#include "core/atomic_file.h"
+#include "gait/gait_training.h"
+#include "mocap/amc_io.h"
+#include "mocap/bvh_io.h"
+#include "mocap/motion_convert.h"
+#include "synthesis/motion_csv.h"
 
 namespace tdbn::viewer {
 namespace {
 
 constexpr const char* kVariants[] = {"original", "r", "s", "rs"};
 constexpr const char* kVariantLabels[] = {"original", "R", "S", "R+S"};
-constexpr std::array<float, 3> kColours[] = {{0.18f, 0.45f, 0.75f}, {0.80f, 0.22f, 0.20f}, {0.20f, 0.62f, 0.25f}, {0.55f, 0.38f, 0.72f}};
+constexpr std::array<float, 3> kColours[] = {{0.18f, 0.45f, 0.75f}, {0.80f, 0.22f, 0.20f}, {0.20f, 0.62f, 0.25f}, {0.55f, 0.38f, 0.72f},
+                                             {0.90f, 0.55f, 0.10f}, {0.10f, 0.60f, 0.65f}, {0.45f, 0.45f, 0.45f}, {0.75f, 0.30f, 0.55f}};
+constexpr int kColourCount = 8;
+constexpr float kSpacing = 1.3f;  // metres between characters side by side
 constexpr const char* kPlotNames[kPlotChannels] = {"root.RX", "root.RY", "root.RZ", "lhand.RX", "lhand.RZ", "rhand.RX",
                                                    "rhand.RZ", "lfoot.RX", "lfoot.RZ", "rfoot.RX", "rfoot.RZ"};
 
@@ -48,19 +58,14 @@ bool ViewerApp::init(const ViewerOptions& o, std::string& error) {
     } else {
         for (int i = 0; i < 4; ++i) sources.push_back({o.assets + "/models/" + kVariants[i] + ".tdbn", kVariantLabels[i]});
     }
+    if (!renderer_.init(o.shaders, error)) return false;
     for (const auto& [path, label] : sources) {
         auto m = gait_model_load(path);
         if (!m) {
             error = m.error().message;
             return false;
         }
-        characters_.push_back(std::make_unique<Character>(std::move(m).value(), label, 4096));
-        view_.variant_names.push_back(label);
-    }
-    if (!renderer_.init(o.shaders, error)) return false;
-    for (const auto& c : characters_) {
-        meshes_.push_back(renderer_.upload(c->mesh()));
-        joint_meshes_.push_back(renderer_.upload_joints(c->rest()));
+        add_character(std::move(m).value(), label);
     }
     ground_ = static_cast<float>(characters_.front()->ground_height());
     for (int i = 0; i < static_cast<int>(sources.size()); ++i)
@@ -77,7 +82,75 @@ bool ViewerApp::init(const ViewerOptions& o, std::string& error) {
     log_channels_ = {labelled_channel(s, "root.RY"), labelled_channel(s, "lfoot.RX"), labelled_channel(s, "rfoot.RX")};
     if (o.frames > 0) log_.reserve(static_cast<std::size_t>(o.frames));
     view_.step_rate = characters_.front()->model().step_rate();
+    fit_recogniser();
+    std::snprintf(state_.export_dir.data(), state_.export_dir.size(), "%s", o.export_dir.c_str());
+    if (!o.train.empty()) {
+        Variant v;
+        if (!variant_parse(o.train, v)) {
+            error = "--train: unknown variant '" + o.train + "' (original, r, s, rs)";
+            return false;
+        }
+        state_.train_variant = static_cast<int>(v);
+        state_.start_training = state_.show_training = true;
+    }
+    std::snprintf(state_.model_path.data(), state_.model_path.size(), "%s", "trained.tdbn");
+    std::snprintf(state_.data_path.data(), state_.data_path.size(), "%s", default_data_dir(o).c_str());
     return true;
+}
+
+float ViewerApp::offset_of(std::size_t i) const {
+    if (!state_.side_by_side) return 0.0f;
+    return (static_cast<float>(i) - 0.5f * static_cast<float>(characters_.size() - 1)) * kSpacing;
+}
+
+void ViewerApp::add_character(GaitModel model, const std::string& label) {
+    auto c = std::make_unique<Character>(std::move(model), label, kHistorySteps);
+    // A new character catches up with the others' step count, so histories line up.
+    const int target = characters_.empty() ? 0 : characters_.front()->step_count();
+    while (c->step_count() < target) c->step(command_);
+    meshes_.push_back(renderer_.upload(c->mesh()));
+    joint_meshes_.push_back(renderer_.upload_joints(c->rest()));
+    view_.variant_names.push_back(label);
+    labels_.push_back(-1);
+    std::array<int, kPlotChannels> channels{};
+    for (int k = 0; k < kPlotChannels; ++k) channels[static_cast<std::size_t>(k)] = labelled_channel(c->model().skeleton, kPlotNames[k]);
+    plot_channels_.push_back(channels);
+    characters_.push_back(std::move(c));
+}
+
+std::string ViewerApp::default_data_dir(const ViewerOptions& o) {
+    if (!o.data.empty()) return o.data;
+    for (const std::string& d : {std::string("data/cmu/35"), o.assets + "/../data/cmu/35", o.assets + "/../../shared/data/cmu/35",
+                                 std::string("../shared/data/cmu/35")})
+        if (std::filesystem::exists(d + "/35.asf")) return std::filesystem::path(d).lexically_normal().string();
+    return "data/cmu/35";
+}
+
+// Fitted on the training data when it is found, else on the first model's own steady walk and run.
+void ViewerApp::fit_recogniser() {
+    const GaitModel& m = characters_.front()->model();
+    const double rate = m.step_rate();
+    std::vector<Motion> walks, runs;
+    GaitConfig config;
+    const std::string dir = default_data_dir(options_);
+    if (auto set = training_set_load(dir, config); set && set.value().skeleton.channel_count() == m.skeleton.channel_count()) {
+        for (std::size_t i = 0; i < set.value().motions.size(); ++i)
+            (set.value().labels[i] > 0.5f ? runs : walks).push_back(motion_resample(set.value().skeleton, set.value().motions[i], rate));
+        view_.recogniser_source = "fitted on " + dir;
+    } else {
+        const auto steady = [&](double command) {
+            const Motion all = generate_motion(m, std::vector<double>(400, command));
+            Motion tail;
+            tail.fps = all.fps;
+            tail.values = all.values.rightCols(300);
+            return tail;
+        };
+        walks.push_back(steady(0.0));
+        runs.push_back(steady(1.0));
+        view_.recogniser_source = "fitted on the model's own steady walk and run (no data found)";
+    }
+    if (auto r = gait_recogniser_fit(m.skeleton, walks, runs)) recogniser_ = std::move(r).value();
+    else view_.recogniser_source = r.error().message;
 }
 
 void ViewerApp::step_all() {
@@ -94,6 +167,14 @@ void ViewerApp::step_all() {
     for (auto& c : characters_) c->step(command_);
     step_seconds_total_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     steps_timed_ += static_cast<long>(characters_.size());
+    if (recogniser_) {
+        for (std::size_t i = 0; i < characters_.size(); ++i) {
+            const Character& c = *characters_[i];
+            const int t = c.step_count() - 1;
+            const auto value = [&c](int channel, int at) { return c.history(at, channel); };
+            labels_[i] = t >= recogniser_->window ? gait_recognise_at(*recogniser_, value, t) : -1;
+        }
+    }
 }
 
 void ViewerApp::update(double dt, const InputState& in, bool ui_has_mouse) {
@@ -105,6 +186,7 @@ void ViewerApp::update(double dt, const InputState& in, bool ui_has_mouse) {
     if (in.step) state_.step_once = true;
     if (in.screenshot) state_.screenshot = true;
     if (in.reset_camera) state_.reset_camera = true;
+    handle_requests();
     // Camera: left drag orbits, right drag pans, the wheel zooms.
     if (!ui_has_mouse && (in.left || in.right)) {
         if (dragging_) {
@@ -157,7 +239,7 @@ void ViewerApp::update(double dt, const InputState& in, bool ui_has_mouse) {
         const Vec3& root = characters_[state_.side_by_side ? 0 : static_cast<std::size_t>(state_.variant)]->positions()[0];
         // With the plot panel open on the right, aim right of the characters so they sit in the
         // free part of the window.
-        const float aside = state_.show_plots ? (state_.side_by_side ? 1.3f : 0.5f) : 0.0f;
+        const float aside = state_.show_plots ? (state_.side_by_side ? kSpacing : 0.5f) : 0.0f;
         const float x = (state_.side_by_side ? 0.0f : static_cast<float>(root.x())) + aside;
         target_ = glm::vec3(x, static_cast<float>(root.y()) - 0.05f, static_cast<float>(root.z()));
     }
@@ -184,11 +266,12 @@ void ViewerApp::fill_view() {
         const Character& c = *characters_[i];
         const int s = view_.series++;
         if (view_.labels[static_cast<std::size_t>(s)] != c.label()) view_.labels[static_cast<std::size_t>(s)] = c.label();
-        view_.colours[static_cast<std::size_t>(s)] = kColours[i % 4];
+        view_.colours[static_cast<std::size_t>(s)] = kColours[i % kColourCount];
+        view_.recognised[static_cast<std::size_t>(s)] = labels_[i];
         const int latest = c.step_count() - 1 - state_.scrub;
         view_.valid_steps = std::min(kPlotSteps, latest + 1);
         for (int k = 0; k < kPlotChannels; ++k) {
-            const int ch = labelled_channel(c.model().skeleton, kPlotNames[k]);
+            const int ch = plot_channels_[i][static_cast<std::size_t>(k)];
             for (int j = 0; j < kPlotSteps; ++j) {
                 const int step = latest - (kPlotSteps - 1 - j);
                 view_.values[static_cast<std::size_t>(s)][static_cast<std::size_t>(k)][static_cast<std::size_t>(j)] =
@@ -222,7 +305,7 @@ void ViewerApp::render(int w, int h) {
     int n_shadows = 0;
     for (std::size_t i = 0; i < characters_.size(); ++i) {
         if (!state_.side_by_side && static_cast<int>(i) != state_.variant) continue;
-        const float off = state_.side_by_side ? (static_cast<float>(i) - 1.5f) * 1.3f : 0.0f;
+        const float off = offset_of(i);
         const Vec3& root = characters_[i]->positions()[0];
         shadows[static_cast<std::size_t>(n_shadows++)] = {static_cast<float>(root.x()) + off, static_cast<float>(root.z()), 0.45f};
     }
@@ -233,9 +316,9 @@ void ViewerApp::render(int w, int h) {
         d.mesh = &meshes_[i];
         d.skin = characters_[i]->skin().data();
         d.joint_count = characters_[i]->model().skeleton.joint_count();
-        const auto& c = kColours[i % 4];
+        const auto& c = kColours[i % kColourCount];
         d.colour = glm::vec3(c[0], c[1], c[2]);
-        d.offset = glm::vec3(state_.side_by_side ? (static_cast<float>(i) - 1.5f) * 1.3f : 0.0f, 0.0f, 0.0f);
+        d.offset = glm::vec3(offset_of(i), 0.0f, 0.0f);
         renderer_.draw_character(d);
         renderer_.draw_joints(d, joint_meshes_[i], markers());
         // Label position: above the head, projected to pixels (top-left origin).
@@ -260,7 +343,7 @@ void ViewerApp::joint_pixels(int w, int h, std::vector<glm::vec2>& out) const {
     glm::vec3 eye;
     const glm::mat4 vp = camera(w, h, eye);
     const Character& c = *characters_[state_.side_by_side ? 0 : static_cast<std::size_t>(state_.variant)];
-    const float off = state_.side_by_side ? -1.5f * 1.3f : 0.0f;
+    const float off = offset_of(0);
     out.clear();
     for (const Vec3& p : c.positions()) {
         const glm::vec4 clip = vp * glm::vec4(static_cast<float>(p.x()) + off, static_cast<float>(p.y()), static_cast<float>(p.z()), 1.0f);
@@ -281,12 +364,145 @@ void ViewerApp::render_tile(int i, int x, int y, int w, int h) {
     d.mesh = &meshes_[static_cast<std::size_t>(i)];
     d.skin = c.skin().data();
     d.joint_count = c.model().skeleton.joint_count();
-    const auto& colour = kColours[i % 4];
+    const auto& colour = kColours[i % kColourCount];
     d.colour = glm::vec3(colour[0], colour[1], colour[2]);
     renderer_.draw_character(d);
     renderer_.draw_joints(d, joint_meshes_[static_cast<std::size_t>(i)], markers());
     shadow_scratch_.assign(1, Shadow{static_cast<float>(root.x()), static_cast<float>(root.z()), 0.45f});
     renderer_.draw_ground(ground_, shadow_scratch_);
+}
+
+// The panels' buttons: open and save models, train, export, record. Errors go to the panel and
+// to stderr; none stops the viewer.
+void ViewerApp::handle_requests() {
+    const auto report = [this](const std::string& message, bool is_error) {
+        view_.message = message;
+        if (is_error) std::fprintf(stderr, "tdbn-viewer: error: %s\n", message.c_str());
+    };
+    if (state_.open_model) {
+        state_.open_model = false;
+        const std::string path = state_.model_path.data();
+        if (auto m = gait_model_load(path)) {
+            std::string label = path.substr(path.find_last_of('/') + 1);
+            if (label.size() > 5 && label.ends_with(".tdbn")) label.resize(label.size() - 5);
+            add_character(std::move(m).value(), label);
+            state_.variant = static_cast<int>(characters_.size()) - 1;
+            report("opened " + path, false);
+        } else {
+            report(m.error().message, true);
+        }
+    }
+    if (state_.save_model) {
+        state_.save_model = false;
+        const std::string path = state_.model_path.data();
+        const Character& c = *characters_[static_cast<std::size_t>(state_.variant)];
+        if (auto st = gait_model_save(path, c.model(), true)) report("saved " + c.label() + " as " + path, false);
+        else report(st.error().message, true);
+    }
+    if (state_.start_training) {
+        state_.start_training = false;
+        TrainingRequest r;
+        r.data = state_.data_path.data();
+        r.variant = static_cast<Variant>(std::clamp(state_.train_variant, 0, 3));
+        r.seed = static_cast<std::uint64_t>(std::max(state_.train_seed, 0));
+        r.layer1_epochs = std::clamp(state_.train_layer1_epochs, 1, 5000);
+        r.layer2_epochs = std::clamp(state_.train_layer2_epochs, 1, 5000);
+        std::string error;
+        if (!training_.start(r, error)) report(error, true);
+        view_.training_running = true;
+    }
+    if (view_.training_running) {
+        training_.snapshot(training_view_);
+        view_.training_fraction = training_view_.fraction;
+        view_.training_stage = training_view_.error.empty() ? training_view_.stage : training_view_.error;
+        view_.curve_rbm_recon = training_view_.rbm_recon;
+        view_.curve_rbm_free_energy = training_view_.rbm_free_energy;
+        view_.curve_top_recon = training_view_.top_recon;
+        if (training_view_.finished) {
+            view_.training_running = false;
+            if (!training_view_.error.empty()) report(training_view_.error, true);
+            if (auto m = training_.take_model()) {
+                add_character(std::move(*m), "trained " + std::string(variant_name(static_cast<Variant>(state_.train_variant))) + " s" +
+                                                 std::to_string(state_.train_seed));
+                state_.variant = static_cast<int>(characters_.size()) - 1;
+                report("training done: now playing " + characters_.back()->label(), false);
+            }
+        }
+    }
+    if (state_.export_motion) {
+        state_.export_motion = false;
+        export_motion();
+    }
+    if (state_.record_frames != (recording_ != nullptr)) {
+        if (recording_) {
+            std::string error;
+            const bool ok = recording_->close(error);
+            report(ok ? std::to_string(recorded_frames_) + " frames written to " + std::string(state_.export_dir.data()) + "/frames" : error, !ok);
+            recording_.reset();
+        } else {
+            recording_ = std::make_unique<PngSequence>();
+            recorded_frames_ = 0;
+            recording_width_ = recording_height_ = 0;
+        }
+    }
+    view_.recorded_frames = recorded_frames_;
+    view_.recorded_steps = std::min(characters_.front()->step_count(), kHistorySteps);
+}
+
+void ViewerApp::capture_frame(int w, int h) {
+    if (!recording_) return;
+    std::string error;
+    if (recording_width_ == 0) {
+        if (!recording_->open(std::string(state_.export_dir.data()) + "/frames", "frame", w, h, 1, error)) {
+            view_.message = error;
+            std::fprintf(stderr, "tdbn-viewer: error: %s\n", error.c_str());
+            recording_.reset();
+            state_.record_frames = false;
+            return;
+        }
+        recording_width_ = w;
+        recording_height_ = h;
+    }
+    if (w != recording_width_ || h != recording_height_) {
+        state_.record_frames = false;  // the next update closes the sequence
+        view_.message = "recording stopped: the window changed size";
+        return;
+    }
+    auto& rgb = recording_->acquire();
+    renderer_.read_pixels(w, h, rgb);
+    recording_->submit(recorded_frames_++);
+}
+
+// Every shown character's recorded steps as BVH, AMC and/or CSV in the export folder.
+void ViewerApp::export_motion() {
+    const std::string dir = state_.export_dir.data();
+    std::error_code ec;
+    std::filesystem::create_directories(dir, ec);
+    std::string written;
+    for (std::size_t i = 0; i < characters_.size(); ++i) {
+        if (!state_.side_by_side && static_cast<int>(i) != state_.variant) continue;
+        const Character& c = *characters_[i];
+        std::vector<double> commands;
+        const Motion motion = c.recorded(commands);
+        std::string stem = c.label();
+        for (char& ch : stem)
+            if (!std::isalnum(static_cast<unsigned char>(ch)) && ch != '-' && ch != '_') ch = '_';
+        const std::string base = dir + "/" + stem;
+        Status st = Ok{};
+        if (state_.export_bvh) {
+            const BvhData bvh = bvh_from_acclaim(c.model().skeleton, motion, 0.01);
+            st = bvh_write(base + ".bvh", bvh.skeleton, bvh.motion, true);
+        }
+        if (st && state_.export_amc) st = amc_write(base + ".amc", c.model().skeleton, motion, true);
+        if (st && state_.export_csv) st = file_write_atomic(base + ".csv", motion_csv_format(c.model().skeleton, motion, commands), true);
+        if (!st) {
+            view_.message = st.error().message;
+            std::fprintf(stderr, "tdbn-viewer: error: %s\n", st.error().message.c_str());
+            return;
+        }
+        written += (written.empty() ? "" : ", ") + stem;
+    }
+    view_.message = "exported " + std::to_string(view_.recorded_steps) + " steps of " + written + " to " + dir;
 }
 
 bool ViewerApp::finished() const { return options_.frames > 0 && frame_ >= options_.frames; }
@@ -325,6 +541,11 @@ bool ViewerApp::write_outputs(int w, int h, std::string& error) {
 }
 
 void ViewerApp::shutdown() {
+    if (recording_) {
+        std::string error;
+        recording_->close(error);
+        recording_.reset();
+    }
     for (auto& m : meshes_) renderer_.release(m);
     for (auto& m : joint_meshes_) renderer_.release(m);
     renderer_.shutdown();

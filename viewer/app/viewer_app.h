@@ -4,12 +4,16 @@
 // glue between the UI state and the engine. Knows neither GLFW nor ImGui (see app/run.cpp).
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include <glm/glm.hpp>
 
+#include "app/background_training.h"
 #include "app/character.h"
+#include "capture/png_sequence.h"
+#include "metrics/gait_metrics.h"
 #include "platform/window.h"
 #include "render/renderer.h"
 #include "synthesis/command_script.h"
@@ -33,6 +37,9 @@ struct ViewerOptions {
     // Headless (OSMesa, no display): PNG frames into `out`, with the UI drawn when `ui`.
     bool headless = false, ui = false, video = true;
     std::string out = "frames";
+    std::string data;                         // CMU folder for the recogniser and training (default: found)
+    std::string train;                        // start training this variant at launch (Training panel)
+    std::string export_dir = "tdbn-export";   // Export panel folder
     std::string contact_sheet;                // headless: write the transition contact sheet here
     int threads = 2;                          // headless PNG encoders
     int frames = 0;                           // 0: run until closed
@@ -55,6 +62,10 @@ public:
     // After the last frame: screenshot, frame log, benchmark.
     bool write_outputs(int width, int height, std::string& error);
     bool screenshot_requested();
+    // After the frame is drawn (UI included): PNG recording, when on.
+    void capture_frame(int width, int height);
+    // Adds a character (selected in single mode); used by model opening and training.
+    void add_character(GaitModel model, const std::string& label);
     bool save_screenshot(const std::string& path, int width, int height, std::string& error);
     // The framebuffer as RGB, top row first.
     void read_pixels(int width, int height, std::vector<unsigned char>& rgb) { renderer_.read_pixels(width, height, rgb); }
@@ -73,6 +84,11 @@ public:
 private:
     void step_all();
     void fill_view();
+    void handle_requests();
+    void fit_recogniser();
+    void export_motion();
+    float offset_of(std::size_t i) const;
+    static std::string default_data_dir(const ViewerOptions& o);
     glm::mat4 camera(int width, int height, glm::vec3& eye) const;
     JointMarkers markers() const;
 
@@ -95,7 +111,16 @@ private:
     long steps_timed_ = 0;
     std::vector<std::array<double, 6>> log_;  // frame, step, command, root.RY, lfoot.RX, rfoot.RX
     std::array<int, 3> log_channels_{};
-    std::vector<Shadow> shadow_scratch_ = std::vector<Shadow>(8);
+    std::vector<Shadow> shadow_scratch_ = std::vector<Shadow>(kMaxSeries);
+    // The gait recogniser and each character's latest label.
+    std::optional<GaitRecogniser> recogniser_;
+    std::vector<int> labels_;
+    std::vector<std::array<int, kPlotChannels>> plot_channels_;
+    BackgroundTraining training_;
+    TrainingSnapshot training_view_;
+    std::unique_ptr<PngSequence> recording_;
+    int recording_width_ = 0, recording_height_ = 0, recorded_frames_ = 0;
+    static constexpr int kHistorySteps = 4096;
 };
 
 }  // namespace tdbn::viewer

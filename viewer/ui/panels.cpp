@@ -1,6 +1,7 @@
 #include "ui/panels.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 #include <imgui.h>
@@ -58,6 +59,38 @@ void channel_plot(const UiView& v, int channel, float width, float height) {
     ImGui::Dummy(ImVec2(width, height));
 }
 
+// A small line chart of one per-epoch curve (log scale when it spans more than a decade).
+void curve_plot(const char* title, const std::vector<float>& values, std::array<float, 3> colour, float width, float height) {
+    ImDrawList* dl = ImGui::GetWindowDrawList();
+    const ImVec2 p0 = ImGui::GetCursorScreenPos();
+    const ImVec2 a(p0.x + 4, p0.y + 14), b(p0.x + width - 4, p0.y + height - 2);
+    dl->AddRectFilled(a, b, IM_COL32(255, 255, 255, 255));
+    dl->AddRect(a, b, IM_COL32(120, 120, 120, 255));
+    char buf[96];
+    if (values.size() >= 2) {
+        float lo = values[0], hi = values[0];
+        for (float v : values) {
+            lo = std::min(lo, v);
+            hi = std::max(hi, v);
+        }
+        const bool log_scale = lo > 0 && hi / lo > 10;
+        const auto f = [&](float v) { return log_scale ? std::log10(v) : v; };
+        const float flo = f(lo), fhi = f(hi) > f(lo) ? f(hi) : f(lo) + 1;
+        ImVec2 prev;
+        for (std::size_t k = 0; k < values.size(); ++k) {
+            const ImVec2 q(a.x + (b.x - a.x) * static_cast<float>(k) / static_cast<float>(values.size() - 1),
+                           b.y - (b.y - a.y) * (f(values[k]) - flo) / (fhi - flo));
+            if (k > 0) dl->AddLine(prev, q, colour_of(colour), 1.0f);
+            prev = q;
+        }
+        std::snprintf(buf, sizeof buf, "%s: %.4g (epoch %zu)%s", title, static_cast<double>(values.back()), values.size(), log_scale ? ", log" : "");
+    } else {
+        std::snprintf(buf, sizeof buf, "%s", title);
+    }
+    dl->AddText(ImVec2(p0.x + 4, p0.y), IM_COL32(20, 20, 20, 255), buf);
+    ImGui::Dummy(ImVec2(width, height));
+}
+
 }  // namespace
 
 void ui_draw_overlay(const std::vector<OverlayRect>& rects, const std::vector<OverlayText>& texts) {
@@ -79,6 +112,13 @@ bool ui_draw(UiState& st, const UiView& v) {
     if (ImGui::Button("Run (R)", ImVec2(button, 0))) st.command_target = 1.0f;
     ImGui::SliderFloat("blend", &st.command_target, 0.0f, 1.0f, "%.2f");
     ImGui::Text("command %.2f  (%s)", v.command, v.command < 0.5 ? "walk" : "run");
+    ImGui::TextUnformatted("recognised:");
+    for (int s = 0; s < v.series; ++s) {
+        const int g = v.recognised[s];
+        ImGui::SameLine();
+        ImGui::TextColored(ImVec4(v.colours[s][0], v.colours[s][1], v.colours[s][2], 1), "%s", g < 0 ? "-" : g == 0 ? "walk" : "run");
+        if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s; gait recogniser %s", v.labels[s].c_str(), v.recogniser_source.c_str());
+    }
     ImGui::Text("step %d at %.0f Hz", v.step, v.step_rate);
     ImGui::Separator();
     ImGui::Checkbox("pause (space)", &st.paused);
@@ -118,7 +158,56 @@ bool ui_draw(UiState& st, const UiView& v) {
         ImGui::SameLine();
         ImGui::TextUnformatted(v.labels[s].c_str());
     }
+    ImGui::SetNextItemWidth(180);
+    ImGui::InputText("##model", st.model_path.data(), st.model_path.size());
+    ImGui::SameLine();
+    if (ImGui::Button("open")) st.open_model = true;
+    ImGui::SameLine();
+    if (ImGui::Button("save shown")) st.save_model = true;
     if (!v.message.empty()) ImGui::TextWrapped("%s", v.message.c_str());
+    ImGui::End();
+
+    const bool compact_panels = ImGui::GetIO().DisplaySize.x < 1000;
+    ImGui::SetNextWindowPos(ImVec2(compact_panels ? 10.0f : 320.0f, compact_panels ? 290.0f : 10.0f), ImGuiCond_FirstUseEver);
+    // (Training opens to the right of the Gait panel; Export sits under the Model panel.)
+    ImGui::SetNextWindowSize(ImVec2(330, 0), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowCollapsed(!st.show_training, ImGuiCond_FirstUseEver);
+    ImGui::Begin("Training");
+    ImGui::InputText("data", st.data_path.data(), st.data_path.size());
+    const char* variants[] = {"original", "R", "S", "R+S"};
+    ImGui::Combo("variant", &st.train_variant, variants, 4);
+    ImGui::InputInt("seed", &st.train_seed);
+    ImGui::InputInt("layer-1 epochs", &st.train_layer1_epochs, 10);
+    ImGui::InputInt("layer-2 epochs", &st.train_layer2_epochs, 5);
+    if (v.training_running) ImGui::BeginDisabled();
+    if (ImGui::Button("train in the background")) st.start_training = true;
+    if (v.training_running) ImGui::EndDisabled();
+    ImGui::ProgressBar(static_cast<float>(v.training_fraction), ImVec2(-1, 0), v.training_stage.empty() ? "idle" : v.training_stage.c_str());
+    const float cw = ImGui::GetContentRegionAvail().x;
+    curve_plot("RBM reconstruction error", v.curve_rbm_recon, {0.18f, 0.45f, 0.75f}, cw, 70);
+    curve_plot("RBM free energy", v.curve_rbm_free_energy, {0.55f, 0.38f, 0.72f}, cw, 70);
+    curve_plot("temporal layer prediction error", v.curve_top_recon, {0.80f, 0.22f, 0.20f}, cw, 70);
+    ImGui::End();
+
+    ImGui::SetNextWindowPos(ImVec2(10.0f, compact_panels ? 320.0f : 490.0f), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowSize(ImVec2(330, 0), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowCollapsed(true, ImGuiCond_FirstUseEver);
+    ImGui::Begin("Export");
+    ImGui::InputText("folder", st.export_dir.data(), st.export_dir.size());
+    ImGui::Checkbox("BVH", &st.export_bvh);
+    ImGui::SameLine();
+    ImGui::Checkbox("AMC", &st.export_amc);
+    ImGui::SameLine();
+    ImGui::Checkbox("CSV", &st.export_csv);
+    if (ImGui::Button("export the recorded motion")) st.export_motion = true;
+    ImGui::SameLine();
+    ImGui::Text("%d steps", v.recorded_steps);
+    ImGui::Checkbox("record PNG frames", &st.record_frames);
+    if (st.record_frames) {
+        ImGui::SameLine();
+        ImGui::Text("%d frames", v.recorded_frames);
+    }
+    if (ImGui::Button("screenshot")) st.screenshot = true;
     ImGui::End();
 
     ImGui::SetNextWindowPos(ImVec2(10, ImGui::GetIO().DisplaySize.y - 70), ImGuiCond_FirstUseEver);

@@ -22,11 +22,24 @@ struct UiState {
     bool show_plots = true;
     bool screenshot = false;
     bool show_joints = false;
+    // Model panel: open a .tdbn file, save the shown model.
+    std::array<char, 512> model_path{};
+    bool open_model = false, save_model = false;
+    // Training panel.
+    std::array<char, 512> data_path{};
+    int train_variant = 0, train_seed = 1, train_layer1_epochs = 200, train_layer2_epochs = 40;
+    bool start_training = false;
+    bool show_training = false;  // the Training panel starts expanded
+    // Export panel: the recorded steps as motion files; PNG frames while recording.
+    std::array<char, 512> export_dir{};
+    bool export_bvh = true, export_amc = false, export_csv = true;
+    bool export_motion = false;
+    bool record_frames = false;
 };
 
 inline constexpr int kPlotChannels = 11;
 inline constexpr int kPlotSteps = 300;
-inline constexpr int kMaxSeries = 4;
+inline constexpr int kMaxSeries = 8;
 
 // What the panels show; filled by the app each frame into fixed-size storage.
 struct UiView {
@@ -44,8 +57,17 @@ struct UiView {
     std::array<int, 16> markers{};  // positions (0..kPlotSteps-1) of command changes
     int marker_count = 0;
     std::array<std::array<float, 2>, kMaxSeries> label_at{};  // screen position of each label (pixels)
+    std::array<int, kMaxSeries> recognised{};  // the recogniser's label per series: -1, 0 walk, 1 run
+    std::string recogniser_source;             // what it was fitted on
     std::vector<std::string> variant_names;
     std::string message;          // last error or notice
+    // Training panel.
+    bool training_running = false;
+    double training_fraction = 0;
+    std::string training_stage;
+    std::vector<float> curve_rbm_recon, curve_rbm_free_energy, curve_top_recon;  // per epoch
+    // Export panel.
+    int recorded_steps = 0, recorded_frames = 0;
 };
 
 // Draws every panel; returns true if the UI wants the mouse (the camera should ignore it).

@@ -1,0 +1,83 @@
+#pragma once
+// A ViewerApp on an OSMesa context for tests, with or without the ImGui panels, stepped frame
+// by frame as tdbn-viewer --headless does.
+
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+#include <imgui.h>
+
+#include "app/viewer_app.h"
+#include "platform/offscreen.h"
+#include "render/gl_api.h"
+#include "ui/panels.h"
+
+namespace {
+
+using namespace tdbn::viewer;
+
+constexpr int kWidth = 320, kHeight = 240;
+
+// Dear ImGui's heap use, counted like operator new's.
+long g_imgui_allocations = 0;
+void* counted_alloc(std::size_t size, void*) {
+    ++g_imgui_allocations;
+    return std::malloc(size);
+}
+void counted_free(void* p, void*) { std::free(p); }
+
+struct Headless {
+    Offscreen context;
+    ViewerApp app;
+    std::string error;
+    bool ok = false, ui = false;
+
+    Headless(const std::string& commands, bool with_ui = false, bool side_by_side = false, int width = kWidth, int height = kHeight)
+        : ui(with_ui), width_(width), height_(height) {
+        ViewerOptions o;
+        o.commands = commands;
+        o.frames = 100000;
+        o.no_plots = !with_ui;
+        o.side_by_side = side_by_side;
+        ok = context.open(width, height, error) && tdbn::gl::gl_load(&Offscreen::proc_address).empty();
+        if (ok && ui) {
+            ImGui::SetAllocatorFunctions(counted_alloc, counted_free);
+            ui_create();
+            ok = ui_gl_init();
+        }
+        ok = ok && app.init(o, error);
+    }
+    ~Headless() {
+        if (ok) app.shutdown();
+        if (ui) {
+            ui_gl_shutdown();
+            ui_destroy();
+        }
+    }
+    // One displayed frame, as tdbn-viewer --headless draws it.
+    void frame() {
+        const InputState none;
+        if (ui) {
+            ui_new_frame_headless(width_, height_, 1.0 / 40.0);
+            ui_draw(app.state(), app.view());
+        }
+        app.update(1.0 / 40.0, none, false);
+        app.render(width_, height_);
+        if (ui) ui_render();
+        app.capture_frame(width_, height_);
+    }
+    // Steps until the app has made `step` model steps, rendering each frame.
+    void run_to(int step) {
+        while (app.view().step < step) frame();
+    }
+    int width_, height_;
+    std::vector<unsigned char> pixels() {
+        std::vector<unsigned char> rgb;
+        app.read_pixels(kWidth, kHeight, rgb);
+        return rgb;
+    }
+};
+
+
+}  // namespace

@@ -1,0 +1,149 @@
+// The viewer's panels driven through their UI state, headless: the gait recogniser's label,
+// background training, opening models, exporting motion and recording frames.
+#include <doctest/doctest.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+
+#include "mocap/amc_io.h"
+#include "mocap/bvh_io.h"
+#include "test_support.h"
+#include "viewer/headless_app.h"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+template <std::size_t N>
+void set_text(std::array<char, N>& field, const std::string& text) {
+    std::snprintf(field.data(), N, "%s", text.c_str());
+}
+
+fs::path fresh_dir(const std::string& name) {
+    const fs::path d = fs::temp_directory_path() / ("tdbn_viewer_test_" + name + "_" + std::to_string(::getpid()));
+    fs::remove_all(d);
+    return d;
+}
+
+}  // namespace
+
+TEST_CASE("the Gait panel's recognised gait follows walk, run, walk on the bundled original model") {
+    Headless h("walk@0,run@100,walk@200", true);
+    REQUIRE_MESSAGE(h.ok, h.error);
+    h.run_to(90);
+    CHECK(h.app.view().recognised[0] == 0);
+    h.run_to(190);
+    CHECK(h.app.view().recognised[0] == 1);
+    h.run_to(290);
+    CHECK(h.app.view().recognised[0] == 0);
+}
+
+TEST_CASE("the Training panel trains in the background while frames keep coming, then plays the new model") {
+    const auto data = tdbn::test::cmu_dir();
+    if (!data) return;
+    Headless h("", true);
+    REQUIRE_MESSAGE(h.ok, h.error);
+    const int before = h.app.character_count();
+    UiState& st = h.app.state();
+    set_text(st.data_path, *data + "/35");
+    st.train_layer1_epochs = 200;  // the reference schedule: a shorter one learns no gait
+    st.train_layer2_epochs = 40;
+    st.train_seed = 3;
+    st.start_training = true;
+    int frames_while_training = 0;
+    const auto start = std::chrono::steady_clock::now();
+    h.frame();
+    while (h.app.view().training_running && std::chrono::steady_clock::now() - start < std::chrono::seconds(120)) {
+        h.frame();
+        ++frames_while_training;
+    }
+    INFO(h.app.view().message);
+    REQUIRE_FALSE(h.app.view().training_running);
+    CHECK(frames_while_training > 5);  // the loop kept drawing
+    CHECK(h.app.view().curve_rbm_recon.size() == 200);
+    CHECK(h.app.view().curve_top_recon.size() == 40);
+    CHECK(h.app.view().curve_rbm_recon.back() < h.app.view().curve_rbm_recon.front());
+    CHECK(h.app.view().training_fraction == doctest::Approx(1.0));
+    REQUIRE(h.app.character_count() == before + 1);
+    CHECK(h.app.state().variant == before);
+    CHECK(h.app.character(before).label() == "trained original s3");
+    // The new model plays: its legs move.
+    const int ch = h.app.character(before).model().skeleton.find_channel("lfemur", tdbn::Channel::kRx);
+    double lo = 1e9, hi = -1e9;
+    for (int k = 0; k < 60; ++k) {
+        h.frame();
+        const double v = h.app.character(before).frame()[static_cast<std::size_t>(ch)];
+        lo = std::min(lo, v);
+        hi = std::max(hi, v);
+    }
+    CHECK(hi - lo > 5.0);
+}
+
+TEST_CASE("a bad training folder is reported in the panel, and the viewer goes on") {
+    Headless h("", true);
+    REQUIRE_MESSAGE(h.ok, h.error);
+    set_text(h.app.state().data_path, "/nonexistent/data");
+    h.app.state().start_training = true;
+    for (int k = 0; k < 400 && (k == 0 || h.app.view().training_running); ++k) h.frame();
+    CHECK(h.app.view().message.find("/nonexistent/data") != std::string::npos);
+    CHECK(h.app.character_count() == 4);
+}
+
+TEST_CASE("opening a model adds a character; a bad file is reported, not fatal") {
+    Headless h("", true);
+    REQUIRE_MESSAGE(h.ok, h.error);
+    set_text(h.app.state().model_path, std::string(TDBN_SOURCE_DIR) + "/assets/models/rs.tdbn");
+    h.app.state().open_model = true;
+    h.frame();
+    REQUIRE(h.app.character_count() == 5);
+    CHECK(h.app.character(4).label() == "rs");
+    CHECK(h.app.state().variant == 4);
+    set_text(h.app.state().model_path, "/nonexistent/model.tdbn");
+    h.app.state().open_model = true;
+    h.frame();
+    CHECK(h.app.character_count() == 5);
+    CHECK(h.app.view().message.find("/nonexistent/model.tdbn") != std::string::npos);
+    // Saving the shown model writes a file that opens again.
+    const fs::path dir = fresh_dir("save");
+    fs::create_directories(dir);
+    set_text(h.app.state().model_path, (dir / "copy.tdbn").string());
+    h.app.state().save_model = true;
+    h.frame();
+    CHECK(tdbn::gait_model_load((dir / "copy.tdbn").string()));
+    fs::remove_all(dir);
+}
+
+TEST_CASE("Export writes the recorded steps as BVH, AMC and CSV that read back, and PNG frames while recording") {
+    Headless h("walk@0,run@60", true);
+    REQUIRE_MESSAGE(h.ok, h.error);
+    const fs::path dir = fresh_dir("export");
+    UiState& st = h.app.state();
+    set_text(st.export_dir, dir.string());
+    st.export_amc = true;
+    h.run_to(120);
+    st.export_motion = true;
+    h.frame();  // exports the 120 steps recorded before this frame
+    const auto& skeleton = h.app.character(0).model().skeleton;
+    auto bvh = tdbn::bvh_read((dir / "original.bvh").string());
+    REQUIRE_MESSAGE(bvh, (bvh ? "" : bvh.error().message));
+    CHECK(bvh.value().motion.frame_count() == 120);
+    CHECK(bvh.value().motion.fps == doctest::Approx(40.0));
+    auto amc = tdbn::amc_read((dir / "original.amc").string(), skeleton, tdbn::AmcReadOptions{40.0});
+    REQUIRE_MESSAGE(amc, (amc ? "" : amc.error().message));
+    CHECK(amc.value().frame_count() == 120);
+    std::ifstream csv(dir / "original.csv");
+    int lines = 0;
+    for (std::string line; std::getline(csv, line);) ++lines;
+    CHECK(lines == 121);
+    // PNG frames: one per displayed frame while the box is ticked.
+    st.record_frames = true;
+    for (int k = 0; k < 12; ++k) h.frame();
+    st.record_frames = false;
+    h.frame();
+    int pngs = 0;
+    for (const auto& e : fs::directory_iterator(dir / "frames")) pngs += e.path().extension() == ".png";
+    CHECK(pngs == 12);
+    CHECK(h.app.view().message.find("12 frames") != std::string::npos);
+    fs::remove_all(dir);
+}

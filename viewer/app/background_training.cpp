@@ -1,0 +1,111 @@
+#include "app/background_training.h"
+
+#include <algorithm>
+
+namespace tdbn::viewer {
+
+BackgroundTraining::~BackgroundTraining() {
+    if (worker_.joinable()) worker_.join();
+}
+
+bool BackgroundTraining::start(const TrainingRequest& request, std::string& error) {
+    std::lock_guard lock(mutex_);
+    if (state_.running) {
+        error = "a training is already running";
+        return false;
+    }
+    if (worker_.joinable()) worker_.join();
+    state_ = TrainingSnapshot{};
+    state_.running = true;
+    state_.stage = "loading " + request.data;
+    parts_.clear();
+    model_.reset();
+    worker_ = std::thread([this, request] { run(request); });
+    return true;
+}
+
+void BackgroundTraining::run(TrainingRequest request) {
+    GaitConfig config;
+    config.model.layer1.epochs = request.layer1_epochs;
+    config.model.layer2.epochs = request.layer2_epochs;
+    const int parts = static_cast<int>(config.parts.size());
+    auto set = training_set_load(request.data, config);
+    if (!set) {
+        std::lock_guard lock(mutex_);
+        state_.running = false;
+        state_.finished = true;
+        state_.error = set.error().message;
+        return;
+    }
+    {
+        std::lock_guard lock(mutex_);
+        parts_.assign(static_cast<std::size_t>(parts), {});
+        state_.stage = "layer 1: " + std::to_string(parts) + " RBMs";
+    }
+    const auto progress = [&](int layer, int unit, const EpochStats& s) {
+        std::lock_guard lock(mutex_);
+        if (layer == 1 && unit >= 0 && unit < parts) {
+            auto& curve = parts_[static_cast<std::size_t>(unit)];
+            curve.push_back(s);
+            std::size_t done = 0, common = curve.size();
+            for (const auto& c : parts_) {
+                done += c.size();
+                common = std::min(common, c.size());
+            }
+            // Mean over the RBMs, for the epochs every RBM has finished.
+            while (state_.rbm_recon.size() < common) {
+                const std::size_t e = state_.rbm_recon.size();
+                double recon = 0, fe = 0;
+                for (const auto& c : parts_) {
+                    recon += c[e].recon_error / parts;
+                    fe += c[e].free_energy / parts;
+                }
+                state_.rbm_recon.push_back(static_cast<float>(recon));
+                state_.rbm_free_energy.push_back(static_cast<float>(fe));
+            }
+            state_.fraction = 0.6 * static_cast<double>(done) / (static_cast<double>(parts) * request.layer1_epochs);
+        } else if (layer == 2 && unit < 0) {
+            state_.stage = "layer 2: the temporal layer";
+        } else if (layer == 2) {
+            state_.top_recon.push_back(static_cast<float>(s.recon_error));
+            state_.fraction = 0.6 + 0.4 * static_cast<double>(state_.top_recon.size()) / request.layer2_epochs;
+        }
+    };
+    auto model = gait_train(set.value(), config, request.variant, request.seed, request.threads, progress, nullptr);
+    std::lock_guard lock(mutex_);
+    state_.running = false;
+    state_.finished = true;
+    if (!model) {
+        state_.error = model.error().message;
+        return;
+    }
+    state_.fraction = 1;
+    state_.stage = std::string("trained ") + variant_name(request.variant) + ", seed " + std::to_string(request.seed);
+    model_ = std::move(model).value();
+}
+
+void BackgroundTraining::snapshot(TrainingSnapshot& out) const {
+    std::lock_guard lock(mutex_);
+    out.running = state_.running;
+    out.finished = state_.finished;
+    out.fraction = state_.fraction;
+    if (out.stage != state_.stage) out.stage = state_.stage;
+    if (out.error != state_.error) out.error = state_.error;
+    out.rbm_recon.assign(state_.rbm_recon.begin(), state_.rbm_recon.end());
+    out.rbm_free_energy.assign(state_.rbm_free_energy.begin(), state_.rbm_free_energy.end());
+    out.top_recon.assign(state_.top_recon.begin(), state_.top_recon.end());
+}
+
+std::optional<GaitModel> BackgroundTraining::take_model() {
+    std::lock_guard lock(mutex_);
+    std::optional<GaitModel> m = std::move(model_);
+    model_.reset();
+    return m;
+}
+
+bool BackgroundTraining::running() const {
+    std::lock_guard lock(mutex_);
+    return state_.running;
+}
+
+}  // namespace tdbn::viewer
