@@ -108,7 +108,7 @@ Result<ExperimentResults> experiment_run(const GaitConfig& cfg, const Experiment
     int amp_n = 0;
     for (const auto* group : {&walks, &runs})
         for (const Motion& m : *group)
-            for (double a : stride_foot_amplitudes(skel, m)) amp_sum += a, ++amp_n;
+            for (const Cycle& a : stride_foot_amplitudes(skel, m)) amp_sum += a.amplitude, ++amp_n;
     if (amp_n == 0) return Error{"no strides found in the training data (are lfoot/rfoot/lfemur/rfemur RX there?)"};
     res.data_cycle_amplitude = amp_n ? amp_sum / amp_n : 0;
     std::vector<Motion> heldout;
@@ -174,19 +174,11 @@ Result<ExperimentResults> experiment_run(const GaitConfig& cfg, const Experiment
             // Stability under alternating commands.
             std::vector<double> alt(static_cast<std::size_t>(opt.stability_steps));
             for (int t = 0; t < opt.stability_steps; ++t) alt[static_cast<std::size_t>(t)] = (t / opt.stability_period) % 2;
-            const Motion long_run = generate_motion(m, alt);
-            std::vector<double> ratios;
-            for (double a : stride_foot_amplitudes(skel, long_run, 50)) ratios.push_back(a / res.data_cycle_amplitude);
-            if (!ratios.empty()) {
-                r.stability_min = *std::min_element(ratios.begin(), ratios.end());
-                r.stability_max = *std::max_element(ratios.begin(), ratios.end());
-                r.stability_within = static_cast<double>(std::count_if(ratios.begin(), ratios.end(), [](double q) { return q >= 0.5 && q <= 1.5; })) /
-                                     static_cast<double>(ratios.size());
-            }
+            r.stability = stability_measure(skel, generate_motion(m, alt), alt, res.data_cycle_amplitude);
             r.heldout_error = heldout_prediction_error(m, heldout, heldout_labels);
-            std::fprintf(stderr, "%-8s seed %llu: train %.2f + %.2f s, smoothness %.4f, response %d/%d steps, cycles %.2fx..%.2fx\n",
+            std::fprintf(stderr, "%-8s seed %llu: train %.2f + %.2f s, smoothness %.4f, response %d/%d steps, settled cycles %.2fx..%.2fx\n",
                          variant_name(v), static_cast<unsigned long long>(r.seed), r.layer1_seconds, r.layer2_seconds,
-                         r.wrw.mean_step_change_sd, r.resp_walk_to_run, r.resp_run_to_walk, r.stability_min, r.stability_max);
+                         r.wrw.mean_step_change_sd, r.resp_walk_to_run, r.resp_run_to_walk, r.stability.settled_min, r.stability.settled_max);
             res.runs.push_back(std::move(r));
         }
     }

@@ -30,7 +30,7 @@ struct RunResult {
     Smoothness wrw, rwr;                        // walk-run-walk and run-walk-run, 300 steps
     int resp_walk_to_run = -1, resp_run_to_walk = -1;        // walk-run-walk at steps 100 and 200
     int resp_rwr_run_to_walk = -1, resp_rwr_walk_to_run = -1;  // run-walk-run
-    double stability_min = 0, stability_max = 0, stability_within = 0;  // cycle amplitude / data's
+    Stability stability;                        // cycle amplitude / data's, all and settled strides
     double heldout_error = 0;
     Motion wrw_motion;
     std::vector<int> wrw_labels;

@@ -260,7 +260,8 @@ Status experiment_write_report(const ExperimentResults& r) {
 
     md << "\n## Responsiveness: steps from a command until the recogniser names the commanded gait for 10 steps in a row\n\n";
     md << "Recogniser: nearest centroid on the mean absolute step-to-step change of the femur, tibia and foot RX angles over "
-          "the last 16 steps, fitted on the training files at 40 Hz. -1: never recognised.\n\n";
+          "the last " << kGaitRecogniserWindow << " steps (one running stride), fitted on the training files at 40 Hz; "
+          "the count includes filling that window. -1: never recognised.\n\n";
     md << "| variant | walk-run-walk: walk→run | walk-run-walk: run→walk | run-walk-run: run→walk | run-walk-run: walk→run |\n|---|---|---|---|---|\n";
     for (int i = 0; i < 4; ++i) {
         md << "| " << kVariantLabel[i] << " | " << pm(stat_of(r, kVariants[i], [](const RunResult& x) { return x.resp_walk_to_run; }), "%.1f") << " | "
@@ -270,18 +271,25 @@ Status experiment_write_report(const ExperimentResults& r) {
     }
 
     md << "\n## Stability: " << r.options.stability_steps << " steps, the command alternating every " << r.options.stability_period << " steps\n\n";
-    md << "Amplitude of every lfoot/rfoot RX cycle against the training data's mean cycle amplitude (" << fmt("%.1f", r.data_cycle_amplitude) << " degrees).\n\n";
-    md << "| variant | smallest cycle | largest cycle | cycles within 0.5x-1.5x | seeds with every cycle within |\n|---|---|---|---|---|\n";
+    md << "Amplitude of every lfoot/rfoot RX stride (cut at the femur RX peaks of the same leg) against the training data's mean ("
+       << fmt("%.1f", r.data_cycle_amplitude) << " degrees). Settled strides begin at least one walking stride (45 steps) after a "
+          "command change; the criterion \"neither dies out nor explodes\" (0.5x-1.5x) is read on them. All strides include the "
+          "transitional ones, where a model may hesitate for a stride as it changes gait.\n\n";
+    md << "| variant | settled: smallest | settled: largest | seeds with every settled stride within | all: smallest | all: largest | all: within 0.5x-1.5x |\n"
+          "|---|---|---|---|---|---|---|\n";
     for (int i = 0; i < 4; ++i) {
         int good = 0, n = 0;
         for (const RunResult& x : r.runs)
             if (x.variant == kVariants[i]) {
                 ++n;
-                good += x.stability_min >= 0.5 && x.stability_max <= 1.5;
+                good += x.stability.settled_min >= 0.5 && x.stability.settled_max <= 1.5;
             }
-        md << "| " << kVariantLabel[i] << " | " << pm(stat_of(r, kVariants[i], [](const RunResult& x) { return x.stability_min; }), "%.2fx") << " | "
-           << pm(stat_of(r, kVariants[i], [](const RunResult& x) { return x.stability_max; }), "%.2fx") << " | "
-           << pm(stat_of(r, kVariants[i], [](const RunResult& x) { return 100 * x.stability_within; }), "%.1f%%") << " | " << good << " of " << n << " |\n";
+        const auto of = [&](auto f, const char* format) { return pm(stat_of(r, kVariants[i], f), format); };
+        md << "| " << kVariantLabel[i] << " | " << of([](const RunResult& x) { return x.stability.settled_min; }, "%.2fx") << " | "
+           << of([](const RunResult& x) { return x.stability.settled_max; }, "%.2fx") << " | " << good << " of " << n << " | "
+           << of([](const RunResult& x) { return x.stability.min; }, "%.2fx") << " | "
+           << of([](const RunResult& x) { return x.stability.max; }, "%.2fx") << " | "
+           << of([](const RunResult& x) { return 100 * x.stability.within; }, "%.1f%%") << " |\n";
     }
 
     md << "\n## Held-out one-step prediction error\n\nTop-layer prediction MSE per unit at the generation temperature on "
@@ -329,14 +337,15 @@ Status experiment_write_report(const ExperimentResults& r) {
 
     // Machine-readable copies.
     std::ostringstream runs_csv, t1;
-    runs_csv << "variant,seed,layer1_s,layer2_s,rss_layer1_mb,rss_peak_mb,smooth_wrw,smooth_rwr,angle_sd_wrw,resp_wrw_walk_to_run,resp_wrw_run_to_walk,resp_rwr_run_to_walk,resp_rwr_walk_to_run,cycle_min,cycle_max,cycles_within,heldout_mse\n";
+    runs_csv << "variant,seed,layer1_s,layer2_s,rss_layer1_mb,rss_peak_mb,smooth_wrw,smooth_rwr,angle_sd_wrw,resp_wrw_walk_to_run,resp_wrw_run_to_walk,resp_rwr_run_to_walk,resp_rwr_walk_to_run,cycle_min,cycle_max,cycles_within,settled_cycle_min,settled_cycle_max,settled_cycles_within,heldout_mse\n";
     t1 << "variant,seed,channel,step_change_sd_rad,angle_sd_rad\n";
     nlohmann::json summary = nlohmann::json::array();
     for (const RunResult& x : r.runs) {
         runs_csv << variant_name(x.variant) << ',' << x.seed << ',' << x.layer1_seconds << ',' << x.layer2_seconds << ',' << x.rss_layer1_mb
                  << ',' << x.rss_peak_mb << ',' << x.wrw.mean_step_change_sd << ',' << x.rwr.mean_step_change_sd << ',' << x.wrw.mean_angle_sd
                  << ',' << x.resp_walk_to_run << ',' << x.resp_run_to_walk << ',' << x.resp_rwr_run_to_walk << ',' << x.resp_rwr_walk_to_run
-                 << ',' << x.stability_min << ',' << x.stability_max << ',' << x.stability_within << ',' << x.heldout_error << '\n';
+                 << ',' << x.stability.min << ',' << x.stability.max << ',' << x.stability.within << ',' << x.stability.settled_min << ','
+                 << x.stability.settled_max << ',' << x.stability.settled_within << ',' << x.heldout_error << '\n';
         for (std::size_t k = 0; k < channels.size(); ++k)
             t1 << variant_name(x.variant) << ',' << x.seed << ',' << channels[k] << ',' << x.wrw.step_change_sd[k] << ',' << x.wrw.angle_sd[k] << '\n';
         summary.push_back({{"variant", variant_name(x.variant)}, {"seed", x.seed}, {"layer1_seconds", x.layer1_seconds},
@@ -344,8 +353,10 @@ Status experiment_write_report(const ExperimentResults& r) {
                            {"smoothness_wrw", x.wrw.step_change_sd}, {"smoothness_wrw_mean", x.wrw.mean_step_change_sd},
                            {"smoothness_rwr_mean", x.rwr.mean_step_change_sd}, {"angle_sd_wrw", x.wrw.angle_sd},
                            {"responsiveness", {x.resp_walk_to_run, x.resp_run_to_walk, x.resp_rwr_run_to_walk, x.resp_rwr_walk_to_run}},
-                           {"cycle_ratio_min", x.stability_min}, {"cycle_ratio_max", x.stability_max},
-                           {"cycles_within", x.stability_within}, {"heldout_mse", x.heldout_error}});
+                           {"cycle_ratio_min", x.stability.min}, {"cycle_ratio_max", x.stability.max},
+                           {"cycles_within", x.stability.within}, {"settled_cycle_ratio_min", x.stability.settled_min},
+                           {"settled_cycle_ratio_max", x.stability.settled_max}, {"settled_cycles_within", x.stability.settled_within},
+                           {"heldout_mse", x.heldout_error}});
         if (auto st = file_write_atomic(dir + "/curves/" + variant_name(x.variant) + "_seed" + std::to_string(x.seed) + ".csv", curves_csv(x)); !st)
             return st;
     }

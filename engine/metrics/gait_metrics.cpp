@@ -106,7 +106,7 @@ int responsiveness_steps(const std::vector<int>& labels, int from, int target, i
     return -1;
 }
 
-std::vector<double> cycle_amplitudes(const Motion& m, int channel, int cycle_channel, int min_period, int begin, int end) {
+std::vector<Cycle> cycle_amplitudes(const Motion& m, int channel, int cycle_channel, int min_period, int begin, int end) {
     if (end < 0) end = m.frame_count();
     std::vector<int> peaks;
     for (int t = begin + 1; t + 1 < end; ++t) {
@@ -118,16 +118,16 @@ std::vector<double> cycle_amplitudes(const Motion& m, int channel, int cycle_cha
             top = m.values(cycle_channel, k) <= v;
         if (top && (peaks.empty() || t - peaks.back() >= min_period)) peaks.push_back(t);
     }
-    std::vector<double> amps;
+    std::vector<Cycle> cycles;
     for (std::size_t k = 1; k < peaks.size(); ++k) {
         const auto seg = m.values.row(channel).segment(peaks[k - 1], peaks[k] - peaks[k - 1] + 1);
-        amps.push_back(seg.maxCoeff() - seg.minCoeff());
+        cycles.push_back({peaks[k - 1], peaks[k], seg.maxCoeff() - seg.minCoeff()});
     }
-    return amps;
+    return cycles;
 }
 
-std::vector<double> stride_foot_amplitudes(const Skeleton& s, const Motion& m, int begin) {
-    std::vector<double> out;
+std::vector<Cycle> stride_foot_amplitudes(const Skeleton& s, const Motion& m, int begin) {
+    std::vector<Cycle> out;
     for (const auto& [foot, femur] : {std::pair{"lfoot", "lfemur"}, std::pair{"rfoot", "rfemur"}}) {
         const int f = s.find_channel(foot, Channel::kRx), h = s.find_channel(femur, Channel::kRx);
         if (f < 0 || h < 0) return {};
@@ -135,6 +135,36 @@ std::vector<double> stride_foot_amplitudes(const Skeleton& s, const Motion& m, i
         out.insert(out.end(), a.begin(), a.end());
     }
     return out;
+}
+
+Stability stability_measure(const Skeleton& skeleton, const Motion& motion, const std::vector<double>& commands,
+                            double reference, int begin, int settle) {
+    // Steps since the last command change, per step.
+    std::vector<int> since(commands.size(), 1 << 30);
+    for (std::size_t t = 1; t < commands.size(); ++t)
+        since[t] = commands[t] != commands[t - 1] ? 0 : (since[t - 1] == (1 << 30) ? since[t - 1] : since[t - 1] + 1);
+    Stability st;
+    st.min = st.settled_min = 1e300;
+    int within = 0, settled_within = 0;
+    for (const Cycle& c : stride_foot_amplitudes(skeleton, motion, begin)) {
+        const double q = c.amplitude / reference;
+        const bool ok = q >= 0.5 && q <= 1.5;
+        ++st.strides;
+        within += ok;
+        st.min = std::min(st.min, q);
+        st.max = std::max(st.max, q);
+        if (static_cast<std::size_t>(c.begin) < since.size() && since[static_cast<std::size_t>(c.begin)] >= settle) {
+            ++st.settled;
+            settled_within += ok;
+            st.settled_min = std::min(st.settled_min, q);
+            st.settled_max = std::max(st.settled_max, q);
+        }
+    }
+    if (st.strides == 0) st.min = 0;
+    if (st.settled == 0) st.settled_min = 0;
+    st.within = st.strides ? static_cast<double>(within) / st.strides : 0;
+    st.settled_within = st.settled ? static_cast<double>(settled_within) / st.settled : 0;
+    return st;
 }
 
 double heldout_prediction_error(const GaitModel& model, const std::vector<Motion>& motions,

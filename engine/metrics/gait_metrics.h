@@ -3,8 +3,8 @@
 //   smoothness: per channel, the SD over time of the step-to-step change in radians (the size of
 //     the paper's Table 1 values), and the SD of the angle itself in radians; with their means
 //   recogniser: a nearest-centroid walk/run classifier fitted on training data, on the mean
-//     absolute step-to-step change of the leg angles over a short trailing window (running has
-//     the faster cadence and the larger swing)
+//     absolute step-to-step change of the leg angles over a trailing window of one running
+//     stride (running has the faster cadence and the larger swing)
 //   responsiveness: steps from a command change until the recogniser names the commanded gait
 //     for `hold` steps in a row
 //   stability: the amplitude of each gait cycle of a channel, against the training data's
@@ -36,15 +36,20 @@ struct Smoothness {
 Result<Smoothness> smoothness_measure(const Skeleton& skeleton, const Motion& motion,
                                       const std::vector<std::string>& channels, int begin = 0, int end = -1);
 
+inline constexpr int kGaitRecogniserWindow = 32;
+
 struct GaitRecogniser {
     std::vector<int> channels;  // skeleton channels of the feature
-    int window = 16;            // trailing steps
+    // Trailing steps. At least one full running stride (30 steps at 40 Hz in subject 35), so the
+    // feature does not depend on where in the stride the window ends: a 16-step window (half a
+    // stride) labelled single strides of steady generated running as walk.
+    int window = kGaitRecogniserWindow;
     Eigen::VectorXd walk_centroid, run_centroid, scale;
 };
 
 // Fits on walk and run motions already resampled to the step rate.
 Result<GaitRecogniser> gait_recogniser_fit(const Skeleton& skeleton, const std::vector<Motion>& walks,
-                                           const std::vector<Motion>& runs, int window = 16);
+                                           const std::vector<Motion>& runs, int window = kGaitRecogniserWindow);
 
 // Per frame: -1 before the window is full, else 0 walk or 1 run.
 std::vector<int> gait_recognise(const GaitRecogniser& recogniser, const Motion& motion);
@@ -67,17 +72,34 @@ int gait_recognise_at(const GaitRecogniser& r, const Value& value, int t) {
 // Steps after `from` until `labels` equal `target` for `hold` consecutive steps; -1 if never.
 int responsiveness_steps(const std::vector<int>& labels, int from, int target, int hold = 10);
 
-// Amplitudes (max - min) of `channel` over the successive cycles of `cycle_channel` in frames
-// [begin, end): a cycle runs from one local maximum of `cycle_channel` to the next at least
-// `min_period` frames later. Segmenting foot RX by the femur RX of the same leg (one clean peak
-// per stride) keeps the foot's secondary hump from splitting a stride in two.
-std::vector<double> cycle_amplitudes(const Motion& motion, int channel, int cycle_channel, int min_period,
-                                     int begin = 0, int end = -1);
+// One gait cycle of a channel: frames [begin, end] and the channel's max - min over them.
+struct Cycle {
+    int begin = 0, end = 0;
+    double amplitude = 0;
+};
 
-// lfoot RX and rfoot RX amplitude of every stride from frame `begin` on, both legs, strides cut
-// at the femur RX peaks of the same leg (at least 20 steps apart at 40 Hz). Empty when the
-// skeleton lacks those channels.
-std::vector<double> stride_foot_amplitudes(const Skeleton& skeleton, const Motion& motion, int begin = 0);
+// The successive cycles of `cycle_channel` in frames [begin, end), measured on `channel`: a
+// cycle runs from one local maximum of `cycle_channel` to the next at least `min_period` frames
+// later. Segmenting foot RX by the femur RX of the same leg (one clean peak per stride) keeps the
+// foot's secondary hump from splitting a stride in two.
+std::vector<Cycle> cycle_amplitudes(const Motion& motion, int channel, int cycle_channel, int min_period,
+                                    int begin = 0, int end = -1);
+
+// lfoot RX and rfoot RX over every stride from frame `begin` on, both legs, strides cut at the
+// femur RX peaks of the same leg (at least 20 steps apart at 40 Hz). Empty when the skeleton
+// lacks those channels.
+std::vector<Cycle> stride_foot_amplitudes(const Skeleton& skeleton, const Motion& motion, int begin = 0);
+
+// Stability of a long run: every stride's foot RX amplitude over `reference` (the training
+// data's mean), for all strides and for the settled ones, which begin at least `settle` steps
+// after the last change of `commands` (one walking stride, 45 steps at 40 Hz, by default).
+struct Stability {
+    double min = 0, max = 0, within = 0;           // all strides; within: share in [0.5, 1.5]
+    double settled_min = 0, settled_max = 0, settled_within = 0;
+    int strides = 0, settled = 0;
+};
+Stability stability_measure(const Skeleton& skeleton, const Motion& motion, const std::vector<double>& commands,
+                            double reference, int begin = 50, int settle = 45);
 
 // Top-layer one-step prediction error (MSE per unit, at the generation temperature) of `model`
 // on `motions` (raw rate) with gait labels `labels` (0 walk, 1 run).
