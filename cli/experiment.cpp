@@ -110,6 +110,21 @@ Result<ExperimentResults> experiment_run(const GaitConfig& cfg, const Experiment
         for (const Motion& m : *group)
             for (const Cycle& a : stride_foot_amplitudes(skel, m)) amp_sum += a.amplitude, ++amp_n;
     if (amp_n == 0) return Error{"no strides found in the training data (are lfoot/rfoot/lfemur/rfemur RX there?)"};
+    double frames_total = 0;
+    for (const auto* group : {&walks, &runs})
+        for (const Motion& m : *group) {
+            const double w = m.frame_count();
+            const FootSkating a = foot_skating(skel, m, false), b = foot_skating(skel, m, true);
+            res.data_skating.speed += a.speed * w;
+            res.data_skating.contact_fraction += a.contact_fraction * w;
+            res.data_skating_in_place.speed += b.speed * w;
+            res.data_skating_in_place.contact_fraction += b.contact_fraction * w;
+            frames_total += w;
+        }
+    for (FootSkating* f : {&res.data_skating, &res.data_skating_in_place}) {
+        f->speed /= frames_total;
+        f->contact_fraction /= frames_total;
+    }
     res.data_cycle_amplitude = amp_n ? amp_sum / amp_n : 0;
     std::vector<Motion> heldout;
     std::vector<double> heldout_labels;
@@ -174,6 +189,7 @@ Result<ExperimentResults> experiment_run(const GaitConfig& cfg, const Experiment
             // Stability under alternating commands.
             std::vector<double> alt(static_cast<std::size_t>(opt.stability_steps));
             for (int t = 0; t < opt.stability_steps; ++t) alt[static_cast<std::size_t>(t)] = (t / opt.stability_period) % 2;
+            r.skating = foot_skating(skel, r.wrw_motion, true);
             r.stability = stability_measure(skel, generate_motion(m, alt), alt, res.data_cycle_amplitude);
             r.heldout_error = heldout_prediction_error(m, heldout, heldout_labels);
             std::fprintf(stderr, "%-8s seed %llu: train %.2f + %.2f s, smoothness %.4f, response %d/%d steps, settled cycles %.2fx..%.2fx\n",

@@ -31,6 +31,7 @@ struct RunResult {
     int resp_walk_to_run = -1, resp_run_to_walk = -1;        // walk-run-walk at steps 100 and 200
     int resp_rwr_run_to_walk = -1, resp_rwr_walk_to_run = -1;  // run-walk-run
     Stability stability;                        // cycle amplitude / data's, all and settled strides
+    FootSkating skating;                        // walk-run-walk, in place (the model has no root motion)
     double heldout_error = 0;
     Motion wrw_motion;
     std::vector<int> wrw_labels;
@@ -41,6 +42,7 @@ struct ExperimentResults {
     ExperimentOptions options;
     std::vector<RunResult> runs;        // variant-major, then seed
     double data_cycle_amplitude = 0;    // mean foot RX cycle amplitude of the training data, degrees
+    FootSkating data_skating, data_skating_in_place;  // training files at the step rate, frame-weighted
     double data_heldout_frames = 0;
     double total_seconds = 0;
     Skeleton skeleton;

@@ -292,6 +292,15 @@ Status experiment_write_report(const ExperimentResults& r) {
            << of([](const RunResult& x) { return 100 * x.stability.within; }, "%.1f%%") << " |\n";
     }
 
+    md << "\n## Foot skating\n\nMean horizontal speed of the toes while in contact (within 3 cm of the lowest height each toe reaches), "
+          "m/s, on the walk-run-walk test. The reference model drops root translation and walks in place, so its planted foot moves "
+          "back at its walking speed; compare it with the training data walking in place. The data with its root motion shows "
+          "what remains when the body travels.\n\n| | toe speed in contact, m/s | contact share |\n|---|---|---|\n";
+    md << "| training data, with root motion | " << fmt("%.3f", r.data_skating.speed) << " | " << fmt("%.0f%%", 100 * r.data_skating.contact_fraction) << " |\n";
+    md << "| training data, in place | " << fmt("%.3f", r.data_skating_in_place.speed) << " | " << fmt("%.0f%%", 100 * r.data_skating_in_place.contact_fraction) << " |\n";
+    for (int i = 0; i < 4; ++i)
+        md << "| " << kVariantLabel[i] << " (in place) | " << pm(stat_of(r, kVariants[i], [](const RunResult& x) { return x.skating.speed; }), "%.3f")
+           << " | " << pm(stat_of(r, kVariants[i], [](const RunResult& x) { return 100 * x.skating.contact_fraction; }), "%.0f%%") << " |\n";
     md << "\n## Held-out one-step prediction error\n\nTop-layer prediction MSE per unit at the generation temperature on "
        << static_cast<int>(r.data_heldout_frames) << " frames of files not used in training (walks 35_06-35_13, run 35_23).\n\n| variant | MSE |\n|---|---|\n";
     for (int i = 0; i < 4; ++i)
@@ -356,12 +365,14 @@ Status experiment_write_report(const ExperimentResults& r) {
                            {"cycle_ratio_min", x.stability.min}, {"cycle_ratio_max", x.stability.max},
                            {"cycles_within", x.stability.within}, {"settled_cycle_ratio_min", x.stability.settled_min},
                            {"settled_cycle_ratio_max", x.stability.settled_max}, {"settled_cycles_within", x.stability.settled_within},
+                           {"foot_skating_m_s", x.skating.speed}, {"foot_contact_share", x.skating.contact_fraction},
                            {"heldout_mse", x.heldout_error}});
         if (auto st = file_write_atomic(dir + "/curves/" + variant_name(x.variant) + "_seed" + std::to_string(x.seed) + ".csv", curves_csv(x)); !st)
             return st;
     }
     nlohmann::json top{{"channels", channels}, {"seeds", r.options.seeds}, {"threads", r.options.threads},
-                       {"total_seconds", r.total_seconds}, {"data_cycle_amplitude_deg", r.data_cycle_amplitude}, {"runs", summary}};
+                       {"total_seconds", r.total_seconds}, {"data_cycle_amplitude_deg", r.data_cycle_amplitude},
+                       {"data_foot_skating_m_s", r.data_skating.speed}, {"data_in_place_foot_skating_m_s", r.data_skating_in_place.speed}, {"runs", summary}};
     if (auto st = file_write_atomic(dir + "/summary.json", top.dump(2)); !st) return st;
     if (auto st = file_write_atomic(dir + "/runs.csv", runs_csv.str()); !st) return st;
     if (auto st = file_write_atomic(dir + "/table1.csv", t1.str()); !st) return st;

@@ -1,5 +1,7 @@
 #include "metrics/gait_metrics.h"
 
+#include "mocap/forward_kinematics.h"
+
 #include <cmath>
 #include <numbers>
 
@@ -165,6 +167,31 @@ Stability stability_measure(const Skeleton& skeleton, const Motion& motion, cons
     st.within = st.strides ? static_cast<double>(within) / st.strides : 0;
     st.settled_within = st.settled ? static_cast<double>(settled_within) / st.settled : 0;
     return st;
+}
+
+FootSkating foot_skating(const Skeleton& s, const Motion& motion, bool in_place, double contact_height) {
+    Motion m = motion;
+    if (in_place)
+        for (const Channel c : {Channel::kTx, Channel::kTz})
+            if (const int k = s.find_channel("root", c); k >= 0 && m.frame_count() > 0) m.values.row(k).setConstant(m.values(k, 0));
+    const Eigen::MatrixXd p = fk_motion_points(s, m);
+    double sum = 0;
+    long contact = 0, frames = 0;
+    for (const char* toe : {"ltoes", "rtoes"}) {
+        const int j = s.find_joint(toe);
+        if (j < 0 || m.frame_count() < 2) continue;
+        const double lowest = p.row(3 * j + 1).minCoeff();
+        for (int t = 1; t < m.frame_count(); ++t) {
+            ++frames;
+            if (p(3 * j + 1, t) > lowest + contact_height || p(3 * j + 1, t - 1) > lowest + contact_height) continue;
+            ++contact;
+            sum += std::hypot(p(3 * j, t) - p(3 * j, t - 1), p(3 * j + 2, t) - p(3 * j + 2, t - 1)) * m.fps;
+        }
+    }
+    FootSkating f;
+    f.speed = contact ? sum / static_cast<double>(contact) : 0;
+    f.contact_fraction = frames ? static_cast<double>(contact) / static_cast<double>(frames) : 0;
+    return f;
 }
 
 double heldout_prediction_error(const GaitModel& model, const std::vector<Motion>& motions,

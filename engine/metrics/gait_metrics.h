@@ -101,6 +101,17 @@ struct Stability {
 Stability stability_measure(const Skeleton& skeleton, const Motion& motion, const std::vector<double>& commands,
                             double reference, int begin = 50, int settle = 45);
 
+// Foot skating: the mean horizontal speed (m/s) of the toes while in contact with the ground
+// (below the lowest height that toe reaches in the motion plus `contact_height` metres), both
+// feet, from forward kinematics. `in_place` first holds the root's ground-plane position (TX, TZ)
+// at its first value: the reference model drops root translation, so its feet are compared with
+// the data walking in place, where a planted foot moves back at the walking speed.
+struct FootSkating {
+    double speed = 0;             // m/s, over contact frames
+    double contact_fraction = 0;  // share of frames with the toe in contact
+};
+FootSkating foot_skating(const Skeleton& skeleton, const Motion& motion, bool in_place, double contact_height = 0.03);
+
 // Top-layer one-step prediction error (MSE per unit, at the generation temperature) of `model`
 // on `motions` (raw rate) with gait labels `labels` (0 walk, 1 run).
 double heldout_prediction_error(const GaitModel& model, const std::vector<Motion>& motions,

@@ -16,6 +16,7 @@ done
 grep -q "^| \*\*mean\*\* | 0.02313 |" "$out/r/report.md" || fail "Table 1 mean row with the paper's value"
 grep -q "Responsiveness" "$out/r/report.md" || fail "responsiveness section"
 grep -q "Tables 2 and 3" "$out/r/report.md" || fail "cost section"
+grep -q "^| training data, in place | [0-9]" "$out/r/report.md" || fail "foot skating section"
 [ "$(wc -l < "$out/r/runs.csv")" -eq 5 ] || fail "runs.csv should have a header and 4 runs"
 # Figure 5 comes from tdbn-viewer when it is built beside tdbn.
 viewer="$(dirname "$tdbn")/../viewer/tdbn-viewer"

@@ -137,6 +137,15 @@ TEST_CASE("bundled models: walk-run-walk is recognised and 10,000 alternating st
         const Motion walk = motion_resample(set.skeleton, set.motions[0], 40.0);
         const Stability st = stability_measure(skel, walk, std::vector<double>(static_cast<std::size_t>(walk.frame_count()), 0.0), reference, 0);
         CHECK(st.settled == st.strides);
+        // Foot skating: with root translation a planted toe stays put; walking in place it moves
+        // back at about the walking speed (subject 35 walks at about 1.2 m/s).
+        const FootSkating planted = foot_skating(skel, walk, false), in_place = foot_skating(skel, walk, true);
+        std::printf("data 35_01: toe speed in contact %.3f m/s with root motion, %.3f m/s in place (contact %.0f%%)\n", planted.speed,
+                    in_place.speed, 100 * planted.contact_fraction);
+        CHECK(planted.speed < in_place.speed / 3);
+        CHECK(in_place.speed > 0.8);
+        CHECK(in_place.speed < 2.0);
+        CHECK(planted.contact_fraction > 0.2);
         CHECK(st.settled_min >= 0.5);
         CHECK(st.settled_max <= 1.5);
     }
