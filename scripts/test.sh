@@ -17,4 +17,7 @@ cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DTDBN_SANIT
 cmake --build build-asan -j "$jobs"
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+# Mesa's OSMesa/llvmpipe keeps allocations for the life of the process: not ours.
+export LSAN_OPTIONS="suppressions=$PWD/tests/lsan.supp"
+
 (cd build-asan && ctest --output-on-failure -j "$jobs" -LE no-sanitizer)

@@ -48,12 +48,14 @@ if(TARGET tdbn-viewer)
   set_tests_properties(viewer_smoke PROPERTIES LABELS "no-sanitizer" TIMEOUT 300)
 endif()
 
-# Headless (OSMesa) frame capture against golden images, and joints in the image against FK.
-# Not under the sanitizers, for the same reason as viewer_smoke.
+# Headless (OSMesa) frame capture against golden images, joints in the image against FK, and no
+# allocation in a running frame; it also runs under the sanitizers (scripts/test.sh suppresses
+# the GL driver's own allocations with tests/lsan.supp). The panel tests train a full model, about
+# 10x slower under ASan, so they run in the Release pass only.
 if(TARGET tdbn_viewer)
   tdbn_add_test(test_frame_capture viewer/test_frame_capture.cpp support/allocation_counter.cpp)
   target_link_libraries(test_frame_capture PRIVATE tdbn_viewer)
   tdbn_add_test(test_viewer_panels viewer/test_viewer_panels.cpp)
   target_link_libraries(test_viewer_panels PRIVATE tdbn_viewer)
-  set_tests_properties(test_frame_capture test_viewer_panels PROPERTIES LABELS "no-sanitizer")
+  set_tests_properties(test_viewer_panels PROPERTIES LABELS "no-sanitizer")
 endif()
