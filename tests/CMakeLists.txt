@@ -46,6 +46,7 @@ add_test(NAME experiment_smoke COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/experi
 if(TARGET tdbn-viewer)
   add_test(NAME viewer_smoke COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/viewer/viewer_smoke.sh $<TARGET_FILE:tdbn-viewer>)
   set_tests_properties(viewer_smoke PROPERTIES LABELS "no-sanitizer" TIMEOUT 300)
+  add_test(NAME headless_smoke COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/viewer/headless_smoke.sh $<TARGET_FILE:tdbn-viewer>)
 endif()
 
 # Headless (OSMesa) frame capture against golden images, joints in the image against FK, and no
