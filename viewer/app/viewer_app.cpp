@@ -71,7 +71,7 @@ bool ViewerApp::init(const ViewerOptions& o, std::string& error) {
     for (int i = 0; i < static_cast<int>(sources.size()); ++i)
         if (o.models.empty() && o.variant == kVariants[i]) state_.variant = i;
     state_.side_by_side = o.side_by_side && characters_.size() > 1;
-    if (state_.side_by_side) distance_ = 7.5;
+    if (state_.side_by_side) distance_ = 8.2;
     state_.speed = static_cast<float>(std::clamp(o.speed, 0.1, 4.0));
     state_.show_plots = !o.no_plots;
     state_.show_joints = o.joints;
@@ -209,7 +209,7 @@ void ViewerApp::update(double dt, const InputState& in, bool ui_has_mouse) {
     if (state_.reset_camera) {
         yaw_ = 0.6;
         pitch_ = 0.25;
-        distance_ = state_.side_by_side ? 7.0 : 4.5;
+        distance_ = state_.side_by_side ? 8.2 : 4.5;
         pan_ = glm::vec3(0.0f);
         state_.reset_camera = false;
     }
@@ -239,7 +239,7 @@ void ViewerApp::update(double dt, const InputState& in, bool ui_has_mouse) {
         const Vec3& root = characters_[state_.side_by_side ? 0 : static_cast<std::size_t>(state_.variant)]->positions()[0];
         // With the plot panel open on the right, aim right of the characters so they sit in the
         // free part of the window.
-        const float aside = state_.show_plots ? (state_.side_by_side ? kSpacing : 0.5f) : 0.0f;
+        const float aside = state_.show_plots ? (state_.side_by_side ? 0.75f * kSpacing : 0.5f) : 0.0f;
         const float x = (state_.side_by_side ? 0.0f : static_cast<float>(root.x())) + aside;
         target_ = glm::vec3(x, static_cast<float>(root.y()) - 0.05f, static_cast<float>(root.z()));
     }
@@ -280,6 +280,10 @@ void ViewerApp::fill_view() {
         }
         if (s == 0) {
             view_.marker_count = 0;
+            for (int j = 0; j < kPlotSteps; ++j) {
+                const int step = latest - (kPlotSteps - 1 - j);
+                view_.commands[static_cast<std::size_t>(j)] = step >= 0 ? static_cast<float>(c.command_history(step)) : 0.0f;
+            }
             for (int j = 1; j < kPlotSteps && view_.marker_count < 16; ++j) {
                 const int step = latest - (kPlotSteps - 1 - j);
                 if (step >= 1 && std::abs(c.command_history(step) - c.command_history(step - 1)) > 0.25)

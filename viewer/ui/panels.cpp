@@ -32,7 +32,7 @@ void channel_plot(const UiView& v, int channel, float width, float height) {
     const float pad = (hi - lo) * 0.08f;
     lo -= pad;
     hi += pad;
-    dl->AddRectFilled(a, b, IM_COL32(255, 255, 255, 255));
+    // (No fill: the window background shows through; software GL pays for every covered pixel.)
     dl->AddRect(a, b, IM_COL32(120, 120, 120, 255));
     auto X = [&](int k) { return a.x + (b.x - a.x) * static_cast<float>(k) / (kPlotSteps - 1); };
     auto Y = [&](float val) { return b.y - (b.y - a.y) * (val - lo) / (hi - lo); };
@@ -49,13 +49,40 @@ void channel_plot(const UiView& v, int channel, float width, float height) {
     }
     dl->AddText(ImVec2(a.x + 2, p0.y), IM_COL32(20, 20, 20, 255), buf);
     if (roomy) dl->AddText(ImVec2(b.x - 70, b.y + 1), IM_COL32(90, 90, 90, 255), "last 300 steps");
-    // One polyline per series (integer width: ImGui's cheap textured anti-aliasing).
+    // One polyline per series (integer width: ImGui's cheap textured anti-aliasing). A point
+    // every other step when the plot is narrower than two pixels a step: software GL pays for
+    // every line segment, and the line looks the same.
     static std::array<ImVec2, kPlotSteps> points;
+    const int stride = (b.x - a.x) < 2.0f * kPlotSteps ? 2 : 1;
     for (int s = 0; s < v.series; ++s) {
         int n = 0;
-        for (int k = std::max(first, 0); k < kPlotSteps; ++k) points[static_cast<std::size_t>(n++)] = ImVec2(X(k), Y(v.values[s][channel][k]));
+        for (int k = kPlotSteps - 1; k >= std::max(first, 0); k -= stride) points[static_cast<std::size_t>(n++)] = ImVec2(X(k), Y(v.values[s][channel][k]));
         if (n > 1) dl->AddPolyline(points.data(), n, colour_of(v.colours[s]), ImDrawFlags_None, 1.0f);
     }
+    ImGui::Dummy(ImVec2(width, height));
+}
+
+// The command over the plotted steps: a filled strip from walk (bottom) to run (top), with the
+// command changes marked, as on the channel plots.
+void command_timeline(const UiView& v, float width, float height) {
+    ImDrawList* dl = ImGui::GetWindowDrawList();
+    const ImVec2 p0 = ImGui::GetCursorScreenPos();
+    const ImVec2 a(p0.x + 30, p0.y), b(p0.x + width, p0.y + height);
+    dl->AddRectFilled(a, b, IM_COL32(255, 255, 255, 255));
+    const int first = kPlotSteps - v.valid_steps;
+    const auto X = [&](int k) { return a.x + (b.x - a.x) * static_cast<float>(k) / (kPlotSteps - 1); };
+    // One rectangle per run of equal commands (axis-aligned rectangles are not anti-aliased, so no seams).
+    for (int k = std::max(first, 0); k < kPlotSteps;) {
+        int end = k + 1;
+        while (end < kPlotSteps && v.commands[end] == v.commands[k]) ++end;
+        if (v.commands[k] > 0)
+            dl->AddRectFilled(ImVec2(X(k), b.y - (b.y - a.y) * v.commands[k]), ImVec2(X(std::min(end, kPlotSteps - 1)), b.y), IM_COL32(235, 150, 80, 255));
+        k = end;
+    }
+    for (int m = 0; m < v.marker_count; ++m) dl->AddLine(ImVec2(X(v.markers[m]), a.y), ImVec2(X(v.markers[m]), b.y), IM_COL32(200, 80, 40, 255));
+    dl->AddRect(a, b, IM_COL32(120, 120, 120, 255));
+    dl->AddText(ImVec2(p0.x, a.y - 2), IM_COL32(60, 60, 60, 255), "run");
+    dl->AddText(ImVec2(p0.x, b.y - 12), IM_COL32(60, 60, 60, 255), "walk");
     ImGui::Dummy(ImVec2(width, height));
 }
 
@@ -120,6 +147,7 @@ bool ui_draw(UiState& st, const UiView& v) {
         if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s; gait recogniser %s", v.labels[s].c_str(), v.recogniser_source.c_str());
     }
     ImGui::Text("step %d at %.0f Hz", v.step, v.step_rate);
+    command_timeline(v, ImGui::GetContentRegionAvail().x, 28);
     ImGui::Separator();
     ImGui::Checkbox("pause (space)", &st.paused);
     ImGui::SameLine();
@@ -137,7 +165,7 @@ bool ui_draw(UiState& st, const UiView& v) {
         fg->AddText(ImVec2(at.x - size.x / 2, at.y), IM_COL32(255, 255, 255, 255), v.labels[s].c_str());
     }
 
-    ImGui::SetNextWindowPos(ImVec2(10, 250), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowPos(ImVec2(10, 262), ImGuiCond_FirstUseEver);
     ImGui::SetNextWindowCollapsed(compact, ImGuiCond_FirstUseEver);
     ImGui::Begin("Model", nullptr, ImGuiWindowFlags_AlwaysAutoResize);
     for (int i = 0; i < static_cast<int>(v.variant_names.size()); ++i) {
@@ -189,7 +217,7 @@ bool ui_draw(UiState& st, const UiView& v) {
     curve_plot("temporal layer prediction error", v.curve_top_recon, {0.80f, 0.22f, 0.20f}, cw, 70);
     ImGui::End();
 
-    ImGui::SetNextWindowPos(ImVec2(10.0f, compact_panels ? 320.0f : 490.0f), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowPos(ImVec2(10.0f, compact_panels ? 320.0f : 500.0f), ImGuiCond_FirstUseEver);
     ImGui::SetNextWindowSize(ImVec2(330, 0), ImGuiCond_FirstUseEver);
     ImGui::SetNextWindowCollapsed(true, ImGuiCond_FirstUseEver);
     ImGui::Begin("Export");

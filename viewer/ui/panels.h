@@ -54,6 +54,7 @@ struct UiView {
     // values[series][channel][k], k = 0 oldest .. kPlotSteps-1 newest (degrees)
     std::array<std::array<std::array<float, kPlotSteps>, kPlotChannels>, kMaxSeries> values{};
     int valid_steps = 0;          // how many of the kPlotSteps are filled
+    std::array<float, kPlotSteps> commands{};  // command of each plotted step (0 walk .. 1 run)
     std::array<int, 16> markers{};  // positions (0..kPlotSteps-1) of command changes
     int marker_count = 0;
     std::array<std::array<float, 2>, kMaxSeries> label_at{};  // screen position of each label (pixels)
