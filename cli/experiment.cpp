@@ -121,6 +121,26 @@ Result<ExperimentResults> experiment_run(const GaitConfig& cfg, const Experiment
             res.data_skating_in_place.contact_fraction += b.contact_fraction * w;
             frames_total += w;
         }
+    int data_files = 0;
+    for (const auto* group : {&walks, &runs})
+        for (const Motion& m : *group) {
+            auto sm = smoothness_measure(skel, m, table1_channels());
+            if (!sm) return sm.error();
+            if (data_files++ == 0) {
+                res.data_smoothness = sm.value();
+                continue;
+            }
+            for (std::size_t k = 0; k < sm.value().step_change_sd.size(); ++k) {
+                res.data_smoothness.step_change_sd[k] += sm.value().step_change_sd[k];
+                res.data_smoothness.angle_sd[k] += sm.value().angle_sd[k];
+            }
+            res.data_smoothness.mean_step_change_sd += sm.value().mean_step_change_sd;
+            res.data_smoothness.mean_angle_sd += sm.value().mean_angle_sd;
+        }
+    for (double& v : res.data_smoothness.step_change_sd) v /= data_files;
+    for (double& v : res.data_smoothness.angle_sd) v /= data_files;
+    res.data_smoothness.mean_step_change_sd /= data_files;
+    res.data_smoothness.mean_angle_sd /= data_files;
     for (FootSkating* f : {&res.data_skating, &res.data_skating_in_place}) {
         f->speed /= frames_total;
         f->contact_fraction /= frames_total;

@@ -43,6 +43,7 @@ struct ExperimentResults {
     std::vector<RunResult> runs;        // variant-major, then seed
     double data_cycle_amplitude = 0;    // mean foot RX cycle amplitude of the training data, degrees
     FootSkating data_skating, data_skating_in_place;  // training files at the step rate, frame-weighted
+    Smoothness data_smoothness;         // Table 1 channels over each training file at the step rate, mean over files
     double data_heldout_frames = 0;
     double total_seconds = 0;
     Skeleton skeleton;

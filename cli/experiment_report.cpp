@@ -222,11 +222,12 @@ Status experiment_write_report(const ExperimentResults& r) {
     md << "## Table 1: smoothness of the walk-run-walk test (300 steps, run commanded over steps 100-199)\n\n";
     md << "**Definition A** (the paper's quantity): SD over the 300 steps of the step-to-step change of the angle, "
           "radians. Smaller is smoother.\n\n";
-    md << "| channel | paper original | ours original | paper R | ours R | paper S | ours S | paper R+S | ours R+S |\n";
-    md << "|---|---|---|---|---|---|---|---|---|\n";
+    md << "| channel | training data | paper original | ours original | paper R | ours R | paper S | ours S | paper R+S | ours R+S |\n";
+    md << "|---|---|---|---|---|---|---|---|---|---|\n";
     for (std::size_t k = 0; k <= channels.size(); ++k) {
         const bool mean_row = k == channels.size();
-        md << "| " << (mean_row ? "**mean**" : channels[k]) << " |";
+        md << "| " << (mean_row ? "**mean**" : channels[k]) << " | "
+           << fmt("%.5f", mean_row ? r.data_smoothness.mean_step_change_sd : r.data_smoothness.step_change_sd[k]) << " |";
         for (int i = 0; i < 4; ++i) {
             const Stat s = stat_of(r, kVariants[i], [&](const RunResult& run) {
                 return mean_row ? run.wrw.mean_step_change_sd : run.wrw.step_change_sd[k];
@@ -235,13 +236,15 @@ Status experiment_write_report(const ExperimentResults& r) {
         }
         md << '\n';
     }
-    md << "\nPercentages: ours against the paper's value.\n\n";
+    md << "\nPercentages: ours against the paper's value. Training data: the same quantity over each training file at 40 Hz, "
+          "mean over the files; captured motion is far rougher than generated motion, whose mean-field steps smooth it.\n\n";
     md << "**Definition B**: SD of the angle itself over the 300 steps, radians (not the paper's quantity; given "
           "because \"SD of the bone trajectory\" can be read this way).\n\n";
-    md << "| channel | original | R | S | R+S |\n|---|---|---|---|---|\n";
+    md << "| channel | training data | original | R | S | R+S |\n|---|---|---|---|---|---|\n";
     for (std::size_t k = 0; k <= channels.size(); ++k) {
         const bool mean_row = k == channels.size();
-        md << "| " << (mean_row ? "**mean**" : channels[k]) << " |";
+        md << "| " << (mean_row ? "**mean**" : channels[k]) << " | "
+           << fmt("%.4f", mean_row ? r.data_smoothness.mean_angle_sd : r.data_smoothness.angle_sd[k]) << " |";
         for (int i = 0; i < 4; ++i)
             md << ' ' << pm(stat_of(r, kVariants[i], [&](const RunResult& run) { return mean_row ? run.wrw.mean_angle_sd : run.wrw.angle_sd[k]; }), "%.4f") << " |";
         md << '\n';
@@ -372,6 +375,7 @@ Status experiment_write_report(const ExperimentResults& r) {
     }
     nlohmann::json top{{"channels", channels}, {"seeds", r.options.seeds}, {"threads", r.options.threads},
                        {"total_seconds", r.total_seconds}, {"data_cycle_amplitude_deg", r.data_cycle_amplitude},
+                       {"data_smoothness", r.data_smoothness.step_change_sd}, {"data_smoothness_mean", r.data_smoothness.mean_step_change_sd},
                        {"data_foot_skating_m_s", r.data_skating.speed}, {"data_in_place_foot_skating_m_s", r.data_skating_in_place.speed}, {"runs", summary}};
     if (auto st = file_write_atomic(dir + "/summary.json", top.dump(2)); !st) return st;
     if (auto st = file_write_atomic(dir + "/runs.csv", runs_csv.str()); !st) return st;

@@ -13,7 +13,7 @@ for f in report.md summary.json runs.csv table1.csv fig6_rbm_training.png fig7_t
          fig8_rhand_rz_transition.png channels_original.png channels_rs.png curves/original_seed1.csv; do
     [ -s "$out/r/$f" ] || fail "missing $f"
 done
-grep -q "^| \*\*mean\*\* | 0.02313 |" "$out/r/report.md" || fail "Table 1 mean row with the paper's value"
+grep -q "^| \*\*mean\*\* | 0\.0[0-9]* | 0.02313 |" "$out/r/report.md" || fail "Table 1 mean row with the paper's value"
 grep -q "Responsiveness" "$out/r/report.md" || fail "responsiveness section"
 grep -q "Tables 2 and 3" "$out/r/report.md" || fail "cost section"
 grep -q "^| training data, in place | [0-9]" "$out/r/report.md" || fail "foot skating section"
