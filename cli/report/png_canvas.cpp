@@ -56,27 +56,30 @@ std::vector<float> glyph_quads(const std::string& s, int& quads) {
 }
 }  // namespace
 
-void Canvas::text(int x, int y, const std::string& s, Rgb c, int scale) {
+namespace {
+// Calls rect(x0, y0, x1, y1) for every glyph quad of `s` (stb_easy_font units, 1 per pixel).
+template <class Rect>
+void for_each_glyph_rect(const std::string& s, const Rect& rect) {
     int quads = 0;
     const std::vector<float> buf = glyph_quads(s, quads);
     for (int q = 0; q < quads; ++q) {
         const float* v = &buf[static_cast<std::size_t>(q) * 16];
-        const int x0 = static_cast<int>(v[0]), y0 = static_cast<int>(v[1]);
-        const int x1 = static_cast<int>(v[8]), y1 = static_cast<int>(v[9]);
-        fill_rect(x + x0 * scale, y + y0 * scale, (x1 - x0) * scale, (y1 - y0) * scale, c);
+        rect(static_cast<int>(v[0]), static_cast<int>(v[1]), static_cast<int>(v[8]), static_cast<int>(v[9]));
     }
+}
+}  // namespace
+
+void Canvas::text(int x, int y, const std::string& s, Rgb c, int scale) {
+    for_each_glyph_rect(s, [&](int x0, int y0, int x1, int y1) {
+        fill_rect(x + x0 * scale, y + y0 * scale, (x1 - x0) * scale, (y1 - y0) * scale, c);
+    });
 }
 
 void Canvas::text_vertical(int x, int y, const std::string& s, Rgb c, int scale) {
-    int quads = 0;
-    const std::vector<float> buf = glyph_quads(s, quads);
-    for (int q = 0; q < quads; ++q) {
-        const float* v = &buf[static_cast<std::size_t>(q) * 16];
-        const int x0 = static_cast<int>(v[0]), y0 = static_cast<int>(v[1]);
-        const int x1 = static_cast<int>(v[8]), y1 = static_cast<int>(v[9]);
-        // (gx, gy) -> (x + gy, y - gx)
+    // (gx, gy) -> (x + gy, y - gx)
+    for_each_glyph_rect(s, [&](int x0, int y0, int x1, int y1) {
         fill_rect(x + y0 * scale, y - x1 * scale, (y1 - y0) * scale, (x1 - x0) * scale, c);
-    }
+    });
 }
 
 int Canvas::text_width(const std::string& s, int scale) {

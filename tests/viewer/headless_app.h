@@ -8,7 +8,7 @@
 
 #include <imgui.h>
 
-#include "app/viewer_app.h"
+#include "app/run.h"
 #include "platform/offscreen.h"
 #include "render/gl_api.h"
 #include "ui/panels.h"
@@ -56,17 +56,7 @@ struct Headless {
         }
     }
     // One displayed frame, as tdbn-viewer --headless draws it.
-    void frame() {
-        const InputState none;
-        if (ui) {
-            ui_new_frame_headless(width_, height_, 1.0 / 40.0);
-            ui_draw(app.state(), app.view());
-        }
-        app.update(1.0 / 40.0, none, false);
-        app.render(width_, height_);
-        if (ui) ui_render();
-        app.capture_frame(width_, height_);
-    }
+    void frame() { headless_frame(app, width_, height_, 1.0 / 40.0, ui); }
     // Steps until the app has made `step` model steps, rendering each frame.
     void run_to(int step) {
         while (app.view().step < step) frame();

@@ -12,4 +12,9 @@ int run_window(const ViewerOptions& options);
 // options.contact_sheet is set. Returns the exit code.
 int run_headless(const ViewerOptions& options);
 
+// One displayed frame without a window, as run_headless draws it: the panels' state (when
+// `ui`), the simulation, the scene, the panels over it, and the Export panel's recording.
+// Needs a current GL context and, with `ui`, the ImGui context (ui_create, ui_gl_init).
+void headless_frame(ViewerApp& app, int width, int height, double dt, bool ui);
+
 }  // namespace tdbn::viewer

@@ -50,7 +50,6 @@ int frames(ViewerOptions o) {
     VideoPipe video;
     if (o.video && ffmpeg_available() && !video.open(o.out + "/frames.mp4", o.width, o.height, app.view().step_rate, error))
         return fail(error);
-    const InputState no_input;
     const auto start = std::chrono::steady_clock::now();
     auto last = start;
     double render_seconds = 0;
@@ -58,13 +57,7 @@ int frames(ViewerOptions o) {
         const auto now = std::chrono::steady_clock::now();
         const double dt = f == 0 ? 1.0 / app.view().step_rate : std::chrono::duration<double>(now - last).count();
         last = now;
-        if (o.ui) {
-            ui_new_frame_headless(o.width, o.height, dt);
-            ui_draw(app.state(), app.view());
-        }
-        app.update(dt, no_input, false);
-        app.render(o.width, o.height);
-        if (o.ui) ui_render();
+        headless_frame(app, o.width, o.height, dt, o.ui);
         std::vector<unsigned char>& rgb = pngs.acquire();
         app.read_pixels(o.width, o.height, rgb);
         render_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - now).count();
@@ -89,6 +82,18 @@ int frames(ViewerOptions o) {
 }
 
 }  // namespace
+
+void headless_frame(ViewerApp& app, int w, int h, double dt, bool ui) {
+    const InputState no_input;
+    if (ui) {
+        ui_new_frame_headless(w, h, dt);
+        ui_draw(app.state(), app.view());
+    }
+    app.update(dt, no_input, false);
+    app.render(w, h);
+    if (ui) ui_render();
+    app.capture_frame(w, h);
+}
 
 int run_headless(const ViewerOptions& o) {
     ContactSheetLayout layout;

@@ -36,6 +36,20 @@ int labelled_channel(const Skeleton& s, const char* label) {
     return s.find_channel(l.substr(0, dot), c);
 }
 
+// A model's label: its file name without the folder and the .tdbn extension.
+std::string model_label(const std::string& path) {
+    std::string label = path.substr(path.find_last_of('/') + 1);
+    if (label.size() > 5 && label.ends_with(".tdbn")) label.resize(label.size() - 5);
+    return label;
+}
+
+// Pixel position (from the top left) of a world point in a width x height image; false behind the camera.
+bool to_pixels(const glm::mat4& vp, const glm::vec3& p, int w, int h, glm::vec2& out) {
+    const glm::vec4 clip = vp * glm::vec4(p, 1.0f);
+    out = {(clip.x / clip.w * 0.5f + 0.5f) * static_cast<float>(w), (0.5f - clip.y / clip.w * 0.5f) * static_cast<float>(h)};
+    return clip.w > 0;
+}
+
 }  // namespace
 
 bool ViewerApp::init(const ViewerOptions& o, std::string& error) {
@@ -50,11 +64,7 @@ bool ViewerApp::init(const ViewerOptions& o, std::string& error) {
     }
     std::vector<std::pair<std::string, std::string>> sources;  // path, label
     if (!o.models.empty()) {
-        for (const auto& m : o.models) {
-            std::string label = m.substr(m.find_last_of('/') + 1);
-            if (label.size() > 5 && label.ends_with(".tdbn")) label.resize(label.size() - 5);
-            sources.push_back({m, label});
-        }
+        for (const auto& m : o.models) sources.push_back({m, model_label(m)});
     } else {
         for (int i = 0; i < 4; ++i) sources.push_back({o.assets + "/models/" + kVariants[i] + ".tdbn", kVariantLabels[i]});
     }
@@ -327,12 +337,12 @@ void ViewerApp::render(int w, int h) {
         renderer_.draw_joints(d, joint_meshes_[i], markers());
         // Label position: above the head, projected to pixels (top-left origin).
         const Vec3& head = characters_[i]->positions().back();
-        const glm::vec4 clip = vp * glm::vec4(static_cast<float>(head.x()) + d.offset.x, static_cast<float>(characters_[i]->positions()[0].y()) + 0.95f,
-                                              static_cast<float>(head.z()), 1.0f);
+        glm::vec2 at;
+        if (!to_pixels(vp, {static_cast<float>(head.x()) + d.offset.x, static_cast<float>(characters_[i]->positions()[0].y()) + 0.95f,
+                            static_cast<float>(head.z())}, w, h, at))
+            continue;
         for (int s = 0; s < view_.series; ++s)
-            if (view_.labels[static_cast<std::size_t>(s)] == characters_[i]->label() && clip.w > 0)
-                view_.label_at[static_cast<std::size_t>(s)] = {(clip.x / clip.w * 0.5f + 0.5f) * static_cast<float>(w),
-                                                               (0.5f - clip.y / clip.w * 0.5f) * static_cast<float>(h)};
+            if (view_.labels[static_cast<std::size_t>(s)] == characters_[i]->label()) view_.label_at[static_cast<std::size_t>(s)] = {at.x, at.y};
     }
     // The ground last: the depth test then skips its fragments behind the bodies.
     renderer_.draw_ground(ground_, shadow_scratch_);
@@ -350,8 +360,9 @@ void ViewerApp::joint_pixels(int w, int h, std::vector<glm::vec2>& out) const {
     const float off = offset_of(0);
     out.clear();
     for (const Vec3& p : c.positions()) {
-        const glm::vec4 clip = vp * glm::vec4(static_cast<float>(p.x()) + off, static_cast<float>(p.y()), static_cast<float>(p.z()), 1.0f);
-        out.emplace_back((clip.x / clip.w * 0.5f + 0.5f) * static_cast<float>(w), (0.5f - clip.y / clip.w * 0.5f) * static_cast<float>(h));
+        glm::vec2 at;
+        to_pixels(vp, {static_cast<float>(p.x()) + off, static_cast<float>(p.y()), static_cast<float>(p.z())}, w, h, at);
+        out.push_back(at);
     }
 }
 
@@ -378,18 +389,17 @@ void ViewerApp::render_tile(int i, int x, int y, int w, int h) {
 
 // The panels' buttons: open and save models, train, export, record. Errors go to the panel and
 // to stderr; none stops the viewer.
+void ViewerApp::report(const std::string& message, bool is_error) {
+    view_.message = message;
+    if (is_error) std::fprintf(stderr, "tdbn-viewer: error: %s\n", message.c_str());
+}
+
 void ViewerApp::handle_requests() {
-    const auto report = [this](const std::string& message, bool is_error) {
-        view_.message = message;
-        if (is_error) std::fprintf(stderr, "tdbn-viewer: error: %s\n", message.c_str());
-    };
     if (state_.open_model) {
         state_.open_model = false;
         const std::string path = state_.model_path.data();
         if (auto m = gait_model_load(path)) {
-            std::string label = path.substr(path.find_last_of('/') + 1);
-            if (label.size() > 5 && label.ends_with(".tdbn")) label.resize(label.size() - 5);
-            add_character(std::move(m).value(), label);
+            add_character(std::move(m).value(), model_label(path));
             state_.variant = static_cast<int>(characters_.size()) - 1;
             report("opened " + path, false);
         } else {
@@ -458,8 +468,7 @@ void ViewerApp::capture_frame(int w, int h) {
     std::string error;
     if (recording_width_ == 0) {
         if (!recording_->open(std::string(state_.export_dir.data()) + "/frames", "frame", w, h, 1, error)) {
-            view_.message = error;
-            std::fprintf(stderr, "tdbn-viewer: error: %s\n", error.c_str());
+            report(error, true);
             recording_.reset();
             state_.record_frames = false;
             return;
@@ -469,7 +478,7 @@ void ViewerApp::capture_frame(int w, int h) {
     }
     if (w != recording_width_ || h != recording_height_) {
         state_.record_frames = false;  // the next update closes the sequence
-        view_.message = "recording stopped: the window changed size";
+        report("recording stopped: the window changed size", false);
         return;
     }
     auto& rgb = recording_->acquire();
@@ -500,13 +509,12 @@ void ViewerApp::export_motion() {
         if (st && state_.export_amc) st = amc_write(base + ".amc", c.model().skeleton, motion, true);
         if (st && state_.export_csv) st = file_write_atomic(base + ".csv", motion_csv_format(c.model().skeleton, motion, commands), true);
         if (!st) {
-            view_.message = st.error().message;
-            std::fprintf(stderr, "tdbn-viewer: error: %s\n", st.error().message.c_str());
+            report(st.error().message, true);
             return;
         }
         written += (written.empty() ? "" : ", ") + stem;
     }
-    view_.message = "exported " + std::to_string(view_.recorded_steps) + " steps of " + written + " to " + dir;
+    report("exported " + std::to_string(view_.recorded_steps) + " steps of " + written + " to " + dir, false);
 }
 
 bool ViewerApp::finished() const { return options_.frames > 0 && frame_ >= options_.frames; }

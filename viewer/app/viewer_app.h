@@ -85,6 +85,8 @@ private:
     void step_all();
     void fill_view();
     void handle_requests();
+    // A notice or an error for the panel; errors also go to stderr.
+    void report(const std::string& message, bool is_error);
     void fit_recogniser();
     void export_motion();
     float offset_of(std::size_t i) const;

@@ -1,23 +1,13 @@
 #include "render/renderer.h"
 
-#include <fstream>
-#include <sstream>
 
 #include <glm/gtc/type_ptr.hpp>
 
+#include "core/text_scanner.h"
 #include "render/gl_api.h"
 
 namespace tdbn::viewer {
 namespace {
-
-bool read_text(const std::string& path, std::string& out) {
-    std::ifstream in(path);
-    if (!in) return false;
-    std::stringstream ss;
-    ss << in.rdbuf();
-    out = ss.str();
-    return true;
-}
 
 unsigned compile(GLenum type, const std::string& source, const std::string& name, std::string& error) {
     const unsigned s = glCreateShader(type);
@@ -37,29 +27,31 @@ unsigned compile(GLenum type, const std::string& source, const std::string& name
 }
 
 unsigned program_from(const std::string& dir, const std::string& stem, std::string& error) {
-    std::string vs, fs;
-    if (!read_text(dir + "/" + stem + ".vert", vs) || !read_text(dir + "/" + stem + ".frag", fs)) {
-        error = dir + "/" + stem + ".vert|frag: cannot read shader (use --shaders DIR)";
+    const auto vs = file_read_all(dir + "/" + stem + ".vert"), fs = file_read_all(dir + "/" + stem + ".frag");
+    if (!vs || !fs) {
+        error = (vs ? fs : vs).error().message + " (use --shaders DIR)";
         return 0;
     }
-    const unsigned v = compile(GL_VERTEX_SHADER, vs, stem + ".vert", error);
-    if (!v) return 0;
-    const unsigned f = compile(GL_FRAGMENT_SHADER, fs, stem + ".frag", error);
-    if (!f) return 0;
-    const unsigned p = glCreateProgram();
-    glAttachShader(p, v);
-    glAttachShader(p, f);
-    glLinkProgram(p);
-    glDeleteShader(v);
-    glDeleteShader(f);
-    GLint ok = 0;
-    glGetProgramiv(p, GL_LINK_STATUS, &ok);
-    if (!ok) {
-        char log[2048];
-        glGetProgramInfoLog(p, sizeof log, nullptr, log);
-        error = stem + " program: " + log;
-        return 0;
+    const unsigned v = compile(GL_VERTEX_SHADER, vs.value(), stem + ".vert", error);
+    const unsigned f = v ? compile(GL_FRAGMENT_SHADER, fs.value(), stem + ".frag", error) : 0;
+    unsigned p = 0;
+    if (v && f) {
+        p = glCreateProgram();
+        glAttachShader(p, v);
+        glAttachShader(p, f);
+        glLinkProgram(p);
+        GLint ok = 0;
+        glGetProgramiv(p, GL_LINK_STATUS, &ok);
+        if (!ok) {
+            char log[2048];
+            glGetProgramInfoLog(p, sizeof log, nullptr, log);
+            error = stem + " program: " + log;
+            glDeleteProgram(p);
+            p = 0;
+        }
     }
+    if (v) glDeleteShader(v);
+    if (f) glDeleteShader(f);
     return p;
 }
 
