@@ -22,8 +22,8 @@ int run(ExperimentArgs a) {
     auto results = experiment_run(cfg.value(), a.options);
     if (!results) return report_error(results.error().message);
     if (auto st = experiment_write_report(results.value()); !st) return report_error(st.error().message);
-    std::printf("wrote %s/report.md (%zu runs in %.1f s)\n", a.options.out.c_str(), results.value().runs.size(),
-                results.value().total_seconds);
+    std::printf("wrote %s/report.md (%zu runs and %zu with root motion in %.1f s)\n", a.options.out.c_str(),
+                results.value().runs.size(), results.value().root_runs.size(), results.value().total_seconds);
     return 0;
 }
 
@@ -41,6 +41,7 @@ void register_experiment(CLI::App& app, int& exit_code) {
     cmd->add_option("--out", a->options.out, "Output folder")->capture_default_str();
     cmd->add_option("--viewer", a->options.viewer, "tdbn-viewer, for the contact sheet (default: found beside tdbn)");
     cmd->add_flag("--force", a->force, "Overwrite an existing report");
+    cmd->add_flag("!--no-root-motion", a->options.root_motion, "Leave out the root-motion extension runs");
     cmd->callback([a, &exit_code] { exit_code = run(*a); });
 }
 

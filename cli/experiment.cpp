@@ -81,6 +81,57 @@ std::vector<double> commands_for(int steps, int first_switch, int second_switch,
     return c;
 }
 
+// The original variant with root motion, every seed: travel speeds against the data's, foot
+// skating with the body travelling, and the heading it drifts through.
+Status root_motion_runs(const TrainingSet& set, const GaitConfig& cfg, const ExperimentOptions& opt,
+                        const GaitRecogniser& recogniser, ExperimentResults& res) {
+    const Skeleton& skel = res.skeleton;
+    int walks = 0, runs = 0;
+    for (std::size_t i = 0; i < set.motions.size(); ++i) {
+        const double v = ground_speed(skel, set.motions[i], 0, set.motions[i].frame_count() - 1);
+        (set.labels[i] > 0.5f ? res.data_run_speed : res.data_walk_speed) += v;
+        ++(set.labels[i] > 0.5f ? runs : walks);
+    }
+    res.data_walk_speed /= std::max(walks, 1);
+    res.data_run_speed /= std::max(runs, 1);
+    GaitConfig rcfg = cfg;
+    rcfg.root_motion = true;
+    auto root = root_channels_find(skel);
+    if (!root) return root.error();
+    for (int k = 0; k < opt.seeds; ++k) {
+        RootMotionRun r;
+        r.seed = static_cast<std::uint64_t>(k + 1);
+        const std::string stem = "original_root_motion_seed" + std::to_string(r.seed);
+        const std::string model_path = opt.out + "/models/" + stem + ".tdbn", json_path = opt.out + "/models/" + stem + ".json";
+        std::fflush(stdout);
+        std::fflush(stderr);
+        const pid_t pid = ::fork();
+        if (pid < 0) return Error{"fork failed"};
+        if (pid == 0) ::_exit(train_child(set, rcfg, Variant::kOriginal, r.seed, opt.threads, model_path, json_path));
+        int status = 0;
+        ::waitpid(pid, &status, 0);
+        if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) return Error{"training " + stem + " failed (see the message above)"};
+        std::error_code ec;
+        std::filesystem::remove(json_path, ec);
+        auto model = gait_model_load(model_path);
+        if (!model) return model.error();
+        const Motion m = generate_motion(model.value(), commands_for(300, 100, 200, 0.0));
+        r.walk_speed = 0.5 * (ground_speed(skel, m, 50, 100) + ground_speed(skel, m, 250, 299));
+        r.run_speed = ground_speed(skel, m, 150, 200);
+        r.skating = foot_skating(skel, m, false);
+        r.smoothness_mean = smoothness_measure(skel, m, table1_channels()).value().mean_step_change_sd;
+        const auto col = [&m](int t) { return std::span<const double>(m.values.col(t).data(), static_cast<std::size_t>(m.channel_count())); };
+        r.heading_drift = angle_unwrap_near(root_heading(root.value(), col(m.frame_count() - 1)) - root_heading(root.value(), col(0)), 0);
+        const auto labels = gait_recognise(recogniser, m);
+        r.resp_walk_to_run = responsiveness_steps(labels, 100, 1);
+        r.resp_run_to_walk = responsiveness_steps(labels, 200, 0);
+        std::fprintf(stderr, "root motion seed %llu: walk %.2f m/s, run %.2f m/s, foot skating %.3f m/s\n",
+                     static_cast<unsigned long long>(r.seed), r.walk_speed, r.run_speed, r.skating.speed);
+        res.root_runs.push_back(r);
+    }
+    return Ok{};
+}
+
 }  // namespace
 
 Result<ExperimentResults> experiment_run(const GaitConfig& cfg, const ExperimentOptions& opt) {
@@ -217,6 +268,9 @@ Result<ExperimentResults> experiment_run(const GaitConfig& cfg, const Experiment
                          r.wrw.mean_step_change_sd, r.resp_walk_to_run, r.resp_run_to_walk, r.stability.settled_min, r.stability.settled_max);
             res.runs.push_back(std::move(r));
         }
+    }
+    if (opt.root_motion) {
+        if (auto st = root_motion_runs(set.value(), cfg, opt, recogniser.value(), res); !st) return st.error();
     }
     res.total_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return res;

@@ -19,6 +19,17 @@ struct ExperimentOptions {
     int stability_steps = 10000;
     int stability_period = 150;
     std::string viewer;  // tdbn-viewer for Figure 5; empty: look beside this program
+    bool root_motion = true;  // also train the original variant with root motion (the extension)
+};
+
+// The original variant trained with root motion (method.md section 2, extension), one seed.
+struct RootMotionRun {
+    std::uint64_t seed = 0;
+    double walk_speed = 0, run_speed = 0;  // m/s on walk-run-walk: steps 50-100 and 250-299; 150-200
+    FootSkating skating;                   // walk-run-walk, with its own root motion
+    double smoothness_mean = 0;            // Table 1 mean, definition A
+    double heading_drift = 0;              // degrees turned over the 300 steps
+    int resp_walk_to_run = -1, resp_run_to_walk = -1;
 };
 
 struct RunResult {
@@ -41,6 +52,8 @@ struct ExperimentResults {
     GaitConfig config;
     ExperimentOptions options;
     std::vector<RunResult> runs;        // variant-major, then seed
+    std::vector<RootMotionRun> root_runs;  // empty unless options.root_motion
+    double data_walk_speed = 0, data_run_speed = 0;  // m/s, mean over the training files
     double data_cycle_amplitude = 0;    // mean foot RX cycle amplitude of the training data, degrees
     FootSkating data_skating, data_skating_in_place;  // training files at the step rate, frame-weighted
     Smoothness data_smoothness;         // Table 1 channels over each training file at the step rate, mean over files

@@ -38,11 +38,11 @@ struct Stat {
     double mean = 0, sd = 0;
     int n = 0;
 };
-template <class F>
-Stat stat_of(const ExperimentResults& r, Variant v, F get) {
+// Mean and sample SD of `get` over the items of `items`.
+template <class T, class F>
+Stat stat_over(const std::vector<T>& items, F get) {
     std::vector<double> xs;
-    for (const RunResult& run : r.runs)
-        if (run.variant == v) xs.push_back(get(run));
+    for (const T& item : items) xs.push_back(get(item));
     Stat s;
     s.n = static_cast<int>(xs.size());
     for (double x : xs) s.mean += x / s.n;
@@ -52,6 +52,14 @@ Stat stat_of(const ExperimentResults& r, Variant v, F get) {
         s.sd = std::sqrt(q / (s.n - 1));
     }
     return s;
+}
+
+template <class F>
+Stat stat_of(const ExperimentResults& r, Variant v, F get) {
+    std::vector<RunResult const*> runs;
+    for (const RunResult& run : r.runs)
+        if (run.variant == v) runs.push_back(&run);
+    return stat_over(runs, [&get](const RunResult* run) { return get(*run); });
 }
 
 std::string fmt(const char* f, double v) {
@@ -304,6 +312,25 @@ Status experiment_write_report(const ExperimentResults& r) {
     for (int i = 0; i < 4; ++i)
         md << "| " << kVariantLabel[i] << " (in place) | " << pm(stat_of(r, kVariants[i], [](const RunResult& x) { return x.skating.speed; }), "%.3f")
            << " | " << pm(stat_of(r, kVariants[i], [](const RunResult& x) { return 100 * x.skating.contact_fraction; }), "%.0f%%") << " |\n";
+    if (!r.root_runs.empty()) {
+        const auto rm = [&r](auto f, const char* format) { return pm(stat_over(r.root_runs, f), format); };
+        md << "\n## Root motion (extension, not in the paper)\n\nThe original variant trained with the root-motion channels of method.md "
+              "section 2 (ground-plane velocity in the heading frame, heading rate, height; central differences over one model step), "
+              "which the generator integrates, so the character travels (`\"features\": {\"root_motion\": true}`, "
+           << r.root_runs.size() << " seeds). Walk-run-walk test; speeds are the net ground speed over steps 50-100 and 250-299 (walk) "
+              "and 150-200 (run); the data's over each training file.\n\n| | walk speed, m/s | run speed, m/s | foot skating, m/s | contact share |\n|---|---|---|---|---|\n";
+        md << "| training data | " << fmt("%.2f", r.data_walk_speed) << " | " << fmt("%.2f", r.data_run_speed) << " | "
+           << fmt("%.3f", r.data_skating.speed) << " | " << fmt("%.0f%%", 100 * r.data_skating.contact_fraction) << " |\n";
+        md << "| original + root motion | " << rm([](const RootMotionRun& x) { return x.walk_speed; }, "%.2f") << " | "
+           << rm([](const RootMotionRun& x) { return x.run_speed; }, "%.2f") << " | "
+           << rm([](const RootMotionRun& x) { return x.skating.speed; }, "%.3f") << " | "
+           << rm([](const RootMotionRun& x) { return 100 * x.skating.contact_fraction; }, "%.0f%%") << " |\n\n";
+        md << "With root motion: Table 1 mean (definition A) " << rm([](const RootMotionRun& x) { return x.smoothness_mean; }, "%.5f")
+           << "; responsiveness walk→run " << rm([](const RootMotionRun& x) { return static_cast<double>(x.resp_walk_to_run); }, "%.1f")
+           << " and run→walk " << rm([](const RootMotionRun& x) { return static_cast<double>(x.resp_run_to_walk); }, "%.1f")
+           << " steps; heading turned over the 300 steps " << rm([](const RootMotionRun& x) { return x.heading_drift; }, "%.1f")
+           << " degrees (the training walks and runs go straight).\n";
+    }
     md << "\n## Held-out one-step prediction error\n\nTop-layer prediction MSE per unit at the generation temperature on "
        << static_cast<int>(r.data_heldout_frames) << " frames of files not used in training (walks 35_06-35_13, run 35_23).\n\n| variant | MSE |\n|---|---|\n";
     for (int i = 0; i < 4; ++i)
@@ -377,6 +404,15 @@ Status experiment_write_report(const ExperimentResults& r) {
                        {"total_seconds", r.total_seconds}, {"data_cycle_amplitude_deg", r.data_cycle_amplitude},
                        {"data_smoothness", r.data_smoothness.step_change_sd}, {"data_smoothness_mean", r.data_smoothness.mean_step_change_sd},
                        {"data_foot_skating_m_s", r.data_skating.speed}, {"data_in_place_foot_skating_m_s", r.data_skating_in_place.speed}, {"runs", summary}};
+    if (!r.root_runs.empty()) {
+        nlohmann::json rm = nlohmann::json::array();
+        for (const RootMotionRun& x : r.root_runs)
+            rm.push_back({{"seed", x.seed}, {"walk_speed_m_s", x.walk_speed}, {"run_speed_m_s", x.run_speed},
+                          {"foot_skating_m_s", x.skating.speed}, {"foot_contact_share", x.skating.contact_fraction},
+                          {"smoothness_wrw_mean", x.smoothness_mean}, {"heading_drift_deg", x.heading_drift},
+                          {"responsiveness", {x.resp_walk_to_run, x.resp_run_to_walk}}});
+        top["root_motion"] = {{"data_walk_speed_m_s", r.data_walk_speed}, {"data_run_speed_m_s", r.data_run_speed}, {"runs", rm}};
+    }
     if (auto st = file_write_atomic(dir + "/summary.json", top.dump(2)); !st) return st;
     if (auto st = file_write_atomic(dir + "/runs.csv", runs_csv.str()); !st) return st;
     if (auto st = file_write_atomic(dir + "/table1.csv", t1.str()); !st) return st;

@@ -47,4 +47,18 @@ double angle_unwrap_near(double degrees, double reference) {
     return degrees - 360.0 * std::round((degrees - reference) / 360.0);
 }
 
+Vec3 euler_nearest(const Vec3& d, const Vec3& ref) {
+    Vec3 best;
+    double best_distance = 1e300;
+    for (const Vec3& candidate : {d, Vec3(d[0] + 180.0, 180.0 - d[1], d[2] + 180.0)}) {
+        Vec3 u;
+        for (int k = 0; k < 3; ++k) u[k] = angle_unwrap_near(candidate[k], ref[k]);
+        if (const double dist = (u - ref).squaredNorm(); dist < best_distance) {
+            best_distance = dist;
+            best = u;
+        }
+    }
+    return best;
+}
+
 }  // namespace tdbn

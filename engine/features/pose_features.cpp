@@ -1,5 +1,6 @@
 #include "features/pose_features.h"
 
+#include <algorithm>
 #include <set>
 
 namespace tdbn {
@@ -14,8 +15,15 @@ std::vector<BodyPart> body_parts_reference() {
     };
 }
 
-Result<FeatureLayout> feature_layout_build(const Skeleton& s, const std::vector<BodyPart>& parts) {
+Result<FeatureLayout> feature_layout_build(const Skeleton& s, const std::vector<BodyPart>& parts, bool root_motion,
+                                           int span) {
     FeatureLayout out;
+    out.root_motion_span = std::max(1, span);
+    if (root_motion) {
+        auto root = root_channels_find(s);
+        if (!root) return root.error();
+        out.root = root.value();
+    }
     std::set<std::string> used;
     if (parts.empty()) return Error{"no body parts defined"};
     for (const BodyPart& part : parts) {
@@ -30,26 +38,33 @@ Result<FeatureLayout> feature_layout_build(const Skeleton& s, const std::vector<
                 ++count;
             }
         }
+        const bool holds_root = std::find(part.bones.begin(), part.bones.end(), s.joint_name(0)) != part.bones.end();
+        if (root_motion && holds_root) {
+            out.root_motion_begin = static_cast<int>(out.channel.size());
+            out.channel.insert(out.channel.end(), kRootMotionChannels, kRootMotionFeature);
+            count += kRootMotionChannels;
+        }
         if (count == 0) return Error{"body part '" + part.name + "' has no DOFs"};
         out.part_sizes.push_back(count);
         out.part_names.push_back(part.name);
     }
+    if (root_motion && !out.has_root_motion())
+        return Error{"root motion is on, but no body part lists the root bone '" + s.joint_name(0) + "'"};
     return out;
+}
+
+std::string feature_label(const Skeleton& s, const FeatureLayout& l, int k) {
+    if (l.channel[k] != kRootMotionFeature) return s.channel_label(l.channel[k]);
+    static const char* kNames[kRootMotionChannels] = {"forward_speed", "lateral_speed", "heading_rate", "height"};
+    return s.joint_name(0) + "." + kNames[k - l.root_motion_begin];
 }
 
 Eigen::MatrixXd features_from_motion(const FeatureLayout& l, const Motion& m) {
     Eigen::MatrixXd f(l.feature_count(), m.frame_count());
-    for (int k = 0; k < l.feature_count(); ++k) f.row(k) = m.values.row(l.channel[k]);
+    for (int k = 0; k < l.feature_count(); ++k)
+        if (l.channel[k] != kRootMotionFeature) f.row(k) = m.values.row(l.channel[k]);
+    if (l.has_root_motion()) f.middleRows(l.root_motion_begin, kRootMotionChannels) = root_motion_from_motion(l.root, m, l.root_motion_span);
     return f;
-}
-
-Motion motion_from_features(const FeatureLayout& l, const Eigen::MatrixXd& features, const Eigen::VectorXd& fill,
-                            double fps) {
-    Motion m;
-    m.fps = fps;
-    m.values = fill.replicate(1, features.cols());
-    for (int k = 0; k < l.feature_count(); ++k) m.values.row(l.channel[k]) = features.row(k);
-    return m;
 }
 
 Eigen::MatrixXd Normaliser::encode(const Eigen::MatrixXd& raw) const {

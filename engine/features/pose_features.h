@@ -2,12 +2,15 @@
 // Poses <-> model feature vectors (method.md section 2).
 // A feature vector holds, part by part (trunk, right arm, left arm, right leg, left leg by
 // default), the root rotations RX RY RZ and every DOF of the part's bones, in ASF dof order,
-// in degrees. Root translation is not modelled (the reference model walks in place).
+// in degrees. Root translation is not modelled (the reference model walks in place) unless the
+// layout asks for the root-motion channels of features/root_motion.h, which then follow the
+// root's rotations at the end of its part.
 
 #include <string>
 #include <vector>
 
 #include "core/result.h"
+#include "features/root_motion.h"
 #include "mocap/motion.h"
 #include "mocap/skeleton.h"
 
@@ -21,24 +24,32 @@ struct BodyPart {
 // The five parts of method.md section 2 (59 DOF for CMU skeletons).
 std::vector<BodyPart> body_parts_reference();
 
+// Marks a feature that is a root-motion channel rather than a skeleton channel.
+inline constexpr int kRootMotionFeature = -1;
+
 // Which skeleton channel feeds each feature, grouped by part.
 struct FeatureLayout {
-    std::vector<int> channel;           // feature index -> skeleton channel
+    std::vector<int> channel;           // feature index -> skeleton channel, or kRootMotionFeature
     std::vector<int> part_sizes;        // features per part, in order
     std::vector<std::string> part_names;
+    int root_motion_begin = -1;         // first of the kRootMotionChannels root-motion features, or -1
+    RootChannels root;                  // where the root's channels are (used with root motion)
+    int root_motion_span = 1;           // finite-difference span of the root-motion channels
     int feature_count() const { return static_cast<int>(channel.size()); }
+    bool has_root_motion() const { return root_motion_begin >= 0; }
 };
 
-// Builds the layout; fails when a bone is missing from the skeleton or listed in two parts.
-Result<FeatureLayout> feature_layout_build(const Skeleton& skeleton, const std::vector<BodyPart>& parts);
+// Builds the layout; fails when a bone is missing from the skeleton or listed in two parts, or
+// when `root_motion` is asked for and no part holds the root (or the root cannot carry it).
+// `span`: the model's frame step, for the root-motion differences (root_motion_from_motion).
+Result<FeatureLayout> feature_layout_build(const Skeleton& skeleton, const std::vector<BodyPart>& parts,
+                                           bool root_motion = false, int span = 1);
 
-// Features (feature_count x frames, degrees) of every frame of `motion`.
+// "lfemur.RX", or "root.forward_speed" etc. for the root-motion features.
+std::string feature_label(const Skeleton& skeleton, const FeatureLayout& layout, int feature);
+
+// Features (feature_count x frames: degrees, and root-motion units) of every frame of `motion`.
 Eigen::MatrixXd features_from_motion(const FeatureLayout& layout, const Motion& motion);
-
-// Frames of the skeleton from features: modelled channels from `features`, every other channel
-// from `fill` (a full frame: the training mean, root X and Z translation 0).
-Motion motion_from_features(const FeatureLayout& layout, const Eigen::MatrixXd& features,
-                            const Eigen::VectorXd& fill, double fps);
 
 // Per-feature standardisation fitted on training frames: z = (x - mean) / sd, with the sample
 // SD; a feature whose SD is below `guard` is encoded as 0 and decoded to its mean.

@@ -100,6 +100,7 @@ GaitConfig parse(const nlohmann::json& j) {
     if (const auto* f = top.child("features")) {
         Section s(*f, "config.features");
         s.get("sd_guard", c.sd_guard);
+        s.get("root_motion", c.root_motion);
         if (const auto* parts = s.child("parts")) {
             require(parts->is_array() && !parts->empty(), "config.features.parts must be a non-empty array");
             c.parts.clear();
@@ -211,7 +212,7 @@ nlohmann::json gait_config_to_json(const GaitConfig& c) {
     l2["feature_temperature"] = m.feature_temperature;
     return {{"data", {{"skeleton", c.data.skeleton}, {"fps", c.data.fps}, {"walk", c.data.walk}, {"run", c.data.run},
                       {"held_out_walk", c.data.held_out_walk}, {"held_out_run", c.data.held_out_run}}},
-            {"features", {{"parts", parts}, {"sd_guard", c.sd_guard}}},
+            {"features", {{"parts", parts}, {"sd_guard", c.sd_guard}, {"root_motion", c.root_motion}}},
             {"layer1", l1},
             {"layer2", l2},
             {"sesm", {{"alpha_r", m.alpha_r}, {"alpha_s", m.alpha_s}, {"gain", m.sesm_gain}}},

@@ -34,6 +34,9 @@ struct GaitConfig {
     DataConfig data;
     std::vector<BodyPart> parts = body_parts_reference();
     double sd_guard = 1e-6;
+    // Extension (method.md section 2), off in the reproduction: root-motion channels appended to
+    // the part holding the root, so the generated character travels.
+    bool root_motion = false;
     TdbnConfig model;
     GenerationConfig generation;
 };

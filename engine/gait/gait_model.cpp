@@ -85,7 +85,7 @@ ModelFileContents gait_model_to_file(const GaitModel& m) {
         std::vector<std::string> labels;
         int begin = 0;
         for (std::size_t q = 0; q < p; ++q) begin += m.layout.part_sizes[q];
-        for (int k = begin; k < begin + m.layout.part_sizes[p]; ++k) labels.push_back(m.skeleton.channel_label(m.layout.channel[k]));
+        for (int k = begin; k < begin + m.layout.part_sizes[p]; ++k) labels.push_back(feature_label(m.skeleton, m.layout, k));
         parts.push_back({{"name", m.layout.part_names[p]}, {"channels", labels}});
     }
     meta["parts"] = parts;
@@ -136,7 +136,7 @@ Result<GaitModel> gait_model_from_file(const ModelFileContents& c, const std::st
         auto skel = skeleton_from_json(meta.at("skeleton"), src);
         if (!skel) return skel.error();
         m.skeleton = skel.value();
-        auto layout = feature_layout_build(m.skeleton, m.config.parts);
+        auto layout = feature_layout_build(m.skeleton, m.config.parts, m.config.root_motion, m.config.model.frame_step);
         if (!layout) return fail(layout.error().message);
         m.layout = layout.value();
         m.fps = meta.at("fps").get<double>();

@@ -50,7 +50,7 @@ Result<TrainingSet> training_set_load(const std::string& dir, const GaitConfig& 
 
 Result<GaitModel> gait_train(const TrainingSet& set, const GaitConfig& cfg, Variant variant, std::uint64_t seed,
                              int threads, const TrainingProgress& progress, TrainingCurves* curves) {
-    auto layout = feature_layout_build(set.skeleton, cfg.parts);
+    auto layout = feature_layout_build(set.skeleton, cfg.parts, cfg.root_motion, cfg.model.frame_step);
     if (!layout) return layout.error();
     GaitModel m;
     m.skeleton = set.skeleton;

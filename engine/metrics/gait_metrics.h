@@ -102,8 +102,9 @@ Stability stability_measure(const Skeleton& skeleton, const Motion& motion, cons
                             double reference, int begin = 50, int settle = 45);
 
 // Foot skating: the mean horizontal speed (m/s) of the toes while in contact with the ground
-// (below the lowest height that toe reaches in the motion plus `contact_height` metres), both
-// feet, from forward kinematics. `in_place` first holds the root's ground-plane position (TX, TZ)
+// (in this frame and the one before, no higher than `contact_height` metres above the lowest
+// height that toe reaches within one second either way), both feet, from forward kinematics.
+// `in_place` first holds the root's ground-plane position (TX, TZ)
 // at its first value: the reference model drops root translation, so its feet are compared with
 // the data walking in place, where a planted foot moves back at the walking speed.
 struct FootSkating {
@@ -111,6 +112,10 @@ struct FootSkating {
     double contact_fraction = 0;  // share of frames with the toe in contact
 };
 FootSkating foot_skating(const Skeleton& skeleton, const Motion& motion, bool in_place, double contact_height = 0.03);
+
+// Net ground speed of the root (m/s) between frames `begin` and `end` (inclusive): the horizontal
+// distance between the root's positions there over the time between. 0 without TX/TZ channels.
+double ground_speed(const Skeleton& skeleton, const Motion& motion, int begin, int end);
 
 // Top-layer one-step prediction error (MSE per unit, at the generation temperature) of `model`
 // on `motions` (raw rate) with gait labels `labels` (0 walk, 1 run).

@@ -1,9 +1,11 @@
 #include "synthesis/gait_generator.h"
 
+#include <array>
+
 namespace tdbn {
 
 GaitGenerator::GaitGenerator(const GaitModel& model)
-    : model_(&model), temperature_(model.config.generation.temperature) {
+    : model_(&model), temperature_(model.config.generation.temperature), root_(model.layout.root) {
     const TopLayer& top = model.network.top;
     const int nh = model.network.hidden_count();
     history_.resize(top.history * nh);
@@ -24,6 +26,13 @@ void GaitGenerator::reset() {
     p_ = hidden.col(hidden.cols() - 1);
     steps_ = 0;
     frame_ = m.fill;
+    if (m.layout.has_root_motion()) {
+        // Start over the origin, facing where the last seed frame faces.
+        for (int k = 0; k < m.layout.feature_count(); ++k)
+            if (m.layout.channel[k] != kRootMotionFeature) frame_[m.layout.channel[k]] = m.seed_features(k, m.seed_features.cols() - 1);
+        root_.reset(0, 0, root_heading(m.layout.root, {frame_.data(), static_cast<std::size_t>(frame_.size())}));
+        frame_ = m.fill;
+    }
 }
 
 void GaitGenerator::step(double command) {
@@ -54,11 +63,15 @@ void GaitGenerator::step(double command) {
         row += nv;
         hrow += h;
     }
+    std::array<double, kRootMotionChannels> root_motion{};
     for (int k = 0; k < m.layout.feature_count(); ++k) {
         const double mean = m.normaliser.mean[k];
-        frame_[m.layout.channel[k]] =
-            m.normaliser.is_constant(k) ? mean : static_cast<double>(features_[k]) * m.normaliser.sd[k] + mean;
+        const double value = m.normaliser.is_constant(k) ? mean : static_cast<double>(features_[k]) * m.normaliser.sd[k] + mean;
+        if (m.layout.channel[k] != kRootMotionFeature) frame_[m.layout.channel[k]] = value;
+        else root_motion[static_cast<std::size_t>(k - m.layout.root_motion_begin)] = value;
     }
+    if (m.layout.has_root_motion())
+        root_.apply(root_motion, 1.0 / m.step_rate(), {frame_.data(), static_cast<std::size_t>(frame_.size())});
     ++steps_;
 }
 

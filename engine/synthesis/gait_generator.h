@@ -4,6 +4,8 @@
 //   p_t = sigmoid((b + A x + W y) / T)      (mean field, no sampling; T = generation temperature)
 //   per part: v = b_part + W_part p_part;   de-normalise;  emit one skeleton frame.
 // The history starts from the model's seed frames (35_02 frames 0, 3, 6 by default).
+// A model with root motion also integrates its root-motion channels: the character starts over
+// the origin facing the seed's heading and travels.
 // A step of a clamped model allocates nothing and is deterministic.
 
 #include <span>
@@ -26,6 +28,8 @@ public:
     // Top-layer visible probabilities of the last step.
     const Vec& hidden() const { return p_; }
     int step_count() const { return steps_; }
+    // Ground position (skeleton units) and heading (degrees) of the root; 0 without root motion.
+    const RootIntegrator& root() const { return root_; }
     const GaitModel& model() const { return *model_; }
 
 private:
@@ -36,6 +40,7 @@ private:
     Vec z_, p_;
     Vec features_;  // normalised
     Eigen::VectorXd frame_;
+    RootIntegrator root_;
     int steps_ = 0;
 };
 

@@ -17,6 +17,9 @@ grep -q "^| \*\*mean\*\* | 0\.0[0-9]* | 0.02313 |" "$out/r/report.md" || fail "T
 grep -q "Responsiveness" "$out/r/report.md" || fail "responsiveness section"
 grep -q "Tables 2 and 3" "$out/r/report.md" || fail "cost section"
 grep -q "^| training data, in place | [0-9]" "$out/r/report.md" || fail "foot skating section"
+grep -q "^| original + root motion | [0-9.]* ± [0-9.]* | [0-9.]* ± " "$out/r/report.md" || fail "root-motion section"
+grep -q '"root_motion"' "$out/r/summary.json" || fail "root-motion figures in summary.json"
+[ -s "$out/r/models/original_root_motion_seed1.tdbn" ] || fail "missing the root-motion model"
 [ "$(wc -l < "$out/r/runs.csv")" -eq 5 ] || fail "runs.csv should have a header and 4 runs"
 # Figure 5 comes from tdbn-viewer when it is built beside tdbn.
 viewer="$(dirname "$tdbn")/../viewer/tdbn-viewer"

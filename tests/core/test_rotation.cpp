@@ -38,3 +38,19 @@ TEST_CASE("angle_unwrap_near picks the representative closest to the reference")
     CHECK(angle_unwrap_near(10.0, 0.0) == doctest::Approx(10.0));
     CHECK(angle_unwrap_near(350.0, 0.0) == doctest::Approx(-10.0));
 }
+
+TEST_CASE("euler_nearest returns the same rotation, on the branch next to the reference") {
+    const std::array<std::array<int, 3>, 6> orders = {{{0, 1, 2}, {0, 2, 1}, {1, 0, 2}, {1, 2, 0}, {2, 0, 1}, {2, 1, 0}}};
+    for (const auto& order : orders) {
+        // A yaw past 90 degrees: euler_from_matrix gives the other branch (middle angle <= 90).
+        const Vec3 wanted(3.0, 120.0, -4.0);
+        const Mat3 r = euler_to_matrix(order, wanted);
+        const Vec3 raw = euler_from_matrix(order, r);
+        CHECK(std::abs(raw[1]) <= 90.0);
+        const Vec3 near = euler_nearest(raw, Vec3(0.0, 115.0, 0.0));
+        CHECK(euler_to_matrix(order, near).isApprox(r, 1e-9));
+        CHECK((near - wanted).cwiseAbs().maxCoeff() < 1e-9);
+        // Near a reference on the first branch it keeps that branch.
+        CHECK((euler_nearest(raw, raw + Vec3(1, 1, 1)) - raw).cwiseAbs().maxCoeff() < 1e-9);
+    }
+}

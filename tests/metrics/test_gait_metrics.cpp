@@ -178,3 +178,45 @@ TEST_CASE("bundled models: walk-run-walk is recognised and 10,000 alternating st
         CHECK(st.max <= 1.5);  // nothing explodes, transitions included
     }
 }
+
+TEST_CASE("bundled root-motion model: travels at the data's walking and running speeds, steers, heading held") {
+    auto dir = test::cmu_dir();
+    if (!dir) {
+        MESSAGE("CMU data not found; skipped");
+        return;
+    }
+    const Reference ref = reference_from(*dir + "/35");
+    const Skeleton& skel = ref.skeleton;
+    auto set = training_set_load(*dir + "/35", GaitConfig{}).value();
+    double data_walk = 0, data_run = 0;
+    for (std::size_t i = 0; i < set.motions.size(); ++i)
+        (set.labels[i] > 0.5f ? data_run : data_walk) += ground_speed(skel, set.motions[i], 0, set.motions[i].frame_count() - 1) / 5;
+    auto model = gait_model_load(std::string(TDBN_SOURCE_DIR) + "/assets/models/original_root_motion.tdbn");
+    REQUIRE(model.ok());
+    REQUIRE(model.value().layout.has_root_motion());
+    std::vector<double> cmd(300, 0.0);
+    for (int t = 100; t < 200; ++t) cmd[static_cast<std::size_t>(t)] = 1.0;
+    const Motion m = generate_motion(model.value(), cmd);
+    const double walk = 0.5 * (ground_speed(skel, m, 50, 100) + ground_speed(skel, m, 250, 299));
+    const double run = ground_speed(skel, m, 150, 200);
+    const FootSkating skating = foot_skating(skel, m, false), in_place = foot_skating(skel, m, true);
+    auto root = root_channels_find(skel);
+    REQUIRE(root.ok());
+    const auto col = [&m](int t) { return std::span<const double>(m.values.col(t).data(), static_cast<std::size_t>(m.channel_count())); };
+    const double turned = angle_unwrap_near(root_heading(root.value(), col(299)) - root_heading(root.value(), col(0)), 0);
+    std::printf("root motion: walk %.2f m/s (data %.2f), run %.2f m/s (data %.2f), toe speed in contact %.3f m/s (in place %.3f), "
+                "heading turned %.1f deg\n", walk, data_walk, run, data_run, skating.speed, in_place.speed, turned);
+    CHECK(walk == doctest::Approx(data_walk).epsilon(0.3));
+    CHECK(run == doctest::Approx(data_run).epsilon(0.3));
+    // The body's travel agrees with the legs: planted toes slide less than with the body held in
+    // place (they still slide, about 1.0 m/s against the data's 0.3).
+    CHECK(skating.speed < 0.8 * in_place.speed);
+    CHECK(std::abs(turned) < 20);
+    // It still steers like the in-place model.
+    const auto labels = gait_recognise(ref.recogniser, m);
+    int right = 0;
+    for (int t = 50; t < 100; ++t) right += labels[static_cast<std::size_t>(t)] == 0;
+    for (int t = 150; t < 200; ++t) right += labels[static_cast<std::size_t>(t)] == 1;
+    for (int t = 250; t < 300; ++t) right += labels[static_cast<std::size_t>(t)] == 0;
+    CHECK(right >= 140);
+}

@@ -156,24 +156,35 @@ TEST_CASE("training that blows up stops with the layer and epoch, and the CLI wr
 }
 
 
-TEST_CASE("a clamped generator step allocates nothing and is deterministic") {
-    auto m = gait_train(small_set(), small_config(), Variant::kOriginal, 2, 1, nullptr, nullptr).value();
-    GaitGenerator a(m), b(m);
-    a.step(0.0);
-    b.step(0.0);
-    {
-        const long probe = allocation_count();
-        std::vector<int> v(10);  // the counter sees allocations
-        CHECK(allocation_count() > probe);
+TEST_CASE("a clamped generator step allocates nothing and is deterministic, with and without root motion") {
+    for (const bool root_motion : {false, true}) {
+        CAPTURE(root_motion);
+        GaitConfig cfg = small_config();
+        cfg.root_motion = root_motion;
+        auto m = gait_train(small_set(), cfg, Variant::kOriginal, 2, 1, nullptr, nullptr).value();
+        CHECK(m.layout.has_root_motion() == root_motion);
+        CHECK(m.layout.feature_count() == 3 + 3 + 3 + (root_motion ? kRootMotionChannels : 0));
+        // The layout comes back from the saved configuration.
+        auto back = gait_model_from_file(model_file_decode(model_file_encode(gait_model_to_file(m)), "mem").value(), "mem");
+        REQUIRE(back.ok());
+        CHECK(back.value().layout.has_root_motion() == root_motion);
+        GaitGenerator a(m), b(m);
+        a.step(0.0);
+        b.step(0.0);
+        {
+            const long probe = allocation_count();
+            std::vector<int> v(10);  // the counter sees allocations
+            CHECK(allocation_count() > probe);
+        }
+        const long before = allocation_count();
+        for (int s = 1; s < 30; ++s) a.step(s % 2);
+        CHECK(allocation_count() == before);
+        for (int s = 1; s < 30; ++s) b.step(s % 2);
+        CHECK(std::equal(a.frame().begin(), a.frame().end(), b.frame().begin()));
+        a.reset();
+        b.reset();
+        a.step(1.0);
+        b.step(1.0);
+        CHECK(std::equal(a.frame().begin(), a.frame().end(), b.frame().begin()));
     }
-    const long before = allocation_count();
-    for (int s = 1; s < 30; ++s) a.step(s % 2);
-    CHECK(allocation_count() == before);
-    for (int s = 1; s < 30; ++s) b.step(s % 2);
-    CHECK(std::equal(a.frame().begin(), a.frame().end(), b.frame().begin()));
-    a.reset();
-    b.reset();
-    a.step(1.0);
-    b.step(1.0);
-    CHECK(std::equal(a.frame().begin(), a.frame().end(), b.frame().begin()));
 }

@@ -1,6 +1,9 @@
 #include "app/character.h"
 
 #include <algorithm>
+#include <cmath>
+
+#include <algorithm>
 
 #include "mocap/forward_kinematics.h"
 
@@ -71,6 +74,14 @@ void Character::pose_history(int steps_back) {
 double Character::history(int step, int channel) const {
     const std::size_t slot = static_cast<std::size_t>(((step % capacity_) + capacity_) % capacity_);
     return history_[slot * current_.size() + static_cast<std::size_t>(channel)];
+}
+
+double Character::ground_speed(int steps) const {
+    const GaitModel& m = *model_;
+    if (!m.layout.has_root_motion() || steps_ < 2) return -1.0;
+    const int n = std::min({steps, steps_ - 1, capacity_ - 1}), last = steps_ - 1, tx = m.layout.root.tx, tz = m.layout.root.tz;
+    const double d = std::hypot(history(last, tx) - history(last - n, tx), history(last, tz) - history(last - n, tz));
+    return d * m.skeleton.metres_per_unit() * m.step_rate() / n;
 }
 
 Motion Character::recorded(std::vector<double>& commands) const {

@@ -38,6 +38,9 @@ public:
     double history(int step, int channel) const;
     double command_history(int step) const;
     int history_capacity() const { return capacity_; }
+    // Ground speed of the root over the last `steps` steps (m/s), or -1 for a model without
+    // root motion (it walks in place).
+    double ground_speed(int steps) const;
     // Lowest point of the body over the seed motion (metres), for the ground height.
     double ground_height() const { return ground_; }
     const std::vector<double>& frame() const { return current_; }

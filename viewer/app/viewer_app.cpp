@@ -246,7 +246,13 @@ void ViewerApp::update(double dt, const InputState& in, bool ui_has_mouse) {
         else c->pose(alpha);
     }
     if (state_.follow_root) {
-        const Vec3& root = characters_[state_.side_by_side ? 0 : static_cast<std::size_t>(state_.variant)]->positions()[0];
+        // Side by side: the middle of the characters (models with root motion travel; the others
+        // stay at their lane).
+        Vec3 root = characters_[static_cast<std::size_t>(state_.variant)]->positions()[0];
+        if (state_.side_by_side) {
+            root.setZero();
+            for (const auto& c : characters_) root += c->positions()[0] / static_cast<double>(characters_.size());
+        }
         // With the plot panel open on the right, aim right of the characters so they sit in the
         // free part of the window.
         const float aside = state_.show_plots ? (state_.side_by_side ? 0.75f * kSpacing : 0.5f) : 0.0f;
@@ -278,6 +284,7 @@ void ViewerApp::fill_view() {
         if (view_.labels[static_cast<std::size_t>(s)] != c.label()) view_.labels[static_cast<std::size_t>(s)] = c.label();
         view_.colours[static_cast<std::size_t>(s)] = kColours[i % kColourCount];
         view_.recognised[static_cast<std::size_t>(s)] = labels_[i];
+        view_.ground_speed[static_cast<std::size_t>(s)] = static_cast<float>(c.ground_speed(static_cast<int>(c.model().step_rate())));
         const int latest = c.step_count() - 1 - state_.scrub;
         view_.valid_steps = std::min(kPlotSteps, latest + 1);
         for (int k = 0; k < kPlotChannels; ++k) {

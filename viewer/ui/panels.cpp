@@ -146,6 +146,16 @@ bool ui_draw(UiState& st, const UiView& v) {
         ImGui::TextColored(ImVec4(v.colours[s][0], v.colours[s][1], v.colours[s][2], 1), "%s", g < 0 ? "-" : g == 0 ? "walk" : "run");
         if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s; gait recogniser %s", v.labels[s].c_str(), v.recogniser_source.c_str());
     }
+    if (std::any_of(v.ground_speed.begin(), v.ground_speed.begin() + v.series, [](float f) { return f >= 0; })) {
+        ImGui::TextUnformatted("speed:");
+        for (int s = 0; s < v.series; ++s) {
+            ImGui::SameLine();
+            const float f = v.ground_speed[static_cast<std::size_t>(s)];
+            const ImVec4 c(v.colours[s][0], v.colours[s][1], v.colours[s][2], 1);
+            if (f < 0) ImGui::TextColored(c, "in place");
+            else ImGui::TextColored(c, "%.2f m/s", f);
+        }
+    }
     ImGui::Text("step %d at %.0f Hz", v.step, v.step_rate);
     command_timeline(v, ImGui::GetContentRegionAvail().x, 28);
     ImGui::Separator();

@@ -60,6 +60,7 @@ struct UiView {
     std::array<std::array<float, 2>, kMaxSeries> label_at{};  // screen position of each label (pixels)
     std::array<int, kMaxSeries> recognised{};  // the recogniser's label per series: -1, 0 walk, 1 run
     std::string recogniser_source;             // what it was fitted on
+    std::array<float, kMaxSeries> ground_speed{};  // m/s over the last second; < 0: walks in place
     std::vector<std::string> variant_names;
     std::string message;          // last error or notice
     // Training panel.
