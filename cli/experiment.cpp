@@ -75,6 +75,21 @@ int train_child(const TrainingSet& set, const GaitConfig& cfg, Variant v, std::u
     return file_write_atomic(json_path, j.dump(), true).ok() ? 0 : 1;
 }
 
+// Runs train_child in a child process, so its peak memory is its own.
+Status train_in_child(const TrainingSet& set, const GaitConfig& cfg, Variant v, std::uint64_t seed, int threads,
+                      const std::string& model_path, const std::string& json_path) {
+    std::fflush(stdout);
+    std::fflush(stderr);
+    const pid_t pid = ::fork();
+    if (pid < 0) return Error{"fork failed"};
+    if (pid == 0) ::_exit(train_child(set, cfg, v, seed, threads, model_path, json_path));
+    int status = 0;
+    ::waitpid(pid, &status, 0);
+    if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
+        return Error{"training " + model_path + " failed (see the message above)"};
+    return Ok{};
+}
+
 std::vector<double> commands_for(int steps, int first_switch, int second_switch, double first) {
     std::vector<double> c(static_cast<std::size_t>(steps), first);
     for (int t = first_switch; t < second_switch && t < steps; ++t) c[static_cast<std::size_t>(t)] = 1.0 - first;
@@ -103,14 +118,8 @@ Status root_motion_runs(const TrainingSet& set, const GaitConfig& cfg, const Exp
         r.seed = static_cast<std::uint64_t>(k + 1);
         const std::string stem = "original_root_motion_seed" + std::to_string(r.seed);
         const std::string model_path = opt.out + "/models/" + stem + ".tdbn", json_path = opt.out + "/models/" + stem + ".json";
-        std::fflush(stdout);
-        std::fflush(stderr);
-        const pid_t pid = ::fork();
-        if (pid < 0) return Error{"fork failed"};
-        if (pid == 0) ::_exit(train_child(set, rcfg, Variant::kOriginal, r.seed, opt.threads, model_path, json_path));
-        int status = 0;
-        ::waitpid(pid, &status, 0);
-        if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) return Error{"training " + stem + " failed (see the message above)"};
+        if (auto st = train_in_child(set, rcfg, Variant::kOriginal, r.seed, opt.threads, model_path, json_path); !st)
+            return st.error();
         std::error_code ec;
         std::filesystem::remove(json_path, ec);
         auto model = gait_model_load(model_path);
@@ -217,15 +226,8 @@ Result<ExperimentResults> experiment_run(const GaitConfig& cfg, const Experiment
             const std::string stem = std::string(variant_name(v)) + "_seed" + std::to_string(r.seed);
             const std::string model_path = opt.out + "/models/" + stem + ".tdbn";
             const std::string json_path = opt.out + "/models/" + stem + ".json";
-            std::fflush(stdout);
-            std::fflush(stderr);
-            const pid_t pid = ::fork();
-            if (pid < 0) return Error{"fork failed"};
-            if (pid == 0) ::_exit(train_child(set.value(), cfg, v, r.seed, opt.threads, model_path, json_path));
-            int status = 0;
-            ::waitpid(pid, &status, 0);
-            if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
-                return Error{"training " + stem + " failed (see the message above)"};
+            if (auto st = train_in_child(set.value(), cfg, v, r.seed, opt.threads, model_path, json_path); !st)
+                return st.error();
             auto text = file_read_all(json_path);
             if (!text) return text.error();
             try {
