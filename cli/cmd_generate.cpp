@@ -4,6 +4,7 @@
 
 #include "commands.h"
 #include "core/atomic_file.h"
+#include "metrics/gait_metrics.h"
 #include "mocap/amc_io.h"
 #include "mocap/motion_convert.h"
 #include "synthesis/command_script.h"
@@ -41,7 +42,10 @@ int run(const GenerateArgs& a) {
     if (!a.csv.empty())
         if (auto st = file_write_atomic(a.csv, motion_csv_format(m.skeleton, motion, commands), true); !st)
             return report_error(st.error().message);
-    std::printf("generated %d steps at %g Hz (variant %s)\n", a.steps, motion.fps, variant_name(m.variant));
+    std::printf("generated %d steps at %g Hz (variant %s", a.steps, motion.fps, variant_name(m.variant));
+    if (m.layout.has_root_motion())
+        std::printf(", root motion: %.2f m/s net", ground_speed(m.skeleton, motion, 0, motion.frame_count() - 1));
+    std::printf(")\n");
     return 0;
 }
 

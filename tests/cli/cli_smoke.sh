@@ -29,6 +29,11 @@ model="$fixtures/../../assets/models/original.tdbn"
 grep -q "Frames: 120" "$tmp/g.bvh" || fail "generated BVH frame count"
 grep -q "Frame Time: 0.025" "$tmp/g.bvh" || fail "generated BVH is not at 40 Hz"
 [ "$(wc -l < "$tmp/g.csv")" -eq 121 ] || fail "generated CSV rows"
+# The root-motion model travels: its root TZ (CSV column 6) moves forward by metres, the in-place one's stays put.
+"$tdbn" generate --model "$fixtures/../../assets/models/original_root_motion.tdbn" --steps 120 --csv "$tmp/rm.csv" > "$tmp/rm.txt" || fail "generate with root motion"
+grep -q "root motion: [0-9.]* m/s" "$tmp/rm.txt" || fail "generate does not report the root-motion speed"
+awk -F, 'NR == 2 { z0 = $6 } END { d = $6 - z0; if (d < 0) d = -d; exit !(d > 20) }' "$tmp/rm.csv" || fail "root-motion model does not travel"
+awk -F, 'NR == 2 { z0 = $6 } END { d = $6 - z0; if (d < 0) d = -d; exit !(d < 1) }' "$tmp/g.csv" || fail "in-place model travels"
 head -1 "$tmp/g.csv" | grep -q "^step,time_s,command,root.TX" || fail "CSV header"
 check_error() {  # expected-substring, then the command
     want="$1"; shift
