@@ -248,18 +248,19 @@ Status experiment_write_report(const ExperimentResults& r) {
           "mean over the files; captured motion is far rougher than generated motion, whose mean-field steps smooth it.\n\n";
     md << "Seeds that reproduce the paper's column of their variant (mean within 15%, every channel within 50%):";
     for (int i = 0; i < 4; ++i) {
-        int good = 0, n = 0;
+        int good = 0, n = 0, mean_out = 0;
         std::vector<int> out(channels.size(), 0);
         for (const RunResult& run : r.runs) {
             if (run.variant != kVariants[i]) continue;
             ++n;
             bool ok = std::abs(run.wrw.mean_step_change_sd / kPaperTable1[channels.size()][i] - 1) <= 0.15;
+            mean_out += !ok;
             for (std::size_t k = 0; k < channels.size(); ++k)
                 if (std::abs(run.wrw.step_change_sd[k] / kPaperTable1[k][i] - 1) > 0.5) ++out[k], ok = false;
             good += ok;
         }
         md << ' ' << kVariantLabel[i] << ' ' << good << " of " << n;
-        std::string misses;
+        std::string misses = mean_out ? "mean out in " + std::to_string(mean_out) : "";
         for (std::size_t k = 0; k < channels.size(); ++k)
             if (out[k]) misses += (misses.empty() ? "" : ", ") + channels[k] + " out in " + std::to_string(out[k]);
         md << (misses.empty() ? "" : " (" + misses + ")") << (i < 3 ? ";" : ".\n\n");
