@@ -129,8 +129,7 @@ Status root_motion_runs(const TrainingSet& set, const GaitConfig& cfg, const Exp
         r.run_speed = ground_speed(skel, m, 150, 200);
         r.skating = foot_skating(skel, m, false);
         r.smoothness_mean = smoothness_measure(skel, m, table1_channels()).value().mean_step_change_sd;
-        const auto col = [&m](int t) { return std::span<const double>(m.values.col(t).data(), static_cast<std::size_t>(m.channel_count())); };
-        r.heading_drift = angle_unwrap_near(root_heading(root.value(), col(m.frame_count() - 1)) - root_heading(root.value(), col(0)), 0);
+        r.heading_drift = angle_unwrap_near(root_heading(root.value(), m.frame(m.frame_count() - 1)) - root_heading(root.value(), m.frame(0)), 0);
         const auto labels = gait_recognise(recogniser, m);
         r.resp_walk_to_run = responsiveness_steps(labels, 100, 1);
         r.resp_run_to_walk = responsiveness_steps(labels, 200, 0);

@@ -59,7 +59,7 @@ Eigen::MatrixXd root_motion_from_motion(const RootChannels& root, const Motion& 
     Eigen::MatrixXd out = Eigen::MatrixXd::Zero(kRootMotionChannels, n);
     std::vector<double> heading(static_cast<std::size_t>(n));
     for (int t = 0; t < n; ++t) {
-        const double h = root_heading(root, {m.values.col(t).data(), static_cast<std::size_t>(m.channel_count())});
+        const double h = root_heading(root, m.frame(t));
         heading[static_cast<std::size_t>(t)] = t == 0 ? h : angle_unwrap_near(h, heading[static_cast<std::size_t>(t) - 1]);
     }
     for (int t = 0; t < n; ++t) {

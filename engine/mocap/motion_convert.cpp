@@ -52,7 +52,7 @@ BvhData bvh_from_acclaim(const Skeleton& asf, const Motion& motion, double metre
     out.motion.fps = motion.fps;
     out.motion.values.resize(b.channel_count(), motion.frame_count());
     for (int f = 0; f < motion.frame_count(); ++f) {
-        std::span<const double> frame(motion.values.col(f).data(), motion.channel_count());
+        const std::span<const double> frame = motion.frame(f);
         for (int j = 0; j < asf.joint_count(); ++j) {
             int c = b.channel_begin(j);
             if (translated[j]) {
@@ -110,7 +110,7 @@ Result<Motion> acclaim_from_bvh(const Skeleton& asf, const BvhData& bvh, double 
         for (int c = asf.channel_begin(j); c < asf.channel_begin(j + 1); ++c)
             if (channel_is_rotation(asf.channel(c))) applied[j].push_back(channel_axis(asf.channel(c)));
     for (int f = 0; f < bvh.motion.frame_count(); ++f) {
-        std::span<const double> frame(bvh.motion.values.col(f).data(), b.channel_count());
+        const std::span<const double> frame = bvh.motion.frame(f);
         fk_pose(b, frame, pb, rb);
         std::span<double> dst(out.values.col(f).data(), asf.channel_count());
         for (int j = 0; j < nj; ++j) {

@@ -202,8 +202,7 @@ TEST_CASE("bundled root-motion model: travels at the data's walking and running 
     const FootSkating skating = foot_skating(skel, m, false), in_place = foot_skating(skel, m, true);
     auto root = root_channels_find(skel);
     REQUIRE(root.ok());
-    const auto col = [&m](int t) { return std::span<const double>(m.values.col(t).data(), static_cast<std::size_t>(m.channel_count())); };
-    const double turned = angle_unwrap_near(root_heading(root.value(), col(299)) - root_heading(root.value(), col(0)), 0);
+    const double turned = angle_unwrap_near(root_heading(root.value(), m.frame(299)) - root_heading(root.value(), m.frame(0)), 0);
     std::printf("root motion: walk %.2f m/s (data %.2f), run %.2f m/s (data %.2f), toe speed in contact %.3f m/s (in place %.3f), "
                 "heading turned %.1f deg\n", walk, data_walk, run, data_run, skating.speed, in_place.speed, turned);
     CHECK(walk == doctest::Approx(data_walk).epsilon(0.3));

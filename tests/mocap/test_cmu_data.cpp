@@ -30,7 +30,7 @@ NamedPoints named_points(const Skeleton& s, const Motion& m, int step) {
     std::vector<Vec3> pos(s.joint_count()), ends(end_site_count(s));
     std::vector<Mat3> rot(s.joint_count());
     for (int f = 0; f < m.frame_count(); f += step) {
-        fk_pose(s, std::span<const double>(m.values.col(f).data(), m.channel_count()), pos, rot);
+        fk_pose(s, m.frame(f), pos, rot);
         fk_end_sites(s, pos, rot, ends);
         std::vector<Vec3> all(pos);
         all.insert(all.end(), ends.begin(), ends.end());
