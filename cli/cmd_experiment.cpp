@@ -1,29 +1,94 @@
-// `tdbn experiment`: train the four variants for several seeds and write the report.
+// `tdbn experiment`: train the four variants for several seeds on a described data set and
+// write the report (engine/evaluation), with the figures drawn here as PNG and Figure 5 by
+// tdbn-viewer.
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <cstdio>
 #include <filesystem>
 
 #include "commands.h"
-#include "experiment.h"
+#include "data_options.h"
+#include "evaluation/figures.h"
+#include "evaluation/report.h"
+#include "report/figure_png.h"
 
 namespace tdbn::cli {
 namespace {
 
 struct ExperimentArgs {
-    std::string config;
+    std::string config, viewer;
     ExperimentOptions options;
+    DataOptions data_options;
     bool force = false;
 };
 
+// tdbn-viewer beside this program (or `given`), or empty.
+std::string find_viewer(const std::string& given) {
+    namespace fs = std::filesystem;
+    if (!given.empty()) return given;
+    std::error_code ec;
+    const fs::path self = fs::read_symlink("/proc/self/exe", ec).parent_path();
+    for (const fs::path& candidate : {self / "../viewer/tdbn-viewer", self / "tdbn-viewer"})
+        if (!ec && fs::exists(candidate)) return candidate.lexically_normal().string();
+    return "";
+}
+
+// Figure 5 from the viewer's offscreen renderer, run as a separate program (the command line
+// links no GL), on the seed-1 models. Returns "" on success, else why not.
+std::string contact_sheet(const ExperimentResults& r, const std::string& viewer_option) {
+    namespace fs = std::filesystem;
+    const std::string viewer = find_viewer(viewer_option);
+    if (viewer.empty()) return "tdbn-viewer was not found beside tdbn (build it, or pass --viewer)";
+    const std::string& dir = r.options.out;
+    std::vector<std::string> args{viewer, "--contact-sheet", dir + "/fig5_contact_sheet.png"};
+    for (Variant v : {Variant::kOriginal, Variant::kR, Variant::kS, Variant::kRS}) {
+        const std::string model = dir + "/models/" + variant_name(v) + "_seed1.tdbn";
+        if (!fs::exists(model)) return model + " is missing";
+        args.insert(args.end(), {"--model", model});
+    }
+    std::vector<char*> argv;
+    for (auto& a : args) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    std::fflush(stdout);
+    std::fflush(stderr);
+    const pid_t pid = ::fork();
+    if (pid == 0) {
+        ::execv(argv[0], argv.data());
+        ::_exit(127);
+    }
+    int status = 0;
+    if (pid < 0 || ::waitpid(pid, &status, 0) < 0 || !WIFEXITED(status) || WEXITSTATUS(status) != 0)
+        return viewer + " failed (see its message above)";
+    return "";
+}
+
 int run(ExperimentArgs a) {
-    auto cfg = a.config.empty() ? Result<GaitConfig>(GaitConfig{}) : gait_config_load(a.config);
+    auto cfg = config_with_options(a.config, a.data_options);
     if (!cfg) return report_error(cfg.error().message);
+    const GaitConfig& config = cfg.value();
     if (!a.force && std::filesystem::exists(a.options.out + "/report.md"))
         return report_error(a.options.out + "/report.md: already exists (use --force to overwrite)");
-    auto results = experiment_run(cfg.value(), a.options);
+    a.options.command_line = command_line();
+    a.options.config_source = a.config;
+    auto results = experiment_run(config, a.options);
     if (!results) return report_error(results.error().message);
-    if (auto st = experiment_write_report(results.value()); !st) return report_error(st.error().message);
-    std::printf("wrote %s/report.md (%zu runs and %zu with root motion in %.1f s)\n", a.options.out.c_str(),
-                results.value().runs.size(), results.value().root_runs.size(), results.value().total_seconds);
+    const ExperimentResults& r = results.value();
+    std::vector<ReportFigure> figures;
+    const std::string sheet = contact_sheet(r, a.viewer);
+    figures.push_back({"fig5_contact_sheet.png",
+                       "Figure 5, snapshots across the transitions (seed 1 of each variant, drawn by `tdbn-viewer --contact-sheet`; " +
+                           r.forward_name() + " with the commands at steps 100 and 200)",
+                       sheet});
+    for (const FigureData& f : experiment_figures(r)) {
+        const Status st = figure_write_png(f, a.options.out + "/" + f.file);
+        figures.push_back({f.file, f.caption, st ? "" : st.error().message});
+    }
+    if (auto st = experiment_write_report(r, figures); !st) return report_error(st.error().message);
+    int root_runs = 0;
+    for (const RunResult& x : r.runs) root_runs += x.root_motion;
+    std::printf("wrote %s/report.md (%zu runs, %d of them with root motion, in %.1f s)\n", a.options.out.c_str(), r.runs.size(), root_runs,
+                r.total_seconds);
     return 0;
 }
 
@@ -32,14 +97,15 @@ int run(ExperimentArgs a) {
 void register_experiment(CLI::App& app, int& exit_code) {
     auto a = std::make_shared<ExperimentArgs>();
     a->options.out = "results";
-    CLI::App* cmd = app.add_subcommand("experiment", "Reproduce the paper's evaluation over several seeds");
+    CLI::App* cmd = app.add_subcommand("experiment", "The paper's evaluation over several seeds, on any described data set");
     cmd->add_option("--config", a->config, "Configuration (JSON); default: the built-in reference values of configs/paper.json");
     cmd->add_option("--data", a->options.data, "Folder with the skeleton and motion files")->required();
+    a->data_options.add_to(*cmd);
     cmd->add_option("--seeds", a->options.seeds, "Seeds per variant (1..N)")->check(CLI::Range(1, 100))->capture_default_str();
     cmd->add_option("--threads", a->options.threads, "Threads per training")->check(CLI::Range(1, 64))->capture_default_str();
     cmd->add_option("--stability-steps", a->options.stability_steps, "Length of the stability run")->check(CLI::Range(300, 10000000))->capture_default_str();
     cmd->add_option("--out", a->options.out, "Output folder")->capture_default_str();
-    cmd->add_option("--viewer", a->options.viewer, "tdbn-viewer, for the contact sheet (default: found beside tdbn)");
+    cmd->add_option("--viewer", a->viewer, "tdbn-viewer, for the contact sheet (default: found beside tdbn)");
     cmd->add_flag("--force", a->force, "Overwrite an existing report");
     cmd->add_flag("!--no-root-motion", a->options.root_motion, "Leave out the root-motion extension runs");
     cmd->callback([a, &exit_code] { exit_code = run(*a); });

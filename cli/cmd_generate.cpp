@@ -4,7 +4,7 @@
 
 #include "commands.h"
 #include "core/atomic_file.h"
-#include "metrics/gait_metrics.h"
+#include "metrics/foot_contact.h"
 #include "mocap/amc_io.h"
 #include "mocap/motion_convert.h"
 #include "synthesis/command_script.h"
@@ -15,7 +15,7 @@ namespace tdbn::cli {
 namespace {
 
 struct GenerateArgs {
-    std::string model, commands = "walk@0,run@100,walk@200", out, amc, csv;
+    std::string model, commands, out, amc, csv;  // commands: empty = the model's first two gaits, 0-1-0
     int steps = 300;
     double bvh_unit_m = 0.01;
     bool force = false;
@@ -23,15 +23,16 @@ struct GenerateArgs {
 
 int run(const GenerateArgs& a) {
     if (a.out.empty() && a.amc.empty() && a.csv.empty()) return report_error("nothing to write: give --out, --amc or --csv");
-    auto script = command_script_parse(a.commands);
-    if (!script) return report_error(script.error().message);
     for (const std::string& p : {a.out, a.amc, a.csv})
         if (!p.empty() && !a.force && std::filesystem::exists(p)) return report_error(p + ": already exists (use --force to overwrite)");
     auto model = gait_model_load(a.model);
     if (!model) return report_error(model.error().message);
     const GaitModel& m = model.value();
-    std::vector<double> commands(static_cast<std::size_t>(a.steps));
-    for (int s = 0; s < a.steps; ++s) commands[static_cast<std::size_t>(s)] = command_at(script.value(), s);
+    const std::string& g0 = m.gaits.names[0];
+    const std::string text = a.commands.empty() ? g0 + "@0," + m.gaits.names[1] + "@100," + g0 + "@200" : a.commands;
+    auto script = command_script_parse(text, m.gaits);
+    if (!script) return report_error("--commands: " + script.error().message);
+    const std::vector<GaitCommand> commands = command_sequence(script.value(), a.steps);
     const Motion motion = generate_motion(m, commands);
     if (!a.out.empty()) {
         const BvhData bvh = bvh_from_acclaim(m.skeleton, motion, a.bvh_unit_m);
@@ -40,7 +41,7 @@ int run(const GenerateArgs& a) {
     if (!a.amc.empty())
         if (auto st = amc_write(a.amc, m.skeleton, motion, true); !st) return report_error(st.error().message);
     if (!a.csv.empty())
-        if (auto st = file_write_atomic(a.csv, motion_csv_format(m.skeleton, motion, commands), true); !st)
+        if (auto st = file_write_atomic(a.csv, motion_csv_format(m.skeleton, motion, m.gaits, commands), true); !st)
             return report_error(st.error().message);
     std::printf("generated %d steps at %g Hz (variant %s", a.steps, motion.fps, variant_name(m.variant));
     if (m.layout.has_root_motion())
@@ -55,7 +56,9 @@ void register_generate(CLI::App& app, int& exit_code) {
     auto a = std::make_shared<GenerateArgs>();
     CLI::App* cmd = app.add_subcommand("generate", "Generate motion from a trained model and a command script");
     cmd->add_option("--model", a->model, "Trained model (.tdbn)")->required();
-    cmd->add_option("--commands", a->commands, "Command script, e.g. walk@0,run@100,walk@200")->capture_default_str();
+    cmd->add_option("--commands", a->commands,
+                    "Command script of the model's gaits, e.g. walk@0,run@100,walk:0.5+run:0.5@200 (default: its first gait, the "
+                    "second from step 100, the first again from step 200)");
     cmd->add_option("--steps", a->steps, "Model steps to generate")->check(CLI::Range(1, 10000000))->capture_default_str();
     cmd->add_option("--out", a->out, "BVH output");
     cmd->add_option("--amc", a->amc, "AMC output (for the model's skeleton)");

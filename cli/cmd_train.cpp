@@ -9,6 +9,7 @@
 
 #include "commands.h"
 #include "core/atomic_file.h"
+#include "data_options.h"
 #include "gait/gait_training.h"
 
 namespace tdbn::cli {
@@ -19,7 +20,7 @@ struct TrainArgs {
     std::uint64_t seed = 1;
     int threads = 2;
     bool force = false, quiet = false;
-    std::vector<std::string> walk, run;
+    DataOptions data_options;
 };
 
 std::string curves_csv(const TrainingCurves& c, const std::vector<std::string>& part_names) {
@@ -38,18 +39,17 @@ std::string curves_csv(const TrainingCurves& c, const std::vector<std::string>& 
 }
 
 int run(const TrainArgs& a) {
-    Variant variant;
+    Variant variant = Variant::kOriginal;
     if (!variant_parse(a.variant, variant)) return report_error("unknown variant '" + a.variant + "' (original, r, s, rs)");
-    auto cfg = a.config.empty() ? Result<GaitConfig>(GaitConfig{}) : gait_config_load(a.config);
+    auto cfg = config_with_options(a.config, a.data_options);
     if (!cfg) return report_error(cfg.error().message);
-    GaitConfig config = cfg.value();
-    if (!a.walk.empty()) config.data.walk = a.walk;
-    if (!a.run.empty()) config.data.run = a.run;
+    const GaitConfig& config = cfg.value();
     if (!a.force && std::filesystem::exists(a.out)) return report_error(a.out + ": already exists (use --force to overwrite)");
     if (!a.log.empty() && !a.force && std::filesystem::exists(a.log))
         return report_error(a.log + ": already exists (use --force to overwrite)");
     auto set = training_set_load(a.data, config);
     if (!set) return report_error(set.error().message);
+    for (const std::string& w : set.value().warnings) std::fprintf(stderr, "tdbn: %s\n", w.c_str());
     const bool tty = ::isatty(2);
     const int parts = static_cast<int>(config.parts.size());
     std::vector<int> epoch_of(parts, -1);
@@ -87,8 +87,8 @@ int run(const TrainArgs& a) {
     if (!a.log.empty())
         if (auto st = file_write_atomic(a.log, curves_csv(curves, model.value().layout.part_names), a.force); !st)
             return report_error(st.error().message);
-    std::printf("wrote %s: variant %s, seed %llu, layer 1 %.2f s, layer 2 %.2f s\n", a.out.c_str(), variant_name(variant),
-                static_cast<unsigned long long>(a.seed), curves.layer1_seconds, curves.layer2_seconds);
+    std::printf("wrote %s: variant %s, seed %llu, gaits %s, layer 1 %.2f s, layer 2 %.2f s\n", a.out.c_str(), variant_name(variant),
+                static_cast<unsigned long long>(a.seed), set.value().gaits.listed().c_str(), curves.layer1_seconds, curves.layer2_seconds);
     return 0;
 }
 
@@ -96,7 +96,7 @@ int run(const TrainArgs& a) {
 
 void register_train(CLI::App& app, int& exit_code) {
     auto a = std::make_shared<TrainArgs>();
-    CLI::App* cmd = app.add_subcommand("train", "Train a TDBN variant on CMU walk/run data");
+    CLI::App* cmd = app.add_subcommand("train", "Train a TDBN variant on motion capture of two or more gaits");
     cmd->add_option("--config", a->config, "Configuration (JSON); default: the built-in reference values of configs/paper.json");
     cmd->add_option("--data", a->data, "Folder with the skeleton and motion files")->required();
     cmd->add_option("--variant", a->variant, "original | r | s | rs")->capture_default_str();
@@ -104,8 +104,7 @@ void register_train(CLI::App& app, int& exit_code) {
     cmd->add_option("--out", a->out, "Model file to write (.tdbn)")->required();
     cmd->add_option("--log", a->log, "Write per-epoch curves as CSV");
     cmd->add_option("--threads", a->threads, "Worker threads")->check(CLI::Range(1, 64))->capture_default_str();
-    cmd->add_option("--walk", a->walk, "Walk files (override the config)")->delimiter(',');
-    cmd->add_option("--run", a->run, "Run files (override the config)")->delimiter(',');
+    a->data_options.add_to(*cmd);
     cmd->add_flag("--force", a->force, "Overwrite existing outputs");
     cmd->add_flag("--quiet", a->quiet, "No progress lines");
     cmd->callback([a, &exit_code] { exit_code = run(*a); });

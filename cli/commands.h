@@ -15,4 +15,7 @@ void register_experiment(CLI::App& app, int& exit_code);
 // Prints "tdbn: error: <message>" to stderr and returns 1.
 int report_error(const std::string& message);
 
+// The command line this process was started with, words separated by spaces (for reports).
+const std::string& command_line();
+
 }  // namespace tdbn::cli

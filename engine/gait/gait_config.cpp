@@ -82,21 +82,73 @@ nlohmann::json schedule_json(const TrainingSchedule& t) {
             {"temperature_factor", t.temperature_factor}, {"temperature_every", t.temperature_every}};
 }
 
+// "walk": [...], "run": [...], "held_out_walk": [...], "held_out_run": [...] (earlier versions).
+void read_two_gait_data(Section& s, DataConfig& d) {
+    GaitClips walk{"walk", {}, {}}, run{"run", {}, {}};
+    s.get("walk", walk.clips);
+    s.get("run", run.clips);
+    s.get("held_out_walk", walk.held_out);
+    s.get("held_out_run", run.held_out);
+    d.gaits = {walk, run};
+}
+
+void read_gaits(const nlohmann::json& list, DataConfig& d) {
+    require(list.is_array(), "config.data.gaits must be an array of {\"name\", \"clips\", \"held_out\"}");
+    d.gaits.clear();
+    for (std::size_t i = 0; i < list.size(); ++i) {
+        Section g(list[i], "config.data.gaits[" + std::to_string(i) + "]");
+        GaitClips clips;
+        g.get("name", clips.name);
+        g.get("clips", clips.clips);
+        g.get("held_out", clips.held_out);
+        g.finish();
+        d.gaits.push_back(std::move(clips));
+    }
+}
+
+// A data section describes a data set as a whole: what it leaves out is derived from it.
+void read_data(const nlohmann::json& j, DataConfig& d) {
+    Section s(j, "config.data");
+    d = DataConfig{};
+    d.seed_clip.clear();
+    d.seed_frames.clear();
+    d.gaits.clear();
+    s.get("skeleton", d.skeleton);
+    s.get("fps", d.fps);
+    s.get("seed_clip", d.seed_clip);
+    s.get("seed_frames", d.seed_frames);
+    const bool two_gait_form = j.contains("walk") || j.contains("run") || j.contains("held_out_walk") || j.contains("held_out_run");
+    if (const auto* gaits = s.child("gaits")) {
+        require(!two_gait_form, "config.data: give either \"gaits\" or the older \"walk\"/\"run\" lists, not both");
+        read_gaits(*gaits, d);
+    } else {
+        read_two_gait_data(s, d);
+    }
+    s.finish();
+}
+
+// The rules every configuration keeps, however it was assembled.
+void check_data(const GaitConfig& c) {
+    const DataConfig& d = c.data;
+    require(!d.skeleton.empty(), "config.data.skeleton names no file");
+    require(d.fps > 0 && d.fps <= 10000, "config.data.fps must be in (0, 10000]");
+    if (auto st = gait_vocabulary_validate(d.vocabulary(), "config.data.gaits"); !st) throw ConfigError{st.error().message};
+    for (const GaitClips& g : d.gaits) {
+        require(!g.clips.empty(), "config.data.gaits: gait '" + g.name + "' lists no training clips");
+        for (const auto& list : {g.clips, g.held_out})
+            for (const std::string& f : list) require(!f.empty(), "config.data.gaits: gait '" + g.name + "' lists an empty file name");
+    }
+    if (!d.seed_frames.empty()) {
+        require(static_cast<int>(d.seed_frames.size()) == c.model.history,
+                "config.data.seed_frames must list layer2.history (" + std::to_string(c.model.history) + ") frames");
+        for (int f : d.seed_frames) require(f >= 0 && f <= 100000000, "config.data.seed_frames must be in 0..100000000");
+    }
+}
+
 GaitConfig parse(const nlohmann::json& j) {
     GaitConfig c;
     Section top(j, "config");
-    if (const auto* d = top.child("data")) {
-        Section s(*d, "config.data");
-        s.get("skeleton", c.data.skeleton);
-        s.get("fps", c.data.fps);
-        s.get("walk", c.data.walk);
-        s.get("run", c.data.run);
-        s.get("held_out_walk", c.data.held_out_walk);
-        s.get("held_out_run", c.data.held_out_run);
-        s.finish();
-        require(c.data.fps > 0 && c.data.fps <= 10000, "config.data.fps must be in (0, 10000]");
-        require(!c.data.walk.empty() || !c.data.run.empty(), "config.data lists no training files");
-    }
+    if (const auto* d = top.child("data")) read_data(*d, c.data);
     if (const auto* f = top.child("features")) {
         Section s(*f, "config.features");
         s.get("sd_guard", c.sd_guard);
@@ -159,14 +211,12 @@ GaitConfig parse(const nlohmann::json& j) {
     if (const auto* g = top.child("generation")) {
         Section s(*g, "config.generation");
         s.get("temperature", c.generation.temperature);
-        s.get("seed_clip", c.generation.seed_clip);
-        s.get("seed_frames", c.generation.seed_frames);
+        s.get("seed_clip", c.data.seed_clip);  // earlier versions kept the seed here
+        s.get("seed_frames", c.data.seed_frames);
         s.finish();
         require(c.generation.temperature > 0, "config.generation.temperature must be positive");
-        require(static_cast<int>(c.generation.seed_frames.size()) == m.history,
-                "config.generation.seed_frames must list layer2.history frames");
-        for (int f : c.generation.seed_frames) require(f >= 0, "config.generation.seed_frames must be >= 0");
     }
+    check_data(c);
     top.finish();
     return c;
 }
@@ -179,6 +229,34 @@ Result<GaitConfig> gait_config_parse(const nlohmann::json& j, const std::string&
     } catch (const ConfigError& e) {
         return Error{source + ": " + e.what};
     }
+}
+
+Status gait_config_validate(const GaitConfig& c, const std::string& source) {
+    try {
+        check_data(c);
+    } catch (const ConfigError& e) {
+        return Error{source + ": " + e.what};
+    }
+    return Ok{};
+}
+
+GaitVocabulary DataConfig::vocabulary() const {
+    GaitVocabulary v;
+    for (const GaitClips& g : gaits) v.names.push_back(g.name);
+    return v;
+}
+
+std::vector<int> DataConfig::seed_frames_or_default(int history, int frame_step) const {
+    if (!seed_frames.empty()) return seed_frames;
+    std::vector<int> frames;
+    for (int k = 0; k < history; ++k) frames.push_back(k * frame_step);
+    return frames;
+}
+
+const std::string& DataConfig::seed_clip_or_default() const {
+    static const std::string none;
+    if (!seed_clip.empty()) return seed_clip;
+    return gaits.empty() || gaits.front().clips.empty() ? none : gaits.front().clips.front();
 }
 
 Result<GaitConfig> gait_config_load(const std::string& path) {
@@ -210,14 +288,15 @@ nlohmann::json gait_config_to_json(const GaitConfig& c) {
     l2["free_hidden"] = m.free_hidden;
     l2["free_gibbs_steps"] = m.free_gibbs_steps;
     l2["feature_temperature"] = m.feature_temperature;
-    return {{"data", {{"skeleton", c.data.skeleton}, {"fps", c.data.fps}, {"walk", c.data.walk}, {"run", c.data.run},
-                      {"held_out_walk", c.data.held_out_walk}, {"held_out_run", c.data.held_out_run}}},
+    nlohmann::json gaits = nlohmann::json::array();
+    for (const GaitClips& g : c.data.gaits) gaits.push_back({{"name", g.name}, {"clips", g.clips}, {"held_out", g.held_out}});
+    return {{"data", {{"skeleton", c.data.skeleton}, {"fps", c.data.fps}, {"gaits", gaits}, {"seed_clip", c.data.seed_clip},
+                      {"seed_frames", c.data.seed_frames}}},
             {"features", {{"parts", parts}, {"sd_guard", c.sd_guard}, {"root_motion", c.root_motion}}},
             {"layer1", l1},
             {"layer2", l2},
             {"sesm", {{"alpha_r", m.alpha_r}, {"alpha_s", m.alpha_s}, {"gain", m.sesm_gain}}},
-            {"generation", {{"temperature", c.generation.temperature}, {"seed_clip", c.generation.seed_clip},
-                            {"seed_frames", c.generation.seed_frames}}}};
+            {"generation", {{"temperature", c.generation.temperature}}}};
 }
 
 }  // namespace tdbn

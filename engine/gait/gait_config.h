@@ -1,7 +1,12 @@
 #pragma once
 // The whole configuration of a training run (configs/paper.json holds the reference values):
-// data split, body parts, both layers' schemes, SESM constants and generation settings.
+// the data description (skeleton, gaits and their clips, held-out clips, seed clip), body parts,
+// both layers' schemes, SESM constants and generation settings.
 // Parsing is strict: unknown keys and impossible values are errors naming the key.
+// A "data" section describes a data set as a whole: what it leaves out takes the data-derived
+// default (no held-out clips, the first clip of the first gait as seed), never subject 35's files.
+// The two-gait form of earlier versions ("walk", "run", "held_out_walk", "held_out_run",
+// "generation.seed_clip", "generation.seed_frames") is still read.
 
 #include <string>
 #include <vector>
@@ -10,24 +15,42 @@
 
 #include "core/result.h"
 #include "features/pose_features.h"
+#include "gait/gait_vocabulary.h"
 #include "models/tdbn.h"
 
 namespace tdbn {
 
+// One gait of the data: its name, the clips it is trained on and, optionally, clips held out for
+// evaluation (file names relative to the data folder, or absolute).
+struct GaitClips {
+    std::string name;
+    std::vector<std::string> clips, held_out;
+};
+
+// The data description: which files, which gaits, where generation starts.
 struct DataConfig {
     std::string skeleton = "35.asf";
     double fps = 120.0;
-    std::vector<std::string> walk = {"35_01.amc", "35_02.amc", "35_03.amc", "35_04.amc", "35_05.amc"};
-    std::vector<std::string> run = {"35_17.amc", "35_18.amc", "35_20.amc", "35_21.amc", "35_22.amc"};
-    std::vector<std::string> held_out_walk = {"35_06.amc", "35_07.amc", "35_08.amc", "35_09.amc",
-                                              "35_10.amc", "35_11.amc", "35_12.amc", "35_13.amc"};
-    std::vector<std::string> held_out_run = {"35_23.amc"};
+    // In control order: gait 0 is the one all control units at 0 encode (gait/gait_vocabulary.h).
+    std::vector<GaitClips> gaits = {
+        {"walk", {"35_01.amc", "35_02.amc", "35_03.amc", "35_04.amc", "35_05.amc"},
+         {"35_06.amc", "35_07.amc", "35_08.amc", "35_09.amc", "35_10.amc", "35_11.amc", "35_12.amc", "35_13.amc"}},
+        {"run", {"35_17.amc", "35_18.amc", "35_20.amc", "35_21.amc", "35_22.amc"}, {"35_23.amc"}}};
+    // The clip whose first frames seed the generator's history; empty: the first clip of gait 0.
+    std::string seed_clip = "35_02.amc";
+    // Raw frames of the seed clip, oldest first (layer2.history of them); empty: 0, frame_step,
+    // 2 frame_step, ...
+    std::vector<int> seed_frames = {0, 3, 6};
+
+    GaitVocabulary vocabulary() const;
+    // The seed clip actually used (seed_clip, or the first clip of gait 0).
+    const std::string& seed_clip_or_default() const;
+    // The seed frames actually used for a model of `history` steps `frame_step` raw frames apart.
+    std::vector<int> seed_frames_or_default(int history, int frame_step) const;
 };
 
 struct GenerationConfig {
     Real temperature = 0.6f;
-    std::string seed_clip = "35_02.amc";
-    std::vector<int> seed_frames = {0, 3, 6};
 };
 
 struct GaitConfig {
@@ -41,8 +64,12 @@ struct GaitConfig {
     GenerationConfig generation;
 };
 
-// Parses a configuration; keys left out keep their reference defaults.
+// Parses a configuration; sections left out keep their reference defaults.
 Result<GaitConfig> gait_config_parse(const nlohmann::json& j, const std::string& source);
+
+// Checks what parsing checks, for a configuration assembled in code or from command-line
+// options; `source` prefixes the message.
+Status gait_config_validate(const GaitConfig& config, const std::string& source);
 Result<GaitConfig> gait_config_load(const std::string& path);
 // Full JSON form (every key), as stored in model files.
 nlohmann::json gait_config_to_json(const GaitConfig& config);

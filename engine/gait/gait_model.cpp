@@ -77,6 +77,7 @@ ModelFileContents gait_model_to_file(const GaitModel& m) {
     auto& meta = c.metadata;
     meta["kind"] = "tdbn-gait";
     meta["variant"] = variant_name(m.variant);
+    meta["gaits"] = m.gaits.names;
     meta["seed"] = m.seed;
     meta["config"] = gait_config_to_json(m.config);
     meta["skeleton"] = skeleton_to_json(m.skeleton);
@@ -133,6 +134,12 @@ Result<GaitModel> gait_model_from_file(const ModelFileContents& c, const std::st
         auto cfg = gait_config_parse(meta.at("config"), src + " (config)");
         if (!cfg) return cfg.error();
         m.config = cfg.value();
+        // Format 1 files have no "gaits": they are the paper's walk and run.
+        m.gaits = meta.contains("gaits") ? GaitVocabulary{meta.at("gaits").get<std::vector<std::string>>()} : gait_vocabulary_reference();
+        if (auto st = gait_vocabulary_validate(m.gaits, src + ": metadata gaits"); !st) return st.error();
+        if (m.gaits.names != m.config.data.vocabulary().names)
+            return fail("metadata gaits (" + m.gaits.listed() + ") disagree with its configuration's (" +
+                        m.config.data.vocabulary().listed() + ")");
         auto skel = skeleton_from_json(meta.at("skeleton"), src);
         if (!skel) return skel.error();
         m.skeleton = skel.value();
@@ -145,6 +152,7 @@ Result<GaitModel> gait_model_from_file(const ModelFileContents& c, const std::st
         t.frame_step = meta.at("frame_step").get<int>();
         t.history = meta.at("history").get<int>();
         t.label_units = meta.at("label_units").get<int>();
+        t.control_channels = m.gaits.count() - 1;
         t.gibbs_steps = meta.value("gibbs_steps", 10);
         t.mode = meta.at("top_mode").get<std::string>() == "free" ? TopLayerMode::kFree : TopLayerMode::kClamped;
         m.network.feature_temperature = meta.at("feature_temperature").get<Real>();
@@ -171,7 +179,7 @@ Result<GaitModel> gait_model_from_file(const ModelFileContents& c, const std::st
     TopLayer& t = m.network.top;
     const int nx = t.history * nv;
     if (t.mode == TopLayerMode::kClamped) {
-        const auto *A = tensor("top.A", nv, nx), *W = tensor("top.W", nv, t.label_units), *b = tensor("top.b", nv, 1);
+        const auto *A = tensor("top.A", nv, nx), *W = tensor("top.W", nv, t.control_units()), *b = tensor("top.b", nv, 1);
         if (!A || !W || !b) return fail("top-layer tensors are missing or have the wrong shape");
         t.A = A->cast<Real>();
         t.W = W->cast<Real>();
@@ -180,7 +188,7 @@ Result<GaitModel> gait_model_from_file(const ModelFileContents& c, const std::st
         const NamedTensor* B = c.find("top.B");
         if (!B) return fail("tensor top.B is missing");
         const int fh = static_cast<int>(B->values.rows());
-        const auto *A = tensor("top.A", nv, nx + t.label_units), *Bv = tensor("top.B", fh, nx + t.label_units),
+        const auto *A = tensor("top.A", nv, nx + t.control_units()), *Bv = tensor("top.B", fh, nx + t.control_units()),
                    *V = tensor("top.V", nv, fh), *b = tensor("top.b", nv, 1), *cc = tensor("top.c", fh, 1);
         if (!A || !Bv || !V || !b || !cc) return fail("free top-layer tensors are missing or have the wrong shape");
         t.A = A->cast<Real>();

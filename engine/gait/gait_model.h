@@ -7,9 +7,11 @@
 //   normaliser.mean / .sd        per feature (f64)
 //   decode.fill                  a full skeleton frame for unmodelled channels (f64)
 //   seed.features                raw features of the seed clip's history frames (f64)
-// and metadata keys: "kind" = "tdbn-gait", "variant", "seed", "threads", "config" (full),
-// "skeleton", "parts", "training_files" ([{file, label, frames, sha256}]), "fps", "frame_step",
-// "top_mode", "label_units", "history", "feature_temperature", "created_by".
+// and metadata keys: "kind" = "tdbn-gait", "variant", "seed", "gaits" (names in control order;
+// format 2 on, format 1 files are the paper's walk and run), "config" (full), "skeleton",
+// "parts", "provenance" ({"threads", "training_files": [{file, gait, frames, sha256}]}), "fps",
+// "frame_step", "top_mode", "label_units" (per control channel), "history",
+// "feature_temperature", "created_by". top.W has label_units * (gaits - 1) columns.
 
 #include <string>
 
@@ -30,6 +32,7 @@ struct GaitModel {
     Eigen::VectorXd fill;            // skeleton channel values for unmodelled channels
     Eigen::MatrixXd seed_features;   // feature_count x history: raw seed frames, oldest first
     Tdbn network;
+    GaitVocabulary gaits;            // in control order (gait/gait_vocabulary.h)
     GaitConfig config;
     Variant variant = Variant::kOriginal;
     std::uint64_t seed = 0;

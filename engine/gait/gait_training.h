@@ -1,6 +1,6 @@
 #pragma once
-// From a data folder and a configuration to a trained GaitModel: load the skeleton and the
-// walk/run files, turn them into normalised features, train the TDBN, bundle the result.
+// From a data folder and a configuration to a trained GaitModel: load the skeleton and the clips
+// of every gait, turn them into normalised features, train the TDBN, bundle the result.
 
 #include <string>
 #include <vector>
@@ -11,21 +11,37 @@
 
 namespace tdbn {
 
-struct TrainingSet {
-    Skeleton skeleton;
+// Clips of several gaits, read for one skeleton.
+struct ClipSet {
     std::vector<Motion> motions;
     std::vector<std::string> files;   // as named in the config
-    std::vector<std::string> sha256;
-    std::vector<Real> labels;         // 0 walk, 1 run
-    Motion seed_clip;
+    std::vector<std::string> sha256;  // of each file's bytes
+    std::vector<int> gait;            // index into the vocabulary, per clip
+
+    int size() const { return static_cast<int>(motions.size()); }
+    // The clips of gait `g`.
+    std::vector<Motion> of_gait(int g) const;
 };
 
-// Reads `config.data` from `dir`; every error names the file.
+struct TrainingSet {
+    Skeleton skeleton;
+    GaitVocabulary gaits;
+    ClipSet clips;                    // the training clips, gait by gait
+    Motion seed_clip;
+    std::vector<int> seed_frames;     // raw frames of seed_clip, oldest first
+    std::vector<std::string> warnings;  // clips that do not fit the skeleton (mocap/skeleton_stats.h)
+};
+
+// `name` as a path: itself when absolute, else inside `dir`.
+std::string data_path(const std::string& dir, const std::string& name);
+
+// Reads `config.data` from `dir`. Every error names the file and the configuration key (and
+// command-line option) it came from; clips that do not fit the skeleton become warnings.
 Result<TrainingSet> training_set_load(const std::string& dir, const GaitConfig& config);
 
-// Reads any list of AMC files of `dir` for `skeleton` (for held-out evaluation).
-Result<std::vector<Motion>> motions_load(const std::string& dir, const std::vector<std::string>& files,
-                                         const Skeleton& skeleton, double fps);
+// The held-out clips of every gait (config.data.gaits[].held_out), for `skeleton`; empty when
+// the configuration names none.
+Result<ClipSet> held_out_load(const std::string& dir, const GaitConfig& config, const Skeleton& skeleton);
 
 // Trains one variant. `threads` workers; the same seed and threads give a byte-identical model.
 Result<GaitModel> gait_train(const TrainingSet& set, const GaitConfig& config, Variant variant,

@@ -28,6 +28,14 @@ int Skeleton::find_channel(std::string_view joint, Channel c) const {
     return -1;
 }
 
+int Skeleton::find_channel(std::string_view label) const {
+    const std::size_t dot = label.rfind('.');
+    if (dot == std::string_view::npos) return -1;
+    for (Channel c : {Channel::kTx, Channel::kTy, Channel::kTz, Channel::kRx, Channel::kRy, Channel::kRz})
+        if (channel_name(c) == label.substr(dot + 1)) return find_channel(label.substr(0, dot), c);
+    return -1;
+}
+
 SkeletonDesc Skeleton::describe() const {
     SkeletonDesc d;
     d.name = name_;

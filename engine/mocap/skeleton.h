@@ -84,6 +84,8 @@ public:
     int find_joint(std::string_view name) const;
     // Index of the channel `joint.channel` (e.g. "rhand", Channel::kRz), or -1.
     int find_channel(std::string_view joint, Channel c) const;
+    // Index of the channel labelled like channel_label ("rhand.RZ"), or -1.
+    int find_channel(std::string_view label) const;
     // The description this skeleton was built from (for writers and model files).
     SkeletonDesc describe() const;
 

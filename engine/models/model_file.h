@@ -27,7 +27,9 @@
 
 namespace tdbn {
 
-inline constexpr std::uint32_t kModelFormatVersion = 1;
+// 2: gait models name their gaits (gait/gait_model.h); the bytes are laid out as in 1, which
+// is still read.
+inline constexpr std::uint32_t kModelFormatVersion = 2;
 
 struct NamedTensor {
     std::string name;

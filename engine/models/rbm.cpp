@@ -35,6 +35,11 @@ Mat rbm_visible_mean(const Rbm& r, const Mat& h) {
     return v;
 }
 
+void rbm_visible_mean_into(const Rbm& r, const Eigen::Ref<const Vec>& h, Eigen::Ref<Vec> out) {
+    out.noalias() = r.W * h;
+    out += r.b;
+}
+
 Eigen::VectorXd rbm_free_energy(const Rbm& r, const Mat& v, Real t) {
     const Eigen::MatrixXd vd = v.cast<double>(), Wd = r.W.cast<double>();
     const Eigen::VectorXd bd = r.b.cast<double>(), cd = r.c.cast<double>();

@@ -32,6 +32,9 @@ Mat rbm_hidden_probs(const Rbm& rbm, const Mat& v, Real temperature);
 // E[v | h] for each column of H.
 Mat rbm_visible_mean(const Rbm& rbm, const Mat& h);
 
+// E[v | h] for one hidden vector, written to `out` (visible_count entries); allocates nothing.
+void rbm_visible_mean_into(const Rbm& rbm, const Eigen::Ref<const Vec>& h, Eigen::Ref<Vec> out);
+
 // F(v) for each column of V (double precision).
 Eigen::VectorXd rbm_free_energy(const Rbm& rbm, const Mat& v, Real temperature);
 

@@ -39,6 +39,16 @@ Mat tdbn_decode(const Tdbn& m, const Mat& hidden) {
     return out;
 }
 
+void tdbn_decode_into(const Tdbn& m, const Vec& hidden, Vec& features) {
+    int row = 0, hrow = 0;
+    for (std::size_t p = 0; p < m.rbms.size(); ++p) {
+        const int nv = m.part_sizes[p], nh = m.rbms[p].hidden_count();
+        rbm_visible_mean_into(m.rbms[p], hidden.segment(hrow, nh), features.segment(row, nv));
+        row += nv;
+        hrow += nh;
+    }
+}
+
 namespace {
 constexpr std::uint64_t kTopLayerStream = 100;
 }
@@ -49,8 +59,11 @@ Result<Tdbn> tdbn_train(const TdbnTrainingData& data, const TdbnConfig& cfg, Var
     if (data.sequences.empty()) return Error{"no training sequences"};
     const int parts = static_cast<int>(data.part_sizes.size());
     const int nf = std::accumulate(data.part_sizes.begin(), data.part_sizes.end(), 0);
-    for (const auto& s : data.sequences)
+    const Eigen::Index controls = data.sequences.front().control.size();
+    for (const auto& s : data.sequences) {
         if (s.frames.rows() != nf) return Error{"training sequence has the wrong feature count"};
+        if (s.control.size() != controls || controls < 1) return Error{"training sequences disagree on their control channels"};
+    }
     auto part_label = [&](int p) {
         return p < static_cast<int>(part_names.size()) ? part_names[p] : "part " + std::to_string(p);
     };
@@ -128,10 +141,10 @@ Result<Tdbn> tdbn_train(const TdbnTrainingData& data, const TdbnConfig& cfg, Var
     if (progress) progress(2, -1, EpochStats{});
     // Layer 2 on the hidden probabilities at the feature temperature.
     std::vector<LabelledSequence> top_seqs;
-    for (const auto& s : data.sequences) top_seqs.push_back({tdbn_encode(model, s.frames, cfg.feature_temperature), s.label});
+    for (const auto& s : data.sequences) top_seqs.push_back({tdbn_encode(model, s.frames, cfg.feature_temperature), s.control});
     Rng rng(seed, kTopLayerStream);
     model.top = top_layer_create(cfg.top_mode, model.hidden_count(), cfg.history, cfg.frame_step, cfg.label_units,
-                                 cfg.free_hidden, cfg.layer2.init_sd, rng);
+                                 static_cast<int>(controls), cfg.free_hidden, cfg.layer2.init_sd, rng);
     model.top.gibbs_steps = cfg.free_gibbs_steps;
     int last_epoch = -1;
     const int span = cfg.history * cfg.frame_step;

@@ -46,7 +46,8 @@ struct Tdbn {
     int hidden_count() const;  // sum of the RBMs' hidden units = top-layer visible units
 };
 
-// Training input: normalised feature sequences (feature_count x frames) with gait labels.
+// Training input: normalised feature sequences (feature_count x frames), each with its control
+// input (the same number of control channels in every sequence).
 struct TdbnTrainingData {
     std::vector<int> part_sizes;
     std::vector<LabelledSequence> sequences;
@@ -77,5 +78,8 @@ Mat tdbn_encode(const Tdbn& model, const Mat& features, Real temperature);
 
 // Normalised features (feature_count x n) from hidden probabilities: E[v|h] per part.
 Mat tdbn_decode(const Tdbn& model, const Mat& hidden);
+
+// The same for one vector, into `features` (feature_count entries); allocates nothing.
+void tdbn_decode_into(const Tdbn& model, const Vec& hidden, Vec& features);
 
 }  // namespace tdbn

@@ -10,19 +10,23 @@
 namespace tdbn {
 namespace {
 
-// [x; y y ... y] for the free layer's conditioning input.
-Mat free_conditioning(const TopLayer& l, const Mat& x, const Vec& y) {
-    Mat c(x.rows() + l.label_units, x.cols());
+// Row sums of the weights of control channel g's units.
+auto channel_weights(const Mat& W, int g, int units) { return W.middleCols(static_cast<Eigen::Index>(g) * units, units).rowwise().sum(); }
+
+// [x; u_1 ... u_1; u_2 ... u_2; ...] for the free layer's conditioning input.
+Mat free_conditioning(const TopLayer& l, const Mat& x, const Mat& u) {
+    Mat c(x.rows() + l.control_units(), x.cols());
     c.topRows(x.rows()) = x;
-    c.bottomRows(l.label_units) = Vec::Ones(l.label_units) * y.transpose();
+    for (int g = 0; g < l.control_channels; ++g)
+        c.middleRows(x.rows() + g * l.label_units, l.label_units) = Vec::Ones(l.label_units) * u.col(g).transpose();
     return c;
 }
 
-// Clamped pre-activation b + A x + W y (W y = rowsum(W) y, all label units carry y).
-Mat clamped_preactivation(const TopLayer& l, const Mat& x, const Vec& y) {
+// Clamped pre-activation b + A x + W y (each channel's units all carry its value u_g).
+Mat clamped_preactivation(const TopLayer& l, const Mat& x, const Mat& u) {
     Mat z = l.A * x;
     z.colwise() += l.b;
-    z.noalias() += l.W.rowwise().sum() * y.transpose();
+    for (int g = 0; g < l.control_channels; ++g) z.noalias() += channel_weights(l.W, g, l.label_units) * u.col(g).transpose();
     return z;
 }
 
@@ -34,23 +38,24 @@ bool layer_finite(const TopLayer& l) {
 }  // namespace
 
 TopLayer top_layer_create(TopLayerMode mode, int visible, int history, int frame_step, int label_units,
-                          int free_hidden, Real sd, Rng& rng) {
+                          int control_channels, int free_hidden, Real sd, Rng& rng) {
     TopLayer l;
     l.mode = mode;
     l.history = history;
     l.frame_step = frame_step;
     l.label_units = label_units;
-    const int nx = history * visible;
+    l.control_channels = control_channels;
+    const int nx = history * visible, nu = l.control_units();
     l.b.resize(visible);
     if (mode == TopLayerMode::kClamped) {
         l.A.resize(visible, nx);
-        l.W.resize(visible, label_units);
+        l.W.resize(visible, nu);
         fill_normal(l.A, sd, rng);
         fill_normal(l.W, sd, rng);
         fill_normal(l.b, sd, rng);
     } else {
-        l.A.resize(visible, nx + label_units);
-        l.B.resize(free_hidden, nx + label_units);
+        l.A.resize(visible, nx + nu);
+        l.B.resize(free_hidden, nx + nu);
         l.V.resize(visible, free_hidden);
         l.c.resize(free_hidden);
         fill_normal(l.A, sd, rng);
@@ -62,9 +67,9 @@ TopLayer top_layer_create(TopLayerMode mode, int visible, int history, int frame
     return l;
 }
 
-Mat top_layer_predict(const TopLayer& l, const Mat& x, const Vec& y, Real t, const Mat& start) {
-    if (l.mode == TopLayerMode::kClamped) return sigmoid(clamped_preactivation(l, x, y).array() / t).matrix();
-    const Mat cond = free_conditioning(l, x, y);
+Mat top_layer_predict(const TopLayer& l, const Mat& x, const Mat& u, Real t, const Mat& start) {
+    if (l.mode == TopLayerMode::kClamped) return sigmoid(clamped_preactivation(l, x, u).array() / t).matrix();
+    const Mat cond = free_conditioning(l, x, u);
     Mat vbias = l.A * cond;
     vbias.colwise() += l.b;
     Mat hbias = l.B * cond;
@@ -77,6 +82,57 @@ Mat top_layer_predict(const TopLayer& l, const Mat& x, const Vec& y, Real t, con
     return v;
 }
 
+Mat top_layer_control_weights(const TopLayer& l) {
+    Mat w(l.visible_count(), l.control_channels);
+    if (l.mode == TopLayerMode::kClamped)
+        for (int g = 0; g < l.control_channels; ++g) w.col(g) = channel_weights(l.W, g, l.label_units);
+    return w;
+}
+
+TopLayerScratch top_layer_scratch(const TopLayer& l) {
+    TopLayerScratch s;
+    s.control_weights = top_layer_control_weights(l);
+    s.z.resize(l.visible_count());
+    if (l.mode == TopLayerMode::kFree) {
+        s.conditioning.resize(l.conditioning_count() + l.control_units());
+        s.vbias.resize(l.visible_count());
+        s.hbias.resize(l.B.rows());
+        s.h.resize(l.B.rows());
+    }
+    return s;
+}
+
+void top_layer_predict_into(const TopLayer& l, const Vec& x, const Vec& u, Real t, TopLayerScratch& s, Vec& out) {
+    const int nv = l.visible_count();
+    if (l.mode == TopLayerMode::kClamped) {
+        s.z.noalias() = l.A * x;
+        if (l.control_channels == 1) {
+            s.z += l.b + s.control_weights.col(0) * u[0];
+        } else {
+            s.z += l.b;
+            for (int g = 0; g < l.control_channels; ++g) s.z += s.control_weights.col(g) * u[g];
+        }
+        out.array() = sigmoid(s.z.array() / t);
+        return;
+    }
+    const int nx = l.conditioning_count();
+    s.conditioning.head(nx) = x;
+    for (int g = 0; g < l.control_channels; ++g) s.conditioning.segment(nx + g * l.label_units, l.label_units).setConstant(u[g]);
+    s.vbias.noalias() = l.A * s.conditioning;
+    s.vbias += l.b;
+    s.hbias.noalias() = l.B * s.conditioning;
+    s.hbias += l.c;
+    out = x.tail(nv);
+    for (int k = 0; k < l.gibbs_steps; ++k) {
+        s.h.noalias() = l.V.transpose() * out;
+        s.h += s.hbias;
+        s.h.array() = sigmoid(s.h.array() / t);
+        s.z.noalias() = l.V * s.h;
+        s.z += s.vbias;
+        out.array() = sigmoid(s.z.array() / t);
+    }
+}
+
 void window_fill(const std::vector<LabelledSequence>& seqs, int history, int step,
                  const std::vector<std::pair<int, int>>& picks, WindowBatch& out) {
     const int nv = static_cast<int>(seqs.front().frames.rows());
@@ -84,14 +140,14 @@ void window_fill(const std::vector<LabelledSequence>& seqs, int history, int ste
     out.x.resize(history * nv, n);
     out.v.resize(nv, n);
     out.start.resize(nv, n);
-    out.y.resize(n);
+    out.controls.resize(n, seqs.front().control.size());
     for (int k = 0; k < n; ++k) {
         const auto& [s, t] = picks[k];
         const Mat& f = seqs[s].frames;
         for (int h = 0; h < history; ++h) out.x.block(h * nv, k, nv, 1) = f.col(t + h * step);
         out.v.col(k) = f.col(t + history * step);
         out.start.col(k) = f.col(t + (history - 1) * step);
-        out.y[k] = seqs[s].label;
+        out.controls.row(k) = seqs[s].control.transpose();
     }
 }
 
@@ -105,14 +161,17 @@ std::vector<std::pair<int, int>> window_all(const std::vector<LabelledSequence>&
 }
 
 ClampedDirection clamped_direction(const TopLayer& l, const WindowBatch& b, Real t, const SesmTerms& sesm) {
-    const Mat z = clamped_preactivation(l, b.x, b.y);
+    const Mat z = clamped_preactivation(l, b.x, b.controls);
     Mat e = b.v - sigmoid(z.array() / t).matrix();
     if (sesm.alpha_s != 0) e -= sesm.alpha_s * sesm_sparsity_grad(z, sesm.gain);
     const Real inv_n = Real(1) / static_cast<Real>(b.x.cols());
     ClampedDirection d;
     d.dA.noalias() = (e * b.x.transpose()) * inv_n;
-    const Vec ey = (e * b.y) * inv_n;
-    d.dW = ey.replicate(1, l.label_units);
+    d.dW.resize(l.W.rows(), l.W.cols());
+    for (int g = 0; g < l.control_channels; ++g) {
+        const Vec ey = (e * b.controls.col(g)) * inv_n;
+        d.dW.middleCols(g * l.label_units, l.label_units) = ey.replicate(1, l.label_units);
+    }
     d.db = e.rowwise().sum() * inv_n;
     if (sesm.alpha_r != 0) {
         d.dA -= (2 * sesm.alpha_r) * l.A;
@@ -131,21 +190,21 @@ struct EvalSums {
 EvalSums evaluate_chunk(const TopLayer& l, const WindowBatch& b, Real t, Real gain) {
     EvalSums e;
     if (l.mode == TopLayerMode::kClamped) {
-        const Mat z = clamped_preactivation(l, b.x, b.y);
+        const Mat z = clamped_preactivation(l, b.x, b.controls);
         // Energy of the clamped configuration: -(b + A x)' v - y' W' v.
         e.energy = -static_cast<double>(z.cwiseProduct(b.v).sum());
         const Mat p = sigmoid(z.array() / t).matrix();
         e.sq_err = static_cast<double>((p - b.v).squaredNorm());
         e.sparsity = sesm_sparsity(z, gain);
     } else {
-        const Mat cond = free_conditioning(l, b.x, b.y);
+        const Mat cond = free_conditioning(l, b.x, b.controls);
         Mat vb = l.A * cond;
         vb.colwise() += l.b;
         Mat zh = l.B * cond + l.V.transpose() * b.v;
         zh.colwise() += l.c;
         const Eigen::ArrayXXf sp = softplus((zh.array() / t).eval());
         e.energy = -static_cast<double>(vb.cwiseProduct(b.v).sum()) - static_cast<double>(t) * sp.template cast<double>().sum();
-        const Mat p = top_layer_predict(l, b.x, b.y, t, b.start);
+        const Mat p = top_layer_predict(l, b.x, b.controls, t, b.start);
         e.sq_err = static_cast<double>((p - b.v).squaredNorm());
         e.sparsity = sesm_sparsity(zh, gain);
     }
@@ -164,7 +223,7 @@ EpochStats top_layer_evaluate(const TopLayer& l, const WindowBatch& b, Real t, c
         chunk.x = b.x.middleCols(c0, n);
         chunk.v = b.v.middleCols(c0, n);
         chunk.start = b.start.middleCols(c0, n);
-        chunk.y = b.y.segment(c0, n);
+        chunk.controls = b.controls.middleRows(c0, n);
         const EvalSums e = evaluate_chunk(l, chunk, t, k.gain);
         total.energy += e.energy;
         total.sq_err += e.sq_err;
@@ -189,7 +248,7 @@ struct FreeDirection {
     Vec db, dc;
 };
 FreeDirection free_direction(const TopLayer& l, const WindowBatch& b, Real t, const SesmTerms& sesm, Rng& rng) {
-    const Mat cond = free_conditioning(l, b.x, b.y);
+    const Mat cond = free_conditioning(l, b.x, b.controls);
     Mat vbias = l.A * cond;
     vbias.colwise() += l.b;
     Mat hbias = l.B * cond;

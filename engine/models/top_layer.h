@@ -1,11 +1,14 @@
 #pragma once
 // The temporal layer of the TDBN (method.md section 4), over the concatenated hidden
 // probabilities of the body-part RBMs. Conditioning: the `history` previous model steps
-// x = [p_{t-H}; ...; p_{t-1}] (oldest first, each `frame_step` raw frames apart) and the gait
-// command y, copied onto `label_units` clamped units.
+// x = [p_{t-H}; ...; p_{t-1}] (oldest first, each `frame_step` raw frames apart) and the control
+// input: `control_channels` values u_1..u_C, each copied onto its own group of `label_units`
+// clamped units, so y = [u_1 ... u_1, u_2 ... u_2, ...] (C * label_units units). The paper has one
+// channel (walk 0, run 1) on 15 units; the gait layer (gait/gait_vocabulary.h) maps K named gaits
+// onto K - 1 channels.
 //
 // clamped (the reproduction): no free hidden units; with the control units clamped CD reduces to
-//   prediction  p_t = sigmoid((b + A x + W y) / T)
+//   prediction  p_t = sigmoid((b + A x + W y) / T),  W y = sum_g (row sums of W's group g) u_g
 //   update      d theta = lr * (v_t - p_t) [x; y; 1]   (logistic regression)
 // free (for comparison): a conditional RBM with binary hidden units h, past-to-visible A and
 //   past-to-hidden B weights on [x; y], visible-hidden weights V, trained by CD-1:
@@ -18,10 +21,11 @@
 
 namespace tdbn {
 
-// A trajectory of visible vectors (one column per raw frame) and its gait label in [0, 1].
+// A trajectory of visible vectors (one column per raw frame) and the control input it was
+// recorded under (control_channels values, e.g. the weights of the gaits after the first).
 struct LabelledSequence {
     Mat frames;
-    Real label = 0;
+    Vec control;
 };
 
 enum class TopLayerMode { kClamped, kFree };
@@ -30,10 +34,11 @@ struct TopLayer {
     TopLayerMode mode = TopLayerMode::kClamped;
     int history = 3;
     int frame_step = 3;
-    int label_units = 15;
+    int label_units = 15;      // clamped units per control channel
+    int control_channels = 1;  // independent control inputs (the paper: 1, walk 0 .. run 1)
     int gibbs_steps = 10;  // free mode: mean-field iterations per prediction
-    Mat A;                 // visible x (history * visible) [+ label_units in free mode]
-    Mat W;                 // clamped: visible x label_units
+    Mat A;                 // visible x (history * visible) [+ control units in free mode]
+    Mat W;                 // clamped: visible x control units
     Vec b;                 // visible biases
     Mat B;                 // free: hidden x conditioning
     Mat V;                 // free: visible x hidden
@@ -41,23 +46,44 @@ struct TopLayer {
 
     int visible_count() const { return static_cast<int>(b.size()); }
     int conditioning_count() const { return history * visible_count(); }
+    int control_units() const { return control_channels * label_units; }
 };
 
-// Parameters drawn from N(0, sd^2); `free_hidden` is used in free mode only.
+// Parameters drawn from N(0, sd^2) in storage order (clamped: A, W, b); `free_hidden` is used in
+// free mode only.
 TopLayer top_layer_create(TopLayerMode mode, int visible, int history, int frame_step, int label_units,
-                          int free_hidden, Real sd, Rng& rng);
+                          int control_channels, int free_hidden, Real sd, Rng& rng);
 
-// Predicted visible vectors for conditioning X (history*visible x n) and labels y (n). In free
-// mode `start` (visible x n) seeds the mean-field iterations; typically the latest frame.
-Mat top_layer_predict(const TopLayer& layer, const Mat& x, const Vec& y, Real temperature, const Mat& start);
+// Predicted visible vectors for conditioning X (history*visible x n) and controls U (n x
+// control_channels, one row per sample). In free mode `start` (visible x n) seeds the mean-field
+// iterations; typically the latest frame.
+Mat top_layer_predict(const TopLayer& layer, const Mat& x, const Mat& controls, Real temperature, const Mat& start);
+
+// Clamped layer: per control channel, the row sums of its units' weights (visible x channels),
+// so that W y = control_weights * u.
+Mat top_layer_control_weights(const TopLayer& layer);
+
+// Buffers for one-sample predictions, sized for one layer by top_layer_scratch (which also
+// caches the control weights); top_layer_predict_into then allocates nothing.
+struct TopLayerScratch {
+    Mat control_weights;
+    Vec z, conditioning, vbias, hbias, h;
+};
+TopLayerScratch top_layer_scratch(const TopLayer& layer);
+
+// The prediction for one sample: conditioning x (history * visible), controls u (one per
+// channel), written to `out` (visible). Free mode seeds its mean-field iterations with the
+// latest history frame. Same arithmetic as top_layer_predict; allocates nothing.
+void top_layer_predict_into(const TopLayer& layer, const Vec& x, const Vec& controls, Real temperature,
+                            TopLayerScratch& scratch, Vec& out);
 
 // Training windows: frames t, t+step, ..., target t + history*step, with t drawn in
 // [0, len - history*step - 1) of a sequence drawn uniformly.
 struct WindowBatch {
-    Mat x;      // conditioning
-    Mat v;      // targets
-    Vec y;      // labels
-    Mat start;  // the frame before each target
+    Mat x;         // conditioning
+    Mat v;         // targets
+    Mat controls;  // n x control_channels: one row per window, so each channel is contiguous
+    Mat start;     // the frame before each target
 };
 void window_fill(const std::vector<LabelledSequence>& seqs, int history, int step,
                  const std::vector<std::pair<int, int>>& picks, WindowBatch& out);

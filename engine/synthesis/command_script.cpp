@@ -5,8 +5,54 @@
 #include "core/text_scanner.h"
 
 namespace tdbn {
+namespace {
 
-Result<std::vector<CommandChange>> command_script_parse(const std::string& text) {
+bool parse_number(std::string_view text, double& out) {
+    const auto [p, ec] = std::from_chars(text.data(), text.data() + text.size(), out);
+    return ec == std::errc() && p == text.data() + text.size() && !text.empty();
+}
+
+// "walk", "walk:0.25+run:0.75", "walk+run", or (two gaits) "0.5".
+Result<GaitCommand> command_parse(std::string_view text, const GaitVocabulary& v) {
+    const auto unknown = [&](std::string_view name) {
+        return Error{"command script: unknown gait '" + std::string(name) + "' (this model knows " + v.listed() + ")"};
+    };
+    GaitCommand c;
+    double number = 0;
+    if (parse_number(text, number)) {
+        if (v.count() != 2) return Error{"command script: '" + std::string(text) + "' is a blend value, which needs a two-gait model; "
+                                         "write a blend by name, e.g. " + v.names[0] + ":0.5+" + v.names[1] + ":0.5"};
+        if (!(number >= 0.0 && number <= 1.0))
+            return Error{"command script: blend value '" + std::string(text) + "' is outside [0, 1]"};
+        c.weight[0] = 1.0 - number;
+        c.weight[1] = number;
+        return c;
+    }
+    double total = 0;
+    std::size_t pos = 0;
+    while (pos <= text.size()) {
+        std::size_t end = text.find('+', pos);
+        if (end == std::string_view::npos) end = text.size();
+        const std::string_view term = text.substr(pos, end - pos);
+        const std::size_t colon = term.find(':');
+        const std::string_view name = term.substr(0, colon);
+        double w = 1.0;
+        if (colon != std::string_view::npos && (!parse_number(term.substr(colon + 1), w) || !(w >= 0.0 && w <= 1e6)))
+            return Error{"command script: bad weight in '" + std::string(term) + "' (a number such as " + std::string(name) + ":0.5)"};
+        const int g = v.find(name);
+        if (g < 0) return unknown(name.empty() ? term : name);
+        c.weight[static_cast<std::size_t>(g)] += w;
+        total += w;
+        pos = end + 1;
+    }
+    if (!(total > 0)) return Error{"command script: the weights of '" + std::string(text) + "' sum to zero"};
+    for (double& w : c.weight) w /= total;
+    return c;
+}
+
+}  // namespace
+
+Result<std::vector<CommandChange>> command_script_parse(const std::string& text, const GaitVocabulary& v) {
     std::vector<CommandChange> out;
     std::size_t pos = 0;
     while (pos <= text.size()) {
@@ -20,17 +66,11 @@ Result<std::vector<CommandChange>> command_script_parse(const std::string& text)
         }
         const std::size_t at = item.find('@');
         if (at == std::string_view::npos) return Error{"command script: '" + std::string(item) + "' lacks '@step'"};
-        const std::string_view name = item.substr(0, at), step_text = item.substr(at + 1);
+        const std::string_view command_text = item.substr(0, at), step_text = item.substr(at + 1);
+        auto command = command_parse(command_text, v);
+        if (!command) return command.error();
         CommandChange c;
-        if (name == "walk") c.value = 0.0;
-        else if (name == "run") c.value = 1.0;
-        else {
-            double v = -1;
-            const auto [p, ec] = std::from_chars(name.data(), name.data() + name.size(), v);
-            if (ec != std::errc() || p != name.data() + name.size() || !(v >= 0.0 && v <= 1.0))
-                return Error{"command script: unknown command '" + std::string(name) + "' (walk, run or a value in [0, 1])"};
-            c.value = v;
-        }
+        c.command = command.value();
         const auto [p, ec] = std::from_chars(step_text.data(), step_text.data() + step_text.size(), c.step);
         if (ec != std::errc() || p != step_text.data() + step_text.size() || c.step < 0)
             return Error{"command script: bad step '" + std::string(step_text) + "' in '" + std::string(item) + "'"};
@@ -44,11 +84,17 @@ Result<std::vector<CommandChange>> command_script_parse(const std::string& text)
     return out;
 }
 
-double command_at(const std::vector<CommandChange>& script, int step) {
-    double v = script.empty() ? 0.0 : script.front().value;
-    for (const auto& c : script)
-        if (c.step <= step) v = c.value;
-    return v;
+GaitCommand command_at(const std::vector<CommandChange>& script, int step) {
+    GaitCommand c = script.empty() ? GaitCommand::single(0) : script.front().command;
+    for (const auto& change : script)
+        if (change.step <= step) c = change.command;
+    return c;
+}
+
+std::vector<GaitCommand> command_sequence(const std::vector<CommandChange>& script, int steps) {
+    std::vector<GaitCommand> out(static_cast<std::size_t>(std::max(steps, 0)));
+    for (int s = 0; s < steps; ++s) out[static_cast<std::size_t>(s)] = command_at(script, s);
+    return out;
 }
 
 }  // namespace tdbn

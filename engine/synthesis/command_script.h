@@ -1,23 +1,30 @@
 #pragma once
-// Gait command scripts: "walk@0,run@100,walk@200" — a command (walk = 0, run = 1, or a blend
-// value in [0, 1]) and the step from which it holds. Steps must increase; the first is at 0.
+// Gait command scripts: "walk@0,run@100,walk@200", a command and the step from which it holds.
+// Steps must increase; the first is at 0. A command is a gait of the model's vocabulary by name
+// ("jog@40"), a blend of several ("walk:0.25+run:0.75@80", weights normalised; "walk+run" is
+// half and half), or, for a two-gait model, a number in [0, 1]: the weight of the second gait
+// ("0.5@300", as earlier versions read it with walk 0 and run 1).
 
 #include <string>
 #include <vector>
 
 #include "core/result.h"
+#include "gait/gait_vocabulary.h"
 
 namespace tdbn {
 
 struct CommandChange {
     int step = 0;
-    double value = 0.0;  // 0 walk, 1 run
+    GaitCommand command;
 };
 
-// Parses a script; errors name the offending item.
-Result<std::vector<CommandChange>> command_script_parse(const std::string& text);
+// Parses a script for `vocabulary`; errors name the offending item and the gaits there are.
+Result<std::vector<CommandChange>> command_script_parse(const std::string& text, const GaitVocabulary& vocabulary);
 
 // The command in force at `step`.
-double command_at(const std::vector<CommandChange>& script, int step);
+GaitCommand command_at(const std::vector<CommandChange>& script, int step);
+
+// The command of every step of a script, for `steps` steps.
+std::vector<GaitCommand> command_sequence(const std::vector<CommandChange>& script, int steps);
 
 }  // namespace tdbn

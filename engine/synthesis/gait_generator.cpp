@@ -5,12 +5,14 @@
 namespace tdbn {
 
 GaitGenerator::GaitGenerator(const GaitModel& model)
-    : model_(&model), temperature_(model.config.generation.temperature), root_(model.layout.root) {
+    : model_(&model),
+      temperature_(model.config.generation.temperature),
+      scratch_(top_layer_scratch(model.network.top)),
+      root_(model.layout.root) {
     const TopLayer& top = model.network.top;
     const int nh = model.network.hidden_count();
     history_.resize(top.history * nh);
-    if (top.mode == TopLayerMode::kClamped) wsum_ = top.W.rowwise().sum();
-    z_.resize(nh);
+    controls_.setZero(top.control_channels);
     p_.resize(nh);
     features_.resize(model.layout.feature_count());
     frame_ = model.fill;
@@ -35,34 +37,24 @@ void GaitGenerator::reset() {
     }
 }
 
-void GaitGenerator::step(double command) {
+void GaitGenerator::step(const GaitCommand& command) {
     const GaitModel& m = *model_;
     const TopLayer& top = m.network.top;
     const int nh = m.network.hidden_count();
-    const Real y = static_cast<Real>(command);
-    if (top.mode == TopLayerMode::kClamped) {
-        z_.noalias() = top.A * history_;
-        z_ += top.b + wsum_ * y;
-        p_ = sigmoid(z_.array() / temperature_).matrix();
-    } else {
-        Vec yv(1);
-        yv[0] = y;
-        p_ = top_layer_predict(top, history_, yv, temperature_, history_.tail(nh));
-    }
+    gait_command_controls(command, m.gaits.count(), controls_);
+    top_layer_predict_into(top, history_, controls_, temperature_, scratch_, p_);
     // Shift the history one step (oldest out) and append p_t.
     const int keep = (top.history - 1) * nh;
     for (int i = 0; i < keep; ++i) history_[i] = history_[i + nh];
     history_.tail(nh) = p_;
-    // Decode part by part, de-normalise, write the modelled channels.
-    int row = 0, hrow = 0;
-    for (std::size_t part = 0; part < m.network.rbms.size(); ++part) {
-        const Rbm& r = m.network.rbms[part];
-        const int nv = m.network.part_sizes[part], h = r.hidden_count();
-        features_.segment(row, nv).noalias() = r.W * p_.segment(hrow, h);
-        features_.segment(row, nv) += r.b;
-        row += nv;
-        hrow += h;
-    }
+    tdbn_decode_into(m.network, p_, features_);
+    write_frame();
+    ++steps_;
+}
+
+// De-normalises the features into the modelled channels and places a travelling root.
+void GaitGenerator::write_frame() {
+    const GaitModel& m = *model_;
     std::array<double, kRootMotionChannels> root_motion{};
     for (int k = 0; k < m.layout.feature_count(); ++k) {
         const double mean = m.normaliser.mean[k];
@@ -72,10 +64,9 @@ void GaitGenerator::step(double command) {
     }
     if (m.layout.has_root_motion())
         root_.apply(root_motion, 1.0 / m.step_rate(), {frame_.data(), static_cast<std::size_t>(frame_.size())});
-    ++steps_;
 }
 
-Motion generate_motion(const GaitModel& model, const std::vector<double>& commands) {
+Motion generate_motion(const GaitModel& model, const std::vector<GaitCommand>& commands) {
     GaitGenerator g(model);
     Motion out;
     out.fps = model.step_rate();

@@ -4,8 +4,10 @@
 
 namespace tdbn {
 
-std::string motion_csv_format(const Skeleton& s, const Motion& m, const std::vector<double>& commands) {
-    std::string out = "step,time_s,command";
+std::string motion_csv_format(const Skeleton& s, const Motion& m, const GaitVocabulary& gaits,
+                              const std::vector<GaitCommand>& commands) {
+    std::string out = "step,time_s";
+    for (const std::string& g : gaits.names) out += ",command." + g;
     for (int c = 0; c < s.channel_count(); ++c) out += "," + s.channel_label(c);
     out += '\n';
     auto num = [&](double v) { append_shortest(out, v); };
@@ -13,11 +15,14 @@ std::string motion_csv_format(const Skeleton& s, const Motion& m, const std::vec
         out += std::to_string(f);
         out += ',';
         num(f / m.fps);
-        out += ',';
-        num(f < static_cast<int>(commands.size()) ? commands[f] : 0.0);
-        for (int c = 0; c < m.channel_count(); ++c) {
+        const GaitCommand c = f < static_cast<int>(commands.size()) ? commands[static_cast<std::size_t>(f)] : GaitCommand{};
+        for (int g = 0; g < gaits.count(); ++g) {
             out += ',';
-            num(m.values(c, f));
+            num(c.weight[static_cast<std::size_t>(g)]);
+        }
+        for (int ch = 0; ch < m.channel_count(); ++ch) {
+            out += ',';
+            num(m.values(ch, f));
         }
         out += '\n';
     }

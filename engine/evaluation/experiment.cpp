@@ -1,0 +1,328 @@
+#include "evaluation/experiment.h"
+
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+#include "core/atomic_file.h"
+#include "core/text_scanner.h"
+#include "metrics/prediction_error.h"
+#include "mocap/motion_convert.h"
+#include "synthesis/gait_generator.h"
+
+namespace tdbn {
+namespace {
+
+constexpr int kTestSteps = 300, kFirstSwitch = 100, kSecondSwitch = 200;
+
+double peak_rss_mb() {
+    rusage u{};
+    getrusage(RUSAGE_SELF, &u);
+    return u.ru_maxrss / 1024.0;
+}
+
+nlohmann::json stats_json(const EpochStats& s) {
+    return {s.epoch, s.temperature, s.free_energy, s.recon_error, s.sparsity, s.regulariser, s.objective, s.seconds};
+}
+
+EpochStats stats_from(const nlohmann::json& j) {
+    EpochStats s;
+    s.epoch = j.at(0).get<int>();
+    s.temperature = j.at(1).get<double>();
+    s.free_energy = j.at(2).get<double>();
+    s.recon_error = j.at(3).get<double>();
+    s.sparsity = j.at(4).get<double>();
+    s.regulariser = j.at(5).get<double>();
+    s.objective = j.at(6).get<double>();
+    s.seconds = j.at(7).get<double>();
+    return s;
+}
+
+// Child process: train, save the model, write the run's figures as JSON. Exit code 0 on success.
+int train_child(const TrainingSet& set, const GaitConfig& cfg, Variant v, std::uint64_t seed, int threads,
+                const std::string& model_path, const std::string& json_path) {
+    double rss_layer1 = 0;
+    TrainingCurves curves;
+    auto model = gait_train(set, cfg, v, seed, threads,
+                            [&](int layer, int unit, const EpochStats&) {
+                                if (layer == 2 && unit < 0) rss_layer1 = peak_rss_mb();
+                            },
+                            &curves);
+    if (!model) {
+        std::fprintf(stderr, "tdbn: error: %s\n", model.error().message.c_str());
+        return 1;
+    }
+    if (auto st = gait_model_save(model_path, model.value(), true); !st) {
+        std::fprintf(stderr, "tdbn: error: %s\n", st.error().message.c_str());
+        return 1;
+    }
+    nlohmann::json j;
+    j["layer1_seconds"] = curves.layer1_seconds;
+    j["layer2_seconds"] = curves.layer2_seconds;
+    j["rss_layer1_mb"] = rss_layer1;
+    j["rss_peak_mb"] = peak_rss_mb();
+    nlohmann::json rbm = nlohmann::json::array();
+    for (const auto& part : curves.rbm) {
+        nlohmann::json p = nlohmann::json::array();
+        for (const auto& s : part) p.push_back(stats_json(s));
+        rbm.push_back(p);
+    }
+    j["rbm"] = rbm;
+    nlohmann::json top = nlohmann::json::array();
+    for (const auto& s : curves.top) top.push_back(stats_json(s));
+    j["top"] = top;
+    return file_write_atomic(json_path, j.dump(), true).ok() ? 0 : 1;
+}
+
+// Runs train_child in a child process, so its peak memory is its own.
+Status train_in_child(const TrainingSet& set, const GaitConfig& cfg, Variant v, std::uint64_t seed, int threads,
+                      const std::string& model_path, const std::string& json_path) {
+    std::fflush(stdout);
+    std::fflush(stderr);
+    const pid_t pid = ::fork();
+    if (pid < 0) return Error{"fork failed"};
+    if (pid == 0) ::_exit(train_child(set, cfg, v, seed, threads, model_path, json_path));
+    int status = 0;
+    ::waitpid(pid, &status, 0);
+    if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
+        return Error{"training " + model_path + " failed (see the message above)"};
+    return Ok{};
+}
+
+// Trains one run in a child process and reads back its model and training figures.
+Result<GaitModel> train_run(const TrainingSet& set, const GaitConfig& cfg, const ExperimentOptions& opt, RunResult& r) {
+    const std::string stem = std::string(variant_name(r.variant)) + (r.root_motion ? "_root_motion" : "") + "_seed" + std::to_string(r.seed);
+    const std::string model_path = opt.out + "/models/" + stem + ".tdbn", json_path = opt.out + "/models/" + stem + ".json";
+    if (auto st = train_in_child(set, cfg, r.variant, r.seed, opt.threads, model_path, json_path); !st) return st.error();
+    auto text = file_read_all(json_path);
+    if (!text) return text.error();
+    try {
+        const auto j = nlohmann::json::parse(text.value());
+        r.layer1_seconds = j.at("layer1_seconds").get<double>();
+        r.layer2_seconds = j.at("layer2_seconds").get<double>();
+        r.rss_layer1_mb = j.at("rss_layer1_mb").get<double>();
+        r.rss_peak_mb = j.at("rss_peak_mb").get<double>();
+        for (const auto& part : j.at("rbm")) {
+            r.curves.rbm.emplace_back();
+            for (const auto& s : part) r.curves.rbm.back().push_back(stats_from(s));
+        }
+        for (const auto& s : j.at("top")) r.curves.top.push_back(stats_from(s));
+    } catch (const std::exception& e) {
+        return Error{json_path + ": " + e.what()};
+    }
+    std::error_code ec;
+    std::filesystem::remove(json_path, ec);
+    return gait_model_load(model_path);
+}
+
+// Gait `a` for `steps` steps, gait `b` over [first, second).
+std::vector<GaitCommand> switch_script(int steps, int a, int b, int first, int second) {
+    std::vector<GaitCommand> c(static_cast<std::size_t>(steps), GaitCommand::single(a));
+    for (int t = first; t < second && t < steps; ++t) c[static_cast<std::size_t>(t)] = GaitCommand::single(b);
+    return c;
+}
+
+double median(std::vector<double> v) {
+    v.erase(std::remove_if(v.begin(), v.end(), [](double x) { return !(x > 0); }), v.end());
+    if (v.empty()) return -1;
+    std::sort(v.begin(), v.end());
+    return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
+}
+
+// What every run is measured against: the recogniser and the data's own figures.
+struct Context {
+    const Skeleton* skeleton = nullptr;
+    GaitVocabulary gaits;
+    GaitRecogniser recogniser;
+    DataReference data;
+    ClipSet held_out;
+    ExperimentOptions options;
+};
+
+Result<Context> context_build(const TrainingSet& set, const ClipSet& held_out, const GaitConfig& cfg, const ExperimentOptions& opt) {
+    Context ctx;
+    ctx.skeleton = &set.skeleton;
+    ctx.gaits = set.gaits;
+    ctx.held_out = held_out;
+    ctx.options = opt;
+    const Skeleton& skel = set.skeleton;
+    const double step_rate = cfg.data.fps / cfg.model.frame_step;
+    DataReference& d = ctx.data;
+    std::vector<std::vector<Motion>> per_gait(static_cast<std::size_t>(set.gaits.count()));
+    for (int i = 0; i < set.clips.size(); ++i)
+        per_gait[static_cast<std::size_t>(set.clips.gait[static_cast<std::size_t>(i)])].push_back(
+            motion_resample(skel, set.clips.motions[static_cast<std::size_t>(i)], step_rate));
+    for (const auto& clips : per_gait) {
+        std::vector<double> periods;
+        for (const Motion& m : clips) periods.push_back(stride_period_steps(skel, m));
+        d.stride_period.push_back(median(periods));
+    }
+    d.rules = cadence_rules(d.stride_period);
+    auto recogniser = gait_recogniser_fit(skel, per_gait, d.rules.recogniser_window);
+    if (!recogniser) return recogniser.error();
+    ctx.recogniser = recogniser.value();
+    double amp_sum = 0, frames_total = 0;
+    int amp_n = 0;
+    std::vector<Smoothness> smoothness;
+    for (const auto& clips : per_gait)
+        for (const Motion& m : clips) {
+            for (const Cycle& a : stride_foot_amplitudes(skel, m, 0, d.rules.min_stride_steps)) amp_sum += a.amplitude, ++amp_n;
+            const double w = m.frame_count();
+            const FootSkating a = foot_skating(skel, m, false), b = foot_skating(skel, m, true);
+            d.skating.speed += a.speed * w;
+            d.skating.contact_fraction += a.contact_fraction * w;
+            d.skating_in_place.speed += b.speed * w;
+            d.skating_in_place.contact_fraction += b.contact_fraction * w;
+            frames_total += w;
+            auto sm = smoothness_measure(skel, m, table1_channels());
+            if (!sm) return sm.error();
+            smoothness.push_back(sm.value());
+        }
+    if (amp_n == 0) return Error{"no strides found in the training data (are lfoot/rfoot/lfemur/rfemur RX there?)"};
+    d.cycle_amplitude = amp_sum / amp_n;
+    for (FootSkating* f : {&d.skating, &d.skating_in_place}) {
+        f->speed /= frames_total;
+        f->contact_fraction /= frames_total;
+    }
+    d.smoothness = smoothness_mean(smoothness);
+    d.speed.assign(static_cast<std::size_t>(set.gaits.count()), 0.0);
+    for (int g = 0; g < set.gaits.count(); ++g) {
+        int n = 0;
+        for (int i = 0; i < set.clips.size(); ++i) {
+            if (set.clips.gait[static_cast<std::size_t>(i)] != g) continue;
+            const Motion& m = set.clips.motions[static_cast<std::size_t>(i)];
+            d.speed[static_cast<std::size_t>(g)] += ground_speed(skel, m, 0, m.frame_count() - 1);
+            ++n;
+        }
+        d.speed[static_cast<std::size_t>(g)] /= std::max(n, 1);
+    }
+    d.held_out_clips = held_out.size();
+    for (const Motion& m : held_out.motions) d.held_out_frames += m.frame_count();
+    return ctx;
+}
+
+// The bifurcation tests, both ways, and a switch to every further gait and back.
+void measure_transitions(RunResult& r, const GaitModel& model, const Context& ctx) {
+    const Skeleton& skel = *ctx.skeleton;
+    const std::string a = ctx.gaits.names[0], b = ctx.gaits.names[1];
+    r.forward_motion = generate_motion(model, switch_script(kTestSteps, 0, 1, kFirstSwitch, kSecondSwitch));
+    const Motion mirror = generate_motion(model, switch_script(kTestSteps, 1, 0, kFirstSwitch, kSecondSwitch));
+    r.forward = smoothness_measure(skel, r.forward_motion, table1_channels()).value();
+    r.mirror = smoothness_measure(skel, mirror, table1_channels()).value();
+    const auto forward = gait_recognise(ctx.recogniser, r.forward_motion), backward = gait_recognise(ctx.recogniser, mirror);
+    const auto add = [&](const std::string& test, const std::vector<int>& labels, int from, int to, int at) {
+        r.transitions.push_back({test, from, to, at, responsiveness_steps(labels, at, to)});
+    };
+    add(a + "-" + b + "-" + a, forward, 0, 1, kFirstSwitch);
+    add(a + "-" + b + "-" + a, forward, 1, 0, kSecondSwitch);
+    add(b + "-" + a + "-" + b, backward, 1, 0, kFirstSwitch);
+    add(b + "-" + a + "-" + b, backward, 0, 1, kSecondSwitch);
+    for (int g = 2; g < ctx.gaits.count(); ++g) {
+        const std::string test = a + "-" + ctx.gaits.names[static_cast<std::size_t>(g)] + "-" + a;
+        const auto labels = gait_recognise(ctx.recogniser, generate_motion(model, switch_script(kTestSteps, 0, g, kFirstSwitch, kSecondSwitch)));
+        add(test, labels, 0, g, kFirstSwitch);
+        add(test, labels, g, 0, kSecondSwitch);
+    }
+}
+
+// In place: stability under commands cycling through every gait, foot skating against the data
+// walking in place, the held-out prediction error.
+void measure_in_place(RunResult& r, const GaitModel& model, const Context& ctx) {
+    const ExperimentOptions& opt = ctx.options;
+    std::vector<GaitCommand> cycling(static_cast<std::size_t>(opt.stability_steps));
+    for (int t = 0; t < opt.stability_steps; ++t)
+        cycling[static_cast<std::size_t>(t)] = GaitCommand::single((t / opt.stability_period) % ctx.gaits.count());
+    r.skating = foot_skating(*ctx.skeleton, r.forward_motion, true);
+    r.stability = stability_measure(*ctx.skeleton, generate_motion(model, cycling), cycling, ctx.data.cycle_amplitude, ctx.data.rules);
+    if (ctx.held_out.size() > 0)
+        if (auto e = heldout_prediction_error(model, ctx.held_out.motions, ctx.held_out.gait)) r.heldout_error = e.value();
+}
+
+// With root motion: speeds per gait of the forward test, foot skating as it travels, heading drift.
+void measure_travel(RunResult& r, const GaitModel& model, const Context& ctx) {
+    const Skeleton& skel = *ctx.skeleton;
+    const Motion& m = r.forward_motion;
+    r.speed = {0.5 * (ground_speed(skel, m, 50, kFirstSwitch) + ground_speed(skel, m, 250, kTestSteps - 1)),
+               ground_speed(skel, m, 150, kSecondSwitch)};
+    r.skating = foot_skating(skel, m, false);
+    const RootChannels& root = model.layout.root;
+    r.heading_drift = angle_unwrap_near(root_heading(root, m.frame(m.frame_count() - 1)) - root_heading(root, m.frame(0)), 0);
+}
+
+void report_progress(const RunResult& r) {
+    std::fprintf(stderr, "%-8s%s seed %llu: train %.2f + %.2f s, smoothness %.4f, response %d/%d steps", variant_name(r.variant),
+                 r.root_motion ? " + root motion" : "", static_cast<unsigned long long>(r.seed), r.layer1_seconds, r.layer2_seconds,
+                 r.forward.mean_step_change_sd, r.transitions[0].steps, r.transitions[1].steps);
+    if (r.root_motion) std::fprintf(stderr, ", speeds %.2f/%.2f m/s, foot skating %.3f m/s\n", r.speed[0], r.speed[1], r.skating.speed);
+    else std::fprintf(stderr, ", settled strides %.2fx..%.2fx\n", r.stability.settled_min, r.stability.settled_max);
+}
+
+}  // namespace
+
+std::string ExperimentResults::forward_name() const { return gaits.names[0] + "-" + gaits.names[1] + "-" + gaits.names[0]; }
+std::string ExperimentResults::mirror_name() const { return gaits.names[1] + "-" + gaits.names[0] + "-" + gaits.names[1]; }
+
+bool experiment_uses_reference_data(const GaitConfig& config) {
+    return gait_config_to_json(config)["data"] == gait_config_to_json(GaitConfig{})["data"];
+}
+
+Result<ExperimentResults> experiment_run(const GaitConfig& cfg, const ExperimentOptions& opt) {
+    namespace fs = std::filesystem;
+    const auto t0 = std::chrono::steady_clock::now();
+    ExperimentResults res;
+    res.config = cfg;
+    res.options = opt;
+    auto set = training_set_load(opt.data, cfg);
+    if (!set) return set.error();
+    res.skeleton = set.value().skeleton;
+    res.gaits = set.value().gaits;
+    res.warnings = set.value().warnings;
+    for (const std::string& w : res.warnings) std::fprintf(stderr, "tdbn: %s\n", w.c_str());
+    auto held_out = held_out_load(opt.data, cfg, res.skeleton);
+    if (!held_out) return held_out.error();
+    auto ctx = context_build(set.value(), held_out.value(), cfg, opt);
+    if (!ctx) return ctx.error();
+    res.data = ctx.value().data;
+    std::error_code ec;
+    fs::create_directories(opt.out + "/models", ec);
+    if (ec) return Error{opt.out + ": cannot create the output folder: " + ec.message()};
+
+    for (Variant v : {Variant::kOriginal, Variant::kR, Variant::kS, Variant::kRS})
+        for (int k = 0; k < opt.seeds; ++k) {
+            RunResult r;
+            r.variant = v;
+            r.seed = static_cast<std::uint64_t>(k + 1);
+            auto model = train_run(set.value(), cfg, opt, r);
+            if (!model) return model.error();
+            measure_transitions(r, model.value(), ctx.value());
+            measure_in_place(r, model.value(), ctx.value());
+            report_progress(r);
+            res.runs.push_back(std::move(r));
+        }
+    if (opt.root_motion) {
+        GaitConfig travelling = cfg;
+        travelling.root_motion = true;
+        if (auto root = root_channels_find(res.skeleton); !root) return root.error();
+        for (int k = 0; k < opt.seeds; ++k) {
+            RunResult r;
+            r.root_motion = true;
+            r.seed = static_cast<std::uint64_t>(k + 1);
+            auto model = train_run(set.value(), travelling, opt, r);
+            if (!model) return model.error();
+            measure_transitions(r, model.value(), ctx.value());
+            measure_travel(r, model.value(), ctx.value());
+            report_progress(r);
+            res.runs.push_back(std::move(r));
+        }
+    }
+    res.total_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return res;
+}
+
+}  // namespace tdbn

@@ -1,0 +1,76 @@
+#include "gait/gait_vocabulary.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <set>
+
+namespace tdbn {
+
+int GaitVocabulary::find(std::string_view name) const {
+    for (int g = 0; g < count(); ++g)
+        if (names[static_cast<std::size_t>(g)] == name) return g;
+    return -1;
+}
+
+std::string GaitVocabulary::listed() const {
+    std::string out;
+    for (int g = 0; g < count(); ++g) {
+        if (g > 0) out += g + 1 == count() ? " and " : ", ";
+        out += names[static_cast<std::size_t>(g)];
+    }
+    return out;
+}
+
+GaitVocabulary gait_vocabulary_reference() { return {{"walk", "run"}}; }
+
+Status gait_vocabulary_validate(const GaitVocabulary& v, const std::string& where) {
+    if (v.count() < 2 || v.count() > kMaxGaits)
+        return Error{where + ": " + std::to_string(v.count()) + " gaits; a model needs 2 to " + std::to_string(kMaxGaits)};
+    std::set<std::string> seen;
+    for (const std::string& name : v.names) {
+        const bool plain = !name.empty() && name.size() <= 32 && std::all_of(name.begin(), name.end(), [](char c) {
+            return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' || c == '-';
+        });
+        if (!plain) return Error{where + ": gait name '" + name + "' must be 1 to 32 letters, digits, '_' or '-'"};
+        if (name.find_first_not_of("0123456789") == std::string::npos)
+            return Error{where + ": gait name '" + name + "' is a number (it would read as a blend value)"};
+        if (!seen.insert(name).second) return Error{where + ": gait '" + name + "' is listed twice"};
+    }
+    return Ok{};
+}
+
+GaitCommand GaitCommand::single(int gait) {
+    GaitCommand c;
+    c.weight[static_cast<std::size_t>(gait)] = 1.0;
+    return c;
+}
+
+int GaitCommand::dominant() const {
+    return static_cast<int>(std::max_element(weight.begin(), weight.end()) - weight.begin());
+}
+
+GaitCommand gait_command_blend(const GaitCommand& a, const GaitCommand& b, double t) {
+    GaitCommand c;
+    for (std::size_t g = 0; g < c.weight.size(); ++g) c.weight[g] = (1.0 - t) * a.weight[g] + t * b.weight[g];
+    return c;
+}
+
+void gait_command_controls(const GaitCommand& c, int gait_count, Vec& controls) {
+    for (int g = 1; g < gait_count; ++g) controls[g - 1] = static_cast<Real>(c.weight[static_cast<std::size_t>(g)]);
+}
+
+std::string gait_command_text(const GaitCommand& c, const GaitVocabulary& v) {
+    std::string out;
+    int shown = 0;
+    for (int g = 0; g < v.count(); ++g) {
+        const double w = c.weight[static_cast<std::size_t>(g)];
+        if (w <= 0) continue;
+        if (w >= 1) return v.names[static_cast<std::size_t>(g)];
+        char buf[32];
+        std::snprintf(buf, sizeof buf, " %.2f", w);
+        out += (shown++ ? " + " : "") + v.names[static_cast<std::size_t>(g)] + buf;
+    }
+    return out.empty() ? "none" : out;
+}
+
+}  // namespace tdbn
