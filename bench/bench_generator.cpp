@@ -15,13 +15,13 @@ int main(int argc, char** argv) {
         return 1;
     }
     tdbn::GaitGenerator g(model.value());
-    for (int s = 0; s < 200; ++s) g.step(s % 2);  // warm up
+    for (int s = 0; s < 200; ++s) g.step(tdbn::GaitCommand::single(s % 2));  // warm up
     const long before = allocation_count();
     const int steps = 200000;
     double checksum = 0;
     const auto t0 = std::chrono::steady_clock::now();
     for (int s = 0; s < steps; ++s) {
-        g.step((s / 150) % 2);
+        g.step(tdbn::GaitCommand::single((s / 150) % 2));
         checksum += g.frame()[5];
     }
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -35,6 +35,14 @@ add_test(NAME engine_has_no_gl_includes
 # The command-line tool on real and bad input.
 add_test(NAME cli_smoke COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_smoke.sh $<TARGET_FILE:tdbn> ${CMAKE_CURRENT_SOURCE_DIR}/fixtures ${TDBN_CMU_DIR})
 
+# Any set of gaits, any data description.
+file(GLOB TDBN_TEST_GAIT CONFIGURE_DEPENDS gait/*.cpp)
+tdbn_add_test(test_gait ${TDBN_TEST_GAIT})
+# Trains a full model on the reference schedule: Release pass only.
+set_tests_properties(test_gait PROPERTIES LABELS "slow;no-sanitizer")
+add_test(NAME data_description COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/data_description.sh $<TARGET_FILE:tdbn> ${CMAKE_CURRENT_SOURCE_DIR}/fixtures ${TDBN_CMU_DIR})
+set_tests_properties(data_description PROPERTIES LABELS "slow;no-sanitizer")
+
 file(GLOB TDBN_TEST_METRICS CONFIGURE_DEPENDS metrics/*.cpp)
 tdbn_add_test(test_metrics ${TDBN_TEST_METRICS})
 

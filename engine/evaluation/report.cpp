@@ -67,10 +67,11 @@ std::string list_files(const std::vector<std::string>& files) {
 
 void header(std::ostringstream& md, const Ctx& c) {
     const ExperimentResults& r = c.r;
-    md << "# TDBN experiment: the paper's evaluation, " << r.options.seeds << " seeds per variant\n\n";
+    md << "# TDBN experiment: the paper's evaluation, " << r.options.seeds << (r.options.seeds == 1 ? " seed" : " seeds") << " per variant\n\n";
     md << "Command: `" << r.options.command_line << "`; " << std::thread::hardware_concurrency() << " hardware threads; whole run "
        << fmt("%.1f", r.total_seconds) << " s. Seeds 1.." << r.options.seeds << " give the spread (mean ± sample SD over seeds).\n\n";
     md << "Configuration: " << (r.options.config_source.empty() ? "the built-in reference values (equal to configs/paper.json)" : "`" + r.options.config_source + "`")
+       << " with the command line's data options, if any,"
        << (c.paper ? "; the data is the paper's (CMU subject 35, its reference split)" : "; the data is not the paper's, so the paper's figures are not shown beside ours")
        << ". The whole configuration it ran with is in `config.json` and below.\n\n";
     md << "Data: `" << r.options.data << "`, skeleton " << r.config.data.skeleton << " (" << r.skeleton.joint_count() << " joints), "
@@ -298,7 +299,7 @@ void cost(std::ostringstream& md, const Ctx& c) {
 void figures(std::ostringstream& md, const std::vector<ReportFigure>& figs) {
     md << "\n## Figures\n\n";
     for (const ReportFigure& f : figs) {
-        if (f.missing.empty()) md << f.caption << ":\n\n![" << f.file << "](" << f.file << ")\n\n";
+        if (f.missing.empty()) md << f.caption << ":\n\n![" << f.caption.substr(0, f.caption.find(',')) << "](" << f.file << ")\n\n";
         else md << f.caption << " (`" << f.file << "`) was not drawn: " << f.missing << ".\n\n";
     }
     md << "Every number is also in `summary.json`, `runs.csv`, `table1.csv` and `curves/`.\n";

@@ -67,8 +67,7 @@ Result<TrainingSet> training_set_load(const std::string& dir, const GaitConfig& 
     auto seed_clip = amc_read(data_path(dir, seed), set.skeleton, {.fps = cfg.data.fps});
     if (!seed_clip) return from_key(seed_clip.error(), seed_key);
     set.seed_clip = std::move(seed_clip).value();
-    set.seed_frames = cfg.data.seed_frames_or_default(cfg.model.history, cfg.model.frame_step);
-    for (int f : set.seed_frames)
+    for (int f : cfg.data.seed_frames_or_default(cfg.model.history, cfg.model.frame_step))
         if (f >= set.seed_clip.frame_count())
             return Error{data_path(dir, seed) + ": seed frame " + std::to_string(f) + " is past its end (" +
                          std::to_string(set.seed_clip.frame_count()) + " frames; config data.seed_frames)"};
@@ -113,9 +112,12 @@ Result<GaitModel> gait_train(const TrainingSet& set, const GaitConfig& cfg, Vari
         if (ch == Channel::kTx || ch == Channel::kTz) m.fill[c] = 0.0;
     }
     const Eigen::MatrixXd seed_all = features_from_motion(m.layout, set.seed_clip);
-    m.seed_features.resize(m.layout.feature_count(), static_cast<Eigen::Index>(set.seed_frames.size()));
-    for (std::size_t k = 0; k < set.seed_frames.size(); ++k)
-        m.seed_features.col(static_cast<Eigen::Index>(k)) = seed_all.col(set.seed_frames[k]);
+    const std::vector<int> seed_frames = cfg.data.seed_frames_or_default(cfg.model.history, cfg.model.frame_step);
+    m.seed_features.resize(m.layout.feature_count(), static_cast<Eigen::Index>(seed_frames.size()));
+    for (std::size_t k = 0; k < seed_frames.size(); ++k) {
+        if (seed_frames[k] >= set.seed_clip.frame_count()) return Error{"seed frame " + std::to_string(seed_frames[k]) + " is past the seed clip's end"};
+        m.seed_features.col(static_cast<Eigen::Index>(k)) = seed_all.col(seed_frames[k]);
+    }
 
     TdbnTrainingData data;
     data.part_sizes = m.layout.part_sizes;

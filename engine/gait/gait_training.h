@@ -27,8 +27,7 @@ struct TrainingSet {
     Skeleton skeleton;
     GaitVocabulary gaits;
     ClipSet clips;                    // the training clips, gait by gait
-    Motion seed_clip;
-    std::vector<int> seed_frames;     // raw frames of seed_clip, oldest first
+    Motion seed_clip;                 // its frames config.data.seed_frames seed the generator
     std::vector<std::string> warnings;  // clips that do not fit the skeleton (mocap/skeleton_stats.h)
 };
 

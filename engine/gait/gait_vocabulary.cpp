@@ -59,6 +59,21 @@ void gait_command_controls(const GaitCommand& c, int gait_count, Vec& controls) 
     for (int g = 1; g < gait_count; ++g) controls[g - 1] = static_cast<Real>(c.weight[static_cast<std::size_t>(g)]);
 }
 
+GaitCommand gait_command_translate(const GaitCommand& c, const GaitVocabulary& from, const GaitVocabulary& to) {
+    if (from.names == to.names) return c;
+    GaitCommand out;
+    double total = 0;
+    for (int g = 0; g < from.count(); ++g) {
+        const int k = to.find(from.names[static_cast<std::size_t>(g)]);
+        if (k < 0) continue;
+        out.weight[static_cast<std::size_t>(k)] += c.weight[static_cast<std::size_t>(g)];
+        total += c.weight[static_cast<std::size_t>(g)];
+    }
+    if (!(total > 0)) return GaitCommand::single(0);
+    for (double& w : out.weight) w /= total;
+    return out;
+}
+
 std::string gait_command_text(const GaitCommand& c, const GaitVocabulary& v) {
     std::string out;
     int shown = 0;

@@ -52,6 +52,10 @@ GaitCommand gait_command_blend(const GaitCommand& a, const GaitCommand& b, doubl
 // 1 .. gait_count - 1, written into `controls` (gait_count - 1 entries). Allocates nothing.
 void gait_command_controls(const GaitCommand& command, int gait_count, Vec& controls);
 
+// `command` over `from` as a command over `to`, gait by gait by name; weight on gaits `to` does
+// not know is dropped and the rest renormalised (all on `to`'s first gait if nothing is left).
+GaitCommand gait_command_translate(const GaitCommand& command, const GaitVocabulary& from, const GaitVocabulary& to);
+
 // "walk", or "walk 0.25 + run 0.75" for a blend.
 std::string gait_command_text(const GaitCommand& command, const GaitVocabulary& vocabulary);
 

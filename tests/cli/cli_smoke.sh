@@ -29,19 +29,19 @@ model="$fixtures/../../assets/models/original.tdbn"
 grep -q "Frames: 120" "$tmp/g.bvh" || fail "generated BVH frame count"
 grep -q "Frame Time: 0.025" "$tmp/g.bvh" || fail "generated BVH is not at 40 Hz"
 [ "$(wc -l < "$tmp/g.csv")" -eq 121 ] || fail "generated CSV rows"
-# The root-motion model travels: its root TZ (CSV column 6) moves forward by metres, the in-place one's stays put.
+# The root-motion model travels: its root TZ (CSV column 7) moves forward by metres, the in-place one's stays put.
 "$tdbn" generate --model "$fixtures/../../assets/models/original_root_motion.tdbn" --steps 120 --csv "$tmp/rm.csv" > "$tmp/rm.txt" || fail "generate with root motion"
 grep -q "root motion: [0-9.]* m/s" "$tmp/rm.txt" || fail "generate does not report the root-motion speed"
-awk -F, 'NR == 2 { z0 = $6 } END { d = $6 - z0; if (d < 0) d = -d; exit !(d > 20) }' "$tmp/rm.csv" || fail "root-motion model does not travel"
-awk -F, 'NR == 2 { z0 = $6 } END { d = $6 - z0; if (d < 0) d = -d; exit !(d < 1) }' "$tmp/g.csv" || fail "in-place model travels"
-head -1 "$tmp/g.csv" | grep -q "^step,time_s,command,root.TX" || fail "CSV header"
+awk -F, 'NR == 2 { z0 = $7 } END { d = $7 - z0; if (d < 0) d = -d; exit !(d > 20) }' "$tmp/rm.csv" || fail "root-motion model does not travel"
+awk -F, 'NR == 2 { z0 = $7 } END { d = $7 - z0; if (d < 0) d = -d; exit !(d < 1) }' "$tmp/g.csv" || fail "in-place model travels"
+head -1 "$tmp/g.csv" | grep -q "^step,time_s,command.walk,command.run,root.TX,root.TY,root.TZ" || fail "CSV header"
 check_error() {  # expected-substring, then the command
     want="$1"; shift
     if "$@" > /dev/null 2> "$tmp/err.txt"; then fail "accepted: $*"; fi
     grep -q -- "$want" "$tmp/err.txt" || fail "message for '$*' lacks '$want': $(cat "$tmp/err.txt")"
 }
 check_error "is not after step 100" "$tdbn" generate --model "$model" --commands "walk@0,run@100,walk@50" --out "$tmp/x.bvh"
-check_error "unknown command 'jog'" "$tdbn" generate --model "$model" --commands "walk@0,jog@10" --out "$tmp/x.bvh"
+check_error "unknown gait 'jog' (this model knows walk and run)" "$tdbn" generate --model "$model" --commands "walk@0,jog@10" --out "$tmp/x.bvh"
 check_error "already exists" "$tdbn" generate --model "$model" --out "$tmp/g.bvh"
 check_error "/nonexistent/dir/x.bvh" "$tdbn" generate --model "$model" --out /nonexistent/dir/x.bvh
 check_error "cannot open" "$tdbn" generate --model "$tmp/none.tdbn" --out "$tmp/x.bvh"

@@ -20,7 +20,7 @@ grep -q "^| training data, in place | [0-9]" "$out/r/report.md" || fail "foot sk
 grep -q "^| original + root motion | [0-9.]* ± [0-9.]* | [0-9.]* ± " "$out/r/report.md" || fail "root-motion section"
 grep -q '"root_motion"' "$out/r/summary.json" || fail "root-motion figures in summary.json"
 [ -s "$out/r/models/original_root_motion_seed1.tdbn" ] || fail "missing the root-motion model"
-[ "$(wc -l < "$out/r/runs.csv")" -eq 5 ] || fail "runs.csv should have a header and 4 runs"
+[ "$(wc -l < "$out/r/runs.csv")" -eq 6 ] || fail "runs.csv should have a header, 4 runs in place and 1 with root motion"
 # Figure 5 comes from tdbn-viewer when it is built beside tdbn.
 viewer="$(dirname "$tdbn")/../viewer/tdbn-viewer"
 if [ -x "$viewer" ]; then

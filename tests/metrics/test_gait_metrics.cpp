@@ -6,7 +6,10 @@
 #include <numbers>
 
 #include "gait/gait_training.h"
-#include "metrics/gait_metrics.h"
+#include "metrics/foot_contact.h"
+#include "metrics/gait_cycles.h"
+#include "metrics/gait_recogniser.h"
+#include "metrics/smoothness.h"
 #include "mocap/asf_reader.h"
 #include "mocap/motion_convert.h"
 #include "synthesis/gait_generator.h"
@@ -73,22 +76,21 @@ TEST_CASE("CMU data: the recogniser names every held-out walk and run frame; bun
     auto set = training_set_load(*dir + "/35", cfg);
     REQUIRE(set.ok());
     const Skeleton& skel = set.value().skeleton;
-    std::vector<Motion> walks, runs;
-    for (std::size_t i = 0; i < set.value().motions.size(); ++i)
-        (set.value().labels[i] > 0.5f ? runs : walks).push_back(motion_resample(skel, set.value().motions[i], 40.0));
-    auto rec = gait_recogniser_fit(skel, walks, runs);
+    std::vector<std::vector<Motion>> per_gait(2);
+    for (int i = 0; i < set.value().clips.size(); ++i)
+        per_gait[static_cast<std::size_t>(set.value().clips.gait[static_cast<std::size_t>(i)])].push_back(
+            motion_resample(skel, set.value().clips.motions[static_cast<std::size_t>(i)], 40.0));
+    auto rec = gait_recogniser_fit(skel, per_gait, 32);
     REQUIRE(rec.ok());
     int right = 0, total = 0;
-    for (const auto& [files, label] : {std::pair{cfg.data.held_out_walk, 0}, std::pair{cfg.data.held_out_run, 1}}) {
-        auto ms = motions_load(*dir + "/35", files, skel, 120.0);
-        REQUIRE(ms.ok());
-        for (const Motion& m : ms.value())
-            for (int l : gait_recognise(rec.value(), motion_resample(skel, m, 40.0)))
-                if (l >= 0) {
-                    ++total;
-                    right += l == label;
-                }
-    }
+    auto held = held_out_load(*dir + "/35", cfg, skel);
+    REQUIRE(held.ok());
+    for (int i = 0; i < held.value().size(); ++i)
+        for (int l : gait_recognise(rec.value(), motion_resample(skel, held.value().motions[static_cast<std::size_t>(i)], 40.0)))
+            if (l >= 0) {
+                ++total;
+                right += l == held.value().gait[static_cast<std::size_t>(i)];
+            }
     std::printf("recogniser on held-out files: %d of %d steps right\n", right, total);
     CHECK(right >= total * 98 / 100);
 
@@ -104,14 +106,15 @@ struct Reference {
 Reference reference_from(const std::string& dir) {
     const GaitConfig cfg;
     auto set = training_set_load(dir, cfg).value();
-    std::vector<Motion> walks, runs;
-    for (std::size_t i = 0; i < set.motions.size(); ++i)
-        (set.labels[i] > 0.5f ? runs : walks).push_back(motion_resample(set.skeleton, set.motions[i], 40.0));
-    Reference r{set.skeleton, gait_recogniser_fit(set.skeleton, walks, runs).value(), 0};
+    std::vector<std::vector<Motion>> per_gait(2);
+    for (int i = 0; i < set.clips.size(); ++i)
+        per_gait[static_cast<std::size_t>(set.clips.gait[static_cast<std::size_t>(i)])].push_back(
+            motion_resample(set.skeleton, set.clips.motions[static_cast<std::size_t>(i)], 40.0));
+    Reference r{set.skeleton, gait_recogniser_fit(set.skeleton, per_gait, 32).value(), 0};
     double sum = 0;
     int n = 0;
-    for (const auto* group : {&walks, &runs})
-        for (const Motion& m : *group)
+    for (const auto& group : per_gait)
+        for (const Motion& m : group)
             for (const Cycle& a : stride_foot_amplitudes(set.skeleton, m)) sum += a.amplitude, ++n;
     r.cycle_amplitude = sum / n;
     return r;
@@ -134,8 +137,9 @@ TEST_CASE("bundled models: walk-run-walk is recognised and 10,000 alternating st
     {
         const GaitConfig cfg;
         auto set = training_set_load(*dir + "/35", cfg).value();
-        const Motion walk = motion_resample(set.skeleton, set.motions[0], 40.0);
-        const Stability st = stability_measure(skel, walk, std::vector<double>(static_cast<std::size_t>(walk.frame_count()), 0.0), reference, 0);
+        const Motion walk = motion_resample(set.skeleton, set.clips.motions[0], 40.0);
+        const Stability st = stability_measure(skel, walk, std::vector<GaitCommand>(static_cast<std::size_t>(walk.frame_count()), GaitCommand::single(0)),
+                                               reference, CadenceRules{}, 0);
         CHECK(st.settled == st.strides);
         // Foot skating: with root translation a planted toe stays put; walking in place it moves
         // back at about the walking speed (subject 35 walks at about 1.2 m/s).
@@ -153,8 +157,8 @@ TEST_CASE("bundled models: walk-run-walk is recognised and 10,000 alternating st
         auto model = gait_model_load(std::string(TDBN_SOURCE_DIR) + "/assets/models/" + v + ".tdbn");
         REQUIRE(model.ok());
         // Walk-run-walk: the recogniser's verdict in the settled part of each phase.
-        std::vector<double> cmd(300, 0.0);
-        for (int t = 100; t < 200; ++t) cmd[static_cast<std::size_t>(t)] = 1.0;
+        std::vector<GaitCommand> cmd(300, GaitCommand::single(0));
+        for (int t = 100; t < 200; ++t) cmd[static_cast<std::size_t>(t)] = GaitCommand::single(1);
         const auto labels = gait_recognise(ref.recogniser, generate_motion(model.value(), cmd));
         int walk_ok = 0, run_ok = 0;
         for (int t = 50; t < 100; ++t) walk_ok += labels[static_cast<std::size_t>(t)] == 0;
@@ -166,9 +170,9 @@ TEST_CASE("bundled models: walk-run-walk is recognised and 10,000 alternating st
             CHECK(run_ok == 50);
         }
         // 10,000 steps alternating every 150.
-        std::vector<double> alt(10000);
-        for (int t = 0; t < 10000; ++t) alt[static_cast<std::size_t>(t)] = (t / 150) % 2;
-        const Stability st = stability_measure(skel, generate_motion(model.value(), alt), alt, reference);
+        std::vector<GaitCommand> alt(10000);
+        for (int t = 0; t < 10000; ++t) alt[static_cast<std::size_t>(t)] = GaitCommand::single((t / 150) % 2);
+        const Stability st = stability_measure(skel, generate_motion(model.value(), alt), alt, reference, CadenceRules{});
         std::printf("%-8s 10,000 steps: settled strides %.2fx .. %.2fx (%d), all strides %.2fx .. %.2fx (%d, %.1f%% within) of the "
                     "training data's %.1f deg\n",
                     v, st.settled_min, st.settled_max, st.settled, st.min, st.max, st.strides, 100 * st.within, reference);
@@ -189,13 +193,15 @@ TEST_CASE("bundled root-motion model: travels at the data's walking and running 
     const Skeleton& skel = ref.skeleton;
     auto set = training_set_load(*dir + "/35", GaitConfig{}).value();
     double data_walk = 0, data_run = 0;
-    for (std::size_t i = 0; i < set.motions.size(); ++i)
-        (set.labels[i] > 0.5f ? data_run : data_walk) += ground_speed(skel, set.motions[i], 0, set.motions[i].frame_count() - 1) / 5;
+    for (int i = 0; i < set.clips.size(); ++i) {
+        const Motion& m = set.clips.motions[static_cast<std::size_t>(i)];
+        (set.clips.gait[static_cast<std::size_t>(i)] == 1 ? data_run : data_walk) += ground_speed(skel, m, 0, m.frame_count() - 1) / 5;
+    }
     auto model = gait_model_load(std::string(TDBN_SOURCE_DIR) + "/assets/models/original_root_motion.tdbn");
     REQUIRE(model.ok());
     REQUIRE(model.value().layout.has_root_motion());
-    std::vector<double> cmd(300, 0.0);
-    for (int t = 100; t < 200; ++t) cmd[static_cast<std::size_t>(t)] = 1.0;
+    std::vector<GaitCommand> cmd(300, GaitCommand::single(0));
+    for (int t = 100; t < 200; ++t) cmd[static_cast<std::size_t>(t)] = GaitCommand::single(1);
     const Motion m = generate_motion(model.value(), cmd);
     const double walk = 0.5 * (ground_speed(skel, m, 50, 100) + ground_speed(skel, m, 250, 299));
     const double run = ground_speed(skel, m, 150, 200);

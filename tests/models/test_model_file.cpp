@@ -27,7 +27,7 @@ GaitConfig small_config() {
     c.model.layer2.epochs = 2;
     c.model.label_units = 3;
     c.model.frame_step = 1;
-    c.generation.seed_frames = {0, 1, 2};
+    c.data.seed_frames = {0, 1, 2};
     return c;
 }
 
@@ -35,6 +35,7 @@ GaitConfig small_config() {
 TrainingSet small_set() {
     TrainingSet set;
     set.skeleton = asf_read(test::fixture("tiny.asf")).value();
+    set.gaits = gait_vocabulary_reference();
     for (int g = 0; g < 2; ++g) {
         Motion m;
         m.fps = 120;
@@ -42,12 +43,12 @@ TrainingSet small_set() {
         for (int f = 0; f < 40; ++f)
             for (int c = 3; c < set.skeleton.channel_count(); ++c)
                 m.values(c, f) = 20.0 * std::sin((g + 1) * 0.3 * f + c);
-        set.motions.push_back(m);
-        set.files.push_back(g ? "fast.amc" : "slow.amc");
-        set.sha256.push_back("0");
-        set.labels.push_back(static_cast<Real>(g));
+        set.clips.motions.push_back(m);
+        set.clips.files.push_back(g ? "fast.amc" : "slow.amc");
+        set.clips.sha256.push_back("0");
+        set.clips.gait.push_back(g);
     }
-    set.seed_clip = set.motions[0];
+    set.seed_clip = set.clips.motions[0];
     return set;
 }
 
@@ -122,7 +123,7 @@ TEST_CASE("the version-1 model fixture keeps loading") {
     CHECK(m.value().seed == 11);
     CHECK(m.value().network.hidden_count() == 8);
     GaitGenerator g(m.value());
-    for (int s = 0; s < 20; ++s) g.step(s < 10 ? 0.0 : 1.0);
+    for (int s = 0; s < 20; ++s) g.step(GaitCommand::single(s < 10 ? 0 : 1));
     for (double v : g.frame()) CHECK(std::isfinite(v));
 }
 
@@ -169,22 +170,22 @@ TEST_CASE("a clamped generator step allocates nothing and is deterministic, with
         REQUIRE(back.ok());
         CHECK(back.value().layout.has_root_motion() == root_motion);
         GaitGenerator a(m), b(m);
-        a.step(0.0);
-        b.step(0.0);
+        a.step(GaitCommand::single(0));
+        b.step(GaitCommand::single(0));
         {
             const long probe = allocation_count();
             std::vector<int> v(10);  // the counter sees allocations
             CHECK(allocation_count() > probe);
         }
         const long before = allocation_count();
-        for (int s = 1; s < 30; ++s) a.step(s % 2);
+        for (int s = 1; s < 30; ++s) a.step(GaitCommand::single(s % 2));
         CHECK(allocation_count() == before);
-        for (int s = 1; s < 30; ++s) b.step(s % 2);
+        for (int s = 1; s < 30; ++s) b.step(GaitCommand::single(s % 2));
         CHECK(std::equal(a.frame().begin(), a.frame().end(), b.frame().begin()));
         a.reset();
         b.reset();
-        a.step(1.0);
-        b.step(1.0);
+        a.step(GaitCommand::single(1));
+        b.step(GaitCommand::single(1));
         CHECK(std::equal(a.frame().begin(), a.frame().end(), b.frame().begin()));
     }
 }

@@ -31,12 +31,13 @@ fs::path fresh_dir(const std::string& name) {
 TEST_CASE("the Gait panel's recognised gait follows walk, run, walk on the bundled original model") {
     Headless h("walk@0,run@100,walk@200", true);
     REQUIRE_MESSAGE(h.ok, h.error);
+    const auto recognised = [&h] { return std::string(h.app.view().recognised[0] ? h.app.view().recognised[0] : "-"); };
     h.run_to(90);
-    CHECK(h.app.view().recognised[0] == 0);
+    CHECK(recognised() == "walk");
     h.run_to(190);
-    CHECK(h.app.view().recognised[0] == 1);
+    CHECK(recognised() == "run");
     h.run_to(290);
-    CHECK(h.app.view().recognised[0] == 0);
+    CHECK(recognised() == "walk");
 }
 
 TEST_CASE("the Training panel trains in the background while frames keep coming, then plays the new model") {

@@ -3,13 +3,11 @@
 #include <algorithm>
 #include <cmath>
 
-#include <algorithm>
-
 #include "mocap/forward_kinematics.h"
 
 namespace tdbn::viewer {
 
-Character::Character(GaitModel model, std::string label, int capacity)
+Character::Character(GaitModel model, std::string label, int capacity, Result<ModelRecogniser> recogniser)
     : model_(std::make_unique<GaitModel>(std::move(model))), generator_(*model_), label_(std::move(label)), capacity_(capacity) {
     const Skeleton& s = model_->skeleton;
     const int nj = s.joint_count(), nc = s.channel_count();
@@ -26,12 +24,18 @@ Character::Character(GaitModel model, std::string label, int capacity)
     current_ = previous_;
     blended_ = previous_;
     history_.assign(static_cast<std::size_t>(capacity_) * nc, 0.0);
-    commands_.assign(static_cast<std::size_t>(capacity_), 0.0);
+    commands_.assign(static_cast<std::size_t>(capacity_), GaitCommand::single(0));
+    if (recogniser) {
+        recogniser_ = std::move(recogniser.value().recogniser);
+        recogniser_source_ = recogniser.value().source;
+    } else {
+        recogniser_source_ = recogniser.error().message;
+    }
     // Ground: the lowest point reached while walking from the seed (then start afresh).
     double low = 1e9;
     std::vector<Vec3> e(ends.size());
     for (int t = 0; t < 120; ++t) {
-        generator_.step(0.0);
+        generator_.step(GaitCommand::single(0));
         fk_pose(s, generator_.frame(), positions_, rotations_);
         fk_end_sites(s, positions_, rotations_, e);
         for (const Vec3& p : positions_) low = std::min(low, p.y());
@@ -39,12 +43,12 @@ Character::Character(GaitModel model, std::string label, int capacity)
     }
     ground_ = low - 0.02;  // the capsules' radius below the toe joints
     generator_.reset();
-    step(0.0);
+    step(GaitCommand::single(0));
     previous_ = current_;
     pose(1.0);
 }
 
-void Character::step(double command) {
+void Character::step(const GaitCommand& command) {
     std::copy(current_.begin(), current_.end(), previous_.begin());
     generator_.step(command);
     const auto f = generator_.frame();
@@ -54,6 +58,9 @@ void Character::step(double command) {
     std::copy(current_.begin(), current_.end(), history_.begin() + static_cast<std::ptrdiff_t>(slot * nc));
     commands_[slot] = command;
     ++steps_;
+    const int t = steps_ - 1;
+    const auto value = [this](int channel, int at) { return history(at, channel); };
+    recognised_ = recogniser_ && t >= recogniser_->window && recogniser_->window < capacity_ ? gait_recognise_at(*recogniser_, value, t) : -1;
 }
 
 void Character::pose(double alpha) {
@@ -84,7 +91,7 @@ double Character::ground_speed(int steps) const {
     return d * m.skeleton.metres_per_unit() * m.step_rate() / n;
 }
 
-Motion Character::recorded(std::vector<double>& commands) const {
+Motion Character::recorded(std::vector<GaitCommand>& commands) const {
     const int n = std::min(steps_, capacity_), first = steps_ - n, nc = static_cast<int>(current_.size());
     Motion m;
     m.fps = model_->step_rate();
@@ -97,7 +104,7 @@ Motion Character::recorded(std::vector<double>& commands) const {
     return m;
 }
 
-double Character::command_history(int step) const {
+const GaitCommand& Character::command_history(int step) const {
     return commands_[static_cast<std::size_t>(((step % capacity_) + capacity_) % capacity_)];
 }
 

@@ -1,12 +1,15 @@
 #pragma once
 // One steered character: a gait model, its generator, the last two generated frames (for
-// interpolation at the display rate), the pose, skin matrices, and a history of steps for plots
-// and scrubbing. All buffers are sized at creation; stepping and posing allocate nothing.
+// interpolation at the display rate), the pose, skin matrices, a history of steps for plots
+// and scrubbing, and the gait a recogniser names in its motion. All buffers are sized at
+// creation; stepping and posing allocate nothing.
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "evaluation/model_recogniser.h"
 #include "gait/gait_model.h"
 #include "render/body_mesh.h"
 #include "synthesis/gait_generator.h"
@@ -15,12 +18,14 @@ namespace tdbn::viewer {
 
 class Character {
 public:
-    // Takes the model by value (it must outlive the generator, which points into it).
-    Character(GaitModel model, std::string label, int history_capacity);
+    // Takes the model by value (it must outlive the generator, which points into it), and the
+    // recogniser that names its gait (evaluation/model_recogniser.h), if one could be fitted.
+    Character(GaitModel model, std::string label, int history_capacity, Result<ModelRecogniser> recogniser);
     Character(const Character&) = delete;
     Character& operator=(const Character&) = delete;
 
-    void step(double command);
+    // One model step under `command` (over this model's gaits).
+    void step(const GaitCommand& command);
     // Interpolated pose between the last two steps (alpha in [0, 1]) -> positions, skin matrices.
     void pose(double alpha);
     // Pose of a recorded step `steps_back` steps before the latest (scrubbing).
@@ -36,7 +41,11 @@ public:
     int step_count() const { return steps_; }
     // Channel value `channel` at step `step` (must be within the last history_capacity steps).
     double history(int step, int channel) const;
-    double command_history(int step) const;
+    const GaitCommand& command_history(int step) const;
+    // The gait the recogniser names in the latest steps, or -1 before its window is full (or
+    // when it could not be fitted); and what it was fitted on.
+    int recognised() const { return recognised_; }
+    const std::string& recogniser_source() const { return recogniser_source_; }
     int history_capacity() const { return capacity_; }
     // Ground speed of the root over the last `steps` steps (m/s), or -1 for a model without
     // root motion (it walks in place).
@@ -46,7 +55,7 @@ public:
     const std::vector<double>& frame() const { return current_; }
     // The recorded steps (the last history_capacity at most) as a motion at the model's rate,
     // and the command of each step.
-    Motion recorded(std::vector<double>& commands) const;
+    Motion recorded(std::vector<GaitCommand>& commands) const;
 
 private:
     std::unique_ptr<GaitModel> model_;
@@ -57,7 +66,11 @@ private:
     std::vector<Mat3> rotations_;
     std::vector<float> skin_;
     std::vector<double> previous_, current_, blended_;
-    std::vector<double> history_, commands_;  // capacity_ x channels, ring
+    std::vector<double> history_;        // capacity_ x channels, ring
+    std::vector<GaitCommand> commands_;  // capacity_, ring
+    std::optional<GaitRecogniser> recogniser_;
+    std::string recogniser_source_;
+    int recognised_ = -1;
     int capacity_;
     int steps_ = 0;
     double ground_ = 0.0;

@@ -2,6 +2,7 @@
 
 #include <cstdio>
 
+#include "app/frame.h"
 #include "render/gl_api.h"
 
 namespace tdbn::viewer {
@@ -27,28 +28,18 @@ int run_window(const ViewerOptions& o) {
         std::fprintf(stderr, "tdbn-viewer: error: %s\n", error.c_str());
         code = 1;
     } else {
-        InputState input;
+        FrameInput frame;
         double last = window.time();
         int w = 0, h = 0;
         while (!window.should_close() && !app.finished()) {
-            window.poll(input);
-            if (input.quit) break;
+            window.poll(frame.input);
+            if (frame.input.quit) break;
             const double now = window.time();
-            const double dt = now - last;
+            frame.dt = now - last;
             last = now;
+            window.framebuffer_size(frame.width, frame.height);
             window.imgui_new_frame();
-            ui_new_frame();
-            const bool ui_mouse = ui_draw(app.state(), app.view());
-            app.update(dt, input, ui_mouse);
-            window.framebuffer_size(w, h);
-            app.render(w, h);
-            ui_render();
-            app.capture_frame(w, h);
-            if (app.screenshot_requested()) {
-                const std::string path = "tdbn-screenshot-" + std::to_string(app.view().step) + ".png";
-                if (app.save_screenshot(path, w, h, error)) app.view().message = "saved " + path;
-                else app.view().message = error;
-            }
+            viewer_frame(app, frame);
             window.swap();
         }
         window.framebuffer_size(w, h);

@@ -3,6 +3,7 @@
 #include <thread>
 
 #include "app/contact_sheet.h"
+#include "app/frame.h"
 #include "app/run.h"
 #include "capture/png_file.h"
 #include "capture/png_sequence.h"
@@ -22,7 +23,14 @@ int fail(const std::string& message) {
 int contact_sheet(ViewerOptions o) {
     ContactSheetLayout layout;
     o.side_by_side = true;
-    if (o.commands.empty()) o.commands = "walk@0,run@100,walk@200";
+    if (o.commands.empty()) {
+        // The first model's first two gaits: 0-1-0, switching at the layout's steps.
+        auto first = gait_model_load(o.models.empty() ? o.assets + "/models/original.tdbn" : o.models.front());
+        if (!first) return fail(first.error().message);
+        const GaitVocabulary& g = first.value().gaits;
+        o.commands = g.names[0] + "@0," + g.names[1] + "@" + std::to_string(layout.switch_step) + "," + g.names[0] + "@" +
+                     std::to_string(layout.switch_back_step);
+    }
     o.frames = layout.steps.back() + 1;
     ViewerApp app;
     std::string error;
@@ -84,15 +92,13 @@ int frames(ViewerOptions o) {
 }  // namespace
 
 void headless_frame(ViewerApp& app, int w, int h, double dt, bool ui) {
-    const InputState no_input;
-    if (ui) {
-        ui_new_frame_headless(w, h, dt);
-        ui_draw(app.state(), app.view());
-    }
-    app.update(dt, no_input, false);
-    app.render(w, h);
-    if (ui) ui_render();
-    app.capture_frame(w, h);
+    FrameInput f;
+    f.width = w;
+    f.height = h;
+    f.dt = dt;
+    f.ui = ui;
+    f.headless = true;
+    viewer_frame(app, f);
 }
 
 int run_headless(const ViewerOptions& o) {

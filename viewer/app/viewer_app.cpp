@@ -8,13 +8,9 @@
 #include <fstream>
 
 #include <glm/gtc/matrix_transform.hpp>
+
 #include "capture/png_file.h"
-#include "core/atomic_file.h"
-#include "gait/gait_training.h"
-#include "mocap/amc_io.h"
-#include "mocap/bvh_io.h"
-#include "mocap/motion_convert.h"
-#include "synthesis/motion_csv.h"
+#include "synthesis/command_script.h"
 
 namespace tdbn::viewer {
 namespace {
@@ -28,14 +24,6 @@ constexpr float kSpacing = 1.3f;  // metres between characters side by side
 constexpr const char* kPlotNames[kPlotChannels] = {"root.RX", "root.RY", "root.RZ", "lhand.RX", "lhand.RZ", "rhand.RX",
                                                    "rhand.RZ", "lfoot.RX", "lfoot.RZ", "rfoot.RX", "rfoot.RZ"};
 
-int labelled_channel(const Skeleton& s, const char* label) {
-    const std::string l(label);
-    const auto dot = l.find('.');
-    const std::string ch = l.substr(dot + 1);
-    const Channel c = ch == "RX" ? Channel::kRx : ch == "RY" ? Channel::kRy : Channel::kRz;
-    return s.find_channel(l.substr(0, dot), c);
-}
-
 // A model's label: its file name without the folder and the .tdbn extension.
 std::string model_label(const std::string& path) {
     std::string label = path.substr(path.find_last_of('/') + 1);
@@ -43,25 +31,14 @@ std::string model_label(const std::string& path) {
     return label;
 }
 
-// Pixel position (from the top left) of a world point in a width x height image; false behind the camera.
-bool to_pixels(const glm::mat4& vp, const glm::vec3& p, int w, int h, glm::vec2& out) {
-    const glm::vec4 clip = vp * glm::vec4(p, 1.0f);
-    out = {(clip.x / clip.w * 0.5f + 0.5f) * static_cast<float>(w), (0.5f - clip.y / clip.w * 0.5f) * static_cast<float>(h)};
-    return clip.w > 0;
+glm::vec3 to_glm(const Vec3& p, float x_offset = 0.0f) {
+    return {static_cast<float>(p.x()) + x_offset, static_cast<float>(p.y()), static_cast<float>(p.z())};
 }
 
 }  // namespace
 
 bool ViewerApp::init(const ViewerOptions& o, std::string& error) {
     options_ = o;
-    if (!o.commands.empty()) {
-        auto script = command_script_parse(o.commands);
-        if (!script) {
-            error = script.error().message;
-            return false;
-        }
-        script_ = script.value();
-    }
     std::vector<std::pair<std::string, std::string>> sources;  // path, label
     if (!o.models.empty()) {
         for (const auto& m : o.models) sources.push_back({m, model_label(m)});
@@ -69,6 +46,7 @@ bool ViewerApp::init(const ViewerOptions& o, std::string& error) {
         for (int i = 0; i < 4; ++i) sources.push_back({o.assets + "/models/" + kVariants[i] + ".tdbn", kVariantLabels[i]});
     }
     if (!renderer_.init(o.shaders, error)) return false;
+    data_dir_ = default_data_dir(o);
     for (const auto& [path, label] : sources) {
         auto m = gait_model_load(path);
         if (!m) {
@@ -77,22 +55,30 @@ bool ViewerApp::init(const ViewerOptions& o, std::string& error) {
         }
         add_character(std::move(m).value(), label);
     }
-    ground_ = static_cast<float>(characters_.front()->ground_height());
+    if (!o.commands.empty()) {
+        auto script = command_script_parse(o.commands, simulation_.gaits());
+        if (!script) {
+            error = "--commands: " + script.error().message;
+            return false;
+        }
+        simulation_.set_script(script.value());
+    }
+    simulation_.set_blend_rate(o.blend_rate);
+    state_.command_target = simulation_.target();
+    ground_ = static_cast<float>(simulation_.character(0).ground_height());
     for (int i = 0; i < static_cast<int>(sources.size()); ++i)
         if (o.models.empty() && o.variant == kVariants[i]) state_.variant = i;
-    state_.side_by_side = o.side_by_side && characters_.size() > 1;
-    if (state_.side_by_side) distance_ = 8.2;
+    state_.side_by_side = o.side_by_side && simulation_.count() > 1;
+    camera_.reset(state_.side_by_side);
     state_.speed = static_cast<float>(std::clamp(o.speed, 0.1, 4.0));
     state_.show_plots = !o.no_plots;
     state_.show_joints = o.joints;
-    command_ = script_.empty() ? 0.0 : script_.front().value;
-    state_.command_target = static_cast<float>(command_);
-    const Skeleton& s = characters_.front()->model().skeleton;
+    view_.gaits = simulation_.gaits().names;
     for (int k = 0; k < kPlotChannels; ++k) view_.channel_names[static_cast<std::size_t>(k)] = kPlotNames[k];
-    log_channels_ = {labelled_channel(s, "root.RY"), labelled_channel(s, "lfoot.RX"), labelled_channel(s, "rfoot.RX")};
+    const Skeleton& s = simulation_.character(0).model().skeleton;
+    log_channels_ = {s.find_channel("root.RY"), s.find_channel("lfoot.RX"), s.find_channel("rfoot.RX")};
     if (o.frames > 0) log_.reserve(static_cast<std::size_t>(o.frames));
-    view_.step_rate = characters_.front()->model().step_rate();
-    fit_recogniser();
+    view_.step_rate = simulation_.character(0).model().step_rate();
     std::snprintf(state_.export_dir.data(), state_.export_dir.size(), "%s", o.export_dir.c_str());
     if (!o.train.empty()) {
         Variant v;
@@ -104,28 +90,24 @@ bool ViewerApp::init(const ViewerOptions& o, std::string& error) {
         state_.start_training = state_.show_training = true;
     }
     std::snprintf(state_.model_path.data(), state_.model_path.size(), "%s", "trained.tdbn");
-    std::snprintf(state_.data_path.data(), state_.data_path.size(), "%s", default_data_dir(o).c_str());
+    std::snprintf(state_.data_path.data(), state_.data_path.size(), "%s", data_dir_.c_str());
     return true;
 }
 
-float ViewerApp::offset_of(std::size_t i) const {
+float ViewerApp::offset_of(int i) const {
     if (!state_.side_by_side) return 0.0f;
-    return (static_cast<float>(i) - 0.5f * static_cast<float>(characters_.size() - 1)) * kSpacing;
+    return (static_cast<float>(i) - 0.5f * static_cast<float>(simulation_.count() - 1)) * kSpacing;
 }
 
 void ViewerApp::add_character(GaitModel model, const std::string& label) {
-    auto c = std::make_unique<Character>(std::move(model), label, kHistorySteps);
-    // A new character catches up with the others' step count, so histories line up.
-    const int target = characters_.empty() ? 0 : characters_.front()->step_count();
-    while (c->step_count() < target) c->step(command_);
-    meshes_.push_back(renderer_.upload(c->mesh()));
-    joint_meshes_.push_back(renderer_.upload_joints(c->rest()));
+    simulation_.add(std::move(model), label, data_dir_);
+    const Character& c = simulation_.character(simulation_.count() - 1);
+    meshes_.push_back(renderer_.upload(c.mesh()));
+    joint_meshes_.push_back(renderer_.upload_joints(c.rest()));
     view_.variant_names.push_back(label);
-    labels_.push_back(-1);
     std::array<int, kPlotChannels> channels{};
-    for (int k = 0; k < kPlotChannels; ++k) channels[static_cast<std::size_t>(k)] = labelled_channel(c->model().skeleton, kPlotNames[k]);
+    for (int k = 0; k < kPlotChannels; ++k) channels[static_cast<std::size_t>(k)] = c.model().skeleton.find_channel(kPlotNames[k]);
     plot_channels_.push_back(channels);
-    characters_.push_back(std::move(c));
 }
 
 std::string ViewerApp::default_data_dir(const ViewerOptions& o) {
@@ -136,78 +118,25 @@ std::string ViewerApp::default_data_dir(const ViewerOptions& o) {
     return "data/cmu/35";
 }
 
-// Fitted on the training data when it is found, else on the first model's own steady walk and run.
-void ViewerApp::fit_recogniser() {
-    const GaitModel& m = characters_.front()->model();
-    const double rate = m.step_rate();
-    std::vector<Motion> walks, runs;
-    GaitConfig config;
-    const std::string dir = default_data_dir(options_);
-    if (auto set = training_set_load(dir, config); set && set.value().skeleton.channel_count() == m.skeleton.channel_count()) {
-        for (std::size_t i = 0; i < set.value().motions.size(); ++i)
-            (set.value().labels[i] > 0.5f ? runs : walks).push_back(motion_resample(set.value().skeleton, set.value().motions[i], rate));
-        view_.recogniser_source = "fitted on " + dir;
-    } else {
-        const auto steady = [&](double command) {
-            const Motion all = generate_motion(m, std::vector<double>(400, command));
-            Motion tail;
-            tail.fps = all.fps;
-            tail.values = all.values.rightCols(300);
-            return tail;
-        };
-        walks.push_back(steady(0.0));
-        runs.push_back(steady(1.0));
-        view_.recogniser_source = "fitted on the model's own steady walk and run (no data found)";
-    }
-    if (auto r = gait_recogniser_fit(m.skeleton, walks, runs)) recogniser_ = std::move(r).value();
-    else view_.recogniser_source = r.error().message;
-}
-
-void ViewerApp::step_all() {
-    const int step = characters_.front()->step_count();
-    if (!script_.empty()) {
-        command_ = command_at(script_, step);
-        state_.command_target = static_cast<float>(command_);
-    } else {
-        // Buttons and keys set a target; the command moves towards it smoothly.
-        const double d = std::clamp(static_cast<double>(state_.command_target) - command_, -options_.blend_rate, options_.blend_rate);
-        command_ += d;
-    }
-    const auto t0 = std::chrono::steady_clock::now();
-    for (auto& c : characters_) c->step(command_);
-    step_seconds_total_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    steps_timed_ += static_cast<long>(characters_.size());
-    if (recogniser_) {
-        for (std::size_t i = 0; i < characters_.size(); ++i) {
-            const Character& c = *characters_[i];
-            const int t = c.step_count() - 1;
-            const auto value = [&c](int channel, int at) { return c.history(at, channel); };
-            labels_[i] = t >= recogniser_->window ? gait_recognise_at(*recogniser_, value, t) : -1;
-        }
-    }
-}
-
-void ViewerApp::update(double dt, const InputState& in, bool ui_has_mouse) {
-    const auto t0 = std::chrono::steady_clock::now();
-    if (frame_ > 0) wall_seconds_ += dt;
-    if (in.walk) state_.command_target = 0.0f;
-    if (in.run) state_.command_target = 1.0f;
+// Keys set the command target and the clock; the mouse moves the camera (left drag orbits,
+// right drag pans, the wheel zooms) unless the panels have it.
+void ViewerApp::apply_input(const InputState& in, bool ui_has_mouse) {
+    const GaitVocabulary& gaits = simulation_.gaits();
+    const auto choose = [&](int g) {
+        if (g >= 0 && g < gaits.count()) state_.command_target = GaitCommand::single(g);
+    };
+    if (in.walk) choose(gaits.find("walk") >= 0 ? gaits.find("walk") : 0);
+    if (in.run) choose(gaits.find("run") >= 0 ? gaits.find("run") : 1);
+    choose(in.gait);
     if (in.pause) state_.paused = !state_.paused;
     if (in.step) state_.step_once = true;
     if (in.screenshot) state_.screenshot = true;
     if (in.reset_camera) state_.reset_camera = true;
-    handle_requests();
-    // Camera: left drag orbits, right drag pans, the wheel zooms.
     if (!ui_has_mouse && (in.left || in.right)) {
         if (dragging_) {
             const double dx = in.mouse_x - last_x_, dy = in.mouse_y - last_y_;
-            if (in.left) {
-                yaw_ -= dx * 0.008;
-                pitch_ = std::clamp(pitch_ + dy * 0.006, -0.2, 1.45);
-            } else {
-                const glm::vec3 right(std::cos(yaw_), 0.0f, -std::sin(yaw_));
-                pan_ += right * static_cast<float>(-dx * 0.004 * distance_ / 4) + glm::vec3(0, 1, 0) * static_cast<float>(dy * 0.004 * distance_ / 4);
-            }
+            if (in.left) camera_.orbit(dx, dy);
+            else camera_.pan(dx, dy);
         }
         dragging_ = true;
     } else {
@@ -215,55 +144,50 @@ void ViewerApp::update(double dt, const InputState& in, bool ui_has_mouse) {
     }
     last_x_ = in.mouse_x;
     last_y_ = in.mouse_y;
-    if (!ui_has_mouse && in.scroll != 0) distance_ = std::clamp(distance_ * std::pow(0.9, in.scroll), 1.0, 30.0);
+    if (!ui_has_mouse && in.scroll != 0) camera_.zoom(in.scroll);
     if (state_.reset_camera) {
-        yaw_ = 0.6;
-        pitch_ = 0.25;
-        distance_ = state_.side_by_side ? 8.2 : 4.5;
-        pan_ = glm::vec3(0.0f);
+        camera_.reset(state_.side_by_side);
         state_.reset_camera = false;
     }
-    // Simulation: fixed steps at the model's rate; a scripted run takes one step per frame.
-    const double step_dt = 1.0 / characters_.front()->model().step_rate();
-    if (options_.frames > 0) {
-        step_all();
-        accumulator_ = 0;
-    } else if (!state_.paused && state_.scrub == 0) {
-        accumulator_ += dt * state_.speed;
-        int guard = 0;
-        while (accumulator_ >= step_dt && guard++ < 8) {
-            step_all();
-            accumulator_ -= step_dt;
-        }
-        accumulator_ = std::min(accumulator_, step_dt);
-    } else if (state_.step_once) {
-        step_all();
+}
+
+// The camera follows the shown character, or the middle of the group side by side (models with
+// root motion travel; the others stay in their lane). With the plot panel open on the right, it
+// aims right of the characters so they sit in the free part of the window.
+void ViewerApp::follow_characters() {
+    if (!state_.follow_root) return;
+    Vec3 root = simulation_.character(state_.variant).positions()[0];
+    if (state_.side_by_side) {
+        root.setZero();
+        for (int i = 0; i < simulation_.count(); ++i) root += simulation_.character(i).positions()[0] / static_cast<double>(simulation_.count());
     }
+    const float aside = state_.show_plots ? (state_.side_by_side ? 0.75f * kSpacing : 0.5f) : 0.0f;
+    const float x = (state_.side_by_side ? 0.0f : static_cast<float>(root.x())) + aside;
+    camera_.follow(glm::vec3(x, static_cast<float>(root.y()) - 0.05f, static_cast<float>(root.z())));
+}
+
+void ViewerApp::update(double dt, const InputState& in, bool ui_has_mouse) {
+    const auto t0 = std::chrono::steady_clock::now();
+    if (frame_ > 0) wall_seconds_ += dt;
+    state_.variant = std::clamp(state_.variant, 0, simulation_.count() - 1);
+    apply_input(in, ui_has_mouse);
+    handle_requests();
+    simulation_.set_target(state_.command_target);
+    Playback p;
+    p.speed = state_.speed;
+    p.paused = state_.paused;
+    p.step_once = state_.step_once;
+    p.scrub = state_.scrub;
+    p.per_frame = options_.frames > 0;
+    simulation_.advance(dt, p);
     state_.step_once = false;
-    const double alpha = options_.frames > 0 || state_.paused ? 1.0 : accumulator_ / step_dt;
-    for (auto& c : characters_) {
-        if (state_.scrub > 0) c->pose_history(state_.scrub);
-        else c->pose(alpha);
-    }
-    if (state_.follow_root) {
-        // Side by side: the middle of the characters (models with root motion travel; the others
-        // stay at their lane).
-        Vec3 root = characters_[static_cast<std::size_t>(state_.variant)]->positions()[0];
-        if (state_.side_by_side) {
-            root.setZero();
-            for (const auto& c : characters_) root += c->positions()[0] / static_cast<double>(characters_.size());
-        }
-        // With the plot panel open on the right, aim right of the characters so they sit in the
-        // free part of the window.
-        const float aside = state_.show_plots ? (state_.side_by_side ? 0.75f * kSpacing : 0.5f) : 0.0f;
-        const float x = (state_.side_by_side ? 0.0f : static_cast<float>(root.x())) + aside;
-        target_ = glm::vec3(x, static_cast<float>(root.y()) - 0.05f, static_cast<float>(root.z()));
-    }
+    state_.command_target = simulation_.target();
+    follow_characters();
     if (options_.frames > 0) {
-        const auto& f = characters_.front()->frame();
-        log_.push_back({static_cast<double>(frame_), static_cast<double>(characters_.front()->step_count()), command_,
-                        f[static_cast<std::size_t>(log_channels_[0])], f[static_cast<std::size_t>(log_channels_[1])],
-                        f[static_cast<std::size_t>(log_channels_[2])]});
+        const auto& f = simulation_.character(0).frame();
+        const auto channel = [&](int k) { return log_channels_[static_cast<std::size_t>(k)] >= 0 ? f[static_cast<std::size_t>(log_channels_[static_cast<std::size_t>(k)])] : 0.0; };
+        log_.push_back({static_cast<double>(frame_), static_cast<double>(simulation_.steps()), simulation_.command().weight[1], channel(0),
+                        channel(1), channel(2)});
     }
     fill_view();
     ++frame_;
@@ -273,83 +197,84 @@ void ViewerApp::update(double dt, const InputState& in, bool ui_has_mouse) {
 }
 
 void ViewerApp::fill_view() {
-    view_.command = command_;
-    view_.step = characters_.front()->step_count();
-    view_.step_us = steps_timed_ ? step_seconds_total_ / static_cast<double>(steps_timed_) * 1e6 : 0;
+    view_.command = simulation_.command();
+    view_.step = simulation_.steps();
+    view_.step_us = simulation_.step_microseconds();
     view_.series = 0;
-    for (std::size_t i = 0; i < characters_.size() && view_.series < kMaxSeries; ++i) {
-        if (!state_.side_by_side && static_cast<int>(i) != state_.variant) continue;
-        const Character& c = *characters_[i];
-        const int s = view_.series++;
-        if (view_.labels[static_cast<std::size_t>(s)] != c.label()) view_.labels[static_cast<std::size_t>(s)] = c.label();
-        view_.colours[static_cast<std::size_t>(s)] = kColours[i % kColourCount];
-        view_.recognised[static_cast<std::size_t>(s)] = labels_[i];
-        view_.ground_speed[static_cast<std::size_t>(s)] = static_cast<float>(c.ground_speed(static_cast<int>(c.model().step_rate())));
-        const int latest = c.step_count() - 1 - state_.scrub;
-        view_.valid_steps = std::min(kPlotSteps, latest + 1);
-        for (int k = 0; k < kPlotChannels; ++k) {
-            const int ch = plot_channels_[i][static_cast<std::size_t>(k)];
-            for (int j = 0; j < kPlotSteps; ++j) {
-                const int step = latest - (kPlotSteps - 1 - j);
-                view_.values[static_cast<std::size_t>(s)][static_cast<std::size_t>(k)][static_cast<std::size_t>(j)] =
-                    step >= 0 && ch >= 0 ? static_cast<float>(c.history(step, ch)) : 0.0f;
-            }
-        }
-        if (s == 0) {
-            view_.marker_count = 0;
-            for (int j = 0; j < kPlotSteps; ++j) {
-                const int step = latest - (kPlotSteps - 1 - j);
-                view_.commands[static_cast<std::size_t>(j)] = step >= 0 ? static_cast<float>(c.command_history(step)) : 0.0f;
-            }
-            for (int j = 1; j < kPlotSteps && view_.marker_count < 16; ++j) {
-                const int step = latest - (kPlotSteps - 1 - j);
-                if (step >= 1 && std::abs(c.command_history(step) - c.command_history(step - 1)) > 0.25)
-                    view_.markers[static_cast<std::size_t>(view_.marker_count++)] = j;
-            }
-        }
-    }
+    for (int i = 0; i < simulation_.count() && view_.series < kMaxSeries; ++i)
+        if (shown(i)) fill_series(view_.series++, i);
 }
 
-glm::mat4 ViewerApp::camera(int w, int h, glm::vec3& eye) const {
-    const glm::vec3 centre = target_ + pan_;
-    eye = centre + static_cast<float>(distance_) * glm::vec3(std::cos(pitch_) * std::sin(yaw_), std::sin(pitch_), std::cos(pitch_) * std::cos(yaw_));
-    const glm::mat4 view = glm::lookAt(eye, centre, glm::vec3(0, 1, 0));
-    const glm::mat4 proj = glm::perspective(glm::radians(40.0f), static_cast<float>(w) / std::max(h, 1), 0.05f, 100.0f);
-    return proj * view;
+// One character's line in the panels: label, colour, recognised gait, speed, plotted channels;
+// the first shown also gives the command timeline.
+void ViewerApp::fill_series(int s, int i) {
+    const Character& c = simulation_.character(i);
+    const std::size_t k = static_cast<std::size_t>(s);
+    if (view_.labels[k] != c.label()) view_.labels[k] = c.label();
+    view_.colours[k] = kColours[i % kColourCount];
+    view_.recognised[k] = c.recognised() >= 0 ? c.model().gaits.names[static_cast<std::size_t>(c.recognised())].c_str() : nullptr;
+    view_.recogniser_source[k] = c.recogniser_source().c_str();
+    view_.ground_speed[k] = static_cast<float>(c.ground_speed(static_cast<int>(c.model().step_rate())));
+    const int latest = c.step_count() - 1 - state_.scrub;
+    view_.valid_steps = std::min(kPlotSteps, latest + 1);
+    for (int p = 0; p < kPlotChannels; ++p) {
+        const int ch = plot_channels_[static_cast<std::size_t>(i)][static_cast<std::size_t>(p)];
+        for (int j = 0; j < kPlotSteps; ++j) {
+            const int step = latest - (kPlotSteps - 1 - j);
+            view_.values[k][static_cast<std::size_t>(p)][static_cast<std::size_t>(j)] = step >= 0 && ch >= 0 ? static_cast<float>(c.history(step, ch)) : 0.0f;
+        }
+    }
+    if (s == 0) fill_commands(c, latest);
+}
+
+// The command of each plotted step (in the first gaits' terms), and a marker where each change
+// of command began, whatever made it (script, keys, buttons): the first step that differs from
+// the one before, after a step that did not.
+void ViewerApp::fill_commands(const Character& c, int latest) {
+    const GaitVocabulary& gaits = simulation_.gaits();
+    const auto command = [&](int step) { return gait_command_translate(c.command_history(step), c.model().gaits, gaits); };
+    view_.marker_count = 0;
+    for (int j = 0; j < kPlotSteps; ++j) {
+        const int step = latest - (kPlotSteps - 1 - j);
+        const GaitCommand cmd = step >= 0 ? command(step) : GaitCommand{};
+        for (int g = 0; g < kMaxGaits; ++g)
+            view_.commands[static_cast<std::size_t>(j)][static_cast<std::size_t>(g)] = static_cast<float>(cmd.weight[static_cast<std::size_t>(g)]);
+        const bool changed = step >= 1 && !(command(step) == command(step - 1));
+        const bool steady_before = step < 2 || command(step - 1) == command(step - 2);
+        if (j > 0 && changed && steady_before && view_.marker_count < static_cast<int>(view_.markers.size()))
+            view_.markers[static_cast<std::size_t>(view_.marker_count++)] = j;
+    }
 }
 
 void ViewerApp::render(int w, int h) {
     glm::vec3 eye;
-    const glm::mat4 vp = camera(w, h, eye);
+    const glm::mat4 vp = camera_.view_projection(w, h, eye);
     renderer_.begin(w, h, vp, eye);
-    std::array<Shadow, 8> shadows{};
-    int n_shadows = 0;
-    for (std::size_t i = 0; i < characters_.size(); ++i) {
-        if (!state_.side_by_side && static_cast<int>(i) != state_.variant) continue;
-        const float off = offset_of(i);
-        const Vec3& root = characters_[i]->positions()[0];
-        shadows[static_cast<std::size_t>(n_shadows++)] = {static_cast<float>(root.x()) + off, static_cast<float>(root.z()), 0.45f};
-    }
-    shadow_scratch_.assign(shadows.begin(), shadows.begin() + n_shadows);
-    for (std::size_t i = 0; i < characters_.size(); ++i) {
-        if (!state_.side_by_side && static_cast<int>(i) != state_.variant) continue;
+    shadow_scratch_.clear();
+    for (int i = 0; i < simulation_.count(); ++i)
+        if (shown(i) && static_cast<int>(shadow_scratch_.size()) < kMaxSeries) {
+            const Vec3& root = simulation_.character(i).positions()[0];
+            shadow_scratch_.push_back({static_cast<float>(root.x()) + offset_of(i), static_cast<float>(root.z()), 0.45f});
+        }
+    int s = 0;
+    for (int i = 0; i < simulation_.count(); ++i) {
+        if (!shown(i)) continue;
+        const Character& c = simulation_.character(i);
         CharacterDraw d;
-        d.mesh = &meshes_[i];
-        d.skin = characters_[i]->skin().data();
-        d.joint_count = characters_[i]->model().skeleton.joint_count();
-        const auto& c = kColours[i % kColourCount];
-        d.colour = glm::vec3(c[0], c[1], c[2]);
+        d.mesh = &meshes_[static_cast<std::size_t>(i)];
+        d.skin = c.skin().data();
+        d.joint_count = c.model().skeleton.joint_count();
+        const auto& colour = kColours[i % kColourCount];
+        d.colour = glm::vec3(colour[0], colour[1], colour[2]);
         d.offset = glm::vec3(offset_of(i), 0.0f, 0.0f);
         renderer_.draw_character(d);
-        renderer_.draw_joints(d, joint_meshes_[i], markers());
+        renderer_.draw_joints(d, joint_meshes_[static_cast<std::size_t>(i)], markers());
         // Label position: above the head, projected to pixels (top-left origin).
-        const Vec3& head = characters_[i]->positions().back();
+        const Vec3& head = c.positions().back();
         glm::vec2 at;
-        if (!to_pixels(vp, {static_cast<float>(head.x()) + d.offset.x, static_cast<float>(characters_[i]->positions()[0].y()) + 0.95f,
-                            static_cast<float>(head.z())}, w, h, at))
-            continue;
-        for (int s = 0; s < view_.series; ++s)
-            if (view_.labels[static_cast<std::size_t>(s)] == characters_[i]->label()) view_.label_at[static_cast<std::size_t>(s)] = {at.x, at.y};
+        const glm::vec3 above(static_cast<float>(head.x()) + d.offset.x, static_cast<float>(c.positions()[0].y()) + 0.95f, static_cast<float>(head.z()));
+        if (s < kMaxSeries && project_to_pixels(vp, above, w, h, at)) view_.label_at[static_cast<std::size_t>(s)] = {at.x, at.y};
+        ++s;
     }
     // The ground last: the depth test then skips its fragments behind the bodies.
     renderer_.draw_ground(ground_, shadow_scratch_);
@@ -362,24 +287,23 @@ JointMarkers ViewerApp::markers() const {
 
 void ViewerApp::joint_pixels(int w, int h, std::vector<glm::vec2>& out) const {
     glm::vec3 eye;
-    const glm::mat4 vp = camera(w, h, eye);
-    const Character& c = *characters_[state_.side_by_side ? 0 : static_cast<std::size_t>(state_.variant)];
-    const float off = offset_of(0);
+    const glm::mat4 vp = camera_.view_projection(w, h, eye);
+    const int i = state_.side_by_side ? 0 : state_.variant;
     out.clear();
-    for (const Vec3& p : c.positions()) {
+    for (const Vec3& p : simulation_.character(i).positions()) {
         glm::vec2 at;
-        to_pixels(vp, {static_cast<float>(p.x()) + off, static_cast<float>(p.y()), static_cast<float>(p.z())}, w, h, at);
+        project_to_pixels(vp, to_glm(p, offset_of(i)), w, h, at);
         out.push_back(at);
     }
 }
 
 void ViewerApp::render_tile(int i, int x, int y, int w, int h) {
-    const Character& c = *characters_[static_cast<std::size_t>(i)];
+    const Character& c = simulation_.character(i);
     const Vec3& root = c.positions()[0];
     const glm::vec3 centre(static_cast<float>(root.x()), static_cast<float>(root.y()) - 0.1f, static_cast<float>(root.z()));
     const float yaw = 1.5708f, pitch = 0.12f, distance = 4.6f;
     const glm::vec3 eye = centre + distance * glm::vec3(std::cos(pitch) * std::sin(yaw), std::sin(pitch), std::cos(pitch) * std::cos(yaw));
-    const glm::mat4 vp = glm::perspective(glm::radians(30.0f), static_cast<float>(w) / std::max(h, 1), 0.05f, 100.0f) *
+    const glm::mat4 vp = glm::perspective(glm::radians(30.0f), static_cast<float>(w) / static_cast<float>(std::max(h, 1)), 0.05f, 100.0f) *
                          glm::lookAt(eye, centre, glm::vec3(0, 1, 0));
     renderer_.begin_tile(x, y, w, h, vp, eye);
     CharacterDraw d;
@@ -394,20 +318,20 @@ void ViewerApp::render_tile(int i, int x, int y, int w, int h) {
     renderer_.draw_ground(ground_, shadow_scratch_);
 }
 
-// The panels' buttons: open and save models, train, export, record. Errors go to the panel and
-// to stderr; none stops the viewer.
 void ViewerApp::report(const std::string& message, bool is_error) {
     view_.message = message;
     if (is_error) std::fprintf(stderr, "tdbn-viewer: error: %s\n", message.c_str());
 }
 
+// The panels' buttons: open and save models, train, export, record. Errors go to the panel and
+// to stderr; none stops the viewer.
 void ViewerApp::handle_requests() {
     if (state_.open_model) {
         state_.open_model = false;
         const std::string path = state_.model_path.data();
         if (auto m = gait_model_load(path)) {
             add_character(std::move(m).value(), model_label(path));
-            state_.variant = static_cast<int>(characters_.size()) - 1;
+            state_.variant = simulation_.count() - 1;
             report("opened " + path, false);
         } else {
             report(m.error().message, true);
@@ -416,7 +340,7 @@ void ViewerApp::handle_requests() {
     if (state_.save_model) {
         state_.save_model = false;
         const std::string path = state_.model_path.data();
-        const Character& c = *characters_[static_cast<std::size_t>(state_.variant)];
+        const Character& c = simulation_.character(state_.variant);
         if (auto st = gait_model_save(path, c.model(), true)) report("saved " + c.label() + " as " + path, false);
         else report(st.error().message, true);
     }
@@ -432,105 +356,59 @@ void ViewerApp::handle_requests() {
         if (!training_.start(r, error)) report(error, true);
         view_.training_running = true;
     }
-    if (view_.training_running) {
-        training_.snapshot(training_view_);
-        view_.training_fraction = training_view_.fraction;
-        view_.training_stage = training_view_.error.empty() ? training_view_.stage : training_view_.error;
-        view_.curve_rbm_recon = training_view_.rbm_recon;
-        view_.curve_rbm_free_energy = training_view_.rbm_free_energy;
-        view_.curve_top_recon = training_view_.top_recon;
-        if (training_view_.finished) {
-            view_.training_running = false;
-            if (!training_view_.error.empty()) report(training_view_.error, true);
-            if (auto m = training_.take_model()) {
-                add_character(std::move(*m), "trained " + std::string(variant_name(static_cast<Variant>(state_.train_variant))) + " s" +
-                                                 std::to_string(state_.train_seed));
-                state_.variant = static_cast<int>(characters_.size()) - 1;
-                report("training done: now playing " + characters_.back()->label(), false);
-            }
-        }
-    }
+    if (view_.training_running) poll_training();
     if (state_.export_motion) {
         state_.export_motion = false;
-        export_motion();
+        std::vector<const Character*> shown_characters;
+        for (int i = 0; i < simulation_.count(); ++i)
+            if (shown(i)) shown_characters.push_back(&simulation_.character(i));
+        auto notice = export_recorded(shown_characters, state_.export_dir.data(), {state_.export_bvh, state_.export_amc, state_.export_csv});
+        if (notice) report(notice.value(), false);
+        else report(notice.error().message, true);
     }
-    if (state_.record_frames != (recording_ != nullptr)) {
-        if (recording_) {
-            std::string error;
-            const bool ok = recording_->close(error);
-            report(ok ? std::to_string(recorded_frames_) + " frames written to " + std::string(state_.export_dir.data()) + "/frames" : error, !ok);
-            recording_.reset();
-        } else {
-            recording_ = std::make_unique<PngSequence>();
-            recorded_frames_ = 0;
-            recording_width_ = recording_height_ = 0;
-        }
+    if (state_.record_frames != recorder_.recording()) {
+        auto notice = recorder_.set_recording(state_.record_frames, state_.export_dir.data());
+        if (!notice) report(notice.error().message, true);
+        else if (!notice.value().empty()) report(notice.value(), false);
     }
-    view_.recorded_frames = recorded_frames_;
-    view_.recorded_steps = std::min(characters_.front()->step_count(), kHistorySteps);
+    view_.recorded_frames = recorder_.frames();
+    view_.recorded_steps = std::min(simulation_.steps(), kHistorySteps);
 }
 
-void ViewerApp::capture_frame(int w, int h) {
-    if (!recording_) return;
-    std::string error;
-    if (recording_width_ == 0) {
-        if (!recording_->open(std::string(state_.export_dir.data()) + "/frames", "frame", w, h, 1, error)) {
-            report(error, true);
-            recording_.reset();
-            state_.record_frames = false;
-            return;
-        }
-        recording_width_ = w;
-        recording_height_ = h;
+void ViewerApp::poll_training() {
+    training_.snapshot(training_view_);
+    view_.training_fraction = training_view_.fraction;
+    view_.training_stage = training_view_.error.empty() ? training_view_.stage : training_view_.error;
+    view_.curve_rbm_recon = training_view_.rbm_recon;
+    view_.curve_rbm_free_energy = training_view_.rbm_free_energy;
+    view_.curve_top_recon = training_view_.top_recon;
+    if (!training_view_.finished) return;
+    view_.training_running = false;
+    if (!training_view_.error.empty()) report(training_view_.error, true);
+    if (auto m = training_.take_model()) {
+        add_character(std::move(*m), "trained " + std::string(variant_name(static_cast<Variant>(state_.train_variant))) + " s" +
+                                         std::to_string(state_.train_seed));
+        state_.variant = simulation_.count() - 1;
+        report("training done: now playing " + simulation_.character(state_.variant).label(), false);
     }
-    if (w != recording_width_ || h != recording_height_) {
+}
+
+void ViewerApp::after_frame(int w, int h) {
+    if (state_.screenshot) {
+        state_.screenshot = false;
+        const std::string path = "tdbn-screenshot-" + std::to_string(view_.step) + ".png";
+        std::string error;
+        if (save_screenshot(path, w, h, error)) report("saved " + path, false);
+        else report(error, true);
+    }
+    const std::string stopped = recorder_.capture(w, h, [this](int width, int height, std::vector<unsigned char>& rgb) { renderer_.read_pixels(width, height, rgb); });
+    if (!stopped.empty()) {
         state_.record_frames = false;  // the next update closes the sequence
-        report("recording stopped: the window changed size", false);
-        return;
+        report(stopped, stopped.rfind("recording stopped", 0) != 0);
     }
-    auto& rgb = recording_->acquire();
-    renderer_.read_pixels(w, h, rgb);
-    recording_->submit(recorded_frames_++);
-}
-
-// Every shown character's recorded steps as BVH, AMC and/or CSV in the export folder.
-void ViewerApp::export_motion() {
-    const std::string dir = state_.export_dir.data();
-    std::error_code ec;
-    std::filesystem::create_directories(dir, ec);
-    std::string written;
-    for (std::size_t i = 0; i < characters_.size(); ++i) {
-        if (!state_.side_by_side && static_cast<int>(i) != state_.variant) continue;
-        const Character& c = *characters_[i];
-        std::vector<double> commands;
-        const Motion motion = c.recorded(commands);
-        std::string stem = c.label();
-        for (char& ch : stem)
-            if (!std::isalnum(static_cast<unsigned char>(ch)) && ch != '-' && ch != '_') ch = '_';
-        const std::string base = dir + "/" + stem;
-        Status st = Ok{};
-        if (state_.export_bvh) {
-            const BvhData bvh = bvh_from_acclaim(c.model().skeleton, motion, 0.01);
-            st = bvh_write(base + ".bvh", bvh.skeleton, bvh.motion, true);
-        }
-        if (st && state_.export_amc) st = amc_write(base + ".amc", c.model().skeleton, motion, true);
-        if (st && state_.export_csv) st = file_write_atomic(base + ".csv", motion_csv_format(c.model().skeleton, motion, commands), true);
-        if (!st) {
-            report(st.error().message, true);
-            return;
-        }
-        written += (written.empty() ? "" : ", ") + stem;
-    }
-    report("exported " + std::to_string(view_.recorded_steps) + " steps of " + written + " to " + dir, false);
 }
 
 bool ViewerApp::finished() const { return options_.frames > 0 && frame_ >= options_.frames; }
-
-bool ViewerApp::screenshot_requested() {
-    const bool r = state_.screenshot;
-    state_.screenshot = false;
-    return r;
-}
 
 bool ViewerApp::save_screenshot(const std::string& path, int w, int h, std::string& error) {
     std::vector<unsigned char> rgb;
@@ -552,19 +430,14 @@ bool ViewerApp::write_outputs(int w, int h, std::string& error) {
     if (options_.benchmark) {
         std::printf("{\n  \"benchmark\": \"viewer\",\n  \"frames\": %d,\n  \"characters\": %d,\n  \"size\": \"%dx%d\",\n"
                     "  \"mean_update_ms\": %.3f,\n  \"mean_fps\": %.1f,\n  \"model_step_us\": %.2f\n}\n",
-                    frame_, state_.side_by_side ? static_cast<int>(characters_.size()) : 1, w, h,
-                    frame_ ? frame_seconds_total_ / frame_ * 1000.0 : 0.0, wall_seconds_ > 0 ? (frame_ - 1) / wall_seconds_ : 0.0,
-                    view_.step_us);
+                    frame_, state_.side_by_side ? simulation_.count() : 1, w, h, frame_ ? frame_seconds_total_ / frame_ * 1000.0 : 0.0,
+                    wall_seconds_ > 0 ? (frame_ - 1) / wall_seconds_ : 0.0, view_.step_us);
     }
     return true;
 }
 
 void ViewerApp::shutdown() {
-    if (recording_) {
-        std::string error;
-        recording_->close(error);
-        recording_.reset();
-    }
+    if (recorder_.recording()) (void)recorder_.set_recording(false, "");
     for (auto& m : meshes_) renderer_.release(m);
     for (auto& m : joint_meshes_) renderer_.release(m);
     renderer_.shutdown();

@@ -1,22 +1,24 @@
 #pragma once
-// The viewer application: characters driven by the gait models, a fixed-timestep loop that
-// steps them at the model's rate while rendering interpolates between steps, the camera, and the
-// glue between the UI state and the engine. Knows neither GLFW nor ImGui (see app/run.cpp).
+// The viewer application: the glue between the UI state and the engine. It owns the
+// simulation (characters and their clock, app/simulation.h), the camera (app/camera.h), the
+// recorder (app/recorder.h), background training, and the renderer's resources; each frame it
+// applies input and the panels' state, advances the simulation, and fills the panels' view.
+// Knows neither GLFW nor ImGui (the loops in app/run.cpp and app/frame.cpp do).
 
+#include <array>
 #include <memory>
-#include <optional>
 #include <string>
 #include <vector>
 
 #include <glm/glm.hpp>
 
 #include "app/background_training.h"
+#include "app/camera.h"
 #include "app/character.h"
-#include "capture/png_sequence.h"
-#include "metrics/gait_metrics.h"
+#include "app/recorder.h"
+#include "app/simulation.h"
 #include "platform/window.h"
 #include "render/renderer.h"
-#include "synthesis/command_script.h"
 #include "ui/panels.h"
 
 namespace tdbn::viewer {
@@ -37,7 +39,7 @@ struct ViewerOptions {
     // Headless (OSMesa, no display): PNG frames into `out`, with the UI drawn when `ui`.
     bool headless = false, ui = false, video = true;
     std::string out = "frames";
-    std::string data;                         // CMU folder for the recogniser and training (default: found)
+    std::string data;                         // data folder for the recognisers and training (default: found)
     std::string train;                        // start training this variant at launch (Training panel)
     std::string export_dir = "tdbn-export";   // Export panel folder
     std::string contact_sheet;                // headless: write the transition contact sheet here
@@ -50,6 +52,8 @@ struct ViewerOptions {
 
 class ViewerApp {
 public:
+    ViewerApp() : simulation_(kHistorySteps) {}
+
     bool init(const ViewerOptions& options, std::string& error);
     // Input, UI state and simulation for one displayed frame of length `dt` seconds.
     void update(double dt, const InputState& input, bool ui_has_mouse);
@@ -61,9 +65,9 @@ public:
     void shutdown();
     // After the last frame: screenshot, frame log, benchmark.
     bool write_outputs(int width, int height, std::string& error);
-    bool screenshot_requested();
-    // After the frame is drawn (UI included): PNG recording, when on.
-    void capture_frame(int width, int height);
+    // After a frame is drawn (UI included): a screenshot when one was asked for (F12 or the
+    // button), and PNG recording when it is on.
+    void after_frame(int width, int height);
     // Adds a character (selected in single mode); used by model opening and training.
     void add_character(GaitModel model, const std::string& label);
     bool save_screenshot(const std::string& path, int width, int height, std::string& error);
@@ -75,54 +79,50 @@ public:
     // Where FK puts each joint of the shown (single mode) character in a width x height image:
     // pixel coordinates from the top left, as the camera of the last render projects them.
     void joint_pixels(int width, int height, std::vector<glm::vec2>& out) const;
-    int character_count() const { return static_cast<int>(characters_.size()); }
-    const Character& character(int i) const { return *characters_[static_cast<std::size_t>(i)]; }
+    int character_count() const { return simulation_.count(); }
+    const Character& character(int i) const { return simulation_.character(i); }
     // Draws character i alone, seen from its side, into a rectangle of the framebuffer (x, y
     // from the bottom left).
     void render_tile(int i, int x, int y, int width, int height);
 
 private:
-    void step_all();
+    static constexpr int kHistorySteps = 4096;
+
+    void apply_input(const InputState& input, bool ui_has_mouse);
+    void follow_characters();
+    bool shown(int i) const { return state_.side_by_side || i == state_.variant; }
+    float offset_of(int i) const;
     void fill_view();
+    void fill_series(int series, int i);
+    void fill_commands(const Character& c, int latest);
     void handle_requests();
+    void poll_training();
     // A notice or an error for the panel; errors also go to stderr.
     void report(const std::string& message, bool is_error);
-    void fit_recogniser();
-    void export_motion();
-    float offset_of(std::size_t i) const;
     static std::string default_data_dir(const ViewerOptions& o);
-    glm::mat4 camera(int width, int height, glm::vec3& eye) const;
     JointMarkers markers() const;
 
     ViewerOptions options_;
     Renderer renderer_;
-    std::vector<std::unique_ptr<Character>> characters_;
+    Simulation simulation_;
+    OrbitCamera camera_;
+    FrameRecorder recorder_;
+    BackgroundTraining training_;
+    TrainingSnapshot training_view_;
     std::vector<GpuMesh> meshes_, joint_meshes_;
+    std::vector<std::array<int, kPlotChannels>> plot_channels_;  // per character
     JointMarkers forced_markers_ = JointMarkers::kOff;
-    std::vector<CommandChange> script_;
     UiState state_;
     UiView view_;
-    double accumulator_ = 0, command_ = 0;
+    std::string data_dir_;
     int frame_ = 0;
-    double yaw_ = 0.6, pitch_ = 0.25, distance_ = 4.5;
-    glm::vec3 target_{0.0f, 0.9f, 0.0f}, pan_{0.0f};
     double last_x_ = 0, last_y_ = 0;
     bool dragging_ = false;
     float ground_ = 0;
-    double step_seconds_total_ = 0, frame_seconds_total_ = 0, wall_seconds_ = 0;
-    long steps_timed_ = 0;
-    std::vector<std::array<double, 6>> log_;  // frame, step, command, root.RY, lfoot.RX, rfoot.RX
+    double frame_seconds_total_ = 0, wall_seconds_ = 0;
+    std::vector<std::array<double, 6>> log_;  // frame, step, command (weight of gait 1), root.RY, lfoot.RX, rfoot.RX
     std::array<int, 3> log_channels_{};
     std::vector<Shadow> shadow_scratch_ = std::vector<Shadow>(kMaxSeries);
-    // The gait recogniser and each character's latest label.
-    std::optional<GaitRecogniser> recogniser_;
-    std::vector<int> labels_;
-    std::vector<std::array<int, kPlotChannels>> plot_channels_;
-    BackgroundTraining training_;
-    TrainingSnapshot training_view_;
-    std::unique_ptr<PngSequence> recording_;
-    int recording_width_ = 0, recording_height_ = 0, recorded_frames_ = 0;
-    static constexpr int kHistorySteps = 4096;
 };
 
 }  // namespace tdbn::viewer

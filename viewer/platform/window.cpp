@@ -7,9 +7,9 @@
 namespace tdbn::viewer {
 namespace {
 
-InputState* g_input = nullptr;  // the InputState being filled by the current poll
 double g_scroll = 0;
 bool g_keys[7] = {};
+int g_gait_key = -1;
 
 void on_scroll(GLFWwindow*, double, double dy) { g_scroll += dy; }
 void on_key(GLFWwindow*, int key, int, int action, int) {
@@ -23,7 +23,9 @@ void on_key(GLFWwindow*, int key, int, int action, int) {
         case GLFW_KEY_F12: g_keys[4] = true; break;
         case GLFW_KEY_HOME: g_keys[5] = true; break;
         case GLFW_KEY_ESCAPE: g_keys[6] = true; break;
-        default: break;
+        default:
+            if (key >= GLFW_KEY_1 && key <= GLFW_KEY_9) g_gait_key = key - GLFW_KEY_1;
+            break;
     }
 }
 
@@ -63,7 +65,6 @@ void Window::close() {
 bool Window::should_close() const { return glfwWindowShouldClose(window_); }
 
 void Window::poll(InputState& in) {
-    g_input = &in;
     glfwPollEvents();
     glfwGetCursorPos(window_, &in.mouse_x, &in.mouse_y);
     in.left = glfwGetMouseButton(window_, GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS;
@@ -78,7 +79,9 @@ void Window::poll(InputState& in) {
     in.screenshot = g_keys[4];
     in.reset_camera = g_keys[5];
     in.quit = g_keys[6];
+    in.gait = g_gait_key;
     for (bool& k : g_keys) k = false;
+    g_gait_key = -1;
 }
 
 void Window::swap() { glfwSwapBuffers(window_); }

@@ -13,8 +13,10 @@ struct InputState {
     double mouse_x = 0, mouse_y = 0;
     bool left = false, right = false, middle = false;
     double scroll = 0;
-    // Keys pressed since the last poll (edge-triggered).
+    // Keys pressed since the last poll (edge-triggered, from key events: a tap between two
+    // polls is seen).
     bool walk = false, run = false, pause = false, step = false, screenshot = false, reset_camera = false, quit = false;
+    int gait = -1;  // 0..8 for the keys 1..9, the last pressed; -1 none
 };
 
 class Window {

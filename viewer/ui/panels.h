@@ -7,10 +7,12 @@
 #include <string>
 #include <vector>
 
+#include "gait/gait_vocabulary.h"
+
 namespace tdbn::viewer {
 
 struct UiState {
-    float command_target = 0.0f;  // 0 walk, 1 run; buttons and keys set 0 or 1
+    GaitCommand command_target = GaitCommand::single(0);  // over the view's gaits; buttons and keys set one gait
     bool paused = false;
     bool step_once = false;
     float speed = 1.0f;           // 0.1x .. 4x
@@ -43,7 +45,8 @@ inline constexpr int kMaxSeries = 8;
 
 // What the panels show; filled by the app each frame into fixed-size storage.
 struct UiView {
-    double command = 0;           // command in force (after smoothing)
+    std::vector<std::string> gaits;  // the command's gaits, in order (the first character's)
+    GaitCommand command;          // command in force (after smoothing)
     int step = 0;                 // model steps so far
     double step_rate = 40;
     double fps = 0, frame_ms = 0, step_us = 0;
@@ -54,12 +57,13 @@ struct UiView {
     // values[series][channel][k], k = 0 oldest .. kPlotSteps-1 newest (degrees)
     std::array<std::array<std::array<float, kPlotSteps>, kPlotChannels>, kMaxSeries> values{};
     int valid_steps = 0;          // how many of the kPlotSteps are filled
-    std::array<float, kPlotSteps> commands{};  // command of each plotted step (0 walk .. 1 run)
-    std::array<int, 16> markers{};  // positions (0..kPlotSteps-1) of command changes
+    // The command of each plotted step: the weight of each gait.
+    std::array<std::array<float, kMaxGaits>, kPlotSteps> commands{};
+    std::array<int, 16> markers{};  // positions (0..kPlotSteps-1) where a command change began
     int marker_count = 0;
     std::array<std::array<float, 2>, kMaxSeries> label_at{};  // screen position of each label (pixels)
-    std::array<int, kMaxSeries> recognised{};  // the recogniser's label per series: -1, 0 walk, 1 run
-    std::string recogniser_source;             // what it was fitted on
+    std::array<const char*, kMaxSeries> recognised{};  // the gait the recogniser names per series, or nullptr
+    std::array<const char*, kMaxSeries> recogniser_source{};  // what each was fitted on
     std::array<float, kMaxSeries> ground_speed{};  // m/s over the last second; < 0: walks in place
     std::vector<std::string> variant_names;
     std::string message;          // last error or notice

@@ -1,0 +1,69 @@
+#include "app/simulation.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+namespace tdbn::viewer {
+
+void Simulation::add(GaitModel model, const std::string& label, const std::string& data_dir) {
+    // Characters trained on the same clips share one recogniser fitted on them.
+    const std::string key = data_dir + "\n" + gait_config_to_json(model.config)["data"].dump();
+    Result<ModelRecogniser> recogniser = Error{""};
+    for (const auto& [k, r] : fitted_)
+        if (k == key && r.recogniser.channels.size() > 0) recogniser = r;
+    if (!recogniser) {
+        recogniser = model_recogniser_fit(model, data_dir);
+        if (recogniser && recogniser.value().source.find("training clips in") != std::string::npos) fitted_.push_back({key, recogniser.value()});
+    }
+    auto c = std::make_unique<Character>(std::move(model), label, capacity_, std::move(recogniser));
+    const GaitCommand own = gait_command_translate(command_, characters_.empty() ? c->model().gaits : gaits(), c->model().gaits);
+    while (c->step_count() < steps()) c->step(own);
+    characters_.push_back(std::move(c));
+}
+
+void Simulation::set_script(std::vector<CommandChange> script) {
+    script_ = std::move(script);
+    if (!script_.empty()) command_ = target_ = script_.front().command;
+}
+
+void Simulation::step_all() {
+    if (!script_.empty()) {
+        command_ = target_ = command_at(script_, steps());
+    } else {
+        // Towards the target along the straight line, no weight moving more than blend_rate.
+        double largest = 0;
+        for (std::size_t g = 0; g < command_.weight.size(); ++g) largest = std::max(largest, std::abs(target_.weight[g] - command_.weight[g]));
+        command_ = largest <= blend_rate_ ? target_ : gait_command_blend(command_, target_, blend_rate_ / largest);
+    }
+    const auto t0 = std::chrono::steady_clock::now();
+    for (auto& c : characters_) c->step(gait_command_translate(command_, gaits(), c->model().gaits));
+    step_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    steps_timed_ += static_cast<long>(characters_.size());
+}
+
+void Simulation::advance(double dt, const Playback& p) {
+    const double step_dt = 1.0 / characters_.front()->model().step_rate();
+    if (p.per_frame) {
+        step_all();
+        accumulator_ = 0;
+    } else if (!p.paused && p.scrub == 0) {
+        accumulator_ += dt * p.speed;
+        for (int guard = 0; accumulator_ >= step_dt && guard < 8; ++guard) {
+            step_all();
+            accumulator_ -= step_dt;
+        }
+        accumulator_ = std::min(accumulator_, step_dt);
+    } else if (p.step_once) {
+        step_all();
+    }
+    const double alpha = p.per_frame || p.paused ? 1.0 : accumulator_ / step_dt;
+    for (auto& c : characters_) {
+        if (p.scrub > 0) c->pose_history(p.scrub);
+        else c->pose(alpha);
+    }
+}
+
+double Simulation::step_microseconds() const { return steps_timed_ ? step_seconds_ / static_cast<double>(steps_timed_) * 1e6 : 0; }
+
+}  // namespace tdbn::viewer

@@ -1,0 +1,71 @@
+#pragma once
+// The viewer's simulation: the characters, the command they all follow, and the clock.
+// Model steps run at the model's rate on a fixed timestep (rendering interpolates between the
+// last two), or one per displayed frame when a script drives the run (for reproducible
+// captures). The command is a weighting over the first character's gaits: a script sets it
+// outright; buttons and keys set a target the command moves towards by at most `blend_rate`
+// per step, along the straight line between the two, so a blend stays a blend. Other
+// characters follow it gait by gait by name. Allocates nothing per step once running.
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "app/character.h"
+#include "synthesis/command_script.h"
+
+namespace tdbn::viewer {
+
+// How the clock runs this frame.
+struct Playback {
+    double speed = 1.0;     // 0.1x .. 4x
+    bool paused = false;
+    bool step_once = false;
+    int scrub = 0;          // steps behind live (0: live); no stepping while scrubbing
+    bool per_frame = false; // one step per displayed frame (scripted captures)
+};
+
+class Simulation {
+public:
+    explicit Simulation(int history_capacity) : capacity_(history_capacity) {}
+
+    // Adds a character; its recogniser is fitted on the model's training clips when `data_dir`
+    // holds them. It catches up with the others' step count, so their histories line up.
+    void add(GaitModel model, const std::string& label, const std::string& data_dir);
+    int count() const { return static_cast<int>(characters_.size()); }
+    Character& character(int i) { return *characters_[static_cast<std::size_t>(i)]; }
+    const Character& character(int i) const { return *characters_[static_cast<std::size_t>(i)]; }
+    // The gaits commands are given in: the first character's.
+    const GaitVocabulary& gaits() const { return characters_.front()->model().gaits; }
+
+    // A script that sets the command at given steps (empty: none, the target rules).
+    void set_script(std::vector<CommandChange> script);
+    void set_target(const GaitCommand& target) { target_ = target; }
+    void set_blend_rate(double rate) { blend_rate_ = rate; }
+    const GaitCommand& target() const { return target_; }
+    const GaitCommand& command() const { return command_; }
+    // Steps taken (by every character).
+    int steps() const { return characters_.empty() ? 0 : characters_.front()->step_count(); }
+
+    // Advances the clock by `dt` seconds and poses every character (interpolated, or the
+    // scrubbed step).
+    void advance(double dt, const Playback& playback);
+    // Mean wall time of one character's model step, microseconds.
+    double step_microseconds() const;
+
+private:
+    void step_all();
+
+    int capacity_;
+    std::vector<std::unique_ptr<Character>> characters_;
+    std::vector<CommandChange> script_;
+    GaitCommand command_ = GaitCommand::single(0), target_ = GaitCommand::single(0);
+    double blend_rate_ = 0.1;
+    double accumulator_ = 0;
+    double step_seconds_ = 0;
+    long steps_timed_ = 0;
+    // Recognisers fitted on training clips, shared by characters trained on the same data.
+    std::vector<std::pair<std::string, ModelRecogniser>> fitted_;
+};
+
+}  // namespace tdbn::viewer
