@@ -9,6 +9,8 @@
 #include "mocap/motion_convert.h"
 #include "synthesis/command_script.h"
 #include "synthesis/gait_generator.h"
+#include "synthesis/heading_script.h"
+#include "synthesis/locomotion.h"
 #include "synthesis/motion_csv.h"
 
 namespace tdbn::cli {
@@ -16,6 +18,8 @@ namespace {
 
 struct GenerateArgs {
     std::string model, commands, out, amc, csv;  // commands: empty = the model's first two gaits, 0-1-0
+    std::string travel, headings = "0@0";       // travel: empty = the model's default
+    bool no_ik = false;
     int steps = 300;
     double bvh_unit_m = 0.01;
     bool force = false;
@@ -33,7 +37,16 @@ int run(const GenerateArgs& a) {
     auto script = command_script_parse(text, m.gaits);
     if (!script) return report_error("--commands: " + script.error().message);
     const std::vector<GaitCommand> commands = command_sequence(script.value(), a.steps);
-    const Motion motion = generate_motion(m, commands);
+    auto heading_script = heading_script_parse(a.headings);
+    if (!heading_script) return report_error("--heading: " + heading_script.error().message);
+    LocomotionOptions walk;
+    walk.travel = travel_mode_default(m);
+    if (!a.travel.empty() && !travel_mode_parse(a.travel, walk.travel))
+        return report_error("--travel: unknown mode '" + a.travel + "' (feet, model or none)");
+    walk.foot_ik = !a.no_ik;
+    auto placed = locomote(m, generate_motion(m, commands), heading_sequence(heading_script.value(), a.steps), walk);
+    if (!placed) return report_error(placed.error().message);
+    const Motion& motion = placed.value();
     if (!a.out.empty()) {
         const BvhData bvh = bvh_from_acclaim(m.skeleton, motion, a.bvh_unit_m);
         if (auto st = bvh_write(a.out, bvh.skeleton, bvh.motion, true); !st) return report_error(st.error().message);
@@ -43,9 +56,9 @@ int run(const GenerateArgs& a) {
     if (!a.csv.empty())
         if (auto st = file_write_atomic(a.csv, motion_csv_format(m.skeleton, motion, m.gaits, commands), true); !st)
             return report_error(st.error().message);
-    std::printf("generated %d steps at %g Hz (variant %s", a.steps, motion.fps, variant_name(m.variant));
-    if (m.layout.has_root_motion())
-        std::printf(", root motion: %.2f m/s net", ground_speed(m.skeleton, motion, 0, motion.frame_count() - 1));
+    std::printf("generated %d steps at %g Hz (variant %s, travel %s%s", a.steps, motion.fps, variant_name(m.variant), travel_mode_name(walk.travel),
+                walk.foot_ik ? ", feet planted" : "");
+    if (walk.travel != TravelMode::kNone) std::printf(": %.2f m/s net", ground_speed(m.skeleton, motion, 0, motion.frame_count() - 1));
     std::printf(")\n");
     return 0;
 }
@@ -64,6 +77,12 @@ void register_generate(CLI::App& app, int& exit_code) {
     cmd->add_option("--amc", a->amc, "AMC output (for the model's skeleton)");
     cmd->add_option("--csv", a->csv, "CSV output");
     cmd->add_option("--bvh-unit", a->bvh_unit_m, "Metres per BVH unit (0.01: centimetres)")->check(CLI::PositiveNumber);
+    cmd->add_option("--travel", a->travel, "feet (in place models travel by their planted feet), model (root-motion channels) or none "
+                                            "(default: model for root-motion models, feet otherwise)");
+    cmd->add_option("--heading", a->headings, "Heading script: target heading in degrees from the given step, e.g. 0@0,90@150 "
+                                              "(turning is edited, at a bounded rate, not learned)")
+        ->capture_default_str();
+    cmd->add_flag("--no-ik", a->no_ik, "Do not plant the feet (no leg IK)");
     cmd->add_flag("--force", a->force, "Overwrite existing outputs");
     cmd->callback([a, &exit_code] { exit_code = run(*a); });
 }

@@ -94,13 +94,18 @@ void RootIntegrator::apply(std::span<const double> ch, double dt, std::span<doub
     frame[root_.ty] = ch[3];
     frame[root_.tz] = z_;
     // Turn the pose about the vertical so that its heading is the integrated one.
-    const Mat3 world = root_rotation(root_, frame);
-    const Mat3 turned = axis_rotation(1, heading_ - heading_of(world)) * world;
-    const Vec3 angles = euler_from_matrix(root_.euler_axes, root_.axis.transpose() * turned * root_.axis);
-    const Vec3 model(frame[root_.rotation[0]], frame[root_.rotation[1]], frame[root_.rotation[2]]);
-    previous_ = euler_nearest(angles, has_previous_ ? previous_ : model);
+    previous_ = root_turn_to_heading(root_, heading_, frame, has_previous_ ? &previous_ : nullptr);
     has_previous_ = true;
-    for (int k = 0; k < 3; ++k) frame[root_.rotation[k]] = previous_[k];
+}
+
+Vec3 root_turn_to_heading(const RootChannels& root, double heading_degrees, std::span<double> frame, const Vec3* reference) {
+    const Mat3 world = root_rotation(root, frame);
+    const Mat3 turned = axis_rotation(1, heading_degrees - heading_of(world)) * world;
+    const Vec3 angles = euler_from_matrix(root.euler_axes, root.axis.transpose() * turned * root.axis);
+    const Vec3 model(frame[root.rotation[0]], frame[root.rotation[1]], frame[root.rotation[2]]);
+    const Vec3 out = euler_nearest(angles, reference ? *reference : model);
+    for (int k = 0; k < 3; ++k) frame[root.rotation[k]] = out[k];
+    return out;
 }
 
 }  // namespace tdbn

@@ -37,6 +37,11 @@ Result<RootChannels> root_channels_find(const Skeleton& skeleton);
 // Heading of the root in one frame, degrees in (-180, 180].
 double root_heading(const RootChannels& root, std::span<const double> frame);
 
+// Turns the root of `frame` about the vertical (+y) so that its heading is `heading_degrees`,
+// writing its rotation channels on the Euler branch nearest `reference` (outermost first; the
+// frame's own angles when `reference` is null). Returns the angles written.
+Vec3 root_turn_to_heading(const RootChannels& root, double heading_degrees, std::span<double> frame, const Vec3* reference);
+
 // The four channels for every frame (kRootMotionChannels x frames). Velocities and heading rate
 // are central differences over `span` frames each side (shorter at the ends); the heading is
 // unwrapped first. With `span` equal to the model's frame step, integrating the channels of every

@@ -1,13 +1,16 @@
 #include "metrics/foot_contact.h"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
+#include <numbers>
 #include <vector>
 
 #include "mocap/forward_kinematics.h"
 
 namespace tdbn {
 
-FootSkating foot_skating(const Skeleton& s, const Motion& motion, bool in_place, double contact_height) {
+FootSkating foot_skating(const Skeleton& s, const Motion& motion, bool in_place, double contact_height, double toe_clearance) {
     Motion m = motion;
     if (in_place)
         for (const Channel c : {Channel::kTx, Channel::kTz})
@@ -15,6 +18,7 @@ FootSkating foot_skating(const Skeleton& s, const Motion& motion, bool in_place,
     const Eigen::MatrixXd p = fk_motion_points(s, m);
     double sum = 0;
     long contact = 0, frames = 0;
+    std::vector<double> heights;
     for (const char* toe : {"ltoes", "rtoes"}) {
         const int j = s.find_joint(toe);
         if (j < 0 || m.frame_count() < 2) continue;
@@ -30,11 +34,18 @@ FootSkating foot_skating(const Skeleton& s, const Motion& motion, bool in_place,
             if (up(t) || up(t - 1)) continue;
             ++contact;
             sum += std::hypot(p(3 * j, t) - p(3 * j, t - 1), p(3 * j + 2, t) - p(3 * j + 2, t - 1)) * m.fps;
+            heights.push_back(p(3 * j + 1, t) - toe_clearance);
         }
     }
     FootSkating f;
     f.speed = contact ? sum / static_cast<double>(contact) : 0;
     f.contact_fraction = frames ? static_cast<double>(contact) / static_cast<double>(frames) : 0;
+    if (!heights.empty()) {
+        std::sort(heights.begin(), heights.end());
+        f.toe_median = heights[heights.size() / 2];
+        f.toe_lowest = heights.front();
+        f.toe_highest = heights.back();
+    }
     return f;
 }
 
@@ -44,6 +55,15 @@ double ground_speed(const Skeleton& s, const Motion& m, int begin, int end) {
     if (tx < 0 || tz < 0 || begin < 0 || end <= begin) return 0;
     const double d = std::hypot(m.values(tx, end) - m.values(tx, begin), m.values(tz, end) - m.values(tz, begin));
     return d * s.metres_per_unit() * m.fps / (end - begin);
+}
+
+double ground_direction(const Skeleton& s, const Motion& m, int begin, int end) {
+    const int tx = s.find_channel(s.joint_name(0), Channel::kTx), tz = s.find_channel(s.joint_name(0), Channel::kTz);
+    end = std::min(end, m.frame_count() - 1);
+    if (tx < 0 || tz < 0 || begin < 0 || end <= begin) return std::numeric_limits<double>::quiet_NaN();
+    const double dx = m.values(tx, end) - m.values(tx, begin), dz = m.values(tz, end) - m.values(tz, begin);
+    if (std::hypot(dx, dz) < 1e-9) return std::numeric_limits<double>::quiet_NaN();
+    return std::atan2(dx, dz) * 180.0 / std::numbers::pi;
 }
 
 }  // namespace tdbn
