@@ -1,8 +1,6 @@
 #include "experiment.h"
 
 #include <sys/resource.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <chrono>
 #include <cstdio>
@@ -10,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/atomic_file.h"
+#include "core/child_process.h"
 #include "core/text_scanner.h"
 #include "mocap/motion_convert.h"
 #include "synthesis/gait_generator.h"
@@ -75,18 +74,12 @@ int train_child(const TrainingSet& set, const GaitConfig& cfg, Variant v, std::u
     return file_write_atomic(json_path, j.dump(), true).ok() ? 0 : 1;
 }
 
-// Runs train_child in a child process, so its peak memory is its own.
+// Runs train_child in a child process, so its peak memory is its own; it dies with this process.
 Status train_in_child(const TrainingSet& set, const GaitConfig& cfg, Variant v, std::uint64_t seed, int threads,
                       const std::string& model_path, const std::string& json_path) {
-    std::fflush(stdout);
-    std::fflush(stderr);
-    const pid_t pid = ::fork();
-    if (pid < 0) return Error{"fork failed"};
-    if (pid == 0) ::_exit(train_child(set, cfg, v, seed, threads, model_path, json_path));
-    int status = 0;
-    ::waitpid(pid, &status, 0);
-    if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
-        return Error{"training " + model_path + " failed (see the message above)"};
+    const auto code = child_run([&] { return train_child(set, cfg, v, seed, threads, model_path, json_path); });
+    if (!code || code.value() != 0)
+        return Error{"training " + model_path + " failed (" + (code ? "see the message above" : code.error().message) + ")"};
     return Ok{};
 }
 

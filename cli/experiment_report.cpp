@@ -1,6 +1,5 @@
 // Writes the experiment's report: report.md with the paper's tables side by side, every number
 // as CSV and JSON, and the figures as PNG (readable alone: title, axes, units, legend).
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <cmath>
@@ -11,6 +10,7 @@
 #include <thread>
 
 #include "core/atomic_file.h"
+#include "core/child_process.h"
 #include "experiment.h"
 #include "report/line_chart.h"
 
@@ -110,16 +110,11 @@ std::string contact_sheet(const ExperimentResults& r, const std::string& dir) {
     std::vector<char*> argv;
     for (auto& a : args) argv.push_back(a.data());
     argv.push_back(nullptr);
-    std::fflush(stdout);
-    std::fflush(stderr);
-    const pid_t pid = ::fork();
-    if (pid == 0) {
+    const auto code = child_run([&] {
         ::execv(argv[0], argv.data());
-        ::_exit(127);
-    }
-    int status = 0;
-    if (pid < 0 || ::waitpid(pid, &status, 0) < 0 || !WIFEXITED(status) || WEXITSTATUS(status) != 0)
-        return viewer + " failed (see its message above)";
+        return 127;
+    });
+    if (!code || code.value() != 0) return viewer + " failed (" + (code ? "see its message above" : code.error().message) + ")";
     return "";
 }
 

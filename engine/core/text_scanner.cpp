@@ -1,26 +1,47 @@
 #include "core/text_scanner.h"
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <charconv>
+#include <cerrno>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
-#include <fstream>
+#include <cstring>
 #include <system_error>
 
 namespace tdbn {
 
 Result<std::string> file_read_all(const std::string& path, std::size_t max_bytes) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) return Error{path + ": cannot open file for reading"};
-    in.seekg(0, std::ios::end);
-    const std::streamoff size = in.tellg();
-    if (size < 0) return Error{path + ": cannot determine file size"};
-    if (static_cast<std::size_t>(size) > max_bytes)
+    // O_NONBLOCK: opening a FIFO must not wait for a writer; it is refused below like any
+    // other file that is not a regular one.
+    const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+    if (fd < 0) return Error{path + ": cannot open file for reading: " + std::strerror(errno)};
+    struct Closer {
+        int fd;
+        ~Closer() { ::close(fd); }
+    } closer{fd};
+    struct stat st {};
+    if (::fstat(fd, &st) != 0) return Error{path + ": cannot read the file's status: " + std::strerror(errno)};
+    if (S_ISDIR(st.st_mode)) return Error{path + ": is a folder, not a file"};
+    if (!S_ISREG(st.st_mode)) return Error{path + ": is not a regular file (a FIFO, socket or device)"};
+    const auto size = static_cast<std::uint64_t>(st.st_size);
+    if (size > max_bytes)
         return Error{path + ": file is " + std::to_string(size) + " bytes, more than the limit of " +
                      std::to_string(max_bytes)};
-    in.seekg(0, std::ios::beg);
     std::string data(static_cast<std::size_t>(size), '\0');
-    if (size > 0 && !in.read(data.data(), size)) return Error{path + ": read failed"};
+    std::size_t done = 0;
+    while (done < data.size()) {
+        const ssize_t n = ::read(fd, data.data() + done, data.size() - done);
+        if (n < 0 && errno == EINTR) continue;
+        if (n < 0) return Error{path + ": read failed: " + std::strerror(errno)};
+        if (n == 0) break;  // the file shrank while being read
+        done += static_cast<std::size_t>(n);
+    }
+    data.resize(done);
     return data;
 }
 
@@ -58,6 +79,12 @@ std::string_view trim(std::string_view s) {
     return s.substr(a, b - a);
 }
 
+std::string short_number(double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.6g", v);
+    return buf;
+}
+
 void append_shortest(std::string& out, double v) {
     char buf[32];
     const auto [ptr, ec] = std::to_chars(buf, buf + sizeof buf, v);
@@ -69,6 +96,14 @@ std::optional<Error> text_reject_binary(std::string_view text, const std::string
     if (at == std::string_view::npos) return std::nullopt;
     const auto line = 1 + std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(at), '\n');
     return Error{source + ":" + std::to_string(line) + ": binary data (NUL byte) in a text file"};
+}
+
+std::optional<Error> text_reject_unterminated(std::string_view text, const std::string& source) {
+    const std::size_t last_end = text.rfind('\n');
+    const std::string_view tail = last_end == std::string_view::npos ? text : text.substr(last_end + 1);
+    if (trim(tail).empty()) return std::nullopt;
+    const auto line = 1 + std::count(text.begin(), text.end(), '\n');
+    return Error{source + ":" + std::to_string(line) + ": the last line has no line end (is the file cut short?)"};
 }
 
 std::string quote_token(std::string_view token) {

@@ -18,7 +18,8 @@ struct ParseFailure {
     std::string what;
 };
 
-// Reads a whole file into memory. Refuses files larger than `max_bytes`.
+// Reads a whole file into memory. Refuses anything but a regular file (a folder, FIFO or device,
+// without blocking on it) and files larger than `max_bytes`.
 Result<std::string> file_read_all(const std::string& path, std::size_t max_bytes = std::size_t(1) << 31);
 
 // Walks a text buffer line by line. Lines exclude the terminator (and a trailing '\r').
@@ -33,6 +34,8 @@ public:
     // Puts the last line back so the next call returns it again.
     void unread() { pos_ = last_start_; --line_; }
     bool at_end() const { return pos_ >= text_.size(); }
+    // Offset of the next unread byte.
+    std::size_t position() const { return pos_; }
 
 private:
     std::string_view text_;
@@ -53,11 +56,18 @@ double parse_finite(std::string_view token, std::size_t line, std::string_view w
 // Parses a non-negative integer from the whole token, at most `max`; throws ParseFailure.
 long parse_count(std::string_view token, std::size_t line, std::string_view what, long max);
 
+// Up to six significant digits, for messages: "10000", "1e+12", "0.01" (never 300 digits).
+std::string short_number(double v);
+
 // Appends the shortest decimal text that reads back to exactly `v`.
 void append_shortest(std::string& out, double v);
 
 // An Error "source:line: binary data" when `text` holds a NUL byte (it is no text file).
 std::optional<Error> text_reject_binary(std::string_view text, const std::string& source);
+
+// An Error "source:line: the last line has no line end" when `text` ends inside a line: a file
+// cut short (by a full disk or an interrupted copy) would otherwise read as a shorter whole.
+std::optional<Error> text_reject_unterminated(std::string_view text, const std::string& source);
 
 // Quotes a token for an error message, shortened and with control bytes escaped.
 std::string quote_token(std::string_view token);
