@@ -1,12 +1,13 @@
 // `tdbn generate`: run a trained model under a command script; write BVH, AMC and/or CSV.
+#include <cmath>
 #include <cstdio>
-#include <filesystem>
 
 #include "commands.h"
 #include "core/atomic_file.h"
 #include "metrics/gait_metrics.h"
 #include "mocap/amc_io.h"
 #include "mocap/motion_convert.h"
+#include "option_checks.h"
 #include "synthesis/command_script.h"
 #include "synthesis/gait_generator.h"
 #include "synthesis/motion_csv.h"
@@ -21,27 +22,46 @@ struct GenerateArgs {
     bool force = false;
 };
 
+// "step S, channel C" of the first value that is not finite, or "".
+std::string first_non_finite(const Skeleton& s, const Motion& m) {
+    if (m.values.allFinite()) return "";
+    for (int f = 0; f < m.frame_count(); ++f)
+        for (int c = 0; c < m.channel_count(); ++c)
+            if (!std::isfinite(m.values(c, f))) return "step " + std::to_string(f) + ", channel " + s.channel_label(c);
+    return "";
+}
+
 int run(const GenerateArgs& a) {
     if (a.out.empty() && a.amc.empty() && a.csv.empty()) return report_error("nothing to write: give --out, --amc or --csv");
     auto script = command_script_parse(a.commands);
     if (!script) return report_error(script.error().message);
     for (const std::string& p : {a.out, a.amc, a.csv})
-        if (!p.empty() && !a.force && std::filesystem::exists(p)) return report_error(p + ": already exists (use --force to overwrite)");
+        if (!p.empty())
+            if (auto st = output_allowed(p, a.force); !st) return report_error(st.error().message);
     auto model = gait_model_load(a.model);
     if (!model) return report_error(model.error().message);
     const GaitModel& m = model.value();
     std::vector<double> commands(static_cast<std::size_t>(a.steps));
     for (int s = 0; s < a.steps; ++s) commands[static_cast<std::size_t>(s)] = command_at(script.value(), s);
     const Motion motion = generate_motion(m, commands);
+    if (const std::string bad = first_non_finite(m.skeleton, motion); !bad.empty())
+        return report_error(a.model + ": the model generates a value that is not finite (" + bad +
+                            "): its parameters are out of range (no output written)");
+    // Every output goes to its temporary first; they appear together or not at all.
+    FileTransaction outputs(a.force);
     if (!a.out.empty()) {
-        const BvhData bvh = bvh_from_acclaim(m.skeleton, motion, a.bvh_unit_m);
-        if (auto st = bvh_write(a.out, bvh.skeleton, bvh.motion, true); !st) return report_error(st.error().message);
+        auto bvh = bvh_from_acclaim(m.skeleton, motion, a.bvh_unit_m);
+        if (!bvh) return report_error(a.model + ": " + bvh.error().message);
+        auto text = bvh_format(bvh.value().skeleton, bvh.value().motion);
+        if (!text) return report_error(a.out + ": " + text.error().message);
+        if (auto st = outputs.add(a.out, text.value()); !st) return report_error(st.error().message);
     }
     if (!a.amc.empty())
-        if (auto st = amc_write(a.amc, m.skeleton, motion, true); !st) return report_error(st.error().message);
+        if (auto st = outputs.add(a.amc, amc_format(m.skeleton, motion)); !st) return report_error(st.error().message);
     if (!a.csv.empty())
-        if (auto st = file_write_atomic(a.csv, motion_csv_format(m.skeleton, motion, commands), true); !st)
+        if (auto st = outputs.add(a.csv, motion_csv_format(m.skeleton, motion, commands)); !st)
             return report_error(st.error().message);
+    if (auto st = outputs.commit(); !st) return report_error(st.error().message);
     std::printf("generated %d steps at %g Hz (variant %s", a.steps, motion.fps, variant_name(m.variant));
     if (m.layout.has_root_motion())
         std::printf(", root motion: %.2f m/s net", ground_speed(m.skeleton, motion, 0, motion.frame_count() - 1));
@@ -56,11 +76,12 @@ void register_generate(CLI::App& app, int& exit_code) {
     CLI::App* cmd = app.add_subcommand("generate", "Generate motion from a trained model and a command script");
     cmd->add_option("--model", a->model, "Trained model (.tdbn)")->required();
     cmd->add_option("--commands", a->commands, "Command script, e.g. walk@0,run@100,walk@200")->capture_default_str();
-    cmd->add_option("--steps", a->steps, "Model steps to generate")->check(CLI::Range(1, 10000000))->capture_default_str();
+    cmd->add_option("--steps", a->steps, "Model steps to generate (1..100000)")->check(bounded(1, kMaxSteps, true))->capture_default_str();
     cmd->add_option("--out", a->out, "BVH output");
     cmd->add_option("--amc", a->amc, "AMC output (for the model's skeleton)");
     cmd->add_option("--csv", a->csv, "CSV output");
-    cmd->add_option("--bvh-unit", a->bvh_unit_m, "Metres per BVH unit (0.01: centimetres)")->check(CLI::PositiveNumber);
+    cmd->add_option("--bvh-unit", a->bvh_unit_m, "Metres per BVH unit (0.01: centimetres; 1e-6..1000)")
+        ->check(bounded(kMinUnitMetres, kMaxUnitMetres));
     cmd->add_flag("--force", a->force, "Overwrite existing outputs");
     cmd->callback([a, &exit_code] { exit_code = run(*a); });
 }

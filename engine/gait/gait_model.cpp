@@ -1,9 +1,91 @@
 #include "gait/gait_model.h"
 
+#include "core/text_scanner.h"
+#include "mocap/motion.h"
 #include "models/model_file.h"
 
 namespace tdbn {
 namespace {
+
+// Metadata that the generator cannot run on: the key, its value and the limit.
+struct BadMetadata {
+    std::string what;
+};
+
+[[noreturn]] void bad_metadata(const char* key, const nlohmann::json& v, const std::string& limit) {
+    const std::string shown = v.is_primitive() ? quote_token(v.dump()) : std::string("an ") + v.type_name();
+    throw BadMetadata{"metadata " + std::string(key) + " is " + shown + ", " + limit};
+}
+
+int whole_in(const nlohmann::json& meta, const char* key, int lo, int hi) {
+    const nlohmann::json& v = meta.at(key);
+    // Unsigned values above `hi` are out before the signed read could wrap them.
+    const bool whole = v.is_number_integer() && !(v.is_number_unsigned() && v.get<std::uint64_t>() > static_cast<std::uint64_t>(hi));
+    if (!whole || v.get<std::int64_t>() < lo || v.get<std::int64_t>() > hi)
+        bad_metadata(key, v, "not a whole number in " + std::to_string(lo) + ".." + std::to_string(hi));
+    return static_cast<int>(v.get<std::int64_t>());
+}
+
+double real_in(const nlohmann::json& meta, const char* key, double lo, double hi) {
+    const nlohmann::json& v = meta.at(key);
+    if (!v.is_number() || !(v.get<double>() >= lo && v.get<double>() <= hi))
+        bad_metadata(key, v, "not a number in " + short_number(lo) + ".." + short_number(hi));
+    return v.get<double>();
+}
+
+// The settings of the temporal layer and the rates, checked once where they enter: ranges that
+// keep memory, loops and divisions sane, and agreement with the configuration the layout and the
+// tensor shapes come from.
+void read_settings(const nlohmann::json& meta, GaitModel& m) {
+    TopLayer& t = m.network.top;
+    const TdbnConfig& cfg = m.config.model;
+    m.fps = real_in(meta, "fps", kMinFps, kMaxFps);
+    t.frame_step = whole_in(meta, "frame_step", 1, 1000);
+    t.history = whole_in(meta, "history", 1, 64);
+    t.label_units = whole_in(meta, "label_units", 1, 1000);
+    t.gibbs_steps = meta.contains("gibbs_steps") ? whole_in(meta, "gibbs_steps", 1, 1000) : 10;
+    const nlohmann::json& mode = meta.at("top_mode");
+    if (mode != "clamped" && mode != "free") bad_metadata("top_mode", mode, "neither \"clamped\" nor \"free\"");
+    t.mode = mode == "free" ? TopLayerMode::kFree : TopLayerMode::kClamped;
+    m.network.feature_temperature = static_cast<Real>(real_in(meta, "feature_temperature", 0.01, 100));
+    m.normaliser.guard = real_in(meta, "normaliser_guard", 0, 1e6);
+    if (!(m.step_rate() >= kMinFps))
+        bad_metadata("fps", meta.at("fps"), "too low for frame_step " + std::to_string(t.frame_step) + " (under " +
+                                                short_number(kMinFps) + " steps per second)");
+    const auto agree = [&](const char* key, bool same) {
+        if (!same) bad_metadata(key, meta.at(key), "which disagrees with the model's configuration (config.layer2)");
+    };
+    agree("frame_step", t.frame_step == cfg.frame_step);
+    agree("history", t.history == cfg.history);
+    agree("label_units", t.label_units == cfg.label_units);
+    agree("top_mode", t.mode == cfg.top_mode);
+}
+
+// The name of the first tensor holding NaN or Inf once converted to the network's precision.
+std::string first_non_finite_tensor(const GaitModel& m) {
+    std::string bad;
+    const auto check = [&bad](const std::string& name, const auto& x) {
+        if (bad.empty() && !x.allFinite()) bad = name;
+    };
+    for (std::size_t p = 0; p < m.network.rbms.size(); ++p) {
+        const std::string k = "rbm." + std::to_string(p) + ".";
+        check(k + "W", m.network.rbms[p].W);
+        check(k + "b", m.network.rbms[p].b);
+        check(k + "c", m.network.rbms[p].c);
+    }
+    const TopLayer& t = m.network.top;
+    check("top.A", t.A);
+    check("top.W", t.W);
+    check("top.b", t.b);
+    check("top.B", t.B);
+    check("top.V", t.V);
+    check("top.c", t.c);
+    check("normaliser.mean", m.normaliser.mean);
+    check("normaliser.sd", m.normaliser.sd);
+    check("decode.fill", m.fill);
+    check("seed.features", m.seed_features);
+    return bad;
+}
 
 Eigen::MatrixXd to_d(const Mat& m) { return m.cast<double>(); }
 Eigen::MatrixXd to_d(const Vec& v) { return v.cast<double>(); }
@@ -44,8 +126,10 @@ Result<Skeleton> skeleton_from_json(const nlohmann::json& j, const std::string& 
     try {
         d.name = j.at("name").get<std::string>();
         d.metres_per_unit = j.at("metres_per_unit").get<double>();
-        d.convention = j.at("convention").get<std::string>() == "acclaim" ? EulerConvention::kFirstAppliedFirst
-                                                                          : EulerConvention::kFirstOutermost;
+        const std::string convention = j.at("convention").get<std::string>();
+        if (convention != "acclaim" && convention != "bvh")
+            return Error{source + ": skeleton convention " + quote_token(convention) + " is neither acclaim nor bvh"};
+        d.convention = convention == "acclaim" ? EulerConvention::kFirstAppliedFirst : EulerConvention::kFirstOutermost;
         for (const auto& jj : j.at("joints")) {
             JointDesc jd;
             jd.name = jj.at("name").get<std::string>();
@@ -139,18 +223,12 @@ Result<GaitModel> gait_model_from_file(const ModelFileContents& c, const std::st
         auto layout = feature_layout_build(m.skeleton, m.config.parts, m.config.root_motion, m.config.model.frame_step);
         if (!layout) return fail(layout.error().message);
         m.layout = layout.value();
-        m.fps = meta.at("fps").get<double>();
         m.provenance = meta.value("provenance", nlohmann::json::object());
-        TopLayer& t = m.network.top;
-        t.frame_step = meta.at("frame_step").get<int>();
-        t.history = meta.at("history").get<int>();
-        t.label_units = meta.at("label_units").get<int>();
-        t.gibbs_steps = meta.value("gibbs_steps", 10);
-        t.mode = meta.at("top_mode").get<std::string>() == "free" ? TopLayerMode::kFree : TopLayerMode::kClamped;
-        m.network.feature_temperature = meta.at("feature_temperature").get<Real>();
-        m.normaliser.guard = meta.at("normaliser_guard").get<double>();
+        read_settings(meta, m);
     } catch (const nlohmann::json::exception& e) {
         return fail(std::string("metadata is incomplete: ") + e.what());
+    } catch (const BadMetadata& e) {
+        return fail(e.what);
     }
     auto tensor = [&](const std::string& name, Eigen::Index rows, Eigen::Index cols) -> const Eigen::MatrixXd* {
         const NamedTensor* t = c.find(name);
@@ -197,6 +275,8 @@ Result<GaitModel> gait_model_from_file(const ModelFileContents& c, const std::st
     m.normaliser.sd = *sd;
     m.fill = *fill;
     m.seed_features = *seedf;
+    if (const std::string bad = first_non_finite_tensor(m); !bad.empty())
+        return fail("tensor " + bad + " holds a value that is NaN, infinite or too large for its precision");
     return m;
 }
 

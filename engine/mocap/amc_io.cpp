@@ -97,6 +97,8 @@ Motion parse(std::string_view text, const Skeleton& s, const AmcReadOptions& opt
         for (int k = 0; k < count; ++k) {
             const double v = parse_finite(f[k + 1], ln, "a channel value");
             out[k] = channel_is_rotation(s.channel(begin + k)) ? v * to_deg : v;
+            if (!std::isfinite(out[k]))
+                fail(ln, "bone '" + std::string(f[0]) + "' value " + quote_token(f[k + 1]) + " overflows in degrees");
         }
     }
     close_frame(scan.line_number());
@@ -111,8 +113,11 @@ Motion parse(std::string_view text, const Skeleton& s, const AmcReadOptions& opt
 
 Result<Motion> amc_parse(std::string_view text, const Skeleton& skeleton, const std::string& source,
                          const AmcReadOptions& options) {
-    if (!(options.fps > 0)) return Error{source + ": frame rate must be positive"};
+    if (!(options.fps >= kMinFps && options.fps <= kMaxFps))
+        return Error{source + ": frame rate " + short_number(options.fps) + " is outside " + short_number(kMinFps) + ".." +
+                     short_number(kMaxFps)};
     if (auto binary = text_reject_binary(text, source)) return *binary;
+    if (auto cut = text_reject_unterminated(text, source)) return *cut;
     try {
         return parse(text, skeleton, options);
     } catch (const ParseFailure& f) {

@@ -14,11 +14,12 @@
 namespace tdbn {
 
 struct AmcReadOptions {
-    double fps = 120.0;           // AMC files do not record their rate; CMU captures are 120 fps
-    int max_frames = 10'000'000;  // refuses absurd files before allocating for them
+    double fps = 120.0;           // AMC files do not record their rate; CMU captures are 120 fps; kMinFps..kMaxFps
+    int max_frames = kMaxFrames;  // refuses absurd files before allocating for them
 };
 
-// Parses AMC text for `skeleton`. `source` names the text in errors.
+// Parses AMC text for `skeleton`. `source` names the text in errors. Refuses text whose last line
+// has no line end (a file cut inside its last value), and values that overflow in degrees.
 Result<Motion> amc_parse(std::string_view text, const Skeleton& skeleton, const std::string& source,
                          const AmcReadOptions& options = {});
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <charconv>
+#include <cmath>
 
 #include "core/atomic_file.h"
 #include "core/text_scanner.h"
@@ -143,14 +144,26 @@ BvhData parse(std::string_view text, const std::string& source, const BvhReadOpt
     next_content("'Frames:'");
     split_fields(line, f);
     if (f.size() != 2 || f[0] != "Frames:") fail(scan.line_number(), "expected 'Frames: N', found " + quote_token(trim(line)));
-    const long frames = parse_count(f[1], scan.line_number(), "frame count", opt.max_frames);
+    const std::size_t frames_line = scan.line_number();
+    const long frames = parse_count(f[1], frames_line, "frame count", opt.max_frames);
     next_content("'Frame Time:'");
     split_fields(line, f);
     if (f.size() != 3 || f[0] != "Frame" || f[1] != "Time:")
         fail(scan.line_number(), "expected 'Frame Time: seconds', found " + quote_token(trim(line)));
     const double dt = parse_finite(f[2], scan.line_number(), "frame time");
     if (!(dt > 0)) fail(scan.line_number(), "frame time must be positive");
+    if (!(1.0 / dt >= kMinFps && 1.0 / dt <= kMaxFps))
+        fail(scan.line_number(), "frame time " + quote_token(f[2]) + " is " + short_number(1.0 / dt) +
+                                     " frames per second, outside " + short_number(kMinFps) + ".." + short_number(kMaxFps));
     const int nc = out.skeleton.channel_count();
+    // Each frame takes at least one character and one separator per channel: the frame count
+    // cannot exceed what the rest of the file holds, so a lying count allocates nothing.
+    const std::size_t rest = text.size() - std::min(text.size(), scan.position());
+    const std::size_t room = nc > 0 ? (rest + 1) / (2 * static_cast<std::size_t>(nc)) : 0;
+    if (static_cast<std::size_t>(frames) > room)
+        fail(frames_line, "Frames: " + std::to_string(frames) + " is more than the " + std::to_string(rest) +
+                              " bytes after it can hold (at most " + std::to_string(room) + " frames of " +
+                              std::to_string(nc) + " channels)");
     out.motion.fps = 1.0 / dt;
     out.motion.values.resize(nc, frames);
     for (long fr = 0; fr < frames; ++fr) {
@@ -196,8 +209,10 @@ void format_joint(const Skeleton& s, int j, int depth, std::string& out) {
 }  // namespace
 
 Result<BvhData> bvh_parse(std::string_view text, const std::string& source, const BvhReadOptions& options) {
-    if (!(options.metres_per_unit > 0)) return Error{source + ": unit must be positive"};
+    if (!(options.metres_per_unit > 0) || !std::isfinite(options.metres_per_unit))
+        return Error{source + ": unit must be positive"};
     if (auto binary = text_reject_binary(text, source)) return *binary;
+    if (auto cut = text_reject_unterminated(text, source)) return *cut;
     try {
         return parse(text, source, options);
     } catch (const ParseFailure& f) {

@@ -22,10 +22,11 @@ struct BvhData {
 
 struct BvhReadOptions {
     double metres_per_unit = 0.01;  // BVH records no unit; CMU conversions use centimetres
-    int max_frames = 10'000'000;
+    int max_frames = kMaxFrames;
 };
 
-// Parses BVH text; `source` names it in errors.
+// Parses BVH text; `source` names it in errors. The frame count is bounded by what the text after
+// it can hold before anything is allocated; a last line without its line end is refused.
 Result<BvhData> bvh_parse(std::string_view text, const std::string& source,
                           const BvhReadOptions& options = {});
 

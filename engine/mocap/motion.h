@@ -9,6 +9,11 @@
 
 namespace tdbn {
 
+// Limits on motion checked where rates and frame counts enter (readers, options, model files):
+// frame rates in [kMinFps, kMaxFps] frames per second, at most kMaxFrames frames.
+inline constexpr double kMinFps = 0.01, kMaxFps = 10000.0;
+inline constexpr int kMaxFrames = 10'000'000;
+
 struct Motion {
     Eigen::MatrixXd values;   // channel_count x frame_count
     double fps = 120.0;       // frames per second

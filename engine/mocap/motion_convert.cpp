@@ -1,12 +1,28 @@
 #include "mocap/motion_convert.h"
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
+#include <optional>
+#include <string>
+
+#include "core/text_scanner.h"
 
 #include "mocap/forward_kinematics.h"
 
 namespace tdbn {
 namespace {
+
+// "at frame F, channel C is not finite (X)" for the first non-finite value, if any.
+std::optional<std::string> first_non_finite(const Motion& m) {
+    if (m.values.allFinite()) return std::nullopt;
+    for (int f = 0; f < m.frame_count(); ++f)
+        for (int c = 0; c < m.channel_count(); ++c)
+            if (!std::isfinite(m.values(c, f)))
+                return "has a non-finite value (" + short_number(m.values(c, f)) + ") at frame " + std::to_string(f) +
+                       ", channel " + std::to_string(c) + ": a value of the input is too large";
+    return std::nullopt;
+}
 
 constexpr std::array<int, 3> kZyx = {2, 1, 0};
 
@@ -27,7 +43,7 @@ std::array<int, 3> completed_axes(const std::vector<int>& applied) {
 
 }  // namespace
 
-BvhData bvh_from_acclaim(const Skeleton& asf, const Motion& motion, double metres_per_unit_out) {
+Result<BvhData> bvh_from_acclaim(const Skeleton& asf, const Motion& motion, double metres_per_unit_out) {
     const double k = asf.metres_per_unit() / metres_per_unit_out;
     SkeletonDesc d;
     d.name = asf.name();
@@ -47,7 +63,9 @@ BvhData bvh_from_acclaim(const Skeleton& asf, const Motion& motion, double metre
         d.joints.push_back(std::move(jd));
     }
     BvhData out;
-    out.skeleton = skeleton_build(d, "bvh_from_acclaim").value();
+    auto built = skeleton_build(d, "the skeleton converted to BVH units");
+    if (!built) return built.error();
+    out.skeleton = std::move(built).value();
     const Skeleton& b = out.skeleton;
     out.motion.fps = motion.fps;
     out.motion.values.resize(b.channel_count(), motion.frame_count());
@@ -69,6 +87,7 @@ BvhData bvh_from_acclaim(const Skeleton& asf, const Motion& motion, double metre
             }
         }
     }
+    if (auto bad = first_non_finite(out.motion)) return Error{"the motion converted to BVH " + *bad};
     return out;
 }
 
@@ -97,7 +116,7 @@ Result<Motion> acclaim_from_bvh(const Skeleton& asf, const BvhData& bvh, double 
             const double err = ((pa[j] - shift_a) - (pb[match[j]] - shift_b)).norm();
             if (err > tolerance_m)
                 return Error{"skeletons do not match: joint '" + asf.joint_name(j) + "' rest position differs by " +
-                             std::to_string(err * 1000.0) + " mm"};
+                             short_number(err * 1000.0) + " mm"};
         }
     }
     Motion out;
@@ -136,18 +155,29 @@ Result<Motion> acclaim_from_bvh(const Skeleton& asf, const BvhData& bvh, double 
             ra[j] = parent_world * axis * joint_rotation(asf, j, dst) * axis.transpose();
         }
     }
+    if (auto bad = first_non_finite(out)) return Error{"the motion converted to AMC " + *bad};
     return out;
 }
 
+Result<int> motion_resample_frames(const Motion& m, double fps) {
+    if (!(fps >= kMinFps && fps <= kMaxFps))
+        return Error{"frame rate " + short_number(fps) + " is outside " + short_number(kMinFps) + ".." + short_number(kMaxFps)};
+    if (m.frame_count() == 0) return 0;
+    const double frames = std::floor((m.frame_count() - 1) / m.fps * fps + 1e-9) + 1;
+    if (!(frames <= kMaxFrames))
+        return Error{"resampling " + std::to_string(m.frame_count()) + " frames at " + short_number(m.fps) + " fps to " +
+                     short_number(fps) + " fps would give " +
+                     (frames < 1e15 ? std::to_string(static_cast<long long>(frames)) : short_number(frames)) + " frames, more than the limit of " +
+                     std::to_string(kMaxFrames)};
+    return static_cast<int>(frames);
+}
+
 Motion motion_resample(const Skeleton& s, const Motion& m, double fps) {
+    const auto frames = motion_resample_frames(m, fps);
+    assert(frames.ok());
     Motion out;
     out.fps = fps;
-    if (m.frame_count() == 0) {
-        out.values.resize(m.channel_count(), 0);
-        return out;
-    }
-    const double span = (m.frame_count() - 1) / m.fps;
-    const int n = static_cast<int>(std::floor(span * fps + 1e-9)) + 1;
+    const int n = frames.ok() ? frames.value() : 0;
     out.values.resize(m.channel_count(), n);
     for (int k = 0; k < n; ++k) {
         const double src = k * m.fps / fps;

@@ -10,15 +10,22 @@ namespace tdbn {
 
 // The same joints as an Acclaim skeleton, as BVH: identity axis frames, offsets and translations
 // scaled to `metres_per_unit_out` (0.01: centimetres), root X/Y/Zposition + Z/Y/Xrotation and
-// Z/Y/Xrotation on every other joint, angles chosen continuous from frame to frame.
-BvhData bvh_from_acclaim(const Skeleton& asf, const Motion& motion, double metres_per_unit_out = 0.01);
+// Z/Y/Xrotation on every other joint, angles chosen continuous from frame to frame. Fails when
+// the scaled skeleton or motion does not fit a double (offsets or values of 1e308 and the like).
+Result<BvhData> bvh_from_acclaim(const Skeleton& asf, const Motion& motion, double metres_per_unit_out = 0.01);
 
 // AMC channel values for `asf` that reproduce the BVH motion, matching joints by name. Fails when
-// a joint with DOFs has no BVH counterpart or the rest poses differ by more than `tolerance_m`.
+// a joint with DOFs has no BVH counterpart, the rest poses differ by more than `tolerance_m`, or
+// a converted value is not finite.
 Result<Motion> acclaim_from_bvh(const Skeleton& asf, const BvhData& bvh, double tolerance_m = 1e-3);
 
+// Frames motion_resample(motion, fps) gives, or an Error when `fps` is outside kMinFps..kMaxFps
+// or the result would have more than kMaxFrames frames: check this where a rate enters.
+Result<int> motion_resample_frames(const Motion& motion, double fps);
+
 // Linear resampling to `fps` (rotations along the shorter way round). The first frame is kept;
-// the last output frame is the last one not after the input's end.
+// the last output frame is the last one not after the input's end. Requires
+// motion_resample_frames(motion, fps) to succeed.
 Motion motion_resample(const Skeleton& skeleton, const Motion& motion, double fps);
 
 }  // namespace tdbn

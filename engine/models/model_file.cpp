@@ -13,6 +13,8 @@ constexpr char kMagic[8] = {'T', 'D', 'B', 'N', 'M', 'D', 'L', '\0'};
 constexpr std::size_t kHeader = 24;
 constexpr std::uint64_t kMaxMetadata = 64u << 20;
 constexpr std::int64_t kMaxElements = std::int64_t(1) << 31;
+constexpr int kMaxMetadataDepth = 64;
+struct TooDeep {};
 
 template <class T>
 void put(std::string& out, T v) {
@@ -82,11 +84,19 @@ Result<ModelFileContents> model_file_decode(std::string_view b, const std::strin
     const std::uint64_t stored = get<std::uint64_t>(b, b.size() - 8);
     if (stored != fnv1a64(b.substr(0, b.size() - 8)))
         return fail("checksum mismatch: the file is corrupted or truncated");
+    if (const auto flags = get<std::uint32_t>(b, 12); flags != 0)
+        return fail("header flags are " + std::to_string(flags) + ", but this format version defines none (must be 0)");
     const auto meta_len = get<std::uint64_t>(b, 16);
     if (meta_len > kMaxMetadata || kHeader + meta_len > b.size() - 8) return fail("metadata length out of range");
     ModelFileContents c;
     try {
-        c.metadata = nlohmann::json::parse(b.substr(kHeader, meta_len));
+        // Copying and printing JSON recurse: a deeper nesting could overflow the stack.
+        c.metadata = nlohmann::json::parse(b.substr(kHeader, meta_len), [](int depth, nlohmann::json::parse_event_t, nlohmann::json&) {
+            if (depth > kMaxMetadataDepth) throw TooDeep{};
+            return true;
+        });
+    } catch (const TooDeep&) {
+        return fail("metadata nests deeper than " + std::to_string(kMaxMetadataDepth) + " levels");
     } catch (const std::exception& e) {
         return fail(std::string("metadata is not valid JSON: ") + e.what());
     }

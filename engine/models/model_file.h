@@ -5,7 +5,7 @@
 // Bytes (all integers little-endian):
 //   0   8  magic "TDBNMDL\0"
 //   8   4  u32 format version (kModelFormatVersion; readers refuse newer versions)
-//   12  4  u32 flags, 0
+//   12  4  u32 flags, 0 (readers refuse others)
 //   16  8  u64 M, length of the metadata
 //   24  M  metadata: UTF-8 JSON object. Its "tensors" array lists every matrix as
 //          {"name", "rows", "cols", "dtype": "f32"|"f64", "offset", "bytes"}, offset counted

@@ -1,4 +1,4 @@
-// libFuzzer target: AMC text for the tiny test skeleton.
+// libFuzzer target: AMC text for the tiny test skeleton, with the reader's own limits.
 #include <cstddef>
 #include <cstdint>
 #include <string_view>
@@ -8,8 +8,7 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     static const tdbn::Skeleton skeleton = tdbn::asf_read(TDBN_TEST_FIXTURES "/tiny.asf").value();
-    auto r = tdbn::amc_parse(std::string_view(reinterpret_cast<const char*>(data), size), skeleton, "fuzz.amc",
-                             {.fps = 120.0, .max_frames = 100000});
+    auto r = tdbn::amc_parse(std::string_view(reinterpret_cast<const char*>(data), size), skeleton, "fuzz.amc");
     (void)r.ok();
     return 0;
 }

@@ -1,4 +1,5 @@
-// libFuzzer target: any bytes into the BVH parser.
+// libFuzzer target: any bytes into the BVH parser, with the reader's own limits (a frame count
+// is bounded by what the text holds, so no cap is needed here to keep memory small).
 #include <cstddef>
 #include <cstdint>
 #include <string_view>
@@ -6,8 +7,7 @@
 #include "mocap/bvh_io.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-    auto r = tdbn::bvh_parse(std::string_view(reinterpret_cast<const char*>(data), size), "fuzz.bvh",
-                             {.metres_per_unit = 0.01, .max_frames = 100000});
+    auto r = tdbn::bvh_parse(std::string_view(reinterpret_cast<const char*>(data), size), "fuzz.bvh");
     (void)r.ok();
     return 0;
 }

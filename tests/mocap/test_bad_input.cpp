@@ -1,6 +1,7 @@
 // Every parser on truncated and corrupted input: a clear "file:line: what" error, never a crash.
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cctype>
 #include <random>
 
@@ -8,6 +9,7 @@
 #include "mocap/amc_io.h"
 #include "mocap/asf_reader.h"
 #include "mocap/bvh_io.h"
+#include "mocap/motion_convert.h"
 #include "test_support.h"
 
 using namespace tdbn;
@@ -64,13 +66,31 @@ TEST_CASE("ASF cut at every byte: accepted only when complete, otherwise a locat
     }
 }
 
-TEST_CASE("AMC cut at every byte: a prefix of whole frames or a located error") {
+TEST_CASE("AMC cut at every byte: refused, or exactly the whole frames before the cut") {
     const std::string full = read_fixture("tiny.amc");
+    const Motion whole = amc_parse(full, tiny(), "full.amc").value();
+    int accepted = 0;
     for (std::size_t n = 0; n < full.size(); ++n) {
         auto r = amc_parse(full.substr(0, n), tiny(), "cut.amc");
-        if (r.ok()) CHECK(r.value().frame_count() <= 3);
-        else check_error_format(r.error(), "cut.amc");
+        if (!r.ok()) {
+            check_error_format(r.error(), "cut.amc");
+            continue;
+        }
+        // Only a cut at the line end after a frame's last bone reads as a whole (shorter) file,
+        // and then its values are those frames' values.
+        ++accepted;
+        CAPTURE(n);
+        CHECK(full[n - 1] == '\n');
+        const Motion& m = r.value();
+        REQUIRE(m.frame_count() >= 1);
+        REQUIRE(m.frame_count() < whole.frame_count());
+        CHECK(m.values == whole.values.leftCols(m.frame_count()));
     }
+    CHECK(accepted == 2);  // after frame 1 and after frame 2
+    // Cut inside the last number ("shin 90" -> "shin 9"): refused, not read as 9.
+    auto cut = amc_parse(full.substr(0, full.rfind("90") + 1), tiny(), "cut.amc");
+    REQUIRE(!cut.ok());
+    CHECK(cut.error().message == "cut.amc:18: the last line has no line end (is the file cut short?)");
 }
 
 TEST_CASE("BVH cut at every byte: only the complete file is accepted") {
@@ -129,11 +149,85 @@ TEST_CASE("BVH corrupted tokens") {
     expect_error(parse_bvh, replace_once(t, "CHANNELS 3", "CHANNELS 99"), "outside 0..6");
     expect_error(parse_bvh, replace_once(t, "OFFSET 0 -10 0", "OFFSET 0 -10 zero"), "found 'zero'");
     expect_error(parse_bvh, replace_once(t, "0 100 0 90 0 0 90 0 0", "0 100 0 90 0 0 90 0"), "has 8 values");
-    expect_error(parse_bvh, replace_once(t, "Frames: 2", "Frames: 3"), "before all frames are read");
+    expect_error(parse_bvh, replace_once(t, "Frames: 2", "Frames: 3") + std::string(40, '\n'), "before all frames are read");
+    expect_error(parse_bvh, replace_once(t, "Frames: 2", "Frames: 3"), "Frames: 3 is more than the 42 bytes after it can hold (at most 2 frames of 9 channels)");
     expect_error(parse_bvh, replace_once(t, "Frames: 2", "Frames: 1"), "data after the last frame");
     expect_error(parse_bvh, replace_once(t, "Frame Time: 0.0333333", "Frame Time: 0"), "frame time must be positive");
     expect_error(parse_bvh, replace_once(t, "JOINT knee", "JOINT hips"), "duplicate joint name 'hips'");
     expect_error(parse_bvh, replace_once(t, "Frames: 2", "Frames: 99999999999"), "frame count");
+}
+
+TEST_CASE("a BVH frame count is bounded by what the file holds, before anything is allocated") {
+    // 60 joints of 6 channels claiming 9,999,999 frames in a few kilobytes: 28 GB if believed.
+    std::string text = "HIERARCHY\nROOT j0\n{\n  OFFSET 0 0 0\n  CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation\n";
+    for (int j = 1; j < 60; ++j)
+        text += "JOINT j" + std::to_string(j) + "\n{\n  OFFSET 0 1 0\n  CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation\n";
+    text += "End Site\n{\n  OFFSET 0 1 0\n}\n";
+    for (int j = 0; j < 60; ++j) text += "}\n";
+    text += "MOTION\nFrames: 9999999\nFrame Time: 0.0083333\n";
+    for (int c = 0; c < 360; ++c) text += c ? " 0" : "0";
+    text += "\n";
+    auto r = bvh_parse(text, "huge.bvh");
+    REQUIRE(!r.ok());
+    const std::size_t frames_line = 1 + std::count(text.begin(), text.begin() + static_cast<long>(text.find("Frames:")), '\n');
+    CHECK(r.error().message == "huge.bvh:" + std::to_string(frames_line) +
+                                   ": Frames: 9999999 is more than the 720 bytes after it can hold (at most 1 frames of 360 channels)");
+    // The same file with the true count reads.
+    auto one = bvh_parse(replace_once(text, "Frames: 9999999", "Frames: 1"), "one.bvh");
+    REQUIRE_MESSAGE(one.ok(), (one.ok() ? "" : one.error().message));
+    CHECK(one.value().motion.frame_count() == 1);
+}
+
+TEST_CASE("BVH: a last line without its line end and absurd frame rates are refused") {
+    const std::string t = read_fixture("tiny.bvh");
+    auto cut = bvh_parse(t.substr(0, t.size() - 1), "cut.bvh");
+    REQUIRE(!cut.ok());
+    CHECK(cut.error().message == "cut.bvh:20: the last line has no line end (is the file cut short?)");
+    expect_error(parse_bvh, replace_once(t, "Frame Time: 0.0333333", "Frame Time: 1e-300"), "1e+300 frames per second, outside 0.01..10000");
+    expect_error(parse_bvh, replace_once(t, "Frame Time: 0.0333333", "Frame Time: 1000"), "outside 0.01..10000");
+}
+
+TEST_CASE("AMC values that overflow in degrees, and frame rates out of range, are refused") {
+    const std::string t = read_fixture("tiny.amc");
+    expect_error(parse_amc, replace_once(replace_once(t, ":DEGREES", ":RADIANS"), "thigh 90 0", "thigh 1e308 0"),
+                 "bone 'thigh' value '1e308' overflows in degrees");
+    for (double fps : {0.0, -1.0, 1e12, 1e308}) {
+        auto r = amc_parse(t, tiny(), "bad", {.fps = fps});
+        REQUIRE(!r.ok());
+        CHECK(r.error().message.find("is outside 0.01..10000") != std::string::npos);
+    }
+}
+
+TEST_CASE("conversions that overflow fail with a message instead of aborting or writing inf") {
+    // An ASF whose root sits at 1e308 units: readable, but not in centimetres.
+    const std::string asf = replace_once(read_fixture("tiny.asf"), "position 0 0 0", "position 1e308 0 0");
+    auto far = asf_parse(asf, "far.asf");
+    REQUIRE(far.ok());
+    const Motion m = amc_parse(read_fixture("tiny.amc"), far.value(), "tiny.amc").value();
+    auto bvh = bvh_from_acclaim(far.value(), m, 0.01);
+    REQUIRE(!bvh.ok());
+    CHECK(bvh.error().message == "the skeleton converted to BVH units: joint 'root' has a non-finite offset");
+    // A root translation of 1e308 units: finite in the AMC, infinite in centimetres.
+    const std::string amc = replace_once(read_fixture("tiny.amc"), "root 1 2 3 0 90 0", "root 1e308 2 3 0 90 0");
+    const Motion wide = amc_parse(amc, tiny(), "wide.amc").value();
+    auto wide_bvh = bvh_from_acclaim(tiny(), wide, 0.01);
+    REQUIRE(!wide_bvh.ok());
+    CHECK(wide_bvh.error().message.find("the motion converted to BVH has a non-finite value (inf) at frame 1, channel 0") == 0);
+    CHECK(bvh_from_acclaim(tiny(), amc_parse(read_fixture("tiny.amc"), tiny(), "tiny.amc").value(), 0.01).ok());
+}
+
+TEST_CASE("resampling is bounded: the rate and the frames it would make") {
+    Motion m;
+    m.fps = 120;
+    m.values.setZero(12, 358);
+    CHECK(motion_resample_frames(m, 30).value() == 90);
+    CHECK(motion_resample_frames(m, 1e7).error().message == "frame rate 1e+07 is outside 0.01..10000");
+    CHECK(motion_resample_frames(m, 1e12).error().message == "frame rate 1e+12 is outside 0.01..10000");
+    CHECK(motion_resample_frames(m, 0).error().message == "frame rate 0 is outside 0.01..10000");
+    m.fps = 0.01;  // 1000 s of 11 frames, at 10000 fps: 10,000,001 frames
+    m.values.setZero(12, 11);
+    CHECK(motion_resample_frames(m, 10000).error().message ==
+          "resampling 11 frames at 0.01 fps to 10000 fps would give 10000001 frames, more than the limit of 10000000");
 }
 
 TEST_CASE("binary garbage is refused by every parser without crashing") {

@@ -88,7 +88,7 @@ TEST_CASE("every CMU file: ASF/AMC -> BVH -> reload keeps joint positions; AMC r
         for (const auto& p : amcs) {
             auto m = amc_read(p.string(), skel.value());
             REQUIRE_MESSAGE(m.ok(), (m.ok() ? "" : m.error().message));
-            const BvhData bvh = bvh_from_acclaim(skel.value(), m.value(), 0.01);
+            const BvhData bvh = bvh_from_acclaim(skel.value(), m.value(), 0.01).value();
             auto text = bvh_format(bvh.skeleton, bvh.motion);
             REQUIRE(text.ok());
             auto reloaded = bvh_parse(text.value(), p.string() + ".bvh");

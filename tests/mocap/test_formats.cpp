@@ -115,7 +115,7 @@ TEST_CASE("BVH fixture: channel order outermost first, position channels replace
 TEST_CASE("ASF/AMC -> BVH -> reload and -> AMC again keep the joint positions") {
     const Skeleton s = tiny_skeleton();
     const Motion m = amc_read(test::fixture("tiny.amc"), s).value();
-    const BvhData bvh = bvh_from_acclaim(s, m, 0.01);
+    const BvhData bvh = bvh_from_acclaim(s, m, 0.01).value();
     auto text = bvh_format(bvh.skeleton, bvh.motion);
     REQUIRE(text.ok());
     auto reloaded = bvh_parse(text.value(), "round.bvh", {.metres_per_unit = 0.01});

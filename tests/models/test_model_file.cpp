@@ -1,6 +1,7 @@
 // Model files, configuration and determinism on a small synthetic gait model.
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <cstdlib>
@@ -12,6 +13,7 @@
 #include "gait/gait_training.h"
 #include "mocap/asf_reader.h"
 #include "synthesis/gait_generator.h"
+#include "model_corruptions.h"
 #include "support/allocation_counter.h"
 #include "test_support.h"
 
@@ -87,29 +89,54 @@ TEST_CASE("the same seed and thread count give a byte-identical model; another s
     CHECK(enc(4, 2) != a);
 }
 
-TEST_CASE("truncated, corrupted and future-version model files are refused with a message") {
+TEST_CASE("truncated, corrupted and future-version model files are refused, each for its reason") {
     const std::string bytes =
         model_file_encode(gait_model_to_file(gait_train(small_set(), small_config(), Variant::kOriginal, 1, 1, nullptr, nullptr).value()));
-    for (std::size_t n : {std::size_t(0), std::size_t(10), std::size_t(31), bytes.size() / 2, bytes.size() - 1}) {
+    for (std::size_t n : {std::size_t(0), std::size_t(10), std::size_t(31), std::size_t(32), bytes.size() / 2, bytes.size() - 1}) {
+        CAPTURE(n);
         auto r = model_file_decode(std::string_view(bytes).substr(0, n), "cut.tdbn");
         REQUIRE(!r.ok());
-        CHECK(r.error().message.rfind("cut.tdbn: ", 0) == 0);
+        CHECK(r.error().message == (n < 32 ? "cut.tdbn: not a .tdbn model (file too short: " + std::to_string(n) + " bytes)"
+                                            : "cut.tdbn: checksum mismatch: the file is corrupted or truncated"));
     }
-    for (std::size_t at : {std::size_t(3), std::size_t(30), bytes.size() / 2, bytes.size() - 3}) {
+    // A flip in the magic is seen first; anywhere else (metadata, padding, tensor data or the
+    // stored checksum itself) only the checksum can see it.
+    for (std::size_t at : {std::size_t(3), std::size_t(13), std::size_t(30), bytes.size() / 2, bytes.size() - 12, bytes.size() - 3}) {
+        CAPTURE(at);
         std::string bad = bytes;
         bad[at] = static_cast<char>(bad[at] ^ 0x10);
         auto r = model_file_decode(bad, "flip.tdbn");
         REQUIRE(!r.ok());
-        MESSAGE(r.error().message);
+        CHECK(r.error().message == (at < 8 ? "flip.tdbn: not a .tdbn model (bad magic bytes)"
+                                           : "flip.tdbn: checksum mismatch: the file is corrupted or truncated"));
     }
     std::string future = bytes;
     future[8] = 9;
     auto r = model_file_decode(future, "future.tdbn");
     REQUIRE(!r.ok());
-    CHECK(r.error().message.find("version 9 is newer") != std::string::npos);
+    CHECK(r.error().message == "future.tdbn: model format version 9 is newer than this build reads (1); update tdbn");
 }
 
-TEST_CASE("the version-1 model fixture keeps loading") {
+TEST_CASE("the checksum is what refuses an edited tensor: with it recomputed, the edit loads") {
+    const std::string bytes =
+        model_file_encode(gait_model_to_file(gait_train(small_set(), small_config(), Variant::kOriginal, 1, 1, nullptr, nullptr).value()));
+    const ModelFileContents good = model_file_decode(bytes, "good.tdbn").value();
+    // The last tensor's last f64 value sits just before the checksum: change its lowest byte.
+    std::string edited = bytes;
+    const std::size_t at = bytes.size() - 16;
+    edited[at] = static_cast<char>(edited[at] ^ 0x01);
+    auto refused = model_file_decode(edited, "edited.tdbn");
+    REQUIRE(!refused.ok());
+    CHECK(refused.error().message == "edited.tdbn: checksum mismatch: the file is corrupted or truncated");
+    auto fixed = model_file_decode(test::with_checksum(edited), "fixed.tdbn");
+    REQUIRE_MESSAGE(fixed.ok(), (fixed.ok() ? "" : fixed.error().message));
+    const Eigen::MatrixXd& before = good.tensors.back().values;
+    const Eigen::MatrixXd& after = fixed.value().tensors.back().values;
+    CHECK(after(after.rows() - 1, after.cols() - 1) != before(before.rows() - 1, before.cols() - 1));
+    CHECK(after.leftCols(after.cols() - 1) == before.leftCols(before.cols() - 1));
+}
+
+TEST_CASE("the version-1 model fixture keeps loading and generates the motion stored beside it") {
     const std::string path = test::fixture("model_v1.tdbn");
     if (std::getenv("TDBN_REGENERATE_FIXTURES")) {
         auto m = gait_train(small_set(), small_config(), Variant::kS, 11, 1, nullptr, nullptr);
@@ -121,9 +148,49 @@ TEST_CASE("the version-1 model fixture keeps loading") {
     CHECK(m.value().variant == Variant::kS);
     CHECK(m.value().seed == 11);
     CHECK(m.value().network.hidden_count() == 8);
+    // Steps 0-4 walking and 10-14 after the switch to running, every channel, as this version
+    // generated them (model_v1_steps.csv: step, then the channel values).
     GaitGenerator g(m.value());
-    for (int s = 0; s < 20; ++s) g.step(s < 10 ? 0.0 : 1.0);
-    for (double v : g.frame()) CHECK(std::isfinite(v));
+    std::string csv;
+    std::vector<std::vector<double>> frames;
+    for (int s = 0; s < 15; ++s) {
+        g.step(s < 10 ? 0.0 : 1.0);
+        frames.emplace_back(g.frame().begin(), g.frame().end());
+        if (s % 10 > 4) continue;
+        csv += std::to_string(s);
+        for (double v : g.frame()) {
+            csv += ',';
+            append_shortest(csv, v);
+        }
+        csv += '\n';
+    }
+    const std::string stored_path = test::fixture("model_v1_steps.csv");
+    if (std::getenv("TDBN_REGENERATE_V1_STEPS")) REQUIRE(file_write_atomic(stored_path, csv).ok());
+    auto stored = file_read_all(stored_path);
+    REQUIRE_MESSAGE(stored.ok(), (stored.ok() ? "" : stored.error().message));
+    std::string text = stored.value();
+    std::replace(text.begin(), text.end(), ',', ' ');
+    TextScanner scan(text);
+    std::string_view line;
+    std::vector<std::string_view> fields;
+    int rows = 0;
+    while (scan.next_line(line)) {
+        split_fields(line, fields);
+        if (fields.empty()) continue;
+        ++rows;
+        std::vector<double> values;
+        for (auto f : fields) values.push_back(parse_finite(f, scan.line_number(), "a stored value"));
+        const int step = static_cast<int>(values.front());
+        CAPTURE(step);
+        REQUIRE(step < static_cast<int>(frames.size()));
+        REQUIRE(values.size() == frames[static_cast<std::size_t>(step)].size() + 1);
+        for (std::size_t c = 0; c + 1 < values.size(); ++c) {
+            CAPTURE(c);
+            const double want = values[c + 1], got = frames[static_cast<std::size_t>(step)][c];
+            CHECK(std::abs(got - want) <= 1e-5 * std::max(1.0, std::abs(want)));
+        }
+    }
+    CHECK(rows == 10);
 }
 
 TEST_CASE("configuration errors name the key") {

@@ -510,8 +510,8 @@ void ViewerApp::export_motion() {
         const std::string base = dir + "/" + stem;
         Status st = Ok{};
         if (state_.export_bvh) {
-            const BvhData bvh = bvh_from_acclaim(c.model().skeleton, motion, 0.01);
-            st = bvh_write(base + ".bvh", bvh.skeleton, bvh.motion, true);
+            auto bvh = bvh_from_acclaim(c.model().skeleton, motion, 0.01);
+            st = bvh ? bvh_write(base + ".bvh", bvh.value().skeleton, bvh.value().motion, true) : Status(bvh.error());
         }
         if (st && state_.export_amc) st = amc_write(base + ".amc", c.model().skeleton, motion, true);
         if (st && state_.export_csv) st = file_write_atomic(base + ".csv", motion_csv_format(c.model().skeleton, motion, commands), true);

@@ -1,0 +1,23 @@
+#pragma once
+// Bounds on numeric options, checked where the value enters: `--steps abc` says it is not a
+// number, `--fps 1e12` says which limit it passes.
+
+#include <CLI/CLI.hpp>
+
+#include "core/bounded_number.h"
+#include "core/text_scanner.h"
+
+namespace tdbn::cli {
+
+// Metres per BVH length unit: from a micrometre to a kilometre.
+inline constexpr double kMinUnitMetres = 1e-6, kMaxUnitMetres = 1000.0;
+// Model steps one `tdbn generate` may produce (41 minutes at 40 Hz, about 400 MB of output).
+inline constexpr int kMaxSteps = 100000;
+
+// A CLI11 check: the option's text is a number in [lo, hi] (a whole number when `whole`).
+inline CLI::Validator bounded(double lo, double hi, bool whole = false) {
+    return CLI::Validator([=](std::string& text) { return bounded_number_problem(text, lo, hi, whole); },
+                          short_number(lo) + ".." + short_number(hi));
+}
+
+}  // namespace tdbn::cli
