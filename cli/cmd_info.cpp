@@ -8,6 +8,7 @@
 #include "mocap/asf_reader.h"
 #include "mocap/bvh_io.h"
 #include "mocap/skeleton_stats.h"
+#include "option_checks.h"
 
 namespace tdbn::cli {
 namespace {
@@ -106,9 +107,9 @@ void register_info(CLI::App& app, int& exit_code) {
     CLI::App* cmd = app.add_subcommand("info", "Describe a skeleton (ASF) and motions (AMC), or a BVH file");
     cmd->add_option("files", args->files, "SKELETON.asf [MOTION.amc ...] or MOTION.bvh")->required();
     cmd->add_flag("--json", args->json, "Machine-readable output");
-    cmd->add_option("--fps", args->fps, "Frame rate of the AMC files")->check(CLI::PositiveNumber);
-    cmd->add_option("--bvh-unit", args->bvh_unit_m, "Metres per BVH length unit (0.01: centimetres)")
-        ->check(CLI::PositiveNumber);
+    cmd->add_option("--fps", args->fps, "Frame rate of the AMC files (0.01..10000)")->check(bounded(kMinFps, kMaxFps));
+    cmd->add_option("--bvh-unit", args->bvh_unit_m, "Metres per BVH length unit (0.01: centimetres; 1e-6..1000)")
+        ->check(bounded(kMinUnitMetres, kMaxUnitMetres));
     cmd->callback([args, &exit_code] { exit_code = run(*args); });
 }
 

@@ -3,13 +3,13 @@
 
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
 #include <iostream>
 #include <sstream>
 
 #include "commands.h"
 #include "core/atomic_file.h"
 #include "gait/gait_training.h"
+#include "option_checks.h"
 
 namespace tdbn::cli {
 namespace {
@@ -45,9 +45,9 @@ int run(const TrainArgs& a) {
     GaitConfig config = cfg.value();
     if (!a.walk.empty()) config.data.walk = a.walk;
     if (!a.run.empty()) config.data.run = a.run;
-    if (!a.force && std::filesystem::exists(a.out)) return report_error(a.out + ": already exists (use --force to overwrite)");
-    if (!a.log.empty() && !a.force && std::filesystem::exists(a.log))
-        return report_error(a.log + ": already exists (use --force to overwrite)");
+    if (auto st = output_allowed(a.out, a.force); !st) return report_error(st.error().message);
+    if (!a.log.empty())
+        if (auto st = output_allowed(a.log, a.force); !st) return report_error(st.error().message);
     auto set = training_set_load(a.data, config);
     if (!set) return report_error(set.error().message);
     const bool tty = ::isatty(2);
@@ -83,10 +83,14 @@ int run(const TrainArgs& a) {
     TrainingCurves curves;
     auto model = gait_train(set.value(), config, variant, a.seed, a.threads, progress, &curves);
     if (!model) return report_error(model.error().message + " (no model written)");
-    if (auto st = gait_model_save(a.out, model.value(), a.force); !st) return report_error(st.error().message);
+    // The model and the log appear together or not at all.
+    FileTransaction outputs(a.force);
+    if (auto st = outputs.add(a.out, model_file_encode(gait_model_to_file(model.value()))); !st)
+        return report_error(st.error().message);
     if (!a.log.empty())
-        if (auto st = file_write_atomic(a.log, curves_csv(curves, model.value().layout.part_names), a.force); !st)
-            return report_error(st.error().message);
+        if (auto st = outputs.add(a.log, curves_csv(curves, model.value().layout.part_names)); !st)
+            return report_error(st.error().message + " (no model written)");
+    if (auto st = outputs.commit(); !st) return report_error(st.error().message);
     std::printf("wrote %s: variant %s, seed %llu, layer 1 %.2f s, layer 2 %.2f s\n", a.out.c_str(), variant_name(variant),
                 static_cast<unsigned long long>(a.seed), curves.layer1_seconds, curves.layer2_seconds);
     return 0;
@@ -103,7 +107,7 @@ void register_train(CLI::App& app, int& exit_code) {
     cmd->add_option("--seed", a->seed, "Random seed")->capture_default_str();
     cmd->add_option("--out", a->out, "Model file to write (.tdbn)")->required();
     cmd->add_option("--log", a->log, "Write per-epoch curves as CSV");
-    cmd->add_option("--threads", a->threads, "Worker threads")->check(CLI::Range(1, 64))->capture_default_str();
+    cmd->add_option("--threads", a->threads, "Worker threads (1..64)")->check(bounded(1, 64, true))->capture_default_str();
     cmd->add_option("--walk", a->walk, "Walk files (override the config)")->delimiter(',');
     cmd->add_option("--run", a->run, "Run files (override the config)")->delimiter(',');
     cmd->add_flag("--force", a->force, "Overwrite existing outputs");

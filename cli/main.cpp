@@ -1,5 +1,6 @@
 // tdbn: inspect and convert motion files, train TDBN models, generate motion, run experiments.
 #include <iostream>
+#include <new>
 
 #include "commands.h"
 
@@ -19,6 +20,23 @@ int main(int argc, char** argv) {
     tdbn::cli::register_train(app, exit_code);
     tdbn::cli::register_generate(app, exit_code);
     tdbn::cli::register_experiment(app, exit_code);
-    CLI11_PARSE(app, argc, argv);
+    // The subcommands run inside parse(): whatever escapes them, out of memory included, is a
+    // message and exit status 1, never an abort.
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::CallForHelp& e) {
+        return app.exit(e);
+    } catch (const CLI::CallForAllHelp& e) {
+        return app.exit(e);
+    } catch (const CLI::CallForVersion& e) {
+        return app.exit(e);
+    } catch (const CLI::ParseError& e) {
+        tdbn::cli::report_error(std::string(e.what()) + " (see tdbn --help)");
+        return 1;
+    } catch (const std::bad_alloc&) {
+        return tdbn::cli::report_error("out of memory (the input or an option asks for more than this machine has)");
+    } catch (const std::exception& e) {
+        return tdbn::cli::report_error(e.what());
+    }
     return exit_code;
 }

@@ -21,7 +21,7 @@ out=results/demo
 mkdir -p "$out"
 if [ -x build/viewer/tdbn-viewer ]; then
     ./build/viewer/tdbn-viewer --headless --side-by-side --ui --commands "walk@0,run@100,walk@200" --frames 300 \
-        --size 1280x720 --out "$out/frames"
+        --size 1280x720 --out "$out/frames" --force
     ./build/viewer/tdbn-viewer --contact-sheet "$out/contact_sheet.png"
     echo "headless frames: $out/frames/frame_00000.png .. frame_00299.png; contact sheet: $out/contact_sheet.png"
 fi

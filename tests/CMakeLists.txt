@@ -60,3 +60,25 @@ if(TARGET tdbn_viewer)
   target_link_libraries(test_viewer_panels PRIVATE tdbn_viewer)
   set_tests_properties(test_viewer_panels PROPERTIES LABELS "no-sanitizer")
 endif()
+
+# Hostile input and faults through both tools (issue 14), and corrupted model files through
+# `tdbn generate` and the headless viewer: refused with exit status 1, a clear message, no output.
+if(TARGET tdbn-viewer)
+  set(TDBN_VIEWER_FOR_TESTS $<TARGET_FILE:tdbn-viewer>)
+else()
+  set(TDBN_VIEWER_FOR_TESTS "")
+endif()
+if(TDBN_SANITIZE)
+  set(TDBN_SANITIZED 1)
+else()
+  set(TDBN_SANITIZED 0)
+endif()
+add_test(NAME hostile_input COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/hostile_input.sh $<TARGET_FILE:tdbn> "${TDBN_VIEWER_FOR_TESTS}"
+         ${CMAKE_CURRENT_SOURCE_DIR}/fixtures ${TDBN_CMU_DIR} ${TDBN_SANITIZED})
+set_tests_properties(hostile_input PROPERTIES TIMEOUT 300)
+add_executable(corrupt_models models/corrupt_models.cpp)
+target_link_libraries(corrupt_models PRIVATE tdbn::engine)
+target_include_directories(corrupt_models PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+add_test(NAME model_corruption COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/model_corruption.sh $<TARGET_FILE:tdbn> "${TDBN_VIEWER_FOR_TESTS}"
+         $<TARGET_FILE:corrupt_models> ${PROJECT_SOURCE_DIR}/assets/models/original.tdbn)
+set_tests_properties(model_corruption PROPERTIES TIMEOUT 300)

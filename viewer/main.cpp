@@ -1,21 +1,45 @@
 // tdbn-viewer: steer a trained TDBN live and watch the gait transitions.
 #include <CLI/CLI.hpp>
 
-#include "app/run.h"
+#include <cstdio>
+#include <new>
+#include <string>
 
-int main(int argc, char** argv) {
+#include "app/run.h"
+#include "core/bounded_number.h"
+#include "core/text_scanner.h"
+
+namespace {
+
+// Largest window or image side, and most frames one run renders (about 7 hours at 40 Hz).
+constexpr int kMaxSide = 4096;
+constexpr int kMaxFrames = 1000000;
+
+// A CLI11 check: the option's text is a number in [lo, hi] (a whole number when `whole`).
+CLI::Validator bounded(double lo, double hi, bool whole = false) {
+    return CLI::Validator([=](std::string& text) { return tdbn::bounded_number_problem(text, lo, hi, whole); },
+                          tdbn::short_number(lo) + ".." + tdbn::short_number(hi));
+}
+
+int error(const std::string& message) {
+    std::fprintf(stderr, "tdbn-viewer: error: %s\n", message.c_str());
+    return 1;
+}
+
+int run(int argc, char** argv) {
     tdbn::viewer::ViewerOptions o;
     CLI::App cli{"tdbn-viewer: real-time gait steering with Temporal Deep Belief Networks"};
     cli.add_option("--model", o.models, "A .tdbn model instead of the bundled variants (repeat for several)");
     cli.add_option("--variant", o.variant, "Bundled variant to show: original, r, s, rs")->check(CLI::IsMember({"original", "r", "s", "rs"}));
     cli.add_flag("--side-by-side", o.side_by_side, "Drive all four variants with the same commands");
     cli.add_option("--commands", o.commands, "Command script, e.g. walk@0,run@100,walk@200 (model steps)");
-    cli.add_option("--frames", o.frames, "Render this many frames (one model step each), then stop")->check(CLI::NonNegativeNumber);
+    cli.add_option("--frames", o.frames, "Render this many frames (one model step each), then stop (0..1000000)")
+        ->check(bounded(0, kMaxFrames, true));
     cli.add_flag("--quit", o.quit, "Exit after --frames (the default when --frames is given)");
-    cli.add_option("--speed", o.speed, "Playback speed 0.1 .. 4")->check(CLI::Range(0.1, 4.0));
-    cli.add_option("--blend-rate", o.blend_rate, "Command change per step when steering by keys")->check(CLI::Range(0.001, 1.0));
+    cli.add_option("--speed", o.speed, "Playback speed 0.1 .. 4")->check(bounded(0.1, 4.0));
+    cli.add_option("--blend-rate", o.blend_rate, "Command change per step when steering by keys (0.001..1)")->check(bounded(0.001, 1.0));
     std::string size = "1280x720";
-    cli.add_option("--size", size, "Window size WxH");
+    cli.add_option("--size", size, "Window size WxH (64..4096 each)");
     cli.add_option("--screenshot", o.screenshot, "Write a PNG of the last frame");
     cli.add_option("--frame-log", o.frame_log, "Write a CSV row per frame (step, command, channels)");
     cli.add_flag("--benchmark", o.benchmark, "Print frame timing as JSON at exit");
@@ -26,17 +50,39 @@ int main(int argc, char** argv) {
     cli.add_option("--export-dir", o.export_dir, "Folder for the Export panel's files");
     cli.add_flag("--headless", o.headless, "Render offscreen (OSMesa, no display) into PNG frames");
     cli.add_option("--out", o.out, "Headless: folder for frame_NNNNN.png (and frames.mp4 with ffmpeg)");
+    cli.add_flag("--force", o.force, "Headless: overwrite the frames already in --out");
     cli.add_flag("--ui", o.ui, "Headless: draw the panels too");
     cli.add_flag("!--no-video", o.video, "Headless: no MP4 even when ffmpeg is installed");
     cli.add_option("--contact-sheet", o.contact_sheet, "Headless: write the walk/run transition contact sheet (PNG)");
-    cli.add_option("--threads", o.threads, "Headless: PNG encoder threads")->check(CLI::Range(1, 16));
+    cli.add_option("--threads", o.threads, "Headless: PNG encoder threads (1..16)")->check(bounded(1, 16, true));
     cli.add_option("--assets", o.assets, "Folder with models/*.tdbn");
     cli.add_option("--shaders", o.shaders, "Folder with the GLSL shaders");
-    CLI11_PARSE(cli, argc, argv);
-    if (std::sscanf(size.c_str(), "%dx%d", &o.width, &o.height) != 2 || o.width < 64 || o.height < 64) {
-        std::fprintf(stderr, "tdbn-viewer: error: --size must be WxH, e.g. 1280x720\n");
-        return 1;
+    try {
+        cli.parse(argc, argv);
+    } catch (const CLI::CallForHelp& e) {
+        return cli.exit(e);
+    } catch (const CLI::ParseError& e) {
+        return error(std::string(e.what()) + " (see tdbn-viewer --help)");
     }
+    const std::size_t x = size.find('x');
+    if (x == std::string::npos || !tdbn::bounded_number_problem(size.substr(0, x), 64, kMaxSide, true).empty() ||
+        !tdbn::bounded_number_problem(size.substr(x + 1), 64, kMaxSide, true).empty())
+        return error("--size: " + tdbn::quote_token(size) + " is not WxH with each side in 64..4096, e.g. 1280x720");
+    o.width = std::stoi(size.substr(0, x));
+    o.height = std::stoi(size.substr(x + 1));
     if (!o.contact_sheet.empty()) o.headless = true;
     return o.headless ? tdbn::viewer::run_headless(o) : tdbn::viewer::run_window(o);
+}
+
+}  // namespace
+
+// Whatever escapes the viewer, out of memory included, is a message and exit status 1.
+int main(int argc, char** argv) {
+    try {
+        return run(argc, argv);
+    } catch (const std::bad_alloc&) {
+        return error("out of memory");
+    } catch (const std::exception& e) {
+        return error(e.what());
+    }
 }

@@ -46,14 +46,14 @@ int frames(ViewerOptions o) {
     std::string error;
     if (!app.init(o, error)) return fail(error);
     PngSequence pngs;
-    if (!pngs.open(o.out, "frame", o.width, o.height, o.threads, error)) return fail(error);
+    if (!pngs.open(o.out, "frame", o.width, o.height, o.threads, error, o.force)) return fail(error);
     VideoPipe video;
     if (o.video && ffmpeg_available() && !video.open(o.out + "/frames.mp4", o.width, o.height, app.view().step_rate, error))
         return fail(error);
     const auto start = std::chrono::steady_clock::now();
     auto last = start;
     double render_seconds = 0;
-    for (int f = 0; !app.finished(); ++f) {
+    for (int f = 0; !app.finished() && !pngs.failed(); ++f) {
         const auto now = std::chrono::steady_clock::now();
         const double dt = f == 0 ? 1.0 / app.view().step_rate : std::chrono::duration<double>(now - last).count();
         last = now;
@@ -96,6 +96,9 @@ void headless_frame(ViewerApp& app, int w, int h, double dt, bool ui) {
 }
 
 int run_headless(const ViewerOptions& o) {
+    // A model that cannot be read is refused before the GL context and the shaders are made.
+    for (const std::string& path : o.models)
+        if (auto m = gait_model_load(path); !m) return fail(m.error().message);
     ContactSheetLayout layout;
     const int w = o.contact_sheet.empty() ? o.width : layout.width();
     const int h = o.contact_sheet.empty() ? o.height : layout.height(o.models.empty() ? 4 : static_cast<int>(o.models.size()));

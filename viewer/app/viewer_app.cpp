@@ -5,7 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
+#include <sstream>
 
 #include <glm/gtc/matrix_transform.hpp>
 #include "capture/png_file.h"
@@ -34,6 +34,14 @@ int labelled_channel(const Skeleton& s, const char* label) {
     const std::string ch = l.substr(dot + 1);
     const Channel c = ch == "RX" ? Channel::kRx : ch == "RY" ? Channel::kRy : Channel::kRz;
     return s.find_channel(l.substr(0, dot), c);
+}
+
+// True when the character's frame, joints and ground are all finite numbers.
+bool finite_character(const Character& c) {
+    const auto& f = c.frame();
+    return std::all_of(f.begin(), f.end(), [](double v) { return std::isfinite(v); }) &&
+           std::all_of(c.positions().begin(), c.positions().end(), [](const Vec3& p) { return p.allFinite(); }) &&
+           std::isfinite(c.ground_height());
 }
 
 // A model's label: its file name without the folder and the .tdbn extension.
@@ -68,6 +76,10 @@ bool ViewerApp::init(const ViewerOptions& o, std::string& error) {
     } else {
         for (int i = 0; i < 4; ++i) sources.push_back({o.assets + "/models/" + kVariants[i] + ".tdbn", kVariantLabels[i]});
     }
+    if (!o.data.empty() && !std::filesystem::is_directory(o.data)) {
+        error = "--data " + o.data + ": no such folder";
+        return false;
+    }
     if (!renderer_.init(o.shaders, error)) return false;
     for (const auto& [path, label] : sources) {
         auto m = gait_model_load(path);
@@ -76,6 +88,10 @@ bool ViewerApp::init(const ViewerOptions& o, std::string& error) {
             return false;
         }
         add_character(std::move(m).value(), label);
+        if (!finite_character(*characters_.back())) {
+            error = path + ": the model generates values that are not finite (its parameters are out of range)";
+            return false;
+        }
     }
     ground_ = static_cast<float>(characters_.front()->ground_height());
     for (int i = 0; i < static_cast<int>(sources.size()); ++i)
@@ -148,6 +164,9 @@ void ViewerApp::fit_recogniser() {
             (set.value().labels[i] > 0.5f ? runs : walks).push_back(motion_resample(set.value().skeleton, set.value().motions[i], rate));
         view_.recogniser_source = "fitted on " + dir;
     } else {
+        if (!options_.data.empty())
+            std::fprintf(stderr, "tdbn-viewer: warning: --data %s: %s; the recogniser is fitted on the model's own walk and run\n",
+                         dir.c_str(), set ? "its skeleton does not match the model's" : set.error().message.c_str());
         const auto steady = [&](double command) {
             const Motion all = generate_motion(m, std::vector<double>(400, command));
             Motion tail;
@@ -175,6 +194,15 @@ void ViewerApp::step_all() {
     }
     const auto t0 = std::chrono::steady_clock::now();
     for (auto& c : characters_) c->step(command_);
+    if (!non_finite_reported_)
+        for (const auto& c : characters_)
+            if (!finite_character(*c)) {
+                report(c->label() + ": the model generated a value that is not finite at step " + std::to_string(c->step_count()) +
+                           "; its motion is meaningless from here",
+                       true);
+                non_finite_reported_ = true;
+                break;
+            }
     step_seconds_total_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     steps_timed_ += static_cast<long>(characters_.size());
     if (recogniser_) {
@@ -541,13 +569,13 @@ bool ViewerApp::save_screenshot(const std::string& path, int w, int h, std::stri
 bool ViewerApp::write_outputs(int w, int h, std::string& error) {
     if (!options_.screenshot.empty() && !save_screenshot(options_.screenshot, w, h, error)) return false;
     if (!options_.frame_log.empty()) {
-        std::ofstream out(options_.frame_log);
-        if (!out) {
-            error = options_.frame_log + ": cannot write the frame log";
-            return false;
-        }
+        std::ostringstream out;
         out << "frame,step,command,root.RY,lfoot.RX,rfoot.RX\n";
         for (const auto& r : log_) out << r[0] << ',' << r[1] << ',' << r[2] << ',' << r[3] << ',' << r[4] << ',' << r[5] << '\n';
+        if (auto st = file_write_atomic(options_.frame_log, out.str(), true); !st) {
+            error = st.error().message;
+            return false;
+        }
     }
     if (options_.benchmark) {
         std::printf("{\n  \"benchmark\": \"viewer\",\n  \"frames\": %d,\n  \"characters\": %d,\n  \"size\": \"%dx%d\",\n"

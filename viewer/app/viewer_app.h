@@ -36,6 +36,7 @@ struct ViewerOptions {
     bool joints = false;                      // joint markers over the bodies
     // Headless (OSMesa, no display): PNG frames into `out`, with the UI drawn when `ui`.
     bool headless = false, ui = false, video = true;
+    bool force = false;                       // headless: overwrite frames already in `out`
     std::string out = "frames";
     std::string data;                         // CMU folder for the recogniser and training (default: found)
     std::string train;                        // start training this variant at launch (Training panel)
@@ -116,6 +117,7 @@ private:
     std::vector<Shadow> shadow_scratch_ = std::vector<Shadow>(kMaxSeries);
     // The gait recogniser and each character's latest label.
     std::optional<GaitRecogniser> recogniser_;
+    bool non_finite_reported_ = false;        // a character's motion stopped being finite (said once)
     std::vector<int> labels_;
     std::vector<std::array<int, kPlotChannels>> plot_channels_;
     BackgroundTraining training_;

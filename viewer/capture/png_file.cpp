@@ -1,23 +1,40 @@
 #include "capture/png_file.h"
 
 #include <csetjmp>
-#include <cstdio>
+#include <new>
 
 #include <png.h>
+
+#include "core/atomic_file.h"
 
 namespace tdbn::viewer {
 namespace {
 
-// Everything libpng touches between setjmp and longjmp is plain C, so no destructor is skipped.
-bool write_file(std::FILE* file, int width, int height, const unsigned char* rgb) {
-    png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
+// libpng reports through these instead of printing: an error jumps back to encode().
+void on_error(png_structp png, png_const_charp) { png_longjmp(png, 1); }
+void on_warning(png_structp, png_const_charp) {}
+
+void append(png_structp png, png_bytep data, png_size_t size) {
+    auto* out = static_cast<std::string*>(png_get_io_ptr(png));
+    try {
+        out->append(reinterpret_cast<const char*>(data), size);
+    } catch (const std::bad_alloc&) {
+        png_error(png, "out of memory");
+    }
+}
+void flush(png_structp) {}
+
+// Everything libpng touches between setjmp and longjmp is plain C or `out`, whose content is
+// discarded on failure, so no destructor is skipped.
+bool encode(int width, int height, const unsigned char* rgb, std::string& out) {
+    png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, on_error, on_warning);
     if (!png) return false;
     png_infop info = png_create_info_struct(png);
     if (!info || setjmp(png_jmpbuf(png))) {
         png_destroy_write_struct(&png, info ? &info : nullptr);
         return false;
     }
-    png_init_io(png, file);
+    png_set_write_fn(png, &out, append, flush);
     png_set_compression_level(png, 1);
     png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_SUB);
     png_set_IHDR(png, info, static_cast<png_uint_32>(width), static_cast<png_uint_32>(height), 8, PNG_COLOR_TYPE_RGB,
@@ -32,17 +49,13 @@ bool write_file(std::FILE* file, int width, int height, const unsigned char* rgb
 }  // namespace
 
 bool png_write_rgb(const std::string& path, int width, int height, const unsigned char* rgb, std::string& error) {
-    const std::string temporary = path + ".tmp";
-    std::FILE* file = std::fopen(temporary.c_str(), "wb");
-    if (!file) {
-        error = path + ": cannot write the image";
+    std::string bytes;
+    if (!encode(width, height, rgb, bytes)) {
+        error = path + ": cannot encode the image";
         return false;
     }
-    const bool written = write_file(file, width, height, rgb);
-    const bool closed = std::fclose(file) == 0;
-    if (!written || !closed || std::rename(temporary.c_str(), path.c_str()) != 0) {
-        std::remove(temporary.c_str());
-        error = path + ": cannot write the image";
+    if (auto st = file_write_atomic(path, bytes, true); !st) {
+        error = st.error().message;
         return false;
     }
     return true;

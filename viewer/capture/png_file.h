@@ -1,7 +1,8 @@
 #pragma once
 // PNG files from RGB pixels (libpng, fast zlib settings: rendered frames are mostly flat
-// colour, and encoding is what limits frame capture). Written under a temporary name and
-// renamed, so a PNG that exists is complete.
+// colour, and encoding is what limits frame capture). Encoded in memory and written with
+// core/atomic_file.h (temporary, fsync, rename), so a PNG that exists is complete, and libpng
+// prints nothing: a failure is one message in `error`.
 
 #include <string>
 

@@ -1,5 +1,6 @@
 #include "capture/png_sequence.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 
@@ -12,11 +13,32 @@ PngSequence::~PngSequence() {
     close(ignored);
 }
 
-bool PngSequence::open(const std::string& dir, const std::string& prefix, int width, int height, int threads, std::string& error) {
+namespace {
+
+// True when `dir` holds a file called PREFIX_<digits>.png.
+bool holds_frames(const std::string& dir, const std::string& prefix) {
+    std::error_code ec;
+    for (std::filesystem::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+        const std::string name = it->path().filename().string();
+        if (name.size() > prefix.size() + 5 && name.compare(0, prefix.size() + 1, prefix + "_") == 0 && name.ends_with(".png") &&
+            std::all_of(name.begin() + static_cast<long>(prefix.size()) + 1, name.end() - 4, [](char c) { return c >= '0' && c <= '9'; }))
+            return true;
+    }
+    return false;
+}
+
+}  // namespace
+
+bool PngSequence::open(const std::string& dir, const std::string& prefix, int width, int height, int threads, std::string& error,
+                       bool overwrite) {
     std::error_code ec;
     std::filesystem::create_directories(dir, ec);
     if (ec || !std::filesystem::is_directory(dir)) {
-        error = dir + ": cannot create the output folder";
+        error = dir + ": cannot create the output folder" + (ec ? ": " + ec.message() : std::string());
+        return false;
+    }
+    if (!overwrite && holds_frames(dir, prefix)) {
+        error = dir + ": already holds " + prefix + "_*.png frames (use --force to overwrite)";
         return false;
     }
     dir_ = dir;
@@ -75,18 +97,28 @@ void PngSequence::work() {
         }
         Slot& s = slots_[static_cast<std::size_t>(slot)];
         std::string error;
-        const bool ok = png_write_rgb(path(s.index), width_, height_, s.rgb.data(), error);
+        bool skip = false;
+        {
+            std::lock_guard lock(mutex_);
+            skip = !error_.empty();
+        }
+        const bool ok = skip || png_write_rgb(path(s.index), width_, height_, s.rgb.data(), error);
         {
             std::lock_guard lock(mutex_);
             if (!ok) {
                 if (error_.empty()) error_ = error;
-            } else {
+            } else if (!skip) {
                 ++written_;
             }
             s.index = -1;
         }
         changed_.notify_all();
     }
+}
+
+bool PngSequence::failed() {
+    std::lock_guard lock(mutex_);
+    return !error_.empty();
 }
 
 bool PngSequence::close(std::string& error) {

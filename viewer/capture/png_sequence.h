@@ -18,15 +18,20 @@ public:
     PngSequence& operator=(const PngSequence&) = delete;
     ~PngSequence();
 
-    // Creates `dir` if needed; `threads` encoders (at least 1), `buffers` frames in flight.
-    bool open(const std::string& dir, const std::string& prefix, int width, int height, int threads, std::string& error);
+    // Creates `dir` if needed; `threads` encoders (at least 1), `buffers` frames in flight. With
+    // `overwrite` false, a folder that already holds PREFIX_NNNNN.png frames is an error.
+    bool open(const std::string& dir, const std::string& prefix, int width, int height, int threads, std::string& error,
+              bool overwrite = true);
     // An RGB buffer (width * height * 3 bytes, top row first) to fill for the next frame; waits
     // while every buffer is queued. Give it back with submit.
     std::vector<unsigned char>& acquire();
     // Queues the buffer from the last acquire as frame `index`.
     void submit(int index);
     // Waits for every queued frame; false with the first error (a file that could not be written).
+    // After an error the frames still queued are dropped, not written.
     bool close(std::string& error);
+    // True once a frame could not be written (the caller may stop rendering).
+    bool failed();
     int written() const { return written_; }
     std::string path(int index) const;
 

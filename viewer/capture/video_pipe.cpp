@@ -1,5 +1,6 @@
 #include "capture/video_pipe.h"
 
+#include <cstdio>
 #include <cstdlib>
 
 namespace tdbn::viewer {
@@ -17,8 +18,9 @@ std::string quoted(const std::string& s) {
 bool ffmpeg_available() { return std::system("command -v ffmpeg > /dev/null 2>&1") == 0; }
 
 VideoPipe::~VideoPipe() {
-    std::string ignored;
-    close(ignored);
+    if (!pipe_) return;
+    pclose(pipe_);  // not closed: a run that failed leaves no video
+    std::remove(temporary_.c_str());
 }
 
 bool VideoPipe::open(const std::string& path, int width, int height, double fps, std::string& error) {

@@ -1,7 +1,7 @@
 #pragma once
 // An MP4 of the rendered frames, encoded by ffmpeg when it is installed: raw RGB frames are
 // piped to `ffmpeg -f rawvideo`. The video is written under a temporary name and renamed when
-// ffmpeg has finished without error.
+// ffmpeg has finished without error; a pipe destroyed without close() leaves no video.
 
 #include <cstdio>
 #include <string>

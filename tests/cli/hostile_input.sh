@@ -1,0 +1,177 @@
+#!/bin/sh
+# Hostile and unlucky input through tdbn and tdbn-viewer (issue 14): every case is refused with
+# exit status 1, never a signal, with a message naming the option or file and the limit, within
+# 10 s and (outside the sanitizer build, whose shadow memory needs a large address space) 1 GB
+# of address space, and leaves no output or temporary file behind. Faults: outputs that appear
+# together or not at all, temporaries of killed processes, fsync before rename, children that
+# die with their parent.
+# Arguments: TDBN VIEWER-or-"" FIXTURES CMU_DIR SANITIZED(0|1)
+set -u
+tdbn="$1"; viewer="$2"; fixtures="$3"; cmu="$4"; sanitized="$5"
+tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
+fail() { echo "FAIL: $*"; exit 1; }
+model="$fixtures/../../assets/models/original.tdbn"
+asf="$fixtures/tiny.asf"; amc="$fixtures/tiny.amc"
+
+# refused WANT COMMAND...: exit status 1 within the limits, WANT in stderr, nothing in $tmp/out.
+refused() {
+    want="$1"; shift
+    rm -rf "$tmp/out"; mkdir "$tmp/out"
+    (if [ "$sanitized" != 1 ]; then ulimit -v 1048576; fi; exec timeout -s KILL 10 "$@") > "$tmp/stdout" 2> "$tmp/err"
+    code=$?
+    [ "$code" -eq 1 ] || fail "exit status $code (want 1) for: $* : $(cat "$tmp/err")"
+    grep -qF -- "$want" "$tmp/err" || fail "message for '$*' lacks '$want': $(cat "$tmp/err")"
+    [ "$(wc -c < "$tmp/err")" -lt 400 ] || fail "message for '$*' is $(wc -c < "$tmp/err") bytes long: $(cat "$tmp/err")"
+    [ -z "$(ls -A "$tmp/out")" ] || fail "'$*' left $(ls -A "$tmp/out")"
+}
+# works COMMAND...: exit status 0 within the same limits.
+works() {
+    (if [ "$sanitized" != 1 ]; then ulimit -v 1048576; fi; exec timeout -s KILL 20 "$@") > "$tmp/stdout" 2> "$tmp/err" \
+        || fail "failed: $* : $(cat "$tmp/err")"
+}
+out="$tmp/out"
+
+# 1. Frame rates: bounded where they enter, and the frames a resampling would make.
+for fps in 1e12:1e+12 1e308:1e+308 1e7:1e+07; do
+    refused "--fps: ${fps#*:} is more than the limit of 10000" "$tdbn" convert --asf "$asf" --amc "$amc" --out "$out/x.bvh" --fps "${fps%:*}"
+done
+refused "--amc-fps: 0 is less than the minimum of 0.01" "$tdbn" convert --asf "$asf" --amc "$amc" --out "$out/x.bvh" --amc-fps 0
+refused "--fps: 1e+07 is more than the limit of 10000" "$tdbn" info --fps 1e7 "$asf" "$amc"
+awk '/^1$/ { body = 1 } body && /^2$/ { exit } body && !/^1$/ { frame = frame $0 "\n" } END {
+        printf ":DEGREES\n"; for (f = 1; f <= 11; ++f) printf "%d\n%s", f, frame }' "$amc" > "$tmp/eleven.amc"
+refused "would give 10000001 frames, more than the limit of 10000000" \
+    "$tdbn" convert --asf "$asf" --amc "$tmp/eleven.amc" --amc-fps 0.01 --fps 10000 --out "$out/x.bvh"
+
+# 2. A 9 KB BVH claiming 9,999,999 frames of 60 joints: bounded by what the file holds.
+{
+    printf 'HIERARCHY\nROOT j0\n{\n  OFFSET 0 0 0\n  CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation\n'
+    j=1; while [ $j -lt 60 ]; do printf 'JOINT j%d\n{\n  OFFSET 0 1 0\n  CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation\n' $j; j=$((j + 1)); done
+    printf 'End Site\n{\n  OFFSET 0 1 0\n}\n'
+    j=0; while [ $j -lt 60 ]; do printf '}\n'; j=$((j + 1)); done
+    printf 'MOTION\nFrames: 9999999\nFrame Time: 0.0083333\n'
+    awk 'BEGIN { for (c = 0; c < 360; ++c) printf c ? " 0" : "0"; printf "\n" }'
+} > "$tmp/huge.bvh"
+line=$(grep -n '^Frames:' "$tmp/huge.bvh" | cut -d: -f1)
+refused "huge.bvh:$line: Frames: 9999999 is more than the 720 bytes after it can hold" "$tdbn" info "$tmp/huge.bvh"
+refused "Frames: 9999999 is more than" "$tdbn" convert --asf "$asf" --bvh "$tmp/huge.bvh" --out "$out/x.amc"
+
+# 4 and 6. Values that overflow when converted: an ASF root at 1e308, an AMC in radians with a
+# value of 1e308, a root translation of 1e308.
+sed 's/position 0 0 0/position 1e308 0 0/' "$asf" > "$tmp/far.asf"
+works "$tdbn" info "$tmp/far.asf"
+refused "joint 'root' has a non-finite offset" "$tdbn" convert --asf "$tmp/far.asf" --amc "$amc" --out "$out/x.bvh"
+sed -e 's/:DEGREES/:RADIANS/' -e 's/thigh 90 0/thigh 1e308 0/' "$amc" > "$tmp/radians.amc"
+refused "radians.amc:11: bone 'thigh' value '1e308' overflows in degrees" "$tdbn" convert --asf "$asf" --amc "$tmp/radians.amc" --out "$out/x.bvh"
+sed 's/root 1 2 3 0 90 0/root 1e308 2 3 0 90 0/' "$amc" > "$tmp/wide.amc"
+refused "has a non-finite value (inf) at frame 1, channel 0" "$tdbn" convert --asf "$asf" --amc "$tmp/wide.amc" --out "$out/x.bvh"
+
+# 5 and 11. Steps, units and argument errors: bounded where they enter, exit status 1, a clear message.
+refused "--steps: 10000000 is more than the limit of 100000" "$tdbn" generate --model "$model" --steps 10000000 --out "$out/x.bvh"
+refused "--steps: 'abc' is not a whole number" "$tdbn" generate --model "$model" --steps abc --out "$out/x.bvh"
+refused "--bvh-unit: 1e-310 is less than the minimum of 1e-06" "$tdbn" generate --model "$model" --bvh-unit 1e-310 --out "$out/x.bvh"
+refused "--bvh-unit: 0 is less than the minimum of 1e-06" "$tdbn" convert --asf "$asf" --bvh "$fixtures/tiny.bvh" --bvh-unit 0 --out "$out/x.amc"
+refused "--threads: 0 is less than the minimum of 1" "$tdbn" train --data "$tmp" --out "$out/m.tdbn" --threads 0
+refused "--model is required" "$tdbn" generate --out "$out/x.bvh"
+refused "tdbn: error:" "$tdbn" nosuchcommand
+refused "files is required" "$tdbn" info
+# Out of memory is a message, not an abort (an address-space limit makes the allocation fail).
+if [ "$sanitized" != 1 ]; then
+    (ulimit -v 200000; exec timeout -s KILL 10 "$tdbn" generate --model "$model" --steps 100000 --out "$out/big.bvh" --csv "$out/big.csv") \
+        > /dev/null 2> "$tmp/err"
+    code=$?
+    [ "$code" -eq 1 ] || fail "out of memory: exit status $code (want 1): $(cat "$tmp/err")"
+    grep -q "tdbn: error: out of memory" "$tmp/err" || fail "out of memory message: $(cat "$tmp/err")"
+    ls "$out" | grep -q . && fail "out of memory left $(ls "$out")"
+fi
+
+# 11. Inputs that are not regular files are refused at once, without blocking.
+mkdir "$tmp/folder.asf"
+refused "folder.asf: is a folder, not a file" "$tdbn" info "$tmp/folder.asf"
+mkfifo "$tmp/pipe.amc" "$tmp/pipe.tdbn"
+refused "pipe.amc: is not a regular file (a FIFO, socket or device)" "$tdbn" info "$asf" "$tmp/pipe.amc"
+refused "pipe.tdbn: is not a regular file" "$tdbn" generate --model "$tmp/pipe.tdbn" --out "$out/x.bvh"
+refused "folder.asf: is a folder, not a file" "$tdbn" generate --model "$model" --out "$tmp/folder.asf"
+
+# 9. Several outputs: all or nothing.
+refused "/nonexistent/x.amc: cannot open for writing" "$tdbn" generate --model "$model" --steps 20 --out "$out/ok.bvh" --amc /nonexistent/x.amc
+mkdir "$tmp/data"
+cp "$asf" "$tmp/data/tiny.asf"
+for gait in walk:0.3 run:0.6; do
+    awk -v w="${gait#*:}" 'BEGIN { printf ":FULLY-SPECIFIED\n:DEGREES\n"
+        for (f = 1; f <= 40; ++f) printf "%d\nroot 0 10 0 %g 0 0\nthigh %g %g\nshin %g\nspine %g 0 0\n", f,
+            5 * sin(w * f), 30 * sin(w * f), 10 * cos(w * f), 20 + 20 * sin(w * f + 1), 3 * cos(w * f) }' > "$tmp/data/${gait%:*}.amc"
+done
+cat > "$tmp/tiny.json" <<'EOF'
+{"data": {"skeleton": "tiny.asf", "walk": ["walk.amc"], "run": ["run.amc"], "held_out_walk": [], "held_out_run": []},
+ "features": {"parts": [{"name": "trunk", "bones": ["root", "spine"]}, {"name": "leg", "bones": ["hip", "thigh", "shin"]}]},
+ "layer1": {"hidden": 4, "epochs": 2}, "layer2": {"epochs": 2, "frame_step": 1, "label_units": 3},
+ "generation": {"seed_clip": "walk.amc", "seed_frames": [0, 1, 2]}}
+EOF
+refused "/nonexistent/c.csv: cannot open for writing" \
+    "$tdbn" train --quiet --config "$tmp/tiny.json" --data "$tmp/data" --out "$out/m.tdbn" --log /nonexistent/c.csv
+mkdir -p "$tmp/keep"
+works "$tdbn" train --quiet --config "$tmp/tiny.json" --data "$tmp/data" --out "$tmp/keep/m.tdbn" --log "$tmp/keep/c.csv"
+[ -s "$tmp/keep/m.tdbn" ] && [ -s "$tmp/keep/c.csv" ] || fail "train wrote no model or log"
+
+# 8. A temporary left by a killed process is removed when the path is written again; the
+# content is synced to the disk before the rename.
+dead=$(sh -c 'echo $$')
+echo "half a file" > "$tmp/keep/g.bvh.tmp-$dead"
+works "$tdbn" generate --model "$model" --steps 20 --out "$tmp/keep/g.bvh"
+[ ! -e "$tmp/keep/g.bvh.tmp-$dead" ] || fail "the temporary of a dead process was left behind"
+grep -q "Frames: 20" "$tmp/keep/g.bvh" || fail "generate after a stale temporary"
+if command -v strace > /dev/null && strace -o /dev/null true 2> /dev/null; then
+    strace -f -e trace=fsync,rename -o "$tmp/trace" "$tdbn" generate --model "$model" --steps 20 --out "$tmp/keep/s.bvh" > /dev/null \
+        || fail "generate under strace"
+    awk '/fsync\(/ { synced = 1 } /rename\(.*s\.bvh\.tmp-/ { renamed = 1; ok = synced } END { exit !(renamed && ok) }' "$tmp/trace" \
+        || fail "no fsync before the rename: $(cat "$tmp/trace")"
+else
+    echo "strace is not usable here: the fsync-before-rename order is not checked"
+fi
+ls "$tmp/keep" | grep -q "tmp-" && fail "temporary files left behind: $(ls "$tmp/keep")"
+
+# 7. A kill -9 of `tdbn experiment` takes its training child with it (with the CMU data).
+if [ -f "$cmu/35/35.asf" ]; then
+    "$tdbn" experiment --config "$fixtures/quick.json" --data "$cmu/35" --seeds 1 --no-root-motion --out "$tmp/exp" > /dev/null 2>&1 &
+    parent=$!
+    child=""
+    i=0
+    while [ -z "$child" ] && [ $i -lt 600 ] && kill -0 $parent 2> /dev/null; do
+        child=$(pgrep -P $parent | head -1); i=$((i + 1)); sleep 0.05
+    done
+    [ -n "$child" ] || fail "tdbn experiment started no training child"
+    kill -9 $parent; wait $parent 2> /dev/null
+    sleep 1
+    state=$(awk '{ print $3 }' "/proc/$child/stat" 2> /dev/null)
+    [ -z "$state" ] || [ "$state" = Z ] || { kill -9 "$child"; fail "the training child ($child, state $state) outlived its parent"; }
+    sleep 3
+    ls "$tmp/exp/models" 2> /dev/null | grep -q "seed1\.\(tdbn\|json\)$" && fail "a model was written after the parent was killed"
+fi
+
+# 10 and 11. The viewer: its own options, missing data, a full disk, existing frames.
+if [ -n "$viewer" ]; then
+    unset DISPLAY
+    refused "--frames: 'abc' is not a whole number" "$viewer" --headless --frames abc --out "$out/f"
+    refused "--frames: 2000000000 is more than the limit of 1000000" "$viewer" --headless --frames 2000000000 --out "$out/f"
+    refused "--size: '100000x100000' is not WxH" "$viewer" --headless --frames 2 --size 100000x100000 --out "$out/f"
+    refused "--data /nonexistent: no such folder" "$viewer" --headless --frames 2 --data /nonexistent --out "$out/f"
+    refused "pipe.tdbn: is not a regular file" "$viewer" --headless --frames 2 --model "$tmp/pipe.tdbn" --out "$out/f"
+    # A full disk (a file size limit; SIGXFSZ ignored, so writes fail with EFBIG): one message.
+    rm -rf "$out"; mkdir "$out"
+    (trap '' XFSZ; ulimit -f 1; exec timeout -s KILL 60 "$viewer" --headless --frames 10 --size 160x120 --no-video --out "$out/f") \
+        > /dev/null 2> "$tmp/err"
+    code=$?
+    [ "$code" -eq 1 ] || fail "headless on a full disk: exit status $code: $(cat "$tmp/err")"
+    [ "$(grep -c . "$tmp/err")" -eq 1 ] || fail "headless on a full disk: not one message: $(cat "$tmp/err")"
+    grep -q "frame_0000[0-9].png: write failed: File too large" "$tmp/err" || fail "headless on a full disk: $(cat "$tmp/err")"
+    ls "$out/f" | grep -q . && fail "headless on a full disk left $(ls "$out/f")"
+    # Existing frames are kept unless --force.
+    works "$viewer" --headless --frames 2 --size 160x120 --no-video --out "$tmp/frames"
+    rm -rf "$out"; mkdir "$out"
+    cp -r "$tmp/frames" "$tmp/frames0"
+    refused "frames: already holds frame_*.png frames (use --force to overwrite)" \
+        "$viewer" --headless --frames 2 --size 160x120 --no-video --out "$tmp/frames"
+    diff -r "$tmp/frames" "$tmp/frames0" > /dev/null || fail "existing frames changed without --force"
+    works "$viewer" --headless --frames 2 --size 160x120 --no-video --out "$tmp/frames" --force
+fi
+echo "hostile_input: all checks passed"
