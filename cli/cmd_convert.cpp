@@ -24,7 +24,10 @@ Result<Motion> resampled(const Skeleton& s, Motion motion, double fps) {
     if (fps <= 0) return motion;
     auto frames = motion_resample_frames(motion, fps);
     if (!frames) return Error{"--fps " + short_number(fps) + ": " + frames.error().message};
-    return motion_resample(s, motion, fps);
+    Motion out = motion_resample(s, motion, fps);
+    if (!out.values.allFinite())
+        return Error{"--fps " + short_number(fps) + ": the resampled values are not finite (the input's are too large)"};
+    return out;
 }
 
 int run(const ConvertArgs& a) {

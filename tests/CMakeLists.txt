@@ -80,5 +80,5 @@ add_executable(corrupt_models models/corrupt_models.cpp)
 target_link_libraries(corrupt_models PRIVATE tdbn::engine)
 target_include_directories(corrupt_models PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 add_test(NAME model_corruption COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/model_corruption.sh $<TARGET_FILE:tdbn> "${TDBN_VIEWER_FOR_TESTS}"
-         $<TARGET_FILE:corrupt_models> ${PROJECT_SOURCE_DIR}/assets/models/original.tdbn)
+         $<TARGET_FILE:corrupt_models> ${PROJECT_SOURCE_DIR}/assets/models/original.tdbn ${TDBN_SANITIZED})
 set_tests_properties(model_corruption PROPERTIES TIMEOUT 300)

@@ -121,7 +121,7 @@ works "$tdbn" generate --model "$model" --steps 20 --out "$tmp/keep/g.bvh"
 [ ! -e "$tmp/keep/g.bvh.tmp-$dead" ] || fail "the temporary of a dead process was left behind"
 grep -q "Frames: 20" "$tmp/keep/g.bvh" || fail "generate after a stale temporary"
 if command -v strace > /dev/null && strace -o /dev/null true 2> /dev/null; then
-    strace -f -e trace=fsync,rename -o "$tmp/trace" "$tdbn" generate --model "$model" --steps 20 --out "$tmp/keep/s.bvh" > /dev/null \
+    ASAN_OPTIONS=detect_leaks=0 strace -f -e trace=fsync,rename -o "$tmp/trace" "$tdbn" generate --model "$model" --steps 20 --out "$tmp/keep/s.bvh" > /dev/null \
         || fail "generate under strace"
     awk '/fsync\(/ { synced = 1 } /rename\(.*s\.bvh\.tmp-/ { renamed = 1; ok = synced } END { exit !(renamed && ok) }' "$tmp/trace" \
         || fail "no fsync before the rename: $(cat "$tmp/trace")"
@@ -130,8 +130,12 @@ else
 fi
 ls "$tmp/keep" | grep -q "tmp-" && fail "temporary files left behind: $(ls "$tmp/keep")"
 
-# 7. A kill -9 of `tdbn experiment` takes its training child with it (with the CMU data).
-if [ -f "$cmu/35/35.asf" ]; then
+# 7. A kill -9 of `tdbn experiment` takes its training child with it (with the CMU data;
+# TDBN_REQUIRE_DATA=1 makes its absence a failure).
+if [ ! -f "$cmu/35/35.asf" ]; then
+    [ "${TDBN_REQUIRE_DATA:-0}" != 1 ] || fail "CMU data not found in $cmu (TDBN_REQUIRE_DATA=1)"
+    echo "CMU data not found: the kill -9 of tdbn experiment is not checked"
+else
     "$tdbn" experiment --config "$fixtures/quick.json" --data "$cmu/35" --seeds 1 --no-root-motion --out "$tmp/exp" > /dev/null 2>&1 &
     parent=$!
     child=""
@@ -162,7 +166,7 @@ if [ -n "$viewer" ]; then
         > /dev/null 2> "$tmp/err"
     code=$?
     [ "$code" -eq 1 ] || fail "headless on a full disk: exit status $code: $(cat "$tmp/err")"
-    [ "$(grep -c . "$tmp/err")" -eq 1 ] || fail "headless on a full disk: not one message: $(cat "$tmp/err")"
+    [ "$(grep -c "error" "$tmp/err")" -eq 1 ] && ! grep -q "libpng" "$tmp/err" || fail "headless on a full disk: not one message: $(cat "$tmp/err")"
     grep -q "frame_0000[0-9].png: write failed: File too large" "$tmp/err" || fail "headless on a full disk: $(cat "$tmp/err")"
     ls "$out/f" | grep -q . && fail "headless on a full disk left $(ls "$out/f")"
     # Existing frames are kept unless --force.

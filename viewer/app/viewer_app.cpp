@@ -194,6 +194,8 @@ void ViewerApp::step_all() {
     }
     const auto t0 = std::chrono::steady_clock::now();
     for (auto& c : characters_) c->step(command_);
+    step_seconds_total_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    steps_timed_ += static_cast<long>(characters_.size());
     if (!non_finite_reported_)
         for (const auto& c : characters_)
             if (!finite_character(*c)) {
@@ -203,8 +205,6 @@ void ViewerApp::step_all() {
                 non_finite_reported_ = true;
                 break;
             }
-    step_seconds_total_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    steps_timed_ += static_cast<long>(characters_.size());
     if (recogniser_) {
         for (std::size_t i = 0; i < characters_.size(); ++i) {
             const Character& c = *characters_[i];
@@ -521,12 +521,14 @@ void ViewerApp::capture_frame(int w, int h) {
     recording_->submit(recorded_frames_++);
 }
 
-// Every shown character's recorded steps as BVH, AMC and/or CSV in the export folder.
+// Every shown character's recorded steps as BVH, AMC and/or CSV in the export folder: all the
+// files, or none when one cannot be written.
 void ViewerApp::export_motion() {
     const std::string dir = state_.export_dir.data();
     std::error_code ec;
     std::filesystem::create_directories(dir, ec);
     std::string written;
+    FileTransaction files;
     for (std::size_t i = 0; i < characters_.size(); ++i) {
         if (!state_.side_by_side && static_cast<int>(i) != state_.variant) continue;
         const Character& c = *characters_[i];
@@ -539,15 +541,20 @@ void ViewerApp::export_motion() {
         Status st = Ok{};
         if (state_.export_bvh) {
             auto bvh = bvh_from_acclaim(c.model().skeleton, motion, 0.01);
-            st = bvh ? bvh_write(base + ".bvh", bvh.value().skeleton, bvh.value().motion, true) : Status(bvh.error());
+            auto text = bvh ? bvh_format(bvh.value().skeleton, bvh.value().motion) : Result<std::string>(bvh.error());
+            st = text ? files.add(base + ".bvh", text.value()) : Status(Error{base + ".bvh: " + text.error().message});
         }
-        if (st && state_.export_amc) st = amc_write(base + ".amc", c.model().skeleton, motion, true);
-        if (st && state_.export_csv) st = file_write_atomic(base + ".csv", motion_csv_format(c.model().skeleton, motion, commands), true);
+        if (st && state_.export_amc) st = files.add(base + ".amc", amc_format(c.model().skeleton, motion));
+        if (st && state_.export_csv) st = files.add(base + ".csv", motion_csv_format(c.model().skeleton, motion, commands));
         if (!st) {
-            report(st.error().message, true);
+            report(st.error().message + " (nothing exported)", true);
             return;
         }
         written += (written.empty() ? "" : ", ") + stem;
+    }
+    if (auto st = files.commit(); !st) {
+        report(st.error().message, true);
+        return;
     }
     report("exported " + std::to_string(view_.recorded_steps) + " steps of " + written + " to " + dir, false);
 }
