@@ -1,12 +1,13 @@
-# libFuzzer targets, one per parser. Configure with clang:
-#   CXX=clang++-14 cmake -S . -B build-fuzz -DTDBN_FUZZ=ON -DTDBN_BUILD_VIEWER=OFF && cmake --build build-fuzz
-#   ./build-fuzz/tests/fuzz/fuzz_asf -max_total_time=60 tests/fuzz/corpus/asf
+# libFuzzer targets: the three motion parsers and the .tdbn model reader (which also builds and
+# steps a generator). Configure with clang; tests/fuzz/run_all.sh runs all four on a seed corpus.
+#   CXX=clang++-14 cmake -S . -B build-fuzz -G Ninja -DTDBN_FUZZ=ON -DTDBN_BUILD_TESTS=OFF -DTDBN_BUILD_VIEWER=OFF
+#   cmake --build build-fuzz -j2 && bash tests/fuzz/run_all.sh build-fuzz
 if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
   message(FATAL_ERROR "TDBN_FUZZ needs clang (CXX=clang++-14)")
 endif()
-foreach(parser asf amc bvh)
-  add_executable(fuzz_${parser} fuzz_${parser}.cpp)
-  target_link_libraries(fuzz_${parser} PRIVATE tdbn::engine)
-  target_compile_definitions(fuzz_${parser} PRIVATE TDBN_TEST_FIXTURES="${PROJECT_SOURCE_DIR}/tests/fixtures")
-  target_link_options(fuzz_${parser} PRIVATE -fsanitize=fuzzer)
+foreach(target asf amc bvh model)
+  add_executable(fuzz_${target} fuzz_${target}.cpp)
+  target_link_libraries(fuzz_${target} PRIVATE tdbn::engine)
+  target_compile_definitions(fuzz_${target} PRIVATE TDBN_TEST_FIXTURES="${PROJECT_SOURCE_DIR}/tests/fixtures")
+  target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
 endforeach()
