@@ -85,7 +85,10 @@ void rbm_cd_direction(const Rbm& r, const Mat& v0, Real t, const SesmTerms& sesm
     w.z.colwise() += r.c;
     w.p.array() = sigmoid(w.z.array() * inv_t);  // h2
     // Positive hidden statistics, with the sparsity term folded in: dh/dc_j = dh/dz_j.
-    if (sesm.alpha_s != 0) w.h0 -= sesm.alpha_s * sesm_sparsity_grad(w.z0, sesm.gain);
+    if (sesm.alpha_s != 0) {
+        sesm_sparsity_grad(w.z0, sesm.gain, w.sesm, w.sparsity_grad);
+        w.h0 -= sesm.alpha_s * w.sparsity_grad;
+    }
     const Real inv_n = Real(1) / static_cast<Real>(n);
     g.dW.noalias() = v0 * w.h0.transpose();
     g.dW.noalias() -= w.v * w.p.transpose();
@@ -102,25 +105,25 @@ RbmGradient rbm_cd_direction(const Rbm& r, const Mat& v0, Real t, const SesmTerm
     return g;
 }
 
-EpochStats rbm_evaluate(const Rbm& r, const Mat& data, Real t, const SesmTerms& k) {
-    // Column chunks keep the temporaries small (no heap churn per epoch) and cache-resident.
+EpochStats rbm_evaluate(const Rbm& r, const Mat& data, Real t, const SesmTerms& k, RbmEvalScratch& scratch) {
+    // Column chunks keep the buffers small and cache-resident.
     constexpr Eigen::Index kChunk = 256;
     double softplus_sum = 0, quad = 0, sq_err = 0, sparsity = 0;
-    Mat z, recon;
     for (Eigen::Index c0 = 0; c0 < data.cols(); c0 += kChunk) {
         const Eigen::Index n = std::min(kChunk, data.cols() - c0);
+        RbmEvalChunk& w = n == kChunk ? scratch.full : scratch.tail;
         const auto v = data.middleCols(c0, n);
-        z.noalias() = r.W.transpose() * v;
-        z.colwise() += r.c;
-        const Eigen::ArrayXXf x = z.array() / t;
-        const Eigen::ArrayXXf sp = softplus(x);  // evaluated in float first so it vectorises
-        softplus_sum += sp.template cast<double>().sum();
+        w.z.noalias() = r.W.transpose() * v;
+        w.z.colwise() += r.c;
+        w.x = w.z.array() / t;
+        w.sp = softplus(w.x);  // evaluated in float first so it vectorises
+        softplus_sum += w.sp.template cast<double>().sum();
         quad += 0.5 * (v.colwise() - r.b).array().square().template cast<double>().sum();
-        const Mat p = sigmoid(x).matrix();
-        recon.noalias() = r.W * p;
-        recon.colwise() += r.b;
-        sq_err += (recon - v).array().square().template cast<double>().sum();
-        sparsity += sesm_sparsity(z, k.gain);
+        w.p = sigmoid(w.x).matrix();
+        w.recon.noalias() = r.W * w.p;
+        w.recon.colwise() += r.b;
+        sq_err += (w.recon - v).array().square().template cast<double>().sum();
+        sparsity += sesm_sparsity(w.z, k.gain, w.sesm);
     }
     EpochStats s;
     s.temperature = t;
@@ -131,6 +134,11 @@ EpochStats rbm_evaluate(const Rbm& r, const Mat& data, Real t, const SesmTerms& 
     s.regulariser = k.alpha_r * static_cast<double>(r.W.squaredNorm());
     s.objective = s.recon_error + s.sparsity + s.regulariser;
     return s;
+}
+
+EpochStats rbm_evaluate(const Rbm& r, const Mat& data, Real t, const SesmTerms& k) {
+    RbmEvalScratch scratch;
+    return rbm_evaluate(r, data, t, k, scratch);
 }
 
 bool epoch_report(EpochStats st, bool finite, int epoch, Real t, std::chrono::steady_clock::time_point start,
@@ -154,23 +162,31 @@ bool rbm_train(Rbm& r, const Mat& data, const SegmentSampler& sampler, const Tra
     const int per_epoch = s.samples_per_epoch > 0 ? s.samples_per_epoch : static_cast<int>(data.cols());
     Mat vW = Mat::Zero(r.W.rows(), r.W.cols());
     Vec vb = Vec::Zero(r.b.size()), vc = Vec::Zero(r.c.size());
-    Mat batch(data.rows(), s.batch_size);
-    RbmWorkspace work;
+    // Full batches and the epoch's last, shorter one each keep their own buffers, so nothing is
+    // resized (reallocated) from epoch to epoch.
+    struct BatchBuffers {
+        Mat batch;
+        RbmWorkspace work;
+    };
+    BatchBuffers full, tail;
     RbmGradient g;
+    RbmEvalScratch eval;
     for (int epoch = 0; epoch < s.epochs; ++epoch) {
         const Real t = s.temperature(epoch);
         const Real m = s.momentum(epoch);
         for (int done = 0; done < per_epoch; done += s.batch_size) {
             const int n = std::min(s.batch_size, per_epoch - done);
-            batch.resize(data.rows(), n);
-            for (int k = 0; k < n; ++k) batch.col(k) = data.col(sampler.draw(rng));
-            rbm_cd_direction(r, batch, t, sesm, rng, work, g);
+            BatchBuffers& b = n == s.batch_size ? full : tail;
+            b.batch.resize(data.rows(), n);
+            for (int k = 0; k < n; ++k) b.batch.col(k) = data.col(sampler.draw(rng));
+            rbm_cd_direction(r, b.batch, t, sesm, rng, b.work, g);
             sgd_apply(r.W, vW, g.dW, s, m);
             sgd_apply(r.b, vb, g.db, s, m);
             sgd_apply(r.c, vc, g.dc, s, m);
         }
         const bool finite = all_finite(r);
-        if (!epoch_report(finite ? rbm_evaluate(r, data, t, monitor) : EpochStats{}, finite, epoch, t, start, on_epoch))
+        if (!epoch_report(finite ? rbm_evaluate(r, data, t, monitor, eval) : EpochStats{}, finite, epoch, t, start,
+                          on_epoch))
             return false;
     }
     return true;

@@ -51,9 +51,11 @@ RbmGradient rbm_free_energy_grad(const Rbm& rbm, const Mat& v, Real temperature)
 // with the sparsity on z = c + W' v0.
 RbmGradient rbm_cd_direction(const Rbm& rbm, const Mat& v0, Real temperature, const SesmTerms& sesm, Rng& rng);
 
-// Scratch of rbm_cd_direction, reused from batch to batch (no allocation once sized).
+// Scratch of rbm_cd_direction, reused from batch to batch (no allocation once sized for a batch
+// size).
 struct RbmWorkspace {
-    Mat z0, z, p, h0, h1, v;
+    Mat z0, z, p, h0, h1, v, sparsity_grad;
+    SesmScratch sesm;
 };
 // The same direction written into `out`, with caller-owned scratch.
 void rbm_cd_direction(const Rbm& rbm, const Mat& v0, Real temperature, const SesmTerms& sesm, Rng& rng,
@@ -74,6 +76,20 @@ struct EpochStats {
 // Evaluates the monitoring figures of `rbm` on `data`; the SESM terms use `constants` (always
 // the configured alphas, so variants are comparable).
 EpochStats rbm_evaluate(const Rbm& rbm, const Mat& data, Real temperature, const SesmTerms& constants);
+
+// Buffers of rbm_evaluate for one column chunk size.
+struct RbmEvalChunk {
+    Mat z, p, recon;
+    Eigen::ArrayXXf x, sp;
+    SesmScratch sesm;
+};
+// Buffers of rbm_evaluate: the full chunks and the last, shorter one (no allocation once sized).
+struct RbmEvalScratch {
+    RbmEvalChunk full, tail;
+};
+// The same figures with caller-owned buffers.
+EpochStats rbm_evaluate(const Rbm& rbm, const Mat& data, Real temperature, const SesmTerms& constants,
+                        RbmEvalScratch& scratch);
 
 // Called after every epoch; return false to stop (the caller reports why).
 using EpochCallback = std::function<bool(const EpochStats&)>;

@@ -29,16 +29,30 @@ SesmTerms SesmTerms::for_variant(Variant v, Real alpha_r, Real alpha_s, Real gai
     return t;
 }
 
+double sesm_sparsity(const Mat& z, Real gain, SesmScratch& s) {
+    s.l = z.array() * gain;
+    s.l = sigmoid(s.l);
+    s.h = (Real(1) + s.l.square()).log();  // float first: vectorised log
+    return s.h.template cast<double>().sum();
+}
+
+void sesm_sparsity_grad(const Mat& z, Real gain, SesmScratch& s, Mat& out) {
+    s.l = z.array() * gain;
+    s.l = sigmoid(s.l);
+    s.h = gain * s.l * (Real(1) - s.l);  // l'(z)
+    out = (Real(2) * s.l * s.h / (Real(1) + s.l.square())).matrix();
+}
+
 double sesm_sparsity(const Mat& z, Real gain) {
-    const auto l = sigmoid((z.array() * gain).eval()).eval();
-    const Eigen::ArrayXXf h = (Real(1) + l.square()).log();  // float first: vectorised log
-    return h.template cast<double>().sum();
+    SesmScratch s;
+    return sesm_sparsity(z, gain, s);
 }
 
 Mat sesm_sparsity_grad(const Mat& z, Real gain) {
-    const auto l = sigmoid((z.array() * gain).eval()).eval();
-    const auto dl = (gain * l * (Real(1) - l)).eval();
-    return (Real(2) * l * dl / (Real(1) + l.square())).matrix();
+    SesmScratch s;
+    Mat out;
+    sesm_sparsity_grad(z, gain, s, out);
+    return out;
 }
 
 }  // namespace tdbn

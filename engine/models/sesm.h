@@ -35,4 +35,12 @@ double sesm_sparsity(const Mat& z, Real gain);
 // dh/dz elementwise.
 Mat sesm_sparsity_grad(const Mat& z, Real gain);
 
+// Buffers of the two functions above, reused from call to call (no allocation once sized).
+struct SesmScratch {
+    Eigen::ArrayXXf l, h;
+};
+// The same figures with caller-owned buffers; the same arithmetic, bit for bit.
+double sesm_sparsity(const Mat& z, Real gain, SesmScratch& scratch);
+void sesm_sparsity_grad(const Mat& z, Real gain, SesmScratch& scratch, Mat& out);
+
 }  // namespace tdbn
