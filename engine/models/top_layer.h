@@ -14,6 +14,7 @@
 //   past-to-hidden B weights on [x; y], visible-hidden weights V, trained by CD-1:
 //   p(h | v, x) = sigmoid((c + B [x;y] + V' v) / T),  p(v | h, x) = sigmoid((b + A [x;y] + V h) / T)
 
+#include <span>
 #include <vector>
 
 #include "core/random.h"
@@ -86,7 +87,7 @@ struct WindowBatch {
     Mat start;     // the frame before each target
 };
 void window_fill(const std::vector<LabelledSequence>& seqs, int history, int step,
-                 const std::vector<std::pair<int, int>>& picks, WindowBatch& out);
+                 std::span<const std::pair<int, int>> picks, WindowBatch& out);
 // Every window of every sequence, in order (for monitoring).
 std::vector<std::pair<int, int>> window_all(const std::vector<LabelledSequence>& seqs, int history, int step);
 
@@ -96,11 +97,13 @@ std::vector<std::pair<int, int>> window_all(const std::vector<LabelledSequence>&
 EpochStats top_layer_evaluate(const TopLayer& layer, const WindowBatch& batch, Real temperature,
                               const SesmTerms& constants);
 
-// Trains in place with the reference scheme. The updates run on the calling thread (a batch is
-// ~0.15 ms of work: splitting it across threads costs more in synchronisation than it saves);
-// with threads > 1 each epoch's monitoring runs on a second thread while the next epoch trains,
-// and `on_epoch` is called once that evaluation is done (in epoch order). The parameters do not
-// depend on `threads`. False when parameters became non-finite or the callback stopped.
+// Trains in place with the reference scheme. With threads > 1 the calling thread and threads - 1
+// workers (started once) share the work: clamped, each trains a range of the visible rows (rows
+// are independent logistic regressions on the same batches); free, the calling thread trains.
+// Each epoch's monitoring runs during the next epoch, in chunks taken by whichever thread is free,
+// and `on_epoch` is called on the calling thread once it is done (in epoch order). The parameters
+// and figures do not depend on `threads`, bit for bit. After the first epoch nothing is allocated.
+// False when parameters became non-finite or the callback stopped.
 bool top_layer_train(TopLayer& layer, const std::vector<LabelledSequence>& seqs, const TrainingSchedule& schedule,
                      const SesmTerms& sesm, const SesmTerms& monitor_constants, Rng& rng, int threads,
                      const EpochCallback& on_epoch);

@@ -3,6 +3,7 @@
 // mini-batches, learning rate on the batch-mean gradient, a momentum switch, multiplicative
 // weight decay after every update, and a temperature lowered every few epochs.
 
+#include <algorithm>
 #include <cmath>
 
 #include "models/linear_algebra.h"
@@ -31,11 +32,19 @@ struct TrainingSchedule {
     }
 };
 
-// One parameter with its velocity: v = m v + lr * direction; p = (p + v) (1 - decay).
+// One parameter with its velocity: v = m v + lr * direction; p = (p + v) (1 - decay). Both
+// passes run chunk by chunk, so each chunk is still in L1 cache for the second; no temporaries.
 template <class P, class D>
 void sgd_apply(P& param, P& velocity, const D& direction, const TrainingSchedule& s, Real momentum) {
-    velocity = momentum * velocity + s.learning_rate * direction;
-    param = (param + velocity) * (Real(1) - s.decay);
+    constexpr Eigen::Index kChunk = 1024;
+    const Real keep = Real(1) - s.decay;
+    for (Eigen::Index i = 0; i < param.size(); i += kChunk) {
+        const Eigen::Index n = std::min(kChunk, param.size() - i);
+        Eigen::Map<Vec> p(param.data() + i, n), v(velocity.data() + i, n);
+        const Eigen::Map<const Vec> d(direction.data() + i, n);
+        v = momentum * v + s.learning_rate * d;
+        p = (p + v) * keep;
+    }
 }
 
 }  // namespace tdbn
