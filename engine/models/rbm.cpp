@@ -1,7 +1,12 @@
 #include "models/rbm.h"
 
+#include <algorithm>
+#include <barrier>
 #include <chrono>
+#include <exception>
+#include <latch>
 #include <limits>
+#include <thread>
 
 #include "models/sampling.h"
 
@@ -105,25 +110,35 @@ RbmGradient rbm_cd_direction(const Rbm& r, const Mat& v0, Real t, const SesmTerm
     return g;
 }
 
-EpochStats rbm_evaluate(const Rbm& r, const Mat& data, Real t, const SesmTerms& k, RbmEvalScratch& scratch) {
-    // Column chunks keep the buffers small and cache-resident.
-    constexpr Eigen::Index kChunk = 256;
+int rbm_eval_chunks(const Mat& data) { return static_cast<int>((data.cols() + kRbmEvalChunk - 1) / kRbmEvalChunk); }
+
+RbmEvalSums rbm_evaluate_chunk(const Rbm& r, const Mat& data, int chunk, Real t, Real gain, RbmEvalScratch& scratch) {
+    const Eigen::Index c0 = chunk * kRbmEvalChunk, n = std::min(kRbmEvalChunk, data.cols() - c0);
+    RbmEvalChunk& w = n == kRbmEvalChunk ? scratch.full : scratch.tail;
+    const auto v = data.middleCols(c0, n);
+    RbmEvalSums s;
+    w.z.noalias() = r.W.transpose() * v;
+    w.z.colwise() += r.c;
+    w.x = w.z.array() / t;
+    w.sp = softplus(w.x);  // evaluated in float first so it vectorises
+    s.softplus = w.sp.template cast<double>().sum();
+    s.quad = 0.5 * (v.colwise() - r.b).array().square().template cast<double>().sum();
+    w.p = sigmoid(w.x).matrix();
+    w.recon.noalias() = r.W * w.p;
+    w.recon.colwise() += r.b;
+    s.sq_err = (w.recon - v).array().square().template cast<double>().sum();
+    s.sparsity = sesm_sparsity(w.z, gain, w.sesm);
+    return s;
+}
+
+EpochStats rbm_eval_stats(const Rbm& r, const Mat& data, std::span<const RbmEvalSums> chunks, Real t,
+                          const SesmTerms& k) {
     double softplus_sum = 0, quad = 0, sq_err = 0, sparsity = 0;
-    for (Eigen::Index c0 = 0; c0 < data.cols(); c0 += kChunk) {
-        const Eigen::Index n = std::min(kChunk, data.cols() - c0);
-        RbmEvalChunk& w = n == kChunk ? scratch.full : scratch.tail;
-        const auto v = data.middleCols(c0, n);
-        w.z.noalias() = r.W.transpose() * v;
-        w.z.colwise() += r.c;
-        w.x = w.z.array() / t;
-        w.sp = softplus(w.x);  // evaluated in float first so it vectorises
-        softplus_sum += w.sp.template cast<double>().sum();
-        quad += 0.5 * (v.colwise() - r.b).array().square().template cast<double>().sum();
-        w.p = sigmoid(w.x).matrix();
-        w.recon.noalias() = r.W * w.p;
-        w.recon.colwise() += r.b;
-        sq_err += (w.recon - v).array().square().template cast<double>().sum();
-        sparsity += sesm_sparsity(w.z, k.gain, w.sesm);
+    for (const RbmEvalSums& c : chunks) {
+        softplus_sum += c.softplus;
+        quad += c.quad;
+        sq_err += c.sq_err;
+        sparsity += c.sparsity;
     }
     EpochStats s;
     s.temperature = t;
@@ -138,7 +153,9 @@ EpochStats rbm_evaluate(const Rbm& r, const Mat& data, Real t, const SesmTerms& 
 
 EpochStats rbm_evaluate(const Rbm& r, const Mat& data, Real t, const SesmTerms& k) {
     RbmEvalScratch scratch;
-    return rbm_evaluate(r, data, t, k, scratch);
+    std::vector<RbmEvalSums> chunks(static_cast<std::size_t>(rbm_eval_chunks(data)));
+    for (std::size_t c = 0; c < chunks.size(); ++c) chunks[c] = rbm_evaluate_chunk(r, data, static_cast<int>(c), t, k.gain, scratch);
+    return rbm_eval_stats(r, data, chunks, t, k);
 }
 
 bool epoch_report(EpochStats st, bool finite, int epoch, Real t, std::chrono::steady_clock::time_point start,
@@ -156,40 +173,112 @@ int SegmentSampler::draw(Rng& rng) const {
     return begin[seg] + static_cast<int>(rng.below(static_cast<std::uint64_t>(length[seg])));
 }
 
+RbmTrainer::RbmTrainer(Rbm& rbm, const Mat& data, const SegmentSampler& sampler, const TrainingSchedule& schedule,
+                       const SesmTerms& sesm, Rng& rng)
+    : rbm_(rbm), data_(data), sampler_(sampler), schedule_(schedule), sesm_(sesm), rng_(rng),
+      vW_(Mat::Zero(rbm.W.rows(), rbm.W.cols())), vb_(Vec::Zero(rbm.b.size())), vc_(Vec::Zero(rbm.c.size())),
+      copies_{rbm, rbm} {}
+
+bool RbmTrainer::train_epoch(int epoch) {
+    const TrainingSchedule& s = schedule_;
+    const int per_epoch = s.samples_per_epoch > 0 ? s.samples_per_epoch : static_cast<int>(data_.cols());
+    const Real t = s.temperature(epoch);
+    const Real m = s.momentum(epoch);
+    for (int done = 0; done < per_epoch; done += s.batch_size) {
+        const int n = std::min(s.batch_size, per_epoch - done);
+        BatchBuffers& b = n == s.batch_size ? full_ : tail_;
+        b.batch.resize(data_.rows(), n);
+        for (int k = 0; k < n; ++k) b.batch.col(k) = data_.col(sampler_.draw(rng_));
+        rbm_cd_direction(rbm_, b.batch, t, sesm_, rng_, b.work, g_);
+        sgd_apply(rbm_.W, vW_, g_.dW, s, m);
+        sgd_apply(rbm_.b, vb_, g_.db, s, m);
+        sgd_apply(rbm_.c, vc_, g_.dc, s, m);
+    }
+    copies_[epoch % 2] = rbm_;
+    return all_finite(rbm_);
+}
+
+RbmEvalSums RbmTrainer::evaluate_chunk(int epoch, int chunk, Real gain, RbmEvalScratch& scratch) const {
+    return rbm_evaluate_chunk(copy_after(epoch), data_, chunk, schedule_.temperature(epoch), gain, scratch);
+}
+
+EpochStats RbmTrainer::epoch_stats(int epoch, std::span<const RbmEvalSums> chunks, const SesmTerms& k) const {
+    return rbm_eval_stats(copy_after(epoch), data_, chunks, schedule_.temperature(epoch), k);
+}
+
+void RbmTrainer::size_scratch(Real gain, RbmEvalScratch& scratch) const {
+    if (eval_chunks() == 0) return;
+    // copies_[1] holds the initial parameters until epoch 1 ends.
+    rbm_evaluate_chunk(copies_[1], data_, 0, schedule_.temperature(0), gain, scratch);
+    rbm_evaluate_chunk(copies_[1], data_, eval_chunks() - 1, schedule_.temperature(0), gain, scratch);
+}
+
 bool rbm_train(Rbm& r, const Mat& data, const SegmentSampler& sampler, const TrainingSchedule& s,
                const SesmTerms& sesm, const SesmTerms& monitor, Rng& rng, const EpochCallback& on_epoch) {
     const auto start = std::chrono::steady_clock::now();
-    const int per_epoch = s.samples_per_epoch > 0 ? s.samples_per_epoch : static_cast<int>(data.cols());
-    Mat vW = Mat::Zero(r.W.rows(), r.W.cols());
-    Vec vb = Vec::Zero(r.b.size()), vc = Vec::Zero(r.c.size());
-    // Full batches and the epoch's last, shorter one each keep their own buffers, so nothing is
-    // resized (reallocated) from epoch to epoch.
-    struct BatchBuffers {
-        Mat batch;
-        RbmWorkspace work;
-    };
-    BatchBuffers full, tail;
-    RbmGradient g;
-    RbmEvalScratch eval;
+    RbmTrainer trainer(r, data, sampler, s, sesm, rng);
+    RbmEvalScratch scratch;
+    std::vector<RbmEvalSums> chunks(static_cast<std::size_t>(trainer.eval_chunks()));
     for (int epoch = 0; epoch < s.epochs; ++epoch) {
-        const Real t = s.temperature(epoch);
-        const Real m = s.momentum(epoch);
-        for (int done = 0; done < per_epoch; done += s.batch_size) {
-            const int n = std::min(s.batch_size, per_epoch - done);
-            BatchBuffers& b = n == s.batch_size ? full : tail;
-            b.batch.resize(data.rows(), n);
-            for (int k = 0; k < n; ++k) b.batch.col(k) = data.col(sampler.draw(rng));
-            rbm_cd_direction(r, b.batch, t, sesm, rng, b.work, g);
-            sgd_apply(r.W, vW, g.dW, s, m);
-            sgd_apply(r.b, vb, g.db, s, m);
-            sgd_apply(r.c, vc, g.dc, s, m);
-        }
-        const bool finite = all_finite(r);
-        if (!epoch_report(finite ? rbm_evaluate(r, data, t, monitor, eval) : EpochStats{}, finite, epoch, t, start,
-                          on_epoch))
+        const bool finite = trainer.train_epoch(epoch);
+        if (finite)
+            for (int c = 0; c < trainer.eval_chunks(); ++c)
+                chunks[static_cast<std::size_t>(c)] = trainer.evaluate_chunk(epoch, c, monitor.gain, scratch);
+        if (!epoch_report(finite ? trainer.epoch_stats(epoch, chunks, monitor) : EpochStats{}, finite, epoch,
+                          s.temperature(epoch), start, on_epoch))
             return false;
     }
     return true;
+}
+
+void run_in_lock_step(int participants, int iterations, const std::function<void(int, int)>& work,
+                      const std::function<bool(int)>& between) {
+    participants = std::max(participants, 1);
+    std::barrier sync(participants);
+    std::vector<std::exception_ptr> errors(static_cast<std::size_t>(participants));
+    bool stop = false;
+    auto run = [&](int p) {
+        for (int i = 0; i < iterations; ++i) {
+            try {
+                work(p, i);
+            } catch (...) {
+                errors[static_cast<std::size_t>(p)] = std::current_exception();
+            }
+            sync.arrive_and_wait();
+            if (p == 0) {
+                const bool failed = std::any_of(errors.begin(), errors.end(), [](const auto& e) { return e != nullptr; });
+                try {
+                    stop = failed || !between(i);
+                } catch (...) {
+                    errors[0] = std::current_exception();
+                    stop = true;
+                }
+            }
+            sync.arrive_and_wait();
+            if (stop) break;
+        }
+    };
+    // Workers start once all exist, so a failed thread creation leaves none waiting for it.
+    std::latch created(1);
+    bool abandon = false;
+    std::vector<std::thread> workers;
+    try {
+        for (int p = 1; p < participants; ++p)
+            workers.emplace_back([&, p] {
+                created.wait();
+                if (!abandon) run(p);
+            });
+    } catch (...) {
+        abandon = true;
+        created.count_down();
+        for (auto& w : workers) w.join();
+        throw;
+    }
+    created.count_down();
+    run(0);
+    for (auto& w : workers) w.join();
+    for (const auto& e : errors)
+        if (e) std::rethrow_exception(e);
 }
 
 }  // namespace tdbn

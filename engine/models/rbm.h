@@ -6,6 +6,8 @@
 
 #include <chrono>
 #include <functional>
+#include <span>
+#include <vector>
 
 #include "core/random.h"
 #include "models/linear_algebra.h"
@@ -77,20 +79,34 @@ struct EpochStats {
 // the configured alphas, so variants are comparable).
 EpochStats rbm_evaluate(const Rbm& rbm, const Mat& data, Real temperature, const SesmTerms& constants);
 
-// Buffers of rbm_evaluate for one column chunk size.
+// Monitoring data go in chunks of this many columns (small, cache-resident buffers).
+constexpr Eigen::Index kRbmEvalChunk = 256;
+
+// Buffers of the monitoring figures for one chunk size.
 struct RbmEvalChunk {
     Mat z, p, recon;
     Eigen::ArrayXXf x, sp;
     SesmScratch sesm;
 };
-// Buffers of rbm_evaluate: the full chunks and the last, shorter one (no allocation once sized).
+// Buffers of the monitoring figures: the full chunks and the last, shorter one (no allocation
+// once sized for an RBM's shape).
 struct RbmEvalScratch {
     RbmEvalChunk full, tail;
 };
-// The same figures with caller-owned buffers.
-EpochStats rbm_evaluate(const Rbm& rbm, const Mat& data, Real temperature, const SesmTerms& constants,
-                        RbmEvalScratch& scratch);
 
+// Sums of the monitoring figures over one chunk of columns.
+struct RbmEvalSums {
+    double softplus = 0, quad = 0, sq_err = 0, sparsity = 0;
+};
+// Number of chunks of `data`'s columns.
+int rbm_eval_chunks(const Mat& data);
+// The sums of chunk `chunk` of `data`'s columns.
+RbmEvalSums rbm_evaluate_chunk(const Rbm& rbm, const Mat& data, int chunk, Real temperature, Real gain,
+                               RbmEvalScratch& scratch);
+// The figures from the sums of every chunk of `data` (added in chunk order: the same bits as
+// rbm_evaluate).
+EpochStats rbm_eval_stats(const Rbm& rbm, const Mat& data, std::span<const RbmEvalSums> chunks, Real temperature,
+                          const SesmTerms& constants);
 // Called after every epoch; return false to stop (the caller reports why).
 using EpochCallback = std::function<bool(const EpochStats&)>;
 
@@ -105,9 +121,57 @@ struct SegmentSampler {
     int draw(Rng& rng) const;
 };
 
+// One RBM's training with the reference scheme, epoch by epoch, so that several RBMs can share
+// threads. train_epoch(e) keeps a copy of the parameters after epoch e; the monitoring of epoch e
+// reads that copy and may run on other threads, chunk by chunk, while epoch e + 1 trains. Nothing
+// is allocated after the first epoch. `rbm`, `data`, `sampler`, `schedule` and `rng` must outlive
+// the trainer.
+class RbmTrainer {
+public:
+    RbmTrainer(Rbm& rbm, const Mat& data, const SegmentSampler& sampler, const TrainingSchedule& schedule,
+               const SesmTerms& sesm, Rng& rng);
+
+    // Trains epoch `epoch` (0, 1, ... in order); false when a parameter became NaN or Inf.
+    bool train_epoch(int epoch);
+    int eval_chunks() const { return rbm_eval_chunks(data_); }
+    // The monitoring sums of chunk `chunk` after epoch `epoch` (the last trained or the one before).
+    RbmEvalSums evaluate_chunk(int epoch, int chunk, Real gain, RbmEvalScratch& scratch) const;
+    // The figures of epoch `epoch` from the sums of all its chunks.
+    EpochStats epoch_stats(int epoch, std::span<const RbmEvalSums> chunks, const SesmTerms& constants) const;
+    // Sizes `scratch` for this RBM's chunks (evaluates a full and the last chunk, results unused),
+    // so that evaluate_chunk allocates nothing later. Safe while epoch 0 trains.
+    void size_scratch(Real gain, RbmEvalScratch& scratch) const;
+
+private:
+    const Rbm& copy_after(int epoch) const { return copies_[epoch % 2]; }
+
+    Rbm& rbm_;
+    const Mat& data_;
+    const SegmentSampler& sampler_;
+    const TrainingSchedule& schedule_;
+    SesmTerms sesm_;
+    Rng& rng_;
+    Mat vW_;
+    Vec vb_, vc_;
+    // Full batches and the epoch's last, shorter one each keep their buffers (nothing resized).
+    struct BatchBuffers {
+        Mat batch;
+        RbmWorkspace work;
+    } full_, tail_;
+    RbmGradient g_;
+    Rbm copies_[2];  // parameters after the even and the odd epochs
+};
+
 // Trains `rbm` in place on the columns of `data` with the reference scheme. Returns false when
 // a parameter became NaN or Inf (at the epoch reported to `on_epoch` last) or the callback stopped.
 bool rbm_train(Rbm& rbm, const Mat& data, const SegmentSampler& sampler, const TrainingSchedule& schedule,
                const SesmTerms& sesm, const SesmTerms& monitor_constants, Rng& rng, const EpochCallback& on_epoch);
+
+// Runs work(participant, iteration) for iterations 0 .. iterations - 1 on the calling thread
+// (participant 0) and participants - 1 workers started once, in step: after each iteration, with
+// the workers waiting, between(iteration) runs on the calling thread and says whether to go on.
+// An exception from either stops the run and is rethrown here once every thread has stopped.
+void run_in_lock_step(int participants, int iterations, const std::function<void(int participant, int iteration)>& work,
+                      const std::function<bool(int iteration)>& between);
 
 }  // namespace tdbn

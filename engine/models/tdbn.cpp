@@ -1,9 +1,9 @@
 #include "models/tdbn.h"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <numeric>
-#include <thread>
 
 namespace tdbn {
 
@@ -90,50 +90,93 @@ Result<Tdbn> tdbn_train(const TdbnTrainingData& data, const TdbnConfig& cfg, Var
         curves->rbm.assign(parts, {});
         curves->top.clear();
     }
-    std::mutex report_mutex;
     std::vector<std::string> failures(parts);
-    auto train_part = [&](int p) {
-        Rng rng(seed, 1 + static_cast<std::uint64_t>(p));
-        const int row = std::accumulate(data.part_sizes.begin(), data.part_sizes.begin() + p, 0);
-        const Mat part_data = all.middleRows(row, data.part_sizes[p]);
-        model.rbms[p] = rbm_create(data.part_sizes[p], cfg.hidden_per_part, cfg.layer1.init_sd, rng);
-        int last_epoch = -1;
-        const bool ok = rbm_train(model.rbms[p], part_data, sampler, cfg.layer1, sesm, constants, rng,
-                                  [&](const EpochStats& st) {
-                                      last_epoch = st.epoch;
-                                      std::lock_guard lock(report_mutex);
-                                      if (curves) curves->rbm[p].push_back(st);
-                                      if (progress) progress(1, p, st);
-                                      return true;
-                                  });
-        if (!ok)
-            failures[p] = "layer 1 RBM '" + part_label(p) + "' produced NaN or Inf at epoch " +
-                          std::to_string(last_epoch);
-    };
     const auto t0 = std::chrono::steady_clock::now();
-    // Largest parts first, round-robin over the workers.
+    // Layer 1: the RBMs train in lock step, epoch by epoch. Iteration i holds a task per RBM
+    // training epoch i and a task per chunk of monitoring data evaluating epoch i - 1 (on a copy of
+    // the parameters); threads take the tasks in turn, largest first, so all stay busy to the end
+    // of each iteration. Each RBM draws from its own random stream and its monitoring sums are
+    // added in chunk order, so neither the order of tasks nor the thread count changes a bit.
+    std::vector<Rng> rngs;
+    std::vector<Mat> part_data;
+    std::vector<RbmTrainer> trainers;
+    rngs.reserve(static_cast<std::size_t>(parts));  // the trainers keep references
+    part_data.reserve(static_cast<std::size_t>(parts));
+    trainers.reserve(static_cast<std::size_t>(parts));
+    for (int p = 0, row = 0; p < parts; row += data.part_sizes[p], ++p) {
+        rngs.emplace_back(seed, 1 + static_cast<std::uint64_t>(p));
+        part_data.push_back(all.middleRows(row, data.part_sizes[p]));
+        model.rbms[p] = rbm_create(data.part_sizes[p], cfg.hidden_per_part, cfg.layer1.init_sd, rngs.back());
+        trainers.emplace_back(model.rbms[p], part_data.back(), sampler, cfg.layer1, sesm, rngs.back());
+    }
+    // Largest parts first.
     std::vector<int> order(parts);
     std::iota(order.begin(), order.end(), 0);
     std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return data.part_sizes[a] > data.part_sizes[b]; });
-    const int workers = std::clamp(threads, 1, std::max(parts, 1));
-    if (workers == 1) {
-        for (int p : order) train_part(p);
-    } else {
-        // Greedy balance by visible size (cost is proportional to it).
-        std::vector<std::vector<int>> assigned(workers);
-        std::vector<int> load(workers, 0);
-        for (int p : order) {
-            const int w = static_cast<int>(std::min_element(load.begin(), load.end()) - load.begin());
-            assigned[w].push_back(p);
-            load[w] += data.part_sizes[p];
-        }
-        std::vector<std::thread> pool;
-        for (int w = 0; w < workers; ++w)
-            pool.emplace_back([&, w] {
-                for (int p : assigned[w]) train_part(p);
-            });
-        for (auto& th : pool) th.join();
+    struct Task {
+        int part, chunk;  // chunk < 0: train
+    };
+    std::vector<Task> tasks;
+    std::vector<std::vector<RbmEvalSums>> sums(static_cast<std::size_t>(parts));
+    std::size_t max_tasks = 0;
+    for (int p = 0; p < parts; ++p) {
+        sums[p].resize(static_cast<std::size_t>(trainers[p].eval_chunks()));
+        max_tasks += 1 + sums[p].size();
     }
+    tasks.reserve(max_tasks);
+    std::vector<char> alive(parts, 1), finite(parts, 1);
+    const int epochs = cfg.layer1.epochs;
+    // The tasks of iteration i: train epoch i, evaluate epoch i - 1, of every RBM still training.
+    auto plan = [&](int i) {
+        tasks.clear();
+        for (int p : order)
+            if (alive[p] && i < epochs) tasks.push_back({p, -1});
+        for (int p : order)
+            if (alive[p] && i >= 1)
+                for (int c = 0; c < static_cast<int>(sums[p].size()); ++c) tasks.push_back({p, c});
+    };
+    const int workers = std::clamp(threads, 1, static_cast<int>(std::max<std::size_t>(max_tasks, 1)));
+    std::vector<std::vector<RbmEvalScratch>> scratch(static_cast<std::size_t>(workers), std::vector<RbmEvalScratch>(parts));
+    std::atomic<std::size_t> next_task{0};
+    auto work = [&](int w, int i) {
+        if (i == 0)  // chunks go to whichever thread is free: each sizes its buffers first
+            for (int p = 0; p < parts; ++p) trainers[p].size_scratch(constants.gain, scratch[w][p]);
+        for (std::size_t k; (k = next_task.fetch_add(1)) < tasks.size();) {
+            const Task& t = tasks[k];
+            if (t.chunk < 0)
+                finite[t.part] = trainers[t.part].train_epoch(i);
+            else
+                sums[t.part][t.chunk] = trainers[t.part].evaluate_chunk(i - 1, t.chunk, constants.gain, scratch[w][t.part]);
+        }
+    };
+    std::vector<EpochCallback> report;
+    for (int p = 0; p < parts; ++p)
+        report.emplace_back([&, p](const EpochStats& st) {
+            if (curves) curves->rbm[p].push_back(st);
+            if (progress) progress(1, p, st);
+            return true;
+        });
+    // After iteration i, in part order: report epoch i - 1, then stop an RBM whose epoch i failed.
+    auto between = [&](int i) {
+        for (int p = 0; p < parts; ++p) {
+            if (!alive[p]) continue;
+            if (i >= 1) {
+                const int e = i - 1;
+                const Real t = cfg.layer1.temperature(e);
+                epoch_report(trainers[p].epoch_stats(e, sums[p], constants), true, e, t, t0, report[p]);
+            }
+            if (i < epochs && !finite[p]) {
+                epoch_report(EpochStats{}, false, i, cfg.layer1.temperature(i), t0, report[p]);
+                failures[p] = "layer 1 RBM '" + part_label(p) + "' produced NaN or Inf at epoch " + std::to_string(i);
+                alive[p] = 0;
+            }
+        }
+        plan(i + 1);
+        next_task = 0;
+        return std::any_of(alive.begin(), alive.end(), [](char a) { return a != 0; });
+    };
+    plan(0);
+    run_in_lock_step(workers, epochs + 1, work, between);
     const auto t1 = std::chrono::steady_clock::now();
     for (const auto& f : failures)
         if (!f.empty()) return Error{f};

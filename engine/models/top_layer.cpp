@@ -2,12 +2,9 @@
 
 #include <algorithm>
 #include <atomic>
-#include <barrier>
 #include <chrono>
-#include <exception>
 #include <limits>
 #include <optional>
-#include <thread>
 
 #include "models/sampling.h"
 
@@ -576,43 +573,35 @@ bool top_layer_train(TopLayer& l, const std::vector<LabelledSequence>& seqs, con
     // and evaluates epoch i - 1; the calling thread also draws epoch i + 1's windows. Then, with
     // every participant waiting, the calling thread reports epoch i - 1 and checks epoch i.
     std::vector<char> finite(static_cast<std::size_t>(participants), 1);
-    std::vector<std::exception_ptr> errors(static_cast<std::size_t>(participants));
-    auto iterate = [&](int p, int i) {
-        try {
-            // Chunks go to whichever participant is free: each sizes its buffers for a full and
-            // the last chunk first (on the initial parameters, results unused).
-            if (i == 0 && chunks > 0) {
-                evaluate_one(p, snapshots[1], 0, s.temperature(0));
-                evaluate_one(p, snapshots[1], chunks - 1, s.temperature(0));
+    auto work = [&](int p, int i) {
+        // Chunks go to whichever participant is free: each sizes its buffers for a full and the
+        // last chunk first (on the initial parameters, results unused).
+        if (i == 0 && chunks > 0) {
+            evaluate_one(p, snapshots[1], 0, s.temperature(0));
+            evaluate_one(p, snapshots[1], chunks - 1, s.temperature(0));
+        }
+        if (i < s.epochs) {
+            const Real t = s.temperature(i), m = s.momentum(i);
+            if (clamped) {
+                ClampedRows& r = ranges[static_cast<std::size_t>(p)];
+                r.train_epoch(l, seqs, picks[i % 2], s, t, m, sesm);
+                r.store(snapshots[i % 2]);
+                finite[static_cast<std::size_t>(p)] = r.finite();
+            } else if (p == 0) {
+                free_trainer->train_epoch(l, draws, per_epoch, s, t, m, sesm, rng);
+                snapshots[i % 2] = l;
+                finite[0] = layer_finite(l);
             }
-            if (i < s.epochs) {
-                const Real t = s.temperature(i), m = s.momentum(i);
-                if (clamped) {
-                    ClampedRows& r = ranges[static_cast<std::size_t>(p)];
-                    r.train_epoch(l, seqs, picks[i % 2], s, t, m, sesm);
-                    r.store(snapshots[i % 2]);
-                    finite[static_cast<std::size_t>(p)] = r.finite();
-                } else if (p == 0) {
-                    free_trainer->train_epoch(l, draws, per_epoch, s, t, m, sesm, rng);
-                    snapshots[i % 2] = l;
-                    finite[0] = layer_finite(l);
-                }
-            }
-            if (i >= 1) evaluate(p, i - 1);
-            if (p == 0 && clamped && i + 1 < s.epochs) {
-                picks[(i + 1) % 2].clear();
-                draws.draw(rng, per_epoch, picks[(i + 1) % 2]);
-            }
-        } catch (...) {
-            errors[static_cast<std::size_t>(p)] = std::current_exception();
+        }
+        if (i >= 1) evaluate(p, i - 1);
+        if (p == 0 && clamped && i + 1 < s.epochs) {
+            picks[(i + 1) % 2].clear();
+            draws.draw(rng, per_epoch, picks[(i + 1) % 2]);
         }
     };
-    std::barrier sync(participants);
-    bool stop = false, ok = true;
+    bool ok = true;
     int trained = -1;  // the last epoch every participant finished training
-    // Reports after iteration i; false to stop.
-    auto report = [&](int i) -> bool {
-        if (std::any_of(errors.begin(), errors.end(), [](const auto& e) { return e != nullptr; })) return false;
+    auto between = [&](int i) -> bool {
         const bool epoch_finite = i >= s.epochs || std::all_of(finite.begin(), finite.end(), [](char f) { return f != 0; });
         if (i >= 1) {
             const int e = i - 1;
@@ -626,30 +615,9 @@ bool top_layer_train(TopLayer& l, const std::vector<LabelledSequence>& seqs, con
         }
         if (i < s.epochs) trained = i;
         next_chunk[i % 2] = 0;  // epoch i is evaluated in the next iteration
-        return i < s.epochs;
+        return true;
     };
-    auto run = [&](int p) {
-        for (int i = 0; i <= s.epochs; ++i) {
-            iterate(p, i);
-            sync.arrive_and_wait();
-            if (p == 0) {
-                try {
-                    stop = !report(i);
-                } catch (...) {
-                    errors[0] = std::current_exception();
-                    stop = true;
-                }
-            }
-            sync.arrive_and_wait();
-            if (stop) break;
-        }
-    };
-    std::vector<std::thread> workers;
-    for (int p = 1; p < participants; ++p) workers.emplace_back(run, p);
-    run(0);
-    for (auto& w : workers) w.join();
-    for (const auto& e : errors)
-        if (e) std::rethrow_exception(e);
+    run_in_lock_step(participants, s.epochs + 1, work, between);
     if (clamped && trained >= 0) {
         const TopLayer& last = snapshots[trained % 2];
         l.A = last.A;
