@@ -21,8 +21,10 @@ tdbn_add_test(test_core ${TDBN_TEST_CORE})
 tdbn_add_test(test_mocap ${TDBN_TEST_MOCAP})
 
 file(GLOB TDBN_TEST_MODELS CONFIGURE_DEPENDS models/test_*.cpp)
-list(FILTER TDBN_TEST_MODELS EXCLUDE REGEX "test_reference_training")
+list(FILTER TDBN_TEST_MODELS EXCLUDE REGEX "test_reference_training|test_training_allocations")
 tdbn_add_test(test_models ${TDBN_TEST_MODELS} support/allocation_counter.cpp)
+# No heap allocation inside a training epoch after the first, in its own process.
+tdbn_add_test(test_training_allocations models/test_training_allocations.cpp support/allocation_counter.cpp)
 # Full-size training on the reference split: a quality and reproducibility check, not a memory
 # check, and ~10x slower under the sanitizers, so the sanitizer run leaves it out.
 tdbn_add_test(test_reference_training models/test_reference_training.cpp)
