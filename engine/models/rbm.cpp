@@ -116,18 +116,31 @@ RbmEvalSums rbm_evaluate_chunk(const Rbm& r, const Mat& data, int chunk, Real t,
     const Eigen::Index c0 = chunk * kRbmEvalChunk, n = std::min(kRbmEvalChunk, data.cols() - c0);
     RbmEvalChunk& w = n == kRbmEvalChunk ? scratch.full : scratch.tail;
     const auto v = data.middleCols(c0, n);
-    RbmEvalSums s;
     w.z.noalias() = r.W.transpose() * v;
     w.z.colwise() += r.c;
     w.x = w.z.array() / t;
     w.sp = softplus(w.x);  // evaluated in float first so it vectorises
-    s.softplus = w.sp.template cast<double>().sum();
-    s.quad = 0.5 * (v.colwise() - r.b).array().square().template cast<double>().sum();
     w.p = sigmoid(w.x).matrix();
     w.recon.noalias() = r.W * w.p;
     w.recon.colwise() += r.b;
-    s.sq_err = (w.recon - v).array().square().template cast<double>().sum();
-    s.sparsity = sesm_sparsity(w.z, gain, w.sesm);
+    sesm_sparsity_terms(w.z, gain, w.sesm);
+    // The sums in double, each in storage order (the order of Eigen's sum()), two at a time: the
+    // additions of one sum wait for each other, those of two sums overlap.
+    RbmEvalSums s;
+    const float* sp = w.sp.data();
+    const float* h = w.sesm.h.data();
+    for (Eigen::Index i = 0; i < w.sp.size(); ++i) {
+        s.softplus += static_cast<double>(sp[i]);
+        s.sparsity += static_cast<double>(h[i]);
+    }
+    double quad = 0;
+    for (Eigen::Index j = 0; j < n; ++j)
+        for (Eigen::Index i = 0; i < v.rows(); ++i) {
+            const Real centred = v(i, j) - r.b[i], error = w.recon(i, j) - v(i, j);
+            quad += static_cast<double>(centred * centred);
+            s.sq_err += static_cast<double>(error * error);
+        }
+    s.quad = 0.5 * quad;
     return s;
 }
 

@@ -29,10 +29,14 @@ SesmTerms SesmTerms::for_variant(Variant v, Real alpha_r, Real alpha_s, Real gai
     return t;
 }
 
-double sesm_sparsity(const Mat& z, Real gain, SesmScratch& s) {
+void sesm_sparsity_terms(const Mat& z, Real gain, SesmScratch& s) {
     s.l = z.array() * gain;
     s.l = sigmoid(s.l);
     s.h = (Real(1) + s.l.square()).log();  // float first: vectorised log
+}
+
+double sesm_sparsity(const Mat& z, Real gain, SesmScratch& s) {
+    sesm_sparsity_terms(z, gain, s);
     return s.h.template cast<double>().sum();
 }
 
