@@ -4,7 +4,7 @@ find_package(doctest REQUIRED)
 add_library(tdbn_test_main OBJECT test_main.cpp)
 target_link_libraries(tdbn_test_main PUBLIC doctest::doctest tdbn_options)
 
-function(tdbn_add_test name)
+function(tdbn_add_test_executable name)
   add_executable(${name} ${ARGN} $<TARGET_OBJECTS:tdbn_test_main>)
   target_link_libraries(${name} PRIVATE tdbn::engine doctest::doctest)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
@@ -12,6 +12,10 @@ function(tdbn_add_test name)
     TDBN_TEST_FIXTURES="${CMAKE_CURRENT_SOURCE_DIR}/fixtures"
     TDBN_CMU_DIR_DEFAULT="${TDBN_CMU_DIR}"
     TDBN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endfunction()
+
+function(tdbn_add_test name)
+  tdbn_add_test_executable(${name} ${ARGN})
   add_test(NAME ${name} COMMAND ${name})
 endfunction()
 
@@ -67,4 +71,22 @@ if(TARGET tdbn_viewer)
   tdbn_add_test(test_viewer_panels viewer/test_viewer_panels.cpp)
   target_link_libraries(test_viewer_panels PRIVATE tdbn_viewer)
   set_tests_properties(test_viewer_panels PROPERTIES LABELS "no-sanitizer")
+  # The layout at three window sizes, the camera's bounds, exports, errors and the key queue, in
+  # both passes; the live training curves (a full training) in the Release pass only.
+  tdbn_add_test_executable(test_viewer_layout viewer/test_viewer_layout.cpp)
+  target_link_libraries(test_viewer_layout PRIVATE tdbn_viewer)
+  add_test(NAME test_viewer_layout COMMAND test_viewer_layout "--test-case-exclude=*training curves*")
+  add_test(NAME test_viewer_layout_training COMMAND test_viewer_layout "--test-case=*training curves*")
+  set_tests_properties(test_viewer_layout_training PROPERTIES LABELS "no-sanitizer")
+endif()
+
+# Keys through the platform's path in a real window under Xvfb: X events, GLFW's callback, the
+# viewer and Dear ImGui. Not under the sanitizers (the system GL driver, as viewer_smoke).
+find_package(PkgConfig QUIET)
+pkg_check_modules(X11 IMPORTED_TARGET x11)
+if(TARGET tdbn-viewer AND X11_FOUND)
+  tdbn_add_test_executable(test_window_keys viewer/test_window_keys.cpp viewer/x11_tap.cpp)
+  target_link_libraries(test_window_keys PRIVATE tdbn_viewer PkgConfig::X11)
+  add_test(NAME test_window_keys COMMAND xvfb-run -a -s "-screen 0 1280x720x24" $<TARGET_FILE:test_window_keys>)
+  set_tests_properties(test_window_keys PROPERTIES LABELS "no-sanitizer")
 endif()

@@ -64,7 +64,7 @@ struct Headless {
     int width_, height_;
     std::vector<unsigned char> pixels() {
         std::vector<unsigned char> rgb;
-        app.read_pixels(kWidth, kHeight, rgb);
+        app.read_pixels(width_, height_, rgb);
         return rgb;
     }
 };

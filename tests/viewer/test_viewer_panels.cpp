@@ -59,7 +59,7 @@ TEST_CASE("the Training panel trains in the background while frames keep coming,
         h.frame();
         ++frames_while_training;
     }
-    INFO(h.app.view().message);
+    INFO(h.app.view().status[kTrainingPanel].text);
     REQUIRE_FALSE(h.app.view().training_running);
     CHECK(frames_while_training > 5);  // the loop kept drawing
     CHECK(h.app.view().curve_rbm_recon.size() == 200);
@@ -87,7 +87,8 @@ TEST_CASE("a bad training folder is reported in the panel, and the viewer goes o
     set_text(h.app.state().data_path, "/nonexistent/data");
     h.app.state().start_training = true;
     for (int k = 0; k < 400 && (k == 0 || h.app.view().training_running); ++k) h.frame();
-    CHECK(h.app.view().message.find("/nonexistent/data") != std::string::npos);
+    CHECK(h.app.view().status[kTrainingPanel].text.find("/nonexistent/data") != std::string::npos);
+    CHECK(h.app.view().status[kTrainingPanel].error);
     CHECK(h.app.character_count() == 4);
 }
 
@@ -104,7 +105,8 @@ TEST_CASE("opening a model adds a character; a bad file is reported, not fatal")
     h.app.state().open_model = true;
     h.frame();
     CHECK(h.app.character_count() == 5);
-    CHECK(h.app.view().message.find("/nonexistent/model.tdbn") != std::string::npos);
+    CHECK(h.app.view().status[kModelPanel].text.find("/nonexistent/model.tdbn") != std::string::npos);
+    CHECK(h.app.view().status[kModelPanel].error);
     // Saving the shown model writes a file that opens again.
     const fs::path dir = fresh_dir("save");
     fs::create_directories(dir);
@@ -126,14 +128,14 @@ TEST_CASE("Export writes the recorded steps as BVH, AMC and CSV that read back, 
     st.export_motion = true;
     h.frame();  // exports the 120 steps recorded before this frame
     const auto& skeleton = h.app.character(0).model().skeleton;
-    auto bvh = tdbn::bvh_read((dir / "original.bvh").string());
+    auto bvh = tdbn::bvh_read((dir / "export-001/original.bvh").string());
     REQUIRE_MESSAGE(bvh, (bvh ? "" : bvh.error().message));
     CHECK(bvh.value().motion.frame_count() == 120);
     CHECK(bvh.value().motion.fps == doctest::Approx(40.0));
-    auto amc = tdbn::amc_read((dir / "original.amc").string(), skeleton, tdbn::AmcReadOptions{40.0});
+    auto amc = tdbn::amc_read((dir / "export-001/original.amc").string(), skeleton, tdbn::AmcReadOptions{40.0});
     REQUIRE_MESSAGE(amc, (amc ? "" : amc.error().message));
     CHECK(amc.value().frame_count() == 120);
-    std::ifstream csv(dir / "original.csv");
+    std::ifstream csv(dir / "export-001/original.csv");
     int lines = 0;
     for (std::string line; std::getline(csv, line);) ++lines;
     CHECK(lines == 121);
@@ -143,8 +145,8 @@ TEST_CASE("Export writes the recorded steps as BVH, AMC and CSV that read back, 
     st.record_frames = false;
     h.frame();
     int pngs = 0;
-    for (const auto& e : fs::directory_iterator(dir / "frames")) pngs += e.path().extension() == ".png";
+    for (const auto& e : fs::directory_iterator(dir / "frames-001")) pngs += e.path().extension() == ".png";
     CHECK(pngs == 12);
-    CHECK(h.app.view().message.find("12 frames") != std::string::npos);
+    CHECK(h.app.view().status[kExportPanel].text.find("12 frames") != std::string::npos);
     fs::remove_all(dir);
 }

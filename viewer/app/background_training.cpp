@@ -18,6 +18,8 @@ bool BackgroundTraining::start(const TrainingRequest& request, std::string& erro
     state_ = TrainingSnapshot{};
     state_.running = true;
     state_.stage = "loading " + request.data;
+    state_.layer1_epochs = request.layer1_epochs;
+    state_.layer2_epochs = request.layer2_epochs;
     parts_.clear();
     model_.reset();
     worker_ = std::thread([this, request] { run(request); });
@@ -40,6 +42,8 @@ void BackgroundTraining::run(TrainingRequest request) {
     {
         std::lock_guard lock(mutex_);
         parts_.assign(static_cast<std::size_t>(parts), {});
+        state_.part_recon.assign(static_cast<std::size_t>(parts), {});
+        state_.part_free_energy.assign(static_cast<std::size_t>(parts), {});
         state_.stage = "layer 1: " + std::to_string(parts) + " RBMs";
     }
     const auto progress = [&](int layer, int unit, const EpochStats& s) {
@@ -47,23 +51,27 @@ void BackgroundTraining::run(TrainingRequest request) {
         if (layer == 1 && unit >= 0 && unit < parts) {
             auto& curve = parts_[static_cast<std::size_t>(unit)];
             curve.push_back(s);
-            std::size_t done = 0, common = curve.size();
+            state_.part_recon[static_cast<std::size_t>(unit)].push_back(static_cast<float>(s.recon_error));
+            state_.part_free_energy[static_cast<std::size_t>(unit)].push_back(static_cast<float>(s.free_energy));
+            // The mean at this epoch over the RBMs that have reached it (each RBM's epochs come
+            // in order, so the curve grows by one at most).
+            const std::size_t e = curve.size() - 1;
+            double recon = 0, fe = 0, done = 0;
+            int reached = 0;
             for (const auto& c : parts_) {
-                done += c.size();
-                common = std::min(common, c.size());
+                done += static_cast<double>(c.size());
+                if (c.size() <= e) continue;
+                recon += c[e].recon_error;
+                fe += c[e].free_energy;
+                ++reached;
             }
-            // Mean over the RBMs, for the epochs every RBM has finished.
-            while (state_.rbm_recon.size() < common) {
-                const std::size_t e = state_.rbm_recon.size();
-                double recon = 0, fe = 0;
-                for (const auto& c : parts_) {
-                    recon += c[e].recon_error / parts;
-                    fe += c[e].free_energy / parts;
-                }
-                state_.rbm_recon.push_back(static_cast<float>(recon));
-                state_.rbm_free_energy.push_back(static_cast<float>(fe));
+            if (state_.rbm_recon.size() <= e) {
+                state_.rbm_recon.resize(e + 1);
+                state_.rbm_free_energy.resize(e + 1);
             }
-            state_.fraction = 0.6 * static_cast<double>(done) / (static_cast<double>(parts) * request.layer1_epochs);
+            state_.rbm_recon[e] = static_cast<float>(recon / reached);
+            state_.rbm_free_energy[e] = static_cast<float>(fe / reached);
+            state_.fraction = 0.6 * done / (static_cast<double>(parts) * request.layer1_epochs);
         } else if (layer == 2 && unit < 0) {
             state_.stage = "layer 2: the temporal layer";
         } else if (layer == 2) {
@@ -94,6 +102,14 @@ void BackgroundTraining::snapshot(TrainingSnapshot& out) const {
     out.rbm_recon.assign(state_.rbm_recon.begin(), state_.rbm_recon.end());
     out.rbm_free_energy.assign(state_.rbm_free_energy.begin(), state_.rbm_free_energy.end());
     out.top_recon.assign(state_.top_recon.begin(), state_.top_recon.end());
+    out.part_recon.resize(state_.part_recon.size());
+    out.part_free_energy.resize(state_.part_free_energy.size());
+    for (std::size_t p = 0; p < state_.part_recon.size(); ++p) {
+        out.part_recon[p].assign(state_.part_recon[p].begin(), state_.part_recon[p].end());
+        out.part_free_energy[p].assign(state_.part_free_energy[p].begin(), state_.part_free_energy[p].end());
+    }
+    out.layer1_epochs = state_.layer1_epochs;
+    out.layer2_epochs = state_.layer2_epochs;
 }
 
 std::optional<GaitModel> BackgroundTraining::take_model() {

@@ -26,8 +26,11 @@ struct TrainingSnapshot {
     bool running = false, finished = false;
     double fraction = 0;              // 0 .. 1
     std::string stage, error;
-    // Per epoch: layer 1 averaged over the RBMs that have reached that epoch, and layer 2.
+    // Per epoch, from the first epoch of the first RBM on: layer 1 averaged over the RBMs that
+    // have reached that epoch, each RBM's own (per body part), and layer 2.
     std::vector<float> rbm_recon, rbm_free_energy, top_recon;
+    std::vector<std::vector<float>> part_recon, part_free_energy;
+    int layer1_epochs = 0, layer2_epochs = 0;  // of the run
 };
 
 class BackgroundTraining {

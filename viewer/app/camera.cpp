@@ -6,11 +6,26 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 namespace tdbn::viewer {
+namespace {
 
-void OrbitCamera::reset(bool group) {
+constexpr float kFieldOfView = 40.0f;  // degrees, vertical, over the region's height
+constexpr double kMargin = 0.06;       // of the region, on each side
+
+// Towards the eye from the aim.
+glm::vec3 backwards(double yaw, double pitch) {
+    return glm::vec3(std::cos(pitch) * std::sin(yaw), std::sin(pitch), std::cos(pitch) * std::cos(yaw));
+}
+
+float region_aspect(const ViewRegion& r, int w, int h) {
+    return std::max(1.0f, (r.x1 - r.x0) * static_cast<float>(w)) / std::max(1.0f, (r.y1 - r.y0) * static_cast<float>(h));
+}
+
+}  // namespace
+
+void OrbitCamera::reset() {
     yaw_ = 0.6;
     pitch_ = 0.25;
-    distance_ = group ? 8.2 : 4.5;
+    zoom_ = 1.0;
     pan_ = glm::vec3(0.0f);
 }
 
@@ -21,19 +36,86 @@ void OrbitCamera::orbit(double dx, double dy) {
 
 void OrbitCamera::pan(double dx, double dy) {
     const glm::vec3 right(std::cos(yaw_), 0.0f, -std::sin(yaw_));
-    const float scale = static_cast<float>(0.004 * distance_ / 4);
+    const float scale = static_cast<float>(0.001 * distance());
     pan_ += right * static_cast<float>(-dx) * scale + glm::vec3(0, 1, 0) * static_cast<float>(dy) * scale;
+    clamp_pan();
 }
 
-void OrbitCamera::zoom(double steps) { distance_ = std::clamp(distance_ * std::pow(0.9, steps), kMinDistance, kMaxDistance); }
+// The aim stays within the scene's radius of the framed box's middle, and between the floor
+// (a little above it) and the top of the box.
+void OrbitCamera::clamp_pan() {
+    const float r = std::max(1.0f, scene_radius_);
+    const glm::vec2 flat(pan_.x, pan_.z);
+    if (glm::length(flat) > r) {
+        const glm::vec2 f = glm::normalize(flat) * r;
+        pan_.x = f.x;
+        pan_.z = f.y;
+    }
+    pan_.y = std::clamp(pan_.y, floor_ + 0.2f - goal_aim_.y, std::max(scene_top_ - goal_aim_.y, 0.0f));
+}
 
+void OrbitCamera::zoom(double steps) { zoom_ = std::clamp(zoom_ * std::pow(0.9, steps), kMinZoom, kMaxZoom); }
+
+// The distance d at which every corner of the box is inside the frustum: a corner at (x, y)
+// across the view and z towards the eye from the aim needs |x| <= (d - z) tan(h/2) and
+// |y| <= (d - z) tan(v/2), so d >= z + |x| / tan(h/2) and d >= z + |y| / tan(v/2).
+void OrbitCamera::frame(const Bounds& box, const ViewRegion& region, int w, int h, bool snap) {
+    region_ = region;
+    const glm::vec3 centre = box.centre();
+    const glm::vec3 back = backwards(yaw_, pitch_);
+    const glm::vec3 right = glm::normalize(glm::cross(glm::vec3(0, 1, 0), back));
+    const glm::vec3 up = glm::cross(back, right);
+    const double tan_v = std::tan(glm::radians(kFieldOfView) / 2) * (1 - 2 * kMargin);
+    const double tan_h = std::tan(glm::radians(kFieldOfView) / 2) * region_aspect(region, w, h) * (1 - 2 * kMargin);
+    double d = 1.0;
+    for (int corner = 0; corner < 8; ++corner) {
+        const glm::vec3 p((corner & 1) ? box.hi.x : box.lo.x, (corner & 2) ? box.hi.y : box.lo.y, (corner & 4) ? box.hi.z : box.lo.z);
+        const glm::vec3 rel = p - centre;
+        const double z = glm::dot(rel, back);
+        d = std::max({d, z + std::abs(glm::dot(rel, right)) / tan_h, z + std::abs(glm::dot(rel, up)) / tan_v, z + 0.5});
+    }
+    goal_distance_ = d;
+    goal_aim_ = centre;
+    scene_radius_ = 0.5f * glm::length(box.hi - box.lo);
+    scene_top_ = box.hi.y;
+    if (snap) {
+        distance_ = goal_distance_;
+        aim_ = goal_aim_;
+    }
+    clamp_pan();
+}
+
+void OrbitCamera::follow(const Bounds& box) {
+    const glm::vec3 c = box.centre();
+    goal_aim_ = glm::vec3(c.x, goal_aim_.y, c.z);
+    aim_ = glm::vec3(c.x, aim_.y, c.z);
+}
+
+void OrbitCamera::update(double dt) {
+    const double k = 1.0 - std::exp(-std::max(dt, 0.0) / kGlideSeconds);
+    distance_ += (goal_distance_ - distance_) * k;
+    aim_ += (goal_aim_ - aim_) * static_cast<float>(k);
+}
+
+float OrbitCamera::apparent_aspect(const Bounds& box) const {
+    const glm::vec3 size = box.hi - box.lo;
+    const float across = std::abs(size.x * static_cast<float>(std::cos(yaw_))) + std::abs(size.z * static_cast<float>(std::sin(yaw_)));
+    return across / std::max(size.y, 0.1f);
+}
+
+// The region's projection (its own aspect) moved and scaled into the image: clip x and y are
+// scaled by the region's share of the image and shifted to its centre.
 glm::mat4 OrbitCamera::view_projection(int w, int h, glm::vec3& eye) const {
-    const glm::vec3 centre = target_ + pan_;
-    eye = centre + static_cast<float>(distance_) *
-                       glm::vec3(std::cos(pitch_) * std::sin(yaw_), std::sin(pitch_), std::cos(pitch_) * std::cos(yaw_));
+    const glm::vec3 centre = aim();
+    eye = centre + static_cast<float>(distance()) * backwards(yaw_, pitch_);
     const glm::mat4 view = glm::lookAt(eye, centre, glm::vec3(0, 1, 0));
-    const glm::mat4 proj = glm::perspective(glm::radians(40.0f), static_cast<float>(w) / static_cast<float>(std::max(h, 1)), 0.05f, 100.0f);
-    return proj * view;
+    const glm::mat4 proj = glm::perspective(glm::radians(kFieldOfView), region_aspect(region_, w, h), 0.05f, 200.0f);
+    glm::mat4 shift(1.0f);
+    shift[0][0] = region_.x1 - region_.x0;
+    shift[1][1] = region_.y1 - region_.y0;
+    shift[3][0] = region_.x0 + region_.x1 - 1.0f;
+    shift[3][1] = 1.0f - (region_.y0 + region_.y1);
+    return shift * proj * view;
 }
 
 bool project_to_pixels(const glm::mat4& vp, const glm::vec3& p, int w, int h, glm::vec2& out) {

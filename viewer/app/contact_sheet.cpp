@@ -18,7 +18,7 @@ void contact_sheet_render(ViewerApp& app, const ContactSheetLayout& l, std::vect
     const double dt = 1.0 / app.view().step_rate;
     const InputState no_input;
     while (app.view().step <= l.steps.back() && !app.finished()) {
-        app.update(dt, no_input, false);
+        app.update(dt, no_input, false, w, h);
         const auto at = std::find(l.steps.begin(), l.steps.end(), app.view().step);
         if (at == l.steps.end()) continue;
         const int x = column_x[static_cast<std::size_t>(at - l.steps.begin())];

@@ -9,7 +9,7 @@ void viewer_frame(ViewerApp& app, const FrameInput& f) {
         else ui_new_frame();
         ui_has_mouse = ui_draw(app.state(), app.view());
     }
-    app.update(f.dt, f.input, ui_has_mouse);
+    app.update(f.dt, f.input, ui_has_mouse, f.width, f.height);
     app.render(f.width, f.height);
     if (f.ui) ui_render();
     app.after_frame(f.width, f.height);

@@ -1,7 +1,9 @@
 #pragma once
-// What the viewer writes: the recorded motion of the shown characters (BVH, AMC, CSV), PNG
-// frames while recording is on, and screenshots. Every file is written under a temporary
-// name and renamed; errors come back as messages, the viewer carries on.
+// What the viewer writes into its export folder: the recorded motion of the shown characters
+// (BVH, AMC, CSV), PNG frames while recording is on, and screenshots. Nothing is overwritten:
+// each export and each recording gets a new numbered folder (export-001, frames-001, ...), each
+// screenshot a new numbered file. Every file is written under a temporary name and renamed;
+// errors come back as messages, the viewer carries on.
 
 #include <memory>
 #include <string>
@@ -16,11 +18,16 @@ struct ExportFormats {
     bool bvh = true, amc = false, csv = true;
 };
 
-// Writes each character's recorded steps into `dir` as <label>.bvh/.amc/.csv. Returns the
-// notice for the panel, or an error.
+// The first `dir`/<prefix>NNN<suffix> (NNN = 001, 002, ...) that does not exist, `dir` created
+// when missing. An error when `dir` is a file or cannot be created.
+Result<std::string> numbered_path(const std::string& dir, const std::string& prefix, const std::string& suffix);
+
+// Writes each character's recorded steps into a new folder `dir`/export-NNN as
+// <label>.bvh/.amc/.csv. Returns the notice for the panel, or an error.
 Result<std::string> export_recorded(const std::vector<const Character*>& characters, const std::string& dir, const ExportFormats& formats);
 
-// PNG frames of the window while recording is on (a sequence per recording, in dir/frames).
+// PNG frames of the window while recording is on (a sequence per recording, in a new folder
+// dir/frames-NNN).
 class FrameRecorder {
 public:
     // Starts or stops; stopping waits for the frames in flight. Returns a notice, or an error.

@@ -7,6 +7,18 @@
 
 namespace tdbn::viewer {
 
+bool window_frame(Window& window, ViewerApp& app, FrameInput& frame, double& last) {
+    window.poll(frame.input);
+    if (frame.input.quit) return false;
+    const double now = window.time();
+    frame.dt = now - last;
+    last = now;
+    window.framebuffer_size(frame.width, frame.height);
+    window.imgui_new_frame();
+    viewer_frame(app, frame);
+    return true;
+}
+
 int run_window(const ViewerOptions& o) {
     Window window;
     std::string error;
@@ -31,17 +43,7 @@ int run_window(const ViewerOptions& o) {
         FrameInput frame;
         double last = window.time();
         int w = 0, h = 0;
-        while (!window.should_close() && !app.finished()) {
-            window.poll(frame.input);
-            if (frame.input.quit) break;
-            const double now = window.time();
-            frame.dt = now - last;
-            last = now;
-            window.framebuffer_size(frame.width, frame.height);
-            window.imgui_new_frame();
-            viewer_frame(app, frame);
-            window.swap();
-        }
+        while (!window.should_close() && !app.finished() && window_frame(window, app, frame, last)) window.swap();
         window.framebuffer_size(w, h);
         if (!app.write_outputs(w, h, error)) {
             std::fprintf(stderr, "tdbn-viewer: error: %s\n", error.c_str());

@@ -35,6 +35,47 @@ glm::vec3 to_glm(const Vec3& p, float x_offset = 0.0f) {
     return {static_cast<float>(p.x()) + x_offset, static_cast<float>(p.y()), static_cast<float>(p.z())};
 }
 
+// Why `path` cannot be read as a model file, or "" when it can be tried.
+std::string model_file_problem(const std::string& path) {
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    if (path.empty()) return "no model file given";
+    const fs::file_status status = fs::status(path, ec);
+    if (!fs::exists(status)) return path + ": no such file";
+    if (fs::is_directory(status)) return path + " is a folder, not a model file (.tdbn)";
+    return "";
+}
+
+// Why a model cannot be saved as `path`, or "".
+std::string save_path_problem(const std::string& path) {
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    if (path.empty()) return "no file name given to save the model as";
+    if (fs::is_directory(path, ec)) return path + " is a folder: give a file name (.tdbn)";
+    const fs::path parent = fs::path(path).parent_path();
+    if (!parent.empty() && !fs::is_directory(parent, ec)) return path + ": the folder " + parent.string() + " does not exist";
+    return "";
+}
+
+// Why `dir` cannot be a training data folder, or "".
+std::string data_folder_problem(const std::string& dir) {
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    if (dir.empty()) return "no data folder given";
+    if (!fs::exists(dir, ec)) return dir + ": no such folder";
+    if (!fs::is_directory(dir, ec)) return dir + " is a file: give the folder that holds the skeleton (.asf) and motions (.amc)";
+    for (const auto& entry : fs::directory_iterator(dir, ec))
+        if (entry.path().extension() == ".asf") return "";
+    return dir + " holds no skeleton (.asf file)";
+}
+
+// Two regions the same to within a few pixels (the layout settles over a frame or two).
+bool near(const ViewRegion& a, const ViewRegion& b) {
+    constexpr float kTolerance = 0.004f;
+    return std::abs(a.x0 - b.x0) < kTolerance && std::abs(a.y0 - b.y0) < kTolerance && std::abs(a.x1 - b.x1) < kTolerance &&
+           std::abs(a.y1 - b.y1) < kTolerance;
+}
+
 }  // namespace
 
 bool ViewerApp::init(const ViewerOptions& o, std::string& error) {
@@ -48,6 +89,10 @@ bool ViewerApp::init(const ViewerOptions& o, std::string& error) {
     if (!renderer_.init(o.shaders, error)) return false;
     data_dir_ = default_data_dir(o);
     for (const auto& [path, label] : sources) {
+        if (const std::string problem = model_file_problem(path); !problem.empty()) {
+            error = problem;
+            return false;
+        }
         auto m = gait_model_load(path);
         if (!m) {
             error = m.error().message;
@@ -69,7 +114,7 @@ bool ViewerApp::init(const ViewerOptions& o, std::string& error) {
     for (int i = 0; i < static_cast<int>(sources.size()); ++i)
         if (o.models.empty() && o.variant == kVariants[i]) state_.variant = i;
     state_.side_by_side = o.side_by_side && simulation_.count() > 1;
-    camera_.reset(state_.side_by_side);
+    camera_.set_floor(ground_);
     state_.speed = static_cast<float>(std::clamp(o.speed, 0.1, 4.0));
     state_.show_plots = !o.no_plots;
     state_.show_joints = o.joints;
@@ -94,6 +139,8 @@ bool ViewerApp::init(const ViewerOptions& o, std::string& error) {
     return true;
 }
 
+std::array<float, 3> ViewerApp::colour_of(int i) const { return kColours[i % kColourCount]; }
+
 float ViewerApp::offset_of(int i) const {
     if (!state_.side_by_side) return 0.0f;
     return (static_cast<float>(i) - 0.5f * static_cast<float>(simulation_.count() - 1)) * kSpacing;
@@ -105,6 +152,7 @@ void ViewerApp::add_character(GaitModel model, const std::string& label) {
     meshes_.push_back(renderer_.upload(c.mesh()));
     joint_meshes_.push_back(renderer_.upload_joints(c.rest()));
     view_.variant_names.push_back(label);
+    view_.variant_colours.push_back(colour_of(simulation_.count() - 1));
     std::array<int, kPlotChannels> channels{};
     for (int k = 0; k < kPlotChannels; ++k) channels[static_cast<std::size_t>(k)] = c.model().skeleton.find_channel(kPlotNames[k]);
     plot_channels_.push_back(channels);
@@ -125,10 +173,10 @@ void ViewerApp::apply_input(const InputState& in, bool ui_has_mouse) {
     const auto choose = [&](int g) {
         if (g >= 0 && g < gaits.count()) state_.command_target = GaitCommand::single(g);
     };
-    if (in.walk) choose(gaits.find("walk") >= 0 ? gaits.find("walk") : 0);
-    if (in.run) choose(gaits.find("run") >= 0 ? gaits.find("run") : 1);
-    choose(in.gait);
-    if (in.pause) state_.paused = !state_.paused;
+    if (in.gait_key == 'w') choose(gaits.find("walk") >= 0 ? gaits.find("walk") : 0);
+    if (in.gait_key == 'r') choose(gaits.find("run") >= 0 ? gaits.find("run") : 1);
+    if (in.gait_key >= '1' && in.gait_key <= '9') choose(in.gait_key - '1');
+    if (in.pause % 2) state_.paused = !state_.paused;
     if (in.step) state_.step_once = true;
     if (in.screenshot) state_.screenshot = true;
     if (in.reset_camera) state_.reset_camera = true;
@@ -146,27 +194,58 @@ void ViewerApp::apply_input(const InputState& in, bool ui_has_mouse) {
     last_y_ = in.mouse_y;
     if (!ui_has_mouse && in.scroll != 0) camera_.zoom(in.scroll);
     if (state_.reset_camera) {
-        camera_.reset(state_.side_by_side);
+        camera_.reset();
+        reframe_ = true;
         state_.reset_camera = false;
     }
 }
 
-// The camera follows the shown character, or the middle of the group side by side (models with
-// root motion travel; the others stay in their lane). With the plot panel open on the right, it
-// aims right of the characters so they sit in the free part of the window.
-void ViewerApp::follow_characters() {
-    if (!state_.follow_root) return;
-    Vec3 root = simulation_.character(state_.variant).positions()[0];
-    if (state_.side_by_side) {
-        root.setZero();
-        for (int i = 0; i < simulation_.count(); ++i) root += simulation_.character(i).positions()[0] / static_cast<double>(simulation_.count());
+Bounds ViewerApp::shown_bounds() const {
+    Bounds b{glm::vec3(1e9f), glm::vec3(-1e9f)};
+    for (int i = 0; i < simulation_.count(); ++i) {
+        if (!shown(i)) continue;
+        const Character& c = simulation_.character(i);
+        const float x = offset_of(i);
+        for (const Vec3& p : c.positions()) {
+            const glm::vec3 q = to_glm(p, x);
+            b.lo = glm::min(b.lo, q - glm::vec3(0.15f, 0.0f, 0.15f));
+            b.hi = glm::max(b.hi, q + glm::vec3(0.15f, 0.45f, 0.15f));  // the head above its joint, the label above that
+        }
+        const glm::vec3 root = to_glm(c.positions()[0], x);
+        b.lo = glm::min(b.lo, root - glm::vec3(0.4f, 0.0f, 0.5f));  // the stride and the arm swing (a running foot reaches ~0.45 m)
+        b.hi = glm::max(b.hi, root + glm::vec3(0.4f, 0.0f, 0.5f));
     }
-    const float aside = state_.show_plots ? (state_.side_by_side ? 0.75f * kSpacing : 0.5f) : 0.0f;
-    const float x = (state_.side_by_side ? 0.0f : static_cast<float>(root.x())) + aside;
-    camera_.follow(glm::vec3(x, static_cast<float>(root.y()) - 0.05f, static_cast<float>(root.z())));
+    b.lo.y = std::min(b.lo.y, ground_);
+    return b;
 }
 
-void ViewerApp::update(double dt, const InputState& in, bool ui_has_mouse) {
+// The camera frames the shown characters into the free region again whenever the set shown,
+// the region or the image changes (or on a reset), and otherwise follows them (models with
+// root motion travel; the others stay in their lane).
+void ViewerApp::frame_characters(double dt, int w, int h) {
+    const Bounds box = shown_bounds();
+    const Rect& r = state_.view_region;
+    Framing now;
+    now.side_by_side = state_.side_by_side;
+    now.variant = state_.side_by_side ? -1 : state_.variant;
+    now.count = simulation_.count();
+    now.width = w;
+    now.height = h;
+    now.region = {r.x0, r.y0, r.x1, r.y1};
+    const bool changed = now.side_by_side != framed_.side_by_side || now.variant != framed_.variant || now.count != framed_.count ||
+                         now.width != framed_.width || now.height != framed_.height || !near(now.region, framed_.region);
+    if (changed || reframe_) {
+        camera_.frame(box, now.region, w, h, framed_.count == 0);
+        framed_ = now;
+        reframe_ = false;
+    } else if (state_.follow_root) {
+        camera_.follow(box);
+    }
+    camera_.update(dt);
+    view_.content_aspect = camera_.apparent_aspect(box);
+}
+
+void ViewerApp::update(double dt, const InputState& in, bool ui_has_mouse, int width, int height) {
     const auto t0 = std::chrono::steady_clock::now();
     if (frame_ > 0) wall_seconds_ += dt;
     state_.variant = std::clamp(state_.variant, 0, simulation_.count() - 1);
@@ -182,7 +261,8 @@ void ViewerApp::update(double dt, const InputState& in, bool ui_has_mouse) {
     simulation_.advance(dt, p);
     state_.step_once = false;
     state_.command_target = simulation_.target();
-    follow_characters();
+    state_.highlight = state_.side_by_side ? std::clamp(state_.highlight, -1, simulation_.count() - 1) : -1;
+    frame_characters(dt, width, height);
     if (options_.frames > 0) {
         const auto& f = simulation_.character(0).frame();
         const auto channel = [&](int k) { return log_channels_[static_cast<std::size_t>(k)] >= 0 ? f[static_cast<std::size_t>(log_channels_[static_cast<std::size_t>(k)])] : 0.0; };
@@ -211,7 +291,8 @@ void ViewerApp::fill_series(int s, int i) {
     const Character& c = simulation_.character(i);
     const std::size_t k = static_cast<std::size_t>(s);
     if (view_.labels[k] != c.label()) view_.labels[k] = c.label();
-    view_.colours[k] = kColours[i % kColourCount];
+    view_.colours[k] = colour_of(i);
+    view_.faded[k] = state_.highlight >= 0 && state_.highlight != i;
     view_.recognised[k] = c.recognised() >= 0 ? c.model().gaits.names[static_cast<std::size_t>(c.recognised())].c_str() : nullptr;
     view_.recogniser_source[k] = c.recogniser_source().c_str();
     view_.ground_speed[k] = static_cast<float>(c.ground_speed(static_cast<int>(c.model().step_rate())));
@@ -264,8 +345,10 @@ void ViewerApp::render(int w, int h) {
         d.mesh = &meshes_[static_cast<std::size_t>(i)];
         d.skin = c.skin().data();
         d.joint_count = c.model().skeleton.joint_count();
-        const auto& colour = kColours[i % kColourCount];
+        const auto colour = colour_of(i);
         d.colour = glm::vec3(colour[0], colour[1], colour[2]);
+        // Side by side, a highlighted character keeps its colour and the others fade to grey.
+        if (state_.highlight >= 0 && state_.highlight != i) d.colour = glm::mix(d.colour, glm::vec3(0.78f, 0.79f, 0.81f), 0.7f);
         d.offset = glm::vec3(offset_of(i), 0.0f, 0.0f);
         renderer_.draw_character(d);
         renderer_.draw_joints(d, joint_meshes_[static_cast<std::size_t>(i)], markers());
@@ -285,10 +368,11 @@ JointMarkers ViewerApp::markers() const {
     return state_.show_joints ? JointMarkers::kDots : JointMarkers::kOff;
 }
 
-void ViewerApp::joint_pixels(int w, int h, std::vector<glm::vec2>& out) const {
+void ViewerApp::joint_pixels(int w, int h, std::vector<glm::vec2>& out) const { joint_pixels(state_.side_by_side ? 0 : state_.variant, w, h, out); }
+
+void ViewerApp::joint_pixels(int i, int w, int h, std::vector<glm::vec2>& out) const {
     glm::vec3 eye;
     const glm::mat4 vp = camera_.view_projection(w, h, eye);
-    const int i = state_.side_by_side ? 0 : state_.variant;
     out.clear();
     for (const Vec3& p : simulation_.character(i).positions()) {
         glm::vec2 at;
@@ -310,7 +394,7 @@ void ViewerApp::render_tile(int i, int x, int y, int w, int h) {
     d.mesh = &meshes_[static_cast<std::size_t>(i)];
     d.skin = c.skin().data();
     d.joint_count = c.model().skeleton.joint_count();
-    const auto& colour = kColours[i % kColourCount];
+    const auto colour = colour_of(i);
     d.colour = glm::vec3(colour[0], colour[1], colour[2]);
     renderer_.draw_character(d);
     renderer_.draw_joints(d, joint_meshes_[static_cast<std::size_t>(i)], markers());
@@ -318,31 +402,36 @@ void ViewerApp::render_tile(int i, int x, int y, int w, int h) {
     renderer_.draw_ground(ground_, shadow_scratch_);
 }
 
-void ViewerApp::report(const std::string& message, bool is_error) {
-    view_.message = message;
+void ViewerApp::report(PanelId panel, const std::string& message, bool is_error) {
+    StatusLine& line = view_.status[static_cast<std::size_t>(panel)];
+    line.text = message;
+    line.error = is_error;
     if (is_error) std::fprintf(stderr, "tdbn-viewer: error: %s\n", message.c_str());
 }
 
-// The panels' buttons: open and save models, train, export, record. Errors go to the panel and
-// to stderr; none stops the viewer.
+// The panels' buttons: open and save models, train, export, record. Each outcome goes to the
+// status line of its panel (errors also to stderr); none stops the viewer.
 void ViewerApp::handle_requests() {
     if (state_.open_model) {
         state_.open_model = false;
         const std::string path = state_.model_path.data();
-        if (auto m = gait_model_load(path)) {
+        if (const std::string problem = model_file_problem(path); !problem.empty()) {
+            report(kModelPanel, problem, true);
+        } else if (auto m = gait_model_load(path)) {
             add_character(std::move(m).value(), model_label(path));
             state_.variant = simulation_.count() - 1;
-            report("opened " + path, false);
+            report(kModelPanel, "opened " + path, false);
         } else {
-            report(m.error().message, true);
+            report(kModelPanel, m.error().message, true);
         }
     }
     if (state_.save_model) {
         state_.save_model = false;
         const std::string path = state_.model_path.data();
         const Character& c = simulation_.character(state_.variant);
-        if (auto st = gait_model_save(path, c.model(), true)) report("saved " + c.label() + " as " + path, false);
-        else report(st.error().message, true);
+        if (const std::string problem = save_path_problem(path); !problem.empty()) report(kModelPanel, problem, true);
+        else if (auto st = gait_model_save(path, c.model(), true)) report(kModelPanel, "saved " + c.label() + " as " + path, false);
+        else report(kModelPanel, st.error().message, true);
     }
     if (state_.start_training) {
         state_.start_training = false;
@@ -352,9 +441,13 @@ void ViewerApp::handle_requests() {
         r.seed = static_cast<std::uint64_t>(std::max(state_.train_seed, 0));
         r.layer1_epochs = std::clamp(state_.train_layer1_epochs, 1, 5000);
         r.layer2_epochs = std::clamp(state_.train_layer2_epochs, 1, 5000);
-        std::string error;
-        if (!training_.start(r, error)) report(error, true);
-        view_.training_running = true;
+        std::string error = data_folder_problem(r.data);
+        if (error.empty() && training_.start(r, error)) {
+            view_.training_running = true;
+            report(kTrainingPanel, "training " + std::string(variant_name(r.variant)) + ", seed " + std::to_string(r.seed) + " on " + r.data, false);
+        } else {
+            report(kTrainingPanel, error, true);
+        }
     }
     if (view_.training_running) poll_training();
     if (state_.export_motion) {
@@ -363,13 +456,17 @@ void ViewerApp::handle_requests() {
         for (int i = 0; i < simulation_.count(); ++i)
             if (shown(i)) shown_characters.push_back(&simulation_.character(i));
         auto notice = export_recorded(shown_characters, state_.export_dir.data(), {state_.export_bvh, state_.export_amc, state_.export_csv});
-        if (notice) report(notice.value(), false);
-        else report(notice.error().message, true);
+        if (notice) report(kExportPanel, notice.value(), false);
+        else report(kExportPanel, notice.error().message, true);
     }
     if (state_.record_frames != recorder_.recording()) {
         auto notice = recorder_.set_recording(state_.record_frames, state_.export_dir.data());
-        if (!notice) report(notice.error().message, true);
-        else if (!notice.value().empty()) report(notice.value(), false);
+        if (!notice) {
+            report(kExportPanel, notice.error().message, true);
+            state_.record_frames = recorder_.recording();
+        } else if (!notice.value().empty()) {
+            report(kExportPanel, notice.value(), false);
+        }
     }
     view_.recorded_frames = recorder_.frames();
     view_.recorded_steps = std::min(simulation_.steps(), kHistorySteps);
@@ -378,33 +475,43 @@ void ViewerApp::handle_requests() {
 void ViewerApp::poll_training() {
     training_.snapshot(training_view_);
     view_.training_fraction = training_view_.fraction;
-    view_.training_stage = training_view_.error.empty() ? training_view_.stage : training_view_.error;
+    view_.training_stage = training_view_.stage;
     view_.curve_rbm_recon = training_view_.rbm_recon;
     view_.curve_rbm_free_energy = training_view_.rbm_free_energy;
     view_.curve_top_recon = training_view_.top_recon;
+    view_.curve_part_recon = training_view_.part_recon;
+    view_.curve_part_free_energy = training_view_.part_free_energy;
+    view_.layer1_epochs = training_view_.layer1_epochs;
+    view_.layer2_epochs = training_view_.layer2_epochs;
     if (!training_view_.finished) return;
     view_.training_running = false;
-    if (!training_view_.error.empty()) report(training_view_.error, true);
+    if (!training_view_.error.empty()) {
+        view_.training_stage = "failed";
+        report(kTrainingPanel, training_view_.error, true);
+    }
     if (auto m = training_.take_model()) {
         add_character(std::move(*m), "trained " + std::string(variant_name(static_cast<Variant>(state_.train_variant))) + " s" +
                                          std::to_string(state_.train_seed));
         state_.variant = simulation_.count() - 1;
-        report("training done: now playing " + simulation_.character(state_.variant).label(), false);
+        report(kTrainingPanel, "training done: now playing " + simulation_.character(state_.variant).label(), false);
     }
 }
 
+// Screenshots (F12 or the Export panel's button) go into the export folder, a new numbered
+// file each.
 void ViewerApp::after_frame(int w, int h) {
     if (state_.screenshot) {
         state_.screenshot = false;
-        const std::string path = "tdbn-screenshot-" + std::to_string(view_.step) + ".png";
+        auto path = numbered_path(state_.export_dir.data(), "screenshot-", ".png");
         std::string error;
-        if (save_screenshot(path, w, h, error)) report("saved " + path, false);
-        else report(error, true);
+        if (!path) report(kExportPanel, path.error().message, true);
+        else if (save_screenshot(path.value(), w, h, error)) report(kExportPanel, "saved " + path.value(), false);
+        else report(kExportPanel, error, true);
     }
     const std::string stopped = recorder_.capture(w, h, [this](int width, int height, std::vector<unsigned char>& rgb) { renderer_.read_pixels(width, height, rgb); });
     if (!stopped.empty()) {
         state_.record_frames = false;  // the next update closes the sequence
-        report(stopped, stopped.rfind("recording stopped", 0) != 0);
+        report(kExportPanel, stopped, stopped.rfind("recording stopped", 0) != 0);
     }
 }
 

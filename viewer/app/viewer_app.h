@@ -55,8 +55,10 @@ public:
     ViewerApp() : simulation_(kHistorySteps) {}
 
     bool init(const ViewerOptions& options, std::string& error);
-    // Input, UI state and simulation for one displayed frame of length `dt` seconds.
-    void update(double dt, const InputState& input, bool ui_has_mouse);
+    // Input, UI state and simulation for one displayed frame of length `dt` seconds, and the
+    // camera for a width x height image (it frames the shown characters into the region the
+    // panels leave free, UiState::view_region).
+    void update(double dt, const InputState& input, bool ui_has_mouse, int width, int height);
     void render(int width, int height);
     // Numbers for the panels (fixed storage, no allocation).
     UiView& view() { return view_; }
@@ -79,6 +81,10 @@ public:
     // Where FK puts each joint of the shown (single mode) character in a width x height image:
     // pixel coordinates from the top left, as the camera of the last render projects them.
     void joint_pixels(int width, int height, std::vector<glm::vec2>& out) const;
+    // The same for character i (wherever it stands, side by side or not).
+    void joint_pixels(int i, int width, int height, std::vector<glm::vec2>& out) const;
+    bool shown(int i) const { return state_.side_by_side || i == state_.variant; }
+    const OrbitCamera& camera() const { return camera_; }
     int character_count() const { return simulation_.count(); }
     const Character& character(int i) const { return simulation_.character(i); }
     // Draws character i alone, seen from its side, into a rectangle of the framebuffer (x, y
@@ -89,16 +95,22 @@ private:
     static constexpr int kHistorySteps = 4096;
 
     void apply_input(const InputState& input, bool ui_has_mouse);
-    void follow_characters();
-    bool shown(int i) const { return state_.side_by_side || i == state_.variant; }
+    // Frames the shown characters again when which are shown, the region or the image size has
+    // changed (or the camera was reset); otherwise follows them.
+    void frame_characters(double dt, int width, int height);
+    // A box around the shown characters that holds them in any pose of their gait (their
+    // joints, an envelope about each root, the head and the label above it).
+    Bounds shown_bounds() const;
     float offset_of(int i) const;
+    std::array<float, 3> colour_of(int i) const;
     void fill_view();
     void fill_series(int series, int i);
     void fill_commands(const Character& c, int latest);
     void handle_requests();
     void poll_training();
-    // A notice or an error for the panel; errors also go to stderr.
-    void report(const std::string& message, bool is_error);
+    // A notice or an error for the status line of the panel where the action was; errors also
+    // go to stderr.
+    void report(PanelId panel, const std::string& message, bool is_error);
     static std::string default_data_dir(const ViewerOptions& o);
     JointMarkers markers() const;
 
@@ -116,6 +128,14 @@ private:
     UiView view_;
     std::string data_dir_;
     int frame_ = 0;
+    // What the camera last framed: which characters, into which region of which image.
+    struct Framing {
+        bool side_by_side = false;
+        int variant = -1, count = 0, width = 0, height = 0;
+        ViewRegion region;
+    };
+    Framing framed_;
+    bool reframe_ = true;
     double last_x_ = 0, last_y_ = 0;
     bool dragging_ = false;
     float ground_ = 0;

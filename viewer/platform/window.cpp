@@ -4,27 +4,34 @@
 #include <imgui.h>
 #include <backends/imgui_impl_glfw.h>
 
+#include "platform/key_events.h"
+
 namespace tdbn::viewer {
 namespace {
 
+// What the callbacks gathered since the last poll (GLFW calls them from glfwPollEvents).
 double g_scroll = 0;
-bool g_keys[7] = {};
-int g_gait_key = -1;
+InputState g_keys;
+KeyEventQueue g_imgui_keys;  // on their way to Dear ImGui, a change per key per frame
+bool g_imgui = false;
 
 void on_scroll(GLFWwindow*, double, double dy) { g_scroll += dy; }
-void on_key(GLFWwindow*, int key, int, int action, int) {
+
+// The viewer's keys act on their press, unless a panel has the keyboard (typing in a field).
+void on_key(GLFWwindow*, int key, int scancode, int action, int mods) {
+    if (g_imgui) g_imgui_keys.push({key, scancode, action, mods});
     if (action != GLFW_PRESS) return;
-    if (ImGui::GetCurrentContext() && ImGui::GetIO().WantCaptureKeyboard) return;
+    if (g_imgui && ImGui::GetIO().WantCaptureKeyboard) return;
     switch (key) {
-        case GLFW_KEY_W: g_keys[0] = true; break;
-        case GLFW_KEY_R: g_keys[1] = true; break;
-        case GLFW_KEY_SPACE: g_keys[2] = true; break;
-        case GLFW_KEY_PERIOD: g_keys[3] = true; break;
-        case GLFW_KEY_F12: g_keys[4] = true; break;
-        case GLFW_KEY_HOME: g_keys[5] = true; break;
-        case GLFW_KEY_ESCAPE: g_keys[6] = true; break;
+        case GLFW_KEY_W: g_keys.gait_key = 'w'; break;
+        case GLFW_KEY_R: g_keys.gait_key = 'r'; break;
+        case GLFW_KEY_SPACE: ++g_keys.pause; break;
+        case GLFW_KEY_PERIOD: g_keys.step = true; break;
+        case GLFW_KEY_F12: g_keys.screenshot = true; break;
+        case GLFW_KEY_HOME: g_keys.reset_camera = true; break;
+        case GLFW_KEY_ESCAPE: g_keys.quit = true; break;
         default:
-            if (key >= GLFW_KEY_1 && key <= GLFW_KEY_9) g_gait_key = key - GLFW_KEY_1;
+            if (key >= GLFW_KEY_1 && key <= GLFW_KEY_9) g_keys.gait_key = static_cast<char>('1' + key - GLFW_KEY_1);
             break;
     }
 }
@@ -49,6 +56,7 @@ bool Window::open(int width, int height, const std::string& title, bool visible,
         glfwTerminate();
         return false;
     }
+    glfwSetWindowSizeLimits(window_, 480, 360, GLFW_DONT_CARE, GLFW_DONT_CARE);  // below this the panels leave no view
     glfwMakeContextCurrent(window_);
     glfwSwapInterval(0);
     glfwSetScrollCallback(window_, on_scroll);
@@ -72,24 +80,39 @@ void Window::poll(InputState& in) {
     in.middle = glfwGetMouseButton(window_, GLFW_MOUSE_BUTTON_MIDDLE) == GLFW_PRESS;
     in.scroll = g_scroll;
     g_scroll = 0;
-    in.walk = g_keys[0];
-    in.run = g_keys[1];
-    in.pause = g_keys[2];
-    in.step = g_keys[3];
-    in.screenshot = g_keys[4];
-    in.reset_camera = g_keys[5];
-    in.quit = g_keys[6];
-    in.gait = g_gait_key;
-    for (bool& k : g_keys) k = false;
-    g_gait_key = -1;
+    in.gait_key = g_keys.gait_key;
+    in.pause = g_keys.pause;
+    in.step = g_keys.step;
+    in.screenshot = g_keys.screenshot;
+    in.reset_camera = g_keys.reset_camera;
+    in.quit = g_keys.quit;
+    g_keys = InputState{};
 }
 
 void Window::swap() { glfwSwapBuffers(window_); }
 void Window::framebuffer_size(int& w, int& h) const { glfwGetFramebufferSize(window_, &w, &h); }
 double Window::time() const { return glfwGetTime(); }
 void* Window::proc_address(const char* name) { return reinterpret_cast<void*>(glfwGetProcAddress(name)); }
-void Window::imgui_init() { ImGui_ImplGlfw_InitForOpenGL(window_, true); }
-void Window::imgui_new_frame() { ImGui_ImplGlfw_NewFrame(); }
-void Window::imgui_shutdown() { ImGui_ImplGlfw_Shutdown(); }
+
+// The backend installs its callbacks (chaining to the scroll one above); its key callback is
+// then replaced by on_key, which queues key events that imgui_new_frame hands to the backend.
+void Window::imgui_init() {
+    glfwSetKeyCallback(window_, nullptr);  // so that the backend does not chain back to on_key
+    ImGui_ImplGlfw_InitForOpenGL(window_, true);
+    glfwSetKeyCallback(window_, on_key);
+    g_imgui = true;
+}
+
+void Window::imgui_new_frame() {
+    g_imgui_keys.release_frame([this](const KeyEvent& e) { ImGui_ImplGlfw_KeyCallback(window_, e.key, e.scancode, e.action, e.mods); });
+    ImGui_ImplGlfw_NewFrame();
+}
+
+void Window::imgui_shutdown() {
+    g_imgui = false;
+    g_imgui_keys = KeyEventQueue{};
+    ImGui_ImplGlfw_Shutdown();
+    glfwSetKeyCallback(window_, on_key);
+}
 
 }  // namespace tdbn::viewer

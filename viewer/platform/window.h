@@ -1,6 +1,6 @@
 #pragma once
-// The desktop platform: a GLFW window with an OpenGL 3.3 core context, input polling, and the
-// Dear ImGui GLFW backend. The only module that includes GLFW.
+// The desktop platform: a GLFW window with an OpenGL 3.3 core context, input from GLFW's event
+// callbacks, and the Dear ImGui GLFW backend. The only module that includes GLFW.
 
 #include <string>
 
@@ -13,10 +13,10 @@ struct InputState {
     double mouse_x = 0, mouse_y = 0;
     bool left = false, right = false, middle = false;
     double scroll = 0;
-    // Keys pressed since the last poll (edge-triggered, from key events: a tap between two
-    // polls is seen).
-    bool walk = false, run = false, pause = false, step = false, screenshot = false, reset_camera = false, quit = false;
-    int gait = -1;  // 0..8 for the keys 1..9, the last pressed; -1 none
+    // Keys pressed since the last poll, from key events (a tap between two polls is seen).
+    char gait_key = 0;  // the last gait key pressed: 'w' (walk), 'r' (run), '1'..'9'; 0 none
+    int pause = 0;      // presses of space (each toggles)
+    bool step = false, screenshot = false, reset_camera = false, quit = false;
 };
 
 class Window {
@@ -24,16 +24,20 @@ public:
     bool open(int width, int height, const std::string& title, bool visible, std::string& error);
     void close();
     bool should_close() const;
+    // Processes pending events and takes the input gathered since the last poll.
     void poll(InputState& input);
     void swap();
     void framebuffer_size(int& width, int& height) const;
     double time() const;
     // GL function lookup for gl_load.
     static void* proc_address(const char* name);
-    // Dear ImGui's GLFW backend (after ImGui::CreateContext).
+    // Dear ImGui's GLFW backend (after ImGui::CreateContext). Key events reach ImGui through a
+    // queue (platform/key_events.h), so its widgets see a tap shorter than a frame too.
     void imgui_init();
     void imgui_new_frame();
     void imgui_shutdown();
+    // The GLFW window, for tests that send it X events.
+    GLFWwindow* handle() const { return window_; }
 
 private:
     GLFWwindow* window_ = nullptr;

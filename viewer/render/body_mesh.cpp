@@ -1,6 +1,7 @@
 #include "render/body_mesh.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 
@@ -9,99 +10,241 @@
 namespace tdbn::viewer {
 namespace {
 
+// Capsules between two joints of no one bone (their rest positions, i.e. the bones' starts),
+// moving rigidly with a third: the chest across the shoulders.
+struct Bridge {
+    const char *from, *to, *driver;
+    double radius;
+};
+constexpr Bridge kBridges[] = {
+    {"lhumerus", "rhumerus", "thorax", 0.065},
+};
+
 double smoothstep(double a, double b, double x) {
     const double t = std::clamp((x - a) / (b - a), 0.0, 1.0);
     return t * t * (3 - 2 * t);
 }
 
-// A capsule from a to b with radius r; s in [0, 1] along the axis chooses the weights.
-void add_capsule(BodyMesh& mesh, const Vec3& a, const Vec3& b, double r, int driver, int parent_of_driver, int child) {
-    const Vec3 axis = b - a;
-    const double len = axis.norm();
-    const Vec3 d = axis / len;
-    const Vec3 helper = std::abs(d.y()) < 0.9 ? Vec3::UnitY() : Vec3::UnitX();
-    const Vec3 u = d.cross(helper).normalized(), v = d.cross(u);
-    constexpr int kAround = 10, kBody = 4, kCap = 3;  // ~3k vertices a body: software GL skins on one thread
-    const std::uint32_t base = static_cast<std::uint32_t>(mesh.vertices.size());
-    // Profile: (position along the axis in [-r, len + r], radius factor, normal's axial part).
-    std::vector<std::array<double, 3>> rings;
-    for (int i = kCap; i > 0; --i) {
-        const double phi = std::numbers::pi / 2 * i / kCap;
-        rings.push_back({-r * std::sin(phi), std::cos(phi), -std::sin(phi)});
+BodyVertex vertex(const Vec3& p, const Vec3& n, const std::array<int, 3>& joints, const std::array<double, 3>& weights) {
+    BodyVertex v{};
+    for (int c = 0; c < 3; ++c) {
+        v.position[c] = static_cast<float>(p[c]);
+        v.normal[c] = static_cast<float>(n[c]);
+        v.joints[c] = static_cast<float>(std::max(joints[static_cast<std::size_t>(c)], 0));
+        v.weights[c] = static_cast<float>(weights[static_cast<std::size_t>(c)]);
     }
-    for (int i = 0; i <= kBody; ++i) rings.push_back({len * i / kBody, 1.0, 0.0});
-    for (int i = 1; i <= kCap; ++i) {
-        const double phi = std::numbers::pi / 2 * i / kCap;
-        rings.push_back({len + r * std::sin(phi), std::cos(phi), std::sin(phi)});
-    }
-    for (const auto& ring : rings) {
-        const double s = std::clamp(ring[0] / len, 0.0, 1.0);
-        double w_child = child >= 0 ? 0.5 * smoothstep(0.65, 1.0, s) : 0.0;
-        double w_up = parent_of_driver >= 0 ? 0.5 * (1.0 - smoothstep(0.0, 0.35, s)) : 0.0;
-        const double w_self = 1.0 - w_child - w_up;
-        for (int k = 0; k < kAround; ++k) {
-            const double theta = 2 * std::numbers::pi * k / kAround;
-            const Vec3 radial = std::cos(theta) * u + std::sin(theta) * v;
-            const Vec3 n = (radial * ring[1] + d * ring[2]).normalized();
-            const Vec3 p = a + d * ring[0] + radial * (r * ring[1]);
-            BodyVertex bv{};
-            for (int c = 0; c < 3; ++c) {
-                bv.position[c] = static_cast<float>(p[c]);
-                bv.normal[c] = static_cast<float>(n[c]);
-            }
-            bv.joints[0] = static_cast<float>(driver);
-            bv.joints[1] = static_cast<float>(std::max(child, 0));
-            bv.joints[2] = static_cast<float>(std::max(parent_of_driver, 0));
-            bv.weights[0] = static_cast<float>(w_self);
-            bv.weights[1] = static_cast<float>(w_child);
-            bv.weights[2] = static_cast<float>(w_up);
-            mesh.vertices.push_back(bv);
-        }
-    }
-    for (std::size_t i = 0; i + 1 < rings.size(); ++i)
-        for (int k = 0; k < kAround; ++k) {
-            const std::uint32_t a0 = base + static_cast<std::uint32_t>(i * kAround + k);
-            const std::uint32_t a1 = base + static_cast<std::uint32_t>(i * kAround + (k + 1) % kAround);
-            const std::uint32_t b0 = a0 + kAround, b1 = a1 + kAround;
+    return v;
+}
+
+// Triangles between `rings` rings of `around` vertices each, from vertex `base` on.
+void stitch(BodyMesh& mesh, std::uint32_t base, int rings, int around) {
+    for (int i = 0; i + 1 < rings; ++i)
+        for (int k = 0; k < around; ++k) {
+            const std::uint32_t a0 = base + static_cast<std::uint32_t>(i * around + k);
+            const std::uint32_t a1 = base + static_cast<std::uint32_t>(i * around + (k + 1) % around);
+            const std::uint32_t b0 = a0 + static_cast<std::uint32_t>(around), b1 = a1 + static_cast<std::uint32_t>(around);
             mesh.indices.insert(mesh.indices.end(), {a0, b0, a1, a1, b0, b1});
         }
 }
 
-double bone_radius(const std::string& name, double length) {
-    double r = 0.18 * length;
-    if (name.find("femur") != std::string::npos || name.find("tibia") != std::string::npos) r = 0.13 * length;
-    return std::clamp(r, 0.018, 0.065);
+// A capsule from a (radius r0) to b (radius r1), `width` times wider along the body's left-right
+// axis (x in the rest pose) than across it; the position along the axis chooses the weights:
+// near b it blends into `child`'s bone, near a into `parent_of_driver`'s (-1: none).
+void add_capsule(BodyMesh& mesh, const Vec3& a, const Vec3& b, double r0, double r1, double width, int driver, int parent_of_driver,
+                 int child) {
+    const Vec3 axis = b - a;
+    const double len = axis.norm();
+    const Vec3 d = axis / len;
+    const Vec3 helper = std::abs(d.x()) < 0.9 ? Vec3::UnitX() : Vec3::UnitY();
+    const Vec3 u = (helper - helper.dot(d) * d).normalized(), v = d.cross(u);  // u: across the body when the bone is not
+    constexpr int kAround = 10, kBody = 4, kCap = 3;  // ~3.5k vertices a body: software GL skins on one thread
+    const std::uint32_t base = static_cast<std::uint32_t>(mesh.vertices.size());
+    // Profile: (position along the axis, radius, normal's axial part).
+    std::array<std::array<double, 3>, 2 * kCap + kBody + 1> rings{};
+    std::size_t n = 0;
+    const double slope = (r0 - r1) / len;  // the body's normals lean towards the thinner end
+    for (int i = kCap; i > 0; --i) {
+        const double phi = std::numbers::pi / 2 * i / kCap;
+        rings[n++] = {-r0 * std::sin(phi), r0 * std::cos(phi), -std::sin(phi)};
+    }
+    for (int i = 0; i <= kBody; ++i) rings[n++] = {len * i / kBody, r0 + (r1 - r0) * i / kBody, slope};
+    for (int i = 1; i <= kCap; ++i) {
+        const double phi = std::numbers::pi / 2 * i / kCap;
+        rings[n++] = {len + r1 * std::sin(phi), r1 * std::cos(phi), std::sin(phi)};
+    }
+    for (const auto& ring : rings) {
+        const double s = std::clamp(ring[0] / len, 0.0, 1.0);
+        const double w_child = child >= 0 ? 0.5 * smoothstep(0.65, 1.0, s) : 0.0;
+        const double w_up = parent_of_driver >= 0 ? 0.5 * (1.0 - smoothstep(0.0, 0.35, s)) : 0.0;
+        const double cos_part = ring[2] == slope ? 1.0 : std::sqrt(std::max(0.0, 1.0 - ring[2] * ring[2]));
+        for (int k = 0; k < kAround; ++k) {
+            const double theta = 2 * std::numbers::pi * k / kAround;
+            const Vec3 radial = width * std::cos(theta) * u + std::sin(theta) * v;      // on the ellipse
+            const Vec3 outward = (std::cos(theta) / width * u + std::sin(theta) * v).normalized();  // its normal
+            const Vec3 normal = (outward * cos_part + d * ring[2]).normalized();
+            mesh.vertices.push_back(vertex(a + d * ring[0] + radial * ring[1], normal, {driver, child, parent_of_driver},
+                                           {1.0 - w_child - w_up, w_child, w_up}));
+        }
+    }
+    stitch(mesh, base, static_cast<int>(rings.size()), kAround);
+}
+
+// One bone of the trunk's tube.
+struct TrunkBone {
+    Vec3 a, b;
+    double r0, r1, width;
+    int joint;
+};
+
+// One tube along the trunk's bones (in order from the pelvis), capped at both ends. A ring a
+// fraction f along bone k moves with bone k, blended linearly towards the bone before it
+// (f < 1/2) or after it (f > 1/2), so the tube bends smoothly and shows no seam where they meet;
+// the bottom cap (the pelvis) moves with `below`, the first bone's parent (the root).
+void add_trunk(BodyMesh& mesh, const std::vector<TrunkBone>& bones, int below) {
+    constexpr int kAround = 12, kPerBone = 3, kCap = 4;
+    struct Ring {
+        Vec3 centre, d;
+        double radius, width, axial;  // axial: the normal's part along d
+        std::array<int, 3> joints;
+        std::array<double, 3> weights;
+    };
+    std::vector<Ring> rings;
+    const int n = static_cast<int>(bones.size());
+    const auto weights_at = [&](int k, double f, Ring& r) {
+        const int before = k > 0 ? bones[static_cast<std::size_t>(k - 1)].joint : below, after = k + 1 < n ? bones[static_cast<std::size_t>(k + 1)].joint : -1;
+        const double w_before = before >= 0 ? std::clamp(0.5 - f, 0.0, 1.0) : 0.0, w_after = after >= 0 ? std::clamp(f - 0.5, 0.0, 1.0) : 0.0;
+        r.joints = {bones[static_cast<std::size_t>(k)].joint, std::max(before, 0), std::max(after, 0)};
+        r.weights = {1.0 - w_before - w_after, w_before, w_after};
+    };
+    const TrunkBone& first = bones.front();
+    const TrunkBone& last = bones.back();
+    const Vec3 d0 = (first.b - first.a).normalized(), d1 = (last.b - last.a).normalized();
+    for (int i = kCap; i > 0; --i) {
+        const double phi = std::numbers::pi / 2 * i / kCap;
+        Ring r{first.a - d0 * (0.6 * first.r0 * std::sin(phi)), d0, first.r0 * std::cos(phi), first.width, -std::sin(phi), {}, {}};  // a flatter bottom
+        weights_at(0, -0.5, r);
+        rings.push_back(r);
+    }
+    for (int k = 0; k < n; ++k) {
+        const TrunkBone& bone = bones[static_cast<std::size_t>(k)];
+        const Vec3 d = (bone.b - bone.a).normalized();
+        for (int i = 0; i < kPerBone + (k + 1 == n ? 1 : 0); ++i) {
+            const double f = static_cast<double>(i) / kPerBone;
+            // Where two bones meet, the ring faces halfway between them.
+            const Vec3 facing = i == 0 && k > 0 ? (d + (bones[static_cast<std::size_t>(k - 1)].b - bones[static_cast<std::size_t>(k - 1)].a).normalized()).normalized() : d;
+            Ring r{bone.a + f * (bone.b - bone.a), facing, bone.r0 + (bone.r1 - bone.r0) * f, bone.width, 0.0, {}, {}};
+            weights_at(k, f, r);
+            rings.push_back(r);
+        }
+    }
+    for (int i = 1; i <= kCap; ++i) {
+        const double phi = std::numbers::pi / 2 * i / kCap;
+        Ring r{last.b + d1 * (last.r1 * std::sin(phi)), d1, last.r1 * std::cos(phi), last.width, std::sin(phi), {}, {}};
+        weights_at(n - 1, 1.0, r);
+        rings.push_back(r);
+    }
+    const std::uint32_t base = static_cast<std::uint32_t>(mesh.vertices.size());
+    for (const Ring& r : rings) {
+        const Vec3 u = (Vec3::UnitX() - Vec3::UnitX().dot(r.d) * r.d).normalized(), v = r.d.cross(u);
+        const double radial_part = std::sqrt(std::max(0.0, 1.0 - r.axial * r.axial));
+        for (int k = 0; k < kAround; ++k) {
+            const double theta = 2 * std::numbers::pi * k / kAround;
+            const Vec3 outward = (std::cos(theta) / r.width * u + std::sin(theta) * v).normalized();
+            const Vec3 p = r.centre + r.radius * (r.width * std::cos(theta) * u + std::sin(theta) * v);
+            mesh.vertices.push_back(vertex(p, (outward * radial_part + r.d * r.axial).normalized(), r.joints, r.weights));
+        }
+    }
+    stitch(mesh, base, static_cast<int>(rings.size()), kAround);
+}
+
+// A sphere moving rigidly with `joint`.
+void add_sphere(BodyMesh& mesh, const Vec3& centre, double r, int joint) {
+    constexpr int kAround = 12, kStacks = 8;
+    const std::uint32_t base = static_cast<std::uint32_t>(mesh.vertices.size());
+    for (int i = 0; i <= kStacks; ++i) {
+        const double phi = std::numbers::pi * i / kStacks;  // from the top
+        for (int k = 0; k < kAround; ++k) {
+            const double theta = 2 * std::numbers::pi * k / kAround;
+            const Vec3 n(std::sin(phi) * std::cos(theta), std::cos(phi), std::sin(phi) * std::sin(theta));
+            mesh.vertices.push_back(vertex(centre + r * n, n, {joint, joint, joint}, {1.0, 0.0, 0.0}));
+        }
+    }
+    stitch(mesh, base, kStacks + 1, kAround);
+}
+
+bool ends_with(const std::string& name, const char* suffix) {
+    const std::size_t n = std::char_traits<char>::length(suffix);
+    return name.size() >= n && name.compare(name.size() - n, n, suffix) == 0;
+}
+
+// A segment of bone `name` from a to b (the trunk's bones are gathered into `trunk`).
+void add_bone(BodyMesh& mesh, std::vector<TrunkBone>& trunk, const std::string& name, const Vec3& a, const Vec3& b, int driver,
+              int parent_of_driver, int child) {
+    const double len = (b - a).norm();
+    const BoneShape* shape = body_shape(name);
+    if (shape && shape->kind == BoneShape::kTrunk) {
+        trunk.push_back({a, b, shape->start_radius, shape->end_radius, shape->width, driver});
+        return;
+    }
+    if (shape && shape->kind == BoneShape::kSphere) {
+        add_sphere(mesh, a + shape->at * (b - a), shape->start_radius, driver);
+        return;
+    }
+    const double fallback = std::clamp(0.12 * len, 0.02, 0.06);
+    add_capsule(mesh, a, b, shape ? shape->start_radius : fallback, shape ? shape->end_radius : fallback, shape ? shape->width : 1.0, driver,
+                parent_of_driver, child);
 }
 
 }  // namespace
 
+// Radii in metres, after a slim adult: the thigh about 1.6 times as thick as the upper arm, a
+// trunk about 30 cm across and 20 deep (its segments alike, so that they join without seams),
+// a head of 21 cm.
+const std::vector<BoneShape>& body_shapes() {
+    static const std::vector<BoneShape> shapes = {
+        {"hipjoint", 0.08, 0.072},       {"femur", 0.07, 0.048},          {"tibia", 0.048, 0.035},         {"foot", 0.035, 0.03},
+        {"toes", 0.028, 0.022},          {"lowerback", 0.095, 0.088, 1.6, BoneShape::kTrunk},
+        {"upperback", 0.088, 0.105, 1.5, BoneShape::kTrunk},                {"thorax", 0.105, 0.09, 1.55, BoneShape::kTrunk},
+        {"lowerneck", 0.05, 0.045},      {"upperneck", 0.045, 0.045},     {"head", 0.105, 0.105, 1.0, BoneShape::kSphere, 0.7},
+        {"clavicle", 0.05, 0.048},       {"humerus", 0.044, 0.037},       {"radius", 0.035, 0.028},        {"wrist", 0.028, 0.026},
+        {"hand", 0.03, 0.025},           {"fingers", 0.02, 0.016},        {"thumb", 0.016, 0.013},
+    };
+    return shapes;
+}
+
+const BoneShape* body_shape(const std::string& name) {
+    for (const BoneShape& s : body_shapes())
+        if (ends_with(name, s.bone)) return &s;
+    return nullptr;
+}
+
 BodyMesh body_mesh_build(const Skeleton& s, const std::vector<Vec3>& rest, const std::vector<Vec3>& rest_ends) {
     BodyMesh mesh;
-    // Children of each joint.
-    std::vector<int> only_child(s.joint_count(), -1), child_count(s.joint_count(), 0);
-    for (int j = 1; j < s.joint_count(); ++j) {
-        ++child_count[s.parent(j)];
-        only_child[s.parent(j)] = j;
-    }
+    std::vector<TrunkBone> trunk;
+    std::vector<int> child_count(static_cast<std::size_t>(s.joint_count()), 0);
+    for (int j = 1; j < s.joint_count(); ++j) ++child_count[static_cast<std::size_t>(s.parent(j))];
+    // Bone p runs from its joint to each child's: the segment p -> j moves with joint p; near j
+    // it blends into j's own bone when j continues the chain, near p into p's parent's bone.
     for (int j = 1; j < s.joint_count(); ++j) {
         const int p = s.parent(j);
-        const Vec3& a = rest[p];
-        const Vec3& b = rest[j];
-        const double len = (b - a).norm();
-        if (len < 1e-3) continue;  // e.g. root to the hip joints, which start at the root
-        // The segment p -> j moves with joint p; near j it blends into j's own bone when j
-        // continues the chain, near p into p's parent's bone.
-        const int grand = s.parent(p) >= 0 ? s.parent(p) : -1;
-        add_capsule(mesh, a, b, bone_radius(s.joint_name(j), len), p, grand, child_count[j] > 0 ? j : -1);
+        if ((rest[j] - rest[p]).norm() < 1e-3) continue;  // e.g. root to the hip joints, which start at the root
+        bool drawn = false;  // children that all start at the bone's end (thorax: the neck and both clavicles) make one segment
+        for (int k = 1; k < j && !drawn; ++k) drawn = s.parent(k) == p && (rest[k] - rest[j]).norm() < 1e-4;
+        if (drawn) continue;
+        add_bone(mesh, trunk, s.joint_name(p), rest[p], rest[j], p, s.parent(p), child_count[static_cast<std::size_t>(j)] > 0 ? j : -1);
     }
     int e = 0;
     for (int j = 0; j < s.joint_count(); ++j) {
         if (!s.has_end_site(j)) continue;
-        const Vec3& a = rest[j];
         const Vec3& b = rest_ends[static_cast<std::size_t>(e++)];
-        const double len = (b - a).norm();
-        if (len < 1e-3) continue;
-        add_capsule(mesh, a, b, bone_radius(s.joint_name(j), len), j, s.parent(j), -1);
+        if ((b - rest[j]).norm() < 1e-3) continue;
+        add_bone(mesh, trunk, s.joint_name(j), rest[j], b, j, s.parent(j), -1);
+    }
+    if (!trunk.empty()) add_trunk(mesh, trunk, s.parent(trunk.front().joint));  // bones in skeleton order: from the pelvis up
+    for (const Bridge& b : kBridges) {
+        const int from = s.find_joint(b.from), to = s.find_joint(b.to), driver = s.find_joint(b.driver);
+        if (from >= 0 && to >= 0 && driver >= 0 && (rest[to] - rest[from]).norm() > 1e-3)
+            add_capsule(mesh, rest[from], rest[to], b.radius, b.radius, 1.0, driver, -1, -1);
     }
     return mesh;
 }

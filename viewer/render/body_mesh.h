@@ -1,8 +1,11 @@
 #pragma once
-// A procedural body for a skeleton: one capsule per bone segment (joint to child joint, or to
-// its end site), built in the rest pose, every vertex weighted to up to three joints so that the
-// GPU can skin it (vertex' = sum w_k S_k vertex). Near a joint the weights blend the two bones
-// that meet there, so knees and elbows bend smoothly. No GL here: plain arrays.
+// A procedural body for a skeleton, from one table of shapes by bone: a tapered capsule per bone
+// segment (joint to child joint, or to its end site) as thick as that bone is (a thigh thicker
+// than an upper arm), one tube for the trunk (pelvis, waist and chest, wider than deep), a
+// sphere for the head, and a capsule across the shoulders. Built in the rest pose, every vertex
+// weighted to up to three joints so that the GPU can skin it (vertex' = sum w_k S_k vertex).
+// Near a joint the weights blend the two bones that meet there, so knees and elbows bend
+// smoothly. Bones the table does not name get a radius from their length. No GL here.
 
 #include <cstdint>
 #include <vector>
@@ -22,6 +25,25 @@ struct BodyMesh {
     std::vector<BodyVertex> vertices;
     std::vector<std::uint32_t> indices;  // triangles
 };
+
+// A bone's shape: radii (metres) at its start and its end, `width` times wider across the body
+// (left to right) than front to back; or part of the trunk (one tube along all the trunk's
+// bones, bending smoothly where they meet); or a sphere (the head) of the start radius around a
+// point `at` of the way along the bone. Matched against the end of a bone's name, so "femur" is
+// CMU's lfemur and rfemur.
+struct BoneShape {
+    enum Kind { kCapsule, kTrunk, kSphere };
+    const char* bone;
+    double start_radius, end_radius;
+    double width = 1.0;
+    Kind kind = kCapsule;
+    double at = 0.5;
+};
+
+// The table the body is built from (CMU's bone names).
+const std::vector<BoneShape>& body_shapes();
+// The shape of the bone named `name`, or nullptr when the table has none.
+const BoneShape* body_shape(const std::string& name);
 
 // `rest` holds the rest-pose joint positions (metres) and `rest_ends` the end-site positions, as
 // from fk_pose / fk_end_sites with every channel at zero.

@@ -3,19 +3,42 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 
 #include <imgui.h>
+#include <imgui_internal.h>  // FindWindowByName and MovingWindow: a panel the user drags floats
+
+#include "ui/ui_audit.h"
+#include "ui/widgets.h"
+
+// [SECTION] drawing helpers: colours, the channel plot, the command timeline, the curve plot
+// [SECTION] panels: one function each
+// [SECTION] the layout's table and ui_draw
 
 namespace tdbn::viewer {
 namespace {
 
+namespace wd = widgets;
+
+// [SECTION] drawing helpers ------------------------------------------------------------------
+
+constexpr ImU32 kMarkerColour = IM_COL32(200, 80, 40, 255);  // the start of a command change
+
+// A command marker: a vertical line through a column of pixels' centres (AddLine adds the half
+// pixel), so that it shows in its full colour rather than spread over two columns.
+void marker_line(ImDrawList* dl, float x, float y0, float y1) {
+    dl->AddLine(ImVec2(std::floor(x), y0), ImVec2(std::floor(x), y1), kMarkerColour);
+}
+
 ImU32 colour_of(const std::array<float, 3>& c, float a = 1.0f) { return ImGui::ColorConvertFloat4ToU32(ImVec4(c[0], c[1], c[2], a)); }
+ImVec4 vec4_of(const std::array<float, 3>& c, float a = 1.0f) { return ImVec4(c[0], c[1], c[2], a); }
+float series_alpha(const UiView& v, int s) { return v.faded[static_cast<std::size_t>(s)] ? 0.35f : 1.0f; }
 
 // One channel plot with axes, labels, command markers and a series per character.
 void channel_plot(const UiView& v, int channel, float width, float height) {
     ImDrawList* dl = ImGui::GetWindowDrawList();
     const ImVec2 p0 = ImGui::GetCursorScreenPos();
-    const bool roomy = height >= 56;
+    const bool roomy = height >= 50;
     const float left = roomy ? 44.0f : 6.0f, bottom = roomy ? 14.0f : 2.0f;
     const ImVec2 a(p0.x + left, p0.y + 14), b(p0.x + width - 6, p0.y + height - bottom);
     float lo = 1e9f, hi = -1e9f;
@@ -36,19 +59,20 @@ void channel_plot(const UiView& v, int channel, float width, float height) {
     dl->AddRect(a, b, IM_COL32(120, 120, 120, 255));
     auto X = [&](int k) { return a.x + (b.x - a.x) * static_cast<float>(k) / (kPlotSteps - 1); };
     auto Y = [&](float val) { return b.y - (b.y - a.y) * (val - lo) / (hi - lo); };
-    for (int m = 0; m < v.marker_count; ++m) dl->AddLine(ImVec2(X(v.markers[m]), a.y), ImVec2(X(v.markers[m]), b.y), IM_COL32(200, 80, 40, 200));
+    for (int m = 0; m < v.marker_count; ++m) marker_line(dl, X(v.markers[m]), a.y, b.y);
     char buf[64];
     if (roomy) {  // room for the axis limits at the top and bottom of the axis
-        std::snprintf(buf, sizeof buf, "%.1f", hi);
-        dl->AddText(ImVec2(p0.x, a.y - 2), IM_COL32(60, 60, 60, 255), buf);
-        std::snprintf(buf, sizeof buf, "%.1f", lo);
-        dl->AddText(ImVec2(p0.x, b.y - 12), IM_COL32(60, 60, 60, 255), buf);
+        const char* format = std::max(std::abs(hi), std::abs(lo)) >= 100 ? "%.0f" : "%.1f";
+        std::snprintf(buf, sizeof buf, format, hi);
+        wd::canvas_text(dl, ImVec2(p0.x, a.y - 2), IM_COL32(60, 60, 60, 255), buf, a.x - 1);
+        std::snprintf(buf, sizeof buf, format, lo);
+        wd::canvas_text(dl, ImVec2(p0.x, b.y - 12), IM_COL32(60, 60, 60, 255), buf, a.x - 1);
         std::snprintf(buf, sizeof buf, "%s (deg)", v.channel_names[channel]);
+        wd::canvas_text(dl, ImVec2(b.x - 98, b.y + 1), IM_COL32(90, 90, 90, 255), "last 300 steps", b.x);
     } else {
-        std::snprintf(buf, sizeof buf, "%s (deg, %.0f to %.0f)", v.channel_names[channel], lo, hi);
+        std::snprintf(buf, sizeof buf, "%s, %.0f..%.0f deg", v.channel_names[channel], lo, hi);
     }
-    dl->AddText(ImVec2(a.x + 2, p0.y), IM_COL32(20, 20, 20, 255), buf);
-    if (roomy) dl->AddText(ImVec2(b.x - 70, b.y + 1), IM_COL32(90, 90, 90, 255), "last 300 steps");
+    wd::canvas_text(dl, ImVec2(a.x + 2, p0.y), IM_COL32(20, 20, 20, 255), buf, b.x);
     // One polyline per series (integer width: ImGui's cheap textured anti-aliasing). A point
     // every other step when the plot is narrower than two pixels a step: software GL pays for
     // every line segment, and the line looks the same.
@@ -57,8 +81,9 @@ void channel_plot(const UiView& v, int channel, float width, float height) {
     for (int s = 0; s < v.series; ++s) {
         int n = 0;
         for (int k = kPlotSteps - 1; k >= std::max(first, 0); k -= stride) points[static_cast<std::size_t>(n++)] = ImVec2(X(k), Y(v.values[s][channel][k]));
-        if (n > 1) dl->AddPolyline(points.data(), n, colour_of(v.colours[s]), ImDrawFlags_None, 1.0f);
+        if (n > 1) dl->AddPolyline(points.data(), n, colour_of(v.colours[s], series_alpha(v, s)), ImDrawFlags_None, 1.0f);
     }
+    wd::audit_area(v.channel_names[channel], a, b);
     ImGui::Dummy(ImVec2(width, height));
 }
 
@@ -93,58 +118,52 @@ void command_timeline(const UiView& v, float width, float height) {
         }
         k = end;
     }
-    for (int m = 0; m < v.marker_count; ++m) dl->AddLine(ImVec2(X(v.markers[m]), a.y), ImVec2(X(v.markers[m]), b.y), IM_COL32(200, 80, 40, 255));
+    for (int m = 0; m < v.marker_count; ++m) marker_line(dl, X(v.markers[m]), a.y, b.y);
     dl->AddRect(a, b, IM_COL32(120, 120, 120, 255));
     if (gaits >= 2) {
-        dl->AddText(ImVec2(p0.x, a.y - 2), IM_COL32(60, 60, 60, 255), v.gaits.back().c_str());
-        dl->AddText(ImVec2(p0.x, b.y - 12), IM_COL32(60, 60, 60, 255), v.gaits.front().c_str());
+        wd::canvas_text(dl, ImVec2(p0.x, a.y - 2), IM_COL32(60, 60, 60, 255), v.gaits.back().c_str(), a.x - 1);
+        wd::canvas_text(dl, ImVec2(p0.x, b.y - 12), IM_COL32(60, 60, 60, 255), v.gaits.front().c_str(), a.x - 1);
     }
+    wd::audit_area("timeline", a, b);
     ImGui::Dummy(ImVec2(width, height));
 }
 
-// A small line chart of one per-epoch curve (log scale when it spans more than a decade).
-void curve_plot(const char* title, const std::vector<float>& values, std::array<float, 3> colour, float width, float height) {
+// Per-epoch curves over the run's epochs (so they grow left to right as it trains), one line
+// each, with a title and the latest value above; log scale when they span more than a decade.
+void curve_plot(const char* title, const std::vector<float>* curves, int count, int epochs, ImU32 colour, float width, float height) {
+    wd::text(title);
+    float lo = 1e30f, hi = -1e30f;
+    std::size_t longest = 0;
+    int latest = -1;
+    for (int c = 0; c < count; ++c) {
+        for (float v : curves[c]) lo = std::min(lo, v), hi = std::max(hi, v);
+        if (curves[c].size() >= longest && !curves[c].empty()) longest = curves[c].size(), latest = c;
+    }
+    const bool log_scale = lo > 0 && hi / lo > 10;
+    if (latest >= 0) wd::textf("%.4g, epoch %zu of %d%s", static_cast<double>(curves[latest].back()), longest, epochs, log_scale ? " (log)" : "");
+    else wd::text("no epoch yet");
     ImDrawList* dl = ImGui::GetWindowDrawList();
     const ImVec2 p0 = ImGui::GetCursorScreenPos();
-    const ImVec2 a(p0.x + 4, p0.y + 14), b(p0.x + width - 4, p0.y + height - 2);
+    const ImVec2 a(p0.x + 2, p0.y), b(p0.x + width - 2, p0.y + height);
     dl->AddRectFilled(a, b, IM_COL32(255, 255, 255, 255));
     dl->AddRect(a, b, IM_COL32(120, 120, 120, 255));
-    char buf[96];
-    if (values.size() >= 2) {
-        float lo = values[0], hi = values[0];
-        for (float v : values) {
-            lo = std::min(lo, v);
-            hi = std::max(hi, v);
+    const auto f = [&](float v) { return log_scale ? std::log10(v) : v; };
+    const float flo = latest >= 0 ? f(lo) : 0.0f, fhi = latest >= 0 && f(hi) > f(lo) ? f(hi) : flo + 1;
+    const float span = static_cast<float>(std::max(epochs - 1, 1));
+    for (int c = 0; c < count; ++c) {
+        const std::vector<float>& values = curves[c];
+        for (std::size_t k = 1; k < values.size(); ++k) {
+            const auto at = [&](std::size_t i) {
+                return ImVec2(a.x + (b.x - a.x) * std::min(static_cast<float>(i) / span, 1.0f), b.y - (b.y - a.y) * (f(values[i]) - flo) / (fhi - flo));
+            };
+            dl->AddLine(at(k - 1), at(k), colour, 1.0f);
         }
-        const bool log_scale = lo > 0 && hi / lo > 10;
-        const auto f = [&](float v) { return log_scale ? std::log10(v) : v; };
-        const float flo = f(lo), fhi = f(hi) > f(lo) ? f(hi) : f(lo) + 1;
-        ImVec2 prev;
-        for (std::size_t k = 0; k < values.size(); ++k) {
-            const ImVec2 q(a.x + (b.x - a.x) * static_cast<float>(k) / static_cast<float>(values.size() - 1),
-                           b.y - (b.y - a.y) * (f(values[k]) - flo) / (fhi - flo));
-            if (k > 0) dl->AddLine(prev, q, colour_of(colour), 1.0f);
-            prev = q;
-        }
-        std::snprintf(buf, sizeof buf, "%s: %.4g (epoch %zu)%s", title, static_cast<double>(values.back()), values.size(), log_scale ? ", log" : "");
-    } else {
-        std::snprintf(buf, sizeof buf, "%s", title);
     }
-    dl->AddText(ImVec2(p0.x + 4, p0.y), IM_COL32(20, 20, 20, 255), buf);
-    ImGui::Dummy(ImVec2(width, height));
+    wd::audit_area(title, a, b);
+    ImGui::Dummy(ImVec2(width, height + 2));
 }
 
-}  // namespace
-
-void ui_draw_overlay(const std::vector<OverlayRect>& rects, const std::vector<OverlayText>& texts) {
-    ImDrawList* dl = ImGui::GetBackgroundDrawList();
-    for (const auto& r : rects) dl->AddRectFilled(ImVec2(r.x0, r.y0), ImVec2(r.x1, r.y1), colour_of(r.colour));
-    for (const auto& t : texts) dl->AddText(ImVec2(t.x, t.y), colour_of(t.colour), t.text.c_str());
-}
-
-namespace {
-
-// "walk", or "walk 0.25 + run 0.75", into `buf` (no allocation).
+// "walk", or "walk 0.25 + run 0.75", into `buf` (no allocation). A blend names every gait in it.
 void command_text(const UiView& v, char* buf, std::size_t size) {
     buf[0] = '\0';
     std::size_t used = 0;
@@ -159,38 +178,59 @@ void command_text(const UiView& v, char* buf, std::size_t size) {
     }
 }
 
+// [SECTION] panels ---------------------------------------------------------------------------
+
+// Labels of input fields on the right, their fields as wide as the widest label leaves room for.
+void push_field_width(const char* widest_label) {
+    ImGui::PushItemWidth(std::max(60.0f, ImGui::GetContentRegionAvail().x - ImGui::CalcTextSize(widest_label).x - ImGui::GetStyle().ItemInnerSpacing.x));
+}
+
 // Gait buttons (W and R for walk and run, 1-9 by position), the blend, the command in force,
-// the recognised gait of each character, the timeline and the clock.
-void gait_panel(UiState& st, const UiView& v, bool compact) {
-    ImGui::SetNextWindowPos(ImVec2(10, 10), ImGuiCond_FirstUseEver);
-    ImGui::SetNextWindowSize(ImVec2(compact ? 230.0f : 300.0f, 0), ImGuiCond_FirstUseEver);
-    ImGui::Begin("Gait");
-    const int gaits = static_cast<int>(v.gaits.size());
-    const float spacing = ImGui::GetStyle().ItemSpacing.x;
-    const int per_row = std::min(gaits, 3);
-    const float button = (ImGui::GetContentRegionAvail().x - spacing * static_cast<float>(per_row - 1)) / static_cast<float>(std::max(per_row, 1));
-    char label[64];
+// the recognised gait of each character, the timeline and the clock. No slider draws its value
+// under its handle: the value is in the label or on the command line.
+void gait_panel(UiState& st, const UiView& v) {
+    const int gaits = std::min(static_cast<int>(v.gaits.size()), kMaxGaits);
+    char labels[kMaxGaits][48];
+    float widest = 0;
     for (int g = 0; g < gaits; ++g) {
         const std::string& name = v.gaits[static_cast<std::size_t>(g)];
         const char* key = name == "walk" ? "W, " : name == "run" ? "R, " : "";
-        if (g < 9) std::snprintf(label, sizeof label, "%s (%s%d)", name.c_str(), key, g + 1);
-        else std::snprintf(label, sizeof label, "%s", name.c_str());
-        if (g % per_row != 0) ImGui::SameLine();
-        if (ImGui::Button(label, ImVec2(button, 0))) st.command_target = GaitCommand::single(g);
+        if (g < 9) std::snprintf(labels[g], sizeof labels[g], "%s (%s%d)", name.c_str(), key, g + 1);
+        else std::snprintf(labels[g], sizeof labels[g], "%s", name.c_str());
+        widest = std::max(widest, wd::button_width(labels[g]));
     }
+    const float spacing = ImGui::GetStyle().ItemSpacing.x, room = ImGui::GetContentRegionAvail().x;
+    const int per_row = std::clamp(static_cast<int>((room + spacing) / (widest + spacing)), 1, std::max(std::min(gaits, 3), 1));
+    const float width = (room - spacing * static_cast<float>(per_row - 1)) / static_cast<float>(per_row);
+    for (int g = 0; g < gaits; ++g) {
+        if (g % per_row != 0) ImGui::SameLine();
+        const bool chosen = st.command_target == GaitCommand::single(g);
+        if (chosen) ImGui::PushStyleColor(ImGuiCol_Button, ImGui::GetStyleColorVec4(ImGuiCol_ButtonActive));
+        if (wd::button(labels[g], ImVec2(width, 0))) st.command_target = GaitCommand::single(g);
+        if (chosen) ImGui::PopStyleColor();
+    }
+    char label[96];
     if (gaits == 2) {
-        // One slider between the two gaits: the weight of the second.
+        // One slider between the two gaits (the weight of the second), their names at its ends.
         float w = static_cast<float>(st.command_target.weight[1]);
-        std::snprintf(label, sizeof label, "%s - %s", v.gaits[0].c_str(), v.gaits[1].c_str());
-        if (ImGui::SliderFloat(label, &w, 0.0f, 1.0f, "%.2f")) {
+        wd::text(v.gaits[0].c_str());
+        ImGui::SameLine();
+        ImGui::SetNextItemWidth(std::max(40.0f, ImGui::GetContentRegionAvail().x - ImGui::CalcTextSize(v.gaits[1].c_str()).x - spacing));
+        if (ImGui::SliderFloat("##blend", &w, 0.0f, 1.0f, "", ImGuiSliderFlags_NoInput)) {
             st.command_target.weight[0] = 1.0 - w;
             st.command_target.weight[1] = w;
         }
+        if (ImGui::IsItemHovered() || ImGui::IsItemActive()) ImGui::SetTooltip("%s %.2f, %s %.2f", v.gaits[0].c_str(), 1.0 - w, v.gaits[1].c_str(), w);
+        ImGui::SameLine();
+        wd::text(v.gaits[1].c_str());
     } else {
         // A weight per gait, renormalised when one changes.
         for (int g = 0; g < gaits; ++g) {
             float w = static_cast<float>(st.command_target.weight[static_cast<std::size_t>(g)]);
-            if (!ImGui::SliderFloat(v.gaits[static_cast<std::size_t>(g)].c_str(), &w, 0.0f, 1.0f, "%.2f")) continue;
+            std::snprintf(label, sizeof label, "%s %.2f###weight%d", v.gaits[static_cast<std::size_t>(g)].c_str(), w, g);
+            const bool changed = ImGui::SliderFloat(label, &w, 0.0f, 1.0f, "", ImGuiSliderFlags_NoInput);
+            wd::audit_item(label);
+            if (!changed) continue;
             double rest = 0;
             for (int k = 0; k < gaits; ++k)
                 if (k != g) rest += st.command_target.weight[static_cast<std::size_t>(k)];
@@ -202,155 +242,302 @@ void gait_panel(UiState& st, const UiView& v, bool compact) {
     }
     char text[160];
     command_text(v, text, sizeof text);
-    ImGui::Text("command: %s", text);
-    ImGui::TextUnformatted("recognised:");
+    wd::textf("command: %s", text);
+    wd::text("recognised:");
     for (int s = 0; s < v.series; ++s) {
-        ImGui::SameLine();
-        ImGui::TextColored(ImVec4(v.colours[s][0], v.colours[s][1], v.colours[s][2], 1), "%s", v.recognised[s] ? v.recognised[s] : "-");
+        const char* name = v.recognised[s] ? v.recognised[s] : "-";
+        wd::flow(ImGui::CalcTextSize(name).x);
+        wd::textf_coloured(vec4_of(v.colours[s], series_alpha(v, s)), "%s", name);
         if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s; gait recogniser %s", v.labels[s].c_str(), v.recogniser_source[s] ? v.recogniser_source[s] : "");
     }
     if (std::any_of(v.ground_speed.begin(), v.ground_speed.begin() + v.series, [](float f) { return f >= 0; })) {
-        ImGui::TextUnformatted("speed:");
+        wd::text("speed:");
         for (int s = 0; s < v.series; ++s) {
-            ImGui::SameLine();
             const float f = v.ground_speed[static_cast<std::size_t>(s)];
-            const ImVec4 c(v.colours[s][0], v.colours[s][1], v.colours[s][2], 1);
-            if (f < 0) ImGui::TextColored(c, "in place");
-            else ImGui::TextColored(c, "%.2f m/s", f);
+            if (f < 0) std::snprintf(label, sizeof label, "in place");
+            else std::snprintf(label, sizeof label, "%.2f m/s", f);
+            wd::flow(ImGui::CalcTextSize(label).x);
+            wd::textf_coloured(vec4_of(v.colours[s], series_alpha(v, s)), "%s", label);
         }
     }
-    ImGui::Text("step %d at %.0f Hz", v.step, v.step_rate);
+    wd::textf("step %d at %.0f Hz", v.step, v.step_rate);
     command_timeline(v, ImGui::GetContentRegionAvail().x, 28);
     ImGui::Separator();
-    ImGui::Checkbox("pause (space)", &st.paused);
-    ImGui::SameLine();
-    if (ImGui::Button("step (.)")) st.step_once = true;
-    ImGui::SliderFloat("speed", &st.speed, 0.1f, 4.0f, "%.1fx", ImGuiSliderFlags_Logarithmic);
-    ImGui::SliderInt("scrub", &st.scrub, 0, 1000, st.scrub == 0 ? "live" : "%d steps back");
-    ImGui::End();
+    wd::checkbox("pause (space)", &st.paused);
+    wd::flow(wd::button_width("step (.)"));
+    if (wd::button("step (.)")) st.step_once = true;
+    push_field_width("scrub: 1000 back");
+    std::snprintf(label, sizeof label, "speed %.1fx###speed", st.speed);
+    ImGui::SliderFloat(label, &st.speed, 0.1f, 4.0f, "", ImGuiSliderFlags_Logarithmic | ImGuiSliderFlags_NoInput);
+    wd::audit_item(label);
+    if (st.scrub == 0) std::snprintf(label, sizeof label, "scrub: live###scrub");
+    else std::snprintf(label, sizeof label, "scrub: %d back###scrub", st.scrub);
+    ImGui::SliderInt(label, &st.scrub, 0, 1000, "", ImGuiSliderFlags_NoInput);
+    wd::audit_item(label);
+    ImGui::PopItemWidth();
 }
 
-// Character labels over their heads.
-void character_labels(const UiView& v) {
+// Character labels over their heads, kept inside the 3-D view and shortened (full text in the
+// Model panel) when a neighbour's label would overlap.
+void character_labels(const UiView& v, const Rect& view) {
     ImDrawList* fg = ImGui::GetBackgroundDrawList();
     for (int s = 0; s < v.series; ++s) {
-        const ImVec2 at(v.label_at[s][0], v.label_at[s][1]);
-        const ImVec2 size = ImGui::CalcTextSize(v.labels[s].c_str());
-        fg->AddRectFilled(ImVec2(at.x - size.x / 2 - 4, at.y - 2), ImVec2(at.x + size.x / 2 + 4, at.y + size.y + 2), colour_of(v.colours[s], 0.85f), 3.0f);
-        fg->AddText(ImVec2(at.x - size.x / 2, at.y), IM_COL32(255, 255, 255, 255), v.labels[s].c_str());
+        float room = view.width() - 8;
+        for (int o = 0; o < v.series; ++o)
+            if (o != s && std::abs(v.label_at[o][1] - v.label_at[s][1]) < 20) room = std::min(room, std::abs(v.label_at[o][0] - v.label_at[s][0]) - 12);
+        char label[96];
+        wd::shorten(v.labels[s].c_str(), std::max(room, 24.0f), label, sizeof label);
+        const ImVec2 size = ImGui::CalcTextSize(label);
+        const float x = std::clamp(v.label_at[s][0] - size.x / 2, view.x0 + 4, std::max(view.x0 + 4, view.x1 - 4 - size.x));
+        const float y = std::max(v.label_at[s][1], view.y0 + 2);
+        const float alpha = series_alpha(v, s);
+        fg->AddRectFilled(ImVec2(x - 4, y - 2), ImVec2(x + size.x + 4, y + size.y + 2), colour_of(v.colours[s], 0.85f * alpha), 3.0f);
+        fg->AddText(ImVec2(x, y), IM_COL32(255, 255, 255, static_cast<int>(255 * alpha)), label);
     }
 }
 
-void model_panel(UiState& st, const UiView& v, bool compact) {
-    ImGui::SetNextWindowPos(ImVec2(10, 262), ImGuiCond_FirstUseEver);
-    ImGui::SetNextWindowCollapsed(compact, ImGuiCond_FirstUseEver);
-    ImGui::Begin("Model", nullptr, ImGuiWindowFlags_AlwaysAutoResize);
-    for (int i = 0; i < static_cast<int>(v.variant_names.size()); ++i) {
-        ImGui::RadioButton(v.variant_names[static_cast<std::size_t>(i)].c_str(), &st.variant, i);
-        if (i + 1 < static_cast<int>(v.variant_names.size())) ImGui::SameLine();
+// The models (each name in its character's colour: single mode shows the chosen one; side by
+// side highlights it), the view's options, and opening and saving model files.
+void model_panel(UiState& st, const UiView& v) {
+    const int models = static_cast<int>(v.variant_names.size());
+    int* chosen = st.side_by_side ? &st.highlight : &st.variant;
+    const float radio = ImGui::GetFrameHeight() + ImGui::GetStyle().ItemInnerSpacing.x;
+    char label[80];
+    if (st.side_by_side) {
+        wd::text("highlight:");
+        wd::flow(radio + ImGui::CalcTextSize("none").x);
+        wd::radio("none", chosen, -1);
     }
-    ImGui::Checkbox("side by side (all variants)", &st.side_by_side);
-    ImGui::Checkbox("follow root", &st.follow_root);
-    ImGui::SameLine();
-    if (ImGui::Button("reset camera")) st.reset_camera = true;
-    ImGui::Checkbox("plots", &st.show_plots);
-    ImGui::SameLine();
-    ImGui::Checkbox("joints", &st.show_joints);
-    ImGui::SameLine();
-    if (ImGui::Button("screenshot (F12)")) st.screenshot = true;
-    for (int s = 0; s < v.series; ++s) {
-        ImGui::ColorButton("##c", ImVec4(v.colours[s][0], v.colours[s][1], v.colours[s][2], 1), ImGuiColorEditFlags_NoTooltip, ImVec2(12, 12));
-        ImGui::SameLine();
-        ImGui::TextUnformatted(v.labels[s].c_str());
+    for (int i = 0; i < models; ++i) {
+        const std::string& name = v.variant_names[static_cast<std::size_t>(i)];
+        char id[96];
+        std::snprintf(id, sizeof id, "%s##model%d", name.c_str(), i);
+        wd::shorten(id, ImGui::GetContentRegionAvail().x - radio, label, sizeof label);
+        const float width = radio + ImGui::CalcTextSize(label, nullptr, true).x;
+        if (i > 0 || st.side_by_side) wd::flow(width);
+        const ImVec4 colour = i < static_cast<int>(v.variant_colours.size()) ? vec4_of(v.variant_colours[static_cast<std::size_t>(i)]) : ImVec4(0, 0, 0, 1);
+        wd::radio(label, chosen, i, &colour);
+        if (ImGui::IsItemHovered() && std::strcmp(label, id) != 0) ImGui::SetTooltip("%s", name.c_str());
     }
-    ImGui::SetNextItemWidth(180);
+    wd::checkbox("side by side", &st.side_by_side);
+    wd::checkbox("follow root", &st.follow_root);
+    if (wd::button("reset camera")) st.reset_camera = true;
+    wd::flow(wd::button_width("reset layout"));
+    if (wd::button("reset layout")) st.reset_layout = true;
+    wd::checkbox("plots", &st.show_plots);
+    wd::flow(ImGui::GetFrameHeight() + ImGui::CalcTextSize("joints").x + ImGui::GetStyle().ItemInnerSpacing.x);
+    wd::checkbox("joints", &st.show_joints);
+    ImGui::SetNextItemWidth(-1);
     ImGui::InputText("##model", st.model_path.data(), st.model_path.size());
-    ImGui::SameLine();
-    if (ImGui::Button("open")) st.open_model = true;
-    ImGui::SameLine();
-    if (ImGui::Button("save shown")) st.save_model = true;
-    if (!v.message.empty()) ImGui::TextWrapped("%s", v.message.c_str());
-    ImGui::End();
+    if (wd::button("open")) st.open_model = true;
+    wd::flow(wd::button_width("save shown"));
+    if (wd::button("save shown")) st.save_model = true;
+    wd::status(v.status[kModelPanel]);
 }
 
-void training_panel(UiState& st, const UiView& v, bool compact) {
-    ImGui::SetNextWindowPos(ImVec2(compact ? 10.0f : 320.0f, compact ? 290.0f : 10.0f), ImGuiCond_FirstUseEver);
-    // (Training opens to the right of the Gait panel; Export sits under the Model panel.)
-    ImGui::SetNextWindowSize(ImVec2(330, 0), ImGuiCond_FirstUseEver);
-    ImGui::SetNextWindowCollapsed(!st.show_training, ImGuiCond_FirstUseEver);
-    ImGui::Begin("Training");
+void training_panel(UiState& st, const UiView& v) {
+    push_field_width("L1 epochs");
     ImGui::InputText("data", st.data_path.data(), st.data_path.size());
+    wd::audit_item("data");
     const char* variants[] = {"original", "R", "S", "R+S"};
     ImGui::Combo("variant", &st.train_variant, variants, 4);
-    ImGui::InputInt("seed", &st.train_seed);
-    ImGui::InputInt("layer-1 epochs", &st.train_layer1_epochs, 10);
-    ImGui::InputInt("layer-2 epochs", &st.train_layer2_epochs, 5);
+    wd::audit_item("variant");
+    wd::audit_framed_text(variants[std::clamp(st.train_variant, 0, 3)], ImGui::CalcItemWidth() - ImGui::GetFrameHeight());
+    ImGui::InputInt("seed", &st.train_seed, 0);
+    wd::audit_item("seed");
+    ImGui::InputInt("L1 epochs", &st.train_layer1_epochs, 0);
+    wd::audit_item("L1 epochs");
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("epochs of layer 1: the five body-part RBMs");
+    ImGui::InputInt("L2 epochs", &st.train_layer2_epochs, 0);
+    wd::audit_item("L2 epochs");
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("epochs of layer 2: the temporal layer");
+    ImGui::PopItemWidth();
     if (v.training_running) ImGui::BeginDisabled();
-    if (ImGui::Button("train in the background")) st.start_training = true;
+    if (wd::button("start training")) st.start_training = true;
     if (v.training_running) ImGui::EndDisabled();
-    ImGui::ProgressBar(static_cast<float>(v.training_fraction), ImVec2(-1, 0), v.training_stage.empty() ? "idle" : v.training_stage.c_str());
+    char percent[16];
+    std::snprintf(percent, sizeof percent, "%.0f%%", 100.0 * v.training_fraction);
+    ImGui::ProgressBar(static_cast<float>(v.training_fraction), ImVec2(-1, 0), percent);
+    wd::text(v.training_stage.empty() ? "idle" : v.training_stage.c_str());
     const float cw = ImGui::GetContentRegionAvail().x;
-    curve_plot("RBM reconstruction error", v.curve_rbm_recon, {0.18f, 0.45f, 0.75f}, cw, 70);
-    curve_plot("RBM free energy", v.curve_rbm_free_energy, {0.55f, 0.38f, 0.72f}, cw, 70);
-    curve_plot("temporal layer prediction error", v.curve_top_recon, {0.80f, 0.22f, 0.20f}, cw, 70);
-    ImGui::End();
+    const int parts = static_cast<int>(v.curve_part_recon.size());
+    curve_plot("RBM reconstruction error, per RBM", v.curve_part_recon.data(), parts, v.layer1_epochs, IM_COL32(46, 115, 190, 255), cw, 44);
+    curve_plot("RBM free energy, per RBM", v.curve_part_free_energy.data(), parts, v.layer1_epochs, IM_COL32(140, 97, 184, 255), cw, 44);
+    curve_plot("temporal layer prediction error", &v.curve_top_recon, 1, v.layer2_epochs, IM_COL32(204, 56, 51, 255), cw, 44);
+    wd::status(v.status[kTrainingPanel]);
 }
 
-void export_panel(UiState& st, const UiView& v, bool compact) {
-    ImGui::SetNextWindowPos(ImVec2(10.0f, compact ? 320.0f : 500.0f), ImGuiCond_FirstUseEver);
-    ImGui::SetNextWindowSize(ImVec2(330, 0), ImGuiCond_FirstUseEver);
-    ImGui::SetNextWindowCollapsed(true, ImGuiCond_FirstUseEver);
-    ImGui::Begin("Export");
+void export_panel(UiState& st, const UiView& v) {
+    push_field_width("folder");
     ImGui::InputText("folder", st.export_dir.data(), st.export_dir.size());
-    ImGui::Checkbox("BVH", &st.export_bvh);
-    ImGui::SameLine();
-    ImGui::Checkbox("AMC", &st.export_amc);
-    ImGui::SameLine();
-    ImGui::Checkbox("CSV", &st.export_csv);
-    if (ImGui::Button("export the recorded motion")) st.export_motion = true;
-    ImGui::SameLine();
-    ImGui::Text("%d steps", v.recorded_steps);
-    ImGui::Checkbox("record PNG frames", &st.record_frames);
+    wd::audit_item("folder");
+    ImGui::PopItemWidth();
+    wd::text("each export: a new numbered folder in it");
+    wd::checkbox("BVH", &st.export_bvh);
+    wd::flow(ImGui::GetFrameHeight() + 30);
+    wd::checkbox("AMC", &st.export_amc);
+    wd::flow(ImGui::GetFrameHeight() + 30);
+    wd::checkbox("CSV", &st.export_csv);
+    if (wd::button("export motion")) st.export_motion = true;
+    char text[48];
+    std::snprintf(text, sizeof text, "%d steps", v.recorded_steps);
+    wd::flow(ImGui::CalcTextSize(text).x);
+    wd::text(text);
+    wd::checkbox("record PNG frames", &st.record_frames);
     if (st.record_frames) {
-        ImGui::SameLine();
-        ImGui::Text("%d frames", v.recorded_frames);
+        std::snprintf(text, sizeof text, "%d frames", v.recorded_frames);
+        wd::flow(ImGui::CalcTextSize(text).x);
+        wd::text(text);
     }
-    if (ImGui::Button("screenshot")) st.screenshot = true;
-    ImGui::End();
+    if (wd::button("screenshot (F12)")) st.screenshot = true;
+    wd::status(v.status[kExportPanel]);
 }
 
-void stats_panel(const UiView& v) {
-    ImGui::SetNextWindowPos(ImVec2(10, ImGui::GetIO().DisplaySize.y - 70), ImGuiCond_FirstUseEver);
-    ImGui::Begin("Stats", nullptr, ImGuiWindowFlags_AlwaysAutoResize);
-    ImGui::Text("%.0f frames/s, frame %.2f ms", v.fps, v.frame_ms);
-    ImGui::Text("model step %.1f us per character", v.step_us);
-    ImGui::End();
+void stats_panel(UiState&, const UiView& v) {
+    wd::textf("%.0f fps, %.1f ms/frame", v.fps, v.frame_ms);
+    wd::textf("model step %.1f us", v.step_us);
 }
 
-void plots_panel(const UiView& v) {
-    const ImGuiIO& io = ImGui::GetIO();
-    const float width = std::clamp(io.DisplaySize.x * 0.36f, 220.0f, 460.0f);
-    ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x - width - 10, 10), ImGuiCond_FirstUseEver);
-    ImGui::SetNextWindowSize(ImVec2(width, io.DisplaySize.y - 20), ImGuiCond_FirstUseEver);
-    ImGui::Begin("Plots: the 11 channels of Table 1");
+void plots_panel(UiState&, const UiView& v) {
     const float w = ImGui::GetContentRegionAvail().x;
-    const float h = std::max(34.0f, (ImGui::GetContentRegionAvail().y - 8) / kPlotChannels - 4);
+    // As tall as the panel allows, down to a readable minimum (then the panel scrolls).
+    const float h = std::max(30.0f, (ImGui::GetContentRegionAvail().y - 4) / kPlotChannels - ImGui::GetStyle().ItemSpacing.y);
     for (int c = 0; c < kPlotChannels; ++c) channel_plot(v, c, w, h);
+}
+
+// The mouse and keys, along the bottom of the 3-D view.
+void hint_line(const Rect& r) {
+    if (r.width() < 40 || r.height() < 8) return;
+    ImGui::SetNextWindowPos(ImVec2(r.x0, r.y0), ImGuiCond_Always);
+    ImGui::SetNextWindowSize(ImVec2(r.width(), r.height()), ImGuiCond_Always);
+    ImGui::SetNextWindowBgAlpha(0.6f);
+    ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(6, 2));
+    ImGui::PushStyleVar(ImGuiStyleVar_WindowBorderSize, 0.0f);
+    ImGui::PushStyleVar(ImGuiStyleVar_WindowMinSize, ImVec2(8, 8));
+    constexpr ImGuiWindowFlags kFlags = ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings |
+                                        ImGuiWindowFlags_NoFocusOnAppearing | ImGuiWindowFlags_NoNav | ImGuiWindowFlags_NoBringToFrontOnFocus;
+    if (ImGui::Begin("##hint", nullptr, kFlags))
+        wd::text("drag: orbit, right drag: pan, wheel: zoom, Home: reset view, W/R: walk/run");
+    ImGui::End();
+    ImGui::PopStyleVar(3);
+}
+
+// [SECTION] the layout's table and ui_draw ---------------------------------------------------
+
+// A panel: where the layout puts it, what draws it, whether it is drawn at all, and whether it
+// starts collapsed in a display of that size.
+struct PanelEntry {
+    PanelSpec spec;
+    void (*draw)(UiState&, const UiView&);
+    bool (*shown)(const UiState&);
+    bool (*starts_collapsed)(const UiState&, const ImVec2& display);
+};
+
+bool always(const UiState&) { return true; }
+bool collapsed_never(const UiState&, const ImVec2&) { return false; }
+bool collapsed_always(const UiState&, const ImVec2&) { return true; }
+bool collapsed_when_short(const UiState&, const ImVec2& d) { return d.y < 640; }
+bool collapsed_unless_asked(const UiState& st, const ImVec2&) { return !st.show_training; }
+bool plots_shown(const UiState& st) { return st.show_plots; }
+
+// Each column stacks its panels in this order from the top.
+const PanelEntry kPanels[kPanelCount] = {
+    {{"Gait", Column::kLeft, false, 120}, gait_panel, always, collapsed_never},
+    {{"Model", Column::kLeft, false, 90}, model_panel, always, collapsed_when_short},
+    {{"Export", Column::kLeft, false, 90}, export_panel, always, collapsed_always},
+    {{"Stats", Column::kLeft, false, 64}, stats_panel, always, collapsed_never},
+    {{"Training", Column::kRight, false, 140}, training_panel, always, collapsed_unless_asked},
+    {{"Plots", Column::kRight, true, 150}, plots_panel, plots_shown, collapsed_never},
+};
+
+void layout_defaults(UiState& st, const ImVec2& display) {
+    for (int i = 0; i < kPanelCount; ++i) {
+        PanelState& p = st.panels[static_cast<std::size_t>(i)];
+        p = PanelState{};
+        p.collapsed = kPanels[i].starts_collapsed(st, display);
+    }
+}
+
+// A window's title must fit its title bar (after the collapse arrow).
+void audit_title(const char* title) {
+    const ImVec2 pos = ImGui::GetWindowPos(), size = ImGui::GetWindowSize();
+    const ImGuiStyle& style = ImGui::GetStyle();
+    const float x = pos.x + style.FramePadding.x + ImGui::GetFontSize() + style.ItemInnerSpacing.x;
+    const Rect bar{pos.x, pos.y, pos.x + size.x - style.FramePadding.x, pos.y + ImGui::GetFrameHeight()};
+    const Rect text{x, pos.y, x + ImGui::CalcTextSize(title, nullptr, true).x, pos.y + ImGui::GetFrameHeight()};
+    UiAudit& audit = ui_audit();
+    if (!audit.enabled || audit.text_count >= static_cast<int>(audit.texts.size())) return;
+    UiTextRecord& r = audit.texts[static_cast<std::size_t>(audit.text_count++)];
+    std::snprintf(r.window.data(), r.window.size(), "%s", title);
+    std::snprintf(r.text.data(), r.text.size(), "%s (title)", title);
+    r.rect = text;
+    r.visible = bar;
+    r.scrolls = false;
+}
+
+// Places panel i where the layout says (unless the user has moved it: then it floats, kept
+// inside the window), draws it, and keeps what the layout needs next frame.
+void panel_window(int i, UiState& st, const UiView& v, const Rect& r, const ImVec2& display) {
+    const PanelEntry& e = kPanels[i];
+    PanelState& p = st.panels[static_cast<std::size_t>(i)];
+    const ImGuiContext& g = *ImGui::GetCurrentContext();
+    ImGuiWindow* existing = ImGui::FindWindowByName(e.spec.name);
+    if (existing && g.MovingWindow && g.MovingWindow->RootWindow == existing) p.floating = true;
+    const bool moving = existing && g.MovingWindow && g.MovingWindow->RootWindow == existing;
+    if (!moving) ImGui::SetNextWindowPos(ImVec2(r.x0, r.y0), ImGuiCond_Always);
+    const float height = p.floating ? std::min(p.wanted_height > 0 ? p.wanted_height : r.height(), display.y - 16) : r.height();
+    ImGui::SetNextWindowSize(ImVec2(r.width(), std::max(height, ImGui::GetFrameHeight())), ImGuiCond_Always);
+    ImGui::SetNextWindowCollapsed(p.collapsed, ImGuiCond_Always);
+    ImGuiWindowFlags flags = ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoSavedSettings;
+    const bool open = ImGui::Begin(e.spec.name, nullptr, flags);
+    p.collapsed = ImGui::IsWindowCollapsed();
+    audit_title(e.spec.name);
+    if (open) {
+        e.draw(st, v);
+        p.wanted_height = ImGui::GetCursorPosY() - ImGui::GetStyle().ItemSpacing.y + ImGui::GetStyle().WindowPadding.y;
+    }
+    const ImVec2 pos = ImGui::GetWindowPos(), size = ImGui::GetWindowSize();
+    p.rect = {pos.x, pos.y, pos.x + size.x, pos.y + size.y};
     ImGui::End();
 }
 
 }  // namespace
 
+void ui_draw_overlay(const std::vector<OverlayRect>& rects, const std::vector<OverlayText>& texts) {
+    ImDrawList* dl = ImGui::GetBackgroundDrawList();
+    for (const auto& r : rects) dl->AddRectFilled(ImVec2(r.x0, r.y0), ImVec2(r.x1, r.y1), colour_of(r.colour));
+    for (const auto& t : texts) dl->AddText(ImVec2(t.x, t.y), colour_of(t.colour), t.text.c_str());
+}
+
 bool ui_draw(UiState& st, const UiView& v) {
-    // Small displays (headless captures, small windows) get narrower panels.
-    const bool compact = ImGui::GetIO().DisplaySize.x < 1000;
-    gait_panel(st, v, compact);
-    character_labels(v);
-    model_panel(st, v, compact);
-    training_panel(st, v, compact);
-    export_panel(st, v, compact);
-    stats_panel(v);
-    if (st.show_plots) plots_panel(v);
+    UiAudit& audit = ui_audit();
+    audit.text_count = audit.area_count = 0;
+    audit.overflow = false;
+    const ImVec2 display = ImGui::GetIO().DisplaySize;
+    if (!st.layout_ready || st.reset_layout) {
+        layout_defaults(st, display);
+        st.layout_ready = true;
+        st.reset_layout = false;
+    }
+    PanelSpec specs[kPanelCount];
+    for (int i = 0; i < kPanelCount; ++i) {
+        specs[i] = kPanels[i].spec;
+        st.panels[static_cast<std::size_t>(i)].shown = kPanels[i].shown(st);
+    }
+    LayoutInput in;
+    in.width = display.x;
+    in.height = display.y;
+    in.title_height = ImGui::GetFrameHeight();
+    in.hint_height = ImGui::GetFrameHeight() + 2;
+    in.content_aspect = v.content_aspect;
+    Layout layout;
+    layout_compute(in, specs, st.panels.data(), kPanelCount, layout);
+    character_labels(v, layout.view);
+    for (int i = 0; i < kPanelCount; ++i)
+        if (st.panels[static_cast<std::size_t>(i)].shown) panel_window(i, st, v, layout.panels[static_cast<std::size_t>(i)], display);
+    hint_line(layout.hint);
+    const float w = std::max(display.x, 1.0f), h = std::max(display.y, 1.0f);
+    st.view_region = {layout.view.x0 / w, layout.view.y0 / h, layout.view.x1 / w, layout.view.y1 / h};
     return ImGui::GetIO().WantCaptureMouse;
 }
 

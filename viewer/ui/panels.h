@@ -1,15 +1,20 @@
 #pragma once
 // The viewer's Dear ImGui panels. They edit a plain UiState and read plain figures; the app
 // applies the state to the engine. The only module that includes imgui.h (with the backends'
-// frame calls in ui/imgui_frame.cpp).
+// frame calls in ui/imgui_frame.cpp). Where the panels go is ui/layout.h's; the 3-D view is the
+// region they leave free, which ui_draw writes into UiState::view_region for the camera.
 
 #include <array>
 #include <string>
 #include <vector>
 
 #include "gait/gait_vocabulary.h"
+#include "ui/layout.h"
 
 namespace tdbn::viewer {
+
+// The panels, in the order of the layout's table (ui/panels.cpp); a new panel is a new entry.
+enum PanelId : int { kGaitPanel, kModelPanel, kExportPanel, kStatsPanel, kTrainingPanel, kPlotsPanel, kPanelCount };
 
 struct UiState {
     GaitCommand command_target = GaitCommand::single(0);  // over the view's gaits; buttons and keys set one gait
@@ -17,8 +22,9 @@ struct UiState {
     bool step_once = false;
     float speed = 1.0f;           // 0.1x .. 4x
     int scrub = 0;                // steps behind live (0: live)
-    int variant = 0;              // bundled variant shown in single mode
+    int variant = 0;              // the character shown in single mode
     bool side_by_side = false;
+    int highlight = -1;           // side by side: the character in full colour, the others faded (-1: none)
     bool follow_root = true;
     bool reset_camera = false;
     bool show_plots = true;
@@ -37,11 +43,24 @@ struct UiState {
     bool export_bvh = true, export_amc = false, export_csv = true;
     bool export_motion = false;
     bool record_frames = false;
+    // Layout: each panel's state (collapsed, moved, measured), and a request to start afresh.
+    std::array<PanelState, kPanelCount> panels{};
+    bool layout_ready = false;    // false: the panels get their default states on the next frame
+    bool reset_layout = false;
+    // Written by ui_draw: where the 3-D view shows (the region the panels leave free), as
+    // fractions of the display's width and height from the top left.
+    Rect view_region{0.0f, 0.0f, 1.0f, 1.0f};
 };
 
 inline constexpr int kPlotChannels = 11;
 inline constexpr int kPlotSteps = 300;
 inline constexpr int kMaxSeries = 8;
+
+// A panel's one status line: the outcome of the last action taken in it.
+struct StatusLine {
+    std::string text;
+    bool error = false;
+};
 
 // What the panels show; filled by the app each frame into fixed-size storage.
 struct UiView {
@@ -53,6 +72,7 @@ struct UiView {
     int series = 0;
     std::array<std::string, kMaxSeries> labels;
     std::array<std::array<float, 3>, kMaxSeries> colours{};
+    std::array<bool, kMaxSeries> faded{};  // drawn faded (another is highlighted)
     std::array<const char*, kPlotChannels> channel_names{};
     // values[series][channel][k], k = 0 oldest .. kPlotSteps-1 newest (degrees)
     std::array<std::array<std::array<float, kPlotSteps>, kPlotChannels>, kMaxSeries> values{};
@@ -65,18 +85,24 @@ struct UiView {
     std::array<const char*, kMaxSeries> recognised{};  // the gait the recogniser names per series, or nullptr
     std::array<const char*, kMaxSeries> recogniser_source{};  // what each was fitted on
     std::array<float, kMaxSeries> ground_speed{};  // m/s over the last second; < 0: walks in place
-    std::vector<std::string> variant_names;
-    std::string message;          // last error or notice
+    std::vector<std::string> variant_names;             // every character's label
+    std::vector<std::array<float, 3>> variant_colours;  // and colour
+    float content_aspect = 0.5f;  // width over height of the shown characters, as the camera sees them
+    std::array<StatusLine, kPanelCount> status;  // per panel; errors also go to stderr
     // Training panel.
     bool training_running = false;
     double training_fraction = 0;
     std::string training_stage;
-    std::vector<float> curve_rbm_recon, curve_rbm_free_energy, curve_top_recon;  // per epoch
+    // Per epoch: layer 1's mean over the RBMs that have reached the epoch, and each RBM's own.
+    std::vector<float> curve_rbm_recon, curve_rbm_free_energy, curve_top_recon;
+    std::vector<std::vector<float>> curve_part_recon, curve_part_free_energy;
+    int layer1_epochs = 0, layer2_epochs = 0;  // of the run in progress
     // Export panel.
     int recorded_steps = 0, recorded_frames = 0;
 };
 
-// Draws every panel; returns true if the UI wants the mouse (the camera should ignore it).
+// Draws every panel where the layout puts it, and the hint line; returns true if the UI wants
+// the mouse (the camera should ignore it).
 bool ui_draw(UiState& state, const UiView& view);
 
 // Text and plain rectangles at pixel positions over the scene (figures such as the contact sheet).

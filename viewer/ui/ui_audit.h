@@ -1,0 +1,35 @@
+#pragma once
+// What the panels drew in the last frame, for tests: each piece of text with its rectangle and
+// the part of its window in which it shows whole, and the named drawing areas (plots, the
+// timeline). Off unless enabled; fixed storage, cleared by ui_draw at the start of a frame.
+
+#include <array>
+
+#include "ui/layout.h"
+
+namespace tdbn::viewer {
+
+struct UiTextRecord {
+    std::array<char, 32> window{};
+    std::array<char, 96> text{};   // its first 95 characters
+    Rect rect;                     // the text, or the item that holds it (pixels)
+    Rect visible;                  // where it shows whole: beyond this it is clipped
+    bool scrolls = false;          // the window scrolls vertically (out of view is not clipped)
+};
+
+struct UiAreaRecord {
+    std::array<char, 32> name{};
+    Rect rect;                     // pixels
+};
+
+struct UiAudit {
+    bool enabled = false;
+    bool overflow = false;         // more than fit were drawn
+    int text_count = 0, area_count = 0;
+    std::array<UiTextRecord, 384> texts;
+    std::array<UiAreaRecord, 32> areas;
+};
+
+UiAudit& ui_audit();
+
+}  // namespace tdbn::viewer
