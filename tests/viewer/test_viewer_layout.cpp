@@ -194,34 +194,43 @@ TEST_CASE("a blend of 0.50 names both gaits, and no slider shows a value under i
 TEST_CASE("side by side, choosing a variant highlights it and fades the others") {
     Headless h("walk@0", true, true, 900, 600);
     REQUIRE_MESSAGE(h.ok, h.error);
+    // Pixels of the first character's blue and the second's red, in their screen boxes.
+    const auto colour_counts = [&h] {
+        const auto rgb = h.pixels();
+        const auto boxes = ui_checks::character_boxes(h.app, 900, 600);
+        const auto count = [&](const Rect& r, auto&& test) {
+            int n = 0;
+            for (int y = std::max(0, int(r.y0)); y < std::min(600, int(r.y1)); ++y)
+                for (int x = std::max(0, int(r.x0)); x < std::min(900, int(r.x1)); ++x) {
+                    const unsigned char* p = &rgb[(static_cast<std::size_t>(y) * 900 + x) * 3];
+                    n += test(int(p[0]), int(p[1]), int(p[2]));
+                }
+            return n;
+        };
+        const int blue = count(boxes[0].rect, [](int r, int, int b) { return b > r + 70; });
+        const int red = count(boxes[1].rect, [](int r, int g, int b) { return r > g + 70 && r > b + 70; });
+        return std::pair{blue, red};
+    };
     h.run_to(40);
+    const auto [blue, red] = colour_counts();
+    REQUIRE(blue > 30);
+    REQUIRE(red > 30);
     h.app.state().highlight = 1;
-    h.run_to(42);
+    h.run_to(42);  // the panels and labels draw before the app applies the state: a frame later
     const UiView& v = h.app.view();
     REQUIRE(v.series == 4);
     CHECK_FALSE(v.faded[1]);
     CHECK(v.faded[0]);
     CHECK(v.faded[2]);
-    // In the image: the highlighted character in its red, the first no longer in its blue.
-    const auto rgb = h.pixels();
-    const auto boxes = ui_checks::character_boxes(h.app, 900, 600);
-    const auto count = [&](const Rect& r, auto&& test) {
-        int n = 0;
-        for (int y = std::max(0, int(r.y0)); y < std::min(600, int(r.y1)); ++y)
-            for (int x = std::max(0, int(r.x0)); x < std::min(900, int(r.x1)); ++x) {
-                const unsigned char* p = &rgb[(static_cast<std::size_t>(y) * 900 + x) * 3];
-                n += test(int(p[0]), int(p[1]), int(p[2]));
-            }
-        return n;
-    };
-    const auto strong_blue = [](int r, int g, int b) { return b > r + 60 && b > g + 30; };
-    const auto strong_red = [](int r, int g, int b) { return r > g + 80 && r > b + 80; };
-    CHECK(count(boxes[1].rect, strong_red) > 100);
-    CHECK(count(boxes[0].rect, strong_blue) < 20);
+    // In the image: the highlighted character keeps its red, the first loses its blue.
+    const auto [faded_blue, kept_red] = colour_counts();
+    CHECK(faded_blue * 10 < blue);
+    CHECK(kept_red * 10 > red * 7);
     // "none" gives every character its colour back.
     h.app.state().highlight = -1;
     h.run_to(44);
     CHECK_FALSE(h.app.view().faded[0]);
+    CHECK(colour_counts().first * 10 > blue * 7);
 }
 
 TEST_CASE("each export goes to a new numbered folder, screenshots to numbered files in the export folder") {

@@ -59,8 +59,9 @@ void stack_column(const LayoutInput& in, Column column, float x0, float width, c
 }
 
 // The free rectangle (edges on the display's and the panels' edges) in which content of the
-// given aspect shows largest; the larger area breaks ties.
-Rect free_region(const LayoutInput& in, const Rect* blocked, int n) {
+// given aspect shows largest (the larger area breaks ties), among those from the top margin to
+// the bottom one when `full_height`.
+Rect free_region(const LayoutInput& in, const Rect* blocked, int n, bool full_height, float& best_scale) {
     float xs[2 * kMaxPanels + 2], ys[2 * kMaxPanels + 2];
     int nx = 0, ny = 0;
     xs[nx++] = in.margin;
@@ -69,12 +70,14 @@ Rect free_region(const LayoutInput& in, const Rect* blocked, int n) {
     ys[ny++] = in.height - in.margin;
     for (int i = 0; i < n; ++i) {
         xs[nx++] = std::clamp(blocked[i].x0 - in.margin, 0.0f, in.width), xs[nx++] = std::clamp(blocked[i].x1 + in.margin, 0.0f, in.width);
+        if (full_height) continue;
         ys[ny++] = std::clamp(blocked[i].y0 - in.margin, 0.0f, in.height), ys[ny++] = std::clamp(blocked[i].y1 + in.margin, 0.0f, in.height);
     }
     std::sort(xs, xs + nx);
     std::sort(ys, ys + ny);
     Rect best{in.margin, in.margin, in.margin, in.margin};
-    float best_scale = -1, best_area = -1;
+    float best_area = -1;
+    best_scale = -1;
     const float aspect = std::max(in.content_aspect, 0.05f);
     for (int a = 0; a < nx; ++a)
         for (int b = a + 1; b < nx; ++b)
@@ -91,6 +94,16 @@ Rect free_region(const LayoutInput& in, const Rect* blocked, int n) {
                     best_area = area;
                 }
     return best;
+}
+
+// The region between the columns, unless a rectangle elsewhere (under a short column, beside a
+// floating panel) shows the characters more than a quarter larger: a view that keeps its place
+// as panels open and close.
+Rect view_region(const LayoutInput& in, const Rect* blocked, int n) {
+    float between = 0, anywhere = 0;
+    const Rect tall = free_region(in, blocked, n, true, between);
+    const Rect any = free_region(in, blocked, n, false, anywhere);
+    return between > 0 && between * 1.25f >= anywhere ? tall : any;
 }
 
 }  // namespace
@@ -117,7 +130,7 @@ void layout_compute(const LayoutInput& in, const PanelSpec* specs, const PanelSt
         }
         blocked[n++] = r;
     }
-    const Rect free = free_region(in, blocked, n);
+    const Rect free = view_region(in, blocked, n);
     const float hint = std::min(in.hint_height, 0.25f * free.height());
     out.view = {free.x0, free.y0, free.x1, free.y1 - hint};
     out.hint = {free.x0, free.y1 - hint, free.x1, free.y1};

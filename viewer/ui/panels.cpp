@@ -277,19 +277,27 @@ void gait_panel(UiState& st, const UiView& v) {
     ImGui::PopItemWidth();
 }
 
-// Character labels over their heads, kept inside the 3-D view and shortened (full text in the
-// Model panel) when a neighbour's label would overlap.
+// Character labels over their heads, kept inside the 3-D view. When neighbours are too close
+// for whole labels, every other one moves up a line; any still too long is shortened (the
+// Model panel has them whole).
 void character_labels(const UiView& v, const Rect& view) {
     ImDrawList* fg = ImGui::GetBackgroundDrawList();
-    for (int s = 0; s < v.series; ++s) {
+    const auto room_for = [&](int s, int stride) {
         float room = view.width() - 8;
-        for (int o = 0; o < v.series; ++o)
-            if (o != s && std::abs(v.label_at[o][1] - v.label_at[s][1]) < 20) room = std::min(room, std::abs(v.label_at[o][0] - v.label_at[s][0]) - 12);
+        for (int o = s % stride; o < v.series; o += stride)
+            if (o != s && std::abs(v.label_at[o][1] - v.label_at[s][1]) < 30) room = std::min(room, std::abs(v.label_at[o][0] - v.label_at[s][0]) - 12);
+        return room;
+    };
+    bool crowded = false;
+    for (int s = 0; s < v.series; ++s) crowded |= ImGui::CalcTextSize(v.labels[s].c_str()).x > room_for(s, 1);
+    const int stride = crowded ? 2 : 1;
+    for (int s = 0; s < v.series; ++s) {
         char label[96];
-        wd::shorten(v.labels[s].c_str(), std::max(room, 24.0f), label, sizeof label);
+        wd::shorten(v.labels[s].c_str(), std::max(room_for(s, stride), 24.0f), label, sizeof label);
         const ImVec2 size = ImGui::CalcTextSize(label);
+        const float raise = crowded && s % 2 == 1 ? size.y + 6 : 0.0f;
         const float x = std::clamp(v.label_at[s][0] - size.x / 2, view.x0 + 4, std::max(view.x0 + 4, view.x1 - 4 - size.x));
-        const float y = std::max(v.label_at[s][1], view.y0 + 2);
+        const float y = std::max(v.label_at[s][1] - raise, view.y0 + 2);
         const float alpha = series_alpha(v, s);
         fg->AddRectFilled(ImVec2(x - 4, y - 2), ImVec2(x + size.x + 4, y + size.y + 2), colour_of(v.colours[s], 0.85f * alpha), 3.0f);
         fg->AddText(ImVec2(x, y), IM_COL32(255, 255, 255, static_cast<int>(255 * alpha)), label);
@@ -445,7 +453,7 @@ const PanelEntry kPanels[kPanelCount] = {
     {{"Gait", Column::kLeft, false, 120}, gait_panel, always, collapsed_never},
     {{"Model", Column::kLeft, false, 90}, model_panel, always, collapsed_when_short},
     {{"Export", Column::kLeft, false, 90}, export_panel, always, collapsed_always},
-    {{"Stats", Column::kLeft, false, 64}, stats_panel, always, collapsed_never},
+    {{"Stats", Column::kLeft, false, 80}, stats_panel, always, collapsed_never},
     {{"Training", Column::kRight, false, 140}, training_panel, always, collapsed_unless_asked},
     {{"Plots", Column::kRight, true, 150}, plots_panel, plots_shown, collapsed_never},
 };
