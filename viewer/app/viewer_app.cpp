@@ -12,6 +12,12 @@
 #include "capture/png_file.h"
 #include "synthesis/command_script.h"
 
+// [SECTION] helpers: labels, colours, the checks of files and folders the user names
+// [SECTION] set-up and characters
+// [SECTION] a frame: input, the camera's framing, the simulation, the panels' view, rendering
+// [SECTION] the panels' requests: models, training, export, recording, screenshots
+// [SECTION] outputs at exit
+
 namespace tdbn::viewer {
 namespace {
 
@@ -77,6 +83,8 @@ bool near(const ViewRegion& a, const ViewRegion& b) {
 }
 
 }  // namespace
+
+// [SECTION] set-up and characters ------------------------------------------------------------
 
 bool ViewerApp::init(const ViewerOptions& o, std::string& error) {
     options_ = o;
@@ -165,6 +173,8 @@ std::string ViewerApp::default_data_dir(const ViewerOptions& o) {
         if (std::filesystem::exists(d + "/35.asf")) return std::filesystem::path(d).lexically_normal().string();
     return "data/cmu/35";
 }
+
+// [SECTION] a frame ----------------------------------------------------------------------------
 
 // Keys set the command target and the clock; the mouse moves the camera (left drag orbits,
 // right drag pans, the wheel zooms) unless the panels have it.
@@ -402,6 +412,8 @@ void ViewerApp::render_tile(int i, int x, int y, int w, int h) {
     renderer_.draw_ground(ground_, shadow_scratch_);
 }
 
+// [SECTION] the panels' requests ---------------------------------------------------------------
+
 void ViewerApp::report(PanelId panel, const std::string& message, bool is_error) {
     StatusLine& line = view_.status[static_cast<std::size_t>(panel)];
     line.text = message;
@@ -514,6 +526,8 @@ void ViewerApp::after_frame(int w, int h) {
         report(kExportPanel, stopped, stopped.rfind("recording stopped", 0) != 0);
     }
 }
+
+// [SECTION] outputs at exit --------------------------------------------------------------------
 
 bool ViewerApp::finished() const { return options_.frames > 0 && frame_ >= options_.frames; }
 

@@ -83,6 +83,7 @@ public:
     void joint_pixels(int width, int height, std::vector<glm::vec2>& out) const;
     // The same for character i (wherever it stands, side by side or not).
     void joint_pixels(int i, int width, int height, std::vector<glm::vec2>& out) const;
+    // Whether character i is drawn: all side by side, else the chosen one.
     bool shown(int i) const { return state_.side_by_side || i == state_.variant; }
     const OrbitCamera& camera() const { return camera_; }
     int character_count() const { return simulation_.count(); }
