@@ -11,6 +11,7 @@ void register_convert(CLI::App& app, int& exit_code);
 void register_train(CLI::App& app, int& exit_code);
 void register_generate(CLI::App& app, int& exit_code);
 void register_experiment(CLI::App& app, int& exit_code);
+void register_analyze(CLI::App& app, int& exit_code);
 
 // Prints "tdbn: error: <message>" to stderr and returns 1.
 int report_error(const std::string& message);

@@ -33,6 +33,7 @@ int main(int argc, char** argv) {
     tdbn::cli::register_train(app, exit_code);
     tdbn::cli::register_generate(app, exit_code);
     tdbn::cli::register_experiment(app, exit_code);
+    tdbn::cli::register_analyze(app, exit_code);
     CLI11_PARSE(app, argc, argv);
     return exit_code;
 }

@@ -1,7 +1,8 @@
-# tdbn::engine — motion I/O, kinematics, features, models, synthesis, metrics, evaluation.
+# tdbn::engine — motion I/O, kinematics, features, models, synthesis, metrics, evaluation, analysis.
 # Depends on Eigen and nlohmann_json only; never on GL, GLFW or ImGui (a test checks).
 file(GLOB TDBN_ENGINE_SOURCES CONFIGURE_DEPENDS
-     core/*.cpp mocap/*.cpp features/*.cpp models/*.cpp gait/*.cpp synthesis/*.cpp metrics/*.cpp evaluation/*.cpp)
+     core/*.cpp mocap/*.cpp features/*.cpp models/*.cpp gait/*.cpp synthesis/*.cpp metrics/*.cpp evaluation/*.cpp
+     analysis/*.cpp)
 add_library(tdbn_engine STATIC ${TDBN_ENGINE_SOURCES})
 add_library(tdbn::engine ALIAS tdbn_engine)
 target_include_directories(tdbn_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

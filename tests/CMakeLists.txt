@@ -46,6 +46,14 @@ set_tests_properties(data_description PROPERTIES LABELS "slow;no-sanitizer")
 file(GLOB TDBN_TEST_METRICS CONFIGURE_DEPENDS metrics/*.cpp)
 tdbn_add_test(test_metrics ${TDBN_TEST_METRICS})
 
+# Gait analysis with the model itself (engine/analysis), and how its defaults were chosen
+# (trains five models on the reference schedule: Release pass only).
+file(GLOB TDBN_TEST_ANALYSIS CONFIGURE_DEPENDS analysis/*.cpp)
+tdbn_add_test(test_analysis ${TDBN_TEST_ANALYSIS})
+tdbn_add_test(test_analysis_selection analysis/selection/test_analysis_selection.cpp)
+set_tests_properties(test_analysis_selection PROPERTIES LABELS "slow;no-sanitizer")
+add_test(NAME analyze_bad_input COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/analyze_bad_input.sh $<TARGET_FILE:tdbn> ${CMAKE_CURRENT_SOURCE_DIR}/fixtures ${TDBN_CMU_DIR})
+
 # `tdbn experiment` end to end on a shortened schedule.
 add_test(NAME experiment_smoke COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/experiment_smoke.sh $<TARGET_FILE:tdbn> ${CMAKE_CURRENT_SOURCE_DIR}/fixtures ${TDBN_CMU_DIR})
 

@@ -25,6 +25,31 @@ std::array<int, 3> completed_axes(const std::vector<int>& applied) {
     return out;
 }
 
+// The largest distance between the rest positions of matched joints (root at the origin), the
+// ASF at rest or, with `along_axes`, posed with every joint's world rotation C_j^T (each bone
+// along its axis frame), and the joint where it is.
+struct RestMismatch {
+    double metres = 0;
+    int joint = 0;
+};
+RestMismatch rest_mismatch(const Skeleton& asf, const Skeleton& b, const std::vector<int>& match, bool along_axes) {
+    const int nj = asf.joint_count();
+    std::vector<double> zb(b.channel_count(), 0.0);
+    std::vector<Vec3> pa(nj), pb(b.joint_count());
+    std::vector<Mat3> rb(b.joint_count());
+    fk_pose(b, zb, pb, rb);
+    RestMismatch worst;
+    for (int j = 0; j < nj; ++j) {
+        const int parent = asf.parent(j);
+        pa[j] = j == 0 ? Vec3::Zero()
+                       : Vec3(pa[parent] + (along_axes ? Mat3(asf.axis(parent).transpose()) : Mat3::Identity()) * asf.offset(j) * asf.metres_per_unit());
+        if (match[j] < 0) continue;
+        const double err = (pa[j] - (pb[match[j]] - pb[0])).norm();
+        if (err > worst.metres) worst = {err, j};
+    }
+    return worst;
+}
+
 }  // namespace
 
 BvhData bvh_from_acclaim(const Skeleton& asf, const Motion& motion, double metres_per_unit_out) {
@@ -84,22 +109,14 @@ Result<Motion> acclaim_from_bvh(const Skeleton& asf, const BvhData& bvh, double 
             if (j > 0 && !channel_is_rotation(asf.channel(c)))
                 return Error{"ASF bone '" + asf.joint_name(j) + "' has translation DOFs; BVH import supports them on the root only"};
     }
-    // Rest poses must agree where joints match.
-    {
-        std::vector<double> za(asf.channel_count(), 0.0), zb(b.channel_count(), 0.0);
-        std::vector<Vec3> pa(nj), pb(b.joint_count());
-        std::vector<Mat3> ra(nj), rb(b.joint_count());
-        fk_pose(asf, za, pa, ra);
-        fk_pose(b, zb, pb, rb);
-        const Vec3 shift_a = pa[0], shift_b = pb[0];
-        for (int j = 0; j < nj; ++j) {
-            if (match[j] < 0) continue;
-            const double err = ((pa[j] - shift_a) - (pb[match[j]] - shift_b)).norm();
-            if (err > tolerance_m)
-                return Error{"skeletons do not match: joint '" + asf.joint_name(j) + "' rest position differs by " +
-                             std::to_string(err * 1000.0) + " mm"};
-        }
-    }
+    // Rest poses must agree where joints match: the BVH's rest pose is the ASF's (as bvh_from_acclaim
+    // writes it), or has every bone along its ASF axis frame (as CMU's BVH conversions do).
+    const RestMismatch same = rest_mismatch(asf, b, match, false), along_axes = rest_mismatch(asf, b, match, true);
+    const bool axis_rest = same.metres > tolerance_m && along_axes.metres <= tolerance_m;
+    if (same.metres > tolerance_m && !axis_rest)
+        return Error{"skeletons do not match: joint '" + asf.joint_name(same.joint) + "' rest position differs by " +
+                     std::to_string(same.metres * 1000.0) + " mm (by " + std::to_string(along_axes.metres * 1000.0) +
+                     " mm at most with the bones along the ASF axis frames)"};
     Motion out;
     out.fps = bvh.motion.fps;
     out.values.setZero(asf.channel_count(), bvh.motion.frame_count());
@@ -115,8 +132,9 @@ Result<Motion> acclaim_from_bvh(const Skeleton& asf, const BvhData& bvh, double 
         std::span<double> dst(out.values.col(f).data(), asf.channel_count());
         for (int j = 0; j < nj; ++j) {
             const Mat3 parent_world = j == 0 ? Mat3::Identity() : ra[asf.parent(j)];
-            const Mat3 target = match[j] >= 0 ? rb[match[j]] : parent_world;
             const Mat3& axis = asf.axis(j);
+            // With the bones along the axis frames, the BVH joint's frame is the ASF joint's times C_j.
+            const Mat3 target = match[j] < 0 ? parent_world : axis_rest ? Mat3(rb[match[j]] * axis.transpose()) : rb[match[j]];
             const Mat3 m = axis.transpose() * parent_world.transpose() * target * axis;
             if (!applied[j].empty()) {
                 const std::array<int, 3> axes = completed_axes(applied[j]);

@@ -13,8 +13,10 @@ namespace tdbn {
 // Z/Y/Xrotation on every other joint, angles chosen continuous from frame to frame.
 BvhData bvh_from_acclaim(const Skeleton& asf, const Motion& motion, double metres_per_unit_out = 0.01);
 
-// AMC channel values for `asf` that reproduce the BVH motion, matching joints by name. Fails when
-// a joint with DOFs has no BVH counterpart or the rest poses differ by more than `tolerance_m`.
+// AMC channel values for `asf` that reproduce the BVH motion, matching joints by name. The BVH's
+// rest pose may be the ASF's (as bvh_from_acclaim writes it) or have every bone along its ASF
+// axis frame (as CMU's BVH conversions, e.g. 16_15.bvh, do). Fails when a joint with DOFs has no
+// BVH counterpart or the rest poses differ by more than `tolerance_m` both ways.
 Result<Motion> acclaim_from_bvh(const Skeleton& asf, const BvhData& bvh, double tolerance_m = 1e-3);
 
 // Linear resampling to `fps` (rotations along the shorter way round). The first frame is kept;

@@ -1,0 +1,65 @@
+#pragma once
+// Gait inference with the trained model itself (the paper's "analysis" half): which of the
+// model's gaits a captured clip shows, step by step, and how well the model explains it.
+//   1. the clip as the model sees it (analysis/clip_observation.h),
+//   2. per step and gait, the error of the model's k-step mean-field rollout under that gait's
+//      command against the observed continuation (analysis/gait_evidence.h),
+//   3. log-evidence l_s(g) = -evidence_scale * rollout_error(g, s), smoothed over time by the
+//      forward pass of a switching prior (analysis/switching_filter.h) into a posterior,
+//   4. the recognised gait per step (the posterior's largest), the switch points (where it
+//      changes), and the novelty score: the one-step prediction error under the recognised gait.
+// Latency: the posterior of step s needs the clip up to step s + k - 1, so a live display trails
+// the clip by k - 1 steps ((k - 1) / 40 s at the reference rate).
+// The defaults were chosen on the reference training split alone, leave-one-clip-out (each
+// training clip analysed by a model trained without it; scripts/analysis_select.sh), never on
+// the held-out clips that the tests and the report judge.
+
+#include <string>
+#include <vector>
+
+#include "analysis/clip_observation.h"
+#include "analysis/gait_evidence.h"
+#include "gait/gait_model.h"
+
+namespace tdbn {
+
+struct GaitAnalysisOptions {
+    int rollout_steps = 1;             // k
+    double evidence_scale = 500;       // log-evidence per unit of mean squared error per unit
+    double switch_probability = 1e-4;  // r: per step, of leaving the current gait
+};
+
+// A change of the recognised gait: at `step` it is `to`, before it `from`.
+struct GaitSwitch {
+    int step = 0, from = 0, to = 0;
+};
+
+struct GaitAnalysis {
+    double step_rate = 40;
+    int first_step = 3;     // the first step with evidence (the model's history)
+    int latency_steps = 0;  // k - 1
+    GaitEvidence evidence;
+    Eigen::MatrixXd posterior;             // gaits x steps (uniform before first_step)
+    std::vector<int> gait;                 // per step; -1 before first_step
+    std::vector<double> prediction_error;  // per step, under the recognised gait; NaN before first_step
+    std::vector<GaitSwitch> switches;
+
+    int steps() const { return static_cast<int>(gait.size()); }
+    // Share of the steps from first_step on recognised as each gait.
+    std::vector<double> gait_shares() const;
+    // Mean prediction error over the steps that have one.
+    double mean_prediction_error() const;
+};
+
+// Checks the options (rollout_steps in 1..1000, switch_probability in [0, 1), evidence_scale > 0);
+// the message names the option.
+Status gait_analysis_options_validate(const GaitAnalysisOptions& options);
+
+// Analyses an observed clip with the model's gaits, each under its own single-gait command.
+GaitAnalysis gait_analyse(const GaitModel& model, const ObservedClip& clip, const GaitAnalysisOptions& options = {});
+
+// The steps of `analysis` from `begin` on whose recognised gait is `truth[s]` (truth[s] < 0:
+// not counted), as a share; the figure the tests and the report give.
+double gait_analysis_accuracy(const GaitAnalysis& analysis, const std::vector<int>& truth, int begin);
+
+}  // namespace tdbn
