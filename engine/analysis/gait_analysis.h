@@ -10,9 +10,10 @@
 //      changes), and the novelty score: the one-step prediction error under the recognised gait.
 // Latency: the posterior of step s needs the clip up to step s + k - 1, so a live display trails
 // the clip by k - 1 steps ((k - 1) / 40 s at the reference rate).
-// The defaults were chosen on the reference training split alone, leave-one-clip-out (each
-// training clip analysed by a model trained without it; scripts/analysis_select.sh), never on
-// the held-out clips that the tests and the report judge.
+// The defaults were chosen on the reference training split alone, leaving one walk and one run
+// out at a time (each analysed, alone and spliced, by a model trained without them), never on the
+// held-out clips that the tests and the report judge: tests/analysis/selection says how, prints
+// the figures, and fails when these defaults are not its choice.
 
 #include <string>
 #include <vector>

@@ -12,6 +12,7 @@
 
 #include "core/atomic_file.h"
 #include "core/text_scanner.h"
+#include "metrics/leg_hesitation.h"
 #include "metrics/prediction_error.h"
 #include "mocap/motion_convert.h"
 #include "synthesis/gait_generator.h"
@@ -173,6 +174,7 @@ Result<Context> context_build(const TrainingSet& set, const ClipSet& held_out, c
     for (const auto& clips : per_gait)
         for (const Motion& m : clips) {
             for (const Cycle& a : stride_foot_amplitudes(skel, m, 0, d.rules.min_stride_steps)) amp_sum += a.amplitude, ++amp_n;
+            d.hesitation_steps = std::max(d.hesitation_steps, longest_leg_hesitation(skel, m));
             const double w = m.frame_count();
             const FootSkating a = foot_skating(skel, m, false), b = foot_skating(skel, m, true);
             d.skating.speed += a.speed * w;
@@ -204,6 +206,7 @@ Result<Context> context_build(const TrainingSet& set, const ClipSet& held_out, c
     }
     d.held_out_clips = held_out.size();
     for (const Motion& m : held_out.motions) d.held_out_frames += m.frame_count();
+    d.centroid_recognition = centroid_recognition_figures(ctx.recogniser, skel, held_out, step_rate);
     return ctx;
 }
 
@@ -239,9 +242,12 @@ void measure_in_place(RunResult& r, const GaitModel& model, const Context& ctx) 
     for (int t = 0; t < opt.stability_steps; ++t)
         cycling[static_cast<std::size_t>(t)] = GaitCommand::single((t / opt.stability_period) % ctx.gaits.count());
     r.skating = foot_skating(*ctx.skeleton, r.forward_motion, true);
-    r.stability = stability_measure(*ctx.skeleton, generate_motion(model, cycling), cycling, ctx.data.cycle_amplitude, ctx.data.rules);
+    const Motion cycled = generate_motion(model, cycling);
+    r.stability = stability_measure(*ctx.skeleton, cycled, cycling, ctx.data.cycle_amplitude, ctx.data.rules);
+    r.hesitation_steps = longest_leg_hesitation(*ctx.skeleton, cycled);
     if (ctx.held_out.size() > 0)
         if (auto e = heldout_prediction_error(model, ctx.held_out.motions, ctx.held_out.gait)) r.heldout_error = e.value();
+    r.recognition = model_recognition_figures(model, ctx.held_out);
 }
 
 // With root motion: speeds per gait of the forward test, foot skating as it travels, heading drift.

@@ -4,7 +4,8 @@
 // own), then generated from: the bifurcation test between the first two gaits both ways (the
 // paper's walk-run-walk and run-walk-run), a switch from the first gait to each other gait and
 // back, the long stability run cycling through every gait, foot skating, and the one-step
-// prediction error on the held-out clips (when the data names any). With `root_motion`, the
+// prediction error and the model's own recognition of the held-out clips (when the data names
+// any), and the longest hesitation of a leg in the stability run. With `root_motion`, the
 // original variant is trained again with root-motion channels (the extension), per seed.
 // Every rule that depends on the data (recogniser window, settled strides) comes from the
 // training clips' own cadence (metrics/gait_cycles.h).
@@ -14,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "evaluation/analysis_figures.h"
 #include "gait/gait_training.h"
 #include "metrics/foot_contact.h"
 #include "metrics/gait_cycles.h"
@@ -59,6 +61,8 @@ struct RunResult {
     std::vector<double> speed;                  // per gait of the forward test, m/s (root motion)
     double heading_drift = kNotMeasured;        // degrees turned over the forward test (root motion)
     double heldout_error = kNotMeasured;
+    RecognitionFigures recognition;             // the model's own analysis of the held-out clips (in place)
+    double hesitation_steps = kNotMeasured;     // longest still leg in the stability run (in place)
     Motion forward_motion;
 };
 
@@ -71,6 +75,8 @@ struct DataReference {
     FootSkating skating, skating_in_place;      // frame-weighted over the training clips
     Smoothness smoothness;                      // Table 1 channels, mean over the training clips
     int held_out_clips = 0, held_out_frames = 0;
+    RecognitionFigures centroid_recognition;    // the nearest-centroid recogniser on the held-out clips
+    int hesitation_steps = 0;                   // longest still leg in any training clip
 };
 
 struct ExperimentResults {

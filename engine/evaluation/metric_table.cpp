@@ -58,6 +58,18 @@ std::vector<RunMetric> run_metrics(const ExperimentResults& r) {
                      [g](const RunResult& x) { return g < x.speed.size() ? x.speed[g] : kNotMeasured; }});
     m.push_back({"heading_drift_deg", "deg", "heading turned over " + fwd + " (root motion)", [](const RunResult& x) { return x.heading_drift; }});
     m.push_back({"heldout_mse", "", "one-step prediction MSE per unit on the held-out clips", [](const RunResult& x) { return x.heldout_error; }});
+    const std::vector<RunMetric> analysis = {
+        {"recognition_heldout_share", "share", "held-out model steps the model's own analysis names right (after 10 per clip)",
+         [](const RunResult& x) { return x.recognition.accuracy; }},
+        {"switch_delay_mean_steps", "steps", "mean |steps| from the join of a spliced held-out clip to the detected switch",
+         [](const RunResult& x) { return x.recognition.delay_mean; }},
+        {"switch_delay_max_steps", "steps", "largest such delay", [](const RunResult& x) { return x.recognition.delay_max; }},
+        {"switches_missed", "clips", "spliced clips where no switch was detected",
+         in_place([](const RunResult& x) { return x.recognition.splices ? x.recognition.missed : kNotMeasured; })},
+        {"hesitation_steps", "steps", "longest stretch with a thigh (femur RX) within 10 degrees over 20 steps, stability run",
+         [](const RunResult& x) { return x.hesitation_steps; }},
+    };
+    m.insert(m.end(), analysis.begin(), analysis.end());
     return m;
 }
 
@@ -143,7 +155,12 @@ nlohmann::json summary_json(const ExperimentResults& r, const std::vector<RunMet
                         {"smoothness_channels", d.smoothness.step_change_sd},
                         {"smoothness_mean", d.smoothness.mean_step_change_sd},
                         {"held_out_clips", d.held_out_clips},
-                        {"held_out_frames", d.held_out_frames}};
+                        {"held_out_frames", d.held_out_frames},
+                        {"centroid_recognition_heldout_share", json_number(d.centroid_recognition.accuracy)},
+                        {"centroid_switch_delay_mean_steps", json_number(d.centroid_recognition.delay_mean)},
+                        {"centroid_switch_delay_max_steps", json_number(d.centroid_recognition.delay_max)},
+                        {"centroid_switches_missed", d.centroid_recognition.missed},
+                        {"hesitation_steps", d.hesitation_steps}};
     return {{"command", r.options.command_line}, {"config", gait_config_to_json(r.config)}, {"gaits", r.gaits.names},
             {"channels", table1_channels()},     {"seeds", r.options.seeds},                  {"threads", r.options.threads},
             {"total_seconds", r.total_seconds},  {"warnings", r.warnings},                    {"data", data},

@@ -6,6 +6,7 @@
 #include <sstream>
 #include <thread>
 
+#include "analysis/gait_analysis.h"
 #include "core/atomic_file.h"
 #include "evaluation/metric_table.h"
 
@@ -266,6 +267,44 @@ void held_out(std::ostringstream& md, const Ctx& c) {
     for (int i = 0; i < 4; ++i) md << "| " << kVariantLabel[i] << " | " << pm(c.stat("heldout_mse", kVariants[i])) << " |\n";
 }
 
+void analysis(std::ostringstream& md, const Ctx& c) {
+    const ExperimentResults& r = c.r;
+    const DataReference& d = r.data;
+    const GaitAnalysisOptions o;
+    md << "\n## Analysis: the model recognises the gaits of captured clips\n\n";
+    if (d.held_out_clips == 0) {
+        md << "Recognition: none, the data description names no held-out clips.\n";
+    } else {
+        md << "The model's own analysis (`tdbn analyze`, engine/analysis/gait_analysis.h): per model step, the squared error of the "
+           << (o.rollout_steps == 1 ? std::string("one-step prediction") : std::to_string(o.rollout_steps) + "-step mean-field rollout")
+           << " from the observed history under each gait's command, as log-evidence (scale " << fmt("%g", o.evidence_scale)
+           << ") smoothed by a switching prior (probability " << fmt("%g", o.switch_probability)
+           << " per step; both chosen leaving training clips out, never on these clips); the recognised gait is the most probable. "
+              "Held-out steps right: after the first 10 steps of each of the "
+           << d.held_out_clips << " held-out clips. Switch delay: each held-out clip joined at its middle frame to each held-out clip of "
+              "another gait ("
+           << d.centroid_recognition.splices << " spliced clips), |steps| from the join to the nearest detected switch into the new "
+              "gait. Beside it the nearest-centroid recogniser of the responsiveness section, which names a gait once its "
+           << d.rules.recogniser_window << "-step window is full.\n\n";
+        md << "| recogniser | held-out steps right | switch delay, mean | switch delay, largest | splices missed |\n|---|---|---|---|---|\n";
+        const RecognitionFigures& n = d.centroid_recognition;
+        md << "| nearest centroid | " << fmt("%.1f%%", 100 * n.accuracy) << " | " << fmt("%.1f", n.delay_mean) << " | "
+           << fmt("%.0f", n.delay_max) << " | " << n.missed << " of " << n.splices << " |\n";
+        for (int i = 0; i < 4; ++i) {
+            Stat share = c.stat("recognition_heldout_share", kVariants[i]);
+            share.mean *= 100, share.sd *= 100;
+            md << "| model, " << kVariantLabel[i] << " | " << pm(share, "%.1f%%") << " | " << pm(c.stat("switch_delay_mean_steps", kVariants[i]), "%.1f") << " | "
+               << pm(c.stat("switch_delay_max_steps", kVariants[i]), "%.1f") << " | "
+               << pm(c.stat("switches_missed", kVariants[i]), "%.1f") << " |\n";
+        }
+    }
+    md << "\nHesitation after a command change: the longest stretch in which a leg stops swinging (its thigh, femur RX, within 10 "
+          "degrees over 20 steps; the foot is nearly still through a walk's stance, the thigh never) in the "
+       << r.options.stability_steps << "-step stability run, against the longest in any training clip: " << d.hesitation_steps
+       << " steps.\n\n| variant | longest still leg, steps |\n|---|---|\n";
+    for (int i = 0; i < 4; ++i) md << "| " << kVariantLabel[i] << " | " << pm(c.stat("hesitation_steps", kVariants[i]), "%.1f") << " |\n";
+}
+
 void cost(std::ostringstream& md, const Ctx& c) {
     md << "\n## Tables 2 and 3: cost of training\n\nWall time per stage with " << c.r.options.threads
        << " threads on this machine; peak resident memory of the training process (each run in its own process) at the end of "
@@ -335,6 +374,7 @@ std::string experiment_report_markdown(const ExperimentResults& r, const std::ve
     foot_skating(md, c);
     root_motion(md, c);
     held_out(md, c);
+    analysis(md, c);
     cost(md, c);
     figures(md, figs);
     configuration(md, c);
