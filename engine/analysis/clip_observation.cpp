@@ -107,10 +107,10 @@ ObservedClip clip_observe_model_motion(const GaitModel& m, const Motion& motion)
     ObservedClip out;
     const int step = m.network.top.frame_step;
     out.step_rate = m.step_rate();
+    out.frames = Motion{every_step(motion.values, step), out.step_rate};
     // Root-motion features difference neighbouring frames, so they need every frame.
-    const Eigen::MatrixXd raw = m.layout.has_root_motion()
-                                    ? every_step(features_from_motion(m.layout, motion), step)
-                                    : features_from_motion(m.layout, Motion{every_step(motion.values, step), motion.fps / step});
+    const Eigen::MatrixXd raw = m.layout.has_root_motion() ? every_step(features_from_motion(m.layout, motion), step)
+                                                           : features_from_motion(m.layout, out.frames);
     out.hidden = tdbn_encode(m.network, m.normaliser.encode(raw).cast<Real>(), m.network.feature_temperature);
     return out;
 }

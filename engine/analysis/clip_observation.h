@@ -18,6 +18,7 @@ namespace tdbn {
 
 struct ObservedClip {
     Mat hidden;                         // hidden_count x steps: o_0, o_1, ... one column per model step
+    Motion frames;                      // the observed frames on the model's skeleton, one per model step
     double step_rate = 40;              // model steps per second
     std::vector<std::string> warnings;  // the skeleton differs from the model's, the motion does not fit it
 
