@@ -6,6 +6,5 @@ foreach(src ${TDBN_BENCH_SOURCES})
   target_link_libraries(${name} PRIVATE tdbn::engine)
   target_compile_definitions(${name} PRIVATE TDBN_CMU_DIR_DEFAULT="${TDBN_CMU_DIR}" TDBN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endforeach()
-# The generator benchmark counts heap allocations with the tests' counter.
-target_sources(bench_generator PRIVATE ${PROJECT_SOURCE_DIR}/tests/support/allocation_counter.cpp)
-target_include_directories(bench_generator PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+# The generator benchmark counts heap allocations with the tests' malloc-level counter.
+tdbn_count_allocations(bench_generator)

@@ -1,5 +1,5 @@
 // Benchmark: one generator step (clamped top layer, one character, one core) on a bundled model,
-// and the heap allocations made by steps once running (counted by a replaced operator new).
+// and the heap allocations made by steps once running (counted at the malloc level, Eigen included).
 // Prints JSON.   ./build/bench/bench_generator [MODEL.tdbn]
 #include <chrono>
 #include <cstdio>

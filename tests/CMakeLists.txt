@@ -4,6 +4,15 @@ find_package(doctest REQUIRED)
 add_library(tdbn_test_main OBJECT test_main.cpp)
 target_link_libraries(tdbn_test_main PUBLIC doctest::doctest tdbn_options)
 
+# Links the malloc-level allocation counter (support/allocation_counter.h) into `target`: calls to
+# the malloc family from the target's objects and static libraries go through the counter.
+function(tdbn_count_allocations target)
+  target_sources(${target} PRIVATE ${PROJECT_SOURCE_DIR}/tests/support/allocation_counter.cpp)
+  target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+  target_link_options(${target} PRIVATE
+    "LINKER:--wrap=malloc,--wrap=calloc,--wrap=realloc,--wrap=aligned_alloc,--wrap=posix_memalign")
+endfunction()
+
 function(tdbn_add_test name)
   add_executable(${name} ${ARGN} $<TARGET_OBJECTS:tdbn_test_main>)
   target_link_libraries(${name} PRIVATE tdbn::engine doctest::doctest)
@@ -22,7 +31,8 @@ tdbn_add_test(test_mocap ${TDBN_TEST_MOCAP})
 
 file(GLOB TDBN_TEST_MODELS CONFIGURE_DEPENDS models/test_*.cpp)
 list(FILTER TDBN_TEST_MODELS EXCLUDE REGEX "test_reference_training")
-tdbn_add_test(test_models ${TDBN_TEST_MODELS} support/allocation_counter.cpp)
+tdbn_add_test(test_models ${TDBN_TEST_MODELS})
+tdbn_count_allocations(test_models)
 # Full-size training on the reference split: a quality and reproducibility check, not a memory
 # check, and ~10x slower under the sanitizers, so the sanitizer run leaves it out.
 tdbn_add_test(test_reference_training models/test_reference_training.cpp)
@@ -54,7 +64,8 @@ endif()
 # the GL driver's own allocations with tests/lsan.supp). The panel tests train a full model, about
 # 10x slower under ASan, so they run in the Release pass only.
 if(TARGET tdbn_viewer)
-  tdbn_add_test(test_frame_capture viewer/test_frame_capture.cpp support/allocation_counter.cpp)
+  tdbn_add_test(test_frame_capture viewer/test_frame_capture.cpp)
+  tdbn_count_allocations(test_frame_capture)
   target_link_libraries(test_frame_capture PRIVATE tdbn_viewer)
   tdbn_add_test(test_viewer_panels viewer/test_viewer_panels.cpp)
   target_link_libraries(test_viewer_panels PRIVATE tdbn_viewer)

@@ -10,6 +10,12 @@ GaitGenerator::GaitGenerator(const GaitModel& model)
     const int nh = model.network.hidden_count();
     history_.resize(top.history * nh);
     if (top.mode == TopLayerMode::kClamped) wsum_ = top.W.rowwise().sum();
+    if (top.mode == TopLayerMode::kFree) {
+        cond_.resize(top.A.cols());
+        vbias_.resize(nh);
+        hbias_.resize(top.c.size());
+        h_.resize(top.c.size());
+    }
     z_.resize(nh);
     p_.resize(nh);
     features_.resize(model.layout.feature_count());
@@ -45,9 +51,21 @@ void GaitGenerator::step(double command) {
         z_ += top.b + wsum_ * y;
         p_ = sigmoid(z_.array() / temperature_).matrix();
     } else {
-        Vec yv(1);
-        yv[0] = y;
-        p_ = top_layer_predict(top, history_, yv, temperature_, history_.tail(nh));
+        // top_layer_predict for one column, in the member buffers: conditioning [x; y ... y], then
+        // mean-field iterations from the latest frame.
+        cond_.head(history_.size()) = history_;
+        cond_.tail(top.label_units).setConstant(y);
+        vbias_.noalias() = top.A * cond_;
+        vbias_ += top.b;
+        hbias_.noalias() = top.B * cond_;
+        hbias_ += top.c;
+        p_ = history_.tail(nh);
+        for (int k = 0; k < top.gibbs_steps; ++k) {
+            h_.noalias() = top.V.transpose() * p_;
+            h_ = sigmoid((hbias_ + h_).array() / temperature_).matrix();
+            z_.noalias() = top.V * h_;
+            p_ = sigmoid((vbias_ + z_).array() / temperature_).matrix();
+        }
     }
     // Shift the history one step (oldest out) and append p_t.
     const int keep = (top.history - 1) * nh;

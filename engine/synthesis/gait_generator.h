@@ -6,7 +6,7 @@
 // The history starts from the model's seed frames (35_02 frames 0, 3, 6 by default).
 // A model with root motion also integrates its root-motion channels: the character starts over
 // the origin facing the seed's heading and travels.
-// A step of a clamped model allocates nothing and is deterministic.
+// A step allocates nothing and is deterministic.
 
 #include <span>
 
@@ -38,6 +38,7 @@ private:
     Vec history_;   // history * hidden, oldest first
     Vec wsum_;      // row sums of the clamped label weights
     Vec z_, p_;
+    Vec cond_, vbias_, hbias_, h_;  // free top layer only
     Vec features_;  // normalised
     Eigen::VectorXd frame_;
     RootIntegrator root_;

@@ -1,4 +1,8 @@
 #pragma once
-// Heap allocations made through operator new since the program started (every form of
-// operator new is replaced in allocation_counter.cpp). Link that file to use it.
+// Heap allocations since the program started, counted at the malloc level: malloc, calloc,
+// realloc, aligned_alloc and posix_memalign called from our objects and static libraries (the
+// engine, the viewer, Eigen's inline allocator, the tests, Dear ImGui through the allocator the
+// viewer tests give it), and every form of operator new. Link it with tdbn_count_allocations()
+// (tests/CMakeLists.txt), which adds the --wrap linker options. Not seen: allocations made inside
+// other shared system libraries (the GL driver).
 long allocation_count();

@@ -1,6 +1,7 @@
 // Headless frame capture (OSMesa, software GL): the bundled original model on a fixed command
-// script, fixed frames compared with golden PNGs in tests/golden, and the joints in the image
-// against forward kinematics. TDBN_REGENERATE_GOLDEN=1 rewrites the goldens (then look at them).
+// script, fixed frames compared with golden PNGs in tests/golden, the joints in the image against
+// forward kinematics, and no heap allocation (malloc level) in a running frame.
+// TDBN_REGENERATE_GOLDEN=1 rewrites the goldens (then look at them).
 #include <doctest/doctest.h>
 
 #include <cmath>
@@ -9,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include <Eigen/Core>
 #include <stb/stb_image.h>
 
 #include "capture/png_file.h"
@@ -138,10 +140,13 @@ TEST_CASE("once running, a frame (model steps, scene, panels and plots) allocate
         INFO(std::string(side_by_side ? "four characters" : "one character"));
         CHECK(allocation_count() - before == 0);
         CHECK(g_imgui_allocations - imgui_before == 0);
-        // The counter is live: this allocation is seen.
-        const long probe = allocation_count();
+        // The counter is live: operator new and Eigen's heap (std::malloc) are seen.
+        long probe = allocation_count();
         auto* p = new std::vector<int>(1000);
         CHECK(allocation_count() > probe);
         delete p;
+        probe = allocation_count();
+        { const Eigen::VectorXd v = Eigen::VectorXd::Zero(1000); CHECK(v.size() == 1000); }
+        CHECK(allocation_count() > probe);
     }
 }
