@@ -1,7 +1,9 @@
 #!/bin/sh
-# The tdbn command line on real data (when present) and on bad input: exit codes and messages.
+# The tdbn command line on real data and on bad input: exit codes and messages.
 set -u
-tdbn="$1"; fixtures="$2"; cmu="$3"
+# Arguments: tdbn, the fixtures folder, the build's CMU folder (TDBN_CMU_DIR in the environment
+# replaces it). TDBN_REQUIRE_DATA=1: missing data fails instead of skipping.
+tdbn="$1"; fixtures="$2"; cmu="${TDBN_CMU_DIR:-$3}"
 tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
 fail() { echo "FAIL: $*"; exit 1; }
 
@@ -61,5 +63,9 @@ if [ -f "$cmu/35/35.asf" ]; then
     printf '{"layer1": {"epochz": 3}}' > "$tmp/bad.json"
     check_error "unknown key config.layer1.epochz" "$tdbn" train --config "$tmp/bad.json" --data "$cmu/35" --out "$tmp/m.tdbn"
     [ ! -e "$tmp/m.tdbn" ] || fail "a failed training left a model"
+elif [ "${TDBN_REQUIRE_DATA:-0}" = 1 ]; then
+    fail "$cmu/35/35.asf not found and TDBN_REQUIRE_DATA=1: the data checks cannot skip"
+else
+    echo "cli_smoke: $cmu/35/35.asf not found; the data checks skipped (TDBN_REQUIRE_DATA=1 makes this a failure)"
 fi
 echo "cli_smoke: all checks passed"

@@ -1,10 +1,15 @@
 #!/bin/sh
-# `tdbn experiment` end to end on a shortened schedule (20 + 5 epochs, one seed), when the CMU
-# data is present: the report, its tables, figures and machine-readable copies must all appear,
+# `tdbn experiment` end to end on a shortened schedule (20 + 5 epochs, one seed) on the CMU
+# data: the report, its tables, figures and machine-readable copies must all appear,
 # and an existing report is not overwritten without --force.
 set -u
-tdbn="$1"; fixtures="$2"; cmu="$3"
-if [ ! -f "$cmu/35/35.asf" ]; then echo "CMU data not found; skipped"; exit 0; fi
+# Arguments: tdbn, the fixtures folder, the build's CMU folder (TDBN_CMU_DIR in the environment
+# replaces it). TDBN_REQUIRE_DATA=1: missing data fails instead of skipping.
+tdbn="$1"; fixtures="$2"; cmu="${TDBN_CMU_DIR:-$3}"
+if [ ! -f "$cmu/35/35.asf" ]; then
+    if [ "${TDBN_REQUIRE_DATA:-0}" = 1 ]; then echo "FAIL: $cmu/35/35.asf not found and TDBN_REQUIRE_DATA=1"; exit 1; fi
+    echo "experiment_smoke: $cmu/35/35.asf not found; skipped (TDBN_REQUIRE_DATA=1 makes this a failure)"; exit 0
+fi
 out=$(mktemp -d); trap 'rm -rf "$out"' EXIT
 fail() { echo "FAIL: $*"; exit 1; }
 "$tdbn" experiment --config "$fixtures/quick.json" --data "$cmu/35" --seeds 1 --stability-steps 600 --out "$out/r" \

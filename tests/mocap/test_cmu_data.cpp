@@ -1,4 +1,4 @@
-// Real CMU captures (run when ../shared/data/cmu exists): FK against the BVH of the same take,
+// Real CMU captures (test_support.h: where, and TDBN_REQUIRE_DATA): FK against the BVH of the same take,
 // round-trips through BVH and AMC for every file, and the figures `tdbn info` reports.
 #include <doctest/doctest.h>
 
@@ -41,8 +41,8 @@ NamedPoints named_points(const Skeleton& s, const Motion& m, int step) {
 }  // namespace
 
 TEST_CASE("16_15: ASF/AMC joint positions match the BVH of the same take at every 4th frame") {
-    auto dir = test::cmu_dir();
-    if (!dir) { MESSAGE("CMU data not found; skipped"); return; }
+    auto dir = test::cmu_dir("16");
+    if (!dir) return;
     const std::string d16 = *dir + "/16/";
     auto skel = asf_read(d16 + "16.asf");
     REQUIRE(skel.ok());
@@ -73,8 +73,8 @@ TEST_CASE("16_15: ASF/AMC joint positions match the BVH of the same take at ever
 }
 
 TEST_CASE("every CMU file: ASF/AMC -> BVH -> reload keeps joint positions; AMC round-trips exactly") {
-    auto dir = test::cmu_dir();
-    if (!dir) { MESSAGE("CMU data not found; skipped"); return; }
+    auto dir = test::cmu_dir("16");
+    if (!dir || !test::cmu_dir("35")) return;
     int files = 0;
     double worst = 0.0;
     for (const char* subject : {"16", "35"}) {
@@ -113,7 +113,7 @@ TEST_CASE("every CMU file: ASF/AMC -> BVH -> reload keeps joint positions; AMC r
 
 TEST_CASE("35.asf + 35_01.amc: 358 frames at 120 fps, a believable standing height") {
     auto dir = test::cmu_dir();
-    if (!dir) { MESSAGE("CMU data not found; skipped"); return; }
+    if (!dir) return;
     auto skel = asf_read(*dir + "/35/35.asf");
     REQUIRE(skel.ok());
     CHECK(skel.value().joint_count() == 31);

@@ -101,7 +101,7 @@ TEST_CASE("root motion: a skeleton whose root cannot travel is refused by name")
 
 TEST_CASE("root motion on CMU 35: walk and run speeds, and the integrated path ends where the capture does") {
     auto dir = test::cmu_dir();
-    if (!dir) { MESSAGE("CMU data not found; skipped"); return; }
+    if (!dir) return;
     auto skel = asf_read(*dir + "/35/35.asf");
     REQUIRE(skel.ok());
     auto root = root_channels_find(skel.value());

@@ -1,4 +1,4 @@
-// Training on the reference split (when ../shared/data/cmu exists): quality of every layer after
+// Training on the reference split (CMU data, see test_support.h): quality of every layer after
 // 200 + 40 epochs, and byte-for-byte regeneration of the bundled original model from its seed.
 #include <doctest/doctest.h>
 
@@ -12,7 +12,7 @@ using namespace tdbn;
 
 TEST_CASE("reference split: RBM reconstruction <= 0.12, top-layer prediction <= 0.02, bundled model regenerates") {
     auto dir = test::cmu_dir();
-    if (!dir) { MESSAGE("CMU data not found; skipped"); return; }
+    if (!dir) return;
     auto cfg = gait_config_load(std::string(TDBN_SOURCE_DIR) + "/configs/paper.json");
     REQUIRE(cfg.ok());
     auto set = training_set_load(*dir + "/35", cfg.value());

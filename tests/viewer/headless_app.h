@@ -11,6 +11,7 @@
 #include "app/run.h"
 #include "platform/offscreen.h"
 #include "render/gl_api.h"
+#include "test_support.h"
 #include "ui/panels.h"
 
 namespace {
@@ -40,6 +41,7 @@ struct Headless {
         o.frames = 100000;
         o.no_plots = !with_ui;
         o.side_by_side = side_by_side;
+        o.data = tdbn::test::cmu_dir_configured() + "/35";  // the tests' data folder, never the viewer's own search
         ok = context.open(width, height, error) && tdbn::gl::gl_load(&Offscreen::proc_address).empty();
         if (ok && ui) {
             ImGui::SetAllocatorFunctions(counted_alloc, counted_free);

@@ -41,7 +41,7 @@ TEST_CASE("the Gait panel's recognised gait follows walk, run, walk on the bundl
 
 TEST_CASE("the Training panel trains in the background while frames keep coming, then plays the new model") {
     const auto data = tdbn::test::cmu_dir();
-    if (!data) return;
+    if (!data) return;  // cmu_dir() has failed the test, or noted the skip
     Headless h("", true);
     REQUIRE_MESSAGE(h.ok, h.error);
     const int before = h.app.character_count();
