@@ -78,19 +78,25 @@ TEST_CASE("CMU data: the recogniser names every held-out walk and run frame; bun
         (set.value().labels[i] > 0.5f ? runs : walks).push_back(motion_resample(skel, set.value().motions[i], 40.0));
     auto rec = gait_recogniser_fit(skel, walks, runs);
     REQUIRE(rec.ok());
-    int right = 0, total = 0;
+    int right = 0, total = 0, after_window = 0;
     for (const auto& [files, label] : {std::pair{cfg.data.held_out_walk, 0}, std::pair{cfg.data.held_out_run, 1}}) {
         auto ms = motions_load(*dir + "/35", files, skel, 120.0);
         REQUIRE(ms.ok());
-        for (const Motion& m : ms.value())
-            for (int l : gait_recognise(rec.value(), motion_resample(skel, m, 40.0)))
+        for (const Motion& m : ms.value()) {
+            const Motion at_step_rate = motion_resample(skel, m, 40.0);
+            after_window += std::max(0, at_step_rate.frame_count() - rec.value().window);
+            for (int l : gait_recognise(rec.value(), at_step_rate))
                 if (l >= 0) {
                     ++total;
                     right += l == label;
                 }
+        }
     }
     std::printf("recogniser on held-out files: %d of %d steps right\n", right, total);
-    CHECK(right >= total * 98 / 100);
+    // Every step once the window is full gets a verdict, and 98% of them are right.
+    CHECK(total == after_window);
+    REQUIRE(total > 0);
+    CHECK(right * 100 >= total * 98);
 
 }
 
@@ -158,10 +164,10 @@ TEST_CASE("bundled models: walk-run-walk is recognised and 10,000 alternating st
         for (int t = 250; t < 300; ++t) walk_ok += labels[static_cast<std::size_t>(t)] == 0;
         for (int t = 150; t < 200; ++t) run_ok += labels[static_cast<std::size_t>(t)] == 1;
         std::printf("%-8s walk-run-walk: walk %d/100 steps, run %d/50 steps recognised\n", v, walk_ok, run_ok);
-        if (std::string(v) == "original") {
-            CHECK(walk_ok == 100);
-            CHECK(run_ok == 50);
-        }
+        // Every variant: every settled step is recognised as the commanded gait.
+        INFO("variant " << v);
+        CHECK(walk_ok == 100);
+        CHECK(run_ok == 50);
         // 10,000 steps alternating every 150.
         std::vector<double> alt(10000);
         for (int t = 0; t < 10000; ++t) alt[static_cast<std::size_t>(t)] = (t / 150) % 2;
