@@ -1,16 +1,18 @@
 // Headless frame capture (OSMesa, software GL): the bundled original model on a fixed command
 // script, fixed frames compared with golden PNGs in tests/golden, the joints in the image against
-// forward kinematics, and no heap allocation (malloc level) in a running frame.
+// an independent forward kinematics, and no heap allocation (malloc level) in a running frame.
 // TDBN_REGENERATE_GOLDEN=1 rewrites the goldens (then look at them).
 #include <doctest/doctest.h>
 
 #include <cmath>
 #include <cstdlib>
 #include <cstdio>
+#include <span>
 #include <string>
 #include <vector>
 
 #include <Eigen/Core>
+#include <glm/gtc/matrix_transform.hpp>
 #include <stb/stb_image.h>
 
 #include "capture/png_file.h"
@@ -46,6 +48,48 @@ Comparison compare(const std::vector<unsigned char>& a, const std::vector<unsign
     }
     c.differing_fraction = static_cast<double>(differing) / static_cast<double>(a.size() / 3);
     return c;
+}
+
+// Joint positions (metres) of one frame of an Acclaim skeleton, computed here with GLM from the
+// skeleton's description (parents, offsets, axis frames C, channel order, unit) by the ASF rule
+//   R_j = R_parent C_j M_j C_j^T,  M_j = the joint's rotations, the first listed applied first,
+//   p_j = p_parent + R_parent offset_j (translation channels replacing offset components)
+// and none of the engine's kinematics or rotation code: the renderer draws the engine's FK, this
+// is what it must agree with.
+std::vector<glm::dvec3> acclaim_joint_positions(const tdbn::Skeleton& s, std::span<const double> frame) {
+    REQUIRE(s.convention() == tdbn::EulerConvention::kFirstAppliedFirst);
+    const int n = s.joint_count();
+    std::vector<glm::dvec3> position(static_cast<std::size_t>(n));
+    std::vector<glm::dmat3> orientation(static_cast<std::size_t>(n));
+    for (int j = 0; j < n; ++j) {
+        glm::dvec3 offset(s.offset(j).x(), s.offset(j).y(), s.offset(j).z());
+        glm::dmat3 m(1.0);
+        for (int c = s.channel_begin(j); c < s.channel_begin(j + 1); ++c) {
+            const int axis = tdbn::channel_axis(s.channel(c));
+            if (!tdbn::channel_is_rotation(s.channel(c))) {
+                offset[axis] = frame[static_cast<std::size_t>(c)];
+                continue;
+            }
+            glm::dvec3 about(0.0);
+            about[axis] = 1.0;
+            m = glm::dmat3(glm::rotate(glm::dmat4(1.0), glm::radians(frame[static_cast<std::size_t>(c)]), about)) * m;
+        }
+        glm::dmat3 frame_c;
+        for (int r = 0; r < 3; ++r)
+            for (int k = 0; k < 3; ++k) frame_c[k][r] = s.axis(j)(r, k);  // GLM: [column][row]
+        const glm::dmat3 local = frame_c * m * glm::transpose(frame_c);
+        const glm::dvec3 step = offset * s.metres_per_unit();
+        const int p = s.parent(j);
+        position[static_cast<std::size_t>(j)] = p < 0 ? step : position[static_cast<std::size_t>(p)] + orientation[static_cast<std::size_t>(p)] * step;
+        orientation[static_cast<std::size_t>(j)] = p < 0 ? local : orientation[static_cast<std::size_t>(p)] * local;
+    }
+    return position;
+}
+
+// Pixel position (from the top left) of a world point under view-projection `vp`.
+glm::dvec2 to_pixels(const glm::dmat4& vp, const glm::dvec3& p) {
+    const glm::dvec4 clip = vp * glm::dvec4(p, 1.0);
+    return {(clip.x / clip.w * 0.5 + 0.5) * kWidth, (0.5 - clip.y / clip.w * 0.5) * kHeight};
 }
 
 }  // namespace
@@ -88,15 +132,19 @@ TEST_CASE("headless frames of the bundled original model match the golden images
     }
 }
 
-TEST_CASE("every joint appears in the image where forward kinematics and the camera put it") {
+TEST_CASE("every joint appears in the image where an independent forward kinematics and the camera put it") {
     Headless h("walk@0,run@100");
     REQUIRE_MESSAGE(h.ok, h.error);
     h.app.set_joint_markers(JointMarkers::kIds);
     for (const int step : {60, 130}) {
         h.run_to(step);
         const auto rgb = h.pixels();
-        std::vector<glm::vec2> expected;
-        h.app.joint_pixels(kWidth, kHeight, expected);
+        // The shown character's channel values this frame (a scripted run poses the latest step).
+        const tdbn::viewer::Character& shown = h.app.character(h.app.state().variant);
+        const std::vector<glm::dvec3> joints = acclaim_joint_positions(shown.model().skeleton, shown.frame());
+        const glm::dmat4 vp(h.app.view_projection(kWidth, kHeight));
+        std::vector<glm::dvec2> expected;
+        for (const glm::dvec3& p : joints) expected.push_back(to_pixels(vp, p));
         const int n = static_cast<int>(expected.size());
         REQUIRE(n > 20);
         // Centroid of each joint's marker (colour (j + 1, 0, 255)); pixel centres at +0.5.
@@ -121,7 +169,7 @@ TEST_CASE("every joint appears in the image where forward kinematics and the cam
             ++found;
             const double error = std::hypot(s.x / s.z - expected[j].x, s.y / s.z - expected[j].y);
             worst = std::max(worst, covered ? 0.0 : error);
-            CHECK_MESSAGE(error <= (covered ? 2.0 : 1.0), "joint " << j << " at step " << step << " is " << error << " px from FK");
+            CHECK_MESSAGE(error <= (covered ? 2.0 : 1.0), "joint " << j << " at step " << step << " is " << error << " px from where it should be");
         }
         MESSAGE("step " << step << ": " << found << " of " << n << " joints visible, largest error of an uncovered one " << worst << " px");
         CHECK(found >= n * 3 / 4);

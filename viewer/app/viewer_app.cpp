@@ -360,17 +360,9 @@ JointMarkers ViewerApp::markers() const {
     return state_.show_joints ? JointMarkers::kDots : JointMarkers::kOff;
 }
 
-void ViewerApp::joint_pixels(int w, int h, std::vector<glm::vec2>& out) const {
+glm::mat4 ViewerApp::view_projection(int w, int h) const {
     glm::vec3 eye;
-    const glm::mat4 vp = camera(w, h, eye);
-    const Character& c = *characters_[state_.side_by_side ? 0 : static_cast<std::size_t>(state_.variant)];
-    const float off = offset_of(0);
-    out.clear();
-    for (const Vec3& p : c.positions()) {
-        glm::vec2 at;
-        to_pixels(vp, {static_cast<float>(p.x()) + off, static_cast<float>(p.y()), static_cast<float>(p.z())}, w, h, at);
-        out.push_back(at);
-    }
+    return camera(w, h, eye);
 }
 
 void ViewerApp::render_tile(int i, int x, int y, int w, int h) {

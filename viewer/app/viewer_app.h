@@ -72,9 +72,9 @@ public:
 
     // For image tests and the contact sheet.
     void set_joint_markers(JointMarkers mode) { forced_markers_ = mode; }
-    // Where FK puts each joint of the shown (single mode) character in a width x height image:
-    // pixel coordinates from the top left, as the camera of the last render projects them.
-    void joint_pixels(int width, int height, std::vector<glm::vec2>& out) const;
+    // The camera of the last render for a width x height image: world positions (metres) to clip
+    // space.
+    glm::mat4 view_projection(int width, int height) const;
     int character_count() const { return static_cast<int>(characters_.size()); }
     const Character& character(int i) const { return *characters_[static_cast<std::size_t>(i)]; }
     // Draws character i alone, seen from its side, into a rectangle of the framebuffer (x, y
