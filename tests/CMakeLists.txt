@@ -42,8 +42,14 @@ set_tests_properties(test_reference_training PROPERTIES LABELS "slow;no-sanitize
 add_test(NAME engine_has_no_gl_includes
          COMMAND sh -c "! grep -rnE '#[[:space:]]*include[[:space:]]*[<\"](GL/|GLFW/|GLES|glad|imgui|osmesa|KHR/)' '${PROJECT_SOURCE_DIR}/engine'")
 
-# The command-line tool on real and bad input.
-add_test(NAME cli_smoke COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_smoke.sh $<TARGET_FILE:tdbn> ${CMAKE_CURRENT_SOURCE_DIR}/fixtures ${TDBN_CMU_DIR})
+# The command-line tool on real and bad input; its generated files are compared with the engine's
+# generation by check_generated_files. The shell tests read TDBN_CMU_DIR and TDBN_REQUIRE_DATA from
+# the environment as the doctest ones do (test_support.h).
+add_executable(check_generated_files cli/check_generated_files.cpp)
+target_link_libraries(check_generated_files PRIVATE tdbn::engine)
+target_include_directories(check_generated_files PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+add_test(NAME cli_smoke COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_smoke.sh $<TARGET_FILE:tdbn> ${CMAKE_CURRENT_SOURCE_DIR}/fixtures
+                                   ${TDBN_CMU_DIR} $<TARGET_FILE:check_generated_files>)
 
 file(GLOB TDBN_TEST_METRICS CONFIGURE_DEPENDS metrics/*.cpp)
 tdbn_add_test(test_metrics ${TDBN_TEST_METRICS})

@@ -1,9 +1,9 @@
 #!/bin/sh
-# The tdbn command line on real data and on bad input: exit codes and messages.
+# The tdbn command line on real data and on bad input: exit codes, messages and the numbers written.
 set -u
 # Arguments: tdbn, the fixtures folder, the build's CMU folder (TDBN_CMU_DIR in the environment
-# replaces it). TDBN_REQUIRE_DATA=1: missing data fails instead of skipping.
-tdbn="$1"; fixtures="$2"; cmu="${TDBN_CMU_DIR:-$3}"
+# replaces it), check_generated_files. TDBN_REQUIRE_DATA=1: missing data fails instead of skipping.
+tdbn="$1"; fixtures="$2"; cmu="${TDBN_CMU_DIR:-$3}"; check_generated="$4"
 tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
 fail() { echo "FAIL: $*"; exit 1; }
 
@@ -30,7 +30,8 @@ model="$fixtures/../../assets/models/original.tdbn"
 "$tdbn" generate --model "$model" --steps 120 --commands "walk@0,run@60" --out "$tmp/g.bvh" --amc "$tmp/g.amc" --csv "$tmp/g.csv" > /dev/null || fail "generate"
 grep -q "Frames: 120" "$tmp/g.bvh" || fail "generated BVH frame count"
 grep -q "Frame Time: 0.025" "$tmp/g.bvh" || fail "generated BVH is not at 40 Hz"
-[ "$(wc -l < "$tmp/g.csv")" -eq 121 ] || fail "generated CSV rows"
+# The numbers in the three files are the motion the engine generates from the model and script.
+"$check_generated" "$model" "walk@0,run@60" 120 "$tmp/g.bvh" "$tmp/g.amc" "$tmp/g.csv" || fail "generated files do not hold the generated motion"
 # The root-motion model travels: its root TZ (CSV column 6) moves forward by metres, the in-place one's stays put.
 "$tdbn" generate --model "$fixtures/../../assets/models/original_root_motion.tdbn" --steps 120 --csv "$tmp/rm.csv" > "$tmp/rm.txt" || fail "generate with root motion"
 grep -q "root motion: [0-9.]* m/s" "$tmp/rm.txt" || fail "generate does not report the root-motion speed"

@@ -4,10 +4,9 @@
 
 #include <chrono>
 #include <filesystem>
-#include <fstream>
 
-#include "mocap/amc_io.h"
-#include "mocap/bvh_io.h"
+#include "support/exported_motion.h"
+#include "synthesis/gait_generator.h"
 #include "test_support.h"
 #include "viewer/headless_app.h"
 
@@ -124,18 +123,15 @@ TEST_CASE("Export writes the recorded steps as BVH, AMC and CSV that read back, 
     h.run_to(120);
     st.export_motion = true;
     h.frame();  // exports the 120 steps recorded before this frame
-    const auto& skeleton = h.app.character(0).model().skeleton;
-    auto bvh = tdbn::bvh_read((dir / "original.bvh").string());
-    REQUIRE_MESSAGE(bvh, (bvh ? "" : bvh.error().message));
-    CHECK(bvh.value().motion.frame_count() == 120);
-    CHECK(bvh.value().motion.fps == doctest::Approx(40.0));
-    auto amc = tdbn::amc_read((dir / "original.amc").string(), skeleton, tdbn::AmcReadOptions{40.0});
-    REQUIRE_MESSAGE(amc, (amc ? "" : amc.error().message));
-    CHECK(amc.value().frame_count() == 120);
-    std::ifstream csv(dir / "original.csv");
-    int lines = 0;
-    for (std::string line; std::getline(csv, line);) ++lines;
-    CHECK(lines == 121);
+    // The files hold the 120 steps the model generates under the script (steps 0-59 walk, 60-119
+    // run), generated afresh here rather than taken from the viewer's history.
+    const tdbn::GaitModel& model = h.app.character(0).model();
+    std::vector<double> commands(120, 0.0);
+    for (int s = 60; s < 120; ++s) commands[static_cast<std::size_t>(s)] = 1.0;
+    const tdbn::Motion generated = tdbn::generate_motion(model, commands);
+    CHECK(tdbn::test::bvh_file_check((dir / "original.bvh").string(), model.skeleton, generated, 0.01) == "");
+    CHECK(tdbn::test::amc_file_check((dir / "original.amc").string(), model.skeleton, generated) == "");
+    CHECK(tdbn::test::csv_file_check((dir / "original.csv").string(), model.skeleton, generated, commands) == "");
     // PNG frames: one per displayed frame while the box is ticked.
     st.record_frames = true;
     for (int k = 0; k < 12; ++k) h.frame();
