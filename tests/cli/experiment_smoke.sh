@@ -19,6 +19,40 @@ for f in report.md summary.json runs.csv table1.csv fig6_rbm_training.png fig7_t
     [ -s "$out/r/$f" ] || fail "missing $f"
 done
 grep -q "^| \*\*mean\*\* | 0\.0[0-9]* | 0.02313 |" "$out/r/report.md" || fail "Table 1 mean row with the paper's value"
+# Table 1's numbers are the run's: each variant's mean (printed to 5 decimals) is the mean of its
+# 11 channels in table1.csv (6 significant digits), every channel row matches table1.csv, and the
+# training data's mean is the mean of its column. The generated motion moves (mean above zero)
+# and is smoother than the capture it learned from (mean below the training data's, as the
+# report says of mean-field steps).
+awk -F, 'NR == FNR { if (FNR > 1) { sum[$1] += $4; n[$1]++; v[$1 "|" $3] = $4 }; next }
+    /^\| channel \| training data \| paper original/ { in_table = 1; next }
+    in_table && /^\|---/ { next }
+    in_table {
+        split($0, f, "|")
+        name = f[2]; gsub(/[ *]/, "", name)
+        data = f[3] + 0
+        if (name != "mean") { data_sum += data; ++data_rows }
+        split("original r s rs", variant, " ")
+        for (i = 1; i <= 4; ++i) {
+            split(f[3 + 2 * i], cell, " "); ours = cell[1] + 0
+            want = name == "mean" ? (n[variant[i]] ? sum[variant[i]] / n[variant[i]] : -1) : v[variant[i] "|" name]
+            if (want == "" || ours - want > 6e-6 || want - ours > 6e-6) {
+                printf "%s %s: the report has %s, table1.csv gives %s\n", variant[i], name, ours, want; bad = 1
+            }
+            if (name == "mean" && !(ours > 0 && ours < data)) {
+                printf "%s: mean %s outside (0, %s), the training data'\''s\n", variant[i], ours, data; bad = 1
+            }
+        }
+        if (name == "mean") {
+            if (data_rows != 11 || data - data_sum / data_rows > 1e-5 || data_sum / data_rows - data > 1e-5) {
+                printf "training data mean %s is not the mean of its %d channel rows\n", data, data_rows; bad = 1
+            }
+            for (i = 1; i <= 4; ++i) if (n[variant[i]] != 11) { printf "table1.csv: %d rows for %s\n", n[variant[i]], variant[i]; bad = 1 }
+            found = 1; exit
+        }
+    }
+    END { if (!found) { print "no Table 1 mean row"; bad = 1 }; exit bad }' "$out/r/table1.csv" "$out/r/report.md" \
+    || fail "Table 1 in report.md does not hold the run's numbers"
 grep -q "Responsiveness" "$out/r/report.md" || fail "responsiveness section"
 grep -q "Tables 2 and 3" "$out/r/report.md" || fail "cost section"
 grep -q "^| training data, in place | [0-9]" "$out/r/report.md" || fail "foot skating section"
