@@ -38,9 +38,40 @@ tdbn_count_allocations(test_models)
 tdbn_add_test(test_reference_training models/test_reference_training.cpp)
 set_tests_properties(test_reference_training PROPERTIES LABELS "slow;no-sanitizer")
 
-# The engine must not depend on GL, GLFW or ImGui.
-add_test(NAME engine_has_no_gl_includes
-         COMMAND sh -c "! grep -rnE '#[[:space:]]*include[[:space:]]*[<\"](GL/|GLFW/|GLES|glad|imgui|osmesa|KHR/)' '${PROJECT_SOURCE_DIR}/engine'")
+# The engine depends on Eigen and nlohmann_json only, never on GL, GLFW or ImGui, by include or
+# by link, and engine/models knows nothing of mocap or features (engine_boundaries.cmake).
+# The link closure of the engine target: every library and target it brings, transitively.
+function(tdbn_link_closure target out)
+  set(queue ${target})
+  set(seen "")
+  while(queue)
+    list(POP_FRONT queue item)
+    string(REGEX REPLACE "^\\$<LINK_ONLY:(.*)>$" "\\1" item "${item}")
+    if(item STREQUAL "" OR item IN_LIST seen)
+      continue()
+    endif()
+    list(APPEND seen "${item}")
+    if(TARGET ${item})
+      get_target_property(type ${item} TYPE)
+      foreach(property LINK_LIBRARIES INTERFACE_LINK_LIBRARIES)
+        if(property STREQUAL "LINK_LIBRARIES" AND type STREQUAL "INTERFACE_LIBRARY")
+          continue()
+        endif()
+        get_target_property(more ${item} ${property})
+        if(more)
+          list(APPEND queue ${more})
+        endif()
+      endforeach()
+    endif()
+  endwhile()
+  set(${out} "${seen}" PARENT_SCOPE)
+endfunction()
+tdbn_link_closure(tdbn_engine TDBN_ENGINE_LINKS)
+find_program(READELF readelf REQUIRED)
+string(REPLACE ";" "|" TDBN_ENGINE_LINKS_ARG "${TDBN_ENGINE_LINKS}")
+add_test(NAME engine_boundaries
+         COMMAND ${CMAKE_COMMAND} -DENGINE_DIR=${PROJECT_SOURCE_DIR}/engine "-DENGINE_LINKS=${TDBN_ENGINE_LINKS_ARG}"
+                 -DBINARY=$<TARGET_FILE:test_core> -DREADELF=${READELF} -P ${CMAKE_CURRENT_SOURCE_DIR}/engine_boundaries.cmake)
 
 # The command-line tool on real and bad input; its generated files are compared with the engine's
 # generation by check_generated_files. The shell tests read TDBN_CMU_DIR and TDBN_REQUIRE_DATA from
