@@ -30,7 +30,7 @@ GaitModel with_free_top_layer(GaitModel m) {
 
 // Allocations made by 40 running steps alternating walk and run every 7 steps.
 long allocations_while_stepping(GaitGenerator& g) {
-    g.step(0.0);  // the first step after construction may size nothing, but is not measured
+    g.step(0.0);  // not measured: the claim is about running steps
     const long before = allocation_count();
     for (int s = 0; s < 40; ++s) g.step((s / 7) % 2);
     return allocation_count() - before;
