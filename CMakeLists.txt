@@ -50,6 +50,15 @@ if(TDBN_SANITIZE)
   target_link_options(tdbn_options INTERFACE -fsanitize=address,undefined)
 endif()
 
+# Links the malloc-level allocation counter (support/allocation_counter.h) into `target`: calls to
+# the malloc family from the target's objects and static libraries go through the counter.
+function(tdbn_count_allocations target)
+  target_sources(${target} PRIVATE ${PROJECT_SOURCE_DIR}/tests/support/allocation_counter.cpp)
+  target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+  target_link_options(${target} PRIVATE
+    "LINKER:--wrap=malloc,--wrap=calloc,--wrap=realloc,--wrap=aligned_alloc,--wrap=posix_memalign")
+endfunction()
+
 add_subdirectory(engine)
 add_subdirectory(cli)
 

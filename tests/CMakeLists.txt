@@ -26,20 +26,59 @@ tdbn_add_test(test_mocap ${TDBN_TEST_MOCAP})
 
 file(GLOB TDBN_TEST_MODELS CONFIGURE_DEPENDS models/test_*.cpp)
 list(FILTER TDBN_TEST_MODELS EXCLUDE REGEX "test_reference_training|test_training_allocations")
-tdbn_add_test(test_models ${TDBN_TEST_MODELS} support/allocation_counter.cpp)
+tdbn_add_test(test_models ${TDBN_TEST_MODELS})
+tdbn_count_allocations(test_models)
 # No heap allocation inside a training epoch after the first, in its own process.
-tdbn_add_test(test_training_allocations models/test_training_allocations.cpp support/allocation_counter.cpp)
+tdbn_add_test(test_training_allocations models/test_training_allocations.cpp)
+tdbn_count_allocations(test_training_allocations)
 # Full-size training on the reference split: a quality and reproducibility check, not a memory
 # check, and ~10x slower under the sanitizers, so the sanitizer run leaves it out.
 tdbn_add_test(test_reference_training models/test_reference_training.cpp)
 set_tests_properties(test_reference_training PROPERTIES LABELS "slow;no-sanitizer")
 
-# The engine must not depend on GL, GLFW or ImGui.
-add_test(NAME engine_has_no_gl_includes
-         COMMAND sh -c "! grep -rnE '#[[:space:]]*include[[:space:]]*[<\"](GL/|GLFW/|GLES|glad|imgui|osmesa|KHR/)' '${PROJECT_SOURCE_DIR}/engine'")
+# The engine depends on Eigen and nlohmann_json only, never on GL, GLFW or ImGui, by include or
+# by link, and engine/models knows nothing of mocap or features (engine_boundaries.cmake).
+# The link closure of the engine target: every library and target it brings, transitively.
+function(tdbn_link_closure target out)
+  set(queue ${target})
+  set(seen "")
+  while(queue)
+    list(POP_FRONT queue item)
+    string(REGEX REPLACE "^\\$<LINK_ONLY:(.*)>$" "\\1" item "${item}")
+    if(item STREQUAL "" OR item IN_LIST seen)
+      continue()
+    endif()
+    list(APPEND seen "${item}")
+    if(TARGET ${item})
+      get_target_property(type ${item} TYPE)
+      foreach(property LINK_LIBRARIES INTERFACE_LINK_LIBRARIES)
+        if(property STREQUAL "LINK_LIBRARIES" AND type STREQUAL "INTERFACE_LIBRARY")
+          continue()
+        endif()
+        get_target_property(more ${item} ${property})
+        if(more)
+          list(APPEND queue ${more})
+        endif()
+      endforeach()
+    endif()
+  endwhile()
+  set(${out} "${seen}" PARENT_SCOPE)
+endfunction()
+tdbn_link_closure(tdbn_engine TDBN_ENGINE_LINKS)
+find_program(READELF readelf REQUIRED)
+string(REPLACE ";" "|" TDBN_ENGINE_LINKS_ARG "${TDBN_ENGINE_LINKS}")
+add_test(NAME engine_boundaries
+         COMMAND ${CMAKE_COMMAND} -DENGINE_DIR=${PROJECT_SOURCE_DIR}/engine "-DENGINE_LINKS=${TDBN_ENGINE_LINKS_ARG}"
+                 -DBINARY=$<TARGET_FILE:test_core> -DREADELF=${READELF} -P ${CMAKE_CURRENT_SOURCE_DIR}/engine_boundaries.cmake)
 
-# The command-line tool on real and bad input.
-add_test(NAME cli_smoke COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_smoke.sh $<TARGET_FILE:tdbn> ${CMAKE_CURRENT_SOURCE_DIR}/fixtures ${TDBN_CMU_DIR})
+# The command-line tool on real and bad input; its generated files are compared with the engine's
+# generation by check_generated_files. The shell tests read TDBN_CMU_DIR and TDBN_REQUIRE_DATA from
+# the environment as the doctest ones do (test_support.h).
+add_executable(check_generated_files cli/check_generated_files.cpp)
+target_link_libraries(check_generated_files PRIVATE tdbn::engine)
+target_include_directories(check_generated_files PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+add_test(NAME cli_smoke COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_smoke.sh $<TARGET_FILE:tdbn> ${CMAKE_CURRENT_SOURCE_DIR}/fixtures
+                                   ${TDBN_CMU_DIR} $<TARGET_FILE:check_generated_files>)
 
 # Any set of gaits, any data description.
 file(GLOB TDBN_TEST_GAIT CONFIGURE_DEPENDS gait/*.cpp)
@@ -76,7 +115,8 @@ endif()
 # the GL driver's own allocations with tests/lsan.supp). The panel tests train a full model, about
 # 10x slower under ASan, so they run in the Release pass only.
 if(TARGET tdbn_viewer)
-  tdbn_add_test(test_frame_capture viewer/test_frame_capture.cpp support/allocation_counter.cpp)
+  tdbn_add_test(test_frame_capture viewer/test_frame_capture.cpp)
+  tdbn_count_allocations(test_frame_capture)
   target_link_libraries(test_frame_capture PRIVATE tdbn_viewer)
   tdbn_add_test(test_viewer_panels viewer/test_viewer_panels.cpp)
   target_link_libraries(test_viewer_panels PRIVATE tdbn_viewer)

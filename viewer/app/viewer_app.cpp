@@ -391,6 +391,11 @@ void ViewerApp::joint_pixels(int i, int w, int h, std::vector<glm::vec2>& out) c
     }
 }
 
+glm::mat4 ViewerApp::view_projection(int w, int h) const {
+    glm::vec3 eye;
+    return camera_.view_projection(w, h, eye);
+}
+
 void ViewerApp::render_tile(int i, int x, int y, int w, int h) {
     const Character& c = simulation_.character(i);
     const Vec3& root = c.positions()[0];

@@ -88,6 +88,9 @@ public:
     const OrbitCamera& camera() const { return camera_; }
     int character_count() const { return simulation_.count(); }
     const Character& character(int i) const { return simulation_.character(i); }
+    // The camera of the last render for a width x height image: world positions (metres) to clip
+    // space.
+    glm::mat4 view_projection(int width, int height) const;
     // Draws character i alone, seen from its side, into a rectangle of the framebuffer (x, y
     // from the bottom left).
     void render_tile(int i, int x, int y, int width, int height);
