@@ -15,6 +15,7 @@ option(TDBN_WERROR "Treat warnings as errors on project targets" ON)
 option(TDBN_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
 option(TDBN_FUZZ "Build libFuzzer targets (needs clang)" OFF)
 option(TDBN_BUILD_TESTS "Build the tests" ON)
+option(TDBN_BUILD_BENCH "Build the benchmarks (bench/)" ${TDBN_BUILD_TESTS})
 option(TDBN_BUILD_VIEWER "Build tdbn-viewer (GLFW, OpenGL, Dear ImGui, OSMesa)" ON)
 set(TDBN_ARCH "x86-64-v3" CACHE STRING "Value for -march (empty: compiler default). Models are byte-reproducible for one value.")
 set(TDBN_CMU_DIR "${PROJECT_SOURCE_DIR}/../shared/data/cmu" CACHE PATH "CMU data used by tests and benchmarks when present")
@@ -49,6 +50,15 @@ if(TDBN_SANITIZE)
   target_link_options(tdbn_options INTERFACE -fsanitize=address,undefined)
 endif()
 
+# Links the malloc-level allocation counter (support/allocation_counter.h) into `target`: calls to
+# the malloc family from the target's objects and static libraries go through the counter.
+function(tdbn_count_allocations target)
+  target_sources(${target} PRIVATE ${PROJECT_SOURCE_DIR}/tests/support/allocation_counter.cpp)
+  target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+  target_link_options(${target} PRIVATE
+    "LINKER:--wrap=malloc,--wrap=calloc,--wrap=realloc,--wrap=aligned_alloc,--wrap=posix_memalign")
+endfunction()
+
 add_subdirectory(engine)
 add_subdirectory(cli)
 
@@ -59,6 +69,8 @@ endif()
 if(TDBN_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(TDBN_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
 

@@ -4,7 +4,7 @@
 
 #include "commands.h"
 #include "core/atomic_file.h"
-#include "metrics/gait_metrics.h"
+#include "metrics/foot_contact.h"
 #include "mocap/amc_io.h"
 #include "mocap/motion_convert.h"
 #include "option_checks.h"
@@ -16,7 +16,7 @@ namespace tdbn::cli {
 namespace {
 
 struct GenerateArgs {
-    std::string model, commands = "walk@0,run@100,walk@200", out, amc, csv;
+    std::string model, commands, out, amc, csv;  // commands: empty = the model's first two gaits, 0-1-0
     int steps = 300;
     double bvh_unit_m = 0.01;
     bool force = false;
@@ -33,16 +33,17 @@ std::string first_non_finite(const Skeleton& s, const Motion& m) {
 
 int run(const GenerateArgs& a) {
     if (a.out.empty() && a.amc.empty() && a.csv.empty()) return report_error("nothing to write: give --out, --amc or --csv");
-    auto script = command_script_parse(a.commands);
-    if (!script) return report_error(script.error().message);
     for (const std::string& p : {a.out, a.amc, a.csv})
         if (!p.empty())
             if (auto st = output_allowed(p, a.force); !st) return report_error(st.error().message);
     auto model = gait_model_load(a.model);
     if (!model) return report_error(model.error().message);
     const GaitModel& m = model.value();
-    std::vector<double> commands(static_cast<std::size_t>(a.steps));
-    for (int s = 0; s < a.steps; ++s) commands[static_cast<std::size_t>(s)] = command_at(script.value(), s);
+    const std::string& g0 = m.gaits.names[0];
+    const std::string text = a.commands.empty() ? g0 + "@0," + m.gaits.names[1] + "@100," + g0 + "@200" : a.commands;
+    auto script = command_script_parse(text, m.gaits);
+    if (!script) return report_error("--commands: " + script.error().message);
+    const std::vector<GaitCommand> commands = command_sequence(script.value(), a.steps);
     const Motion motion = generate_motion(m, commands);
     if (const std::string bad = first_non_finite(m.skeleton, motion); !bad.empty())
         return report_error(a.model + ": the model generates a value that is not finite (" + bad +
@@ -52,14 +53,14 @@ int run(const GenerateArgs& a) {
     if (!a.out.empty()) {
         auto bvh = bvh_from_acclaim(m.skeleton, motion, a.bvh_unit_m);
         if (!bvh) return report_error(a.model + ": " + bvh.error().message);
-        auto text = bvh_format(bvh.value().skeleton, bvh.value().motion);
-        if (!text) return report_error(a.out + ": " + text.error().message);
-        if (auto st = outputs.add(a.out, text.value()); !st) return report_error(st.error().message);
+        auto bvh_text = bvh_format(bvh.value().skeleton, bvh.value().motion);
+        if (!bvh_text) return report_error(a.out + ": " + bvh_text.error().message);
+        if (auto st = outputs.add(a.out, bvh_text.value()); !st) return report_error(st.error().message);
     }
     if (!a.amc.empty())
         if (auto st = outputs.add(a.amc, amc_format(m.skeleton, motion)); !st) return report_error(st.error().message);
     if (!a.csv.empty())
-        if (auto st = outputs.add(a.csv, motion_csv_format(m.skeleton, motion, commands)); !st)
+        if (auto st = outputs.add(a.csv, motion_csv_format(m.skeleton, motion, m.gaits, commands)); !st)
             return report_error(st.error().message);
     if (auto st = outputs.commit(); !st) return report_error(st.error().message);
     std::printf("generated %d steps at %g Hz (variant %s", a.steps, motion.fps, variant_name(m.variant));
@@ -75,7 +76,9 @@ void register_generate(CLI::App& app, int& exit_code) {
     auto a = std::make_shared<GenerateArgs>();
     CLI::App* cmd = app.add_subcommand("generate", "Generate motion from a trained model and a command script");
     cmd->add_option("--model", a->model, "Trained model (.tdbn)")->required();
-    cmd->add_option("--commands", a->commands, "Command script, e.g. walk@0,run@100,walk@200")->capture_default_str();
+    cmd->add_option("--commands", a->commands,
+                    "Command script of the model's gaits, e.g. walk@0,run@100,walk:0.5+run:0.5@200 (default: its first gait, the "
+                    "second from step 100, the first again from step 200)");
     cmd->add_option("--steps", a->steps, "Model steps to generate (1..100000)")->check(bounded(1, kMaxSteps, true))->capture_default_str();
     cmd->add_option("--out", a->out, "BVH output");
     cmd->add_option("--amc", a->amc, "AMC output (for the model's skeleton)");

@@ -14,9 +14,11 @@ namespace tdbn {
 // the scaled skeleton or motion does not fit a double (offsets or values of 1e308 and the like).
 Result<BvhData> bvh_from_acclaim(const Skeleton& asf, const Motion& motion, double metres_per_unit_out = 0.01);
 
-// AMC channel values for `asf` that reproduce the BVH motion, matching joints by name. Fails when
-// a joint with DOFs has no BVH counterpart, the rest poses differ by more than `tolerance_m`, or
-// a converted value is not finite.
+// AMC channel values for `asf` that reproduce the BVH motion, matching joints by name. The BVH's
+// rest pose may be the ASF's (as bvh_from_acclaim writes it) or have every bone along its ASF
+// axis frame (as CMU's BVH conversions, e.g. 16_15.bvh, do). Fails when a joint with DOFs has no
+// BVH counterpart, the rest poses differ by more than `tolerance_m` both ways, or a converted
+// value is not finite.
 Result<Motion> acclaim_from_bvh(const Skeleton& asf, const BvhData& bvh, double tolerance_m = 1e-3);
 
 // Frames motion_resample(motion, fps) gives, or an Error when `fps` is outside kMinFps..kMaxFps

@@ -1,7 +1,9 @@
 #!/bin/sh
-# The tdbn command line on real data (when present) and on bad input: exit codes and messages.
+# The tdbn command line on real data and on bad input: exit codes, messages and the numbers written.
 set -u
-tdbn="$1"; fixtures="$2"; cmu="$3"
+# Arguments: tdbn, the fixtures folder, the build's CMU folder (TDBN_CMU_DIR in the environment
+# replaces it), check_generated_files. TDBN_REQUIRE_DATA=1: missing data fails instead of skipping.
+tdbn="$1"; fixtures="$2"; cmu="${TDBN_CMU_DIR:-$3}"; check_generated="$4"
 tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
 fail() { echo "FAIL: $*"; exit 1; }
 
@@ -28,20 +30,21 @@ model="$fixtures/../../assets/models/original.tdbn"
 "$tdbn" generate --model "$model" --steps 120 --commands "walk@0,run@60" --out "$tmp/g.bvh" --amc "$tmp/g.amc" --csv "$tmp/g.csv" > /dev/null || fail "generate"
 grep -q "Frames: 120" "$tmp/g.bvh" || fail "generated BVH frame count"
 grep -q "Frame Time: 0.025" "$tmp/g.bvh" || fail "generated BVH is not at 40 Hz"
-[ "$(wc -l < "$tmp/g.csv")" -eq 121 ] || fail "generated CSV rows"
-# The root-motion model travels: its root TZ (CSV column 6) moves forward by metres, the in-place one's stays put.
+# The numbers in the three files are the motion the engine generates from the model and script.
+"$check_generated" "$model" "walk@0,run@60" 120 "$tmp/g.bvh" "$tmp/g.amc" "$tmp/g.csv" || fail "generated files do not hold the generated motion"
+# The root-motion model travels: its root TZ (CSV column 7) moves forward by metres, the in-place one's stays put.
 "$tdbn" generate --model "$fixtures/../../assets/models/original_root_motion.tdbn" --steps 120 --csv "$tmp/rm.csv" > "$tmp/rm.txt" || fail "generate with root motion"
 grep -q "root motion: [0-9.]* m/s" "$tmp/rm.txt" || fail "generate does not report the root-motion speed"
-awk -F, 'NR == 2 { z0 = $6 } END { d = $6 - z0; if (d < 0) d = -d; exit !(d > 20) }' "$tmp/rm.csv" || fail "root-motion model does not travel"
-awk -F, 'NR == 2 { z0 = $6 } END { d = $6 - z0; if (d < 0) d = -d; exit !(d < 1) }' "$tmp/g.csv" || fail "in-place model travels"
-head -1 "$tmp/g.csv" | grep -q "^step,time_s,command,root.TX" || fail "CSV header"
+awk -F, 'NR == 2 { z0 = $7 } END { d = $7 - z0; if (d < 0) d = -d; exit !(d > 20) }' "$tmp/rm.csv" || fail "root-motion model does not travel"
+awk -F, 'NR == 2 { z0 = $7 } END { d = $7 - z0; if (d < 0) d = -d; exit !(d < 1) }' "$tmp/g.csv" || fail "in-place model travels"
+head -1 "$tmp/g.csv" | grep -q "^step,time_s,command.walk,command.run,root.TX,root.TY,root.TZ" || fail "CSV header"
 check_error() {  # expected-substring, then the command
     want="$1"; shift
     if "$@" > /dev/null 2> "$tmp/err.txt"; then fail "accepted: $*"; fi
     grep -q -- "$want" "$tmp/err.txt" || fail "message for '$*' lacks '$want': $(cat "$tmp/err.txt")"
 }
 check_error "is not after step 100" "$tdbn" generate --model "$model" --commands "walk@0,run@100,walk@50" --out "$tmp/x.bvh"
-check_error "unknown command 'jog'" "$tdbn" generate --model "$model" --commands "walk@0,jog@10" --out "$tmp/x.bvh"
+check_error "unknown gait 'jog' (this model knows walk and run)" "$tdbn" generate --model "$model" --commands "walk@0,jog@10" --out "$tmp/x.bvh"
 check_error "already exists" "$tdbn" generate --model "$model" --out "$tmp/g.bvh"
 check_error "/nonexistent/dir/x.bvh" "$tdbn" generate --model "$model" --out /nonexistent/dir/x.bvh
 check_error "cannot open" "$tdbn" generate --model "$tmp/none.tdbn" --out "$tmp/x.bvh"
@@ -61,5 +64,9 @@ if [ -f "$cmu/35/35.asf" ]; then
     printf '{"layer1": {"epochz": 3}}' > "$tmp/bad.json"
     check_error "unknown key config.layer1.epochz" "$tdbn" train --config "$tmp/bad.json" --data "$cmu/35" --out "$tmp/m.tdbn"
     [ ! -e "$tmp/m.tdbn" ] || fail "a failed training left a model"
+elif [ "${TDBN_REQUIRE_DATA:-0}" = 1 ]; then
+    fail "$cmu/35/35.asf not found and TDBN_REQUIRE_DATA=1: the data checks cannot skip"
+else
+    echo "cli_smoke: $cmu/35/35.asf not found; the data checks skipped (TDBN_REQUIRE_DATA=1 makes this a failure)"
 fi
 echo "cli_smoke: all checks passed"

@@ -21,7 +21,9 @@ refused() {
     code=$?
     [ "$code" -eq 1 ] || fail "exit status $code (want 1) for: $* : $(cat "$tmp/err")"
     grep -qF -- "$want" "$tmp/err" || fail "message for '$*' lacks '$want': $(cat "$tmp/err")"
-    [ "$(wc -c < "$tmp/err")" -lt 400 ] || fail "message for '$*' is $(wc -c < "$tmp/err") bytes long: $(cat "$tmp/err")"
+    # The error is short (warnings about the data, e.g. a skeleton that does not fit, aside).
+    errors=$(grep -v ': warning: ' "$tmp/err" | wc -c)
+    [ "$errors" -lt 400 ] || fail "message for '$*' is $errors bytes long: $(cat "$tmp/err")"
     [ -z "$(ls -A "$tmp/out")" ] || fail "'$*' left $(ls -A "$tmp/out")"
 }
 # works COMMAND...: exit status 0 within the same limits.

@@ -36,7 +36,7 @@ void check_refused(const test::Corruption& c) {
         return;
     }
     REQUIRE_MESSAGE(error.empty(), error);
-    const Motion motion = generate_motion(model.value(), std::vector<double>(5, 0.0));
+    const Motion motion = generate_motion(model.value(), std::vector<GaitCommand>(5, GaitCommand::single(0)));
     if (c.stage == "generate") {
         CHECK(!motion.values.allFinite());
         return;
@@ -52,7 +52,7 @@ void check_refused(const test::Corruption& c) {
 TEST_CASE("the untouched bundled model loads and generates finite motion") {
     Result<GaitModel> model = Error{""};
     REQUIRE(load_error(bundled(), "original.tdbn", &model).empty());
-    const Motion motion = generate_motion(model.value(), std::vector<double>(40, 1.0));
+    const Motion motion = generate_motion(model.value(), std::vector<GaitCommand>(40, GaitCommand::single(1)));
     CHECK(motion.values.allFinite());
     CHECK(bvh_from_acclaim(model.value().skeleton, motion, 0.01).ok());
 }

@@ -29,7 +29,7 @@ GaitConfig small_config() {
     c.model.layer2.epochs = 2;
     c.model.label_units = 3;
     c.model.frame_step = 1;
-    c.generation.seed_frames = {0, 1, 2};
+    c.data.seed_frames = {0, 1, 2};
     return c;
 }
 
@@ -37,6 +37,7 @@ GaitConfig small_config() {
 TrainingSet small_set() {
     TrainingSet set;
     set.skeleton = asf_read(test::fixture("tiny.asf")).value();
+    set.gaits = gait_vocabulary_reference();
     for (int g = 0; g < 2; ++g) {
         Motion m;
         m.fps = 120;
@@ -44,12 +45,12 @@ TrainingSet small_set() {
         for (int f = 0; f < 40; ++f)
             for (int c = 3; c < set.skeleton.channel_count(); ++c)
                 m.values(c, f) = 20.0 * std::sin((g + 1) * 0.3 * f + c);
-        set.motions.push_back(m);
-        set.files.push_back(g ? "fast.amc" : "slow.amc");
-        set.sha256.push_back("0");
-        set.labels.push_back(static_cast<Real>(g));
+        set.clips.motions.push_back(m);
+        set.clips.files.push_back(g ? "fast.amc" : "slow.amc");
+        set.clips.sha256.push_back("0");
+        set.clips.gait.push_back(g);
     }
-    set.seed_clip = set.motions[0];
+    set.seed_clip = set.clips.motions[0];
     return set;
 }
 
@@ -114,7 +115,7 @@ TEST_CASE("truncated, corrupted and future-version model files are refused, each
     future[8] = 9;
     auto r = model_file_decode(future, "future.tdbn");
     REQUIRE(!r.ok());
-    CHECK(r.error().message == "future.tdbn: model format version 9 is newer than this build reads (1); update tdbn");
+    CHECK(r.error().message == "future.tdbn: model format version 9 is newer than this build reads (2); update tdbn");
 }
 
 TEST_CASE("the checksum is what refuses an edited tensor: with it recomputed, the edit loads") {
@@ -154,7 +155,7 @@ TEST_CASE("the version-1 model fixture keeps loading and generates the motion st
     std::string csv;
     std::vector<std::vector<double>> frames;
     for (int s = 0; s < 15; ++s) {
-        g.step(s < 10 ? 0.0 : 1.0);
+        g.step(GaitCommand::single(s < 10 ? 0 : 1));
         frames.emplace_back(g.frame().begin(), g.frame().end());
         if (s % 10 > 4) continue;
         csv += std::to_string(s);
@@ -236,22 +237,22 @@ TEST_CASE("a clamped generator step allocates nothing and is deterministic, with
         REQUIRE(back.ok());
         CHECK(back.value().layout.has_root_motion() == root_motion);
         GaitGenerator a(m), b(m);
-        a.step(0.0);
-        b.step(0.0);
+        a.step(GaitCommand::single(0));
+        b.step(GaitCommand::single(0));
         {
             const long probe = allocation_count();
             std::vector<int> v(10);  // the counter sees allocations
             CHECK(allocation_count() > probe);
         }
         const long before = allocation_count();
-        for (int s = 1; s < 30; ++s) a.step(s % 2);
+        for (int s = 1; s < 30; ++s) a.step(GaitCommand::single(s % 2));
         CHECK(allocation_count() == before);
-        for (int s = 1; s < 30; ++s) b.step(s % 2);
+        for (int s = 1; s < 30; ++s) b.step(GaitCommand::single(s % 2));
         CHECK(std::equal(a.frame().begin(), a.frame().end(), b.frame().begin()));
         a.reset();
         b.reset();
-        a.step(1.0);
-        b.step(1.0);
+        a.step(GaitCommand::single(1));
+        b.step(GaitCommand::single(1));
         CHECK(std::equal(a.frame().begin(), a.frame().end(), b.frame().begin()));
     }
 }

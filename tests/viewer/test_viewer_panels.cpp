@@ -4,10 +4,9 @@
 
 #include <chrono>
 #include <filesystem>
-#include <fstream>
 
-#include "mocap/amc_io.h"
-#include "mocap/bvh_io.h"
+#include "support/exported_motion.h"
+#include "synthesis/gait_generator.h"
 #include "test_support.h"
 #include "viewer/headless_app.h"
 
@@ -31,17 +30,18 @@ fs::path fresh_dir(const std::string& name) {
 TEST_CASE("the Gait panel's recognised gait follows walk, run, walk on the bundled original model") {
     Headless h("walk@0,run@100,walk@200", true);
     REQUIRE_MESSAGE(h.ok, h.error);
+    const auto recognised = [&h] { return std::string(h.app.view().recognised[0] ? h.app.view().recognised[0] : "-"); };
     h.run_to(90);
-    CHECK(h.app.view().recognised[0] == 0);
+    CHECK(recognised() == "walk");
     h.run_to(190);
-    CHECK(h.app.view().recognised[0] == 1);
+    CHECK(recognised() == "run");
     h.run_to(290);
-    CHECK(h.app.view().recognised[0] == 0);
+    CHECK(recognised() == "walk");
 }
 
 TEST_CASE("the Training panel trains in the background while frames keep coming, then plays the new model") {
     const auto data = tdbn::test::cmu_dir();
-    if (!data) return;
+    if (!data) return;  // cmu_dir() has failed the test, or noted the skip
     Headless h("", true);
     REQUIRE_MESSAGE(h.ok, h.error);
     const int before = h.app.character_count();
@@ -58,7 +58,7 @@ TEST_CASE("the Training panel trains in the background while frames keep coming,
         h.frame();
         ++frames_while_training;
     }
-    INFO(h.app.view().message);
+    INFO(h.app.view().status[kTrainingPanel].text);
     REQUIRE_FALSE(h.app.view().training_running);
     CHECK(frames_while_training > 5);  // the loop kept drawing
     CHECK(h.app.view().curve_rbm_recon.size() == 200);
@@ -86,7 +86,8 @@ TEST_CASE("a bad training folder is reported in the panel, and the viewer goes o
     set_text(h.app.state().data_path, "/nonexistent/data");
     h.app.state().start_training = true;
     for (int k = 0; k < 400 && (k == 0 || h.app.view().training_running); ++k) h.frame();
-    CHECK(h.app.view().message.find("/nonexistent/data") != std::string::npos);
+    CHECK(h.app.view().status[kTrainingPanel].text.find("/nonexistent/data") != std::string::npos);
+    CHECK(h.app.view().status[kTrainingPanel].error);
     CHECK(h.app.character_count() == 4);
 }
 
@@ -103,7 +104,8 @@ TEST_CASE("opening a model adds a character; a bad file is reported, not fatal")
     h.app.state().open_model = true;
     h.frame();
     CHECK(h.app.character_count() == 5);
-    CHECK(h.app.view().message.find("/nonexistent/model.tdbn") != std::string::npos);
+    CHECK(h.app.view().status[kModelPanel].text.find("/nonexistent/model.tdbn") != std::string::npos);
+    CHECK(h.app.view().status[kModelPanel].error);
     // Saving the shown model writes a file that opens again.
     const fs::path dir = fresh_dir("save");
     fs::create_directories(dir);
@@ -124,26 +126,23 @@ TEST_CASE("Export writes the recorded steps as BVH, AMC and CSV that read back, 
     h.run_to(120);
     st.export_motion = true;
     h.frame();  // exports the 120 steps recorded before this frame
-    const auto& skeleton = h.app.character(0).model().skeleton;
-    auto bvh = tdbn::bvh_read((dir / "original.bvh").string());
-    REQUIRE_MESSAGE(bvh, (bvh ? "" : bvh.error().message));
-    CHECK(bvh.value().motion.frame_count() == 120);
-    CHECK(bvh.value().motion.fps == doctest::Approx(40.0));
-    auto amc = tdbn::amc_read((dir / "original.amc").string(), skeleton, tdbn::AmcReadOptions{40.0});
-    REQUIRE_MESSAGE(amc, (amc ? "" : amc.error().message));
-    CHECK(amc.value().frame_count() == 120);
-    std::ifstream csv(dir / "original.csv");
-    int lines = 0;
-    for (std::string line; std::getline(csv, line);) ++lines;
-    CHECK(lines == 121);
+    // The files hold the 120 steps the model generates under the script (steps 0-59 walk, 60-119
+    // run), generated afresh here rather than taken from the viewer's history.
+    const tdbn::GaitModel& model = h.app.character(0).model();
+    std::vector<tdbn::GaitCommand> commands(120, tdbn::GaitCommand::single(0));
+    for (int s = 60; s < 120; ++s) commands[static_cast<std::size_t>(s)] = tdbn::GaitCommand::single(1);
+    const tdbn::Motion generated = tdbn::generate_motion(model, commands);
+    CHECK(tdbn::test::bvh_file_check((dir / "export-001/original.bvh").string(), model.skeleton, generated, 0.01) == "");
+    CHECK(tdbn::test::amc_file_check((dir / "export-001/original.amc").string(), model.skeleton, generated) == "");
+    CHECK(tdbn::test::csv_file_check((dir / "export-001/original.csv").string(), model.skeleton, generated, model.gaits, commands) == "");
     // PNG frames: one per displayed frame while the box is ticked.
     st.record_frames = true;
     for (int k = 0; k < 12; ++k) h.frame();
     st.record_frames = false;
     h.frame();
     int pngs = 0;
-    for (const auto& e : fs::directory_iterator(dir / "frames")) pngs += e.path().extension() == ".png";
+    for (const auto& e : fs::directory_iterator(dir / "frames-001")) pngs += e.path().extension() == ".png";
     CHECK(pngs == 12);
-    CHECK(h.app.view().message.find("12 frames") != std::string::npos);
+    CHECK(h.app.view().status[kExportPanel].text.find("12 frames") != std::string::npos);
     fs::remove_all(dir);
 }

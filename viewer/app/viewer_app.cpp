@@ -5,16 +5,18 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <sstream>
+#include <fstream>
 
 #include <glm/gtc/matrix_transform.hpp>
+
 #include "capture/png_file.h"
-#include "core/atomic_file.h"
-#include "gait/gait_training.h"
-#include "mocap/amc_io.h"
-#include "mocap/bvh_io.h"
-#include "mocap/motion_convert.h"
-#include "synthesis/motion_csv.h"
+#include "synthesis/command_script.h"
+
+// [SECTION] helpers: labels, colours, the checks of files and folders the user names
+// [SECTION] set-up and characters
+// [SECTION] a frame: input, the camera's framing, the simulation, the panels' view, rendering
+// [SECTION] the panels' requests: models, training, export, recording, screenshots
+// [SECTION] outputs at exit
 
 namespace tdbn::viewer {
 namespace {
@@ -28,12 +30,49 @@ constexpr float kSpacing = 1.3f;  // metres between characters side by side
 constexpr const char* kPlotNames[kPlotChannels] = {"root.RX", "root.RY", "root.RZ", "lhand.RX", "lhand.RZ", "rhand.RX",
                                                    "rhand.RZ", "lfoot.RX", "lfoot.RZ", "rfoot.RX", "rfoot.RZ"};
 
-int labelled_channel(const Skeleton& s, const char* label) {
-    const std::string l(label);
-    const auto dot = l.find('.');
-    const std::string ch = l.substr(dot + 1);
-    const Channel c = ch == "RX" ? Channel::kRx : ch == "RY" ? Channel::kRy : Channel::kRz;
-    return s.find_channel(l.substr(0, dot), c);
+// A model's label: its file name without the folder and the .tdbn extension.
+std::string model_label(const std::string& path) {
+    std::string label = path.substr(path.find_last_of('/') + 1);
+    if (label.size() > 5 && label.ends_with(".tdbn")) label.resize(label.size() - 5);
+    return label;
+}
+
+glm::vec3 to_glm(const Vec3& p, float x_offset = 0.0f) {
+    return {static_cast<float>(p.x()) + x_offset, static_cast<float>(p.y()), static_cast<float>(p.z())};
+}
+
+// Why `path` cannot be read as a model file, or "" when it can be tried.
+std::string model_file_problem(const std::string& path) {
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    if (path.empty()) return "no model file given";
+    const fs::file_status status = fs::status(path, ec);
+    if (!fs::exists(status)) return path + ": no such file";
+    if (fs::is_directory(status)) return path + " is a folder, not a model file (.tdbn)";
+    return "";
+}
+
+// Why a model cannot be saved as `path`, or "".
+std::string save_path_problem(const std::string& path) {
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    if (path.empty()) return "no file name given to save the model as";
+    if (fs::is_directory(path, ec)) return path + " is a folder: give a file name (.tdbn)";
+    const fs::path parent = fs::path(path).parent_path();
+    if (!parent.empty() && !fs::is_directory(parent, ec)) return path + ": the folder " + parent.string() + " does not exist";
+    return "";
+}
+
+// Why `dir` cannot be a training data folder, or "".
+std::string data_folder_problem(const std::string& dir) {
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    if (dir.empty()) return "no data folder given";
+    if (!fs::exists(dir, ec)) return dir + ": no such folder";
+    if (!fs::is_directory(dir, ec)) return dir + " is a file: give the folder that holds the skeleton (.asf) and motions (.amc)";
+    for (const auto& entry : fs::directory_iterator(dir, ec))
+        if (entry.path().extension() == ".asf") return "";
+    return dir + " holds no skeleton (.asf file)";
 }
 
 // True when the character's frame, joints and ground are all finite numbers.
@@ -44,71 +83,72 @@ bool finite_character(const Character& c) {
            std::isfinite(c.ground_height());
 }
 
-// A model's label: its file name without the folder and the .tdbn extension.
-std::string model_label(const std::string& path) {
-    std::string label = path.substr(path.find_last_of('/') + 1);
-    if (label.size() > 5 && label.ends_with(".tdbn")) label.resize(label.size() - 5);
-    return label;
-}
-
-// Pixel position (from the top left) of a world point in a width x height image; false behind the camera.
-bool to_pixels(const glm::mat4& vp, const glm::vec3& p, int w, int h, glm::vec2& out) {
-    const glm::vec4 clip = vp * glm::vec4(p, 1.0f);
-    out = {(clip.x / clip.w * 0.5f + 0.5f) * static_cast<float>(w), (0.5f - clip.y / clip.w * 0.5f) * static_cast<float>(h)};
-    return clip.w > 0;
+// Two regions the same to within a few pixels (the layout settles over a frame or two).
+bool near(const ViewRegion& a, const ViewRegion& b) {
+    constexpr float kTolerance = 0.004f;
+    return std::abs(a.x0 - b.x0) < kTolerance && std::abs(a.y0 - b.y0) < kTolerance && std::abs(a.x1 - b.x1) < kTolerance &&
+           std::abs(a.y1 - b.y1) < kTolerance;
 }
 
 }  // namespace
 
+// [SECTION] set-up and characters ------------------------------------------------------------
+
 bool ViewerApp::init(const ViewerOptions& o, std::string& error) {
     options_ = o;
-    if (!o.commands.empty()) {
-        auto script = command_script_parse(o.commands);
-        if (!script) {
-            error = script.error().message;
-            return false;
-        }
-        script_ = script.value();
-    }
     std::vector<std::pair<std::string, std::string>> sources;  // path, label
     if (!o.models.empty()) {
         for (const auto& m : o.models) sources.push_back({m, model_label(m)});
     } else {
         for (int i = 0; i < 4; ++i) sources.push_back({o.assets + "/models/" + kVariants[i] + ".tdbn", kVariantLabels[i]});
     }
-    if (!o.data.empty() && !std::filesystem::is_directory(o.data)) {
-        error = "--data " + o.data + ": no such folder";
-        return false;
-    }
+    if (!o.data.empty())
+        if (const std::string problem = data_folder_problem(o.data); !problem.empty()) {
+            error = "--data " + problem;
+            return false;
+        }
     if (!renderer_.init(o.shaders, error)) return false;
+    data_dir_ = default_data_dir(o);
     for (const auto& [path, label] : sources) {
+        if (const std::string problem = model_file_problem(path); !problem.empty()) {
+            error = problem;
+            return false;
+        }
         auto m = gait_model_load(path);
         if (!m) {
             error = m.error().message;
             return false;
         }
         add_character(std::move(m).value(), label);
-        if (!finite_character(*characters_.back())) {
+        if (!finite_character(simulation_.character(simulation_.count() - 1))) {
             error = path + ": the model generates values that are not finite (its parameters are out of range)";
             return false;
         }
     }
-    ground_ = static_cast<float>(characters_.front()->ground_height());
+    if (!o.commands.empty()) {
+        auto script = command_script_parse(o.commands, simulation_.gaits());
+        if (!script) {
+            error = "--commands: " + script.error().message;
+            return false;
+        }
+        simulation_.set_script(script.value());
+    }
+    simulation_.set_blend_rate(o.blend_rate);
+    state_.command_target = simulation_.target();
+    ground_ = static_cast<float>(simulation_.character(0).ground_height());
     for (int i = 0; i < static_cast<int>(sources.size()); ++i)
         if (o.models.empty() && o.variant == kVariants[i]) state_.variant = i;
-    state_.side_by_side = o.side_by_side && characters_.size() > 1;
-    if (state_.side_by_side) distance_ = 8.2;
+    state_.side_by_side = o.side_by_side && simulation_.count() > 1;
+    camera_.set_floor(ground_);
     state_.speed = static_cast<float>(std::clamp(o.speed, 0.1, 4.0));
     state_.show_plots = !o.no_plots;
     state_.show_joints = o.joints;
-    command_ = script_.empty() ? 0.0 : script_.front().value;
-    state_.command_target = static_cast<float>(command_);
-    const Skeleton& s = characters_.front()->model().skeleton;
+    view_.gaits = simulation_.gaits().names;
     for (int k = 0; k < kPlotChannels; ++k) view_.channel_names[static_cast<std::size_t>(k)] = kPlotNames[k];
-    log_channels_ = {labelled_channel(s, "root.RY"), labelled_channel(s, "lfoot.RX"), labelled_channel(s, "rfoot.RX")};
+    const Skeleton& s = simulation_.character(0).model().skeleton;
+    log_channels_ = {s.find_channel("root.RY"), s.find_channel("lfoot.RX"), s.find_channel("rfoot.RX")};
     if (o.frames > 0) log_.reserve(static_cast<std::size_t>(o.frames));
-    view_.step_rate = characters_.front()->model().step_rate();
-    fit_recogniser();
+    view_.step_rate = simulation_.character(0).model().step_rate();
     std::snprintf(state_.export_dir.data(), state_.export_dir.size(), "%s", o.export_dir.c_str());
     if (!o.train.empty()) {
         Variant v;
@@ -120,28 +160,27 @@ bool ViewerApp::init(const ViewerOptions& o, std::string& error) {
         state_.start_training = state_.show_training = true;
     }
     std::snprintf(state_.model_path.data(), state_.model_path.size(), "%s", "trained.tdbn");
-    std::snprintf(state_.data_path.data(), state_.data_path.size(), "%s", default_data_dir(o).c_str());
+    std::snprintf(state_.data_path.data(), state_.data_path.size(), "%s", data_dir_.c_str());
     return true;
 }
 
-float ViewerApp::offset_of(std::size_t i) const {
+std::array<float, 3> ViewerApp::colour_of(int i) const { return kColours[i % kColourCount]; }
+
+float ViewerApp::offset_of(int i) const {
     if (!state_.side_by_side) return 0.0f;
-    return (static_cast<float>(i) - 0.5f * static_cast<float>(characters_.size() - 1)) * kSpacing;
+    return (static_cast<float>(i) - 0.5f * static_cast<float>(simulation_.count() - 1)) * kSpacing;
 }
 
 void ViewerApp::add_character(GaitModel model, const std::string& label) {
-    auto c = std::make_unique<Character>(std::move(model), label, kHistorySteps);
-    // A new character catches up with the others' step count, so histories line up.
-    const int target = characters_.empty() ? 0 : characters_.front()->step_count();
-    while (c->step_count() < target) c->step(command_);
-    meshes_.push_back(renderer_.upload(c->mesh()));
-    joint_meshes_.push_back(renderer_.upload_joints(c->rest()));
+    simulation_.add(std::move(model), label, data_dir_);
+    const Character& c = simulation_.character(simulation_.count() - 1);
+    meshes_.push_back(renderer_.upload(c.mesh()));
+    joint_meshes_.push_back(renderer_.upload_joints(c.rest()));
     view_.variant_names.push_back(label);
-    labels_.push_back(-1);
+    view_.variant_colours.push_back(colour_of(simulation_.count() - 1));
     std::array<int, kPlotChannels> channels{};
-    for (int k = 0; k < kPlotChannels; ++k) channels[static_cast<std::size_t>(k)] = labelled_channel(c->model().skeleton, kPlotNames[k]);
+    for (int k = 0; k < kPlotChannels; ++k) channels[static_cast<std::size_t>(k)] = c.model().skeleton.find_channel(kPlotNames[k]);
     plot_channels_.push_back(channels);
-    characters_.push_back(std::move(c));
 }
 
 std::string ViewerApp::default_data_dir(const ViewerOptions& o) {
@@ -152,90 +191,27 @@ std::string ViewerApp::default_data_dir(const ViewerOptions& o) {
     return "data/cmu/35";
 }
 
-// Fitted on the training data when it is found, else on the first model's own steady walk and run.
-void ViewerApp::fit_recogniser() {
-    const GaitModel& m = characters_.front()->model();
-    const double rate = m.step_rate();
-    std::vector<Motion> walks, runs;
-    GaitConfig config;
-    const std::string dir = default_data_dir(options_);
-    if (auto set = training_set_load(dir, config); set && set.value().skeleton.channel_count() == m.skeleton.channel_count()) {
-        for (std::size_t i = 0; i < set.value().motions.size(); ++i)
-            (set.value().labels[i] > 0.5f ? runs : walks).push_back(motion_resample(set.value().skeleton, set.value().motions[i], rate));
-        view_.recogniser_source = "fitted on " + dir;
-    } else {
-        if (!options_.data.empty())
-            std::fprintf(stderr, "tdbn-viewer: warning: --data %s: %s; the recogniser is fitted on the model's own walk and run\n",
-                         dir.c_str(), set ? "its skeleton does not match the model's" : set.error().message.c_str());
-        const auto steady = [&](double command) {
-            const Motion all = generate_motion(m, std::vector<double>(400, command));
-            Motion tail;
-            tail.fps = all.fps;
-            tail.values = all.values.rightCols(300);
-            return tail;
-        };
-        walks.push_back(steady(0.0));
-        runs.push_back(steady(1.0));
-        view_.recogniser_source = "fitted on the model's own steady walk and run (no data found)";
-    }
-    if (auto r = gait_recogniser_fit(m.skeleton, walks, runs)) recogniser_ = std::move(r).value();
-    else view_.recogniser_source = r.error().message;
-}
+// [SECTION] a frame ----------------------------------------------------------------------------
 
-void ViewerApp::step_all() {
-    const int step = characters_.front()->step_count();
-    if (!script_.empty()) {
-        command_ = command_at(script_, step);
-        state_.command_target = static_cast<float>(command_);
-    } else {
-        // Buttons and keys set a target; the command moves towards it smoothly.
-        const double d = std::clamp(static_cast<double>(state_.command_target) - command_, -options_.blend_rate, options_.blend_rate);
-        command_ += d;
-    }
-    const auto t0 = std::chrono::steady_clock::now();
-    for (auto& c : characters_) c->step(command_);
-    step_seconds_total_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    steps_timed_ += static_cast<long>(characters_.size());
-    if (!non_finite_reported_)
-        for (const auto& c : characters_)
-            if (!finite_character(*c)) {
-                report(c->label() + ": the model generated a value that is not finite at step " + std::to_string(c->step_count()) +
-                           "; its motion is meaningless from here",
-                       true);
-                non_finite_reported_ = true;
-                break;
-            }
-    if (recogniser_) {
-        for (std::size_t i = 0; i < characters_.size(); ++i) {
-            const Character& c = *characters_[i];
-            const int t = c.step_count() - 1;
-            const auto value = [&c](int channel, int at) { return c.history(at, channel); };
-            labels_[i] = t >= recogniser_->window ? gait_recognise_at(*recogniser_, value, t) : -1;
-        }
-    }
-}
-
-void ViewerApp::update(double dt, const InputState& in, bool ui_has_mouse) {
-    const auto t0 = std::chrono::steady_clock::now();
-    if (frame_ > 0) wall_seconds_ += dt;
-    if (in.walk) state_.command_target = 0.0f;
-    if (in.run) state_.command_target = 1.0f;
-    if (in.pause) state_.paused = !state_.paused;
+// Keys set the command target and the clock; the mouse moves the camera (left drag orbits,
+// right drag pans, the wheel zooms) unless the panels have it.
+void ViewerApp::apply_input(const InputState& in, bool ui_has_mouse) {
+    const GaitVocabulary& gaits = simulation_.gaits();
+    const auto choose = [&](int g) {
+        if (g >= 0 && g < gaits.count()) state_.command_target = GaitCommand::single(g);
+    };
+    if (in.gait_key == 'w') choose(gaits.find("walk") >= 0 ? gaits.find("walk") : 0);
+    if (in.gait_key == 'r') choose(gaits.find("run") >= 0 ? gaits.find("run") : 1);
+    if (in.gait_key >= '1' && in.gait_key <= '9') choose(in.gait_key - '1');
+    if (in.pause % 2) state_.paused = !state_.paused;
     if (in.step) state_.step_once = true;
     if (in.screenshot) state_.screenshot = true;
     if (in.reset_camera) state_.reset_camera = true;
-    handle_requests();
-    // Camera: left drag orbits, right drag pans, the wheel zooms.
     if (!ui_has_mouse && (in.left || in.right)) {
         if (dragging_) {
             const double dx = in.mouse_x - last_x_, dy = in.mouse_y - last_y_;
-            if (in.left) {
-                yaw_ -= dx * 0.008;
-                pitch_ = std::clamp(pitch_ + dy * 0.006, -0.2, 1.45);
-            } else {
-                const glm::vec3 right(std::cos(yaw_), 0.0f, -std::sin(yaw_));
-                pan_ += right * static_cast<float>(-dx * 0.004 * distance_ / 4) + glm::vec3(0, 1, 0) * static_cast<float>(dy * 0.004 * distance_ / 4);
-            }
+            if (in.left) camera_.orbit(dx, dy);
+            else camera_.pan(dx, dy);
         }
         dragging_ = true;
     } else {
@@ -243,55 +219,83 @@ void ViewerApp::update(double dt, const InputState& in, bool ui_has_mouse) {
     }
     last_x_ = in.mouse_x;
     last_y_ = in.mouse_y;
-    if (!ui_has_mouse && in.scroll != 0) distance_ = std::clamp(distance_ * std::pow(0.9, in.scroll), 1.0, 30.0);
+    if (!ui_has_mouse && in.scroll != 0) camera_.zoom(in.scroll);
     if (state_.reset_camera) {
-        yaw_ = 0.6;
-        pitch_ = 0.25;
-        distance_ = state_.side_by_side ? 8.2 : 4.5;
-        pan_ = glm::vec3(0.0f);
+        camera_.reset();
+        reframe_ = true;
         state_.reset_camera = false;
     }
-    // Simulation: fixed steps at the model's rate; a scripted run takes one step per frame.
-    const double step_dt = 1.0 / characters_.front()->model().step_rate();
-    if (options_.frames > 0) {
-        step_all();
-        accumulator_ = 0;
-    } else if (!state_.paused && state_.scrub == 0) {
-        accumulator_ += dt * state_.speed;
-        int guard = 0;
-        while (accumulator_ >= step_dt && guard++ < 8) {
-            step_all();
-            accumulator_ -= step_dt;
+}
+
+Bounds ViewerApp::shown_bounds() const {
+    Bounds b{glm::vec3(1e9f), glm::vec3(-1e9f)};
+    for (int i = 0; i < simulation_.count(); ++i) {
+        if (!shown(i)) continue;
+        const Character& c = simulation_.character(i);
+        const float x = offset_of(i);
+        for (const Vec3& p : c.positions()) {
+            const glm::vec3 q = to_glm(p, x);
+            b.lo = glm::min(b.lo, q - glm::vec3(0.15f, 0.0f, 0.15f));
+            b.hi = glm::max(b.hi, q + glm::vec3(0.15f, 0.45f, 0.15f));  // the head above its joint, the label above that
         }
-        accumulator_ = std::min(accumulator_, step_dt);
-    } else if (state_.step_once) {
-        step_all();
+        const glm::vec3 root = to_glm(c.positions()[0], x);
+        b.lo = glm::min(b.lo, root - glm::vec3(0.4f, 0.0f, 0.5f));  // the stride and the arm swing (a running foot reaches ~0.45 m)
+        b.hi = glm::max(b.hi, root + glm::vec3(0.4f, 0.0f, 0.5f));
     }
+    b.lo.y = std::min(b.lo.y, ground_);
+    return b;
+}
+
+// The camera frames the shown characters into the free region again whenever the set shown,
+// the region or the image changes (or on a reset), and otherwise follows them (models with
+// root motion travel; the others stay in their lane).
+void ViewerApp::frame_characters(double dt, int w, int h) {
+    const Bounds box = shown_bounds();
+    const Rect& r = state_.view_region;
+    Framing now;
+    now.side_by_side = state_.side_by_side;
+    now.variant = state_.side_by_side ? -1 : state_.variant;
+    now.count = simulation_.count();
+    now.width = w;
+    now.height = h;
+    now.region = {r.x0, r.y0, r.x1, r.y1};
+    const bool changed = now.side_by_side != framed_.side_by_side || now.variant != framed_.variant || now.count != framed_.count ||
+                         now.width != framed_.width || now.height != framed_.height || !near(now.region, framed_.region);
+    if (changed || reframe_) {
+        camera_.frame(box, now.region, w, h, framed_.count == 0);
+        framed_ = now;
+        reframe_ = false;
+    } else if (state_.follow_root) {
+        camera_.follow(box);
+    }
+    camera_.update(dt);
+    view_.content_aspect = camera_.apparent_aspect(box);
+}
+
+void ViewerApp::update(double dt, const InputState& in, bool ui_has_mouse, int width, int height) {
+    const auto t0 = std::chrono::steady_clock::now();
+    if (frame_ > 0) wall_seconds_ += dt;
+    state_.variant = std::clamp(state_.variant, 0, simulation_.count() - 1);
+    apply_input(in, ui_has_mouse);
+    handle_requests();
+    simulation_.set_target(state_.command_target);
+    Playback p;
+    p.speed = state_.speed;
+    p.paused = state_.paused;
+    p.step_once = state_.step_once;
+    p.scrub = state_.scrub;
+    p.per_frame = options_.frames > 0;
+    simulation_.advance(dt, p);
+    report_non_finite();
     state_.step_once = false;
-    const double alpha = options_.frames > 0 || state_.paused ? 1.0 : accumulator_ / step_dt;
-    for (auto& c : characters_) {
-        if (state_.scrub > 0) c->pose_history(state_.scrub);
-        else c->pose(alpha);
-    }
-    if (state_.follow_root) {
-        // Side by side: the middle of the characters (models with root motion travel; the others
-        // stay at their lane).
-        Vec3 root = characters_[static_cast<std::size_t>(state_.variant)]->positions()[0];
-        if (state_.side_by_side) {
-            root.setZero();
-            for (const auto& c : characters_) root += c->positions()[0] / static_cast<double>(characters_.size());
-        }
-        // With the plot panel open on the right, aim right of the characters so they sit in the
-        // free part of the window.
-        const float aside = state_.show_plots ? (state_.side_by_side ? 0.75f * kSpacing : 0.5f) : 0.0f;
-        const float x = (state_.side_by_side ? 0.0f : static_cast<float>(root.x())) + aside;
-        target_ = glm::vec3(x, static_cast<float>(root.y()) - 0.05f, static_cast<float>(root.z()));
-    }
+    state_.command_target = simulation_.target();
+    state_.highlight = state_.side_by_side ? std::clamp(state_.highlight, -1, simulation_.count() - 1) : -1;
+    frame_characters(dt, width, height);
     if (options_.frames > 0) {
-        const auto& f = characters_.front()->frame();
-        log_.push_back({static_cast<double>(frame_), static_cast<double>(characters_.front()->step_count()), command_,
-                        f[static_cast<std::size_t>(log_channels_[0])], f[static_cast<std::size_t>(log_channels_[1])],
-                        f[static_cast<std::size_t>(log_channels_[2])]});
+        const auto& f = simulation_.character(0).frame();
+        const auto channel = [&](int k) { return log_channels_[static_cast<std::size_t>(k)] >= 0 ? f[static_cast<std::size_t>(log_channels_[static_cast<std::size_t>(k)])] : 0.0; };
+        log_.push_back({static_cast<double>(frame_), static_cast<double>(simulation_.steps()), simulation_.command().weight[1], channel(0),
+                        channel(1), channel(2)});
     }
     fill_view();
     ++frame_;
@@ -300,84 +304,101 @@ void ViewerApp::update(double dt, const InputState& in, bool ui_has_mouse) {
     view_.frame_ms = 0.9 * view_.frame_ms + 0.1 * dt * 1000.0;
 }
 
-void ViewerApp::fill_view() {
-    view_.command = command_;
-    view_.step = characters_.front()->step_count();
-    view_.step_us = steps_timed_ ? step_seconds_total_ / static_cast<double>(steps_timed_) * 1e6 : 0;
-    view_.series = 0;
-    for (std::size_t i = 0; i < characters_.size() && view_.series < kMaxSeries; ++i) {
-        if (!state_.side_by_side && static_cast<int>(i) != state_.variant) continue;
-        const Character& c = *characters_[i];
-        const int s = view_.series++;
-        if (view_.labels[static_cast<std::size_t>(s)] != c.label()) view_.labels[static_cast<std::size_t>(s)] = c.label();
-        view_.colours[static_cast<std::size_t>(s)] = kColours[i % kColourCount];
-        view_.recognised[static_cast<std::size_t>(s)] = labels_[i];
-        view_.ground_speed[static_cast<std::size_t>(s)] = static_cast<float>(c.ground_speed(static_cast<int>(c.model().step_rate())));
-        const int latest = c.step_count() - 1 - state_.scrub;
-        view_.valid_steps = std::min(kPlotSteps, latest + 1);
-        for (int k = 0; k < kPlotChannels; ++k) {
-            const int ch = plot_channels_[i][static_cast<std::size_t>(k)];
-            for (int j = 0; j < kPlotSteps; ++j) {
-                const int step = latest - (kPlotSteps - 1 - j);
-                view_.values[static_cast<std::size_t>(s)][static_cast<std::size_t>(k)][static_cast<std::size_t>(j)] =
-                    step >= 0 && ch >= 0 ? static_cast<float>(c.history(step, ch)) : 0.0f;
-            }
+// Says once when a character's motion stops being finite numbers.
+void ViewerApp::report_non_finite() {
+    if (non_finite_reported_) return;
+    for (int i = 0; i < simulation_.count(); ++i)
+        if (const Character& c = simulation_.character(i); !finite_character(c)) {
+            report(kStatsPanel, c.label() + ": the model generated a value that is not finite at step " + std::to_string(c.step_count()) +
+                                    "; its motion is meaningless from here",
+                   true);
+            non_finite_reported_ = true;
+            return;
         }
-        if (s == 0) {
-            view_.marker_count = 0;
-            for (int j = 0; j < kPlotSteps; ++j) {
-                const int step = latest - (kPlotSteps - 1 - j);
-                view_.commands[static_cast<std::size_t>(j)] = step >= 0 ? static_cast<float>(c.command_history(step)) : 0.0f;
-            }
-            for (int j = 1; j < kPlotSteps && view_.marker_count < 16; ++j) {
-                const int step = latest - (kPlotSteps - 1 - j);
-                if (step >= 1 && std::abs(c.command_history(step) - c.command_history(step - 1)) > 0.25)
-                    view_.markers[static_cast<std::size_t>(view_.marker_count++)] = j;
-            }
-        }
-    }
 }
 
-glm::mat4 ViewerApp::camera(int w, int h, glm::vec3& eye) const {
-    const glm::vec3 centre = target_ + pan_;
-    eye = centre + static_cast<float>(distance_) * glm::vec3(std::cos(pitch_) * std::sin(yaw_), std::sin(pitch_), std::cos(pitch_) * std::cos(yaw_));
-    const glm::mat4 view = glm::lookAt(eye, centre, glm::vec3(0, 1, 0));
-    const glm::mat4 proj = glm::perspective(glm::radians(40.0f), static_cast<float>(w) / std::max(h, 1), 0.05f, 100.0f);
-    return proj * view;
+void ViewerApp::fill_view() {
+    view_.command = simulation_.command();
+    view_.step = simulation_.steps();
+    view_.step_us = simulation_.step_microseconds();
+    view_.series = 0;
+    for (int i = 0; i < simulation_.count() && view_.series < kMaxSeries; ++i)
+        if (shown(i)) fill_series(view_.series++, i);
+}
+
+// One character's line in the panels: label, colour, recognised gait, speed, plotted channels;
+// the first shown also gives the command timeline.
+void ViewerApp::fill_series(int s, int i) {
+    const Character& c = simulation_.character(i);
+    const std::size_t k = static_cast<std::size_t>(s);
+    if (view_.labels[k] != c.label()) view_.labels[k] = c.label();
+    view_.colours[k] = colour_of(i);
+    view_.faded[k] = state_.highlight >= 0 && state_.highlight != i;
+    view_.recognised[k] = c.recognised() >= 0 ? c.model().gaits.names[static_cast<std::size_t>(c.recognised())].c_str() : nullptr;
+    view_.recogniser_source[k] = c.recogniser_source().c_str();
+    view_.ground_speed[k] = static_cast<float>(c.ground_speed(static_cast<int>(c.model().step_rate())));
+    const int latest = c.step_count() - 1 - state_.scrub;
+    view_.valid_steps = std::min(kPlotSteps, latest + 1);
+    for (int p = 0; p < kPlotChannels; ++p) {
+        const int ch = plot_channels_[static_cast<std::size_t>(i)][static_cast<std::size_t>(p)];
+        for (int j = 0; j < kPlotSteps; ++j) {
+            const int step = latest - (kPlotSteps - 1 - j);
+            view_.values[k][static_cast<std::size_t>(p)][static_cast<std::size_t>(j)] = step >= 0 && ch >= 0 ? static_cast<float>(c.history(step, ch)) : 0.0f;
+        }
+    }
+    if (s == 0) fill_commands(c, latest);
+}
+
+// The command of each plotted step (in the first gaits' terms), and a marker where each change
+// of command began, whatever made it (script, keys, buttons): the first step that differs from
+// the one before, after a step that did not.
+void ViewerApp::fill_commands(const Character& c, int latest) {
+    const GaitVocabulary& gaits = simulation_.gaits();
+    const auto command = [&](int step) { return gait_command_translate(c.command_history(step), c.model().gaits, gaits); };
+    view_.marker_count = 0;
+    for (int j = 0; j < kPlotSteps; ++j) {
+        const int step = latest - (kPlotSteps - 1 - j);
+        const GaitCommand cmd = step >= 0 ? command(step) : GaitCommand{};
+        for (int g = 0; g < kMaxGaits; ++g)
+            view_.commands[static_cast<std::size_t>(j)][static_cast<std::size_t>(g)] = static_cast<float>(cmd.weight[static_cast<std::size_t>(g)]);
+        const bool changed = step >= 1 && !(command(step) == command(step - 1));
+        const bool steady_before = step < 2 || command(step - 1) == command(step - 2);
+        if (j > 0 && changed && steady_before && view_.marker_count < static_cast<int>(view_.markers.size()))
+            view_.markers[static_cast<std::size_t>(view_.marker_count++)] = j;
+    }
 }
 
 void ViewerApp::render(int w, int h) {
     glm::vec3 eye;
-    const glm::mat4 vp = camera(w, h, eye);
+    const glm::mat4 vp = camera_.view_projection(w, h, eye);
     renderer_.begin(w, h, vp, eye);
-    std::array<Shadow, 8> shadows{};
-    int n_shadows = 0;
-    for (std::size_t i = 0; i < characters_.size(); ++i) {
-        if (!state_.side_by_side && static_cast<int>(i) != state_.variant) continue;
-        const float off = offset_of(i);
-        const Vec3& root = characters_[i]->positions()[0];
-        shadows[static_cast<std::size_t>(n_shadows++)] = {static_cast<float>(root.x()) + off, static_cast<float>(root.z()), 0.45f};
-    }
-    shadow_scratch_.assign(shadows.begin(), shadows.begin() + n_shadows);
-    for (std::size_t i = 0; i < characters_.size(); ++i) {
-        if (!state_.side_by_side && static_cast<int>(i) != state_.variant) continue;
+    shadow_scratch_.clear();
+    for (int i = 0; i < simulation_.count(); ++i)
+        if (shown(i) && static_cast<int>(shadow_scratch_.size()) < kMaxSeries) {
+            const Vec3& root = simulation_.character(i).positions()[0];
+            shadow_scratch_.push_back({static_cast<float>(root.x()) + offset_of(i), static_cast<float>(root.z()), 0.45f});
+        }
+    int s = 0;
+    for (int i = 0; i < simulation_.count(); ++i) {
+        if (!shown(i)) continue;
+        const Character& c = simulation_.character(i);
         CharacterDraw d;
-        d.mesh = &meshes_[i];
-        d.skin = characters_[i]->skin().data();
-        d.joint_count = characters_[i]->model().skeleton.joint_count();
-        const auto& c = kColours[i % kColourCount];
-        d.colour = glm::vec3(c[0], c[1], c[2]);
+        d.mesh = &meshes_[static_cast<std::size_t>(i)];
+        d.skin = c.skin().data();
+        d.joint_count = c.model().skeleton.joint_count();
+        const auto colour = colour_of(i);
+        d.colour = glm::vec3(colour[0], colour[1], colour[2]);
+        // Side by side, a highlighted character keeps its colour and the others fade to grey.
+        if (state_.highlight >= 0 && state_.highlight != i) d.colour = glm::mix(d.colour, glm::vec3(0.78f, 0.79f, 0.81f), 0.7f);
         d.offset = glm::vec3(offset_of(i), 0.0f, 0.0f);
         renderer_.draw_character(d);
-        renderer_.draw_joints(d, joint_meshes_[i], markers());
+        renderer_.draw_joints(d, joint_meshes_[static_cast<std::size_t>(i)], markers());
         // Label position: above the head, projected to pixels (top-left origin).
-        const Vec3& head = characters_[i]->positions().back();
+        const Vec3& head = c.positions().back();
         glm::vec2 at;
-        if (!to_pixels(vp, {static_cast<float>(head.x()) + d.offset.x, static_cast<float>(characters_[i]->positions()[0].y()) + 0.95f,
-                            static_cast<float>(head.z())}, w, h, at))
-            continue;
-        for (int s = 0; s < view_.series; ++s)
-            if (view_.labels[static_cast<std::size_t>(s)] == characters_[i]->label()) view_.label_at[static_cast<std::size_t>(s)] = {at.x, at.y};
+        const glm::vec3 above(static_cast<float>(head.x()) + d.offset.x, static_cast<float>(c.positions()[0].y()) + 0.95f, static_cast<float>(head.z()));
+        if (s < kMaxSeries && project_to_pixels(vp, above, w, h, at)) view_.label_at[static_cast<std::size_t>(s)] = {at.x, at.y};
+        ++s;
     }
     // The ground last: the depth test then skips its fragments behind the bodies.
     renderer_.draw_ground(ground_, shadow_scratch_);
@@ -388,33 +409,38 @@ JointMarkers ViewerApp::markers() const {
     return state_.show_joints ? JointMarkers::kDots : JointMarkers::kOff;
 }
 
-void ViewerApp::joint_pixels(int w, int h, std::vector<glm::vec2>& out) const {
+void ViewerApp::joint_pixels(int w, int h, std::vector<glm::vec2>& out) const { joint_pixels(state_.side_by_side ? 0 : state_.variant, w, h, out); }
+
+void ViewerApp::joint_pixels(int i, int w, int h, std::vector<glm::vec2>& out) const {
     glm::vec3 eye;
-    const glm::mat4 vp = camera(w, h, eye);
-    const Character& c = *characters_[state_.side_by_side ? 0 : static_cast<std::size_t>(state_.variant)];
-    const float off = offset_of(0);
+    const glm::mat4 vp = camera_.view_projection(w, h, eye);
     out.clear();
-    for (const Vec3& p : c.positions()) {
+    for (const Vec3& p : simulation_.character(i).positions()) {
         glm::vec2 at;
-        to_pixels(vp, {static_cast<float>(p.x()) + off, static_cast<float>(p.y()), static_cast<float>(p.z())}, w, h, at);
+        project_to_pixels(vp, to_glm(p, offset_of(i)), w, h, at);
         out.push_back(at);
     }
 }
 
+glm::mat4 ViewerApp::view_projection(int w, int h) const {
+    glm::vec3 eye;
+    return camera_.view_projection(w, h, eye);
+}
+
 void ViewerApp::render_tile(int i, int x, int y, int w, int h) {
-    const Character& c = *characters_[static_cast<std::size_t>(i)];
+    const Character& c = simulation_.character(i);
     const Vec3& root = c.positions()[0];
     const glm::vec3 centre(static_cast<float>(root.x()), static_cast<float>(root.y()) - 0.1f, static_cast<float>(root.z()));
     const float yaw = 1.5708f, pitch = 0.12f, distance = 4.6f;
     const glm::vec3 eye = centre + distance * glm::vec3(std::cos(pitch) * std::sin(yaw), std::sin(pitch), std::cos(pitch) * std::cos(yaw));
-    const glm::mat4 vp = glm::perspective(glm::radians(30.0f), static_cast<float>(w) / std::max(h, 1), 0.05f, 100.0f) *
+    const glm::mat4 vp = glm::perspective(glm::radians(30.0f), static_cast<float>(w) / static_cast<float>(std::max(h, 1)), 0.05f, 100.0f) *
                          glm::lookAt(eye, centre, glm::vec3(0, 1, 0));
     renderer_.begin_tile(x, y, w, h, vp, eye);
     CharacterDraw d;
     d.mesh = &meshes_[static_cast<std::size_t>(i)];
     d.skin = c.skin().data();
     d.joint_count = c.model().skeleton.joint_count();
-    const auto& colour = kColours[i % kColourCount];
+    const auto colour = colour_of(i);
     d.colour = glm::vec3(colour[0], colour[1], colour[2]);
     renderer_.draw_character(d);
     renderer_.draw_joints(d, joint_meshes_[static_cast<std::size_t>(i)], markers());
@@ -422,31 +448,38 @@ void ViewerApp::render_tile(int i, int x, int y, int w, int h) {
     renderer_.draw_ground(ground_, shadow_scratch_);
 }
 
-// The panels' buttons: open and save models, train, export, record. Errors go to the panel and
-// to stderr; none stops the viewer.
-void ViewerApp::report(const std::string& message, bool is_error) {
-    view_.message = message;
+// [SECTION] the panels' requests ---------------------------------------------------------------
+
+void ViewerApp::report(PanelId panel, const std::string& message, bool is_error) {
+    StatusLine& line = view_.status[static_cast<std::size_t>(panel)];
+    line.text = message;
+    line.error = is_error;
     if (is_error) std::fprintf(stderr, "tdbn-viewer: error: %s\n", message.c_str());
 }
 
+// The panels' buttons: open and save models, train, export, record. Each outcome goes to the
+// status line of its panel (errors also to stderr); none stops the viewer.
 void ViewerApp::handle_requests() {
     if (state_.open_model) {
         state_.open_model = false;
         const std::string path = state_.model_path.data();
-        if (auto m = gait_model_load(path)) {
+        if (const std::string problem = model_file_problem(path); !problem.empty()) {
+            report(kModelPanel, problem, true);
+        } else if (auto m = gait_model_load(path)) {
             add_character(std::move(m).value(), model_label(path));
-            state_.variant = static_cast<int>(characters_.size()) - 1;
-            report("opened " + path, false);
+            state_.variant = simulation_.count() - 1;
+            report(kModelPanel, "opened " + path, false);
         } else {
-            report(m.error().message, true);
+            report(kModelPanel, m.error().message, true);
         }
     }
     if (state_.save_model) {
         state_.save_model = false;
         const std::string path = state_.model_path.data();
-        const Character& c = *characters_[static_cast<std::size_t>(state_.variant)];
-        if (auto st = gait_model_save(path, c.model(), true)) report("saved " + c.label() + " as " + path, false);
-        else report(st.error().message, true);
+        const Character& c = simulation_.character(state_.variant);
+        if (const std::string problem = save_path_problem(path); !problem.empty()) report(kModelPanel, problem, true);
+        else if (auto st = gait_model_save(path, c.model(), true)) report(kModelPanel, "saved " + c.label() + " as " + path, false);
+        else report(kModelPanel, st.error().message, true);
     }
     if (state_.start_training) {
         state_.start_training = false;
@@ -456,116 +489,83 @@ void ViewerApp::handle_requests() {
         r.seed = static_cast<std::uint64_t>(std::max(state_.train_seed, 0));
         r.layer1_epochs = std::clamp(state_.train_layer1_epochs, 1, 5000);
         r.layer2_epochs = std::clamp(state_.train_layer2_epochs, 1, 5000);
-        std::string error;
-        if (!training_.start(r, error)) report(error, true);
-        view_.training_running = true;
-    }
-    if (view_.training_running) {
-        training_.snapshot(training_view_);
-        view_.training_fraction = training_view_.fraction;
-        view_.training_stage = training_view_.error.empty() ? training_view_.stage : training_view_.error;
-        view_.curve_rbm_recon = training_view_.rbm_recon;
-        view_.curve_rbm_free_energy = training_view_.rbm_free_energy;
-        view_.curve_top_recon = training_view_.top_recon;
-        if (training_view_.finished) {
-            view_.training_running = false;
-            if (!training_view_.error.empty()) report(training_view_.error, true);
-            if (auto m = training_.take_model()) {
-                add_character(std::move(*m), "trained " + std::string(variant_name(static_cast<Variant>(state_.train_variant))) + " s" +
-                                                 std::to_string(state_.train_seed));
-                state_.variant = static_cast<int>(characters_.size()) - 1;
-                report("training done: now playing " + characters_.back()->label(), false);
-            }
+        std::string error = data_folder_problem(r.data);
+        if (error.empty() && training_.start(r, error)) {
+            view_.training_running = true;
+            report(kTrainingPanel, "training " + std::string(variant_name(r.variant)) + ", seed " + std::to_string(r.seed) + " on " + r.data, false);
+        } else {
+            report(kTrainingPanel, error, true);
         }
     }
+    if (view_.training_running) poll_training();
     if (state_.export_motion) {
         state_.export_motion = false;
-        export_motion();
+        std::vector<const Character*> shown_characters;
+        for (int i = 0; i < simulation_.count(); ++i)
+            if (shown(i)) shown_characters.push_back(&simulation_.character(i));
+        auto notice = export_recorded(shown_characters, state_.export_dir.data(), {state_.export_bvh, state_.export_amc, state_.export_csv});
+        if (notice) report(kExportPanel, notice.value(), false);
+        else report(kExportPanel, notice.error().message, true);
     }
-    if (state_.record_frames != (recording_ != nullptr)) {
-        if (recording_) {
-            std::string error;
-            const bool ok = recording_->close(error);
-            report(ok ? std::to_string(recorded_frames_) + " frames written to " + std::string(state_.export_dir.data()) + "/frames" : error, !ok);
-            recording_.reset();
-        } else {
-            recording_ = std::make_unique<PngSequence>();
-            recorded_frames_ = 0;
-            recording_width_ = recording_height_ = 0;
+    if (state_.record_frames != recorder_.recording()) {
+        auto notice = recorder_.set_recording(state_.record_frames, state_.export_dir.data());
+        if (!notice) {
+            report(kExportPanel, notice.error().message, true);
+            state_.record_frames = recorder_.recording();
+        } else if (!notice.value().empty()) {
+            report(kExportPanel, notice.value(), false);
         }
     }
-    view_.recorded_frames = recorded_frames_;
-    view_.recorded_steps = std::min(characters_.front()->step_count(), kHistorySteps);
+    view_.recorded_frames = recorder_.frames();
+    view_.recorded_steps = std::min(simulation_.steps(), kHistorySteps);
 }
 
-void ViewerApp::capture_frame(int w, int h) {
-    if (!recording_) return;
-    std::string error;
-    if (recording_width_ == 0) {
-        if (!recording_->open(std::string(state_.export_dir.data()) + "/frames", "frame", w, h, 1, error)) {
-            report(error, true);
-            recording_.reset();
-            state_.record_frames = false;
-            return;
-        }
-        recording_width_ = w;
-        recording_height_ = h;
+void ViewerApp::poll_training() {
+    training_.snapshot(training_view_);
+    view_.training_fraction = training_view_.fraction;
+    view_.training_stage = training_view_.stage;
+    view_.curve_rbm_recon = training_view_.rbm_recon;
+    view_.curve_rbm_free_energy = training_view_.rbm_free_energy;
+    view_.curve_top_recon = training_view_.top_recon;
+    view_.curve_part_recon = training_view_.part_recon;
+    view_.curve_part_free_energy = training_view_.part_free_energy;
+    view_.layer1_epochs = training_view_.layer1_epochs;
+    view_.layer2_epochs = training_view_.layer2_epochs;
+    if (!training_view_.finished) return;
+    view_.training_running = false;
+    if (!training_view_.error.empty()) {
+        view_.training_stage = "failed";
+        report(kTrainingPanel, training_view_.error, true);
     }
-    if (w != recording_width_ || h != recording_height_) {
+    if (auto m = training_.take_model()) {
+        add_character(std::move(*m), "trained " + std::string(variant_name(static_cast<Variant>(state_.train_variant))) + " s" +
+                                         std::to_string(state_.train_seed));
+        state_.variant = simulation_.count() - 1;
+        report(kTrainingPanel, "training done: now playing " + simulation_.character(state_.variant).label(), false);
+    }
+}
+
+// Screenshots (F12 or the Export panel's button) go into the export folder, a new numbered
+// file each.
+void ViewerApp::after_frame(int w, int h) {
+    if (state_.screenshot) {
+        state_.screenshot = false;
+        auto path = numbered_path(state_.export_dir.data(), "screenshot-", ".png");
+        std::string error;
+        if (!path) report(kExportPanel, path.error().message, true);
+        else if (save_screenshot(path.value(), w, h, error)) report(kExportPanel, "saved " + path.value(), false);
+        else report(kExportPanel, error, true);
+    }
+    const std::string stopped = recorder_.capture(w, h, [this](int width, int height, std::vector<unsigned char>& rgb) { renderer_.read_pixels(width, height, rgb); });
+    if (!stopped.empty()) {
         state_.record_frames = false;  // the next update closes the sequence
-        report("recording stopped: the window changed size", false);
-        return;
+        report(kExportPanel, stopped, stopped.rfind("recording stopped", 0) != 0);
     }
-    auto& rgb = recording_->acquire();
-    renderer_.read_pixels(w, h, rgb);
-    recording_->submit(recorded_frames_++);
 }
 
-// Every shown character's recorded steps as BVH, AMC and/or CSV in the export folder: all the
-// files, or none when one cannot be written.
-void ViewerApp::export_motion() {
-    const std::string dir = state_.export_dir.data();
-    std::error_code ec;
-    std::filesystem::create_directories(dir, ec);
-    std::string written;
-    FileTransaction files;
-    for (std::size_t i = 0; i < characters_.size(); ++i) {
-        if (!state_.side_by_side && static_cast<int>(i) != state_.variant) continue;
-        const Character& c = *characters_[i];
-        std::vector<double> commands;
-        const Motion motion = c.recorded(commands);
-        std::string stem = c.label();
-        for (char& ch : stem)
-            if (!std::isalnum(static_cast<unsigned char>(ch)) && ch != '-' && ch != '_') ch = '_';
-        const std::string base = dir + "/" + stem;
-        Status st = Ok{};
-        if (state_.export_bvh) {
-            auto bvh = bvh_from_acclaim(c.model().skeleton, motion, 0.01);
-            auto text = bvh ? bvh_format(bvh.value().skeleton, bvh.value().motion) : Result<std::string>(bvh.error());
-            st = text ? files.add(base + ".bvh", text.value()) : Status(Error{base + ".bvh: " + text.error().message});
-        }
-        if (st && state_.export_amc) st = files.add(base + ".amc", amc_format(c.model().skeleton, motion));
-        if (st && state_.export_csv) st = files.add(base + ".csv", motion_csv_format(c.model().skeleton, motion, commands));
-        if (!st) {
-            report(st.error().message + " (nothing exported)", true);
-            return;
-        }
-        written += (written.empty() ? "" : ", ") + stem;
-    }
-    if (auto st = files.commit(); !st) {
-        report(st.error().message, true);
-        return;
-    }
-    report("exported " + std::to_string(view_.recorded_steps) + " steps of " + written + " to " + dir, false);
-}
+// [SECTION] outputs at exit --------------------------------------------------------------------
 
 bool ViewerApp::finished() const { return options_.frames > 0 && frame_ >= options_.frames; }
-
-bool ViewerApp::screenshot_requested() {
-    const bool r = state_.screenshot;
-    state_.screenshot = false;
-    return r;
-}
 
 bool ViewerApp::save_screenshot(const std::string& path, int w, int h, std::string& error) {
     std::vector<unsigned char> rgb;
@@ -576,30 +576,25 @@ bool ViewerApp::save_screenshot(const std::string& path, int w, int h, std::stri
 bool ViewerApp::write_outputs(int w, int h, std::string& error) {
     if (!options_.screenshot.empty() && !save_screenshot(options_.screenshot, w, h, error)) return false;
     if (!options_.frame_log.empty()) {
-        std::ostringstream out;
-        out << "frame,step,command,root.RY,lfoot.RX,rfoot.RX\n";
-        for (const auto& r : log_) out << r[0] << ',' << r[1] << ',' << r[2] << ',' << r[3] << ',' << r[4] << ',' << r[5] << '\n';
-        if (auto st = file_write_atomic(options_.frame_log, out.str(), true); !st) {
-            error = st.error().message;
+        std::ofstream out(options_.frame_log);
+        if (!out) {
+            error = options_.frame_log + ": cannot write the frame log";
             return false;
         }
+        out << "frame,step,command,root.RY,lfoot.RX,rfoot.RX\n";
+        for (const auto& r : log_) out << r[0] << ',' << r[1] << ',' << r[2] << ',' << r[3] << ',' << r[4] << ',' << r[5] << '\n';
     }
     if (options_.benchmark) {
         std::printf("{\n  \"benchmark\": \"viewer\",\n  \"frames\": %d,\n  \"characters\": %d,\n  \"size\": \"%dx%d\",\n"
                     "  \"mean_update_ms\": %.3f,\n  \"mean_fps\": %.1f,\n  \"model_step_us\": %.2f\n}\n",
-                    frame_, state_.side_by_side ? static_cast<int>(characters_.size()) : 1, w, h,
-                    frame_ ? frame_seconds_total_ / frame_ * 1000.0 : 0.0, wall_seconds_ > 0 ? (frame_ - 1) / wall_seconds_ : 0.0,
-                    view_.step_us);
+                    frame_, state_.side_by_side ? simulation_.count() : 1, w, h, frame_ ? frame_seconds_total_ / frame_ * 1000.0 : 0.0,
+                    wall_seconds_ > 0 ? (frame_ - 1) / wall_seconds_ : 0.0, view_.step_us);
     }
     return true;
 }
 
 void ViewerApp::shutdown() {
-    if (recording_) {
-        std::string error;
-        recording_->close(error);
-        recording_.reset();
-    }
+    if (recorder_.recording()) (void)recorder_.set_recording(false, "");
     for (auto& m : meshes_) renderer_.release(m);
     for (auto& m : joint_meshes_) renderer_.release(m);
     renderer_.shutdown();
