@@ -4,7 +4,7 @@ find_package(doctest REQUIRED)
 add_library(tdbn_test_main OBJECT test_main.cpp)
 target_link_libraries(tdbn_test_main PUBLIC doctest::doctest tdbn_options)
 
-function(tdbn_add_test name)
+function(tdbn_add_test_executable name)
   add_executable(${name} ${ARGN} $<TARGET_OBJECTS:tdbn_test_main>)
   target_link_libraries(${name} PRIVATE tdbn::engine doctest::doctest)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
@@ -12,6 +12,10 @@ function(tdbn_add_test name)
     TDBN_TEST_FIXTURES="${CMAKE_CURRENT_SOURCE_DIR}/fixtures"
     TDBN_CMU_DIR_DEFAULT="${TDBN_CMU_DIR}"
     TDBN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endfunction()
+
+function(tdbn_add_test name)
+  tdbn_add_test_executable(${name} ${ARGN})
   add_test(NAME ${name} COMMAND ${name})
 endfunction()
 
@@ -21,19 +25,60 @@ tdbn_add_test(test_core ${TDBN_TEST_CORE})
 tdbn_add_test(test_mocap ${TDBN_TEST_MOCAP})
 
 file(GLOB TDBN_TEST_MODELS CONFIGURE_DEPENDS models/test_*.cpp)
-list(FILTER TDBN_TEST_MODELS EXCLUDE REGEX "test_reference_training")
-tdbn_add_test(test_models ${TDBN_TEST_MODELS} support/allocation_counter.cpp)
+list(FILTER TDBN_TEST_MODELS EXCLUDE REGEX "test_reference_training|test_training_allocations")
+tdbn_add_test(test_models ${TDBN_TEST_MODELS})
+tdbn_count_allocations(test_models)
+# No heap allocation inside a training epoch after the first, in its own process.
+tdbn_add_test(test_training_allocations models/test_training_allocations.cpp)
+tdbn_count_allocations(test_training_allocations)
 # Full-size training on the reference split: a quality and reproducibility check, not a memory
 # check, and ~10x slower under the sanitizers, so the sanitizer run leaves it out.
 tdbn_add_test(test_reference_training models/test_reference_training.cpp)
 set_tests_properties(test_reference_training PROPERTIES LABELS "slow;no-sanitizer")
 
-# The engine must not depend on GL, GLFW or ImGui.
-add_test(NAME engine_has_no_gl_includes
-         COMMAND sh -c "! grep -rnE '#[[:space:]]*include[[:space:]]*[<\"](GL/|GLFW/|GLES|glad|imgui|osmesa|KHR/)' '${PROJECT_SOURCE_DIR}/engine'")
+# The engine depends on Eigen and nlohmann_json only, never on GL, GLFW or ImGui, by include or
+# by link, and engine/models knows nothing of mocap or features (engine_boundaries.cmake).
+# The link closure of the engine target: every library and target it brings, transitively.
+function(tdbn_link_closure target out)
+  set(queue ${target})
+  set(seen "")
+  while(queue)
+    list(POP_FRONT queue item)
+    string(REGEX REPLACE "^\\$<LINK_ONLY:(.*)>$" "\\1" item "${item}")
+    if(item STREQUAL "" OR item IN_LIST seen)
+      continue()
+    endif()
+    list(APPEND seen "${item}")
+    if(TARGET ${item})
+      get_target_property(type ${item} TYPE)
+      foreach(property LINK_LIBRARIES INTERFACE_LINK_LIBRARIES)
+        if(property STREQUAL "LINK_LIBRARIES" AND type STREQUAL "INTERFACE_LIBRARY")
+          continue()
+        endif()
+        get_target_property(more ${item} ${property})
+        if(more)
+          list(APPEND queue ${more})
+        endif()
+      endforeach()
+    endif()
+  endwhile()
+  set(${out} "${seen}" PARENT_SCOPE)
+endfunction()
+tdbn_link_closure(tdbn_engine TDBN_ENGINE_LINKS)
+find_program(READELF readelf REQUIRED)
+string(REPLACE ";" "|" TDBN_ENGINE_LINKS_ARG "${TDBN_ENGINE_LINKS}")
+add_test(NAME engine_boundaries
+         COMMAND ${CMAKE_COMMAND} -DENGINE_DIR=${PROJECT_SOURCE_DIR}/engine "-DENGINE_LINKS=${TDBN_ENGINE_LINKS_ARG}"
+                 -DBINARY=$<TARGET_FILE:test_core> -DREADELF=${READELF} -P ${CMAKE_CURRENT_SOURCE_DIR}/engine_boundaries.cmake)
 
-# The command-line tool on real and bad input.
-add_test(NAME cli_smoke COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_smoke.sh $<TARGET_FILE:tdbn> ${CMAKE_CURRENT_SOURCE_DIR}/fixtures ${TDBN_CMU_DIR})
+# The command-line tool on real and bad input; its generated files are compared with the engine's
+# generation by check_generated_files. The shell tests read TDBN_CMU_DIR and TDBN_REQUIRE_DATA from
+# the environment as the doctest ones do (test_support.h).
+add_executable(check_generated_files cli/check_generated_files.cpp)
+target_link_libraries(check_generated_files PRIVATE tdbn::engine)
+target_include_directories(check_generated_files PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+add_test(NAME cli_smoke COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_smoke.sh $<TARGET_FILE:tdbn> ${CMAKE_CURRENT_SOURCE_DIR}/fixtures
+                                   ${TDBN_CMU_DIR} $<TARGET_FILE:check_generated_files>)
 
 # Any set of gaits, any data description.
 file(GLOB TDBN_TEST_GAIT CONFIGURE_DEPENDS gait/*.cpp)
@@ -45,6 +90,14 @@ set_tests_properties(data_description PROPERTIES LABELS "slow;no-sanitizer")
 
 file(GLOB TDBN_TEST_METRICS CONFIGURE_DEPENDS metrics/*.cpp)
 tdbn_add_test(test_metrics ${TDBN_TEST_METRICS})
+
+# Gait analysis with the model itself (engine/analysis), and how its defaults were chosen
+# (trains five models on the reference schedule: Release pass only).
+file(GLOB TDBN_TEST_ANALYSIS CONFIGURE_DEPENDS analysis/*.cpp)
+tdbn_add_test(test_analysis ${TDBN_TEST_ANALYSIS})
+tdbn_add_test(test_analysis_selection analysis/selection/test_analysis_selection.cpp)
+set_tests_properties(test_analysis_selection PROPERTIES LABELS "slow;no-sanitizer")
+add_test(NAME analyze_bad_input COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/analyze_bad_input.sh $<TARGET_FILE:tdbn> ${CMAKE_CURRENT_SOURCE_DIR}/fixtures ${TDBN_CMU_DIR})
 
 # `tdbn experiment` end to end on a shortened schedule.
 add_test(NAME experiment_smoke COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/experiment_smoke.sh $<TARGET_FILE:tdbn> ${CMAKE_CURRENT_SOURCE_DIR}/fixtures ${TDBN_CMU_DIR})
@@ -62,9 +115,54 @@ endif()
 # the GL driver's own allocations with tests/lsan.supp). The panel tests train a full model, about
 # 10x slower under ASan, so they run in the Release pass only.
 if(TARGET tdbn_viewer)
-  tdbn_add_test(test_frame_capture viewer/test_frame_capture.cpp support/allocation_counter.cpp)
+  tdbn_add_test(test_frame_capture viewer/test_frame_capture.cpp)
+  tdbn_count_allocations(test_frame_capture)
   target_link_libraries(test_frame_capture PRIVATE tdbn_viewer)
   tdbn_add_test(test_viewer_panels viewer/test_viewer_panels.cpp)
   target_link_libraries(test_viewer_panels PRIVATE tdbn_viewer)
   set_tests_properties(test_viewer_panels PROPERTIES LABELS "no-sanitizer")
+  # The layout at three window sizes, the camera's bounds, exports, errors, the key queue and the
+  # body's shapes, in both passes; the live training curves (a full training) in the Release pass only.
+  tdbn_add_test_executable(test_viewer_layout viewer/test_viewer_layout.cpp)
+  target_link_libraries(test_viewer_layout PRIVATE tdbn_viewer)
+  add_test(NAME test_viewer_layout COMMAND test_viewer_layout "--test-case-exclude=*training curves*")
+  add_test(NAME test_viewer_layout_training COMMAND test_viewer_layout "--test-case=*training curves*")
+  set_tests_properties(test_viewer_layout_training PROPERTIES LABELS "no-sanitizer")
 endif()
+
+# Keys through the platform's path in a real window under Xvfb: X events, GLFW's callback, the
+# viewer and Dear ImGui. Not under the sanitizers (the system GL driver, as viewer_smoke).
+find_package(PkgConfig QUIET)
+pkg_check_modules(X11 IMPORTED_TARGET x11)
+if(TARGET tdbn-viewer AND X11_FOUND)
+  tdbn_add_test_executable(test_window_keys viewer/test_window_keys.cpp viewer/x11_tap.cpp)
+  target_link_libraries(test_window_keys PRIVATE tdbn_viewer PkgConfig::X11)
+  add_test(NAME test_window_keys COMMAND xvfb-run -a -s "-screen 0 1280x720x24" $<TARGET_FILE:test_window_keys>)
+  # One Xvfb at a time: xvfb-run -a can race for the same display number.
+  set_tests_properties(test_window_keys PROPERTIES LABELS "no-sanitizer" RESOURCE_LOCK xvfb)
+  if(TEST viewer_smoke)
+    set_tests_properties(viewer_smoke PROPERTIES RESOURCE_LOCK xvfb)
+  endif()
+endif()
+
+# Hostile input and faults through both tools (issue 14), and corrupted model files through
+# `tdbn generate` and the headless viewer: refused with exit status 1, a clear message, no output.
+if(TARGET tdbn-viewer)
+  set(TDBN_VIEWER_FOR_TESTS $<TARGET_FILE:tdbn-viewer>)
+else()
+  set(TDBN_VIEWER_FOR_TESTS "")
+endif()
+if(TDBN_SANITIZE)
+  set(TDBN_SANITIZED 1)
+else()
+  set(TDBN_SANITIZED 0)
+endif()
+add_test(NAME hostile_input COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/hostile_input.sh $<TARGET_FILE:tdbn> "${TDBN_VIEWER_FOR_TESTS}"
+         ${CMAKE_CURRENT_SOURCE_DIR}/fixtures ${TDBN_CMU_DIR} ${TDBN_SANITIZED})
+set_tests_properties(hostile_input PROPERTIES TIMEOUT 300)
+add_executable(corrupt_models models/corrupt_models.cpp)
+target_link_libraries(corrupt_models PRIVATE tdbn::engine)
+target_include_directories(corrupt_models PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+add_test(NAME model_corruption COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/model_corruption.sh $<TARGET_FILE:tdbn> "${TDBN_VIEWER_FOR_TESTS}"
+         $<TARGET_FILE:corrupt_models> ${PROJECT_SOURCE_DIR}/assets/models/original.tdbn ${TDBN_SANITIZED})
+set_tests_properties(model_corruption PROPERTIES TIMEOUT 300)

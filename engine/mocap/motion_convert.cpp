@@ -1,12 +1,28 @@
 #include "mocap/motion_convert.h"
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
+#include <optional>
+#include <string>
+
+#include "core/text_scanner.h"
 
 #include "mocap/forward_kinematics.h"
 
 namespace tdbn {
 namespace {
+
+// "at frame F, channel C is not finite (X)" for the first non-finite value, if any.
+std::optional<std::string> first_non_finite(const Motion& m) {
+    if (m.values.allFinite()) return std::nullopt;
+    for (int f = 0; f < m.frame_count(); ++f)
+        for (int c = 0; c < m.channel_count(); ++c)
+            if (!std::isfinite(m.values(c, f)))
+                return "has a non-finite value (" + short_number(m.values(c, f)) + ") at frame " + std::to_string(f) +
+                       ", channel " + std::to_string(c) + ": a value of the input is too large";
+    return std::nullopt;
+}
 
 constexpr std::array<int, 3> kZyx = {2, 1, 0};
 
@@ -25,9 +41,34 @@ std::array<int, 3> completed_axes(const std::vector<int>& applied) {
     return out;
 }
 
+// The largest distance between the rest positions of matched joints (root at the origin), the
+// ASF at rest or, with `along_axes`, posed with every joint's world rotation C_j^T (each bone
+// along its axis frame), and the joint where it is.
+struct RestMismatch {
+    double metres = 0;
+    int joint = 0;
+};
+RestMismatch rest_mismatch(const Skeleton& asf, const Skeleton& b, const std::vector<int>& match, bool along_axes) {
+    const int nj = asf.joint_count();
+    std::vector<double> zb(b.channel_count(), 0.0);
+    std::vector<Vec3> pa(nj), pb(b.joint_count());
+    std::vector<Mat3> rb(b.joint_count());
+    fk_pose(b, zb, pb, rb);
+    RestMismatch worst;
+    for (int j = 0; j < nj; ++j) {
+        const int parent = asf.parent(j);
+        pa[j] = j == 0 ? Vec3::Zero()
+                       : Vec3(pa[parent] + (along_axes ? Mat3(asf.axis(parent).transpose()) : Mat3::Identity()) * asf.offset(j) * asf.metres_per_unit());
+        if (match[j] < 0) continue;
+        const double err = (pa[j] - (pb[match[j]] - pb[0])).norm();
+        if (err > worst.metres) worst = {err, j};
+    }
+    return worst;
+}
+
 }  // namespace
 
-BvhData bvh_from_acclaim(const Skeleton& asf, const Motion& motion, double metres_per_unit_out) {
+Result<BvhData> bvh_from_acclaim(const Skeleton& asf, const Motion& motion, double metres_per_unit_out) {
     const double k = asf.metres_per_unit() / metres_per_unit_out;
     SkeletonDesc d;
     d.name = asf.name();
@@ -47,7 +88,9 @@ BvhData bvh_from_acclaim(const Skeleton& asf, const Motion& motion, double metre
         d.joints.push_back(std::move(jd));
     }
     BvhData out;
-    out.skeleton = skeleton_build(d, "bvh_from_acclaim").value();
+    auto built = skeleton_build(d, "the skeleton converted to BVH units");
+    if (!built) return built.error();
+    out.skeleton = std::move(built).value();
     const Skeleton& b = out.skeleton;
     out.motion.fps = motion.fps;
     out.motion.values.resize(b.channel_count(), motion.frame_count());
@@ -69,6 +112,7 @@ BvhData bvh_from_acclaim(const Skeleton& asf, const Motion& motion, double metre
             }
         }
     }
+    if (auto bad = first_non_finite(out.motion)) return Error{"the motion converted to BVH " + *bad};
     return out;
 }
 
@@ -84,22 +128,14 @@ Result<Motion> acclaim_from_bvh(const Skeleton& asf, const BvhData& bvh, double 
             if (j > 0 && !channel_is_rotation(asf.channel(c)))
                 return Error{"ASF bone '" + asf.joint_name(j) + "' has translation DOFs; BVH import supports them on the root only"};
     }
-    // Rest poses must agree where joints match.
-    {
-        std::vector<double> za(asf.channel_count(), 0.0), zb(b.channel_count(), 0.0);
-        std::vector<Vec3> pa(nj), pb(b.joint_count());
-        std::vector<Mat3> ra(nj), rb(b.joint_count());
-        fk_pose(asf, za, pa, ra);
-        fk_pose(b, zb, pb, rb);
-        const Vec3 shift_a = pa[0], shift_b = pb[0];
-        for (int j = 0; j < nj; ++j) {
-            if (match[j] < 0) continue;
-            const double err = ((pa[j] - shift_a) - (pb[match[j]] - shift_b)).norm();
-            if (err > tolerance_m)
-                return Error{"skeletons do not match: joint '" + asf.joint_name(j) + "' rest position differs by " +
-                             std::to_string(err * 1000.0) + " mm"};
-        }
-    }
+    // Rest poses must agree where joints match: the BVH's rest pose is the ASF's (as bvh_from_acclaim
+    // writes it), or has every bone along its ASF axis frame (as CMU's BVH conversions do).
+    const RestMismatch same = rest_mismatch(asf, b, match, false), along_axes = rest_mismatch(asf, b, match, true);
+    const bool axis_rest = same.metres > tolerance_m && along_axes.metres <= tolerance_m;
+    if (same.metres > tolerance_m && !axis_rest)
+        return Error{"skeletons do not match: joint '" + asf.joint_name(same.joint) + "' rest position differs by " +
+                     short_number(same.metres * 1000.0) + " mm (by " + short_number(along_axes.metres * 1000.0) +
+                     " mm at most with the bones along the ASF axis frames)"};
     Motion out;
     out.fps = bvh.motion.fps;
     out.values.setZero(asf.channel_count(), bvh.motion.frame_count());
@@ -115,8 +151,9 @@ Result<Motion> acclaim_from_bvh(const Skeleton& asf, const BvhData& bvh, double 
         std::span<double> dst(out.values.col(f).data(), asf.channel_count());
         for (int j = 0; j < nj; ++j) {
             const Mat3 parent_world = j == 0 ? Mat3::Identity() : ra[asf.parent(j)];
-            const Mat3 target = match[j] >= 0 ? rb[match[j]] : parent_world;
             const Mat3& axis = asf.axis(j);
+            // With the bones along the axis frames, the BVH joint's frame is the ASF joint's times C_j.
+            const Mat3 target = match[j] < 0 ? parent_world : axis_rest ? Mat3(rb[match[j]] * axis.transpose()) : rb[match[j]];
             const Mat3 m = axis.transpose() * parent_world.transpose() * target * axis;
             if (!applied[j].empty()) {
                 const std::array<int, 3> axes = completed_axes(applied[j]);
@@ -136,18 +173,29 @@ Result<Motion> acclaim_from_bvh(const Skeleton& asf, const BvhData& bvh, double 
             ra[j] = parent_world * axis * joint_rotation(asf, j, dst) * axis.transpose();
         }
     }
+    if (auto bad = first_non_finite(out)) return Error{"the motion converted to AMC " + *bad};
     return out;
 }
 
+Result<int> motion_resample_frames(const Motion& m, double fps) {
+    if (!(fps >= kMinFps && fps <= kMaxFps))
+        return Error{"frame rate " + short_number(fps) + " is outside " + short_number(kMinFps) + ".." + short_number(kMaxFps)};
+    if (m.frame_count() == 0) return 0;
+    const double frames = std::floor((m.frame_count() - 1) / m.fps * fps + 1e-9) + 1;
+    if (!(frames <= kMaxFrames))
+        return Error{"resampling " + std::to_string(m.frame_count()) + " frames at " + short_number(m.fps) + " fps to " +
+                     short_number(fps) + " fps would give " +
+                     (frames < 1e15 ? std::to_string(static_cast<long long>(frames)) : short_number(frames)) + " frames, more than the limit of " +
+                     std::to_string(kMaxFrames)};
+    return static_cast<int>(frames);
+}
+
 Motion motion_resample(const Skeleton& s, const Motion& m, double fps) {
+    const auto frames = motion_resample_frames(m, fps);
+    assert(frames.ok());
     Motion out;
     out.fps = fps;
-    if (m.frame_count() == 0) {
-        out.values.resize(m.channel_count(), 0);
-        return out;
-    }
-    const double span = (m.frame_count() - 1) / m.fps;
-    const int n = static_cast<int>(std::floor(span * fps + 1e-9)) + 1;
+    const int n = frames.ok() ? frames.value() : 0;
     out.values.resize(m.channel_count(), n);
     for (int k = 0; k < n; ++k) {
         const double src = k * m.fps / fps;

@@ -84,7 +84,6 @@ public:
     const Vec3& root() const { return root_; }             // world, metres
     const std::array<FootState, 2>& feet() const { return feet_; }
     double speed() const { return speed_; }                // ground speed, m/s, smoothed
-    double pelvis_debug() const { return pelvis_; }
     const LocomotionOptions& options() const { return options_; }
 
 private:
