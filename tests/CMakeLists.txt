@@ -88,6 +88,12 @@ set_tests_properties(test_gait PROPERTIES LABELS "slow;no-sanitizer")
 add_test(NAME data_description COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/data_description.sh $<TARGET_FILE:tdbn> ${CMAKE_CURRENT_SOURCE_DIR}/fixtures ${TDBN_CMU_DIR})
 set_tests_properties(data_description PROPERTIES LABELS "slow;no-sanitizer")
 
+# Locomotion on the bundled models: travel, planted feet, steering, 10,000 random steps, and a
+# step that allocates nothing.
+file(GLOB TDBN_TEST_SYNTHESIS CONFIGURE_DEPENDS synthesis/*.cpp)
+tdbn_add_test(test_synthesis ${TDBN_TEST_SYNTHESIS})
+tdbn_count_allocations(test_synthesis)
+
 file(GLOB TDBN_TEST_METRICS CONFIGURE_DEPENDS metrics/*.cpp)
 tdbn_add_test(test_metrics ${TDBN_TEST_METRICS})
 

@@ -16,6 +16,7 @@
 #include "metrics/prediction_error.h"
 #include "mocap/motion_convert.h"
 #include "synthesis/gait_generator.h"
+#include "synthesis/locomotion.h"
 
 namespace tdbn {
 namespace {
@@ -175,6 +176,10 @@ Result<Context> context_build(const TrainingSet& set, const ClipSet& held_out, c
             d.skating.contact_fraction += a.contact_fraction * w;
             d.skating_in_place.speed += b.speed * w;
             d.skating_in_place.contact_fraction += b.contact_fraction * w;
+            // Toe heights in contact: the frame-weighted mean of the clips' medians, the extremes over all.
+            d.skating.toe_median += a.toe_median * w;
+            d.skating.toe_highest = frames_total > 0 ? std::max(d.skating.toe_highest, a.toe_highest) : a.toe_highest;
+            d.skating.toe_lowest = frames_total > 0 ? std::min(d.skating.toe_lowest, a.toe_lowest) : a.toe_lowest;
             frames_total += w;
             auto sm = smoothness_measure(skel, m, table1_channels());
             if (!sm) return sm.error();
@@ -186,6 +191,7 @@ Result<Context> context_build(const TrainingSet& set, const ClipSet& held_out, c
         f->speed /= frames_total;
         f->contact_fraction /= frames_total;
     }
+    d.skating.toe_median /= frames_total;
     d.smoothness = smoothness_mean(smoothness);
     d.speed.assign(static_cast<std::size_t>(set.gaits.count()), 0.0);
     for (int g = 0; g < set.gaits.count(); ++g) {
@@ -255,6 +261,28 @@ void measure_travel(RunResult& r, const GaitModel& model, const Context& ctx) {
     r.heading_drift = angle_unwrap_near(root_heading(root, m.frame(m.frame_count() - 1)) - root_heading(root, m.frame(0)), 0);
 }
 
+// On the ground: the forward test placed by locomotion (travel and planted feet), and a walk
+// steered a quarter turn (target heading 90 degrees from step 150 of 400), by the same
+// definitions as the data's figures.
+void measure_on_ground(RunResult& r, const GaitModel& model, const Context& ctx) {
+    const Skeleton& skel = *ctx.skeleton;
+    LocomotionOptions o;
+    o.travel = travel_mode_default(model);
+    auto placed = locomote(model, r.forward_motion, {}, o);
+    if (!placed) return;
+    const Motion& m = placed.value();
+    r.ground_skating = foot_skating(skel, m, false);
+    r.ground_speed = {0.5 * (ground_speed(skel, m, 50, kFirstSwitch) + ground_speed(skel, m, 250, kTestSteps - 1)),
+                      ground_speed(skel, m, 150, kSecondSwitch)};
+    constexpr int kTurnSteps = 400, kTurnAt = 150;
+    std::vector<double> heading(kTurnSteps, 0.0);
+    for (int t = kTurnAt; t < kTurnSteps; ++t) heading[static_cast<std::size_t>(t)] = 90.0;
+    auto turn = locomote(model, generate_motion(model, std::vector<GaitCommand>(kTurnSteps, GaitCommand::single(0))), heading, o);
+    if (!turn) return;
+    const double turned = ground_direction(skel, turn.value(), kTurnSteps - 50, kTurnSteps - 1) - ground_direction(skel, turn.value(), 0, 49);
+    r.turn_error = std::abs(std::remainder(turned, 360.0) - 90.0);
+}
+
 void report_progress(const RunResult& r) {
     std::fprintf(stderr, "%-8s%s seed %llu: train %.2f + %.2f s, smoothness %.4f, response %d/%d steps", variant_name(r.variant),
                  r.root_motion ? " + root motion" : "", static_cast<unsigned long long>(r.seed), r.layer1_seconds, r.layer2_seconds,
@@ -302,6 +330,7 @@ Result<ExperimentResults> experiment_run(const GaitConfig& cfg, const Experiment
             if (!model) return model.error();
             measure_transitions(r, model.value(), ctx.value());
             measure_in_place(r, model.value(), ctx.value());
+            measure_on_ground(r, model.value(), ctx.value());
             report_progress(r);
             res.runs.push_back(std::move(r));
         }
@@ -317,6 +346,7 @@ Result<ExperimentResults> experiment_run(const GaitConfig& cfg, const Experiment
             if (!model) return model.error();
             measure_transitions(r, model.value(), ctx.value());
             measure_travel(r, model.value(), ctx.value());
+            measure_on_ground(r, model.value(), ctx.value());
             report_progress(r);
             res.runs.push_back(std::move(r));
         }

@@ -63,6 +63,10 @@ struct RunResult {
     double heldout_error = kNotMeasured;
     RecognitionFigures recognition;             // the model's own analysis of the held-out clips (in place)
     double hesitation_steps = kNotMeasured;     // longest still leg in the stability run (in place)
+    // On the ground (synthesis/locomotion.h: the model's default travel, feet planted by IK):
+    FootSkating ground_skating;                 // the forward test placed on the ground
+    std::vector<double> ground_speed;           // per gait of the forward test, m/s
+    double turn_error = kNotMeasured;           // |travel direction turned - 90| deg, scripted quarter turn
     Motion forward_motion;
 };
 
@@ -72,7 +76,7 @@ struct DataReference {
     CadenceRules rules;
     double cycle_amplitude = 0;                 // mean foot RX stride amplitude, degrees
     std::vector<double> speed;                  // per gait, m/s
-    FootSkating skating, skating_in_place;      // frame-weighted over the training clips
+    FootSkating skating, skating_in_place;      // frame-weighted over the training clips (toe heights: their median, highest, lowest)
     Smoothness smoothness;                      // Table 1 channels, mean over the training clips
     int held_out_clips = 0, held_out_frames = 0;
     RecognitionFigures centroid_recognition;    // the nearest-centroid recogniser on the held-out clips

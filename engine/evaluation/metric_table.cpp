@@ -57,6 +57,21 @@ std::vector<RunMetric> run_metrics(const ExperimentResults& r) {
         m.push_back({"speed_" + r.gaits.names[g] + "_m_s", "m/s", "net ground speed while " + r.gaits.names[g] + " is commanded in " + fwd,
                      [g](const RunResult& x) { return g < x.speed.size() ? x.speed[g] : kNotMeasured; }});
     m.push_back({"heading_drift_deg", "deg", "heading turned over " + fwd + " (root motion)", [](const RunResult& x) { return x.heading_drift; }});
+    const std::vector<RunMetric> ground = {
+        {"ground_foot_skating_m_s", "m/s", "toe speed in contact on " + fwd + " placed on the ground (travel, feet planted)",
+         [](const RunResult& x) { return x.ground_skating.speed; }},
+        {"ground_toe_median_cm", "cm", "median height of the toe above the floor in contact, on the ground",
+         [](const RunResult& x) { return 100 * x.ground_skating.toe_median; }},
+        {"ground_toe_highest_cm", "cm", "highest toe in contact, on the ground", [](const RunResult& x) { return 100 * x.ground_skating.toe_highest; }},
+        {"ground_toe_lowest_cm", "cm", "lowest toe in contact (negative: under the floor), on the ground",
+         [](const RunResult& x) { return 100 * x.ground_skating.toe_lowest; }},
+    };
+    m.insert(m.end(), ground.begin(), ground.end());
+    for (std::size_t g = 0; g < 2; ++g)
+        m.push_back({"ground_speed_" + r.gaits.names[g] + "_m_s", "m/s", "net ground speed on the ground while " + r.gaits.names[g] + " is commanded in " + fwd,
+                     [g](const RunResult& x) { return g < x.ground_speed.size() ? x.ground_speed[g] : kNotMeasured; }});
+    m.push_back({"turn_error_deg", "deg", "error of the travel direction's turn from 90 degrees under a scripted quarter turn (walking)",
+                 [](const RunResult& x) { return x.turn_error; }});
     m.push_back({"heldout_mse", "", "one-step prediction MSE per unit on the held-out clips", [](const RunResult& x) { return x.heldout_error; }});
     const std::vector<RunMetric> analysis = {
         {"recognition_heldout_share", "share", "held-out model steps the model's own analysis names right (after 10 per clip)",
@@ -152,6 +167,9 @@ nlohmann::json summary_json(const ExperimentResults& r, const std::vector<RunMet
                         {"speed_m_s", d.speed},
                         {"foot_skating_m_s", d.skating.speed},
                         {"in_place_foot_skating_m_s", d.skating_in_place.speed},
+                        {"toe_median_cm", 100 * d.skating.toe_median},
+                        {"toe_highest_cm", 100 * d.skating.toe_highest},
+                        {"toe_lowest_cm", 100 * d.skating.toe_lowest},
                         {"smoothness_channels", d.smoothness.step_change_sd},
                         {"smoothness_mean", d.smoothness.mean_step_change_sd},
                         {"held_out_clips", d.held_out_clips},

@@ -252,6 +252,33 @@ void root_motion(std::ostringstream& md, const Ctx& c) {
        << rm("heading_drift_deg", "%.1f") << " degrees (the training clips go straight).\n";
 }
 
+void on_the_ground(std::ostringstream& md, const Ctx& c) {
+    const ExperimentResults& r = c.r;
+    const std::string& a = r.gaits.names[0];
+    const std::string& b = r.gaits.names[1];
+    md << "\n## On the ground (extension, not in the paper)\n\nThe " << r.forward_name()
+       << " test placed on the ground by locomotion (`engine/synthesis/locomotion.h`): in-place models travel by their planted "
+          "feet, the root-motion model by its channels; leg IK holds each planted toe where it touched down. Same definitions as "
+          "above: toe speed in contact, the toe's height above the floor in contact (the toe joint less its 3 cm clearance over the "
+          "sole), net speeds over steps 50-100 and 250-299 ("
+       << a << ") and 150-200 (" << b
+       << "). Turn: " << a << " for 400 steps with the target heading 90 degrees from step 150; the error of the travel direction's "
+          "turn (last 50 steps against the first 50) from 90 degrees. Turning is edited at a bounded rate, not learned.\n\n| | toe speed "
+          "in contact, m/s | toe median, cm | toe highest, cm | toe lowest, cm | "
+       << a << " speed, m/s | " << b << " speed, m/s | turn error, deg |\n|---|---|---|---|---|---|---|---|\n";
+    md << "| training data | " << fmt("%.3f", r.data.skating.speed) << " | " << fmt("%.1f", 100 * r.data.skating.toe_median) << " | "
+       << fmt("%.1f", 100 * r.data.skating.toe_highest) << " | " << fmt("%.1f", 100 * r.data.skating.toe_lowest) << " | "
+       << fmt("%.2f", r.data.speed[0]) << " | " << fmt("%.2f", r.data.speed[1]) << " | (goes straight) |\n";
+    const auto row = [&](const std::string& label, Variant v, bool root_motion) {
+        const auto s = [&](const std::string& key, const char* format) { return pm(c.stat(key, v, root_motion), format); };
+        md << "| " << label << " | " << s("ground_foot_skating_m_s", "%.3f") << " | " << s("ground_toe_median_cm", "%.1f") << " | "
+           << s("ground_toe_highest_cm", "%.1f") << " | " << s("ground_toe_lowest_cm", "%.1f") << " | " << s("ground_speed_" + a + "_m_s", "%.2f")
+           << " | " << s("ground_speed_" + b + "_m_s", "%.2f") << " | " << s("turn_error_deg", "%.1f") << " |\n";
+    };
+    for (int i = 0; i < 4; ++i) row(std::string(kVariantLabel[i]) + " (travel by the feet)", kVariants[i], false);
+    if (c.has_root_motion()) row("original + root motion (travel by the model)", Variant::kOriginal, true);
+}
+
 void held_out(std::ostringstream& md, const Ctx& c) {
     const ExperimentResults& r = c.r;
     md << "\n## Held-out one-step prediction error\n\n";
@@ -373,6 +400,7 @@ std::string experiment_report_markdown(const ExperimentResults& r, const std::ve
     stability(md, c);
     foot_skating(md, c);
     root_motion(md, c);
+    on_the_ground(md, c);
     held_out(md, c);
     analysis(md, c);
     cost(md, c);

@@ -11,6 +11,7 @@ namespace {
 
 constexpr double kDeg = 180.0 / std::numbers::pi;
 constexpr double kMaxLowering = 0.05;  // metres the pelvis may drop so that a planted leg reaches its toe
+constexpr double kHoldSlip = 0.02;     // metres a held toe may miss its place before it lets go
 constexpr double kWeightSteps = 3;     // steps over which a foot that touched down takes the weight
 constexpr double kFollowForward = 0.5, kFollowLateral = 0.25;  // shares of the gap to the feet's root closed per step
 
@@ -123,7 +124,11 @@ void Locomotion::update_contacts(double dt, const Vec3& predicted_root) {
         // In place the root does not travel, so a planted toe only keeps to the floor.
         f.planted_steps = f.contact && was ? f.planted_steps + 1 : 0;
         if (f.contact && (!was || options_.travel == TravelMode::kNone)) {
-            const Vec3 world = predicted_root + (toe - body_root);
+            // Where the toe was drawn last (so it does not jump as it lands), taken along from
+            // the drawn root to the travelling one (the drawn root follows it a little behind),
+            // or, in place and at the start, where the pose puts it.
+            const Vec3 world = started_ && options_.travel != TravelMode::kNone ? Vec3(f.drawn + (travel_root_ - root_))
+                                                                                  : Vec3(predicted_root + (toe - body_root));
             f.lock = Vec3(world.x(), options_.toe_clearance_m, world.z());
         }
     }
@@ -221,9 +226,11 @@ void Locomotion::place_vertically(double body_root_y, double model_root_y) {
 
 // Holds each planted toe at its lock by leg IK. A lifted toe peels off: it keeps its lock's
 // place on the ground until it has risen swing_clearance above the floor, then eases into its
-// pose over release_steps. A swinging toe is kept swing_clearance above the floor (mean-field
-// strides drag the feet low through the swing), and no toe goes under the floor.
-void Locomotion::plant_feet(std::span<double> out, double body_root_y) {
+// pose over release_steps. A free toe that moves over the ground (swinging forward, or coming back
+// into its pose after the body left it behind) rises towards swing_clearance above the floor as
+// its speed exceeds swing_speed (mean-field strides drag the feet low through the swing): a foot
+// near the floor either stands or clears it. No toe goes under the floor.
+void Locomotion::plant_feet(std::span<double> out, double body_root_y, double dt) {
     const Vec3 shift = root_ - Vec3(0, body_root_y, 0);
     for (auto& p : positions_) p += shift;  // world positions
     const double floor = options_.toe_clearance_m, clear = floor + options_.swing_clearance_m;
@@ -241,15 +248,26 @@ void Locomotion::plant_feet(std::span<double> out, double body_root_y) {
             // than slide after the body.
             target = f.lock + (1 - f.hold) * (toe - f.lock);
             target.y() = std::max(toe.y(), f.left_behind ? clear : floor);
-        } else if (toe.y() < clear && f.local_velocity.z() > options_.swing_speed_m_s) {
-            target = Vec3(toe.x(), clear, toe.z());
-        } else if (toe.y() < floor) {
-            target = Vec3(toe.x(), floor, toe.z());
+        } else if (const double lift = swing_lift(f, toe, dt); toe.y() < floor + lift) {
+            target = Vec3(toe.x(), floor + lift, toe.z());
         } else {
+            f.drawn = toe;
             continue;
         }
         std::copy(out.begin(), out.end(), frame_.begin());
         leg_ik_solve(*skeleton_, leg, target, frame_, positions_, rotations_);
+        // A held toe the leg cannot keep at its place (the body went on without it) lets go and
+        // comes up into its swing rather than slide along the floor.
+        if (f.hold > 0 && (positions_[static_cast<std::size_t>(leg.toe)] - target).norm() > kHoldSlip) {
+            f.contact = false;
+            f.left_behind = true;
+            f.hold = std::max(0.0, f.hold - 1.0 / std::max(options_.release_steps, 1));
+            target = f.lock + (1 - f.hold) * (toe - f.lock);
+            target.y() = std::max(toe.y(), clear);
+            std::copy(out.begin(), out.end(), frame_.begin());
+            fk_pose(*skeleton_, frame_, positions_, rotations_);
+            leg_ik_solve(*skeleton_, leg, target, frame_, positions_, rotations_);
+        }
         // Out of reach, the leg stretches towards its target; it must not end under the floor.
         if (positions_[static_cast<std::size_t>(leg.toe)].y() < floor - 0.005) {
             std::copy(out.begin(), out.end(), frame_.begin());
@@ -257,7 +275,18 @@ void Locomotion::plant_feet(std::span<double> out, double body_root_y) {
             leg_ik_solve(*skeleton_, leg, Vec3(toe.x(), std::max(toe.y(), floor), toe.z()), frame_, positions_, rotations_);
         }
         for (std::size_t c = 0; c < frame_.size(); ++c) out[c] = frame_[c];
+        f.drawn = positions_[static_cast<std::size_t>(leg.toe)];
     }
+}
+
+// How far above the floor a free toe at `toe` (world) is kept: 0 when it is still over the
+// ground, swing_clearance once it moves at twice swing_speed (over the ground, or forward in the
+// body's frame), in proportion between.
+double Locomotion::swing_lift(const FootState& f, const Vec3& toe, double dt) const {
+    const double s0 = options_.swing_speed_m_s;
+    const double ground = started_ && dt > 0 ? std::hypot(toe.x() - f.drawn.x(), toe.z() - f.drawn.z()) / dt : 0.0;
+    const double speed = std::max(ground, f.local_velocity.z());
+    return options_.swing_clearance_m * std::clamp((speed - s0) / s0, 0.0, 1.0);
 }
 
 void Locomotion::apply(std::span<const double> model_frame, double dt, std::span<double> out) {
@@ -281,7 +310,7 @@ void Locomotion::apply(std::span<const double> model_frame, double dt, std::span
     out[static_cast<std::size_t>(root_channels_.tx)] = root_.x() / unit;
     out[static_cast<std::size_t>(root_channels_.ty)] = root_.y() / unit;
     out[static_cast<std::size_t>(root_channels_.tz)] = root_.z() / unit;
-    if (options_.foot_ik && has_legs_) plant_feet(out, body_root_y);
+    if (options_.foot_ik && has_legs_) plant_feet(out, body_root_y, dt);
     started_ = true;
 }
 

@@ -63,6 +63,7 @@ struct FootState {
     Vec3 local_velocity = Vec3::Zero(); // its velocity, m/s
     bool left_behind = false;           // the last contact ended because the leg could not reach
     int planted_steps = 0;              // steps since the contact began
+    Vec3 drawn = Vec3::Zero();          // world position of the toe as last drawn, metres
 };
 
 class Locomotion {
@@ -93,7 +94,8 @@ private:
     void update_contacts(double dt, const Vec3& predicted_root);
     void travel(double dt, const Vec3& predicted_root, double turned);
     void place_vertically(double body_root_y, double model_root_y);
-    void plant_feet(std::span<double> out, double body_root_y);
+    void plant_feet(std::span<double> out, double body_root_y, double dt);
+    double swing_lift(const FootState& foot, const Vec3& toe, double dt) const;
 
     const Skeleton* skeleton_ = nullptr;
     LocomotionOptions options_;

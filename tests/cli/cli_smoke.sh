@@ -27,16 +27,24 @@ cmp -s "$tmp/t.bvh" "$tmp/t0.bvh" || fail "existing output changed"
 
 # Generation from the bundled model, and its bad input.
 model="$fixtures/../../assets/models/original.tdbn"
-"$tdbn" generate --model "$model" --steps 120 --commands "walk@0,run@60" --out "$tmp/g.bvh" --amc "$tmp/g.amc" --csv "$tmp/g.csv" > /dev/null || fail "generate"
+"$tdbn" generate --model "$model" --steps 120 --commands "walk@0,run@60" --travel none --no-ik --out "$tmp/g.bvh" --amc "$tmp/g.amc" --csv "$tmp/g.csv" > /dev/null || fail "generate"
 grep -q "Frames: 120" "$tmp/g.bvh" || fail "generated BVH frame count"
 grep -q "Frame Time: 0.025" "$tmp/g.bvh" || fail "generated BVH is not at 40 Hz"
-# The numbers in the three files are the motion the engine generates from the model and script.
+# The numbers in the three files are the motion the engine generates from the model and script
+# (no travel, no IK: the generator's own frames).
 "$check_generated" "$model" "walk@0,run@60" 120 "$tmp/g.bvh" "$tmp/g.amc" "$tmp/g.csv" || fail "generated files do not hold the generated motion"
-# The root-motion model travels: its root TZ (CSV column 7) moves forward by metres, the in-place one's stays put.
+# By default both kinds travel: the root-motion model by its channels, the in-place one by its
+# planted feet; root TZ (CSV column 7) moves forward by metres (centimetre units), and says so.
 "$tdbn" generate --model "$fixtures/../../assets/models/original_root_motion.tdbn" --steps 120 --csv "$tmp/rm.csv" > "$tmp/rm.txt" || fail "generate with root motion"
-grep -q "root motion: [0-9.]* m/s" "$tmp/rm.txt" || fail "generate does not report the root-motion speed"
+grep -q "travel model, feet planted: [0-9.]* m/s" "$tmp/rm.txt" || fail "generate does not report the root-motion travel: $(cat "$tmp/rm.txt")"
 awk -F, 'NR == 2 { z0 = $7 } END { d = $7 - z0; if (d < 0) d = -d; exit !(d > 20) }' "$tmp/rm.csv" || fail "root-motion model does not travel"
-awk -F, 'NR == 2 { z0 = $7 } END { d = $7 - z0; if (d < 0) d = -d; exit !(d < 1) }' "$tmp/g.csv" || fail "in-place model travels"
+"$tdbn" generate --model "$model" --steps 120 --csv "$tmp/feet.csv" > "$tmp/feet.txt" || fail "generate with feet travel"
+grep -q "travel feet, feet planted: [0-9.]* m/s" "$tmp/feet.txt" || fail "generate does not report the feet's travel: $(cat "$tmp/feet.txt")"
+awk -F, 'NR == 2 { z0 = $7 } END { d = $7 - z0; if (d < 0) d = -d; exit !(d > 20) }' "$tmp/feet.csv" || fail "in-place model does not travel by its feet"
+awk -F, 'NR == 2 { z0 = $7 } END { d = $7 - z0; if (d < 0) d = -d; exit !(d < 1) }' "$tmp/g.csv" || fail "--travel none travels"
+# A heading script turns the travel direction (a quarter turn: TX grows, TZ stops growing).
+"$tdbn" generate --model "$model" --steps 400 --heading "0@0,90@150" --csv "$tmp/turn.csv" > /dev/null || fail "generate with a heading script"
+awk -F, 'NR == 352 { x0 = $5; z0 = $7 } NR == 401 { dx = $5 - x0; dz = $7 - z0; if (dx < 0) dx = -dx; if (dz < 0) dz = -dz; exit !(dx > 20 && dz < dx / 5) }' "$tmp/turn.csv" || fail "the heading script does not turn the travel"
 head -1 "$tmp/g.csv" | grep -q "^step,time_s,command.walk,command.run,root.TX,root.TY,root.TZ" || fail "CSV header"
 check_error() {  # expected-substring, then the command
     want="$1"; shift
@@ -46,6 +54,8 @@ check_error() {  # expected-substring, then the command
 check_error "is not after step 100" "$tdbn" generate --model "$model" --commands "walk@0,run@100,walk@50" --out "$tmp/x.bvh"
 check_error "unknown gait 'jog' (this model knows walk and run)" "$tdbn" generate --model "$model" --commands "walk@0,jog@10" --out "$tmp/x.bvh"
 check_error "already exists" "$tdbn" generate --model "$model" --out "$tmp/g.bvh"
+check_error "--travel: unknown mode 'fly'" "$tdbn" generate --model "$model" --travel fly --out "$tmp/x.bvh"
+check_error "--heading" "$tdbn" generate --model "$model" --heading "90@x" --out "$tmp/x.bvh"
 check_error "/nonexistent/dir/x.bvh" "$tdbn" generate --model "$model" --out /nonexistent/dir/x.bvh
 check_error "cannot open" "$tdbn" generate --model "$tmp/none.tdbn" --out "$tmp/x.bvh"
 head -c 1000 "$model" > "$tmp/cut.tdbn"

@@ -59,8 +59,8 @@ void OrbitCamera::zoom(double steps) { zoom_ = std::clamp(zoom_ * std::pow(0.9, 
 // The distance d at which every corner of the box is inside the frustum: a corner at (x, y)
 // across the view and z towards the eye from the aim needs |x| <= (d - z) tan(h/2) and
 // |y| <= (d - z) tan(v/2), so d >= z + |x| / tan(h/2) and d >= z + |y| / tan(v/2).
-void OrbitCamera::frame(const Bounds& box, const ViewRegion& region, int w, int h, bool snap) {
-    region_ = region;
+// The distance at which every corner of `box` shows in `region` from the current yaw and pitch.
+double OrbitCamera::fit_distance(const Bounds& box, const ViewRegion& region, int w, int h) const {
     const glm::vec3 centre = box.centre();
     const glm::vec3 back = backwards(yaw_, pitch_);
     const glm::vec3 right = glm::normalize(glm::cross(glm::vec3(0, 1, 0), back));
@@ -74,7 +74,13 @@ void OrbitCamera::frame(const Bounds& box, const ViewRegion& region, int w, int 
         const double z = glm::dot(rel, back);
         d = std::max({d, z + std::abs(glm::dot(rel, right)) / tan_h, z + std::abs(glm::dot(rel, up)) / tan_v, z + 0.5});
     }
-    goal_distance_ = d;
+    return d;
+}
+
+void OrbitCamera::frame(const Bounds& box, const ViewRegion& region, int w, int h, bool snap) {
+    region_ = region;
+    const glm::vec3 centre = box.centre();
+    goal_distance_ = fit_distance(box, region, w, h);
     goal_aim_ = centre;
     scene_radius_ = 0.5f * glm::length(box.hi - box.lo);
     scene_top_ = box.hi.y;
@@ -85,10 +91,13 @@ void OrbitCamera::frame(const Bounds& box, const ViewRegion& region, int w, int 
     clamp_pan();
 }
 
-void OrbitCamera::follow(const Bounds& box) {
+void OrbitCamera::follow(const Bounds& box, int w, int h) {
     const glm::vec3 c = box.centre();
     goal_aim_ = glm::vec3(c.x, goal_aim_.y, c.z);
     aim_ = glm::vec3(c.x, aim_.y, c.z);
+    const double fit = fit_distance(box, region_, w, h);
+    if (fit > goal_distance_ || fit < 0.6 * goal_distance_) goal_distance_ = fit;
+    scene_radius_ = std::max(scene_radius_, 0.5f * glm::length(box.hi - box.lo));
 }
 
 void OrbitCamera::update(double dt) {

@@ -42,8 +42,10 @@ public:
     // where all of it shows in the region from the current yaw and pitch. Glides there, or jumps
     // when `snap`.
     void frame(const Bounds& box, const ViewRegion& region, int width, int height, bool snap);
-    // Keeps aiming at the middle of `box` (the characters move), the distance unchanged.
-    void follow(const Bounds& box);
+    // Keeps aiming at the middle of `box` (the characters travel); the distance grows when the
+    // box no longer fits the region and shrinks when it fills well under half of it (characters
+    // travelling at different speeds spread out and gather), not with every swing of a limb.
+    void follow(const Bounds& box, int width, int height);
     // Advances a glide by `dt` seconds.
     void update(double dt);
     // Width over height of `box` as the camera sees it (for choosing a region that fits it).
@@ -60,6 +62,7 @@ public:
 
 private:
     void clamp_pan();
+    double fit_distance(const Bounds& box, const ViewRegion& region, int width, int height) const;
 
     double yaw_ = 0.6, pitch_ = 0.25, zoom_ = 1.0;
     double distance_ = 4.5, goal_distance_ = 4.5;  // framing distance, before the zoom

@@ -24,6 +24,7 @@ Character::Character(GaitModel model, std::string label, int capacity, Result<Mo
     current_ = previous_;
     blended_ = previous_;
     history_.assign(static_cast<std::size_t>(capacity_) * nc, 0.0);
+    model_history_ = history_;
     commands_.assign(static_cast<std::size_t>(capacity_), GaitCommand::single(0));
     if (recogniser) {
         recogniser_ = std::move(recogniser.value().recogniser);
@@ -43,6 +44,12 @@ Character::Character(GaitModel model, std::string label, int capacity, Result<Mo
     }
     ground_ = low - 0.02;  // the capsules' radius below the toe joints
     generator_.reset();
+    LocomotionOptions walking;
+    walking.travel = travel_mode_default(*model_);
+    if (auto l = Locomotion::create(*model_, walking)) {
+        locomotion_ = std::move(l).value();
+        ground_ = 0.0;
+    }
     step(GaitCommand::single(0));
     previous_ = current_;
     pose(1.0);
@@ -52,14 +59,27 @@ void Character::step(const GaitCommand& command) {
     std::copy(current_.begin(), current_.end(), previous_.begin());
     generator_.step(command);
     const auto f = generator_.frame();
-    std::copy(f.begin(), f.end(), current_.begin());
+    if (locomotion_) {
+        if (steps_ == 0) {
+            locomotion_->reset(f);
+            facing_ = locomotion_->heading();
+            locomotion_->set_target_heading(facing_);
+        }
+        locomotion_->apply(f, 1.0 / model_->step_rate(), current_);
+    } else {
+        std::copy(f.begin(), f.end(), current_.begin());
+    }
     const std::size_t nc = current_.size();
     const std::size_t slot = static_cast<std::size_t>(steps_ % capacity_);
     std::copy(current_.begin(), current_.end(), history_.begin() + static_cast<std::ptrdiff_t>(slot * nc));
+    std::copy(f.begin(), f.end(), model_history_.begin() + static_cast<std::ptrdiff_t>(slot * nc));
     commands_[slot] = command;
     ++steps_;
     const int t = steps_ - 1;
-    const auto value = [this](int channel, int at) { return history(at, channel); };
+    const auto value = [this, nc](int channel, int at) {
+        const std::size_t s = static_cast<std::size_t>(((at % capacity_) + capacity_) % capacity_);
+        return model_history_[s * nc + static_cast<std::size_t>(channel)];
+    };
     recognised_ = recogniser_ && t >= recogniser_->window && recogniser_->window < capacity_ ? gait_recognise_at(*recogniser_, value, t) : -1;
 }
 
@@ -83,10 +103,18 @@ double Character::history(int step, int channel) const {
     return history_[slot * current_.size() + static_cast<std::size_t>(channel)];
 }
 
+void Character::set_target_heading(double degrees) {
+    if (locomotion_) locomotion_->set_target_heading(facing_ + degrees);
+}
+
+double Character::heading() const { return locomotion_ ? locomotion_->heading() - facing_ : 0.0; }
+
 double Character::ground_speed(int steps) const {
     const GaitModel& m = *model_;
-    if (!m.layout.has_root_motion() || steps_ < 2) return -1.0;
-    const int n = std::min({steps, steps_ - 1, capacity_ - 1}), last = steps_ - 1, tx = m.layout.root.tx, tz = m.layout.root.tz;
+    if (!(travels() || (!locomotion_ && m.layout.has_root_motion())) || steps_ < 2) return -1.0;
+    const auto root = root_channels_find(m.skeleton);
+    if (!root) return -1.0;
+    const int n = std::min({steps, steps_ - 1, capacity_ - 1}), last = steps_ - 1, tx = root.value().tx, tz = root.value().tz;
     const double d = std::hypot(history(last, tx) - history(last - n, tx), history(last, tz) - history(last - n, tz));
     return d * m.skeleton.metres_per_unit() * m.step_rate() / n;
 }

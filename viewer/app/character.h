@@ -13,6 +13,7 @@
 #include "gait/gait_model.h"
 #include "render/body_mesh.h"
 #include "synthesis/gait_generator.h"
+#include "synthesis/locomotion.h"
 
 namespace tdbn::viewer {
 
@@ -24,8 +25,14 @@ public:
     Character(const Character&) = delete;
     Character& operator=(const Character&) = delete;
 
-    // One model step under `command` (over this model's gaits).
+    // One model step under `command` (over this model's gaits), placed on the ground by the
+    // character's locomotion (travel, steering, planted feet) when its skeleton allows.
     void step(const GaitCommand& command);
+    // The heading (degrees about +y from the start's facing) the character steers towards.
+    void set_target_heading(double degrees);
+    // Its facing now (degrees, same frame), and whether it travels at all.
+    double heading() const;
+    bool travels() const { return locomotion_ && locomotion_->options().travel != TravelMode::kNone; }
     // Interpolated pose between the last two steps (alpha in [0, 1]) -> positions, skin matrices.
     void pose(double alpha);
     // Pose of a recorded step `steps_back` steps before the latest (scrubbing).
@@ -47,14 +54,15 @@ public:
     int recognised() const { return recognised_; }
     const std::string& recogniser_source() const { return recogniser_source_; }
     int history_capacity() const { return capacity_; }
-    // Ground speed of the root over the last `steps` steps (m/s), or -1 for a model without
-    // root motion (it walks in place).
+    // Ground speed of the root over the last `steps` steps (m/s), or -1 for a character that
+    // walks in place.
     double ground_speed(int steps) const;
-    // Lowest point of the body over the seed motion (metres), for the ground height.
+    // The floor's height (metres): 0 for a character on the ground (locomotion puts its toes on
+    // it), else the lowest point of the body over the seed motion.
     double ground_height() const { return ground_; }
     const std::vector<double>& frame() const { return current_; }
     // The recorded steps (the last history_capacity at most) as a motion at the model's rate,
-    // and the command of each step.
+    // as drawn (placed on the ground), and the command of each step.
     Motion recorded(std::vector<GaitCommand>& commands) const;
 
 private:
@@ -66,7 +74,10 @@ private:
     std::vector<Mat3> rotations_;
     std::vector<float> skin_;
     std::vector<double> previous_, current_, blended_;
-    std::vector<double> history_;        // capacity_ x channels, ring
+    std::optional<Locomotion> locomotion_;
+    double facing_ = 0;                  // the locomotion's heading at the start
+    std::vector<double> history_;        // capacity_ x channels, ring: the frames as drawn
+    std::vector<double> model_history_;  // the same for the generator's own frames (the recogniser reads them)
     std::vector<GaitCommand> commands_;  // capacity_, ring
     std::optional<GaitRecogniser> recogniser_;
     std::string recogniser_source_;

@@ -17,9 +17,15 @@ void Simulation::add(GaitModel model, const std::string& label, const std::strin
         if (recogniser && recogniser.value().source.find("training clips in") != std::string::npos) fitted_.push_back({key, recogniser.value()});
     }
     auto c = std::make_unique<Character>(std::move(model), label, capacity_, std::move(recogniser));
+    c->set_target_heading(target_heading_);
     const GaitCommand own = gait_command_translate(command_, characters_.empty() ? c->model().gaits : gaits(), c->model().gaits);
     while (c->step_count() < steps()) c->step(own);
     characters_.push_back(std::move(c));
+}
+
+void Simulation::set_target_heading(double degrees) {
+    target_heading_ = degrees;
+    for (auto& c : characters_) c->set_target_heading(degrees);
 }
 
 void Simulation::set_script(std::vector<CommandChange> script) {

@@ -42,6 +42,10 @@ public:
     void set_script(std::vector<CommandChange> script);
     void set_target(const GaitCommand& target) { target_ = target; }
     void set_blend_rate(double rate) { blend_rate_ = rate; }
+    // The heading every character steers towards (degrees about +y from its starting facing;
+    // positive turns left). Turning is edited at a bounded rate (synthesis/locomotion.h).
+    void set_target_heading(double degrees);
+    double target_heading() const { return target_heading_; }
     const GaitCommand& target() const { return target_; }
     const GaitCommand& command() const { return command_; }
     // Steps taken (by every character).
@@ -61,6 +65,7 @@ private:
     std::vector<CommandChange> script_;
     GaitCommand command_ = GaitCommand::single(0), target_ = GaitCommand::single(0);
     double blend_rate_ = 0.1;
+    double target_heading_ = 0;
     double accumulator_ = 0;
     double step_seconds_ = 0;
     long steps_timed_ = 0;

@@ -266,7 +266,7 @@ void ViewerApp::frame_characters(double dt, int w, int h) {
         framed_ = now;
         reframe_ = false;
     } else if (state_.follow_root) {
-        camera_.follow(box);
+        camera_.follow(box, w, h);
     }
     camera_.update(dt);
     view_.content_aspect = camera_.apparent_aspect(box);
@@ -277,8 +277,10 @@ void ViewerApp::update(double dt, const InputState& in, bool ui_has_mouse, int w
     if (frame_ > 0) wall_seconds_ += dt;
     state_.variant = std::clamp(state_.variant, 0, simulation_.count() - 1);
     apply_input(in, ui_has_mouse);
+    steer(in);
     handle_requests();
     simulation_.set_target(state_.command_target);
+    simulation_.set_target_heading(state_.heading);
     Playback p;
     p.speed = state_.speed;
     p.paused = state_.paused;
@@ -317,6 +319,17 @@ void ViewerApp::report_non_finite() {
         }
 }
 
+// A or Left turns the target heading left, D or Right right: a tap by 15 degrees; while held, it
+// stays 20 degrees ahead of the facing, so the body turns at its bounded rate and stops soon
+// after the key is let go. The Gait panel's slider sets it outright.
+void ViewerApp::steer(const InputState& in) {
+    constexpr float kTap = 15.0f, kLead = 20.0f;
+    const Character& c = simulation_.character(state_.side_by_side ? 0 : state_.variant);
+    if (in.turn_held != 0) state_.heading = static_cast<float>(c.heading()) + kLead * static_cast<float>(in.turn_held);
+    else state_.heading += kTap * static_cast<float>(in.turn_presses);
+    state_.heading = static_cast<float>(std::remainder(static_cast<double>(state_.heading), 360.0));
+}
+
 void ViewerApp::fill_view() {
     view_.command = simulation_.command();
     view_.step = simulation_.steps();
@@ -337,13 +350,19 @@ void ViewerApp::fill_series(int s, int i) {
     view_.recognised[k] = c.recognised() >= 0 ? c.model().gaits.names[static_cast<std::size_t>(c.recognised())].c_str() : nullptr;
     view_.recogniser_source[k] = c.recogniser_source().c_str();
     view_.ground_speed[k] = static_cast<float>(c.ground_speed(static_cast<int>(c.model().step_rate())));
+    if (s == 0) {
+        view_.heading = static_cast<float>(std::remainder(c.heading(), 360.0));
+        view_.travels = c.travels();
+    }
     const int latest = c.step_count() - 1 - state_.scrub;
     view_.valid_steps = std::min(kPlotSteps, latest + 1);
     for (int p = 0; p < kPlotChannels; ++p) {
         const int ch = plot_channels_[static_cast<std::size_t>(i)][static_cast<std::size_t>(p)];
         for (int j = 0; j < kPlotSteps; ++j) {
             const int step = latest - (kPlotSteps - 1 - j);
-            view_.values[k][static_cast<std::size_t>(p)][static_cast<std::size_t>(j)] = step >= 0 && ch >= 0 ? static_cast<float>(c.history(step, ch)) : 0.0f;
+            // Angles wrapped to -180..180 (a travelling character's heading turns without bound).
+            view_.values[k][static_cast<std::size_t>(p)][static_cast<std::size_t>(j)] =
+                step >= 0 && ch >= 0 ? static_cast<float>(std::remainder(c.history(step, ch), 360.0)) : 0.0f;
         }
     }
     if (s == 0) fill_commands(c, latest);

@@ -100,6 +100,7 @@ private:
     static constexpr int kHistorySteps = 4096;
 
     void apply_input(const InputState& input, bool ui_has_mouse);
+    void steer(const InputState& input);
     // Frames the shown characters again when which are shown, the region or the image size has
     // changed (or the camera was reset); otherwise follows them.
     void frame_characters(double dt, int width, int height);

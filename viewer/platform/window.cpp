@@ -30,6 +30,10 @@ void on_key(GLFWwindow*, int key, int scancode, int action, int mods) {
         case GLFW_KEY_F12: g_keys.screenshot = true; break;
         case GLFW_KEY_HOME: g_keys.reset_camera = true; break;
         case GLFW_KEY_ESCAPE: g_keys.quit = true; break;
+        case GLFW_KEY_A:
+        case GLFW_KEY_LEFT: ++g_keys.turn_presses; break;
+        case GLFW_KEY_D:
+        case GLFW_KEY_RIGHT: --g_keys.turn_presses; break;
         default:
             if (key >= GLFW_KEY_1 && key <= GLFW_KEY_9) g_keys.gait_key = static_cast<char>('1' + key - GLFW_KEY_1);
             break;
@@ -86,6 +90,10 @@ void Window::poll(InputState& in) {
     in.screenshot = g_keys.screenshot;
     in.reset_camera = g_keys.reset_camera;
     in.quit = g_keys.quit;
+    in.turn_presses = g_keys.turn_presses;
+    const bool typing = g_imgui && ImGui::GetIO().WantCaptureKeyboard;
+    const auto down = [this](int key) { return glfwGetKey(window_, key) == GLFW_PRESS; };
+    in.turn_held = typing ? 0 : (down(GLFW_KEY_A) || down(GLFW_KEY_LEFT) ? 1 : 0) - (down(GLFW_KEY_D) || down(GLFW_KEY_RIGHT) ? 1 : 0);
     g_keys = InputState{};
 }
 

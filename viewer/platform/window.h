@@ -17,6 +17,9 @@ struct InputState {
     char gait_key = 0;  // the last gait key pressed: 'w' (walk), 'r' (run), '1'..'9'; 0 none
     int pause = 0;      // presses of space (each toggles)
     bool step = false, screenshot = false, reset_camera = false, quit = false;
+    // Steering: presses of A or Left (+1 each) less presses of D or Right, and which way one is
+    // held now (+1 left, -1 right, 0).
+    int turn_presses = 0, turn_held = 0;
 };
 
 class Window {

@@ -26,6 +26,7 @@ struct UiState {
     bool side_by_side = false;
     int highlight = -1;           // side by side: the character in full colour, the others faded (-1: none)
     bool follow_root = true;
+    float heading = 0.0f;         // the heading the characters steer towards, degrees (+ left): A/D, arrows, the slider
     bool reset_camera = false;
     bool show_plots = true;
     bool screenshot = false;
@@ -85,6 +86,8 @@ struct UiView {
     std::array<const char*, kMaxSeries> recognised{};  // the gait the recogniser names per series, or nullptr
     std::array<const char*, kMaxSeries> recogniser_source{};  // what each was fitted on
     std::array<float, kMaxSeries> ground_speed{};  // m/s over the last second; < 0: walks in place
+    float heading = 0.0f;         // the first shown character's facing now, degrees (+ left)
+    bool travels = false;         // some character travels (steering means something)
     std::vector<std::string> variant_names;             // every character's label
     std::vector<std::array<float, 3>> variant_colours;  // and colour
     float content_aspect = 0.5f;  // width over height of the shown characters, as the camera sees them
