@@ -33,6 +33,7 @@ int run(int argc, char** argv) {
     cli.add_option("--variant", o.variant, "Bundled variant to show: original, r, s, rs")->check(CLI::IsMember({"original", "r", "s", "rs"}));
     cli.add_flag("--side-by-side", o.side_by_side, "Drive all four variants with the same commands");
     cli.add_option("--commands", o.commands, "Command script, e.g. walk@0,run@100,walk@200 (model steps)");
+    cli.add_option("--heading", o.headings, "Heading script: target heading in degrees from a step, e.g. 0@0,90@150 (turning is edited, not learned)");
     cli.add_option("--frames", o.frames, "Render this many frames (one model step each), then stop (0..1000000)")
         ->check(bounded(0, kMaxFrames, true));
     cli.add_flag("--quit", o.quit, "Exit after --frames (the default when --frames is given)");

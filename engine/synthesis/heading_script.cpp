@@ -34,13 +34,16 @@ Result<std::vector<HeadingChange>> heading_script_parse(const std::string& text)
     return out;
 }
 
+double heading_at(const std::vector<HeadingChange>& script, int step) {
+    double degrees = 0;
+    for (const HeadingChange& c : script)
+        if (c.step <= step) degrees = c.degrees;
+    return degrees;
+}
+
 std::vector<double> heading_sequence(const std::vector<HeadingChange>& script, int steps) {
     std::vector<double> out(static_cast<std::size_t>(std::max(steps, 0)), 0.0);
-    std::size_t k = 0;
-    for (int s = 0; s < steps; ++s) {
-        while (k + 1 < script.size() && script[k + 1].step <= s) ++k;
-        out[static_cast<std::size_t>(s)] = script.empty() ? 0.0 : script[k].degrees;
-    }
+    for (int s = 0; s < steps; ++s) out[static_cast<std::size_t>(s)] = heading_at(script, s);
     return out;
 }
 

@@ -18,6 +18,9 @@ struct HeadingChange {
 // Parses a script; errors name the offending item.
 Result<std::vector<HeadingChange>> heading_script_parse(const std::string& text);
 
+// The target heading at `step` (0 before the script starts). Allocates nothing.
+double heading_at(const std::vector<HeadingChange>& script, int step);
+
 // The target heading of every step, for `steps` steps.
 std::vector<double> heading_sequence(const std::vector<HeadingChange>& script, int steps);
 

@@ -34,10 +34,12 @@ struct Headless {
     std::string error;
     bool ok = false, ui = false;
 
-    Headless(const std::string& commands, bool with_ui = false, bool side_by_side = false, int width = kWidth, int height = kHeight)
+    Headless(const std::string& commands, bool with_ui = false, bool side_by_side = false, int width = kWidth, int height = kHeight,
+             const std::string& headings = "")
         : ui(with_ui), width_(width), height_(height) {
         ViewerOptions o;
         o.commands = commands;
+        o.headings = headings;
         o.frames = 100000;
         o.no_plots = !with_ui;
         o.side_by_side = side_by_side;

@@ -94,11 +94,13 @@ glm::dvec2 to_pixels(const glm::dmat4& vp, const glm::dvec3& p) {
 
 }  // namespace
 
-TEST_CASE("headless frames of the bundled original model match the golden images") {
-    Headless h("walk@0,run@100,walk@200");
+TEST_CASE("headless frames of the bundled original model, travelling and turning, match the golden images") {
+    // Walk, run, walk; a quarter turn to the left from step 150: the character travels by its
+    // feet, the follow camera keeps it framed, the floor runs on under it.
+    Headless h("walk@0,run@100,walk@200", false, false, kWidth, kHeight, "0@0,90@150");
     REQUIRE_MESSAGE(h.ok, h.error);
     const bool regenerate = std::getenv("TDBN_REGENERATE_GOLDEN") != nullptr;
-    for (const int step : {90, 110, 190, 210}) {
+    for (const int step : {90, 110, 190, 210, 280}) {
         h.run_to(step);
         REQUIRE(h.app.view().step == step);
         const auto actual = h.pixels();

@@ -6,6 +6,7 @@
 #include <filesystem>
 
 #include "support/exported_motion.h"
+#include "synthesis/locomotion.h"
 #include "synthesis/gait_generator.h"
 #include "test_support.h"
 #include "viewer/headless_app.h"
@@ -131,7 +132,12 @@ TEST_CASE("Export writes the recorded steps as BVH, AMC and CSV that read back, 
     const tdbn::GaitModel& model = h.app.character(0).model();
     std::vector<tdbn::GaitCommand> commands(120, tdbn::GaitCommand::single(0));
     for (int s = 60; s < 120; ++s) commands[static_cast<std::size_t>(s)] = tdbn::GaitCommand::single(1);
-    const tdbn::Motion generated = tdbn::generate_motion(model, commands);
+    // As drawn: placed on the ground by the character's locomotion (its default travel, feet planted).
+    tdbn::LocomotionOptions walking;
+    walking.travel = tdbn::travel_mode_default(model);
+    auto placed = tdbn::locomote(model, tdbn::generate_motion(model, commands), {}, walking);
+    REQUIRE(placed.ok());
+    const tdbn::Motion& generated = placed.value();
     CHECK(tdbn::test::bvh_file_check((dir / "export-001/original.bvh").string(), model.skeleton, generated, 0.01) == "");
     CHECK(tdbn::test::amc_file_check((dir / "export-001/original.amc").string(), model.skeleton, generated) == "");
     CHECK(tdbn::test::csv_file_check((dir / "export-001/original.csv").string(), model.skeleton, generated, model.gaits, commands) == "");

@@ -42,6 +42,7 @@ void Simulation::step_all() {
         for (std::size_t g = 0; g < command_.weight.size(); ++g) largest = std::max(largest, std::abs(target_.weight[g] - command_.weight[g]));
         command_ = largest <= blend_rate_ ? target_ : gait_command_blend(command_, target_, blend_rate_ / largest);
     }
+    if (!heading_script_.empty()) set_target_heading(heading_at(heading_script_, steps()));
     const auto t0 = std::chrono::steady_clock::now();
     for (auto& c : characters_) c->step(gait_command_translate(command_, gaits(), c->model().gaits));
     step_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -13,6 +13,7 @@
 
 #include "app/character.h"
 #include "synthesis/command_script.h"
+#include "synthesis/heading_script.h"
 
 namespace tdbn::viewer {
 
@@ -45,6 +46,8 @@ public:
     // The heading every character steers towards (degrees about +y from its starting facing;
     // positive turns left). Turning is edited at a bounded rate (synthesis/locomotion.h).
     void set_target_heading(double degrees);
+    // A script that sets the target heading at given steps (empty: none, the keys and slider rule).
+    void set_heading_script(std::vector<HeadingChange> script) { heading_script_ = std::move(script); }
     double target_heading() const { return target_heading_; }
     const GaitCommand& target() const { return target_; }
     const GaitCommand& command() const { return command_; }
@@ -63,6 +66,7 @@ private:
     int capacity_;
     std::vector<std::unique_ptr<Character>> characters_;
     std::vector<CommandChange> script_;
+    std::vector<HeadingChange> heading_script_;
     GaitCommand command_ = GaitCommand::single(0), target_ = GaitCommand::single(0);
     double blend_rate_ = 0.1;
     double target_heading_ = 0;

@@ -133,6 +133,14 @@ bool ViewerApp::init(const ViewerOptions& o, std::string& error) {
         }
         simulation_.set_script(script.value());
     }
+    if (!o.headings.empty()) {
+        auto script = heading_script_parse(o.headings);
+        if (!script) {
+            error = "--heading: " + script.error().message;
+            return false;
+        }
+        simulation_.set_heading_script(script.value());
+    }
     simulation_.set_blend_rate(o.blend_rate);
     state_.command_target = simulation_.target();
     ground_ = static_cast<float>(simulation_.character(0).ground_height());
@@ -288,6 +296,7 @@ void ViewerApp::update(double dt, const InputState& in, bool ui_has_mouse, int w
     p.scrub = state_.scrub;
     p.per_frame = options_.frames > 0;
     simulation_.advance(dt, p);
+    state_.heading = static_cast<float>(simulation_.target_heading());
     report_non_finite();
     state_.step_once = false;
     state_.command_target = simulation_.target();

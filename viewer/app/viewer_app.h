@@ -29,6 +29,7 @@ struct ViewerOptions {
     std::vector<std::string> models;          // .tdbn files instead of the bundled variants
     std::string variant = "original";
     std::string commands;                     // command script, steps at the model's rate
+    std::string headings;                     // heading script ("0@0,90@150"): target heading in degrees from a step
     std::string screenshot;                   // PNG written after the last frame
     std::string frame_log;                    // CSV: one row per rendered frame
     bool side_by_side = false;

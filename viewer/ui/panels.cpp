@@ -243,10 +243,10 @@ void gait_panel(UiState& st, const UiView& v) {
     if (v.travels) {
         // Steering: the target heading (A/D or the arrow keys turn it), and the facing now.
         float h = st.heading;
-        std::snprintf(label, sizeof label, "heading %.0f (now %.0f, A/D)###heading", static_cast<double>(h), static_cast<double>(v.heading));
+        wd::textf("heading %.0f, facing %.0f (A/D)", static_cast<double>(h), static_cast<double>(v.heading));
         ImGui::SetNextItemWidth(std::max(40.0f, ImGui::GetContentRegionAvail().x));
-        if (ImGui::SliderFloat(label, &h, -180.0f, 180.0f, "", ImGuiSliderFlags_NoInput)) st.heading = h;
-        wd::audit_item(label);
+        if (ImGui::SliderFloat("##heading", &h, -180.0f, 180.0f, "", ImGuiSliderFlags_NoInput)) st.heading = h;
+        wd::audit_item("##heading");
         if (ImGui::IsItemHovered()) ImGui::SetTooltip("target heading %.0f degrees; turning is edited at a bounded rate, not learned", static_cast<double>(h));
     }
     char text[160];
