@@ -138,3 +138,29 @@ TEST_CASE("a tap of R or W shorter than a frame switches the command, reaches Im
     CHECK(v.app.state().paused);
     ui_audit().enabled = false;
 }
+
+TEST_CASE("taps of A and Left turn the target heading left, D and Right right, and the character turns towards it") {
+    WindowedViewer v;
+    REQUIRE_MESSAGE(v.ok, v.error);
+    for (int k = 0; k < 10; ++k) v.step();
+    CHECK(v.app.state().heading == 0.0f);
+    REQUIRE(x11_send_tap(v.window.handle(), "a"));
+    v.step();
+    CHECK(v.app.state().heading == doctest::Approx(15.0));
+    REQUIRE(x11_send_tap(v.window.handle(), "Left"));
+    v.step();
+    CHECK(v.app.state().heading == doctest::Approx(30.0));
+    // The body turns at its bounded rate (at most 90 degrees a second, 2.25 a step at 40 Hz) and
+    // gets there.
+    const double before = v.app.character(0).heading();
+    v.step();
+    const double turned = v.app.character(0).heading() - before;
+    CHECK(turned > 0.0);
+    CHECK(turned <= 2.26);
+    for (int k = 0; k < 40; ++k) v.step();
+    CHECK(v.app.character(0).heading() == doctest::Approx(30.0).epsilon(0.1));
+    REQUIRE(x11_send_tap(v.window.handle(), "d"));
+    REQUIRE(x11_send_tap(v.window.handle(), "Right"));
+    v.step();
+    CHECK(v.app.state().heading == doctest::Approx(0.0).epsilon(0.01));
+}

@@ -434,7 +434,7 @@ void hint_line(const Rect& r) {
     constexpr ImGuiWindowFlags kFlags = ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings |
                                         ImGuiWindowFlags_NoFocusOnAppearing | ImGuiWindowFlags_NoNav | ImGuiWindowFlags_NoBringToFrontOnFocus;
     if (ImGui::Begin("##hint", nullptr, kFlags))
-        wd::text("drag: orbit, right drag: pan, wheel: zoom, Home: reset view, W/R: walk/run");
+        wd::text("drag: orbit, right drag: pan, wheel: zoom, Home: reset view, W/R: walk/run, A/D: turn");
     ImGui::End();
     ImGui::PopStyleVar(3);
 }
