@@ -58,6 +58,20 @@ grep -q "Tables 2 and 3" "$out/r/report.md" || fail "cost section"
 grep -q "^| training data, in place | [0-9]" "$out/r/report.md" || fail "foot skating section"
 grep -q "^| original + root motion | [0-9.]* ± [0-9.]* | [0-9.]* ± " "$out/r/report.md" || fail "root-motion section"
 grep -q '"root_motion"' "$out/r/summary.json" || fail "root-motion figures in summary.json"
+# On the ground: every run placed by locomotion has its figures; the in-place runs, which travel
+# by their feet, skate no more than the data (the smoke's few epochs give a poor root-motion
+# model, whose planted feet the body outruns); every turn within 5 degrees of a quarter turn.
+grep -q "^## On the ground" "$out/r/report.md" || fail "on-the-ground section"
+python3 - "$out/r/summary.json" <<'PY' || fail "on-the-ground figures in summary.json"
+import json, sys
+s = json.load(open(sys.argv[1]))
+data = s["data"]["foot_skating_m_s"]
+for run in s["runs"]:
+    assert run["ground_foot_skating_m_s"] is not None, run
+    assert run["root_motion"] or run["ground_foot_skating_m_s"] <= data, run
+    assert run["turn_error_deg"] is not None and run["turn_error_deg"] <= 5, run
+    assert run["ground_toe_lowest_cm"] >= -1, run
+PY
 [ -s "$out/r/models/original_root_motion_seed1.tdbn" ] || fail "missing the root-motion model"
 [ "$(wc -l < "$out/r/runs.csv")" -eq 6 ] || fail "runs.csv should have a header, 4 runs in place and 1 with root motion"
 # Figure 5 comes from tdbn-viewer when it is built beside tdbn.
