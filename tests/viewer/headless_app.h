@@ -8,6 +8,7 @@
 
 #include <imgui.h>
 
+#include "app/frame.h"
 #include "app/run.h"
 #include "platform/offscreen.h"
 #include "render/gl_api.h"
@@ -61,6 +62,19 @@ struct Headless {
     }
     // One displayed frame, as tdbn-viewer --headless draws it.
     void frame() { headless_frame(app, width_, height_, 1.0 / 40.0, ui); }
+    // One frame with the mouse at pixel (x, y), its left button down or up.
+    void frame_with_mouse(double x, double y, bool left) {
+        FrameInput f;
+        f.width = width_;
+        f.height = height_;
+        f.dt = 1.0 / 40.0;
+        f.ui = ui;
+        f.headless = true;
+        f.input.mouse_x = x;
+        f.input.mouse_y = y;
+        f.input.left = left;
+        viewer_frame(app, f);
+    }
     // Steps until the app has made `step` model steps, rendering each frame.
     void run_to(int step) {
         while (app.view().step < step) frame();

@@ -152,3 +152,26 @@ TEST_CASE("Export writes the recorded steps as BVH, AMC and CSV that read back, 
     CHECK(h.app.view().status[kExportPanel].text.find("12 frames") != std::string::npos);
     fs::remove_all(dir);
 }
+
+TEST_CASE("a click on the floor walks the character there; the keys take over again") {
+    Headless h("", false, false, 640, 480);
+    REQUIRE_MESSAGE(h.ok, h.error);
+    h.run_to(40);
+    // A point on the floor 3 m to the character's left and 1 m ahead, where the camera shows it.
+    const tdbn::viewer::Character& c = h.app.character(h.app.state().variant);
+    const tdbn::Vec3 root = c.positions()[0];
+    const glm::vec3 goal(static_cast<float>(root.x()) + 3.0f, 0.0f, static_cast<float>(root.z()) + 1.0f);
+    glm::vec2 pixel;
+    REQUIRE(project_to_pixels(h.app.view_projection(640, 480), goal, 640, 480, pixel));
+    h.frame_with_mouse(pixel.x, pixel.y, true);
+    h.frame_with_mouse(pixel.x, pixel.y, false);
+    CHECK(h.app.state().heading > 30.0f);  // it turns left towards the point
+    double nearest = 1e9;
+    for (int k = 0; k < 400; ++k) {
+        h.frame();
+        const tdbn::Vec3 p = c.positions()[0];
+        nearest = std::min(nearest, std::hypot(p.x() - goal.x, p.z() - goal.z));
+    }
+    MESSAGE("nearest approach to the clicked point: " << nearest << " m");
+    CHECK(nearest < 0.7);
+}

@@ -32,6 +32,8 @@ public:
     void set_target_heading(double degrees);
     // Its facing now (degrees, same frame), and whether it travels at all.
     double heading() const;
+    // The facing it started with (world degrees about +y): heading() is relative to it.
+    double start_facing() const { return facing_; }
     bool travels() const { return locomotion_ && locomotion_->options().travel != TravelMode::kNone; }
     // Interpolated pose between the last two steps (alpha in [0, 1]) -> positions, skin matrices.
     void pose(double alpha);

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <numbers>
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -215,6 +216,12 @@ void ViewerApp::apply_input(const InputState& in, bool ui_has_mouse) {
     if (in.step) state_.step_once = true;
     if (in.screenshot) state_.screenshot = true;
     if (in.reset_camera) state_.reset_camera = true;
+    // A left click (press and release without a drag) on the floor: walk there.
+    if (in.left && !left_was_down_ && !ui_has_mouse) pressed_x_ = in.mouse_x, pressed_y_ = in.mouse_y, left_moved_ = false;
+    if (in.left && std::hypot(in.mouse_x - pressed_x_, in.mouse_y - pressed_y_) > 4) left_moved_ = true;
+    if (!in.left && left_was_down_ && !left_moved_ && !ui_has_mouse)
+        if (auto p = floor_point(in.mouse_x, in.mouse_y)) goal_ = p;
+    left_was_down_ = in.left;
     if (!ui_has_mouse && (in.left || in.right)) {
         if (dragging_) {
             const double dx = in.mouse_x - last_x_, dy = in.mouse_y - last_y_;
@@ -333,10 +340,33 @@ void ViewerApp::report_non_finite() {
 // after the key is let go. The Gait panel's slider sets it outright.
 void ViewerApp::steer(const InputState& in) {
     constexpr float kTap = 15.0f, kLead = 20.0f;
-    const Character& c = simulation_.character(state_.side_by_side ? 0 : state_.variant);
+    constexpr double kArrived = 0.6;  // metres from a clicked goal at which the walk there ends
+    const int shown_index = state_.side_by_side ? 0 : state_.variant;
+    const Character& c = simulation_.character(shown_index);
+    if (in.turn_held != 0 || in.turn_presses != 0) goal_.reset();  // the keys take over
+    if (goal_) {
+        const glm::vec3 root = to_glm(c.positions()[0], offset_of(shown_index));
+        const double dx = goal_->x - root.x, dz = goal_->y - root.z;
+        if (std::hypot(dx, dz) < kArrived) goal_.reset();
+        else state_.heading = static_cast<float>(std::atan2(dx, dz) * 180.0 / std::numbers::pi - c.start_facing());
+    }
     if (in.turn_held != 0) state_.heading = static_cast<float>(c.heading()) + kLead * static_cast<float>(in.turn_held);
     else state_.heading += kTap * static_cast<float>(in.turn_presses);
     state_.heading = static_cast<float>(std::remainder(static_cast<double>(state_.heading), 360.0));
+}
+
+std::optional<glm::vec2> ViewerApp::floor_point(double x, double y) const {
+    const int w = framed_.width, h = framed_.height;
+    if (w <= 0 || h <= 0) return std::nullopt;
+    const glm::mat4 inverse = glm::inverse(view_projection(w, h));
+    const float nx = static_cast<float>(2.0 * x / w - 1.0), ny = static_cast<float>(1.0 - 2.0 * y / h);
+    glm::vec4 near_point = inverse * glm::vec4(nx, ny, -1.0f, 1.0f), far_point = inverse * glm::vec4(nx, ny, 1.0f, 1.0f);
+    const glm::vec3 a = glm::vec3(near_point) / near_point.w, b = glm::vec3(far_point) / far_point.w;
+    if (!(std::abs(b.y - a.y) > 1e-6f)) return std::nullopt;
+    const float t = (ground_ - a.y) / (b.y - a.y);
+    if (!(t > 0.0f && t < 1.0f)) return std::nullopt;  // the floor is not under this pixel
+    const glm::vec3 p = a + t * (b - a);
+    return glm::vec2(p.x, p.z);
 }
 
 void ViewerApp::fill_view() {
@@ -406,6 +436,7 @@ void ViewerApp::render(int w, int h) {
             const Vec3& root = simulation_.character(i).positions()[0];
             shadow_scratch_.push_back({static_cast<float>(root.x()) + offset_of(i), static_cast<float>(root.z()), 0.45f});
         }
+    if (goal_) shadow_scratch_.push_back({goal_->x, goal_->y, 0.15f});  // the clicked goal: a small dark spot
     int s = 0;
     for (int i = 0; i < simulation_.count(); ++i) {
         if (!shown(i)) continue;

@@ -7,6 +7,7 @@
 
 #include <array>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -102,6 +103,8 @@ private:
 
     void apply_input(const InputState& input, bool ui_has_mouse);
     void steer(const InputState& input);
+    // The point of the floor under pixel (x, y) of the last framed image, if the ray meets it.
+    std::optional<glm::vec2> floor_point(double x, double y) const;
     // Frames the shown characters again when which are shown, the region or the image size has
     // changed (or the camera was reset); otherwise follows them.
     void frame_characters(double dt, int width, int height);
@@ -146,12 +149,15 @@ private:
     bool reframe_ = true;
     double last_x_ = 0, last_y_ = 0;
     bool dragging_ = false;
+    double pressed_x_ = 0, pressed_y_ = 0;  // where the left button went down over the view
+    bool left_was_down_ = false, left_moved_ = false;
+    std::optional<glm::vec2> goal_;         // a clicked point on the floor the characters walk to (x, z)
     float ground_ = 0;
     bool non_finite_reported_ = false;  // a character's motion stopped being finite (said once)
     double frame_seconds_total_ = 0, wall_seconds_ = 0;
     std::vector<std::array<double, 6>> log_;  // frame, step, command (weight of gait 1), root.RY, lfoot.RX, rfoot.RX
     std::array<int, 3> log_channels_{};
-    std::vector<Shadow> shadow_scratch_ = std::vector<Shadow>(kMaxSeries);
+    std::vector<Shadow> shadow_scratch_ = std::vector<Shadow>(kMaxSeries + 1);  // a shadow per shown character, and the goal
 };
 
 }  // namespace tdbn::viewer
