@@ -6,6 +6,7 @@ in vec3 v_world;
 uniform vec3 u_colour;
 uniform vec3 u_light_dir;   // towards the light
 uniform vec3 u_eye;
+uniform float u_alpha;      // 1 opaque; less for a translucent body (blended by the renderer)
 out vec4 frag_colour;
 
 void main() {
@@ -15,5 +16,5 @@ void main() {
     float facing = max(dot(n, normalize(u_eye - v_world)), 0.0);
     float rim = (1.0 - facing) * (1.0 - facing);
     vec3 c = u_colour * (0.35 + 0.55 * key + 0.3 * sky) + vec3(0.12) * rim;
-    frag_colour = vec4(min(c, vec3(1.0)), 1.0);
+    frag_colour = vec4(min(c, vec3(1.0)), u_alpha);
 }

@@ -24,6 +24,8 @@ int main(int argc, char** argv) {
     cli.add_option("--data", o.data, "CMU subject folder (35.asf and the AMC files) for the recogniser and training");
     cli.add_option("--train", o.train, "Start training this variant at launch (original, r, s, rs)");
     cli.add_option("--export-dir", o.export_dir, "Folder for the Export panel's files");
+    cli.add_option("--clip", o.clip, "A captured clip (AMC or BVH) to play and analyse with the shown model (Clip panel)");
+    cli.add_option("--clip-asf", o.clip_asf, "The clip's skeleton (default: the model's)");
     cli.add_flag("--headless", o.headless, "Render offscreen (OSMesa, no display) into PNG frames");
     cli.add_option("--out", o.out, "Headless: folder for frame_NNNNN.png (and frames.mp4 with ffmpeg)");
     cli.add_flag("--ui", o.ui, "Headless: draw the panels too");

@@ -89,6 +89,10 @@ bool ViewerApp::init(const ViewerOptions& o, std::string& error) {
         state_.train_variant = static_cast<int>(v);
         state_.start_training = state_.show_training = true;
     }
+    std::snprintf(state_.clip.clip_path.data(), state_.clip.clip_path.size(), "%s", o.clip.c_str());
+    std::snprintf(state_.clip.asf_path.data(), state_.clip.asf_path.size(), "%s", o.clip_asf.c_str());
+    if (!o.clip.empty() && !clip_player_.open(o.clip, o.clip_asf, simulation_.character(state_.variant).model(), simulation_.character(state_.variant).label(), renderer_, error))
+        return false;
     std::snprintf(state_.model_path.data(), state_.model_path.size(), "%s", "trained.tdbn");
     std::snprintf(state_.data_path.data(), state_.data_path.size(), "%s", data_dir_.c_str());
     return true;
@@ -156,6 +160,7 @@ void ViewerApp::apply_input(const InputState& in, bool ui_has_mouse) {
 // aims right of the characters so they sit in the free part of the window.
 void ViewerApp::follow_characters() {
     if (!state_.follow_root) return;
+    if (clip_player_.loaded()) return camera_.follow(clip_player_.focus() + glm::vec3(state_.show_plots ? 0.5f : 0.0f, 0.0f, 0.0f));
     Vec3 root = simulation_.character(state_.variant).positions()[0];
     if (state_.side_by_side) {
         root.setZero();
@@ -182,6 +187,10 @@ void ViewerApp::update(double dt, const InputState& in, bool ui_has_mouse) {
     simulation_.advance(dt, p);
     state_.step_once = false;
     state_.command_target = simulation_.target();
+    const Character& shown_character = simulation_.character(state_.variant);
+    if (const auto notice = clip_player_.handle(state_.clip, shown_character.model(), shown_character.label(), renderer_); !notice.message.empty())
+        report(notice.message, notice.error);
+    clip_player_.update(dt, state_.speed, state_.paused, p.per_frame, state_.clip, view_.clip);
     follow_characters();
     if (options_.frames > 0) {
         const auto& f = simulation_.character(0).frame();
@@ -203,6 +212,7 @@ void ViewerApp::fill_view() {
     view_.series = 0;
     for (int i = 0; i < simulation_.count() && view_.series < kMaxSeries; ++i)
         if (shown(i)) fill_series(view_.series++, i);
+    clip_player_.fill_plots(view_);  // with a clip open, the plots show it and the model's prediction
 }
 
 // One character's line in the panels: label, colour, recognised gait, speed, plotted channels;
@@ -250,6 +260,7 @@ void ViewerApp::render(int w, int h) {
     glm::vec3 eye;
     const glm::mat4 vp = camera_.view_projection(w, h, eye);
     renderer_.begin(w, h, vp, eye);
+    if (clip_player_.loaded()) return clip_player_.render(renderer_, vp, w, h, ground_, state_.clip.show_ghost, view_);
     shadow_scratch_.clear();
     for (int i = 0; i < simulation_.count(); ++i)
         if (shown(i) && static_cast<int>(shadow_scratch_.size()) < kMaxSeries) {
@@ -438,6 +449,7 @@ bool ViewerApp::write_outputs(int w, int h, std::string& error) {
 
 void ViewerApp::shutdown() {
     if (recorder_.recording()) (void)recorder_.set_recording(false, "");
+    clip_player_.close(renderer_);
     for (auto& m : meshes_) renderer_.release(m);
     for (auto& m : joint_meshes_) renderer_.release(m);
     renderer_.shutdown();

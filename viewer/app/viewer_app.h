@@ -15,6 +15,7 @@
 #include "app/background_training.h"
 #include "app/camera.h"
 #include "app/character.h"
+#include "app/clip_player.h"
 #include "app/recorder.h"
 #include "app/simulation.h"
 #include "platform/window.h"
@@ -48,6 +49,7 @@ struct ViewerOptions {
     int width = 1280, height = 720;
     double speed = 1.0;
     double blend_rate = 0.1;                  // command change per step for buttons and keys
+    std::string clip, clip_asf;               // a captured clip to play and analyse (app/clip_player.h), its ASF
 };
 
 class ViewerApp {
@@ -108,6 +110,7 @@ private:
     OrbitCamera camera_;
     FrameRecorder recorder_;
     BackgroundTraining training_;
+    ClipPlayer clip_player_;
     TrainingSnapshot training_view_;
     std::vector<GpuMesh> meshes_, joint_meshes_;
     std::vector<std::array<int, kPlotChannels>> plot_channels_;  // per character

@@ -190,9 +190,20 @@ void Renderer::draw_character(const CharacterDraw& c) {
     const glm::vec3 light = glm::normalize(glm::vec3(0.4f, 0.9f, 0.5f));
     glUniform3fv(glGetUniformLocation(body_program_, "u_light_dir"), 1, glm::value_ptr(light));
     glUniform3fv(glGetUniformLocation(body_program_, "u_eye"), 1, glm::value_ptr(eye_));
+    glUniform1f(glGetUniformLocation(body_program_, "u_alpha"), c.alpha);
+    const bool translucent = c.alpha < 1.0f;
+    if (translucent) {
+        glEnable(GL_BLEND);
+        glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+        glDepthMask(GL_FALSE);
+    }
     glBindVertexArray(c.mesh->vao);
     glDrawElements(GL_TRIANGLES, c.mesh->index_count, GL_UNSIGNED_INT, nullptr);
     glBindVertexArray(0);
+    if (translucent) {
+        glDepthMask(GL_TRUE);
+        glDisable(GL_BLEND);
+    }
 }
 
 void Renderer::draw_joints(const CharacterDraw& c, const GpuMesh& joints, JointMarkers mode) {

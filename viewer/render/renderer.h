@@ -26,6 +26,7 @@ struct CharacterDraw {
     int joint_count = 0;
     glm::vec3 colour{0.8f};
     glm::vec3 offset{0.0f};
+    float alpha = 1.0f;  // below 1: translucent, blended over what is drawn before it
 };
 
 struct Shadow {

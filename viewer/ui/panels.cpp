@@ -350,6 +350,7 @@ bool ui_draw(UiState& st, const UiView& v) {
     training_panel(st, v, compact);
     export_panel(st, v, compact);
     stats_panel(v);
+    clip_panel(st, v);
     if (st.show_plots) plots_panel(v);
     return ImGui::GetIO().WantCaptureMouse;
 }

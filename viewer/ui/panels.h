@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "gait/gait_vocabulary.h"
+#include "ui/clip_view.h"
 
 namespace tdbn::viewer {
 
@@ -37,6 +38,7 @@ struct UiState {
     bool export_bvh = true, export_amc = false, export_csv = true;
     bool export_motion = false;
     bool record_frames = false;
+    ClipControls clip;  // the Clip panel (ui/clip_view.h)
 };
 
 inline constexpr int kPlotChannels = 11;
@@ -74,10 +76,13 @@ struct UiView {
     std::vector<float> curve_rbm_recon, curve_rbm_free_energy, curve_top_recon;  // per epoch
     // Export panel.
     int recorded_steps = 0, recorded_frames = 0;
+    ClipView clip;  // the Clip panel
 };
 
 // Draws every panel; returns true if the UI wants the mouse (the camera should ignore it).
 bool ui_draw(UiState& state, const UiView& view);
+// The Clip panel (ui/clip_panel.cpp): a captured clip, its playback and the model's analysis.
+void clip_panel(UiState& state, const UiView& view);
 
 // Text and plain rectangles at pixel positions over the scene (figures such as the contact sheet).
 struct OverlayText {

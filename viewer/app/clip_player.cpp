@@ -1,0 +1,255 @@
+#include "app/clip_player.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "analysis/clip_file.h"
+#include "analysis/gait_prediction.h"
+#include "app/camera.h"
+#include "mocap/asf_reader.h"
+#include "mocap/forward_kinematics.h"
+
+namespace tdbn::viewer {
+namespace {
+
+constexpr float kAside = 0.9f;     // metres between the capture and the ghost
+constexpr float kGhostAlpha = 0.45f;
+constexpr std::array<float, 3> kCaptureColour = {0.55f, 0.57f, 0.60f};
+// The ghost's colour by the recognised gait (then the Gait panel's palette order).
+constexpr std::array<float, 3> kGaitColours[] = {{0.18f, 0.45f, 0.75f}, {0.90f, 0.55f, 0.10f}, {0.20f, 0.62f, 0.25f}, {0.55f, 0.38f, 0.72f}};
+
+glm::vec3 to_glm(const Vec3& p) { return {static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z())}; }
+
+// Rest pose of a skeleton, its body mesh on the GPU, and pose buffers.
+GpuMesh body_for(const Skeleton& s, Renderer& renderer, std::vector<Vec3>& rest, std::vector<Vec3>& positions, std::vector<Mat3>& rotations,
+                 std::vector<float>& skin) {
+    const int nj = s.joint_count();
+    rest.resize(static_cast<std::size_t>(nj));
+    positions.resize(static_cast<std::size_t>(nj));
+    rotations.resize(static_cast<std::size_t>(nj));
+    skin.assign(static_cast<std::size_t>(16 * nj), 0.0f);
+    const std::vector<double> zero(static_cast<std::size_t>(s.channel_count()), 0.0);
+    fk_pose(s, zero, rest, rotations);
+    std::vector<Vec3> ends(static_cast<std::size_t>(end_site_count(s)));
+    fk_end_sites(s, rest, rotations, ends);
+    return renderer.upload(body_mesh_build(s, rest, ends));
+}
+
+}  // namespace
+
+bool ClipPlayer::open(const std::string& clip, const std::string& asf, const GaitModel& model, const std::string& model_label,
+                      Renderer& renderer, std::string& error) {
+    Skeleton skeleton = model.skeleton;
+    if (!asf.empty()) {
+        auto s = asf_read(asf);
+        if (!s) return error = s.error().message, false;
+        skeleton = std::move(s).value();
+    }
+    auto motion = clip_read(clip, skeleton);
+    if (!motion) return error = motion.error().message, false;
+    auto observed = clip_observe(model, skeleton, motion.value(), clip);
+    if (!observed) return error = observed.error().message, false;
+    close(renderer);
+    file_ = clip;
+    asf_ = asf;
+    skeleton_ = std::move(skeleton);
+    motion_ = std::move(motion).value();
+    capture_mesh_ = body_for(skeleton_, renderer, capture_rest_, capture_positions_, capture_rotations_, capture_skin_);
+    // The ghost walks beside the capture, across its path (or along x when it stays in place).
+    fk_pose(skeleton_, motion_.frame(0), capture_positions_, capture_rotations_);
+    const Vec3 start = capture_positions_[0];
+    fk_pose(skeleton_, motion_.frame(motion_.frame_count() - 1), capture_positions_, capture_rotations_);
+    const Vec3 path = capture_positions_[0] - start;
+    const double travel = std::hypot(path.x(), path.z());
+    aside_ = travel > 0.3 ? kAside * glm::vec3(static_cast<float>(-path.z() / travel), 0.0f, static_cast<float>(path.x() / travel))
+                          : glm::vec3(kAside, 0.0f, 0.0f);
+    loaded_ = true;
+    time_ = 0;
+    frame_ = step_ = 0;
+    adopt(model, std::move(observed).value(), model_label, renderer);
+    return true;
+}
+
+bool ClipPlayer::analyse(const GaitModel& model, const std::string& model_label, Renderer& renderer) {
+    if (!loaded_) return false;
+    auto observed = clip_observe(model, skeleton_, motion_, file_);
+    if (!observed) return false;
+    adopt(model, std::move(observed).value(), model_label, renderer);
+    return true;
+}
+
+void ClipPlayer::adopt(const GaitModel& model, ObservedClip observed, const std::string& model_label, Renderer& renderer) {
+    model_ = &model;
+    observed_ = std::move(observed);
+    analysis_ = gait_analyse(model, observed_, GaitAnalysisOptions{});
+    predicted_ = predicted_frames(model, observed_, analysis_.gait);
+    renderer.release(ghost_mesh_);
+    ghost_mesh_ = body_for(model.skeleton, renderer, ghost_rest_, ghost_positions_, ghost_rotations_, ghost_skin_);
+    view_label_ = model_label;
+    view_stale_ = true;
+    step_ = std::min(step_, analysis_.steps() - 1);
+    frame_ = std::min(frame_, motion_.frame_count() - 1);
+    pose();
+}
+
+ClipPlayer::Notice ClipPlayer::handle(ClipControls& c, const GaitModel& model, const std::string& model_label, Renderer& renderer) {
+    if (c.close) {
+        c.close = false;
+        close(renderer);
+        return {"clip closed", false};
+    }
+    if (c.open) {
+        c.open = false;
+        std::string error;
+        if (!open(c.clip_path.data(), c.asf_path.data(), model, model_label, renderer, error)) return {error, true};
+        return {"playing " + file_ + ", analysed by " + model_label, false};
+    }
+    if (loaded_ && model_ != &model && !analyse(model, model_label, renderer))
+        return {file_ + ": cannot be analysed by " + model_label + " (it lacks a channel that model needs); still shown with the previous model", true};
+    return {};
+}
+
+void ClipPlayer::close(Renderer& renderer) {
+    renderer.release(capture_mesh_);
+    renderer.release(ghost_mesh_);
+    loaded_ = false;
+    model_ = nullptr;
+    view_stale_ = true;
+}
+
+void ClipPlayer::pose() {
+    fk_pose(skeleton_, motion_.frame(frame_), capture_positions_, capture_rotations_);
+    skin_matrices(capture_positions_, capture_rotations_, capture_rest_, capture_skin_.data());
+    fk_pose(model_->skeleton, predicted_.frame(step_), ghost_positions_, ghost_rotations_);
+    skin_matrices(ghost_positions_, ghost_rotations_, ghost_rest_, ghost_skin_.data());
+}
+
+void ClipPlayer::update(double dt, double speed, bool paused, bool per_step, ClipControls& controls, ClipView& view) {
+    if (view_stale_) fill_static(view);
+    if (!loaded_) return;
+    const double duration = motion_.duration_seconds(), rate = analysis_.step_rate;
+    if (controls.seek_step >= 0) {
+        time_ = std::clamp(controls.seek_step, 0, analysis_.steps() - 1) / rate;
+        controls.seek_step = -1;
+    } else if (!paused && controls.playing) {
+        time_ += per_step ? 1.0 / rate : dt * speed;
+        if (time_ >= duration) time_ = 0;  // play it again
+    }
+    frame_ = std::clamp(static_cast<int>(std::floor(time_ * motion_.fps + 1e-9)), 0, motion_.frame_count() - 1);
+    step_ = std::clamp(static_cast<int>(std::floor(time_ * rate + 1e-9)), 0, analysis_.steps() - 1);
+    pose();
+    view.time = time_;
+    view.frame = frame_;
+    view.step = step_;
+    view.gait = analysis_.gait[static_cast<std::size_t>(step_)];
+    for (int g = 0; g < static_cast<int>(analysis_.posterior.rows()) && g < kMaxGaits; ++g)
+        view.posterior[static_cast<std::size_t>(g)] = static_cast<float>(analysis_.posterior(g, step_));
+    const double error = analysis_.prediction_error[static_cast<std::size_t>(step_)];
+    view.error = std::isfinite(error) ? static_cast<float>(error) : 0.0f;
+}
+
+// The fields that change only when a clip is opened or analysed again.
+void ClipPlayer::fill_static(ClipView& view) {
+    view_stale_ = false;
+    view.loaded = loaded_;
+    if (!loaded_) return;
+    const GaitModel& m = *model_;
+    view.name = file_.substr(file_.find_last_of('/') + 1);
+    view.model_label = view_label_;
+    view.gaits = m.gaits.names;
+    view.warnings = observed_.warnings;
+    view.frames = motion_.frame_count();
+    view.fps = motion_.fps;
+    view.duration = motion_.duration_seconds();
+    view.steps = analysis_.steps();
+    view.step_rate = analysis_.step_rate;
+    view.first_step = analysis_.first_step;
+    view.latency_steps = analysis_.latency_steps;
+    view.mean_error = static_cast<float>(analysis_.mean_prediction_error());
+    const GaitAnalysisOptions o;
+    view.measure = o.rollout_steps == 1 ? "one-step prediction error under each gait, smoothed by a switching prior; a step's posterior uses "
+                                          "the clip up to that step"
+                                        : std::to_string(o.rollout_steps) + "-step rollout error under each gait, smoothed by a switching "
+                                          "prior; the posterior trails the clip by " + std::to_string(analysis_.latency_steps) + " steps";
+    view.timeline.assign(static_cast<std::size_t>(analysis_.steps()), {});
+    for (int s = 0; s < analysis_.steps(); ++s)
+        for (int g = 0; g < static_cast<int>(analysis_.posterior.rows()) && g < kMaxGaits; ++g)
+            view.timeline[static_cast<std::size_t>(s)][static_cast<std::size_t>(g)] =
+                analysis_.gait[static_cast<std::size_t>(s)] >= 0 ? static_cast<float>(analysis_.posterior(g, s)) : 0.0f;
+    view.switches.clear();
+    for (const GaitSwitch& w : analysis_.switches) view.switches.push_back(w.step);
+}
+
+void ClipPlayer::render(Renderer& renderer, const glm::mat4& vp, int width, int height, float ground, bool ghost, UiView& view) {
+    if (!loaded_) return;
+    const glm::vec3 ghost_root = to_glm(ghost_positions_[0]) + aside_;
+    const std::array<Shadow, 2> shadows = {Shadow{static_cast<float>(capture_positions_[0].x()), static_cast<float>(capture_positions_[0].z()), 0.45f},
+                                           Shadow{ghost_root.x, ghost_root.z, 0.45f}};
+    CharacterDraw capture;
+    capture.mesh = &capture_mesh_;
+    capture.skin = capture_skin_.data();
+    capture.joint_count = skeleton_.joint_count();
+    capture.colour = glm::vec3(kCaptureColour[0], kCaptureColour[1], kCaptureColour[2]);
+    renderer.draw_character(capture);
+    shadow_scratch_.assign(shadows.begin(), shadows.begin() + (ghost ? 2 : 1));
+    renderer.draw_ground(ground, shadow_scratch_);
+    const int gait = std::max(analysis_.gait[static_cast<std::size_t>(step_)], 0) % 4;
+    if (ghost) {
+        CharacterDraw d;
+        d.mesh = &ghost_mesh_;
+        d.skin = ghost_skin_.data();
+        d.joint_count = model_->skeleton.joint_count();
+        d.colour = glm::vec3(kGaitColours[gait][0], kGaitColours[gait][1], kGaitColours[gait][2]);
+        d.offset = aside_;
+        d.alpha = kGhostAlpha;
+        renderer.draw_character(d);
+    }
+    // Labels above the heads (series 0 the capture, 1 the ghost).
+    const auto label_at = [&](const std::vector<Vec3>& p, const glm::vec3& offset, int series) {
+        glm::vec2 at;
+        const glm::vec3 above(static_cast<float>(p.back().x()) + offset.x, static_cast<float>(p[0].y()) + 0.95f, static_cast<float>(p.back().z()) + offset.z);
+        if (project_to_pixels(vp, above, width, height, at)) view.label_at[static_cast<std::size_t>(series)] = {at.x, at.y};
+    };
+    label_at(capture_positions_, glm::vec3(0.0f), 0);
+    label_at(ghost_positions_, aside_, 1);
+}
+
+glm::vec3 ClipPlayer::focus() const {
+    if (!loaded_) return glm::vec3(0.0f, 0.9f, 0.0f);
+    // Above the hips: the bodies sit low in the view, under the Clip panel.
+    return to_glm(capture_positions_[0]) + 0.5f * aside_ + glm::vec3(0.0f, 0.45f, 0.0f);
+}
+
+void ClipPlayer::fill_plots(UiView& view) const {
+    if (!loaded_) return;
+    view.series = 2;
+    const char* labels[2] = {"capture", "model's prediction"};
+    for (std::size_t s = 0; s < 2; ++s)
+        if (view.labels[s] != labels[s]) view.labels[s] = labels[s];
+    view.colours[0] = kCaptureColour;
+    const int gait = std::max(analysis_.gait[static_cast<std::size_t>(step_)], 0);
+    view.colours[1] = kGaitColours[gait % 4];
+    view.recognised[0] = analysis_.gait[static_cast<std::size_t>(step_)] >= 0 ? model_->gaits.names[static_cast<std::size_t>(gait)].c_str() : nullptr;
+    view.recognised[1] = nullptr;
+    view.recogniser_source[0] = "the model's own analysis of the clip";
+    view.ground_speed[0] = view.ground_speed[1] = -1.0f;
+    view.valid_steps = std::min(kPlotSteps, step_ + 1);
+    const Skeleton& s = model_->skeleton;
+    for (int p = 0; p < kPlotChannels; ++p) {
+        const int ch = view.channel_names[static_cast<std::size_t>(p)] ? s.find_channel(view.channel_names[static_cast<std::size_t>(p)]) : -1;
+        for (int j = 0; j < kPlotSteps; ++j) {
+            const int step = step_ - (kPlotSteps - 1 - j);
+            const bool ok = step >= 0 && ch >= 0;
+            view.values[0][static_cast<std::size_t>(p)][static_cast<std::size_t>(j)] = ok ? static_cast<float>(observed_.frames.values(ch, step)) : 0.0f;
+            view.values[1][static_cast<std::size_t>(p)][static_cast<std::size_t>(j)] = ok ? static_cast<float>(predicted_.values(ch, step)) : 0.0f;
+        }
+    }
+    view.marker_count = 0;
+    for (const GaitSwitch& w : analysis_.switches) {
+        const int j = w.step - (step_ - (kPlotSteps - 1));
+        if (j >= 0 && j < kPlotSteps && view.marker_count < static_cast<int>(view.markers.size()))
+            view.markers[static_cast<std::size_t>(view.marker_count++)] = j;
+    }
+}
+
+}  // namespace tdbn::viewer

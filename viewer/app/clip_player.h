@@ -1,0 +1,84 @@
+#pragma once
+// The clip player: a captured clip (an AMC with its ASF, or a BVH) played on its own skeleton at
+// its own rate, analysed by a gait model with the model itself (engine/analysis): the posterior of
+// each gait per model step, the recognised gait, the one-step prediction error, and the model's
+// one-step prediction of every step (analysis/gait_prediction.h) drawn as a translucent ghost
+// beside the captured body, so one sees where the model disagrees with the data. The analysis
+// is computed for the whole clip when it is opened (a minute of clip in about 0.05 s); with the
+// default one-step evidence the posterior of a step uses the clip up to that step only, and a
+// longer rollout would trail the clip by k - 1 steps (the panel says which). Playing allocates
+// nothing.
+
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "analysis/gait_analysis.h"
+#include "render/renderer.h"
+#include "ui/panels.h"
+
+namespace tdbn::viewer {
+
+class ClipPlayer {
+public:
+    // Reads `clip` (on `asf`, or on the model's skeleton when `asf` is empty; BVH files are
+    // converted to that skeleton's channels), analyses it with `model` (which must outlive the
+    // player or the next analyse()) and uploads its bodies. False with `error` set, the player
+    // unchanged.
+    bool open(const std::string& clip, const std::string& asf, const GaitModel& model, const std::string& model_label, Renderer& renderer,
+              std::string& error);
+    void close(Renderer& renderer);
+    bool loaded() const { return loaded_; }
+    // The model whose analysis is shown; analyse() redoes it for another (false, and the old
+    // analysis kept, when the clip lacks a channel that model needs).
+    const GaitModel* model() const { return model_; }
+    bool analyse(const GaitModel& model, const std::string& model_label, Renderer& renderer);
+
+    // The panel's requests (open or close a clip) and, when `model` is not the one whose
+    // analysis is shown, the analysis again with it. Returns a notice or an error for the panel.
+    struct Notice {
+        std::string message;
+        bool error = false;
+    };
+    Notice handle(ClipControls& controls, const GaitModel& model, const std::string& model_label, Renderer& renderer);
+
+    // Advances the clock by `dt` seconds at `speed` (or by one model step with `per_step`, for
+    // scripted captures) unless paused, applies the panel's seek, poses both bodies, fills `view`.
+    void update(double dt, double speed, bool paused, bool per_step, ClipControls& controls, ClipView& view);
+    // The captured body, the ground, then the ghost over them (translucent), and the labels'
+    // positions in `view` (series 0 the capture, 1 the ghost).
+    void render(Renderer& renderer, const glm::mat4& view_projection, int width, int height, float ground, bool ghost, UiView& view);
+    // The point between the two bodies, for the camera.
+    glm::vec3 focus() const;
+    // The plots: series 0 the data, 1 the model's prediction, of the plotted channels, over the
+    // last kPlotSteps steps up to the current one; the Gait panel's recognised gait.
+    void fill_plots(UiView& view) const;
+
+private:
+    // Takes `observed` (the clip through `model`) and analyses it.
+    void adopt(const GaitModel& model, ObservedClip observed, const std::string& model_label, Renderer& renderer);
+    void fill_static(ClipView& view);
+    void pose();
+
+    bool loaded_ = false;
+    std::string file_, asf_;
+    const GaitModel* model_ = nullptr;
+    Skeleton skeleton_;              // the clip's own
+    Motion motion_;                  // at its own rate, on its own skeleton
+    ObservedClip observed_;
+    GaitAnalysis analysis_;
+    Motion predicted_;               // the model's skeleton, one frame per model step
+    GpuMesh capture_mesh_, ghost_mesh_;
+    std::vector<Vec3> capture_rest_, ghost_rest_, capture_positions_, ghost_positions_;
+    std::vector<Mat3> capture_rotations_, ghost_rotations_;
+    std::vector<float> capture_skin_, ghost_skin_;
+    std::vector<Shadow> shadow_scratch_ = std::vector<Shadow>(2);
+    std::string view_label_;
+    bool view_stale_ = true;  // the view's per-clip fields need filling
+    glm::vec3 aside_{0.9f, 0.0f, 0.0f};  // the ghost's offset: across the clip's path
+    double time_ = 0;
+    int frame_ = 0, step_ = 0;
+};
+
+}  // namespace tdbn::viewer
