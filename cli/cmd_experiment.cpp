@@ -1,13 +1,13 @@
 // `tdbn experiment`: train the four variants for several seeds on a described data set and
 // write the report (engine/evaluation), with the figures drawn here as PNG and Figure 5 by
 // tdbn-viewer.
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <cstdio>
 #include <filesystem>
 
 #include "commands.h"
+#include "core/child_process.h"
 #include "data_options.h"
 #include "evaluation/figures.h"
 #include "evaluation/report.h"
@@ -50,16 +50,11 @@ std::string contact_sheet(const ExperimentResults& r, const std::string& viewer_
     std::vector<char*> argv;
     for (auto& a : args) argv.push_back(a.data());
     argv.push_back(nullptr);
-    std::fflush(stdout);
-    std::fflush(stderr);
-    const pid_t pid = ::fork();
-    if (pid == 0) {
+    const auto code = child_run([&] {
         ::execv(argv[0], argv.data());
-        ::_exit(127);
-    }
-    int status = 0;
-    if (pid < 0 || ::waitpid(pid, &status, 0) < 0 || !WIFEXITED(status) || WEXITSTATUS(status) != 0)
-        return viewer + " failed (see its message above)";
+        return 127;
+    });
+    if (!code || code.value() != 0) return viewer + " failed (" + (code ? "see its message above" : code.error().message) + ")";
     return "";
 }
 

@@ -71,7 +71,7 @@ TEST_CASE("cycle amplitudes and responsiveness on known signals") {
 
 TEST_CASE("CMU data: the recogniser names every held-out walk and run frame; bundled models steer and stay stable") {
     auto dir = test::cmu_dir();
-    if (!dir) { MESSAGE("CMU data not found; skipped"); return; }
+    if (!dir) return;
     const GaitConfig cfg;
     auto set = training_set_load(*dir + "/35", cfg);
     REQUIRE(set.ok());
@@ -82,17 +82,23 @@ TEST_CASE("CMU data: the recogniser names every held-out walk and run frame; bun
             motion_resample(skel, set.value().clips.motions[static_cast<std::size_t>(i)], 40.0));
     auto rec = gait_recogniser_fit(skel, per_gait, 32);
     REQUIRE(rec.ok());
-    int right = 0, total = 0;
+    int right = 0, total = 0, after_window = 0;
     auto held = held_out_load(*dir + "/35", cfg, skel);
     REQUIRE(held.ok());
-    for (int i = 0; i < held.value().size(); ++i)
-        for (int l : gait_recognise(rec.value(), motion_resample(skel, held.value().motions[static_cast<std::size_t>(i)], 40.0)))
+    for (int i = 0; i < held.value().size(); ++i) {
+        const Motion at_step_rate = motion_resample(skel, held.value().motions[static_cast<std::size_t>(i)], 40.0);
+        after_window += std::max(0, at_step_rate.frame_count() - rec.value().window);
+        for (int l : gait_recognise(rec.value(), at_step_rate))
             if (l >= 0) {
                 ++total;
                 right += l == held.value().gait[static_cast<std::size_t>(i)];
             }
+    }
     std::printf("recogniser on held-out files: %d of %d steps right\n", right, total);
-    CHECK(right >= total * 98 / 100);
+    // Every step once the window is full gets a verdict, and 98% of them are right.
+    CHECK(total == after_window);
+    REQUIRE(total > 0);
+    CHECK(right * 100 >= total * 98);
 
 }
 
@@ -127,10 +133,7 @@ Reference reference_from(const std::string& dir) {
 // training data itself (one command per file) every stride is settled and within range.
 TEST_CASE("bundled models: walk-run-walk is recognised and 10,000 alternating steps stay within 0.5x-1.5x") {
     auto dir = test::cmu_dir();
-    if (!dir) {
-        MESSAGE("CMU data not found; skipped");
-        return;
-    }
+    if (!dir) return;
     const Reference ref = reference_from(*dir + "/35");
     const Skeleton& skel = ref.skeleton;
     const double reference = ref.cycle_amplitude;
@@ -165,10 +168,10 @@ TEST_CASE("bundled models: walk-run-walk is recognised and 10,000 alternating st
         for (int t = 250; t < 300; ++t) walk_ok += labels[static_cast<std::size_t>(t)] == 0;
         for (int t = 150; t < 200; ++t) run_ok += labels[static_cast<std::size_t>(t)] == 1;
         std::printf("%-8s walk-run-walk: walk %d/100 steps, run %d/50 steps recognised\n", v, walk_ok, run_ok);
-        if (std::string(v) == "original") {
-            CHECK(walk_ok == 100);
-            CHECK(run_ok == 50);
-        }
+        // Every variant: every settled step is recognised as the commanded gait.
+        INFO("variant " << v);
+        CHECK(walk_ok == 100);
+        CHECK(run_ok == 50);
         // 10,000 steps alternating every 150.
         std::vector<GaitCommand> alt(10000);
         for (int t = 0; t < 10000; ++t) alt[static_cast<std::size_t>(t)] = GaitCommand::single((t / 150) % 2);
@@ -185,10 +188,7 @@ TEST_CASE("bundled models: walk-run-walk is recognised and 10,000 alternating st
 
 TEST_CASE("bundled root-motion model: travels at the data's walking and running speeds, steers, heading held") {
     auto dir = test::cmu_dir();
-    if (!dir) {
-        MESSAGE("CMU data not found; skipped");
-        return;
-    }
+    if (!dir) return;
     const Reference ref = reference_from(*dir + "/35");
     const Skeleton& skel = ref.skeleton;
     auto set = training_set_load(*dir + "/35", GaitConfig{}).value();

@@ -11,6 +11,7 @@
 #include "app/run.h"
 #include "platform/offscreen.h"
 #include "render/gl_api.h"
+#include "test_support.h"
 #include "ui/panels.h"
 
 namespace {
@@ -34,12 +35,9 @@ struct Headless {
     bool ok = false, ui = false;
 
     Headless(const std::string& commands, bool with_ui = false, bool side_by_side = false, int width = kWidth, int height = kHeight)
-        : ui(with_ui), width_(width), height_(height) {
-        ViewerOptions o;
-        o.commands = commands;
-        o.frames = 100000;
-        o.no_plots = !with_ui;
-        o.side_by_side = side_by_side;
+        : Headless(options(commands, with_ui, side_by_side), with_ui, width, height) {}
+    // With options of the caller's (e.g. a clip to play: ViewerOptions::clip).
+    Headless(const ViewerOptions& o, bool with_ui, int width, int height) : ui(with_ui), width_(width), height_(height) {
         ok = context.open(width, height, error) && tdbn::gl::gl_load(&Offscreen::proc_address).empty();
         if (ok && ui) {
             ImGui::SetAllocatorFunctions(counted_alloc, counted_free);
@@ -47,6 +45,16 @@ struct Headless {
             ok = ui_gl_init();
         }
         ok = ok && app.init(o, error);
+    }
+    // The tests' options: scripted commands, one model step per frame, the tests' data folder.
+    static ViewerOptions options(const std::string& commands, bool with_ui = false, bool side_by_side = false) {
+        ViewerOptions o;
+        o.commands = commands;
+        o.frames = 100000;
+        o.no_plots = !with_ui;
+        o.side_by_side = side_by_side;
+        o.data = tdbn::test::cmu_dir_configured() + "/35";  // the tests' data folder, never the viewer's own search
+        return o;
     }
     ~Headless() {
         if (ok) app.shutdown();
@@ -64,7 +72,7 @@ struct Headless {
     int width_, height_;
     std::vector<unsigned char> pixels() {
         std::vector<unsigned char> rgb;
-        app.read_pixels(kWidth, kHeight, rgb);
+        app.read_pixels(width_, height_, rgb);
         return rgb;
     }
 };

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 
 #include "analysis/clip_file.h"
 #include "analysis/gait_prediction.h"
@@ -17,6 +18,17 @@ constexpr float kGhostAlpha = 0.45f;
 constexpr std::array<float, 3> kCaptureColour = {0.55f, 0.57f, 0.60f};
 // The ghost's colour by the recognised gait (then the Gait panel's palette order).
 constexpr std::array<float, 3> kGaitColours[] = {{0.18f, 0.45f, 0.75f}, {0.90f, 0.55f, 0.10f}, {0.20f, 0.62f, 0.25f}, {0.55f, 0.38f, 0.72f}};
+
+// Why `path` cannot be read as a clip (or, with `what` "skeleton", as its ASF), or "" when it can be tried.
+std::string file_problem(const std::string& path, const char* what) {
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    if (path.empty()) return std::string("no ") + what + " file given";
+    const fs::file_status status = fs::status(path, ec);
+    if (!fs::exists(status)) return path + ": no such file";
+    if (fs::is_directory(status)) return path + " is a folder, not a " + what + " file";
+    return "";
+}
 
 glm::vec3 to_glm(const Vec3& p) { return {static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z())}; }
 
@@ -39,6 +51,8 @@ GpuMesh body_for(const Skeleton& s, Renderer& renderer, std::vector<Vec3>& rest,
 
 bool ClipPlayer::open(const std::string& clip, const std::string& asf, const GaitModel& model, const std::string& model_label,
                       Renderer& renderer, std::string& error) {
+    if (const std::string problem = file_problem(clip, "clip"); !problem.empty()) return error = problem, false;
+    if (const std::string problem = asf.empty() ? "" : file_problem(asf, "skeleton"); !problem.empty()) return error = problem, false;
     Skeleton skeleton = model.skeleton;
     if (!asf.empty()) {
         auto s = asf_read(asf);
@@ -80,6 +94,7 @@ bool ClipPlayer::analyse(const GaitModel& model, const std::string& model_label,
 
 void ClipPlayer::adopt(const GaitModel& model, ObservedClip observed, const std::string& model_label, Renderer& renderer) {
     model_ = &model;
+    refused_ = nullptr;
     observed_ = std::move(observed);
     analysis_ = gait_analyse(model, observed_, GaitAnalysisOptions{});
     predicted_ = predicted_frames(model, observed_, analysis_.gait);
@@ -104,9 +119,12 @@ ClipPlayer::Notice ClipPlayer::handle(ClipControls& c, const GaitModel& model, c
         if (!open(c.clip_path.data(), c.asf_path.data(), model, model_label, renderer, error)) return {error, true};
         return {"playing " + file_ + ", analysed by " + model_label, false};
     }
-    if (loaded_ && model_ != &model && !analyse(model, model_label, renderer))
+    if (!loaded_ || model_ == &model || refused_ == &model) return {};
+    if (!analyse(model, model_label, renderer)) {
+        refused_ = &model;  // said once
         return {file_ + ": cannot be analysed by " + model_label + " (it lacks a channel that model needs); still shown with the previous model", true};
-    return {};
+    }
+    return {file_ + " analysed by " + model_label, false};
 }
 
 void ClipPlayer::close(Renderer& renderer) {
@@ -166,16 +184,21 @@ void ClipPlayer::fill_static(ClipView& view) {
     view.first_step = analysis_.first_step;
     view.latency_steps = analysis_.latency_steps;
     view.mean_error = static_cast<float>(analysis_.mean_prediction_error());
-    const GaitAnalysisOptions o;
-    view.measure = o.rollout_steps == 1 ? "one-step prediction error under each gait, smoothed by a switching prior; a step's posterior uses "
-                                          "the clip up to that step"
-                                        : std::to_string(o.rollout_steps) + "-step rollout error under each gait, smoothed by a switching "
-                                          "prior; the posterior trails the clip by " + std::to_string(analysis_.latency_steps) + " steps";
-    view.timeline.assign(static_cast<std::size_t>(analysis_.steps()), {});
-    for (int s = 0; s < analysis_.steps(); ++s)
-        for (int g = 0; g < static_cast<int>(analysis_.posterior.rows()) && g < kMaxGaits; ++g)
-            view.timeline[static_cast<std::size_t>(s)][static_cast<std::size_t>(g)] =
-                analysis_.gait[static_cast<std::size_t>(s)] >= 0 ? static_cast<float>(analysis_.posterior(g, s)) : 0.0f;
+    const int gaits = std::min(static_cast<int>(analysis_.posterior.rows()), kMaxGaits);
+    for (int g = 0; g < kMaxGaits; ++g) view.gait_colours[static_cast<std::size_t>(g)] = kGaitColours[g % 4];
+    const auto steps = static_cast<std::size_t>(analysis_.steps());
+    view.timeline.assign(steps, {});
+    view.recognised.assign(analysis_.gait.begin(), analysis_.gait.end());
+    view.novelty.assign(steps, 0.0f);
+    view.max_error = 0;
+    for (std::size_t s = 0; s < steps; ++s) {
+        if (analysis_.gait[s] < 0) continue;
+        for (int g = 0; g < gaits; ++g)
+            view.timeline[s][static_cast<std::size_t>(g)] = static_cast<float>(analysis_.posterior(g, static_cast<Eigen::Index>(s)));
+        const double e = analysis_.prediction_error[s];
+        view.novelty[s] = std::isfinite(e) ? static_cast<float>(e) : 0.0f;
+        view.max_error = std::max(view.max_error, view.novelty[s]);
+    }
     view.switches.clear();
     for (const GaitSwitch& w : analysis_.switches) view.switches.push_back(w.step);
 }
@@ -214,10 +237,23 @@ void ClipPlayer::render(Renderer& renderer, const glm::mat4& vp, int width, int 
     label_at(ghost_positions_, aside_, 1);
 }
 
-glm::vec3 ClipPlayer::focus() const {
-    if (!loaded_) return glm::vec3(0.0f, 0.9f, 0.0f);
-    // Above the hips: the bodies sit low in the view, under the Clip panel.
-    return to_glm(capture_positions_[0]) + 0.5f * aside_ + glm::vec3(0.0f, 0.45f, 0.0f);
+Bounds ClipPlayer::bounds(float ground) const {
+    Bounds b{glm::vec3(1e9f), glm::vec3(-1e9f)};
+    const auto add = [&](const std::vector<Vec3>& joints, const glm::vec3& offset) {
+        for (const Vec3& p : joints) {
+            const glm::vec3 q = to_glm(p) + offset;
+            b.lo = glm::min(b.lo, q - glm::vec3(0.15f, 0.0f, 0.15f));
+            b.hi = glm::max(b.hi, q + glm::vec3(0.15f, 0.45f, 0.15f));  // the head above its joint, the label above that
+        }
+        const glm::vec3 root = to_glm(joints[0]) + offset;
+        b.lo = glm::min(b.lo, root - glm::vec3(0.4f, 0.0f, 0.5f));  // the stride and the arm swing
+        b.hi = glm::max(b.hi, root + glm::vec3(0.4f, 0.0f, 0.5f));
+    };
+    if (!loaded_) return Bounds{glm::vec3(-0.5f, ground, -0.5f), glm::vec3(0.5f, ground + 1.8f, 0.5f)};
+    add(capture_positions_, glm::vec3(0.0f));
+    add(ghost_positions_, aside_);
+    b.lo.y = std::min(b.lo.y, ground);
+    return b;
 }
 
 void ClipPlayer::fill_plots(UiView& view) const {
@@ -230,8 +266,9 @@ void ClipPlayer::fill_plots(UiView& view) const {
     const int gait = std::max(analysis_.gait[static_cast<std::size_t>(step_)], 0);
     view.colours[1] = kGaitColours[gait % 4];
     view.recognised[0] = analysis_.gait[static_cast<std::size_t>(step_)] >= 0 ? model_->gaits.names[static_cast<std::size_t>(gait)].c_str() : nullptr;
-    view.recognised[1] = nullptr;
+    view.recognised[1] = view.recognised[0];  // the prediction is made under the recognised gait's command
     view.recogniser_source[0] = "the model's own analysis of the clip";
+    view.recogniser_source[1] = "the command of the model's prediction: the recognised gait";
     view.ground_speed[0] = view.ground_speed[1] = -1.0f;
     view.valid_steps = std::min(kPlotSteps, step_ + 1);
     const Skeleton& s = model_->skeleton;

@@ -15,6 +15,7 @@
 #include <glm/glm.hpp>
 
 #include "analysis/gait_analysis.h"
+#include "app/camera.h"
 #include "render/renderer.h"
 #include "ui/panels.h"
 
@@ -49,8 +50,9 @@ public:
     // The captured body, the ground, then the ghost over them (translucent), and the labels'
     // positions in `view` (series 0 the capture, 1 the ghost).
     void render(Renderer& renderer, const glm::mat4& view_projection, int width, int height, float ground, bool ghost, UiView& view);
-    // The point between the two bodies, for the camera.
-    glm::vec3 focus() const;
+    // A box around both bodies in any pose of their gait (joints, an envelope about each root,
+    // the label above the head), down to the floor at `ground`, for the camera to frame.
+    Bounds bounds(float ground) const;
     // The plots: series 0 the data, 1 the model's prediction, of the plotted channels, over the
     // last kPlotSteps steps up to the current one; the Gait panel's recognised gait.
     void fill_plots(UiView& view) const;
@@ -64,6 +66,7 @@ private:
     bool loaded_ = false;
     std::string file_, asf_;
     const GaitModel* model_ = nullptr;
+    const GaitModel* refused_ = nullptr;  // a model that cannot analyse the clip (already reported)
     Skeleton skeleton_;              // the clip's own
     Motion motion_;                  // at its own rate, on its own skeleton
     ObservedClip observed_;
