@@ -190,14 +190,19 @@ void Renderer::draw_character(const CharacterDraw& c) {
     const glm::vec3 light = glm::normalize(glm::vec3(0.4f, 0.9f, 0.5f));
     glUniform3fv(glGetUniformLocation(body_program_, "u_light_dir"), 1, glm::value_ptr(light));
     glUniform3fv(glGetUniformLocation(body_program_, "u_eye"), 1, glm::value_ptr(eye_));
-    glUniform1f(glGetUniformLocation(body_program_, "u_alpha"), c.alpha);
+    const int alpha = glGetUniformLocation(body_program_, "u_alpha");
     const bool translucent = c.alpha < 1.0f;
+    glBindVertexArray(c.mesh->vao);
     if (translucent) {
+        // Only its nearest surface shows: its depth first (drawn fully transparent), then its colour
+        // where the depth is that surface's.
         glEnable(GL_BLEND);
         glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+        glUniform1f(alpha, 0.0f);
+        glDrawElements(GL_TRIANGLES, c.mesh->index_count, GL_UNSIGNED_INT, nullptr);
         glDepthMask(GL_FALSE);
     }
-    glBindVertexArray(c.mesh->vao);
+    glUniform1f(alpha, c.alpha);
     glDrawElements(GL_TRIANGLES, c.mesh->index_count, GL_UNSIGNED_INT, nullptr);
     glBindVertexArray(0);
     if (translucent) {
