@@ -131,6 +131,7 @@ if(TARGET tdbn_viewer)
   # The clip player: captured clips analysed by the bundled model, played headless with the
   # panels (the ghost, the posterior bar, the timeline, bad files); both passes.
   tdbn_add_test(test_clip_player viewer/test_clip_player.cpp)
+  tdbn_count_allocations(test_clip_player)
   target_link_libraries(test_clip_player PRIVATE tdbn_viewer)
 endif()
 

@@ -15,6 +15,7 @@
 
 #include "analysis/clip_splice.h"
 #include "mocap/amc_io.h"
+#include "support/allocation_counter.h"
 #include "ui/ui_audit.h"
 #include "viewer/headless_app.h"
 
@@ -201,6 +202,34 @@ TEST_CASE("a held-out walk (--clip) plays at its own rate, recognised as walk, w
     CHECK(v.step == v.steps - 1);
     h.frame();
     CHECK(v.step == 0);
+}
+
+TEST_CASE("once warmed up, a playing clip (both bodies, the Clip panel, the plots) allocates nothing, across its loop") {
+    const auto cmu = tdbn::test::cmu_dir();
+    if (!cmu) return;
+    Headless h(clip_options(*cmu + "/35/35_06.amc"), true, kW, kH);
+    REQUIRE_MESSAGE(h.ok, h.error);
+    h.frame();
+    const ClipView& v = h.app.view().clip;
+    REQUIRE(v.loaded);
+    // Warm-up: twice through the clip (ImGui's draw buffers grow to their largest).
+    for (int f = 0; f < 2 * v.steps; ++f) h.frame();
+    const long before = allocation_count(), imgui_before = g_imgui_allocations;
+    const int start = v.step;
+    int looped = 0;
+    for (int f = 0; f < v.steps; ++f) {
+        h.frame();
+        looped += v.step == 0;
+    }
+    glFinish();
+    CHECK(v.step == start);  // once round, through the start again
+    CHECK(looped == 1);
+    CHECK(allocation_count() - before == 0);
+    CHECK(g_imgui_allocations - imgui_before == 0);
+    const long probe = allocation_count();  // the counter is live
+    auto* p = new std::vector<int>(1000);
+    CHECK(allocation_count() > probe);
+    delete p;
 }
 
 TEST_CASE("a walk spliced to the run, opened in the Clip panel: the bar, the ghost and the switch follow the gait") {

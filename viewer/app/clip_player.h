@@ -4,10 +4,10 @@
 // each gait per model step, the recognised gait, the one-step prediction error, and the model's
 // one-step prediction of every step (analysis/gait_prediction.h) drawn as a translucent ghost
 // beside the captured body, so one sees where the model disagrees with the data. The analysis
-// is computed for the whole clip when it is opened (a minute of clip in about 0.05 s); with the
-// default one-step evidence the posterior of a step uses the clip up to that step only, and a
-// longer rollout would trail the clip by k - 1 steps (the panel says which). Playing allocates
-// nothing.
+// is computed for the whole clip when it is opened (bench_analysis: a minute of clip observed and
+// analysed in about 0.2 s on one core); with the default one-step evidence the posterior of a
+// step uses the clip up to that step only, and a longer rollout would trail the clip by k - 1
+// steps (the panel says which). Playing allocates nothing (tests/viewer/test_clip_player.cpp).
 
 #include <string>
 #include <vector>
