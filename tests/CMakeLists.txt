@@ -134,6 +134,11 @@ if(TARGET tdbn_viewer)
   add_test(NAME test_viewer_layout COMMAND test_viewer_layout "--test-case-exclude=*training curves*")
   add_test(NAME test_viewer_layout_training COMMAND test_viewer_layout "--test-case=*training curves*")
   set_tests_properties(test_viewer_layout_training PROPERTIES LABELS "no-sanitizer")
+  # The clip player: captured clips analysed by the bundled model, played headless with the
+  # panels (the ghost, the posterior bar, the timeline, bad files); both passes.
+  tdbn_add_test(test_clip_player viewer/test_clip_player.cpp)
+  tdbn_count_allocations(test_clip_player)
+  target_link_libraries(test_clip_player PRIVATE tdbn_viewer)
 endif()
 
 # Keys through the platform's path in a real window under Xvfb: X events, GLFW's callback, the

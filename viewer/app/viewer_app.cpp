@@ -168,6 +168,16 @@ bool ViewerApp::init(const ViewerOptions& o, std::string& error) {
         state_.train_variant = static_cast<int>(v);
         state_.start_training = state_.show_training = true;
     }
+    std::snprintf(state_.clip.clip_path.data(), state_.clip.clip_path.size(), "%s", o.clip.c_str());
+    std::snprintf(state_.clip.asf_path.data(), state_.clip.asf_path.size(), "%s", o.clip_asf.c_str());
+    if (!o.clip.empty()) {
+        const Character& c = simulation_.character(state_.variant);
+        if (!clip_player_.open(o.clip, o.clip_asf, c.model(), c.label(), renderer_, error)) {
+            error = "--clip: " + error;
+            return false;
+        }
+        report(kClipPanel, "playing " + o.clip + ", analysed by " + c.label(), false);
+    }
     std::snprintf(state_.model_path.data(), state_.model_path.size(), "%s", "trained.tdbn");
     std::snprintf(state_.data_path.data(), state_.data_path.size(), "%s", data_dir_.c_str());
     return true;
@@ -243,6 +253,7 @@ void ViewerApp::apply_input(const InputState& in, bool ui_has_mouse) {
 }
 
 Bounds ViewerApp::shown_bounds() const {
+    if (clip_player_.loaded()) return clip_player_.bounds(ground_);
     Bounds b{glm::vec3(1e9f), glm::vec3(-1e9f)};
     for (int i = 0; i < simulation_.count(); ++i) {
         if (!shown(i)) continue;
@@ -307,6 +318,7 @@ void ViewerApp::update(double dt, const InputState& in, bool ui_has_mouse, int w
     report_non_finite();
     state_.step_once = false;
     state_.command_target = simulation_.target();
+    update_clip(dt, p.per_frame);
     state_.highlight = state_.side_by_side ? std::clamp(state_.highlight, -1, simulation_.count() - 1) : -1;
     frame_characters(dt, width, height);
     if (options_.frames > 0) {
@@ -320,6 +332,16 @@ void ViewerApp::update(double dt, const InputState& in, bool ui_has_mouse, int w
     frame_seconds_total_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     view_.fps = dt > 0 ? 0.9 * view_.fps + 0.1 / dt : view_.fps;
     view_.frame_ms = 0.9 * view_.frame_ms + 0.1 * dt * 1000.0;
+}
+
+void ViewerApp::update_clip(double dt, bool per_frame) {
+    const Character& c = simulation_.character(state_.variant);
+    const auto notice = clip_player_.handle(state_.clip, c.model(), c.label(), renderer_);
+    if (!notice.message.empty()) {
+        report(kClipPanel, notice.message, notice.error);
+        reframe_ = reframe_ || !notice.error;
+    }
+    clip_player_.update(dt, state_.speed, state_.paused, per_frame, state_.clip, view_.clip);
 }
 
 // Says once when a character's motion stops being finite numbers.
@@ -376,6 +398,7 @@ void ViewerApp::fill_view() {
     view_.series = 0;
     for (int i = 0; i < simulation_.count() && view_.series < kMaxSeries; ++i)
         if (shown(i)) fill_series(view_.series++, i);
+    clip_player_.fill_plots(view_);  // with a clip open, the plots show it and the model's prediction
 }
 
 // One character's line in the panels: label, colour, recognised gait, speed, plotted channels;
@@ -430,6 +453,7 @@ void ViewerApp::render(int w, int h) {
     glm::vec3 eye;
     const glm::mat4 vp = camera_.view_projection(w, h, eye);
     renderer_.begin(w, h, vp, eye);
+    if (clip_player_.loaded()) return clip_player_.render(renderer_, vp, w, h, ground_, state_.clip.show_ghost, view_);
     shadow_scratch_.clear();
     for (int i = 0; i < simulation_.count(); ++i)
         if (shown(i) && static_cast<int>(shadow_scratch_.size()) < kMaxSeries) {
@@ -654,6 +678,7 @@ bool ViewerApp::write_outputs(int w, int h, std::string& error) {
 
 void ViewerApp::shutdown() {
     if (recorder_.recording()) (void)recorder_.set_recording(false, "");
+    clip_player_.close(renderer_);
     for (auto& m : meshes_) renderer_.release(m);
     for (auto& m : joint_meshes_) renderer_.release(m);
     renderer_.shutdown();

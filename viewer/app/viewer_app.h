@@ -16,6 +16,7 @@
 #include "app/background_training.h"
 #include "app/camera.h"
 #include "app/character.h"
+#include "app/clip_player.h"
 #include "app/recorder.h"
 #include "app/simulation.h"
 #include "platform/window.h"
@@ -51,6 +52,7 @@ struct ViewerOptions {
     int width = 1280, height = 720;
     double speed = 1.0;
     double blend_rate = 0.1;                  // command change per step for buttons and keys
+    std::string clip, clip_asf;               // a captured clip to play and analyse (app/clip_player.h), its ASF
 };
 
 class ViewerApp {
@@ -114,6 +116,9 @@ private:
     float offset_of(int i) const;
     std::array<float, 3> colour_of(int i) const;
     void fill_view();
+    // The Clip panel's requests (app/clip_player.h) and the clip's clock; a clip opened or
+    // closed is framed afresh.
+    void update_clip(double dt, bool per_frame);
     void report_non_finite();
     void fill_series(int series, int i);
     void fill_commands(const Character& c, int latest);
@@ -131,6 +136,7 @@ private:
     OrbitCamera camera_;
     FrameRecorder recorder_;
     BackgroundTraining training_;
+    ClipPlayer clip_player_;
     TrainingSnapshot training_view_;
     std::vector<GpuMesh> meshes_, joint_meshes_;
     std::vector<std::array<int, kPlotChannels>> plot_channels_;  // per character

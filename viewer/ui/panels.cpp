@@ -8,6 +8,7 @@
 #include <imgui.h>
 #include <imgui_internal.h>  // FindWindowByName and MovingWindow: a panel the user drags floats
 
+#include "ui/clip_panel.h"
 #include "ui/ui_audit.h"
 #include "ui/widgets.h"
 
@@ -456,6 +457,7 @@ bool collapsed_always(const UiState&, const ImVec2&) { return true; }
 bool collapsed_when_short(const UiState&, const ImVec2& d) { return d.y < 640; }
 bool collapsed_unless_asked(const UiState& st, const ImVec2&) { return !st.show_training; }
 bool plots_shown(const UiState& st) { return st.show_plots; }
+bool collapsed_without_clip(const UiState& st, const ImVec2&) { return st.clip.clip_path[0] == '\0'; }
 
 // Each column stacks its panels in this order from the top.
 const PanelEntry kPanels[kPanelCount] = {
@@ -463,6 +465,7 @@ const PanelEntry kPanels[kPanelCount] = {
     {{"Model", Column::kLeft, false, 90}, model_panel, always, collapsed_when_short},
     {{"Export", Column::kLeft, false, 90}, export_panel, always, collapsed_always},
     {{"Stats", Column::kLeft, false, 80}, stats_panel, always, collapsed_never},
+    {{"Clip", Column::kRight, false, 150}, clip_panel, always, collapsed_without_clip},
     {{"Training", Column::kRight, false, 140}, training_panel, always, collapsed_unless_asked},
     {{"Plots", Column::kRight, true, 150}, plots_panel, plots_shown, collapsed_never},
 };

@@ -9,12 +9,13 @@
 #include <vector>
 
 #include "gait/gait_vocabulary.h"
+#include "ui/clip_view.h"
 #include "ui/layout.h"
 
 namespace tdbn::viewer {
 
 // The panels, in the order of the layout's table (ui/panels.cpp); a new panel is a new entry.
-enum PanelId : int { kGaitPanel, kModelPanel, kExportPanel, kStatsPanel, kTrainingPanel, kPlotsPanel, kPanelCount };
+enum PanelId : int { kGaitPanel, kModelPanel, kExportPanel, kStatsPanel, kClipPanel, kTrainingPanel, kPlotsPanel, kPanelCount };
 
 struct UiState {
     GaitCommand command_target = GaitCommand::single(0);  // over the view's gaits; buttons and keys set one gait
@@ -44,6 +45,7 @@ struct UiState {
     bool export_bvh = true, export_amc = false, export_csv = true;
     bool export_motion = false;
     bool record_frames = false;
+    ClipControls clip;  // the Clip panel (ui/clip_view.h)
     // Layout: each panel's state (collapsed, moved, measured), and a request to start afresh.
     std::array<PanelState, kPanelCount> panels{};
     bool layout_ready = false;    // false: the panels get their default states on the next frame
@@ -102,6 +104,7 @@ struct UiView {
     int layer1_epochs = 0, layer2_epochs = 0;  // of the run in progress
     // Export panel.
     int recorded_steps = 0, recorded_frames = 0;
+    ClipView clip;  // the Clip panel
 };
 
 // Draws every panel where the layout puts it, and the hint line; returns true if the UI wants
