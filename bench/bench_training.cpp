@@ -1,10 +1,10 @@
 // Benchmark: training stage by stage, each variant, on the reference split and on a small data set
 // (two walks and one run of subject 35, where heap churn used to show), with per stage the wall
-// time, time per epoch, minor page faults (all of them, and those after the stage's first epoch)
+// time, CPU time (all threads), time per epoch, minor page faults (all of them, and those after the stage's first epoch)
 // and the allocator's heap (mallinfo2: bytes obtained from the system at the stage's start, end
 // and the most seen at an epoch's end). Each run is a child process with a fresh heap, as a
 // `tdbn train` is. Prints JSON.
-//   ./build/bench/bench_training [CMU_DIR] [THREADS]
+//   ./build/bench/bench_training [CMU_DIR] [THREADS] [VARIANT]   (VARIANT: original, r, s, rs; default all four)
 #include <malloc.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
@@ -12,11 +12,13 @@
 
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <string>
 #include <vector>
 
 #include "gait/gait_training.h"
+#include "models/sesm.h"
 
 using namespace tdbn;
 using Clock = std::chrono::steady_clock;
@@ -35,18 +37,27 @@ long minor_faults() {
     return u.ru_minflt;
 }
 
+// User and system CPU seconds of the process so far (all threads).
+double cpu_seconds() {
+    rusage u{};
+    getrusage(RUSAGE_SELF, &u);
+    const auto seconds = [](const timeval& t) { return static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_usec); };
+    return seconds(u.ru_utime) + seconds(u.ru_stime);
+}
+
 // Bytes the allocator holds from the system (sbrk arenas and mmapped blocks).
 double heap_mb() {
     const struct mallinfo2 m = mallinfo2();
     return static_cast<double>(m.arena + m.hblkhd) / (1024.0 * 1024.0);
 }
 
-// One moment of a run: time, page faults, heap.
+// One moment of a run: time, CPU time, page faults, heap.
 struct Probe {
     Clock::time_point when{};
+    double cpu = 0;
     long faults = 0;
     double heap = 0;
-    static Probe now() { return {Clock::now(), minor_faults(), heap_mb()}; }
+    static Probe now() { return {Clock::now(), cpu_seconds(), minor_faults(), heap_mb()}; }
 };
 
 struct Stage {
@@ -58,10 +69,10 @@ struct Stage {
 
 void print_stage(const char* name, const Stage& s, bool last) {
     const double seconds = std::chrono::duration<double>(s.end.when - s.begin.when).count();
-    std::printf("          \"%s\": {\"seconds\": %.3f, \"epochs\": %d, \"seconds_per_epoch\": %.5f, \"page_faults\": %ld, "
+    std::printf("          \"%s\": {\"seconds\": %.3f, \"cpu_seconds\": %.3f, \"epochs\": %d, \"seconds_per_epoch\": %.5f, \"page_faults\": %ld, "
                 "\"page_faults_after_first_epoch\": %ld, \"heap_start_mb\": %.2f, \"heap_end_mb\": %.2f, "
                 "\"heap_peak_mb\": %.2f}%s\n",
-                name, seconds, s.epochs, seconds / std::max(s.epochs, 1), s.end.faults - s.begin.faults,
+                name, seconds, s.end.cpu - s.begin.cpu, s.epochs, seconds / std::max(s.epochs, 1), s.end.faults - s.begin.faults,
                 s.end.faults - s.first_epoch_done.faults, s.begin.heap, s.end.heap, s.heap_peak, last ? "" : ",");
 }
 
@@ -101,9 +112,9 @@ double train_once(const std::string& dir, const GaitConfig& cfg, Variant variant
         return -1;
     }
     std::printf("        {\"variant\": \"%s\", \"layer1_seconds\": %.3f, \"layer2_seconds\": %.3f, \"total_seconds\": %.3f, "
-                "\"peak_rss_mb_after_loading\": %.1f, \"peak_rss_mb\": %.1f,\n         \"stages\": {\n",
+                "\"total_cpu_seconds\": %.3f, \"peak_rss_mb_after_loading\": %.1f, \"peak_rss_mb\": %.1f,\n         \"stages\": {\n",
                 variant_name(variant), curves.layer1_seconds, curves.layer2_seconds,
-                curves.layer1_seconds + curves.layer2_seconds, rss_loaded, peak_rss_mb());
+                curves.layer1_seconds + curves.layer2_seconds, l2.end.cpu - l1.begin.cpu, rss_loaded, peak_rss_mb());
     print_stage("layer1", l1, false);
     print_stage("layer2", l2, true);
     std::printf("        }}");
@@ -134,9 +145,10 @@ double train_in_child(const std::string& dir, const GaitConfig& cfg, Variant var
     return WIFEXITED(status) && WEXITSTATUS(status) == 0 ? figure : -1;
 }
 
-// Every variant on one data set, as one JSON object; returns layer 2's seconds per epoch of the
-// first variant, or a negative number on failure.
-double run_data_set(const char* name, const std::string& dir, const GaitConfig& cfg, int threads, bool last) {
+// Each of `variants` on one data set, as one JSON object; returns layer 2's seconds per epoch of
+// the first, or a negative number on failure.
+double run_data_set(const char* name, const std::string& dir, const GaitConfig& cfg, const std::vector<Variant>& variants,
+                    int threads, bool last) {
     std::printf("    {\"data_set\": \"%s\", \"clips\": [", name);
     bool first = true;
     for (const GaitClips& g : cfg.data.gaits)
@@ -145,13 +157,12 @@ double run_data_set(const char* name, const std::string& dir, const GaitConfig& 
             first = false;
         }
     std::printf("],\n      \"variants\": [\n");
-    const Variant variants[] = {Variant::kOriginal, Variant::kR, Variant::kS, Variant::kRS};
     double first_layer2_per_epoch = -1;
-    for (int i = 0; i < 4; ++i) {
+    for (std::size_t i = 0; i < variants.size(); ++i) {
         const double per_epoch = train_in_child(dir, cfg, variants[i], threads);
         if (per_epoch < 0) return -1;
         if (i == 0) first_layer2_per_epoch = per_epoch;
-        std::printf("%s\n", i < 3 ? "," : "");
+        std::printf("%s\n", i + 1 < variants.size() ? "," : "");
     }
     std::printf("      ]}%s\n", last ? "" : ",");
     return first_layer2_per_epoch;
@@ -161,10 +172,19 @@ double run_data_set(const char* name, const std::string& dir, const GaitConfig& 
 
 int main(int argc, char** argv) {
     const std::string dir = (argc > 1 ? std::string(argv[1]) : std::string(TDBN_CMU_DIR_DEFAULT)) + "/35";
-    const int threads = argc > 2 ? std::stoi(argv[2]) : 2;
+    const int threads = argc > 2 ? std::atoi(argv[2]) : 2;
     if (threads < 1 || threads > 64) {
-        std::fprintf(stderr, "bench_training: THREADS must be 1..64, not %d\n", threads);
+        std::fprintf(stderr, "bench_training: THREADS must be 1..64, not '%s'\n", argv[2]);
         return 1;
+    }
+    std::vector<Variant> variants = {Variant::kOriginal, Variant::kR, Variant::kS, Variant::kRS};
+    if (argc > 3) {
+        Variant v;
+        if (!variant_parse(argv[3], v)) {
+            std::fprintf(stderr, "bench_training: VARIANT must be original, r, s or rs, not '%s'\n", argv[3]);
+            return 1;
+        }
+        variants = {v};
     }
     if (!std::filesystem::exists(dir + "/35.asf")) {
         std::fprintf(stderr, "bench_training: no CMU data at %s\n", dir.c_str());
@@ -174,8 +194,8 @@ int main(int argc, char** argv) {
     GaitConfig small = reference;
     small.data.gaits = {{"walk", {"35_01.amc", "35_02.amc"}, {}}, {"run", {"35_17.amc"}, {}}};
     std::printf("{\n  \"benchmark\": \"training\",\n  \"threads\": %d,\n  \"data_sets\": [\n", threads);
-    const double per_epoch_reference = run_data_set("reference", dir, reference, threads, false);
-    const double per_epoch_small = per_epoch_reference < 0 ? -1 : run_data_set("small", dir, small, threads, true);
+    const double per_epoch_reference = run_data_set("reference", dir, reference, variants, threads, false);
+    const double per_epoch_small = per_epoch_reference < 0 ? -1 : run_data_set("small", dir, small, variants, threads, true);
     if (per_epoch_reference <= 0 || per_epoch_small < 0) return 1;
     std::printf("  ],\n  \"layer2_seconds_per_epoch_small_over_reference\": %.3f\n}\n", per_epoch_small / per_epoch_reference);
     return 0;
