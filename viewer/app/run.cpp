@@ -9,6 +9,7 @@ namespace tdbn::viewer {
 
 bool window_frame(Window& window, ViewerApp& app, FrameInput& frame, double& last) {
     window.poll(frame.input);
+    app.stages().lap(FrameStage::kEvents);
     if (frame.input.quit) return false;
     const double now = window.time();
     frame.dt = now - last;
@@ -43,7 +44,12 @@ int run_window(const ViewerOptions& o) {
         FrameInput frame;
         double last = window.time();
         int w = 0, h = 0;
-        while (!window.should_close() && !app.finished() && window_frame(window, app, frame, last)) window.swap();
+        app.stages().start();
+        while (!window.should_close() && !app.finished() && window_frame(window, app, frame, last)) {
+            window.swap();
+            app.stages().lap(FrameStage::kSwap);
+            app.stages().frame_done();
+        }
         window.framebuffer_size(w, h);
         if (!app.write_outputs(w, h, error)) {
             std::fprintf(stderr, "tdbn-viewer: error: %s\n", error.c_str());

@@ -53,6 +53,7 @@ int frames(ViewerOptions o) {
     ViewerApp app;
     std::string error;
     if (!app.init(o, error)) return fail(error);
+    if (benchmark) app.stages().enable();
     PngSequence pngs;
     if (!pngs.open(o.out, "frame", o.width, o.height, o.threads, error, o.force)) return fail(error);
     VideoPipe video;
@@ -61,6 +62,7 @@ int frames(ViewerOptions o) {
     const auto start = std::chrono::steady_clock::now();
     auto last = start;
     double render_seconds = 0;
+    app.stages().start();
     for (int f = 0; !app.finished() && !pngs.failed(); ++f) {
         const auto now = std::chrono::steady_clock::now();
         const double dt = f == 0 ? 1.0 / app.view().step_rate : std::chrono::duration<double>(now - last).count();
@@ -71,6 +73,8 @@ int frames(ViewerOptions o) {
         render_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - now).count();
         if (video.is_open() && !video.write(rgb.data(), error)) return fail(error);
         pngs.submit(f);
+        app.stages().lap(FrameStage::kCapture);
+        app.stages().frame_done();
     }
     const bool pngs_ok = pngs.close(error);
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -78,12 +82,15 @@ int frames(ViewerOptions o) {
     if (!video.close(error)) return fail(error);
     if (!app.write_outputs(o.width, o.height, error)) return fail(error);
     app.shutdown();
-    if (benchmark)
+    if (benchmark) {
         std::printf("{\n  \"benchmark\": \"headless_capture\",\n  \"frames\": %d,\n  \"size\": \"%dx%d\",\n  \"ui\": %s,\n"
                     "  \"characters\": %d,\n  \"encoder_threads\": %d,\n  \"seconds\": %.3f,\n  \"fps_written\": %.1f,\n"
-                    "  \"render_ms_per_frame\": %.3f\n}\n",
+                    "  \"render_ms_per_frame\": %.3f",
                     pngs.written(), o.width, o.height, o.ui ? "true" : "false", o.side_by_side ? app.character_count() : 1, o.threads,
                     seconds, pngs.written() / seconds, render_seconds / o.frames * 1000.0);
+        app.stages().print_json(stdout, "  ");
+        std::printf("\n}\n");
+    }
     std::fprintf(stderr, "tdbn-viewer: %d frames written to %s/frame_*.png%s\n", pngs.written(), o.out.c_str(),
                  video.is_open() || (o.video && ffmpeg_available()) ? " and frames.mp4" : "");
     return 0;

@@ -52,6 +52,8 @@ public:
     void advance(double dt, const Playback& playback);
     // Mean wall time of one character's model step, microseconds.
     double step_microseconds() const;
+    // Wall time of all the model steps timed so far, seconds.
+    double step_seconds() const { return step_seconds_; }
 
 private:
     void step_all();

@@ -96,6 +96,7 @@ bool near(const ViewRegion& a, const ViewRegion& b) {
 
 bool ViewerApp::init(const ViewerOptions& o, std::string& error) {
     options_ = o;
+    if (o.benchmark) stages_.enable();
     std::vector<std::pair<std::string, std::string>> sources;  // path, label
     if (!o.models.empty()) {
         for (const auto& m : o.models) sources.push_back({m, model_label(m)});
@@ -285,7 +286,11 @@ void ViewerApp::update(double dt, const InputState& in, bool ui_has_mouse, int w
     p.step_once = state_.step_once;
     p.scrub = state_.scrub;
     p.per_frame = options_.frames > 0;
+    stages_.lap(FrameStage::kUpdate);
+    const double stepping_before = simulation_.step_seconds();
     simulation_.advance(dt, p);
+    stages_.lap(FrameStage::kPosing);
+    stages_.move(FrameStage::kPosing, FrameStage::kModelSteps, simulation_.step_seconds() - stepping_before);
     report_non_finite();
     state_.step_once = false;
     state_.command_target = simulation_.target();
@@ -298,6 +303,7 @@ void ViewerApp::update(double dt, const InputState& in, bool ui_has_mouse, int w
                         channel(1), channel(2)});
     }
     fill_view();
+    stages_.lap(FrameStage::kUpdate);
     ++frame_;
     frame_seconds_total_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     view_.fps = dt > 0 ? 0.9 * view_.fps + 0.1 / dt : view_.fps;
@@ -402,6 +408,7 @@ void ViewerApp::render(int w, int h) {
     }
     // The ground last: the depth test then skips its fragments behind the bodies.
     renderer_.draw_ground(ground_, shadow_scratch_);
+    renderer_.flush();
 }
 
 JointMarkers ViewerApp::markers() const {
@@ -586,9 +593,11 @@ bool ViewerApp::write_outputs(int w, int h, std::string& error) {
     }
     if (options_.benchmark) {
         std::printf("{\n  \"benchmark\": \"viewer\",\n  \"frames\": %d,\n  \"characters\": %d,\n  \"size\": \"%dx%d\",\n"
-                    "  \"mean_update_ms\": %.3f,\n  \"mean_fps\": %.1f,\n  \"model_step_us\": %.2f\n}\n",
+                    "  \"mean_update_ms\": %.3f,\n  \"mean_fps\": %.1f,\n  \"model_step_us\": %.2f",
                     frame_, state_.side_by_side ? simulation_.count() : 1, w, h, frame_ ? frame_seconds_total_ / frame_ * 1000.0 : 0.0,
                     wall_seconds_ > 0 ? (frame_ - 1) / wall_seconds_ : 0.0, view_.step_us);
+        stages_.print_json(stdout, "  ");
+        std::printf("\n}\n");
     }
     return true;
 }

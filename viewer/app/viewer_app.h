@@ -15,6 +15,7 @@
 #include "app/background_training.h"
 #include "app/camera.h"
 #include "app/character.h"
+#include "app/frame_stages.h"
 #include "app/recorder.h"
 #include "app/simulation.h"
 #include "platform/window.h"
@@ -33,7 +34,7 @@ struct ViewerOptions {
     std::string frame_log;                    // CSV: one row per rendered frame
     bool side_by_side = false;
     bool quit = false;                        // exit after --frames
-    bool benchmark = false;                   // print frame timing as JSON at exit
+    bool benchmark = false;                   // print frame timing, stage by stage, as JSON at exit
     bool no_plots = false;
     bool joints = false;                      // joint markers over the bodies
     // Headless (OSMesa, no display): PNG frames into `out`, with the UI drawn when `ui`.
@@ -74,6 +75,10 @@ public:
     // Adds a character (selected in single mode); used by model opening and training.
     void add_character(GaitModel model, const std::string& label);
     bool save_screenshot(const std::string& path, int width, int height, std::string& error);
+    // Per-stage frame timing (on with --benchmark; app/frame_stages.h).
+    FrameStages& stages() { return stages_; }
+    // Waits until GL has drawn everything asked so far (for the stage timing).
+    void finish_gl() { renderer_.finish(); }
     // The framebuffer as RGB, top row first.
     void read_pixels(int width, int height, std::vector<unsigned char>& rgb) { renderer_.read_pixels(width, height, rgb); }
 
@@ -150,6 +155,7 @@ private:
     std::vector<std::array<double, 6>> log_;  // frame, step, command (weight of gait 1), root.RY, lfoot.RX, rfoot.RX
     std::array<int, 3> log_channels_{};
     std::vector<Shadow> shadow_scratch_ = std::vector<Shadow>(kMaxSeries);
+    FrameStages stages_;
 };
 
 }  // namespace tdbn::viewer

@@ -63,6 +63,7 @@ std::string gl_load(ProcLookup lookup);
 #define glEnable ::tdbn::gl::api.Enable
 #define glEnableVertexAttribArray ::tdbn::gl::api.EnableVertexAttribArray
 #define glFinish ::tdbn::gl::api.Finish
+#define glFlush ::tdbn::gl::api.Flush
 #define glFrontFace ::tdbn::gl::api.FrontFace
 #define glGenBuffers ::tdbn::gl::api.GenBuffers
 #define glGenTextures ::tdbn::gl::api.GenTextures

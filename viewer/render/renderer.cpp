@@ -213,6 +213,10 @@ void Renderer::draw_joints(const CharacterDraw& c, const GpuMesh& joints, JointM
     glEnable(GL_DEPTH_TEST);
 }
 
+void Renderer::flush() { glFlush(); }
+
+void Renderer::finish() { glFinish(); }
+
 void Renderer::read_pixels(int w, int h, std::vector<unsigned char>& rgb) {
     const std::size_t row = static_cast<std::size_t>(w) * 3;
     rgb.resize(row * static_cast<std::size_t>(h));

@@ -50,6 +50,11 @@ public:
     // Markers on every joint, drawn over everything: dark dots, or (kIds) colour (j + 1, 0, 255)
     // for joint j, 3 pixels square, for image tests.
     void draw_joints(const CharacterDraw& c, const GpuMesh& joints, JointMarkers mode);
+    // Starts drawing what was asked so far (glFlush): a software renderer then rasterises the
+    // scene on its threads while the CPU goes on with the panels.
+    void flush();
+    // Waits until everything drawn so far is in the framebuffer (glFinish).
+    void finish();
     // RGB pixels of the framebuffer, top row first, into `rgb` (resized to width * height * 3).
     void read_pixels(int width, int height, std::vector<unsigned char>& rgb);
 

@@ -1,5 +1,7 @@
 #include <imgui.h>
 
+#include <cstring>
+
 #include <backends/imgui_impl_opengl3.h>
 #include "ui/panels.h"
 
@@ -27,6 +29,29 @@ void ui_new_frame_headless(int width, int height, double dt) {
 void ui_render() {
     ImGui::Render();
     ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+}
+void ui_render_parts(void (*after)(bool plots, void* context), void* context) {
+    ImGui::Render();
+    const ImDrawData* all = ImGui::GetDrawData();
+    // A list belongs to the Plots panel when its window is "Plots" or one of its children.
+    const auto plots = [](const ImDrawList* list) {
+        const char* name = list->_OwnerName ? list->_OwnerName : "";
+        return std::strncmp(name, "Plots", 5) == 0 && (name[5] == '\0' || name[5] == '/');
+    };
+    for (int begin = 0; begin < all->CmdListsCount;) {
+        const bool is_plots = plots(all->CmdLists[begin]);
+        ImDrawData part = *all;
+        part.CmdLists = all->CmdLists + begin;
+        part.CmdListsCount = 0;
+        part.TotalVtxCount = part.TotalIdxCount = 0;
+        for (; begin < all->CmdListsCount && plots(all->CmdLists[begin]) == is_plots; ++begin) {
+            ++part.CmdListsCount;
+            part.TotalVtxCount += all->CmdLists[begin]->VtxBuffer.Size;
+            part.TotalIdxCount += all->CmdLists[begin]->IdxBuffer.Size;
+        }
+        ImGui_ImplOpenGL3_RenderDrawData(&part);
+        after(is_plots, context);
+    }
 }
 void ui_gl_shutdown() { ImGui_ImplOpenGL3_Shutdown(); }
 void ui_destroy() { ImGui::DestroyContext(); }

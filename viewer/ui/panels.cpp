@@ -73,11 +73,11 @@ void channel_plot(const UiView& v, int channel, float width, float height) {
         std::snprintf(buf, sizeof buf, "%s, %.0f..%.0f deg", v.channel_names[channel], lo, hi);
     }
     wd::canvas_text(dl, ImVec2(a.x + 2, p0.y), IM_COL32(20, 20, 20, 255), buf, b.x);
-    // One polyline per series (integer width: ImGui's cheap textured anti-aliasing). A point
-    // every other step when the plot is narrower than two pixels a step: software GL pays for
-    // every line segment, and the line looks the same.
+    // One polyline per series (integer width: ImGui's cheap textured anti-aliasing), with a point
+    // every few steps so that segments are at least 3 pixels long: software GL pays for every
+    // segment (its setup, and the 4x4 pixel blocks it touches), and the line looks the same.
     static std::array<ImVec2, kPlotSteps> points;
-    const int stride = (b.x - a.x) < 2.0f * kPlotSteps ? 2 : 1;
+    const int stride = std::clamp(static_cast<int>(std::ceil(3.0f * (kPlotSteps - 1) / std::max(b.x - a.x, 1.0f))), 1, 8);
     for (int s = 0; s < v.series; ++s) {
         int n = 0;
         for (int k = kPlotSteps - 1; k >= std::max(first, 0); k -= stride) points[static_cast<std::size_t>(n++)] = ImVec2(X(k), Y(v.values[s][channel][k]));

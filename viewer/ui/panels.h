@@ -124,6 +124,9 @@ void ui_new_frame();   // after the platform's new frame
 // Without a platform backend (headless): display size and frame time set here.
 void ui_new_frame_headless(int width, int height, double dt);
 void ui_render();      // draws ImGui over the scene
+// ui_render in runs of draw lists, for the frame stages: those of the Plots panel and the others
+// apart, in ImGui's order (the same pixels); after each run, `after(plots, context)`.
+void ui_render_parts(void (*after)(bool plots, void* context), void* context);
 void ui_gl_shutdown();  // before the platform backend's shutdown
 void ui_destroy();     // last
 
