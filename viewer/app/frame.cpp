@@ -4,10 +4,11 @@ namespace tdbn::viewer {
 namespace {
 
 // While the stages are timed: each run of ImGui's draw lists waits for its rasterisation.
-void after_ui_part(bool plots, void* context) {
+void after_ui_part(bool plots, int vertices, void* context) {
     ViewerApp& app = *static_cast<ViewerApp*>(context);
     app.finish_gl();
     app.stages().lap(plots ? FrameStage::kPlotsRender : FrameStage::kUiRender);
+    app.stages().count_vertices(plots, vertices);
 }
 
 }  // namespace
@@ -18,6 +19,7 @@ void viewer_frame(ViewerApp& app, const FrameInput& f) {
     if (f.ui) {
         if (f.headless) ui_new_frame_headless(f.width, f.height, f.dt);
         else ui_new_frame();
+        app.set_ui_texture(ui_font_texture());
         ui_has_mouse = ui_draw(app.state(), app.view());
     }
     stages.lap(FrameStage::kUiBuild);

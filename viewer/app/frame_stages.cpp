@@ -28,9 +28,12 @@ void FrameStages::frame_done() {
     if (!enabled_) return;
     if (++frames_ > kWarmupFrames) {
         for (std::size_t s = 0; s < total_.size(); ++s) total_[s] += frame_[s];
+        plots_vertices_ += frame_plots_vertices_;
+        ui_vertices_ += frame_ui_vertices_;
         ++timed_;
     }
     frame_.fill(0.0);
+    frame_plots_vertices_ = frame_ui_vertices_ = 0;
 }
 
 void FrameStages::print_json(std::FILE* out, const char* indent) const {
@@ -41,8 +44,9 @@ void FrameStages::print_json(std::FILE* out, const char* indent) const {
         std::fprintf(out, "%s\"%s\": %.3f", s ? ", " : "", kStageNames[s], total_[s] / n * 1000.0);
         sum += total_[s];
     }
-    std::fprintf(out, "},\n%s\"stages_sum_ms\": %.3f,\n%s\"stages_fps\": %.1f", indent, sum / n * 1000.0, indent,
-                 sum > 0 ? n / sum : 0.0);
+    std::fprintf(out, "},\n%s\"stages_sum_ms\": %.3f,\n%s\"stages_fps\": %.1f,\n%s\"imgui_vertices_per_frame\": {\"plots\": %.0f, \"rest\": %.0f}",
+                 indent, sum / n * 1000.0, indent, sum > 0 ? n / sum : 0.0, indent, static_cast<double>(plots_vertices_) / n,
+                 static_cast<double>(ui_vertices_) / n);
 }
 
 }  // namespace tdbn::viewer

@@ -37,13 +37,17 @@ public:
     }
     // The time since the last lap (or start) goes to `stage`; returns it (seconds).
     double lap(FrameStage stage);
+    // Adds ImGui vertices drawn this frame, of the Plots panel or of the rest.
+    void count_vertices(bool plots, int vertices) {
+        if (enabled_) (plots ? frame_plots_vertices_ : frame_ui_vertices_) += vertices;
+    }
     // Moves `seconds` already counted in `from` to `to` (a stage timed inside another).
     void move(FrameStage from, FrameStage to, double seconds);
     // Ends a frame: its stages count once the warm-up is over.
     void frame_done();
     int frames_timed() const { return timed_; }
-    // ,"stages_ms": {...} (mean per timed frame), "stages_frames", and the frame rate their sum
-    // gives, as JSON members after `indent`.
+    // ,"stages_ms": {...} (mean per timed frame), "stages_frames", the frame rate their sum
+    // gives, and ImGui's vertices per frame, as JSON members after `indent`.
     void print_json(std::FILE* out, const char* indent) const;
 
 private:
@@ -52,6 +56,7 @@ private:
     Clock::time_point last_{};
     std::array<double, static_cast<int>(FrameStage::kCount)> frame_{}, total_{};
     int frames_ = 0, timed_ = 0;
+    long frame_plots_vertices_ = 0, frame_ui_vertices_ = 0, plots_vertices_ = 0, ui_vertices_ = 0;
 };
 
 }  // namespace tdbn::viewer

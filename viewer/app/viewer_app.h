@@ -77,6 +77,11 @@ public:
     bool save_screenshot(const std::string& path, int width, int height, std::string& error);
     // Per-stage frame timing (on with --benchmark; app/frame_stages.h).
     FrameStages& stages() { return stages_; }
+    // The panels' font atlas (ui_font_texture): sampled with nearest filtering (the same pixels,
+    // cheaper under a software renderer); 0 is ignored.
+    void set_ui_texture(unsigned texture) {
+        if (texture != 0 && texture != ui_texture_) renderer_.use_nearest_filtering(ui_texture_ = texture);
+    }
     // Waits until GL has drawn everything asked so far (for the stage timing).
     void finish_gl() { renderer_.finish(); }
     // The framebuffer as RGB, top row first.
@@ -156,6 +161,7 @@ private:
     std::array<int, 3> log_channels_{};
     std::vector<Shadow> shadow_scratch_ = std::vector<Shadow>(kMaxSeries);
     FrameStages stages_;
+    unsigned ui_texture_ = 0;
 };
 
 }  // namespace tdbn::viewer

@@ -213,6 +213,13 @@ void Renderer::draw_joints(const CharacterDraw& c, const GpuMesh& joints, JointM
     glEnable(GL_DEPTH_TEST);
 }
 
+void Renderer::use_nearest_filtering(unsigned texture) {
+    glBindTexture(GL_TEXTURE_2D, texture);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    glBindTexture(GL_TEXTURE_2D, 0);
+}
+
 void Renderer::flush() { glFlush(); }
 
 void Renderer::finish() { glFinish(); }

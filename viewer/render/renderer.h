@@ -50,6 +50,10 @@ public:
     // Markers on every joint, drawn over everything: dark dots, or (kIds) colour (j + 1, 0, 255)
     // for joint j, 3 pixels square, for image tests.
     void draw_joints(const CharacterDraw& c, const GpuMesh& joints, JointMarkers mode);
+    // Samples `texture` (a GL texture name) with nearest filtering. For a texture drawn one texel
+    // to a pixel, as ImGui's font atlas is, the pixels are those of linear filtering, and a
+    // software renderer fetches one texel per pixel rather than four.
+    void use_nearest_filtering(unsigned texture);
     // Starts drawing what was asked so far (glFlush): a software renderer then rasterises the
     // scene on its threads while the CPU goes on with the panels.
     void flush();

@@ -1,5 +1,6 @@
 #include <imgui.h>
 
+#include <cstdint>
 #include <cstring>
 
 #include <backends/imgui_impl_opengl3.h>
@@ -30,7 +31,7 @@ void ui_render() {
     ImGui::Render();
     ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
 }
-void ui_render_parts(void (*after)(bool plots, void* context), void* context) {
+void ui_render_parts(void (*after)(bool plots, int vertices, void* context), void* context) {
     ImGui::Render();
     const ImDrawData* all = ImGui::GetDrawData();
     // A list belongs to the Plots panel when its window is "Plots" or one of its children.
@@ -50,9 +51,10 @@ void ui_render_parts(void (*after)(bool plots, void* context), void* context) {
             part.TotalIdxCount += all->CmdLists[begin]->IdxBuffer.Size;
         }
         ImGui_ImplOpenGL3_RenderDrawData(&part);
-        after(is_plots, context);
+        after(is_plots, part.TotalVtxCount, context);
     }
 }
+unsigned ui_font_texture() { return static_cast<unsigned>(reinterpret_cast<std::intptr_t>(ImGui::GetIO().Fonts->TexID)); }
 void ui_gl_shutdown() { ImGui_ImplOpenGL3_Shutdown(); }
 void ui_destroy() { ImGui::DestroyContext(); }
 

@@ -125,8 +125,10 @@ void ui_new_frame();   // after the platform's new frame
 void ui_new_frame_headless(int width, int height, double dt);
 void ui_render();      // draws ImGui over the scene
 // ui_render in runs of draw lists, for the frame stages: those of the Plots panel and the others
-// apart, in ImGui's order (the same pixels); after each run, `after(plots, context)`.
-void ui_render_parts(void (*after)(bool plots, void* context), void* context);
+// apart, in ImGui's order (the same pixels); after each run, `after(plots, vertices, context)`.
+void ui_render_parts(void (*after)(bool plots, int vertices, void* context), void* context);
+// The GL name of ImGui's font atlas (made by the first ui_new_frame; 0 before).
+unsigned ui_font_texture();
 void ui_gl_shutdown();  // before the platform backend's shutdown
 void ui_destroy();     // last
 
