@@ -97,6 +97,8 @@ bool near(const ViewRegion& a, const ViewRegion& b) {
 bool ViewerApp::init(const ViewerOptions& o, std::string& error) {
     options_ = o;
     if (o.benchmark) stages_.enable();
+    covered_scratch_.reserve(kPanelCount);
+    visible_scratch_.reserve(4 * kPanelCount * kPanelCount);  // at most (2 n + 1) strips of n + 1 spans
     std::vector<std::pair<std::string, std::string>> sources;  // path, label
     if (!o.models.empty()) {
         for (const auto& m : o.models) sources.push_back({m, model_label(m)});
@@ -406,8 +408,17 @@ void ViewerApp::render(int w, int h) {
         if (s < kMaxSeries && project_to_pixels(vp, above, w, h, at)) view_.label_at[static_cast<std::size_t>(s)] = {at.x, at.y};
         ++s;
     }
-    // The ground last: the depth test then skips its fragments behind the bodies.
-    renderer_.draw_ground(ground_, shadow_scratch_);
+    // The ground last: the depth test then skips its fragments behind the bodies. Not under the
+    // expanded panels once the UI is laid out (they are opaque; their rounded corners show what
+    // is behind, so each keeps a margin).
+    covered_scratch_.clear();
+    if (state_.layout_ready)
+        for (const PanelState& p : state_.panels)
+            if (p.shown && !p.collapsed && p.rect.width() > 16 && p.rect.height() > 16)
+                covered_scratch_.push_back({p.rect.x0 + 5, p.rect.y0 + 5, p.rect.x1 - 5, p.rect.y1 - 5});
+    uncovered_rects(w, h, covered_scratch_, visible_scratch_);
+    if (covered_scratch_.empty()) visible_scratch_.clear();
+    renderer_.draw_ground(ground_, shadow_scratch_, visible_scratch_);
     renderer_.flush();
 }
 

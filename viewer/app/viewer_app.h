@@ -162,6 +162,8 @@ private:
     std::vector<Shadow> shadow_scratch_ = std::vector<Shadow>(kMaxSeries);
     FrameStages stages_;
     unsigned ui_texture_ = 0;
+    std::vector<std::array<float, 4>> covered_scratch_;  // the opaque panels, for the ground
+    std::vector<PixelRect> visible_scratch_;
 };
 
 }  // namespace tdbn::viewer

@@ -1,5 +1,8 @@
 #include "render/renderer.h"
 
+#include <algorithm>
+#include <cmath>
+
 
 #include <glm/gtc/type_ptr.hpp>
 
@@ -155,14 +158,60 @@ void Renderer::begin_tile(int x, int y, int w, int h, const glm::mat4& vp, const
     glCullFace(GL_BACK);
 }
 
-void Renderer::draw_ground(float y, const std::vector<Shadow>& shadows) {
+void uncovered_rects(int w, int h, const std::vector<std::array<float, 4>>& covered, std::vector<PixelRect>& out) {
+    out.clear();
+    // Vertical strips between the rectangles' edges; in each, the spans no rectangle covers.
+    std::array<int, 2 * 16 + 2> xs{};
+    std::size_t nx = 0;
+    const auto pixel = [](float v, int hi) { return std::clamp(static_cast<int>(std::lround(v)), 0, hi); };
+    xs[nx++] = 0;
+    xs[nx++] = w;
+    for (const auto& r : covered)
+        if (nx + 2 <= xs.size()) {
+            xs[nx++] = pixel(r[0], w);
+            xs[nx++] = pixel(r[2], w);
+        }
+    std::sort(xs.begin(), xs.begin() + static_cast<std::ptrdiff_t>(nx));
+    for (std::size_t i = 0; i + 1 < nx; ++i) {
+        const int a = xs[i], b = xs[i + 1];
+        if (b <= a) continue;
+        std::array<std::pair<int, int>, 16> spans{};
+        std::size_t ns = 0;
+        for (const auto& r : covered)
+            if (pixel(r[0], w) <= a && pixel(r[2], w) >= b && ns < spans.size()) spans[ns++] = {pixel(r[1], h), pixel(r[3], h)};
+        std::sort(spans.begin(), spans.begin() + static_cast<std::ptrdiff_t>(ns));
+        int top = 0;  // from the top of the image down
+        const auto emit = [&](int y0, int y1) {
+            if (y1 > y0) out.push_back({a, h - y1, b - a, y1 - y0});
+        };
+        for (std::size_t k = 0; k < ns; ++k) {
+            emit(top, spans[k].first);
+            top = std::max(top, spans[k].second);
+        }
+        emit(top, h);
+    }
+}
+
+void Renderer::draw_ground(float y, const std::vector<Shadow>& shadows) { draw_ground(y, shadows, {}); }
+
+void Renderer::draw_ground(float y, const std::vector<Shadow>& shadows, const std::vector<PixelRect>& visible) {
     glDisable(GL_CULL_FACE);
     glUseProgram(ground_program_);
     glUniformMatrix4fv(glGetUniformLocation(ground_program_, "u_view_projection"), 1, GL_FALSE, glm::value_ptr(view_projection_));
     glUniform1f(glGetUniformLocation(ground_program_, "u_ground_y"), y);
     glUniform3fv(glGetUniformLocation(ground_program_, "u_eye"), 1, glm::value_ptr(eye_));
     glBindVertexArray(ground_vao_);
-    glDrawArrays(GL_TRIANGLES, 0, 6);
+    if (visible.empty()) {
+        glDrawArrays(GL_TRIANGLES, 0, 6);
+    } else {
+        const GLboolean scissored = glIsEnabled(GL_SCISSOR_TEST);
+        glEnable(GL_SCISSOR_TEST);
+        for (const PixelRect& r : visible) {
+            glScissor(r.x, r.y, r.width, r.height);
+            glDrawArrays(GL_TRIANGLES, 0, 6);
+        }
+        if (!scissored) glDisable(GL_SCISSOR_TEST);
+    }
     // Shadows: small quads just above the ground, multiplying it by (1 - alpha).
     glUseProgram(shadow_program_);
     glUniformMatrix4fv(glGetUniformLocation(shadow_program_, "u_view_projection"), 1, GL_FALSE, glm::value_ptr(view_projection_));

@@ -2,6 +2,7 @@
 // Draws the scene with OpenGL 3.3 core: skinned bodies and the ground. Knows GL, not GLFW or
 // ImGui. Shaders are read from files in `shader_dir` (shaders/ of the source tree).
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -32,6 +33,15 @@ struct Shadow {
     float x, z, radius;
 };
 
+// A rectangle of the framebuffer in pixels, (x, y) its bottom left.
+struct PixelRect {
+    int x = 0, y = 0, width = 0, height = 0;
+};
+
+// The parts of a width x height image outside every rectangle of `covered` (pixels from the top
+// left, x0 < x1, y0 < y1), as rectangles for the scissor, written into `out` (cleared first).
+void uncovered_rects(int width, int height, const std::vector<std::array<float, 4>>& covered, std::vector<PixelRect>& out);
+
 class Renderer {
 public:
     // Compiles the shaders and builds the ground; false with `error` set on failure.
@@ -46,6 +56,9 @@ public:
     // Clears and draws into the rectangle (x, y from the bottom left) of a larger framebuffer.
     void begin_tile(int x, int y, int width, int height, const glm::mat4& view_projection, const glm::vec3& eye);
     void draw_ground(float y, const std::vector<Shadow>& shadows);
+    // The ground only inside `visible` (scissored): what opaque panels hide is not shaded, which
+    // a software renderer would pay for pixel by pixel. Empty: everywhere.
+    void draw_ground(float y, const std::vector<Shadow>& shadows, const std::vector<PixelRect>& visible);
     void draw_character(const CharacterDraw& c);
     // Markers on every joint, drawn over everything: dark dots, or (kIds) colour (j + 1, 0, 255)
     // for joint j, 3 pixels square, for image tests.
