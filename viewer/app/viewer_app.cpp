@@ -97,6 +97,9 @@ bool near(const ViewRegion& a, const ViewRegion& b) {
 
 bool ViewerApp::init(const ViewerOptions& o, std::string& error) {
     options_ = o;
+    if (o.benchmark) stages_.enable();
+    covered_scratch_.reserve(kPanelCount);
+    visible_scratch_.reserve(4 * kPanelCount * kPanelCount);  // at most (2 n + 1) strips of n + 1 spans
     std::vector<std::pair<std::string, std::string>> sources;  // path, label
     if (!o.models.empty()) {
         for (const auto& m : o.models) sources.push_back({m, model_label(m)});
@@ -313,7 +316,11 @@ void ViewerApp::update(double dt, const InputState& in, bool ui_has_mouse, int w
     p.step_once = state_.step_once;
     p.scrub = state_.scrub;
     p.per_frame = options_.frames > 0;
+    stages_.lap(FrameStage::kUpdate);
+    const double stepping_before = simulation_.step_seconds();
     simulation_.advance(dt, p);
+    stages_.lap(FrameStage::kPosing);
+    stages_.move(FrameStage::kPosing, FrameStage::kModelSteps, simulation_.step_seconds() - stepping_before);
     state_.heading = static_cast<float>(simulation_.target_heading());
     report_non_finite();
     state_.step_once = false;
@@ -328,6 +335,7 @@ void ViewerApp::update(double dt, const InputState& in, bool ui_has_mouse, int w
                         channel(1), channel(2)});
     }
     fill_view();
+    stages_.lap(FrameStage::kUpdate);
     ++frame_;
     frame_seconds_total_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     view_.fps = dt > 0 ? 0.9 * view_.fps + 0.1 / dt : view_.fps;
@@ -483,8 +491,18 @@ void ViewerApp::render(int w, int h) {
         if (s < kMaxSeries && project_to_pixels(vp, above, w, h, at)) view_.label_at[static_cast<std::size_t>(s)] = {at.x, at.y};
         ++s;
     }
-    // The ground last: the depth test then skips its fragments behind the bodies.
-    renderer_.draw_ground(ground_, shadow_scratch_);
+    // The ground last: the depth test then skips its fragments behind the bodies. Not under the
+    // expanded panels once the UI is laid out (they are opaque; their rounded corners show what
+    // is behind, so each keeps a margin).
+    covered_scratch_.clear();
+    if (state_.layout_ready)
+        for (const PanelState& p : state_.panels)
+            if (p.shown && !p.collapsed && p.rect.width() > 16 && p.rect.height() > 16)
+                covered_scratch_.push_back({p.rect.x0 + 5, p.rect.y0 + 5, p.rect.x1 - 5, p.rect.y1 - 5});
+    uncovered_rects(w, h, covered_scratch_, visible_scratch_);
+    if (covered_scratch_.empty()) visible_scratch_.clear();
+    renderer_.draw_ground(ground_, shadow_scratch_, visible_scratch_);
+    renderer_.flush();
 }
 
 JointMarkers ViewerApp::markers() const {
@@ -669,9 +687,11 @@ bool ViewerApp::write_outputs(int w, int h, std::string& error) {
     }
     if (options_.benchmark) {
         std::printf("{\n  \"benchmark\": \"viewer\",\n  \"frames\": %d,\n  \"characters\": %d,\n  \"size\": \"%dx%d\",\n"
-                    "  \"mean_update_ms\": %.3f,\n  \"mean_fps\": %.1f,\n  \"model_step_us\": %.2f\n}\n",
+                    "  \"mean_update_ms\": %.3f,\n  \"mean_fps\": %.1f,\n  \"model_step_us\": %.2f",
                     frame_, state_.side_by_side ? simulation_.count() : 1, w, h, frame_ ? frame_seconds_total_ / frame_ * 1000.0 : 0.0,
                     wall_seconds_ > 0 ? (frame_ - 1) / wall_seconds_ : 0.0, view_.step_us);
+        stages_.print_json(stdout, "  ");
+        std::printf("\n}\n");
     }
     return true;
 }

@@ -17,6 +17,7 @@
 #include "app/camera.h"
 #include "app/character.h"
 #include "app/clip_player.h"
+#include "app/frame_stages.h"
 #include "app/recorder.h"
 #include "app/simulation.h"
 #include "platform/window.h"
@@ -36,7 +37,7 @@ struct ViewerOptions {
     std::string frame_log;                    // CSV: one row per rendered frame
     bool side_by_side = false;
     bool quit = false;                        // exit after --frames
-    bool benchmark = false;                   // print frame timing as JSON at exit
+    bool benchmark = false;                   // print frame timing, stage by stage, as JSON at exit
     bool no_plots = false;
     bool joints = false;                      // joint markers over the bodies
     // Headless (OSMesa, no display): PNG frames into `out`, with the UI drawn when `ui`.
@@ -78,6 +79,15 @@ public:
     // Adds a character (selected in single mode); used by model opening and training.
     void add_character(GaitModel model, const std::string& label);
     bool save_screenshot(const std::string& path, int width, int height, std::string& error);
+    // Per-stage frame timing (on with --benchmark; app/frame_stages.h).
+    FrameStages& stages() { return stages_; }
+    // The panels' font atlas (ui_font_texture): sampled with nearest filtering (the same pixels,
+    // cheaper under a software renderer); 0 is ignored.
+    void set_ui_texture(unsigned texture) {
+        if (texture != 0 && texture != ui_texture_) renderer_.use_nearest_filtering(ui_texture_ = texture);
+    }
+    // Waits until GL has drawn everything asked so far (for the stage timing).
+    void finish_gl() { renderer_.finish(); }
     // The framebuffer as RGB, top row first.
     void read_pixels(int width, int height, std::vector<unsigned char>& rgb) { renderer_.read_pixels(width, height, rgb); }
 
@@ -164,6 +174,10 @@ private:
     std::vector<std::array<double, 6>> log_;  // frame, step, command (weight of gait 1), root.RY, lfoot.RX, rfoot.RX
     std::array<int, 3> log_channels_{};
     std::vector<Shadow> shadow_scratch_ = std::vector<Shadow>(kMaxSeries + 1);  // a shadow per shown character, and the goal
+    FrameStages stages_;
+    unsigned ui_texture_ = 0;
+    std::vector<std::array<float, 4>> covered_scratch_;  // the opaque panels, for the ground
+    std::vector<PixelRect> visible_scratch_;
 };
 
 }  // namespace tdbn::viewer
