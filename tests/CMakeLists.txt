@@ -129,7 +129,7 @@ if(TARGET tdbn_viewer)
   set_tests_properties(test_viewer_panels PROPERTIES LABELS "no-sanitizer")
   # The layout at three window sizes, the camera's bounds, exports, errors, the key queue and the
   # body's shapes, in both passes; the live training curves (a full training) in the Release pass only.
-  tdbn_add_test_executable(test_viewer_layout viewer/test_viewer_layout.cpp)
+  tdbn_add_test_executable(test_viewer_layout viewer/test_viewer_layout.cpp viewer/test_body_mesh.cpp)
   target_link_libraries(test_viewer_layout PRIVATE tdbn_viewer)
   add_test(NAME test_viewer_layout COMMAND test_viewer_layout "--test-case-exclude=*training curves*")
   add_test(NAME test_viewer_layout_training COMMAND test_viewer_layout "--test-case=*training curves*")
