@@ -13,6 +13,7 @@
 #include "commands.h"
 #include "core/atomic_file.h"
 #include "mocap/asf_reader.h"
+#include "option_checks.h"
 
 namespace tdbn::cli {
 namespace {
@@ -187,7 +188,9 @@ void register_analyze(CLI::App& app, int& exit_code) {
         "Skeleton of the clips (default: the model's own); another subject's is read through the channels the model knows");
     cmd->add_option("--amc", a->amc, "AMC clips (one or more)");
     cmd->add_option("--bvh", a->bvh, "BVH clips (one or more), converted to the --asf skeleton's channels");
-    cmd->add_option("--fps", a->fps, "Frame rate of the AMC clips")->check(CLI::PositiveNumber)->capture_default_str();
+    cmd->add_option("--fps", a->fps, "Frame rate of the AMC clips (0.01..10000)")
+        ->check(bounded(kMinFps, kMaxFps))
+        ->capture_default_str();
     cmd->add_option("--csv", a->csv, "CSV: one row per model step (step, time_s, posterior per gait, gait, prediction_error)");
     cmd->add_flag("--json", a->json, "Machine-readable summary");
     cmd->add_option("--rollout", a->options.rollout_steps, "Rollout length k in model steps (1: one-step prediction error)")

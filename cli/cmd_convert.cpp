@@ -68,7 +68,7 @@ void register_convert(CLI::App& app, int& exit_code) {
     cmd->add_option("--amc", args->amc, "Motion to convert to BVH");
     cmd->add_option("--bvh", args->bvh, "BVH motion to convert to AMC");
     cmd->add_option("--out", args->out, "Output file (.bvh or .amc)")->required();
-    cmd->add_option("--fps", args->fps, "Resample to this frame rate (0.01..10000; at most 10,000,000 frames out)")
+    cmd->add_option("--fps", args->fps, "Resample to this frame rate (0.01..10000; at most 10,000,000 channel values out)")
         ->check(bounded(kMinFps, kMaxFps));
     cmd->add_option("--amc-fps", args->amc_fps, "Frame rate of the input AMC (0.01..10000)")->check(bounded(kMinFps, kMaxFps));
     cmd->add_option("--bvh-unit", args->bvh_unit_m, "Metres per BVH unit (0.01: centimetres; 1e-6..1000)")

@@ -11,6 +11,7 @@
 #include "data_options.h"
 #include "evaluation/figures.h"
 #include "evaluation/report.h"
+#include "option_checks.h"
 #include "report/figure_png.h"
 
 namespace tdbn::cli {
@@ -96,9 +97,11 @@ void register_experiment(CLI::App& app, int& exit_code) {
     cmd->add_option("--config", a->config, "Configuration (JSON); default: the built-in reference values of configs/paper.json");
     cmd->add_option("--data", a->options.data, "Folder with the skeleton and motion files")->required();
     a->data_options.add_to(*cmd);
-    cmd->add_option("--seeds", a->options.seeds, "Seeds per variant (1..N)")->check(CLI::Range(1, 100))->capture_default_str();
-    cmd->add_option("--threads", a->options.threads, "Threads per training")->check(CLI::Range(1, 64))->capture_default_str();
-    cmd->add_option("--stability-steps", a->options.stability_steps, "Length of the stability run")->check(CLI::Range(300, 10000000))->capture_default_str();
+    cmd->add_option("--seeds", a->options.seeds, "Seeds per variant (1..100)")->check(bounded(1, 100, true))->capture_default_str();
+    cmd->add_option("--threads", a->options.threads, "Threads per training (1..64)")->check(bounded(1, 64, true))->capture_default_str();
+    cmd->add_option("--stability-steps", a->options.stability_steps, "Length of the stability run (300..100000 model steps)")
+        ->check(bounded(300, kMaxSteps, true))
+        ->capture_default_str();
     cmd->add_option("--out", a->options.out, "Output folder")->capture_default_str();
     cmd->add_option("--viewer", a->viewer, "tdbn-viewer, for the contact sheet (default: found beside tdbn)");
     cmd->add_flag("--force", a->force, "Overwrite an existing report");

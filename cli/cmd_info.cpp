@@ -1,4 +1,5 @@
 // `tdbn info SKELETON.asf [MOTION.amc ...]` and `tdbn info MOTION.bvh`: what a file holds.
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -63,6 +64,13 @@ nlohmann::ordered_json motion_json(const std::string& path, const Skeleton& s, c
     return j;
 }
 
+// `v` in 10 columns: 3 decimals, or in exponent form when that would not fit.
+std::string column_number(double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, std::abs(v) < 1e6 ? "%10.3f" : "%10.3e", v);
+    return buf;
+}
+
 void print_text(const nlohmann::ordered_json& sk, const std::vector<nlohmann::ordered_json>& motions) {
     std::printf("skeleton %s: %d joints (%d bones), %d DOFs, rest height %.3f m (1 unit = %.5f m)\n",
                 sk["name"].get<std::string>().c_str(), sk["joints"].get<int>(), sk["joints"].get<int>() - 1,
@@ -71,7 +79,8 @@ void print_text(const nlohmann::ordered_json& sk, const std::vector<nlohmann::or
         std::printf("%s: %d frames at %g fps, %.3f s\n", m["file"].get<std::string>().c_str(),
                     m["frames"].get<int>(), m["fps"].get<double>(), m["duration_s"].get<double>());
         for (const auto& [label, range] : m["channel_ranges"].items())
-            std::printf("  %-16s %10.3f .. %10.3f\n", label.c_str(), range[0].get<double>(), range[1].get<double>());
+            std::printf("  %-16s %s .. %s\n", label.c_str(), column_number(range[0].get<double>()).c_str(),
+                        column_number(range[1].get<double>()).c_str());
     }
 }
 

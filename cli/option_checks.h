@@ -6,12 +6,12 @@
 
 #include "core/bounded_number.h"
 #include "core/text_scanner.h"
+#include "mocap/skeleton.h"
 
 namespace tdbn::cli {
 
-// Metres per BVH length unit: from a micrometre to a kilometre.
-inline constexpr double kMinUnitMetres = 1e-6, kMaxUnitMetres = 1000.0;
-// Model steps one `tdbn generate` may produce (41 minutes at 40 Hz, about 400 MB of output).
+// Model steps one `tdbn generate` or one stability run of `tdbn experiment` may produce (41 minutes
+// at 40 Hz, about 400 MB of output).
 inline constexpr int kMaxSteps = 100000;
 
 // A CLI11 check: the option's text is a number in [lo, hi] (a whole number when `whole`).

@@ -129,7 +129,11 @@ Result<ObservedClip> clip_observe(const GaitModel& m, const Skeleton& clip_skele
     const Motion sparse{every_step(clip.values, m.network.top.frame_step), clip.fps / m.network.top.frame_step};
     if (std::string w = motion_fit_warning(clip_skeleton, sparse, source); !w.empty()) warnings.push_back(std::move(w));
     Motion motion = std::move(mapped).value();
-    if (std::abs(motion.fps - m.fps) > 1e-6 * m.fps) motion = motion_resample(m.skeleton, motion, m.fps);
+    if (std::abs(motion.fps - m.fps) > 1e-6 * m.fps) {
+        if (auto frames = motion_resample_frames(motion, m.fps); !frames)
+            return Error{source + ": at the model's rate: " + frames.error().message};
+        motion = motion_resample(m.skeleton, motion, m.fps);
+    }
     const TopLayer& top = m.network.top;
     const int need = top.history * top.frame_step + 1;
     if (motion.frame_count() < need)

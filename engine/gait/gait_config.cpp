@@ -127,6 +127,20 @@ void read_data(const nlohmann::json& j, DataConfig& d) {
     s.finish();
 }
 
+// The temporal layer's weights follow from the sizes above (A: visible x history * visible, and
+// in free mode B and V beside it): each size is in range, their product must be too.
+void check_top_layer_size(const GaitConfig& c) {
+    const TdbnConfig& m = c.model;
+    const double visible = static_cast<double>(c.parts.size()) * m.hidden_per_part;
+    const double past = visible * m.history;
+    const double weights = visible * past + (m.top_mode == TopLayerMode::kFree ? m.free_hidden * (past + 2 * visible) : 0.0);
+    require(weights <= kMaxTopLayerWeights,
+            "config.layer1.hidden " + std::to_string(m.hidden_per_part) + " for " + std::to_string(c.parts.size()) +
+                " parts with config.layer2.history " + std::to_string(m.history) + ": the temporal layer would hold " +
+                short_number(weights) + " weights, more than the limit of " +
+                std::to_string(static_cast<long long>(kMaxTopLayerWeights)));
+}
+
 // The rules every configuration keeps, however it was assembled.
 void check_data(const GaitConfig& c) {
     const DataConfig& d = c.data;
@@ -216,6 +230,7 @@ GaitConfig parse(const nlohmann::json& j) {
         s.finish();
         require(c.generation.temperature > 0, "config.generation.temperature must be positive");
     }
+    check_top_layer_size(c);
     check_data(c);
     top.finish();
     return c;
@@ -233,6 +248,7 @@ Result<GaitConfig> gait_config_parse(const nlohmann::json& j, const std::string&
 
 Status gait_config_validate(const GaitConfig& c, const std::string& source) {
     try {
+        check_top_layer_size(c);
         check_data(c);
     } catch (const ConfigError& e) {
         return Error{source + ": " + e.what};

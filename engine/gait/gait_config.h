@@ -64,6 +64,10 @@ struct GaitConfig {
     GenerationConfig generation;
 };
 
+// Most weights the temporal layer may hold (the reference model's has 67,500): 256 MB as floats,
+// about 1 GB while training with their gradients and momenta.
+inline constexpr double kMaxTopLayerWeights = 67'108'864;
+
 // Parses a configuration; sections left out keep their reference defaults.
 Result<GaitConfig> gait_config_parse(const nlohmann::json& j, const std::string& source);
 

@@ -10,9 +10,12 @@
 namespace tdbn {
 
 // Limits on motion checked where rates and frame counts enter (readers, options, model files):
-// frame rates in [kMinFps, kMaxFps] frames per second, at most kMaxFrames frames.
+// frame rates in [kMinFps, kMaxFps] frames per second, at most kMaxFrames frames. A resampling,
+// whose size no file bounds, makes at most kMaxResampledValues channel values (80 MB as doubles;
+// converting and writing them as BVH takes about 600 MB).
 inline constexpr double kMinFps = 0.01, kMaxFps = 10000.0;
 inline constexpr int kMaxFrames = 10'000'000;
+inline constexpr double kMaxResampledValues = 10'000'000;
 
 struct Motion {
     Eigen::MatrixXd values;   // channel_count x frame_count

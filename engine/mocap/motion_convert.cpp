@@ -182,11 +182,13 @@ Result<int> motion_resample_frames(const Motion& m, double fps) {
         return Error{"frame rate " + short_number(fps) + " is outside " + short_number(kMinFps) + ".." + short_number(kMaxFps)};
     if (m.frame_count() == 0) return 0;
     const double frames = std::floor((m.frame_count() - 1) / m.fps * fps + 1e-9) + 1;
-    if (!(frames <= kMaxFrames))
+    const int channels = std::max(1, m.channel_count());
+    if (!(frames * channels <= kMaxResampledValues))
         return Error{"resampling " + std::to_string(m.frame_count()) + " frames at " + short_number(m.fps) + " fps to " +
                      short_number(fps) + " fps would give " +
-                     (frames < 1e15 ? std::to_string(static_cast<long long>(frames)) : short_number(frames)) + " frames, more than the limit of " +
-                     std::to_string(kMaxFrames)};
+                     (frames < 1e15 ? std::to_string(static_cast<long long>(frames)) : short_number(frames)) + " frames of " +
+                     std::to_string(channels) + " channels, more than the limit of " +
+                     std::to_string(static_cast<long long>(kMaxResampledValues)) + " values"};
     return static_cast<int>(frames);
 }
 

@@ -22,7 +22,7 @@ Result<BvhData> bvh_from_acclaim(const Skeleton& asf, const Motion& motion, doub
 Result<Motion> acclaim_from_bvh(const Skeleton& asf, const BvhData& bvh, double tolerance_m = 1e-3);
 
 // Frames motion_resample(motion, fps) gives, or an Error when `fps` is outside kMinFps..kMaxFps
-// or the result would have more than kMaxFrames frames: check this where a rate enters.
+// or the result would hold more than kMaxResampledValues values: check this where a rate enters.
 Result<int> motion_resample_frames(const Motion& motion, double fps);
 
 // Linear resampling to `fps` (rotations along the shorter way round). The first frame is kept;

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <unordered_set>
 
+#include "core/text_scanner.h"
+
 namespace tdbn {
 
 std::string_view channel_name(Channel c) {
@@ -74,6 +76,9 @@ Result<Skeleton> skeleton_build(const SkeletonDesc& desc, const std::string& sou
                     std::to_string(kMaxJoints));
     if (!(desc.metres_per_unit > 0.0) || !std::isfinite(desc.metres_per_unit))
         return fail("length unit must be positive");
+    if (!(desc.metres_per_unit >= kMinUnitMetres && desc.metres_per_unit <= kMaxUnitMetres))
+        return fail("a length unit of " + short_number(desc.metres_per_unit) + " m is outside " + short_number(kMinUnitMetres) +
+                    ".." + short_number(kMaxUnitMetres) + " m");
     Skeleton s;
     s.name_ = desc.name;
     s.metres_per_unit_ = desc.metres_per_unit;

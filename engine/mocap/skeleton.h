@@ -109,9 +109,12 @@ private:
 // Upper bounds that keep absurd files from exhausting memory.
 inline constexpr int kMaxJoints = 1024;
 inline constexpr int kMaxJointChannels = 6;
+// Metres per file length unit: from a micrometre to a kilometre (ASF units, BVH options, models).
+inline constexpr double kMinUnitMetres = 1e-6, kMaxUnitMetres = 1000.0;
 
 // Validates `desc` (one root first, parents precede children, unique non-empty names, at most one
-// channel of each kind per joint, finite numbers, orthonormal axes, positive unit) and builds.
+// channel of each kind per joint, finite numbers, orthonormal axes, a unit of kMinUnitMetres to
+// kMaxUnitMetres) and builds.
 // `source` prefixes error messages (usually the file path).
 Result<Skeleton> skeleton_build(const SkeletonDesc& desc, const std::string& source = "skeleton");
 

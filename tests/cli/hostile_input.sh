@@ -41,8 +41,14 @@ refused "--amc-fps: 0 is less than the minimum of 0.01" "$tdbn" convert --asf "$
 refused "--fps: 1e+07 is more than the limit of 10000" "$tdbn" info --fps 1e7 "$asf" "$amc"
 awk '/^1$/ { body = 1 } body && /^2$/ { exit } body && !/^1$/ { frame = frame $0 "\n" } END {
         printf ":DEGREES\n"; for (f = 1; f <= 11; ++f) printf "%d\n%s", f, frame }' "$amc" > "$tmp/eleven.amc"
-refused "would give 10000001 frames, more than the limit of 10000000" \
+refused "would give 10000001 frames of 12 channels, more than the limit of 10000000 values" \
     "$tdbn" convert --asf "$asf" --amc "$tmp/eleven.amc" --amc-fps 0.01 --fps 10000 --out "$out/x.bvh"
+# The same bound where `tdbn analyze` brings a clip to the model's rate: 20 frames said to be
+# at 0.01 fps are 228,001 frames at the model's 120 fps.
+"$tdbn" generate --model "$model" --steps 20 --amc "$tmp/g.amc" > /dev/null || fail "generate g.amc"
+refused "g.amc: at the model's rate: resampling 20 frames at 0.01 fps to 120 fps would give 228001 frames of 62 channels, more than the limit of 10000000 values" \
+    "$tdbn" analyze --model "$model" --amc "$tmp/g.amc" --fps 0.01 --csv "$out/a.csv"
+refused "--fps: 'inf' is not a finite number" "$tdbn" analyze --model "$model" --amc "$tmp/g.amc" --fps inf
 
 # 2. A 9 KB BVH claiming 9,999,999 frames of 60 joints: bounded by what the file holds.
 {
@@ -66,6 +72,13 @@ sed -e 's/:DEGREES/:RADIANS/' -e 's/thigh 90 0/thigh 1e308 0/' "$amc" > "$tmp/ra
 refused "radians.amc:11: bone 'thigh' value '1e308' overflows in degrees" "$tdbn" convert --asf "$asf" --amc "$tmp/radians.amc" --out "$out/x.bvh"
 sed 's/root 1 2 3 0 90 0/root 1e308 2 3 0 90 0/' "$amc" > "$tmp/wide.amc"
 refused "has a non-finite value (inf) at frame 1, channel 0" "$tdbn" convert --asf "$asf" --amc "$tmp/wide.amc" --out "$out/x.bvh"
+# `info` shows such a value in a column, not as 309 digits.
+works "$tdbn" info "$asf" "$tmp/wide.amc"
+grep -q "root.TX  *0.000 ..  *1.000e+308" "$tmp/stdout" && [ "$(awk '{ if (length($0) > m) m = length($0) } END { print m }' "$tmp/stdout")" -lt 100 ] \
+    || fail "info on a value of 1e308: $(cat "$tmp/stdout")"
+# A length unit (ASF `length L`: 0.0254 / L metres) from a micrometre to a kilometre.
+sed 's/length 0.5/length 1e-300/' "$asf" > "$tmp/units.asf"
+refused "units.asf: a length unit of 2.54e+298 m is outside 1e-06..1000 m" "$tdbn" info "$tmp/units.asf"
 
 # 5 and 11. Steps, units and argument errors: bounded where they enter, exit status 1, a clear message.
 refused "--steps: 10000000 is more than the limit of 100000" "$tdbn" generate --model "$model" --steps 10000000 --out "$out/x.bvh"
@@ -73,12 +86,14 @@ refused "--steps: 'abc' is not a whole number" "$tdbn" generate --model "$model"
 refused "--bvh-unit: 1e-310 is less than the minimum of 1e-06" "$tdbn" generate --model "$model" --bvh-unit 1e-310 --out "$out/x.bvh"
 refused "--bvh-unit: 0 is less than the minimum of 1e-06" "$tdbn" convert --asf "$asf" --bvh "$fixtures/tiny.bvh" --bvh-unit 0 --out "$out/x.amc"
 refused "--threads: 0 is less than the minimum of 1" "$tdbn" train --data "$tmp" --out "$out/m.tdbn" --threads 0
+refused "--stability-steps: 10000000 is more than the limit of 100000" "$tdbn" experiment --data "$tmp" --out "$out/e" --stability-steps 10000000
+refused "--seeds: 'abc' is not a whole number" "$tdbn" experiment --data "$tmp" --out "$out/e" --seeds abc
 refused "--model is required" "$tdbn" generate --out "$out/x.bvh"
 refused "tdbn: error:" "$tdbn" nosuchcommand
 refused "files is required" "$tdbn" info
 # Out of memory is a message, not an abort (an address-space limit makes the allocation fail).
 if [ "$sanitized" != 1 ]; then
-    (ulimit -v 200000; exec timeout -s KILL 10 "$tdbn" generate --model "$model" --steps 100000 --out "$out/big.bvh" --csv "$out/big.csv") \
+    (ulimit -v 120000; exec timeout -s KILL 10 "$tdbn" generate --model "$model" --steps 100000 --out "$out/big.bvh" --csv "$out/big.csv") \
         > /dev/null 2> "$tmp/err"
     code=$?
     [ "$code" -eq 1 ] || fail "out of memory: exit status $code (want 1): $(cat "$tmp/err")"

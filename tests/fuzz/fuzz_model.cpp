@@ -17,8 +17,9 @@ void load_and_step(std::string_view bytes) {
     if (!contents) return;
     auto model = tdbn::gait_model_from_file(contents.value(), "fuzz.tdbn");
     if (!model) return;
+    const int gaits = model.value().gaits.count();
     tdbn::GaitGenerator generator(model.value());
-    for (int s = 0; s < 4; ++s) generator.step(s % 2);
+    for (int s = 0; s < 4; ++s) generator.step(tdbn::GaitCommand::single(s % gaits));
     volatile double sink = generator.frame().empty() ? 0.0 : generator.frame()[0];
     (void)sink;
 }

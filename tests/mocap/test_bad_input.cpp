@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cctype>
 #include <random>
+#include <utility>
 
 #include "core/text_scanner.h"
 #include "mocap/amc_io.h"
@@ -216,7 +217,7 @@ TEST_CASE("conversions that overflow fail with a message instead of aborting or 
     CHECK(bvh_from_acclaim(tiny(), amc_parse(read_fixture("tiny.amc"), tiny(), "tiny.amc").value(), 0.01).ok());
 }
 
-TEST_CASE("resampling is bounded: the rate and the frames it would make") {
+TEST_CASE("resampling is bounded: the rate and the values it would make") {
     Motion m;
     m.fps = 120;
     m.values.setZero(12, 358);
@@ -224,10 +225,32 @@ TEST_CASE("resampling is bounded: the rate and the frames it would make") {
     CHECK(motion_resample_frames(m, 1e7).error().message == "frame rate 1e+07 is outside 0.01..10000");
     CHECK(motion_resample_frames(m, 1e12).error().message == "frame rate 1e+12 is outside 0.01..10000");
     CHECK(motion_resample_frames(m, 0).error().message == "frame rate 0 is outside 0.01..10000");
-    m.fps = 0.01;  // 1000 s of 11 frames, at 10000 fps: 10,000,001 frames
+    m.fps = 0.01;  // 1000 s of 11 frames of 12 channels: 1000 fps + 1 frames
     m.values.setZero(12, 11);
     CHECK(motion_resample_frames(m, 10000).error().message ==
-          "resampling 11 frames at 0.01 fps to 10000 fps would give 10000001 frames, more than the limit of 10000000");
+          "resampling 11 frames at 0.01 fps to 10000 fps would give 10000001 frames of 12 channels, more than the limit of 10000000 values");
+    // At the limit: 833,333 frames of 12 channels are 9,999,996 values; one frame more is too many.
+    CHECK(motion_resample_frames(m, 833.332).value() == 833333);
+    CHECK(motion_resample_frames(m, 833.333).error().message ==
+          "resampling 11 frames at 0.01 fps to 833.333 fps would give 833334 frames of 12 channels, more than the limit of 10000000 values");
+}
+
+TEST_CASE("a length unit outside a micrometre to a kilometre is refused wherever a skeleton is read") {
+    const std::string t = read_fixture("tiny.asf");
+    // ASF `length L` is 0.0254 / L metres per unit.
+    for (const auto& [length, metres] : {std::pair{"1e-300", "2.54e+298"}, std::pair{"1e300", "2.54e-302"}, std::pair{"1e-5", "2540"}}) {
+        auto r = asf_parse(replace_once(t, "length 0.5", std::string("length ") + length), "units.asf");
+        REQUIRE_MESSAGE(!r.ok(), "accepted length " << length);
+        CHECK(r.error().message == std::string("units.asf: a length unit of ") + metres + " m is outside 1e-06..1000 m");
+    }
+    CHECK(asf_parse(replace_once(t, "length 0.5", "length 3e-5"), "units.asf").ok());  // 847 m
+    const std::string bvh = read_fixture("tiny.bvh");
+    for (double unit : {1e-310, 1e-7, 1e4}) {
+        auto r = bvh_parse(bvh, "units.bvh", {.metres_per_unit = unit});
+        REQUIRE_MESSAGE(!r.ok(), "accepted a BVH unit of " << unit);
+        CHECK_MESSAGE(r.error().message.find("m is outside 1e-06..1000 m") != std::string::npos, r.error().message);
+    }
+    CHECK(bvh_parse(bvh, "units.bvh", {.metres_per_unit = 1e-6}).ok());
 }
 
 TEST_CASE("binary garbage is refused by every parser without crashing") {

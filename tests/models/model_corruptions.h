@@ -124,6 +124,10 @@ inline std::vector<Corruption> model_edits(const std::string& bytes) {
     });
     edited("meta_skeleton_convention", "skeleton convention 'acclaimx' is neither acclaim nor bvh",
            [](ModelFileContents& c) { c.metadata["skeleton"]["convention"] = "acclaimx"; });
+    edited("meta_skeleton_unit_tiny", "a length unit of 1e-300 m is outside 1e-06..1000 m",
+           [](ModelFileContents& c) { c.metadata["skeleton"]["metres_per_unit"] = 1e-300; }, "load", "skeleton_unit");
+    edited("meta_skeleton_unit_huge", "a length unit of 1e+300 m is outside 1e-06..1000 m",
+           [](ModelFileContents& c) { c.metadata["skeleton"]["metres_per_unit"] = 1e300; }, "load", "skeleton_unit");
     // Header flags: a raw edit, the checksum recomputed.
     {
         std::string b = bytes;

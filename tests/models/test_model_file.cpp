@@ -206,6 +206,16 @@ TEST_CASE("configuration errors name the key") {
     CHECK(bad_type.error().message.find("wrong type") != std::string::npos);
     auto seeds = gait_config_parse(nlohmann::json::parse(R"({"generation": {"seed_frames": [0, 3]}})"), "c.json");
     CHECK(!seeds.ok());
+    // Sizes each in range whose product is not: 5 parts of 2000 hidden units with a history of 10
+    // would make a temporal layer of 1e9 weights (4 GB); 300 units with a history of 13 are 2.9e7.
+    auto big = gait_config_parse(nlohmann::json::parse(R"({"layer1": {"hidden": 2000}, "layer2": {"history": 10}})"), "c.json");
+    REQUIRE(!big.ok());
+    CHECK(big.error().message ==
+          "c.json: config.layer1.hidden 2000 for 5 parts with config.layer2.history 10: the temporal layer would hold 1e+09 weights, "
+          "more than the limit of 67108864");
+    auto under = gait_config_parse(nlohmann::json::parse(R"({"layer1": {"hidden": 300}, "layer2": {"history": 13},
+        "generation": {"seed_frames": [0, 3, 6, 9, 12, 15, 18, 21, 24, 27, 30, 33, 36]}})"), "c.json");
+    CHECK_MESSAGE(under.ok(), (under.ok() ? "" : under.error().message));
     // The shipped reference configuration parses and equals the built-in defaults.
     auto paper = gait_config_load(std::string(TDBN_SOURCE_DIR) + "/configs/paper.json");
     REQUIRE_MESSAGE(paper.ok(), (paper.ok() ? "" : paper.error().message));
