@@ -32,6 +32,10 @@ Result<Motion> resampled(const Skeleton& s, Motion motion, double fps) {
 
 int run(const ConvertArgs& a) {
     if (!a.amc.empty() == !a.bvh.empty()) return report_error("give exactly one of --amc (to BVH) or --bvh (to AMC)");
+    // The direction decides the format; an output named for the other one is a mistake.
+    const auto named = [&](const char* ext) { return a.out.size() >= 4 && a.out.compare(a.out.size() - 4, 4, ext) == 0; };
+    if (!a.amc.empty() && named(".amc")) return report_error("--out " + a.out + ": --amc converts to BVH; name the output .bvh");
+    if (!a.bvh.empty() && named(".bvh")) return report_error("--out " + a.out + ": --bvh converts to AMC; name the output .amc");
     if (auto st = output_allowed(a.out, a.force); !st) return report_error(st.error().message);
     auto skel = asf_read(a.asf);
     if (!skel) return report_error(skel.error().message);

@@ -54,6 +54,7 @@ check_error() {  # expected-substring, then the command
 check_error "is not after step 100" "$tdbn" generate --model "$model" --commands "walk@0,run@100,walk@50" --out "$tmp/x.bvh"
 check_error "unknown gait 'jog' (this model knows walk and run)" "$tdbn" generate --model "$model" --commands "walk@0,jog@10" --out "$tmp/x.bvh"
 check_error "already exists" "$tdbn" generate --model "$model" --out "$tmp/g.bvh"
+check_error "converts to BVH; name the output .bvh" "$tdbn" convert --asf "$fixtures/tiny.asf" --amc "$fixtures/tiny.amc" --out "$tmp/x.amc"
 check_error "--travel: unknown mode 'fly'" "$tdbn" generate --model "$model" --travel fly --out "$tmp/x.bvh"
 check_error "--heading" "$tdbn" generate --model "$model" --heading "90@x" --out "$tmp/x.bvh"
 check_error "/nonexistent/dir/x.bvh" "$tdbn" generate --model "$model" --out /nonexistent/dir/x.bvh
