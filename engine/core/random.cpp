@@ -1,5 +1,6 @@
 #include "core/random.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace tdbn {
@@ -38,6 +39,13 @@ std::uint64_t Rng::below(std::uint64_t n) {
     return r % n;
 }
 
+namespace {
+// A point drawn uniformly in the unit disc without its centre, as the polar method draws it.
+struct PolarPoint {
+    double u, v, s;
+};
+}  // namespace
+
 double Rng::normal() {
     if (has_spare_) {
         has_spare_ = false;
@@ -53,6 +61,39 @@ double Rng::normal() {
     spare_ = v * f;
     has_spare_ = true;
     return u * f;
+}
+
+void Rng::normals(double* out, std::size_t n) {
+    std::size_t i = 0;
+    if (n > 0 && has_spare_) {
+        out[i++] = spare_;
+        has_spare_ = false;
+    }
+    constexpr std::size_t kBlock = 32;
+    PolarPoint p[kBlock];
+    double f[kBlock];
+    while (i < n) {
+        const std::size_t pairs = std::min(kBlock, (n - i + 1) / 2);
+        for (std::size_t k = 0; k < pairs; ++k) {
+            PolarPoint& q = p[k];
+            do {
+                q.u = 2.0 * uniform() - 1.0;
+                q.v = 2.0 * uniform() - 1.0;
+                q.s = q.u * q.u + q.v * q.v;
+            } while (q.s >= 1.0 || q.s == 0.0);
+        }
+        for (std::size_t k = 0; k < pairs; ++k) f[k] = std::log(p[k].s);
+        for (std::size_t k = 0; k < pairs; ++k) f[k] = std::sqrt(-2.0 * f[k] / p[k].s);
+        for (std::size_t k = 0; k < pairs; ++k) {
+            out[i++] = p[k].u * f[k];
+            if (i < n) {
+                out[i++] = p[k].v * f[k];
+            } else {
+                spare_ = p[k].v * f[k];
+                has_spare_ = true;
+            }
+        }
+    }
 }
 
 }  // namespace tdbn

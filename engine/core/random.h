@@ -2,6 +2,7 @@
 // Seeded pseudo-random numbers that are identical on every platform and standard library:
 // xoshiro256** seeded through splitmix64; normals by the Marsaglia polar method.
 
+#include <cstddef>
 #include <cstdint>
 
 namespace tdbn {
@@ -27,6 +28,10 @@ public:
     std::uint64_t below(std::uint64_t n);
     // Standard normal.
     double normal();
+    // The next n values of normal(), into out: the same numbers, and the same state afterwards, as
+    // n calls. Faster: the rejection loop draws every pair of a block first, then the logarithms and
+    // roots of the block follow, independent of each other (the calls' latencies overlap).
+    void normals(double* out, std::size_t n);
 
 private:
     std::uint64_t s_[4];

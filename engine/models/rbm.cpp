@@ -79,7 +79,7 @@ void rbm_cd_direction(const Rbm& r, const Mat& v0, Real t, const SesmTerms& sesm
     sample_bernoulli(w.p, w.h0, rng);
     w.v.noalias() = r.W * w.h0;
     w.v.colwise() += r.b;
-    for (Eigen::Index i = 0; i < w.v.size(); ++i) w.v.data()[i] += static_cast<Real>(rng.normal());
+    add_standard_normal(w.v, rng);
     w.z.noalias() = r.W.transpose() * w.v;
     w.z.colwise() += r.c;
     w.p.array() = sigmoid(w.z.array() * inv_t);
@@ -119,28 +119,16 @@ RbmEvalSums rbm_evaluate_chunk(const Rbm& r, const Mat& data, int chunk, Real t,
     w.z.noalias() = r.W.transpose() * v;
     w.z.colwise() += r.c;
     w.x = w.z.array() / t;
-    w.sp = softplus(w.x);  // evaluated in float first so it vectorises
+    // softplus(x) = max(x, 0) + log(1 + exp(-|x|))
+    w.e = (-w.x.abs()).exp();
+    RbmEvalSums s;
+    s.softplus = sum_by_columns(w.x.max(Real(0))) + sum_log1p_unit(w.e);
     w.p = sigmoid(w.x).matrix();
     w.recon.noalias() = r.W * w.p;
     w.recon.colwise() += r.b;
-    sesm_sparsity_terms(w.z, gain, w.sesm);
-    // The sums in double, each in storage order (the order of Eigen's sum()), two at a time: the
-    // additions of one sum wait for each other, those of two sums overlap.
-    RbmEvalSums s;
-    const float* sp = w.sp.data();
-    const float* h = w.sesm.h.data();
-    for (Eigen::Index i = 0; i < w.sp.size(); ++i) {
-        s.softplus += static_cast<double>(sp[i]);
-        s.sparsity += static_cast<double>(h[i]);
-    }
-    double quad = 0;
-    for (Eigen::Index j = 0; j < n; ++j)
-        for (Eigen::Index i = 0; i < v.rows(); ++i) {
-            const Real centred = v(i, j) - r.b[i], error = w.recon(i, j) - v(i, j);
-            quad += static_cast<double>(centred * centred);
-            s.sq_err += static_cast<double>(error * error);
-        }
-    s.quad = 0.5 * quad;
+    s.sparsity = sesm_sparsity(w.z, gain, w.sesm);
+    s.quad = 0.5 * sum_by_columns((v.colwise() - r.b).colwise().squaredNorm());
+    s.sq_err = sum_by_columns((w.recon - v).colwise().squaredNorm());
     return s;
 }
 

@@ -85,7 +85,7 @@ constexpr Eigen::Index kRbmEvalChunk = 256;
 // Buffers of the monitoring figures for one chunk size.
 struct RbmEvalChunk {
     Mat z, p, recon;
-    Eigen::ArrayXXf x, sp;
+    Eigen::ArrayXXf x, e;
     SesmScratch sesm;
 };
 // Buffers of the monitoring figures: the full chunks and the last, shorter one (no allocation

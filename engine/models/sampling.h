@@ -2,6 +2,8 @@
 // Random fills shared by the layers. Draw order is row-major over the storage (column-major
 // data order), so a model's bytes depend only on the seed.
 
+#include <algorithm>
+
 #include "core/random.h"
 #include "models/linear_algebra.h"
 
@@ -25,6 +27,19 @@ inline void sample_bernoulli(const Mat& p, Mat& out, Rng& rng) {
     for (; i + 1 < n; i += 2) rng.uniform_float_pair(dst[i], dst[i + 1]);  // two draws per 64 random bits
     if (i < n) dst[i] = rng.uniform_float();
     for (i = 0; i < n; ++i) dst[i] = dst[i] < src[i] ? Real(1) : Real(0);
+}
+
+// Adds a draw of N(0, 1) to every entry of `m`, in storage order: the numbers of one rng.normal()
+// call per entry, drawn a block at a time. Allocates nothing.
+inline void add_standard_normal(Mat& m, Rng& rng) {
+    constexpr Eigen::Index kBlock = 64;
+    double normals[kBlock];
+    Real* dst = m.data();
+    for (Eigen::Index i = 0; i < m.size(); i += kBlock) {
+        const Eigen::Index count = std::min(kBlock, m.size() - i);
+        rng.normals(normals, static_cast<std::size_t>(count));
+        for (Eigen::Index k = 0; k < count; ++k) dst[i + k] += static_cast<Real>(normals[k]);
+    }
 }
 
 }  // namespace tdbn

@@ -29,15 +29,11 @@ SesmTerms SesmTerms::for_variant(Variant v, Real alpha_r, Real alpha_s, Real gai
     return t;
 }
 
-void sesm_sparsity_terms(const Mat& z, Real gain, SesmScratch& s) {
+double sesm_sparsity(const Mat& z, Real gain, SesmScratch& s) {
     s.l = z.array() * gain;
     s.l = sigmoid(s.l);
-    s.h = (Real(1) + s.l.square()).log();  // float first: vectorised log
-}
-
-double sesm_sparsity(const Mat& z, Real gain, SesmScratch& s) {
-    sesm_sparsity_terms(z, gain, s);
-    return s.h.template cast<double>().sum();
+    s.h = s.l.square();
+    return sum_log1p_unit(s.h);
 }
 
 void sesm_sparsity_grad(const Mat& z, Real gain, SesmScratch& s, Mat& out) {

@@ -41,8 +41,6 @@ struct SesmScratch {
 };
 // The same figures with caller-owned buffers; the same arithmetic, bit for bit.
 double sesm_sparsity(const Mat& z, Real gain, SesmScratch& scratch);
-// The terms of h(z), log(1 + l(z)^2) for each entry of `z`, into scratch.h.
-void sesm_sparsity_terms(const Mat& z, Real gain, SesmScratch& scratch);
 void sesm_sparsity_grad(const Mat& z, Real gain, SesmScratch& scratch, Mat& out);
 
 }  // namespace tdbn

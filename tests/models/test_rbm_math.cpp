@@ -2,6 +2,7 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <vector>
 
 #include "models/rbm.h"
 #include "models/top_layer.h"
@@ -262,4 +263,42 @@ TEST_CASE("SESM regulariser derivative: d(alpha_r sum W^2)/dW = 2 alpha_r W, by 
     const RbmGradient plain = rbm_cd_direction(r, v, 1.0f, SesmTerms{}, r1);
     const RbmGradient reg = rbm_cd_direction(r, v, 1.0f, constants, r2);
     CHECK(((plain.dW - reg.dW) - 2 * alpha * r.W).cwiseAbs().maxCoeff() < 1e-6);
+}
+
+TEST_CASE("the monitoring figures equal their definitions evaluated in double precision") {
+    // 70 hidden units (more than one block of the log-of-products sum), 600 columns (two full
+    // chunks and a shorter one), large pre-activations in both tails.
+    Rng rng(41);
+    Rbm r = rbm_create(9, 70, 0.8f, rng);
+    const Mat v = random_mat(9, 600, 2.0, rng);
+    const Real t = 0.7f;
+    const SesmTerms constants{1e-3f, 0.02f, 1.5f};
+    const EpochStats s = rbm_evaluate(r, v, t, constants);
+    const Eigen::MatrixXd vd = v.cast<double>(), W = r.W.cast<double>();
+    Eigen::MatrixXd z = W.transpose() * vd;
+    z.colwise() += r.c.cast<double>();
+    const Eigen::ArrayXXd p = 1.0 / (1.0 + (-z.array() / t).exp());
+    Eigen::MatrixXd recon = W * p.matrix();
+    recon.colwise() += r.b.cast<double>();
+    const Eigen::ArrayXXd l = 1.0 / (1.0 + (-1.5 * z.array()).exp());
+    const double n = static_cast<double>(v.cols());
+    CHECK(s.free_energy == doctest::Approx(mean_free_energy(r, v, t)).epsilon(1e-5));
+    CHECK(s.recon_error == doctest::Approx((recon - vd).squaredNorm() / static_cast<double>(v.size())).epsilon(1e-5));
+    CHECK(s.sparsity == doctest::Approx(0.02 * (1.0 + l.square()).log().sum() / n).epsilon(1e-5));
+    CHECK(s.regulariser == doctest::Approx(1e-3 * W.squaredNorm()).epsilon(1e-5));
+}
+
+TEST_CASE("Rng::normals gives the numbers of as many normal() calls, and the same state after") {
+    for (std::size_t n : {std::size_t{1}, std::size_t{2}, std::size_t{63}, std::size_t{64}, std::size_t{65}, std::size_t{301}}) {
+        Rng one(77, 3), block(77, 3);
+        if (n % 2 == 1) {  // start with a spare held
+            one.normal();
+            block.normal();
+        }
+        std::vector<double> out(n);
+        block.normals(out.data(), n);
+        for (std::size_t i = 0; i < n; ++i) CHECK(out[i] == one.normal());
+        for (int i = 0; i < 5; ++i) CHECK(block.normal() == one.normal());
+        CHECK(block.next_u64() == one.next_u64());
+    }
 }
