@@ -47,6 +47,20 @@ void stitch(BodyMesh& mesh, std::uint32_t base, int rings, int around) {
         }
 }
 
+// How finely a capsule is divided: vertices around, ring gaps along the body and in each cap.
+struct CapsuleDetail {
+    int around, body, cap;
+};
+constexpr int kMaxBody = 4, kMaxCap = 3;
+
+// Limbs and neck (radius 4 cm and more) as before, the forearm and foot a little coarser, the
+// hands, fingers and toes coarser still.
+CapsuleDetail capsule_detail(double radius) {
+    if (radius >= 0.04) return {10, kMaxBody, kMaxCap};
+    if (radius >= 0.031) return {8, 3, 2};
+    return {6, 2, 2};
+}
+
 // A capsule from a (radius r0) to b (radius r1), `width` times wider along the body's left-right
 // axis (x in the rest pose) than across it; the position along the axis chooses the weights:
 // near b it blends into `child`'s bone, near a into `parent_of_driver`'s (-1: none).
@@ -57,10 +71,13 @@ void add_capsule(BodyMesh& mesh, const Vec3& a, const Vec3& b, double r0, double
     const Vec3 d = axis / len;
     const Vec3 helper = std::abs(d.x()) < 0.9 ? Vec3::UnitX() : Vec3::UnitY();
     const Vec3 u = (helper - helper.dot(d) * d).normalized(), v = d.cross(u);  // u: across the body when the bone is not
-    constexpr int kAround = 10, kBody = 4, kCap = 3;  // ~3.5k vertices a body: software GL skins on one thread
+    // Thin bones (hands, fingers, toes: a few pixels across) get fewer vertices around and along:
+    // software GL pays for every triangle, however small, and at their size the facets do not show.
+    const CapsuleDetail detail = capsule_detail(std::max(r0, r1) * std::max(width, 1.0));
+    const int kAround = detail.around, kBody = detail.body, kCap = detail.cap;
     const std::uint32_t base = static_cast<std::uint32_t>(mesh.vertices.size());
     // Profile: (position along the axis, radius, normal's axial part).
-    std::array<std::array<double, 3>, 2 * kCap + kBody + 1> rings{};
+    std::array<std::array<double, 3>, 2 * kMaxCap + kMaxBody + 1> rings{};
     std::size_t n = 0;
     const double slope = (r0 - r1) / len;  // the body's normals lean towards the thinner end
     for (int i = kCap; i > 0; --i) {
@@ -72,7 +89,8 @@ void add_capsule(BodyMesh& mesh, const Vec3& a, const Vec3& b, double r0, double
         const double phi = std::numbers::pi / 2 * i / kCap;
         rings[n++] = {len + r1 * std::sin(phi), r1 * std::cos(phi), std::sin(phi)};
     }
-    for (const auto& ring : rings) {
+    for (std::size_t i = 0; i < n; ++i) {
+        const auto& ring = rings[i];
         const double s = std::clamp(ring[0] / len, 0.0, 1.0);
         const double w_child = child >= 0 ? 0.5 * smoothstep(0.65, 1.0, s) : 0.0;
         const double w_up = parent_of_driver >= 0 ? 0.5 * (1.0 - smoothstep(0.0, 0.35, s)) : 0.0;
@@ -86,7 +104,7 @@ void add_capsule(BodyMesh& mesh, const Vec3& a, const Vec3& b, double r0, double
                                            {1.0 - w_child - w_up, w_child, w_up}));
         }
     }
-    stitch(mesh, base, static_cast<int>(rings.size()), kAround);
+    stitch(mesh, base, static_cast<int>(n), kAround);
 }
 
 // One bone of the trunk's tube.
