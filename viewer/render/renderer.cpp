@@ -69,6 +69,7 @@ bool Renderer::init(const std::string& dir, std::string& error) {
     if (!joint_program_) return false;
     shadow_program_ = program_from(dir, "shadow", error);
     if (!shadow_program_) return false;
+    find_uniforms();
     // The ground (100 m square) and the unit square for shadows, in one buffer.
     const float quads[] = {-50, -50, 50, -50, 50, 50, -50, -50, 50, 50, -50, 50,
                            -1, -1, 1, -1, 1, 1, -1, -1, 1, 1, -1, 1};
@@ -81,6 +82,16 @@ bool Renderer::init(const std::string& dir, std::string& error) {
     glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 8, nullptr);
     glBindVertexArray(0);
     return true;
+}
+
+void Renderer::find_uniforms() {
+    const auto at = [](unsigned program, const char* name) { return glGetUniformLocation(program, name); };
+    body_ = {at(body_program_, "u_view_projection"), at(body_program_, "u_skin"),      at(body_program_, "u_offset"), at(body_program_, "u_colour"),
+             at(body_program_, "u_light_dir"),       at(body_program_, "u_eye"),       at(body_program_, "u_alpha")};
+    ground_ = {at(ground_program_, "u_view_projection"), at(ground_program_, "u_ground_y"), at(ground_program_, "u_eye")};
+    joint_ = {at(joint_program_, "u_view_projection"), at(joint_program_, "u_skin"),       at(joint_program_, "u_offset"),
+              at(joint_program_, "u_colour"),          at(joint_program_, "u_point_size"), at(joint_program_, "u_id_colours")};
+    shadow_ = {at(shadow_program_, "u_view_projection"), at(shadow_program_, "u_ground_y"), at(shadow_program_, "u_shadow")};
 }
 
 void Renderer::shutdown() {
@@ -197,9 +208,9 @@ void Renderer::draw_ground(float y, const std::vector<Shadow>& shadows) { draw_g
 void Renderer::draw_ground(float y, const std::vector<Shadow>& shadows, const std::vector<PixelRect>& visible) {
     glDisable(GL_CULL_FACE);
     glUseProgram(ground_program_);
-    glUniformMatrix4fv(glGetUniformLocation(ground_program_, "u_view_projection"), 1, GL_FALSE, glm::value_ptr(view_projection_));
-    glUniform1f(glGetUniformLocation(ground_program_, "u_ground_y"), y);
-    glUniform3fv(glGetUniformLocation(ground_program_, "u_eye"), 1, glm::value_ptr(eye_));
+    glUniformMatrix4fv(ground_.view_projection, 1, GL_FALSE, glm::value_ptr(view_projection_));
+    glUniform1f(ground_.ground_y, y);
+    glUniform3fv(ground_.eye, 1, glm::value_ptr(eye_));
     glBindVertexArray(ground_vao_);
     if (visible.empty()) {
         glDrawArrays(GL_TRIANGLES, 0, 6);
@@ -214,14 +225,13 @@ void Renderer::draw_ground(float y, const std::vector<Shadow>& shadows, const st
     }
     // Shadows: small quads just above the ground, multiplying it by (1 - alpha).
     glUseProgram(shadow_program_);
-    glUniformMatrix4fv(glGetUniformLocation(shadow_program_, "u_view_projection"), 1, GL_FALSE, glm::value_ptr(view_projection_));
-    glUniform1f(glGetUniformLocation(shadow_program_, "u_ground_y"), y);
+    glUniformMatrix4fv(shadow_.view_projection, 1, GL_FALSE, glm::value_ptr(view_projection_));
+    glUniform1f(shadow_.ground_y, y);
     glEnable(GL_BLEND);
     glBlendFunc(GL_ZERO, GL_ONE_MINUS_SRC_ALPHA);
     glDepthMask(GL_FALSE);
-    const GLint at = glGetUniformLocation(shadow_program_, "u_shadow");
     for (const Shadow& s : shadows) {
-        glUniform3f(at, s.x, s.z, s.radius);
+        glUniform3f(shadow_.shadow, s.x, s.z, s.radius);
         glDrawArrays(GL_TRIANGLES, 6, 6);
     }
     glDepthMask(GL_TRUE);
@@ -232,14 +242,14 @@ void Renderer::draw_ground(float y, const std::vector<Shadow>& shadows, const st
 
 void Renderer::draw_character(const CharacterDraw& c) {
     glUseProgram(body_program_);
-    glUniformMatrix4fv(glGetUniformLocation(body_program_, "u_view_projection"), 1, GL_FALSE, glm::value_ptr(view_projection_));
-    glUniformMatrix4fv(glGetUniformLocation(body_program_, "u_skin"), std::min(c.joint_count, 64), GL_FALSE, c.skin);
-    glUniform3fv(glGetUniformLocation(body_program_, "u_offset"), 1, glm::value_ptr(c.offset));
-    glUniform3fv(glGetUniformLocation(body_program_, "u_colour"), 1, glm::value_ptr(c.colour));
+    glUniformMatrix4fv(body_.view_projection, 1, GL_FALSE, glm::value_ptr(view_projection_));
+    glUniformMatrix4fv(body_.skin, std::min(c.joint_count, 64), GL_FALSE, c.skin);
+    glUniform3fv(body_.offset, 1, glm::value_ptr(c.offset));
+    glUniform3fv(body_.colour, 1, glm::value_ptr(c.colour));
     const glm::vec3 light = glm::normalize(glm::vec3(0.4f, 0.9f, 0.5f));
-    glUniform3fv(glGetUniformLocation(body_program_, "u_light_dir"), 1, glm::value_ptr(light));
-    glUniform3fv(glGetUniformLocation(body_program_, "u_eye"), 1, glm::value_ptr(eye_));
-    const int alpha = glGetUniformLocation(body_program_, "u_alpha");
+    glUniform3fv(body_.light_dir, 1, glm::value_ptr(light));
+    glUniform3fv(body_.eye, 1, glm::value_ptr(eye_));
+    const int alpha = body_.alpha;
     const bool translucent = c.alpha < 1.0f;
     glBindVertexArray(c.mesh->vao);
     if (translucent) {
@@ -265,13 +275,13 @@ void Renderer::draw_joints(const CharacterDraw& c, const GpuMesh& joints, JointM
     glDisable(GL_DEPTH_TEST);
     glEnable(GL_PROGRAM_POINT_SIZE);
     glUseProgram(joint_program_);
-    glUniformMatrix4fv(glGetUniformLocation(joint_program_, "u_view_projection"), 1, GL_FALSE, glm::value_ptr(view_projection_));
-    glUniformMatrix4fv(glGetUniformLocation(joint_program_, "u_skin"), std::min(c.joint_count, 64), GL_FALSE, c.skin);
-    glUniform3fv(glGetUniformLocation(joint_program_, "u_offset"), 1, glm::value_ptr(c.offset));
+    glUniformMatrix4fv(joint_.view_projection, 1, GL_FALSE, glm::value_ptr(view_projection_));
+    glUniformMatrix4fv(joint_.skin, std::min(c.joint_count, 64), GL_FALSE, c.skin);
+    glUniform3fv(joint_.offset, 1, glm::value_ptr(c.offset));
     const glm::vec3 dark(0.12f, 0.12f, 0.14f);
-    glUniform3fv(glGetUniformLocation(joint_program_, "u_colour"), 1, glm::value_ptr(dark));
-    glUniform1f(glGetUniformLocation(joint_program_, "u_point_size"), mode == JointMarkers::kIds ? 3.0f : 6.0f);
-    glUniform1i(glGetUniformLocation(joint_program_, "u_id_colours"), mode == JointMarkers::kIds ? 1 : 0);
+    glUniform3fv(joint_.colour, 1, glm::value_ptr(dark));
+    glUniform1f(joint_.point_size, mode == JointMarkers::kIds ? 3.0f : 6.0f);
+    glUniform1i(joint_.id_colours, mode == JointMarkers::kIds ? 1 : 0);
     glBindVertexArray(joints.vao);
     glDrawArrays(GL_POINTS, 0, joints.index_count);
     glBindVertexArray(0);

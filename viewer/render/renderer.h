@@ -77,7 +77,26 @@ public:
     void read_pixels(int width, int height, std::vector<unsigned char>& rgb);
 
 private:
+    // Uniform locations, looked up once after linking (not by name at every draw).
+    struct BodyUniforms {
+        int view_projection = -1, skin = -1, offset = -1, colour = -1, light_dir = -1, eye = -1, alpha = -1;
+    };
+    struct GroundUniforms {
+        int view_projection = -1, ground_y = -1, eye = -1;
+    };
+    struct JointUniforms {
+        int view_projection = -1, skin = -1, offset = -1, colour = -1, point_size = -1, id_colours = -1;
+    };
+    struct ShadowUniforms {
+        int view_projection = -1, ground_y = -1, shadow = -1;
+    };
+    void find_uniforms();
+
     unsigned body_program_ = 0, ground_program_ = 0, joint_program_ = 0, shadow_program_ = 0;
+    BodyUniforms body_{};
+    GroundUniforms ground_{};
+    JointUniforms joint_{};
+    ShadowUniforms shadow_{};
     std::vector<unsigned char> row_;
     unsigned ground_vao_ = 0, ground_vbo_ = 0;
     glm::mat4 view_projection_{1.0f};
