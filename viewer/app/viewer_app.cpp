@@ -461,7 +461,11 @@ void ViewerApp::render(int w, int h) {
     glm::vec3 eye;
     const glm::mat4 vp = camera_.view_projection(w, h, eye);
     renderer_.begin(w, h, vp, eye);
-    if (clip_player_.loaded()) return clip_player_.render(renderer_, vp, w, h, ground_, state_.clip.show_ghost, view_);
+    if (clip_player_.loaded()) {
+        clip_player_.render(renderer_, vp, w, h, ground_, state_.clip.show_ghost, view_);
+        fill_panels(w, h);
+        return;
+    }
     shadow_scratch_.clear();
     for (int i = 0; i < simulation_.count(); ++i)
         if (shown(i) && static_cast<int>(shadow_scratch_.size()) < kMaxSeries) {
@@ -492,17 +496,29 @@ void ViewerApp::render(int w, int h) {
         ++s;
     }
     // The ground last: the depth test then skips its fragments behind the bodies. Not under the
-    // expanded panels once the UI is laid out (they are opaque; their rounded corners show what
-    // is behind, so each keeps a margin).
+    // expanded panels once the UI is laid out (they are opaque).
     covered_scratch_.clear();
     if (state_.layout_ready)
         for (const PanelState& p : state_.panels)
-            if (p.shown && !p.collapsed && p.rect.width() > 16 && p.rect.height() > 16)
-                covered_scratch_.push_back({p.rect.x0 + 5, p.rect.y0 + 5, p.rect.x1 - 5, p.rect.y1 - 5});
+            if (p.shown && !p.collapsed && p.rect.width() > 16 && p.rect.height() > 16) covered_scratch_.push_back({p.rect.x0, p.rect.y0, p.rect.x1, p.rect.y1});
     uncovered_rects(w, h, covered_scratch_, visible_scratch_);
     if (covered_scratch_.empty()) visible_scratch_.clear();
     renderer_.draw_ground(ground_, shadow_scratch_, visible_scratch_);
+    fill_panels(w, h);
     renderer_.flush();
+}
+
+void ViewerApp::fill_panels(int w, int h) {
+    if (!state_.layout_ready || !state_.panels_prefilled) return;
+    panel_rects_.clear();
+    const auto pixel = [](float v, int hi) { return std::clamp(static_cast<int>(std::lround(v)), 0, hi); };
+    for (const PanelState& p : state_.panels)
+        if (p.shown && !p.collapsed) {
+            const int x0 = pixel(p.rect.x0, w), x1 = pixel(p.rect.x1, w), y0 = pixel(p.rect.y0, h), y1 = pixel(p.rect.y1, h);
+            if (x1 > x0 && y1 > y0) panel_rects_.push_back({x0, h - y1, x1 - x0, y1 - y0});
+        }
+    const auto& c = state_.panel_background;
+    renderer_.fill_rects(panel_rects_, glm::vec3(c[0], c[1], c[2]));
 }
 
 JointMarkers ViewerApp::markers() const {

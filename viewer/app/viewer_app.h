@@ -112,6 +112,9 @@ public:
 
 private:
     static constexpr int kHistorySteps = 4096;
+    // After the scene: the expanded panels' rectangles in their background colour, when the
+    // panels leave it to the renderer (UiState::panels_prefilled).
+    void fill_panels(int width, int height);
 
     void apply_input(const InputState& input, bool ui_has_mouse);
     void steer(const InputState& input);
@@ -178,6 +181,7 @@ private:
     unsigned ui_texture_ = 0;
     std::vector<std::array<float, 4>> covered_scratch_;  // the opaque panels, for the ground
     std::vector<PixelRect> visible_scratch_;
+    std::vector<PixelRect> panel_rects_;  // the expanded panels, filled with their background
 };
 
 }  // namespace tdbn::viewer

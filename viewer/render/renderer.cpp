@@ -240,6 +240,18 @@ void Renderer::draw_ground(float y, const std::vector<Shadow>& shadows, const st
     glEnable(GL_CULL_FACE);
 }
 
+void Renderer::fill_rects(const std::vector<PixelRect>& rects, const glm::vec3& colour) {
+    if (rects.empty()) return;
+    const GLboolean scissored = glIsEnabled(GL_SCISSOR_TEST);
+    glEnable(GL_SCISSOR_TEST);
+    glClearColor(colour.r, colour.g, colour.b, 1.0f);
+    for (const PixelRect& r : rects) {
+        glScissor(r.x, r.y, r.width, r.height);
+        glClear(GL_COLOR_BUFFER_BIT);
+    }
+    if (!scissored) glDisable(GL_SCISSOR_TEST);
+}
+
 void Renderer::draw_character(const CharacterDraw& c) {
     glUseProgram(body_program_);
     glUniformMatrix4fv(body_.view_projection, 1, GL_FALSE, glm::value_ptr(view_projection_));

@@ -60,6 +60,8 @@ public:
     // The ground only inside `visible` (scissored): what opaque panels hide is not shaded, which
     // a software renderer would pay for pixel by pixel. Empty: everywhere.
     void draw_ground(float y, const std::vector<Shadow>& shadows, const std::vector<PixelRect>& visible);
+    // Fills each rectangle with `colour` (a scissored clear: no shading, no blending).
+    void fill_rects(const std::vector<PixelRect>& rects, const glm::vec3& colour);
     void draw_character(const CharacterDraw& c);
     // Markers on every joint, drawn over everything: dark dots, or (kIds) colour (j + 1, 0, 255)
     // for joint j, 3 pixels square, for image tests.

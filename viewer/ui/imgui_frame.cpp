@@ -13,7 +13,7 @@ void ui_create() {
     ImGui::CreateContext();
     ImGui::GetIO().IniFilename = nullptr;  // no imgui.ini next to the user's files
     ImGui::StyleColorsLight();
-    ImGui::GetStyle().WindowRounding = 4.0f;
+    ImGui::GetStyle().WindowRounding = 0.0f;  // square: the renderer fills the panels' backgrounds as rectangles
 }
 bool ui_gl_init() { return ImGui_ImplOpenGL3_Init("#version 330"); }
 void ui_new_frame() {

@@ -509,7 +509,10 @@ void panel_window(int i, UiState& st, const UiView& v, const Rect& r, const ImVe
     ImGui::SetNextWindowSize(ImVec2(r.width(), std::max(height, ImGui::GetFrameHeight())), ImGuiCond_Always);
     ImGui::SetNextWindowCollapsed(p.collapsed, ImGuiCond_Always);
     ImGuiWindowFlags flags = ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoSavedSettings;
+    // A transparent background is not drawn at all (the border still is).
+    if (st.panels_prefilled) ImGui::PushStyleColor(ImGuiCol_WindowBg, IM_COL32(0, 0, 0, 0));
     const bool open = ImGui::Begin(e.spec.name, nullptr, flags);
+    if (st.panels_prefilled) ImGui::PopStyleColor();
     p.collapsed = ImGui::IsWindowCollapsed();
     audit_title(e.spec.name);
     if (open) {
@@ -540,9 +543,14 @@ bool ui_draw(UiState& st, const UiView& v) {
         st.reset_layout = false;
     }
     PanelSpec specs[kPanelCount];
+    const ImGuiContext& g = *ImGui::GetCurrentContext();
+    const ImVec4 background = ImGui::GetStyleColorVec4(ImGuiCol_WindowBg);
+    st.panels_prefilled = g.MovingWindow == nullptr && background.w >= 1.0f;
+    st.panel_background = {background.x, background.y, background.z};
     for (int i = 0; i < kPanelCount; ++i) {
         specs[i] = kPanels[i].spec;
         st.panels[static_cast<std::size_t>(i)].shown = kPanels[i].shown(st);
+        if (st.panels[static_cast<std::size_t>(i)].floating) st.panels_prefilled = false;
     }
     LayoutInput in;
     in.width = display.x;

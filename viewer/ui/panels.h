@@ -53,6 +53,12 @@ struct UiState {
     // Written by ui_draw: where the 3-D view shows (the region the panels leave free), as
     // fractions of the display's width and height from the top left.
     Rect view_region{0.0f, 0.0f, 1.0f, 1.0f};
+    // Written by ui_draw: true when no panel floats, so none overlaps another; then the expanded
+    // panels leave their background to the renderer, which fills their rectangles with
+    // `panel_background` (RGB) after the scene: a software renderer clears pixels for much less
+    // than it blends them.
+    bool panels_prefilled = false;
+    std::array<float, 3> panel_background{};
 };
 
 inline constexpr int kPlotChannels = 11;
