@@ -35,8 +35,11 @@ bool encode(int width, int height, const unsigned char* rgb, std::string& out) {
         return false;
     }
     png_set_write_fn(png, &out, append, flush);
+    // The fastest deflate level, rows unfiltered: on these frames (flat floor squares, panels)
+    // no filter is both faster to encode and smaller than the Sub filter (2.2 against 2.6 ms,
+    // 53 against 56 kB for a 640x480 frame with the panels).
     png_set_compression_level(png, 1);
-    png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_SUB);
+    png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_NONE);
     png_set_IHDR(png, info, static_cast<png_uint_32>(width), static_cast<png_uint_32>(height), 8, PNG_COLOR_TYPE_RGB,
                  PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_BASE, PNG_FILTER_TYPE_BASE);
     png_write_info(png, info);
