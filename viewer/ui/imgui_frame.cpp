@@ -14,6 +14,9 @@ void ui_create() {
     ImGui::GetIO().IniFilename = nullptr;  // no imgui.ini next to the user's files
     ImGui::StyleColorsLight();
     ImGui::GetStyle().WindowRounding = 0.0f;  // square: the renderer fills the panels' backgrounds as rectangles
+    // Lines without anti-aliased fringes: the plots' 1-pixel lines look the same (their edges are
+    // already crisp with the atlas sampled nearest), with fewer triangles for a software renderer.
+    ImGui::GetStyle().AntiAliasedLines = false;
 }
 bool ui_gl_init() { return ImGui_ImplOpenGL3_Init("#version 330"); }
 void ui_new_frame() {
