@@ -51,10 +51,11 @@ void stitch(BodyMesh& mesh, std::uint32_t base, int rings, int around) {
 struct CapsuleDetail {
     int around, body, cap;
 };
-constexpr int kMaxBody = 4, kMaxCap = 3;
+constexpr int kMaxBody = 4, kMaxCap = 2;
 
-// Limbs and neck (radius 4 cm and more) as before, the forearm and foot a little coarser, the
-// hands, fingers and toes coarser still.
+// Limbs and neck (radius 4 cm and more) finest, the forearm and foot a little coarser, the
+// hands, fingers and toes coarser still. Caps in two steps of 45 degrees: they are mostly inside
+// the neighbouring bone, and where they show (knees, elbows) a few pixels across.
 CapsuleDetail capsule_detail(double radius) {
     if (radius >= 0.04) return {10, kMaxBody, kMaxCap};
     if (radius >= 0.031) return {8, 3, 2};
@@ -119,7 +120,7 @@ struct TrunkBone {
 // (f < 1/2) or after it (f > 1/2), so the tube bends smoothly and shows no seam where they meet;
 // the bottom cap (the pelvis) moves with `below`, the first bone's parent (the root).
 void add_trunk(BodyMesh& mesh, const std::vector<TrunkBone>& bones, int below) {
-    constexpr int kAround = 12, kPerBone = 3, kCap = 4;
+    constexpr int kAround = 12, kPerBone = 3, kCap = 3;
     struct Ring {
         Vec3 centre, d;
         double radius, width, axial;  // axial: the normal's part along d
