@@ -87,3 +87,30 @@ TEST_CASE("the body's shapes: a thigh thicker than an upper arm, a head, a trunk
     // Every vertex's weights sum to 1.
     for (const BodyVertex& v : b.mesh.vertices) REQUIRE(v.weights[0] + v.weights[1] + v.weights[2] == doctest::Approx(1.0f).epsilon(1e-5));
 }
+
+TEST_CASE("the coarse body: about a third of the triangles, the same extent and skinning") {
+    const RestBody b = rest_body();
+    const BodyMesh coarse = body_mesh_build(b.skeleton, b.rest, b.ends, BodyDetail::kCoarse);
+    const std::size_t full_triangles = b.mesh.indices.size() / 3, coarse_triangles = coarse.indices.size() / 3;
+    MESSAGE("triangles: full " << full_triangles << ", coarse " << coarse_triangles);
+    CHECK(coarse_triangles * 100 < full_triangles * 40);
+    CHECK(coarse_triangles * 100 > full_triangles * 15);
+    const auto extent = [](const BodyMesh& m) {
+        Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e9), hi = -lo;
+        for (const BodyVertex& v : m.vertices)
+            for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], double{v.position[k]}), hi[k] = std::max(hi[k], double{v.position[k]});
+        return std::pair{lo, hi};
+    };
+    const auto [lo, hi] = extent(b.mesh);
+    const auto [clo, chi] = extent(coarse);
+    CHECK((clo - lo).cwiseAbs().maxCoeff() < 0.02);
+    CHECK((chi - hi).cwiseAbs().maxCoeff() < 0.02);
+    std::vector<char> drives(static_cast<std::size_t>(b.skeleton.joint_count()), 0), coarse_drives = drives;
+    for (const BodyVertex& v : b.mesh.vertices) drives[static_cast<std::size_t>(v.joints[0])] = 1;
+    for (const BodyVertex& v : coarse.vertices) {
+        CHECK(v.weights[0] + v.weights[1] + v.weights[2] == doctest::Approx(1.0f));
+        coarse_drives[static_cast<std::size_t>(v.joints[0])] = 1;
+    }
+    CHECK(coarse_drives == drives);  // every bone of the full body is there
+    for (std::uint32_t i : coarse.indices) REQUIRE(i < coarse.vertices.size());
+}

@@ -19,6 +19,7 @@ Character::Character(GaitModel model, std::string label, int capacity, Result<Mo
     std::vector<Vec3> ends(static_cast<std::size_t>(end_site_count(s)));
     fk_end_sites(s, rest_, rotations_, ends);
     mesh_ = body_mesh_build(s, rest_, ends);
+    coarse_mesh_ = body_mesh_build(s, rest_, ends, BodyDetail::kCoarse);
     skin_.assign(static_cast<std::size_t>(16 * nj), 0.0f);
     previous_.assign(static_cast<std::size_t>(nc), 0.0);
     current_ = previous_;

@@ -43,6 +43,8 @@ public:
     const GaitModel& model() const { return *model_; }
     const std::string& label() const { return label_; }
     const BodyMesh& mesh() const { return mesh_; }
+    // The same body with about a third of the triangles, for drawing it small.
+    const BodyMesh& coarse_mesh() const { return coarse_mesh_; }
     const std::vector<float>& skin() const { return skin_; }
     const std::vector<Vec3>& positions() const { return positions_; }
     // Rest-pose joint positions (every channel zero), metres.
@@ -71,7 +73,7 @@ private:
     std::unique_ptr<GaitModel> model_;
     GaitGenerator generator_;
     std::string label_;
-    BodyMesh mesh_;
+    BodyMesh mesh_, coarse_mesh_;
     std::vector<Vec3> rest_, positions_;
     std::vector<Mat3> rotations_;
     std::vector<float> skin_;

@@ -197,6 +197,7 @@ void ViewerApp::add_character(GaitModel model, const std::string& label) {
     simulation_.add(std::move(model), label, data_dir_);
     const Character& c = simulation_.character(simulation_.count() - 1);
     meshes_.push_back(renderer_.upload(c.mesh()));
+    coarse_meshes_.push_back(renderer_.upload(c.coarse_mesh()));
     joint_meshes_.push_back(renderer_.upload_joints(c.rest()));
     view_.variant_names.push_back(label);
     view_.variant_colours.push_back(colour_of(simulation_.count() - 1));
@@ -478,14 +479,14 @@ void ViewerApp::render(int w, int h) {
         if (!shown(i)) continue;
         const Character& c = simulation_.character(i);
         CharacterDraw d;
-        d.mesh = &meshes_[static_cast<std::size_t>(i)];
+        d.offset = glm::vec3(offset_of(i), 0.0f, 0.0f);
+        d.mesh = &mesh_for(i, vp, w, h, d.offset.x);
         d.skin = c.skin().data();
         d.joint_count = c.model().skeleton.joint_count();
         const auto colour = colour_of(i);
         d.colour = glm::vec3(colour[0], colour[1], colour[2]);
         // Side by side, a highlighted character keeps its colour and the others fade to grey.
         if (state_.highlight >= 0 && state_.highlight != i) d.colour = glm::mix(d.colour, glm::vec3(0.78f, 0.79f, 0.81f), 0.7f);
-        d.offset = glm::vec3(offset_of(i), 0.0f, 0.0f);
         renderer_.draw_character(d);
         renderer_.draw_joints(d, joint_meshes_[static_cast<std::size_t>(i)], markers());
         // Label position: above the head, projected to pixels (top-left origin).
@@ -506,6 +507,16 @@ void ViewerApp::render(int w, int h) {
     renderer_.draw_ground(ground_, shadow_scratch_, visible_scratch_);
     fill_panels(w, h);
     renderer_.flush();
+}
+
+const GpuMesh& ViewerApp::mesh_for(int i, const glm::mat4& vp, int w, int h, float offset) const {
+    // The pelvis and a point 0.95 m above it: about half the body's height on the screen.
+    const Vec3& root = simulation_.character(i).positions()[0];
+    const glm::vec3 pelvis(static_cast<float>(root.x()) + offset, static_cast<float>(root.y()), static_cast<float>(root.z()));
+    glm::vec2 low, high;
+    const bool small = project_to_pixels(vp, pelvis, w, h, low) && project_to_pixels(vp, pelvis + glm::vec3(0.0f, 0.95f, 0.0f), w, h, high) &&
+                       glm::distance(low, high) < kCoarseBelowPixels / 2;
+    return (small ? coarse_meshes_ : meshes_)[static_cast<std::size_t>(i)];
 }
 
 void ViewerApp::fill_panels(int w, int h) {
@@ -716,6 +727,7 @@ void ViewerApp::shutdown() {
     if (recorder_.recording()) (void)recorder_.set_recording(false, "");
     clip_player_.close(renderer_);
     for (auto& m : meshes_) renderer_.release(m);
+    for (auto& m : coarse_meshes_) renderer_.release(m);
     for (auto& m : joint_meshes_) renderer_.release(m);
     renderer_.shutdown();
 }

@@ -115,6 +115,10 @@ private:
     // After the scene: the expanded panels' rectangles in their background colour, when the
     // panels leave it to the renderer (UiState::panels_prefilled).
     void fill_panels(int width, int height);
+    // Character i's body mesh for this view: the coarse one while the body is under
+    // kCoarseBelowPixels tall on the screen (software GL sets up every triangle, however small).
+    const GpuMesh& mesh_for(int i, const glm::mat4& vp, int width, int height, float offset) const;
+    static constexpr float kCoarseBelowPixels = 260.0f;
 
     void apply_input(const InputState& input, bool ui_has_mouse);
     void steer(const InputState& input);
@@ -151,7 +155,7 @@ private:
     BackgroundTraining training_;
     ClipPlayer clip_player_;
     TrainingSnapshot training_view_;
-    std::vector<GpuMesh> meshes_, joint_meshes_;
+    std::vector<GpuMesh> meshes_, coarse_meshes_, joint_meshes_;
     std::vector<std::array<int, kPlotChannels>> plot_channels_;  // per character
     JointMarkers forced_markers_ = JointMarkers::kOff;
     UiState state_;

@@ -56,17 +56,19 @@ constexpr int kMaxBody = 4, kMaxCap = 2;
 // Limbs and neck (radius 4 cm and more) finest, the forearm and foot a little coarser, the
 // hands, fingers and toes coarser still. Caps in two steps of 45 degrees: they are mostly inside
 // the neighbouring bone, and where they show (knees, elbows) a few pixels across.
-CapsuleDetail capsule_detail(double radius) {
-    if (radius >= 0.04) return {10, kMaxBody, kMaxCap};
-    if (radius >= 0.031) return {8, 3, 2};
-    return {6, 2, 2};
+// Coarse: about a third of the triangles, for a body a couple of hundred pixels tall.
+CapsuleDetail capsule_detail(double radius, BodyDetail detail) {
+    const bool coarse = detail == BodyDetail::kCoarse;
+    if (radius >= 0.04) return coarse ? CapsuleDetail{6, 2, 1} : CapsuleDetail{10, kMaxBody, kMaxCap};
+    if (radius >= 0.031) return coarse ? CapsuleDetail{6, 1, 1} : CapsuleDetail{8, 3, 2};
+    return coarse ? CapsuleDetail{4, 1, 1} : CapsuleDetail{6, 2, 2};
 }
 
 // A capsule from a (radius r0) to b (radius r1), `width` times wider along the body's left-right
 // axis (x in the rest pose) than across it; the position along the axis chooses the weights:
 // near b it blends into `child`'s bone, near a into `parent_of_driver`'s (-1: none).
 void add_capsule(BodyMesh& mesh, const Vec3& a, const Vec3& b, double r0, double r1, double width, int driver, int parent_of_driver,
-                 int child) {
+                 int child, BodyDetail body_detail) {
     const Vec3 axis = b - a;
     const double len = axis.norm();
     const Vec3 d = axis / len;
@@ -74,7 +76,7 @@ void add_capsule(BodyMesh& mesh, const Vec3& a, const Vec3& b, double r0, double
     const Vec3 u = (helper - helper.dot(d) * d).normalized(), v = d.cross(u);  // u: across the body when the bone is not
     // Thin bones (hands, fingers, toes: a few pixels across) get fewer vertices around and along:
     // software GL pays for every triangle, however small, and at their size the facets do not show.
-    const CapsuleDetail detail = capsule_detail(std::max(r0, r1) * std::max(width, 1.0));
+    const CapsuleDetail detail = capsule_detail(std::max(r0, r1) * std::max(width, 1.0), body_detail);
     const int kAround = detail.around, kBody = detail.body, kCap = detail.cap;
     const std::uint32_t base = static_cast<std::uint32_t>(mesh.vertices.size());
     // Profile: (position along the axis, radius, normal's axial part).
@@ -119,8 +121,9 @@ struct TrunkBone {
 // fraction f along bone k moves with bone k, blended linearly towards the bone before it
 // (f < 1/2) or after it (f > 1/2), so the tube bends smoothly and shows no seam where they meet;
 // the bottom cap (the pelvis) moves with `below`, the first bone's parent (the root).
-void add_trunk(BodyMesh& mesh, const std::vector<TrunkBone>& bones, int below) {
-    constexpr int kAround = 12, kPerBone = 3, kCap = 3;
+void add_trunk(BodyMesh& mesh, const std::vector<TrunkBone>& bones, int below, BodyDetail detail) {
+    const bool coarse = detail == BodyDetail::kCoarse;
+    const int kAround = coarse ? 8 : 12, kPerBone = coarse ? 2 : 3, kCap = coarse ? 2 : 3;
     struct Ring {
         Vec3 centre, d;
         double radius, width, axial;  // axial: the normal's part along d
@@ -177,8 +180,9 @@ void add_trunk(BodyMesh& mesh, const std::vector<TrunkBone>& bones, int below) {
 }
 
 // A sphere moving rigidly with `joint`.
-void add_sphere(BodyMesh& mesh, const Vec3& centre, double r, int joint) {
-    constexpr int kAround = 12, kStacks = 8;
+void add_sphere(BodyMesh& mesh, const Vec3& centre, double r, int joint, BodyDetail detail) {
+    const bool coarse = detail == BodyDetail::kCoarse;
+    const int kAround = coarse ? 8 : 12, kStacks = coarse ? 5 : 8;
     const std::uint32_t base = static_cast<std::uint32_t>(mesh.vertices.size());
     for (int i = 0; i <= kStacks; ++i) {
         const double phi = std::numbers::pi * i / kStacks;  // from the top
@@ -198,7 +202,7 @@ bool ends_with(const std::string& name, const char* suffix) {
 
 // A segment of bone `name` from a to b (the trunk's bones are gathered into `trunk`).
 void add_bone(BodyMesh& mesh, std::vector<TrunkBone>& trunk, const std::string& name, const Vec3& a, const Vec3& b, int driver,
-              int parent_of_driver, int child) {
+              int parent_of_driver, int child, BodyDetail detail) {
     const double len = (b - a).norm();
     const BoneShape* shape = body_shape(name);
     if (shape && shape->kind == BoneShape::kTrunk) {
@@ -206,12 +210,12 @@ void add_bone(BodyMesh& mesh, std::vector<TrunkBone>& trunk, const std::string& 
         return;
     }
     if (shape && shape->kind == BoneShape::kSphere) {
-        add_sphere(mesh, a + shape->at * (b - a), shape->start_radius, driver);
+        add_sphere(mesh, a + shape->at * (b - a), shape->start_radius, driver, detail);
         return;
     }
     const double fallback = std::clamp(0.12 * len, 0.02, 0.06);
     add_capsule(mesh, a, b, shape ? shape->start_radius : fallback, shape ? shape->end_radius : fallback, shape ? shape->width : 1.0, driver,
-                parent_of_driver, child);
+                parent_of_driver, child, detail);
 }
 
 }  // namespace
@@ -237,7 +241,7 @@ const BoneShape* body_shape(const std::string& name) {
     return nullptr;
 }
 
-BodyMesh body_mesh_build(const Skeleton& s, const std::vector<Vec3>& rest, const std::vector<Vec3>& rest_ends) {
+BodyMesh body_mesh_build(const Skeleton& s, const std::vector<Vec3>& rest, const std::vector<Vec3>& rest_ends, BodyDetail detail) {
     BodyMesh mesh;
     std::vector<TrunkBone> trunk;
     std::vector<int> child_count(static_cast<std::size_t>(s.joint_count()), 0);
@@ -250,20 +254,20 @@ BodyMesh body_mesh_build(const Skeleton& s, const std::vector<Vec3>& rest, const
         bool drawn = false;  // children that all start at the bone's end (thorax: the neck and both clavicles) make one segment
         for (int k = 1; k < j && !drawn; ++k) drawn = s.parent(k) == p && (rest[k] - rest[j]).norm() < 1e-4;
         if (drawn) continue;
-        add_bone(mesh, trunk, s.joint_name(p), rest[p], rest[j], p, s.parent(p), child_count[static_cast<std::size_t>(j)] > 0 ? j : -1);
+        add_bone(mesh, trunk, s.joint_name(p), rest[p], rest[j], p, s.parent(p), child_count[static_cast<std::size_t>(j)] > 0 ? j : -1, detail);
     }
     int e = 0;
     for (int j = 0; j < s.joint_count(); ++j) {
         if (!s.has_end_site(j)) continue;
         const Vec3& b = rest_ends[static_cast<std::size_t>(e++)];
         if ((b - rest[j]).norm() < 1e-3) continue;
-        add_bone(mesh, trunk, s.joint_name(j), rest[j], b, j, s.parent(j), -1);
+        add_bone(mesh, trunk, s.joint_name(j), rest[j], b, j, s.parent(j), -1, detail);
     }
-    if (!trunk.empty()) add_trunk(mesh, trunk, s.parent(trunk.front().joint));  // bones in skeleton order: from the pelvis up
+    if (!trunk.empty()) add_trunk(mesh, trunk, s.parent(trunk.front().joint), detail);  // bones in skeleton order: from the pelvis up
     for (const Bridge& b : kBridges) {
         const int from = s.find_joint(b.from), to = s.find_joint(b.to), driver = s.find_joint(b.driver);
         if (from >= 0 && to >= 0 && driver >= 0 && (rest[to] - rest[from]).norm() > 1e-3)
-            add_capsule(mesh, rest[from], rest[to], b.radius, b.radius, 1.0, driver, -1, -1);
+            add_capsule(mesh, rest[from], rest[to], b.radius, b.radius, 1.0, driver, -1, -1, detail);
     }
     return mesh;
 }

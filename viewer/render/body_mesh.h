@@ -45,9 +45,14 @@ const std::vector<BoneShape>& body_shapes();
 // The shape of the bone named `name`, or nullptr when the table has none.
 const BoneShape* body_shape(const std::string& name);
 
+// How finely the body is divided: full, or coarse (about a third of the triangles) for a body
+// drawn small, where software GL would spend its time setting up triangles of a few pixels.
+enum class BodyDetail { kFull, kCoarse };
+
 // `rest` holds the rest-pose joint positions (metres) and `rest_ends` the end-site positions, as
 // from fk_pose / fk_end_sites with every channel at zero.
-BodyMesh body_mesh_build(const Skeleton& skeleton, const std::vector<Vec3>& rest, const std::vector<Vec3>& rest_ends);
+BodyMesh body_mesh_build(const Skeleton& skeleton, const std::vector<Vec3>& rest, const std::vector<Vec3>& rest_ends,
+                         BodyDetail detail = BodyDetail::kFull);
 
 // Skin matrices for a pose: S_j = [R_j | p_j - R_j p_rest_j], column-major 4x4 floats, one per
 // joint, written into `out` (16 * joint_count floats). Rest-pose rotations are the identity.
