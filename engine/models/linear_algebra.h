@@ -33,8 +33,9 @@ double sum_by_columns(const Eigen::DenseBase<Derived>& a) {
 }
 
 // Sum over all entries of log(1 + a), each entry in [0, 1]: per column the log of the product of
-// (1 + a) over blocks of at most 64 rows (a product below 2^64, exact to a few float ulps), so one
-// logarithm per block and column instead of one per entry; added in double.
+// (1 + a) over blocks of at most 64 rows (a product below 2^64 whose logarithm is within about
+// 4e-6 of the sum of the terms'), so one logarithm per block and column instead of one per entry;
+// added in double.
 template <class Derived>
 double sum_log1p_unit(const Eigen::ArrayBase<Derived>& a) {
     constexpr Eigen::Index kBlock = 64;
