@@ -58,6 +58,18 @@ unsigned program_from(const std::string& dir, const std::string& stem, std::stri
     return p;
 }
 
+// Runs draw() once per rectangle with the scissor box on it, then leaves the scissor test as it was.
+template <class Draw>
+void for_each_scissor(const std::vector<PixelRect>& rects, Draw draw) {
+    const GLboolean scissored = glIsEnabled(GL_SCISSOR_TEST);
+    glEnable(GL_SCISSOR_TEST);
+    for (const PixelRect& r : rects) {
+        glScissor(r.x, r.y, r.width, r.height);
+        draw();
+    }
+    if (!scissored) glDisable(GL_SCISSOR_TEST);
+}
+
 }  // namespace
 
 bool Renderer::init(const std::string& dir, std::string& error) {
@@ -215,13 +227,7 @@ void Renderer::draw_ground(float y, const std::vector<Shadow>& shadows, const st
     if (visible.empty()) {
         glDrawArrays(GL_TRIANGLES, 0, 6);
     } else {
-        const GLboolean scissored = glIsEnabled(GL_SCISSOR_TEST);
-        glEnable(GL_SCISSOR_TEST);
-        for (const PixelRect& r : visible) {
-            glScissor(r.x, r.y, r.width, r.height);
-            glDrawArrays(GL_TRIANGLES, 0, 6);
-        }
-        if (!scissored) glDisable(GL_SCISSOR_TEST);
+        for_each_scissor(visible, [] { glDrawArrays(GL_TRIANGLES, 0, 6); });
     }
     // Shadows: small quads just above the ground, multiplying it by (1 - alpha).
     glUseProgram(shadow_program_);
@@ -242,14 +248,8 @@ void Renderer::draw_ground(float y, const std::vector<Shadow>& shadows, const st
 
 void Renderer::fill_rects(const std::vector<PixelRect>& rects, const glm::vec3& colour) {
     if (rects.empty()) return;
-    const GLboolean scissored = glIsEnabled(GL_SCISSOR_TEST);
-    glEnable(GL_SCISSOR_TEST);
     glClearColor(colour.r, colour.g, colour.b, 1.0f);
-    for (const PixelRect& r : rects) {
-        glScissor(r.x, r.y, r.width, r.height);
-        glClear(GL_COLOR_BUFFER_BIT);
-    }
-    if (!scissored) glDisable(GL_SCISSOR_TEST);
+    for_each_scissor(rects, [] { glClear(GL_COLOR_BUFFER_BIT); });
 }
 
 void Renderer::draw_character(const CharacterDraw& c) {
@@ -261,7 +261,6 @@ void Renderer::draw_character(const CharacterDraw& c) {
     const glm::vec3 light = glm::normalize(glm::vec3(0.4f, 0.9f, 0.5f));
     glUniform3fv(body_.light_dir, 1, glm::value_ptr(light));
     glUniform3fv(body_.eye, 1, glm::value_ptr(eye_));
-    const int alpha = body_.alpha;
     const bool translucent = c.alpha < 1.0f;
     glBindVertexArray(c.mesh->vao);
     if (translucent) {
@@ -269,11 +268,11 @@ void Renderer::draw_character(const CharacterDraw& c) {
         // where the depth is that surface's.
         glEnable(GL_BLEND);
         glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
-        glUniform1f(alpha, 0.0f);
+        glUniform1f(body_.alpha, 0.0f);
         glDrawElements(GL_TRIANGLES, c.mesh->index_count, GL_UNSIGNED_INT, nullptr);
         glDepthMask(GL_FALSE);
     }
-    glUniform1f(alpha, c.alpha);
+    glUniform1f(body_.alpha, c.alpha);
     glDrawElements(GL_TRIANGLES, c.mesh->index_count, GL_UNSIGNED_INT, nullptr);
     glBindVertexArray(0);
     if (translucent) {
