@@ -72,7 +72,8 @@ void rbm_cd_direction(const Rbm& r, const Mat& v0, Real t, const SesmTerms& sesm
                       RbmGradient& g) {
     const Eigen::Index n = v0.cols();
     const Real inv_t = Real(1) / t;
-    // The matrices are a few dozen rows by `n` columns: lazy (unpacked) products beat GEMM here.
+    // The matrices are a few dozen rows by `n` columns. Eigen's blocked products (GEMM) measured
+    // faster here than lazy (unpacked) ones, and they fix the models' bytes: keep them.
     w.z0.noalias() = r.W.transpose() * v0;
     w.z0.colwise() += r.c;
     w.p.array() = sigmoid(w.z0.array() * inv_t);

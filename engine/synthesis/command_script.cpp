@@ -2,7 +2,7 @@
 
 #include <charconv>
 
-#include "core/text_scanner.h"
+#include "synthesis/step_script.h"
 
 namespace tdbn {
 namespace {
@@ -53,34 +53,14 @@ Result<GaitCommand> command_parse(std::string_view text, const GaitVocabulary& v
 }  // namespace
 
 Result<std::vector<CommandChange>> command_script_parse(const std::string& text, const GaitVocabulary& v) {
+    auto items = step_script_split(text, "command script");
+    if (!items) return items.error();
     std::vector<CommandChange> out;
-    std::size_t pos = 0;
-    while (pos <= text.size()) {
-        std::size_t end = text.find(',', pos);
-        if (end == std::string::npos) end = text.size();
-        const std::string_view item = trim(std::string_view(text).substr(pos, end - pos));
-        pos = end + 1;
-        if (item.empty()) {
-            if (end == text.size() && !out.empty()) break;
-            return Error{"command script: empty item"};
-        }
-        const std::size_t at = item.find('@');
-        if (at == std::string_view::npos) return Error{"command script: '" + std::string(item) + "' lacks '@step'"};
-        const std::string_view command_text = item.substr(0, at), step_text = item.substr(at + 1);
-        auto command = command_parse(command_text, v);
+    for (const StepScriptItem& item : items.value()) {
+        auto command = command_parse(item.value, v);
         if (!command) return command.error();
-        CommandChange c;
-        c.command = command.value();
-        const auto [p, ec] = std::from_chars(step_text.data(), step_text.data() + step_text.size(), c.step);
-        if (ec != std::errc() || p != step_text.data() + step_text.size() || c.step < 0)
-            return Error{"command script: bad step '" + std::string(step_text) + "' in '" + std::string(item) + "'"};
-        if (!out.empty() && c.step <= out.back().step)
-            return Error{"command script: step " + std::to_string(c.step) + " is not after step " + std::to_string(out.back().step)};
-        if (out.empty() && c.step != 0) return Error{"command script: the first command must be at step 0"};
-        out.push_back(c);
-        if (end == text.size()) break;
+        out.push_back(CommandChange{item.step, command.value()});
     }
-    if (out.empty()) return Error{"command script is empty"};
     return out;
 }
 

@@ -3,33 +3,23 @@
 #include <charconv>
 #include <cmath>
 
-#include "core/text_scanner.h"
+#include "synthesis/step_script.h"
 
 namespace tdbn {
 
 Result<std::vector<HeadingChange>> heading_script_parse(const std::string& text) {
+    auto items = step_script_split(text, "heading script");
+    if (!items) return items.error();
     std::vector<HeadingChange> out;
-    std::size_t pos = 0;
-    while (pos <= text.size()) {
-        std::size_t end = text.find(',', pos);
-        if (end == std::string::npos) end = text.size();
-        const std::string_view item = trim(std::string_view(text).substr(pos, end - pos));
-        pos = end + 1;
-        const std::size_t at = item.find('@');
-        if (item.empty() || at == std::string_view::npos) return Error{"heading script: '" + std::string(item) + "' is not DEGREES@STEP"};
+    for (const StepScriptItem& item : items.value()) {
         HeadingChange c;
-        const std::string_view degrees = item.substr(0, at), step = item.substr(at + 1);
-        const auto [p1, e1] = std::from_chars(degrees.data(), degrees.data() + degrees.size(), c.degrees);
-        if (e1 != std::errc() || p1 != degrees.data() + degrees.size() || !std::isfinite(c.degrees) || std::abs(c.degrees) > 1e6)
-            return Error{"heading script: bad heading '" + std::string(degrees) + "' in '" + std::string(item) + "' (degrees)"};
-        const auto [p2, e2] = std::from_chars(step.data(), step.data() + step.size(), c.step);
-        if (e2 != std::errc() || p2 != step.data() + step.size() || c.step < 0)
-            return Error{"heading script: bad step '" + std::string(step) + "' in '" + std::string(item) + "'"};
-        if (out.empty() && c.step != 0) return Error{"heading script: the first heading must be at step 0"};
-        if (!out.empty() && c.step <= out.back().step)
-            return Error{"heading script: step " + std::to_string(c.step) + " is not after step " + std::to_string(out.back().step)};
+        c.step = item.step;
+        const std::string_view degrees = item.value;
+        const auto [end, ec] = std::from_chars(degrees.data(), degrees.data() + degrees.size(), c.degrees);
+        if (ec != std::errc() || end != degrees.data() + degrees.size() || degrees.empty() || !std::isfinite(c.degrees) ||
+            std::abs(c.degrees) > 1e6)
+            return Error{"heading script: bad heading '" + std::string(degrees) + "' in '" + std::string(item.item) + "' (degrees)"};
         out.push_back(c);
-        if (end == text.size()) break;
     }
     return out;
 }
