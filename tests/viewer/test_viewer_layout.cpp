@@ -362,3 +362,34 @@ TEST_CASE("the key queue hands a tap to a once-a-frame reader as down for a fram
     for (int i = 0; i < KeyEventQueue::kCapacity; ++i) REQUIRE(q.push({kR, 27, 2, 0}));
     CHECK_FALSE(q.push({kR, 27, 0, 0}));
 }
+
+TEST_CASE("a character is drawn with the coarse body exactly when it is small on the screen") {
+    // Without panels the camera frames the characters in the whole window: one character at
+    // 1280x720 stands several hundred pixels tall, four side by side at 320x240 a few dozen.
+    for (const auto& [width, height, side_by_side] : {std::tuple{1280, 720, false}, std::tuple{900, 600, true}, std::tuple{320, 240, false},
+                                                      std::tuple{320, 240, true}}) {
+        CAPTURE(width);
+        CAPTURE(side_by_side);
+        Headless h("walk@0,run@60", false, side_by_side, width, height);
+        REQUIRE_MESSAGE(h.ok, h.error);
+        h.run_to(90);
+        const glm::mat4 vp = h.app.view_projection(width, height);
+        int coarse = 0, full = 0;
+        std::vector<glm::vec2> joints;
+        for (int i = 0; i < h.app.character_count(); ++i) {
+            if (!h.app.shown(i)) continue;
+            h.app.joint_pixels(i, width, height, joints);
+            float top = 1e9f, bottom = -1e9f;
+            for (const glm::vec2& p : joints) top = std::min(top, p.y), bottom = std::max(bottom, p.y);
+            const float tall = bottom - top, limit = ViewerApp::kCoarseBelowPixels;
+            const BodyDetail detail = h.app.body_detail(i, vp, width, height);
+            INFO("character " << i << ": joints " << tall << " px tall");
+            if (tall > 1.25f * limit) CHECK(detail == BodyDetail::kFull);
+            if (tall < 0.75f * limit) CHECK(detail == BodyDetail::kCoarse);
+            ++(detail == BodyDetail::kCoarse ? coarse : full);
+        }
+        // Both kinds of frame occur among the four cases: the check above is not vacuous.
+        if (width == 1280) CHECK(full == 1);
+        if (width == 320) CHECK(coarse == (side_by_side ? 4 : 1));
+    }
+}

@@ -480,7 +480,7 @@ void ViewerApp::render(int w, int h) {
         const Character& c = simulation_.character(i);
         CharacterDraw d;
         d.offset = glm::vec3(offset_of(i), 0.0f, 0.0f);
-        d.mesh = &mesh_for(i, vp, w, h, d.offset.x);
+        d.mesh = &(body_detail(i, vp, w, h) == BodyDetail::kCoarse ? coarse_meshes_ : meshes_)[static_cast<std::size_t>(i)];
         d.skin = c.skin().data();
         d.joint_count = c.model().skeleton.joint_count();
         const auto colour = colour_of(i);
@@ -509,14 +509,14 @@ void ViewerApp::render(int w, int h) {
     renderer_.flush();
 }
 
-const GpuMesh& ViewerApp::mesh_for(int i, const glm::mat4& vp, int w, int h, float offset) const {
+BodyDetail ViewerApp::body_detail(int i, const glm::mat4& vp, int w, int h) const {
     // The pelvis and a point 0.95 m above it: about half the body's height on the screen.
     const Vec3& root = simulation_.character(i).positions()[0];
-    const glm::vec3 pelvis(static_cast<float>(root.x()) + offset, static_cast<float>(root.y()), static_cast<float>(root.z()));
+    const glm::vec3 pelvis(static_cast<float>(root.x()) + offset_of(i), static_cast<float>(root.y()), static_cast<float>(root.z()));
     glm::vec2 low, high;
     const bool small = project_to_pixels(vp, pelvis, w, h, low) && project_to_pixels(vp, pelvis + glm::vec3(0.0f, 0.95f, 0.0f), w, h, high) &&
                        glm::distance(low, high) < kCoarseBelowPixels / 2;
-    return (small ? coarse_meshes_ : meshes_)[static_cast<std::size_t>(i)];
+    return small ? BodyDetail::kCoarse : BodyDetail::kFull;
 }
 
 void ViewerApp::fill_panels(int w, int h) {

@@ -106,6 +106,11 @@ public:
     // The camera of the last render for a width x height image: world positions (metres) to clip
     // space.
     glm::mat4 view_projection(int width, int height) const;
+    // The body character i is drawn with under camera `vp` in a width x height image: the coarse
+    // one while the body is under kCoarseBelowPixels tall on the screen (software GL sets up every
+    // triangle, however small), or off it.
+    BodyDetail body_detail(int i, const glm::mat4& vp, int width, int height) const;
+    static constexpr float kCoarseBelowPixels = 260.0f;
     // Draws character i alone, seen from its side, into a rectangle of the framebuffer (x, y
     // from the bottom left).
     void render_tile(int i, int x, int y, int width, int height);
@@ -115,10 +120,6 @@ private:
     // After the scene: the expanded panels' rectangles in their background colour, when the
     // panels leave it to the renderer (UiState::panels_prefilled).
     void fill_panels(int width, int height);
-    // Character i's body mesh for this view: the coarse one while the body is under
-    // kCoarseBelowPixels tall on the screen (software GL sets up every triangle, however small).
-    const GpuMesh& mesh_for(int i, const glm::mat4& vp, int width, int height, float offset) const;
-    static constexpr float kCoarseBelowPixels = 260.0f;
 
     void apply_input(const InputState& input, bool ui_has_mouse);
     void steer(const InputState& input);
