@@ -12,8 +12,18 @@ public:
     // Stream `stream` of seed `seed`: different streams are independent for parallel workers.
     explicit Rng(std::uint64_t seed, std::uint64_t stream = 0);
 
-    // 64 random bits.
-    std::uint64_t next_u64();
+    // 64 random bits. Inline, so that a loop of draws keeps the state in registers.
+    std::uint64_t next_u64() {
+        const std::uint64_t result = rotl(s_[1] * 5, 7) * 9;
+        const std::uint64_t t = s_[1] << 17;
+        s_[2] ^= s_[0];
+        s_[3] ^= s_[1];
+        s_[1] ^= s_[2];
+        s_[0] ^= s_[3];
+        s_[2] ^= t;
+        s_[3] = rotl(s_[3], 45);
+        return result;
+    }
     // Uniform in [0, 1) with 53 random bits.
     double uniform() { return static_cast<double>(next_u64() >> 11) * 0x1.0p-53; }
     // Uniform in [0, 1) with 24 random bits (for Bernoulli draws against float probabilities).
@@ -34,6 +44,8 @@ public:
     void normals(double* out, std::size_t n);
 
 private:
+    static std::uint64_t rotl(std::uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }
+
     std::uint64_t s_[4];
     double spare_ = 0.0;
     bool has_spare_ = false;
