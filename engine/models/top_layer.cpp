@@ -227,8 +227,7 @@ void clamped_rows_direction(const Mat& A, const Mat& W, const Vec& b, int units,
         s.e -= sesm.alpha_s * s.sparsity_grad;
     }
     const Real inv_n = Real(1) / static_cast<Real>(x.cols());
-    d.dA.noalias() = s.e * x.transpose();
-    d.dA *= inv_n;
+    d.dA.noalias() = inv_n * (s.e * x.transpose());  // the scale applied by the product: one pass, the same bits
     d.dW.resize(W.rows(), W.cols());
     for (int g = 0; g < static_cast<int>(u.cols()); ++g) {
         s.ey.noalias() = s.e * u.col(g);
@@ -381,10 +380,8 @@ void free_direction(const TopLayer& l, const WindowBatch& b, Real t, const SesmT
     d.dV.noalias() = b.v * s.pos.transpose();
     d.dV.noalias() -= s.v1 * s.p1.transpose();
     d.dV *= inv_n;
-    d.dA.noalias() = s.ev * s.cond.transpose();
-    d.dA *= inv_n;
-    d.dB.noalias() = s.eh * s.cond.transpose();
-    d.dB *= inv_n;
+    d.dA.noalias() = inv_n * (s.ev * s.cond.transpose());  // the scale applied by the products: the same bits
+    d.dB.noalias() = inv_n * (s.eh * s.cond.transpose());
     d.db = s.ev.rowwise().sum() * inv_n;
     d.dc = s.eh.rowwise().sum() * inv_n;
     if (sesm.alpha_r != 0) {
