@@ -104,7 +104,7 @@ void register_train(CLI::App& app, int& exit_code) {
     cmd->add_option("--config", a->config, "Configuration (JSON); default: the built-in reference values of configs/paper.json");
     cmd->add_option("--data", a->data, "Folder with the skeleton and motion files")->required();
     cmd->add_option("--variant", a->variant, "original | r | s | rs")->capture_default_str();
-    cmd->add_option("--seed", a->seed, "Random seed")->capture_default_str();
+    cmd->add_option("--seed", a->seed, "Random seed")->check(seed_number())->capture_default_str();
     cmd->add_option("--out", a->out, "Model file to write (.tdbn)")->required();
     cmd->add_option("--log", a->log, "Write per-epoch curves as CSV");
     cmd->add_option("--threads", a->threads, "Worker threads (1..64)")->check(bounded(1, 64, true))->capture_default_str();

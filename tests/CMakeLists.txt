@@ -32,9 +32,12 @@ tdbn_count_allocations(test_models)
 tdbn_add_test(test_training_allocations models/test_training_allocations.cpp)
 tdbn_count_allocations(test_training_allocations)
 # Full-size training on the reference split: a quality and reproducibility check, not a memory
-# check, and ~10x slower under the sanitizers, so the sanitizer run leaves it out.
-tdbn_add_test(test_reference_training models/test_reference_training.cpp)
-set_tests_properties(test_reference_training PROPERTIES LABELS "slow;no-sanitizer")
+# check, and ~10x slower under the sanitizers, so the sanitizer build leaves it out (as it leaves
+# out every test labelled no-sanitizer that has an executable of its own: not built, not run).
+if(NOT TDBN_SANITIZE)
+  tdbn_add_test(test_reference_training models/test_reference_training.cpp)
+  set_tests_properties(test_reference_training PROPERTIES LABELS "slow;no-sanitizer")
+endif()
 
 # The engine depends on Eigen and nlohmann_json only, never on GL, GLFW or ImGui, by include or
 # by link, and engine/models knows nothing of mocap or features (engine_boundaries.cmake).
@@ -82,9 +85,11 @@ add_test(NAME cli_smoke COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_smoke.sh 
 
 # Any set of gaits, any data description.
 file(GLOB TDBN_TEST_GAIT CONFIGURE_DEPENDS gait/*.cpp)
-tdbn_add_test(test_gait ${TDBN_TEST_GAIT})
 # Trains a full model on the reference schedule: Release pass only.
-set_tests_properties(test_gait PROPERTIES LABELS "slow;no-sanitizer")
+if(NOT TDBN_SANITIZE)
+  tdbn_add_test(test_gait ${TDBN_TEST_GAIT})
+  set_tests_properties(test_gait PROPERTIES LABELS "slow;no-sanitizer")
+endif()
 add_test(NAME data_description COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/data_description.sh $<TARGET_FILE:tdbn> ${CMAKE_CURRENT_SOURCE_DIR}/fixtures ${TDBN_CMU_DIR})
 set_tests_properties(data_description PROPERTIES LABELS "slow;no-sanitizer")
 
@@ -101,8 +106,10 @@ tdbn_add_test(test_metrics ${TDBN_TEST_METRICS})
 # (trains five models on the reference schedule: Release pass only).
 file(GLOB TDBN_TEST_ANALYSIS CONFIGURE_DEPENDS analysis/*.cpp)
 tdbn_add_test(test_analysis ${TDBN_TEST_ANALYSIS})
-tdbn_add_test(test_analysis_selection analysis/selection/test_analysis_selection.cpp)
-set_tests_properties(test_analysis_selection PROPERTIES LABELS "slow;no-sanitizer")
+if(NOT TDBN_SANITIZE)
+  tdbn_add_test(test_analysis_selection analysis/selection/test_analysis_selection.cpp)
+  set_tests_properties(test_analysis_selection PROPERTIES LABELS "slow;no-sanitizer")
+endif()
 add_test(NAME analyze_bad_input COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/analyze_bad_input.sh $<TARGET_FILE:tdbn> ${CMAKE_CURRENT_SOURCE_DIR}/fixtures ${TDBN_CMU_DIR})
 
 # `tdbn experiment` end to end on a shortened schedule.
@@ -124,9 +131,11 @@ if(TARGET tdbn_viewer)
   tdbn_add_test(test_frame_capture viewer/test_frame_capture.cpp)
   tdbn_count_allocations(test_frame_capture)
   target_link_libraries(test_frame_capture PRIVATE tdbn_viewer)
-  tdbn_add_test(test_viewer_panels viewer/test_viewer_panels.cpp)
-  target_link_libraries(test_viewer_panels PRIVATE tdbn_viewer)
-  set_tests_properties(test_viewer_panels PROPERTIES LABELS "no-sanitizer")
+  if(NOT TDBN_SANITIZE)
+    tdbn_add_test(test_viewer_panels viewer/test_viewer_panels.cpp)
+    target_link_libraries(test_viewer_panels PRIVATE tdbn_viewer)
+    set_tests_properties(test_viewer_panels PROPERTIES LABELS "no-sanitizer")
+  endif()
   # The layout at three window sizes, the camera's bounds, exports, errors, the key queue and the
   # body's shapes, in both passes; the live training curves (a full training) in the Release pass only.
   tdbn_add_test_executable(test_viewer_layout viewer/test_viewer_layout.cpp viewer/test_body_mesh.cpp)
@@ -145,7 +154,7 @@ endif()
 # viewer and Dear ImGui. Not under the sanitizers (the system GL driver, as viewer_smoke).
 find_package(PkgConfig QUIET)
 pkg_check_modules(X11 IMPORTED_TARGET x11)
-if(TARGET tdbn-viewer AND X11_FOUND)
+if(TARGET tdbn-viewer AND X11_FOUND AND NOT TDBN_SANITIZE)
   tdbn_add_test_executable(test_window_keys viewer/test_window_keys.cpp viewer/x11_tap.cpp)
   target_link_libraries(test_window_keys PRIVATE tdbn_viewer PkgConfig::X11)
   add_test(NAME test_window_keys COMMAND xvfb-run -a -s "-screen 0 1280x720x24" $<TARGET_FILE:test_window_keys>)

@@ -86,6 +86,9 @@ refused "--steps: 'abc' is not a whole number" "$tdbn" generate --model "$model"
 refused "--bvh-unit: 1e-310 is less than the minimum of 1e-06" "$tdbn" generate --model "$model" --bvh-unit 1e-310 --out "$out/x.bvh"
 refused "--bvh-unit: 0 is less than the minimum of 1e-06" "$tdbn" convert --asf "$asf" --bvh "$fixtures/tiny.bvh" --bvh-unit 0 --out "$out/x.amc"
 refused "--threads: 0 is less than the minimum of 1" "$tdbn" train --data "$tmp" --out "$out/m.tdbn" --threads 0
+refused "--seed: -1 is less than the minimum of 0" "$tdbn" train --data "$tmp" --out "$out/m.tdbn" --seed=-1
+refused "--seed: '1.5' is not a whole number" "$tdbn" train --data "$tmp" --out "$out/m.tdbn" --seed 1.5
+refused "--seed: '18446744073709551616' is more than the limit of 2^64-1" "$tdbn" train --data "$tmp" --out "$out/m.tdbn" --seed 18446744073709551616
 refused "--stability-steps: 10000000 is more than the limit of 100000" "$tdbn" experiment --data "$tmp" --out "$out/e" --stability-steps 10000000
 refused "--seeds: 'abc' is not a whole number" "$tdbn" experiment --data "$tmp" --out "$out/e" --seeds abc
 refused "--model is required" "$tdbn" generate --out "$out/x.bvh"

@@ -55,6 +55,9 @@ TEST_CASE("the Training panel trains in the background while frames keep coming,
     int frames_while_training = 0;
     const auto start = std::chrono::steady_clock::now();
     h.frame();
+    // The user edits the fields while it trains: the new model keeps the name it was started with.
+    st.train_seed = 9;
+    st.train_variant = 2;
     while (h.app.view().training_running && std::chrono::steady_clock::now() - start < std::chrono::seconds(120)) {
         h.frame();
         ++frames_while_training;

@@ -620,6 +620,7 @@ void ViewerApp::handle_requests() {
         std::string error = data_folder_problem(r.data);
         if (error.empty() && training_.start(r, error)) {
             view_.training_running = true;
+            training_label_ = "trained " + std::string(variant_name(r.variant)) + " s" + std::to_string(r.seed);
             report(kTrainingPanel, "training " + std::string(variant_name(r.variant)) + ", seed " + std::to_string(r.seed) + " on " + r.data, false);
         } else {
             report(kTrainingPanel, error, true);
@@ -666,8 +667,7 @@ void ViewerApp::poll_training() {
         report(kTrainingPanel, training_view_.error, true);
     }
     if (auto m = training_.take_model()) {
-        add_character(std::move(*m), "trained " + std::string(variant_name(static_cast<Variant>(state_.train_variant))) + " s" +
-                                         std::to_string(state_.train_seed));
+        add_character(std::move(*m), training_label_);  // the variant and seed it was started with
         state_.variant = simulation_.count() - 1;
         report(kTrainingPanel, "training done: now playing " + simulation_.character(state_.variant).label(), false);
     }

@@ -154,6 +154,7 @@ private:
     OrbitCamera camera_;
     FrameRecorder recorder_;
     BackgroundTraining training_;
+    std::string training_label_;  // the name of the model being trained, from its request
     ClipPlayer clip_player_;
     TrainingSnapshot training_view_;
     std::vector<GpuMesh> meshes_, coarse_meshes_, joint_meshes_;

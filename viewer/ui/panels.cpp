@@ -361,7 +361,7 @@ void training_panel(UiState& st, const UiView& v) {
     ImGui::Combo("variant", &st.train_variant, variants, 4);
     wd::audit_item("variant");
     wd::audit_framed_text(variants[std::clamp(st.train_variant, 0, 3)], ImGui::CalcItemWidth() - ImGui::GetFrameHeight());
-    ImGui::InputInt("seed", &st.train_seed, 0);
+    if (ImGui::InputInt("seed", &st.train_seed, 0)) st.train_seed = std::max(st.train_seed, 0);  // seeds are 0 and up
     wd::audit_item("seed");
     ImGui::InputInt("L1 epochs", &st.train_layer1_epochs, 0);
     wd::audit_item("L1 epochs");
