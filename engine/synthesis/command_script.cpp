@@ -1,16 +1,9 @@
 #include "synthesis/command_script.h"
 
-#include <charconv>
-
 #include "synthesis/step_script.h"
 
 namespace tdbn {
 namespace {
-
-bool parse_number(std::string_view text, double& out) {
-    const auto [p, ec] = std::from_chars(text.data(), text.data() + text.size(), out);
-    return ec == std::errc() && p == text.data() + text.size() && !text.empty();
-}
 
 // "walk", "walk:0.25+run:0.75", "walk+run", or (two gaits) "0.5".
 Result<GaitCommand> command_parse(std::string_view text, const GaitVocabulary& v) {
@@ -19,7 +12,7 @@ Result<GaitCommand> command_parse(std::string_view text, const GaitVocabulary& v
     };
     GaitCommand c;
     double number = 0;
-    if (parse_number(text, number)) {
+    if (script_number(text, number)) {
         if (v.count() != 2) return Error{"command script: '" + std::string(text) + "' is a blend value, which needs a two-gait model; "
                                          "write a blend by name, e.g. " + v.names[0] + ":0.5+" + v.names[1] + ":0.5"};
         if (!(number >= 0.0 && number <= 1.0))
@@ -37,7 +30,7 @@ Result<GaitCommand> command_parse(std::string_view text, const GaitVocabulary& v
         const std::size_t colon = term.find(':');
         const std::string_view name = term.substr(0, colon);
         double w = 1.0;
-        if (colon != std::string_view::npos && (!parse_number(term.substr(colon + 1), w) || !(w >= 0.0 && w <= 1e6)))
+        if (colon != std::string_view::npos && (!script_number(term.substr(colon + 1), w) || !(w >= 0.0 && w <= 1e6)))
             return Error{"command script: bad weight in '" + std::string(term) + "' (a number such as " + std::string(name) + ":0.5)"};
         const int g = v.find(name);
         if (g < 0) return unknown(name.empty() ? term : name);

@@ -1,6 +1,5 @@
 #include "synthesis/heading_script.h"
 
-#include <charconv>
 #include <cmath>
 
 #include "synthesis/step_script.h"
@@ -15,9 +14,7 @@ Result<std::vector<HeadingChange>> heading_script_parse(const std::string& text)
         HeadingChange c;
         c.step = item.step;
         const std::string_view degrees = item.value;
-        const auto [end, ec] = std::from_chars(degrees.data(), degrees.data() + degrees.size(), c.degrees);
-        if (ec != std::errc() || end != degrees.data() + degrees.size() || degrees.empty() || !std::isfinite(c.degrees) ||
-            std::abs(c.degrees) > 1e6)
+        if (!script_number(degrees, c.degrees) || !std::isfinite(c.degrees) || std::abs(c.degrees) > 1e6)
             return Error{"heading script: bad heading '" + std::string(degrees) + "' in '" + std::string(item.item) + "' (degrees)"};
         out.push_back(c);
     }

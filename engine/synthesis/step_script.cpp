@@ -20,17 +20,21 @@ Result<StepScriptItem> item_parse(std::string_view item, const std::string& what
 
 }  // namespace
 
+bool script_number(std::string_view text, double& out) {
+    const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), out);
+    return ec == std::errc() && end == text.data() + text.size() && !text.empty();
+}
+
 Result<std::vector<StepScriptItem>> step_script_split(std::string_view text, const std::string& what) {
     std::vector<StepScriptItem> out;
-    std::size_t pos = 0;
-    while (pos <= text.size()) {
+    for (std::size_t pos = 0;;) {
         std::size_t end = text.find(',', pos);
         if (end == std::string_view::npos) end = text.size();
         const std::string_view item = trim(text.substr(pos, end - pos));
         const bool last = end == text.size();
         pos = end + 1;
         if (item.empty()) {
-            if (last && !out.empty()) break;
+            if (last && !out.empty()) return out;
             return Error{what + (text.find_first_not_of(" \t") == std::string_view::npos ? " is empty" : ": empty item")};
         }
         auto parsed = item_parse(item, what);
@@ -40,9 +44,8 @@ Result<std::vector<StepScriptItem>> step_script_split(std::string_view text, con
         if (!out.empty() && c.step <= out.back().step)
             return Error{what + ": step " + std::to_string(c.step) + " is not after step " + std::to_string(out.back().step)};
         out.push_back(c);
-        if (last) break;
+        if (last) return out;
     }
-    return out;
 }
 
 }  // namespace tdbn

@@ -16,6 +16,9 @@ struct StepScriptItem {
     int step = 0;
 };
 
+// Whether all of `text` is a number (no leading '+', no spaces); the number goes into `out`.
+bool script_number(std::string_view text, double& out);
+
 // Splits `text` into items and checks their steps. `what` starts every error ("heading script"),
 // which names the offending item. The views point into `text`.
 Result<std::vector<StepScriptItem>> step_script_split(std::string_view text, const std::string& what);
