@@ -31,7 +31,8 @@ Motion minute_clip(const GaitModel& m, const std::string& cmu, std::string& sour
         source = "the held-out clips of " + cmu + "/35, end to end";
     } else {
         std::vector<GaitCommand> commands(kFrames / m.network.top.frame_step + 1);
-        for (std::size_t t = 0; t < commands.size(); ++t) commands[t] = GaitCommand::single(static_cast<int>(t / 150) % 2);
+        for (std::size_t t = 0; t < commands.size(); ++t)
+            commands[t] = GaitCommand::single(static_cast<int>(t / 150) % 2);
         parts = {motion_resample(m.skeleton, generate_motion(m, commands), m.fps)};
         source = "the model's own generated walk and run";
     }
@@ -49,7 +50,8 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 }  // namespace
 
 int main(int argc, char** argv) {
-    const std::string path = argc > 1 ? argv[1] : std::string(TDBN_SOURCE_DIR) + "/assets/models/original.tdbn";
+    const std::string path =
+        argc > 1 ? argv[1] : std::string(TDBN_SOURCE_DIR) + "/assets/models/original.tdbn";
     const std::string cmu = argc > 2 ? argv[2] : TDBN_CMU_DIR_DEFAULT;
     auto model = gait_model_load(path);
     if (!model) {
@@ -60,7 +62,8 @@ int main(int argc, char** argv) {
     std::string source;
     const Motion clip = minute_clip(m, cmu, source);
     std::printf(
-        "{\n  \"benchmark\": \"gait_analysis\",\n  \"model\": \"%s\",\n  \"clip\": \"%s\",\n  \"frames\": %d,\n  "
+        "{\n  \"benchmark\": \"gait_analysis\",\n  \"model\": \"%s\",\n  \"clip\": \"%s\",\n  "
+        "\"frames\": %d,\n  "
         "\"clip_seconds\": %.1f,\n"
         "  \"threads\": 1,\n  \"runs\": [",
         path.c_str(), source.c_str(), clip.frame_count(), clip.duration_seconds());
@@ -87,11 +90,12 @@ int main(int argc, char** argv) {
         }
         const double total = best_observe + best_analyse;
         std::printf(
-            "%s\n    {\"rollout_steps\": %d, \"default\": %s, \"model_steps\": %d, \"observe_seconds\": %.4f, "
+            "%s\n    {\"rollout_steps\": %d, \"default\": %s, \"model_steps\": %d, "
+            "\"observe_seconds\": %.4f, "
             "\"analyse_seconds\": %.4f, "
             "\"total_seconds\": %.4f, \"times_real_time\": %.0f, \"switches\": %d}",
-            first ? "" : ",", k, k == defaults.rollout_steps ? "true" : "false", steps, best_observe, best_analyse, total,
-            clip.duration_seconds() / total, switches);
+            first ? "" : ",", k, k == defaults.rollout_steps ? "true" : "false", steps,
+            best_observe, best_analyse, total, clip.duration_seconds() / total, switches);
         first = false;
     }
     std::printf("\n  ]\n}\n");

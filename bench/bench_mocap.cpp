@@ -15,7 +15,8 @@ using namespace tdbn;
 using Clock = std::chrono::steady_clock;
 
 int main(int argc, char** argv) {
-    const std::string dir = (argc > 1 ? std::string(argv[1]) : std::string(TDBN_CMU_DIR_DEFAULT)) + "/35";
+    const std::string dir =
+        (argc > 1 ? std::string(argv[1]) : std::string(TDBN_CMU_DIR_DEFAULT)) + "/35";
     if (!std::filesystem::exists(dir + "/35.asf")) {
         std::fprintf(stderr, "bench_mocap: no CMU data at %s\n", dir.c_str());
         return 1;
@@ -36,7 +37,8 @@ int main(int argc, char** argv) {
     for (int r = 0; r < reps; ++r) {
         skel = asf_parse(asf_text, "35.asf").value();
         motions.clear();
-        for (const auto& [path, text] : amcs) motions.push_back(amc_parse(text, skel, path).value());
+        for (const auto& [path, text] : amcs)
+            motions.push_back(amc_parse(text, skel, path).value());
     }
     const double parse_s = std::chrono::duration<double>(Clock::now() - t0).count() / reps;
     // FK over every frame.
@@ -50,16 +52,18 @@ int main(int argc, char** argv) {
     for (int r = 0; r < fk_reps; ++r)
         for (const auto& m : motions)
             for (int f = 0; f < m.frame_count(); ++f) {
-                fk_pose(skel, std::span<const double>(m.values.col(f).data(), m.channel_count()), pos, rot);
+                fk_pose(skel, std::span<const double>(m.values.col(f).data(), m.channel_count()),
+                        pos, rot);
                 checksum += pos.back().x();
             }
     const double fk_s = std::chrono::duration<double>(Clock::now() - t1).count() / fk_reps;
     const double joint_frames = static_cast<double>(frames) * skel.joint_count();
-    std::printf("{\n  \"benchmark\": \"mocap\",\n  \"files\": %zu,\n  \"bytes\": %zu,\n  \"frames\": %ld,\n"
-                "  \"joints\": %d,\n  \"parse_seconds\": %.6f,\n  \"parse_MB_per_s\": %.1f,\n"
-                "  \"fk_seconds\": %.6f,\n  \"fk_joint_frames_per_s\": %.0f,\n  \"checksum\": %.6f,\n"
-                "  \"threads\": 1\n}\n",
-                amcs.size() + 1, bytes, frames, skel.joint_count(), parse_s, bytes / parse_s / 1e6, fk_s,
-                joint_frames / fk_s, checksum);
+    std::printf(
+        "{\n  \"benchmark\": \"mocap\",\n  \"files\": %zu,\n  \"bytes\": %zu,\n  \"frames\": %ld,\n"
+        "  \"joints\": %d,\n  \"parse_seconds\": %.6f,\n  \"parse_MB_per_s\": %.1f,\n"
+        "  \"fk_seconds\": %.6f,\n  \"fk_joint_frames_per_s\": %.0f,\n  \"checksum\": %.6f,\n"
+        "  \"threads\": 1\n}\n",
+        amcs.size() + 1, bytes, frames, skel.joint_count(), parse_s, bytes / parse_s / 1e6, fk_s,
+        joint_frames / fk_s, checksum);
     return 0;
 }

@@ -37,9 +37,10 @@ struct AnalysedClip {
 std::string measure_text(const GaitAnalysisOptions& o) {
     char buf[256];
     std::snprintf(buf, sizeof buf,
-                  "%s (k = %d), evidence scale %g, switching probability %g; the posterior trails the clip by %d steps",
-                  o.rollout_steps == 1 ? "one-step prediction error" : "k-step rollout error", o.rollout_steps, o.evidence_scale,
-                  o.switch_probability, o.rollout_steps - 1);
+                  "%s (k = %d), evidence scale %g, switching probability %g; the posterior trails "
+                  "the clip by %d steps",
+                  o.rollout_steps == 1 ? "one-step prediction error" : "k-step rollout error",
+                  o.rollout_steps, o.evidence_scale, o.switch_probability, o.rollout_steps - 1);
     return buf;
 }
 
@@ -50,22 +51,26 @@ std::string percent(double share) {
 }
 
 void print_text(const AnalyzeArgs& a, const GaitModel& m, const std::vector<AnalysedClip>& clips) {
-    std::printf("model %s (%s, seed %llu; gaits %s)\nmeasure: %s\n", a.model.c_str(), variant_name(m.variant),
-                static_cast<unsigned long long>(m.seed), m.gaits.listed().c_str(), measure_text(a.options).c_str());
+    std::printf("model %s (%s, seed %llu; gaits %s)\nmeasure: %s\n", a.model.c_str(),
+                variant_name(m.variant), static_cast<unsigned long long>(m.seed),
+                m.gaits.listed().c_str(), measure_text(a.options).c_str());
     for (const AnalysedClip& c : clips) {
         const GaitAnalysis& r = c.analysis;
-        std::printf("%s: %d frames at %g fps, %d model steps at %g Hz\n  recognised (steps %d-%d):", c.file.c_str(), c.frames,
-                    c.fps, r.steps(), r.step_rate, r.first_step, r.steps() - 1);
+        std::printf("%s: %d frames at %g fps, %d model steps at %g Hz\n  recognised (steps %d-%d):",
+                    c.file.c_str(), c.frames, c.fps, r.steps(), r.step_rate, r.first_step,
+                    r.steps() - 1);
         const std::vector<double> shares = r.gait_shares();
         for (int g = 0; g < m.gaits.count(); ++g)
-            std::printf("%s %s %s", g ? "," : "", m.gaits.names[static_cast<std::size_t>(g)].c_str(),
+            std::printf("%s %s %s", g ? "," : "",
+                        m.gaits.names[static_cast<std::size_t>(g)].c_str(),
                         percent(shares[static_cast<std::size_t>(g)]).c_str());
         std::printf("\n  switches:%s", r.switches.empty() ? " none" : "");
         for (const GaitSwitch& s : r.switches)
             std::printf(" step %d (%.2f s) %s -> %s;", s.step, s.step / r.step_rate,
                         m.gaits.names[static_cast<std::size_t>(s.from)].c_str(),
                         m.gaits.names[static_cast<std::size_t>(s.to)].c_str());
-        std::printf("\n  mean prediction error: %.5f (one step, under the recognised gait)\n", r.mean_prediction_error());
+        std::printf("\n  mean prediction error: %.5f (one step, under the recognised gait)\n",
+                    r.mean_prediction_error());
     }
 }
 
@@ -73,7 +78,8 @@ nlohmann::ordered_json json_number(double v) {
     return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(nullptr);
 }
 
-nlohmann::ordered_json analysis_json(const AnalyzeArgs& a, const GaitModel& m, const std::vector<AnalysedClip>& clips) {
+nlohmann::ordered_json analysis_json(const AnalyzeArgs& a, const GaitModel& m,
+                                     const std::vector<AnalysedClip>& clips) {
     nlohmann::ordered_json out;
     out["model"] = a.model;
     out["variant"] = variant_name(m.variant);
@@ -139,8 +145,10 @@ std::string analysis_csv(const GaitModel& m, const std::vector<AnalysedClip>& cl
 }
 
 int run(const AnalyzeArgs& a) {
-    if (a.amc.empty() && a.bvh.empty()) return report_error("nothing to analyse: give --amc or --bvh clips");
-    if (auto st = gait_analysis_options_validate(a.options); !st) return report_error(st.error().message);
+    if (a.amc.empty() && a.bvh.empty())
+        return report_error("nothing to analyse: give --amc or --bvh clips");
+    if (auto st = gait_analysis_options_validate(a.options); !st)
+        return report_error(st.error().message);
     if (!a.csv.empty() && !a.force && std::filesystem::exists(a.csv))
         return report_error(a.csv + ": already exists (use --force to overwrite)");
     auto model = gait_model_load(a.model);
@@ -159,16 +167,24 @@ int run(const AnalyzeArgs& a) {
         auto motion = clip_read(file, skeleton, a.fps);
         if (!motion)
             return report_error(motion.error().message +
-                                (a.asf.empty() && clip_is_bvh(file) ? " (give the clip's own skeleton with --asf)" : ""));
+                                (a.asf.empty() && clip_is_bvh(file)
+                                     ? " (give the clip's own skeleton with --asf)"
+                                     : ""));
         auto observed = clip_observe(m, skeleton, motion.value(), file);
         if (!observed) return report_error(observed.error().message);
-        AnalysedClip c{file, motion.value().frame_count(), motion.value().fps, std::move(observed).value(), {}};
+        AnalysedClip c{file,
+                       motion.value().frame_count(),
+                       motion.value().fps,
+                       std::move(observed).value(),
+                       {}};
         c.analysis = gait_analyse(m, c.observed, a.options);
-        for (const std::string& w : c.observed.warnings) std::fprintf(stderr, "tdbn: %s\n", w.c_str());
+        for (const std::string& w : c.observed.warnings)
+            std::fprintf(stderr, "tdbn: %s\n", w.c_str());
         clips.push_back(std::move(c));
     }
     if (!a.csv.empty())
-        if (auto st = file_write_atomic(a.csv, analysis_csv(m, clips), true); !st) return report_error(st.error().message);
+        if (auto st = file_write_atomic(a.csv, analysis_csv(m, clips), true); !st)
+            return report_error(st.error().message);
     if (a.json)
         std::cout << analysis_json(a, m, clips).dump(2) << "\n";
     else
@@ -180,25 +196,31 @@ int run(const AnalyzeArgs& a) {
 
 void register_analyze(CLI::App& app, int& exit_code) {
     auto a = std::make_shared<AnalyzeArgs>();
-    CLI::App* cmd =
-        app.add_subcommand("analyze", "Recognise the gaits of captured clips with a trained model; prediction error per step");
+    CLI::App* cmd = app.add_subcommand(
+        "analyze",
+        "Recognise the gaits of captured clips with a trained model; prediction error per step");
     cmd->add_option("--model", a->model, "Trained model (.tdbn)")->required();
-    cmd->add_option(
-        "--asf", a->asf,
-        "Skeleton of the clips (default: the model's own); another subject's is read through the channels the model knows");
+    cmd->add_option("--asf", a->asf,
+                    "Skeleton of the clips (default: the model's own); another subject's is read "
+                    "through the channels the model knows");
     cmd->add_option("--amc", a->amc, "AMC clips (one or more)");
-    cmd->add_option("--bvh", a->bvh, "BVH clips (one or more), converted to the --asf skeleton's channels");
+    cmd->add_option("--bvh", a->bvh,
+                    "BVH clips (one or more), converted to the --asf skeleton's channels");
     cmd->add_option("--fps", a->fps, "Frame rate of the AMC clips (0.01..10000)")
         ->check(bounded(kMinFps, kMaxFps))
         ->capture_default_str();
-    cmd->add_option("--csv", a->csv, "CSV: one row per model step (step, time_s, posterior per gait, gait, prediction_error)");
+    cmd->add_option(
+        "--csv", a->csv,
+        "CSV: one row per model step (step, time_s, posterior per gait, gait, prediction_error)");
     cmd->add_flag("--json", a->json, "Machine-readable summary");
-    cmd->add_option("--rollout", a->options.rollout_steps, "Rollout length k in model steps (1: one-step prediction error)")
+    cmd->add_option("--rollout", a->options.rollout_steps,
+                    "Rollout length k in model steps (1: one-step prediction error)")
         ->capture_default_str();
     cmd->add_option("--switch-probability", a->options.switch_probability,
                     "Per-step probability of a gait change in the switching prior")
         ->capture_default_str();
-    cmd->add_option("--evidence-scale", a->options.evidence_scale, "Log-evidence per unit of mean squared error")
+    cmd->add_option("--evidence-scale", a->options.evidence_scale,
+                    "Log-evidence per unit of mean squared error")
         ->capture_default_str();
     cmd->add_flag("--force", a->force, "Overwrite an existing CSV");
     cmd->callback([a, &exit_code] { exit_code = run(*a); });

@@ -55,7 +55,8 @@ std::string contact_sheet(const ExperimentResults& r, const std::string& viewer_
         ::execv(argv[0], argv.data());
         return 127;
     });
-    if (!code || code.value() != 0) return viewer + " failed (" + (code ? "see its message above" : code.error().message) + ")";
+    if (!code || code.value() != 0)
+        return viewer + " failed (" + (code ? "see its message above" : code.error().message) + ")";
     return "";
 }
 
@@ -64,7 +65,8 @@ int run(ExperimentArgs a) {
     if (!cfg) return report_error(cfg.error().message);
     const GaitConfig& config = cfg.value();
     if (!a.force && std::filesystem::exists(a.options.out + "/report.md"))
-        return report_error(a.options.out + "/report.md: already exists (use --force to overwrite)");
+        return report_error(a.options.out +
+                            "/report.md: already exists (use --force to overwrite)");
     a.options.command_line = command_line();
     a.options.config_source = a.config;
     auto results = experiment_run(config, a.options);
@@ -73,7 +75,8 @@ int run(ExperimentArgs a) {
     std::vector<ReportFigure> figures;
     const std::string sheet = contact_sheet(r, a.viewer);
     figures.push_back({"fig5_contact_sheet.png",
-                       "Figure 5, snapshots across the transitions (seed 1 of each variant, drawn by `tdbn-viewer --contact-sheet`; " +
+                       "Figure 5, snapshots across the transitions (seed 1 of each variant, drawn "
+                       "by `tdbn-viewer --contact-sheet`; " +
                            r.forward_name() + " with the commands at steps 100 and 200)",
                        sheet});
     for (const FigureData& f : experiment_figures(r)) {
@@ -83,8 +86,8 @@ int run(ExperimentArgs a) {
     if (auto st = experiment_write_report(r, figures); !st) return report_error(st.error().message);
     int root_runs = 0;
     for (const RunResult& x : r.runs) root_runs += x.root_motion;
-    std::printf("wrote %s/report.md (%zu runs, %d of them with root motion, in %.1f s)\n", a.options.out.c_str(), r.runs.size(), root_runs,
-                r.total_seconds);
+    std::printf("wrote %s/report.md (%zu runs, %d of them with root motion, in %.1f s)\n",
+                a.options.out.c_str(), r.runs.size(), root_runs, r.total_seconds);
     return 0;
 }
 
@@ -93,19 +96,30 @@ int run(ExperimentArgs a) {
 void register_experiment(CLI::App& app, int& exit_code) {
     auto a = std::make_shared<ExperimentArgs>();
     a->options.out = "results";
-    CLI::App* cmd = app.add_subcommand("experiment", "The paper's evaluation over several seeds, on any described data set");
-    cmd->add_option("--config", a->config, "Configuration (JSON); default: the built-in reference values of configs/paper.json");
-    cmd->add_option("--data", a->options.data, "Folder with the skeleton and motion files")->required();
+    CLI::App* cmd = app.add_subcommand(
+        "experiment", "The paper's evaluation over several seeds, on any described data set");
+    cmd->add_option(
+        "--config", a->config,
+        "Configuration (JSON); default: the built-in reference values of configs/paper.json");
+    cmd->add_option("--data", a->options.data, "Folder with the skeleton and motion files")
+        ->required();
     a->data_options.add_to(*cmd);
-    cmd->add_option("--seeds", a->options.seeds, "Seeds per variant (1..100)")->check(bounded(1, 100, true))->capture_default_str();
-    cmd->add_option("--threads", a->options.threads, "Threads per training (1..64)")->check(bounded(1, 64, true))->capture_default_str();
-    cmd->add_option("--stability-steps", a->options.stability_steps, "Length of the stability run (300..100000 model steps)")
+    cmd->add_option("--seeds", a->options.seeds, "Seeds per variant (1..100)")
+        ->check(bounded(1, 100, true))
+        ->capture_default_str();
+    cmd->add_option("--threads", a->options.threads, "Threads per training (1..64)")
+        ->check(bounded(1, 64, true))
+        ->capture_default_str();
+    cmd->add_option("--stability-steps", a->options.stability_steps,
+                    "Length of the stability run (300..100000 model steps)")
         ->check(bounded(300, kMaxSteps, true))
         ->capture_default_str();
     cmd->add_option("--out", a->options.out, "Output folder")->capture_default_str();
-    cmd->add_option("--viewer", a->viewer, "tdbn-viewer, for the contact sheet (default: found beside tdbn)");
+    cmd->add_option("--viewer", a->viewer,
+                    "tdbn-viewer, for the contact sheet (default: found beside tdbn)");
     cmd->add_flag("--force", a->force, "Overwrite an existing report");
-    cmd->add_flag("!--no-root-motion", a->options.root_motion, "Leave out the root-motion extension runs");
+    cmd->add_flag("!--no-root-motion", a->options.root_motion,
+                  "Leave out the root-motion extension runs");
     cmd->callback([a, &exit_code] { exit_code = run(*a); });
 }
 

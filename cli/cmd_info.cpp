@@ -40,7 +40,8 @@ nlohmann::ordered_json skeleton_json(const Skeleton& s) {
     for (int k = 0; k < s.joint_count(); ++k) {
         nlohmann::ordered_json jj;
         jj["name"] = s.joint_name(k);
-        jj["parent"] = s.parent(k) >= 0 ? nlohmann::ordered_json(s.joint_name(s.parent(k))) : nlohmann::ordered_json(nullptr);
+        jj["parent"] = s.parent(k) >= 0 ? nlohmann::ordered_json(s.joint_name(s.parent(k)))
+                                        : nlohmann::ordered_json(nullptr);
         std::string ch;
         for (int c = s.channel_begin(k); c < s.channel_begin(k + 1); ++c)
             ch += (ch.empty() ? "" : " ") + std::string(channel_name(s.channel(c)));
@@ -71,15 +72,19 @@ std::string column_number(double v) {
     return buf;
 }
 
-void print_text(const nlohmann::ordered_json& sk, const std::vector<nlohmann::ordered_json>& motions) {
-    std::printf("skeleton %s: %d joints (%d bones), %d DOFs, rest height %.3f m (1 unit = %.5f m)\n",
-                sk["name"].get<std::string>().c_str(), sk["joints"].get<int>(), sk["joints"].get<int>() - 1,
-                sk["dofs"].get<int>(), sk["rest_height_m"].get<double>(), sk["metres_per_unit"].get<double>());
+void print_text(const nlohmann::ordered_json& sk,
+                const std::vector<nlohmann::ordered_json>& motions) {
+    std::printf(
+        "skeleton %s: %d joints (%d bones), %d DOFs, rest height %.3f m (1 unit = %.5f m)\n",
+        sk["name"].get<std::string>().c_str(), sk["joints"].get<int>(), sk["joints"].get<int>() - 1,
+        sk["dofs"].get<int>(), sk["rest_height_m"].get<double>(),
+        sk["metres_per_unit"].get<double>());
     for (const auto& m : motions) {
         std::printf("%s: %d frames at %g fps, %.3f s\n", m["file"].get<std::string>().c_str(),
                     m["frames"].get<int>(), m["fps"].get<double>(), m["duration_s"].get<double>());
         for (const auto& [label, range] : m["channel_ranges"].items())
-            std::printf("  %-16s %s .. %s\n", label.c_str(), column_number(range[0].get<double>()).c_str(),
+            std::printf("  %-16s %s .. %s\n", label.c_str(),
+                        column_number(range[0].get<double>()).c_str(),
                         column_number(range[1].get<double>()).c_str());
     }
 }
@@ -104,8 +109,10 @@ int run(const InfoArgs& a) {
         }
     }
     out["motions"] = motions;
-    if (a.json) std::cout << out.dump(2) << "\n";
-    else print_text(out["skeleton"], motions);
+    if (a.json)
+        std::cout << out.dump(2) << "\n";
+    else
+        print_text(out["skeleton"], motions);
     return 0;
 }
 
@@ -113,11 +120,15 @@ int run(const InfoArgs& a) {
 
 void register_info(CLI::App& app, int& exit_code) {
     auto args = std::make_shared<InfoArgs>();
-    CLI::App* cmd = app.add_subcommand("info", "Describe a skeleton (ASF) and motions (AMC), or a BVH file");
-    cmd->add_option("files", args->files, "SKELETON.asf [MOTION.amc ...] or MOTION.bvh")->required();
+    CLI::App* cmd =
+        app.add_subcommand("info", "Describe a skeleton (ASF) and motions (AMC), or a BVH file");
+    cmd->add_option("files", args->files, "SKELETON.asf [MOTION.amc ...] or MOTION.bvh")
+        ->required();
     cmd->add_flag("--json", args->json, "Machine-readable output");
-    cmd->add_option("--fps", args->fps, "Frame rate of the AMC files (0.01..10000)")->check(bounded(kMinFps, kMaxFps));
-    cmd->add_option("--bvh-unit", args->bvh_unit_m, "Metres per BVH length unit (0.01: centimetres; 1e-6..1000)")
+    cmd->add_option("--fps", args->fps, "Frame rate of the AMC files (0.01..10000)")
+        ->check(bounded(kMinFps, kMaxFps));
+    cmd->add_option("--bvh-unit", args->bvh_unit_m,
+                    "Metres per BVH length unit (0.01: centimetres; 1e-6..1000)")
         ->check(bounded(kMinUnitMetres, kMaxUnitMetres));
     cmd->callback([args, &exit_code] { exit_code = run(*args); });
 }

@@ -4,10 +4,12 @@ namespace tdbn::cli {
 namespace {
 
 // "NAME=A,B" -> NAME and {A, B}.
-Status split_gait(const std::string& option, const std::string& text, std::string& name, std::vector<std::string>& files) {
+Status split_gait(const std::string& option, const std::string& text, std::string& name,
+                  std::vector<std::string>& files) {
     const std::size_t eq = text.find('=');
     if (eq == std::string::npos || eq == 0 || eq + 1 == text.size())
-        return Error{option + " " + text + ": expected NAME=FILE[,FILE...], e.g. " + option + " walk=01.amc,02.amc"};
+        return Error{option + " " + text + ": expected NAME=FILE[,FILE...], e.g. " + option +
+                     " walk=01.amc,02.amc"};
     name = text.substr(0, eq);
     files.clear();
     std::size_t pos = eq + 1;
@@ -24,14 +26,19 @@ Status split_gait(const std::string& option, const std::string& text, std::strin
 }  // namespace
 
 void DataOptions::add_to(CLI::App& cmd) {
-    cmd.add_option("--skeleton", skeleton, "Skeleton (ASF), in --data unless absolute (default: the configuration's)");
-    cmd.add_option("--gait", gaits, "A gait and its training clips, NAME=A.amc,B.amc; repeat for each gait, in control order")
+    cmd.add_option("--skeleton", skeleton,
+                   "Skeleton (ASF), in --data unless absolute (default: the configuration's)");
+    cmd.add_option("--gait", gaits,
+                   "A gait and its training clips, NAME=A.amc,B.amc; repeat for each gait, in "
+                   "control order")
         ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll)
         ->expected(1);
     cmd.add_option("--held-out", held_out, "Held-out clips of a gait, NAME=C.amc,...; repeatable")
         ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll)
         ->expected(1);
-    cmd.add_option("--seed-clip", seed_clip, "Clip whose first frames seed generation (default: the first clip of the first gait)");
+    cmd.add_option(
+        "--seed-clip", seed_clip,
+        "Clip whose first frames seed generation (default: the first clip of the first gait)");
 }
 
 Status DataOptions::apply(GaitConfig& config) const {
@@ -45,21 +52,27 @@ Status DataOptions::apply(GaitConfig& config) const {
             GaitClips clips;
             if (auto st = split_gait("--gait", g, clips.name, clips.clips); !st) return st;
             for (const GaitClips& earlier : d.gaits)
-                if (earlier.name == clips.name) return Error{"--gait " + g + ": gait '" + clips.name + "' is given twice"};
+                if (earlier.name == clips.name)
+                    return Error{"--gait " + g + ": gait '" + clips.name + "' is given twice"};
             d.gaits.push_back(std::move(clips));
         }
-        if (d.gaits.size() < 2) return Error{"--gait: give at least two gaits (e.g. --gait walk=... --gait run=...)"};
+        if (d.gaits.size() < 2)
+            return Error{"--gait: give at least two gaits (e.g. --gait walk=... --gait run=...)"};
     }
     for (const std::string& h : held_out) {
         std::string name;
         std::vector<std::string> files;
         if (auto st = split_gait("--held-out", h, name, files); !st) return st;
-        auto it = std::find_if(d.gaits.begin(), d.gaits.end(), [&](const GaitClips& g) { return g.name == name; });
-        if (it == d.gaits.end()) return Error{"--held-out " + h + ": no gait '" + name + "' (the gaits are " + d.vocabulary().listed() + ")"};
+        auto it = std::find_if(d.gaits.begin(), d.gaits.end(),
+                               [&](const GaitClips& g) { return g.name == name; });
+        if (it == d.gaits.end())
+            return Error{"--held-out " + h + ": no gait '" + name + "' (the gaits are " +
+                         d.vocabulary().listed() + ")"};
         it->held_out = files;
     }
     if (!seed_clip.empty()) d.seed_clip = seed_clip;
-    return gait_config_validate(config, "the data description (configuration and --gait/--held-out/--seed-clip options)");
+    return gait_config_validate(
+        config, "the data description (configuration and --gait/--held-out/--seed-clip options)");
 }
 
 Result<GaitConfig> config_with_options(const std::string& path, const DataOptions& options) {

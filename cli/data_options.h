@@ -6,10 +6,9 @@
 // configuration's gaits, held-out clips and seed clip are all replaced (the seed clip becomes
 // the first clip of the first gait unless --seed-clip says otherwise).
 
+#include <CLI/CLI.hpp>
 #include <string>
 #include <vector>
-
-#include <CLI/CLI.hpp>
 
 #include "gait/gait_config.h"
 

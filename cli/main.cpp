@@ -10,7 +10,10 @@ std::string g_command_line;
 
 // A word as a shell reads it back: quoted when it holds anything but plain characters.
 std::string shell_word(const std::string& w) {
-    if (!w.empty() && w.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-+=.,/:@%") == std::string::npos)
+    if (!w.empty() &&
+        w.find_first_not_of(
+            "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-+=.,/:@%") ==
+            std::string::npos)
         return w;
     std::string out = "'";
     for (char c : w) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
@@ -25,7 +28,8 @@ const std::string& command_line() { return g_command_line; }
 }  // namespace tdbn::cli
 
 int main(int argc, char** argv) {
-    for (int i = 0; i < argc; ++i) tdbn::cli::g_command_line += (i ? " " : "") + tdbn::cli::shell_word(i ? argv[i] : "tdbn");
+    for (int i = 0; i < argc; ++i)
+        tdbn::cli::g_command_line += (i ? " " : "") + tdbn::cli::shell_word(i ? argv[i] : "tdbn");
     CLI::App app{"tdbn: Temporal Deep Belief Network gait synthesis"};
     app.require_subcommand(1);
     int exit_code = 0;
@@ -49,7 +53,8 @@ int main(int argc, char** argv) {
         tdbn::cli::report_error(std::string(e.what()) + " (see tdbn --help)");
         return 1;
     } catch (const std::bad_alloc&) {
-        return tdbn::cli::report_error("out of memory (the input or an option asks for more than this machine has)");
+        return tdbn::cli::report_error(
+            "out of memory (the input or an option asks for more than this machine has)");
     } catch (const std::exception& e) {
         return tdbn::cli::report_error(e.what());
     }

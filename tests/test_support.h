@@ -11,7 +11,9 @@
 namespace tdbn::test {
 
 // tests/fixtures/<name>
-inline std::string fixture(const std::string& name) { return std::string(TDBN_TEST_FIXTURES) + "/" + name; }
+inline std::string fixture(const std::string& name) {
+    return std::string(TDBN_TEST_FIXTURES) + "/" + name;
+}
 
 // The CMU data folder the tests read: TDBN_CMU_DIR from the environment when set (then the only
 // place looked at), else the build's default (../shared/data/cmu).
@@ -32,7 +34,8 @@ inline std::optional<std::string> cmu_dir(const std::string& subject = "35") {
     const std::string dir = cmu_dir_configured();
     const std::string asf = dir + "/" + subject + "/" + subject + ".asf";
     if (std::filesystem::exists(asf)) return dir;
-    if (data_required()) FAIL(asf << " not found and TDBN_REQUIRE_DATA=1: this data test cannot skip");
+    if (data_required())
+        FAIL(asf << " not found and TDBN_REQUIRE_DATA=1: this data test cannot skip");
     MESSAGE(asf << " not found; skipped (TDBN_REQUIRE_DATA=1 makes this a failure)");
     return std::nullopt;
 }

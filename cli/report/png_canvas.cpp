@@ -1,16 +1,17 @@
 #include "report/png_canvas.h"
 
-#include <algorithm>
-#include <cmath>
-
 #include <stb/stb_easy_font.h>
 #include <stb/stb_image_write.h>
+
+#include <algorithm>
+#include <cmath>
 
 #include "core/atomic_file.h"
 
 namespace tdbn::report {
 
-Canvas::Canvas(int width, int height, Rgb bg) : width_(width), height_(height), pixels_(static_cast<std::size_t>(width) * height * 3) {
+Canvas::Canvas(int width, int height, Rgb bg)
+    : width_(width), height_(height), pixels_(static_cast<std::size_t>(width) * height * 3) {
     for (std::size_t i = 0; i < pixels_.size(); i += 3) {
         pixels_[i] = bg.r;
         pixels_[i + 1] = bg.g;
@@ -51,7 +52,8 @@ std::vector<float> glyph_quads(const std::string& s, int& quads) {
     text.push_back('\0');
     std::vector<float> buf(std::max<std::size_t>(s.size(), 1) * 270);
     unsigned char white[4] = {255, 255, 255, 255};
-    quads = stb_easy_font_print(0, 0, text.data(), white, buf.data(), static_cast<int>(buf.size() * sizeof(float)));
+    quads = stb_easy_font_print(0, 0, text.data(), white, buf.data(),
+                                static_cast<int>(buf.size() * sizeof(float)));
     return buf;
 }
 }  // namespace
@@ -64,7 +66,8 @@ void for_each_glyph_rect(const std::string& s, const Rect& rect) {
     const std::vector<float> buf = glyph_quads(s, quads);
     for (int q = 0; q < quads; ++q) {
         const float* v = &buf[static_cast<std::size_t>(q) * 16];
-        rect(static_cast<int>(v[0]), static_cast<int>(v[1]), static_cast<int>(v[8]), static_cast<int>(v[9]));
+        rect(static_cast<int>(v[0]), static_cast<int>(v[1]), static_cast<int>(v[8]),
+             static_cast<int>(v[9]));
     }
 }
 }  // namespace
@@ -91,7 +94,10 @@ int Canvas::text_width(const std::string& s, int scale) {
 std::string Canvas::encode_png() const {
     std::string out;
     stbi_write_png_to_func(
-        [](void* ctx, void* data, int size) { static_cast<std::string*>(ctx)->append(static_cast<const char*>(data), static_cast<std::size_t>(size)); },
+        [](void* ctx, void* data, int size) {
+            static_cast<std::string*>(ctx)->append(static_cast<const char*>(data),
+                                                   static_cast<std::size_t>(size));
+        },
         &out, width_, height_, 3, pixels_.data(), width_ * 3);
     return out;
 }

@@ -15,7 +15,7 @@ struct Rgb {
 };
 
 class Canvas {
-public:
+  public:
     Canvas(int width, int height, Rgb background = {255, 255, 255});
 
     int width() const { return width_; }
@@ -33,7 +33,7 @@ public:
     // Writes the PNG atomically.
     Status write_png(const std::string& path) const;
 
-private:
+  private:
     void put(int x, int y, Rgb c);
     int width_, height_;
     std::vector<std::uint8_t> pixels_;

@@ -17,10 +17,11 @@
 namespace tdbn {
 
 struct ObservedClip {
-    Mat hidden;                         // hidden_count x steps: o_0, o_1, ... one column per model step
-    Motion frames;                      // the observed frames on the model's skeleton, one per model step
-    double step_rate = 40;              // model steps per second
-    std::vector<std::string> warnings;  // the skeleton differs from the model's, the motion does not fit it
+    Mat hidden;             // hidden_count x steps: o_0, o_1, ... one column per model step
+    Motion frames;          // the observed frames on the model's skeleton, one per model step
+    double step_rate = 40;  // model steps per second
+    std::vector<std::string>
+        warnings;  // the skeleton differs from the model's, the motion does not fit it
 
     int steps() const { return static_cast<int>(hidden.cols()); }
 };
@@ -29,14 +30,15 @@ struct ObservedClip {
 // the model's fill values), at the clip's own rate. Fails naming `source` and every channel the
 // model needs that the clip's skeleton lacks. Adds a warning to `warnings` when the skeletons
 // differ (joints, bone offsets beyond 1 cm, axis frames beyond 1 degree).
-Result<Motion> clip_on_model_skeleton(const GaitModel& model, const Skeleton& clip_skeleton, const Motion& clip,
-                                      const std::string& source, std::vector<std::string>& warnings);
+Result<Motion> clip_on_model_skeleton(const GaitModel& model, const Skeleton& clip_skeleton,
+                                      const Motion& clip, const std::string& source,
+                                      std::vector<std::string>& warnings);
 
 // The observation of a whole clip. Fails naming `source` when the clip is empty, has a
 // non-positive rate, lacks a needed channel, or is no longer than the model's history (the
 // model needs history + 1 steps to predict one).
-Result<ObservedClip> clip_observe(const GaitModel& model, const Skeleton& clip_skeleton, const Motion& clip,
-                                  const std::string& source);
+Result<ObservedClip> clip_observe(const GaitModel& model, const Skeleton& clip_skeleton,
+                                  const Motion& clip, const std::string& source);
 
 // The observation of frames already on the model's skeleton at its training rate (no checks
 // beyond the length; for clips the model was trained or tested on).

@@ -15,7 +15,9 @@ Motion motion_splice(const Motion& first, int join_frame, const Motion& second);
 
 // The model step at which the second clip begins (the first step whose frame is at or after
 // join_frame), for steps every `frame_step` frames.
-inline int splice_step(int join_frame, int frame_step) { return (join_frame + frame_step - 1) / frame_step; }
+inline int splice_step(int join_frame, int frame_step) {
+    return (join_frame + frame_step - 1) / frame_step;
+}
 
 inline constexpr int kSwitchNotDetected = INT_MIN;
 

@@ -25,13 +25,17 @@ double GaitAnalysis::mean_prediction_error() const {
 }
 
 Status gait_analysis_options_validate(const GaitAnalysisOptions& o) {
-    if (o.rollout_steps < 1 || o.rollout_steps > 1000) return Error{"--rollout: the rollout length must be 1 to 1000 steps"};
-    if (!(o.switch_probability >= 0 && o.switch_probability < 1)) return Error{"--switch-probability: must be in [0, 1)"};
-    if (!(o.evidence_scale > 0) || !std::isfinite(o.evidence_scale)) return Error{"--evidence-scale: must be a positive number"};
+    if (o.rollout_steps < 1 || o.rollout_steps > 1000)
+        return Error{"--rollout: the rollout length must be 1 to 1000 steps"};
+    if (!(o.switch_probability >= 0 && o.switch_probability < 1))
+        return Error{"--switch-probability: must be in [0, 1)"};
+    if (!(o.evidence_scale > 0) || !std::isfinite(o.evidence_scale))
+        return Error{"--evidence-scale: must be a positive number"};
     return Ok{};
 }
 
-GaitAnalysis gait_analyse(const GaitModel& m, const ObservedClip& clip, const GaitAnalysisOptions& o) {
+GaitAnalysis gait_analyse(const GaitModel& m, const ObservedClip& clip,
+                          const GaitAnalysisOptions& o) {
     const int gaits = m.gaits.count();
     Mat controls(gaits - 1, gaits);
     Vec u(gaits - 1);
@@ -43,11 +47,14 @@ GaitAnalysis gait_analyse(const GaitModel& m, const ObservedClip& clip, const Ga
     a.step_rate = clip.step_rate;
     a.first_step = m.network.top.history;
     a.latency_steps = o.rollout_steps - 1;
-    a.evidence = gait_evidence(m.network.top, clip.hidden, controls, m.config.generation.temperature, o.rollout_steps);
-    a.posterior = switching_filter(-o.evidence_scale * a.evidence.rollout_error, o.switch_probability);
+    a.evidence = gait_evidence(m.network.top, clip.hidden, controls,
+                               m.config.generation.temperature, o.rollout_steps);
+    a.posterior =
+        switching_filter(-o.evidence_scale * a.evidence.rollout_error, o.switch_probability);
     const int steps = clip.steps();
     a.gait.assign(static_cast<std::size_t>(steps), -1);
-    a.prediction_error.assign(static_cast<std::size_t>(steps), std::numeric_limits<double>::quiet_NaN());
+    a.prediction_error.assign(static_cast<std::size_t>(steps),
+                              std::numeric_limits<double>::quiet_NaN());
     for (int s = a.first_step; s < steps; ++s) {
         int best = 0;
         a.posterior.col(s).maxCoeff(&best);
@@ -61,7 +68,8 @@ GaitAnalysis gait_analyse(const GaitModel& m, const ObservedClip& clip, const Ga
 
 double gait_analysis_accuracy(const GaitAnalysis& a, const std::vector<int>& truth, int begin) {
     int right = 0, n = 0;
-    for (int s = std::max(begin, a.first_step); s < a.steps() && s < static_cast<int>(truth.size()); ++s) {
+    for (int s = std::max(begin, a.first_step); s < a.steps() && s < static_cast<int>(truth.size());
+         ++s) {
         if (truth[static_cast<std::size_t>(s)] < 0) continue;
         ++n;
         right += a.gait[static_cast<std::size_t>(s)] == truth[static_cast<std::size_t>(s)];

@@ -40,9 +40,10 @@ struct GaitAnalysis {
     int first_step = 3;     // the first step with evidence (the model's history)
     int latency_steps = 0;  // k - 1
     GaitEvidence evidence;
-    Eigen::MatrixXd posterior;             // gaits x steps (uniform before first_step)
-    std::vector<int> gait;                 // per step; -1 before first_step
-    std::vector<double> prediction_error;  // per step, under the recognised gait; NaN before first_step
+    Eigen::MatrixXd posterior;  // gaits x steps (uniform before first_step)
+    std::vector<int> gait;      // per step; -1 before first_step
+    std::vector<double>
+        prediction_error;  // per step, under the recognised gait; NaN before first_step
     std::vector<GaitSwitch> switches;
 
     int steps() const { return static_cast<int>(gait.size()); }
@@ -57,10 +58,12 @@ struct GaitAnalysis {
 Status gait_analysis_options_validate(const GaitAnalysisOptions& options);
 
 // Analyses an observed clip with the model's gaits, each under its own single-gait command.
-GaitAnalysis gait_analyse(const GaitModel& model, const ObservedClip& clip, const GaitAnalysisOptions& options = {});
+GaitAnalysis gait_analyse(const GaitModel& model, const ObservedClip& clip,
+                          const GaitAnalysisOptions& options = {});
 
 // The steps of `analysis` from `begin` on whose recognised gait is `truth[s]` (truth[s] < 0:
 // not counted), as a share; the figure the tests and the report give.
-double gait_analysis_accuracy(const GaitAnalysis& analysis, const std::vector<int>& truth, int begin);
+double gait_analysis_accuracy(const GaitAnalysis& analysis, const std::vector<int>& truth,
+                              int begin);
 
 }  // namespace tdbn

@@ -12,7 +12,8 @@ constexpr int kBlockSteps = 256;
 
 }  // namespace
 
-GaitEvidence gait_evidence(const TopLayer& top, const Mat& observed, const Mat& controls, Real temperature, int rollout_steps) {
+GaitEvidence gait_evidence(const TopLayer& top, const Mat& observed, const Mat& controls,
+                           Real temperature, int rollout_steps) {
     const int history = top.history, nv = top.visible_count();
     const int steps = static_cast<int>(observed.cols()), gaits = static_cast<int>(controls.cols());
     GaitEvidence e;
@@ -32,7 +33,8 @@ GaitEvidence gait_evidence(const TopLayer& top, const Mat& observed, const Mat& 
         for (int i = 0; i < n; ++i)
             for (int g = 0; g < gaits; ++g) {
                 const int col = i * gaits + g;
-                for (int h = 0; h < history; ++h) state.block(h * nv, col, nv, 1) = observed.col(s0 + i - history + h);
+                for (int h = 0; h < history; ++h)
+                    state.block(h * nv, col, nv, 1) = observed.col(s0 + i - history + h);
                 u.row(col) = controls.col(g).transpose();
             }
         sum.setZero(cols);
@@ -43,18 +45,23 @@ GaitEvidence gait_evidence(const TopLayer& top, const Mat& observed, const Mat& 
             for (int i = 0; i < n && s0 + i + j < steps; ++i)
                 for (int g = 0; g < gaits; ++g) {
                     const int col = i * gaits + g;
-                    const double err = static_cast<double>((prediction.col(col) - observed.col(s0 + i + j)).squaredNorm()) / nv;
+                    const double err =
+                        static_cast<double>(
+                            (prediction.col(col) - observed.col(s0 + i + j)).squaredNorm()) /
+                        nv;
                     sum[col] += err;
                     ++count[col];
                     if (j == 0) e.one_step_error(g, s0 + i) = err;
                 }
             if (j + 1 < horizon) {
-                if (history > 1) state.topRows((history - 1) * nv) = state.bottomRows((history - 1) * nv).eval();
+                if (history > 1)
+                    state.topRows((history - 1) * nv) = state.bottomRows((history - 1) * nv).eval();
                 state.bottomRows(nv) = prediction;
             }
         }
         for (int i = 0; i < n; ++i)
-            for (int g = 0; g < gaits; ++g) e.rollout_error(g, s0 + i) = sum[i * gaits + g] / count[i * gaits + g];
+            for (int g = 0; g < gaits; ++g)
+                e.rollout_error(g, s0 + i) = sum[i * gaits + g] / count[i * gaits + g];
     }
     return e;
 }

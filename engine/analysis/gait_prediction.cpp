@@ -2,7 +2,8 @@
 
 namespace tdbn {
 
-Motion predicted_frames(const GaitModel& m, const ObservedClip& clip, const std::vector<int>& gait) {
+Motion predicted_frames(const GaitModel& m, const ObservedClip& clip,
+                        const std::vector<int>& gait) {
     Motion out = clip.frames;
     const TopLayer& top = m.network.top;
     const int nv = top.visible_count(), history = top.history;
@@ -15,16 +16,20 @@ Motion predicted_frames(const GaitModel& m, const ObservedClip& clip, const std:
     Vec u(top.control_channels);
     for (int i = 0; i < n; ++i) {
         const int s = steps[static_cast<std::size_t>(i)];
-        for (int h = 0; h < history; ++h) x.block(h * nv, i, nv, 1) = clip.hidden.col(s - history + h);
-        gait_command_controls(GaitCommand::single(gait[static_cast<std::size_t>(s)]), m.gaits.count(), u);
+        for (int h = 0; h < history; ++h)
+            x.block(h * nv, i, nv, 1) = clip.hidden.col(s - history + h);
+        gait_command_controls(GaitCommand::single(gait[static_cast<std::size_t>(s)]),
+                              m.gaits.count(), u);
         controls.row(i) = u.transpose();
     }
-    const Mat q = top_layer_predict(top, x, controls, m.config.generation.temperature, x.bottomRows(nv));
+    const Mat q =
+        top_layer_predict(top, x, controls, m.config.generation.temperature, x.bottomRows(nv));
     const Eigen::MatrixXd features = m.normaliser.decode(tdbn_decode(m.network, q).cast<double>());
     for (int i = 0; i < n; ++i)
         for (int k = 0; k < m.layout.feature_count(); ++k)
             if (m.layout.channel[static_cast<std::size_t>(k)] != kRootMotionFeature)
-                out.values(m.layout.channel[static_cast<std::size_t>(k)], steps[static_cast<std::size_t>(i)]) = features(k, i);
+                out.values(m.layout.channel[static_cast<std::size_t>(k)],
+                           steps[static_cast<std::size_t>(i)]) = features(k, i);
     return out;
 }
 

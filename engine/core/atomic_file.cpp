@@ -32,7 +32,8 @@ void remove_stale_temporaries(const std::string& path) {
         const std::string name = it->path().filename().string();
         if (name.size() <= prefix.size() || name.compare(0, prefix.size(), prefix) != 0) continue;
         const std::string digits = name.substr(prefix.size());
-        if (digits.size() > 9 || !std::all_of(digits.begin(), digits.end(), [](char c) { return c >= '0' && c <= '9'; }))
+        if (digits.size() > 9 ||
+            !std::all_of(digits.begin(), digits.end(), [](char c) { return c >= '0' && c <= '9'; }))
             continue;
         const pid_t pid = static_cast<pid_t>(std::stol(digits));
         if (pid <= 0 || pid == ::getpid()) continue;
@@ -65,7 +66,9 @@ void sync_folder(const fs::path& dir) {
 
 }  // namespace
 
-std::string temporary_path(const std::string& path) { return path + ".tmp-" + std::to_string(::getpid()); }
+std::string temporary_path(const std::string& path) {
+    return path + ".tmp-" + std::to_string(::getpid());
+}
 
 Status output_allowed(const std::string& path, bool overwrite) {
     struct stat st {};

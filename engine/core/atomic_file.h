@@ -17,7 +17,7 @@ namespace tdbn {
 // A set of output files that appear together. Not copyable; the destructor removes the
 // temporaries of a set that was not committed.
 class FileTransaction {
-public:
+  public:
     // With `overwrite` false, a path that already exists is an error.
     explicit FileTransaction(bool overwrite = true) : overwrite_(overwrite) {}
     FileTransaction(const FileTransaction&) = delete;
@@ -30,7 +30,7 @@ public:
     // failed rename removes the temporaries not yet renamed; the files renamed before it stay.
     Status commit();
 
-private:
+  private:
     void discard();
 
     bool overwrite_;

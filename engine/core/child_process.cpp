@@ -34,11 +34,13 @@ Result<int> child_run(const std::function<int()>& body) {
     }
     int status = 0;
     while (::waitpid(pid, &status, 0) < 0) {
-        if (errno != EINTR) return Error{std::string("waiting for a child process failed: ") + std::strerror(errno)};
+        if (errno != EINTR)
+            return Error{std::string("waiting for a child process failed: ") +
+                         std::strerror(errno)};
     }
     if (WIFSIGNALED(status))
-        return Error{"the child process was killed by signal " + std::to_string(WTERMSIG(status)) + " (" +
-                     strsignal(WTERMSIG(status)) + ")"};
+        return Error{"the child process was killed by signal " + std::to_string(WTERMSIG(status)) +
+                     " (" + strsignal(WTERMSIG(status)) + ")"};
     return WEXITSTATUS(status);
 }
 

@@ -8,7 +8,7 @@
 namespace tdbn {
 
 class Rng {
-public:
+  public:
     // Stream `stream` of seed `seed`: different streams are independent for parallel workers.
     explicit Rng(std::uint64_t seed, std::uint64_t stream = 0);
 
@@ -39,11 +39,11 @@ public:
     // Standard normal.
     double normal();
     // The next n values of normal(), into out: the same numbers, and the same state afterwards, as
-    // n calls. Faster: the rejection loop draws every pair of a block first, then the logarithms and
-    // roots of the block follow, independent of each other (the calls' latencies overlap).
+    // n calls. Faster: the rejection loop draws every pair of a block first, then the logarithms
+    // and roots of the block follow, independent of each other (the calls' latencies overlap).
     void normals(double* out, std::size_t n);
 
-private:
+  private:
     static std::uint64_t rotl(std::uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }
 
     std::uint64_t s_[4];

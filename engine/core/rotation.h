@@ -2,9 +2,8 @@
 // Rotation helpers shared by the motion formats: elementary axis rotations and Euler decomposition.
 // Convention: column vectors, right-handed, angles in degrees at the API, v' = R v.
 
-#include <array>
-
 #include <Eigen/Core>
+#include <array>
 
 namespace tdbn {
 
@@ -14,7 +13,8 @@ using Mat3 = Eigen::Matrix3d;
 // Rotation by `degrees` about axis 0 (x), 1 (y) or 2 (z).
 Mat3 axis_rotation(int axis, double degrees);
 
-// R = R_{axes[0]}(a0) * R_{axes[1]}(a1) * R_{axes[2]}(a2): axes[0] outermost, axes[2] applied first.
+// R = R_{axes[0]}(a0) * R_{axes[1]}(a1) * R_{axes[2]}(a2): axes[0] outermost, axes[2] applied
+// first.
 Mat3 euler_to_matrix(const std::array<int, 3>& axes, const Vec3& degrees);
 
 // Inverse of euler_to_matrix for a permutation `axes` of {0,1,2}; the middle angle is in [-90, 90].

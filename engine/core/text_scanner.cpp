@@ -5,8 +5,8 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <charconv>
 #include <cerrno>
+#include <charconv>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -25,13 +25,15 @@ Result<std::string> file_read_all(const std::string& path, std::size_t max_bytes
         ~Closer() { ::close(fd); }
     } closer{fd};
     struct stat st {};
-    if (::fstat(fd, &st) != 0) return Error{path + ": cannot read the file's status: " + std::strerror(errno)};
+    if (::fstat(fd, &st) != 0)
+        return Error{path + ": cannot read the file's status: " + std::strerror(errno)};
     if (S_ISDIR(st.st_mode)) return Error{path + ": is a folder, not a file"};
-    if (!S_ISREG(st.st_mode)) return Error{path + ": is not a regular file (a FIFO, socket or device)"};
+    if (!S_ISREG(st.st_mode))
+        return Error{path + ": is not a regular file (a FIFO, socket or device)"};
     const auto size = static_cast<std::uint64_t>(st.st_size);
     if (size > max_bytes)
-        return Error{path + ": file is " + std::to_string(size) + " bytes, more than the limit of " +
-                     std::to_string(max_bytes)};
+        return Error{path + ": file is " + std::to_string(size) +
+                     " bytes, more than the limit of " + std::to_string(max_bytes)};
     std::string data(static_cast<std::size_t>(size), '\0');
     std::size_t done = 0;
     while (done < data.size()) {
@@ -94,16 +96,19 @@ void append_shortest(std::string& out, double v) {
 std::optional<Error> text_reject_binary(std::string_view text, const std::string& source) {
     const std::size_t at = text.find('\0');
     if (at == std::string_view::npos) return std::nullopt;
-    const auto line = 1 + std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(at), '\n');
+    const auto line =
+        1 + std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(at), '\n');
     return Error{source + ":" + std::to_string(line) + ": binary data (NUL byte) in a text file"};
 }
 
 std::optional<Error> text_reject_unterminated(std::string_view text, const std::string& source) {
     const std::size_t last_end = text.rfind('\n');
-    const std::string_view tail = last_end == std::string_view::npos ? text : text.substr(last_end + 1);
+    const std::string_view tail =
+        last_end == std::string_view::npos ? text : text.substr(last_end + 1);
     if (trim(tail).empty()) return std::nullopt;
     const auto line = 1 + std::count(text.begin(), text.end(), '\n');
-    return Error{source + ":" + std::to_string(line) + ": the last line has no line end (is the file cut short?)"};
+    return Error{source + ":" + std::to_string(line) +
+                 ": the last line has no line end (is the file cut short?)"};
 }
 
 std::string quote_token(std::string_view token) {
@@ -131,8 +136,8 @@ double parse_finite(std::string_view token, std::size_t line, std::string_view w
     double value = 0.0;
     const auto [ptr, ec] = std::from_chars(first, last, value);
     if (ec != std::errc() || ptr != last || token.empty())
-        throw ParseFailure{line, "expected a number for " + std::string(what) + ", found " +
-                                     quote_token(token)};
+        throw ParseFailure{
+            line, "expected a number for " + std::string(what) + ", found " + quote_token(token)};
     if (!std::isfinite(value))
         throw ParseFailure{line, std::string(what) + " is not finite: " + quote_token(token)};
     return value;

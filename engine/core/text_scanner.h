@@ -20,11 +20,12 @@ struct ParseFailure {
 
 // Reads a whole file into memory. Refuses anything but a regular file (a folder, FIFO or device,
 // without blocking on it) and files larger than `max_bytes`.
-Result<std::string> file_read_all(const std::string& path, std::size_t max_bytes = std::size_t(1) << 31);
+Result<std::string> file_read_all(const std::string& path, std::size_t max_bytes = std::size_t(1)
+                                                                                   << 31);
 
 // Walks a text buffer line by line. Lines exclude the terminator (and a trailing '\r').
 class TextScanner {
-public:
+  public:
     explicit TextScanner(std::string_view text) : text_(text) {}
 
     // Next line, or false at end of buffer. Empty and comment lines are returned too.
@@ -32,12 +33,15 @@ public:
     // Number of the line last returned by next_line (1-based); 0 before the first.
     std::size_t line_number() const { return line_; }
     // Puts the last line back so the next call returns it again.
-    void unread() { pos_ = last_start_; --line_; }
+    void unread() {
+        pos_ = last_start_;
+        --line_;
+    }
     bool at_end() const { return pos_ >= text_.size(); }
     // Offset of the next unread byte.
     std::size_t position() const { return pos_; }
 
-private:
+  private:
     std::string_view text_;
     std::size_t pos_ = 0;
     std::size_t last_start_ = 0;

@@ -22,7 +22,8 @@ RecognitionFigures figures(const ClipSet& held_out, int frame_step, const Labell
     for (int i = 0; i < held_out.size(); ++i) {
         const std::vector<int> labels = label(held_out.motions[static_cast<std::size_t>(i)]);
         for (std::size_t s = kSkippedSteps; s < labels.size(); ++s)
-            if (labels[s] >= 0) right += labels[s] == held_out.gait[static_cast<std::size_t>(i)], ++counted;
+            if (labels[s] >= 0)
+                right += labels[s] == held_out.gait[static_cast<std::size_t>(i)], ++counted;
     }
     out.accuracy = counted ? static_cast<double>(right) / counted : std::nan("");
     double sum = 0, worst = 0;
@@ -32,9 +33,9 @@ RecognitionFigures figures(const ClipSet& held_out, int frame_step, const Labell
             if (held_out.gait[static_cast<std::size_t>(a)] == to) continue;
             const Motion& first = held_out.motions[static_cast<std::size_t>(a)];
             const int join = first.frame_count() / 2;
-            const int delay =
-                switch_detection_delay(label(motion_splice(first, join, held_out.motions[static_cast<std::size_t>(b)])),
-                                       splice_step(join, frame_step), to);
+            const int delay = switch_detection_delay(
+                label(motion_splice(first, join, held_out.motions[static_cast<std::size_t>(b)])),
+                splice_step(join, frame_step), to);
             ++out.splices;
             if (delay == kSwitchNotDetected) {
                 ++out.missed;
@@ -43,22 +44,29 @@ RecognitionFigures figures(const ClipSet& held_out, int frame_step, const Labell
             sum += std::abs(delay);
             worst = std::max(worst, static_cast<double>(std::abs(delay)));
         }
-    if (out.splices > out.missed) out.delay_mean = sum / (out.splices - out.missed), out.delay_max = worst;
+    if (out.splices > out.missed)
+        out.delay_mean = sum / (out.splices - out.missed), out.delay_max = worst;
     return out;
 }
 
 }  // namespace
 
 RecognitionFigures model_recognition_figures(const GaitModel& model, const ClipSet& held_out) {
-    return figures(held_out, model.network.top.frame_step,
-                   [&](const Motion& m) { return gait_analyse(model, clip_observe_model_motion(model, m)).gait; });
+    return figures(held_out, model.network.top.frame_step, [&](const Motion& m) {
+        return gait_analyse(model, clip_observe_model_motion(model, m)).gait;
+    });
 }
 
-RecognitionFigures centroid_recognition_figures(const GaitRecogniser& recogniser, const Skeleton& skeleton,
-                                                const ClipSet& held_out, double step_rate) {
-    const int frame_step = held_out.size() > 0 ? static_cast<int>(std::lround(held_out.motions.front().fps / step_rate)) : 1;
-    return figures(held_out, frame_step,
-                   [&](const Motion& m) { return gait_recognise(recogniser, motion_resample(skeleton, m, step_rate)); });
+RecognitionFigures centroid_recognition_figures(const GaitRecogniser& recogniser,
+                                                const Skeleton& skeleton, const ClipSet& held_out,
+                                                double step_rate) {
+    const int frame_step =
+        held_out.size() > 0
+            ? static_cast<int>(std::lround(held_out.motions.front().fps / step_rate))
+            : 1;
+    return figures(held_out, frame_step, [&](const Motion& m) {
+        return gait_recognise(recogniser, motion_resample(skeleton, m, step_rate));
+    });
 }
 
 }  // namespace tdbn

@@ -13,10 +13,13 @@
 namespace tdbn {
 
 struct RecognitionFigures {
-    double accuracy = std::numeric_limits<double>::quiet_NaN();    // share of held-out steps right (see below)
-    double delay_mean = std::numeric_limits<double>::quiet_NaN();  // |steps| from the join to the detected switch
+    double accuracy =
+        std::numeric_limits<double>::quiet_NaN();  // share of held-out steps right (see below)
+    double delay_mean =
+        std::numeric_limits<double>::quiet_NaN();  // |steps| from the join to the detected switch
     double delay_max = std::numeric_limits<double>::quiet_NaN();
-    int splices = 0, missed = 0;  // spliced clips, and those where no switch into the new gait was detected
+    int splices = 0,
+        missed = 0;  // spliced clips, and those where no switch into the new gait was detected
 };
 
 // The model's analysis: accuracy over the model steps after the first 10 of each clip.
@@ -24,7 +27,8 @@ RecognitionFigures model_recognition_figures(const GaitModel& model, const ClipS
 
 // A nearest-centroid recogniser's, on the clips at `step_rate`: accuracy over the steps after the
 // first 10 of each clip at which it names a gait (once its window is full).
-RecognitionFigures centroid_recognition_figures(const GaitRecogniser& recogniser, const Skeleton& skeleton,
-                                                const ClipSet& held_out, double step_rate);
+RecognitionFigures centroid_recognition_figures(const GaitRecogniser& recogniser,
+                                                const Skeleton& skeleton, const ClipSet& held_out,
+                                                double step_rate);
 
 }  // namespace tdbn

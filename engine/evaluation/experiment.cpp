@@ -30,7 +30,8 @@ double peak_rss_mb() {
 }
 
 nlohmann::json stats_json(const EpochStats& s) {
-    return {s.epoch, s.temperature, s.free_energy, s.recon_error, s.sparsity, s.regulariser, s.objective, s.seconds};
+    return {s.epoch,    s.temperature, s.free_energy, s.recon_error,
+            s.sparsity, s.regulariser, s.objective,   s.seconds};
 }
 
 EpochStats stats_from(const nlohmann::json& j) {
@@ -47,15 +48,16 @@ EpochStats stats_from(const nlohmann::json& j) {
 }
 
 // Child process: train, save the model, write the run's figures as JSON. Exit code 0 on success.
-int train_child(const TrainingSet& set, const GaitConfig& cfg, Variant v, std::uint64_t seed, int threads,
-                const std::string& model_path, const std::string& json_path) {
+int train_child(const TrainingSet& set, const GaitConfig& cfg, Variant v, std::uint64_t seed,
+                int threads, const std::string& model_path, const std::string& json_path) {
     double rss_layer1 = 0;
     TrainingCurves curves;
-    auto model = gait_train(set, cfg, v, seed, threads,
-                            [&](int layer, int unit, const EpochStats&) {
-                                if (layer == 2 && unit < 0) rss_layer1 = peak_rss_mb();
-                            },
-                            &curves);
+    auto model = gait_train(
+        set, cfg, v, seed, threads,
+        [&](int layer, int unit, const EpochStats&) {
+            if (layer == 2 && unit < 0) rss_layer1 = peak_rss_mb();
+        },
+        &curves);
     if (!model) {
         std::fprintf(stderr, "tdbn: error: %s\n", model.error().message.c_str());
         return 1;
@@ -83,19 +85,27 @@ int train_child(const TrainingSet& set, const GaitConfig& cfg, Variant v, std::u
 }
 
 // Runs train_child in a child process, so its peak memory is its own; it dies with this process.
-Status train_in_child(const TrainingSet& set, const GaitConfig& cfg, Variant v, std::uint64_t seed, int threads,
-                      const std::string& model_path, const std::string& json_path) {
-    const auto code = child_run([&] { return train_child(set, cfg, v, seed, threads, model_path, json_path); });
+Status train_in_child(const TrainingSet& set, const GaitConfig& cfg, Variant v, std::uint64_t seed,
+                      int threads, const std::string& model_path, const std::string& json_path) {
+    const auto code =
+        child_run([&] { return train_child(set, cfg, v, seed, threads, model_path, json_path); });
     if (!code || code.value() != 0)
-        return Error{"training " + model_path + " failed (" + (code ? "see the message above" : code.error().message) + ")"};
+        return Error{"training " + model_path + " failed (" +
+                     (code ? "see the message above" : code.error().message) + ")"};
     return Ok{};
 }
 
 // Trains one run in a child process and reads back its model and training figures.
-Result<GaitModel> train_run(const TrainingSet& set, const GaitConfig& cfg, const ExperimentOptions& opt, RunResult& r) {
-    const std::string stem = std::string(variant_name(r.variant)) + (r.root_motion ? "_root_motion" : "") + "_seed" + std::to_string(r.seed);
-    const std::string model_path = opt.out + "/models/" + stem + ".tdbn", json_path = opt.out + "/models/" + stem + ".json";
-    if (auto st = train_in_child(set, cfg, r.variant, r.seed, opt.threads, model_path, json_path); !st) return st.error();
+Result<GaitModel> train_run(const TrainingSet& set, const GaitConfig& cfg,
+                            const ExperimentOptions& opt, RunResult& r) {
+    const std::string stem = std::string(variant_name(r.variant)) +
+                             (r.root_motion ? "_root_motion" : "") + "_seed" +
+                             std::to_string(r.seed);
+    const std::string model_path = opt.out + "/models/" + stem + ".tdbn",
+                      json_path = opt.out + "/models/" + stem + ".json";
+    if (auto st = train_in_child(set, cfg, r.variant, r.seed, opt.threads, model_path, json_path);
+        !st)
+        return st.error();
     auto text = file_read_all(json_path);
     if (!text) return text.error();
     try {
@@ -120,7 +130,8 @@ Result<GaitModel> train_run(const TrainingSet& set, const GaitConfig& cfg, const
 // Gait `a` for `steps` steps, gait `b` over [first, second).
 std::vector<GaitCommand> switch_script(int steps, int a, int b, int first, int second) {
     std::vector<GaitCommand> c(static_cast<std::size_t>(steps), GaitCommand::single(a));
-    for (int t = first; t < second && t < steps; ++t) c[static_cast<std::size_t>(t)] = GaitCommand::single(b);
+    for (int t = first; t < second && t < steps; ++t)
+        c[static_cast<std::size_t>(t)] = GaitCommand::single(b);
     return c;
 }
 
@@ -141,7 +152,8 @@ struct Context {
     ExperimentOptions options;
 };
 
-Result<Context> context_build(const TrainingSet& set, const ClipSet& held_out, const GaitConfig& cfg, const ExperimentOptions& opt) {
+Result<Context> context_build(const TrainingSet& set, const ClipSet& held_out,
+                              const GaitConfig& cfg, const ExperimentOptions& opt) {
     Context ctx;
     ctx.skeleton = &set.skeleton;
     ctx.gaits = set.gaits;
@@ -168,7 +180,8 @@ Result<Context> context_build(const TrainingSet& set, const ClipSet& held_out, c
     std::vector<Smoothness> smoothness;
     for (const auto& clips : per_gait)
         for (const Motion& m : clips) {
-            for (const Cycle& a : stride_foot_amplitudes(skel, m, 0, d.rules.min_stride_steps)) amp_sum += a.amplitude, ++amp_n;
+            for (const Cycle& a : stride_foot_amplitudes(skel, m, 0, d.rules.min_stride_steps))
+                amp_sum += a.amplitude, ++amp_n;
             d.hesitation_steps = std::max(d.hesitation_steps, longest_leg_hesitation(skel, m));
             const double w = m.frame_count();
             const FootSkating a = foot_skating(skel, m, false), b = foot_skating(skel, m, true);
@@ -176,16 +189,21 @@ Result<Context> context_build(const TrainingSet& set, const ClipSet& held_out, c
             d.skating.contact_fraction += a.contact_fraction * w;
             d.skating_in_place.speed += b.speed * w;
             d.skating_in_place.contact_fraction += b.contact_fraction * w;
-            // Toe heights in contact: the frame-weighted mean of the clips' medians, the extremes over all.
+            // Toe heights in contact: the frame-weighted mean of the clips' medians, the extremes
+            // over all.
             d.skating.toe_median += a.toe_median * w;
-            d.skating.toe_highest = frames_total > 0 ? std::max(d.skating.toe_highest, a.toe_highest) : a.toe_highest;
-            d.skating.toe_lowest = frames_total > 0 ? std::min(d.skating.toe_lowest, a.toe_lowest) : a.toe_lowest;
+            d.skating.toe_highest =
+                frames_total > 0 ? std::max(d.skating.toe_highest, a.toe_highest) : a.toe_highest;
+            d.skating.toe_lowest =
+                frames_total > 0 ? std::min(d.skating.toe_lowest, a.toe_lowest) : a.toe_lowest;
             frames_total += w;
             auto sm = smoothness_measure(skel, m, table1_channels());
             if (!sm) return sm.error();
             smoothness.push_back(sm.value());
         }
-    if (amp_n == 0) return Error{"no strides found in the training data (are lfoot/rfoot/lfemur/rfemur RX there?)"};
+    if (amp_n == 0)
+        return Error{
+            "no strides found in the training data (are lfoot/rfoot/lfemur/rfemur RX there?)"};
     d.cycle_amplitude = amp_sum / amp_n;
     for (FootSkating* f : {&d.skating, &d.skating_in_place}) {
         f->speed /= frames_total;
@@ -206,7 +224,8 @@ Result<Context> context_build(const TrainingSet& set, const ClipSet& held_out, c
     }
     d.held_out_clips = held_out.size();
     for (const Motion& m : held_out.motions) d.held_out_frames += m.frame_count();
-    d.centroid_recognition = centroid_recognition_figures(ctx.recogniser, skel, held_out, step_rate);
+    d.centroid_recognition =
+        centroid_recognition_figures(ctx.recogniser, skel, held_out, step_rate);
     return ctx;
 }
 
@@ -214,12 +233,16 @@ Result<Context> context_build(const TrainingSet& set, const ClipSet& held_out, c
 void measure_transitions(RunResult& r, const GaitModel& model, const Context& ctx) {
     const Skeleton& skel = *ctx.skeleton;
     const std::string a = ctx.gaits.names[0], b = ctx.gaits.names[1];
-    r.forward_motion = generate_motion(model, switch_script(kTestSteps, 0, 1, kFirstSwitch, kSecondSwitch));
-    const Motion mirror = generate_motion(model, switch_script(kTestSteps, 1, 0, kFirstSwitch, kSecondSwitch));
+    r.forward_motion =
+        generate_motion(model, switch_script(kTestSteps, 0, 1, kFirstSwitch, kSecondSwitch));
+    const Motion mirror =
+        generate_motion(model, switch_script(kTestSteps, 1, 0, kFirstSwitch, kSecondSwitch));
     r.forward = smoothness_measure(skel, r.forward_motion, table1_channels()).value();
     r.mirror = smoothness_measure(skel, mirror, table1_channels()).value();
-    const auto forward = gait_recognise(ctx.recogniser, r.forward_motion), backward = gait_recognise(ctx.recogniser, mirror);
-    const auto add = [&](const std::string& test, const std::vector<int>& labels, int from, int to, int at) {
+    const auto forward = gait_recognise(ctx.recogniser, r.forward_motion),
+               backward = gait_recognise(ctx.recogniser, mirror);
+    const auto add = [&](const std::string& test, const std::vector<int>& labels, int from, int to,
+                         int at) {
         r.transitions.push_back({test, from, to, at, responsiveness_steps(labels, at, to)});
     };
     add(a + "-" + b + "-" + a, forward, 0, 1, kFirstSwitch);
@@ -228,7 +251,9 @@ void measure_transitions(RunResult& r, const GaitModel& model, const Context& ct
     add(b + "-" + a + "-" + b, backward, 0, 1, kSecondSwitch);
     for (int g = 2; g < ctx.gaits.count(); ++g) {
         const std::string test = a + "-" + ctx.gaits.names[static_cast<std::size_t>(g)] + "-" + a;
-        const auto labels = gait_recognise(ctx.recogniser, generate_motion(model, switch_script(kTestSteps, 0, g, kFirstSwitch, kSecondSwitch)));
+        const auto labels = gait_recognise(
+            ctx.recogniser,
+            generate_motion(model, switch_script(kTestSteps, 0, g, kFirstSwitch, kSecondSwitch)));
         add(test, labels, 0, g, kFirstSwitch);
         add(test, labels, g, 0, kSecondSwitch);
     }
@@ -240,13 +265,16 @@ void measure_in_place(RunResult& r, const GaitModel& model, const Context& ctx) 
     const ExperimentOptions& opt = ctx.options;
     std::vector<GaitCommand> cycling(static_cast<std::size_t>(opt.stability_steps));
     for (int t = 0; t < opt.stability_steps; ++t)
-        cycling[static_cast<std::size_t>(t)] = GaitCommand::single((t / opt.stability_period) % ctx.gaits.count());
+        cycling[static_cast<std::size_t>(t)] =
+            GaitCommand::single((t / opt.stability_period) % ctx.gaits.count());
     r.skating = foot_skating(*ctx.skeleton, r.forward_motion, true);
     const Motion cycled = generate_motion(model, cycling);
-    r.stability = stability_measure(*ctx.skeleton, cycled, cycling, ctx.data.cycle_amplitude, ctx.data.rules);
+    r.stability =
+        stability_measure(*ctx.skeleton, cycled, cycling, ctx.data.cycle_amplitude, ctx.data.rules);
     r.hesitation_steps = longest_leg_hesitation(*ctx.skeleton, cycled);
     if (ctx.held_out.size() > 0)
-        if (auto e = heldout_prediction_error(model, ctx.held_out.motions, ctx.held_out.gait)) r.heldout_error = e.value();
+        if (auto e = heldout_prediction_error(model, ctx.held_out.motions, ctx.held_out.gait))
+            r.heldout_error = e.value();
     r.recognition = model_recognition_figures(model, ctx.held_out);
 }
 
@@ -254,11 +282,13 @@ void measure_in_place(RunResult& r, const GaitModel& model, const Context& ctx) 
 void measure_travel(RunResult& r, const GaitModel& model, const Context& ctx) {
     const Skeleton& skel = *ctx.skeleton;
     const Motion& m = r.forward_motion;
-    r.speed = {0.5 * (ground_speed(skel, m, 50, kFirstSwitch) + ground_speed(skel, m, 250, kTestSteps - 1)),
+    r.speed = {0.5 * (ground_speed(skel, m, 50, kFirstSwitch) +
+                      ground_speed(skel, m, 250, kTestSteps - 1)),
                ground_speed(skel, m, 150, kSecondSwitch)};
     r.skating = foot_skating(skel, m, false);
     const RootChannels& root = model.layout.root;
-    r.heading_drift = angle_unwrap_near(root_heading(root, m.frame(m.frame_count() - 1)) - root_heading(root, m.frame(0)), 0);
+    r.heading_drift = angle_unwrap_near(
+        root_heading(root, m.frame(m.frame_count() - 1)) - root_heading(root, m.frame(0)), 0);
 }
 
 // On the ground: the forward test placed by locomotion (travel and planted feet), and a walk
@@ -272,29 +302,43 @@ void measure_on_ground(RunResult& r, const GaitModel& model, const Context& ctx)
     if (!placed) return;
     const Motion& m = placed.value();
     r.ground_skating = foot_skating(skel, m, false);
-    r.ground_speed = {0.5 * (ground_speed(skel, m, 50, kFirstSwitch) + ground_speed(skel, m, 250, kTestSteps - 1)),
+    r.ground_speed = {0.5 * (ground_speed(skel, m, 50, kFirstSwitch) +
+                             ground_speed(skel, m, 250, kTestSteps - 1)),
                       ground_speed(skel, m, 150, kSecondSwitch)};
     constexpr int kTurnSteps = 400, kTurnAt = 150;
     std::vector<double> heading(kTurnSteps, 0.0);
     for (int t = kTurnAt; t < kTurnSteps; ++t) heading[static_cast<std::size_t>(t)] = 90.0;
-    auto turn = locomote(model, generate_motion(model, std::vector<GaitCommand>(kTurnSteps, GaitCommand::single(0))), heading, o);
+    auto turn = locomote(
+        model, generate_motion(model, std::vector<GaitCommand>(kTurnSteps, GaitCommand::single(0))),
+        heading, o);
     if (!turn) return;
-    const double turned = ground_direction(skel, turn.value(), kTurnSteps - 50, kTurnSteps - 1) - ground_direction(skel, turn.value(), 0, 49);
+    const double turned = ground_direction(skel, turn.value(), kTurnSteps - 50, kTurnSteps - 1) -
+                          ground_direction(skel, turn.value(), 0, 49);
     r.turn_error = std::abs(std::remainder(turned, 360.0) - 90.0);
 }
 
 void report_progress(const RunResult& r) {
-    std::fprintf(stderr, "%-8s%s seed %llu: train %.2f + %.2f s, smoothness %.4f, response %d/%d steps", variant_name(r.variant),
-                 r.root_motion ? " + root motion" : "", static_cast<unsigned long long>(r.seed), r.layer1_seconds, r.layer2_seconds,
+    std::fprintf(stderr,
+                 "%-8s%s seed %llu: train %.2f + %.2f s, smoothness %.4f, response %d/%d steps",
+                 variant_name(r.variant), r.root_motion ? " + root motion" : "",
+                 static_cast<unsigned long long>(r.seed), r.layer1_seconds, r.layer2_seconds,
                  r.forward.mean_step_change_sd, r.transitions[0].steps, r.transitions[1].steps);
-    if (r.root_motion) std::fprintf(stderr, ", speeds %.2f/%.2f m/s, foot skating %.3f m/s\n", r.speed[0], r.speed[1], r.skating.speed);
-    else std::fprintf(stderr, ", settled strides %.2fx..%.2fx\n", r.stability.settled_min, r.stability.settled_max);
+    if (r.root_motion)
+        std::fprintf(stderr, ", speeds %.2f/%.2f m/s, foot skating %.3f m/s\n", r.speed[0],
+                     r.speed[1], r.skating.speed);
+    else
+        std::fprintf(stderr, ", settled strides %.2fx..%.2fx\n", r.stability.settled_min,
+                     r.stability.settled_max);
 }
 
 }  // namespace
 
-std::string ExperimentResults::forward_name() const { return gaits.names[0] + "-" + gaits.names[1] + "-" + gaits.names[0]; }
-std::string ExperimentResults::mirror_name() const { return gaits.names[1] + "-" + gaits.names[0] + "-" + gaits.names[1]; }
+std::string ExperimentResults::forward_name() const {
+    return gaits.names[0] + "-" + gaits.names[1] + "-" + gaits.names[0];
+}
+std::string ExperimentResults::mirror_name() const {
+    return gaits.names[1] + "-" + gaits.names[0] + "-" + gaits.names[1];
+}
 
 bool experiment_uses_reference_data(const GaitConfig& config) {
     return gait_config_to_json(config)["data"] == gait_config_to_json(GaitConfig{})["data"];
@@ -351,7 +395,8 @@ Result<ExperimentResults> experiment_run(const GaitConfig& cfg, const Experiment
             res.runs.push_back(std::move(r));
         }
     }
-    res.total_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    res.total_seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return res;
 }
 

@@ -30,16 +30,16 @@ struct ExperimentOptions {
     int threads = 2;
     int stability_steps = 10000;
     int stability_period = 150;
-    bool root_motion = true;        // also train the original variant with root motion
-    std::string command_line;       // the exact command that ran, for the report
-    std::string config_source;      // the configuration file, or empty for the built-in reference
+    bool root_motion = true;    // also train the original variant with root motion
+    std::string command_line;   // the exact command that ran, for the report
+    std::string config_source;  // the configuration file, or empty for the built-in reference
 };
 
 // A command change in a test script and the steps until the generated motion was recognised as
 // the new gait (-1: never).
 struct Transition {
-    std::string test;               // e.g. "walk-run-walk"
-    int from = 0, to = 1, at = 100; // gaits, and the step of the change
+    std::string test;                // e.g. "walk-run-walk"
+    int from = 0, to = 1, at = 100;  // gaits, and the step of the change
     int steps = -1;
 };
 
@@ -54,33 +54,35 @@ struct RunResult {
     double layer1_seconds = 0, layer2_seconds = 0;
     double rss_layer1_mb = 0, rss_peak_mb = 0;  // process high-water marks at the end of each stage
     TrainingCurves curves;
-    Smoothness forward, mirror;                 // gait 0-1-0 and 1-0-1, 300 steps, switches at 100 and 200
+    Smoothness forward, mirror;  // gait 0-1-0 and 1-0-1, 300 steps, switches at 100 and 200
     std::vector<Transition> transitions;
     Stability stability;
-    FootSkating skating;                        // on the forward test (in place unless root motion)
-    std::vector<double> speed;                  // per gait of the forward test, m/s (root motion)
-    double heading_drift = kNotMeasured;        // degrees turned over the forward test (root motion)
+    FootSkating skating;                  // on the forward test (in place unless root motion)
+    std::vector<double> speed;            // per gait of the forward test, m/s (root motion)
+    double heading_drift = kNotMeasured;  // degrees turned over the forward test (root motion)
     double heldout_error = kNotMeasured;
-    RecognitionFigures recognition;             // the model's own analysis of the held-out clips (in place)
-    double hesitation_steps = kNotMeasured;     // longest still leg in the stability run (in place)
+    RecognitionFigures recognition;  // the model's own analysis of the held-out clips (in place)
+    double hesitation_steps = kNotMeasured;  // longest still leg in the stability run (in place)
     // On the ground (synthesis/locomotion.h: the model's default travel, feet planted by IK):
-    FootSkating ground_skating;                 // the forward test placed on the ground
-    std::vector<double> ground_speed;           // per gait of the forward test, m/s
-    double turn_error = kNotMeasured;           // |travel direction turned - 90| deg, scripted quarter turn
+    FootSkating ground_skating;        // the forward test placed on the ground
+    std::vector<double> ground_speed;  // per gait of the forward test, m/s
+    double turn_error = kNotMeasured;  // |travel direction turned - 90| deg, scripted quarter turn
     Motion forward_motion;
 };
 
 // The captured data's own figures, by the definitions the models are measured with.
 struct DataReference {
-    std::vector<double> stride_period;          // per gait, steps at the model's rate
+    std::vector<double> stride_period;  // per gait, steps at the model's rate
     CadenceRules rules;
-    double cycle_amplitude = 0;                 // mean foot RX stride amplitude, degrees
-    std::vector<double> speed;                  // per gait, m/s
-    FootSkating skating, skating_in_place;      // frame-weighted over the training clips (toe heights: their median, highest, lowest)
-    Smoothness smoothness;                      // Table 1 channels, mean over the training clips
+    double cycle_amplitude = 0;             // mean foot RX stride amplitude, degrees
+    std::vector<double> speed;              // per gait, m/s
+    FootSkating skating, skating_in_place;  // frame-weighted over the training clips (toe heights:
+                                            // their median, highest, lowest)
+    Smoothness smoothness;                  // Table 1 channels, mean over the training clips
     int held_out_clips = 0, held_out_frames = 0;
-    RecognitionFigures centroid_recognition;    // the nearest-centroid recogniser on the held-out clips
-    int hesitation_steps = 0;                   // longest still leg in any training clip
+    RecognitionFigures
+        centroid_recognition;  // the nearest-centroid recogniser on the held-out clips
+    int hesitation_steps = 0;  // longest still leg in any training clip
 };
 
 struct ExperimentResults {
@@ -88,9 +90,9 @@ struct ExperimentResults {
     ExperimentOptions options;
     GaitVocabulary gaits;
     Skeleton skeleton;
-    std::vector<std::string> warnings;          // e.g. clips that do not fit the skeleton
+    std::vector<std::string> warnings;  // e.g. clips that do not fit the skeleton
     DataReference data;
-    std::vector<RunResult> runs;                // in place: variant-major, then seed; then root motion
+    std::vector<RunResult> runs;  // in place: variant-major, then seed; then root motion
     double total_seconds = 0;
 
     // The name of a forward test: "walk-run-walk".
@@ -100,7 +102,8 @@ struct ExperimentResults {
 
 // Trains and evaluates everything; progress lines go to stderr. Fails with a message naming the
 // file or key when the data cannot be read, and when training fails.
-Result<ExperimentResults> experiment_run(const GaitConfig& config, const ExperimentOptions& options);
+Result<ExperimentResults> experiment_run(const GaitConfig& config,
+                                         const ExperimentOptions& options);
 
 // Whether `config` describes the paper's data (subject 35's reference split), so that the
 // paper's figures apply.

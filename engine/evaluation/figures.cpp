@@ -16,7 +16,8 @@ const RunResult* first_run(const ExperimentResults& r, Variant v) {
 std::vector<double> rbm_mean(const RunResult& run, double EpochStats::*field) {
     std::vector<double> out(run.curves.rbm.empty() ? 0 : run.curves.rbm.front().size(), 0.0);
     for (const auto& part : run.curves.rbm)
-        for (std::size_t e = 0; e < out.size() && e < part.size(); ++e) out[e] += part[e].*field / static_cast<double>(run.curves.rbm.size());
+        for (std::size_t e = 0; e < out.size() && e < part.size(); ++e)
+            out[e] += part[e].*field / static_cast<double>(run.curves.rbm.size());
     return out;
 }
 
@@ -33,8 +34,10 @@ std::vector<double> iota(std::size_t n, double start = 0) {
 }
 
 // Two charts side by side, one series per variant from `curve`.
-FigureData training_figure(const ExperimentResults& r, const std::string& file, const std::string& caption, ChartData left,
-                           ChartData right, std::vector<double> (*left_curve)(const RunResult&), std::vector<double> (*right_curve)(const RunResult&)) {
+FigureData training_figure(const ExperimentResults& r, const std::string& file,
+                           const std::string& caption, ChartData left, ChartData right,
+                           std::vector<double> (*left_curve)(const RunResult&),
+                           std::vector<double> (*right_curve)(const RunResult&)) {
     for (int i = 0; i < 4; ++i)
         if (const RunResult* run = first_run(r, kVariants[i])) {
             const auto a = left_curve(*run), b = right_curve(*run);
@@ -48,8 +51,17 @@ FigureData training_figure(const ExperimentResults& r, const std::string& file, 
 
 FigureData transition_figure(const ExperimentResults& r, const std::string& channel) {
     const int c = r.skeleton.find_channel(channel);
-    ChartData chart{channel + " around the " + r.gaits.names[0] + "-to-" + r.gaits.names[1] + " command at step 100 (seed 1)",
-                    "model step", channel + " (degrees)", {}, {100.0}, false, 0, 0, 1000, 560};
+    ChartData chart{channel + " around the " + r.gaits.names[0] + "-to-" + r.gaits.names[1] +
+                        " command at step 100 (seed 1)",
+                    "model step",
+                    channel + " (degrees)",
+                    {},
+                    {100.0},
+                    false,
+                    0,
+                    0,
+                    1000,
+                    560};
     for (int i = 0; i < 4 && c >= 0; ++i)
         if (const RunResult* run = first_run(r, kVariants[i])) {
             std::vector<double> x, y;
@@ -59,23 +71,40 @@ FigureData transition_figure(const ExperimentResults& r, const std::string& chan
             }
             chart.series.push_back({kVariantLabel[i], i, x, y});
         }
-    return {"fig8_rhand_rz_transition.png", "Figure 8, " + channel + " around the " + r.gaits.names[0] + "-to-" + r.gaits.names[1] + " command",
-            1000, 560, "", {chart}};
+    return {"fig8_rhand_rz_transition.png",
+            "Figure 8, " + channel + " around the " + r.gaits.names[0] + "-to-" + r.gaits.names[1] +
+                " command",
+            1000,
+            560,
+            "",
+            {chart}};
 }
 
 FigureData channels_figure(const ExperimentResults& r, int i) {
     const RunResult* run = first_run(r, kVariants[i]);
-    FigureData f{std::string("channels_") + variant_name(kVariants[i]) + ".png", std::string("The 11 channels, ") + kVariantLabel[i], 1500, 1150,
-                 std::string("Variant ") + kVariantLabel[i] + ", seed 1: " + r.forward_name() + " test, " + r.gaits.names[1] +
-                     " commanded over steps 100-199 (dashed lines)",
+    FigureData f{std::string("channels_") + variant_name(kVariants[i]) + ".png",
+                 std::string("The 11 channels, ") + kVariantLabel[i],
+                 1500,
+                 1150,
+                 std::string("Variant ") + kVariantLabel[i] + ", seed 1: " + r.forward_name() +
+                     " test, " + r.gaits.names[1] + " commanded over steps 100-199 (dashed lines)",
                  {}};
     const auto channels = table1_channels();
     for (std::size_t k = 0; k < channels.size() && run; ++k) {
         const int c = r.skeleton.find_channel(channels[k]);
         std::vector<double> y;
-        for (int t = 0; t < run->forward_motion.frame_count() && c >= 0; ++t) y.push_back(run->forward_motion.values(c, t));
-        f.charts.push_back({channels[k], "model step", "degrees", {{channels[k], i, iota(y.size()), y}}, {100.0, 200.0}, false,
-                            static_cast<int>(k % 3) * 500, 30 + static_cast<int>(k / 3) * 280, 500, 280});
+        for (int t = 0; t < run->forward_motion.frame_count() && c >= 0; ++t)
+            y.push_back(run->forward_motion.values(c, t));
+        f.charts.push_back({channels[k],
+                            "model step",
+                            "degrees",
+                            {{channels[k], i, iota(y.size()), y}},
+                            {100.0, 200.0},
+                            false,
+                            static_cast<int>(k % 3) * 500,
+                            30 + static_cast<int>(k / 3) * 280,
+                            500,
+                            280});
     }
     return f;
 }
@@ -86,16 +115,57 @@ std::vector<FigureData> experiment_figures(const ExperimentResults& r) {
     std::vector<FigureData> out;
     out.push_back(training_figure(
         r, "fig6_rbm_training.png",
-        "Figure 6, layer-1 training (free energy: mean over frames and over the RBMs of the Gaussian-Bernoulli free energy at the "
+        "Figure 6, layer-1 training (free energy: mean over frames and over the RBMs of the "
+        "Gaussian-Bernoulli free energy at the "
         "epoch's temperature; reconstruction: mean-field v -> p(h|v) -> E[v|h])",
-        {"Layer 1 RBMs: mean free energy F(v) per frame (mean of the RBMs, seed 1)", "epoch", "free energy", {}, {}, false, 0, 0, 0, 0},
-        {"Layer 1 RBMs: reconstruction MSE per DOF, v -> p(h|v) -> E[v|h]", "epoch", "MSE (normalised units)", {}, {}, false, 0, 0, 0, 0},
-        [](const RunResult& x) { return rbm_mean(x, &EpochStats::free_energy); }, [](const RunResult& x) { return rbm_mean(x, &EpochStats::recon_error); }));
+        {"Layer 1 RBMs: mean free energy F(v) per frame (mean of the RBMs, seed 1)",
+         "epoch",
+         "free energy",
+         {},
+         {},
+         false,
+         0,
+         0,
+         0,
+         0},
+        {"Layer 1 RBMs: reconstruction MSE per DOF, v -> p(h|v) -> E[v|h]",
+         "epoch",
+         "MSE (normalised units)",
+         {},
+         {},
+         false,
+         0,
+         0,
+         0,
+         0},
+        [](const RunResult& x) { return rbm_mean(x, &EpochStats::free_energy); },
+        [](const RunResult& x) { return rbm_mean(x, &EpochStats::recon_error); }));
     out.push_back(training_figure(
-        r, "fig7_top_layer_training.png", "Figure 7, temporal-layer training (energy of the clamped configuration; one-step prediction error, log scale)",
-        {"Temporal layer: mean energy of the clamped configuration, -(b+Ax)'v - y'W'v", "epoch", "energy", {}, {}, false, 0, 0, 0, 0},
-        {"Temporal layer: one-step prediction MSE per unit (training windows)", "epoch", "MSE", {}, {}, true, 0, 0, 0, 0},
-        [](const RunResult& x) { return top_curve(x, &EpochStats::free_energy); }, [](const RunResult& x) { return top_curve(x, &EpochStats::recon_error); }));
+        r, "fig7_top_layer_training.png",
+        "Figure 7, temporal-layer training (energy of the clamped configuration; one-step "
+        "prediction error, log scale)",
+        {"Temporal layer: mean energy of the clamped configuration, -(b+Ax)'v - y'W'v",
+         "epoch",
+         "energy",
+         {},
+         {},
+         false,
+         0,
+         0,
+         0,
+         0},
+        {"Temporal layer: one-step prediction MSE per unit (training windows)",
+         "epoch",
+         "MSE",
+         {},
+         {},
+         true,
+         0,
+         0,
+         0,
+         0},
+        [](const RunResult& x) { return top_curve(x, &EpochStats::free_energy); },
+        [](const RunResult& x) { return top_curve(x, &EpochStats::recon_error); }));
     out.push_back(transition_figure(r, "rhand.RZ"));
     for (int i = 0; i < 4; ++i)
         if (first_run(r, kVariants[i])) out.push_back(channels_figure(r, i));

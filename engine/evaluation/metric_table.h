@@ -4,10 +4,9 @@
 // kind of run does not measure is NaN there (empty in the CSV, null in the JSON).
 
 #include <functional>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "evaluation/experiment.h"
 
@@ -34,13 +33,15 @@ struct Stat {
 Stat stat_over(const std::vector<double>& values);
 
 // `metric` over the seeds of one kind of run (a variant in place, or with root motion).
-Stat metric_stat(const ExperimentResults& results, const RunMetric& metric, Variant variant, bool root_motion);
+Stat metric_stat(const ExperimentResults& results, const RunMetric& metric, Variant variant,
+                 bool root_motion);
 
 // runs.csv: kind, seed and every column, one row per run.
 std::string runs_csv(const ExperimentResults& results, const std::vector<RunMetric>& metrics);
 // table1.csv: the Table 1 channels of the forward test, one row per run and channel.
 std::string table1_csv(const ExperimentResults& results);
 // summary.json: command, configuration, data reference, the columns and every run.
-nlohmann::json summary_json(const ExperimentResults& results, const std::vector<RunMetric>& metrics);
+nlohmann::json summary_json(const ExperimentResults& results,
+                            const std::vector<RunMetric>& metrics);
 
 }  // namespace tdbn

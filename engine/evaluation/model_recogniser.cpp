@@ -25,16 +25,21 @@ Result<ModelRecogniser> model_recogniser_fit(const GaitModel& m, const std::stri
     std::vector<std::vector<Motion>> per_gait(static_cast<std::size_t>(m.gaits.count()));
     ModelRecogniser out;
     if (!data_dir.empty())
-        if (auto set = training_set_load(data_dir, m.config); set && set.value().skeleton.channel_count() == m.skeleton.channel_count()) {
+        if (auto set = training_set_load(data_dir, m.config);
+            set && set.value().skeleton.channel_count() == m.skeleton.channel_count()) {
             const ClipSet& clips = set.value().clips;
             for (int i = 0; i < clips.size(); ++i)
-                per_gait[static_cast<std::size_t>(clips.gait[static_cast<std::size_t>(i)])].push_back(
-                    motion_resample(set.value().skeleton, clips.motions[static_cast<std::size_t>(i)], m.step_rate()));
+                per_gait[static_cast<std::size_t>(clips.gait[static_cast<std::size_t>(i)])]
+                    .push_back(motion_resample(set.value().skeleton,
+                                               clips.motions[static_cast<std::size_t>(i)],
+                                               m.step_rate()));
             out.source = "fitted on the training clips in " + data_dir;
         }
     if (out.source.empty()) {
-        for (int g = 0; g < m.gaits.count(); ++g) per_gait[static_cast<std::size_t>(g)].push_back(steady_gait(m, g));
-        out.source = "fitted on the model's own steady " + m.gaits.listed() + " (its training clips were not found)";
+        for (int g = 0; g < m.gaits.count(); ++g)
+            per_gait[static_cast<std::size_t>(g)].push_back(steady_gait(m, g));
+        out.source = "fitted on the model's own steady " + m.gaits.listed() +
+                     " (its training clips were not found)";
     }
     std::vector<double> periods;
     for (const auto& clips : per_gait) {

@@ -20,9 +20,11 @@ struct ReportFigure {
 };
 
 // report.md as text.
-std::string experiment_report_markdown(const ExperimentResults& results, const std::vector<ReportFigure>& figures);
+std::string experiment_report_markdown(const ExperimentResults& results,
+                                       const std::vector<ReportFigure>& figures);
 
 // Writes every file of the report into results.options.out (each atomically).
-Status experiment_write_report(const ExperimentResults& results, const std::vector<ReportFigure>& figures);
+Status experiment_write_report(const ExperimentResults& results,
+                               const std::vector<ReportFigure>& figures);
 
 }  // namespace tdbn

@@ -8,15 +8,16 @@ namespace tdbn {
 std::vector<BodyPart> body_parts_reference() {
     return {
         {"trunk", {"root", "lowerback", "upperback", "thorax", "lowerneck", "upperneck", "head"}},
-        {"right_arm", {"rclavicle", "rhumerus", "rradius", "rwrist", "rhand", "rfingers", "rthumb"}},
+        {"right_arm",
+         {"rclavicle", "rhumerus", "rradius", "rwrist", "rhand", "rfingers", "rthumb"}},
         {"left_arm", {"lclavicle", "lhumerus", "lradius", "lwrist", "lhand", "lfingers", "lthumb"}},
         {"right_leg", {"rfemur", "rtibia", "rfoot", "rtoes"}},
         {"left_leg", {"lfemur", "ltibia", "lfoot", "ltoes"}},
     };
 }
 
-Result<FeatureLayout> feature_layout_build(const Skeleton& s, const std::vector<BodyPart>& parts, bool root_motion,
-                                           int span) {
+Result<FeatureLayout> feature_layout_build(const Skeleton& s, const std::vector<BodyPart>& parts,
+                                           bool root_motion, int span) {
     FeatureLayout out;
     out.root_motion_span = std::max(1, span);
     if (root_motion) {
@@ -30,15 +31,19 @@ Result<FeatureLayout> feature_layout_build(const Skeleton& s, const std::vector<
         int count = 0;
         for (const std::string& bone : part.bones) {
             const int j = s.find_joint(bone);
-            if (j < 0) return Error{"body part '" + part.name + "': bone '" + bone + "' is not in the skeleton"};
-            if (!used.insert(bone).second) return Error{"bone '" + bone + "' is listed in two body parts"};
+            if (j < 0)
+                return Error{"body part '" + part.name + "': bone '" + bone +
+                             "' is not in the skeleton"};
+            if (!used.insert(bone).second)
+                return Error{"bone '" + bone + "' is listed in two body parts"};
             for (int c = s.channel_begin(j); c < s.channel_begin(j + 1); ++c) {
                 if (j == 0 && !channel_is_rotation(s.channel(c))) continue;
                 out.channel.push_back(c);
                 ++count;
             }
         }
-        const bool holds_root = std::find(part.bones.begin(), part.bones.end(), s.joint_name(0)) != part.bones.end();
+        const bool holds_root =
+            std::find(part.bones.begin(), part.bones.end(), s.joint_name(0)) != part.bones.end();
         if (root_motion && holds_root) {
             out.root_motion_begin = static_cast<int>(out.channel.size());
             out.channel.insert(out.channel.end(), kRootMotionChannels, kRootMotionFeature);
@@ -49,13 +54,15 @@ Result<FeatureLayout> feature_layout_build(const Skeleton& s, const std::vector<
         out.part_names.push_back(part.name);
     }
     if (root_motion && !out.has_root_motion())
-        return Error{"root motion is on, but no body part lists the root bone '" + s.joint_name(0) + "'"};
+        return Error{"root motion is on, but no body part lists the root bone '" + s.joint_name(0) +
+                     "'"};
     return out;
 }
 
 std::string feature_label(const Skeleton& s, const FeatureLayout& l, int k) {
     if (l.channel[k] != kRootMotionFeature) return s.channel_label(l.channel[k]);
-    static const char* kNames[kRootMotionChannels] = {"forward_speed", "lateral_speed", "heading_rate", "height"};
+    static const char* kNames[kRootMotionChannels] = {"forward_speed", "lateral_speed",
+                                                      "heading_rate", "height"};
     return s.joint_name(0) + "." + kNames[k - l.root_motion_begin];
 }
 
@@ -63,15 +70,19 @@ Eigen::MatrixXd features_from_motion(const FeatureLayout& l, const Motion& m) {
     Eigen::MatrixXd f(l.feature_count(), m.frame_count());
     for (int k = 0; k < l.feature_count(); ++k)
         if (l.channel[k] != kRootMotionFeature) f.row(k) = m.values.row(l.channel[k]);
-    if (l.has_root_motion()) f.middleRows(l.root_motion_begin, kRootMotionChannels) = root_motion_from_motion(l.root, m, l.root_motion_span);
+    if (l.has_root_motion())
+        f.middleRows(l.root_motion_begin, kRootMotionChannels) =
+            root_motion_from_motion(l.root, m, l.root_motion_span);
     return f;
 }
 
 Eigen::MatrixXd Normaliser::encode(const Eigen::MatrixXd& raw) const {
     Eigen::MatrixXd z(raw.rows(), raw.cols());
     for (Eigen::Index k = 0; k < raw.rows(); ++k) {
-        if (is_constant(static_cast<int>(k))) z.row(k).setZero();
-        else z.row(k) = (raw.row(k).array() - mean[k]) / sd[k];
+        if (is_constant(static_cast<int>(k)))
+            z.row(k).setZero();
+        else
+            z.row(k) = (raw.row(k).array() - mean[k]) / sd[k];
     }
     return z;
 }
@@ -79,8 +90,10 @@ Eigen::MatrixXd Normaliser::encode(const Eigen::MatrixXd& raw) const {
 Eigen::MatrixXd Normaliser::decode(const Eigen::MatrixXd& z) const {
     Eigen::MatrixXd raw(z.rows(), z.cols());
     for (Eigen::Index k = 0; k < z.rows(); ++k) {
-        if (is_constant(static_cast<int>(k))) raw.row(k).setConstant(mean[k]);
-        else raw.row(k) = z.row(k).array() * sd[k] + mean[k];
+        if (is_constant(static_cast<int>(k)))
+            raw.row(k).setConstant(mean[k]);
+        else
+            raw.row(k) = z.row(k).array() * sd[k] + mean[k];
     }
     return raw;
 }

@@ -29,12 +29,12 @@ inline constexpr int kRootMotionFeature = -1;
 
 // Which skeleton channel feeds each feature, grouped by part.
 struct FeatureLayout {
-    std::vector<int> channel;           // feature index -> skeleton channel, or kRootMotionFeature
-    std::vector<int> part_sizes;        // features per part, in order
+    std::vector<int> channel;     // feature index -> skeleton channel, or kRootMotionFeature
+    std::vector<int> part_sizes;  // features per part, in order
     std::vector<std::string> part_names;
-    int root_motion_begin = -1;         // first of the kRootMotionChannels root-motion features, or -1
-    RootChannels root;                  // where the root's channels are (used with root motion)
-    int root_motion_span = 1;           // finite-difference span of the root-motion channels
+    int root_motion_begin = -1;  // first of the kRootMotionChannels root-motion features, or -1
+    RootChannels root;           // where the root's channels are (used with root motion)
+    int root_motion_span = 1;    // finite-difference span of the root-motion channels
     int feature_count() const { return static_cast<int>(channel.size()); }
     bool has_root_motion() const { return root_motion_begin >= 0; }
 };
@@ -42,7 +42,8 @@ struct FeatureLayout {
 // Builds the layout; fails when a bone is missing from the skeleton or listed in two parts, or
 // when `root_motion` is asked for and no part holds the root (or the root cannot carry it).
 // `span`: the model's frame step, for the root-motion differences (root_motion_from_motion).
-Result<FeatureLayout> feature_layout_build(const Skeleton& skeleton, const std::vector<BodyPart>& parts,
+Result<FeatureLayout> feature_layout_build(const Skeleton& skeleton,
+                                           const std::vector<BodyPart>& parts,
                                            bool root_motion = false, int span = 1);
 
 // "lfemur.RX", or "root.forward_speed" etc. for the root-motion features.

@@ -28,19 +28,26 @@ Result<RootChannels> root_channels_find(const Skeleton& s) {
     int count = 0;
     for (int c = s.channel_begin(0); c < s.channel_begin(1); ++c) {
         switch (s.channel(c)) {
-            case Channel::kTx: r.tx = c; break;
-            case Channel::kTy: r.ty = c; break;
-            case Channel::kTz: r.tz = c; break;
+            case Channel::kTx:
+                r.tx = c;
+                break;
+            case Channel::kTy:
+                r.ty = c;
+                break;
+            case Channel::kTz:
+                r.tz = c;
+                break;
             default:
                 if (count < 3) rotations[count] = c;
                 ++count;
         }
     }
     if (r.tx < 0 || r.ty < 0 || r.tz < 0)
-        return Error{"root motion needs the root's TX, TY and TZ channels; skeleton '" + s.name() + "' lacks one"};
+        return Error{"root motion needs the root's TX, TY and TZ channels; skeleton '" + s.name() +
+                     "' lacks one"};
     if (count != 3)
-        return Error{"root motion needs exactly three root rotation channels; skeleton '" + s.name() + "' has " +
-                     std::to_string(count)};
+        return Error{"root motion needs exactly three root rotation channels; skeleton '" +
+                     s.name() + "' has " + std::to_string(count)};
     // Acclaim: the first listed rotation is applied first (innermost); BVH: it is outermost.
     const bool reverse = s.convention() == EulerConvention::kFirstAppliedFirst;
     for (int k = 0; k < 3; ++k) {
@@ -60,7 +67,8 @@ Eigen::MatrixXd root_motion_from_motion(const RootChannels& root, const Motion& 
     std::vector<double> heading(static_cast<std::size_t>(n));
     for (int t = 0; t < n; ++t) {
         const double h = root_heading(root, m.frame(t));
-        heading[static_cast<std::size_t>(t)] = t == 0 ? h : angle_unwrap_near(h, heading[static_cast<std::size_t>(t) - 1]);
+        heading[static_cast<std::size_t>(t)] =
+            t == 0 ? h : angle_unwrap_near(h, heading[static_cast<std::size_t>(t) - 1]);
     }
     for (int t = 0; t < n; ++t) {
         out(3, t) = m.values(root.ty, t);
@@ -72,7 +80,8 @@ Eigen::MatrixXd root_motion_from_motion(const RootChannels& root, const Motion& 
         const double h = heading[static_cast<std::size_t>(t)] / kDegrees;
         out(0, t) = vx * std::sin(h) + vz * std::cos(h);
         out(1, t) = vx * std::cos(h) - vz * std::sin(h);
-        out(2, t) = (heading[static_cast<std::size_t>(b)] - heading[static_cast<std::size_t>(a)]) / dt;
+        out(2, t) =
+            (heading[static_cast<std::size_t>(b)] - heading[static_cast<std::size_t>(a)]) / dt;
     }
     return out;
 }
@@ -98,10 +107,12 @@ void RootIntegrator::apply(std::span<const double> ch, double dt, std::span<doub
     has_previous_ = true;
 }
 
-Vec3 root_turn_to_heading(const RootChannels& root, double heading_degrees, std::span<double> frame, const Vec3* reference) {
+Vec3 root_turn_to_heading(const RootChannels& root, double heading_degrees, std::span<double> frame,
+                          const Vec3* reference) {
     const Mat3 world = root_rotation(root, frame);
     const Mat3 turned = axis_rotation(1, heading_degrees - heading_of(world)) * world;
-    const Vec3 angles = euler_from_matrix(root.euler_axes, root.axis.transpose() * turned * root.axis);
+    const Vec3 angles =
+        euler_from_matrix(root.euler_axes, root.axis.transpose() * turned * root.axis);
     const Vec3 model(frame[root.rotation[0]], frame[root.rotation[1]], frame[root.rotation[2]]);
     const Vec3 out = euler_nearest(angles, reference ? *reference : model);
     for (int k = 0; k < 3; ++k) frame[root.rotation[k]] = out[k];

@@ -26,9 +26,9 @@ inline constexpr int kRootMotionChannels = 4;
 // Where the root's channels sit in a skeleton frame, and how its rotation composes.
 struct RootChannels {
     int tx = -1, ty = -1, tz = -1;
-    std::array<int, 3> rotation{};     // channel index of each rotation, outermost first
-    std::array<int, 3> euler_axes{};   // their axes, as euler_to_matrix takes them
-    Mat3 axis = Mat3::Identity();      // the root's local axis frame
+    std::array<int, 3> rotation{};    // channel index of each rotation, outermost first
+    std::array<int, 3> euler_axes{};  // their axes, as euler_to_matrix takes them
+    Mat3 axis = Mat3::Identity();     // the root's local axis frame
 };
 
 // Fails when the root lacks a translation channel or does not have exactly three rotations.
@@ -40,7 +40,8 @@ double root_heading(const RootChannels& root, std::span<const double> frame);
 // Turns the root of `frame` about the vertical (+y) so that its heading is `heading_degrees`,
 // writing its rotation channels on the Euler branch nearest `reference` (outermost first; the
 // frame's own angles when `reference` is null). Returns the angles written.
-Vec3 root_turn_to_heading(const RootChannels& root, double heading_degrees, std::span<double> frame, const Vec3* reference);
+Vec3 root_turn_to_heading(const RootChannels& root, double heading_degrees, std::span<double> frame,
+                          const Vec3* reference);
 
 // The four channels for every frame (kRootMotionChannels x frames). Velocities and heading rate
 // are central differences over `span` frames each side (shorter at the ends); the heading is
@@ -50,7 +51,7 @@ Eigen::MatrixXd root_motion_from_motion(const RootChannels& root, const Motion& 
 
 // Places the root of successive frames from their root-motion channels. Allocates nothing.
 class RootIntegrator {
-public:
+  public:
     explicit RootIntegrator(const RootChannels& root) : root_(root) {}
     // Starts at ground position (x, z) with the given heading.
     void reset(double x, double z, double heading_degrees);
@@ -61,7 +62,7 @@ public:
     double z() const { return z_; }
     double heading() const { return heading_; }
 
-private:
+  private:
     RootChannels root_;
     double x_ = 0, z_ = 0, heading_ = 0;
     Vec3 previous_ = Vec3::Zero();  // last root angles written (outermost first)

@@ -13,7 +13,7 @@ struct ConfigError {
 
 // Reads keys of one JSON object, remembering which were used, so leftovers can be reported.
 class Section {
-public:
+  public:
     Section(const nlohmann::json& j, std::string path) : j_(j), path_(std::move(path)) {
         if (!j_.is_object()) throw ConfigError{path_ + " must be an object"};
     }
@@ -37,7 +37,7 @@ public:
             if (!used_.count(k)) throw ConfigError{"unknown key " + path_ + "." + k};
     }
 
-private:
+  private:
     const nlohmann::json& j_;
     std::string path_;
     std::set<std::string> used_;
@@ -63,23 +63,34 @@ void read_schedule(Section& s, TrainingSchedule& t, const std::string& name) {
     require(t.epochs >= 0 && t.epochs <= 1000000, name + ".epochs must be in 0..1000000");
     require(t.batch_size >= 1 && t.batch_size <= 100000, name + ".batch_size must be in 1..100000");
     require(t.samples_per_epoch >= 0, name + ".samples_per_epoch must be >= 0");
-    require(t.learning_rate > 0 && t.learning_rate < 10, name + ".learning_rate must be in (0, 10)");
-    require(t.momentum_initial >= 0 && t.momentum_initial < 1, name + ".momentum_initial must be in [0, 1)");
-    require(t.momentum_final >= 0 && t.momentum_final < 1, name + ".momentum_final must be in [0, 1)");
+    require(t.learning_rate > 0 && t.learning_rate < 10,
+            name + ".learning_rate must be in (0, 10)");
+    require(t.momentum_initial >= 0 && t.momentum_initial < 1,
+            name + ".momentum_initial must be in [0, 1)");
+    require(t.momentum_final >= 0 && t.momentum_final < 1,
+            name + ".momentum_final must be in [0, 1)");
     require(t.momentum_switch_epoch >= 0, name + ".momentum_switch_epoch must be >= 0");
     require(t.decay >= 0 && t.decay < 1, name + ".decay must be in [0, 1)");
     require(t.init_sd >= 0 && t.init_sd < 10, name + ".init_sd must be in [0, 10)");
     require(t.temperature_initial > 0, name + ".temperature_initial must be positive");
-    require(t.temperature_factor > 0 && t.temperature_factor <= 1, name + ".temperature_factor must be in (0, 1]");
+    require(t.temperature_factor > 0 && t.temperature_factor <= 1,
+            name + ".temperature_factor must be in (0, 1]");
     require(t.temperature_every >= 1, name + ".temperature_every must be >= 1");
 }
 
 nlohmann::json schedule_json(const TrainingSchedule& t) {
-    return {{"epochs", t.epochs}, {"batch_size", t.batch_size}, {"samples_per_epoch", t.samples_per_epoch},
-            {"learning_rate", t.learning_rate}, {"momentum_initial", t.momentum_initial},
-            {"momentum_final", t.momentum_final}, {"momentum_switch_epoch", t.momentum_switch_epoch},
-            {"decay", t.decay}, {"init_sd", t.init_sd}, {"temperature_initial", t.temperature_initial},
-            {"temperature_factor", t.temperature_factor}, {"temperature_every", t.temperature_every}};
+    return {{"epochs", t.epochs},
+            {"batch_size", t.batch_size},
+            {"samples_per_epoch", t.samples_per_epoch},
+            {"learning_rate", t.learning_rate},
+            {"momentum_initial", t.momentum_initial},
+            {"momentum_final", t.momentum_final},
+            {"momentum_switch_epoch", t.momentum_switch_epoch},
+            {"decay", t.decay},
+            {"init_sd", t.init_sd},
+            {"temperature_initial", t.temperature_initial},
+            {"temperature_factor", t.temperature_factor},
+            {"temperature_every", t.temperature_every}};
 }
 
 // "walk": [...], "run": [...], "held_out_walk": [...], "held_out_run": [...] (earlier versions).
@@ -93,7 +104,8 @@ void read_two_gait_data(Section& s, DataConfig& d) {
 }
 
 void read_gaits(const nlohmann::json& list, DataConfig& d) {
-    require(list.is_array(), "config.data.gaits must be an array of {\"name\", \"clips\", \"held_out\"}");
+    require(list.is_array(),
+            "config.data.gaits must be an array of {\"name\", \"clips\", \"held_out\"}");
     d.gaits.clear();
     for (std::size_t i = 0; i < list.size(); ++i) {
         Section g(list[i], "config.data.gaits[" + std::to_string(i) + "]");
@@ -117,9 +129,11 @@ void read_data(const nlohmann::json& j, DataConfig& d) {
     s.get("fps", d.fps);
     s.get("seed_clip", d.seed_clip);
     s.get("seed_frames", d.seed_frames);
-    const bool two_gait_form = j.contains("walk") || j.contains("run") || j.contains("held_out_walk") || j.contains("held_out_run");
+    const bool two_gait_form = j.contains("walk") || j.contains("run") ||
+                               j.contains("held_out_walk") || j.contains("held_out_run");
     if (const auto* gaits = s.child("gaits")) {
-        require(!two_gait_form, "config.data: give either \"gaits\" or the older \"walk\"/\"run\" lists, not both");
+        require(!two_gait_form,
+                "config.data: give either \"gaits\" or the older \"walk\"/\"run\" lists, not both");
         read_gaits(*gaits, d);
     } else {
         read_two_gait_data(s, d);
@@ -133,10 +147,13 @@ void check_top_layer_size(const GaitConfig& c) {
     const TdbnConfig& m = c.model;
     const double visible = static_cast<double>(c.parts.size()) * m.hidden_per_part;
     const double past = visible * m.history;
-    const double weights = visible * past + (m.top_mode == TopLayerMode::kFree ? m.free_hidden * (past + 2 * visible) : 0.0);
+    const double weights =
+        visible * past +
+        (m.top_mode == TopLayerMode::kFree ? m.free_hidden * (past + 2 * visible) : 0.0);
     require(weights <= kMaxTopLayerWeights,
-            "config.layer1.hidden " + std::to_string(m.hidden_per_part) + " for " + std::to_string(c.parts.size()) +
-                " parts with config.layer2.history " + std::to_string(m.history) + ": the temporal layer would hold " +
+            "config.layer1.hidden " + std::to_string(m.hidden_per_part) + " for " +
+                std::to_string(c.parts.size()) + " parts with config.layer2.history " +
+                std::to_string(m.history) + ": the temporal layer would hold " +
                 short_number(weights) + " weights, more than the limit of " +
                 std::to_string(static_cast<long long>(kMaxTopLayerWeights)));
 }
@@ -146,16 +163,22 @@ void check_data(const GaitConfig& c) {
     const DataConfig& d = c.data;
     require(!d.skeleton.empty(), "config.data.skeleton names no file");
     require(d.fps > 0 && d.fps <= 10000, "config.data.fps must be in (0, 10000]");
-    if (auto st = gait_vocabulary_validate(d.vocabulary(), "config.data.gaits"); !st) throw ConfigError{st.error().message};
+    if (auto st = gait_vocabulary_validate(d.vocabulary(), "config.data.gaits"); !st)
+        throw ConfigError{st.error().message};
     for (const GaitClips& g : d.gaits) {
-        require(!g.clips.empty(), "config.data.gaits: gait '" + g.name + "' lists no training clips");
+        require(!g.clips.empty(),
+                "config.data.gaits: gait '" + g.name + "' lists no training clips");
         for (const auto& list : {g.clips, g.held_out})
-            for (const std::string& f : list) require(!f.empty(), "config.data.gaits: gait '" + g.name + "' lists an empty file name");
+            for (const std::string& f : list)
+                require(!f.empty(),
+                        "config.data.gaits: gait '" + g.name + "' lists an empty file name");
     }
     if (!d.seed_frames.empty()) {
         require(static_cast<int>(d.seed_frames.size()) == c.model.history,
-                "config.data.seed_frames must list layer2.history (" + std::to_string(c.model.history) + ") frames");
-        for (int f : d.seed_frames) require(f >= 0 && f <= 100000000, "config.data.seed_frames must be in 0..100000000");
+                "config.data.seed_frames must list layer2.history (" +
+                    std::to_string(c.model.history) + ") frames");
+        for (int f : d.seed_frames)
+            require(f >= 0 && f <= 100000000, "config.data.seed_frames must be in 0..100000000");
     }
 }
 
@@ -168,7 +191,8 @@ GaitConfig parse(const nlohmann::json& j) {
         s.get("sd_guard", c.sd_guard);
         s.get("root_motion", c.root_motion);
         if (const auto* parts = s.child("parts")) {
-            require(parts->is_array() && !parts->empty(), "config.features.parts must be a non-empty array");
+            require(parts->is_array() && !parts->empty(),
+                    "config.features.parts must be a non-empty array");
             c.parts.clear();
             for (const auto& p : *parts) {
                 Section ps(p, "config.features.parts[]");
@@ -176,7 +200,8 @@ GaitConfig parse(const nlohmann::json& j) {
                 ps.get("name", bp.name);
                 ps.get("bones", bp.bones);
                 ps.finish();
-                require(!bp.name.empty() && !bp.bones.empty(), "every body part needs a name and bones");
+                require(!bp.name.empty() && !bp.bones.empty(),
+                        "every body part needs a name and bones");
                 c.parts.push_back(bp);
             }
         }
@@ -189,13 +214,15 @@ GaitConfig parse(const nlohmann::json& j) {
         s.get("hidden", m.hidden_per_part);
         read_schedule(s, m.layer1, "config.layer1");
         s.finish();
-        require(m.hidden_per_part >= 1 && m.hidden_per_part <= 10000, "config.layer1.hidden must be in 1..10000");
+        require(m.hidden_per_part >= 1 && m.hidden_per_part <= 10000,
+                "config.layer1.hidden must be in 1..10000");
     }
     if (const auto* l2 = top.child("layer2")) {
         Section s(*l2, "config.layer2");
         std::string mode = m.top_mode == TopLayerMode::kClamped ? "clamped" : "free";
         s.get("mode", mode);
-        require(mode == "clamped" || mode == "free", "config.layer2.mode must be \"clamped\" or \"free\"");
+        require(mode == "clamped" || mode == "free",
+                "config.layer2.mode must be \"clamped\" or \"free\"");
         m.top_mode = mode == "clamped" ? TopLayerMode::kClamped : TopLayerMode::kFree;
         s.get("history", m.history);
         s.get("frame_step", m.frame_step);
@@ -206,10 +233,14 @@ GaitConfig parse(const nlohmann::json& j) {
         read_schedule(s, m.layer2, "config.layer2");
         s.finish();
         require(m.history >= 1 && m.history <= 64, "config.layer2.history must be in 1..64");
-        require(m.frame_step >= 1 && m.frame_step <= 1000, "config.layer2.frame_step must be in 1..1000");
-        require(m.label_units >= 1 && m.label_units <= 1000, "config.layer2.label_units must be in 1..1000");
-        require(m.free_hidden >= 1 && m.free_hidden <= 10000, "config.layer2.free_hidden must be in 1..10000");
-        require(m.free_gibbs_steps >= 1 && m.free_gibbs_steps <= 1000, "config.layer2.free_gibbs_steps must be in 1..1000");
+        require(m.frame_step >= 1 && m.frame_step <= 1000,
+                "config.layer2.frame_step must be in 1..1000");
+        require(m.label_units >= 1 && m.label_units <= 1000,
+                "config.layer2.label_units must be in 1..1000");
+        require(m.free_hidden >= 1 && m.free_hidden <= 10000,
+                "config.layer2.free_hidden must be in 1..10000");
+        require(m.free_gibbs_steps >= 1 && m.free_gibbs_steps <= 1000,
+                "config.layer2.free_gibbs_steps must be in 1..1000");
         require(m.feature_temperature > 0, "config.layer2.feature_temperature must be positive");
     }
     if (const auto* se = top.child("sesm")) {
@@ -284,7 +315,8 @@ Result<GaitConfig> gait_config_load(const std::string& path) {
     } catch (const nlohmann::json::parse_error& e) {
         const std::size_t byte = e.byte;
         const std::string& t = text.value();
-        const std::size_t line = 1 + std::count(t.begin(), t.begin() + std::min(byte, t.size()), '\n');
+        const std::size_t line =
+            1 + std::count(t.begin(), t.begin() + std::min(byte, t.size()), '\n');
         return Error{path + ":" + std::to_string(line) + ": invalid JSON: " + e.what()};
     }
     return gait_config_parse(j, path);
@@ -305,14 +337,20 @@ nlohmann::json gait_config_to_json(const GaitConfig& c) {
     l2["free_gibbs_steps"] = m.free_gibbs_steps;
     l2["feature_temperature"] = m.feature_temperature;
     nlohmann::json gaits = nlohmann::json::array();
-    for (const GaitClips& g : c.data.gaits) gaits.push_back({{"name", g.name}, {"clips", g.clips}, {"held_out", g.held_out}});
-    return {{"data", {{"skeleton", c.data.skeleton}, {"fps", c.data.fps}, {"gaits", gaits}, {"seed_clip", c.data.seed_clip},
-                      {"seed_frames", c.data.seed_frames}}},
-            {"features", {{"parts", parts}, {"sd_guard", c.sd_guard}, {"root_motion", c.root_motion}}},
-            {"layer1", l1},
-            {"layer2", l2},
-            {"sesm", {{"alpha_r", m.alpha_r}, {"alpha_s", m.alpha_s}, {"gain", m.sesm_gain}}},
-            {"generation", {{"temperature", c.generation.temperature}}}};
+    for (const GaitClips& g : c.data.gaits)
+        gaits.push_back({{"name", g.name}, {"clips", g.clips}, {"held_out", g.held_out}});
+    return {
+        {"data",
+         {{"skeleton", c.data.skeleton},
+          {"fps", c.data.fps},
+          {"gaits", gaits},
+          {"seed_clip", c.data.seed_clip},
+          {"seed_frames", c.data.seed_frames}}},
+        {"features", {{"parts", parts}, {"sd_guard", c.sd_guard}, {"root_motion", c.root_motion}}},
+        {"layer1", l1},
+        {"layer2", l2},
+        {"sesm", {{"alpha_r", m.alpha_r}, {"alpha_s", m.alpha_s}, {"gain", m.sesm_gain}}},
+        {"generation", {{"temperature", c.generation.temperature}}}};
 }
 
 }  // namespace tdbn

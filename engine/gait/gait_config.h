@@ -8,10 +8,9 @@
 // The two-gait form of earlier versions ("walk", "run", "held_out_walk", "held_out_run",
 // "generation.seed_clip", "generation.seed_frames") is still read.
 
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "core/result.h"
 #include "features/pose_features.h"
@@ -33,8 +32,10 @@ struct DataConfig {
     double fps = 120.0;
     // In control order: gait 0 is the one all control units at 0 encode (gait/gait_vocabulary.h).
     std::vector<GaitClips> gaits = {
-        {"walk", {"35_01.amc", "35_02.amc", "35_03.amc", "35_04.amc", "35_05.amc"},
-         {"35_06.amc", "35_07.amc", "35_08.amc", "35_09.amc", "35_10.amc", "35_11.amc", "35_12.amc", "35_13.amc"}},
+        {"walk",
+         {"35_01.amc", "35_02.amc", "35_03.amc", "35_04.amc", "35_05.amc"},
+         {"35_06.amc", "35_07.amc", "35_08.amc", "35_09.amc", "35_10.amc", "35_11.amc", "35_12.amc",
+          "35_13.amc"}},
         {"run", {"35_17.amc", "35_18.amc", "35_20.amc", "35_21.amc", "35_22.amc"}, {"35_23.amc"}}};
     // The clip whose first frames seed the generator's history; empty: the first clip of gait 0.
     std::string seed_clip = "35_02.amc";

@@ -13,16 +13,20 @@ struct BadMetadata {
 };
 
 [[noreturn]] void bad_metadata(const char* key, const nlohmann::json& v, const std::string& limit) {
-    const std::string shown = v.is_primitive() ? quote_token(v.dump()) : std::string("an ") + v.type_name();
+    const std::string shown =
+        v.is_primitive() ? quote_token(v.dump()) : std::string("an ") + v.type_name();
     throw BadMetadata{"metadata " + std::string(key) + " is " + shown + ", " + limit};
 }
 
 int whole_in(const nlohmann::json& meta, const char* key, int lo, int hi) {
     const nlohmann::json& v = meta.at(key);
     // Unsigned values above `hi` are out before the signed read could wrap them.
-    const bool whole = v.is_number_integer() && !(v.is_number_unsigned() && v.get<std::uint64_t>() > static_cast<std::uint64_t>(hi));
+    const bool whole =
+        v.is_number_integer() &&
+        !(v.is_number_unsigned() && v.get<std::uint64_t>() > static_cast<std::uint64_t>(hi));
     if (!whole || v.get<std::int64_t>() < lo || v.get<std::int64_t>() > hi)
-        bad_metadata(key, v, "not a whole number in " + std::to_string(lo) + ".." + std::to_string(hi));
+        bad_metadata(key, v,
+                     "not a whole number in " + std::to_string(lo) + ".." + std::to_string(hi));
     return static_cast<int>(v.get<std::int64_t>());
 }
 
@@ -45,15 +49,20 @@ void read_settings(const nlohmann::json& meta, GaitModel& m) {
     t.label_units = whole_in(meta, "label_units", 1, 1000);
     t.gibbs_steps = meta.contains("gibbs_steps") ? whole_in(meta, "gibbs_steps", 1, 1000) : 10;
     const nlohmann::json& mode = meta.at("top_mode");
-    if (mode != "clamped" && mode != "free") bad_metadata("top_mode", mode, "neither \"clamped\" nor \"free\"");
+    if (mode != "clamped" && mode != "free")
+        bad_metadata("top_mode", mode, "neither \"clamped\" nor \"free\"");
     t.mode = mode == "free" ? TopLayerMode::kFree : TopLayerMode::kClamped;
-    m.network.feature_temperature = static_cast<Real>(real_in(meta, "feature_temperature", 0.01, 100));
+    m.network.feature_temperature =
+        static_cast<Real>(real_in(meta, "feature_temperature", 0.01, 100));
     m.normaliser.guard = real_in(meta, "normaliser_guard", 0, 1e6);
     if (!(m.step_rate() >= kMinFps))
-        bad_metadata("fps", meta.at("fps"), "too low for frame_step " + std::to_string(t.frame_step) + " (under " +
-                                                short_number(kMinFps) + " steps per second)");
+        bad_metadata("fps", meta.at("fps"),
+                     "too low for frame_step " + std::to_string(t.frame_step) + " (under " +
+                         short_number(kMinFps) + " steps per second)");
     const auto agree = [&](const char* key, bool same) {
-        if (!same) bad_metadata(key, meta.at(key), "which disagrees with the model's configuration (config.layer2)");
+        if (!same)
+            bad_metadata(key, meta.at(key),
+                         "which disagrees with the model's configuration (config.layer2)");
     };
     agree("frame_step", t.frame_step == cfg.frame_step);
     agree("history", t.history == cfg.history);
@@ -91,7 +100,9 @@ Eigen::MatrixXd to_d(const Mat& m) { return m.cast<double>(); }
 Eigen::MatrixXd to_d(const Vec& v) { return v.cast<double>(); }
 
 nlohmann::json vec3_json(const Vec3& v) { return {v[0], v[1], v[2]}; }
-Vec3 vec3_from(const nlohmann::json& j) { return Vec3(j.at(0).get<double>(), j.at(1).get<double>(), j.at(2).get<double>()); }
+Vec3 vec3_from(const nlohmann::json& j) {
+    return Vec3(j.at(0).get<double>(), j.at(1).get<double>(), j.at(2).get<double>());
+}
 
 }  // namespace
 
@@ -116,7 +127,8 @@ nlohmann::json skeleton_to_json(const Skeleton& s) {
         if (j.end_site) jj["end_site"] = vec3_json(*j.end_site);
         joints.push_back(jj);
     }
-    return {{"name", d.name}, {"metres_per_unit", d.metres_per_unit},
+    return {{"name", d.name},
+            {"metres_per_unit", d.metres_per_unit},
             {"convention", d.convention == EulerConvention::kFirstAppliedFirst ? "acclaim" : "bvh"},
             {"joints", joints}};
 }
@@ -128,8 +140,10 @@ Result<Skeleton> skeleton_from_json(const nlohmann::json& j, const std::string& 
         d.metres_per_unit = j.at("metres_per_unit").get<double>();
         const std::string convention = j.at("convention").get<std::string>();
         if (convention != "acclaim" && convention != "bvh")
-            return Error{source + ": skeleton convention " + quote_token(convention) + " is neither acclaim nor bvh"};
-        d.convention = convention == "acclaim" ? EulerConvention::kFirstAppliedFirst : EulerConvention::kFirstOutermost;
+            return Error{source + ": skeleton convention " + quote_token(convention) +
+                         " is neither acclaim nor bvh"};
+        d.convention = convention == "acclaim" ? EulerConvention::kFirstAppliedFirst
+                                               : EulerConvention::kFirstOutermost;
         for (const auto& jj : j.at("joints")) {
             JointDesc jd;
             jd.name = jj.at("name").get<std::string>();
@@ -146,7 +160,8 @@ Result<Skeleton> skeleton_from_json(const nlohmann::json& j, const std::string& 
                 jd.channels.push_back(static_cast<Channel>(k));
             }
             if (jj.contains("limits"))
-                for (const auto& l : jj.at("limits")) jd.limits.push_back({l.at(0).get<double>(), l.at(1).get<double>()});
+                for (const auto& l : jj.at("limits"))
+                    jd.limits.push_back({l.at(0).get<double>(), l.at(1).get<double>()});
             if (jj.contains("end_site")) jd.end_site = vec3_from(jj.at("end_site"));
             d.joints.push_back(std::move(jd));
         }
@@ -170,7 +185,8 @@ ModelFileContents gait_model_to_file(const GaitModel& m) {
         std::vector<std::string> labels;
         int begin = 0;
         for (std::size_t q = 0; q < p; ++q) begin += m.layout.part_sizes[q];
-        for (int k = begin; k < begin + m.layout.part_sizes[p]; ++k) labels.push_back(feature_label(m.skeleton, m.layout, k));
+        for (int k = begin; k < begin + m.layout.part_sizes[p]; ++k)
+            labels.push_back(feature_label(m.skeleton, m.layout, k));
         parts.push_back({{"name", m.layout.part_names[p]}, {"channels", labels}});
     }
     meta["parts"] = parts;
@@ -210,24 +226,31 @@ ModelFileContents gait_model_to_file(const GaitModel& m) {
 Result<GaitModel> gait_model_from_file(const ModelFileContents& c, const std::string& src) {
     auto fail = [&](const std::string& what) { return Error{src + ": " + what}; };
     const auto& meta = c.metadata;
-    if (meta.value("kind", "") != "tdbn-gait") return fail("not a gait model (metadata kind is not tdbn-gait)");
+    if (meta.value("kind", "") != "tdbn-gait")
+        return fail("not a gait model (metadata kind is not tdbn-gait)");
     GaitModel m;
     try {
-        if (!variant_parse(meta.at("variant").get<std::string>(), m.variant)) return fail("unknown variant");
+        if (!variant_parse(meta.at("variant").get<std::string>(), m.variant))
+            return fail("unknown variant");
         m.seed = meta.at("seed").get<std::uint64_t>();
         auto cfg = gait_config_parse(meta.at("config"), src + " (config)");
         if (!cfg) return cfg.error();
         m.config = cfg.value();
         // Format 1 files have no "gaits": they are the paper's walk and run.
-        m.gaits = meta.contains("gaits") ? GaitVocabulary{meta.at("gaits").get<std::vector<std::string>>()} : gait_vocabulary_reference();
-        if (auto st = gait_vocabulary_validate(m.gaits, src + ": metadata gaits"); !st) return st.error();
+        m.gaits = meta.contains("gaits")
+                      ? GaitVocabulary{meta.at("gaits").get<std::vector<std::string>>()}
+                      : gait_vocabulary_reference();
+        if (auto st = gait_vocabulary_validate(m.gaits, src + ": metadata gaits"); !st)
+            return st.error();
         if (m.gaits.names != m.config.data.vocabulary().names)
-            return fail("metadata gaits (" + m.gaits.listed() + ") disagree with its configuration's (" +
+            return fail("metadata gaits (" + m.gaits.listed() +
+                        ") disagree with its configuration's (" +
                         m.config.data.vocabulary().listed() + ")");
         auto skel = skeleton_from_json(meta.at("skeleton"), src);
         if (!skel) return skel.error();
         m.skeleton = skel.value();
-        auto layout = feature_layout_build(m.skeleton, m.config.parts, m.config.root_motion, m.config.model.frame_step);
+        auto layout = feature_layout_build(m.skeleton, m.config.parts, m.config.root_motion,
+                                           m.config.model.frame_step);
         if (!layout) return fail(layout.error().message);
         m.layout = layout.value();
         m.provenance = meta.value("provenance", nlohmann::json::object());
@@ -238,7 +261,8 @@ Result<GaitModel> gait_model_from_file(const ModelFileContents& c, const std::st
     } catch (const BadMetadata& e) {
         return fail(e.what);
     }
-    auto tensor = [&](const std::string& name, Eigen::Index rows, Eigen::Index cols) -> const Eigen::MatrixXd* {
+    auto tensor = [&](const std::string& name, Eigen::Index rows,
+                      Eigen::Index cols) -> const Eigen::MatrixXd* {
         const NamedTensor* t = c.find(name);
         if (!t || t->values.rows() != rows || t->values.cols() != cols) return nullptr;
         return &t->values;
@@ -249,7 +273,8 @@ Result<GaitModel> gait_model_from_file(const ModelFileContents& c, const std::st
     for (std::size_t p = 0; p < m.layout.part_sizes.size(); ++p) {
         const std::string k = "rbm." + std::to_string(p) + ".";
         const int nv = m.layout.part_sizes[p];
-        const auto *W = tensor(k + "W", nv, nh), *b = tensor(k + "b", nv, 1), *cc = tensor(k + "c", nh, 1);
+        const auto *W = tensor(k + "W", nv, nh), *b = tensor(k + "b", nv, 1),
+                   *cc = tensor(k + "c", nh, 1);
         if (!W || !b || !cc) return fail("tensor " + k + "* is missing or has the wrong shape");
         m.network.rbms.push_back({W->cast<Real>(), b->cast<Real>(), cc->cast<Real>()});
     }
@@ -257,7 +282,8 @@ Result<GaitModel> gait_model_from_file(const ModelFileContents& c, const std::st
     TopLayer& t = m.network.top;
     const int nx = t.history * nv;
     if (t.mode == TopLayerMode::kClamped) {
-        const auto *A = tensor("top.A", nv, nx), *W = tensor("top.W", nv, t.control_units()), *b = tensor("top.b", nv, 1);
+        const auto *A = tensor("top.A", nv, nx), *W = tensor("top.W", nv, t.control_units()),
+                   *b = tensor("top.b", nv, 1);
         if (!A || !W || !b) return fail("top-layer tensors are missing or have the wrong shape");
         t.A = A->cast<Real>();
         t.W = W->cast<Real>();
@@ -266,9 +292,11 @@ Result<GaitModel> gait_model_from_file(const ModelFileContents& c, const std::st
         const NamedTensor* B = c.find("top.B");
         if (!B) return fail("tensor top.B is missing");
         const int fh = static_cast<int>(B->values.rows());
-        const auto *A = tensor("top.A", nv, nx + t.control_units()), *Bv = tensor("top.B", fh, nx + t.control_units()),
-                   *V = tensor("top.V", nv, fh), *b = tensor("top.b", nv, 1), *cc = tensor("top.c", fh, 1);
-        if (!A || !Bv || !V || !b || !cc) return fail("free top-layer tensors are missing or have the wrong shape");
+        const auto *A = tensor("top.A", nv, nx + t.control_units()),
+                   *Bv = tensor("top.B", fh, nx + t.control_units()), *V = tensor("top.V", nv, fh),
+                   *b = tensor("top.b", nv, 1), *cc = tensor("top.c", fh, 1);
+        if (!A || !Bv || !V || !b || !cc)
+            return fail("free top-layer tensors are missing or have the wrong shape");
         t.A = A->cast<Real>();
         t.B = Bv->cast<Real>();
         t.V = V->cast<Real>();
@@ -278,13 +306,15 @@ Result<GaitModel> gait_model_from_file(const ModelFileContents& c, const std::st
     const auto *mean = tensor("normaliser.mean", nf, 1), *sd = tensor("normaliser.sd", nf, 1),
                *fill = tensor("decode.fill", m.skeleton.channel_count(), 1),
                *seedf = tensor("seed.features", nf, t.history);
-    if (!mean || !sd || !fill || !seedf) return fail("normaliser, fill or seed tensors are missing or have the wrong shape");
+    if (!mean || !sd || !fill || !seedf)
+        return fail("normaliser, fill or seed tensors are missing or have the wrong shape");
     m.normaliser.mean = *mean;
     m.normaliser.sd = *sd;
     m.fill = *fill;
     m.seed_features = *seedf;
     if (const std::string bad = first_non_finite_tensor(m); !bad.empty())
-        return fail("tensor " + bad + " holds a value that is NaN, infinite or too large for its precision");
+        return fail("tensor " + bad +
+                    " holds a value that is NaN, infinite or too large for its precision");
     return m;
 }
 

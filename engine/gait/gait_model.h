@@ -13,9 +13,8 @@
 // "frame_step", "top_mode", "label_units" (per control channel), "history",
 // "feature_temperature", "created_by". top.W has label_units * (gaits - 1) columns.
 
-#include <string>
-
 #include <nlohmann/json.hpp>
+#include <string>
 
 #include "features/pose_features.h"
 #include "gait/gait_config.h"
@@ -29,21 +28,22 @@ struct GaitModel {
     Skeleton skeleton;
     FeatureLayout layout;
     Normaliser normaliser;
-    Eigen::VectorXd fill;            // skeleton channel values for unmodelled channels
-    Eigen::MatrixXd seed_features;   // feature_count x history: raw seed frames, oldest first
+    Eigen::VectorXd fill;           // skeleton channel values for unmodelled channels
+    Eigen::MatrixXd seed_features;  // feature_count x history: raw seed frames, oldest first
     Tdbn network;
-    GaitVocabulary gaits;            // in control order (gait/gait_vocabulary.h)
+    GaitVocabulary gaits;  // in control order (gait/gait_vocabulary.h)
     GaitConfig config;
     Variant variant = Variant::kOriginal;
     std::uint64_t seed = 0;
-    double fps = 120.0;              // rate of the training data; the model steps at fps / frame_step
+    double fps = 120.0;  // rate of the training data; the model steps at fps / frame_step
     nlohmann::json provenance = nlohmann::json::object();  // training files, threads, ...
 
     double step_rate() const { return fps / network.top.frame_step; }
 };
 
 ModelFileContents gait_model_to_file(const GaitModel& model);
-Result<GaitModel> gait_model_from_file(const ModelFileContents& contents, const std::string& source);
+Result<GaitModel> gait_model_from_file(const ModelFileContents& contents,
+                                       const std::string& source);
 
 Status gait_model_save(const std::string& path, const GaitModel& model, bool overwrite);
 Result<GaitModel> gait_model_load(const std::string& path);

@@ -26,9 +26,10 @@ struct ClipSet {
 struct TrainingSet {
     Skeleton skeleton;
     GaitVocabulary gaits;
-    ClipSet clips;                    // the training clips, gait by gait
-    Motion seed_clip;                 // its frames config.data.seed_frames seed the generator
-    std::vector<std::string> warnings;  // clips that do not fit the skeleton (mocap/skeleton_stats.h)
+    ClipSet clips;     // the training clips, gait by gait
+    Motion seed_clip;  // its frames config.data.seed_frames seed the generator
+    std::vector<std::string>
+        warnings;  // clips that do not fit the skeleton (mocap/skeleton_stats.h)
 };
 
 // `name` as a path: itself when absolute, else inside `dir`.
@@ -40,7 +41,8 @@ Result<TrainingSet> training_set_load(const std::string& dir, const GaitConfig& 
 
 // The held-out clips of every gait (config.data.gaits[].held_out), for `skeleton`; empty when
 // the configuration names none.
-Result<ClipSet> held_out_load(const std::string& dir, const GaitConfig& config, const Skeleton& skeleton);
+Result<ClipSet> held_out_load(const std::string& dir, const GaitConfig& config,
+                              const Skeleton& skeleton);
 
 // Trains one variant. `threads` workers; the same seed and threads give a byte-identical model.
 Result<GaitModel> gait_train(const TrainingSet& set, const GaitConfig& config, Variant variant,

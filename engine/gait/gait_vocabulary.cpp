@@ -25,16 +25,23 @@ GaitVocabulary gait_vocabulary_reference() { return {{"walk", "run"}}; }
 
 Status gait_vocabulary_validate(const GaitVocabulary& v, const std::string& where) {
     if (v.count() < 2 || v.count() > kMaxGaits)
-        return Error{where + ": " + std::to_string(v.count()) + " gaits; a model needs 2 to " + std::to_string(kMaxGaits)};
+        return Error{where + ": " + std::to_string(v.count()) + " gaits; a model needs 2 to " +
+                     std::to_string(kMaxGaits)};
     std::set<std::string> seen;
     for (const std::string& name : v.names) {
-        const bool plain = !name.empty() && name.size() <= 32 && std::all_of(name.begin(), name.end(), [](char c) {
-            return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' || c == '-';
-        });
-        if (!plain) return Error{where + ": gait name '" + name + "' must be 1 to 32 letters, digits, '_' or '-'"};
+        const bool plain =
+            !name.empty() && name.size() <= 32 && std::all_of(name.begin(), name.end(), [](char c) {
+                return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
+                       c == '_' || c == '-';
+            });
+        if (!plain)
+            return Error{where + ": gait name '" + name +
+                         "' must be 1 to 32 letters, digits, '_' or '-'"};
         if (name.find_first_not_of("0123456789") == std::string::npos)
-            return Error{where + ": gait name '" + name + "' is a number (it would read as a blend value)"};
-        if (!seen.insert(name).second) return Error{where + ": gait '" + name + "' is listed twice"};
+            return Error{where + ": gait name '" + name +
+                         "' is a number (it would read as a blend value)"};
+        if (!seen.insert(name).second)
+            return Error{where + ": gait '" + name + "' is listed twice"};
     }
     return Ok{};
 }
@@ -51,15 +58,18 @@ int GaitCommand::dominant() const {
 
 GaitCommand gait_command_blend(const GaitCommand& a, const GaitCommand& b, double t) {
     GaitCommand c;
-    for (std::size_t g = 0; g < c.weight.size(); ++g) c.weight[g] = (1.0 - t) * a.weight[g] + t * b.weight[g];
+    for (std::size_t g = 0; g < c.weight.size(); ++g)
+        c.weight[g] = (1.0 - t) * a.weight[g] + t * b.weight[g];
     return c;
 }
 
 void gait_command_controls(const GaitCommand& c, int gait_count, Vec& controls) {
-    for (int g = 1; g < gait_count; ++g) controls[g - 1] = static_cast<Real>(c.weight[static_cast<std::size_t>(g)]);
+    for (int g = 1; g < gait_count; ++g)
+        controls[g - 1] = static_cast<Real>(c.weight[static_cast<std::size_t>(g)]);
 }
 
-GaitCommand gait_command_translate(const GaitCommand& c, const GaitVocabulary& from, const GaitVocabulary& to) {
+GaitCommand gait_command_translate(const GaitCommand& c, const GaitVocabulary& from,
+                                   const GaitVocabulary& to) {
     if (from.names == to.names) return c;
     GaitCommand out;
     double total = 0;

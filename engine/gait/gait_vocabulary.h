@@ -54,7 +54,8 @@ void gait_command_controls(const GaitCommand& command, int gait_count, Vec& cont
 
 // `command` over `from` as a command over `to`, gait by gait by name; weight on gaits `to` does
 // not know is dropped and the rest renormalised (all on `to`'s first gait if nothing is left).
-GaitCommand gait_command_translate(const GaitCommand& command, const GaitVocabulary& from, const GaitVocabulary& to);
+GaitCommand gait_command_translate(const GaitCommand& command, const GaitVocabulary& from,
+                                   const GaitVocabulary& to);
 
 // "walk", or "walk 0.25 + run 0.75" for a blend.
 std::string gait_command_text(const GaitCommand& command, const GaitVocabulary& vocabulary);

@@ -22,8 +22,8 @@ struct FootSkating {
     double toe_median = 0, toe_highest = 0, toe_lowest = 0;
 };
 inline constexpr double kToeClearance = 0.03;
-FootSkating foot_skating(const Skeleton& skeleton, const Motion& motion, bool in_place, double contact_height = 0.03,
-                         double toe_clearance = kToeClearance);
+FootSkating foot_skating(const Skeleton& skeleton, const Motion& motion, bool in_place,
+                         double contact_height = 0.03, double toe_clearance = kToeClearance);
 
 // Net ground speed of the root (m/s) between frames `begin` and `end` (inclusive): the horizontal
 // distance between the root's positions there over the time between. 0 without TX/TZ channels.

@@ -14,11 +14,13 @@ double autocorrelation_period(const Eigen::VectorXd& signal) {
     const int lags = n - std::max(12, n / 3);
     if (lags < 3) return -1;
     std::vector<double> r(static_cast<std::size_t>(lags));
-    for (int lag = 0; lag < lags; ++lag) r[static_cast<std::size_t>(lag)] = x.head(n - lag).dot(x.tail(n - lag)) / (n - lag);
+    for (int lag = 0; lag < lags; ++lag)
+        r[static_cast<std::size_t>(lag)] = x.head(n - lag).dot(x.tail(n - lag)) / (n - lag);
     int lag = 1;
     while (lag < lags && r[static_cast<std::size_t>(lag)] > 0) ++lag;
     for (int k = std::max(lag, 1); k + 1 < lags; ++k) {
-        const double a = r[static_cast<std::size_t>(k - 1)], b = r[static_cast<std::size_t>(k)], c = r[static_cast<std::size_t>(k + 1)];
+        const double a = r[static_cast<std::size_t>(k - 1)], b = r[static_cast<std::size_t>(k)],
+                     c = r[static_cast<std::size_t>(k + 1)];
         if (b > a && b >= c) {
             const double curvature = a - 2 * b + c;
             return k + (curvature < 0 ? 0.5 * (a - c) / curvature : 0.0);
@@ -53,7 +55,8 @@ CadenceRules cadence_rules(const std::vector<double>& periods) {
     return r;
 }
 
-std::vector<Cycle> cycle_amplitudes(const Motion& m, int channel, int cycle_channel, int min_period, int begin, int end) {
+std::vector<Cycle> cycle_amplitudes(const Motion& m, int channel, int cycle_channel, int min_period,
+                                    int begin, int end) {
     if (end < 0) end = m.frame_count();
     std::vector<int> peaks;
     for (int t = begin + 1; t + 1 < end; ++t) {
@@ -61,7 +64,8 @@ std::vector<Cycle> cycle_amplitudes(const Motion& m, int channel, int cycle_chan
         if (v < m.values(cycle_channel, t - 1) || v < m.values(cycle_channel, t + 1)) continue;
         // A peak is the largest value within half a minimum period on each side.
         bool top = true;
-        for (int k = std::max(begin, t - min_period / 2); k <= std::min(end - 1, t + min_period / 2) && top; ++k)
+        for (int k = std::max(begin, t - min_period / 2);
+             k <= std::min(end - 1, t + min_period / 2) && top; ++k)
             top = m.values(cycle_channel, k) <= v;
         if (top && (peaks.empty() || t - peaks.back() >= min_period)) peaks.push_back(t);
     }
@@ -73,7 +77,8 @@ std::vector<Cycle> cycle_amplitudes(const Motion& m, int channel, int cycle_chan
     return cycles;
 }
 
-std::vector<Cycle> stride_foot_amplitudes(const Skeleton& s, const Motion& m, int begin, int min_period) {
+std::vector<Cycle> stride_foot_amplitudes(const Skeleton& s, const Motion& m, int begin,
+                                          int min_period) {
     std::vector<Cycle> out;
     for (const auto& [foot, femur] : {std::pair{"lfoot", "lfemur"}, std::pair{"rfoot", "rfemur"}}) {
         const int f = s.find_channel(foot, Channel::kRx), h = s.find_channel(femur, Channel::kRx);
@@ -84,13 +89,16 @@ std::vector<Cycle> stride_foot_amplitudes(const Skeleton& s, const Motion& m, in
     return out;
 }
 
-Stability stability_measure(const Skeleton& skeleton, const Motion& motion, const std::vector<GaitCommand>& commands,
-                            double reference, const CadenceRules& rules, int begin) {
+Stability stability_measure(const Skeleton& skeleton, const Motion& motion,
+                            const std::vector<GaitCommand>& commands, double reference,
+                            const CadenceRules& rules, int begin) {
     // Steps since the last command change, per step.
     constexpr int kNever = 1 << 30;
     std::vector<int> since(commands.size(), kNever);
     for (std::size_t t = 1; t < commands.size(); ++t)
-        since[t] = !(commands[t] == commands[t - 1]) ? 0 : (since[t - 1] == kNever ? kNever : since[t - 1] + 1);
+        since[t] = !(commands[t] == commands[t - 1])
+                       ? 0
+                       : (since[t - 1] == kNever ? kNever : since[t - 1] + 1);
     Stability st;
     st.min = st.settled_min = 1e300;
     int within = 0, settled_within = 0;
@@ -101,7 +109,8 @@ Stability stability_measure(const Skeleton& skeleton, const Motion& motion, cons
         within += ok;
         st.min = std::min(st.min, q);
         st.max = std::max(st.max, q);
-        if (static_cast<std::size_t>(c.begin) < since.size() && since[static_cast<std::size_t>(c.begin)] >= rules.settle_steps) {
+        if (static_cast<std::size_t>(c.begin) < since.size() &&
+            since[static_cast<std::size_t>(c.begin)] >= rules.settle_steps) {
             ++st.settled;
             settled_within += ok;
             st.settled_min = std::min(st.settled_min, q);

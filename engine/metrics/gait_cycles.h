@@ -23,7 +23,8 @@ struct CadenceRules {
     int recogniser_window = 32;  // 1.05 x the fastest gait's stride, rounded up: a whole stride
     int settle_steps = 45;       // the slowest gait's stride: strides starting sooner after a
                                  // command change are transitional
-    int min_stride_steps = 20;   // 2/3 of the fastest gait's stride: femur peaks at least this far apart
+    int min_stride_steps =
+        20;  // 2/3 of the fastest gait's stride: femur peaks at least this far apart
 };
 CadenceRules cadence_rules(const std::vector<double>& stride_period_per_gait);
 
@@ -37,23 +38,25 @@ struct Cycle {
 // cycle runs from one local maximum of `cycle_channel` to the next at least `min_period` frames
 // later. Segmenting foot RX by the femur RX of the same leg (one clean peak per stride) keeps the
 // foot's secondary hump from splitting a stride in two.
-std::vector<Cycle> cycle_amplitudes(const Motion& motion, int channel, int cycle_channel, int min_period,
-                                    int begin = 0, int end = -1);
+std::vector<Cycle> cycle_amplitudes(const Motion& motion, int channel, int cycle_channel,
+                                    int min_period, int begin = 0, int end = -1);
 
 // lfoot RX and rfoot RX over every stride from frame `begin` on, both legs, strides cut at the
 // femur RX peaks of the same leg, at least `min_period` steps apart. Empty when the skeleton lacks
 // those channels.
-std::vector<Cycle> stride_foot_amplitudes(const Skeleton& skeleton, const Motion& motion, int begin = 0, int min_period = 20);
+std::vector<Cycle> stride_foot_amplitudes(const Skeleton& skeleton, const Motion& motion,
+                                          int begin = 0, int min_period = 20);
 
 // Stability of a long run: every stride's foot RX amplitude over `reference` (the training
 // data's mean), for all strides and for the settled ones, which begin at least
 // `rules.settle_steps` after the last change of `commands`.
 struct Stability {
-    double min = 0, max = 0, within = 0;           // all strides; within: share in [0.5, 1.5]
+    double min = 0, max = 0, within = 0;  // all strides; within: share in [0.5, 1.5]
     double settled_min = 0, settled_max = 0, settled_within = 0;
     int strides = 0, settled = 0;
 };
-Stability stability_measure(const Skeleton& skeleton, const Motion& motion, const std::vector<GaitCommand>& commands,
-                            double reference, const CadenceRules& rules, int begin = 50);
+Stability stability_measure(const Skeleton& skeleton, const Motion& motion,
+                            const std::vector<GaitCommand>& commands, double reference,
+                            const CadenceRules& rules, int begin = 50);
 
 }  // namespace tdbn

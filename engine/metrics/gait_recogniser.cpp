@@ -8,7 +8,8 @@ Eigen::VectorXd window_feature(const GaitRecogniser& r, const Motion& m, int t) 
     Eigen::VectorXd f(static_cast<Eigen::Index>(r.channels.size()));
     for (std::size_t k = 0; k < r.channels.size(); ++k) {
         double sum = 0;
-        for (int i = t - r.window + 1; i <= t; ++i) sum += std::abs(m.values(r.channels[k], i) - m.values(r.channels[k], i - 1));
+        for (int i = t - r.window + 1; i <= t; ++i)
+            sum += std::abs(m.values(r.channels[k], i) - m.values(r.channels[k], i - 1));
         f[static_cast<Eigen::Index>(k)] = sum / r.window;
     }
     return f;
@@ -20,25 +21,29 @@ std::vector<std::string> recogniser_channels_default() {
     return {"lfemur.RX", "rfemur.RX", "ltibia.RX", "rtibia.RX", "lfoot.RX", "rfoot.RX"};
 }
 
-Result<GaitRecogniser> gait_recogniser_fit(const Skeleton& s, const std::vector<std::vector<Motion>>& per_gait, int window,
-                                           const std::vector<std::string>& channels) {
+Result<GaitRecogniser> gait_recogniser_fit(const Skeleton& s,
+                                           const std::vector<std::vector<Motion>>& per_gait,
+                                           int window, const std::vector<std::string>& channels) {
     GaitRecogniser r;
     if (window < 1) return Error{"recogniser window must be at least one step"};
     if (per_gait.size() < 2) return Error{"recogniser needs clips of at least two gaits"};
     r.window = window;
     for (const std::string& label : channels) {
         const int c = s.find_channel(label);
-        if (c < 0) return Error{"the gait recogniser needs channel " + label + ", which skeleton '" + s.name() + "' lacks"};
+        if (c < 0)
+            return Error{"the gait recogniser needs channel " + label + ", which skeleton '" +
+                         s.name() + "' lacks"};
         r.channels.push_back(c);
     }
     const Eigen::Index n = static_cast<Eigen::Index>(r.channels.size());
     std::vector<std::vector<Eigen::VectorXd>> features(per_gait.size());
     for (std::size_t g = 0; g < per_gait.size(); ++g) {
         for (const Motion& m : per_gait[g])
-            for (int t = window; t < m.frame_count(); ++t) features[g].push_back(window_feature(r, m, t));
+            for (int t = window; t < m.frame_count(); ++t)
+                features[g].push_back(window_feature(r, m, t));
         if (features[g].empty())
-            return Error{"the gait recogniser needs a clip of gait " + std::to_string(g) + " longer than its window (" +
-                         std::to_string(window) + " steps)"};
+            return Error{"the gait recogniser needs a clip of gait " + std::to_string(g) +
+                         " longer than its window (" + std::to_string(window) + " steps)"};
     }
     Eigen::VectorXd var = Eigen::VectorXd::Zero(n);
     std::size_t total = 0;
@@ -56,7 +61,8 @@ Result<GaitRecogniser> gait_recogniser_fit(const Skeleton& s, const std::vector<
 std::vector<int> gait_recognise(const GaitRecogniser& r, const Motion& m) {
     std::vector<int> labels(static_cast<std::size_t>(m.frame_count()), -1);
     const auto value = [&m](int channel, int step) { return m.values(channel, step); };
-    for (int t = r.window; t < m.frame_count(); ++t) labels[static_cast<std::size_t>(t)] = gait_recognise_at(r, value, t);
+    for (int t = r.window; t < m.frame_count(); ++t)
+        labels[static_cast<std::size_t>(t)] = gait_recognise_at(r, value, t);
     return labels;
 }
 

@@ -21,10 +21,10 @@ namespace tdbn {
 std::vector<std::string> recogniser_channels_default();
 
 struct GaitRecogniser {
-    std::vector<int> channels;  // skeleton channels of the feature
-    int window = 32;            // trailing steps
+    std::vector<int> channels;               // skeleton channels of the feature
+    int window = 32;                         // trailing steps
     std::vector<Eigen::VectorXd> centroids;  // one per gait
-    Eigen::VectorXd scale;      // per channel: 1 / pooled within-gait SD
+    Eigen::VectorXd scale;                   // per channel: 1 / pooled within-gait SD
 
     int gait_count() const { return static_cast<int>(centroids.size()); }
 };
@@ -32,8 +32,9 @@ struct GaitRecogniser {
 // Fits on clips of each gait (motions_per_gait[g]: the clips of gait g, at the step rate).
 // Fails naming the gait when a gait has no clip longer than the window, or naming the channel
 // when the skeleton lacks one of `channels`.
-Result<GaitRecogniser> gait_recogniser_fit(const Skeleton& skeleton, const std::vector<std::vector<Motion>>& motions_per_gait,
-                                           int window, const std::vector<std::string>& channels = recogniser_channels_default());
+Result<GaitRecogniser> gait_recogniser_fit(
+    const Skeleton& skeleton, const std::vector<std::vector<Motion>>& motions_per_gait, int window,
+    const std::vector<std::string>& channels = recogniser_channels_default());
 
 // Per frame: -1 before the window is full, else the gait index.
 std::vector<int> gait_recognise(const GaitRecogniser& recogniser, const Motion& motion);
@@ -49,7 +50,8 @@ int gait_recognise_at(const GaitRecogniser& r, const Value& value, int t) {
         double d = 0;
         for (std::size_t k = 0; k < r.channels.size(); ++k) {
             double sum = 0;
-            for (int i = t - r.window + 1; i <= t; ++i) sum += std::abs(value(r.channels[k], i) - value(r.channels[k], i - 1));
+            for (int i = t - r.window + 1; i <= t; ++i)
+                sum += std::abs(value(r.channels[k], i) - value(r.channels[k], i - 1));
             const Eigen::Index e = static_cast<Eigen::Index>(k);
             const double f = sum / r.window, s = r.scale[e];
             d += (f - centre[e]) * (f - centre[e]) * s * s;

@@ -15,6 +15,7 @@ namespace tdbn {
 // `still_degrees` (max - min) over `window` consecutive steps; overlapping still windows join
 // into one stretch. Either leg (lfemur.RX, rfemur.RX); 0 when neither ever stops; -1 when the
 // skeleton lacks those channels.
-int longest_leg_hesitation(const Skeleton& skeleton, const Motion& motion, int window = 20, double still_degrees = 10.0);
+int longest_leg_hesitation(const Skeleton& skeleton, const Motion& motion, int window = 20,
+                           double still_degrees = 10.0);
 
 }  // namespace tdbn

@@ -2,21 +2,26 @@
 
 namespace tdbn {
 
-Result<double> heldout_prediction_error(const GaitModel& model, const std::vector<Motion>& motions, const std::vector<int>& gaits) {
+Result<double> heldout_prediction_error(const GaitModel& model, const std::vector<Motion>& motions,
+                                        const std::vector<int>& gaits) {
     std::vector<LabelledSequence> seqs;
     Vec controls(model.gaits.count() - 1);
     for (std::size_t i = 0; i < motions.size(); ++i) {
-        const Mat z = model.normaliser.encode(features_from_motion(model.layout, motions[i])).cast<Real>();
+        const Mat z =
+            model.normaliser.encode(features_from_motion(model.layout, motions[i])).cast<Real>();
         gait_command_controls(GaitCommand::single(gaits[i]), model.gaits.count(), controls);
-        seqs.push_back({tdbn_encode(model.network, z, model.network.feature_temperature), controls});
+        seqs.push_back(
+            {tdbn_encode(model.network, z, model.network.feature_temperature), controls});
     }
     const TopLayer& top = model.network.top;
     const auto windows = window_all(seqs, top.history, top.frame_step);
     if (windows.empty())
-        return Error{"no held-out clip is longer than the model's history (" + std::to_string(top.history * top.frame_step + 1) + " frames)"};
+        return Error{"no held-out clip is longer than the model's history (" +
+                     std::to_string(top.history * top.frame_step + 1) + " frames)"};
     WindowBatch batch;
     window_fill(seqs, top.history, top.frame_step, windows, batch);
-    return top_layer_evaluate(top, batch, model.config.generation.temperature, SesmTerms{}).recon_error;
+    return top_layer_evaluate(top, batch, model.config.generation.temperature, SesmTerms{})
+        .recon_error;
 }
 
 }  // namespace tdbn

@@ -10,6 +10,7 @@ namespace tdbn {
 
 // `motions` at the training rate; `gaits[i]` the gait index of motion i. Fails when no clip is
 // longer than the model's history span.
-Result<double> heldout_prediction_error(const GaitModel& model, const std::vector<Motion>& motions, const std::vector<int>& gaits);
+Result<double> heldout_prediction_error(const GaitModel& model, const std::vector<Motion>& motions,
+                                        const std::vector<int>& gaits);
 
 }  // namespace tdbn

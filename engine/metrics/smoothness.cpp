@@ -16,20 +16,23 @@ double sample_sd(const Eigen::ArrayXd& x) {
 }  // namespace
 
 std::vector<std::string> table1_channels() {
-    return {"root.RX", "root.RY", "root.RZ", "lhand.RX", "lhand.RZ", "rhand.RX",
+    return {"root.RX",  "root.RY",  "root.RZ",  "lhand.RX", "lhand.RZ", "rhand.RX",
             "rhand.RZ", "lfoot.RX", "lfoot.RZ", "rfoot.RX", "rfoot.RZ"};
 }
 
-Result<Smoothness> smoothness_measure(const Skeleton& s, const Motion& m, const std::vector<std::string>& channels,
-                                      int begin, int end) {
+Result<Smoothness> smoothness_measure(const Skeleton& s, const Motion& m,
+                                      const std::vector<std::string>& channels, int begin,
+                                      int end) {
     if (end < 0) end = m.frame_count();
-    if (begin < 0 || end > m.frame_count() || end - begin < 3) return Error{"smoothness needs at least 3 frames"};
+    if (begin < 0 || end > m.frame_count() || end - begin < 3)
+        return Error{"smoothness needs at least 3 frames"};
     Smoothness out;
     out.channels = channels;
     for (const auto& label : channels) {
         const int c = s.find_channel(label);
         if (c < 0) return Error{"no channel '" + label + "' in the skeleton"};
-        const Eigen::ArrayXd x = m.values.row(c).segment(begin, end - begin).transpose().array() * kRad;
+        const Eigen::ArrayXd x =
+            m.values.row(c).segment(begin, end - begin).transpose().array() * kRad;
         const Eigen::ArrayXd d = x.tail(x.size() - 1) - x.head(x.size() - 1);
         out.step_change_sd.push_back(sample_sd(d));
         out.angle_sd.push_back(sample_sd(x));

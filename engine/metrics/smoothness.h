@@ -25,7 +25,8 @@ struct Smoothness {
 
 // Smoothness of frames [begin, end) of `motion` for the named channels ("bone.RX").
 Result<Smoothness> smoothness_measure(const Skeleton& skeleton, const Motion& motion,
-                                      const std::vector<std::string>& channels, int begin = 0, int end = -1);
+                                      const std::vector<std::string>& channels, int begin = 0,
+                                      int end = -1);
 
 // The channelwise mean of several measurements of the same channels (e.g. one per clip).
 Smoothness smoothness_mean(const std::vector<Smoothness>& measurements);

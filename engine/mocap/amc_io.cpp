@@ -12,10 +12,13 @@
 namespace tdbn {
 namespace {
 
-[[noreturn]] void fail(std::size_t line, std::string what) { throw ParseFailure{line, std::move(what)}; }
+[[noreturn]] void fail(std::size_t line, std::string what) {
+    throw ParseFailure{line, std::move(what)};
+}
 
 bool is_frame_number(std::string_view t) {
-    return !t.empty() && std::all_of(t.begin(), t.end(), [](char c) { return c >= '0' && c <= '9'; });
+    return !t.empty() &&
+           std::all_of(t.begin(), t.end(), [](char c) { return c >= '0' && c <= '9'; });
 }
 
 Motion parse(std::string_view text, const Skeleton& s, const AmcReadOptions& opt) {
@@ -35,8 +38,14 @@ Motion parse(std::string_view text, const Skeleton& s, const AmcReadOptions& opt
         if (t.empty() || t[0] == '#') continue;
         if (t[0] == ':') {
             if (t == ":FULLY-SPECIFIED" || t == ":fully-specified") continue;
-            if (t == ":DEGREES" || t == ":degrees") { degrees = true; continue; }
-            if (t == ":RADIANS" || t == ":radians") { degrees = false; continue; }
+            if (t == ":DEGREES" || t == ":degrees") {
+                degrees = true;
+                continue;
+            }
+            if (t == ":RADIANS" || t == ":radians") {
+                degrees = false;
+                continue;
+            }
             fail(scan.line_number(), "unknown keyword " + quote_token(t));
         }
         scan.unread();
@@ -55,7 +64,8 @@ Motion parse(std::string_view text, const Skeleton& s, const AmcReadOptions& opt
             for (const auto& [name, j] : joint_by_name)
                 if (seen_in_frame[j] != frames - 1)
                     fail(ln, "frame " + std::to_string(expected_number - 1) + " (line " +
-                                 std::to_string(frame_line) + ") has no line for bone '" + std::string(name) + "'");
+                                 std::to_string(frame_line) + ") has no line for bone '" +
+                                 std::string(name) + "'");
         }
     };
     while (scan.next_line(line)) {
@@ -81,12 +91,15 @@ Motion parse(std::string_view text, const Skeleton& s, const AmcReadOptions& opt
         if (frames == 0) fail(ln, "expected a frame number, found " + quote_token(t));
         auto it = joint_by_name.find(f[0]);
         if (it == joint_by_name.end()) {
-            if (s.find_joint(f[0]) >= 0 && f.size() == 1) continue;  // a DOF-less bone: nothing to set
-            fail(ln, "unknown bone " + quote_token(f[0]) + " (not in the skeleton, or it has no DOFs)");
+            if (s.find_joint(f[0]) >= 0 && f.size() == 1)
+                continue;  // a DOF-less bone: nothing to set
+            fail(ln,
+                 "unknown bone " + quote_token(f[0]) + " (not in the skeleton, or it has no DOFs)");
         }
         const int j = it->second;
         if (seen_in_frame[j] == frames - 1)
-            fail(ln, "bone '" + std::string(f[0]) + "' appears twice in frame " + std::to_string(expected_number - 1));
+            fail(ln, "bone '" + std::string(f[0]) + "' appears twice in frame " +
+                         std::to_string(expected_number - 1));
         seen_in_frame[j] = frames - 1;
         ++bones_in_frame;
         const int begin = s.channel_begin(j), count = s.joint_channel_count(j);
@@ -98,7 +111,8 @@ Motion parse(std::string_view text, const Skeleton& s, const AmcReadOptions& opt
             const double v = parse_finite(f[k + 1], ln, "a channel value");
             out[k] = channel_is_rotation(s.channel(begin + k)) ? v * to_deg : v;
             if (!std::isfinite(out[k]))
-                fail(ln, "bone '" + std::string(f[0]) + "' value " + quote_token(f[k + 1]) + " overflows in degrees");
+                fail(ln, "bone '" + std::string(f[0]) + "' value " + quote_token(f[k + 1]) +
+                             " overflows in degrees");
         }
     }
     close_frame(scan.line_number());
@@ -114,8 +128,8 @@ Motion parse(std::string_view text, const Skeleton& s, const AmcReadOptions& opt
 Result<Motion> amc_parse(std::string_view text, const Skeleton& skeleton, const std::string& source,
                          const AmcReadOptions& options) {
     if (!(options.fps >= kMinFps && options.fps <= kMaxFps))
-        return Error{source + ": frame rate " + short_number(options.fps) + " is outside " + short_number(kMinFps) + ".." +
-                     short_number(kMaxFps)};
+        return Error{source + ": frame rate " + short_number(options.fps) + " is outside " +
+                     short_number(kMinFps) + ".." + short_number(kMaxFps)};
     if (auto binary = text_reject_binary(text, source)) return *binary;
     if (auto cut = text_reject_unterminated(text, source)) return *cut;
     try {
@@ -125,7 +139,8 @@ Result<Motion> amc_parse(std::string_view text, const Skeleton& skeleton, const 
     }
 }
 
-Result<Motion> amc_read(const std::string& path, const Skeleton& skeleton, const AmcReadOptions& options) {
+Result<Motion> amc_read(const std::string& path, const Skeleton& skeleton,
+                        const AmcReadOptions& options) {
     auto text = file_read_all(path);
     if (!text) return text.error();
     if (text.value().empty()) return Error{path + ":1: empty file"};
@@ -153,7 +168,8 @@ std::string amc_format(const Skeleton& s, const Motion& m) {
     return out;
 }
 
-Status amc_write(const std::string& path, const Skeleton& skeleton, const Motion& motion, bool overwrite) {
+Status amc_write(const std::string& path, const Skeleton& skeleton, const Motion& motion,
+                 bool overwrite) {
     if (motion.channel_count() != skeleton.channel_count())
         return Error{path + ": motion has " + std::to_string(motion.channel_count()) +
                      " channels, the skeleton " + std::to_string(skeleton.channel_count())};

@@ -14,7 +14,8 @@
 namespace tdbn {
 
 struct AmcReadOptions {
-    double fps = 120.0;           // AMC files do not record their rate; CMU captures are 120 fps; kMinFps..kMaxFps
+    double fps =
+        120.0;  // AMC files do not record their rate; CMU captures are 120 fps; kMinFps..kMaxFps
     int max_frames = kMaxFrames;  // refuses absurd files before allocating for them
 };
 

@@ -12,7 +12,7 @@ namespace tdbn {
 namespace {
 
 struct RawBone {
-    std::size_t line = 0;            // line of `begin`
+    std::size_t line = 0;  // line of `begin`
     std::string name;
     Vec3 direction = Vec3::Zero();
     double length = 0.0;
@@ -29,7 +29,9 @@ std::string lower(std::string_view s) {
     return out;
 }
 
-[[noreturn]] void fail(std::size_t line, std::string what) { throw ParseFailure{line, std::move(what)}; }
+[[noreturn]] void fail(std::size_t line, std::string what) {
+    throw ParseFailure{line, std::move(what)};
+}
 
 Channel parse_channel(std::string_view token, std::size_t line) {
     const std::string t = lower(token);
@@ -65,7 +67,7 @@ double parse_limit(std::string_view token, std::size_t line) {
 }
 
 class AsfParser {
-public:
+  public:
     AsfParser(std::string_view text) : scan_(text) {}
 
     SkeletonDesc parse() {
@@ -74,15 +76,25 @@ public:
         while (scan_.next_line(line)) {
             const std::string_view t = trim(line);
             if (t.empty() || t[0] == '#') continue;
-            if (t[0] != ':') fail(scan_.line_number(), "expected a section keyword, found " + quote_token(t));
+            if (t[0] != ':')
+                fail(scan_.line_number(), "expected a section keyword, found " + quote_token(t));
             split_fields(t, f_);
             const std::string key = lower(f_[0]);
-            if (key == ":units") parse_units();
-            else if (key == ":root") { parse_root(); have_root = true; }
-            else if (key == ":bonedata") { parse_bonedata(); have_bones = true; }
-            else if (key == ":hierarchy") { parse_hierarchy(); have_hierarchy = true; }
-            else if (key == ":name" && f_.size() > 1) name_ = std::string(f_[1]);
-            else skip_section();  // :version, :documentation and unknown sections
+            if (key == ":units")
+                parse_units();
+            else if (key == ":root") {
+                parse_root();
+                have_root = true;
+            } else if (key == ":bonedata") {
+                parse_bonedata();
+                have_bones = true;
+            } else if (key == ":hierarchy") {
+                parse_hierarchy();
+                have_hierarchy = true;
+            } else if (key == ":name" && f_.size() > 1)
+                name_ = std::string(f_[1]);
+            else
+                skip_section();  // :version, :documentation and unknown sections
         }
         const std::size_t last = std::max<std::size_t>(scan_.line_number(), 1);
         if (!have_root) fail(last, "missing :root section");
@@ -91,7 +103,7 @@ public:
         return build_desc();
     }
 
-private:
+  private:
     bool next_content(std::string_view& t) {
         std::string_view line;
         while (scan_.next_line(line)) {
@@ -105,29 +117,42 @@ private:
     void skip_section() {
         std::string_view t;
         while (next_content(t)) {
-            if (t[0] == ':') { scan_.unread(); return; }
+            if (t[0] == ':') {
+                scan_.unread();
+                return;
+            }
         }
     }
 
-    double angle_to_deg(double v) const { return degrees_ ? v : v * (180.0 / 3.14159265358979323846); }
+    double angle_to_deg(double v) const {
+        return degrees_ ? v : v * (180.0 / 3.14159265358979323846);
+    }
 
     void parse_units() {
         std::string_view t;
         while (next_content(t)) {
-            if (t[0] == ':') { scan_.unread(); return; }
+            if (t[0] == ':') {
+                scan_.unread();
+                return;
+            }
             split_fields(t, f_);
             const std::size_t ln = scan_.line_number();
             if (f_.size() != 2) fail(ln, "expected 'key value' in :units, found " + quote_token(t));
             const std::string key = lower(f_[0]);
-            if (key == "mass") parse_finite(f_[1], ln, "mass");
+            if (key == "mass")
+                parse_finite(f_[1], ln, "mass");
             else if (key == "length") {
                 length_ = parse_finite(f_[1], ln, "length unit");
-                if (!(length_ > 0)) fail(ln, "length unit must be positive, found " + quote_token(f_[1]));
+                if (!(length_ > 0))
+                    fail(ln, "length unit must be positive, found " + quote_token(f_[1]));
             } else if (key == "angle") {
                 const std::string v = lower(f_[1]);
-                if (v == "deg" || v == "degree" || v == "degrees") degrees_ = true;
-                else if (v == "rad" || v == "radian" || v == "radians") degrees_ = false;
-                else fail(ln, "angle unit must be deg or rad, found " + quote_token(f_[1]));
+                if (v == "deg" || v == "degree" || v == "degrees")
+                    degrees_ = true;
+                else if (v == "rad" || v == "radian" || v == "radians")
+                    degrees_ = false;
+                else
+                    fail(ln, "angle unit must be deg or rad, found " + quote_token(f_[1]));
             } else {
                 fail(ln, "unknown unit " + quote_token(f_[0]));
             }
@@ -144,13 +169,17 @@ private:
         std::string_view t;
         bool have_order = false;
         while (next_content(t)) {
-            if (t[0] == ':') { scan_.unread(); break; }
+            if (t[0] == ':') {
+                scan_.unread();
+                break;
+            }
             split_fields(t, f_);
             const std::size_t ln = scan_.line_number();
             const std::string key = lower(f_[0]);
             if (key == "order") {
                 root_channels_.clear();
-                for (std::size_t i = 1; i < f_.size(); ++i) root_channels_.push_back(parse_channel(f_[i], ln));
+                for (std::size_t i = 1; i < f_.size(); ++i)
+                    root_channels_.push_back(parse_channel(f_[i], ln));
                 if (root_channels_.empty()) fail(ln, "root order lists no channels");
                 have_order = true;
             } else if (key == "axis") {
@@ -174,7 +203,10 @@ private:
     void parse_bonedata() {
         std::string_view t;
         while (next_content(t)) {
-            if (t[0] == ':') { scan_.unread(); return; }
+            if (t[0] == ':') {
+                scan_.unread();
+                return;
+            }
             split_fields(t, f_);
             if (lower(f_[0]) != "begin" || f_.size() != 1)
                 fail(scan_.line_number(), "expected 'begin' in :bonedata, found " + quote_token(t));
@@ -189,8 +221,12 @@ private:
         b.line = scan_.line_number();
         std::string_view t;
         for (;;) {
-            if (!next_content(t)) fail(scan_.line_number(), "bone block starting at line " + std::to_string(b.line) + " has no 'end'");
-            if (t[0] == ':') fail(scan_.line_number(), "bone block starting at line " + std::to_string(b.line) + " has no 'end'");
+            if (!next_content(t))
+                fail(scan_.line_number(),
+                     "bone block starting at line " + std::to_string(b.line) + " has no 'end'");
+            if (t[0] == ':')
+                fail(scan_.line_number(),
+                     "bone block starting at line " + std::to_string(b.line) + " has no 'end'");
             split_fields(t, f_);
             const std::size_t ln = scan_.line_number();
             const std::string key = lower(f_[0]);
@@ -242,11 +278,12 @@ private:
         if (!b.has_direction) fail(b.line, "bone '" + b.name + "' has no direction");
         if (!b.has_length) fail(b.line, "bone '" + b.name + "' has no length");
         const double norm = b.direction.norm();
-        if (norm < 1e-12 && b.length > 0) fail(b.line, "bone '" + b.name + "' has a zero direction");
+        if (norm < 1e-12 && b.length > 0)
+            fail(b.line, "bone '" + b.name + "' has a zero direction");
         if (norm >= 1e-12) b.direction /= norm;
         if (!b.limits.empty() && b.limits.size() != b.dofs.size())
-            fail(ln, "bone '" + b.name + "' has " + std::to_string(b.limits.size()) + " limits for " +
-                         std::to_string(b.dofs.size()) + " dofs");
+            fail(ln, "bone '" + b.name + "' has " + std::to_string(b.limits.size()) +
+                         " limits for " + std::to_string(b.dofs.size()) + " dofs");
         return b;
     }
 
@@ -257,7 +294,8 @@ private:
         for (std::size_t k = 1; k < b.dofs.size(); ++k) {
             std::string_view t;
             if (!next_content(t)) fail(scan_.line_number(), "limits end early");
-            if (t[0] != '(') fail(scan_.line_number(), "expected '(min max)' limit, found " + quote_token(t));
+            if (t[0] != '(')
+                fail(scan_.line_number(), "expected '(min max)' limit, found " + quote_token(t));
             text += ' ';
             text += t;
         }
@@ -286,11 +324,13 @@ private:
         if (!next_content(t) || lower(t) != "begin")
             fail(scan_.line_number(), ":hierarchy must start with 'begin'");
         for (;;) {
-            if (!next_content(t) || t[0] == ':') fail(scan_.line_number(), ":hierarchy has no 'end'");
+            if (!next_content(t) || t[0] == ':')
+                fail(scan_.line_number(), ":hierarchy has no 'end'");
             split_fields(t, f_);
             const std::size_t ln = scan_.line_number();
             if (lower(f_[0]) == "end" && f_.size() == 1) break;
-            if (f_.size() < 2) fail(ln, "hierarchy line needs a parent and children, found " + quote_token(t));
+            if (f_.size() < 2)
+                fail(ln, "hierarchy line needs a parent and children, found " + quote_token(t));
             std::vector<std::string> names;
             for (auto v : f_) names.emplace_back(v);
             links_.push_back({ln, std::move(names)});
@@ -310,7 +350,8 @@ private:
         std::vector<std::vector<int>> children(bones_.size() + 1);  // last slot: root
         for (const auto& [ln, names] : links_) {
             int parent;
-            if (names[0] == "root") parent = -1;
+            if (names[0] == "root")
+                parent = -1;
             else {
                 auto it = index.find(names[0]);
                 if (it == index.end()) fail(ln, "unknown bone '" + names[0] + "' in :hierarchy");
@@ -334,16 +375,18 @@ private:
         JointDesc root;
         root.name = "root";
         root.offset = root_position_;
-        root.axis = axis_frame(Vec3(angle_to_deg(root_orientation_[0]), angle_to_deg(root_orientation_[1]),
-                                    angle_to_deg(root_orientation_[2])),
-                               root_axis_order_, root_orientation_line_);
+        root.axis =
+            axis_frame(Vec3(angle_to_deg(root_orientation_[0]), angle_to_deg(root_orientation_[1]),
+                            angle_to_deg(root_orientation_[2])),
+                       root_axis_order_, root_orientation_line_);
         root.channels = root_channels_;
         d.joints.push_back(root);
         // Depth-first from the root, children in file order.
         std::vector<int> joint_of(bones_.size(), -1);
         std::vector<std::pair<int, int>> stack;  // (bone, parent joint)
         const auto& root_children = children[bones_.size()];
-        for (auto it = root_children.rbegin(); it != root_children.rend(); ++it) stack.push_back({*it, 0});
+        for (auto it = root_children.rbegin(); it != root_children.rend(); ++it)
+            stack.push_back({*it, 0});
         while (!stack.empty()) {
             const auto [b, pj] = stack.back();
             stack.pop_back();
@@ -366,7 +409,8 @@ private:
             if (joint_of[i] >= 0) continue;
             if (parent_of[i] == -2)
                 fail(bones_[i].line, "bone '" + bones_[i].name + "' does not appear in :hierarchy");
-            fail(link_line[i], "bone '" + bones_[i].name + "' is not connected to the root (cycle in :hierarchy)");
+            fail(link_line[i], "bone '" + bones_[i].name +
+                                   "' is not connected to the root (cycle in :hierarchy)");
         }
         return d;
     }

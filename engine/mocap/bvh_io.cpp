@@ -10,7 +10,9 @@
 namespace tdbn {
 namespace {
 
-[[noreturn]] void fail(std::size_t line, std::string what) { throw ParseFailure{line, std::move(what)}; }
+[[noreturn]] void fail(std::size_t line, std::string what) {
+    throw ParseFailure{line, std::move(what)};
+}
 
 struct Token {
     std::string_view text;
@@ -19,7 +21,7 @@ struct Token {
 
 // Hierarchy tokens: words and braces, braces split off even when glued to words.
 class TokenStream {
-public:
+  public:
     explicit TokenStream(TextScanner& scan) : scan_(scan) {}
 
     Token next() {
@@ -32,7 +34,11 @@ public:
             for (auto f : fields_) {
                 std::size_t i = 0;
                 while (i < f.size()) {
-                    if (f[i] == '{' || f[i] == '}') { tokens_.push_back({f.substr(i, 1), scan_.line_number()}); ++i; continue; }
+                    if (f[i] == '{' || f[i] == '}') {
+                        tokens_.push_back({f.substr(i, 1), scan_.line_number()});
+                        ++i;
+                        continue;
+                    }
                     std::size_t j = i;
                     while (j < f.size() && f[j] != '{' && f[j] != '}') ++j;
                     tokens_.push_back({f.substr(i, j - i), scan_.line_number()});
@@ -44,13 +50,14 @@ public:
     }
     Token expect(std::string_view word) {
         Token t = next();
-        if (t.text != word) fail(t.line, "expected '" + std::string(word) + "', found " + quote_token(t.text));
+        if (t.text != word)
+            fail(t.line, "expected '" + std::string(word) + "', found " + quote_token(t.text));
         return t;
     }
     // True when all tokens of the current line are consumed.
     bool line_done() const { return pos_ >= tokens_.size(); }
 
-private:
+  private:
     TextScanner& scan_;
     std::vector<std::string_view> fields_;
     std::vector<Token> tokens_;
@@ -87,10 +94,12 @@ void parse_joint(TokenStream& ts, SkeletonDesc& d, int parent, std::string name,
             d.joints[self].offset = o;
             have_offset = true;
         } else if (t.text == "CHANNELS") {
-            if (have_channels) fail(t.line, "second CHANNELS in joint '" + d.joints[self].name + "'");
+            if (have_channels)
+                fail(t.line, "second CHANNELS in joint '" + d.joints[self].name + "'");
             const Token n = ts.next();
             const long count = parse_count(n.text, n.line, "channel count", kMaxJointChannels);
-            for (long k = 0; k < count; ++k) d.joints[self].channels.push_back(channel_from_bvh(ts.next()));
+            for (long k = 0; k < count; ++k)
+                d.joints[self].channels.push_back(channel_from_bvh(ts.next()));
             have_channels = true;
         } else if (t.text == "JOINT") {
             const Token n = ts.next();
@@ -103,10 +112,12 @@ void parse_joint(TokenStream& ts, SkeletonDesc& d, int parent, std::string name,
             Vec3 o;
             for (int k = 0; k < 3; ++k) o[k] = number(ts.next(), "End Site OFFSET");
             ts.expect("}");
-            if (d.joints[self].end_site) fail(t.line, "second End Site in joint '" + d.joints[self].name + "'");
+            if (d.joints[self].end_site)
+                fail(t.line, "second End Site in joint '" + d.joints[self].name + "'");
             d.joints[self].end_site = o;
         } else {
-            fail(t.line, "unexpected " + quote_token(t.text) + " in joint '" + d.joints[self].name + "'");
+            fail(t.line,
+                 "unexpected " + quote_token(t.text) + " in joint '" + d.joints[self].name + "'");
         }
     }
     if (!have_offset) fail(line, "joint '" + d.joints[self].name + "' has no OFFSET");
@@ -140,42 +151,51 @@ BvhData parse(std::string_view text, const std::string& source, const BvhReadOpt
         fail(scan.line_number(), std::string("file ends before ") + what);
     };
     next_content("MOTION");
-    if (trim(line) != "MOTION") fail(scan.line_number(), "expected 'MOTION', found " + quote_token(trim(line)));
+    if (trim(line) != "MOTION")
+        fail(scan.line_number(), "expected 'MOTION', found " + quote_token(trim(line)));
     next_content("'Frames:'");
     split_fields(line, f);
-    if (f.size() != 2 || f[0] != "Frames:") fail(scan.line_number(), "expected 'Frames: N', found " + quote_token(trim(line)));
+    if (f.size() != 2 || f[0] != "Frames:")
+        fail(scan.line_number(), "expected 'Frames: N', found " + quote_token(trim(line)));
     const std::size_t frames_line = scan.line_number();
     const long frames = parse_count(f[1], frames_line, "frame count", opt.max_frames);
     next_content("'Frame Time:'");
     split_fields(line, f);
     if (f.size() != 3 || f[0] != "Frame" || f[1] != "Time:")
-        fail(scan.line_number(), "expected 'Frame Time: seconds', found " + quote_token(trim(line)));
+        fail(scan.line_number(),
+             "expected 'Frame Time: seconds', found " + quote_token(trim(line)));
     const double dt = parse_finite(f[2], scan.line_number(), "frame time");
     if (!(dt > 0)) fail(scan.line_number(), "frame time must be positive");
     if (!(1.0 / dt >= kMinFps && 1.0 / dt <= kMaxFps))
-        fail(scan.line_number(), "frame time " + quote_token(f[2]) + " is " + short_number(1.0 / dt) +
-                                     " frames per second, outside " + short_number(kMinFps) + ".." + short_number(kMaxFps));
+        fail(scan.line_number(), "frame time " + quote_token(f[2]) + " is " +
+                                     short_number(1.0 / dt) + " frames per second, outside " +
+                                     short_number(kMinFps) + ".." + short_number(kMaxFps));
     const int nc = out.skeleton.channel_count();
     // Each frame takes at least one character and one separator per channel: the frame count
     // cannot exceed what the rest of the file holds, so a lying count allocates nothing.
     const std::size_t rest = text.size() - std::min(text.size(), scan.position());
     const std::size_t room = nc > 0 ? (rest + 1) / (2 * static_cast<std::size_t>(nc)) : 0;
     if (static_cast<std::size_t>(frames) > room)
-        fail(frames_line, "Frames: " + std::to_string(frames) + " is more than the " + std::to_string(rest) +
-                              " bytes after it can hold (at most " + std::to_string(room) + " frames of " +
-                              std::to_string(nc) + " channels)");
+        fail(frames_line, "Frames: " + std::to_string(frames) + " is more than the " +
+                              std::to_string(rest) + " bytes after it can hold (at most " +
+                              std::to_string(room) + " frames of " + std::to_string(nc) +
+                              " channels)");
     out.motion.fps = 1.0 / dt;
     out.motion.values.resize(nc, frames);
     for (long fr = 0; fr < frames; ++fr) {
         next_content("all frames are read");
         split_fields(line, f);
         if (static_cast<int>(f.size()) != nc)
-            fail(scan.line_number(), "frame " + std::to_string(fr) + " has " + std::to_string(f.size()) +
-                                         " values, the hierarchy has " + std::to_string(nc) + " channels");
-        for (int c = 0; c < nc; ++c) out.motion.values(c, fr) = parse_finite(f[c], scan.line_number(), "a channel value");
+            fail(scan.line_number(), "frame " + std::to_string(fr) + " has " +
+                                         std::to_string(f.size()) + " values, the hierarchy has " +
+                                         std::to_string(nc) + " channels");
+        for (int c = 0; c < nc; ++c)
+            out.motion.values(c, fr) = parse_finite(f[c], scan.line_number(), "a channel value");
     }
     while (scan.next_line(line))
-        if (!trim(line).empty()) fail(scan.line_number(), "data after the last frame (Frames: says " + std::to_string(frames) + ")");
+        if (!trim(line).empty())
+            fail(scan.line_number(),
+                 "data after the last frame (Frames: says " + std::to_string(frames) + ")");
     return out;
 }
 
@@ -189,7 +209,10 @@ void format_joint(const Skeleton& s, int j, int depth, std::string& out) {
     const std::string pad(static_cast<std::size_t>(depth) * 2, ' ');
     out += pad + (j == 0 ? "ROOT " : "JOINT ") + s.joint_name(j) + "\n" + pad + "{\n";
     out += pad + "  OFFSET";
-    for (int k = 0; k < 3; ++k) { out += ' '; append_shortest(out, s.offset(j)[k]); }
+    for (int k = 0; k < 3; ++k) {
+        out += ' ';
+        append_shortest(out, s.offset(j)[k]);
+    }
     out += "\n" + pad + "  CHANNELS " + std::to_string(s.joint_channel_count(j));
     for (int c = s.channel_begin(j); c < s.channel_begin(j + 1); ++c) {
         out += ' ';
@@ -200,7 +223,10 @@ void format_joint(const Skeleton& s, int j, int depth, std::string& out) {
         if (s.parent(k) == j) format_joint(s, k, depth + 1, out);
     if (s.has_end_site(j)) {
         out += pad + "  End Site\n" + pad + "  {\n" + pad + "    OFFSET";
-        for (int k = 0; k < 3; ++k) { out += ' '; append_shortest(out, s.end_site(j)[k]); }
+        for (int k = 0; k < 3; ++k) {
+            out += ' ';
+            append_shortest(out, s.end_site(j)[k]);
+        }
         out += "\n" + pad + "  }\n";
     }
     out += pad + "}\n";
@@ -208,7 +234,8 @@ void format_joint(const Skeleton& s, int j, int depth, std::string& out) {
 
 }  // namespace
 
-Result<BvhData> bvh_parse(std::string_view text, const std::string& source, const BvhReadOptions& options) {
+Result<BvhData> bvh_parse(std::string_view text, const std::string& source,
+                          const BvhReadOptions& options) {
     if (!(options.metres_per_unit > 0) || !std::isfinite(options.metres_per_unit))
         return Error{source + ": unit must be positive"};
     if (auto binary = text_reject_binary(text, source)) return *binary;
@@ -233,7 +260,8 @@ Result<std::string> bvh_format(const Skeleton& s, const Motion& m) {
     for (int j = 0; j < s.joint_count(); ++j)
         if (!s.axis(j).isIdentity(1e-12))
             return Error{"BVH writer: joint '" + s.joint_name(j) + "' has a local axis frame"};
-    if (m.channel_count() != s.channel_count()) return Error{"BVH writer: motion does not match skeleton"};
+    if (m.channel_count() != s.channel_count())
+        return Error{"BVH writer: motion does not match skeleton"};
     std::string out = "HIERARCHY\n";
     format_joint(s, 0, 0, out);
     out += "MOTION\nFrames: " + std::to_string(m.frame_count()) + "\nFrame Time: ";
@@ -249,7 +277,8 @@ Result<std::string> bvh_format(const Skeleton& s, const Motion& m) {
     return out;
 }
 
-Status bvh_write(const std::string& path, const Skeleton& skeleton, const Motion& motion, bool overwrite) {
+Status bvh_write(const std::string& path, const Skeleton& skeleton, const Motion& motion,
+                 bool overwrite) {
     auto text = bvh_format(skeleton, motion);
     if (!text) return Error{path + ": " + text.error().message};
     return file_write_atomic(path, text.value(), overwrite);

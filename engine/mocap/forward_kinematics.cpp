@@ -64,8 +64,7 @@ Eigen::MatrixXd fk_motion_points(const Skeleton& s, const Motion& motion) {
     std::vector<Vec3> pos(nj), ends(ne);
     std::vector<Mat3> rot(nj);
     for (int f = 0; f < motion.frame_count(); ++f) {
-        fk_pose(s, motion.frame(f),
-                pos, rot);
+        fk_pose(s, motion.frame(f), pos, rot);
         fk_end_sites(s, pos, rot, ends);
         for (int j = 0; j < nj; ++j) out.block<3, 1>(3 * j, f) = pos[j];
         for (int e = 0; e < ne; ++e) out.block<3, 1>(3 * (nj + e), f) = ends[e];

@@ -7,7 +7,6 @@
 #include <string>
 
 #include "core/text_scanner.h"
-
 #include "mocap/forward_kinematics.h"
 
 namespace tdbn {
@@ -19,8 +18,9 @@ std::optional<std::string> first_non_finite(const Motion& m) {
     for (int f = 0; f < m.frame_count(); ++f)
         for (int c = 0; c < m.channel_count(); ++c)
             if (!std::isfinite(m.values(c, f)))
-                return "has a non-finite value (" + short_number(m.values(c, f)) + ") at frame " + std::to_string(f) +
-                       ", channel " + std::to_string(c) + ": a value of the input is too large";
+                return "has a non-finite value (" + short_number(m.values(c, f)) + ") at frame " +
+                       std::to_string(f) + ", channel " + std::to_string(c) +
+                       ": a value of the input is too large";
     return std::nullopt;
 }
 
@@ -35,9 +35,12 @@ std::array<int, 3> completed_axes(const std::vector<int>& applied) {
     std::vector<int> missing;
     for (int a = 0; a < 3; ++a)
         if (!used[a]) missing.push_back(a);
-    if (applied.size() == 3) out = {applied[2], applied[1], applied[0]};
-    else if (applied.size() == 2) out = {applied[1], missing[0], applied[0]};
-    else out = {missing[0], missing[1], applied[0]};
+    if (applied.size() == 3)
+        out = {applied[2], applied[1], applied[0]};
+    else if (applied.size() == 2)
+        out = {applied[1], missing[0], applied[0]};
+    else
+        out = {missing[0], missing[1], applied[0]};
     return out;
 }
 
@@ -48,7 +51,8 @@ struct RestMismatch {
     double metres = 0;
     int joint = 0;
 };
-RestMismatch rest_mismatch(const Skeleton& asf, const Skeleton& b, const std::vector<int>& match, bool along_axes) {
+RestMismatch rest_mismatch(const Skeleton& asf, const Skeleton& b, const std::vector<int>& match,
+                           bool along_axes) {
     const int nj = asf.joint_count();
     std::vector<double> zb(b.channel_count(), 0.0);
     std::vector<Vec3> pa(nj), pb(b.joint_count());
@@ -58,7 +62,9 @@ RestMismatch rest_mismatch(const Skeleton& asf, const Skeleton& b, const std::ve
     for (int j = 0; j < nj; ++j) {
         const int parent = asf.parent(j);
         pa[j] = j == 0 ? Vec3::Zero()
-                       : Vec3(pa[parent] + (along_axes ? Mat3(asf.axis(parent).transpose()) : Mat3::Identity()) * asf.offset(j) * asf.metres_per_unit());
+                       : Vec3(pa[parent] +
+                              (along_axes ? Mat3(asf.axis(parent).transpose()) : Mat3::Identity()) *
+                                  asf.offset(j) * asf.metres_per_unit());
         if (match[j] < 0) continue;
         const double err = (pa[j] - (pb[match[j]] - pb[0])).norm();
         if (err > worst.metres) worst = {err, j};
@@ -68,7 +74,8 @@ RestMismatch rest_mismatch(const Skeleton& asf, const Skeleton& b, const std::ve
 
 }  // namespace
 
-Result<BvhData> bvh_from_acclaim(const Skeleton& asf, const Motion& motion, double metres_per_unit_out) {
+Result<BvhData> bvh_from_acclaim(const Skeleton& asf, const Motion& motion,
+                                 double metres_per_unit_out) {
     const double k = asf.metres_per_unit() / metres_per_unit_out;
     SkeletonDesc d;
     d.name = asf.name();
@@ -101,10 +108,12 @@ Result<BvhData> bvh_from_acclaim(const Skeleton& asf, const Motion& motion, doub
             if (translated[j]) {
                 Vec3 local = asf.offset(j);
                 for (int a = asf.channel_begin(j); a < asf.channel_begin(j + 1); ++a)
-                    if (!channel_is_rotation(asf.channel(a))) local[channel_axis(asf.channel(a))] = frame[a];
+                    if (!channel_is_rotation(asf.channel(a)))
+                        local[channel_axis(asf.channel(a))] = frame[a];
                 for (int i = 0; i < 3; ++i) out.motion.values(c++, f) = local[i] * k;
             }
-            const Mat3 local_rot = asf.axis(j) * joint_rotation(asf, j, frame) * asf.axis(j).transpose();
+            const Mat3 local_rot =
+                asf.axis(j) * joint_rotation(asf, j, frame) * asf.axis(j).transpose();
             const Vec3 zyx = euler_from_matrix(kZyx, local_rot);
             for (int i = 0; i < 3; ++i, ++c) {
                 const double prev = f > 0 ? out.motion.values(c, f - 1) : 0.0;
@@ -112,7 +121,8 @@ Result<BvhData> bvh_from_acclaim(const Skeleton& asf, const Motion& motion, doub
             }
         }
     }
-    if (auto bad = first_non_finite(out.motion)) return Error{"the motion converted to BVH " + *bad};
+    if (auto bad = first_non_finite(out.motion))
+        return Error{"the motion converted to BVH " + *bad};
     return out;
 }
 
@@ -123,18 +133,23 @@ Result<Motion> acclaim_from_bvh(const Skeleton& asf, const BvhData& bvh, double 
     for (int j = 0; j < nj; ++j) {
         match[j] = b.find_joint(asf.joint_name(j));
         if (match[j] < 0 && asf.joint_channel_count(j) > 0)
-            return Error{"BVH has no joint '" + asf.joint_name(j) + "' for the ASF bone of that name"};
+            return Error{"BVH has no joint '" + asf.joint_name(j) +
+                         "' for the ASF bone of that name"};
         for (int c = asf.channel_begin(j); c < asf.channel_begin(j + 1); ++c)
             if (j > 0 && !channel_is_rotation(asf.channel(c)))
-                return Error{"ASF bone '" + asf.joint_name(j) + "' has translation DOFs; BVH import supports them on the root only"};
+                return Error{"ASF bone '" + asf.joint_name(j) +
+                             "' has translation DOFs; BVH import supports them on the root only"};
     }
-    // Rest poses must agree where joints match: the BVH's rest pose is the ASF's (as bvh_from_acclaim
-    // writes it), or has every bone along its ASF axis frame (as CMU's BVH conversions do).
-    const RestMismatch same = rest_mismatch(asf, b, match, false), along_axes = rest_mismatch(asf, b, match, true);
+    // Rest poses must agree where joints match: the BVH's rest pose is the ASF's (as
+    // bvh_from_acclaim writes it), or has every bone along its ASF axis frame (as CMU's BVH
+    // conversions do).
+    const RestMismatch same = rest_mismatch(asf, b, match, false),
+                       along_axes = rest_mismatch(asf, b, match, true);
     const bool axis_rest = same.metres > tolerance_m && along_axes.metres <= tolerance_m;
     if (same.metres > tolerance_m && !axis_rest)
-        return Error{"skeletons do not match: joint '" + asf.joint_name(same.joint) + "' rest position differs by " +
-                     short_number(same.metres * 1000.0) + " mm (by " + short_number(along_axes.metres * 1000.0) +
+        return Error{"skeletons do not match: joint '" + asf.joint_name(same.joint) +
+                     "' rest position differs by " + short_number(same.metres * 1000.0) +
+                     " mm (by " + short_number(along_axes.metres * 1000.0) +
                      " mm at most with the bones along the ASF axis frames)"};
     Motion out;
     out.fps = bvh.motion.fps;
@@ -144,7 +159,8 @@ Result<Motion> acclaim_from_bvh(const Skeleton& asf, const BvhData& bvh, double 
     std::vector<std::vector<int>> applied(nj);
     for (int j = 0; j < nj; ++j)
         for (int c = asf.channel_begin(j); c < asf.channel_begin(j + 1); ++c)
-            if (channel_is_rotation(asf.channel(c))) applied[j].push_back(channel_axis(asf.channel(c)));
+            if (channel_is_rotation(asf.channel(c)))
+                applied[j].push_back(channel_axis(asf.channel(c)));
     for (int f = 0; f < bvh.motion.frame_count(); ++f) {
         const std::span<const double> frame = bvh.motion.frame(f);
         fk_pose(b, frame, pb, rb);
@@ -152,8 +168,11 @@ Result<Motion> acclaim_from_bvh(const Skeleton& asf, const BvhData& bvh, double 
         for (int j = 0; j < nj; ++j) {
             const Mat3 parent_world = j == 0 ? Mat3::Identity() : ra[asf.parent(j)];
             const Mat3& axis = asf.axis(j);
-            // With the bones along the axis frames, the BVH joint's frame is the ASF joint's times C_j.
-            const Mat3 target = match[j] < 0 ? parent_world : axis_rest ? Mat3(rb[match[j]] * axis.transpose()) : rb[match[j]];
+            // With the bones along the axis frames, the BVH joint's frame is the ASF joint's times
+            // C_j.
+            const Mat3 target = match[j] < 0 ? parent_world
+                                : axis_rest  ? Mat3(rb[match[j]] * axis.transpose())
+                                             : rb[match[j]];
             const Mat3 m = axis.transpose() * parent_world.transpose() * target * axis;
             if (!applied[j].empty()) {
                 const std::array<int, 3> axes = completed_axes(applied[j]);
@@ -161,7 +180,8 @@ Result<Motion> acclaim_from_bvh(const Skeleton& asf, const BvhData& bvh, double 
                 for (int c = asf.channel_begin(j); c < asf.channel_begin(j + 1); ++c) {
                     const Channel ch = asf.channel(c);
                     if (!channel_is_rotation(ch)) continue;
-                    const int slot = static_cast<int>(std::find(axes.begin(), axes.end(), channel_axis(ch)) - axes.begin());
+                    const int slot = static_cast<int>(
+                        std::find(axes.begin(), axes.end(), channel_axis(ch)) - axes.begin());
                     const double prev = f > 0 ? out.values(c, f - 1) : 0.0;
                     dst[c] = angle_unwrap_near(ang[slot], prev);
                 }
@@ -179,15 +199,18 @@ Result<Motion> acclaim_from_bvh(const Skeleton& asf, const BvhData& bvh, double 
 
 Result<int> motion_resample_frames(const Motion& m, double fps) {
     if (!(fps >= kMinFps && fps <= kMaxFps))
-        return Error{"frame rate " + short_number(fps) + " is outside " + short_number(kMinFps) + ".." + short_number(kMaxFps)};
+        return Error{"frame rate " + short_number(fps) + " is outside " + short_number(kMinFps) +
+                     ".." + short_number(kMaxFps)};
     if (m.frame_count() == 0) return 0;
     const double frames = std::floor((m.frame_count() - 1) / m.fps * fps + 1e-9) + 1;
     const int channels = std::max(1, m.channel_count());
     if (!(frames * channels <= kMaxResampledValues))
-        return Error{"resampling " + std::to_string(m.frame_count()) + " frames at " + short_number(m.fps) + " fps to " +
-                     short_number(fps) + " fps would give " +
-                     (frames < 1e15 ? std::to_string(static_cast<long long>(frames)) : short_number(frames)) + " frames of " +
-                     std::to_string(channels) + " channels, more than the limit of " +
+        return Error{"resampling " + std::to_string(m.frame_count()) + " frames at " +
+                     short_number(m.fps) + " fps to " + short_number(fps) + " fps would give " +
+                     (frames < 1e15 ? std::to_string(static_cast<long long>(frames))
+                                    : short_number(frames)) +
+                     " frames of " + std::to_string(channels) +
+                     " channels, more than the limit of " +
                      std::to_string(static_cast<long long>(kMaxResampledValues)) + " values"};
     return static_cast<int>(frames);
 }

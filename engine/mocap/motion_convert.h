@@ -12,7 +12,8 @@ namespace tdbn {
 // scaled to `metres_per_unit_out` (0.01: centimetres), root X/Y/Zposition + Z/Y/Xrotation and
 // Z/Y/Xrotation on every other joint, angles chosen continuous from frame to frame. Fails when
 // the scaled skeleton or motion does not fit a double (offsets or values of 1e308 and the like).
-Result<BvhData> bvh_from_acclaim(const Skeleton& asf, const Motion& motion, double metres_per_unit_out = 0.01);
+Result<BvhData> bvh_from_acclaim(const Skeleton& asf, const Motion& motion,
+                                 double metres_per_unit_out = 0.01);
 
 // AMC channel values for `asf` that reproduce the BVH motion, matching joints by name. The BVH's
 // rest pose may be the ASF's (as bvh_from_acclaim writes it) or have every bone along its ASF

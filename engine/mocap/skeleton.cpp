@@ -33,7 +33,8 @@ int Skeleton::find_channel(std::string_view joint, Channel c) const {
 int Skeleton::find_channel(std::string_view label) const {
     const std::size_t dot = label.rfind('.');
     if (dot == std::string_view::npos) return -1;
-    for (Channel c : {Channel::kTx, Channel::kTy, Channel::kTz, Channel::kRx, Channel::kRy, Channel::kRz})
+    for (Channel c :
+         {Channel::kTx, Channel::kTy, Channel::kTz, Channel::kRx, Channel::kRy, Channel::kRz})
         if (channel_name(c) == label.substr(dot + 1)) return find_channel(label.substr(0, dot), c);
     return -1;
 }
@@ -77,8 +78,8 @@ Result<Skeleton> skeleton_build(const SkeletonDesc& desc, const std::string& sou
     if (!(desc.metres_per_unit > 0.0) || !std::isfinite(desc.metres_per_unit))
         return fail("length unit must be positive");
     if (!(desc.metres_per_unit >= kMinUnitMetres && desc.metres_per_unit <= kMaxUnitMetres))
-        return fail("a length unit of " + short_number(desc.metres_per_unit) + " m is outside " + short_number(kMinUnitMetres) +
-                    ".." + short_number(kMaxUnitMetres) + " m");
+        return fail("a length unit of " + short_number(desc.metres_per_unit) + " m is outside " +
+                    short_number(kMinUnitMetres) + ".." + short_number(kMaxUnitMetres) + " m");
     Skeleton s;
     s.name_ = desc.name;
     s.metres_per_unit_ = desc.metres_per_unit;

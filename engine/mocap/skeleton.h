@@ -40,25 +40,25 @@ struct ChannelLimit {
 // One joint as a reader found it, before validation.
 struct JointDesc {
     std::string name;
-    int parent = -1;                     // index into SkeletonDesc::joints; -1 only for the root
-    Vec3 offset = Vec3::Zero();          // from the parent joint, file units, rest frame
-    Mat3 axis = Mat3::Identity();        // local axis frame C
-    std::vector<Channel> channels;       // in file order
-    std::vector<ChannelLimit> limits;    // empty, or one per channel
-    std::optional<Vec3> end_site;        // tip of a leaf segment, from this joint, file units
+    int parent = -1;                   // index into SkeletonDesc::joints; -1 only for the root
+    Vec3 offset = Vec3::Zero();        // from the parent joint, file units, rest frame
+    Mat3 axis = Mat3::Identity();      // local axis frame C
+    std::vector<Channel> channels;     // in file order
+    std::vector<ChannelLimit> limits;  // empty, or one per channel
+    std::optional<Vec3> end_site;      // tip of a leaf segment, from this joint, file units
 };
 
 // A whole skeleton as a reader found it.
 struct SkeletonDesc {
     std::string name;
     std::vector<JointDesc> joints;
-    double metres_per_unit = 1.0;        // CMU ASF `length 0.45`: 0.0254 / 0.45 = 0.05644 m
+    double metres_per_unit = 1.0;  // CMU ASF `length 0.45`: 0.0254 / 0.45 = 0.05644 m
     EulerConvention convention = EulerConvention::kFirstAppliedFirst;
 };
 
 // Immutable, validated, flat skeleton. Cheap to copy (a few small vectors).
 class Skeleton {
-public:
+  public:
     Skeleton() = default;
 
     int joint_count() const { return static_cast<int>(names_.size()); }
@@ -89,7 +89,7 @@ public:
     // The description this skeleton was built from (for writers and model files).
     SkeletonDesc describe() const;
 
-private:
+  private:
     friend Result<Skeleton> skeleton_build(const SkeletonDesc& desc, const std::string& source);
     std::string name_;
     std::vector<std::string> names_;
@@ -98,7 +98,7 @@ private:
     std::vector<Mat3> axes_;
     std::vector<Vec3> end_sites_;
     std::vector<std::uint8_t> has_end_site_;
-    std::vector<int> channel_begin_;          // joint_count + 1 entries
+    std::vector<int> channel_begin_;  // joint_count + 1 entries
     std::vector<Channel> channels_;
     std::vector<int> channel_joint_;
     std::vector<std::optional<ChannelLimit>> limits_;

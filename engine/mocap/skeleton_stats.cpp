@@ -32,7 +32,8 @@ FloorFit motion_floor_fit(const Skeleton& s, const Motion& m) {
     FloorFit fit;
     const int n = m.frame_count();
     if (n == 0) return fit;
-    std::vector<Vec3> pos(static_cast<std::size_t>(s.joint_count())), ends(static_cast<std::size_t>(end_site_count(s)));
+    std::vector<Vec3> pos(static_cast<std::size_t>(s.joint_count())),
+        ends(static_cast<std::size_t>(end_site_count(s)));
     std::vector<Mat3> rot(static_cast<std::size_t>(s.joint_count()));
     std::vector<int> end_joint;
     for (int j = 0; j < s.joint_count(); ++j)
@@ -46,7 +47,8 @@ FloorFit motion_floor_fit(const Skeleton& s, const Motion& m) {
         double low = 1e300;
         int joint = 0;
         for (int j = 0; j < s.joint_count(); ++j)
-            if (pos[static_cast<std::size_t>(j)].y() < low) low = pos[static_cast<std::size_t>(j)].y(), joint = j;
+            if (pos[static_cast<std::size_t>(j)].y() < low)
+                low = pos[static_cast<std::size_t>(j)].y(), joint = j;
         for (std::size_t e = 0; e < ends.size(); ++e)
             if (ends[e].y() < low) low = ends[e].y(), joint = end_joint[e];
         lows[static_cast<std::size_t>(f)] = low;
@@ -65,10 +67,12 @@ std::string motion_fit_warning(const Skeleton& s, const Motion& m, const std::st
     for (int j : fit.chain)
         if (j != 0) bones += (bones.empty() ? "" : ", ") + s.joint_name(j);
     char figure[96];
-    std::snprintf(figure, sizeof figure, "its feet %s %.1f cm %s the floor", fit.low_m < 0 ? "sink" : "hover",
-                  std::abs(fit.low_m) * 100, fit.low_m < 0 ? "below" : "above");
-    return source + ": warning: the motion does not fit skeleton '" + s.name() + "': " + figure + "; the bones " + bones +
-           " look too " + (fit.low_m < 0 ? "long" : "short") + " for it (was it captured on another subject's skeleton?)";
+    std::snprintf(figure, sizeof figure, "its feet %s %.1f cm %s the floor",
+                  fit.low_m < 0 ? "sink" : "hover", std::abs(fit.low_m) * 100,
+                  fit.low_m < 0 ? "below" : "above");
+    return source + ": warning: the motion does not fit skeleton '" + s.name() + "': " + figure +
+           "; the bones " + bones + " look too " + (fit.low_m < 0 ? "long" : "short") +
+           " for it (was it captured on another subject's skeleton?)";
 }
 
 }  // namespace tdbn

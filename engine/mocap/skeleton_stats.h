@@ -28,6 +28,7 @@ FloorFit motion_floor_fit(const Skeleton& skeleton, const Motion& motion);
 
 // A warning naming the file and the bones when the feet of `motion` sink more than 2 cm below
 // or hover more than 3 cm above the floor; empty when it fits.
-std::string motion_fit_warning(const Skeleton& skeleton, const Motion& motion, const std::string& source);
+std::string motion_fit_warning(const Skeleton& skeleton, const Motion& motion,
+                               const std::string& source);
 
 }  // namespace tdbn

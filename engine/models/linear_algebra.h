@@ -3,9 +3,8 @@
 // throughput of double; the updates, ~1e-3 relative, are far above float rounding).
 // Layout convention: one column per sample or frame.
 
-#include <algorithm>
-
 #include <Eigen/Core>
+#include <algorithm>
 
 namespace tdbn {
 

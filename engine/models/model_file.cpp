@@ -18,12 +18,14 @@ struct TooDeep {};
 
 template <class T>
 void put(std::string& out, T v) {
-    for (std::size_t i = 0; i < sizeof(T); ++i) out.push_back(static_cast<char>((static_cast<std::uint64_t>(v) >> (8 * i)) & 0xff));
+    for (std::size_t i = 0; i < sizeof(T); ++i)
+        out.push_back(static_cast<char>((static_cast<std::uint64_t>(v) >> (8 * i)) & 0xff));
 }
 template <class T>
 T get(std::string_view in, std::size_t at) {
     std::uint64_t v = 0;
-    for (std::size_t i = 0; i < sizeof(T); ++i) v |= static_cast<std::uint64_t>(static_cast<unsigned char>(in[at + i])) << (8 * i);
+    for (std::size_t i = 0; i < sizeof(T); ++i)
+        v |= static_cast<std::uint64_t>(static_cast<unsigned char>(in[at + i])) << (8 * i);
     return static_cast<T>(v);
 }
 
@@ -55,8 +57,11 @@ std::string model_file_encode(const ModelFileContents& c) {
                 put<std::uint64_t>(data, bits);
             }
         }
-        table.push_back({{"name", t.name}, {"rows", t.values.rows()}, {"cols", t.values.cols()},
-                         {"dtype", t.single_precision ? "f32" : "f64"}, {"offset", offset},
+        table.push_back({{"name", t.name},
+                         {"rows", t.values.rows()},
+                         {"cols", t.values.cols()},
+                         {"dtype", t.single_precision ? "f32" : "f64"},
+                         {"offset", offset},
                          {"bytes", data.size() - offset}});
     }
     meta["tensors"] = table;
@@ -74,33 +79,40 @@ std::string model_file_encode(const ModelFileContents& c) {
 
 Result<ModelFileContents> model_file_decode(std::string_view b, const std::string& src) {
     auto fail = [&](const std::string& what) { return Error{src + ": " + what}; };
-    if (b.size() < kHeader + 8) return fail("not a .tdbn model (file too short: " + std::to_string(b.size()) + " bytes)");
+    if (b.size() < kHeader + 8)
+        return fail("not a .tdbn model (file too short: " + std::to_string(b.size()) + " bytes)");
     if (std::memcmp(b.data(), kMagic, 8) != 0) return fail("not a .tdbn model (bad magic bytes)");
     const auto version = get<std::uint32_t>(b, 8);
     if (version > kModelFormatVersion)
-        return fail("model format version " + std::to_string(version) + " is newer than this build reads (" +
-                    std::to_string(kModelFormatVersion) + "); update tdbn");
+        return fail("model format version " + std::to_string(version) +
+                    " is newer than this build reads (" + std::to_string(kModelFormatVersion) +
+                    "); update tdbn");
     if (version == 0) return fail("model format version 0 is invalid");
     const std::uint64_t stored = get<std::uint64_t>(b, b.size() - 8);
     if (stored != fnv1a64(b.substr(0, b.size() - 8)))
         return fail("checksum mismatch: the file is corrupted or truncated");
     if (const auto flags = get<std::uint32_t>(b, 12); flags != 0)
-        return fail("header flags are " + std::to_string(flags) + ", but this format version defines none (must be 0)");
+        return fail("header flags are " + std::to_string(flags) +
+                    ", but this format version defines none (must be 0)");
     const auto meta_len = get<std::uint64_t>(b, 16);
-    if (meta_len > kMaxMetadata || kHeader + meta_len > b.size() - 8) return fail("metadata length out of range");
+    if (meta_len > kMaxMetadata || kHeader + meta_len > b.size() - 8)
+        return fail("metadata length out of range");
     ModelFileContents c;
     try {
         // Copying and printing JSON recurse: a deeper nesting could overflow the stack.
-        c.metadata = nlohmann::json::parse(b.substr(kHeader, meta_len), [](int depth, nlohmann::json::parse_event_t, nlohmann::json&) {
-            if (depth > kMaxMetadataDepth) throw TooDeep{};
-            return true;
-        });
+        c.metadata =
+            nlohmann::json::parse(b.substr(kHeader, meta_len),
+                                  [](int depth, nlohmann::json::parse_event_t, nlohmann::json&) {
+                                      if (depth > kMaxMetadataDepth) throw TooDeep{};
+                                      return true;
+                                  });
     } catch (const TooDeep&) {
         return fail("metadata nests deeper than " + std::to_string(kMaxMetadataDepth) + " levels");
     } catch (const std::exception& e) {
         return fail(std::string("metadata is not valid JSON: ") + e.what());
     }
-    if (!c.metadata.is_object() || !c.metadata.contains("tensors") || !c.metadata["tensors"].is_array())
+    if (!c.metadata.is_object() || !c.metadata.contains("tensors") ||
+        !c.metadata["tensors"].is_array())
         return fail("metadata has no tensor table");
     std::size_t data_start = kHeader + meta_len;
     while (data_start % 16) ++data_start;
@@ -110,12 +122,15 @@ Result<ModelFileContents> model_file_decode(std::string_view b, const std::strin
         for (const auto& e : c.metadata["tensors"]) {
             NamedTensor t;
             t.name = e.at("name").get<std::string>();
-            const std::int64_t rows = e.at("rows").get<std::int64_t>(), cols = e.at("cols").get<std::int64_t>();
+            const std::int64_t rows = e.at("rows").get<std::int64_t>(),
+                               cols = e.at("cols").get<std::int64_t>();
             const std::string dtype = e.at("dtype").get<std::string>();
-            const std::uint64_t offset = e.at("offset").get<std::uint64_t>(), bytes = e.at("bytes").get<std::uint64_t>();
+            const std::uint64_t offset = e.at("offset").get<std::uint64_t>(),
+                                bytes = e.at("bytes").get<std::uint64_t>();
             if (rows < 0 || cols < 0 || (cols > 0 && rows > kMaxElements / cols))
                 return fail("tensor '" + t.name + "' has an invalid shape");
-            if (dtype != "f32" && dtype != "f64") return fail("tensor '" + t.name + "' has unknown dtype '" + dtype + "'");
+            if (dtype != "f32" && dtype != "f64")
+                return fail("tensor '" + t.name + "' has unknown dtype '" + dtype + "'");
             t.single_precision = dtype == "f32";
             const std::uint64_t width = t.single_precision ? 4 : 8;
             if (bytes != static_cast<std::uint64_t>(rows * cols) * width)
@@ -144,7 +159,8 @@ Result<ModelFileContents> model_file_decode(std::string_view b, const std::strin
     return c;
 }
 
-Status model_file_write(const std::string& path, const ModelFileContents& contents, bool overwrite) {
+Status model_file_write(const std::string& path, const ModelFileContents& contents,
+                        bool overwrite) {
     return file_write_atomic(path, model_file_encode(contents), overwrite);
 }
 

@@ -15,13 +15,12 @@
 //   end-8  u64 FNV-1a 64 of every byte before it
 // Files are written to a temporary name and renamed into place.
 
+#include <Eigen/Core>
 #include <cstdint>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <string_view>
 #include <vector>
-
-#include <Eigen/Core>
-#include <nlohmann/json.hpp>
 
 #include "core/result.h"
 

@@ -68,8 +68,8 @@ RbmGradient rbm_free_energy_grad(const Rbm& r, const Mat& v, Real t) {
     return g;
 }
 
-void rbm_cd_direction(const Rbm& r, const Mat& v0, Real t, const SesmTerms& sesm, Rng& rng, RbmWorkspace& w,
-                      RbmGradient& g) {
+void rbm_cd_direction(const Rbm& r, const Mat& v0, Real t, const SesmTerms& sesm, Rng& rng,
+                      RbmWorkspace& w, RbmGradient& g) {
     const Eigen::Index n = v0.cols();
     const Real inv_t = Real(1) / t;
     // The matrices are a few dozen rows by `n` columns. Eigen's blocked products (GEMM) measured
@@ -111,9 +111,12 @@ RbmGradient rbm_cd_direction(const Rbm& r, const Mat& v0, Real t, const SesmTerm
     return g;
 }
 
-int rbm_eval_chunks(const Mat& data) { return static_cast<int>((data.cols() + kRbmEvalChunk - 1) / kRbmEvalChunk); }
+int rbm_eval_chunks(const Mat& data) {
+    return static_cast<int>((data.cols() + kRbmEvalChunk - 1) / kRbmEvalChunk);
+}
 
-RbmEvalSums rbm_evaluate_chunk(const Rbm& r, const Mat& data, int chunk, Real t, Real gain, RbmEvalScratch& scratch) {
+RbmEvalSums rbm_evaluate_chunk(const Rbm& r, const Mat& data, int chunk, Real t, Real gain,
+                               RbmEvalScratch& scratch) {
     const Eigen::Index c0 = chunk * kRbmEvalChunk, n = std::min(kRbmEvalChunk, data.cols() - c0);
     RbmEvalChunk& w = n == kRbmEvalChunk ? scratch.full : scratch.tail;
     const auto v = data.middleCols(c0, n);
@@ -133,8 +136,8 @@ RbmEvalSums rbm_evaluate_chunk(const Rbm& r, const Mat& data, int chunk, Real t,
     return s;
 }
 
-EpochStats rbm_eval_stats(const Rbm& r, const Mat& data, std::span<const RbmEvalSums> chunks, Real t,
-                          const SesmTerms& k) {
+EpochStats rbm_eval_stats(const Rbm& r, const Mat& data, std::span<const RbmEvalSums> chunks,
+                          Real t, const SesmTerms& k) {
     double softplus_sum = 0, quad = 0, sq_err = 0, sparsity = 0;
     for (const RbmEvalSums& c : chunks) {
         softplus_sum += c.softplus;
@@ -156,16 +159,18 @@ EpochStats rbm_eval_stats(const Rbm& r, const Mat& data, std::span<const RbmEval
 EpochStats rbm_evaluate(const Rbm& r, const Mat& data, Real t, const SesmTerms& k) {
     RbmEvalScratch scratch;
     std::vector<RbmEvalSums> chunks(static_cast<std::size_t>(rbm_eval_chunks(data)));
-    for (std::size_t c = 0; c < chunks.size(); ++c) chunks[c] = rbm_evaluate_chunk(r, data, static_cast<int>(c), t, k.gain, scratch);
+    for (std::size_t c = 0; c < chunks.size(); ++c)
+        chunks[c] = rbm_evaluate_chunk(r, data, static_cast<int>(c), t, k.gain, scratch);
     return rbm_eval_stats(r, data, chunks, t, k);
 }
 
-bool epoch_report(EpochStats st, bool finite, int epoch, Real t, std::chrono::steady_clock::time_point start,
-                  const EpochCallback& on_epoch) {
+bool epoch_report(EpochStats st, bool finite, int epoch, Real t,
+                  std::chrono::steady_clock::time_point start, const EpochCallback& on_epoch) {
     st.epoch = epoch;
     st.temperature = t;
     st.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    if (!finite) st.free_energy = st.recon_error = st.objective = std::numeric_limits<double>::quiet_NaN();
+    if (!finite)
+        st.free_energy = st.recon_error = st.objective = std::numeric_limits<double>::quiet_NaN();
     const bool go_on = on_epoch ? on_epoch(st) : true;
     return finite && go_on;
 }
@@ -175,15 +180,23 @@ int SegmentSampler::draw(Rng& rng) const {
     return begin[seg] + static_cast<int>(rng.below(static_cast<std::uint64_t>(length[seg])));
 }
 
-RbmTrainer::RbmTrainer(Rbm& rbm, const Mat& data, const SegmentSampler& sampler, const TrainingSchedule& schedule,
-                       const SesmTerms& sesm, Rng& rng)
-    : rbm_(rbm), data_(data), sampler_(sampler), schedule_(schedule), sesm_(sesm), rng_(rng),
-      vW_(Mat::Zero(rbm.W.rows(), rbm.W.cols())), vb_(Vec::Zero(rbm.b.size())), vc_(Vec::Zero(rbm.c.size())),
+RbmTrainer::RbmTrainer(Rbm& rbm, const Mat& data, const SegmentSampler& sampler,
+                       const TrainingSchedule& schedule, const SesmTerms& sesm, Rng& rng)
+    : rbm_(rbm),
+      data_(data),
+      sampler_(sampler),
+      schedule_(schedule),
+      sesm_(sesm),
+      rng_(rng),
+      vW_(Mat::Zero(rbm.W.rows(), rbm.W.cols())),
+      vb_(Vec::Zero(rbm.b.size())),
+      vc_(Vec::Zero(rbm.c.size())),
       copies_{rbm, rbm} {}
 
 bool RbmTrainer::train_epoch(int epoch) {
     const TrainingSchedule& s = schedule_;
-    const int per_epoch = s.samples_per_epoch > 0 ? s.samples_per_epoch : static_cast<int>(data_.cols());
+    const int per_epoch =
+        s.samples_per_epoch > 0 ? s.samples_per_epoch : static_cast<int>(data_.cols());
     const Real t = s.temperature(epoch);
     const Real m = s.momentum(epoch);
     for (int done = 0; done < per_epoch; done += s.batch_size) {
@@ -200,11 +213,14 @@ bool RbmTrainer::train_epoch(int epoch) {
     return all_finite(rbm_);
 }
 
-RbmEvalSums RbmTrainer::evaluate_chunk(int epoch, int chunk, Real gain, RbmEvalScratch& scratch) const {
-    return rbm_evaluate_chunk(copy_after(epoch), data_, chunk, schedule_.temperature(epoch), gain, scratch);
+RbmEvalSums RbmTrainer::evaluate_chunk(int epoch, int chunk, Real gain,
+                                       RbmEvalScratch& scratch) const {
+    return rbm_evaluate_chunk(copy_after(epoch), data_, chunk, schedule_.temperature(epoch), gain,
+                              scratch);
 }
 
-EpochStats RbmTrainer::epoch_stats(int epoch, std::span<const RbmEvalSums> chunks, const SesmTerms& k) const {
+EpochStats RbmTrainer::epoch_stats(int epoch, std::span<const RbmEvalSums> chunks,
+                                   const SesmTerms& k) const {
     return rbm_eval_stats(copy_after(epoch), data_, chunks, schedule_.temperature(epoch), k);
 }
 
@@ -212,11 +228,13 @@ void RbmTrainer::size_scratch(Real gain, RbmEvalScratch& scratch) const {
     if (eval_chunks() == 0) return;
     // copies_[1] holds the initial parameters until epoch 1 ends.
     rbm_evaluate_chunk(copies_[1], data_, 0, schedule_.temperature(0), gain, scratch);
-    rbm_evaluate_chunk(copies_[1], data_, eval_chunks() - 1, schedule_.temperature(0), gain, scratch);
+    rbm_evaluate_chunk(copies_[1], data_, eval_chunks() - 1, schedule_.temperature(0), gain,
+                       scratch);
 }
 
 bool rbm_train(Rbm& r, const Mat& data, const SegmentSampler& sampler, const TrainingSchedule& s,
-               const SesmTerms& sesm, const SesmTerms& monitor, Rng& rng, const EpochCallback& on_epoch) {
+               const SesmTerms& sesm, const SesmTerms& monitor, Rng& rng,
+               const EpochCallback& on_epoch) {
     const auto start = std::chrono::steady_clock::now();
     RbmTrainer trainer(r, data, sampler, s, sesm, rng);
     RbmEvalScratch scratch;
@@ -225,9 +243,10 @@ bool rbm_train(Rbm& r, const Mat& data, const SegmentSampler& sampler, const Tra
         const bool finite = trainer.train_epoch(epoch);
         if (finite)
             for (int c = 0; c < trainer.eval_chunks(); ++c)
-                chunks[static_cast<std::size_t>(c)] = trainer.evaluate_chunk(epoch, c, monitor.gain, scratch);
-        if (!epoch_report(finite ? trainer.epoch_stats(epoch, chunks, monitor) : EpochStats{}, finite, epoch,
-                          s.temperature(epoch), start, on_epoch))
+                chunks[static_cast<std::size_t>(c)] =
+                    trainer.evaluate_chunk(epoch, c, monitor.gain, scratch);
+        if (!epoch_report(finite ? trainer.epoch_stats(epoch, chunks, monitor) : EpochStats{},
+                          finite, epoch, s.temperature(epoch), start, on_epoch))
             return false;
     }
     return true;
@@ -248,7 +267,8 @@ void run_in_lock_step(int participants, int iterations, const std::function<void
             }
             sync.arrive_and_wait();
             if (p == 0) {
-                const bool failed = std::any_of(errors.begin(), errors.end(), [](const auto& e) { return e != nullptr; });
+                const bool failed = std::any_of(errors.begin(), errors.end(),
+                                                [](const auto& e) { return e != nullptr; });
                 try {
                     stop = failed || !between(i);
                 } catch (...) {

@@ -51,7 +51,8 @@ RbmGradient rbm_free_energy_grad(const Rbm& rbm, const Mat& v, Real temperature)
 // with the SESM terms: h0 ~ p(h|v0); v1 = b + W h0 + N(0, I); h1 ~ p(h|v1); v2 = b + W h1;
 // h2 = p(h|v2); direction = <v0 h0'> - <v2 h2'> (+ biases) - 2 alpha_r W - alpha_s dh/dtheta,
 // with the sparsity on z = c + W' v0.
-RbmGradient rbm_cd_direction(const Rbm& rbm, const Mat& v0, Real temperature, const SesmTerms& sesm, Rng& rng);
+RbmGradient rbm_cd_direction(const Rbm& rbm, const Mat& v0, Real temperature, const SesmTerms& sesm,
+                             Rng& rng);
 
 // Scratch of rbm_cd_direction, reused from batch to batch (no allocation once sized for a batch
 // size).
@@ -60,24 +61,26 @@ struct RbmWorkspace {
     SesmScratch sesm;
 };
 // The same direction written into `out`, with caller-owned scratch.
-void rbm_cd_direction(const Rbm& rbm, const Mat& v0, Real temperature, const SesmTerms& sesm, Rng& rng,
-                      RbmWorkspace& work, RbmGradient& out);
+void rbm_cd_direction(const Rbm& rbm, const Mat& v0, Real temperature, const SesmTerms& sesm,
+                      Rng& rng, RbmWorkspace& work, RbmGradient& out);
 
 // Per-epoch figures, over the monitoring data (method.md section 6).
 struct EpochStats {
     int epoch = 0;
     double temperature = 0;
-    double free_energy = 0;     // mean F(v) (top layer: mean clamped energy)
-    double recon_error = 0;     // mean squared error per unit, mean-field (top layer: one-step prediction)
-    double sparsity = 0;        // alpha_s * mean h(z) per sample
-    double regulariser = 0;     // alpha_r * sum W^2
-    double objective = 0;       // recon_error + sparsity + regulariser
-    double seconds = 0;         // elapsed since training began
+    double free_energy = 0;  // mean F(v) (top layer: mean clamped energy)
+    double recon_error =
+        0;  // mean squared error per unit, mean-field (top layer: one-step prediction)
+    double sparsity = 0;     // alpha_s * mean h(z) per sample
+    double regulariser = 0;  // alpha_r * sum W^2
+    double objective = 0;    // recon_error + sparsity + regulariser
+    double seconds = 0;      // elapsed since training began
 };
 
 // Evaluates the monitoring figures of `rbm` on `data`; the SESM terms use `constants` (always
 // the configured alphas, so variants are comparable).
-EpochStats rbm_evaluate(const Rbm& rbm, const Mat& data, Real temperature, const SesmTerms& constants);
+EpochStats rbm_evaluate(const Rbm& rbm, const Mat& data, Real temperature,
+                        const SesmTerms& constants);
 
 // Monitoring data go in chunks of this many columns (small, cache-resident buffers).
 constexpr Eigen::Index kRbmEvalChunk = 256;
@@ -101,12 +104,12 @@ struct RbmEvalSums {
 // Number of chunks of `data`'s columns.
 int rbm_eval_chunks(const Mat& data);
 // The sums of chunk `chunk` of `data`'s columns.
-RbmEvalSums rbm_evaluate_chunk(const Rbm& rbm, const Mat& data, int chunk, Real temperature, Real gain,
-                               RbmEvalScratch& scratch);
+RbmEvalSums rbm_evaluate_chunk(const Rbm& rbm, const Mat& data, int chunk, Real temperature,
+                               Real gain, RbmEvalScratch& scratch);
 // The figures from the sums of every chunk of `data` (added in chunk order: the same bits as
 // rbm_evaluate).
-EpochStats rbm_eval_stats(const Rbm& rbm, const Mat& data, std::span<const RbmEvalSums> chunks, Real temperature,
-                          const SesmTerms& constants);
+EpochStats rbm_eval_stats(const Rbm& rbm, const Mat& data, std::span<const RbmEvalSums> chunks,
+                          Real temperature, const SesmTerms& constants);
 // Called after every epoch; return false to stop (the caller reports why).
 using EpochCallback = std::function<bool(const EpochStats&)>;
 
@@ -127,22 +130,24 @@ struct SegmentSampler {
 // is allocated after the first epoch. `rbm`, `data`, `sampler`, `schedule` and `rng` must outlive
 // the trainer.
 class RbmTrainer {
-public:
-    RbmTrainer(Rbm& rbm, const Mat& data, const SegmentSampler& sampler, const TrainingSchedule& schedule,
-               const SesmTerms& sesm, Rng& rng);
+  public:
+    RbmTrainer(Rbm& rbm, const Mat& data, const SegmentSampler& sampler,
+               const TrainingSchedule& schedule, const SesmTerms& sesm, Rng& rng);
 
     // Trains epoch `epoch` (0, 1, ... in order); false when a parameter became NaN or Inf.
     bool train_epoch(int epoch);
     int eval_chunks() const { return rbm_eval_chunks(data_); }
-    // The monitoring sums of chunk `chunk` after epoch `epoch` (the last trained or the one before).
+    // The monitoring sums of chunk `chunk` after epoch `epoch` (the last trained or the one
+    // before).
     RbmEvalSums evaluate_chunk(int epoch, int chunk, Real gain, RbmEvalScratch& scratch) const;
     // The figures of epoch `epoch` from the sums of all its chunks.
-    EpochStats epoch_stats(int epoch, std::span<const RbmEvalSums> chunks, const SesmTerms& constants) const;
+    EpochStats epoch_stats(int epoch, std::span<const RbmEvalSums> chunks,
+                           const SesmTerms& constants) const;
     // Sizes `scratch` for this RBM's chunks (evaluates a full and the last chunk, results unused),
     // so that evaluate_chunk allocates nothing later. Safe while epoch 0 trains.
     void size_scratch(Real gain, RbmEvalScratch& scratch) const;
 
-private:
+  private:
     const Rbm& copy_after(int epoch) const { return copies_[epoch % 2]; }
 
     Rbm& rbm_;
@@ -164,14 +169,16 @@ private:
 
 // Trains `rbm` in place on the columns of `data` with the reference scheme. Returns false when
 // a parameter became NaN or Inf (at the epoch reported to `on_epoch` last) or the callback stopped.
-bool rbm_train(Rbm& rbm, const Mat& data, const SegmentSampler& sampler, const TrainingSchedule& schedule,
-               const SesmTerms& sesm, const SesmTerms& monitor_constants, Rng& rng, const EpochCallback& on_epoch);
+bool rbm_train(Rbm& rbm, const Mat& data, const SegmentSampler& sampler,
+               const TrainingSchedule& schedule, const SesmTerms& sesm,
+               const SesmTerms& monitor_constants, Rng& rng, const EpochCallback& on_epoch);
 
 // Runs work(participant, iteration) for iterations 0 .. iterations - 1 on the calling thread
 // (participant 0) and participants - 1 workers started once, in step: after each iteration, with
 // the workers waiting, between(iteration) runs on the calling thread and says whether to go on.
 // An exception from either stops the run and is rethrown here once every thread has stopped.
-void run_in_lock_step(int participants, int iterations, const std::function<void(int participant, int iteration)>& work,
+void run_in_lock_step(int participants, int iterations,
+                      const std::function<void(int participant, int iteration)>& work,
                       const std::function<bool(int iteration)>& between);
 
 }  // namespace tdbn

@@ -12,7 +12,8 @@ namespace tdbn {
 // Every entry drawn from N(0, sd^2).
 template <class Derived>
 void fill_normal(Eigen::DenseBase<Derived>& m, Real sd, Rng& rng) {
-    for (Eigen::Index i = 0; i < m.size(); ++i) m.derived().data()[i] = sd * static_cast<Real>(rng.normal());
+    for (Eigen::Index i = 0; i < m.size(); ++i)
+        m.derived().data()[i] = sd * static_cast<Real>(rng.normal());
 }
 
 // out_ij = 1 with probability p_ij, else 0. The uniforms are drawn first, into `out`, then
@@ -24,7 +25,8 @@ inline void sample_bernoulli(const Mat& p, Mat& out, Rng& rng) {
     Real* dst = out.data();
     const Eigen::Index n = p.size();
     Eigen::Index i = 0;
-    for (; i + 1 < n; i += 2) rng.uniform_float_pair(dst[i], dst[i + 1]);  // two draws per 64 random bits
+    for (; i + 1 < n; i += 2)
+        rng.uniform_float_pair(dst[i], dst[i + 1]);  // two draws per 64 random bits
     if (i < n) dst[i] = rng.uniform_float();
     for (i = 0; i < n; ++i) dst[i] = dst[i] < src[i] ? Real(1) : Real(0);
 }

@@ -4,20 +4,29 @@ namespace tdbn {
 
 const char* variant_name(Variant v) {
     switch (v) {
-        case Variant::kOriginal: return "original";
-        case Variant::kR: return "r";
-        case Variant::kS: return "s";
-        case Variant::kRS: return "rs";
+        case Variant::kOriginal:
+            return "original";
+        case Variant::kR:
+            return "r";
+        case Variant::kS:
+            return "s";
+        case Variant::kRS:
+            return "rs";
     }
     return "?";
 }
 
 bool variant_parse(const std::string& t, Variant& out) {
-    if (t == "original" || t == "orig") out = Variant::kOriginal;
-    else if (t == "r" || t == "R") out = Variant::kR;
-    else if (t == "s" || t == "S") out = Variant::kS;
-    else if (t == "rs" || t == "RS" || t == "R+S" || t == "r+s") out = Variant::kRS;
-    else return false;
+    if (t == "original" || t == "orig")
+        out = Variant::kOriginal;
+    else if (t == "r" || t == "R")
+        out = Variant::kR;
+    else if (t == "s" || t == "S")
+        out = Variant::kS;
+    else if (t == "rs" || t == "RS" || t == "R+S" || t == "r+s")
+        out = Variant::kRS;
+    else
+        return false;
     return true;
 }
 

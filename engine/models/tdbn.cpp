@@ -53,19 +53,21 @@ namespace {
 constexpr std::uint64_t kTopLayerStream = 100;
 }
 
-Result<Tdbn> tdbn_train(const TdbnTrainingData& data, const TdbnConfig& cfg, Variant variant, std::uint64_t seed,
-                        int threads, const TrainingProgress& progress, TrainingCurves* curves,
-                        const std::vector<std::string>& part_names) {
+Result<Tdbn> tdbn_train(const TdbnTrainingData& data, const TdbnConfig& cfg, Variant variant,
+                        std::uint64_t seed, int threads, const TrainingProgress& progress,
+                        TrainingCurves* curves, const std::vector<std::string>& part_names) {
     if (data.sequences.empty()) return Error{"no training sequences"};
     const int parts = static_cast<int>(data.part_sizes.size());
     const int nf = std::accumulate(data.part_sizes.begin(), data.part_sizes.end(), 0);
     const Eigen::Index controls = data.sequences.front().control.size();
     for (const auto& s : data.sequences) {
         if (s.frames.rows() != nf) return Error{"training sequence has the wrong feature count"};
-        if (s.control.size() != controls || controls < 1) return Error{"training sequences disagree on their control channels"};
+        if (s.control.size() != controls || controls < 1)
+            return Error{"training sequences disagree on their control channels"};
     }
     auto part_label = [&](int p) {
-        return p < static_cast<int>(part_names.size()) ? part_names[p] : "part " + std::to_string(p);
+        return p < static_cast<int>(part_names.size()) ? part_names[p]
+                                                       : "part " + std::to_string(p);
     };
     const SesmTerms sesm = SesmTerms::for_variant(variant, cfg.alpha_r, cfg.alpha_s, cfg.sesm_gain);
     const SesmTerms constants{cfg.alpha_r, cfg.alpha_s, cfg.sesm_gain};
@@ -106,13 +108,16 @@ Result<Tdbn> tdbn_train(const TdbnTrainingData& data, const TdbnConfig& cfg, Var
     for (int p = 0, row = 0; p < parts; row += data.part_sizes[p], ++p) {
         rngs.emplace_back(seed, 1 + static_cast<std::uint64_t>(p));
         part_data.push_back(all.middleRows(row, data.part_sizes[p]));
-        model.rbms[p] = rbm_create(data.part_sizes[p], cfg.hidden_per_part, cfg.layer1.init_sd, rngs.back());
-        trainers.emplace_back(model.rbms[p], part_data.back(), sampler, cfg.layer1, sesm, rngs.back());
+        model.rbms[p] =
+            rbm_create(data.part_sizes[p], cfg.hidden_per_part, cfg.layer1.init_sd, rngs.back());
+        trainers.emplace_back(model.rbms[p], part_data.back(), sampler, cfg.layer1, sesm,
+                              rngs.back());
     }
     // Largest parts first.
     std::vector<int> order(parts);
     std::iota(order.begin(), order.end(), 0);
-    std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return data.part_sizes[a] > data.part_sizes[b]; });
+    std::stable_sort(order.begin(), order.end(),
+                     [&](int a, int b) { return data.part_sizes[a] > data.part_sizes[b]; });
     struct Task {
         int part, chunk;  // chunk < 0: train
     };
@@ -135,8 +140,10 @@ Result<Tdbn> tdbn_train(const TdbnTrainingData& data, const TdbnConfig& cfg, Var
             if (alive[p] && i >= 1)
                 for (int c = 0; c < static_cast<int>(sums[p].size()); ++c) tasks.push_back({p, c});
     };
-    const int workers = std::clamp(threads, 1, static_cast<int>(std::max<std::size_t>(max_tasks, 1)));
-    std::vector<std::vector<RbmEvalScratch>> scratch(static_cast<std::size_t>(workers), std::vector<RbmEvalScratch>(parts));
+    const int workers =
+        std::clamp(threads, 1, static_cast<int>(std::max<std::size_t>(max_tasks, 1)));
+    std::vector<std::vector<RbmEvalScratch>> scratch(static_cast<std::size_t>(workers),
+                                                     std::vector<RbmEvalScratch>(parts));
     std::atomic<std::size_t> next_task{0};
     auto work = [&](int w, int i) {
         if (i == 0)  // chunks go to whichever thread is free: each sizes its buffers first
@@ -146,7 +153,8 @@ Result<Tdbn> tdbn_train(const TdbnTrainingData& data, const TdbnConfig& cfg, Var
             if (t.chunk < 0)
                 finite[t.part] = trainers[t.part].train_epoch(i);
             else
-                sums[t.part][t.chunk] = trainers[t.part].evaluate_chunk(i - 1, t.chunk, constants.gain, scratch[w][t.part]);
+                sums[t.part][t.chunk] = trainers[t.part].evaluate_chunk(
+                    i - 1, t.chunk, constants.gain, scratch[w][t.part]);
         }
     };
     std::vector<EpochCallback> report;
@@ -163,11 +171,13 @@ Result<Tdbn> tdbn_train(const TdbnTrainingData& data, const TdbnConfig& cfg, Var
             if (i >= 1) {
                 const int e = i - 1;
                 const Real t = cfg.layer1.temperature(e);
-                epoch_report(trainers[p].epoch_stats(e, sums[p], constants), true, e, t, t0, report[p]);
+                epoch_report(trainers[p].epoch_stats(e, sums[p], constants), true, e, t, t0,
+                             report[p]);
             }
             if (i < epochs && !finite[p]) {
                 epoch_report(EpochStats{}, false, i, cfg.layer1.temperature(i), t0, report[p]);
-                failures[p] = "layer 1 RBM '" + part_label(p) + "' produced NaN or Inf at epoch " + std::to_string(i);
+                failures[p] = "layer 1 RBM '" + part_label(p) + "' produced NaN or Inf at epoch " +
+                              std::to_string(i);
                 alive[p] = 0;
             }
         }
@@ -184,15 +194,19 @@ Result<Tdbn> tdbn_train(const TdbnTrainingData& data, const TdbnConfig& cfg, Var
     if (progress) progress(2, -1, EpochStats{});
     // Layer 2 on the hidden probabilities at the feature temperature.
     std::vector<LabelledSequence> top_seqs;
-    for (const auto& s : data.sequences) top_seqs.push_back({tdbn_encode(model, s.frames, cfg.feature_temperature), s.control});
+    for (const auto& s : data.sequences)
+        top_seqs.push_back({tdbn_encode(model, s.frames, cfg.feature_temperature), s.control});
     Rng rng(seed, kTopLayerStream);
-    model.top = top_layer_create(cfg.top_mode, model.hidden_count(), cfg.history, cfg.frame_step, cfg.label_units,
-                                 static_cast<int>(controls), cfg.free_hidden, cfg.layer2.init_sd, rng);
+    model.top = top_layer_create(cfg.top_mode, model.hidden_count(), cfg.history, cfg.frame_step,
+                                 cfg.label_units, static_cast<int>(controls), cfg.free_hidden,
+                                 cfg.layer2.init_sd, rng);
     model.top.gibbs_steps = cfg.free_gibbs_steps;
     int last_epoch = -1;
     const int span = cfg.history * cfg.frame_step;
-    if (std::none_of(top_seqs.begin(), top_seqs.end(), [&](const auto& s) { return s.frames.cols() > span + 1; }))
-        return Error{"no training sequence is longer than " + std::to_string(span + 1) + " frames (the history span)"};
+    if (std::none_of(top_seqs.begin(), top_seqs.end(),
+                     [&](const auto& s) { return s.frames.cols() > span + 1; }))
+        return Error{"no training sequence is longer than " + std::to_string(span + 1) +
+                     " frames (the history span)"};
     const bool ok = top_layer_train(model.top, top_seqs, cfg.layer2, sesm, constants, rng, threads,
                                     [&](const EpochStats& st) {
                                         last_epoch = st.epoch;
@@ -200,7 +214,9 @@ Result<Tdbn> tdbn_train(const TdbnTrainingData& data, const TdbnConfig& cfg, Var
                                         if (progress) progress(2, 0, st);
                                         return true;
                                     });
-    if (!ok) return Error{"layer 2 (temporal layer) produced NaN or Inf at epoch " + std::to_string(last_epoch)};
+    if (!ok)
+        return Error{"layer 2 (temporal layer) produced NaN or Inf at epoch " +
+                     std::to_string(last_epoch)};
     const auto t2 = std::chrono::steady_clock::now();
     if (curves) {
         curves->layer1_seconds = std::chrono::duration<double>(t1 - t0).count();

@@ -19,7 +19,8 @@ constexpr int kPanelRows = Eigen::internal::gebp_traits<Real, Real>::mr;
 // Most rows of a left operand with `depth` columns that Eigen packs on the stack (above
 // EIGEN_STACK_ALLOCATION_LIMIT bytes it allocates on the heap for every product): whole panels.
 Eigen::Index rows_per_product(Eigen::Index depth) {
-    const auto rows = static_cast<Eigen::Index>(EIGEN_STACK_ALLOCATION_LIMIT / sizeof(Real)) / std::max<Eigen::Index>(depth, 1);
+    const auto rows = static_cast<Eigen::Index>(EIGEN_STACK_ALLOCATION_LIMIT / sizeof(Real)) /
+                      std::max<Eigen::Index>(depth, 1);
     return std::max<Eigen::Index>(kPanelRows, rows / kPanelRows * kPanelRows);
 }
 
@@ -35,20 +36,23 @@ void product_by_row_blocks(const Lhs& lhs, const Rhs& rhs, Out& out) {
 }
 
 // Row sums of the weights of control channel g's units.
-auto channel_weights(const Mat& W, int g, int units) { return W.middleCols(static_cast<Eigen::Index>(g) * units, units).rowwise().sum(); }
+auto channel_weights(const Mat& W, int g, int units) {
+    return W.middleCols(static_cast<Eigen::Index>(g) * units, units).rowwise().sum();
+}
 
 // [x; u_1 ... u_1; u_2 ... u_2; ...] for the free layer's conditioning input, into `c`.
 void free_conditioning(const TopLayer& l, const Mat& x, const Mat& u, Mat& c) {
     c.resize(x.rows() + l.control_units(), x.cols());
     c.topRows(x.rows()) = x;
     for (int g = 0; g < l.control_channels; ++g)
-        c.middleRows(x.rows() + g * l.label_units, l.label_units).noalias() = Vec::Ones(l.label_units) * u.col(g).transpose();
+        c.middleRows(x.rows() + g * l.label_units, l.label_units).noalias() =
+            Vec::Ones(l.label_units) * u.col(g).transpose();
 }
 
 // Clamped pre-activation z = b + A x + W y (each channel's units all carry its value u_g) for the
 // rows of A, W and b (the whole layer or a range of its visible units); `channel` is scratch.
-void clamped_preactivation(const Mat& A, const Mat& W, const Vec& b, int units, const Mat& x, const Mat& u, Vec& channel,
-                           Mat& z) {
+void clamped_preactivation(const Mat& A, const Mat& W, const Vec& b, int units, const Mat& x,
+                           const Mat& u, Vec& channel, Mat& z) {
     product_by_row_blocks(A, x, z);
     z.colwise() += b;
     for (int g = 0; g < static_cast<int>(u.cols()); ++g) {
@@ -58,8 +62,8 @@ void clamped_preactivation(const Mat& A, const Mat& W, const Vec& b, int units, 
 }
 
 bool layer_finite(const TopLayer& l) {
-    return l.A.allFinite() && l.W.allFinite() && l.b.allFinite() && l.B.allFinite() && l.V.allFinite() &&
-           l.c.allFinite();
+    return l.A.allFinite() && l.W.allFinite() && l.b.allFinite() && l.B.allFinite() &&
+           l.V.allFinite() && l.c.allFinite();
 }
 
 // Buffers of the free layer's batch prediction (mean-field iterations).
@@ -68,7 +72,8 @@ struct FreePredictScratch {
 };
 
 // top_layer_predict of a free layer into `v`, with caller-owned buffers.
-void free_predict(const TopLayer& l, const Mat& x, const Mat& u, Real t, const Mat& start, FreePredictScratch& s, Mat& v) {
+void free_predict(const TopLayer& l, const Mat& x, const Mat& u, Real t, const Mat& start,
+                  FreePredictScratch& s, Mat& v) {
     free_conditioning(l, x, u, s.cond);
     product_by_row_blocks(l.A, s.cond, s.vbias);
     s.vbias.colwise() += l.b;
@@ -85,8 +90,9 @@ void free_predict(const TopLayer& l, const Mat& x, const Mat& u, Real t, const M
 
 }  // namespace
 
-TopLayer top_layer_create(TopLayerMode mode, int visible, int history, int frame_step, int label_units,
-                          int control_channels, int free_hidden, Real sd, Rng& rng) {
+TopLayer top_layer_create(TopLayerMode mode, int visible, int history, int frame_step,
+                          int label_units, int control_channels, int free_hidden, Real sd,
+                          Rng& rng) {
     TopLayer l;
     l.mode = mode;
     l.history = history;
@@ -131,7 +137,8 @@ Mat top_layer_predict(const TopLayer& l, const Mat& x, const Mat& u, Real t, con
 Mat top_layer_control_weights(const TopLayer& l) {
     Mat w(l.visible_count(), l.control_channels);
     if (l.mode == TopLayerMode::kClamped)
-        for (int g = 0; g < l.control_channels; ++g) w.col(g) = channel_weights(l.W, g, l.label_units);
+        for (int g = 0; g < l.control_channels; ++g)
+            w.col(g) = channel_weights(l.W, g, l.label_units);
     return w;
 }
 
@@ -148,7 +155,8 @@ TopLayerScratch top_layer_scratch(const TopLayer& l) {
     return s;
 }
 
-void top_layer_predict_into(const TopLayer& l, const Vec& x, const Vec& u, Real t, TopLayerScratch& s, Vec& out) {
+void top_layer_predict_into(const TopLayer& l, const Vec& x, const Vec& u, Real t,
+                            TopLayerScratch& s, Vec& out) {
     const int nv = l.visible_count();
     if (l.mode == TopLayerMode::kClamped) {
         s.z.noalias() = l.A * x;
@@ -163,7 +171,8 @@ void top_layer_predict_into(const TopLayer& l, const Vec& x, const Vec& u, Real 
     }
     const int nx = l.conditioning_count();
     s.conditioning.head(nx) = x;
-    for (int g = 0; g < l.control_channels; ++g) s.conditioning.segment(nx + g * l.label_units, l.label_units).setConstant(u[g]);
+    for (int g = 0; g < l.control_channels; ++g)
+        s.conditioning.segment(nx + g * l.label_units, l.label_units).setConstant(u[g]);
     s.vbias.noalias() = l.A * s.conditioning;
     s.vbias += l.b;
     s.hbias.noalias() = l.B * s.conditioning;
@@ -197,7 +206,8 @@ void window_fill(const std::vector<LabelledSequence>& seqs, int history, int ste
     }
 }
 
-std::vector<std::pair<int, int>> window_all(const std::vector<LabelledSequence>& seqs, int history, int step) {
+std::vector<std::pair<int, int>> window_all(const std::vector<LabelledSequence>& seqs, int history,
+                                            int step) {
     std::vector<std::pair<int, int>> all;
     for (int s = 0; s < static_cast<int>(seqs.size()); ++s) {
         const int limit = static_cast<int>(seqs[s].frames.cols()) - history * step - 1;
@@ -218,8 +228,9 @@ struct ClampedScratch {
 // The clamped update direction for the rows of A, W and b (the whole layer or a range of its
 // visible units), targets `v` of those rows, into `d`:
 //   e = v - p - alpha_s dh/dz;  dA = <e x'> - 2 alpha_r A;  dW = <e y'> - 2 alpha_r W;  db = <e>.
-void clamped_rows_direction(const Mat& A, const Mat& W, const Vec& b, int units, const Mat& x, const Mat& v, const Mat& u,
-                            Real t, const SesmTerms& sesm, ClampedScratch& s, ClampedDirection& d) {
+void clamped_rows_direction(const Mat& A, const Mat& W, const Vec& b, int units, const Mat& x,
+                            const Mat& v, const Mat& u, Real t, const SesmTerms& sesm,
+                            ClampedScratch& s, ClampedDirection& d) {
     clamped_preactivation(A, W, b, units, x, u, s.channel, s.z);
     s.e = v - sigmoid(s.z.array() / t).matrix();
     if (sesm.alpha_s != 0) {
@@ -227,7 +238,8 @@ void clamped_rows_direction(const Mat& A, const Mat& W, const Vec& b, int units,
         s.e -= sesm.alpha_s * s.sparsity_grad;
     }
     const Real inv_n = Real(1) / static_cast<Real>(x.cols());
-    d.dA.noalias() = inv_n * (s.e * x.transpose());  // the scale applied by the product: one pass, the same bits
+    d.dA.noalias() =
+        inv_n * (s.e * x.transpose());  // the scale applied by the product: one pass, the same bits
     d.dW.resize(W.rows(), W.cols());
     for (int g = 0; g < static_cast<int>(u.cols()); ++g) {
         s.ey.noalias() = s.e * u.col(g);
@@ -243,7 +255,8 @@ void clamped_rows_direction(const Mat& A, const Mat& W, const Vec& b, int units,
 
 }  // namespace
 
-ClampedDirection clamped_direction(const TopLayer& l, const WindowBatch& b, Real t, const SesmTerms& sesm) {
+ClampedDirection clamped_direction(const TopLayer& l, const WindowBatch& b, Real t,
+                                   const SesmTerms& sesm) {
     ClampedScratch s;
     ClampedDirection d;
     clamped_rows_direction(l.A, l.W, l.b, l.label_units, b.x, b.v, b.controls, t, sesm, s, d);
@@ -296,7 +309,8 @@ EvalSums evaluate_chunk(const TopLayer& l, Real t, Real gain, EvalScratch& s) {
         s.zh.colwise() += l.c;
         s.sp = s.zh.array() / t;
         s.sp = softplus(s.sp);
-        e.energy = -static_cast<double>(s.vb.cwiseProduct(b.v).sum()) - static_cast<double>(t) * s.sp.template cast<double>().sum();
+        e.energy = -static_cast<double>(s.vb.cwiseProduct(b.v).sum()) -
+                   static_cast<double>(t) * s.sp.template cast<double>().sum();
         free_predict(l, b.x, b.controls, t, b.start, s.predict, s.p);
         e.sq_err = static_cast<double>((s.p - b.v).squaredNorm());
         e.sparsity = sesm_sparsity(s.zh, gain, s.sesm);
@@ -305,7 +319,8 @@ EvalSums evaluate_chunk(const TopLayer& l, Real t, Real gain, EvalScratch& s) {
 }
 
 // The epoch figures from the chunk sums (added in chunk order) over `windows` windows.
-EpochStats eval_stats(const TopLayer& l, std::span<const EvalSums> chunks, Eigen::Index windows, Real t, const SesmTerms& k) {
+EpochStats eval_stats(const TopLayer& l, std::span<const EvalSums> chunks, Eigen::Index windows,
+                      Real t, const SesmTerms& k) {
     EvalSums total;
     for (const EvalSums& e : chunks) {
         total.energy += e.energy;
@@ -318,7 +333,8 @@ EpochStats eval_stats(const TopLayer& l, std::span<const EvalSums> chunks, Eigen
     s.free_energy = total.energy / n;
     s.recon_error = total.sq_err / (n * l.visible_count());
     s.sparsity = k.alpha_s * total.sparsity / n;
-    s.regulariser = k.alpha_r * static_cast<double>(l.A.squaredNorm() + l.W.squaredNorm() + l.B.squaredNorm() + l.V.squaredNorm());
+    s.regulariser = k.alpha_r * static_cast<double>(l.A.squaredNorm() + l.W.squaredNorm() +
+                                                    l.B.squaredNorm() + l.V.squaredNorm());
     s.objective = s.recon_error + s.sparsity + s.regulariser;
     return s;
 }
@@ -350,12 +366,13 @@ struct FreeDirection {
 
 // Buffers of free_direction.
 struct FreeScratch {
-    Mat cond, vbias, hbias, z0, p0, h0, v1, p1, pos, ev, eh, visible_product, hidden_product, sparsity_grad;
+    Mat cond, vbias, hbias, z0, p0, h0, v1, p1, pos, ev, eh, visible_product, hidden_product,
+        sparsity_grad;
     SesmScratch sesm;
 };
 
-void free_direction(const TopLayer& l, const WindowBatch& b, Real t, const SesmTerms& sesm, Rng& rng, FreeScratch& s,
-                    FreeDirection& d) {
+void free_direction(const TopLayer& l, const WindowBatch& b, Real t, const SesmTerms& sesm,
+                    Rng& rng, FreeScratch& s, FreeDirection& d) {
     free_conditioning(l, b.x, b.controls, s.cond);
     product_by_row_blocks(l.A, s.cond, s.vbias);
     s.vbias.colwise() += l.b;
@@ -380,7 +397,8 @@ void free_direction(const TopLayer& l, const WindowBatch& b, Real t, const SesmT
     d.dV.noalias() = b.v * s.pos.transpose();
     d.dV.noalias() -= s.v1 * s.p1.transpose();
     d.dV *= inv_n;
-    d.dA.noalias() = inv_n * (s.ev * s.cond.transpose());  // the scale applied by the products: the same bits
+    d.dA.noalias() =
+        inv_n * (s.ev * s.cond.transpose());  // the scale applied by the products: the same bits
     d.dB.noalias() = inv_n * (s.eh * s.cond.transpose());
     d.db = s.ev.rowwise().sum() * inv_n;
     d.dc = s.eh.rowwise().sum() * inv_n;
@@ -408,8 +426,9 @@ struct WindowDraws {
 };
 
 // Conditioning x, the targets' rows [row, row + rows) and the controls of the windows `picks`.
-void fill_rows(const std::vector<LabelledSequence>& seqs, int history, int step, std::span<const std::pair<int, int>> picks,
-               int row, int rows, Mat& x, Mat& v, Mat& u) {
+void fill_rows(const std::vector<LabelledSequence>& seqs, int history, int step,
+               std::span<const std::pair<int, int>> picks, int row, int rows, Mat& x, Mat& v,
+               Mat& u) {
     const int nv = static_cast<int>(seqs.front().frames.rows());
     const int n = static_cast<int>(picks.size());
     x.resize(history * nv, n);
@@ -438,18 +457,27 @@ struct ClampedRows {
     } full, tail;
 
     ClampedRows(const TopLayer& l, int first, int count)
-        : row(first), rows(count), A(l.A.middleRows(first, count)), W(l.W.middleRows(first, count)),
-          vA(Mat::Zero(count, l.A.cols())), vW(Mat::Zero(count, l.W.cols())), b(l.b.segment(first, count)),
+        : row(first),
+          rows(count),
+          A(l.A.middleRows(first, count)),
+          W(l.W.middleRows(first, count)),
+          vA(Mat::Zero(count, l.A.cols())),
+          vW(Mat::Zero(count, l.W.cols())),
+          b(l.b.segment(first, count)),
           vb(Vec::Zero(count)) {}
 
     // One epoch over the batches of `picks`.
-    void train_epoch(const TopLayer& l, const std::vector<LabelledSequence>& seqs, std::span<const std::pair<int, int>> picks,
-                     const TrainingSchedule& s, Real t, Real m, const SesmTerms& sesm) {
-        for (std::size_t done = 0; done < picks.size(); done += static_cast<std::size_t>(s.batch_size)) {
-            const auto batch = picks.subspan(done, std::min(picks.size() - done, static_cast<std::size_t>(s.batch_size)));
+    void train_epoch(const TopLayer& l, const std::vector<LabelledSequence>& seqs,
+                     std::span<const std::pair<int, int>> picks, const TrainingSchedule& s, Real t,
+                     Real m, const SesmTerms& sesm) {
+        for (std::size_t done = 0; done < picks.size();
+             done += static_cast<std::size_t>(s.batch_size)) {
+            const auto batch = picks.subspan(
+                done, std::min(picks.size() - done, static_cast<std::size_t>(s.batch_size)));
             Batch& bf = static_cast<int>(batch.size()) == s.batch_size ? full : tail;
             fill_rows(seqs, l.history, l.frame_step, batch, row, rows, bf.x, bf.v, bf.u);
-            clamped_rows_direction(A, W, b, l.label_units, bf.x, bf.v, bf.u, t, sesm, bf.scratch, d);
+            clamped_rows_direction(A, W, b, l.label_units, bf.x, bf.v, bf.u, t, sesm, bf.scratch,
+                                   d);
             sgd_apply(A, vA, d.dA, s, m);
             sgd_apply(W, vW, d.dW, s, m);
             sgd_apply(b, vb, d.db, s, m);
@@ -470,7 +498,8 @@ std::vector<std::pair<int, int>> row_ranges(int rows, int parts) {
     parts = std::clamp(parts, 1, std::max(panels, 1));
     std::vector<std::pair<int, int>> out;
     for (int p = 0; p < parts; ++p) {
-        const int first = panels * p / parts * kPanelRows, last = std::min(rows, panels * (p + 1) / parts * kPanelRows);
+        const int first = panels * p / parts * kPanelRows,
+                  last = std::min(rows, panels * (p + 1) / parts * kPanelRows);
         out.emplace_back(first, last - first);
     }
     return out;
@@ -488,14 +517,17 @@ struct FreeTrainer {
     FreeDirection d;
 
     FreeTrainer(const TopLayer& l, int batch_size)
-        : vA(Mat::Zero(l.A.rows(), l.A.cols())), vB(Mat::Zero(l.B.rows(), l.B.cols())), vV(Mat::Zero(l.V.rows(), l.V.cols())),
-          vb(Vec::Zero(l.b.size())), vc(Vec::Zero(l.c.size())) {
+        : vA(Mat::Zero(l.A.rows(), l.A.cols())),
+          vB(Mat::Zero(l.B.rows(), l.B.cols())),
+          vV(Mat::Zero(l.V.rows(), l.V.cols())),
+          vb(Vec::Zero(l.b.size())),
+          vc(Vec::Zero(l.c.size())) {
         picks.reserve(static_cast<std::size_t>(batch_size));
     }
 
     // One epoch of `per_epoch` windows; draws from `rng` in the order of the reference scheme.
-    void train_epoch(TopLayer& l, const WindowDraws& draws, int per_epoch, const TrainingSchedule& s, Real t, Real m,
-                     const SesmTerms& sesm, Rng& rng) {
+    void train_epoch(TopLayer& l, const WindowDraws& draws, int per_epoch,
+                     const TrainingSchedule& s, Real t, Real m, const SesmTerms& sesm, Rng& rng) {
         for (int done = 0; done < per_epoch; done += s.batch_size) {
             const int n = std::min(s.batch_size, per_epoch - done);
             Batch& b = n == s.batch_size ? full : tail;
@@ -514,9 +546,9 @@ struct FreeTrainer {
 
 }  // namespace
 
-bool top_layer_train(TopLayer& l, const std::vector<LabelledSequence>& seqs, const TrainingSchedule& s,
-                     const SesmTerms& sesm, const SesmTerms& monitor, Rng& rng, int threads,
-                     const EpochCallback& on_epoch) {
+bool top_layer_train(TopLayer& l, const std::vector<LabelledSequence>& seqs,
+                     const TrainingSchedule& s, const SesmTerms& sesm, const SesmTerms& monitor,
+                     Rng& rng, int threads, const EpochCallback& on_epoch) {
     const auto start = std::chrono::steady_clock::now();
     WindowDraws draws{&seqs, {}, l.history * l.frame_step};
     int total_frames = 0;
@@ -531,11 +563,13 @@ bool top_layer_train(TopLayer& l, const std::vector<LabelledSequence>& seqs, con
     // Participants: the calling thread and persistent workers. Clamped: each trains a range of
     // the visible rows; free: the calling thread trains, a second one only monitors. Every
     // participant then evaluates chunks of the previous epoch's monitoring windows.
-    const int participants = clamped ? static_cast<int>(row_ranges(l.visible_count(), std::max(threads, 1)).size())
-                                     : std::clamp(threads, 1, 2);
+    const int participants =
+        clamped ? static_cast<int>(row_ranges(l.visible_count(), std::max(threads, 1)).size())
+                : std::clamp(threads, 1, 2);
     std::vector<ClampedRows> ranges;
     if (clamped)
-        for (const auto& [first, count] : row_ranges(l.visible_count(), participants)) ranges.emplace_back(l, first, count);
+        for (const auto& [first, count] : row_ranges(l.visible_count(), participants))
+            ranges.emplace_back(l, first, count);
     std::optional<FreeTrainer> free_trainer;
     if (!clamped) free_trainer.emplace(l, s.batch_size);
     // Clamped: an epoch's windows are drawn before it starts (the batches' draws are all the random
@@ -552,18 +586,23 @@ bool top_layer_train(TopLayer& l, const std::vector<LabelledSequence>& seqs, con
     const auto window_count = static_cast<Eigen::Index>(windows.size());
     const int chunks = static_cast<int>((window_count + kEvalChunk - 1) / kEvalChunk);
     TopLayer snapshots[2] = {l, l};
-    std::vector<EvalSums> chunk_sums[2] = {std::vector<EvalSums>(chunks), std::vector<EvalSums>(chunks)};
+    std::vector<EvalSums> chunk_sums[2] = {std::vector<EvalSums>(chunks),
+                                           std::vector<EvalSums>(chunks)};
     std::atomic<int> next_chunk[2] = {0, 0};
     std::vector<EvalBuffers> eval(static_cast<std::size_t>(participants));
     auto evaluate_one = [&](int p, const TopLayer& snap, int c, Real t) {
         const Eigen::Index c0 = c * kEvalChunk, n = std::min(kEvalChunk, window_count - c0);
         EvalScratch& es = eval[static_cast<std::size_t>(p)].of(n);
-        window_fill(seqs, l.history, l.frame_step, std::span(windows).subspan(static_cast<std::size_t>(c0), static_cast<std::size_t>(n)), es.chunk);
+        window_fill(
+            seqs, l.history, l.frame_step,
+            std::span(windows).subspan(static_cast<std::size_t>(c0), static_cast<std::size_t>(n)),
+            es.chunk);
         return evaluate_chunk(snap, t, monitor.gain, es);
     };
     auto evaluate = [&](int p, int epoch) {
         for (int c; (c = next_chunk[epoch % 2].fetch_add(1)) < chunks;)
-            chunk_sums[epoch % 2][static_cast<std::size_t>(c)] = evaluate_one(p, snapshots[epoch % 2], c, s.temperature(epoch));
+            chunk_sums[epoch % 2][static_cast<std::size_t>(c)] =
+                evaluate_one(p, snapshots[epoch % 2], c, s.temperature(epoch));
     };
 
     // Iteration i: participant p trains epoch i (i < epochs), stores its rows in snapshots[i % 2]
@@ -599,10 +638,12 @@ bool top_layer_train(TopLayer& l, const std::vector<LabelledSequence>& seqs, con
     bool ok = true;
     int trained = -1;  // the last epoch every participant finished training
     auto between = [&](int i) -> bool {
-        const bool epoch_finite = i >= s.epochs || std::all_of(finite.begin(), finite.end(), [](char f) { return f != 0; });
+        const bool epoch_finite = i >= s.epochs || std::all_of(finite.begin(), finite.end(),
+                                                               [](char f) { return f != 0; });
         if (i >= 1) {
             const int e = i - 1;
-            const bool go_on = epoch_report(eval_stats(snapshots[e % 2], chunk_sums[e % 2], window_count, s.temperature(e), monitor),
+            const bool go_on = epoch_report(eval_stats(snapshots[e % 2], chunk_sums[e % 2],
+                                                       window_count, s.temperature(e), monitor),
                                             true, e, s.temperature(e), start, on_epoch);
             if (!go_on && epoch_finite) return ok = false;
         }

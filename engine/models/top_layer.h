@@ -12,7 +12,8 @@
 //   update      d theta = lr * (v_t - p_t) [x; y; 1]   (logistic regression)
 // free (for comparison): a conditional RBM with binary hidden units h, past-to-visible A and
 //   past-to-hidden B weights on [x; y], visible-hidden weights V, trained by CD-1:
-//   p(h | v, x) = sigmoid((c + B [x;y] + V' v) / T),  p(v | h, x) = sigmoid((b + A [x;y] + V h) / T)
+//   p(h | v, x) = sigmoid((c + B [x;y] + V' v) / T),  p(v | h, x) = sigmoid((b + A [x;y] + V h) /
+//   T)
 
 #include <span>
 #include <vector>
@@ -37,13 +38,13 @@ struct TopLayer {
     int frame_step = 3;
     int label_units = 15;      // clamped units per control channel
     int control_channels = 1;  // independent control inputs (the paper: 1, walk 0 .. run 1)
-    int gibbs_steps = 10;  // free mode: mean-field iterations per prediction
-    Mat A;                 // visible x (history * visible) [+ control units in free mode]
-    Mat W;                 // clamped: visible x control units
-    Vec b;                 // visible biases
-    Mat B;                 // free: hidden x conditioning
-    Mat V;                 // free: visible x hidden
-    Vec c;                 // free: hidden biases
+    int gibbs_steps = 10;      // free mode: mean-field iterations per prediction
+    Mat A;                     // visible x (history * visible) [+ control units in free mode]
+    Mat W;                     // clamped: visible x control units
+    Vec b;                     // visible biases
+    Mat B;                     // free: hidden x conditioning
+    Mat V;                     // free: visible x hidden
+    Vec c;                     // free: hidden biases
 
     int visible_count() const { return static_cast<int>(b.size()); }
     int conditioning_count() const { return history * visible_count(); }
@@ -52,13 +53,15 @@ struct TopLayer {
 
 // Parameters drawn from N(0, sd^2) in storage order (clamped: A, W, b); `free_hidden` is used in
 // free mode only.
-TopLayer top_layer_create(TopLayerMode mode, int visible, int history, int frame_step, int label_units,
-                          int control_channels, int free_hidden, Real sd, Rng& rng);
+TopLayer top_layer_create(TopLayerMode mode, int visible, int history, int frame_step,
+                          int label_units, int control_channels, int free_hidden, Real sd,
+                          Rng& rng);
 
 // Predicted visible vectors for conditioning X (history*visible x n) and controls U (n x
 // control_channels, one row per sample). In free mode `start` (visible x n) seeds the mean-field
 // iterations; typically the latest frame.
-Mat top_layer_predict(const TopLayer& layer, const Mat& x, const Mat& controls, Real temperature, const Mat& start);
+Mat top_layer_predict(const TopLayer& layer, const Mat& x, const Mat& controls, Real temperature,
+                      const Mat& start);
 
 // Clamped layer: per control channel, the row sums of its units' weights (visible x channels),
 // so that W y = control_weights * u.
@@ -75,8 +78,8 @@ TopLayerScratch top_layer_scratch(const TopLayer& layer);
 // The prediction for one sample: conditioning x (history * visible), controls u (one per
 // channel), written to `out` (visible). Free mode seeds its mean-field iterations with the
 // latest history frame. Same arithmetic as top_layer_predict; allocates nothing.
-void top_layer_predict_into(const TopLayer& layer, const Vec& x, const Vec& controls, Real temperature,
-                            TopLayerScratch& scratch, Vec& out);
+void top_layer_predict_into(const TopLayer& layer, const Vec& x, const Vec& controls,
+                            Real temperature, TopLayerScratch& scratch, Vec& out);
 
 // Training windows: frames t, t+step, ..., target t + history*step, with t drawn in
 // [0, len - history*step - 1) of a sequence drawn uniformly.
@@ -89,7 +92,8 @@ struct WindowBatch {
 void window_fill(const std::vector<LabelledSequence>& seqs, int history, int step,
                  std::span<const std::pair<int, int>> picks, WindowBatch& out);
 // Every window of every sequence, in order (for monitoring).
-std::vector<std::pair<int, int>> window_all(const std::vector<LabelledSequence>& seqs, int history, int step);
+std::vector<std::pair<int, int>> window_all(const std::vector<LabelledSequence>& seqs, int history,
+                                            int step);
 
 // Monitoring figures on `batch` (method.md section 6): free energy = mean energy of the clamped
 // configuration (free mode: mean conditional free energy), recon_error = one-step prediction
@@ -104,8 +108,9 @@ EpochStats top_layer_evaluate(const TopLayer& layer, const WindowBatch& batch, R
 // and `on_epoch` is called on the calling thread once it is done (in epoch order). The parameters
 // and figures do not depend on `threads`, bit for bit. After the first epoch nothing is allocated.
 // False when parameters became non-finite or the callback stopped.
-bool top_layer_train(TopLayer& layer, const std::vector<LabelledSequence>& seqs, const TrainingSchedule& schedule,
-                     const SesmTerms& sesm, const SesmTerms& monitor_constants, Rng& rng, int threads,
+bool top_layer_train(TopLayer& layer, const std::vector<LabelledSequence>& seqs,
+                     const TrainingSchedule& schedule, const SesmTerms& sesm,
+                     const SesmTerms& monitor_constants, Rng& rng, int threads,
                      const EpochCallback& on_epoch);
 
 // Direction of one clamped update on a batch (exposed for the gradient tests).
@@ -113,7 +118,7 @@ struct ClampedDirection {
     Mat dA, dW;
     Vec db;
 };
-ClampedDirection clamped_direction(const TopLayer& layer, const WindowBatch& batch, Real temperature,
-                                   const SesmTerms& sesm);
+ClampedDirection clamped_direction(const TopLayer& layer, const WindowBatch& batch,
+                                   Real temperature, const SesmTerms& sesm);
 
 }  // namespace tdbn

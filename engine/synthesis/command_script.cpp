@@ -8,15 +8,20 @@ namespace {
 // "walk", "walk:0.25+run:0.75", "walk+run", or (two gaits) "0.5".
 Result<GaitCommand> command_parse(std::string_view text, const GaitVocabulary& v) {
     const auto unknown = [&](std::string_view name) {
-        return Error{"command script: unknown gait '" + std::string(name) + "' (this model knows " + v.listed() + ")"};
+        return Error{"command script: unknown gait '" + std::string(name) + "' (this model knows " +
+                     v.listed() + ")"};
     };
     GaitCommand c;
     double number = 0;
     if (script_number(text, number)) {
-        if (v.count() != 2) return Error{"command script: '" + std::string(text) + "' is a blend value, which needs a two-gait model; "
-                                         "write a blend by name, e.g. " + v.names[0] + ":0.5+" + v.names[1] + ":0.5"};
+        if (v.count() != 2)
+            return Error{"command script: '" + std::string(text) +
+                         "' is a blend value, which needs a two-gait model; "
+                         "write a blend by name, e.g. " +
+                         v.names[0] + ":0.5+" + v.names[1] + ":0.5"};
         if (!(number >= 0.0 && number <= 1.0))
-            return Error{"command script: blend value '" + std::string(text) + "' is outside [0, 1]"};
+            return Error{"command script: blend value '" + std::string(text) +
+                         "' is outside [0, 1]"};
         c.weight[0] = 1.0 - number;
         c.weight[1] = number;
         return c;
@@ -30,22 +35,26 @@ Result<GaitCommand> command_parse(std::string_view text, const GaitVocabulary& v
         const std::size_t colon = term.find(':');
         const std::string_view name = term.substr(0, colon);
         double w = 1.0;
-        if (colon != std::string_view::npos && (!script_number(term.substr(colon + 1), w) || !(w >= 0.0 && w <= 1e6)))
-            return Error{"command script: bad weight in '" + std::string(term) + "' (a number such as " + std::string(name) + ":0.5)"};
+        if (colon != std::string_view::npos &&
+            (!script_number(term.substr(colon + 1), w) || !(w >= 0.0 && w <= 1e6)))
+            return Error{"command script: bad weight in '" + std::string(term) +
+                         "' (a number such as " + std::string(name) + ":0.5)"};
         const int g = v.find(name);
         if (g < 0) return unknown(name.empty() ? term : name);
         c.weight[static_cast<std::size_t>(g)] += w;
         total += w;
         pos = end + 1;
     }
-    if (!(total > 0)) return Error{"command script: the weights of '" + std::string(text) + "' sum to zero"};
+    if (!(total > 0))
+        return Error{"command script: the weights of '" + std::string(text) + "' sum to zero"};
     for (double& w : c.weight) w /= total;
     return c;
 }
 
 }  // namespace
 
-Result<std::vector<CommandChange>> command_script_parse(const std::string& text, const GaitVocabulary& v) {
+Result<std::vector<CommandChange>> command_script_parse(const std::string& text,
+                                                        const GaitVocabulary& v) {
     auto items = step_script_split(text, "command script");
     if (!items) return items.error();
     std::vector<CommandChange> out;

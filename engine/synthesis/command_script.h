@@ -19,7 +19,8 @@ struct CommandChange {
 };
 
 // Parses a script for `vocabulary`; errors name the offending item and the gaits there are.
-Result<std::vector<CommandChange>> command_script_parse(const std::string& text, const GaitVocabulary& vocabulary);
+Result<std::vector<CommandChange>> command_script_parse(const std::string& text,
+                                                        const GaitVocabulary& vocabulary);
 
 // The command in force at `step`.
 GaitCommand command_at(const std::vector<CommandChange>& script, int step);

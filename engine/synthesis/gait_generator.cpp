@@ -31,8 +31,11 @@ void GaitGenerator::reset() {
     if (m.layout.has_root_motion()) {
         // Start over the origin, facing where the last seed frame faces.
         for (int k = 0; k < m.layout.feature_count(); ++k)
-            if (m.layout.channel[k] != kRootMotionFeature) frame_[m.layout.channel[k]] = m.seed_features(k, m.seed_features.cols() - 1);
-        root_.reset(0, 0, root_heading(m.layout.root, {frame_.data(), static_cast<std::size_t>(frame_.size())}));
+            if (m.layout.channel[k] != kRootMotionFeature)
+                frame_[m.layout.channel[k]] = m.seed_features(k, m.seed_features.cols() - 1);
+        root_.reset(
+            0, 0,
+            root_heading(m.layout.root, {frame_.data(), static_cast<std::size_t>(frame_.size())}));
         frame_ = m.fill;
     }
 }
@@ -58,12 +61,17 @@ void GaitGenerator::write_frame() {
     std::array<double, kRootMotionChannels> root_motion{};
     for (int k = 0; k < m.layout.feature_count(); ++k) {
         const double mean = m.normaliser.mean[k];
-        const double value = m.normaliser.is_constant(k) ? mean : static_cast<double>(features_[k]) * m.normaliser.sd[k] + mean;
-        if (m.layout.channel[k] != kRootMotionFeature) frame_[m.layout.channel[k]] = value;
-        else root_motion[static_cast<std::size_t>(k - m.layout.root_motion_begin)] = value;
+        const double value = m.normaliser.is_constant(k)
+                                 ? mean
+                                 : static_cast<double>(features_[k]) * m.normaliser.sd[k] + mean;
+        if (m.layout.channel[k] != kRootMotionFeature)
+            frame_[m.layout.channel[k]] = value;
+        else
+            root_motion[static_cast<std::size_t>(k - m.layout.root_motion_begin)] = value;
     }
     if (m.layout.has_root_motion())
-        root_.apply(root_motion, 1.0 / m.step_rate(), {frame_.data(), static_cast<std::size_t>(frame_.size())});
+        root_.apply(root_motion, 1.0 / m.step_rate(),
+                    {frame_.data(), static_cast<std::size_t>(frame_.size())});
 }
 
 Motion generate_motion(const GaitModel& model, const std::vector<GaitCommand>& commands) {
@@ -74,7 +82,8 @@ Motion generate_motion(const GaitModel& model, const std::vector<GaitCommand>& c
     for (std::size_t s = 0; s < commands.size(); ++s) {
         g.step(commands[s]);
         const auto f = g.frame();
-        for (std::size_t c = 0; c < f.size(); ++c) out.values(static_cast<Eigen::Index>(c), static_cast<Eigen::Index>(s)) = f[c];
+        for (std::size_t c = 0; c < f.size(); ++c)
+            out.values(static_cast<Eigen::Index>(c), static_cast<Eigen::Index>(s)) = f[c];
     }
     return out;
 }

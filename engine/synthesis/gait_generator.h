@@ -15,7 +15,7 @@
 namespace tdbn {
 
 class GaitGenerator {
-public:
+  public:
     // Keeps a reference to `model`, which must outlive the generator.
     explicit GaitGenerator(const GaitModel& model);
 
@@ -24,7 +24,9 @@ public:
     // Advances one model step under `command` (a weighting over the model's gaits).
     void step(const GaitCommand& command);
     // Skeleton frame (channel values, degrees / file units) after the last step.
-    std::span<const double> frame() const { return {frame_.data(), static_cast<std::size_t>(frame_.size())}; }
+    std::span<const double> frame() const {
+        return {frame_.data(), static_cast<std::size_t>(frame_.size())};
+    }
     // Top-layer visible probabilities of the last step.
     const Vec& hidden() const { return p_; }
     int step_count() const { return steps_; }
@@ -32,7 +34,7 @@ public:
     const RootIntegrator& root() const { return root_; }
     const GaitModel& model() const { return *model_; }
 
-private:
+  private:
     void write_frame();
 
     const GaitModel* model_;

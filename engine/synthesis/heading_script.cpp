@@ -14,8 +14,10 @@ Result<std::vector<HeadingChange>> heading_script_parse(const std::string& text)
         HeadingChange c;
         c.step = item.step;
         const std::string_view degrees = item.value;
-        if (!script_number(degrees, c.degrees) || !std::isfinite(c.degrees) || std::abs(c.degrees) > 1e6)
-            return Error{"heading script: bad heading '" + std::string(degrees) + "' in '" + std::string(item.item) + "' (degrees)"};
+        if (!script_number(degrees, c.degrees) || !std::isfinite(c.degrees) ||
+            std::abs(c.degrees) > 1e6)
+            return Error{"heading script: bad heading '" + std::string(degrees) + "' in '" +
+                         std::string(item.item) + "' (degrees)"};
         out.push_back(c);
     }
     return out;

@@ -8,10 +8,12 @@ namespace tdbn {
 namespace {
 
 // Forward kinematics of the chain femur .. toe from the femur's parent, into positions/rotations.
-void chain_fk(const Skeleton& s, const LegChain& leg, std::span<const double> frame, std::span<Vec3> p, std::span<Mat3> r) {
+void chain_fk(const Skeleton& s, const LegChain& leg, std::span<const double> frame,
+              std::span<Vec3> p, std::span<Mat3> r) {
     const double unit = s.metres_per_unit();
     for (int j : {leg.femur, leg.tibia, leg.foot, leg.toe}) {
-        const std::size_t k = static_cast<std::size_t>(j), q = static_cast<std::size_t>(s.parent(j));
+        const std::size_t k = static_cast<std::size_t>(j),
+                          q = static_cast<std::size_t>(s.parent(j));
         const Mat3& axis = s.axis(j);
         p[k] = p[q] + r[q] * (s.offset(j) * unit);
         r[k] = r[q] * (axis * joint_rotation(s, j, frame) * axis.transpose());
@@ -37,9 +39,12 @@ JointEuler joint_euler(const Skeleton& s, int j) {
     JointEuler e;
     for (int c = s.channel_begin(j); c < s.channel_begin(j + 1) && e.count < 3; ++c)
         if (channel_is_rotation(s.channel(c))) e.channel[static_cast<std::size_t>(e.count++)] = c;
-    const bool reversed = s.convention() == EulerConvention::kFirstAppliedFirst;  // Acclaim: the first listed is innermost
+    const bool reversed =
+        s.convention() ==
+        EulerConvention::kFirstAppliedFirst;  // Acclaim: the first listed is innermost
     for (int k = 0; k < e.count; ++k)
-        e.axes[static_cast<std::size_t>(k)] = channel_axis(s.channel(e.channel[static_cast<std::size_t>(reversed ? e.count - 1 - k : k)]));
+        e.axes[static_cast<std::size_t>(k)] = channel_axis(
+            s.channel(e.channel[static_cast<std::size_t>(reversed ? e.count - 1 - k : k)]));
     return e;
 }
 
@@ -49,7 +54,9 @@ void set_joint_rotation(const Skeleton& s, int j, const Mat3& m, std::span<doubl
     const JointEuler e = joint_euler(s, j);
     const bool reversed = s.convention() == EulerConvention::kFirstAppliedFirst;
     Vec3 current;
-    for (int k = 0; k < 3; ++k) current[k] = frame[static_cast<std::size_t>(e.channel[static_cast<std::size_t>(reversed ? 2 - k : k)])];
+    for (int k = 0; k < 3; ++k)
+        current[k] = frame[static_cast<std::size_t>(
+            e.channel[static_cast<std::size_t>(reversed ? 2 - k : k)])];
     const Vec3 angles = euler_nearest(euler_from_matrix(e.axes, m), current);
     for (int k = 0; k < 3; ++k) {
         const int c = e.channel[static_cast<std::size_t>(reversed ? 2 - k : k)];
@@ -66,13 +73,16 @@ Mat3 rotation_between(const Vec3& a, const Vec3& b) {
     return Eigen::AngleAxisd(std::atan2(s, c), axis / s).toRotationMatrix();
 }
 
-// Bends the knee until the ankle is `reach` metres from the hip (or as near as the knee's limits allow).
-void knee_for_reach(const Skeleton& s, const LegChain& leg, double reach, std::span<double> frame, std::span<Vec3> p, std::span<Mat3> r) {
+// Bends the knee until the ankle is `reach` metres from the hip (or as near as the knee's limits
+// allow).
+void knee_for_reach(const Skeleton& s, const LegChain& leg, double reach, std::span<double> frame,
+                    std::span<Vec3> p, std::span<Mat3> r) {
     const int c = s.channel_begin(leg.tibia);
     const auto distance = [&](double angle) {
         frame[static_cast<std::size_t>(c)] = angle;
         chain_fk(s, leg, frame, p, r);
-        return (p[static_cast<std::size_t>(leg.foot)] - p[static_cast<std::size_t>(leg.femur)]).norm();
+        return (p[static_cast<std::size_t>(leg.foot)] - p[static_cast<std::size_t>(leg.femur)])
+            .norm();
     };
     double angle = frame[static_cast<std::size_t>(c)];
     const double pose = angle;
@@ -98,7 +108,8 @@ void knee_for_reach(const Skeleton& s, const LegChain& leg, double reach, std::s
 // Turns the foot about the ankle, on its own channels, so the toe reaches `target` (damped least
 // squares; with the ankle in place the toe only moves on a sphere about it, which the foot's two
 // or three rotations cover).
-double polish(const Skeleton& s, const LegChain& leg, const Vec3& target, std::span<double> frame, std::span<Vec3> p, std::span<Mat3> r) {
+double polish(const Skeleton& s, const LegChain& leg, const Vec3& target, std::span<double> frame,
+              std::span<Vec3> p, std::span<Mat3> r) {
     constexpr int kMaxDofs = 6;
     std::array<int, kMaxDofs> channels{};
     int n = 0;
@@ -106,7 +117,9 @@ double polish(const Skeleton& s, const LegChain& leg, const Vec3& target, std::s
         if (channel_is_rotation(s.channel(c))) channels[static_cast<std::size_t>(n++)] = c;
     Eigen::Matrix<double, 3, kMaxDofs> jacobian = Eigen::Matrix<double, 3, kMaxDofs>::Zero();
     std::array<double, kMaxDofs> pose{};
-    for (int d = 0; d < n; ++d) pose[static_cast<std::size_t>(d)] = frame[static_cast<std::size_t>(channels[static_cast<std::size_t>(d)])];
+    for (int d = 0; d < n; ++d)
+        pose[static_cast<std::size_t>(d)] =
+            frame[static_cast<std::size_t>(channels[static_cast<std::size_t>(d)])];
     Vec3 e = target - p[static_cast<std::size_t>(leg.toe)];
     for (int iteration = 0; iteration < 8 && e.norm() > 1e-4; ++iteration) {
         for (int d = 0; d < n; ++d) {
@@ -118,12 +131,14 @@ double polish(const Skeleton& s, const LegChain& leg, const Vec3& target, std::s
             frame[c] = saved;
         }
         const auto J = jacobian.leftCols(n);
-        const Mat3 jjt = J * J.transpose() + 1e-8 * Mat3::Identity();  // damping: a tenth of a millimetre
+        const Mat3 jjt =
+            J * J.transpose() + 1e-8 * Mat3::Identity();  // damping: a tenth of a millimetre
         const Vec3 y = jjt.ldlt().solve(e);
         for (int d = 0; d < n; ++d) {
             const int c = channels[static_cast<std::size_t>(d)];
-            frame[static_cast<std::size_t>(c)] =
-                clamp_to_limit(s, c, frame[static_cast<std::size_t>(c)] + std::clamp(J.col(d).dot(y), -10.0, 10.0), pose[static_cast<std::size_t>(d)]);
+            frame[static_cast<std::size_t>(c)] = clamp_to_limit(
+                s, c, frame[static_cast<std::size_t>(c)] + std::clamp(J.col(d).dot(y), -10.0, 10.0),
+                pose[static_cast<std::size_t>(d)]);
         }
         chain_fk(s, leg, frame, p, r);
         e = target - p[static_cast<std::size_t>(leg.toe)];
@@ -143,38 +158,54 @@ Result<std::array<LegChain, 2>> leg_chains_find(const Skeleton& s) {
         leg.tibia = s.find_joint(side + "tibia");
         leg.foot = s.find_joint(side + "foot");
         leg.toe = s.find_joint(side + "toes");
-        for (const auto& [name, j] : {std::pair{"femur", leg.femur}, std::pair{"tibia", leg.tibia}, std::pair{"foot", leg.foot}, std::pair{"toes", leg.toe}})
-            if (j < 0) return Error{"skeleton '" + s.name() + "' has no bone " + side + name + " (feet and leg IK need CMU leg names)"};
-        if (s.parent(leg.tibia) != leg.femur || s.parent(leg.foot) != leg.tibia || s.parent(leg.toe) != leg.foot)
-            return Error{"skeleton '" + s.name() + "': the " + side + " leg is not the chain femur, tibia, foot, toes"};
-        if (joint_euler(s, leg.femur).count != 3 || s.joint_channel_count(leg.tibia) != 1 || !channel_is_rotation(s.channel(s.channel_begin(leg.tibia))))
-            return Error{"skeleton '" + s.name() + "': leg IK needs three rotations on " + side + "femur and one on " + side + "tibia"};
-        leg.length_m = (s.offset(leg.tibia).norm() + s.offset(leg.foot).norm()) * s.metres_per_unit();
+        for (const auto& [name, j] : {std::pair{"femur", leg.femur}, std::pair{"tibia", leg.tibia},
+                                      std::pair{"foot", leg.foot}, std::pair{"toes", leg.toe}})
+            if (j < 0)
+                return Error{"skeleton '" + s.name() + "' has no bone " + side + name +
+                             " (feet and leg IK need CMU leg names)"};
+        if (s.parent(leg.tibia) != leg.femur || s.parent(leg.foot) != leg.tibia ||
+            s.parent(leg.toe) != leg.foot)
+            return Error{"skeleton '" + s.name() + "': the " + side +
+                         " leg is not the chain femur, tibia, foot, toes"};
+        if (joint_euler(s, leg.femur).count != 3 || s.joint_channel_count(leg.tibia) != 1 ||
+            !channel_is_rotation(s.channel(s.channel_begin(leg.tibia))))
+            return Error{"skeleton '" + s.name() + "': leg IK needs three rotations on " + side +
+                         "femur and one on " + side + "tibia"};
+        leg.length_m =
+            (s.offset(leg.tibia).norm() + s.offset(leg.foot).norm()) * s.metres_per_unit();
     }
     return legs;
 }
 
-double leg_ik_solve(const Skeleton& s, const LegChain& leg, const Vec3& toe_target, std::span<double> frame, std::span<Vec3> p,
-                    std::span<Mat3> r) {
-    const std::size_t femur = static_cast<std::size_t>(leg.femur), tibia = static_cast<std::size_t>(leg.tibia),
-                      foot = static_cast<std::size_t>(leg.foot), toe = static_cast<std::size_t>(leg.toe);
+double leg_ik_solve(const Skeleton& s, const LegChain& leg, const Vec3& toe_target,
+                    std::span<double> frame, std::span<Vec3> p, std::span<Mat3> r) {
+    const std::size_t femur = static_cast<std::size_t>(leg.femur),
+                      tibia = static_cast<std::size_t>(leg.tibia),
+                      foot = static_cast<std::size_t>(leg.foot),
+                      toe = static_cast<std::size_t>(leg.toe);
     const Mat3 foot_world = r[foot];
     const Vec3 ankle_target = toe_target + (p[foot] - p[toe]);
     const Vec3 hip = p[femur];
     const double thigh = (p[tibia] - hip).norm(), shin = (p[foot] - p[tibia]).norm();
-    const double reach = std::clamp((ankle_target - hip).norm(), std::abs(thigh - shin) + 1e-4, thigh + shin - 1e-4);
+    const double reach =
+        std::clamp((ankle_target - hip).norm(), std::abs(thigh - shin) + 1e-4, thigh + shin - 1e-4);
     knee_for_reach(s, leg, reach, frame, p, r);
 
     // Swing the femur so the hip-to-ankle line points at the ankle's target.
     const Mat3 swing = rotation_between(p[foot] - hip, ankle_target - hip);
     const Mat3& parent = r[static_cast<std::size_t>(s.parent(leg.femur))];
     const Mat3& axis = s.axis(leg.femur);
-    set_joint_rotation(s, leg.femur, axis.transpose() * parent.transpose() * swing * r[femur] * axis, frame);
+    set_joint_rotation(s, leg.femur,
+                       axis.transpose() * parent.transpose() * swing * r[femur] * axis, frame);
     chain_fk(s, leg, frame, p, r);
 
     // The foot back to its orientation in the pose (as near as its channels allow), then polished.
     const JointEuler fe = joint_euler(s, leg.foot);
-    if (fe.count == 3) set_joint_rotation(s, leg.foot, s.axis(leg.foot).transpose() * r[tibia].transpose() * foot_world * s.axis(leg.foot), frame);
+    if (fe.count == 3)
+        set_joint_rotation(
+            s, leg.foot,
+            s.axis(leg.foot).transpose() * r[tibia].transpose() * foot_world * s.axis(leg.foot),
+            frame);
     chain_fk(s, leg, frame, p, r);
     return polish(s, leg, toe_target, frame, p, r);
 }

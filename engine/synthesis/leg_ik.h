@@ -33,7 +33,7 @@ Result<std::array<LegChain, 2>> leg_chains_find(const Skeleton& skeleton);
 // Moves the toe joint of `leg` to `toe_target` (world, metres). `positions` and `rotations`
 // hold the frame's forward kinematics (fk_pose) on entry and the leg's new joints on return.
 // Returns the toe's remaining distance from its target (metres): non-zero when out of reach.
-double leg_ik_solve(const Skeleton& skeleton, const LegChain& leg, const Vec3& toe_target, std::span<double> frame,
-                    std::span<Vec3> positions, std::span<Mat3> rotations);
+double leg_ik_solve(const Skeleton& skeleton, const LegChain& leg, const Vec3& toe_target,
+                    std::span<double> frame, std::span<Vec3> positions, std::span<Mat3> rotations);
 
 }  // namespace tdbn

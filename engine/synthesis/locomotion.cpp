@@ -10,10 +10,12 @@ namespace tdbn {
 namespace {
 
 constexpr double kDeg = 180.0 / std::numbers::pi;
-constexpr double kMaxLowering = 0.05;  // metres the pelvis may drop so that a planted leg reaches its toe
-constexpr double kHoldSlip = 0.02;     // metres a held toe may miss its place before it lets go
-constexpr double kWeightSteps = 3;     // steps over which a foot that touched down takes the weight
-constexpr double kFollowForward = 0.5, kFollowLateral = 0.25;  // shares of the gap to the feet's root closed per step
+constexpr double kMaxLowering =
+    0.05;  // metres the pelvis may drop so that a planted leg reaches its toe
+constexpr double kHoldSlip = 0.02;  // metres a held toe may miss its place before it lets go
+constexpr double kWeightSteps = 3;  // steps over which a foot that touched down takes the weight
+constexpr double kFollowForward = 0.5,
+                 kFollowLateral = 0.25;  // shares of the gap to the feet's root closed per step
 
 // From world to the heading frame (x lateral, z forward) and back, about +y.
 Vec3 to_heading_frame(const Vec3& v, double heading_degrees) {
@@ -28,30 +30,41 @@ Vec3 rotate_about_y(const Vec3& v, double degrees) {
 }  // namespace
 
 bool travel_mode_parse(const std::string& text, TravelMode& out) {
-    if (text == "none") out = TravelMode::kNone;
-    else if (text == "model") out = TravelMode::kModel;
-    else if (text == "feet") out = TravelMode::kFeet;
-    else return false;
+    if (text == "none")
+        out = TravelMode::kNone;
+    else if (text == "model")
+        out = TravelMode::kModel;
+    else if (text == "feet")
+        out = TravelMode::kFeet;
+    else
+        return false;
     return true;
 }
 
 const char* travel_mode_name(TravelMode mode) {
     switch (mode) {
-        case TravelMode::kNone: return "none";
-        case TravelMode::kModel: return "model";
-        case TravelMode::kFeet: return "feet";
+        case TravelMode::kNone:
+            return "none";
+        case TravelMode::kModel:
+            return "model";
+        case TravelMode::kFeet:
+            return "feet";
     }
     return "?";
 }
 
-TravelMode travel_mode_default(const GaitModel& model) { return model.layout.has_root_motion() ? TravelMode::kModel : TravelMode::kFeet; }
+TravelMode travel_mode_default(const GaitModel& model) {
+    return model.layout.has_root_motion() ? TravelMode::kModel : TravelMode::kFeet;
+}
 
 Result<Locomotion> Locomotion::create(const GaitModel& model, const LocomotionOptions& options) {
     Locomotion l;
     l.skeleton_ = &model.skeleton;
     l.options_ = options;
     if (options.travel == TravelMode::kModel && !model.layout.has_root_motion())
-        return Error{"travel by the model's channels needs a root-motion model (this one walks in place: use --travel feet)"};
+        return Error{
+            "travel by the model's channels needs a root-motion model (this one walks in place: "
+            "use --travel feet)"};
     auto root = root_channels_find(model.skeleton);
     if (!root) return root.error();
     l.root_channels_ = root.value();
@@ -71,11 +84,16 @@ Result<Locomotion> Locomotion::create(const GaitModel& model, const LocomotionOp
 
 void Locomotion::reset(std::span<const double> first) {
     const double unit = skeleton_->metres_per_unit();
-    model_heading_ = facing_reference_ = heading_ = target_heading_ = root_heading(root_channels_, first);
+    model_heading_ = facing_reference_ = heading_ = target_heading_ =
+        root_heading(root_channels_, first);
     offset_ = 0;
-    model_root_ = Vec3(first[static_cast<std::size_t>(root_channels_.tx)], first[static_cast<std::size_t>(root_channels_.ty)],
-                       first[static_cast<std::size_t>(root_channels_.tz)]) * unit;
-    root_ = options_.travel == TravelMode::kModel ? model_root_ : Vec3(0, model_root_.y(), 0);  // the height is set by the first step
+    model_root_ = Vec3(first[static_cast<std::size_t>(root_channels_.tx)],
+                       first[static_cast<std::size_t>(root_channels_.ty)],
+                       first[static_cast<std::size_t>(root_channels_.tz)]) *
+                  unit;
+    root_ = options_.travel == TravelMode::kModel
+                ? model_root_
+                : Vec3(0, model_root_.y(), 0);  // the height is set by the first step
     travel_root_ = root_;
     velocity_.setZero();
     pelvis_ = 0;
@@ -89,7 +107,8 @@ void Locomotion::reset(std::span<const double> first) {
 double Locomotion::steer(double dt) {
     const double walk = options_.walk_speed_m_s, run = options_.run_speed_m_s;
     const double t = std::clamp((speed_ - walk) / std::max(run - walk, 1e-6), 0.0, 1.0);
-    const double rate = options_.turn_rate_walk + t * (options_.turn_rate_run - options_.turn_rate_walk);
+    const double rate =
+        options_.turn_rate_walk + t * (options_.turn_rate_run - options_.turn_rate_walk);
     const double wanted = angle_unwrap_near(target_heading_ - facing_reference_, offset_);
     const double turn = std::clamp(wanted - offset_, -rate * dt, rate * dt);
     offset_ += turn;
@@ -113,22 +132,28 @@ void Locomotion::update_contacts(double dt, const Vec3& predicted_root) {
     const Vec3& body_root = positions_[0];
     for (int k = 0; k < 2; ++k) {
         FootState& f = feet_[static_cast<std::size_t>(k)];
-        const Vec3& toe = positions_[static_cast<std::size_t>(legs_[static_cast<std::size_t>(k)].toe)];
+        const Vec3& toe =
+            positions_[static_cast<std::size_t>(legs_[static_cast<std::size_t>(k)].toe)];
         const Vec3 local = to_heading_frame(toe - body_root, heading_);
         f.local_velocity = started_ ? Vec3((local - f.local) / dt) : Vec3::Zero();
         f.local = local;
-        const double above = predicted_root.y() + (toe.y() - body_root.y()) - options_.toe_clearance_m, forward = f.local_velocity.z();
+        const double above =
+                         predicted_root.y() + (toe.y() - body_root.y()) - options_.toe_clearance_m,
+                     forward = f.local_velocity.z();
         const bool was = f.contact;
-        if (!f.contact) f.contact = above <= options_.contact_on_m && forward <= options_.swing_speed_m_s;
-        else f.contact = above <= options_.contact_off_m && forward <= options_.swing_speed_m_s;
+        if (!f.contact)
+            f.contact = above <= options_.contact_on_m && forward <= options_.swing_speed_m_s;
+        else
+            f.contact = above <= options_.contact_off_m && forward <= options_.swing_speed_m_s;
         // In place the root does not travel, so a planted toe only keeps to the floor.
         f.planted_steps = f.contact && was ? f.planted_steps + 1 : 0;
         if (f.contact && (!was || options_.travel == TravelMode::kNone)) {
             // Where the toe was drawn last (so it does not jump as it lands), taken along from
             // the drawn root to the travelling one (the drawn root follows it a little behind),
             // or, in place and at the start, where the pose puts it.
-            const Vec3 world = started_ && options_.travel != TravelMode::kNone ? Vec3(f.drawn + (travel_root_ - root_))
-                                                                                  : Vec3(predicted_root + (toe - body_root));
+            const Vec3 world = started_ && options_.travel != TravelMode::kNone
+                                   ? Vec3(f.drawn + (travel_root_ - root_))
+                                   : Vec3(predicted_root + (toe - body_root));
             f.lock = Vec3(world.x(), options_.toe_clearance_m, world.z());
         }
     }
@@ -149,7 +174,9 @@ void Locomotion::travel(double dt, const Vec3& predicted_root, double turned) {
         const FootState& f = feet_[static_cast<std::size_t>(k)];
         if (!f.contact) continue;
         const double w = std::min(1.0, (f.planted_steps + 1.0) / kWeightSteps);
-        sum += w * (f.lock - (positions_[static_cast<std::size_t>(legs_[static_cast<std::size_t>(k)].toe)] - body_root));
+        sum += w * (f.lock -
+                    (positions_[static_cast<std::size_t>(legs_[static_cast<std::size_t>(k)].toe)] -
+                     body_root));
         weights += w;
         ++planted;
     }
@@ -173,7 +200,8 @@ void Locomotion::travel(double dt, const Vec3& predicted_root, double turned) {
         // the few centimetres between): mean-field strides push back unevenly, and the body
         // should not surge and sway with every step.
         const Vec3 gap = to_heading_frame(travel_root_ - root_, heading_);
-        const Vec3 step = rotate_about_y(Vec3(kFollowLateral * gap.x(), 0, kFollowForward * gap.z()), heading_);
+        const Vec3 step =
+            rotate_about_y(Vec3(kFollowLateral * gap.x(), 0, kFollowForward * gap.z()), heading_);
         root_.x() += step.x();
         root_.z() += step.z();
     } else {
@@ -182,8 +210,10 @@ void Locomotion::travel(double dt, const Vec3& predicted_root, double turned) {
     }
     if (dt > 0 && started_) {
         const Vec3 v((travel_root_.x() - before.x()) / dt, 0, (travel_root_.z() - before.z()) / dt);
-        // Through a flight (no foot down) the body keeps its velocity; otherwise it follows the feet.
-        if (planted > 0 || options_.travel != TravelMode::kFeet) velocity_ = 0.5 * velocity_ + 0.5 * v;
+        // Through a flight (no foot down) the body keeps its velocity; otherwise it follows the
+        // feet.
+        if (planted > 0 || options_.travel != TravelMode::kFeet)
+            velocity_ = 0.5 * velocity_ + 0.5 * v;
         speed_ = 0.9 * speed_ + 0.1 * v.norm();
     }
 }
@@ -198,8 +228,11 @@ void Locomotion::place_vertically(double body_root_y, double model_root_y) {
         bool any = false;
         for (int k = 0; k < 2; ++k) {
             if (!feet_[static_cast<std::size_t>(k)].contact) continue;
-            const double toe_y = positions_[static_cast<std::size_t>(legs_[static_cast<std::size_t>(k)].toe)].y() - body_root_y;
-                const double p = options_.toe_clearance_m - toe_y;  // the root height that puts this toe on the floor
+            const double toe_y =
+                positions_[static_cast<std::size_t>(legs_[static_cast<std::size_t>(k)].toe)].y() -
+                body_root_y;
+            const double p = options_.toe_clearance_m -
+                             toe_y;  // the root height that puts this toe on the floor
             wanted = any ? std::min(wanted, p) : p;
             any = true;
         }
@@ -212,15 +245,21 @@ void Locomotion::place_vertically(double body_root_y, double model_root_y) {
         FootState& f = feet_[static_cast<std::size_t>(k)];
         if (!f.contact) continue;
         const LegChain& leg = legs_[static_cast<std::size_t>(k)];
-        const Vec3 offset = positions_[static_cast<std::size_t>(leg.foot)] - positions_[static_cast<std::size_t>(leg.toe)];
+        const Vec3 offset = positions_[static_cast<std::size_t>(leg.foot)] -
+                            positions_[static_cast<std::size_t>(leg.toe)];
         const Vec3 hip = root_ + (positions_[static_cast<std::size_t>(leg.femur)] - positions_[0]);
-        const Vec3 ankle = f.lock + offset;  // where the ankle would be, the foot's orientation kept
-        const double reach = leg.length_m * 0.99, dx = std::hypot(ankle.x() - hip.x(), ankle.z() - hip.z());
-        const double lowering = dx < reach ? hip.y() - (ankle.y() + std::sqrt(reach * reach - dx * dx)) : 1e9;
+        const Vec3 ankle =
+            f.lock + offset;  // where the ankle would be, the foot's orientation kept
+        const double reach = leg.length_m * 0.99,
+                     dx = std::hypot(ankle.x() - hip.x(), ankle.z() - hip.z());
+        const double lowering =
+            dx < reach ? hip.y() - (ankle.y() + std::sqrt(reach * reach - dx * dx)) : 1e9;
         // A foot the body has left too far behind (or beside) lets go; otherwise the pelvis
         // comes down so the leg reaches it.
-        if (lowering > kMaxLowering) f.contact = false, f.left_behind = true;
-        else if (lowering > 0) root_.y() -= lowering;
+        if (lowering > kMaxLowering)
+            f.contact = false, f.left_behind = true;
+        else if (lowering > 0)
+            root_.y() -= lowering;
     }
 }
 
@@ -238,8 +277,10 @@ void Locomotion::plant_feet(std::span<double> out, double body_root_y, double dt
         FootState& f = feet_[static_cast<std::size_t>(k)];
         const LegChain& leg = legs_[static_cast<std::size_t>(k)];
         const Vec3 toe = positions_[static_cast<std::size_t>(leg.toe)];
-        if (f.contact) f.hold = 1, f.left_behind = false;
-        else if (f.hold > 0 && (toe.y() > clear || f.left_behind)) f.hold = std::max(0.0, f.hold - 1.0 / std::max(options_.release_steps, 1));
+        if (f.contact)
+            f.hold = 1, f.left_behind = false;
+        else if (f.hold > 0 && (toe.y() > clear || f.left_behind))
+            f.hold = std::max(0.0, f.hold - 1.0 / std::max(options_.release_steps, 1));
         Vec3 target;
         if (f.contact) {
             target = f.lock;
@@ -258,7 +299,8 @@ void Locomotion::plant_feet(std::span<double> out, double body_root_y, double dt
         leg_ik_solve(*skeleton_, leg, target, frame_, positions_, rotations_);
         // A held toe the leg cannot keep at its place (the body went on without it) lets go and
         // comes up into its swing rather than slide along the floor.
-        if (f.hold > 0 && (positions_[static_cast<std::size_t>(leg.toe)] - target).norm() > kHoldSlip) {
+        if (f.hold > 0 &&
+            (positions_[static_cast<std::size_t>(leg.toe)] - target).norm() > kHoldSlip) {
             f.contact = false;
             f.left_behind = true;
             f.hold = std::max(0.0, f.hold - 1.0 / std::max(options_.release_steps, 1));
@@ -271,8 +313,10 @@ void Locomotion::plant_feet(std::span<double> out, double body_root_y, double dt
         // Out of reach, the leg stretches towards its target; it must not end under the floor.
         if (positions_[static_cast<std::size_t>(leg.toe)].y() < floor - 0.005) {
             std::copy(out.begin(), out.end(), frame_.begin());
-            fk_pose(*skeleton_, frame_, positions_, rotations_);  // `out` has the world root: world positions
-            leg_ik_solve(*skeleton_, leg, Vec3(toe.x(), std::max(toe.y(), floor), toe.z()), frame_, positions_, rotations_);
+            fk_pose(*skeleton_, frame_, positions_,
+                    rotations_);  // `out` has the world root: world positions
+            leg_ik_solve(*skeleton_, leg, Vec3(toe.x(), std::max(toe.y(), floor), toe.z()), frame_,
+                         positions_, rotations_);
         }
         for (std::size_t c = 0; c < frame_.size(); ++c) out[c] = frame_[c];
         f.drawn = positions_[static_cast<std::size_t>(leg.toe)];
@@ -284,25 +328,34 @@ void Locomotion::plant_feet(std::span<double> out, double body_root_y, double dt
 // body's frame), in proportion between.
 double Locomotion::swing_lift(const FootState& f, const Vec3& toe, double dt) const {
     const double s0 = options_.swing_speed_m_s;
-    const double ground = started_ && dt > 0 ? std::hypot(toe.x() - f.drawn.x(), toe.z() - f.drawn.z()) / dt : 0.0;
+    const double ground =
+        started_ && dt > 0 ? std::hypot(toe.x() - f.drawn.x(), toe.z() - f.drawn.z()) / dt : 0.0;
     const double speed = std::max(ground, f.local_velocity.z());
     return options_.swing_clearance_m * std::clamp((speed - s0) / s0, 0.0, 1.0);
 }
 
 void Locomotion::apply(std::span<const double> model_frame, double dt, std::span<double> out) {
     const double unit = skeleton_->metres_per_unit();
-    const Vec3 model_root = Vec3(model_frame[static_cast<std::size_t>(root_channels_.tx)], model_frame[static_cast<std::size_t>(root_channels_.ty)],
-                                 model_frame[static_cast<std::size_t>(root_channels_.tz)]) * unit;
+    const Vec3 model_root = Vec3(model_frame[static_cast<std::size_t>(root_channels_.tx)],
+                                 model_frame[static_cast<std::size_t>(root_channels_.ty)],
+                                 model_frame[static_cast<std::size_t>(root_channels_.tz)]) *
+                            unit;
     model_heading_ = angle_unwrap_near(root_heading(root_channels_, model_frame), model_heading_);
-    facing_reference_ = started_ ? angle_unwrap_near(facing_reference_ + 0.05 * (model_heading_ - facing_reference_), facing_reference_) : model_heading_;
+    facing_reference_ =
+        started_
+            ? angle_unwrap_near(facing_reference_ + 0.05 * (model_heading_ - facing_reference_),
+                                facing_reference_)
+            : model_heading_;
     const double turned = steer(dt);
     body_pose(model_frame, out);
     const double body_root_y = positions_[0].y();
     // Where the root would be without the feet: the model's displacement (turned by the steering)
     // or the velocity carried.
     Vec3 predicted(travel_root_.x(), root_.y(), travel_root_.z());
-    if (options_.travel == TravelMode::kModel && started_) predicted += rotate_about_y(model_root - model_root_, offset_);
-    else if (options_.travel == TravelMode::kFeet) predicted += velocity_ * dt;
+    if (options_.travel == TravelMode::kModel && started_)
+        predicted += rotate_about_y(model_root - model_root_, offset_);
+    else if (options_.travel == TravelMode::kFeet)
+        predicted += velocity_ * dt;
     model_root_ = model_root;
     if (has_legs_) update_contacts(dt, predicted);
     travel(dt, predicted, turned);
@@ -314,7 +367,8 @@ void Locomotion::apply(std::span<const double> model_frame, double dt, std::span
     started_ = true;
 }
 
-Result<Motion> locomote(const GaitModel& model, const Motion& generated, const std::vector<double>& headings, const LocomotionOptions& options) {
+Result<Motion> locomote(const GaitModel& model, const Motion& generated,
+                        const std::vector<double>& headings, const LocomotionOptions& options) {
     auto made = Locomotion::create(model, options);
     if (!made) return made.error();
     Locomotion& l = made.value();
@@ -325,8 +379,10 @@ Result<Motion> locomote(const GaitModel& model, const Motion& generated, const s
     l.reset(generated.frame(0));
     const double facing = l.heading(), dt = 1.0 / generated.fps;
     for (int t = 0; t < generated.frame_count(); ++t) {
-        if (t < static_cast<int>(headings.size())) l.set_target_heading(facing + headings[static_cast<std::size_t>(t)]);
-        l.apply(generated.frame(t), dt, {out.values.col(t).data(), static_cast<std::size_t>(out.channel_count())});
+        if (t < static_cast<int>(headings.size()))
+            l.set_target_heading(facing + headings[static_cast<std::size_t>(t)]);
+        l.apply(generated.frame(t), dt,
+                {out.values.col(t).data(), static_cast<std::size_t>(out.channel_count())});
     }
     return out;
 }

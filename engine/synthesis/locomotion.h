@@ -44,30 +44,31 @@ TravelMode travel_mode_default(const GaitModel& model);
 struct LocomotionOptions {
     TravelMode travel = TravelMode::kFeet;
     bool foot_ik = true;
-    double toe_clearance_m = 0.03;      // the toe joint's height above the floor when planted
-    double contact_on_m = 0.03;         // a contact starts within this of the floor ...
-    double contact_off_m = 0.05;        // ... and ends above this
-    double swing_speed_m_s = 0.6;       // or when the toe swings forward faster than this
-    double swing_clearance_m = 0.035;   // a swinging toe stays this far above the floor
-    int release_steps = 4;              // steps over which a released foot returns to its pose
-    double turn_rate_walk = 90, turn_rate_run = 60;  // degrees per second
+    double toe_clearance_m = 0.03;     // the toe joint's height above the floor when planted
+    double contact_on_m = 0.03;        // a contact starts within this of the floor ...
+    double contact_off_m = 0.05;       // ... and ends above this
+    double swing_speed_m_s = 0.6;      // or when the toe swings forward faster than this
+    double swing_clearance_m = 0.035;  // a swinging toe stays this far above the floor
+    int release_steps = 4;             // steps over which a released foot returns to its pose
+    double turn_rate_walk = 90, turn_rate_run = 60;    // degrees per second
     double walk_speed_m_s = 1.3, run_speed_m_s = 3.0;  // speeds at which those turn rates apply
 };
 
 // What a foot is doing.
 struct FootState {
     bool contact = false;
-    double hold = 0;                    // 1 while planted, easing to 0 after lift-off
-    Vec3 lock = Vec3::Zero();           // world position (metres) where its toe is held
-    Vec3 local = Vec3::Zero();          // toe relative to the root in the heading frame (x lateral, z forward)
-    Vec3 local_velocity = Vec3::Zero(); // its velocity, m/s
-    bool left_behind = false;           // the last contact ended because the leg could not reach
-    int planted_steps = 0;              // steps since the contact began
-    Vec3 drawn = Vec3::Zero();          // world position of the toe as last drawn, metres
+    double hold = 0;           // 1 while planted, easing to 0 after lift-off
+    Vec3 lock = Vec3::Zero();  // world position (metres) where its toe is held
+    Vec3 local =
+        Vec3::Zero();  // toe relative to the root in the heading frame (x lateral, z forward)
+    Vec3 local_velocity = Vec3::Zero();  // its velocity, m/s
+    bool left_behind = false;            // the last contact ended because the leg could not reach
+    int planted_steps = 0;               // steps since the contact began
+    Vec3 drawn = Vec3::Zero();           // world position of the toe as last drawn, metres
 };
 
 class Locomotion {
-public:
+  public:
     // For `model`'s skeleton; fails when the skeleton lacks a translating root, or (with
     // foot_ik or feet travel) CMU leg names.
     static Result<Locomotion> create(const GaitModel& model, const LocomotionOptions& options);
@@ -80,14 +81,14 @@ public:
     // channel values; root translation in the skeleton's units). `dt` in seconds.
     void apply(std::span<const double> model_frame, double dt, std::span<double> out);
 
-    double heading() const { return heading_; }            // the body's facing, degrees
+    double heading() const { return heading_; }  // the body's facing, degrees
     double target_heading() const { return target_heading_; }
-    const Vec3& root() const { return root_; }             // world, metres
+    const Vec3& root() const { return root_; }  // world, metres
     const std::array<FootState, 2>& feet() const { return feet_; }
-    double speed() const { return speed_; }                // ground speed, m/s, smoothed
+    double speed() const { return speed_; }  // ground speed, m/s, smoothed
     const LocomotionOptions& options() const { return options_; }
 
-private:
+  private:
     Locomotion() = default;
     double steer(double dt);
     void body_pose(std::span<const double> model_frame, std::span<double> out);
@@ -109,20 +110,21 @@ private:
     Vec3 travel_root_ = Vec3::Zero();          // where the feet (or the model) put it on the ground
     Vec3 model_root_ = Vec3::Zero();           // the model's own root (root-motion models), metres
     Vec3 velocity_ = Vec3::Zero();             // ground velocity carried through flight, m/s
-    double pelvis_ = 0;                        // root height from the planted feet (in place), metres
+    double pelvis_ = 0;  // root height from the planted feet (in place), metres
     double speed_ = 0;
-    double facing_reference_ = 0;              // the model's facing, smoothed (its sway removed)
+    double facing_reference_ = 0;  // the model's facing, smoothed (its sway removed)
     bool started_ = false;
-    Vec3 angles_ = Vec3::Zero();               // root angles written last (Euler branch)
+    Vec3 angles_ = Vec3::Zero();  // root angles written last (Euler branch)
     std::array<FootState, 2> feet_{};
-    std::vector<Vec3> positions_;              // body-frame FK of the current frame
+    std::vector<Vec3> positions_;  // body-frame FK of the current frame
     std::vector<Mat3> rotations_;
     std::vector<double> frame_;
 };
 
 // Runs locomotion over generated frames (one per step, at `motion.fps`), with a target heading
 // per step (degrees, relative to the first step's facing); the result has root translation.
-Result<Motion> locomote(const GaitModel& model, const Motion& generated, const std::vector<double>& target_heading_per_step,
+Result<Motion> locomote(const GaitModel& model, const Motion& generated,
+                        const std::vector<double>& target_heading_per_step,
                         const LocomotionOptions& options);
 
 }  // namespace tdbn

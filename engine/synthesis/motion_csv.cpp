@@ -15,7 +15,9 @@ std::string motion_csv_format(const Skeleton& s, const Motion& m, const GaitVoca
         out += std::to_string(f);
         out += ',';
         num(f / m.fps);
-        const GaitCommand c = f < static_cast<int>(commands.size()) ? commands[static_cast<std::size_t>(f)] : GaitCommand{};
+        const GaitCommand c = f < static_cast<int>(commands.size())
+                                  ? commands[static_cast<std::size_t>(f)]
+                                  : GaitCommand{};
         for (int g = 0; g < gaits.count(); ++g) {
             out += ',';
             num(c.weight[static_cast<std::size_t>(g)]);

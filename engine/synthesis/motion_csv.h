@@ -12,7 +12,8 @@
 
 namespace tdbn {
 
-std::string motion_csv_format(const Skeleton& skeleton, const Motion& motion, const GaitVocabulary& gaits,
+std::string motion_csv_format(const Skeleton& skeleton, const Motion& motion,
+                              const GaitVocabulary& gaits,
                               const std::vector<GaitCommand>& commands);
 
 }  // namespace tdbn

@@ -21,6 +21,7 @@ bool script_number(std::string_view text, double& out);
 
 // Splits `text` into items and checks their steps. `what` starts every error ("heading script"),
 // which names the offending item. The views point into `text`.
-Result<std::vector<StepScriptItem>> step_script_split(std::string_view text, const std::string& what);
+Result<std::vector<StepScriptItem>> step_script_split(std::string_view text,
+                                                      const std::string& what);
 
 }  // namespace tdbn

@@ -54,31 +54,39 @@ std::string section(const std::string& md) {
 
 }  // namespace
 
-TEST_CASE("report: the analysis section gives each variant's recognition beside the nearest centroid's, and the hesitation") {
+TEST_CASE(
+    "report: the analysis section gives each variant's recognition beside the nearest centroid's, "
+    "and the hesitation") {
     const std::string s = section(experiment_report_markdown(results(true), {}));
     CHECK(s.find("| nearest centroid | 87.5% | 14.5 | 21 | 1 of 16 |") != std::string::npos);
-    CHECK(s.find("| model, original | 98.0% ± 1.4% | 1.5 ± 0.7 | 2.5 ± 0.7 | 0.0 ± 0.0 |") != std::string::npos);
+    CHECK(s.find("| model, original | 98.0% ± 1.4% | 1.5 ± 0.7 | 2.5 ± 0.7 | 0.0 ± 0.0 |") !=
+          std::string::npos);
     CHECK(s.find("| model, R | 97.0% ± 0.0% | 3.0 ± 0.0 | 4.0 ± 0.0 |") != std::string::npos);
     CHECK(s.find("| model, S | n/a") != std::string::npos);
     CHECK(s.find("against the longest in any training clip: 0 steps") != std::string::npos);
     CHECK(s.find("| original | 35.0 ± 7.1 |") != std::string::npos);
     CHECK(s.find("| R | 50.0 ± 0.0 |") != std::string::npos);
     const std::vector<RunMetric> metrics = run_metrics(results(true));
-    CHECK(run_metric(metrics, "recognition_heldout_share").of(results(true).runs[1]) == doctest::Approx(0.97));
+    CHECK(run_metric(metrics, "recognition_heldout_share").of(results(true).runs[1]) ==
+          doctest::Approx(0.97));
     CHECK(run_metric(metrics, "hesitation_steps").of(results(true).runs[2]) == 50);
 }
 
 TEST_CASE("report: without held-out clips the analysis section says none") {
     const ExperimentResults r = results(false);
     const std::string s = section(experiment_report_markdown(r, {}));
-    CHECK(s.find("Recognition: none, the data description names no held-out clips.") != std::string::npos);
+    CHECK(s.find("Recognition: none, the data description names no held-out clips.") !=
+          std::string::npos);
     CHECK(s.find("nearest centroid") == std::string::npos);
     CHECK(std::isnan(run_metric(run_metrics(r), "switches_missed").of(r.runs[0])));
 }
 
-TEST_CASE("analysis figures: a recogniser that names each clip's gait from its start switches at the join") {
+TEST_CASE(
+    "analysis figures: a recogniser that names each clip's gait from its start switches at the "
+    "join") {
     const Skeleton s = asf_read(test::fixture("tiny.asf")).value();
-    // Two clips of 60 frames at 120 fps whose thigh RX is the gait: 0 for the first, 40 for the second.
+    // Two clips of 60 frames at 120 fps whose thigh RX is the gait: 0 for the first, 40 for the
+    // second.
     ClipSet clips;
     for (int g = 0; g < 2; ++g) {
         Motion m;
@@ -108,8 +116,12 @@ TEST_CASE("analysis figures: a recogniser that names each clip's gait from its s
 }
 
 TEST_CASE("leg hesitation: the longest stretch of a still foot") {
-    const Skeleton s = gait_model_load(std::string(TDBN_SOURCE_DIR) + "/assets/models/original.tdbn").value().skeleton;
-    CHECK(longest_leg_hesitation(asf_read(test::fixture("tiny.asf")).value(), Motion{}) == -1);  // no femurs
+    const Skeleton s =
+        gait_model_load(std::string(TDBN_SOURCE_DIR) + "/assets/models/original.tdbn")
+            .value()
+            .skeleton;
+    CHECK(longest_leg_hesitation(asf_read(test::fixture("tiny.asf")).value(), Motion{}) ==
+          -1);  // no femurs
     // Both thighs swing 30 degrees every 5 steps; the left one rests at 0 over steps 200-249, the
     // right one over steps 400-429.
     Motion m;

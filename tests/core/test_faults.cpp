@@ -2,7 +2,6 @@
 // together or not at all, temporaries of killed processes, children that die with their parent,
 // and option values out of their limits.
 #include <doctest/doctest.h>
-
 #include <signal.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
@@ -27,20 +26,24 @@ namespace {
 struct ScratchDir {
     std::string path;
     explicit ScratchDir(const std::string& name)
-        : path((fs::temp_directory_path() / ("tdbn_" + name + "_" + std::to_string(::getpid()))).string()) {
+        : path((fs::temp_directory_path() / ("tdbn_" + name + "_" + std::to_string(::getpid())))
+                   .string()) {
         fs::remove_all(path);
         fs::create_directories(path);
     }
     ~ScratchDir() { fs::remove_all(path); }
     std::vector<std::string> names() const {
         std::vector<std::string> out;
-        for (const auto& e : fs::directory_iterator(path)) out.push_back(e.path().filename().string());
+        for (const auto& e : fs::directory_iterator(path))
+            out.push_back(e.path().filename().string());
         std::sort(out.begin(), out.end());
         return out;
     }
 };
 
-bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+bool contains(const std::string& text, const std::string& part) {
+    return text.find(part) != std::string::npos;
+}
 
 // A pid that no process has: a child that has exited and been reaped.
 pid_t dead_pid() {
@@ -79,7 +82,8 @@ TEST_CASE("file_read_all refuses a folder and a FIFO at once, naming the path") 
     CHECK(contains(device.error().message, "is not a regular file"));
     auto missing = file_read_all(dir.path + "/none.txt");
     REQUIRE(!missing.ok());
-    CHECK(missing.error().message == dir.path + "/none.txt: cannot open file for reading: No such file or directory");
+    CHECK(missing.error().message ==
+          dir.path + "/none.txt: cannot open file for reading: No such file or directory");
 }
 
 TEST_CASE("a FileTransaction writes every output or none") {
@@ -114,7 +118,8 @@ TEST_CASE("a FileTransaction writes every output or none") {
     CHECK(!twice.add(dir.path + "/c.txt", "2").ok());
 }
 
-TEST_CASE("temporaries of killed processes are removed when the path is written again; live ones stay") {
+TEST_CASE(
+    "temporaries of killed processes are removed when the path is written again; live ones stay") {
     ScratchDir dir("stale");
     const std::string out = dir.path + "/m.tdbn";
     const std::string stale = out + ".tmp-" + std::to_string(dead_pid());
@@ -157,7 +162,8 @@ TEST_CASE("a child started with child_run dies when its parent is killed") {
         auto code = child_run([&] {
             file_write_atomic(pid_file, std::to_string(::getpid())).ok();
             std::this_thread::sleep_for(std::chrono::seconds(3));
-            file_write_atomic(late_file, "the child outlived its parent").ok();  // must never happen
+            file_write_atomic(late_file, "the child outlived its parent")
+                .ok();  // must never happen
             return 0;
         });
         ::_exit(code.ok() ? code.value() : 99);
@@ -165,7 +171,8 @@ TEST_CASE("a child started with child_run dies when its parent is killed") {
     pid_t child = 0;
     for (int i = 0; i < 500 && child == 0; ++i) {
         std::this_thread::sleep_for(std::chrono::milliseconds(10));
-        if (auto text = file_read_all(pid_file); text.ok() && !text.value().empty()) child = std::stoi(text.value());
+        if (auto text = file_read_all(pid_file); text.ok() && !text.value().empty())
+            child = std::stoi(text.value());
     }
     REQUIRE(child > 0);
     ::kill(parent, SIGKILL);
@@ -184,13 +191,16 @@ TEST_CASE("a child started with child_run dies when its parent is killed") {
 TEST_CASE("option values: not a number, out of the limits, or fine, each with a short message") {
     CHECK(bounded_number_problem("abc", 1, 100000, true) == "'abc' is not a whole number");
     CHECK(bounded_number_problem("1e3", 1, 100000, true) == "'1e3' is not a whole number");
-    CHECK(bounded_number_problem("10000000", 1, 100000, true) == "10000000 is more than the limit of 100000");
+    CHECK(bounded_number_problem("10000000", 1, 100000, true) ==
+          "10000000 is more than the limit of 100000");
     CHECK(bounded_number_problem("0", 1, 100000, true) == "0 is less than the minimum of 1");
     CHECK(bounded_number_problem("300", 1, 100000, true).empty());
     CHECK(bounded_number_problem("1e12", 0.01, 10000) == "1e+12 is more than the limit of 10000");
     CHECK(bounded_number_problem("1e308", 0.01, 10000) == "1e+308 is more than the limit of 10000");
-    CHECK(bounded_number_problem("1e999", 0.01, 10000) == "'1e999' is out of range (limits 0.01 .. 10000)");
-    CHECK(bounded_number_problem("1e-310", 1e-6, 1000) == "1e-310 is less than the minimum of 1e-06");
+    CHECK(bounded_number_problem("1e999", 0.01, 10000) ==
+          "'1e999' is out of range (limits 0.01 .. 10000)");
+    CHECK(bounded_number_problem("1e-310", 1e-6, 1000) ==
+          "1e-310 is less than the minimum of 1e-06");
     CHECK(bounded_number_problem("nan", 1e-6, 1000) == "'nan' is not a finite number");
     CHECK(bounded_number_problem("0.01", 1e-6, 1000).empty());
     CHECK(bounded_number_problem("", 1e-6, 1000) == "'' is not a number");

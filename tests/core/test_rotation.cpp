@@ -15,7 +15,8 @@ TEST_CASE("axis_rotation turns x into y about z by +90 degrees") {
 }
 
 TEST_CASE("euler_from_matrix inverts euler_to_matrix for all six orders") {
-    const std::array<std::array<int, 3>, 6> orders = {{{0, 1, 2}, {0, 2, 1}, {1, 0, 2}, {1, 2, 0}, {2, 0, 1}, {2, 1, 0}}};
+    const std::array<std::array<int, 3>, 6> orders = {
+        {{0, 1, 2}, {0, 2, 1}, {1, 0, 2}, {1, 2, 0}, {2, 0, 1}, {2, 1, 0}}};
     std::mt19937 rng(7);
     std::uniform_real_distribution<double> outer(-179.0, 179.0), middle(-89.0, 89.0);
     for (const auto& order : orders) {
@@ -29,7 +30,8 @@ TEST_CASE("euler_from_matrix inverts euler_to_matrix for all six orders") {
         const Mat3 locked = euler_to_matrix(order, Vec3(30.0, 90.0, 20.0));
         CHECK(euler_to_matrix(order, euler_from_matrix(order, locked)).isApprox(locked, 1e-9));
         const Mat3 locked_neg = euler_to_matrix(order, Vec3(-50.0, -90.0, 10.0));
-        CHECK(euler_to_matrix(order, euler_from_matrix(order, locked_neg)).isApprox(locked_neg, 1e-9));
+        CHECK(euler_to_matrix(order, euler_from_matrix(order, locked_neg))
+                  .isApprox(locked_neg, 1e-9));
     }
 }
 
@@ -40,7 +42,8 @@ TEST_CASE("angle_unwrap_near picks the representative closest to the reference")
 }
 
 TEST_CASE("euler_nearest returns the same rotation, on the branch next to the reference") {
-    const std::array<std::array<int, 3>, 6> orders = {{{0, 1, 2}, {0, 2, 1}, {1, 0, 2}, {1, 2, 0}, {2, 0, 1}, {2, 1, 0}}};
+    const std::array<std::array<int, 3>, 6> orders = {
+        {{0, 1, 2}, {0, 2, 1}, {1, 0, 2}, {1, 2, 0}, {2, 0, 1}, {2, 1, 0}}};
     for (const auto& order : orders) {
         // A yaw past 90 degrees: euler_from_matrix gives the other branch (middle angle <= 90).
         const Vec3 wanted(3.0, 120.0, -4.0);

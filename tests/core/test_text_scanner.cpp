@@ -1,8 +1,8 @@
 #include <doctest/doctest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
-#include <unistd.h>
 
 #include "core/atomic_file.h"
 #include "core/text_scanner.h"
@@ -48,7 +48,8 @@ TEST_CASE("parse_finite rejects garbage, NaN and infinity") {
 }
 
 TEST_CASE("file_write_atomic replaces whole files and refuses to overwrite without permission") {
-    const std::string dir = std::filesystem::temp_directory_path() / ("tdbn_atomic_" + std::to_string(::getpid()));
+    const std::string dir =
+        std::filesystem::temp_directory_path() / ("tdbn_atomic_" + std::to_string(::getpid()));
     std::filesystem::create_directories(dir);
     const std::string path = dir + "/out.txt";
     REQUIRE(file_write_atomic(path, "first").ok());

@@ -8,7 +8,8 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     static const tdbn::Skeleton skeleton = tdbn::asf_read(TDBN_TEST_FIXTURES "/tiny.asf").value();
-    auto r = tdbn::amc_parse(std::string_view(reinterpret_cast<const char*>(data), size), skeleton, "fuzz.amc");
+    auto r = tdbn::amc_parse(std::string_view(reinterpret_cast<const char*>(data), size), skeleton,
+                             "fuzz.amc");
     (void)r.ok();
     return 0;
 }

@@ -6,7 +6,8 @@
 #include "mocap/asf_reader.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-    auto r = tdbn::asf_parse(std::string_view(reinterpret_cast<const char*>(data), size), "fuzz.asf");
+    auto r =
+        tdbn::asf_parse(std::string_view(reinterpret_cast<const char*>(data), size), "fuzz.asf");
     (void)r.ok();
     return 0;
 }

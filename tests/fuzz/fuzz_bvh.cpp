@@ -7,7 +7,8 @@
 #include "mocap/bvh_io.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-    auto r = tdbn::bvh_parse(std::string_view(reinterpret_cast<const char*>(data), size), "fuzz.bvh");
+    auto r =
+        tdbn::bvh_parse(std::string_view(reinterpret_cast<const char*>(data), size), "fuzz.bvh");
     (void)r.ok();
     return 0;
 }

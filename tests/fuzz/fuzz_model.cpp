@@ -32,7 +32,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if (size < 8) return 0;
     std::string fixed(raw);
     const std::uint64_t sum = tdbn::fnv1a64(std::string_view(fixed).substr(0, size - 8));
-    for (int i = 0; i < 8; ++i) fixed[size - 8 + static_cast<std::size_t>(i)] = static_cast<char>((sum >> (8 * i)) & 0xff);
+    for (int i = 0; i < 8; ++i)
+        fixed[size - 8 + static_cast<std::size_t>(i)] = static_cast<char>((sum >> (8 * i)) & 0xff);
     if (fixed != raw) load_and_step(fixed);
     return 0;
 }

@@ -29,7 +29,8 @@ Skeleton body() {
     d.name = "synthetic body";
     d.metres_per_unit = 0.0254 / 0.45;
     d.convention = EulerConvention::kFirstAppliedFirst;
-    const auto joint = [&](const std::string& name, int parent, Vec3 offset, std::vector<Channel> channels) {
+    const auto joint = [&](const std::string& name, int parent, Vec3 offset,
+                           std::vector<Channel> channels) {
         JointDesc j;
         j.name = name;
         j.parent = parent;
@@ -39,8 +40,10 @@ Skeleton body() {
         return static_cast<int>(d.joints.size()) - 1;
     };
     const std::vector<Channel> rx = {Channel::kRx}, rxz = {Channel::kRx, Channel::kRz};
-    joint("root", -1, Vec3::Zero(), {Channel::kTx, Channel::kTy, Channel::kTz, Channel::kRx, Channel::kRy, Channel::kRz});
-    const int back = joint("lowerback", 0, Vec3::Zero(), {Channel::kRx, Channel::kRy, Channel::kRz});
+    joint("root", -1, Vec3::Zero(),
+          {Channel::kTx, Channel::kTy, Channel::kTz, Channel::kRx, Channel::kRy, Channel::kRz});
+    const int back =
+        joint("lowerback", 0, Vec3::Zero(), {Channel::kRx, Channel::kRy, Channel::kRz});
     const int neck = joint("lowerneck", back, Vec3(0, 8, 0), rxz);
     d.joints[static_cast<std::size_t>(neck)].end_site = Vec3(0, 3, 0);
     for (const std::string side : {"l", "r"}) {
@@ -48,7 +51,8 @@ Skeleton body() {
         const int humerus = joint(side + "humerus", back, Vec3(3 * x, 7, 0), rxz);
         const int radius = joint(side + "radius", humerus, Vec3(0, -5, 0), rx);
         d.joints[static_cast<std::size_t>(radius)].end_site = Vec3(0, -4.5, 0);
-        const int femur = joint(side + "femur", 0, Vec3(1.5 * x, 0, 0), {Channel::kRx, Channel::kRy, Channel::kRz});
+        const int femur = joint(side + "femur", 0, Vec3(1.5 * x, 0, 0),
+                                {Channel::kRx, Channel::kRy, Channel::kRz});
         const int tibia = joint(side + "tibia", femur, Vec3(0, -7.5, 0), rx);
         const int foot = joint(side + "foot", tibia, Vec3(0, -7.5, 0), rxz);
         const int toes = joint(side + "toes", foot, Vec3(0, -0.6, 2.4), {});
@@ -64,7 +68,9 @@ struct GaitShape {
     const char* name;
     double period_steps, swing, lean, knee, knee_flexion, elbow;  // degrees but the period
 };
-constexpr GaitShape kGaits[] = {{"stroll", 48, 20, 2, 5, 55, 10}, {"jog", 32, 32, 8, 20, 80, 60}, {"sprint", 22, 45, 15, 35, 100, 90}};
+constexpr GaitShape kGaits[] = {{"stroll", 48, 20, 2, 5, 55, 10},
+                                {"jog", 32, 32, 8, 20, 80, 60},
+                                {"sprint", 22, 45, 15, 35, 100, 90}};
 
 // `frames` raw frames (120 fps, 3 per model step) of a gait, starting at `phase`: each joint a
 // periodic waveform of the stride phase with its own harmonics and offsets, the legs and arms in
@@ -76,7 +82,9 @@ Motion clip(const Skeleton& s, const GaitShape& g, int frames, double phase, std
     Motion m;
     m.fps = 120;
     m.values.setZero(s.channel_count(), frames);
-    const auto set = [&](const std::string& label, int f, double v) { m.values(s.find_channel(label), f) = v + 0.3 * rng.normal(); };
+    const auto set = [&](const std::string& label, int f, double v) {
+        m.values(s.find_channel(label), f) = v + 0.3 * rng.normal();
+    };
     double a = phase, rate = 1.0, k = 1.0;
     for (int f = 0; f < frames; ++f) {
         const double before = a;
@@ -99,8 +107,10 @@ Motion clip(const Skeleton& s, const GaitShape& g, int frames, double phase, std
             set(side + "femur.RX", f, k * g.swing * (std::sin(p) + 0.15 * std::sin(2 * p + 0.5)));
             set(side + "femur.RY", f, 2 * std::sin(p + 0.4));
             set(side + "femur.RZ", f, (side == "l" ? 1 : -1) * (3 + 2 * std::sin(2 * p)));
-            set(side + "tibia.RX", f, g.knee + 0.5 * k * g.knee_flexion * (1 - std::cos(p + 1)) + 4 * std::sin(2 * p));
-            set(side + "foot.RX", f, k * (0.4 * g.swing * std::sin(p - 1) + 0.2 * g.swing * std::sin(2 * p)));
+            set(side + "tibia.RX", f,
+                g.knee + 0.5 * k * g.knee_flexion * (1 - std::cos(p + 1)) + 4 * std::sin(2 * p));
+            set(side + "foot.RX", f,
+                k * (0.4 * g.swing * std::sin(p - 1) + 0.2 * g.swing * std::sin(2 * p)));
             set(side + "foot.RZ", f, 3 * std::sin(p + 2));
             set(side + "humerus.RX", f, -0.8 * k * g.swing * std::sin(p + 0.2));
             set(side + "humerus.RZ", f, (side == "l" ? 1 : -1) * (8 + 0.2 * g.elbow));
@@ -114,10 +124,15 @@ GaitConfig three_gait_config() {
     GaitConfig c;
     c.data.skeleton = "body.asf";
     c.data.gaits.clear();
-    for (const GaitShape& g : kGaits) c.data.gaits.push_back({g.name, {std::string(g.name) + "_a.amc", std::string(g.name) + "_b.amc"}, {}});
+    for (const GaitShape& g : kGaits)
+        c.data.gaits.push_back(
+            {g.name, {std::string(g.name) + "_a.amc", std::string(g.name) + "_b.amc"}, {}});
     c.data.seed_clip.clear();
-    c.parts = {{"trunk", {"root", "lowerback", "lowerneck"}}, {"right_arm", {"rhumerus", "rradius"}}, {"left_arm", {"lhumerus", "lradius"}},
-               {"right_leg", {"rfemur", "rtibia", "rfoot"}}, {"left_leg", {"lfemur", "ltibia", "lfoot"}}};
+    c.parts = {{"trunk", {"root", "lowerback", "lowerneck"}},
+               {"right_arm", {"rhumerus", "rradius"}},
+               {"left_arm", {"lhumerus", "lradius"}},
+               {"right_leg", {"rfemur", "rtibia", "rfoot"}},
+               {"left_leg", {"lfemur", "ltibia", "lfoot"}}};
     return c;
 }
 
@@ -127,8 +142,11 @@ TrainingSet three_gait_set(const Skeleton& s) {
     set.gaits = three_gait_config().data.vocabulary();
     for (int g = 0; g < 3; ++g)
         for (int k = 0; k < 2; ++k) {
-            set.clips.motions.push_back(clip(s, kGaits[g], 900, 1.3 * k + 0.4 * g, static_cast<std::uint64_t>(10 * g + k + 1)));
-            set.clips.files.push_back(three_gait_config().data.gaits[static_cast<std::size_t>(g)].clips[static_cast<std::size_t>(k)]);
+            set.clips.motions.push_back(clip(s, kGaits[g], 900, 1.3 * k + 0.4 * g,
+                                             static_cast<std::uint64_t>(10 * g + k + 1)));
+            set.clips.files.push_back(three_gait_config()
+                                          .data.gaits[static_cast<std::size_t>(g)]
+                                          .clips[static_cast<std::size_t>(k)]);
             set.clips.sha256.push_back("synthetic");
             set.clips.gait.push_back(g);
         }
@@ -152,7 +170,9 @@ double swing(const Skeleton& s, const Motion& m) {
 
 }  // namespace
 
-TEST_CASE("three gaits: each generated on command with its own cadence, a blend between two, all three recognised") {
+TEST_CASE(
+    "three gaits: each generated on command with its own cadence, a blend between two, all three "
+    "recognised") {
     const Skeleton s = body();
     const GaitConfig cfg = three_gait_config();
     const TrainingSet set = three_gait_set(s);
@@ -163,7 +183,8 @@ TEST_CASE("three gaits: each generated on command with its own cadence, a blend 
     CHECK(m.network.top.control_channels == 2);
     CHECK(m.network.top.W.cols() == 2 * cfg.model.label_units);
     // The vocabulary survives the model file.
-    auto back = gait_model_from_file(model_file_decode(model_file_encode(gait_model_to_file(m)), "mem").value(), "mem");
+    auto back = gait_model_from_file(
+        model_file_decode(model_file_encode(gait_model_to_file(m)), "mem").value(), "mem");
     REQUIRE(back.ok());
     CHECK(back.value().gaits.names == std::vector<std::string>{"stroll", "jog", "sprint"});
 
@@ -174,8 +195,10 @@ TEST_CASE("three gaits: each generated on command with its own cadence, a blend 
         per_gait[static_cast<std::size_t>(set.clips.gait[static_cast<std::size_t>(i)])].push_back(
             motion_resample(s, set.clips.motions[static_cast<std::size_t>(i)], m.step_rate()));
     for (int g = 0; g < 3; ++g) {
-        data_period[static_cast<std::size_t>(g)] = stride_period_steps(s, per_gait[static_cast<std::size_t>(g)][0]);
-        CHECK(data_period[static_cast<std::size_t>(g)] == doctest::Approx(kGaits[g].period_steps).epsilon(0.03));
+        data_period[static_cast<std::size_t>(g)] =
+            stride_period_steps(s, per_gait[static_cast<std::size_t>(g)][0]);
+        CHECK(data_period[static_cast<std::size_t>(g)] ==
+              doctest::Approx(kGaits[g].period_steps).epsilon(0.03));
     }
     const CadenceRules rules = cadence_rules(data_period);
     CHECK(rules.recogniser_window == static_cast<int>(std::ceil(1.05 * data_period[2])));
@@ -184,7 +207,9 @@ TEST_CASE("three gaits: each generated on command with its own cadence, a blend 
     // On fresh clips of each gait (other seeds), the recogniser's three classes are right.
     for (int g = 0; g < 3; ++g) {
         int right = 0, total = 0;
-        for (int label : gait_recognise(recogniser.value(), motion_resample(s, clip(s, kGaits[g], 600, 0.7, 100 + g), m.step_rate())))
+        for (int label : gait_recognise(
+                 recogniser.value(),
+                 motion_resample(s, clip(s, kGaits[g], 600, 0.7, 100 + g), m.step_rate())))
             if (label >= 0) ++total, right += label == g;
         REQUIRE(total > 0);
         CHECK(right >= total * 98 / 100);
@@ -202,20 +227,27 @@ TEST_CASE("three gaits: each generated on command with its own cadence, a blend 
         int total = 0;
         for (int label : gait_recognise(recogniser.value(), motion))
             if (label >= 0) ++total, ++votes[static_cast<std::size_t>(label)];
-        std::printf("%-6s generated: stride %.1f steps (data %.1f), femur swing %.1f deg (data %.1f), recognised %d of %d steps\n",
-                    kGaits[g].name, period[static_cast<std::size_t>(g)], data_period[static_cast<std::size_t>(g)],
-                    amplitude[static_cast<std::size_t>(g)], 2 * kGaits[g].swing, votes[static_cast<std::size_t>(g)], total);
-        CHECK(period[static_cast<std::size_t>(g)] == doctest::Approx(data_period[static_cast<std::size_t>(g)]).epsilon(0.15));
+        std::printf(
+            "%-6s generated: stride %.1f steps (data %.1f), femur swing %.1f deg (data %.1f), "
+            "recognised %d of %d steps\n",
+            kGaits[g].name, period[static_cast<std::size_t>(g)],
+            data_period[static_cast<std::size_t>(g)], amplitude[static_cast<std::size_t>(g)],
+            2 * kGaits[g].swing, votes[static_cast<std::size_t>(g)], total);
+        CHECK(period[static_cast<std::size_t>(g)] ==
+              doctest::Approx(data_period[static_cast<std::size_t>(g)]).epsilon(0.15));
         REQUIRE(total > 0);
         CHECK(votes[static_cast<std::size_t>(g)] >= total * 6 / 10);
-        if (g > 0) CHECK(amplitude[static_cast<std::size_t>(g)] > amplitude[static_cast<std::size_t>(g - 1)]);
+        if (g > 0)
+            CHECK(amplitude[static_cast<std::size_t>(g)] >
+                  amplitude[static_cast<std::size_t>(g - 1)]);
     }
     // Half stroll, half jog, by name: a gait between the two, neither dead nor exploding.
     auto script = command_script_parse("stroll:0.5+jog:0.5@0", m.gaits);
     REQUIRE(script.ok());
     const Motion blend = steady(m, script.value().front().command);
     const double blend_period = stride_period_steps(s, blend), blend_swing = swing(s, blend);
-    std::printf("stroll:0.5+jog:0.5: stride %.1f steps, femur swing %.1f deg\n", blend_period, blend_swing);
+    std::printf("stroll:0.5+jog:0.5: stride %.1f steps, femur swing %.1f deg\n", blend_period,
+                blend_swing);
     CHECK(blend_period > period[1]);
     CHECK(blend_period < period[0]);
     CHECK(blend_swing > 0.8 * amplitude[0]);

@@ -25,7 +25,8 @@ Motion sine_motion(const Skeleton& s, int c, double amplitude, double period, in
     Motion m;
     m.fps = 40;
     m.values.setZero(s.channel_count(), frames);
-    for (int t = 0; t < frames; ++t) m.values(c, t) = amplitude * std::sin(2 * std::numbers::pi * t / period);
+    for (int t = 0; t < frames; ++t)
+        m.values(c, t) = amplitude * std::sin(2 * std::numbers::pi * t / period);
     return m;
 }
 }  // namespace
@@ -39,7 +40,8 @@ TEST_CASE("smoothness: SD of per-step change and SD of the angle, in radians") {
     const double a = 10.0 * std::numbers::pi / 180.0;
     // SD of a sine is A / sqrt(2); its per-step change is a sine of amplitude 2 A sin(pi / 40).
     CHECK(r.value().angle_sd[0] == doctest::Approx(a / std::sqrt(2.0)).epsilon(1e-3));
-    CHECK(r.value().step_change_sd[0] == doctest::Approx(2 * a * std::sin(std::numbers::pi / 40) / std::sqrt(2.0)).epsilon(1e-3));
+    CHECK(r.value().step_change_sd[0] ==
+          doctest::Approx(2 * a * std::sin(std::numbers::pi / 40) / std::sqrt(2.0)).epsilon(1e-3));
     CHECK(r.value().step_change_sd[1] == 0.0);
     CHECK(r.value().mean_step_change_sd == doctest::Approx(r.value().step_change_sd[0] / 2));
     CHECK(!smoothness_measure(s, m, {"spine.RW"}).ok());
@@ -69,7 +71,9 @@ TEST_CASE("cycle amplitudes and responsiveness on known signals") {
     CHECK(responsiveness_steps({0, 0, 0}, 0, 1, 2) == -1);
 }
 
-TEST_CASE("CMU data: the recogniser names every held-out walk and run frame; bundled models steer and stay stable") {
+TEST_CASE(
+    "CMU data: the recogniser names every held-out walk and run frame; bundled models steer and "
+    "stay stable") {
     auto dir = test::cmu_dir();
     if (!dir) return;
     const GaitConfig cfg;
@@ -78,15 +82,17 @@ TEST_CASE("CMU data: the recogniser names every held-out walk and run frame; bun
     const Skeleton& skel = set.value().skeleton;
     std::vector<std::vector<Motion>> per_gait(2);
     for (int i = 0; i < set.value().clips.size(); ++i)
-        per_gait[static_cast<std::size_t>(set.value().clips.gait[static_cast<std::size_t>(i)])].push_back(
-            motion_resample(skel, set.value().clips.motions[static_cast<std::size_t>(i)], 40.0));
+        per_gait[static_cast<std::size_t>(set.value().clips.gait[static_cast<std::size_t>(i)])]
+            .push_back(motion_resample(skel, set.value().clips.motions[static_cast<std::size_t>(i)],
+                                       40.0));
     auto rec = gait_recogniser_fit(skel, per_gait, 32);
     REQUIRE(rec.ok());
     int right = 0, total = 0, after_window = 0;
     auto held = held_out_load(*dir + "/35", cfg, skel);
     REQUIRE(held.ok());
     for (int i = 0; i < held.value().size(); ++i) {
-        const Motion at_step_rate = motion_resample(skel, held.value().motions[static_cast<std::size_t>(i)], 40.0);
+        const Motion at_step_rate =
+            motion_resample(skel, held.value().motions[static_cast<std::size_t>(i)], 40.0);
         after_window += std::max(0, at_step_rate.frame_count() - rec.value().window);
         for (int l : gait_recognise(rec.value(), at_step_rate))
             if (l >= 0) {
@@ -99,7 +105,6 @@ TEST_CASE("CMU data: the recogniser names every held-out walk and run frame; bun
     CHECK(total == after_window);
     REQUIRE(total > 0);
     CHECK(right * 100 >= total * 98);
-
 }
 
 namespace {
@@ -131,7 +136,9 @@ Reference reference_from(const std::string& dir) {
 // (45 steps) of a command change are transitional: they are reported, and the 0.5x-1.5x
 // criterion ("neither dies out nor explodes") is checked on the settled strides. Over the
 // training data itself (one command per file) every stride is settled and within range.
-TEST_CASE("bundled models: walk-run-walk is recognised and 10,000 alternating steps stay within 0.5x-1.5x") {
+TEST_CASE(
+    "bundled models: walk-run-walk is recognised and 10,000 alternating steps stay within "
+    "0.5x-1.5x") {
     auto dir = test::cmu_dir();
     if (!dir) return;
     const Reference ref = reference_from(*dir + "/35");
@@ -141,14 +148,20 @@ TEST_CASE("bundled models: walk-run-walk is recognised and 10,000 alternating st
         const GaitConfig cfg;
         auto set = training_set_load(*dir + "/35", cfg).value();
         const Motion walk = motion_resample(set.skeleton, set.clips.motions[0], 40.0);
-        const Stability st = stability_measure(skel, walk, std::vector<GaitCommand>(static_cast<std::size_t>(walk.frame_count()), GaitCommand::single(0)),
-                                               reference, CadenceRules{}, 0);
+        const Stability st =
+            stability_measure(skel, walk,
+                              std::vector<GaitCommand>(static_cast<std::size_t>(walk.frame_count()),
+                                                       GaitCommand::single(0)),
+                              reference, CadenceRules{}, 0);
         CHECK(st.settled == st.strides);
         // Foot skating: with root translation a planted toe stays put; walking in place it moves
         // back at about the walking speed (subject 35 walks at about 1.2 m/s).
-        const FootSkating planted = foot_skating(skel, walk, false), in_place = foot_skating(skel, walk, true);
-        std::printf("data 35_01: toe speed in contact %.3f m/s with root motion, %.3f m/s in place (contact %.0f%%)\n", planted.speed,
-                    in_place.speed, 100 * planted.contact_fraction);
+        const FootSkating planted = foot_skating(skel, walk, false),
+                          in_place = foot_skating(skel, walk, true);
+        std::printf(
+            "data 35_01: toe speed in contact %.3f m/s with root motion, %.3f m/s in place "
+            "(contact %.0f%%)\n",
+            planted.speed, in_place.speed, 100 * planted.contact_fraction);
         CHECK(planted.speed < in_place.speed / 3);
         CHECK(in_place.speed > 0.8);
         CHECK(in_place.speed < 2.0);
@@ -157,7 +170,8 @@ TEST_CASE("bundled models: walk-run-walk is recognised and 10,000 alternating st
         CHECK(st.settled_max <= 1.5);
     }
     for (const char* v : {"original", "r", "s", "rs"}) {
-        auto model = gait_model_load(std::string(TDBN_SOURCE_DIR) + "/assets/models/" + v + ".tdbn");
+        auto model =
+            gait_model_load(std::string(TDBN_SOURCE_DIR) + "/assets/models/" + v + ".tdbn");
         REQUIRE(model.ok());
         // Walk-run-walk: the recogniser's verdict in the settled part of each phase.
         std::vector<GaitCommand> cmd(300, GaitCommand::single(0));
@@ -167,18 +181,24 @@ TEST_CASE("bundled models: walk-run-walk is recognised and 10,000 alternating st
         for (int t = 50; t < 100; ++t) walk_ok += labels[static_cast<std::size_t>(t)] == 0;
         for (int t = 250; t < 300; ++t) walk_ok += labels[static_cast<std::size_t>(t)] == 0;
         for (int t = 150; t < 200; ++t) run_ok += labels[static_cast<std::size_t>(t)] == 1;
-        std::printf("%-8s walk-run-walk: walk %d/100 steps, run %d/50 steps recognised\n", v, walk_ok, run_ok);
+        std::printf("%-8s walk-run-walk: walk %d/100 steps, run %d/50 steps recognised\n", v,
+                    walk_ok, run_ok);
         // Every variant: every settled step is recognised as the commanded gait.
         INFO("variant " << v);
         CHECK(walk_ok == 100);
         CHECK(run_ok == 50);
         // 10,000 steps alternating every 150.
         std::vector<GaitCommand> alt(10000);
-        for (int t = 0; t < 10000; ++t) alt[static_cast<std::size_t>(t)] = GaitCommand::single((t / 150) % 2);
-        const Stability st = stability_measure(skel, generate_motion(model.value(), alt), alt, reference, CadenceRules{});
-        std::printf("%-8s 10,000 steps: settled strides %.2fx .. %.2fx (%d), all strides %.2fx .. %.2fx (%d, %.1f%% within) of the "
-                    "training data's %.1f deg\n",
-                    v, st.settled_min, st.settled_max, st.settled, st.min, st.max, st.strides, 100 * st.within, reference);
+        for (int t = 0; t < 10000; ++t)
+            alt[static_cast<std::size_t>(t)] = GaitCommand::single((t / 150) % 2);
+        const Stability st = stability_measure(skel, generate_motion(model.value(), alt), alt,
+                                               reference, CadenceRules{});
+        std::printf(
+            "%-8s 10,000 steps: settled strides %.2fx .. %.2fx (%d), all strides %.2fx .. %.2fx "
+            "(%d, %.1f%% within) of the "
+            "training data's %.1f deg\n",
+            v, st.settled_min, st.settled_max, st.settled, st.min, st.max, st.strides,
+            100 * st.within, reference);
         CHECK(st.settled > 200);
         CHECK(st.settled_min >= 0.5);
         CHECK(st.settled_max <= 1.5);
@@ -186,7 +206,9 @@ TEST_CASE("bundled models: walk-run-walk is recognised and 10,000 alternating st
     }
 }
 
-TEST_CASE("bundled root-motion model: travels at the data's walking and running speeds, steers, heading held") {
+TEST_CASE(
+    "bundled root-motion model: travels at the data's walking and running speeds, steers, heading "
+    "held") {
     auto dir = test::cmu_dir();
     if (!dir) return;
     const Reference ref = reference_from(*dir + "/35");
@@ -195,9 +217,11 @@ TEST_CASE("bundled root-motion model: travels at the data's walking and running 
     double data_walk = 0, data_run = 0;
     for (int i = 0; i < set.clips.size(); ++i) {
         const Motion& m = set.clips.motions[static_cast<std::size_t>(i)];
-        (set.clips.gait[static_cast<std::size_t>(i)] == 1 ? data_run : data_walk) += ground_speed(skel, m, 0, m.frame_count() - 1) / 5;
+        (set.clips.gait[static_cast<std::size_t>(i)] == 1 ? data_run : data_walk) +=
+            ground_speed(skel, m, 0, m.frame_count() - 1) / 5;
     }
-    auto model = gait_model_load(std::string(TDBN_SOURCE_DIR) + "/assets/models/original_root_motion.tdbn");
+    auto model =
+        gait_model_load(std::string(TDBN_SOURCE_DIR) + "/assets/models/original_root_motion.tdbn");
     REQUIRE(model.ok());
     REQUIRE(model.value().layout.has_root_motion());
     std::vector<GaitCommand> cmd(300, GaitCommand::single(0));
@@ -205,12 +229,17 @@ TEST_CASE("bundled root-motion model: travels at the data's walking and running 
     const Motion m = generate_motion(model.value(), cmd);
     const double walk = 0.5 * (ground_speed(skel, m, 50, 100) + ground_speed(skel, m, 250, 299));
     const double run = ground_speed(skel, m, 150, 200);
-    const FootSkating skating = foot_skating(skel, m, false), in_place = foot_skating(skel, m, true);
+    const FootSkating skating = foot_skating(skel, m, false),
+                      in_place = foot_skating(skel, m, true);
     auto root = root_channels_find(skel);
     REQUIRE(root.ok());
-    const double turned = angle_unwrap_near(root_heading(root.value(), m.frame(299)) - root_heading(root.value(), m.frame(0)), 0);
-    std::printf("root motion: walk %.2f m/s (data %.2f), run %.2f m/s (data %.2f), toe speed in contact %.3f m/s (in place %.3f), "
-                "heading turned %.1f deg\n", walk, data_walk, run, data_run, skating.speed, in_place.speed, turned);
+    const double turned = angle_unwrap_near(
+        root_heading(root.value(), m.frame(299)) - root_heading(root.value(), m.frame(0)), 0);
+    std::printf(
+        "root motion: walk %.2f m/s (data %.2f), run %.2f m/s (data %.2f), toe speed in contact "
+        "%.3f m/s (in place %.3f), "
+        "heading turned %.1f deg\n",
+        walk, data_walk, run, data_run, skating.speed, in_place.speed, turned);
     CHECK(walk == doctest::Approx(data_walk).epsilon(0.3));
     CHECK(run == doctest::Approx(data_run).epsilon(0.3));
     // The body's travel agrees with the legs: planted toes slide less than with the body held in

@@ -1,5 +1,5 @@
-// Real CMU captures (test_support.h: where, and TDBN_REQUIRE_DATA): FK against the BVH of the same take,
-// round-trips through BVH and AMC for every file, and the figures `tdbn info` reports.
+// Real CMU captures (test_support.h: where, and TDBN_REQUIRE_DATA): FK against the BVH of the same
+// take, round-trips through BVH and AMC for every file, and the figures `tdbn info` reports.
 #include <doctest/doctest.h>
 
 #include <cstdio>
@@ -62,7 +62,10 @@ TEST_CASE("16_15: ASF/AMC joint positions match the BVH of the same take at ever
         const std::size_t ka = it - a.names.begin();
         for (std::size_t f = 0; f < a.frames.size(); ++f) {
             const double err = (a.frames[f][ka] - b.frames[f][kb]).norm();
-            if (err > worst) { worst = err; worst_name = b.names[kb]; }
+            if (err > worst) {
+                worst = err;
+                worst_name = b.names[kb];
+            }
             ++compared;
         }
     }
@@ -72,7 +75,8 @@ TEST_CASE("16_15: ASF/AMC joint positions match the BVH of the same take at ever
     CHECK(worst < 0.05e-3);
 }
 
-TEST_CASE("every CMU file: ASF/AMC -> BVH -> reload keeps joint positions; AMC round-trips exactly") {
+TEST_CASE(
+    "every CMU file: ASF/AMC -> BVH -> reload keeps joint positions; AMC round-trips exactly") {
     auto dir = test::cmu_dir("16");
     if (!dir || !test::cmu_dir("35")) return;
     int files = 0;
@@ -94,20 +98,23 @@ TEST_CASE("every CMU file: ASF/AMC -> BVH -> reload keeps joint positions; AMC r
             auto reloaded = bvh_parse(text.value(), p.string() + ".bvh");
             REQUIRE(reloaded.ok());
             const Eigen::MatrixXd pa = fk_motion_points(skel.value(), m.value());
-            const Eigen::MatrixXd pb = fk_motion_points(reloaded.value().skeleton, reloaded.value().motion);
+            const Eigen::MatrixXd pb =
+                fk_motion_points(reloaded.value().skeleton, reloaded.value().motion);
             const double err = (pa - pb).cwiseAbs().maxCoeff();
             worst = std::max(worst, err);
             CHECK_MESSAGE(err < 0.01e-3, p.string() << ": " << err * 1000 << " mm");
             auto back = acclaim_from_bvh(skel.value(), reloaded.value());
             REQUIRE_MESSAGE(back.ok(), (back.ok() ? "" : back.error().message));
-            CHECK((fk_motion_points(skel.value(), back.value()) - pa).cwiseAbs().maxCoeff() < 0.01e-3);
+            CHECK((fk_motion_points(skel.value(), back.value()) - pa).cwiseAbs().maxCoeff() <
+                  0.01e-3);
             auto amc_again = amc_parse(amc_format(skel.value(), m.value()), skel.value(), "again");
             REQUIRE(amc_again.ok());
             CHECK(amc_again.value().values == m.value().values);
             ++files;
         }
     }
-    std::printf("round-trips: %d AMC files, largest BVH position error %.6f mm\n", files, worst * 1000.0);
+    std::printf("round-trips: %d AMC files, largest BVH position error %.6f mm\n", files,
+                worst * 1000.0);
     CHECK(files == 20);
 }
 

@@ -17,7 +17,9 @@ Skeleton tiny_skeleton() {
     REQUIRE_MESSAGE(s.ok(), (s.ok() ? "" : s.error().message));
     return s.value();
 }
-Vec3 point(const Eigen::MatrixXd& pts, int index, int frame) { return pts.block<3, 1>(3 * index, frame); }
+Vec3 point(const Eigen::MatrixXd& pts, int index, int frame) {
+    return pts.block<3, 1>(3 * index, frame);
+}
 }  // namespace
 
 TEST_CASE("ASF fixture: joints in depth-first order, offsets, axes, DOFs, limits, units") {
@@ -90,7 +92,9 @@ TEST_CASE("AMC write then parse gives the same values exactly") {
 
 TEST_CASE("AMC in radians is converted to degrees") {
     const Skeleton s = tiny_skeleton();
-    const std::string text = ":RADIANS\n1\nroot 0 0 0 3.14159265358979 0 0\nthigh 0 0\nshin 1.5707963267949\nspine 0 0 0\n";
+    const std::string text =
+        ":RADIANS\n1\nroot 0 0 0 3.14159265358979 0 0\nthigh 0 0\nshin 1.5707963267949\nspine 0 0 "
+        "0\n";
     auto m = amc_parse(text, s, "rad.amc");
     REQUIRE(m.ok());
     CHECK(m.value().values(3, 0) == doctest::Approx(180.0));

@@ -21,18 +21,22 @@ Vec3 integrate(const RootChannels& root, const Motion& m, int step, Eigen::Vecto
     const Eigen::MatrixXd ch = root_motion_from_motion(root, m, step);
     RootIntegrator integ(root);
     frame_out = m.values.col(0);
-    integ.reset(m.values(root.tx, 0), m.values(root.tz, 0), root_heading(root, {frame_out.data(), static_cast<std::size_t>(frame_out.size())}));
+    integ.reset(m.values(root.tx, 0), m.values(root.tz, 0),
+                root_heading(root, {frame_out.data(), static_cast<std::size_t>(frame_out.size())}));
     for (int t = step; t < m.frame_count(); t += step) {
         frame_out = m.values.col(t);
         const Eigen::VectorXd c = ch.col(t);
-        integ.apply({c.data(), 4}, step / m.fps, {frame_out.data(), static_cast<std::size_t>(frame_out.size())});
+        integ.apply({c.data(), 4}, step / m.fps,
+                    {frame_out.data(), static_cast<std::size_t>(frame_out.size())});
     }
     return {integ.x(), 0, integ.z()};
 }
 
 }  // namespace
 
-TEST_CASE("root motion: a synthetic turning walk gives its speed, heading rate and height, and integrates back") {
+TEST_CASE(
+    "root motion: a synthetic turning walk gives its speed, heading rate and height, and "
+    "integrates back") {
     auto skel = asf_read(test::fixture("tiny.asf"));
     REQUIRE(skel.ok());
     const Skeleton& s = skel.value();
@@ -67,14 +71,15 @@ TEST_CASE("root motion: a synthetic turning walk gives its speed, heading rate a
     const Vec3 end = integrate(root.value(), m, 3, last);
     const int final_frame = (m.frame_count() - 1) / 3 * 3;
     const double path = speed * final_frame / fps;
-    CHECK(std::hypot(end.x() - m.values(root.value().tx, final_frame), end.z() - m.values(root.value().tz, final_frame)) <
-          0.01 * path);
+    CHECK(std::hypot(end.x() - m.values(root.value().tx, final_frame),
+                     end.z() - m.values(root.value().tz, final_frame)) < 0.01 * path);
     CHECK(root_heading(root.value(), {last.data(), static_cast<std::size_t>(last.size())}) ==
           doctest::Approx(rate * final_frame / fps).epsilon(0.01));  // 119 degrees
     // The sway survives the turn to the integrated heading, on the branch of Euler angles the
     // motion was on (RY past 90 degrees here).
     for (const Channel c : {Channel::kRx, Channel::kRy, Channel::kRz})
-        CHECK(last[s.find_channel("root", c)] == doctest::Approx(m.values(s.find_channel("root", c), final_frame)).epsilon(0.02));
+        CHECK(last[s.find_channel("root", c)] ==
+              doctest::Approx(m.values(s.find_channel("root", c), final_frame)).epsilon(0.02));
 }
 
 TEST_CASE("root motion: a skeleton whose root cannot travel is refused by name") {
@@ -99,7 +104,9 @@ TEST_CASE("root motion: a skeleton whose root cannot travel is refused by name")
     CHECK(feature_label(skel.value(), with_root.value(), 8) == "root.height");
 }
 
-TEST_CASE("root motion on CMU 35: walk and run speeds, and the integrated path ends where the capture does") {
+TEST_CASE(
+    "root motion on CMU 35: walk and run speeds, and the integrated path ends where the capture "
+    "does") {
     auto dir = test::cmu_dir();
     if (!dir) return;
     auto skel = asf_read(*dir + "/35/35.asf");
@@ -119,8 +126,10 @@ TEST_CASE("root motion on CMU 35: walk and run speeds, and the integrated path e
         const int final_frame = (mo.frame_count() - 1) / 3 * 3;
         const double dx = mo.values(root.value().tx, final_frame) - mo.values(root.value().tx, 0);
         const double dz = mo.values(root.value().tz, final_frame) - mo.values(root.value().tz, 0);
-        const double err = std::hypot(end.x() - mo.values(root.value().tx, final_frame), end.z() - mo.values(root.value().tz, final_frame));
-        MESSAGE(std::string(file) << ": travelled " << std::hypot(dx, dz) * unit << " m, integration error " << err * unit << " m");
+        const double err = std::hypot(end.x() - mo.values(root.value().tx, final_frame),
+                                      end.z() - mo.values(root.value().tz, final_frame));
+        MESSAGE(std::string(file) << ": travelled " << std::hypot(dx, dz) * unit
+                                  << " m, integration error " << err * unit << " m");
         CHECK(err < 0.02 * std::hypot(dx, dz));
     }
     MESSAGE("walk " << walk_speed << " m/s, run " << run_speed << " m/s");

@@ -21,8 +21,10 @@ int main(int argc, char** argv) {
         return 1;
     }
     const std::string dir = argv[2];
-    std::vector<tdbn::test::Corruption> all = tdbn::test::model_truncations(bytes.value(), std::stoul(argv[3]));
-    for (auto& c : tdbn::test::model_bit_flips(bytes.value(), std::stoi(argv[4]), 20240614)) all.push_back(std::move(c));
+    std::vector<tdbn::test::Corruption> all =
+        tdbn::test::model_truncations(bytes.value(), std::stoul(argv[3]));
+    for (auto& c : tdbn::test::model_bit_flips(bytes.value(), std::stoi(argv[4]), 20240614))
+        all.push_back(std::move(c));
     for (auto& c : tdbn::test::model_edits(bytes.value())) all.push_back(std::move(c));
     std::string manifest;
     for (const auto& c : all) {

@@ -23,8 +23,9 @@ GaitModel bundled_original() {
 GaitModel with_free_top_layer(GaitModel m) {
     const TopLayer& t = m.network.top;
     Rng rng(5);
-    m.network.top = top_layer_create(TopLayerMode::kFree, t.visible_count(), t.history,
-                                     t.frame_step, t.label_units, t.control_channels, 15, 0.05f, rng);
+    m.network.top =
+        top_layer_create(TopLayerMode::kFree, t.visible_count(), t.history, t.frame_step,
+                         t.label_units, t.control_channels, 15, 0.05f, rng);
     return m;
 }
 

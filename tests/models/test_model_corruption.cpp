@@ -12,10 +12,13 @@ using namespace tdbn;
 
 namespace {
 
-std::string bundled() { return file_read_all(std::string(TDBN_SOURCE_DIR) + "/assets/models/original.tdbn").value(); }
+std::string bundled() {
+    return file_read_all(std::string(TDBN_SOURCE_DIR) + "/assets/models/original.tdbn").value();
+}
 
 // The error of reading `bytes` as a model, or "" when it loads.
-std::string load_error(const std::string& bytes, const std::string& source, Result<GaitModel>* model = nullptr) {
+std::string load_error(const std::string& bytes, const std::string& source,
+                       Result<GaitModel>* model = nullptr) {
     auto contents = model_file_decode(bytes, source);
     if (!contents) return contents.error().message;
     auto m = gait_model_from_file(contents.value(), source);
@@ -32,11 +35,13 @@ void check_refused(const test::Corruption& c) {
     if (c.stage == "load") {
         REQUIRE_MESSAGE(!error.empty(), "a corrupted model loaded");
         CHECK(error.rfind(source + ": ", 0) == 0);
-        CHECK_MESSAGE(error.find(c.reason) != std::string::npos, error << " does not say " << c.reason);
+        CHECK_MESSAGE(error.find(c.reason) != std::string::npos,
+                      error << " does not say " << c.reason);
         return;
     }
     REQUIRE_MESSAGE(error.empty(), error);
-    const Motion motion = generate_motion(model.value(), std::vector<GaitCommand>(5, GaitCommand::single(0)));
+    const Motion motion =
+        generate_motion(model.value(), std::vector<GaitCommand>(5, GaitCommand::single(0)));
     if (c.stage == "generate") {
         CHECK(!motion.values.allFinite());
         return;
@@ -52,7 +57,8 @@ void check_refused(const test::Corruption& c) {
 TEST_CASE("the untouched bundled model loads and generates finite motion") {
     Result<GaitModel> model = Error{""};
     REQUIRE(load_error(bundled(), "original.tdbn", &model).empty());
-    const Motion motion = generate_motion(model.value(), std::vector<GaitCommand>(40, GaitCommand::single(1)));
+    const Motion motion =
+        generate_motion(model.value(), std::vector<GaitCommand>(40, GaitCommand::single(1)));
     CHECK(motion.values.allFinite());
     CHECK(bvh_from_acclaim(model.value().skeleton, motion, 0.01).ok());
 }
@@ -73,7 +79,9 @@ TEST_CASE("seeded bit flips are refused by the checksum, or by the magic and ver
     CHECK(by_checksum > 250);  // most flips land past the header: only the checksum can see them
 }
 
-TEST_CASE("metadata, header and tensor edits with the checksum recomputed are refused, naming the value") {
+TEST_CASE(
+    "metadata, header and tensor edits with the checksum recomputed are refused, naming the "
+    "value") {
     const auto edits = test::model_edits(bundled());
     CHECK(edits.size() >= 30);
     for (const auto& c : edits) check_refused(c);

@@ -1,20 +1,20 @@
 // Model files, configuration and determinism on a small synthetic gait model.
 #include <doctest/doctest.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
-#include <unistd.h>
 
 #include "core/atomic_file.h"
 #include "core/text_scanner.h"
 #include "gait/gait_training.h"
 #include "mocap/asf_reader.h"
-#include "synthesis/gait_generator.h"
 #include "model_corruptions.h"
 #include "support/allocation_counter.h"
+#include "synthesis/gait_generator.h"
 #include "test_support.h"
 
 using namespace tdbn;
@@ -83,7 +83,8 @@ TEST_CASE("the same seed and thread count give a byte-identical model; another s
     const GaitConfig cfg = small_config();
     const TrainingSet set = small_set();
     const auto enc = [&](std::uint64_t seed, int threads) {
-        return model_file_encode(gait_model_to_file(gait_train(set, cfg, Variant::kOriginal, seed, threads, nullptr, nullptr).value()));
+        return model_file_encode(gait_model_to_file(
+            gait_train(set, cfg, Variant::kOriginal, seed, threads, nullptr, nullptr).value()));
     };
     const std::string a = enc(3, 2);
     CHECK(enc(3, 2) == a);
@@ -91,36 +92,44 @@ TEST_CASE("the same seed and thread count give a byte-identical model; another s
 }
 
 TEST_CASE("truncated, corrupted and future-version model files are refused, each for its reason") {
-    const std::string bytes =
-        model_file_encode(gait_model_to_file(gait_train(small_set(), small_config(), Variant::kOriginal, 1, 1, nullptr, nullptr).value()));
-    for (std::size_t n : {std::size_t(0), std::size_t(10), std::size_t(31), std::size_t(32), bytes.size() / 2, bytes.size() - 1}) {
+    const std::string bytes = model_file_encode(gait_model_to_file(
+        gait_train(small_set(), small_config(), Variant::kOriginal, 1, 1, nullptr, nullptr)
+            .value()));
+    for (std::size_t n : {std::size_t(0), std::size_t(10), std::size_t(31), std::size_t(32),
+                          bytes.size() / 2, bytes.size() - 1}) {
         CAPTURE(n);
         auto r = model_file_decode(std::string_view(bytes).substr(0, n), "cut.tdbn");
         REQUIRE(!r.ok());
-        CHECK(r.error().message == (n < 32 ? "cut.tdbn: not a .tdbn model (file too short: " + std::to_string(n) + " bytes)"
-                                            : "cut.tdbn: checksum mismatch: the file is corrupted or truncated"));
+        CHECK(r.error().message ==
+              (n < 32
+                   ? "cut.tdbn: not a .tdbn model (file too short: " + std::to_string(n) + " bytes)"
+                   : "cut.tdbn: checksum mismatch: the file is corrupted or truncated"));
     }
     // A flip in the magic is seen first; anywhere else (metadata, padding, tensor data or the
     // stored checksum itself) only the checksum can see it.
-    for (std::size_t at : {std::size_t(3), std::size_t(13), std::size_t(30), bytes.size() / 2, bytes.size() - 12, bytes.size() - 3}) {
+    for (std::size_t at : {std::size_t(3), std::size_t(13), std::size_t(30), bytes.size() / 2,
+                           bytes.size() - 12, bytes.size() - 3}) {
         CAPTURE(at);
         std::string bad = bytes;
         bad[at] = static_cast<char>(bad[at] ^ 0x10);
         auto r = model_file_decode(bad, "flip.tdbn");
         REQUIRE(!r.ok());
-        CHECK(r.error().message == (at < 8 ? "flip.tdbn: not a .tdbn model (bad magic bytes)"
-                                           : "flip.tdbn: checksum mismatch: the file is corrupted or truncated"));
+        CHECK(r.error().message ==
+              (at < 8 ? "flip.tdbn: not a .tdbn model (bad magic bytes)"
+                      : "flip.tdbn: checksum mismatch: the file is corrupted or truncated"));
     }
     std::string future = bytes;
     future[8] = 9;
     auto r = model_file_decode(future, "future.tdbn");
     REQUIRE(!r.ok());
-    CHECK(r.error().message == "future.tdbn: model format version 9 is newer than this build reads (2); update tdbn");
+    CHECK(r.error().message ==
+          "future.tdbn: model format version 9 is newer than this build reads (2); update tdbn");
 }
 
 TEST_CASE("the checksum is what refuses an edited tensor: with it recomputed, the edit loads") {
-    const std::string bytes =
-        model_file_encode(gait_model_to_file(gait_train(small_set(), small_config(), Variant::kOriginal, 1, 1, nullptr, nullptr).value()));
+    const std::string bytes = model_file_encode(gait_model_to_file(
+        gait_train(small_set(), small_config(), Variant::kOriginal, 1, 1, nullptr, nullptr)
+            .value()));
     const ModelFileContents good = model_file_decode(bytes, "good.tdbn").value();
     // The last tensor's last f64 value sits just before the checksum: change its lowest byte.
     std::string edited = bytes;
@@ -128,12 +137,14 @@ TEST_CASE("the checksum is what refuses an edited tensor: with it recomputed, th
     edited[at] = static_cast<char>(edited[at] ^ 0x01);
     auto refused = model_file_decode(edited, "edited.tdbn");
     REQUIRE(!refused.ok());
-    CHECK(refused.error().message == "edited.tdbn: checksum mismatch: the file is corrupted or truncated");
+    CHECK(refused.error().message ==
+          "edited.tdbn: checksum mismatch: the file is corrupted or truncated");
     auto fixed = model_file_decode(test::with_checksum(edited), "fixed.tdbn");
     REQUIRE_MESSAGE(fixed.ok(), (fixed.ok() ? "" : fixed.error().message));
     const Eigen::MatrixXd& before = good.tensors.back().values;
     const Eigen::MatrixXd& after = fixed.value().tensors.back().values;
-    CHECK(after(after.rows() - 1, after.cols() - 1) != before(before.rows() - 1, before.cols() - 1));
+    CHECK(after(after.rows() - 1, after.cols() - 1) !=
+          before(before.rows() - 1, before.cols() - 1));
     CHECK(after.leftCols(after.cols() - 1) == before.leftCols(before.cols() - 1));
 }
 
@@ -180,7 +191,8 @@ TEST_CASE("the version-1 model fixture keeps loading and generates the motion st
         if (fields.empty()) continue;
         ++rows;
         std::vector<double> values;
-        for (auto f : fields) values.push_back(parse_finite(f, scan.line_number(), "a stored value"));
+        for (auto f : fields)
+            values.push_back(parse_finite(f, scan.line_number(), "a stored value"));
         const int step = static_cast<int>(values.front());
         CAPTURE(step);
         REQUIRE(step < static_cast<int>(frames.size()));
@@ -195,26 +207,35 @@ TEST_CASE("the version-1 model fixture keeps loading and generates the motion st
 }
 
 TEST_CASE("configuration errors name the key") {
-    auto unknown = gait_config_parse(nlohmann::json::parse(R"({"layer1": {"epochz": 3}})"), "c.json");
+    auto unknown =
+        gait_config_parse(nlohmann::json::parse(R"({"layer1": {"epochz": 3}})"), "c.json");
     REQUIRE(!unknown.ok());
     CHECK(unknown.error().message == "c.json: unknown key config.layer1.epochz");
-    auto bad_lr = gait_config_parse(nlohmann::json::parse(R"({"layer2": {"learning_rate": -1}})"), "c.json");
+    auto bad_lr =
+        gait_config_parse(nlohmann::json::parse(R"({"layer2": {"learning_rate": -1}})"), "c.json");
     REQUIRE(!bad_lr.ok());
     CHECK(bad_lr.error().message.find("config.layer2.learning_rate") != std::string::npos);
-    auto bad_type = gait_config_parse(nlohmann::json::parse(R"({"sesm": {"alpha_r": "big"}})"), "c.json");
+    auto bad_type =
+        gait_config_parse(nlohmann::json::parse(R"({"sesm": {"alpha_r": "big"}})"), "c.json");
     REQUIRE(!bad_type.ok());
     CHECK(bad_type.error().message.find("wrong type") != std::string::npos);
-    auto seeds = gait_config_parse(nlohmann::json::parse(R"({"generation": {"seed_frames": [0, 3]}})"), "c.json");
+    auto seeds = gait_config_parse(
+        nlohmann::json::parse(R"({"generation": {"seed_frames": [0, 3]}})"), "c.json");
     CHECK(!seeds.ok());
     // Sizes each in range whose product is not: 5 parts of 2000 hidden units with a history of 10
     // would make a temporal layer of 1e9 weights (4 GB); 300 units with a history of 13 are 2.9e7.
-    auto big = gait_config_parse(nlohmann::json::parse(R"({"layer1": {"hidden": 2000}, "layer2": {"history": 10}})"), "c.json");
+    auto big = gait_config_parse(
+        nlohmann::json::parse(R"({"layer1": {"hidden": 2000}, "layer2": {"history": 10}})"),
+        "c.json");
     REQUIRE(!big.ok());
     CHECK(big.error().message ==
-          "c.json: config.layer1.hidden 2000 for 5 parts with config.layer2.history 10: the temporal layer would hold 1e+09 weights, "
+          "c.json: config.layer1.hidden 2000 for 5 parts with config.layer2.history 10: the "
+          "temporal layer would hold 1e+09 weights, "
           "more than the limit of 67108864");
-    auto under = gait_config_parse(nlohmann::json::parse(R"({"layer1": {"hidden": 300}, "layer2": {"history": 13},
-        "generation": {"seed_frames": [0, 3, 6, 9, 12, 15, 18, 21, 24, 27, 30, 33, 36]}})"), "c.json");
+    auto under = gait_config_parse(
+        nlohmann::json::parse(R"({"layer1": {"hidden": 300}, "layer2": {"history": 13},
+        "generation": {"seed_frames": [0, 3, 6, 9, 12, 15, 18, 21, 24, 27, 30, 33, 36]}})"),
+        "c.json");
     CHECK_MESSAGE(under.ok(), (under.ok() ? "" : under.error().message));
     // The shipped reference configuration parses and equals the built-in defaults.
     auto paper = gait_config_load(std::string(TDBN_SOURCE_DIR) + "/configs/paper.json");
@@ -233,8 +254,9 @@ TEST_CASE("training that blows up stops with the layer and epoch, and the CLI wr
     CHECK(m.error().message.find("at epoch") != std::string::npos);
 }
 
-
-TEST_CASE("a clamped generator step allocates nothing and is deterministic, with and without root motion") {
+TEST_CASE(
+    "a clamped generator step allocates nothing and is deterministic, with and without root "
+    "motion") {
     for (const bool root_motion : {false, true}) {
         CAPTURE(root_motion);
         GaitConfig cfg = small_config();
@@ -243,7 +265,8 @@ TEST_CASE("a clamped generator step allocates nothing and is deterministic, with
         CHECK(m.layout.has_root_motion() == root_motion);
         CHECK(m.layout.feature_count() == 3 + 3 + 3 + (root_motion ? kRootMotionChannels : 0));
         // The layout comes back from the saved configuration.
-        auto back = gait_model_from_file(model_file_decode(model_file_encode(gait_model_to_file(m)), "mem").value(), "mem");
+        auto back = gait_model_from_file(
+            model_file_decode(model_file_encode(gait_model_to_file(m)), "mem").value(), "mem");
         REQUIRE(back.ok());
         CHECK(back.value().layout.has_root_motion() == root_motion);
         GaitGenerator a(m), b(m);

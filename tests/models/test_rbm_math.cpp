@@ -15,7 +15,9 @@ Mat random_mat(int r, int c, double sd, Rng& rng) {
     for (Eigen::Index i = 0; i < m.size(); ++i) m.data()[i] = static_cast<Real>(sd * rng.normal());
     return m;
 }
-double mean_free_energy(const Rbm& r, const Mat& v, Real t) { return rbm_free_energy(r, v, t).mean(); }
+double mean_free_energy(const Rbm& r, const Mat& v, Real t) {
+    return rbm_free_energy(r, v, t).mean();
+}
 }  // namespace
 
 TEST_CASE("free energy equals -log of the summed-out joint for a small RBM") {
@@ -23,7 +25,8 @@ TEST_CASE("free energy equals -log of the summed-out joint for a small RBM") {
     Rbm r = rbm_create(3, 4, 0.5f, rng);
     const Mat v = random_mat(3, 1, 1.0, rng);
     const Real t = 0.8f;
-    // F(v) = -T log sum_h exp(-E(v,h)/T) with E = |v-b|^2/2 - c'h - v'Wh, up to T-scaling of the quadratic.
+    // F(v) = -T log sum_h exp(-E(v,h)/T) with E = |v-b|^2/2 - c'h - v'Wh, up to T-scaling of the
+    // quadratic.
     double sum = 0.0;
     for (int h = 0; h < 16; ++h) {
         double e = 0.0;
@@ -54,13 +57,19 @@ TEST_CASE("free-energy derivatives match central finite differences") {
         Rbm a = r, b = r;
         a.b[i] += h;
         b.b[i] -= h;
-        CHECK(g.db[i] == doctest::Approx((mean_free_energy(a, v, t) - mean_free_energy(b, v, t)) / (2 * h)).epsilon(2e-3).scale(1.0));
+        CHECK(g.db[i] ==
+              doctest::Approx((mean_free_energy(a, v, t) - mean_free_energy(b, v, t)) / (2 * h))
+                  .epsilon(2e-3)
+                  .scale(1.0));
     }
     for (int j = 0; j < 3; ++j) {
         Rbm a = r, b = r;
         a.c[j] += h;
         b.c[j] -= h;
-        CHECK(g.dc[j] == doctest::Approx((mean_free_energy(a, v, t) - mean_free_energy(b, v, t)) / (2 * h)).epsilon(2e-3).scale(1.0));
+        CHECK(g.dc[j] ==
+              doctest::Approx((mean_free_energy(a, v, t) - mean_free_energy(b, v, t)) / (2 * h))
+                  .epsilon(2e-3)
+                  .scale(1.0));
     }
 }
 
@@ -89,7 +98,8 @@ TEST_CASE("the SESM terms enter the CD direction as -2 alpha_r W and -alpha_s dh
     Mat z = r.W.transpose() * v;
     z.colwise() += r.c;
     const Mat dh = sesm_sparsity_grad(z, 1.0f);
-    const Mat expect_dW = plain.dW - 2 * terms.alpha_r * r.W - terms.alpha_s * (v * dh.transpose()) / 8.0f;
+    const Mat expect_dW =
+        plain.dW - 2 * terms.alpha_r * r.W - terms.alpha_s * (v * dh.transpose()) / 8.0f;
     const Vec expect_dc = plain.dc - terms.alpha_s * dh.rowwise().mean();
     CHECK((with.dW - expect_dW).cwiseAbs().maxCoeff() < 1e-6);
     CHECK((with.dc - expect_dc).cwiseAbs().maxCoeff() < 1e-6);
@@ -113,7 +123,9 @@ TEST_CASE("exact log-likelihood of a toy distribution rises under CD training") 
             Eigen::VectorXd hv(3);
             for (int j = 0; j < 3; ++j) hv[j] = (h >> j) & 1;
             const Eigen::VectorXd mean = r.b.cast<double>() + r.W.cast<double>() * hv;
-            z += 2 * M_PI * std::exp(0.5 * mean.squaredNorm() - 0.5 * r.b.cast<double>().squaredNorm() + r.c.cast<double>().dot(hv));
+            z += 2 * M_PI *
+                 std::exp(0.5 * mean.squaredNorm() - 0.5 * r.b.cast<double>().squaredNorm() +
+                          r.c.cast<double>().dot(hv));
         }
         return -rbm_free_energy(r, data, 1.0f).mean() - std::log(z);
     };
@@ -159,17 +171,20 @@ TEST_CASE("clamped top-layer update equals the logistic-regression gradient") {
             TopLayer a = l, c = l;
             a.A(i, j) += h;
             c.A(i, j) -= h;
-            CHECK(d.dA(i, j) == doctest::Approx((loglik(a) - loglik(c)) / (2 * h)).epsilon(3e-3).scale(1.0));
+            CHECK(d.dA(i, j) ==
+                  doctest::Approx((loglik(a) - loglik(c)) / (2 * h)).epsilon(3e-3).scale(1.0));
         }
     for (int i = 0; i < 4; ++i) {
         TopLayer a = l, c = l;
         a.b[i] += h;
         c.b[i] -= h;
-        CHECK(d.db[i] == doctest::Approx((loglik(a) - loglik(c)) / (2 * h)).epsilon(3e-3).scale(1.0));
+        CHECK(d.db[i] ==
+              doctest::Approx((loglik(a) - loglik(c)) / (2 * h)).epsilon(3e-3).scale(1.0));
         TopLayer wa = l, wc = l;
         wa.W(i, 1) += h;
         wc.W(i, 1) -= h;
-        CHECK(d.dW(i, 1) == doctest::Approx((loglik(wa) - loglik(wc)) / (2 * h)).epsilon(3e-3).scale(1.0));
+        CHECK(d.dW(i, 1) ==
+              doctest::Approx((loglik(wa) - loglik(wc)) / (2 * h)).epsilon(3e-3).scale(1.0));
     }
 }
 
@@ -204,7 +219,8 @@ TEST_CASE("two control channels: each group of label units learns its own channe
             TopLayer a = l, c = l;
             a.W(i, j) += h;
             c.W(i, j) -= h;
-            CHECK(d.dW(i, j) == doctest::Approx((loglik(a) - loglik(c)) / (2 * h)).epsilon(3e-3).scale(1.0));
+            CHECK(d.dW(i, j) ==
+                  doctest::Approx((loglik(a) - loglik(c)) / (2 * h)).epsilon(3e-3).scale(1.0));
         }
     // The groups differ (the channels' values differ), and a prediction agrees with the batch form.
     CHECK((d.dW.col(0) - d.dW.col(3)).cwiseAbs().maxCoeff() > 1e-4);
@@ -243,7 +259,8 @@ TEST_CASE("temperature and momentum schedules follow the reference scheme") {
     CHECK(s.momentum(6) == doctest::Approx(0.9));
 }
 
-TEST_CASE("SESM regulariser derivative: d(alpha_r sum W^2)/dW = 2 alpha_r W, by finite differences") {
+TEST_CASE(
+    "SESM regulariser derivative: d(alpha_r sum W^2)/dW = 2 alpha_r W, by finite differences") {
     Rng rng(31);
     Rbm r = rbm_create(3, 4, 0.5f, rng);
     const Real alpha = 0.01f;
@@ -255,7 +272,9 @@ TEST_CASE("SESM regulariser derivative: d(alpha_r sum W^2)/dW = 2 alpha_r W, by 
             Rbm a = r, b = r;
             a.W(i, j) += h;
             b.W(i, j) -= h;
-            const double fd = (rbm_evaluate(a, v, 1.0f, constants).regulariser - rbm_evaluate(b, v, 1.0f, constants).regulariser) / (2 * h);
+            const double fd = (rbm_evaluate(a, v, 1.0f, constants).regulariser -
+                               rbm_evaluate(b, v, 1.0f, constants).regulariser) /
+                              (2 * h);
             CHECK(2 * alpha * r.W(i, j) == doctest::Approx(fd).epsilon(1e-3).scale(1.0));
         }
     // And the CD direction subtracts exactly that gradient.
@@ -283,13 +302,16 @@ TEST_CASE("the monitoring figures equal their definitions evaluated in double pr
     const Eigen::ArrayXXd l = 1.0 / (1.0 + (-1.5 * z.array()).exp());
     const double n = static_cast<double>(v.cols());
     CHECK(s.free_energy == doctest::Approx(mean_free_energy(r, v, t)).epsilon(1e-5));
-    CHECK(s.recon_error == doctest::Approx((recon - vd).squaredNorm() / static_cast<double>(v.size())).epsilon(1e-5));
+    CHECK(
+        s.recon_error ==
+        doctest::Approx((recon - vd).squaredNorm() / static_cast<double>(v.size())).epsilon(1e-5));
     CHECK(s.sparsity == doctest::Approx(0.02 * (1.0 + l.square()).log().sum() / n).epsilon(1e-5));
     CHECK(s.regulariser == doctest::Approx(1e-3 * W.squaredNorm()).epsilon(1e-5));
 }
 
 TEST_CASE("Rng::normals gives the numbers of as many normal() calls, and the same state after") {
-    for (std::size_t n : {std::size_t{1}, std::size_t{2}, std::size_t{63}, std::size_t{64}, std::size_t{65}, std::size_t{301}}) {
+    for (std::size_t n : {std::size_t{1}, std::size_t{2}, std::size_t{63}, std::size_t{64},
+                          std::size_t{65}, std::size_t{301}}) {
         Rng one(77, 3), block(77, 3);
         if (n % 2 == 1) {  // start with a spare held
             one.normal();

@@ -10,7 +10,9 @@
 
 using namespace tdbn;
 
-TEST_CASE("reference split: RBM reconstruction <= 0.12, top-layer prediction <= 0.02, bundled model regenerates") {
+TEST_CASE(
+    "reference split: RBM reconstruction <= 0.12, top-layer prediction <= 0.02, bundled model "
+    "regenerates") {
     auto dir = test::cmu_dir();
     if (!dir) return;
     auto cfg = gait_config_load(std::string(TDBN_SOURCE_DIR) + "/configs/paper.json");
@@ -20,8 +22,9 @@ TEST_CASE("reference split: RBM reconstruction <= 0.12, top-layer prediction <= 
     TrainingCurves curves;
     auto model = gait_train(set.value(), cfg.value(), Variant::kOriginal, 1, 2, nullptr, &curves);
     REQUIRE(model.ok());
-    std::printf("reference training (original, seed 1, 2 threads): layer 1 %.2f s, layer 2 %.2f s\n",
-                curves.layer1_seconds, curves.layer2_seconds);
+    std::printf(
+        "reference training (original, seed 1, 2 threads): layer 1 %.2f s, layer 2 %.2f s\n",
+        curves.layer1_seconds, curves.layer2_seconds);
     for (std::size_t p = 0; p < curves.rbm.size(); ++p) {
         const EpochStats& last = curves.rbm[p].back();
         std::printf("  RBM %-10s reconstruction MSE %.4f  free energy %.3f\n",
@@ -32,6 +35,7 @@ TEST_CASE("reference split: RBM reconstruction <= 0.12, top-layer prediction <= 
     CHECK(curves.top.back().recon_error <= 0.02);
     auto bundled = file_read_all(std::string(TDBN_SOURCE_DIR) + "/assets/models/original.tdbn");
     REQUIRE(bundled.ok());
-    CHECK_MESSAGE(model_file_encode(gait_model_to_file(model.value())) == bundled.value(),
-                  "assets/models/original.tdbn differs from a model retrained with seed 1 and 2 threads");
+    CHECK_MESSAGE(
+        model_file_encode(gait_model_to_file(model.value())) == bundled.value(),
+        "assets/models/original.tdbn differs from a model retrained with seed 1 and 2 threads");
 }

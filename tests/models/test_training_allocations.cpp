@@ -20,7 +20,8 @@ struct EpochCounts {
     std::array<long, 64> at{};
     int seen = 0;
     void note(int epoch) {
-        if (epoch >= 0 && epoch < static_cast<int>(at.size())) at[static_cast<std::size_t>(epoch)] = allocation_count();
+        if (epoch >= 0 && epoch < static_cast<int>(at.size()))
+            at[static_cast<std::size_t>(epoch)] = allocation_count();
         ++seen;
     }
     // Allocations from the first epoch's callback to the last one's.
@@ -38,7 +39,8 @@ std::vector<LabelledSequence> probability_sequences(int visible, int channels, R
     std::vector<LabelledSequence> seqs;
     for (int s = 0; s < 3; ++s) {
         LabelledSequence q;
-        q.frames = (random_mat(visible, 70 + 10 * s, 1.0, rng).array().tanh() * 0.45f + 0.5f).matrix();
+        q.frames =
+            (random_mat(visible, 70 + 10 * s, 1.0, rng).array().tanh() * 0.45f + 0.5f).matrix();
         q.control = Vec::Constant(channels, static_cast<Real>(s) / 2);
         seqs.push_back(q);
     }
@@ -84,10 +86,11 @@ TEST_CASE("RBM training allocates nothing after its first epoch") {
     Rbm r = rbm_create(7, 30, 0.01f, rng);
     const int epochs = 6;
     EpochCounts counts;
-    REQUIRE(rbm_train(r, data, sampler, short_schedule(epochs, 310), kBoth, kBoth, rng, [&](const EpochStats& st) {
-        counts.note(st.epoch);
-        return true;
-    }));
+    REQUIRE(rbm_train(r, data, sampler, short_schedule(epochs, 310), kBoth, kBoth, rng,
+                      [&](const EpochStats& st) {
+                          counts.note(st.epoch);
+                          return true;
+                      }));
     CHECK(counts.seen == epochs);
     CHECK(counts.after_first(epochs) == 0);
 }
@@ -103,11 +106,13 @@ TEST_CASE("temporal-layer training allocates nothing after its first epoch, on a
             l.gibbs_steps = 3;
             const int epochs = 5;
             EpochCounts counts;
-            // 250 samples: a shorter last batch; 228 windows: full monitoring chunks and a shorter one.
-            REQUIRE(top_layer_train(l, seqs, short_schedule(epochs, 250), kBoth, kBoth, rng, threads, [&](const EpochStats& st) {
-                counts.note(st.epoch);
-                return true;
-            }));
+            // 250 samples: a shorter last batch; 228 windows: full monitoring chunks and a shorter
+            // one.
+            REQUIRE(top_layer_train(l, seqs, short_schedule(epochs, 250), kBoth, kBoth, rng,
+                                    threads, [&](const EpochStats& st) {
+                                        counts.note(st.epoch);
+                                        return true;
+                                    }));
             CHECK(counts.seen == epochs);
             CHECK(counts.after_first(epochs) == 0);
         }
@@ -127,10 +132,11 @@ TEST_CASE("temporal-layer parameters and figures do not depend on the thread cou
             TopLayer l = top_layer_create(mode, 150, 3, 3, 15, 1, 15, 0.01f, rng);
             l.gibbs_steps = 2;
             std::vector<EpochStats> stats;
-            REQUIRE(top_layer_train(l, seqs, short_schedule(3, 130), kBoth, kBoth, rng, threads, [&](const EpochStats& st) {
-                stats.push_back(st);
-                return true;
-            }));
+            REQUIRE(top_layer_train(l, seqs, short_schedule(3, 130), kBoth, kBoth, rng, threads,
+                                    [&](const EpochStats& st) {
+                                        stats.push_back(st);
+                                        return true;
+                                    }));
             REQUIRE(stats.size() == 3);
             if (threads == 1) {
                 first = l;
@@ -143,17 +149,20 @@ TEST_CASE("temporal-layer parameters and figures do not depend on the thread cou
             CHECK(same(l.B, first.B));
             CHECK(same(l.V, first.V));
             CHECK(same(l.c, first.c));
-            for (std::size_t e = 0; e < stats.size(); ++e) CHECK(same_stats(stats[e], first_stats[e]));
+            for (std::size_t e = 0; e < stats.size(); ++e)
+                CHECK(same_stats(stats[e], first_stats[e]));
         }
     }
 }
 
-TEST_CASE("TDBN training allocates nothing after each layer's first epoch, and threads change no bit") {
+TEST_CASE(
+    "TDBN training allocates nothing after each layer's first epoch, and threads change no bit") {
     Rng data_rng(11);
     TdbnTrainingData data;
     data.part_sizes = {9, 5, 5};
     for (int s = 0; s < 2; ++s)
-        data.sequences.push_back({random_mat(19, 150 + 40 * s, 1.0, data_rng), Vec::Constant(1, static_cast<Real>(s))});
+        data.sequences.push_back(
+            {random_mat(19, 150 + 40 * s, 1.0, data_rng), Vec::Constant(1, static_cast<Real>(s))});
     TdbnConfig cfg;
     cfg.hidden_per_part = 8;
     cfg.layer1 = short_schedule(5, 0);
@@ -167,7 +176,8 @@ TEST_CASE("TDBN training allocates nothing after each layer's first epoch, and t
         EpochCounts layer2;
         auto progress = [&](int layer, int unit, const EpochStats& st) {
             if (layer == 1 && unit >= 0 && unit < 3 && st.epoch < 8)
-                layer1[static_cast<std::size_t>(unit)][static_cast<std::size_t>(st.epoch)] = allocation_count();
+                layer1[static_cast<std::size_t>(unit)][static_cast<std::size_t>(st.epoch)] =
+                    allocation_count();
             if (layer == 2 && unit == 0) layer2.note(st.epoch);
         };
         auto net = tdbn_train(data, cfg, Variant::kRS, 1, threads, progress, nullptr);

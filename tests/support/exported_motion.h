@@ -118,7 +118,8 @@ inline std::string csv_file_check(const std::string& path, const Skeleton& skele
         const GaitCommand& command = commands[static_cast<std::size_t>(f)];
         for (int g = 0; g < k; ++g)
             if (v[static_cast<std::size_t>(2 + g)] != command.weight[static_cast<std::size_t>(g)])
-                return detail::value_mismatch(path, f, "command." + gaits.names[static_cast<std::size_t>(g)],
+                return detail::value_mismatch(path, f,
+                                              "command." + gaits.names[static_cast<std::size_t>(g)],
                                               v[static_cast<std::size_t>(2 + g)],
                                               command.weight[static_cast<std::size_t>(g)]);
         for (int c = 0; c < skeleton.channel_count(); ++c)

@@ -31,7 +31,8 @@ GaitModel bundled(const std::string& name) {
 
 // The model's motion under `commands`, placed on the ground by locomotion with the model's
 // default travel and the feet planted, steering to `headings` (degrees per step).
-Motion placed(const GaitModel& m, const std::vector<GaitCommand>& commands, const std::vector<double>& headings) {
+Motion placed(const GaitModel& m, const std::vector<GaitCommand>& commands,
+              const std::vector<double>& headings) {
     LocomotionOptions o;
     o.travel = travel_mode_default(m);
     auto out = locomote(m, generate_motion(m, commands), headings, o);
@@ -61,7 +62,8 @@ std::optional<DataFigures> data_figures() {
     const Skeleton& s = set.value().skeleton;
     for (int i = 0; i < set.value().clips.size(); ++i) {
         // At the model's step rate, as the experiment measures the data.
-        const Motion clip = motion_resample(s, set.value().clips.motions[static_cast<std::size_t>(i)], 40.0);
+        const Motion clip =
+            motion_resample(s, set.value().clips.motions[static_cast<std::size_t>(i)], 40.0);
         d.skating += foot_skating(s, clip, false).speed * clip.frame_count();
         frames += clip.frame_count();
         const bool run = set.value().clips.gait[static_cast<std::size_t>(i)] == 1;
@@ -76,22 +78,27 @@ std::optional<DataFigures> data_figures() {
 
 }  // namespace
 
-TEST_CASE("every bundled model walks, runs and walks on the ground: no more skating than the data, toes on the floor") {
+TEST_CASE(
+    "every bundled model walks, runs and walks on the ground: no more skating than the data, toes "
+    "on the floor") {
     const auto data = data_figures();
     if (!data) return;
-    std::printf("data: toe speed in contact %.3f m/s, walking %.2f m/s, running %.2f m/s\n", data->skating, data->walk_speed,
-                data->run_speed);
+    std::printf("data: toe speed in contact %.3f m/s, walking %.2f m/s, running %.2f m/s\n",
+                data->skating, data->walk_speed, data->run_speed);
     for (const char* name : kModels) {
         INFO("model " << name);
         const GaitModel m = bundled(name);
         const Motion motion = placed(m, walk_run_walk(m), {});
         const FootSkating f = foot_skating(m.skeleton, motion, false);
-        const double walk = 0.5 * (ground_speed(m.skeleton, motion, 50, 100) + ground_speed(m.skeleton, motion, 250, 299));
+        const double walk = 0.5 * (ground_speed(m.skeleton, motion, 50, 100) +
+                                   ground_speed(m.skeleton, motion, 250, 299));
         const double run = ground_speed(m.skeleton, motion, 150, 200);
-        std::printf("%-20s travel %-5s: toe speed in contact %.3f m/s, toe above the floor median %.1f cm, highest %.1f cm, lowest %.1f cm; "
-                    "walking %.2f m/s, running %.2f m/s\n",
-                    name, travel_mode_name(travel_mode_default(m)), f.speed, 100 * f.toe_median, 100 * f.toe_highest, 100 * f.toe_lowest,
-                    walk, run);
+        std::printf(
+            "%-20s travel %-5s: toe speed in contact %.3f m/s, toe above the floor median %.1f cm, "
+            "highest %.1f cm, lowest %.1f cm; "
+            "walking %.2f m/s, running %.2f m/s\n",
+            name, travel_mode_name(travel_mode_default(m)), f.speed, 100 * f.toe_median,
+            100 * f.toe_highest, 100 * f.toe_lowest, walk, run);
         CHECK(f.speed <= data->skating);
         CHECK(f.contact_fraction > 0.2);  // the feet do touch the floor
         CHECK(std::abs(f.toe_median) <= 0.01);
@@ -107,7 +114,9 @@ TEST_CASE("every bundled model walks, runs and walks on the ground: no more skat
     }
 }
 
-TEST_CASE("a scripted 90-degree turn: the travel direction turns by 90 +- 5 degrees, the feet stay planted") {
+TEST_CASE(
+    "a scripted 90-degree turn: the travel direction turns by 90 +- 5 degrees, the feet stay "
+    "planted") {
     const auto data = data_figures();
     if (!data) return;
     for (const char* name : {"original", "original_root_motion"}) {
@@ -115,17 +124,22 @@ TEST_CASE("a scripted 90-degree turn: the travel direction turns by 90 +- 5 degr
         const GaitModel m = bundled(name);
         auto headings = heading_script_parse("0@0,90@150");
         REQUIRE(headings.ok());
-        const Motion motion = placed(m, std::vector<GaitCommand>(400, GaitCommand::single(0)), heading_sequence(headings.value(), 400));
-        const double first = ground_direction(m.skeleton, motion, 0, 49), last = ground_direction(m.skeleton, motion, 350, 399);
+        const Motion motion = placed(m, std::vector<GaitCommand>(400, GaitCommand::single(0)),
+                                     heading_sequence(headings.value(), 400));
+        const double first = ground_direction(m.skeleton, motion, 0, 49),
+                     last = ground_direction(m.skeleton, motion, 350, 399);
         const double turned = std::remainder(last - first, 360.0);
         const FootSkating f = foot_skating(m.skeleton, motion, false);
-        std::printf("%-20s turn: travel direction turned %.1f deg, toe speed in contact %.3f m/s\n", name, turned, f.speed);
+        std::printf("%-20s turn: travel direction turned %.1f deg, toe speed in contact %.3f m/s\n",
+                    name, turned, f.speed);
         CHECK(std::abs(turned - 90) <= 5);
         CHECK(f.speed <= data->skating);
     }
 }
 
-TEST_CASE("10,000 steps of random commands and turns: on the floor, travelling, the gait neither dying out nor exploding") {
+TEST_CASE(
+    "10,000 steps of random commands and turns: on the floor, travelling, the gait neither dying "
+    "out nor exploding") {
     const GaitModel m = bundled("original");
     Rng rng(7);
     std::vector<GaitCommand> commands(10000);
@@ -157,12 +171,14 @@ TEST_CASE("10,000 steps of random commands and turns: on the floor, travelling, 
         fastest = std::max(fastest, v);
     }
     const FootSkating f = foot_skating(m.skeleton, motion, false);
-    std::printf("10,000 steps: root height %.2f .. %.2f m, speed over 100 steps %.2f .. %.2f m/s, toe lowest %.1f cm, skating %.3f m/s\n",
-                lowest_root, highest_root, slowest, fastest, 100 * f.toe_lowest, f.speed);
-    CHECK(lowest_root > 0.7);    // the pelvis stays at standing height: no collapse
-    CHECK(highest_root < 1.2);   // and the body does not float up
-    CHECK(slowest > 0.3);        // it keeps going (the gait does not die out)
-    CHECK(fastest < 5.0);        // nor explode
+    std::printf(
+        "10,000 steps: root height %.2f .. %.2f m, speed over 100 steps %.2f .. %.2f m/s, toe "
+        "lowest %.1f cm, skating %.3f m/s\n",
+        lowest_root, highest_root, slowest, fastest, 100 * f.toe_lowest, f.speed);
+    CHECK(lowest_root > 0.7);   // the pelvis stays at standing height: no collapse
+    CHECK(highest_root < 1.2);  // and the body does not float up
+    CHECK(slowest > 0.3);       // it keeps going (the gait does not die out)
+    CHECK(fastest < 5.0);       // nor explode
     CHECK(f.toe_lowest >= -0.01);
     CHECK(f.contact_fraction > 0.2);
 }
@@ -176,7 +192,8 @@ TEST_CASE("a running locomotion step allocates nothing and repeats exactly") {
         auto a = Locomotion::create(m, o), b = Locomotion::create(m, o);
         REQUIRE(a.ok());
         REQUIRE(b.ok());
-        std::vector<double> out(static_cast<std::size_t>(generated.channel_count())), again(out.size());
+        std::vector<double> out(static_cast<std::size_t>(generated.channel_count())),
+            again(out.size());
         a.value().reset(generated.frame(0));
         b.value().reset(generated.frame(0));
         a.value().apply(generated.frame(0), 0.025, out);
@@ -196,7 +213,9 @@ TEST_CASE("a running locomotion step allocates nothing and repeats exactly") {
     }
 }
 
-TEST_CASE("--travel none without IK is the generator's motion; a model without a translating root is refused") {
+TEST_CASE(
+    "--travel none without IK is the generator's motion; a model without a translating root is "
+    "refused") {
     const GaitModel m = bundled("original");
     const Motion generated = generate_motion(m, walk_run_walk(m));
     LocomotionOptions o;
@@ -211,6 +230,7 @@ TEST_CASE("--travel none without IK is the generator's motion; a model without a
         CHECK(out.value().values(root.value().tx, t) == 0.0);
         CHECK(out.value().values(root.value().tz, t) == 0.0);
         for (int c = 0; c < generated.channel_count(); ++c)
-            if (c >= m.skeleton.channel_begin(1)) CHECK(out.value().values(c, t) == generated.values(c, t));
+            if (c >= m.skeleton.channel_begin(1))
+                CHECK(out.value().values(c, t) == generated.values(c, t));
     }
 }

@@ -40,7 +40,8 @@ TEST_CASE("step scripts: each broken rule is named") {
     CHECK(split_error("a@0,b@x") == "test script: bad step 'x' in 'b@x'");
     CHECK(split_error("a@0,b@-3") == "test script: bad step '-3' in 'b@-3'");
     CHECK(split_error("a@0,b@4.5") == "test script: bad step '4.5' in 'b@4.5'");
-    CHECK(split_error("a@0,b@99999999999") == "test script: bad step '99999999999' in 'b@99999999999'");
+    CHECK(split_error("a@0,b@99999999999") ==
+          "test script: bad step '99999999999' in 'b@99999999999'");
     CHECK(split_error("a@5") == "test script: the first item must be at step 0, not 5");
     CHECK(split_error("a@0,b@10,c@10") == "test script: step 10 is not after step 10");
     CHECK(split_error("a@0,b@10,c@4") == "test script: step 4 is not after step 10");

@@ -2,11 +2,11 @@
 // A ViewerApp on an OSMesa context for tests, with or without the ImGui panels, stepped frame
 // by frame as tdbn-viewer --headless does.
 
+#include <imgui.h>
+
 #include <cstdlib>
 #include <string>
 #include <vector>
-
-#include <imgui.h>
 
 #include "app/frame.h"
 #include "app/run.h"
@@ -35,12 +35,14 @@ struct Headless {
     std::string error;
     bool ok = false, ui = false;
 
-    Headless(const std::string& commands, bool with_ui = false, bool side_by_side = false, int width = kWidth, int height = kHeight,
-             const std::string& headings = "")
+    Headless(const std::string& commands, bool with_ui = false, bool side_by_side = false,
+             int width = kWidth, int height = kHeight, const std::string& headings = "")
         : Headless(options(commands, with_ui, side_by_side, headings), with_ui, width, height) {}
     // With options of the caller's (e.g. a clip to play: ViewerOptions::clip).
-    Headless(const ViewerOptions& o, bool with_ui, int width, int height) : ui(with_ui), width_(width), height_(height) {
-        ok = context.open(width, height, error) && tdbn::gl::gl_load(&Offscreen::proc_address).empty();
+    Headless(const ViewerOptions& o, bool with_ui, int width, int height)
+        : ui(with_ui), width_(width), height_(height) {
+        ok = context.open(width, height, error) &&
+             tdbn::gl::gl_load(&Offscreen::proc_address).empty();
         if (ok && ui) {
             ImGui::SetAllocatorFunctions(counted_alloc, counted_free);
             ui_create();
@@ -49,15 +51,16 @@ struct Headless {
         ok = ok && app.init(o, error);
     }
     // The tests' options: scripted commands, one model step per frame, the tests' data folder.
-    static ViewerOptions options(const std::string& commands, bool with_ui = false, bool side_by_side = false,
-                                 const std::string& headings = "") {
+    static ViewerOptions options(const std::string& commands, bool with_ui = false,
+                                 bool side_by_side = false, const std::string& headings = "") {
         ViewerOptions o;
         o.commands = commands;
         o.headings = headings;
         o.frames = 100000;
         o.no_plots = !with_ui;
         o.side_by_side = side_by_side;
-        o.data = tdbn::test::cmu_dir_configured() + "/35";  // the tests' data folder, never the viewer's own search
+        o.data = tdbn::test::cmu_dir_configured() +
+                 "/35";  // the tests' data folder, never the viewer's own search
         return o;
     }
     ~Headless() {
@@ -93,6 +96,5 @@ struct Headless {
         return rgb;
     }
 };
-
 
 }  // namespace

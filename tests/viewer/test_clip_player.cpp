@@ -4,7 +4,6 @@
 // ghost in its gait's colour, the plots of the data and the prediction; bad files reported in the
 // Clip panel's status line while the playing clip stays.
 #include <doctest/doctest.h>
-
 #include <unistd.h>
 
 #include <cstdio>
@@ -26,13 +25,15 @@ namespace {
 constexpr int kW = 1280, kH = 720;
 
 fs::path fresh_dir(const std::string& name) {
-    const fs::path d = fs::temp_directory_path() / ("tdbn_clip_player_" + name + "_" + std::to_string(::getpid()));
+    const fs::path d =
+        fs::temp_directory_path() / ("tdbn_clip_player_" + name + "_" + std::to_string(::getpid()));
     fs::remove_all(d);
     fs::create_directories(d);
     return d;
 }
 
-// The viewer with the panels at kW x kH playing `clip` from the start (--clip), the Clip panel open.
+// The viewer with the panels at kW x kH playing `clip` from the start (--clip), the Clip panel
+// open.
 ViewerOptions clip_options(const std::string& clip, const std::string& asf = "") {
     ViewerOptions o = Headless::options("", true);
     o.clip = clip;
@@ -59,7 +60,8 @@ void open_in_panel(Headless& h, const std::string& clip, const std::string& asf 
 // Share of the steps from `begin` on recognised as gait `g`.
 double share_of(const ClipView& v, int g, int begin) {
     int n = 0, hit = 0;
-    for (std::size_t s = static_cast<std::size_t>(begin); s < v.recognised.size(); ++s, ++n) hit += v.recognised[s] == g;
+    for (std::size_t s = static_cast<std::size_t>(begin); s < v.recognised.size(); ++s, ++n)
+        hit += v.recognised[s] == g;
     return n ? static_cast<double>(hit) / n : 0.0;
 }
 
@@ -103,7 +105,8 @@ GhostPixels ghost_in_frame(Headless& h) {
     c.show_ghost = true;
     c.playing = playing;
     const GhostPixels g = ghost_pixels(with_ghost, without);
-    MESSAGE("ghost: " << g.differ << " pixels differ, " << g.bluish << " bluish, " << g.orange << " orange");
+    MESSAGE("ghost: " << g.differ << " pixels differ, " << g.bluish << " bluish, " << g.orange
+                      << " orange");
     return g;
 }
 
@@ -112,18 +115,22 @@ std::array<double, 2> bar_shares(Headless& h) {
     const UiAudit& audit = ui_audit();
     const UiAreaRecord* bar = nullptr;
     for (int i = 0; i < audit.area_count; ++i)
-        if (std::strcmp(audit.areas[static_cast<std::size_t>(i)].name.data(), "posterior bar") == 0) bar = &audit.areas[static_cast<std::size_t>(i)];
+        if (std::strcmp(audit.areas[static_cast<std::size_t>(i)].name.data(), "posterior bar") == 0)
+            bar = &audit.areas[static_cast<std::size_t>(i)];
     REQUIRE(bar != nullptr);
     const auto rgb = h.pixels();
     const ClipView& v = h.app.view().clip;
     std::array<double, 2> share{};
     int n = 0;
     for (int y = static_cast<int>(bar->rect.y0) + 2; y < static_cast<int>(bar->rect.y1) - 2; ++y)
-        for (int x = static_cast<int>(bar->rect.x0) + 2; x < static_cast<int>(bar->rect.x1) - 2; ++x, ++n) {
+        for (int x = static_cast<int>(bar->rect.x0) + 2; x < static_cast<int>(bar->rect.x1) - 2;
+             ++x, ++n) {
             const Rgb p = pixel(rgb, x, y);
             for (std::size_t g = 0; g < 2; ++g) {
                 const auto& c = v.gait_colours[g];
-                share[g] += std::abs(p.r - c[0] * 255) + std::abs(p.g - c[1] * 255) + std::abs(p.b - c[2] * 255) < 12;
+                share[g] += std::abs(p.r - c[0] * 255) + std::abs(p.g - c[1] * 255) +
+                                std::abs(p.b - c[2] * 255) <
+                            12;
             }
         }
     REQUIRE(n > 1000);  // the bar is on screen, a few hundred pixels wide
@@ -133,7 +140,9 @@ std::array<double, 2> bar_shares(Headless& h) {
 
 }  // namespace
 
-TEST_CASE("a held-out walk (--clip) plays at its own rate, recognised as walk, with the ghost and the plots of data and prediction") {
+TEST_CASE(
+    "a held-out walk (--clip) plays at its own rate, recognised as walk, with the ghost and the "
+    "plots of data and prediction") {
     const auto cmu = tdbn::test::cmu_dir();
     if (!cmu) return;
     const std::string clip = *cmu + "/35/35_06.amc";
@@ -150,11 +159,13 @@ TEST_CASE("a held-out walk (--clip) plays at its own rate, recognised as walk, w
     CHECK(v.frames == raw.value().frame_count());
     CHECK(v.fps == 120);
     CHECK(v.steps == (v.frames + 2) / 3);  // a model step every 3 frames at 40 Hz
-    CHECK(v.latency_steps == 0);           // one-step evidence: the posterior at the playhead needs nothing after it
+    CHECK(v.latency_steps ==
+          0);  // one-step evidence: the posterior at the playhead needs nothing after it
     CHECK_FALSE(h.app.view().status[kClipPanel].error);
     CHECK(h.app.view().status[kClipPanel].text.find("playing") != std::string::npos);
 
-    // Played one model step per frame (as scripted captures run): the clip's own clock, 3 frames a step.
+    // Played one model step per frame (as scripted captures run): the clip's own clock, 3 frames a
+    // step.
     int walk_at_playhead = 0, counted = 0;
     for (int f = 1; f < 120; ++f) {
         h.frame();
@@ -166,19 +177,22 @@ TEST_CASE("a held-out walk (--clip) plays at its own rate, recognised as walk, w
     CHECK(walk_at_playhead >= 0.9 * counted);
     CHECK(v.posterior[0] + v.posterior[1] == doctest::Approx(1.0));
     const double walk_share = share_of(v, walk, 10);
-    MESSAGE("35_06: " << 100 * walk_share << " % of steps from step 10 recognised as walk, " << v.switches.size() << " switches");
+    MESSAGE("35_06: " << 100 * walk_share << " % of steps from step 10 recognised as walk, "
+                      << v.switches.size() << " switches");
     CHECK(walk_share >= 0.9);
     CHECK(v.mean_error > 0);
     CHECK(v.error > 0);
 
-    // The plots: series 0 the captured data, 1 the model's one-step prediction, of the same channels.
+    // The plots: series 0 the captured data, 1 the model's one-step prediction, of the same
+    // channels.
     const UiView& view = h.app.view();
     REQUIRE(view.series == 2);
     CHECK(view.labels[0] == "capture");
     CHECK(view.labels[1] == "model's prediction");
     REQUIRE(std::string(view.channel_names[7]) == "lfoot.RX");
     const int lfoot = h.app.character(0).model().skeleton.find_channel("lfoot.RX");
-    CHECK(view.values[0][7][kPlotSteps - 1] == doctest::Approx(raw.value().values(lfoot, 3 * v.step)).epsilon(1e-4));
+    CHECK(view.values[0][7][kPlotSteps - 1] ==
+          doctest::Approx(raw.value().values(lfoot, 3 * v.step)).epsilon(1e-4));
     double gap = 0;
     int differ = 0;
     for (int k = kPlotSteps - 100; k < kPlotSteps; ++k) {
@@ -186,7 +200,8 @@ TEST_CASE("a held-out walk (--clip) plays at its own rate, recognised as walk, w
         gap += d / 100;
         differ += d > 1e-3f;
     }
-    MESSAGE("lfoot.RX: prediction within " << gap << " degrees of the data on average over 100 steps");
+    MESSAGE("lfoot.RX: prediction within " << gap
+                                           << " degrees of the data on average over 100 steps");
     CHECK(differ > 50);  // a prediction, not the data again
     CHECK(gap < 5.0);    // and a close one
 
@@ -204,7 +219,9 @@ TEST_CASE("a held-out walk (--clip) plays at its own rate, recognised as walk, w
     CHECK(v.step == 0);
 }
 
-TEST_CASE("once warmed up, a playing clip (both bodies, the Clip panel, the plots) allocates nothing, across its loop") {
+TEST_CASE(
+    "once warmed up, a playing clip (both bodies, the Clip panel, the plots) allocates nothing, "
+    "across its loop") {
     const auto cmu = tdbn::test::cmu_dir();
     if (!cmu) return;
     Headless h(clip_options(*cmu + "/35/35_06.amc"), true, kW, kH);
@@ -232,7 +249,9 @@ TEST_CASE("once warmed up, a playing clip (both bodies, the Clip panel, the plot
     delete p;
 }
 
-TEST_CASE("a walk spliced to the run, opened in the Clip panel: the bar, the ghost and the switch follow the gait") {
+TEST_CASE(
+    "a walk spliced to the run, opened in the Clip panel: the bar, the ghost and the switch follow "
+    "the gait") {
     const auto cmu = tdbn::test::cmu_dir();
     if (!cmu) return;
     ui_audit().enabled = true;
@@ -243,12 +262,14 @@ TEST_CASE("a walk spliced to the run, opened in the Clip panel: the bar, the gho
     for (auto& p : h.app.state().panels) p.collapsed = false;
     h.frame();
     const tdbn::Skeleton& skeleton = h.app.character(0).model().skeleton;
-    const auto walk = tdbn::amc_read(*cmu + "/35/35_06.amc", skeleton), run = tdbn::amc_read(*cmu + "/35/35_23.amc", skeleton);
+    const auto walk = tdbn::amc_read(*cmu + "/35/35_06.amc", skeleton),
+               run = tdbn::amc_read(*cmu + "/35/35_23.amc", skeleton);
     REQUIRE(walk.ok());
     REQUIRE(run.ok());
     const int join = walk.value().frame_count() / 2, join_step = tdbn::splice_step(join, 3);
     const std::string path = (dir / "walk_then_run.amc").string();
-    REQUIRE(tdbn::amc_write(path, skeleton, tdbn::motion_splice(walk.value(), join, run.value())).ok());
+    REQUIRE(
+        tdbn::amc_write(path, skeleton, tdbn::motion_splice(walk.value(), join, run.value())).ok());
 
     open_in_panel(h, path);
     const ClipView& v = h.app.view().clip;
@@ -257,9 +278,11 @@ TEST_CASE("a walk spliced to the run, opened in the Clip panel: the bar, the gho
     CHECK(v.frames == join + run.value().frame_count());
     // A switch into the run within 15 steps of the join, and it is the timeline's.
     const int delay = tdbn::switch_detection_delay(v.recognised, join_step, 1);
-    MESSAGE("join at step " << join_step << ": switch " << delay << " steps from it; " << v.switches.size() << " switches");
+    MESSAGE("join at step " << join_step << ": switch " << delay << " steps from it; "
+                            << v.switches.size() << " switches");
     CHECK(std::abs(delay) <= 15);
-    CHECK(std::any_of(v.switches.begin(), v.switches.end(), [&](int s) { return s == join_step + delay; }));
+    CHECK(std::any_of(v.switches.begin(), v.switches.end(),
+                      [&](int s) { return s == join_step + delay; }));
 
     // Before the join: the bar is the walk's colour and the ghost blue.
     h.app.state().clip.playing = false;
@@ -306,7 +329,9 @@ TEST_CASE("a walk spliced to the run, opened in the Clip panel: the bar, the gho
     fs::remove_all(dir);
 }
 
-TEST_CASE("another subject's BVH on its ASF: played with a warning that the skeleton differs, recognised as walk") {
+TEST_CASE(
+    "another subject's BVH on its ASF: played with a warning that the skeleton differs, recognised "
+    "as walk") {
     const auto cmu = tdbn::test::cmu_dir("16");
     if (!cmu) return;
     Headless h(clip_options(*cmu + "/16/16_15.bvh", *cmu + "/16/16.asf"), true, kW, kH);
@@ -324,7 +349,9 @@ TEST_CASE("another subject's BVH on its ASF: played with a warning that the skel
     CHECK(ghost_in_frame(h).differ > 1000);
 }
 
-TEST_CASE("bad clip files: an error in the Clip panel's status line naming the file, the playing clip kept; --clip refused") {
+TEST_CASE(
+    "bad clip files: an error in the Clip panel's status line naming the file, the playing clip "
+    "kept; --clip refused") {
     const auto cmu = tdbn::test::cmu_dir();
     if (!cmu) return;
     const fs::path dir = fresh_dir("bad");
@@ -341,7 +368,9 @@ TEST_CASE("bad clip files: an error in the Clip panel's status line naming the f
             REQUIRE(raw.ok());
             tdbn::Motion short_clip = raw.value();
             short_clip.values = raw.value().values.leftCols(5);
-            REQUIRE(tdbn::amc_write((dir / "short.amc").string(), h.app.character(0).model().skeleton, short_clip).ok());
+            REQUIRE(tdbn::amc_write((dir / "short.amc").string(),
+                                    h.app.character(0).model().skeleton, short_clip)
+                        .ok());
         }
         const std::string fixtures = tdbn::test::fixture("");
         struct Bad {
@@ -353,7 +382,8 @@ TEST_CASE("bad clip files: an error in the Clip panel's status line naming the f
             {(dir / "empty.amc").string(), "", "empty.amc:2: no frames"},
             {(dir / "short.amc").string(), "", "short.amc: the clip is too short"},
             {fixtures + "tiny.amc", "", "tiny.amc:6: unknown bone 'thigh'"},
-            {fixtures + "tiny.amc", fixtures + "tiny.asf", "tiny.amc: the clip lacks 50 channels the model needs"},
+            {fixtures + "tiny.amc", fixtures + "tiny.asf",
+             "tiny.amc: the clip lacks 50 channels the model needs"},
             {fixtures + "tiny.bvh", "", "tiny.bvh: cannot read its motion"},
             {walk, (dir / "none.asf").string(), "none.asf"},
             {"", "", "no clip"},
@@ -378,7 +408,8 @@ TEST_CASE("bad clip files: an error in the Clip panel's status line naming the f
         ::dup2(saved, 2);
         ::close(saved);
         std::ifstream in(err);
-        const std::string said((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+        const std::string said((std::istreambuf_iterator<char>(in)),
+                               std::istreambuf_iterator<char>());
         CHECK(said == "tdbn-viewer: error: " + (dir / "none.amc").string() + ": no such file\n");
     }
     // At start, a bad --clip stops the viewer with the option named.

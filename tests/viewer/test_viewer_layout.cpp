@@ -27,7 +27,8 @@ void set_text(std::array<char, N>& field, const std::string& text) {
 }
 
 fs::path fresh_dir(const std::string& name) {
-    const fs::path d = fs::temp_directory_path() / ("tdbn_layout_test_" + name + "_" + std::to_string(::getpid()));
+    const fs::path d =
+        fs::temp_directory_path() / ("tdbn_layout_test_" + name + "_" + std::to_string(::getpid()));
     fs::remove_all(d);
     return d;
 }
@@ -48,31 +49,42 @@ void check_frame(Headless& h, int width, int height, int expect_characters) {
     CHECK(windows.size() >= 7);  // six panels and the hint line
     const Rect display{0, 0, static_cast<float>(width), static_cast<float>(height)};
     for (const auto& w : windows) {
-        CHECK_MESSAGE(display.contains(w.rect), w.name << " " << ui_checks::describe(w.rect) << " is not inside the window");
+        CHECK_MESSAGE(display.contains(w.rect),
+                      w.name << " " << ui_checks::describe(w.rect) << " is not inside the window");
         for (const auto& b : boxes)
-            CHECK_MESSAGE(!w.rect.overlaps(b.rect), "panel '" << w.name << "' " << ui_checks::describe(w.rect) << " covers " << b.name << " "
-                                                          << ui_checks::describe(b.rect));
+            CHECK_MESSAGE(!w.rect.overlaps(b.rect),
+                          "panel '" << w.name << "' " << ui_checks::describe(w.rect) << " covers "
+                                    << b.name << " " << ui_checks::describe(b.rect));
     }
-    for (const auto& b : boxes) CHECK_MESSAGE(display.contains(b.rect), b.name << " " << ui_checks::describe(b.rect) << " is off screen");
+    for (const auto& b : boxes)
+        CHECK_MESSAGE(display.contains(b.rect),
+                      b.name << " " << ui_checks::describe(b.rect) << " is off screen");
     const UiAudit& audit = ui_audit();
     CHECK_FALSE(audit.overflow);
     CHECK(audit.text_count > 60);  // the check saw the panels' text
-    for (const std::string& clipped : ui_checks::clipped_text(audit)) FAIL_CHECK("clipped: " << clipped);
+    for (const std::string& clipped : ui_checks::clipped_text(audit))
+        FAIL_CHECK("clipped: " << clipped);
     const Rect& v = h.app.state().view_region;
     CHECK(v.width() >= 0.25f);
     CHECK(v.height() >= 0.6f);
     // The characters fill much of the free region (across or up; the framing leaves room for any
     // pose of the stride), rather than sitting small inside it.
     Rect all = boxes.front().rect;
-    for (const auto& b : boxes) all = {std::min(all.x0, b.rect.x0), std::min(all.y0, b.rect.y0), std::max(all.x1, b.rect.x1), std::max(all.y1, b.rect.y1)};
-    CHECK(std::max(all.width() / (v.width() * static_cast<float>(width)), all.height() / (v.height() * static_cast<float>(height))) >= 0.4f);
+    for (const auto& b : boxes)
+        all = {std::min(all.x0, b.rect.x0), std::min(all.y0, b.rect.y0),
+               std::max(all.x1, b.rect.x1), std::max(all.y1, b.rect.y1)};
+    CHECK(std::max(all.width() / (v.width() * static_cast<float>(width)),
+                   all.height() / (v.height() * static_cast<float>(height))) >= 0.4f);
 }
 
 }  // namespace
 
-TEST_CASE("with every panel open, no panel covers a character and no text is cut, at 1280x720, 900x600 and 640x480") {
+TEST_CASE(
+    "with every panel open, no panel covers a character and no text is cut, at 1280x720, 900x600 "
+    "and 640x480") {
     ui_audit().enabled = true;
-    for (const auto& [width, height] : {std::pair{1280, 720}, std::pair{900, 600}, std::pair{640, 480}}) {
+    for (const auto& [width, height] :
+         {std::pair{1280, 720}, std::pair{900, 600}, std::pair{640, 480}}) {
         CAPTURE(width);
         CAPTURE(height);
         Headless h("walk@0,run@60,walk@160", true, false, width, height);
@@ -92,7 +104,8 @@ TEST_CASE("with every panel open, no panel covers a character and no text is cut
         }
         // A long message in a status line is shortened, not cut.
         h.app.state().open_model = true;
-        set_text(h.app.state().model_path, "/nonexistent/a/very/long/folder/name/that/does/not/fit/in/the/panel/model.tdbn");
+        set_text(h.app.state().model_path,
+                 "/nonexistent/a/very/long/folder/name/that/does/not/fit/in/the/panel/model.tdbn");
         h.run_to(125);
         CHECK(h.app.view().status[kModelPanel].error);
         {
@@ -101,7 +114,8 @@ TEST_CASE("with every panel open, no panel covers a character and no text is cut
         }
         // Six models, one travelling (the speed row shows): rows wrap, the camera frames all six.
         for (const char* model : {"original_root_motion", "rs"}) {
-            set_text(h.app.state().model_path, std::string(TDBN_SOURCE_DIR) + "/assets/models/" + model + ".tdbn");
+            set_text(h.app.state().model_path,
+                     std::string(TDBN_SOURCE_DIR) + "/assets/models/" + model + ".tdbn");
             h.app.state().open_model = true;
             h.frame();
         }
@@ -146,7 +160,8 @@ TEST_CASE("the camera stays above the floor and within the scene, and frames wha
     glm::vec3 eye;
     const glm::mat4 vp = camera.view_projection(1280, 720, eye);
     for (int c = 0; c < 8; ++c) {
-        const glm::vec3 p((c & 1) ? box.hi.x : box.lo.x, (c & 2) ? box.hi.y : box.lo.y, (c & 4) ? box.hi.z : box.lo.z);
+        const glm::vec3 p((c & 1) ? box.hi.x : box.lo.x, (c & 2) ? box.hi.y : box.lo.y,
+                          (c & 4) ? box.hi.z : box.lo.z);
         glm::vec2 at;
         REQUIRE(project_to_pixels(vp, p, 1280, 720, at));
         CHECK(at.x >= 0.25f * 1280 - 0.5f);
@@ -164,7 +179,9 @@ TEST_CASE("the camera stays above the floor and within the scene, and frames wha
     camera.zoom(1000);  // far in
     CHECK(camera.distance() >= OrbitCamera::kMinZoom * framed - 1e-6);
     camera.pan(1e6, 1e6);  // far away and down
-    CHECK(glm::length(glm::vec2(camera.aim().x, camera.aim().z) - glm::vec2(box.centre().x, box.centre().z)) <= 0.5f * glm::length(box.hi - box.lo) + 1e-3f);
+    CHECK(glm::length(glm::vec2(camera.aim().x, camera.aim().z) -
+                      glm::vec2(box.centre().x, box.centre().z)) <=
+          0.5f * glm::length(box.hi - box.lo) + 1e-3f);
     CHECK(camera.aim().y >= 0.2f - 1e-4f);
     camera.view_projection(1280, 720, eye);
     CHECK(eye.y > 0.2f);
@@ -208,7 +225,8 @@ TEST_CASE("side by side, choosing a variant highlights it and fades the others")
             return n;
         };
         const int blue = count(boxes[0].rect, [](int r, int, int b) { return b > r + 70; });
-        const int red = count(boxes[1].rect, [](int r, int g, int b) { return r > g + 70 && r > b + 70; });
+        const int red =
+            count(boxes[1].rect, [](int r, int g, int b) { return r > g + 70 && r > b + 70; });
         return std::pair{blue, red};
     };
     h.run_to(40);
@@ -233,7 +251,9 @@ TEST_CASE("side by side, choosing a variant highlights it and fades the others")
     CHECK(colour_counts().first * 10 > blue * 7);
 }
 
-TEST_CASE("each export goes to a new numbered folder, screenshots to numbered files in the export folder") {
+TEST_CASE(
+    "each export goes to a new numbered folder, screenshots to numbered files in the export "
+    "folder") {
     Headless h("walk@0", true);
     REQUIRE_MESSAGE(h.ok, h.error);
     const fs::path dir = fresh_dir("export");
@@ -250,7 +270,8 @@ TEST_CASE("each export goes to a new numbered folder, screenshots to numbered fi
     CHECK(h.app.view().status[kExportPanel].text.find("export-002") != std::string::npos);
     CHECK_FALSE(h.app.view().status[kExportPanel].error);
     // The first export is untouched by the second (it holds fewer steps).
-    CHECK(fs::file_size(dir / "export-001" / "original.csv") < fs::file_size(dir / "export-002" / "original.csv"));
+    CHECK(fs::file_size(dir / "export-001" / "original.csv") <
+          fs::file_size(dir / "export-002" / "original.csv"));
     st.screenshot = true;
     h.frame();
     st.screenshot = true;
@@ -263,11 +284,14 @@ TEST_CASE("each export goes to a new numbered folder, screenshots to numbered fi
     st.export_motion = true;
     h.frame();
     CHECK(h.app.view().status[kExportPanel].error);
-    CHECK(h.app.view().status[kExportPanel].text.find("is a file, not a folder") != std::string::npos);
+    CHECK(h.app.view().status[kExportPanel].text.find("is a file, not a folder") !=
+          std::string::npos);
     fs::remove_all(dir);
 }
 
-TEST_CASE("folders and missing files are refused with errors that say so, in the panel where they were given") {
+TEST_CASE(
+    "folders and missing files are refused with errors that say so, in the panel where they were "
+    "given") {
     Headless h("", true);
     REQUIRE_MESSAGE(h.ok, h.error);
     const fs::path dir = fresh_dir("paths");
@@ -277,11 +301,13 @@ TEST_CASE("folders and missing files are refused with errors that say so, in the
     st.open_model = true;
     h.frame();
     CHECK(h.app.view().status[kModelPanel].error);
-    CHECK(h.app.view().status[kModelPanel].text == dir.string() + " is a folder, not a model file (.tdbn)");
+    CHECK(h.app.view().status[kModelPanel].text ==
+          dir.string() + " is a folder, not a model file (.tdbn)");
     set_text(st.model_path, (dir / "missing.tdbn").string());
     st.open_model = true;
     h.frame();
-    CHECK(h.app.view().status[kModelPanel].text == (dir / "missing.tdbn").string() + ": no such file");
+    CHECK(h.app.view().status[kModelPanel].text ==
+          (dir / "missing.tdbn").string() + ": no such file");
     set_text(st.model_path, dir.string());
     st.save_model = true;
     h.frame();
@@ -297,7 +323,8 @@ TEST_CASE("folders and missing files are refused with errors that say so, in the
     set_text(st.data_path, dir.string());
     st.start_training = true;
     h.frame();
-    CHECK(h.app.view().status[kTrainingPanel].text == dir.string() + " holds no skeleton (.asf file)");
+    CHECK(h.app.view().status[kTrainingPanel].text ==
+          dir.string() + " holds no skeleton (.asf file)");
     // Each panel kept its own line: the Model panel's is still its own.
     CHECK(h.app.view().status[kModelPanel].text.find("is a folder") != std::string::npos);
     CHECK(h.app.character_count() == 4);
@@ -318,7 +345,8 @@ TEST_CASE("the training curves show from the first epoch of the first RBM") {
     // already drawn; then they grow frame by frame.
     const auto start = std::chrono::steady_clock::now();
     std::size_t first_seen = 0, sizes_seen = 0, last_size = 0;
-    while (h.app.view().training_running && h.app.view().curve_top_recon.empty() && std::chrono::steady_clock::now() - start < std::chrono::seconds(120)) {
+    while (h.app.view().training_running && h.app.view().curve_top_recon.empty() &&
+           std::chrono::steady_clock::now() - start < std::chrono::seconds(120)) {
         h.frame();
         std::size_t most = 0;
         for (const auto& c : h.app.view().curve_part_recon) most = std::max(most, c.size());
@@ -332,14 +360,18 @@ TEST_CASE("the training curves show from the first epoch of the first RBM") {
     }
     CHECK(first_seen > 0);
     CHECK(sizes_seen >= 3);
-    while (h.app.view().training_running && std::chrono::steady_clock::now() - start < std::chrono::seconds(120)) h.frame();
+    while (h.app.view().training_running &&
+           std::chrono::steady_clock::now() - start < std::chrono::seconds(120))
+        h.frame();
 }
 
 TEST_CASE("the key queue hands a tap to a once-a-frame reader as down for a frame, then up") {
     KeyEventQueue q;
     constexpr int kW = 87, kR = 82;
     bool down[512] = {};
-    const auto frame = [&] { q.release_frame([&](const KeyEvent& e) { down[e.key] = e.action != 0; }); };
+    const auto frame = [&] {
+        q.release_frame([&](const KeyEvent& e) { down[e.key] = e.action != 0; });
+    };
     // A press and its release between two frames, and a second key tapped with it.
     REQUIRE(q.push({kW, 25, 1, 0}));
     REQUIRE(q.push({kR, 27, 1, 0}));
@@ -366,8 +398,9 @@ TEST_CASE("the key queue hands a tap to a once-a-frame reader as down for a fram
 TEST_CASE("a character is drawn with the coarse body exactly when it is small on the screen") {
     // Without panels the camera frames the characters in the whole window: one character at
     // 1280x720 stands several hundred pixels tall, four side by side at 320x240 a few dozen.
-    for (const auto& [width, height, side_by_side] : {std::tuple{1280, 720, false}, std::tuple{900, 600, true}, std::tuple{320, 240, false},
-                                                      std::tuple{320, 240, true}}) {
+    for (const auto& [width, height, side_by_side] :
+         {std::tuple{1280, 720, false}, std::tuple{900, 600, true}, std::tuple{320, 240, false},
+          std::tuple{320, 240, true}}) {
         CAPTURE(width);
         CAPTURE(side_by_side);
         Headless h("walk@0,run@60", false, side_by_side, width, height);
@@ -380,7 +413,8 @@ TEST_CASE("a character is drawn with the coarse body exactly when it is small on
             if (!h.app.shown(i)) continue;
             h.app.joint_pixels(i, width, height, joints);
             float top = 1e9f, bottom = -1e9f;
-            for (const glm::vec2& p : joints) top = std::min(top, p.y), bottom = std::max(bottom, p.y);
+            for (const glm::vec2& p : joints)
+                top = std::min(top, p.y), bottom = std::max(bottom, p.y);
             const float tall = bottom - top, limit = ViewerApp::kCoarseBelowPixels;
             const BodyDetail detail = h.app.body_detail(i, vp, width, height);
             INFO("character " << i << ": joints " << tall << " px tall");

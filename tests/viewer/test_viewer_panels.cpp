@@ -6,8 +6,8 @@
 #include <filesystem>
 
 #include "support/exported_motion.h"
-#include "synthesis/locomotion.h"
 #include "synthesis/gait_generator.h"
+#include "synthesis/locomotion.h"
 #include "test_support.h"
 #include "viewer/headless_app.h"
 
@@ -21,17 +21,21 @@ void set_text(std::array<char, N>& field, const std::string& text) {
 }
 
 fs::path fresh_dir(const std::string& name) {
-    const fs::path d = fs::temp_directory_path() / ("tdbn_viewer_test_" + name + "_" + std::to_string(::getpid()));
+    const fs::path d =
+        fs::temp_directory_path() / ("tdbn_viewer_test_" + name + "_" + std::to_string(::getpid()));
     fs::remove_all(d);
     return d;
 }
 
 }  // namespace
 
-TEST_CASE("the Gait panel's recognised gait follows walk, run, walk on the bundled original model") {
+TEST_CASE(
+    "the Gait panel's recognised gait follows walk, run, walk on the bundled original model") {
     Headless h("walk@0,run@100,walk@200", true);
     REQUIRE_MESSAGE(h.ok, h.error);
-    const auto recognised = [&h] { return std::string(h.app.view().recognised[0] ? h.app.view().recognised[0] : "-"); };
+    const auto recognised = [&h] {
+        return std::string(h.app.view().recognised[0] ? h.app.view().recognised[0] : "-");
+    };
     h.run_to(90);
     CHECK(recognised() == "walk");
     h.run_to(190);
@@ -40,7 +44,9 @@ TEST_CASE("the Gait panel's recognised gait follows walk, run, walk on the bundl
     CHECK(recognised() == "walk");
 }
 
-TEST_CASE("the Training panel trains in the background while frames keep coming, then plays the new model") {
+TEST_CASE(
+    "the Training panel trains in the background while frames keep coming, then plays the new "
+    "model") {
     const auto data = tdbn::test::cmu_dir();
     if (!data) return;  // cmu_dir() has failed the test, or noted the skip
     Headless h("", true);
@@ -58,7 +64,8 @@ TEST_CASE("the Training panel trains in the background while frames keep coming,
     // The user edits the fields while it trains: the new model keeps the name it was started with.
     st.train_seed = 9;
     st.train_variant = 2;
-    while (h.app.view().training_running && std::chrono::steady_clock::now() - start < std::chrono::seconds(120)) {
+    while (h.app.view().training_running &&
+           std::chrono::steady_clock::now() - start < std::chrono::seconds(120)) {
         h.frame();
         ++frames_while_training;
     }
@@ -73,7 +80,8 @@ TEST_CASE("the Training panel trains in the background while frames keep coming,
     CHECK(h.app.state().variant == before);
     CHECK(h.app.character(before).label() == "trained original s3");
     // The new model plays: its legs move.
-    const int ch = h.app.character(before).model().skeleton.find_channel("lfemur", tdbn::Channel::kRx);
+    const int ch =
+        h.app.character(before).model().skeleton.find_channel("lfemur", tdbn::Channel::kRx);
     double lo = 1e9, hi = -1e9;
     for (int k = 0; k < 60; ++k) {
         h.frame();
@@ -108,7 +116,8 @@ TEST_CASE("opening a model adds a character; a bad file is reported, not fatal")
     h.app.state().open_model = true;
     h.frame();
     CHECK(h.app.character_count() == 5);
-    CHECK(h.app.view().status[kModelPanel].text.find("/nonexistent/model.tdbn") != std::string::npos);
+    CHECK(h.app.view().status[kModelPanel].text.find("/nonexistent/model.tdbn") !=
+          std::string::npos);
     CHECK(h.app.view().status[kModelPanel].error);
     // Saving the shown model writes a file that opens again.
     const fs::path dir = fresh_dir("save");
@@ -120,7 +129,9 @@ TEST_CASE("opening a model adds a character; a bad file is reported, not fatal")
     fs::remove_all(dir);
 }
 
-TEST_CASE("Export writes the recorded steps as BVH, AMC and CSV that read back, and PNG frames while recording") {
+TEST_CASE(
+    "Export writes the recorded steps as BVH, AMC and CSV that read back, and PNG frames while "
+    "recording") {
     Headless h("walk@0,run@60", true);
     REQUIRE_MESSAGE(h.ok, h.error);
     const fs::path dir = fresh_dir("export");
@@ -134,23 +145,29 @@ TEST_CASE("Export writes the recorded steps as BVH, AMC and CSV that read back, 
     // run), generated afresh here rather than taken from the viewer's history.
     const tdbn::GaitModel& model = h.app.character(0).model();
     std::vector<tdbn::GaitCommand> commands(120, tdbn::GaitCommand::single(0));
-    for (int s = 60; s < 120; ++s) commands[static_cast<std::size_t>(s)] = tdbn::GaitCommand::single(1);
-    // As drawn: placed on the ground by the character's locomotion (its default travel, feet planted).
+    for (int s = 60; s < 120; ++s)
+        commands[static_cast<std::size_t>(s)] = tdbn::GaitCommand::single(1);
+    // As drawn: placed on the ground by the character's locomotion (its default travel, feet
+    // planted).
     tdbn::LocomotionOptions walking;
     walking.travel = tdbn::travel_mode_default(model);
     auto placed = tdbn::locomote(model, tdbn::generate_motion(model, commands), {}, walking);
     REQUIRE(placed.ok());
     const tdbn::Motion& generated = placed.value();
-    CHECK(tdbn::test::bvh_file_check((dir / "export-001/original.bvh").string(), model.skeleton, generated, 0.01) == "");
-    CHECK(tdbn::test::amc_file_check((dir / "export-001/original.amc").string(), model.skeleton, generated) == "");
-    CHECK(tdbn::test::csv_file_check((dir / "export-001/original.csv").string(), model.skeleton, generated, model.gaits, commands) == "");
+    CHECK(tdbn::test::bvh_file_check((dir / "export-001/original.bvh").string(), model.skeleton,
+                                     generated, 0.01) == "");
+    CHECK(tdbn::test::amc_file_check((dir / "export-001/original.amc").string(), model.skeleton,
+                                     generated) == "");
+    CHECK(tdbn::test::csv_file_check((dir / "export-001/original.csv").string(), model.skeleton,
+                                     generated, model.gaits, commands) == "");
     // PNG frames: one per displayed frame while the box is ticked.
     st.record_frames = true;
     for (int k = 0; k < 12; ++k) h.frame();
     st.record_frames = false;
     h.frame();
     int pngs = 0;
-    for (const auto& e : fs::directory_iterator(dir / "frames-001")) pngs += e.path().extension() == ".png";
+    for (const auto& e : fs::directory_iterator(dir / "frames-001"))
+        pngs += e.path().extension() == ".png";
     CHECK(pngs == 12);
     CHECK(h.app.view().status[kExportPanel].text.find("12 frames") != std::string::npos);
     fs::remove_all(dir);
@@ -163,7 +180,8 @@ TEST_CASE("a click on the floor walks the character there; the keys take over ag
     // A point on the floor 3 m to the character's left and 1 m ahead, where the camera shows it.
     const tdbn::viewer::Character& c = h.app.character(h.app.state().variant);
     const tdbn::Vec3 root = c.positions()[0];
-    const glm::vec3 goal(static_cast<float>(root.x()) + 3.0f, 0.0f, static_cast<float>(root.z()) + 1.0f);
+    const glm::vec3 goal(static_cast<float>(root.x()) + 3.0f, 0.0f,
+                         static_cast<float>(root.z()) + 1.0f);
     glm::vec2 pixel;
     REQUIRE(project_to_pixels(h.app.view_projection(640, 480), goal, 640, 480, pixel));
     h.frame_with_mouse(pixel.x, pixel.y, true);

@@ -3,7 +3,6 @@
 // a frame), go through GLFW's callback to the viewer and to Dear ImGui, switch the command, and
 // the change they make is marked in the plots and in the Gait panel's timeline.
 #include <doctest/doctest.h>
-
 #include <imgui.h>
 
 #include <cmath>
@@ -22,7 +21,8 @@ using tdbn::GaitCommand;
 namespace {
 
 constexpr int kWidth = 900, kHeight = 600;
-constexpr int kKeyR = 82;  // GLFW_KEY_R: Dear ImGui's GLFW backend indexes io.KeysDown by GLFW's codes
+constexpr int kKeyR =
+    82;  // GLFW_KEY_R: Dear ImGui's GLFW backend indexes io.KeysDown by GLFW's codes
 
 // The viewer in a window, stepped frame by frame as run_window steps it (one model step a frame).
 struct WindowedViewer {
@@ -34,7 +34,8 @@ struct WindowedViewer {
     bool ok = false;
 
     WindowedViewer() {
-        ok = window.open(kWidth, kHeight, "tdbn-viewer key test", true, error) && tdbn::gl::gl_load(&Window::proc_address).empty();
+        ok = window.open(kWidth, kHeight, "tdbn-viewer key test", true, error) &&
+             tdbn::gl::gl_load(&Window::proc_address).empty();
         if (!ok) return;
         ui_create();
         window.imgui_init();
@@ -60,15 +61,19 @@ struct WindowedViewer {
     }
 };
 
-bool is_marker(const unsigned char* p) { return std::abs(p[0] - 200) <= 40 && std::abs(p[1] - 80) <= 40 && std::abs(p[2] - 40) <= 40; }
+bool is_marker(const unsigned char* p) {
+    return std::abs(p[0] - 200) <= 40 && std::abs(p[1] - 80) <= 40 && std::abs(p[2] - 40) <= 40;
+}
 
 // Rows of the area with a marker-coloured pixel within a pixel of column x.
 int marked_rows(const std::vector<unsigned char>& rgb, int width, const Rect& area, float x) {
     int rows = 0;
     for (int y = static_cast<int>(area.y0) + 1; y < static_cast<int>(area.y1) - 1; ++y) {
         bool marked = false;
-        for (int c = static_cast<int>(std::floor(x)) - 1; c <= static_cast<int>(std::floor(x)) + 1; ++c)
-            marked |= is_marker(&rgb[(static_cast<std::size_t>(y) * width + static_cast<std::size_t>(c)) * 3]);
+        for (int c = static_cast<int>(std::floor(x)) - 1; c <= static_cast<int>(std::floor(x)) + 1;
+             ++c)
+            marked |= is_marker(
+                &rgb[(static_cast<std::size_t>(y) * width + static_cast<std::size_t>(c)) * 3]);
         rows += marked;
     }
     return rows;
@@ -76,7 +81,9 @@ int marked_rows(const std::vector<unsigned char>& rgb, int width, const Rect& ar
 
 }  // namespace
 
-TEST_CASE("a tap of R or W shorter than a frame switches the command, reaches ImGui, and is marked in the plots and the timeline") {
+TEST_CASE(
+    "a tap of R or W shorter than a frame switches the command, reaches ImGui, and is marked in "
+    "the plots and the timeline") {
     WindowedViewer v;
     REQUIRE_MESSAGE(v.ok, v.error);
     ui_audit().enabled = true;
@@ -89,7 +96,8 @@ TEST_CASE("a tap of R or W shorter than a frame switches the command, reaches Im
 
     // Press and release, both queued before the next frame polls.
     REQUIRE(x11_send_tap(v.window.handle(), "r"));
-    const int change_step = v.app.view().step;  // the step this frame takes, the first under the new target
+    const int change_step =
+        v.app.view().step;  // the step this frame takes, the first under the new target
     v.step();
     CHECK(v.app.state().command_target == GaitCommand::single(run));
     // Dear ImGui saw the key down for this frame (pressed this frame) ...
@@ -114,9 +122,11 @@ TEST_CASE("a tap of R or W shorter than a frame switches the command, reaches Im
     for (int a = 0; a < audit.area_count; ++a) {
         const UiAreaRecord& area = audit.areas[static_cast<std::size_t>(a)];
         const std::string name = area.name.data();
-        if (name.find("RBM") != std::string::npos || name.find("temporal") != std::string::npos) continue;  // training curves
+        if (name.find("RBM") != std::string::npos || name.find("temporal") != std::string::npos)
+            continue;  // training curves
         ++areas;
-        const float x = area.rect.x0 + area.rect.width() * static_cast<float>(expected) / (kPlotSteps - 1);
+        const float x =
+            area.rect.x0 + area.rect.width() * static_cast<float>(expected) / (kPlotSteps - 1);
         const int rows = static_cast<int>(area.rect.height()) - 2;
         CAPTURE(name);
         CHECK(marked_rows(rgb, kWidth, area.rect, x) >= rows * 3 / 4);
@@ -139,7 +149,9 @@ TEST_CASE("a tap of R or W shorter than a frame switches the command, reaches Im
     ui_audit().enabled = false;
 }
 
-TEST_CASE("taps of A and Left turn the target heading left, D and Right right, and the character turns towards it") {
+TEST_CASE(
+    "taps of A and Left turn the target heading left, D and Right right, and the character turns "
+    "towards it") {
     WindowedViewer v;
     REQUIRE_MESSAGE(v.ok, v.error);
     for (int k = 0; k < 10; ++k) v.step();

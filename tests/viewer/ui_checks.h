@@ -3,14 +3,14 @@
 // panel rectangles, the characters' screen boxes, and text the panels drew outside the part of
 // their window where it shows whole (ui/ui_audit.h).
 
+#include <imgui.h>
+#include <imgui_internal.h>
+
 #include <algorithm>
 #include <cstring>
 #include <sstream>
 #include <string>
 #include <vector>
-
-#include <imgui.h>
-#include <imgui_internal.h>
 
 #include "app/viewer_app.h"
 #include "ui/ui_audit.h"
@@ -30,7 +30,9 @@ inline std::vector<NamedRect> drawn_windows() {
     const ImGuiContext& g = *ImGui::GetCurrentContext();
     for (const ImGuiWindow* w : g.Windows) {
         if (w->LastFrameActive != g.FrameCount) continue;
-        if (w->Hidden || std::strncmp(w->Name, "Debug##", 7) == 0 || (w->Flags & ImGuiWindowFlags_Tooltip)) continue;
+        if (w->Hidden || std::strncmp(w->Name, "Debug##", 7) == 0 ||
+            (w->Flags & ImGuiWindowFlags_Tooltip))
+            continue;
         out.push_back({w->Name, {w->Pos.x, w->Pos.y, w->Pos.x + w->Size.x, w->Pos.y + w->Size.y}});
     }
     return out;
@@ -38,14 +40,17 @@ inline std::vector<NamedRect> drawn_windows() {
 
 // The screen box of each shown character: its projected joints, grown by 6% of its height on
 // every side (the body's volume around the joints, the head above its joint).
-inline std::vector<NamedRect> character_boxes(const tdbn::viewer::ViewerApp& app, int width, int height) {
+inline std::vector<NamedRect> character_boxes(const tdbn::viewer::ViewerApp& app, int width,
+                                              int height) {
     std::vector<NamedRect> out;
     std::vector<glm::vec2> joints;
     for (int i = 0; i < app.character_count(); ++i) {
         if (!app.shown(i)) continue;
         app.joint_pixels(i, width, height, joints);
         Rect r{1e9f, 1e9f, -1e9f, -1e9f};
-        for (const glm::vec2& p : joints) r = {std::min(r.x0, p.x), std::min(r.y0, p.y), std::max(r.x1, p.x), std::max(r.y1, p.y)};
+        for (const glm::vec2& p : joints)
+            r = {std::min(r.x0, p.x), std::min(r.y0, p.y), std::max(r.x1, p.x),
+                 std::max(r.y1, p.y)};
         const float pad = 0.06f * r.height();
         out.push_back({app.character(i).label(), {r.x0 - pad, r.y0 - pad, r.x1 + pad, r.y1 + pad}});
     }
@@ -66,8 +71,11 @@ inline std::vector<std::string> clipped_text(const tdbn::viewer::UiAudit& audit)
         const tdbn::viewer::UiTextRecord& t = audit.texts[static_cast<std::size_t>(i)];
         constexpr float kSlack = 0.5f;
         const bool across = t.rect.x0 < t.visible.x0 - kSlack || t.rect.x1 > t.visible.x1 + kSlack;
-        const bool down = !t.scrolls && (t.rect.y0 < t.visible.y0 - kSlack || t.rect.y1 > t.visible.y1 + kSlack);
-        if (across || down) out.push_back(std::string(t.window.data()) + ": '" + t.text.data() + "' at " + describe(t.rect) + " outside " + describe(t.visible));
+        const bool down =
+            !t.scrolls && (t.rect.y0 < t.visible.y0 - kSlack || t.rect.y1 > t.visible.y1 + kSlack);
+        if (across || down)
+            out.push_back(std::string(t.window.data()) + ": '" + t.text.data() + "' at " +
+                          describe(t.rect) + " outside " + describe(t.visible));
     }
     return out;
 }

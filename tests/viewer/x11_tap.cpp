@@ -23,7 +23,8 @@ bool x11_send_tap(GLFWwindow* window, const char* keysym) {
     bool ok = XSendEvent(display, target, True, KeyPressMask, reinterpret_cast<XEvent*>(&e)) != 0;
     e.type = KeyRelease;
     e.time = time++;
-    ok = ok && XSendEvent(display, target, True, KeyReleaseMask, reinterpret_cast<XEvent*>(&e)) != 0;
+    ok =
+        ok && XSendEvent(display, target, True, KeyReleaseMask, reinterpret_cast<XEvent*>(&e)) != 0;
     XSync(display, False);
     XCloseDisplay(display);
     return ok && e.keycode != 0;

@@ -51,8 +51,10 @@ void BackgroundTraining::run(TrainingRequest request) {
         if (layer == 1 && unit >= 0 && unit < parts) {
             auto& curve = parts_[static_cast<std::size_t>(unit)];
             curve.push_back(s);
-            state_.part_recon[static_cast<std::size_t>(unit)].push_back(static_cast<float>(s.recon_error));
-            state_.part_free_energy[static_cast<std::size_t>(unit)].push_back(static_cast<float>(s.free_energy));
+            state_.part_recon[static_cast<std::size_t>(unit)].push_back(
+                static_cast<float>(s.recon_error));
+            state_.part_free_energy[static_cast<std::size_t>(unit)].push_back(
+                static_cast<float>(s.free_energy));
             // The mean at this epoch over the RBMs that have reached it (each RBM's epochs come
             // in order, so the curve grows by one at most).
             const std::size_t e = curve.size() - 1;
@@ -76,10 +78,12 @@ void BackgroundTraining::run(TrainingRequest request) {
             state_.stage = "layer 2: the temporal layer";
         } else if (layer == 2) {
             state_.top_recon.push_back(static_cast<float>(s.recon_error));
-            state_.fraction = 0.6 + 0.4 * static_cast<double>(state_.top_recon.size()) / request.layer2_epochs;
+            state_.fraction =
+                0.6 + 0.4 * static_cast<double>(state_.top_recon.size()) / request.layer2_epochs;
         }
     };
-    auto model = gait_train(set.value(), config, request.variant, request.seed, request.threads, progress, nullptr);
+    auto model = gait_train(set.value(), config, request.variant, request.seed, request.threads,
+                            progress, nullptr);
     std::lock_guard lock(mutex_);
     state_.running = false;
     state_.finished = true;
@@ -88,7 +92,8 @@ void BackgroundTraining::run(TrainingRequest request) {
         return;
     }
     state_.fraction = 1;
-    state_.stage = std::string("trained ") + variant_name(request.variant) + ", seed " + std::to_string(request.seed);
+    state_.stage = std::string("trained ") + variant_name(request.variant) + ", seed " +
+                   std::to_string(request.seed);
     model_ = std::move(model).value();
 }
 
@@ -106,7 +111,8 @@ void BackgroundTraining::snapshot(TrainingSnapshot& out) const {
     out.part_free_energy.resize(state_.part_free_energy.size());
     for (std::size_t p = 0; p < state_.part_recon.size(); ++p) {
         out.part_recon[p].assign(state_.part_recon[p].begin(), state_.part_recon[p].end());
-        out.part_free_energy[p].assign(state_.part_free_energy[p].begin(), state_.part_free_energy[p].end());
+        out.part_free_energy[p].assign(state_.part_free_energy[p].begin(),
+                                       state_.part_free_energy[p].end());
     }
     out.layer1_epochs = state_.layer1_epochs;
     out.layer2_epochs = state_.layer2_epochs;

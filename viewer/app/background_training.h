@@ -15,7 +15,7 @@
 namespace tdbn::viewer {
 
 struct TrainingRequest {
-    std::string data;                 // folder with the skeleton and the motions
+    std::string data;  // folder with the skeleton and the motions
     Variant variant = Variant::kOriginal;
     std::uint64_t seed = 1;
     int threads = 2;
@@ -24,7 +24,7 @@ struct TrainingRequest {
 
 struct TrainingSnapshot {
     bool running = false, finished = false;
-    double fraction = 0;              // 0 .. 1
+    double fraction = 0;  // 0 .. 1
     std::string stage, error;
     // Per epoch, from the first epoch of the first RBM on: layer 1 averaged over the RBMs that
     // have reached that epoch, each RBM's own (per body part), and layer 2.
@@ -34,7 +34,7 @@ struct TrainingSnapshot {
 };
 
 class BackgroundTraining {
-public:
+  public:
     BackgroundTraining() = default;
     BackgroundTraining(const BackgroundTraining&) = delete;
     BackgroundTraining& operator=(const BackgroundTraining&) = delete;
@@ -48,7 +48,7 @@ public:
     std::optional<GaitModel> take_model();
     bool running() const;
 
-private:
+  private:
     void run(TrainingRequest request);
 
     mutable std::mutex mutex_;

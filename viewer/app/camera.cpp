@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-
 #include <glm/gtc/matrix_transform.hpp>
 
 namespace tdbn::viewer {
@@ -13,11 +12,13 @@ constexpr double kMargin = 0.06;       // of the region, on each side
 
 // Towards the eye from the aim.
 glm::vec3 backwards(double yaw, double pitch) {
-    return glm::vec3(std::cos(pitch) * std::sin(yaw), std::sin(pitch), std::cos(pitch) * std::cos(yaw));
+    return glm::vec3(std::cos(pitch) * std::sin(yaw), std::sin(pitch),
+                     std::cos(pitch) * std::cos(yaw));
 }
 
 float region_aspect(const ViewRegion& r, int w, int h) {
-    return std::max(1.0f, (r.x1 - r.x0) * static_cast<float>(w)) / std::max(1.0f, (r.y1 - r.y0) * static_cast<float>(h));
+    return std::max(1.0f, (r.x1 - r.x0) * static_cast<float>(w)) /
+           std::max(1.0f, (r.y1 - r.y0) * static_cast<float>(h));
 }
 
 }  // namespace
@@ -37,7 +38,8 @@ void OrbitCamera::orbit(double dx, double dy) {
 void OrbitCamera::pan(double dx, double dy) {
     const glm::vec3 right(std::cos(yaw_), 0.0f, -std::sin(yaw_));
     const float scale = static_cast<float>(0.001 * distance());
-    pan_ += right * static_cast<float>(-dx) * scale + glm::vec3(0, 1, 0) * static_cast<float>(dy) * scale;
+    pan_ += right * static_cast<float>(-dx) * scale +
+            glm::vec3(0, 1, 0) * static_cast<float>(dy) * scale;
     clamp_pan();
 }
 
@@ -51,10 +53,13 @@ void OrbitCamera::clamp_pan() {
         pan_.x = f.x;
         pan_.z = f.y;
     }
-    pan_.y = std::clamp(pan_.y, floor_ + 0.2f - goal_aim_.y, std::max(scene_top_ - goal_aim_.y, 0.0f));
+    pan_.y =
+        std::clamp(pan_.y, floor_ + 0.2f - goal_aim_.y, std::max(scene_top_ - goal_aim_.y, 0.0f));
 }
 
-void OrbitCamera::zoom(double steps) { zoom_ = std::clamp(zoom_ * std::pow(0.9, steps), kMinZoom, kMaxZoom); }
+void OrbitCamera::zoom(double steps) {
+    zoom_ = std::clamp(zoom_ * std::pow(0.9, steps), kMinZoom, kMaxZoom);
+}
 
 // The distance d at which every corner of the box is inside the frustum: a corner at (x, y)
 // across the view and z towards the eye from the aim needs |x| <= (d - z) tan(h/2) and
@@ -66,13 +71,16 @@ double OrbitCamera::fit_distance(const Bounds& box, const ViewRegion& region, in
     const glm::vec3 right = glm::normalize(glm::cross(glm::vec3(0, 1, 0), back));
     const glm::vec3 up = glm::cross(back, right);
     const double tan_v = std::tan(glm::radians(kFieldOfView) / 2) * (1 - 2 * kMargin);
-    const double tan_h = std::tan(glm::radians(kFieldOfView) / 2) * region_aspect(region, w, h) * (1 - 2 * kMargin);
+    const double tan_h =
+        std::tan(glm::radians(kFieldOfView) / 2) * region_aspect(region, w, h) * (1 - 2 * kMargin);
     double d = 1.0;
     for (int corner = 0; corner < 8; ++corner) {
-        const glm::vec3 p((corner & 1) ? box.hi.x : box.lo.x, (corner & 2) ? box.hi.y : box.lo.y, (corner & 4) ? box.hi.z : box.lo.z);
+        const glm::vec3 p((corner & 1) ? box.hi.x : box.lo.x, (corner & 2) ? box.hi.y : box.lo.y,
+                          (corner & 4) ? box.hi.z : box.lo.z);
         const glm::vec3 rel = p - centre;
         const double z = glm::dot(rel, back);
-        d = std::max({d, z + std::abs(glm::dot(rel, right)) / tan_h, z + std::abs(glm::dot(rel, up)) / tan_v, z + 0.5});
+        d = std::max({d, z + std::abs(glm::dot(rel, right)) / tan_h,
+                      z + std::abs(glm::dot(rel, up)) / tan_v, z + 0.5});
     }
     return d;
 }
@@ -108,7 +116,8 @@ void OrbitCamera::update(double dt) {
 
 float OrbitCamera::apparent_aspect(const Bounds& box) const {
     const glm::vec3 size = box.hi - box.lo;
-    const float across = std::abs(size.x * static_cast<float>(std::cos(yaw_))) + std::abs(size.z * static_cast<float>(std::sin(yaw_)));
+    const float across = std::abs(size.x * static_cast<float>(std::cos(yaw_))) +
+                         std::abs(size.z * static_cast<float>(std::sin(yaw_)));
     return across / std::max(size.y, 0.1f);
 }
 
@@ -118,7 +127,8 @@ glm::mat4 OrbitCamera::view_projection(int w, int h, glm::vec3& eye) const {
     const glm::vec3 centre = aim();
     eye = centre + static_cast<float>(distance()) * backwards(yaw_, pitch_);
     const glm::mat4 view = glm::lookAt(eye, centre, glm::vec3(0, 1, 0));
-    const glm::mat4 proj = glm::perspective(glm::radians(kFieldOfView), region_aspect(region_, w, h), 0.05f, 200.0f);
+    const glm::mat4 proj =
+        glm::perspective(glm::radians(kFieldOfView), region_aspect(region_, w, h), 0.05f, 200.0f);
     glm::mat4 shift(1.0f);
     shift[0][0] = region_.x1 - region_.x0;
     shift[1][1] = region_.y1 - region_.y0;
@@ -129,7 +139,8 @@ glm::mat4 OrbitCamera::view_projection(int w, int h, glm::vec3& eye) const {
 
 bool project_to_pixels(const glm::mat4& vp, const glm::vec3& p, int w, int h, glm::vec2& out) {
     const glm::vec4 clip = vp * glm::vec4(p, 1.0f);
-    out = {(clip.x / clip.w * 0.5f + 0.5f) * static_cast<float>(w), (0.5f - clip.y / clip.w * 0.5f) * static_cast<float>(h)};
+    out = {(clip.x / clip.w * 0.5f + 0.5f) * static_cast<float>(w),
+           (0.5f - clip.y / clip.w * 0.5f) * static_cast<float>(h)};
     return clip.w > 0;
 }
 

@@ -23,7 +23,7 @@ struct Bounds {
 };
 
 class OrbitCamera {
-public:
+  public:
     static constexpr double kMinPitch = 0.05, kMaxPitch = 1.45;  // radians above the horizon
     static constexpr double kMinZoom = 0.35, kMaxZoom = 2.5;     // factors of the framing distance
     static constexpr double kGlideSeconds = 0.12;                // time constant of a re-framing
@@ -60,7 +60,7 @@ public:
     glm::vec3 aim() const { return aim_ + pan_; }
     const ViewRegion& region() const { return region_; }
 
-private:
+  private:
     void clamp_pan();
     double fit_distance(const Bounds& box, const ViewRegion& region, int width, int height) const;
 
@@ -73,6 +73,7 @@ private:
 
 // Pixel position (from the top left) of a world point in a width x height image, as `vp`
 // projects it; false when it is behind the camera.
-bool project_to_pixels(const glm::mat4& vp, const glm::vec3& point, int width, int height, glm::vec2& out);
+bool project_to_pixels(const glm::mat4& vp, const glm::vec3& point, int width, int height,
+                       glm::vec2& out);
 
 }  // namespace tdbn::viewer

@@ -7,8 +7,12 @@
 
 namespace tdbn::viewer {
 
-Character::Character(GaitModel model, std::string label, int capacity, Result<ModelRecogniser> recogniser)
-    : model_(std::make_unique<GaitModel>(std::move(model))), generator_(*model_), label_(std::move(label)), capacity_(capacity) {
+Character::Character(GaitModel model, std::string label, int capacity,
+                     Result<ModelRecogniser> recogniser)
+    : model_(std::make_unique<GaitModel>(std::move(model))),
+      generator_(*model_),
+      label_(std::move(label)),
+      capacity_(capacity) {
     const Skeleton& s = model_->skeleton;
     const int nj = s.joint_count(), nc = s.channel_count();
     rest_.resize(nj);
@@ -72,7 +76,8 @@ void Character::step(const GaitCommand& command) {
     }
     const std::size_t nc = current_.size();
     const std::size_t slot = static_cast<std::size_t>(steps_ % capacity_);
-    std::copy(current_.begin(), current_.end(), history_.begin() + static_cast<std::ptrdiff_t>(slot * nc));
+    std::copy(current_.begin(), current_.end(),
+              history_.begin() + static_cast<std::ptrdiff_t>(slot * nc));
     std::copy(f.begin(), f.end(), model_history_.begin() + static_cast<std::ptrdiff_t>(slot * nc));
     commands_[slot] = command;
     ++steps_;
@@ -81,12 +86,15 @@ void Character::step(const GaitCommand& command) {
         const std::size_t s = static_cast<std::size_t>(((at % capacity_) + capacity_) % capacity_);
         return model_history_[s * nc + static_cast<std::size_t>(channel)];
     };
-    recognised_ = recogniser_ && t >= recogniser_->window && recogniser_->window < capacity_ ? gait_recognise_at(*recogniser_, value, t) : -1;
+    recognised_ = recogniser_ && t >= recogniser_->window && recogniser_->window < capacity_
+                      ? gait_recognise_at(*recogniser_, value, t)
+                      : -1;
 }
 
 void Character::pose(double alpha) {
     const Skeleton& s = model_->skeleton;
-    for (std::size_t c = 0; c < blended_.size(); ++c) blended_[c] = previous_[c] + alpha * (current_[c] - previous_[c]);
+    for (std::size_t c = 0; c < blended_.size(); ++c)
+        blended_[c] = previous_[c] + alpha * (current_[c] - previous_[c]);
     fk_pose(s, blended_, positions_, rotations_);
     skin_matrices(positions_, rotations_, rest_, skin_.data());
 }
@@ -94,7 +102,8 @@ void Character::pose(double alpha) {
 void Character::pose_history(int steps_back) {
     const int back = std::clamp(steps_back, 0, std::min(steps_ - 1, capacity_ - 1));
     const int step = steps_ - 1 - back;
-    for (std::size_t c = 0; c < blended_.size(); ++c) blended_[c] = history(step, static_cast<int>(c));
+    for (std::size_t c = 0; c < blended_.size(); ++c)
+        blended_[c] = history(step, static_cast<int>(c));
     fk_pose(model_->skeleton, blended_, positions_, rotations_);
     skin_matrices(positions_, rotations_, rest_, skin_.data());
 }
@@ -115,13 +124,16 @@ double Character::ground_speed(int steps) const {
     if (!(travels() || (!locomotion_ && m.layout.has_root_motion())) || steps_ < 2) return -1.0;
     const auto root = root_channels_find(m.skeleton);
     if (!root) return -1.0;
-    const int n = std::min({steps, steps_ - 1, capacity_ - 1}), last = steps_ - 1, tx = root.value().tx, tz = root.value().tz;
-    const double d = std::hypot(history(last, tx) - history(last - n, tx), history(last, tz) - history(last - n, tz));
+    const int n = std::min({steps, steps_ - 1, capacity_ - 1}), last = steps_ - 1,
+              tx = root.value().tx, tz = root.value().tz;
+    const double d = std::hypot(history(last, tx) - history(last - n, tx),
+                                history(last, tz) - history(last - n, tz));
     return d * m.skeleton.metres_per_unit() * m.step_rate() / n;
 }
 
 Motion Character::recorded(std::vector<GaitCommand>& commands) const {
-    const int n = std::min(steps_, capacity_), first = steps_ - n, nc = static_cast<int>(current_.size());
+    const int n = std::min(steps_, capacity_), first = steps_ - n,
+              nc = static_cast<int>(current_.size());
     Motion m;
     m.fps = model_->step_rate();
     m.values.resize(nc, n);

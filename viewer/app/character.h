@@ -18,10 +18,11 @@
 namespace tdbn::viewer {
 
 class Character {
-public:
+  public:
     // Takes the model by value (it must outlive the generator, which points into it), and the
     // recogniser that names its gait (evaluation/model_recogniser.h), if one could be fitted.
-    Character(GaitModel model, std::string label, int history_capacity, Result<ModelRecogniser> recogniser);
+    Character(GaitModel model, std::string label, int history_capacity,
+              Result<ModelRecogniser> recogniser);
     Character(const Character&) = delete;
     Character& operator=(const Character&) = delete;
 
@@ -34,7 +35,9 @@ public:
     double heading() const;
     // The facing it started with (world degrees about +y): heading() is relative to it.
     double start_facing() const { return facing_; }
-    bool travels() const { return locomotion_ && locomotion_->options().travel != TravelMode::kNone; }
+    bool travels() const {
+        return locomotion_ && locomotion_->options().travel != TravelMode::kNone;
+    }
     // Interpolated pose between the last two steps (alpha in [0, 1]) -> positions, skin matrices.
     void pose(double alpha);
     // Pose of a recorded step `steps_back` steps before the latest (scrubbing).
@@ -69,7 +72,7 @@ public:
     // as drawn (placed on the ground), and the command of each step.
     Motion recorded(std::vector<GaitCommand>& commands) const;
 
-private:
+  private:
     std::unique_ptr<GaitModel> model_;
     GaitGenerator generator_;
     std::string label_;
@@ -79,9 +82,10 @@ private:
     std::vector<float> skin_;
     std::vector<double> previous_, current_, blended_;
     std::optional<Locomotion> locomotion_;
-    double facing_ = 0;                  // the locomotion's heading at the start
-    std::vector<double> history_;        // capacity_ x channels, ring: the frames as drawn
-    std::vector<double> model_history_;  // the same for the generator's own frames (the recogniser reads them)
+    double facing_ = 0;            // the locomotion's heading at the start
+    std::vector<double> history_;  // capacity_ x channels, ring: the frames as drawn
+    std::vector<double>
+        model_history_;  // the same for the generator's own frames (the recogniser reads them)
     std::vector<GaitCommand> commands_;  // capacity_, ring
     std::optional<GaitRecogniser> recogniser_;
     std::string recogniser_source_;

@@ -13,13 +13,15 @@
 namespace tdbn::viewer {
 namespace {
 
-constexpr float kAside = 0.9f;     // metres between the capture and the ghost
+constexpr float kAside = 0.9f;  // metres between the capture and the ghost
 constexpr float kGhostAlpha = 0.45f;
 constexpr std::array<float, 3> kCaptureColour = {0.55f, 0.57f, 0.60f};
 // The ghost's colour by the recognised gait (then the Gait panel's palette order).
-constexpr std::array<float, 3> kGaitColours[] = {{0.18f, 0.45f, 0.75f}, {0.90f, 0.55f, 0.10f}, {0.20f, 0.62f, 0.25f}, {0.55f, 0.38f, 0.72f}};
+constexpr std::array<float, 3> kGaitColours[] = {
+    {0.18f, 0.45f, 0.75f}, {0.90f, 0.55f, 0.10f}, {0.20f, 0.62f, 0.25f}, {0.55f, 0.38f, 0.72f}};
 
-// Why `path` cannot be read as a clip (or, with `what` "skeleton", as its ASF), or "" when it can be tried.
+// Why `path` cannot be read as a clip (or, with `what` "skeleton", as its ASF), or "" when it can
+// be tried.
 std::string file_problem(const std::string& path, const char* what) {
     namespace fs = std::filesystem;
     std::error_code ec;
@@ -30,10 +32,13 @@ std::string file_problem(const std::string& path, const char* what) {
     return "";
 }
 
-glm::vec3 to_glm(const Vec3& p) { return {static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z())}; }
+glm::vec3 to_glm(const Vec3& p) {
+    return {static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z())};
+}
 
 // Rest pose of a skeleton, its body mesh on the GPU, and pose buffers.
-GpuMesh body_for(const Skeleton& s, Renderer& renderer, std::vector<Vec3>& rest, std::vector<Vec3>& positions, std::vector<Mat3>& rotations,
+GpuMesh body_for(const Skeleton& s, Renderer& renderer, std::vector<Vec3>& rest,
+                 std::vector<Vec3>& positions, std::vector<Mat3>& rotations,
                  std::vector<float>& skin) {
     const int nj = s.joint_count();
     rest.resize(static_cast<std::size_t>(nj));
@@ -49,10 +54,13 @@ GpuMesh body_for(const Skeleton& s, Renderer& renderer, std::vector<Vec3>& rest,
 
 }  // namespace
 
-bool ClipPlayer::open(const std::string& clip, const std::string& asf, const GaitModel& model, const std::string& model_label,
-                      Renderer& renderer, std::string& error) {
-    if (const std::string problem = file_problem(clip, "clip"); !problem.empty()) return error = problem, false;
-    if (const std::string problem = asf.empty() ? "" : file_problem(asf, "skeleton"); !problem.empty()) return error = problem, false;
+bool ClipPlayer::open(const std::string& clip, const std::string& asf, const GaitModel& model,
+                      const std::string& model_label, Renderer& renderer, std::string& error) {
+    if (const std::string problem = file_problem(clip, "clip"); !problem.empty())
+        return error = problem, false;
+    if (const std::string problem = asf.empty() ? "" : file_problem(asf, "skeleton");
+        !problem.empty())
+        return error = problem, false;
     Skeleton skeleton = model.skeleton;
     if (!asf.empty()) {
         auto s = asf_read(asf);
@@ -68,14 +76,17 @@ bool ClipPlayer::open(const std::string& clip, const std::string& asf, const Gai
     asf_ = asf;
     skeleton_ = std::move(skeleton);
     motion_ = std::move(motion).value();
-    capture_mesh_ = body_for(skeleton_, renderer, capture_rest_, capture_positions_, capture_rotations_, capture_skin_);
+    capture_mesh_ = body_for(skeleton_, renderer, capture_rest_, capture_positions_,
+                             capture_rotations_, capture_skin_);
     // The ghost walks beside the capture, across its path (or along x when it stays in place).
     fk_pose(skeleton_, motion_.frame(0), capture_positions_, capture_rotations_);
     const Vec3 start = capture_positions_[0];
-    fk_pose(skeleton_, motion_.frame(motion_.frame_count() - 1), capture_positions_, capture_rotations_);
+    fk_pose(skeleton_, motion_.frame(motion_.frame_count() - 1), capture_positions_,
+            capture_rotations_);
     const Vec3 path = capture_positions_[0] - start;
     const double travel = std::hypot(path.x(), path.z());
-    aside_ = travel > 0.3 ? kAside * glm::vec3(static_cast<float>(-path.z() / travel), 0.0f, static_cast<float>(path.x() / travel))
+    aside_ = travel > 0.3 ? kAside * glm::vec3(static_cast<float>(-path.z() / travel), 0.0f,
+                                               static_cast<float>(path.x() / travel))
                           : glm::vec3(kAside, 0.0f, 0.0f);
     loaded_ = true;
     time_ = 0;
@@ -84,7 +95,8 @@ bool ClipPlayer::open(const std::string& clip, const std::string& asf, const Gai
     return true;
 }
 
-bool ClipPlayer::analyse(const GaitModel& model, const std::string& model_label, Renderer& renderer) {
+bool ClipPlayer::analyse(const GaitModel& model, const std::string& model_label,
+                         Renderer& renderer) {
     if (!loaded_) return false;
     auto observed = clip_observe(model, skeleton_, motion_, file_);
     if (!observed) return false;
@@ -92,14 +104,16 @@ bool ClipPlayer::analyse(const GaitModel& model, const std::string& model_label,
     return true;
 }
 
-void ClipPlayer::adopt(const GaitModel& model, ObservedClip observed, const std::string& model_label, Renderer& renderer) {
+void ClipPlayer::adopt(const GaitModel& model, ObservedClip observed,
+                       const std::string& model_label, Renderer& renderer) {
     model_ = &model;
     refused_ = nullptr;
     observed_ = std::move(observed);
     analysis_ = gait_analyse(model, observed_, GaitAnalysisOptions{});
     predicted_ = predicted_frames(model, observed_, analysis_.gait);
     renderer.release(ghost_mesh_);
-    ghost_mesh_ = body_for(model.skeleton, renderer, ghost_rest_, ghost_positions_, ghost_rotations_, ghost_skin_);
+    ghost_mesh_ = body_for(model.skeleton, renderer, ghost_rest_, ghost_positions_,
+                           ghost_rotations_, ghost_skin_);
     view_label_ = model_label;
     view_stale_ = true;
     step_ = std::min(step_, analysis_.steps() - 1);
@@ -107,7 +121,8 @@ void ClipPlayer::adopt(const GaitModel& model, ObservedClip observed, const std:
     pose();
 }
 
-ClipPlayer::Notice ClipPlayer::handle(ClipControls& c, const GaitModel& model, const std::string& model_label, Renderer& renderer) {
+ClipPlayer::Notice ClipPlayer::handle(ClipControls& c, const GaitModel& model,
+                                      const std::string& model_label, Renderer& renderer) {
     if (c.close) {
         c.close = false;
         close(renderer);
@@ -116,13 +131,16 @@ ClipPlayer::Notice ClipPlayer::handle(ClipControls& c, const GaitModel& model, c
     if (c.open) {
         c.open = false;
         std::string error;
-        if (!open(c.clip_path.data(), c.asf_path.data(), model, model_label, renderer, error)) return {error, true};
+        if (!open(c.clip_path.data(), c.asf_path.data(), model, model_label, renderer, error))
+            return {error, true};
         return {"playing " + file_ + ", analysed by " + model_label, false};
     }
     if (!loaded_ || model_ == &model || refused_ == &model) return {};
     if (!analyse(model, model_label, renderer)) {
         refused_ = &model;  // said once
-        return {file_ + ": cannot be analysed by " + model_label + " (it lacks a channel that model needs); still shown with the previous model", true};
+        return {file_ + ": cannot be analysed by " + model_label +
+                    " (it lacks a channel that model needs); still shown with the previous model",
+                true};
     }
     return {file_ + " analysed by " + model_label, false};
 }
@@ -142,7 +160,8 @@ void ClipPlayer::pose() {
     skin_matrices(ghost_positions_, ghost_rotations_, ghost_rest_, ghost_skin_.data());
 }
 
-void ClipPlayer::update(double dt, double speed, bool paused, bool per_step, ClipControls& controls, ClipView& view) {
+void ClipPlayer::update(double dt, double speed, bool paused, bool per_step, ClipControls& controls,
+                        ClipView& view) {
     if (view_stale_) fill_static(view);
     if (!loaded_) return;
     const double duration = motion_.duration_seconds(), rate = analysis_.step_rate;
@@ -153,7 +172,8 @@ void ClipPlayer::update(double dt, double speed, bool paused, bool per_step, Cli
         time_ += per_step ? 1.0 / rate : dt * speed;
         if (time_ >= duration) time_ = 0;  // play it again
     }
-    frame_ = std::clamp(static_cast<int>(std::floor(time_ * motion_.fps + 1e-9)), 0, motion_.frame_count() - 1);
+    frame_ = std::clamp(static_cast<int>(std::floor(time_ * motion_.fps + 1e-9)), 0,
+                        motion_.frame_count() - 1);
     step_ = std::clamp(static_cast<int>(std::floor(time_ * rate + 1e-9)), 0, analysis_.steps() - 1);
     pose();
     view.time = time_;
@@ -161,7 +181,8 @@ void ClipPlayer::update(double dt, double speed, bool paused, bool per_step, Cli
     view.step = step_;
     view.gait = analysis_.gait[static_cast<std::size_t>(step_)];
     for (int g = 0; g < static_cast<int>(analysis_.posterior.rows()) && g < kMaxGaits; ++g)
-        view.posterior[static_cast<std::size_t>(g)] = static_cast<float>(analysis_.posterior(g, step_));
+        view.posterior[static_cast<std::size_t>(g)] =
+            static_cast<float>(analysis_.posterior(g, step_));
     const double error = analysis_.prediction_error[static_cast<std::size_t>(step_)];
     view.error = std::isfinite(error) ? static_cast<float>(error) : 0.0f;
 }
@@ -185,7 +206,8 @@ void ClipPlayer::fill_static(ClipView& view) {
     view.latency_steps = analysis_.latency_steps;
     view.mean_error = static_cast<float>(analysis_.mean_prediction_error());
     const int gaits = std::min(static_cast<int>(analysis_.posterior.rows()), kMaxGaits);
-    for (int g = 0; g < kMaxGaits; ++g) view.gait_colours[static_cast<std::size_t>(g)] = kGaitColours[g % 4];
+    for (int g = 0; g < kMaxGaits; ++g)
+        view.gait_colours[static_cast<std::size_t>(g)] = kGaitColours[g % 4];
     const auto steps = static_cast<std::size_t>(analysis_.steps());
     view.timeline.assign(steps, {});
     view.recognised.assign(analysis_.gait.begin(), analysis_.gait.end());
@@ -194,7 +216,8 @@ void ClipPlayer::fill_static(ClipView& view) {
     for (std::size_t s = 0; s < steps; ++s) {
         if (analysis_.gait[s] < 0) continue;
         for (int g = 0; g < gaits; ++g)
-            view.timeline[s][static_cast<std::size_t>(g)] = static_cast<float>(analysis_.posterior(g, static_cast<Eigen::Index>(s)));
+            view.timeline[s][static_cast<std::size_t>(g)] =
+                static_cast<float>(analysis_.posterior(g, static_cast<Eigen::Index>(s)));
         const double e = analysis_.prediction_error[s];
         view.novelty[s] = std::isfinite(e) ? static_cast<float>(e) : 0.0f;
         view.max_error = std::max(view.max_error, view.novelty[s]);
@@ -203,11 +226,14 @@ void ClipPlayer::fill_static(ClipView& view) {
     for (const GaitSwitch& w : analysis_.switches) view.switches.push_back(w.step);
 }
 
-void ClipPlayer::render(Renderer& renderer, const glm::mat4& vp, int width, int height, float ground, bool ghost, UiView& view) {
+void ClipPlayer::render(Renderer& renderer, const glm::mat4& vp, int width, int height,
+                        float ground, bool ghost, UiView& view) {
     if (!loaded_) return;
     const glm::vec3 ghost_root = to_glm(ghost_positions_[0]) + aside_;
-    const std::array<Shadow, 2> shadows = {Shadow{static_cast<float>(capture_positions_[0].x()), static_cast<float>(capture_positions_[0].z()), 0.45f},
-                                           Shadow{ghost_root.x, ghost_root.z, 0.45f}};
+    const std::array<Shadow, 2> shadows = {
+        Shadow{static_cast<float>(capture_positions_[0].x()),
+               static_cast<float>(capture_positions_[0].z()), 0.45f},
+        Shadow{ghost_root.x, ghost_root.z, 0.45f}};
     CharacterDraw capture;
     capture.mesh = &capture_mesh_;
     capture.skin = capture_skin_.data();
@@ -230,8 +256,11 @@ void ClipPlayer::render(Renderer& renderer, const glm::mat4& vp, int width, int 
     // Labels above the heads (series 0 the capture, 1 the ghost).
     const auto label_at = [&](const std::vector<Vec3>& p, const glm::vec3& offset, int series) {
         glm::vec2 at;
-        const glm::vec3 above(static_cast<float>(p.back().x()) + offset.x, static_cast<float>(p[0].y()) + 0.95f, static_cast<float>(p.back().z()) + offset.z);
-        if (project_to_pixels(vp, above, width, height, at)) view.label_at[static_cast<std::size_t>(series)] = {at.x, at.y};
+        const glm::vec3 above(static_cast<float>(p.back().x()) + offset.x,
+                              static_cast<float>(p[0].y()) + 0.95f,
+                              static_cast<float>(p.back().z()) + offset.z);
+        if (project_to_pixels(vp, above, width, height, at))
+            view.label_at[static_cast<std::size_t>(series)] = {at.x, at.y};
     };
     label_at(capture_positions_, glm::vec3(0.0f), 0);
     label_at(ghost_positions_, aside_, 1);
@@ -243,13 +272,16 @@ Bounds ClipPlayer::bounds(float ground) const {
         for (const Vec3& p : joints) {
             const glm::vec3 q = to_glm(p) + offset;
             b.lo = glm::min(b.lo, q - glm::vec3(0.15f, 0.0f, 0.15f));
-            b.hi = glm::max(b.hi, q + glm::vec3(0.15f, 0.45f, 0.15f));  // the head above its joint, the label above that
+            b.hi = glm::max(
+                b.hi, q + glm::vec3(0.15f, 0.45f,
+                                    0.15f));  // the head above its joint, the label above that
         }
         const glm::vec3 root = to_glm(joints[0]) + offset;
         b.lo = glm::min(b.lo, root - glm::vec3(0.4f, 0.0f, 0.5f));  // the stride and the arm swing
         b.hi = glm::max(b.hi, root + glm::vec3(0.4f, 0.0f, 0.5f));
     };
-    if (!loaded_) return Bounds{glm::vec3(-0.5f, ground, -0.5f), glm::vec3(0.5f, ground + 1.8f, 0.5f)};
+    if (!loaded_)
+        return Bounds{glm::vec3(-0.5f, ground, -0.5f), glm::vec3(0.5f, ground + 1.8f, 0.5f)};
     add(capture_positions_, glm::vec3(0.0f));
     add(ghost_positions_, aside_);
     b.lo.y = std::min(b.lo.y, ground);
@@ -265,20 +297,27 @@ void ClipPlayer::fill_plots(UiView& view) const {
     view.colours[0] = kCaptureColour;
     const int gait = std::max(analysis_.gait[static_cast<std::size_t>(step_)], 0);
     view.colours[1] = kGaitColours[gait % 4];
-    view.recognised[0] = analysis_.gait[static_cast<std::size_t>(step_)] >= 0 ? model_->gaits.names[static_cast<std::size_t>(gait)].c_str() : nullptr;
-    view.recognised[1] = view.recognised[0];  // the prediction is made under the recognised gait's command
+    view.recognised[0] = analysis_.gait[static_cast<std::size_t>(step_)] >= 0
+                             ? model_->gaits.names[static_cast<std::size_t>(gait)].c_str()
+                             : nullptr;
+    view.recognised[1] =
+        view.recognised[0];  // the prediction is made under the recognised gait's command
     view.recogniser_source[0] = "the model's own analysis of the clip";
     view.recogniser_source[1] = "the command of the model's prediction: the recognised gait";
     view.ground_speed[0] = view.ground_speed[1] = -1.0f;
     view.valid_steps = std::min(kPlotSteps, step_ + 1);
     const Skeleton& s = model_->skeleton;
     for (int p = 0; p < kPlotChannels; ++p) {
-        const int ch = view.channel_names[static_cast<std::size_t>(p)] ? s.find_channel(view.channel_names[static_cast<std::size_t>(p)]) : -1;
+        const int ch = view.channel_names[static_cast<std::size_t>(p)]
+                           ? s.find_channel(view.channel_names[static_cast<std::size_t>(p)])
+                           : -1;
         for (int j = 0; j < kPlotSteps; ++j) {
             const int step = step_ - (kPlotSteps - 1 - j);
             const bool ok = step >= 0 && ch >= 0;
-            view.values[0][static_cast<std::size_t>(p)][static_cast<std::size_t>(j)] = ok ? static_cast<float>(observed_.frames.values(ch, step)) : 0.0f;
-            view.values[1][static_cast<std::size_t>(p)][static_cast<std::size_t>(j)] = ok ? static_cast<float>(predicted_.values(ch, step)) : 0.0f;
+            view.values[0][static_cast<std::size_t>(p)][static_cast<std::size_t>(j)] =
+                ok ? static_cast<float>(observed_.frames.values(ch, step)) : 0.0f;
+            view.values[1][static_cast<std::size_t>(p)][static_cast<std::size_t>(j)] =
+                ok ? static_cast<float>(predicted_.values(ch, step)) : 0.0f;
         }
     }
     view.marker_count = 0;

@@ -9,10 +9,9 @@
 // step uses the clip up to that step only, and a longer rollout would trail the clip by k - 1
 // steps (the panel says which). Playing allocates nothing (tests/viewer/test_clip_player.cpp).
 
+#include <glm/glm.hpp>
 #include <string>
 #include <vector>
-
-#include <glm/glm.hpp>
 
 #include "analysis/gait_analysis.h"
 #include "app/camera.h"
@@ -22,13 +21,13 @@
 namespace tdbn::viewer {
 
 class ClipPlayer {
-public:
+  public:
     // Reads `clip` (on `asf`, or on the model's skeleton when `asf` is empty; BVH files are
     // converted to that skeleton's channels), analyses it with `model` (which must outlive the
     // player or the next analyse()) and uploads its bodies. False with `error` set, the player
     // unchanged.
-    bool open(const std::string& clip, const std::string& asf, const GaitModel& model, const std::string& model_label, Renderer& renderer,
-              std::string& error);
+    bool open(const std::string& clip, const std::string& asf, const GaitModel& model,
+              const std::string& model_label, Renderer& renderer, std::string& error);
     void close(Renderer& renderer);
     bool loaded() const { return loaded_; }
     // The model whose analysis is shown; analyse() redoes it for another (false, and the old
@@ -42,14 +41,17 @@ public:
         std::string message;
         bool error = false;
     };
-    Notice handle(ClipControls& controls, const GaitModel& model, const std::string& model_label, Renderer& renderer);
+    Notice handle(ClipControls& controls, const GaitModel& model, const std::string& model_label,
+                  Renderer& renderer);
 
     // Advances the clock by `dt` seconds at `speed` (or by one model step with `per_step`, for
     // scripted captures) unless paused, applies the panel's seek, poses both bodies, fills `view`.
-    void update(double dt, double speed, bool paused, bool per_step, ClipControls& controls, ClipView& view);
+    void update(double dt, double speed, bool paused, bool per_step, ClipControls& controls,
+                ClipView& view);
     // The captured body, the ground, then the ghost over them (translucent), and the labels'
     // positions in `view` (series 0 the capture, 1 the ghost).
-    void render(Renderer& renderer, const glm::mat4& view_projection, int width, int height, float ground, bool ghost, UiView& view);
+    void render(Renderer& renderer, const glm::mat4& view_projection, int width, int height,
+                float ground, bool ghost, UiView& view);
     // A box around both bodies in any pose of their gait (joints, an envelope about each root,
     // the label above the head), down to the floor at `ground`, for the camera to frame.
     Bounds bounds(float ground) const;
@@ -57,9 +59,10 @@ public:
     // last kPlotSteps steps up to the current one; the Gait panel's recognised gait.
     void fill_plots(UiView& view) const;
 
-private:
+  private:
     // Takes `observed` (the clip through `model`) and analyses it.
-    void adopt(const GaitModel& model, ObservedClip observed, const std::string& model_label, Renderer& renderer);
+    void adopt(const GaitModel& model, ObservedClip observed, const std::string& model_label,
+               Renderer& renderer);
     void fill_static(ClipView& view);
     void pose();
 
@@ -67,18 +70,18 @@ private:
     std::string file_, asf_;
     const GaitModel* model_ = nullptr;
     const GaitModel* refused_ = nullptr;  // a model that cannot analyse the clip (already reported)
-    Skeleton skeleton_;              // the clip's own
-    Motion motion_;                  // at its own rate, on its own skeleton
+    Skeleton skeleton_;                   // the clip's own
+    Motion motion_;                       // at its own rate, on its own skeleton
     ObservedClip observed_;
     GaitAnalysis analysis_;
-    Motion predicted_;               // the model's skeleton, one frame per model step
+    Motion predicted_;  // the model's skeleton, one frame per model step
     GpuMesh capture_mesh_, ghost_mesh_;
     std::vector<Vec3> capture_rest_, ghost_rest_, capture_positions_, ghost_positions_;
     std::vector<Mat3> capture_rotations_, ghost_rotations_;
     std::vector<float> capture_skin_, ghost_skin_;
     std::vector<Shadow> shadow_scratch_ = std::vector<Shadow>(2);
     std::string view_label_;
-    bool view_stale_ = true;  // the view's per-clip fields need filling
+    bool view_stale_ = true;             // the view's per-clip fields need filling
     glm::vec3 aside_{0.9f, 0.0f, 0.0f};  // the ghost's offset: across the clip's path
     double time_ = 0;
     int frame_ = 0, step_ = 0;

@@ -6,15 +6,19 @@
 
 namespace tdbn::viewer {
 
-int ContactSheetLayout::width() const { return label_width + tile_width * static_cast<int>(steps.size()) + gap; }
+int ContactSheetLayout::width() const {
+    return label_width + tile_width * static_cast<int>(steps.size()) + gap;
+}
 int ContactSheetLayout::height(int rows) const { return header_height + rows * tile_height; }
 
-void contact_sheet_render(ViewerApp& app, const ContactSheetLayout& l, std::vector<unsigned char>& rgb) {
+void contact_sheet_render(ViewerApp& app, const ContactSheetLayout& l,
+                          std::vector<unsigned char>& rgb) {
     const int rows = app.character_count(), w = l.width(), h = l.height(rows);
     const int middle = (l.switch_step + l.switch_back_step) / 2;
     std::vector<int> column_x;
     for (std::size_t k = 0; k < l.steps.size(); ++k)
-        column_x.push_back(l.label_width + static_cast<int>(k) * l.tile_width + (l.steps[k] >= middle ? l.gap : 0));
+        column_x.push_back(l.label_width + static_cast<int>(k) * l.tile_width +
+                           (l.steps[k] >= middle ? l.gap : 0));
     const double dt = 1.0 / app.view().step_rate;
     const InputState no_input;
     while (app.view().step <= l.steps.back() && !app.finished()) {
@@ -22,30 +26,44 @@ void contact_sheet_render(ViewerApp& app, const ContactSheetLayout& l, std::vect
         const auto at = std::find(l.steps.begin(), l.steps.end(), app.view().step);
         if (at == l.steps.end()) continue;
         const int x = column_x[static_cast<std::size_t>(at - l.steps.begin())];
-        for (int r = 0; r < rows; ++r) app.render_tile(r, x, h - l.header_height - (r + 1) * l.tile_height, l.tile_width, l.tile_height);
+        for (int r = 0; r < rows; ++r)
+            app.render_tile(r, x, h - l.header_height - (r + 1) * l.tile_height, l.tile_width,
+                            l.tile_height);
     }
     // Labels and the margins (the tiles cleared only themselves).
-    const std::array<float, 3> white{1, 1, 1}, grey{0.35f, 0.35f, 0.35f}, accent{0.75f, 0.25f, 0.1f};
-    std::vector<OverlayRect> rects{{0, 0, static_cast<float>(w), static_cast<float>(l.header_height), white},
-                                   {0, 0, static_cast<float>(l.label_width), static_cast<float>(h), white}};
+    const std::array<float, 3> white{1, 1, 1}, grey{0.35f, 0.35f, 0.35f},
+        accent{0.75f, 0.25f, 0.1f};
+    std::vector<OverlayRect> rects{
+        {0, 0, static_cast<float>(w), static_cast<float>(l.header_height), white},
+        {0, 0, static_cast<float>(l.label_width), static_cast<float>(h), white}};
     std::vector<OverlayText> texts;
     for (std::size_t k = 0; k < l.steps.size(); ++k) {
         const float x = static_cast<float>(column_x[k]);
-        if (k > 0 && l.steps[k] >= middle && l.steps[k - 1] < middle) rects.push_back({x - l.gap, 0, x, static_cast<float>(h), white});
+        if (k > 0 && l.steps[k] >= middle && l.steps[k - 1] < middle)
+            rects.push_back({x - l.gap, 0, x, static_cast<float>(h), white});
         const bool switched = l.steps[k] == l.switch_step || l.steps[k] == l.switch_back_step;
-        texts.push_back({x + 8, 24, "step " + std::to_string(l.steps[k]), switched ? accent : grey});
+        texts.push_back(
+            {x + 8, 24, "step " + std::to_string(l.steps[k]), switched ? accent : grey});
     }
-    texts.push_back({static_cast<float>(column_x.front()) + 4, 4, "walk -> run (run commanded from step " + std::to_string(l.switch_step) + ")"});
-    const auto second = std::find_if(l.steps.begin(), l.steps.end(), [&](int s) { return s >= middle; });
+    texts.push_back(
+        {static_cast<float>(column_x.front()) + 4, 4,
+         "walk -> run (run commanded from step " + std::to_string(l.switch_step) + ")"});
+    const auto second =
+        std::find_if(l.steps.begin(), l.steps.end(), [&](int s) { return s >= middle; });
     if (second != l.steps.end())
-        texts.push_back({static_cast<float>(column_x[static_cast<std::size_t>(second - l.steps.begin())]) + 4, 4,
-                         "run -> walk (walk commanded from step " + std::to_string(l.switch_back_step) + ")"});
+        texts.push_back(
+            {static_cast<float>(column_x[static_cast<std::size_t>(second - l.steps.begin())]) + 4,
+             4,
+             "run -> walk (walk commanded from step " + std::to_string(l.switch_back_step) + ")"});
     for (int r = 0; r < rows; ++r) {
-        const float y = static_cast<float>(l.header_height + r * l.tile_height + l.tile_height / 2 - 8);
+        const float y =
+            static_cast<float>(l.header_height + r * l.tile_height + l.tile_height / 2 - 8);
         texts.push_back({8, y, app.character(r).label()});
         // A thin line between rows.
-        rects.push_back({static_cast<float>(l.label_width), static_cast<float>(l.header_height + r * l.tile_height) - 0.5f,
-                         static_cast<float>(w), static_cast<float>(l.header_height + r * l.tile_height) + 0.5f, white});
+        rects.push_back({static_cast<float>(l.label_width),
+                         static_cast<float>(l.header_height + r * l.tile_height) - 0.5f,
+                         static_cast<float>(w),
+                         static_cast<float>(l.header_height + r * l.tile_height) + 0.5f, white});
     }
     ui_new_frame_headless(w, h, dt);
     ui_draw_overlay(rects, texts);

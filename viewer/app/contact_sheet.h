@@ -22,6 +22,7 @@ struct ContactSheetLayout {
 // Steps `app` (all variants side by side, driven by its command script) through the layout's
 // steps and draws the sheet into the current framebuffer (layout.width() x layout.height(rows)),
 // labels by Dear ImGui; `rgb` gets the image. The app must have been initialised side by side.
-void contact_sheet_render(ViewerApp& app, const ContactSheetLayout& layout, std::vector<unsigned char>& rgb);
+void contact_sheet_render(ViewerApp& app, const ContactSheetLayout& layout,
+                          std::vector<unsigned char>& rgb);
 
 }  // namespace tdbn::viewer

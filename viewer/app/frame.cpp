@@ -17,8 +17,10 @@ void viewer_frame(ViewerApp& app, const FrameInput& f) {
     FrameStages& stages = app.stages();
     bool ui_has_mouse = false;
     if (f.ui) {
-        if (f.headless) ui_new_frame_headless(f.width, f.height, f.dt);
-        else ui_new_frame();
+        if (f.headless)
+            ui_new_frame_headless(f.width, f.height, f.dt);
+        else
+            ui_new_frame();
         app.set_ui_texture(ui_font_texture());
         ui_has_mouse = ui_draw(app.state(), app.view());
     }
@@ -27,8 +29,10 @@ void viewer_frame(ViewerApp& app, const FrameInput& f) {
     app.render(f.width, f.height);
     if (stages.enabled()) app.finish_gl();
     stages.lap(FrameStage::kScene);
-    if (f.ui && stages.enabled()) ui_render_parts(after_ui_part, &app);
-    else if (f.ui) ui_render();
+    if (f.ui && stages.enabled())
+        ui_render_parts(after_ui_part, &app);
+    else if (f.ui)
+        ui_render();
     app.after_frame(f.width, f.height);
     stages.lap(FrameStage::kCapture);
 }

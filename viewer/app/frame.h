@@ -9,10 +9,10 @@ namespace tdbn::viewer {
 
 struct FrameInput {
     int width = 0, height = 0;
-    double dt = 0;            // seconds since the last frame
+    double dt = 0;  // seconds since the last frame
     InputState input;
-    bool ui = true;           // draw the panels
-    bool headless = false;    // no platform backend: the display size and clock are set here
+    bool ui = true;         // draw the panels
+    bool headless = false;  // no platform backend: the display size and clock are set here
 };
 
 void viewer_frame(ViewerApp& app, const FrameInput& frame);

@@ -3,8 +3,8 @@
 namespace tdbn::viewer {
 namespace {
 
-constexpr const char* kStageNames[] = {"events", "ui_build", "model_steps", "posing", "update", "scene",
-                                       "ui_render", "plots_render", "capture", "swap"};
+constexpr const char* kStageNames[] = {"events", "ui_build",  "model_steps",  "posing",  "update",
+                                       "scene",  "ui_render", "plots_render", "capture", "swap"};
 static_assert(std::size(kStageNames) == static_cast<std::size_t>(FrameStage::kCount));
 
 }  // namespace
@@ -44,9 +44,11 @@ void FrameStages::print_json(std::FILE* out, const char* indent) const {
         std::fprintf(out, "%s\"%s\": %.3f", s ? ", " : "", kStageNames[s], total_[s] / n * 1000.0);
         sum += total_[s];
     }
-    std::fprintf(out, "},\n%s\"stages_sum_ms\": %.3f,\n%s\"stages_fps\": %.1f,\n%s\"imgui_vertices_per_frame\": {\"plots\": %.0f, \"rest\": %.0f}",
-                 indent, sum / n * 1000.0, indent, sum > 0 ? n / sum : 0.0, indent, static_cast<double>(plots_vertices_) / n,
-                 static_cast<double>(ui_vertices_) / n);
+    std::fprintf(out,
+                 "},\n%s\"stages_sum_ms\": %.3f,\n%s\"stages_fps\": "
+                 "%.1f,\n%s\"imgui_vertices_per_frame\": {\"plots\": %.0f, \"rest\": %.0f}",
+                 indent, sum / n * 1000.0, indent, sum > 0 ? n / sum : 0.0, indent,
+                 static_cast<double>(plots_vertices_) / n, static_cast<double>(ui_vertices_) / n);
 }
 
 }  // namespace tdbn::viewer

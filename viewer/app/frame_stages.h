@@ -26,7 +26,7 @@ enum class FrameStage : int {
 };
 
 class FrameStages {
-public:
+  public:
     static constexpr int kWarmupFrames = 10;
 
     void enable() { enabled_ = true; }
@@ -50,7 +50,7 @@ public:
     // gives, and ImGui's vertices per frame, as JSON members after `indent`.
     void print_json(std::FILE* out, const char* indent) const;
 
-private:
+  private:
     using Clock = std::chrono::steady_clock;
     bool enabled_ = false;
     Clock::time_point last_{};

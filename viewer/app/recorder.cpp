@@ -23,11 +23,13 @@ std::string file_stem(const std::string& label) {
 
 }  // namespace
 
-Result<std::string> numbered_path(const std::string& dir, const std::string& prefix, const std::string& suffix) {
+Result<std::string> numbered_path(const std::string& dir, const std::string& prefix,
+                                  const std::string& suffix) {
     namespace fs = std::filesystem;
     if (dir.empty()) return Error{"no export folder given"};
     std::error_code ec;
-    if (fs::exists(dir, ec) && !fs::is_directory(dir, ec)) return Error{dir + " is a file, not a folder"};
+    if (fs::exists(dir, ec) && !fs::is_directory(dir, ec))
+        return Error{dir + " is a file, not a folder"};
     fs::create_directories(dir, ec);
     if (ec) return Error{dir + ": cannot create the folder (" + ec.message() + ")"};
     for (int n = 1; n <= 9999; ++n) {
@@ -39,13 +41,15 @@ Result<std::string> numbered_path(const std::string& dir, const std::string& pre
     return Error{dir + ": no free number left for " + prefix + "NNN" + suffix};
 }
 
-Result<std::string> export_recorded(const std::vector<const Character*>& characters, const std::string& export_dir, const ExportFormats& f) {
+Result<std::string> export_recorded(const std::vector<const Character*>& characters,
+                                    const std::string& export_dir, const ExportFormats& f) {
     if (!f.bvh && !f.amc && !f.csv) return Error{"nothing to export: tick BVH, AMC or CSV"};
     auto folder = numbered_path(export_dir, "export-", "");
     if (!folder) return folder.error();
     const std::string dir = folder.value();
     std::error_code ec;
-    if (!std::filesystem::create_directory(dir, ec)) return Error{dir + ": cannot create the folder" + (ec ? " (" + ec.message() + ")" : "")};
+    if (!std::filesystem::create_directory(dir, ec))
+        return Error{dir + ": cannot create the folder" + (ec ? " (" + ec.message() + ")" : "")};
     std::string written;
     std::vector<std::string> stems;
     int steps = 0;
@@ -56,18 +60,23 @@ Result<std::string> export_recorded(const std::vector<const Character*>& charact
         steps = motion.frame_count();
         // Two characters with the same label get distinct files.
         std::string stem = file_stem(c->label());
-        for (int k = 2; std::find(stems.begin(), stems.end(), stem) != stems.end(); ++k) stem = file_stem(c->label()) + "_" + std::to_string(k);
+        for (int k = 2; std::find(stems.begin(), stems.end(), stem) != stems.end(); ++k)
+            stem = file_stem(c->label()) + "_" + std::to_string(k);
         stems.push_back(stem);
         const std::string base = dir + "/" + stem;
         const Skeleton& skeleton = c->model().skeleton;
         Status st = Ok{};
         if (f.bvh) {
             auto bvh = bvh_from_acclaim(skeleton, motion, 0.01);
-            auto text = bvh ? bvh_format(bvh.value().skeleton, bvh.value().motion) : Result<std::string>(bvh.error());
-            st = text ? files.add(base + ".bvh", text.value()) : Status(Error{base + ".bvh: " + text.error().message});
+            auto text = bvh ? bvh_format(bvh.value().skeleton, bvh.value().motion)
+                            : Result<std::string>(bvh.error());
+            st = text ? files.add(base + ".bvh", text.value())
+                      : Status(Error{base + ".bvh: " + text.error().message});
         }
         if (st && f.amc) st = files.add(base + ".amc", amc_format(skeleton, motion));
-        if (st && f.csv) st = files.add(base + ".csv", motion_csv_format(skeleton, motion, c->model().gaits, commands));
+        if (st && f.csv)
+            st = files.add(base + ".csv",
+                           motion_csv_format(skeleton, motion, c->model().gaits, commands));
         if (!st) {
             std::filesystem::remove(dir, ec);
             return Error{st.error().message + " (nothing exported)"};

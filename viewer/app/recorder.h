@@ -20,16 +20,18 @@ struct ExportFormats {
 
 // The first `dir`/<prefix>NNN<suffix> (NNN = 001, 002, ...) that does not exist, `dir` created
 // when missing. An error when `dir` is a file or cannot be created.
-Result<std::string> numbered_path(const std::string& dir, const std::string& prefix, const std::string& suffix);
+Result<std::string> numbered_path(const std::string& dir, const std::string& prefix,
+                                  const std::string& suffix);
 
 // Writes each character's recorded steps into a new folder `dir`/export-NNN as
 // <label>.bvh/.amc/.csv. Returns the notice for the panel, or an error.
-Result<std::string> export_recorded(const std::vector<const Character*>& characters, const std::string& dir, const ExportFormats& formats);
+Result<std::string> export_recorded(const std::vector<const Character*>& characters,
+                                    const std::string& dir, const ExportFormats& formats);
 
 // PNG frames of the window while recording is on (a sequence per recording, in a new folder
 // dir/frames-NNN).
 class FrameRecorder {
-public:
+  public:
     // Starts or stops; stopping waits for the frames in flight. Returns a notice, or an error.
     Result<std::string> set_recording(bool on, const std::string& dir);
     bool recording() const { return sequence_ != nullptr; }
@@ -39,7 +41,7 @@ public:
     std::string capture(int width, int height, const ReadPixels& read_pixels);
     int frames() const { return frames_; }
 
-private:
+  private:
     std::string open(int width, int height);
     std::unique_ptr<PngSequence> sequence_;
     std::string dir_;

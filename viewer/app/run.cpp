@@ -45,7 +45,8 @@ int run_window(const ViewerOptions& o) {
         double last = window.time();
         int w = 0, h = 0;
         app.stages().start();
-        while (!window.should_close() && !app.finished() && window_frame(window, app, frame, last)) {
+        while (!window.should_close() && !app.finished() &&
+               window_frame(window, app, frame, last)) {
             window.swap();
             app.stages().lap(FrameStage::kSwap);
             app.stages().frame_done();

@@ -25,11 +25,12 @@ int contact_sheet(ViewerOptions o) {
     o.side_by_side = true;
     if (o.commands.empty()) {
         // The first model's first two gaits: 0-1-0, switching at the layout's steps.
-        auto first = gait_model_load(o.models.empty() ? o.assets + "/models/original.tdbn" : o.models.front());
+        auto first = gait_model_load(o.models.empty() ? o.assets + "/models/original.tdbn"
+                                                      : o.models.front());
         if (!first) return fail(first.error().message);
         const GaitVocabulary& g = first.value().gaits;
-        o.commands = g.names[0] + "@0," + g.names[1] + "@" + std::to_string(layout.switch_step) + "," + g.names[0] + "@" +
-                     std::to_string(layout.switch_back_step);
+        o.commands = g.names[0] + "@0," + g.names[1] + "@" + std::to_string(layout.switch_step) +
+                     "," + g.names[0] + "@" + std::to_string(layout.switch_back_step);
     }
     o.frames = layout.steps.back() + 1;
     ViewerApp app;
@@ -42,7 +43,8 @@ int contact_sheet(ViewerOptions o) {
     const bool ok = png_write_rgb(o.contact_sheet, w, h, rgb.data(), error);
     app.shutdown();
     if (!ok) return fail(error);
-    std::fprintf(stderr, "tdbn-viewer: contact sheet (%dx%d) written to %s\n", w, h, o.contact_sheet.c_str());
+    std::fprintf(stderr, "tdbn-viewer: contact sheet (%dx%d) written to %s\n", w, h,
+                 o.contact_sheet.c_str());
     return 0;
 }
 
@@ -55,9 +57,11 @@ int frames(ViewerOptions o) {
     if (!app.init(o, error)) return fail(error);
     if (benchmark) app.stages().enable();
     PngSequence pngs;
-    if (!pngs.open(o.out, "frame", o.width, o.height, o.threads, error, o.force)) return fail(error);
+    if (!pngs.open(o.out, "frame", o.width, o.height, o.threads, error, o.force))
+        return fail(error);
     VideoPipe video;
-    if (o.video && ffmpeg_available() && !video.open(o.out + "/frames.mp4", o.width, o.height, app.view().step_rate, error))
+    if (o.video && ffmpeg_available() &&
+        !video.open(o.out + "/frames.mp4", o.width, o.height, app.view().step_rate, error))
         return fail(error);
     const auto start = std::chrono::steady_clock::now();
     auto last = start;
@@ -65,33 +69,41 @@ int frames(ViewerOptions o) {
     app.stages().start();
     for (int f = 0; !app.finished() && !pngs.failed(); ++f) {
         const auto now = std::chrono::steady_clock::now();
-        const double dt = f == 0 ? 1.0 / app.view().step_rate : std::chrono::duration<double>(now - last).count();
+        const double dt =
+            f == 0 ? 1.0 / app.view().step_rate : std::chrono::duration<double>(now - last).count();
         last = now;
         headless_frame(app, o.width, o.height, dt, o.ui);
         std::vector<unsigned char>& rgb = pngs.acquire();
         app.read_pixels(o.width, o.height, rgb);
-        render_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - now).count();
+        render_seconds +=
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - now).count();
         if (video.is_open() && !video.write(rgb.data(), error)) return fail(error);
         pngs.submit(f);
         app.stages().lap(FrameStage::kCapture);
         app.stages().frame_done();
     }
     const bool pngs_ok = pngs.close(error);
-    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     if (!pngs_ok) return fail(error);
     if (!video.close(error)) return fail(error);
     if (!app.write_outputs(o.width, o.height, error)) return fail(error);
     app.shutdown();
     if (benchmark) {
-        std::printf("{\n  \"benchmark\": \"headless_capture\",\n  \"frames\": %d,\n  \"size\": \"%dx%d\",\n  \"ui\": %s,\n"
-                    "  \"characters\": %d,\n  \"encoder_threads\": %d,\n  \"seconds\": %.3f,\n  \"fps_written\": %.1f,\n"
-                    "  \"render_ms_per_frame\": %.3f",
-                    pngs.written(), o.width, o.height, o.ui ? "true" : "false", o.side_by_side ? app.character_count() : 1, o.threads,
-                    seconds, pngs.written() / seconds, render_seconds / o.frames * 1000.0);
+        std::printf(
+            "{\n  \"benchmark\": \"headless_capture\",\n  \"frames\": %d,\n  \"size\": "
+            "\"%dx%d\",\n  \"ui\": %s,\n"
+            "  \"characters\": %d,\n  \"encoder_threads\": %d,\n  \"seconds\": %.3f,\n  "
+            "\"fps_written\": %.1f,\n"
+            "  \"render_ms_per_frame\": %.3f",
+            pngs.written(), o.width, o.height, o.ui ? "true" : "false",
+            o.side_by_side ? app.character_count() : 1, o.threads, seconds,
+            pngs.written() / seconds, render_seconds / o.frames * 1000.0);
         app.stages().print_json(stdout, "  ");
         std::printf("\n}\n");
     }
-    std::fprintf(stderr, "tdbn-viewer: %d frames written to %s/frame_*.png%s\n", pngs.written(), o.out.c_str(),
+    std::fprintf(stderr, "tdbn-viewer: %d frames written to %s/frame_*.png%s\n", pngs.written(),
+                 o.out.c_str(),
                  video.is_open() || (o.video && ffmpeg_available()) ? " and frames.mp4" : "");
     return 0;
 }
@@ -114,7 +126,9 @@ int run_headless(const ViewerOptions& o) {
         if (auto m = gait_model_load(path); !m) return fail(m.error().message);
     ContactSheetLayout layout;
     const int w = o.contact_sheet.empty() ? o.width : layout.width();
-    const int h = o.contact_sheet.empty() ? o.height : layout.height(o.models.empty() ? 4 : static_cast<int>(o.models.size()));
+    const int h = o.contact_sheet.empty()
+                      ? o.height
+                      : layout.height(o.models.empty() ? 4 : static_cast<int>(o.models.size()));
     Offscreen context;
     std::string error;
     if (!context.open(w, h, error)) return fail(error);

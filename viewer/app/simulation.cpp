@@ -14,11 +14,13 @@ void Simulation::add(GaitModel model, const std::string& label, const std::strin
         if (k == key && r.recogniser.channels.size() > 0) recogniser = r;
     if (!recogniser) {
         recogniser = model_recogniser_fit(model, data_dir);
-        if (recogniser && recogniser.value().source.find("training clips in") != std::string::npos) fitted_.push_back({key, recogniser.value()});
+        if (recogniser && recogniser.value().source.find("training clips in") != std::string::npos)
+            fitted_.push_back({key, recogniser.value()});
     }
     auto c = std::make_unique<Character>(std::move(model), label, capacity_, std::move(recogniser));
     c->set_target_heading(target_heading_);
-    const GaitCommand own = gait_command_translate(command_, characters_.empty() ? c->model().gaits : gaits(), c->model().gaits);
+    const GaitCommand own = gait_command_translate(
+        command_, characters_.empty() ? c->model().gaits : gaits(), c->model().gaits);
     while (c->step_count() < steps()) c->step(own);
     characters_.push_back(std::move(c));
 }
@@ -39,12 +41,16 @@ void Simulation::step_all() {
     } else {
         // Towards the target along the straight line, no weight moving more than blend_rate.
         double largest = 0;
-        for (std::size_t g = 0; g < command_.weight.size(); ++g) largest = std::max(largest, std::abs(target_.weight[g] - command_.weight[g]));
-        command_ = largest <= blend_rate_ ? target_ : gait_command_blend(command_, target_, blend_rate_ / largest);
+        for (std::size_t g = 0; g < command_.weight.size(); ++g)
+            largest = std::max(largest, std::abs(target_.weight[g] - command_.weight[g]));
+        command_ = largest <= blend_rate_
+                       ? target_
+                       : gait_command_blend(command_, target_, blend_rate_ / largest);
     }
     if (!heading_script_.empty()) set_target_heading(heading_at(heading_script_, steps()));
     const auto t0 = std::chrono::steady_clock::now();
-    for (auto& c : characters_) c->step(gait_command_translate(command_, gaits(), c->model().gaits));
+    for (auto& c : characters_)
+        c->step(gait_command_translate(command_, gaits(), c->model().gaits));
     step_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     steps_timed_ += static_cast<long>(characters_.size());
 }
@@ -66,11 +72,15 @@ void Simulation::advance(double dt, const Playback& p) {
     }
     const double alpha = p.per_frame || p.paused ? 1.0 : accumulator_ / step_dt;
     for (auto& c : characters_) {
-        if (p.scrub > 0) c->pose_history(p.scrub);
-        else c->pose(alpha);
+        if (p.scrub > 0)
+            c->pose_history(p.scrub);
+        else
+            c->pose(alpha);
     }
 }
 
-double Simulation::step_microseconds() const { return steps_timed_ ? step_seconds_ / static_cast<double>(steps_timed_) * 1e6 : 0; }
+double Simulation::step_microseconds() const {
+    return steps_timed_ ? step_seconds_ / static_cast<double>(steps_timed_) * 1e6 : 0;
+}
 
 }  // namespace tdbn::viewer

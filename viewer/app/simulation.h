@@ -19,15 +19,15 @@ namespace tdbn::viewer {
 
 // How the clock runs this frame.
 struct Playback {
-    double speed = 1.0;     // 0.1x .. 4x
+    double speed = 1.0;  // 0.1x .. 4x
     bool paused = false;
     bool step_once = false;
-    int scrub = 0;          // steps behind live (0: live); no stepping while scrubbing
-    bool per_frame = false; // one step per displayed frame (scripted captures)
+    int scrub = 0;           // steps behind live (0: live); no stepping while scrubbing
+    bool per_frame = false;  // one step per displayed frame (scripted captures)
 };
 
 class Simulation {
-public:
+  public:
     explicit Simulation(int history_capacity) : capacity_(history_capacity) {}
 
     // Adds a character; its recogniser is fitted on the model's training clips when `data_dir`
@@ -47,7 +47,9 @@ public:
     // positive turns left). Turning is edited at a bounded rate (synthesis/locomotion.h).
     void set_target_heading(double degrees);
     // A script that sets the target heading at given steps (empty: none, the keys and slider rule).
-    void set_heading_script(std::vector<HeadingChange> script) { heading_script_ = std::move(script); }
+    void set_heading_script(std::vector<HeadingChange> script) {
+        heading_script_ = std::move(script);
+    }
     double target_heading() const { return target_heading_; }
     const GaitCommand& target() const { return target_; }
     const GaitCommand& command() const { return command_; }
@@ -62,7 +64,7 @@ public:
     // Wall time of all the model steps timed so far, seconds.
     double step_seconds() const { return step_seconds_; }
 
-private:
+  private:
     void step_all();
 
     int capacity_;

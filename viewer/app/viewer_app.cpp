@@ -6,9 +6,8 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <numbers>
-
 #include <glm/gtc/matrix_transform.hpp>
+#include <numbers>
 
 #include "capture/png_file.h"
 #include "synthesis/command_script.h"
@@ -24,12 +23,14 @@ namespace {
 
 constexpr const char* kVariants[] = {"original", "r", "s", "rs"};
 constexpr const char* kVariantLabels[] = {"original", "R", "S", "R+S"};
-constexpr std::array<float, 3> kColours[] = {{0.18f, 0.45f, 0.75f}, {0.80f, 0.22f, 0.20f}, {0.20f, 0.62f, 0.25f}, {0.55f, 0.38f, 0.72f},
-                                             {0.90f, 0.55f, 0.10f}, {0.10f, 0.60f, 0.65f}, {0.45f, 0.45f, 0.45f}, {0.75f, 0.30f, 0.55f}};
+constexpr std::array<float, 3> kColours[] = {
+    {0.18f, 0.45f, 0.75f}, {0.80f, 0.22f, 0.20f}, {0.20f, 0.62f, 0.25f}, {0.55f, 0.38f, 0.72f},
+    {0.90f, 0.55f, 0.10f}, {0.10f, 0.60f, 0.65f}, {0.45f, 0.45f, 0.45f}, {0.75f, 0.30f, 0.55f}};
 constexpr int kColourCount = 8;
 constexpr float kSpacing = 1.3f;  // metres between characters side by side
-constexpr const char* kPlotNames[kPlotChannels] = {"root.RX", "root.RY", "root.RZ", "lhand.RX", "lhand.RZ", "rhand.RX",
-                                                   "rhand.RZ", "lfoot.RX", "lfoot.RZ", "rfoot.RX", "rfoot.RZ"};
+constexpr const char* kPlotNames[kPlotChannels] = {"root.RX",  "root.RY",  "root.RZ",  "lhand.RX",
+                                                   "lhand.RZ", "rhand.RX", "rhand.RZ", "lfoot.RX",
+                                                   "lfoot.RZ", "rfoot.RX", "rfoot.RZ"};
 
 // A model's label: its file name without the folder and the .tdbn extension.
 std::string model_label(const std::string& path) {
@@ -39,7 +40,8 @@ std::string model_label(const std::string& path) {
 }
 
 glm::vec3 to_glm(const Vec3& p, float x_offset = 0.0f) {
-    return {static_cast<float>(p.x()) + x_offset, static_cast<float>(p.y()), static_cast<float>(p.z())};
+    return {static_cast<float>(p.x()) + x_offset, static_cast<float>(p.y()),
+            static_cast<float>(p.z())};
 }
 
 // Why `path` cannot be read as a model file, or "" when it can be tried.
@@ -60,7 +62,8 @@ std::string save_path_problem(const std::string& path) {
     if (path.empty()) return "no file name given to save the model as";
     if (fs::is_directory(path, ec)) return path + " is a folder: give a file name (.tdbn)";
     const fs::path parent = fs::path(path).parent_path();
-    if (!parent.empty() && !fs::is_directory(parent, ec)) return path + ": the folder " + parent.string() + " does not exist";
+    if (!parent.empty() && !fs::is_directory(parent, ec))
+        return path + ": the folder " + parent.string() + " does not exist";
     return "";
 }
 
@@ -70,7 +73,9 @@ std::string data_folder_problem(const std::string& dir) {
     std::error_code ec;
     if (dir.empty()) return "no data folder given";
     if (!fs::exists(dir, ec)) return dir + ": no such folder";
-    if (!fs::is_directory(dir, ec)) return dir + " is a file: give the folder that holds the skeleton (.asf) and motions (.amc)";
+    if (!fs::is_directory(dir, ec))
+        return dir +
+               " is a file: give the folder that holds the skeleton (.asf) and motions (.amc)";
     for (const auto& entry : fs::directory_iterator(dir, ec))
         if (entry.path().extension() == ".asf") return "";
     return dir + " holds no skeleton (.asf file)";
@@ -80,15 +85,16 @@ std::string data_folder_problem(const std::string& dir) {
 bool finite_character(const Character& c) {
     const auto& f = c.frame();
     return std::all_of(f.begin(), f.end(), [](double v) { return std::isfinite(v); }) &&
-           std::all_of(c.positions().begin(), c.positions().end(), [](const Vec3& p) { return p.allFinite(); }) &&
+           std::all_of(c.positions().begin(), c.positions().end(),
+                       [](const Vec3& p) { return p.allFinite(); }) &&
            std::isfinite(c.ground_height());
 }
 
 // Two regions the same to within a few pixels (the layout settles over a frame or two).
 bool near(const ViewRegion& a, const ViewRegion& b) {
     constexpr float kTolerance = 0.004f;
-    return std::abs(a.x0 - b.x0) < kTolerance && std::abs(a.y0 - b.y0) < kTolerance && std::abs(a.x1 - b.x1) < kTolerance &&
-           std::abs(a.y1 - b.y1) < kTolerance;
+    return std::abs(a.x0 - b.x0) < kTolerance && std::abs(a.y0 - b.y0) < kTolerance &&
+           std::abs(a.x1 - b.x1) < kTolerance && std::abs(a.y1 - b.y1) < kTolerance;
 }
 
 }  // namespace
@@ -99,12 +105,14 @@ bool ViewerApp::init(const ViewerOptions& o, std::string& error) {
     options_ = o;
     if (o.benchmark) stages_.enable();
     covered_scratch_.reserve(kPanelCount);
-    visible_scratch_.reserve(4 * kPanelCount * kPanelCount);  // at most (2 n + 1) strips of n + 1 spans
+    visible_scratch_.reserve(4 * kPanelCount *
+                             kPanelCount);  // at most (2 n + 1) strips of n + 1 spans
     std::vector<std::pair<std::string, std::string>> sources;  // path, label
     if (!o.models.empty()) {
         for (const auto& m : o.models) sources.push_back({m, model_label(m)});
     } else {
-        for (int i = 0; i < 4; ++i) sources.push_back({o.assets + "/models/" + kVariants[i] + ".tdbn", kVariantLabels[i]});
+        for (int i = 0; i < 4; ++i)
+            sources.push_back({o.assets + "/models/" + kVariants[i] + ".tdbn", kVariantLabels[i]});
     }
     if (!o.data.empty())
         if (const std::string problem = data_folder_problem(o.data); !problem.empty()) {
@@ -125,7 +133,9 @@ bool ViewerApp::init(const ViewerOptions& o, std::string& error) {
         }
         add_character(std::move(m).value(), label);
         if (!finite_character(simulation_.character(simulation_.count() - 1))) {
-            error = path + ": the model generates values that are not finite (its parameters are out of range)";
+            error = path +
+                    ": the model generates values that are not finite (its parameters are out of "
+                    "range)";
             return false;
         }
     }
@@ -156,9 +166,11 @@ bool ViewerApp::init(const ViewerOptions& o, std::string& error) {
     state_.show_plots = !o.no_plots;
     state_.show_joints = o.joints;
     view_.gaits = simulation_.gaits().names;
-    for (int k = 0; k < kPlotChannels; ++k) view_.channel_names[static_cast<std::size_t>(k)] = kPlotNames[k];
+    for (int k = 0; k < kPlotChannels; ++k)
+        view_.channel_names[static_cast<std::size_t>(k)] = kPlotNames[k];
     const Skeleton& s = simulation_.character(0).model().skeleton;
-    log_channels_ = {s.find_channel("root.RY"), s.find_channel("lfoot.RX"), s.find_channel("rfoot.RX")};
+    log_channels_ = {s.find_channel("root.RY"), s.find_channel("lfoot.RX"),
+                     s.find_channel("rfoot.RX")};
     if (o.frames > 0) log_.reserve(static_cast<std::size_t>(o.frames));
     view_.step_rate = simulation_.character(0).model().step_rate();
     std::snprintf(state_.export_dir.data(), state_.export_dir.size(), "%s", o.export_dir.c_str());
@@ -172,7 +184,8 @@ bool ViewerApp::init(const ViewerOptions& o, std::string& error) {
         state_.start_training = state_.show_training = true;
     }
     std::snprintf(state_.clip.clip_path.data(), state_.clip.clip_path.size(), "%s", o.clip.c_str());
-    std::snprintf(state_.clip.asf_path.data(), state_.clip.asf_path.size(), "%s", o.clip_asf.c_str());
+    std::snprintf(state_.clip.asf_path.data(), state_.clip.asf_path.size(), "%s",
+                  o.clip_asf.c_str());
     if (!o.clip.empty()) {
         const Character& c = simulation_.character(state_.variant);
         if (!clip_player_.open(o.clip, o.clip_asf, c.model(), c.label(), renderer_, error)) {
@@ -202,15 +215,18 @@ void ViewerApp::add_character(GaitModel model, const std::string& label) {
     view_.variant_names.push_back(label);
     view_.variant_colours.push_back(colour_of(simulation_.count() - 1));
     std::array<int, kPlotChannels> channels{};
-    for (int k = 0; k < kPlotChannels; ++k) channels[static_cast<std::size_t>(k)] = c.model().skeleton.find_channel(kPlotNames[k]);
+    for (int k = 0; k < kPlotChannels; ++k)
+        channels[static_cast<std::size_t>(k)] = c.model().skeleton.find_channel(kPlotNames[k]);
     plot_channels_.push_back(channels);
 }
 
 std::string ViewerApp::default_data_dir(const ViewerOptions& o) {
     if (!o.data.empty()) return o.data;
-    for (const std::string& d : {std::string("data/cmu/35"), o.assets + "/../data/cmu/35", o.assets + "/../../shared/data/cmu/35",
-                                 std::string("../shared/data/cmu/35")})
-        if (std::filesystem::exists(d + "/35.asf")) return std::filesystem::path(d).lexically_normal().string();
+    for (const std::string& d :
+         {std::string("data/cmu/35"), o.assets + "/../data/cmu/35",
+          o.assets + "/../../shared/data/cmu/35", std::string("../shared/data/cmu/35")})
+        if (std::filesystem::exists(d + "/35.asf"))
+            return std::filesystem::path(d).lexically_normal().string();
     return "data/cmu/35";
 }
 
@@ -231,16 +247,20 @@ void ViewerApp::apply_input(const InputState& in, bool ui_has_mouse) {
     if (in.screenshot) state_.screenshot = true;
     if (in.reset_camera) state_.reset_camera = true;
     // A left click (press and release without a drag) on the floor: walk there.
-    if (in.left && !left_was_down_ && !ui_has_mouse) pressed_x_ = in.mouse_x, pressed_y_ = in.mouse_y, left_moved_ = false;
-    if (in.left && std::hypot(in.mouse_x - pressed_x_, in.mouse_y - pressed_y_) > 4) left_moved_ = true;
+    if (in.left && !left_was_down_ && !ui_has_mouse)
+        pressed_x_ = in.mouse_x, pressed_y_ = in.mouse_y, left_moved_ = false;
+    if (in.left && std::hypot(in.mouse_x - pressed_x_, in.mouse_y - pressed_y_) > 4)
+        left_moved_ = true;
     if (!in.left && left_was_down_ && !left_moved_ && !ui_has_mouse)
         if (auto p = floor_point(in.mouse_x, in.mouse_y)) goal_ = p;
     left_was_down_ = in.left;
     if (!ui_has_mouse && (in.left || in.right)) {
         if (dragging_) {
             const double dx = in.mouse_x - last_x_, dy = in.mouse_y - last_y_;
-            if (in.left) camera_.orbit(dx, dy);
-            else camera_.pan(dx, dy);
+            if (in.left)
+                camera_.orbit(dx, dy);
+            else
+                camera_.pan(dx, dy);
         }
         dragging_ = true;
     } else {
@@ -266,10 +286,16 @@ Bounds ViewerApp::shown_bounds() const {
         for (const Vec3& p : c.positions()) {
             const glm::vec3 q = to_glm(p, x);
             b.lo = glm::min(b.lo, q - glm::vec3(0.15f, 0.0f, 0.15f));
-            b.hi = glm::max(b.hi, q + glm::vec3(0.15f, 0.45f, 0.15f));  // the head above its joint, the label above that
+            b.hi = glm::max(
+                b.hi, q + glm::vec3(0.15f, 0.45f,
+                                    0.15f));  // the head above its joint, the label above that
         }
         const glm::vec3 root = to_glm(c.positions()[0], x);
-        b.lo = glm::min(b.lo, root - glm::vec3(0.4f, 0.0f, 0.5f));  // the stride and the arm swing (a running foot reaches ~0.45 m)
+        b.lo = glm::min(
+            b.lo,
+            root -
+                glm::vec3(0.4f, 0.0f,
+                          0.5f));  // the stride and the arm swing (a running foot reaches ~0.45 m)
         b.hi = glm::max(b.hi, root + glm::vec3(0.4f, 0.0f, 0.5f));
     }
     b.lo.y = std::min(b.lo.y, ground_);
@@ -289,8 +315,10 @@ void ViewerApp::frame_characters(double dt, int w, int h) {
     now.width = w;
     now.height = h;
     now.region = {r.x0, r.y0, r.x1, r.y1};
-    const bool changed = now.side_by_side != framed_.side_by_side || now.variant != framed_.variant || now.count != framed_.count ||
-                         now.width != framed_.width || now.height != framed_.height || !near(now.region, framed_.region);
+    const bool changed = now.side_by_side != framed_.side_by_side ||
+                         now.variant != framed_.variant || now.count != framed_.count ||
+                         now.width != framed_.width || now.height != framed_.height ||
+                         !near(now.region, framed_.region);
     if (changed || reframe_) {
         camera_.frame(box, now.region, w, h, framed_.count == 0);
         framed_ = now;
@@ -321,24 +349,31 @@ void ViewerApp::update(double dt, const InputState& in, bool ui_has_mouse, int w
     const double stepping_before = simulation_.step_seconds();
     simulation_.advance(dt, p);
     stages_.lap(FrameStage::kPosing);
-    stages_.move(FrameStage::kPosing, FrameStage::kModelSteps, simulation_.step_seconds() - stepping_before);
+    stages_.move(FrameStage::kPosing, FrameStage::kModelSteps,
+                 simulation_.step_seconds() - stepping_before);
     state_.heading = static_cast<float>(simulation_.target_heading());
     report_non_finite();
     state_.step_once = false;
     state_.command_target = simulation_.target();
     update_clip(dt, p.per_frame);
-    state_.highlight = state_.side_by_side ? std::clamp(state_.highlight, -1, simulation_.count() - 1) : -1;
+    state_.highlight =
+        state_.side_by_side ? std::clamp(state_.highlight, -1, simulation_.count() - 1) : -1;
     frame_characters(dt, width, height);
     if (options_.frames > 0) {
         const auto& f = simulation_.character(0).frame();
-        const auto channel = [&](int k) { return log_channels_[static_cast<std::size_t>(k)] >= 0 ? f[static_cast<std::size_t>(log_channels_[static_cast<std::size_t>(k)])] : 0.0; };
-        log_.push_back({static_cast<double>(frame_), static_cast<double>(simulation_.steps()), simulation_.command().weight[1], channel(0),
-                        channel(1), channel(2)});
+        const auto channel = [&](int k) {
+            return log_channels_[static_cast<std::size_t>(k)] >= 0
+                       ? f[static_cast<std::size_t>(log_channels_[static_cast<std::size_t>(k)])]
+                       : 0.0;
+        };
+        log_.push_back({static_cast<double>(frame_), static_cast<double>(simulation_.steps()),
+                        simulation_.command().weight[1], channel(0), channel(1), channel(2)});
     }
     fill_view();
     stages_.lap(FrameStage::kUpdate);
     ++frame_;
-    frame_seconds_total_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    frame_seconds_total_ +=
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     view_.fps = dt > 0 ? 0.9 * view_.fps + 0.1 / dt : view_.fps;
     view_.frame_ms = 0.9 * view_.frame_ms + 0.1 * dt * 1000.0;
 }
@@ -358,8 +393,9 @@ void ViewerApp::report_non_finite() {
     if (non_finite_reported_) return;
     for (int i = 0; i < simulation_.count(); ++i)
         if (const Character& c = simulation_.character(i); !finite_character(c)) {
-            report(kStatsPanel, c.label() + ": the model generated a value that is not finite at step " + std::to_string(c.step_count()) +
-                                    "; its motion is meaningless from here",
+            report(kStatsPanel,
+                   c.label() + ": the model generated a value that is not finite at step " +
+                       std::to_string(c.step_count()) + "; its motion is meaningless from here",
                    true);
             non_finite_reported_ = true;
             return;
@@ -378,11 +414,16 @@ void ViewerApp::steer(const InputState& in) {
     if (goal_) {
         const glm::vec3 root = to_glm(c.positions()[0], offset_of(shown_index));
         const double dx = goal_->x - root.x, dz = goal_->y - root.z;
-        if (std::hypot(dx, dz) < kArrived) goal_.reset();
-        else state_.heading = static_cast<float>(std::atan2(dx, dz) * 180.0 / std::numbers::pi - c.start_facing());
+        if (std::hypot(dx, dz) < kArrived)
+            goal_.reset();
+        else
+            state_.heading = static_cast<float>(std::atan2(dx, dz) * 180.0 / std::numbers::pi -
+                                                c.start_facing());
     }
-    if (in.turn_held != 0) state_.heading = static_cast<float>(c.heading()) + kLead * static_cast<float>(in.turn_held);
-    else state_.heading += kTap * static_cast<float>(in.turn_presses);
+    if (in.turn_held != 0)
+        state_.heading = static_cast<float>(c.heading()) + kLead * static_cast<float>(in.turn_held);
+    else
+        state_.heading += kTap * static_cast<float>(in.turn_presses);
     state_.heading = static_cast<float>(std::remainder(static_cast<double>(state_.heading), 360.0));
 }
 
@@ -390,9 +431,12 @@ std::optional<glm::vec2> ViewerApp::floor_point(double x, double y) const {
     const int w = framed_.width, h = framed_.height;
     if (w <= 0 || h <= 0) return std::nullopt;
     const glm::mat4 inverse = glm::inverse(view_projection(w, h));
-    const float nx = static_cast<float>(2.0 * x / w - 1.0), ny = static_cast<float>(1.0 - 2.0 * y / h);
-    glm::vec4 near_point = inverse * glm::vec4(nx, ny, -1.0f, 1.0f), far_point = inverse * glm::vec4(nx, ny, 1.0f, 1.0f);
-    const glm::vec3 a = glm::vec3(near_point) / near_point.w, b = glm::vec3(far_point) / far_point.w;
+    const float nx = static_cast<float>(2.0 * x / w - 1.0),
+                ny = static_cast<float>(1.0 - 2.0 * y / h);
+    glm::vec4 near_point = inverse * glm::vec4(nx, ny, -1.0f, 1.0f),
+              far_point = inverse * glm::vec4(nx, ny, 1.0f, 1.0f);
+    const glm::vec3 a = glm::vec3(near_point) / near_point.w,
+                    b = glm::vec3(far_point) / far_point.w;
     if (!(std::abs(b.y - a.y) > 1e-6f)) return std::nullopt;
     const float t = (ground_ - a.y) / (b.y - a.y);
     if (!(t > 0.0f && t < 1.0f)) return std::nullopt;  // the floor is not under this pixel
@@ -407,7 +451,8 @@ void ViewerApp::fill_view() {
     view_.series = 0;
     for (int i = 0; i < simulation_.count() && view_.series < kMaxSeries; ++i)
         if (shown(i)) fill_series(view_.series++, i);
-    clip_player_.fill_plots(view_);  // with a clip open, the plots show it and the model's prediction
+    clip_player_.fill_plots(
+        view_);  // with a clip open, the plots show it and the model's prediction
 }
 
 // One character's line in the panels: label, colour, recognised gait, speed, plotted channels;
@@ -418,9 +463,13 @@ void ViewerApp::fill_series(int s, int i) {
     if (view_.labels[k] != c.label()) view_.labels[k] = c.label();
     view_.colours[k] = colour_of(i);
     view_.faded[k] = state_.highlight >= 0 && state_.highlight != i;
-    view_.recognised[k] = c.recognised() >= 0 ? c.model().gaits.names[static_cast<std::size_t>(c.recognised())].c_str() : nullptr;
+    view_.recognised[k] =
+        c.recognised() >= 0
+            ? c.model().gaits.names[static_cast<std::size_t>(c.recognised())].c_str()
+            : nullptr;
     view_.recogniser_source[k] = c.recogniser_source().c_str();
-    view_.ground_speed[k] = static_cast<float>(c.ground_speed(static_cast<int>(c.model().step_rate())));
+    view_.ground_speed[k] =
+        static_cast<float>(c.ground_speed(static_cast<int>(c.model().step_rate())));
     if (s == 0) {
         view_.heading = static_cast<float>(std::remainder(c.heading(), 360.0));
         view_.travels = c.travels();
@@ -433,7 +482,9 @@ void ViewerApp::fill_series(int s, int i) {
             const int step = latest - (kPlotSteps - 1 - j);
             // Angles wrapped to -180..180 (a travelling character's heading turns without bound).
             view_.values[k][static_cast<std::size_t>(p)][static_cast<std::size_t>(j)] =
-                step >= 0 && ch >= 0 ? static_cast<float>(std::remainder(c.history(step, ch), 360.0)) : 0.0f;
+                step >= 0 && ch >= 0
+                    ? static_cast<float>(std::remainder(c.history(step, ch), 360.0))
+                    : 0.0f;
         }
     }
     if (s == 0) fill_commands(c, latest);
@@ -444,16 +495,20 @@ void ViewerApp::fill_series(int s, int i) {
 // the one before, after a step that did not.
 void ViewerApp::fill_commands(const Character& c, int latest) {
     const GaitVocabulary& gaits = simulation_.gaits();
-    const auto command = [&](int step) { return gait_command_translate(c.command_history(step), c.model().gaits, gaits); };
+    const auto command = [&](int step) {
+        return gait_command_translate(c.command_history(step), c.model().gaits, gaits);
+    };
     view_.marker_count = 0;
     for (int j = 0; j < kPlotSteps; ++j) {
         const int step = latest - (kPlotSteps - 1 - j);
         const GaitCommand cmd = step >= 0 ? command(step) : GaitCommand{};
         for (int g = 0; g < kMaxGaits; ++g)
-            view_.commands[static_cast<std::size_t>(j)][static_cast<std::size_t>(g)] = static_cast<float>(cmd.weight[static_cast<std::size_t>(g)]);
+            view_.commands[static_cast<std::size_t>(j)][static_cast<std::size_t>(g)] =
+                static_cast<float>(cmd.weight[static_cast<std::size_t>(g)]);
         const bool changed = step >= 1 && !(command(step) == command(step - 1));
         const bool steady_before = step < 2 || command(step - 1) == command(step - 2);
-        if (j > 0 && changed && steady_before && view_.marker_count < static_cast<int>(view_.markers.size()))
+        if (j > 0 && changed && steady_before &&
+            view_.marker_count < static_cast<int>(view_.markers.size()))
             view_.markers[static_cast<std::size_t>(view_.marker_count++)] = j;
     }
 }
@@ -471,29 +526,38 @@ void ViewerApp::render(int w, int h) {
     for (int i = 0; i < simulation_.count(); ++i)
         if (shown(i) && static_cast<int>(shadow_scratch_.size()) < kMaxSeries) {
             const Vec3& root = simulation_.character(i).positions()[0];
-            shadow_scratch_.push_back({static_cast<float>(root.x()) + offset_of(i), static_cast<float>(root.z()), 0.45f});
+            shadow_scratch_.push_back(
+                {static_cast<float>(root.x()) + offset_of(i), static_cast<float>(root.z()), 0.45f});
         }
-    if (goal_) shadow_scratch_.push_back({goal_->x, goal_->y, 0.15f});  // the clicked goal: a small dark spot
+    if (goal_)
+        shadow_scratch_.push_back(
+            {goal_->x, goal_->y, 0.15f});  // the clicked goal: a small dark spot
     int s = 0;
     for (int i = 0; i < simulation_.count(); ++i) {
         if (!shown(i)) continue;
         const Character& c = simulation_.character(i);
         CharacterDraw d;
         d.offset = glm::vec3(offset_of(i), 0.0f, 0.0f);
-        d.mesh = &(body_detail(i, vp, w, h) == BodyDetail::kCoarse ? coarse_meshes_ : meshes_)[static_cast<std::size_t>(i)];
+        d.mesh = &(body_detail(i, vp, w, h) == BodyDetail::kCoarse
+                       ? coarse_meshes_
+                       : meshes_)[static_cast<std::size_t>(i)];
         d.skin = c.skin().data();
         d.joint_count = c.model().skeleton.joint_count();
         const auto colour = colour_of(i);
         d.colour = glm::vec3(colour[0], colour[1], colour[2]);
         // Side by side, a highlighted character keeps its colour and the others fade to grey.
-        if (state_.highlight >= 0 && state_.highlight != i) d.colour = glm::mix(d.colour, glm::vec3(0.78f, 0.79f, 0.81f), 0.7f);
+        if (state_.highlight >= 0 && state_.highlight != i)
+            d.colour = glm::mix(d.colour, glm::vec3(0.78f, 0.79f, 0.81f), 0.7f);
         renderer_.draw_character(d);
         renderer_.draw_joints(d, joint_meshes_[static_cast<std::size_t>(i)], markers());
         // Label position: above the head, projected to pixels (top-left origin).
         const Vec3& head = c.positions().back();
         glm::vec2 at;
-        const glm::vec3 above(static_cast<float>(head.x()) + d.offset.x, static_cast<float>(c.positions()[0].y()) + 0.95f, static_cast<float>(head.z()));
-        if (s < kMaxSeries && project_to_pixels(vp, above, w, h, at)) view_.label_at[static_cast<std::size_t>(s)] = {at.x, at.y};
+        const glm::vec3 above(static_cast<float>(head.x()) + d.offset.x,
+                              static_cast<float>(c.positions()[0].y()) + 0.95f,
+                              static_cast<float>(head.z()));
+        if (s < kMaxSeries && project_to_pixels(vp, above, w, h, at))
+            view_.label_at[static_cast<std::size_t>(s)] = {at.x, at.y};
         ++s;
     }
     // The ground last: the depth test then skips its fragments behind the bodies. Not under the
@@ -501,7 +565,8 @@ void ViewerApp::render(int w, int h) {
     covered_scratch_.clear();
     if (state_.layout_ready)
         for (const PanelState& p : state_.panels)
-            if (p.shown && !p.collapsed && p.rect.width() > 16 && p.rect.height() > 16) covered_scratch_.push_back({p.rect.x0, p.rect.y0, p.rect.x1, p.rect.y1});
+            if (p.shown && !p.collapsed && p.rect.width() > 16 && p.rect.height() > 16)
+                covered_scratch_.push_back({p.rect.x0, p.rect.y0, p.rect.x1, p.rect.y1});
     uncovered_rects(w, h, covered_scratch_, visible_scratch_);
     if (covered_scratch_.empty()) visible_scratch_.clear();
     renderer_.draw_ground(ground_, shadow_scratch_, visible_scratch_);
@@ -512,9 +577,11 @@ void ViewerApp::render(int w, int h) {
 BodyDetail ViewerApp::body_detail(int i, const glm::mat4& vp, int w, int h) const {
     // The pelvis and a point 0.95 m above it: about half the body's height on the screen.
     const Vec3& root = simulation_.character(i).positions()[0];
-    const glm::vec3 pelvis(static_cast<float>(root.x()) + offset_of(i), static_cast<float>(root.y()), static_cast<float>(root.z()));
+    const glm::vec3 pelvis(static_cast<float>(root.x()) + offset_of(i),
+                           static_cast<float>(root.y()), static_cast<float>(root.z()));
     glm::vec2 low, high;
-    const bool small = project_to_pixels(vp, pelvis, w, h, low) && project_to_pixels(vp, pelvis + glm::vec3(0.0f, 0.95f, 0.0f), w, h, high) &&
+    const bool small = project_to_pixels(vp, pelvis, w, h, low) &&
+                       project_to_pixels(vp, pelvis + glm::vec3(0.0f, 0.95f, 0.0f), w, h, high) &&
                        glm::distance(low, high) < kCoarseBelowPixels / 2;
     return small ? BodyDetail::kCoarse : BodyDetail::kFull;
 }
@@ -522,10 +589,13 @@ BodyDetail ViewerApp::body_detail(int i, const glm::mat4& vp, int w, int h) cons
 void ViewerApp::fill_panels(int w, int h) {
     if (!state_.layout_ready || !state_.panels_prefilled) return;
     panel_rects_.clear();
-    const auto pixel = [](float v, int hi) { return std::clamp(static_cast<int>(std::lround(v)), 0, hi); };
+    const auto pixel = [](float v, int hi) {
+        return std::clamp(static_cast<int>(std::lround(v)), 0, hi);
+    };
     for (const PanelState& p : state_.panels)
         if (p.shown && !p.collapsed) {
-            const int x0 = pixel(p.rect.x0, w), x1 = pixel(p.rect.x1, w), y0 = pixel(p.rect.y0, h), y1 = pixel(p.rect.y1, h);
+            const int x0 = pixel(p.rect.x0, w), x1 = pixel(p.rect.x1, w), y0 = pixel(p.rect.y0, h),
+                      y1 = pixel(p.rect.y1, h);
             if (x1 > x0 && y1 > y0) panel_rects_.push_back({x0, h - y1, x1 - x0, y1 - y0});
         }
     const auto& c = state_.panel_background;
@@ -537,7 +607,9 @@ JointMarkers ViewerApp::markers() const {
     return state_.show_joints ? JointMarkers::kDots : JointMarkers::kOff;
 }
 
-void ViewerApp::joint_pixels(int w, int h, std::vector<glm::vec2>& out) const { joint_pixels(state_.side_by_side ? 0 : state_.variant, w, h, out); }
+void ViewerApp::joint_pixels(int w, int h, std::vector<glm::vec2>& out) const {
+    joint_pixels(state_.side_by_side ? 0 : state_.variant, w, h, out);
+}
 
 void ViewerApp::joint_pixels(int i, int w, int h, std::vector<glm::vec2>& out) const {
     glm::vec3 eye;
@@ -558,11 +630,17 @@ glm::mat4 ViewerApp::view_projection(int w, int h) const {
 void ViewerApp::render_tile(int i, int x, int y, int w, int h) {
     const Character& c = simulation_.character(i);
     const Vec3& root = c.positions()[0];
-    const glm::vec3 centre(static_cast<float>(root.x()), static_cast<float>(root.y()) - 0.1f, static_cast<float>(root.z()));
+    const glm::vec3 centre(static_cast<float>(root.x()), static_cast<float>(root.y()) - 0.1f,
+                           static_cast<float>(root.z()));
     const float yaw = 1.5708f, pitch = 0.12f, distance = 4.6f;
-    const glm::vec3 eye = centre + distance * glm::vec3(std::cos(pitch) * std::sin(yaw), std::sin(pitch), std::cos(pitch) * std::cos(yaw));
-    const glm::mat4 vp = glm::perspective(glm::radians(30.0f), static_cast<float>(w) / static_cast<float>(std::max(h, 1)), 0.05f, 100.0f) *
-                         glm::lookAt(eye, centre, glm::vec3(0, 1, 0));
+    const glm::vec3 eye =
+        centre + distance * glm::vec3(std::cos(pitch) * std::sin(yaw), std::sin(pitch),
+                                      std::cos(pitch) * std::cos(yaw));
+    const glm::mat4 vp =
+        glm::perspective(glm::radians(30.0f),
+                         static_cast<float>(w) / static_cast<float>(std::max(h, 1)), 0.05f,
+                         100.0f) *
+        glm::lookAt(eye, centre, glm::vec3(0, 1, 0));
     renderer_.begin_tile(x, y, w, h, vp, eye);
     CharacterDraw d;
     d.mesh = &meshes_[static_cast<std::size_t>(i)];
@@ -572,7 +650,8 @@ void ViewerApp::render_tile(int i, int x, int y, int w, int h) {
     d.colour = glm::vec3(colour[0], colour[1], colour[2]);
     renderer_.draw_character(d);
     renderer_.draw_joints(d, joint_meshes_[static_cast<std::size_t>(i)], markers());
-    shadow_scratch_.assign(1, Shadow{static_cast<float>(root.x()), static_cast<float>(root.z()), 0.45f});
+    shadow_scratch_.assign(
+        1, Shadow{static_cast<float>(root.x()), static_cast<float>(root.z()), 0.45f});
     renderer_.draw_ground(ground_, shadow_scratch_);
 }
 
@@ -605,9 +684,12 @@ void ViewerApp::handle_requests() {
         state_.save_model = false;
         const std::string path = state_.model_path.data();
         const Character& c = simulation_.character(state_.variant);
-        if (const std::string problem = save_path_problem(path); !problem.empty()) report(kModelPanel, problem, true);
-        else if (auto st = gait_model_save(path, c.model(), true)) report(kModelPanel, "saved " + c.label() + " as " + path, false);
-        else report(kModelPanel, st.error().message, true);
+        if (const std::string problem = save_path_problem(path); !problem.empty())
+            report(kModelPanel, problem, true);
+        else if (auto st = gait_model_save(path, c.model(), true))
+            report(kModelPanel, "saved " + c.label() + " as " + path, false);
+        else
+            report(kModelPanel, st.error().message, true);
     }
     if (state_.start_training) {
         state_.start_training = false;
@@ -620,8 +702,12 @@ void ViewerApp::handle_requests() {
         std::string error = data_folder_problem(r.data);
         if (error.empty() && training_.start(r, error)) {
             view_.training_running = true;
-            training_label_ = "trained " + std::string(variant_name(r.variant)) + " s" + std::to_string(r.seed);
-            report(kTrainingPanel, "training " + std::string(variant_name(r.variant)) + ", seed " + std::to_string(r.seed) + " on " + r.data, false);
+            training_label_ =
+                "trained " + std::string(variant_name(r.variant)) + " s" + std::to_string(r.seed);
+            report(kTrainingPanel,
+                   "training " + std::string(variant_name(r.variant)) + ", seed " +
+                       std::to_string(r.seed) + " on " + r.data,
+                   false);
         } else {
             report(kTrainingPanel, error, true);
         }
@@ -632,9 +718,12 @@ void ViewerApp::handle_requests() {
         std::vector<const Character*> shown_characters;
         for (int i = 0; i < simulation_.count(); ++i)
             if (shown(i)) shown_characters.push_back(&simulation_.character(i));
-        auto notice = export_recorded(shown_characters, state_.export_dir.data(), {state_.export_bvh, state_.export_amc, state_.export_csv});
-        if (notice) report(kExportPanel, notice.value(), false);
-        else report(kExportPanel, notice.error().message, true);
+        auto notice = export_recorded(shown_characters, state_.export_dir.data(),
+                                      {state_.export_bvh, state_.export_amc, state_.export_csv});
+        if (notice)
+            report(kExportPanel, notice.value(), false);
+        else
+            report(kExportPanel, notice.error().message, true);
     }
     if (state_.record_frames != recorder_.recording()) {
         auto notice = recorder_.set_recording(state_.record_frames, state_.export_dir.data());
@@ -669,7 +758,9 @@ void ViewerApp::poll_training() {
     if (auto m = training_.take_model()) {
         add_character(std::move(*m), training_label_);  // the variant and seed it was started with
         state_.variant = simulation_.count() - 1;
-        report(kTrainingPanel, "training done: now playing " + simulation_.character(state_.variant).label(), false);
+        report(kTrainingPanel,
+               "training done: now playing " + simulation_.character(state_.variant).label(),
+               false);
     }
 }
 
@@ -680,11 +771,17 @@ void ViewerApp::after_frame(int w, int h) {
         state_.screenshot = false;
         auto path = numbered_path(state_.export_dir.data(), "screenshot-", ".png");
         std::string error;
-        if (!path) report(kExportPanel, path.error().message, true);
-        else if (save_screenshot(path.value(), w, h, error)) report(kExportPanel, "saved " + path.value(), false);
-        else report(kExportPanel, error, true);
+        if (!path)
+            report(kExportPanel, path.error().message, true);
+        else if (save_screenshot(path.value(), w, h, error))
+            report(kExportPanel, "saved " + path.value(), false);
+        else
+            report(kExportPanel, error, true);
     }
-    const std::string stopped = recorder_.capture(w, h, [this](int width, int height, std::vector<unsigned char>& rgb) { renderer_.read_pixels(width, height, rgb); });
+    const std::string stopped =
+        recorder_.capture(w, h, [this](int width, int height, std::vector<unsigned char>& rgb) {
+            renderer_.read_pixels(width, height, rgb);
+        });
     if (!stopped.empty()) {
         state_.record_frames = false;  // the next update closes the sequence
         report(kExportPanel, stopped, stopped.rfind("recording stopped", 0) != 0);
@@ -702,7 +799,8 @@ bool ViewerApp::save_screenshot(const std::string& path, int w, int h, std::stri
 }
 
 bool ViewerApp::write_outputs(int w, int h, std::string& error) {
-    if (!options_.screenshot.empty() && !save_screenshot(options_.screenshot, w, h, error)) return false;
+    if (!options_.screenshot.empty() && !save_screenshot(options_.screenshot, w, h, error))
+        return false;
     if (!options_.frame_log.empty()) {
         std::ofstream out(options_.frame_log);
         if (!out) {
@@ -710,13 +808,18 @@ bool ViewerApp::write_outputs(int w, int h, std::string& error) {
             return false;
         }
         out << "frame,step,command,root.RY,lfoot.RX,rfoot.RX\n";
-        for (const auto& r : log_) out << r[0] << ',' << r[1] << ',' << r[2] << ',' << r[3] << ',' << r[4] << ',' << r[5] << '\n';
+        for (const auto& r : log_)
+            out << r[0] << ',' << r[1] << ',' << r[2] << ',' << r[3] << ',' << r[4] << ',' << r[5]
+                << '\n';
     }
     if (options_.benchmark) {
-        std::printf("{\n  \"benchmark\": \"viewer\",\n  \"frames\": %d,\n  \"characters\": %d,\n  \"size\": \"%dx%d\",\n"
-                    "  \"mean_update_ms\": %.3f,\n  \"mean_fps\": %.1f,\n  \"model_step_us\": %.2f",
-                    frame_, state_.side_by_side ? simulation_.count() : 1, w, h, frame_ ? frame_seconds_total_ / frame_ * 1000.0 : 0.0,
-                    wall_seconds_ > 0 ? (frame_ - 1) / wall_seconds_ : 0.0, view_.step_us);
+        std::printf(
+            "{\n  \"benchmark\": \"viewer\",\n  \"frames\": %d,\n  \"characters\": %d,\n  "
+            "\"size\": \"%dx%d\",\n"
+            "  \"mean_update_ms\": %.3f,\n  \"mean_fps\": %.1f,\n  \"model_step_us\": %.2f",
+            frame_, state_.side_by_side ? simulation_.count() : 1, w, h,
+            frame_ ? frame_seconds_total_ / frame_ * 1000.0 : 0.0,
+            wall_seconds_ > 0 ? (frame_ - 1) / wall_seconds_ : 0.0, view_.step_us);
         stages_.print_json(stdout, "  ");
         std::printf("\n}\n");
     }

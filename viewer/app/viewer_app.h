@@ -6,12 +6,11 @@
 // Knows neither GLFW nor ImGui (the loops in app/run.cpp and app/frame.cpp do).
 
 #include <array>
+#include <glm/glm.hpp>
 #include <memory>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <glm/glm.hpp>
 
 #include "app/background_training.h"
 #include "app/camera.h"
@@ -27,37 +26,37 @@
 namespace tdbn::viewer {
 
 struct ViewerOptions {
-    std::string assets = TDBN_ASSETS_DIR;     // holds models/{original,r,s,rs}.tdbn
+    std::string assets = TDBN_ASSETS_DIR;  // holds models/{original,r,s,rs}.tdbn
     std::string shaders = TDBN_SHADERS_DIR;
-    std::vector<std::string> models;          // .tdbn files instead of the bundled variants
+    std::vector<std::string> models;  // .tdbn files instead of the bundled variants
     std::string variant = "original";
-    std::string commands;                     // command script, steps at the model's rate
-    std::string headings;                     // heading script ("0@0,90@150"): target heading in degrees from a step
-    std::string screenshot;                   // PNG written after the last frame
-    std::string frame_log;                    // CSV: one row per rendered frame
+    std::string commands;    // command script, steps at the model's rate
+    std::string headings;    // heading script ("0@0,90@150"): target heading in degrees from a step
+    std::string screenshot;  // PNG written after the last frame
+    std::string frame_log;   // CSV: one row per rendered frame
     bool side_by_side = false;
-    bool quit = false;                        // exit after --frames
-    bool benchmark = false;                   // print frame timing, stage by stage, as JSON at exit
+    bool quit = false;       // exit after --frames
+    bool benchmark = false;  // print frame timing, stage by stage, as JSON at exit
     bool no_plots = false;
-    bool joints = false;                      // joint markers over the bodies
+    bool joints = false;  // joint markers over the bodies
     // Headless (OSMesa, no display): PNG frames into `out`, with the UI drawn when `ui`.
     bool headless = false, ui = false, video = true;
-    bool force = false;                       // headless: overwrite frames already in `out`
+    bool force = false;  // headless: overwrite frames already in `out`
     std::string out = "frames";
-    std::string data;                         // data folder for the recognisers and training (default: found)
-    std::string train;                        // start training this variant at launch (Training panel)
-    std::string export_dir = "tdbn-export";   // Export panel folder
-    std::string contact_sheet;                // headless: write the transition contact sheet here
-    int threads = 2;                          // headless PNG encoders
-    int frames = 0;                           // 0: run until closed
+    std::string data;   // data folder for the recognisers and training (default: found)
+    std::string train;  // start training this variant at launch (Training panel)
+    std::string export_dir = "tdbn-export";  // Export panel folder
+    std::string contact_sheet;               // headless: write the transition contact sheet here
+    int threads = 2;                         // headless PNG encoders
+    int frames = 0;                          // 0: run until closed
     int width = 1280, height = 720;
     double speed = 1.0;
-    double blend_rate = 0.1;                  // command change per step for buttons and keys
-    std::string clip, clip_asf;               // a captured clip to play and analyse (app/clip_player.h), its ASF
+    double blend_rate = 0.1;     // command change per step for buttons and keys
+    std::string clip, clip_asf;  // a captured clip to play and analyse (app/clip_player.h), its ASF
 };
 
 class ViewerApp {
-public:
+  public:
     ViewerApp() : simulation_(kHistorySteps) {}
 
     bool init(const ViewerOptions& options, std::string& error);
@@ -84,12 +83,15 @@ public:
     // The panels' font atlas (ui_font_texture): sampled with nearest filtering (the same pixels,
     // cheaper under a software renderer); 0 is ignored.
     void set_ui_texture(unsigned texture) {
-        if (texture != 0 && texture != ui_texture_) renderer_.use_nearest_filtering(ui_texture_ = texture);
+        if (texture != 0 && texture != ui_texture_)
+            renderer_.use_nearest_filtering(ui_texture_ = texture);
     }
     // Waits until GL has drawn everything asked so far (for the stage timing).
     void finish_gl() { renderer_.finish(); }
     // The framebuffer as RGB, top row first.
-    void read_pixels(int width, int height, std::vector<unsigned char>& rgb) { renderer_.read_pixels(width, height, rgb); }
+    void read_pixels(int width, int height, std::vector<unsigned char>& rgb) {
+        renderer_.read_pixels(width, height, rgb);
+    }
 
     // For image tests and the contact sheet.
     void set_joint_markers(JointMarkers mode) { forced_markers_ = mode; }
@@ -115,7 +117,7 @@ public:
     // from the bottom left).
     void render_tile(int i, int x, int y, int width, int height);
 
-private:
+  private:
     static constexpr int kHistorySteps = 4096;
     // After the scene: the expanded panels' rectangles in their background colour, when the
     // panels leave it to the renderer (UiState::panels_prefilled).
@@ -176,13 +178,15 @@ private:
     bool dragging_ = false;
     double pressed_x_ = 0, pressed_y_ = 0;  // where the left button went down over the view
     bool left_was_down_ = false, left_moved_ = false;
-    std::optional<glm::vec2> goal_;         // a clicked point on the floor the characters walk to (x, z)
+    std::optional<glm::vec2> goal_;  // a clicked point on the floor the characters walk to (x, z)
     float ground_ = 0;
     bool non_finite_reported_ = false;  // a character's motion stopped being finite (said once)
     double frame_seconds_total_ = 0, wall_seconds_ = 0;
-    std::vector<std::array<double, 6>> log_;  // frame, step, command (weight of gait 1), root.RY, lfoot.RX, rfoot.RX
+    std::vector<std::array<double, 6>>
+        log_;  // frame, step, command (weight of gait 1), root.RY, lfoot.RX, rfoot.RX
     std::array<int, 3> log_channels_{};
-    std::vector<Shadow> shadow_scratch_ = std::vector<Shadow>(kMaxSeries + 1);  // a shadow per shown character, and the goal
+    std::vector<Shadow> shadow_scratch_ =
+        std::vector<Shadow>(kMaxSeries + 1);  // a shadow per shown character, and the goal
     FrameStages stages_;
     unsigned ui_texture_ = 0;
     std::vector<std::array<float, 4>> covered_scratch_;  // the opaque panels, for the ground

@@ -1,9 +1,9 @@
 #include "capture/png_file.h"
 
+#include <png.h>
+
 #include <csetjmp>
 #include <new>
-
-#include <png.h>
 
 #include "core/atomic_file.h"
 
@@ -40,10 +40,12 @@ bool encode(int width, int height, const unsigned char* rgb, std::string& out) {
     // 53 against 56 kB for a 640x480 frame with the panels).
     png_set_compression_level(png, 1);
     png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_NONE);
-    png_set_IHDR(png, info, static_cast<png_uint_32>(width), static_cast<png_uint_32>(height), 8, PNG_COLOR_TYPE_RGB,
-                 PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_BASE, PNG_FILTER_TYPE_BASE);
+    png_set_IHDR(png, info, static_cast<png_uint_32>(width), static_cast<png_uint_32>(height), 8,
+                 PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_BASE,
+                 PNG_FILTER_TYPE_BASE);
     png_write_info(png, info);
-    for (int y = 0; y < height; ++y) png_write_row(png, rgb + static_cast<std::size_t>(y) * width * 3);
+    for (int y = 0; y < height; ++y)
+        png_write_row(png, rgb + static_cast<std::size_t>(y) * width * 3);
     png_write_end(png, nullptr);
     png_destroy_write_struct(&png, &info);
     return true;
@@ -51,7 +53,8 @@ bool encode(int width, int height, const unsigned char* rgb, std::string& out) {
 
 }  // namespace
 
-bool png_write_rgb(const std::string& path, int width, int height, const unsigned char* rgb, std::string& error) {
+bool png_write_rgb(const std::string& path, int width, int height, const unsigned char* rgb,
+                   std::string& error) {
     std::string bytes;
     if (!encode(width, height, rgb, bytes)) {
         error = path + ": cannot encode the image";

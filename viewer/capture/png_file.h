@@ -9,6 +9,7 @@
 namespace tdbn::viewer {
 
 // `rgb` holds width * height * 3 bytes, top row first. False with `error` naming the file.
-bool png_write_rgb(const std::string& path, int width, int height, const unsigned char* rgb, std::string& error);
+bool png_write_rgb(const std::string& path, int width, int height, const unsigned char* rgb,
+                   std::string& error);
 
 }  // namespace tdbn::viewer

@@ -20,8 +20,10 @@ bool holds_frames(const std::string& dir, const std::string& prefix) {
     std::error_code ec;
     for (std::filesystem::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
         const std::string name = it->path().filename().string();
-        if (name.size() > prefix.size() + 5 && name.compare(0, prefix.size() + 1, prefix + "_") == 0 && name.ends_with(".png") &&
-            std::all_of(name.begin() + static_cast<long>(prefix.size()) + 1, name.end() - 4, [](char c) { return c >= '0' && c <= '9'; }))
+        if (name.size() > prefix.size() + 5 &&
+            name.compare(0, prefix.size() + 1, prefix + "_") == 0 && name.ends_with(".png") &&
+            std::all_of(name.begin() + static_cast<long>(prefix.size()) + 1, name.end() - 4,
+                        [](char c) { return c >= '0' && c <= '9'; }))
             return true;
     }
     return false;
@@ -29,12 +31,13 @@ bool holds_frames(const std::string& dir, const std::string& prefix) {
 
 }  // namespace
 
-bool PngSequence::open(const std::string& dir, const std::string& prefix, int width, int height, int threads, std::string& error,
-                       bool overwrite) {
+bool PngSequence::open(const std::string& dir, const std::string& prefix, int width, int height,
+                       int threads, std::string& error, bool overwrite) {
     std::error_code ec;
     std::filesystem::create_directories(dir, ec);
     if (ec || !std::filesystem::is_directory(dir)) {
-        error = dir + ": cannot create the output folder" + (ec ? ": " + ec.message() : std::string());
+        error =
+            dir + ": cannot create the output folder" + (ec ? ": " + ec.message() : std::string());
         return false;
     }
     if (!overwrite && holds_frames(dir, prefix)) {

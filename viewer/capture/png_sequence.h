@@ -12,7 +12,7 @@
 namespace tdbn::viewer {
 
 class PngSequence {
-public:
+  public:
     PngSequence() = default;
     PngSequence(const PngSequence&) = delete;
     PngSequence& operator=(const PngSequence&) = delete;
@@ -20,8 +20,8 @@ public:
 
     // Creates `dir` if needed; `threads` encoders (at least 1), `buffers` frames in flight. With
     // `overwrite` false, a folder that already holds PREFIX_NNNNN.png frames is an error.
-    bool open(const std::string& dir, const std::string& prefix, int width, int height, int threads, std::string& error,
-              bool overwrite = true);
+    bool open(const std::string& dir, const std::string& prefix, int width, int height, int threads,
+              std::string& error, bool overwrite = true);
     // An RGB buffer (width * height * 3 bytes, top row first) to fill for the next frame; waits
     // while every buffer is queued. Give it back with submit.
     std::vector<unsigned char>& acquire();
@@ -35,7 +35,7 @@ public:
     int written() const { return written_; }
     std::string path(int index) const;
 
-private:
+  private:
     void work();
 
     struct Slot {

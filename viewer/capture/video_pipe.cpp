@@ -23,7 +23,8 @@ VideoPipe::~VideoPipe() {
     std::remove(temporary_.c_str());
 }
 
-bool VideoPipe::open(const std::string& path, int width, int height, double fps, std::string& error) {
+bool VideoPipe::open(const std::string& path, int width, int height, double fps,
+                     std::string& error) {
     path_ = path;
     temporary_ = path + ".tmp.mp4";
     width_ = width;
@@ -31,9 +32,10 @@ bool VideoPipe::open(const std::string& path, int width, int height, double fps,
     char size[64];
     std::snprintf(size, sizeof size, "%dx%d -r %.6g", width, height, fps);
     // yuv420p needs even sizes: pad by one pixel where needed.
-    const std::string command = "ffmpeg -loglevel error -y -f rawvideo -pix_fmt rgb24 -s " + std::string(size) +
-                                " -i - -vf 'pad=ceil(iw/2)*2:ceil(ih/2)*2' -pix_fmt yuv420p -movflags +faststart " +
-                                quoted(temporary_);
+    const std::string command =
+        "ffmpeg -loglevel error -y -f rawvideo -pix_fmt rgb24 -s " + std::string(size) +
+        " -i - -vf 'pad=ceil(iw/2)*2:ceil(ih/2)*2' -pix_fmt yuv420p -movflags +faststart " +
+        quoted(temporary_);
     pipe_ = popen(command.c_str(), "w");
     if (!pipe_) {
         error = path + ": cannot start ffmpeg";

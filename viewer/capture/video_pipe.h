@@ -12,7 +12,7 @@ namespace tdbn::viewer {
 bool ffmpeg_available();
 
 class VideoPipe {
-public:
+  public:
     VideoPipe() = default;
     VideoPipe(const VideoPipe&) = delete;
     VideoPipe& operator=(const VideoPipe&) = delete;
@@ -25,7 +25,7 @@ public:
     bool close(std::string& error);
     bool is_open() const { return pipe_ != nullptr; }
 
-private:
+  private:
     std::FILE* pipe_ = nullptr;
     std::string path_, temporary_;
     int width_ = 0, height_ = 0;

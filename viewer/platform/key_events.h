@@ -13,7 +13,7 @@ struct KeyEvent {
 };
 
 class KeyEventQueue {
-public:
+  public:
     static constexpr int kCapacity = 64;
     static constexpr int kRepeat = 2;  // an action that leaves the key's state as it is
 
@@ -25,7 +25,7 @@ public:
     void release_frame(Deliver&& deliver);
     int pending() const { return count_; }
 
-private:
+  private:
     KeyEvent events_[kCapacity];
     int count_ = 0;
 };

@@ -9,7 +9,7 @@
 namespace tdbn::viewer {
 
 class Offscreen {
-public:
+  public:
     Offscreen() = default;
     Offscreen(const Offscreen&) = delete;
     Offscreen& operator=(const Offscreen&) = delete;
@@ -24,7 +24,7 @@ public:
     int width() const { return width_; }
     int height() const { return height_; }
 
-private:
+  private:
     void* context_ = nullptr;
     std::vector<unsigned char> buffer_;
     int width_ = 0, height_ = 0;

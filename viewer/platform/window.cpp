@@ -1,8 +1,8 @@
 #include "platform/window.h"
 
 #include <GLFW/glfw3.h>
-#include <imgui.h>
 #include <backends/imgui_impl_glfw.h>
+#include <imgui.h>
 
 #include "platform/key_events.h"
 
@@ -23,26 +23,46 @@ void on_key(GLFWwindow*, int key, int scancode, int action, int mods) {
     if (action != GLFW_PRESS) return;
     if (g_imgui && ImGui::GetIO().WantCaptureKeyboard) return;
     switch (key) {
-        case GLFW_KEY_W: g_keys.gait_key = 'w'; break;
-        case GLFW_KEY_R: g_keys.gait_key = 'r'; break;
-        case GLFW_KEY_SPACE: ++g_keys.pause; break;
-        case GLFW_KEY_PERIOD: g_keys.step = true; break;
-        case GLFW_KEY_F12: g_keys.screenshot = true; break;
-        case GLFW_KEY_HOME: g_keys.reset_camera = true; break;
-        case GLFW_KEY_ESCAPE: g_keys.quit = true; break;
+        case GLFW_KEY_W:
+            g_keys.gait_key = 'w';
+            break;
+        case GLFW_KEY_R:
+            g_keys.gait_key = 'r';
+            break;
+        case GLFW_KEY_SPACE:
+            ++g_keys.pause;
+            break;
+        case GLFW_KEY_PERIOD:
+            g_keys.step = true;
+            break;
+        case GLFW_KEY_F12:
+            g_keys.screenshot = true;
+            break;
+        case GLFW_KEY_HOME:
+            g_keys.reset_camera = true;
+            break;
+        case GLFW_KEY_ESCAPE:
+            g_keys.quit = true;
+            break;
         case GLFW_KEY_A:
-        case GLFW_KEY_LEFT: ++g_keys.turn_presses; break;
+        case GLFW_KEY_LEFT:
+            ++g_keys.turn_presses;
+            break;
         case GLFW_KEY_D:
-        case GLFW_KEY_RIGHT: --g_keys.turn_presses; break;
+        case GLFW_KEY_RIGHT:
+            --g_keys.turn_presses;
+            break;
         default:
-            if (key >= GLFW_KEY_1 && key <= GLFW_KEY_9) g_keys.gait_key = static_cast<char>('1' + key - GLFW_KEY_1);
+            if (key >= GLFW_KEY_1 && key <= GLFW_KEY_9)
+                g_keys.gait_key = static_cast<char>('1' + key - GLFW_KEY_1);
             break;
     }
 }
 
 }  // namespace
 
-bool Window::open(int width, int height, const std::string& title, bool visible, std::string& error) {
+bool Window::open(int width, int height, const std::string& title, bool visible,
+                  std::string& error) {
     glfwSetErrorCallback([](int, const char* d) { (void)d; });
     if (!glfwInit()) {
         error = "cannot initialise GLFW (is there a display? use --headless)";
@@ -60,7 +80,8 @@ bool Window::open(int width, int height, const std::string& title, bool visible,
         glfwTerminate();
         return false;
     }
-    glfwSetWindowSizeLimits(window_, 480, 360, GLFW_DONT_CARE, GLFW_DONT_CARE);  // below this the panels leave no view
+    glfwSetWindowSizeLimits(window_, 480, 360, GLFW_DONT_CARE,
+                            GLFW_DONT_CARE);  // below this the panels leave no view
     glfwMakeContextCurrent(window_);
     glfwSwapInterval(0);
     glfwSetScrollCallback(window_, on_scroll);
@@ -93,14 +114,18 @@ void Window::poll(InputState& in) {
     in.turn_presses = g_keys.turn_presses;
     const bool typing = g_imgui && ImGui::GetIO().WantCaptureKeyboard;
     const auto down = [this](int key) { return glfwGetKey(window_, key) == GLFW_PRESS; };
-    in.turn_held = typing ? 0 : (down(GLFW_KEY_A) || down(GLFW_KEY_LEFT) ? 1 : 0) - (down(GLFW_KEY_D) || down(GLFW_KEY_RIGHT) ? 1 : 0);
+    in.turn_held = typing ? 0
+                          : (down(GLFW_KEY_A) || down(GLFW_KEY_LEFT) ? 1 : 0) -
+                                (down(GLFW_KEY_D) || down(GLFW_KEY_RIGHT) ? 1 : 0);
     g_keys = InputState{};
 }
 
 void Window::swap() { glfwSwapBuffers(window_); }
 void Window::framebuffer_size(int& w, int& h) const { glfwGetFramebufferSize(window_, &w, &h); }
 double Window::time() const { return glfwGetTime(); }
-void* Window::proc_address(const char* name) { return reinterpret_cast<void*>(glfwGetProcAddress(name)); }
+void* Window::proc_address(const char* name) {
+    return reinterpret_cast<void*>(glfwGetProcAddress(name));
+}
 
 // The backend installs its callbacks (chaining to the scroll one above); its key callback is
 // then replaced by on_key, which queues key events that imgui_new_frame hands to the backend.
@@ -112,7 +137,9 @@ void Window::imgui_init() {
 }
 
 void Window::imgui_new_frame() {
-    g_imgui_keys.release_frame([this](const KeyEvent& e) { ImGui_ImplGlfw_KeyCallback(window_, e.key, e.scancode, e.action, e.mods); });
+    g_imgui_keys.release_frame([this](const KeyEvent& e) {
+        ImGui_ImplGlfw_KeyCallback(window_, e.key, e.scancode, e.action, e.mods);
+    });
     ImGui_ImplGlfw_NewFrame();
 }
 

@@ -23,7 +23,7 @@ struct InputState {
 };
 
 class Window {
-public:
+  public:
     bool open(int width, int height, const std::string& title, bool visible, std::string& error);
     void close();
     bool should_close() const;
@@ -42,7 +42,7 @@ public:
     // The GLFW window, for tests that send it X events.
     GLFWwindow* handle() const { return window_; }
 
-private:
+  private:
     GLFWwindow* window_ = nullptr;
 };
 

@@ -1,11 +1,10 @@
 #include "render/body_mesh.h"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <numbers>
-
-#include <Eigen/Geometry>
 
 namespace tdbn::viewer {
 namespace {
@@ -25,7 +24,8 @@ double smoothstep(double a, double b, double x) {
     return t * t * (3 - 2 * t);
 }
 
-BodyVertex vertex(const Vec3& p, const Vec3& n, const std::array<int, 3>& joints, const std::array<double, 3>& weights) {
+BodyVertex vertex(const Vec3& p, const Vec3& n, const std::array<int, 3>& joints,
+                  const std::array<double, 3>& weights) {
     BodyVertex v{};
     for (int c = 0; c < 3; ++c) {
         v.position[c] = static_cast<float>(p[c]);
@@ -41,8 +41,10 @@ void stitch(BodyMesh& mesh, std::uint32_t base, int rings, int around) {
     for (int i = 0; i + 1 < rings; ++i)
         for (int k = 0; k < around; ++k) {
             const std::uint32_t a0 = base + static_cast<std::uint32_t>(i * around + k);
-            const std::uint32_t a1 = base + static_cast<std::uint32_t>(i * around + (k + 1) % around);
-            const std::uint32_t b0 = a0 + static_cast<std::uint32_t>(around), b1 = a1 + static_cast<std::uint32_t>(around);
+            const std::uint32_t a1 =
+                base + static_cast<std::uint32_t>(i * around + (k + 1) % around);
+            const std::uint32_t b0 = a0 + static_cast<std::uint32_t>(around),
+                                b1 = a1 + static_cast<std::uint32_t>(around);
             mesh.indices.insert(mesh.indices.end(), {a0, b0, a1, a1, b0, b1});
         }
 }
@@ -59,7 +61,8 @@ constexpr int kMaxBody = 4, kMaxCap = 2;
 // Coarse: about a third of the triangles, for a body a couple of hundred pixels tall.
 CapsuleDetail capsule_detail(double radius, BodyDetail detail) {
     const bool coarse = detail == BodyDetail::kCoarse;
-    if (radius >= 0.04) return coarse ? CapsuleDetail{6, 2, 1} : CapsuleDetail{10, kMaxBody, kMaxCap};
+    if (radius >= 0.04)
+        return coarse ? CapsuleDetail{6, 2, 1} : CapsuleDetail{10, kMaxBody, kMaxCap};
     if (radius >= 0.031) return coarse ? CapsuleDetail{6, 1, 1} : CapsuleDetail{8, 3, 2};
     return coarse ? CapsuleDetail{4, 1, 1} : CapsuleDetail{6, 2, 2};
 }
@@ -67,16 +70,18 @@ CapsuleDetail capsule_detail(double radius, BodyDetail detail) {
 // A capsule from a (radius r0) to b (radius r1), `width` times wider along the body's left-right
 // axis (x in the rest pose) than across it; the position along the axis chooses the weights:
 // near b it blends into `child`'s bone, near a into `parent_of_driver`'s (-1: none).
-void add_capsule(BodyMesh& mesh, const Vec3& a, const Vec3& b, double r0, double r1, double width, int driver, int parent_of_driver,
-                 int child, BodyDetail body_detail) {
+void add_capsule(BodyMesh& mesh, const Vec3& a, const Vec3& b, double r0, double r1, double width,
+                 int driver, int parent_of_driver, int child, BodyDetail body_detail) {
     const Vec3 axis = b - a;
     const double len = axis.norm();
     const Vec3 d = axis / len;
     const Vec3 helper = std::abs(d.x()) < 0.9 ? Vec3::UnitX() : Vec3::UnitY();
-    const Vec3 u = (helper - helper.dot(d) * d).normalized(), v = d.cross(u);  // u: across the body when the bone is not
+    const Vec3 u = (helper - helper.dot(d) * d).normalized(),
+               v = d.cross(u);  // u: across the body when the bone is not
     // Thin bones (hands, fingers, toes: a few pixels across) get fewer vertices around and along:
     // software GL pays for every triangle, however small, and at their size the facets do not show.
-    const CapsuleDetail detail = capsule_detail(std::max(r0, r1) * std::max(width, 1.0), body_detail);
+    const CapsuleDetail detail =
+        capsule_detail(std::max(r0, r1) * std::max(width, 1.0), body_detail);
     const int kAround = detail.around, kBody = detail.body, kCap = detail.cap;
     const std::uint32_t base = static_cast<std::uint32_t>(mesh.vertices.size());
     // Profile: (position along the axis, radius, normal's axial part).
@@ -87,7 +92,8 @@ void add_capsule(BodyMesh& mesh, const Vec3& a, const Vec3& b, double r0, double
         const double phi = std::numbers::pi / 2 * i / kCap;
         rings[n++] = {-r0 * std::sin(phi), r0 * std::cos(phi), -std::sin(phi)};
     }
-    for (int i = 0; i <= kBody; ++i) rings[n++] = {len * i / kBody, r0 + (r1 - r0) * i / kBody, slope};
+    for (int i = 0; i <= kBody; ++i)
+        rings[n++] = {len * i / kBody, r0 + (r1 - r0) * i / kBody, slope};
     for (int i = 1; i <= kCap; ++i) {
         const double phi = std::numbers::pi / 2 * i / kCap;
         rings[n++] = {len + r1 * std::sin(phi), r1 * std::cos(phi), std::sin(phi)};
@@ -97,13 +103,17 @@ void add_capsule(BodyMesh& mesh, const Vec3& a, const Vec3& b, double r0, double
         const double s = std::clamp(ring[0] / len, 0.0, 1.0);
         const double w_child = child >= 0 ? 0.5 * smoothstep(0.65, 1.0, s) : 0.0;
         const double w_up = parent_of_driver >= 0 ? 0.5 * (1.0 - smoothstep(0.0, 0.35, s)) : 0.0;
-        const double cos_part = ring[2] == slope ? 1.0 : std::sqrt(std::max(0.0, 1.0 - ring[2] * ring[2]));
+        const double cos_part =
+            ring[2] == slope ? 1.0 : std::sqrt(std::max(0.0, 1.0 - ring[2] * ring[2]));
         for (int k = 0; k < kAround; ++k) {
             const double theta = 2 * std::numbers::pi * k / kAround;
-            const Vec3 radial = width * std::cos(theta) * u + std::sin(theta) * v;      // on the ellipse
-            const Vec3 outward = (std::cos(theta) / width * u + std::sin(theta) * v).normalized();  // its normal
+            const Vec3 radial =
+                width * std::cos(theta) * u + std::sin(theta) * v;  // on the ellipse
+            const Vec3 outward =
+                (std::cos(theta) / width * u + std::sin(theta) * v).normalized();  // its normal
             const Vec3 normal = (outward * cos_part + d * ring[2]).normalized();
-            mesh.vertices.push_back(vertex(a + d * ring[0] + radial * ring[1], normal, {driver, child, parent_of_driver},
+            mesh.vertices.push_back(vertex(a + d * ring[0] + radial * ring[1], normal,
+                                           {driver, child, parent_of_driver},
                                            {1.0 - w_child - w_up, w_child, w_up}));
         }
     }
@@ -133,9 +143,12 @@ void add_trunk(BodyMesh& mesh, const std::vector<TrunkBone>& bones, int below, B
     std::vector<Ring> rings;
     const int n = static_cast<int>(bones.size());
     const auto weights_at = [&](int k, double f, Ring& r) {
-        const int before = k > 0 ? bones[static_cast<std::size_t>(k - 1)].joint : below, after = k + 1 < n ? bones[static_cast<std::size_t>(k + 1)].joint : -1;
-        const double w_before = before >= 0 ? std::clamp(0.5 - f, 0.0, 1.0) : 0.0, w_after = after >= 0 ? std::clamp(f - 0.5, 0.0, 1.0) : 0.0;
-        r.joints = {bones[static_cast<std::size_t>(k)].joint, std::max(before, 0), std::max(after, 0)};
+        const int before = k > 0 ? bones[static_cast<std::size_t>(k - 1)].joint : below,
+                  after = k + 1 < n ? bones[static_cast<std::size_t>(k + 1)].joint : -1;
+        const double w_before = before >= 0 ? std::clamp(0.5 - f, 0.0, 1.0) : 0.0,
+                     w_after = after >= 0 ? std::clamp(f - 0.5, 0.0, 1.0) : 0.0;
+        r.joints = {bones[static_cast<std::size_t>(k)].joint, std::max(before, 0),
+                    std::max(after, 0)};
         r.weights = {1.0 - w_before - w_after, w_before, w_after};
     };
     const TrunkBone& first = bones.front();
@@ -143,7 +156,13 @@ void add_trunk(BodyMesh& mesh, const std::vector<TrunkBone>& bones, int below, B
     const Vec3 d0 = (first.b - first.a).normalized(), d1 = (last.b - last.a).normalized();
     for (int i = kCap; i > 0; --i) {
         const double phi = std::numbers::pi / 2 * i / kCap;
-        Ring r{first.a - d0 * (0.6 * first.r0 * std::sin(phi)), d0, first.r0 * std::cos(phi), first.width, -std::sin(phi), {}, {}};  // a flatter bottom
+        Ring r{first.a - d0 * (0.6 * first.r0 * std::sin(phi)),
+               d0,
+               first.r0 * std::cos(phi),
+               first.width,
+               -std::sin(phi),
+               {},
+               {}};  // a flatter bottom
         weights_at(0, -0.5, r);
         rings.push_back(r);
     }
@@ -153,27 +172,46 @@ void add_trunk(BodyMesh& mesh, const std::vector<TrunkBone>& bones, int below, B
         for (int i = 0; i < kPerBone + (k + 1 == n ? 1 : 0); ++i) {
             const double f = static_cast<double>(i) / kPerBone;
             // Where two bones meet, the ring faces halfway between them.
-            const Vec3 facing = i == 0 && k > 0 ? (d + (bones[static_cast<std::size_t>(k - 1)].b - bones[static_cast<std::size_t>(k - 1)].a).normalized()).normalized() : d;
-            Ring r{bone.a + f * (bone.b - bone.a), facing, bone.r0 + (bone.r1 - bone.r0) * f, bone.width, 0.0, {}, {}};
+            const Vec3 facing = i == 0 && k > 0 ? (d + (bones[static_cast<std::size_t>(k - 1)].b -
+                                                        bones[static_cast<std::size_t>(k - 1)].a)
+                                                           .normalized())
+                                                      .normalized()
+                                                : d;
+            Ring r{bone.a + f * (bone.b - bone.a),
+                   facing,
+                   bone.r0 + (bone.r1 - bone.r0) * f,
+                   bone.width,
+                   0.0,
+                   {},
+                   {}};
             weights_at(k, f, r);
             rings.push_back(r);
         }
     }
     for (int i = 1; i <= kCap; ++i) {
         const double phi = std::numbers::pi / 2 * i / kCap;
-        Ring r{last.b + d1 * (last.r1 * std::sin(phi)), d1, last.r1 * std::cos(phi), last.width, std::sin(phi), {}, {}};
+        Ring r{last.b + d1 * (last.r1 * std::sin(phi)),
+               d1,
+               last.r1 * std::cos(phi),
+               last.width,
+               std::sin(phi),
+               {},
+               {}};
         weights_at(n - 1, 1.0, r);
         rings.push_back(r);
     }
     const std::uint32_t base = static_cast<std::uint32_t>(mesh.vertices.size());
     for (const Ring& r : rings) {
-        const Vec3 u = (Vec3::UnitX() - Vec3::UnitX().dot(r.d) * r.d).normalized(), v = r.d.cross(u);
+        const Vec3 u = (Vec3::UnitX() - Vec3::UnitX().dot(r.d) * r.d).normalized(),
+                   v = r.d.cross(u);
         const double radial_part = std::sqrt(std::max(0.0, 1.0 - r.axial * r.axial));
         for (int k = 0; k < kAround; ++k) {
             const double theta = 2 * std::numbers::pi * k / kAround;
             const Vec3 outward = (std::cos(theta) / r.width * u + std::sin(theta) * v).normalized();
-            const Vec3 p = r.centre + r.radius * (r.width * std::cos(theta) * u + std::sin(theta) * v);
-            mesh.vertices.push_back(vertex(p, (outward * radial_part + r.d * r.axial).normalized(), r.joints, r.weights));
+            const Vec3 p =
+                r.centre + r.radius * (r.width * std::cos(theta) * u + std::sin(theta) * v);
+            mesh.vertices.push_back(vertex(p, (outward * radial_part + r.d * r.axial).normalized(),
+                                           r.joints, r.weights));
         }
     }
     stitch(mesh, base, static_cast<int>(rings.size()), kAround);
@@ -188,8 +226,10 @@ void add_sphere(BodyMesh& mesh, const Vec3& centre, double r, int joint, BodyDet
         const double phi = std::numbers::pi * i / kStacks;  // from the top
         for (int k = 0; k < kAround; ++k) {
             const double theta = 2 * std::numbers::pi * k / kAround;
-            const Vec3 n(std::sin(phi) * std::cos(theta), std::cos(phi), std::sin(phi) * std::sin(theta));
-            mesh.vertices.push_back(vertex(centre + r * n, n, {joint, joint, joint}, {1.0, 0.0, 0.0}));
+            const Vec3 n(std::sin(phi) * std::cos(theta), std::cos(phi),
+                         std::sin(phi) * std::sin(theta));
+            mesh.vertices.push_back(
+                vertex(centre + r * n, n, {joint, joint, joint}, {1.0, 0.0, 0.0}));
         }
     }
     stitch(mesh, base, kStacks + 1, kAround);
@@ -201,8 +241,8 @@ bool ends_with(const std::string& name, const char* suffix) {
 }
 
 // A segment of bone `name` from a to b (the trunk's bones are gathered into `trunk`).
-void add_bone(BodyMesh& mesh, std::vector<TrunkBone>& trunk, const std::string& name, const Vec3& a, const Vec3& b, int driver,
-              int parent_of_driver, int child, BodyDetail detail) {
+void add_bone(BodyMesh& mesh, std::vector<TrunkBone>& trunk, const std::string& name, const Vec3& a,
+              const Vec3& b, int driver, int parent_of_driver, int child, BodyDetail detail) {
     const double len = (b - a).norm();
     const BoneShape* shape = body_shape(name);
     if (shape && shape->kind == BoneShape::kTrunk) {
@@ -214,7 +254,8 @@ void add_bone(BodyMesh& mesh, std::vector<TrunkBone>& trunk, const std::string& 
         return;
     }
     const double fallback = std::clamp(0.12 * len, 0.02, 0.06);
-    add_capsule(mesh, a, b, shape ? shape->start_radius : fallback, shape ? shape->end_radius : fallback, shape ? shape->width : 1.0, driver,
+    add_capsule(mesh, a, b, shape ? shape->start_radius : fallback,
+                shape ? shape->end_radius : fallback, shape ? shape->width : 1.0, driver,
                 parent_of_driver, child, detail);
 }
 
@@ -225,12 +266,24 @@ void add_bone(BodyMesh& mesh, std::vector<TrunkBone>& trunk, const std::string& 
 // a head of 21 cm.
 const std::vector<BoneShape>& body_shapes() {
     static const std::vector<BoneShape> shapes = {
-        {"hipjoint", 0.08, 0.072},       {"femur", 0.07, 0.048},          {"tibia", 0.048, 0.035},         {"foot", 0.035, 0.03},
-        {"toes", 0.028, 0.022},          {"lowerback", 0.095, 0.088, 1.6, BoneShape::kTrunk},
-        {"upperback", 0.088, 0.105, 1.5, BoneShape::kTrunk},                {"thorax", 0.105, 0.09, 1.55, BoneShape::kTrunk},
-        {"lowerneck", 0.05, 0.045},      {"upperneck", 0.045, 0.045},     {"head", 0.105, 0.105, 1.0, BoneShape::kSphere, 0.7},
-        {"clavicle", 0.05, 0.048},       {"humerus", 0.044, 0.037},       {"radius", 0.035, 0.028},        {"wrist", 0.028, 0.026},
-        {"hand", 0.03, 0.025},           {"fingers", 0.02, 0.016},        {"thumb", 0.016, 0.013},
+        {"hipjoint", 0.08, 0.072},
+        {"femur", 0.07, 0.048},
+        {"tibia", 0.048, 0.035},
+        {"foot", 0.035, 0.03},
+        {"toes", 0.028, 0.022},
+        {"lowerback", 0.095, 0.088, 1.6, BoneShape::kTrunk},
+        {"upperback", 0.088, 0.105, 1.5, BoneShape::kTrunk},
+        {"thorax", 0.105, 0.09, 1.55, BoneShape::kTrunk},
+        {"lowerneck", 0.05, 0.045},
+        {"upperneck", 0.045, 0.045},
+        {"head", 0.105, 0.105, 1.0, BoneShape::kSphere, 0.7},
+        {"clavicle", 0.05, 0.048},
+        {"humerus", 0.044, 0.037},
+        {"radius", 0.035, 0.028},
+        {"wrist", 0.028, 0.026},
+        {"hand", 0.03, 0.025},
+        {"fingers", 0.02, 0.016},
+        {"thumb", 0.016, 0.013},
     };
     return shapes;
 }
@@ -241,7 +294,8 @@ const BoneShape* body_shape(const std::string& name) {
     return nullptr;
 }
 
-BodyMesh body_mesh_build(const Skeleton& s, const std::vector<Vec3>& rest, const std::vector<Vec3>& rest_ends, BodyDetail detail) {
+BodyMesh body_mesh_build(const Skeleton& s, const std::vector<Vec3>& rest,
+                         const std::vector<Vec3>& rest_ends, BodyDetail detail) {
     BodyMesh mesh;
     std::vector<TrunkBone> trunk;
     std::vector<int> child_count(static_cast<std::size_t>(s.joint_count()), 0);
@@ -250,11 +304,15 @@ BodyMesh body_mesh_build(const Skeleton& s, const std::vector<Vec3>& rest, const
     // it blends into j's own bone when j continues the chain, near p into p's parent's bone.
     for (int j = 1; j < s.joint_count(); ++j) {
         const int p = s.parent(j);
-        if ((rest[j] - rest[p]).norm() < 1e-3) continue;  // e.g. root to the hip joints, which start at the root
-        bool drawn = false;  // children that all start at the bone's end (thorax: the neck and both clavicles) make one segment
-        for (int k = 1; k < j && !drawn; ++k) drawn = s.parent(k) == p && (rest[k] - rest[j]).norm() < 1e-4;
+        if ((rest[j] - rest[p]).norm() < 1e-3)
+            continue;        // e.g. root to the hip joints, which start at the root
+        bool drawn = false;  // children that all start at the bone's end (thorax: the neck and both
+                             // clavicles) make one segment
+        for (int k = 1; k < j && !drawn; ++k)
+            drawn = s.parent(k) == p && (rest[k] - rest[j]).norm() < 1e-4;
         if (drawn) continue;
-        add_bone(mesh, trunk, s.joint_name(p), rest[p], rest[j], p, s.parent(p), child_count[static_cast<std::size_t>(j)] > 0 ? j : -1, detail);
+        add_bone(mesh, trunk, s.joint_name(p), rest[p], rest[j], p, s.parent(p),
+                 child_count[static_cast<std::size_t>(j)] > 0 ? j : -1, detail);
     }
     int e = 0;
     for (int j = 0; j < s.joint_count(); ++j) {
@@ -263,16 +321,21 @@ BodyMesh body_mesh_build(const Skeleton& s, const std::vector<Vec3>& rest, const
         if ((b - rest[j]).norm() < 1e-3) continue;
         add_bone(mesh, trunk, s.joint_name(j), rest[j], b, j, s.parent(j), -1, detail);
     }
-    if (!trunk.empty()) add_trunk(mesh, trunk, s.parent(trunk.front().joint), detail);  // bones in skeleton order: from the pelvis up
+    if (!trunk.empty())
+        add_trunk(mesh, trunk, s.parent(trunk.front().joint),
+                  detail);  // bones in skeleton order: from the pelvis up
     for (const Bridge& b : kBridges) {
-        const int from = s.find_joint(b.from), to = s.find_joint(b.to), driver = s.find_joint(b.driver);
+        const int from = s.find_joint(b.from), to = s.find_joint(b.to),
+                  driver = s.find_joint(b.driver);
         if (from >= 0 && to >= 0 && driver >= 0 && (rest[to] - rest[from]).norm() > 1e-3)
-            add_capsule(mesh, rest[from], rest[to], b.radius, b.radius, 1.0, driver, -1, -1, detail);
+            add_capsule(mesh, rest[from], rest[to], b.radius, b.radius, 1.0, driver, -1, -1,
+                        detail);
     }
     return mesh;
 }
 
-void skin_matrices(const std::vector<Vec3>& pos, const std::vector<Mat3>& rot, const std::vector<Vec3>& rest, float* out) {
+void skin_matrices(const std::vector<Vec3>& pos, const std::vector<Mat3>& rot,
+                   const std::vector<Vec3>& rest, float* out) {
     for (std::size_t j = 0; j < pos.size(); ++j) {
         const Vec3 t = pos[j] - rot[j] * rest[j];
         float* m = out + 16 * j;

@@ -17,8 +17,8 @@ namespace tdbn::viewer {
 struct BodyVertex {
     float position[3];  // rest pose, metres
     float normal[3];
-    float joints[3];    // joint indices (as floats)
-    float weights[3];   // sum to 1
+    float joints[3];   // joint indices (as floats)
+    float weights[3];  // sum to 1
 };
 
 struct BodyMesh {
@@ -51,8 +51,8 @@ enum class BodyDetail { kFull, kCoarse };
 
 // `rest` holds the rest-pose joint positions (metres) and `rest_ends` the end-site positions, as
 // from fk_pose / fk_end_sites with every channel at zero.
-BodyMesh body_mesh_build(const Skeleton& skeleton, const std::vector<Vec3>& rest, const std::vector<Vec3>& rest_ends,
-                         BodyDetail detail = BodyDetail::kFull);
+BodyMesh body_mesh_build(const Skeleton& skeleton, const std::vector<Vec3>& rest,
+                         const std::vector<Vec3>& rest_ends, BodyDetail detail = BodyDetail::kFull);
 
 // Skin matrices for a pose: S_j = [R_j | p_j - R_j p_rest_j], column-major 4x4 floats, one per
 // joint, written into `out` (16 * joint_count floats). Rest-pose rotations are the identity.

@@ -27,7 +27,6 @@ std::string gl_load(ProcLookup lookup);
 
 }  // namespace tdbn::gl
 
-
 // glFoo -> tdbn::gl::api.Foo
 #define glActiveTexture ::tdbn::gl::api.ActiveTexture
 #define glAttachShader ::tdbn::gl::api.AttachShader

@@ -2,8 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-
-
 #include <glm/gtc/type_ptr.hpp>
 
 #include "core/text_scanner.h"
@@ -12,7 +10,8 @@
 namespace tdbn::viewer {
 namespace {
 
-unsigned compile(GLenum type, const std::string& source, const std::string& name, std::string& error) {
+unsigned compile(GLenum type, const std::string& source, const std::string& name,
+                 std::string& error) {
     const unsigned s = glCreateShader(type);
     const char* src = source.c_str();
     glShaderSource(s, 1, &src, nullptr);
@@ -30,7 +29,8 @@ unsigned compile(GLenum type, const std::string& source, const std::string& name
 }
 
 unsigned program_from(const std::string& dir, const std::string& stem, std::string& error) {
-    const auto vs = file_read_all(dir + "/" + stem + ".vert"), fs = file_read_all(dir + "/" + stem + ".frag");
+    const auto vs = file_read_all(dir + "/" + stem + ".vert"),
+               fs = file_read_all(dir + "/" + stem + ".frag");
     if (!vs || !fs) {
         error = (vs ? fs : vs).error().message + " (use --shaders DIR)";
         return 0;
@@ -58,7 +58,8 @@ unsigned program_from(const std::string& dir, const std::string& stem, std::stri
     return p;
 }
 
-// Runs draw() once per rectangle with the scissor box on it, then leaves the scissor test as it was.
+// Runs draw() once per rectangle with the scissor box on it, then leaves the scissor test as it
+// was.
 template <class Draw>
 void for_each_scissor(const std::vector<PixelRect>& rects, Draw draw) {
     const GLboolean scissored = glIsEnabled(GL_SCISSOR_TEST);
@@ -84,7 +85,7 @@ bool Renderer::init(const std::string& dir, std::string& error) {
     find_uniforms();
     // The ground (100 m square) and the unit square for shadows, in one buffer.
     const float quads[] = {-50, -50, 50, -50, 50, 50, -50, -50, 50, 50, -50, 50,
-                           -1, -1, 1, -1, 1, 1, -1, -1, 1, 1, -1, 1};
+                           -1,  -1,  1,  -1,  1,  1,  -1,  -1,  1,  1,  -1,  1};
     glGenVertexArrays(1, &ground_vao_);
     glGenBuffers(1, &ground_vbo_);
     glBindVertexArray(ground_vao_);
@@ -97,13 +98,23 @@ bool Renderer::init(const std::string& dir, std::string& error) {
 }
 
 void Renderer::find_uniforms() {
-    const auto at = [](unsigned program, const char* name) { return glGetUniformLocation(program, name); };
-    body_ = {at(body_program_, "u_view_projection"), at(body_program_, "u_skin"),      at(body_program_, "u_offset"), at(body_program_, "u_colour"),
-             at(body_program_, "u_light_dir"),       at(body_program_, "u_eye"),       at(body_program_, "u_alpha")};
-    ground_ = {at(ground_program_, "u_view_projection"), at(ground_program_, "u_ground_y"), at(ground_program_, "u_eye")};
-    joint_ = {at(joint_program_, "u_view_projection"), at(joint_program_, "u_skin"),       at(joint_program_, "u_offset"),
-              at(joint_program_, "u_colour"),          at(joint_program_, "u_point_size"), at(joint_program_, "u_id_colours")};
-    shadow_ = {at(shadow_program_, "u_view_projection"), at(shadow_program_, "u_ground_y"), at(shadow_program_, "u_shadow")};
+    const auto at = [](unsigned program, const char* name) {
+        return glGetUniformLocation(program, name);
+    };
+    body_ = {at(body_program_, "u_view_projection"),
+             at(body_program_, "u_skin"),
+             at(body_program_, "u_offset"),
+             at(body_program_, "u_colour"),
+             at(body_program_, "u_light_dir"),
+             at(body_program_, "u_eye"),
+             at(body_program_, "u_alpha")};
+    ground_ = {at(ground_program_, "u_view_projection"), at(ground_program_, "u_ground_y"),
+               at(ground_program_, "u_eye")};
+    joint_ = {at(joint_program_, "u_view_projection"), at(joint_program_, "u_skin"),
+              at(joint_program_, "u_offset"),          at(joint_program_, "u_colour"),
+              at(joint_program_, "u_point_size"),      at(joint_program_, "u_id_colours")};
+    shadow_ = {at(shadow_program_, "u_view_projection"), at(shadow_program_, "u_ground_y"),
+               at(shadow_program_, "u_shadow")};
 }
 
 void Renderer::shutdown() {
@@ -113,7 +124,8 @@ void Renderer::shutdown() {
     if (ground_program_) glDeleteProgram(ground_program_);
     if (joint_program_) glDeleteProgram(joint_program_);
     if (shadow_program_) glDeleteProgram(shadow_program_);
-    ground_vbo_ = ground_vao_ = body_program_ = ground_program_ = joint_program_ = shadow_program_ = 0;
+    ground_vbo_ = ground_vao_ = body_program_ = ground_program_ = joint_program_ = shadow_program_ =
+        0;
 }
 
 GpuMesh Renderer::upload(const BodyMesh& m) {
@@ -123,12 +135,15 @@ GpuMesh Renderer::upload(const BodyMesh& m) {
     glGenBuffers(1, &g.ebo);
     glBindVertexArray(g.vao);
     glBindBuffer(GL_ARRAY_BUFFER, g.vbo);
-    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(m.vertices.size() * sizeof(BodyVertex)), m.vertices.data(), GL_STATIC_DRAW);
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(m.vertices.size() * sizeof(BodyVertex)),
+                 m.vertices.data(), GL_STATIC_DRAW);
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, g.ebo);
-    glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(m.indices.size() * 4), m.indices.data(), GL_STATIC_DRAW);
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(m.indices.size() * 4),
+                 m.indices.data(), GL_STATIC_DRAW);
     for (GLuint a = 0; a < 4; ++a) {
         glEnableVertexAttribArray(a);
-        glVertexAttribPointer(a, 3, GL_FLOAT, GL_FALSE, sizeof(BodyVertex), reinterpret_cast<const void*>(static_cast<std::size_t>(12 * a)));
+        glVertexAttribPointer(a, 3, GL_FLOAT, GL_FALSE, sizeof(BodyVertex),
+                              reinterpret_cast<const void*>(static_cast<std::size_t>(12 * a)));
     }
     glBindVertexArray(0);
     g.index_count = static_cast<int>(m.indices.size());
@@ -138,17 +153,21 @@ GpuMesh Renderer::upload(const BodyMesh& m) {
 GpuMesh Renderer::upload_joints(const std::vector<Vec3>& rest) {
     std::vector<float> points;
     for (std::size_t j = 0; j < rest.size(); ++j)
-        points.insert(points.end(), {static_cast<float>(rest[j].x()), static_cast<float>(rest[j].y()), static_cast<float>(rest[j].z()), static_cast<float>(j)});
+        points.insert(points.end(),
+                      {static_cast<float>(rest[j].x()), static_cast<float>(rest[j].y()),
+                       static_cast<float>(rest[j].z()), static_cast<float>(j)});
     GpuMesh g;
     glGenVertexArrays(1, &g.vao);
     glGenBuffers(1, &g.vbo);
     glBindVertexArray(g.vao);
     glBindBuffer(GL_ARRAY_BUFFER, g.vbo);
-    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(points.size() * sizeof(float)), points.data(), GL_STATIC_DRAW);
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(points.size() * sizeof(float)),
+                 points.data(), GL_STATIC_DRAW);
     glEnableVertexAttribArray(0);
     glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 16, nullptr);
     glEnableVertexAttribArray(1);
-    glVertexAttribPointer(1, 1, GL_FLOAT, GL_FALSE, 16, reinterpret_cast<const void*>(std::size_t{12}));
+    glVertexAttribPointer(1, 1, GL_FLOAT, GL_FALSE, 16,
+                          reinterpret_cast<const void*>(std::size_t{12}));
     glBindVertexArray(0);
     g.index_count = static_cast<int>(rest.size());
     return g;
@@ -181,12 +200,15 @@ void Renderer::begin_tile(int x, int y, int w, int h, const glm::mat4& vp, const
     glCullFace(GL_BACK);
 }
 
-void uncovered_rects(int w, int h, const std::vector<std::array<float, 4>>& covered, std::vector<PixelRect>& out) {
+void uncovered_rects(int w, int h, const std::vector<std::array<float, 4>>& covered,
+                     std::vector<PixelRect>& out) {
     out.clear();
     // Vertical strips between the rectangles' edges; in each, the spans no rectangle covers.
     std::array<int, 2 * 16 + 2> xs{};
     std::size_t nx = 0;
-    const auto pixel = [](float v, int hi) { return std::clamp(static_cast<int>(std::lround(v)), 0, hi); };
+    const auto pixel = [](float v, int hi) {
+        return std::clamp(static_cast<int>(std::lround(v)), 0, hi);
+    };
     xs[nx++] = 0;
     xs[nx++] = w;
     for (const auto& r : covered)
@@ -201,7 +223,8 @@ void uncovered_rects(int w, int h, const std::vector<std::array<float, 4>>& cove
         std::array<std::pair<int, int>, 16> spans{};
         std::size_t ns = 0;
         for (const auto& r : covered)
-            if (pixel(r[0], w) <= a && pixel(r[2], w) >= b && ns < spans.size()) spans[ns++] = {pixel(r[1], h), pixel(r[3], h)};
+            if (pixel(r[0], w) <= a && pixel(r[2], w) >= b && ns < spans.size())
+                spans[ns++] = {pixel(r[1], h), pixel(r[3], h)};
         std::sort(spans.begin(), spans.begin() + static_cast<std::ptrdiff_t>(ns));
         int top = 0;  // from the top of the image down
         const auto emit = [&](int y0, int y1) {
@@ -215,9 +238,12 @@ void uncovered_rects(int w, int h, const std::vector<std::array<float, 4>>& cove
     }
 }
 
-void Renderer::draw_ground(float y, const std::vector<Shadow>& shadows) { draw_ground(y, shadows, {}); }
+void Renderer::draw_ground(float y, const std::vector<Shadow>& shadows) {
+    draw_ground(y, shadows, {});
+}
 
-void Renderer::draw_ground(float y, const std::vector<Shadow>& shadows, const std::vector<PixelRect>& visible) {
+void Renderer::draw_ground(float y, const std::vector<Shadow>& shadows,
+                           const std::vector<PixelRect>& visible) {
     glDisable(GL_CULL_FACE);
     glUseProgram(ground_program_);
     glUniformMatrix4fv(ground_.view_projection, 1, GL_FALSE, glm::value_ptr(view_projection_));
@@ -264,8 +290,8 @@ void Renderer::draw_character(const CharacterDraw& c) {
     const bool translucent = c.alpha < 1.0f;
     glBindVertexArray(c.mesh->vao);
     if (translucent) {
-        // Only its nearest surface shows: its depth first (drawn fully transparent), then its colour
-        // where the depth is that surface's.
+        // Only its nearest surface shows: its depth first (drawn fully transparent), then its
+        // colour where the depth is that surface's.
         glEnable(GL_BLEND);
         glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
         glUniform1f(body_.alpha, 0.0f);

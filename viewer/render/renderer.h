@@ -3,10 +3,9 @@
 // ImGui. Shaders are read from files in `shader_dir` (shaders/ of the source tree).
 
 #include <array>
+#include <glm/glm.hpp>
 #include <string>
 #include <vector>
-
-#include <glm/glm.hpp>
 
 #include "render/body_mesh.h"
 
@@ -41,10 +40,11 @@ struct PixelRect {
 
 // The parts of a width x height image outside every rectangle of `covered` (pixels from the top
 // left, x0 < x1, y0 < y1), as rectangles for the scissor, written into `out` (cleared first).
-void uncovered_rects(int width, int height, const std::vector<std::array<float, 4>>& covered, std::vector<PixelRect>& out);
+void uncovered_rects(int width, int height, const std::vector<std::array<float, 4>>& covered,
+                     std::vector<PixelRect>& out);
 
 class Renderer {
-public:
+  public:
     // Compiles the shaders and builds the ground; false with `error` set on failure.
     bool init(const std::string& shader_dir, std::string& error);
     void shutdown();
@@ -55,11 +55,13 @@ public:
     // Clears and sets the camera for the frame.
     void begin(int width, int height, const glm::mat4& view_projection, const glm::vec3& eye);
     // Clears and draws into the rectangle (x, y from the bottom left) of a larger framebuffer.
-    void begin_tile(int x, int y, int width, int height, const glm::mat4& view_projection, const glm::vec3& eye);
+    void begin_tile(int x, int y, int width, int height, const glm::mat4& view_projection,
+                    const glm::vec3& eye);
     void draw_ground(float y, const std::vector<Shadow>& shadows);
     // The ground only inside `visible` (scissored): what opaque panels hide is not shaded, which
     // a software renderer would pay for pixel by pixel. Empty: everywhere.
-    void draw_ground(float y, const std::vector<Shadow>& shadows, const std::vector<PixelRect>& visible);
+    void draw_ground(float y, const std::vector<Shadow>& shadows,
+                     const std::vector<PixelRect>& visible);
     // Fills each rectangle with `colour` (a scissored clear: no shading, no blending).
     void fill_rects(const std::vector<PixelRect>& rects, const glm::vec3& colour);
     void draw_character(const CharacterDraw& c);
@@ -78,16 +80,18 @@ public:
     // RGB pixels of the framebuffer, top row first, into `rgb` (resized to width * height * 3).
     void read_pixels(int width, int height, std::vector<unsigned char>& rgb);
 
-private:
+  private:
     // Uniform locations, looked up once after linking (not by name at every draw).
     struct BodyUniforms {
-        int view_projection = -1, skin = -1, offset = -1, colour = -1, light_dir = -1, eye = -1, alpha = -1;
+        int view_projection = -1, skin = -1, offset = -1, colour = -1, light_dir = -1, eye = -1,
+            alpha = -1;
     };
     struct GroundUniforms {
         int view_projection = -1, ground_y = -1, eye = -1;
     };
     struct JointUniforms {
-        int view_projection = -1, skin = -1, offset = -1, colour = -1, point_size = -1, id_colours = -1;
+        int view_projection = -1, skin = -1, offset = -1, colour = -1, point_size = -1,
+            id_colours = -1;
     };
     struct ShadowUniforms {
         int view_projection = -1, ground_y = -1, shadow = -1;

@@ -12,7 +12,8 @@
 namespace tdbn::viewer {
 
 struct ClipControls {
-    std::array<char, 512> clip_path{}, asf_path{};  // an AMC (with its ASF; empty: the model's skeleton) or a BVH
+    std::array<char, 512> clip_path{},
+        asf_path{};  // an AMC (with its ASF; empty: the model's skeleton) or a BVH
     bool open = false, close = false;
     bool playing = true;
     bool show_ghost = true;
@@ -21,23 +22,26 @@ struct ClipControls {
 
 struct ClipView {
     bool loaded = false;
-    std::string name, model_label;            // the clip's file, the analysing model
-    std::vector<std::string> warnings;        // e.g. the skeleton differs from the model's
-    std::vector<std::string> gaits;           // the analysing model's
-    std::array<std::array<float, 3>, kMaxGaits> gait_colours{};  // the bar's, the timeline's and the ghost's
+    std::string name, model_label;      // the clip's file, the analysing model
+    std::vector<std::string> warnings;  // e.g. the skeleton differs from the model's
+    std::vector<std::string> gaits;     // the analysing model's
+    std::array<std::array<float, 3>, kMaxGaits>
+        gait_colours{};  // the bar's, the timeline's and the ghost's
     int frames = 0, steps = 0, first_step = 3;
-    int latency_steps = 0;                    // the posterior of a step needs the clip this many steps past it
+    int latency_steps = 0;  // the posterior of a step needs the clip this many steps past it
     double fps = 120, step_rate = 40, duration = 0;
     // Every frame: where the clip is and what the model sees there.
     double time = 0;
     int frame = 0, step = 0;
     std::array<float, kMaxGaits> posterior{};  // at the current step
-    int gait = -1;                             // recognised at the current step; -1 before the first step with evidence
-    float error = 0, mean_error = 0, max_error = 0;  // one-step prediction error (novelty): at the step, over the clip
-    std::vector<std::array<float, kMaxGaits>> timeline;  // the posterior of every step (zeros before first_step)
-    std::vector<int> recognised;                         // the recognised gait of every step (-1 before first_step)
-    std::vector<float> novelty;                          // the prediction error of every step (0 before first_step)
-    std::vector<int> switches;                           // steps where the recognised gait changes
+    int gait = -1;  // recognised at the current step; -1 before the first step with evidence
+    float error = 0, mean_error = 0,
+          max_error = 0;  // one-step prediction error (novelty): at the step, over the clip
+    std::vector<std::array<float, kMaxGaits>>
+        timeline;                 // the posterior of every step (zeros before first_step)
+    std::vector<int> recognised;  // the recognised gait of every step (-1 before first_step)
+    std::vector<float> novelty;   // the prediction error of every step (0 before first_step)
+    std::vector<int> switches;    // steps where the recognised gait changes
 };
 
 }  // namespace tdbn::viewer

@@ -1,9 +1,9 @@
+#include <backends/imgui_impl_opengl3.h>
 #include <imgui.h>
 
 #include <cstdint>
 #include <cstring>
 
-#include <backends/imgui_impl_opengl3.h>
 #include "ui/panels.h"
 
 namespace tdbn::viewer {
@@ -13,7 +13,8 @@ void ui_create() {
     ImGui::CreateContext();
     ImGui::GetIO().IniFilename = nullptr;  // no imgui.ini next to the user's files
     ImGui::StyleColorsLight();
-    ImGui::GetStyle().WindowRounding = 0.0f;  // square: the renderer fills the panels' backgrounds as rectangles
+    ImGui::GetStyle().WindowRounding =
+        0.0f;  // square: the renderer fills the panels' backgrounds as rectangles
     // Lines without anti-aliased fringes: the plots' 1-pixel lines look the same (their edges are
     // already crisp with the atlas sampled nearest), with fewer triangles for a software renderer.
     ImGui::GetStyle().AntiAliasedLines = false;
@@ -57,7 +58,9 @@ void ui_render_parts(void (*after)(bool plots, int vertices, void* context), voi
         after(is_plots, part.TotalVtxCount, context);
     }
 }
-unsigned ui_font_texture() { return static_cast<unsigned>(reinterpret_cast<std::intptr_t>(ImGui::GetIO().Fonts->TexID)); }
+unsigned ui_font_texture() {
+    return static_cast<unsigned>(reinterpret_cast<std::intptr_t>(ImGui::GetIO().Fonts->TexID));
+}
 void ui_gl_shutdown() { ImGui_ImplOpenGL3_Shutdown(); }
 void ui_destroy() { ImGui::DestroyContext(); }
 

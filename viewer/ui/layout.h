@@ -25,29 +25,29 @@ enum class Column { kLeft, kRight };
 
 // A panel as the layout sees it.
 struct PanelSpec {
-    const char* name;        // its window title
+    const char* name;  // its window title
     Column column;
-    bool fill = false;       // takes the height its column has left (at least min_height)
-    float min_height = 90;   // expanded: below this it scrolls rather than shrinks
+    bool fill = false;      // takes the height its column has left (at least min_height)
+    float min_height = 90;  // expanded: below this it scrolls rather than shrinks
 };
 
 // A panel's state, kept from frame to frame by the UI.
 struct PanelState {
-    bool shown = true;         // false: not drawn (e.g. the plots unticked)
-    bool collapsed = false;    // title bar only
-    bool floating = false;     // moved by the user: stays where it was put, kept inside the window
-    Rect rect;                 // floating: where it is, as last drawn
-    float wanted_height = 0;   // its contents' height, expanded, as last drawn (0: not known yet)
+    bool shown = true;        // false: not drawn (e.g. the plots unticked)
+    bool collapsed = false;   // title bar only
+    bool floating = false;    // moved by the user: stays where it was put, kept inside the window
+    Rect rect;                // floating: where it is, as last drawn
+    float wanted_height = 0;  // its contents' height, expanded, as last drawn (0: not known yet)
 };
 
 inline constexpr int kMaxPanels = 12;
 
 struct LayoutInput {
-    float width = 0, height = 0;   // the display
-    float title_height = 19;       // of a collapsed panel
-    float hint_height = 20;        // the hint line under the 3-D view
-    float margin = 8;              // between panels and around them
-    float content_aspect = 0.5f;   // width over height of what the 3-D view shows
+    float width = 0, height = 0;  // the display
+    float title_height = 19;      // of a collapsed panel
+    float hint_height = 20;       // the hint line under the 3-D view
+    float margin = 8;             // between panels and around them
+    float content_aspect = 0.5f;  // width over height of what the 3-D view shows
 };
 
 struct Layout {
@@ -58,6 +58,7 @@ struct Layout {
 };
 
 // Fills `out` for `count` panels (count <= kMaxPanels).
-void layout_compute(const LayoutInput& in, const PanelSpec* specs, const PanelState* states, int count, Layout& out);
+void layout_compute(const LayoutInput& in, const PanelSpec* specs, const PanelState* states,
+                    int count, Layout& out);
 
 }  // namespace tdbn::viewer

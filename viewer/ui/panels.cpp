@@ -1,12 +1,12 @@
 #include "ui/panels.h"
 
+#include <imgui.h>
+#include <imgui_internal.h>  // FindWindowByName and MovingWindow: a panel the user drags floats
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
-
-#include <imgui.h>
-#include <imgui_internal.h>  // FindWindowByName and MovingWindow: a panel the user drags floats
 
 #include "ui/clip_panel.h"
 #include "ui/ui_audit.h"
@@ -31,9 +31,15 @@ void marker_line(ImDrawList* dl, float x, float y0, float y1) {
     dl->AddLine(ImVec2(std::floor(x), y0), ImVec2(std::floor(x), y1), kMarkerColour);
 }
 
-ImU32 colour_of(const std::array<float, 3>& c, float a = 1.0f) { return ImGui::ColorConvertFloat4ToU32(ImVec4(c[0], c[1], c[2], a)); }
-ImVec4 vec4_of(const std::array<float, 3>& c, float a = 1.0f) { return ImVec4(c[0], c[1], c[2], a); }
-float series_alpha(const UiView& v, int s) { return v.faded[static_cast<std::size_t>(s)] ? 0.35f : 1.0f; }
+ImU32 colour_of(const std::array<float, 3>& c, float a = 1.0f) {
+    return ImGui::ColorConvertFloat4ToU32(ImVec4(c[0], c[1], c[2], a));
+}
+ImVec4 vec4_of(const std::array<float, 3>& c, float a = 1.0f) {
+    return ImVec4(c[0], c[1], c[2], a);
+}
+float series_alpha(const UiView& v, int s) {
+    return v.faded[static_cast<std::size_t>(s)] ? 0.35f : 1.0f;
+}
 
 // One channel plot with axes, labels, command markers and a series per character.
 void channel_plot(const UiView& v, int channel, float width, float height) {
@@ -69,7 +75,8 @@ void channel_plot(const UiView& v, int channel, float width, float height) {
         std::snprintf(buf, sizeof buf, format, lo);
         wd::canvas_text(dl, ImVec2(p0.x, b.y - 12), IM_COL32(60, 60, 60, 255), buf, a.x - 1);
         std::snprintf(buf, sizeof buf, "%s (deg)", v.channel_names[channel]);
-        wd::canvas_text(dl, ImVec2(b.x - 98, b.y + 1), IM_COL32(90, 90, 90, 255), "last 300 steps", b.x);
+        wd::canvas_text(dl, ImVec2(b.x - 98, b.y + 1), IM_COL32(90, 90, 90, 255), "last 300 steps",
+                        b.x);
     } else {
         std::snprintf(buf, sizeof buf, "%s, %.0f..%.0f deg", v.channel_names[channel], lo, hi);
     }
@@ -78,11 +85,15 @@ void channel_plot(const UiView& v, int channel, float width, float height) {
     // every few steps so that segments are at least 3 pixels long: software GL pays for every
     // segment (its setup, and the 4x4 pixel blocks it touches), and the line looks the same.
     static std::array<ImVec2, kPlotSteps> points;
-    const int stride = std::clamp(static_cast<int>(std::ceil(3.0f * (kPlotSteps - 1) / std::max(b.x - a.x, 1.0f))), 1, 8);
+    const int stride = std::clamp(
+        static_cast<int>(std::ceil(3.0f * (kPlotSteps - 1) / std::max(b.x - a.x, 1.0f))), 1, 8);
     for (int s = 0; s < v.series; ++s) {
         int n = 0;
-        for (int k = kPlotSteps - 1; k >= std::max(first, 0); k -= stride) points[static_cast<std::size_t>(n++)] = ImVec2(X(k), Y(v.values[s][channel][k]));
-        if (n > 1) dl->AddPolyline(points.data(), n, colour_of(v.colours[s], series_alpha(v, s)), ImDrawFlags_None, 1.0f);
+        for (int k = kPlotSteps - 1; k >= std::max(first, 0); k -= stride)
+            points[static_cast<std::size_t>(n++)] = ImVec2(X(k), Y(v.values[s][channel][k]));
+        if (n > 1)
+            dl->AddPolyline(points.data(), n, colour_of(v.colours[s], series_alpha(v, s)),
+                            ImDrawFlags_None, 1.0f);
     }
     wd::audit_area(v.channel_names[channel], a, b);
     ImGui::Dummy(ImVec2(width, height));
@@ -90,8 +101,9 @@ void channel_plot(const UiView& v, int channel, float width, float height) {
 
 // Distinct colours of the gaits in the timeline (gait 0 leaves the strip white).
 ImU32 gait_colour(int g) {
-    static constexpr ImU32 kColours[] = {IM_COL32(255, 255, 255, 255), IM_COL32(235, 150, 80, 255), IM_COL32(110, 170, 230, 255),
-                                         IM_COL32(140, 200, 120, 255), IM_COL32(200, 140, 210, 255), IM_COL32(230, 210, 100, 255)};
+    static constexpr ImU32 kColours[] = {
+        IM_COL32(255, 255, 255, 255), IM_COL32(235, 150, 80, 255),  IM_COL32(110, 170, 230, 255),
+        IM_COL32(140, 200, 120, 255), IM_COL32(200, 140, 210, 255), IM_COL32(230, 210, 100, 255)};
     return kColours[g % 6 == 0 && g > 0 ? 1 + (g / 6) % 5 : g % 6];
 }
 
@@ -104,8 +116,11 @@ void command_timeline(const UiView& v, float width, float height) {
     const ImVec2 a(p0.x + 30, p0.y), b(p0.x + width, p0.y + height);
     dl->AddRectFilled(a, b, IM_COL32(255, 255, 255, 255));
     const int first = kPlotSteps - v.valid_steps, gaits = static_cast<int>(v.gaits.size());
-    const auto X = [&](int k) { return a.x + (b.x - a.x) * static_cast<float>(k) / (kPlotSteps - 1); };
-    // One rectangle per run of equal commands and gait (axis-aligned rectangles are not anti-aliased, so no seams).
+    const auto X = [&](int k) {
+        return a.x + (b.x - a.x) * static_cast<float>(k) / (kPlotSteps - 1);
+    };
+    // One rectangle per run of equal commands and gait (axis-aligned rectangles are not
+    // anti-aliased, so no seams).
     for (int k = std::max(first, 0); k < kPlotSteps;) {
         int end = k + 1;
         while (end < kPlotSteps && v.commands[end] == v.commands[k]) ++end;
@@ -113,8 +128,10 @@ void command_timeline(const UiView& v, float width, float height) {
         for (int g = 1; g < gaits; ++g) {
             const float w = v.commands[k][static_cast<std::size_t>(g)];
             if (w > 0)
-                dl->AddRectFilled(ImVec2(X(k), b.y - (b.y - a.y) * (below + w)), ImVec2(X(std::min(end, kPlotSteps - 1)), b.y - (b.y - a.y) * below),
-                                  gait_colour(g));
+                dl->AddRectFilled(
+                    ImVec2(X(k), b.y - (b.y - a.y) * (below + w)),
+                    ImVec2(X(std::min(end, kPlotSteps - 1)), b.y - (b.y - a.y) * below),
+                    gait_colour(g));
             below += w;
         }
         k = end;
@@ -122,8 +139,10 @@ void command_timeline(const UiView& v, float width, float height) {
     for (int m = 0; m < v.marker_count; ++m) marker_line(dl, X(v.markers[m]), a.y, b.y);
     dl->AddRect(a, b, IM_COL32(120, 120, 120, 255));
     if (gaits >= 2) {
-        wd::canvas_text(dl, ImVec2(p0.x, a.y - 2), IM_COL32(60, 60, 60, 255), v.gaits.back().c_str(), a.x - 1);
-        wd::canvas_text(dl, ImVec2(p0.x, b.y - 12), IM_COL32(60, 60, 60, 255), v.gaits.front().c_str(), a.x - 1);
+        wd::canvas_text(dl, ImVec2(p0.x, a.y - 2), IM_COL32(60, 60, 60, 255),
+                        v.gaits.back().c_str(), a.x - 1);
+        wd::canvas_text(dl, ImVec2(p0.x, b.y - 12), IM_COL32(60, 60, 60, 255),
+                        v.gaits.front().c_str(), a.x - 1);
     }
     wd::audit_area("timeline", a, b);
     ImGui::Dummy(ImVec2(width, height));
@@ -131,31 +150,38 @@ void command_timeline(const UiView& v, float width, float height) {
 
 // Per-epoch curves over the run's epochs (so they grow left to right as it trains), one line
 // each, with a title and the latest value above; log scale when they span more than a decade.
-void curve_plot(const char* title, const std::vector<float>* curves, int count, int epochs, ImU32 colour, float width, float height) {
+void curve_plot(const char* title, const std::vector<float>* curves, int count, int epochs,
+                ImU32 colour, float width, float height) {
     wd::text(title);
     float lo = 1e30f, hi = -1e30f;
     std::size_t longest = 0;
     int latest = -1;
     for (int c = 0; c < count; ++c) {
         for (float v : curves[c]) lo = std::min(lo, v), hi = std::max(hi, v);
-        if (curves[c].size() >= longest && !curves[c].empty()) longest = curves[c].size(), latest = c;
+        if (curves[c].size() >= longest && !curves[c].empty())
+            longest = curves[c].size(), latest = c;
     }
     const bool log_scale = lo > 0 && hi / lo > 10;
-    if (latest >= 0) wd::textf("%.4g, epoch %zu of %d%s", static_cast<double>(curves[latest].back()), longest, epochs, log_scale ? " (log)" : "");
-    else wd::text("no epoch yet");
+    if (latest >= 0)
+        wd::textf("%.4g, epoch %zu of %d%s", static_cast<double>(curves[latest].back()), longest,
+                  epochs, log_scale ? " (log)" : "");
+    else
+        wd::text("no epoch yet");
     ImDrawList* dl = ImGui::GetWindowDrawList();
     const ImVec2 p0 = ImGui::GetCursorScreenPos();
     const ImVec2 a(p0.x + 2, p0.y), b(p0.x + width - 2, p0.y + height);
     dl->AddRectFilled(a, b, IM_COL32(255, 255, 255, 255));
     dl->AddRect(a, b, IM_COL32(120, 120, 120, 255));
     const auto f = [&](float v) { return log_scale ? std::log10(v) : v; };
-    const float flo = latest >= 0 ? f(lo) : 0.0f, fhi = latest >= 0 && f(hi) > f(lo) ? f(hi) : flo + 1;
+    const float flo = latest >= 0 ? f(lo) : 0.0f,
+                fhi = latest >= 0 && f(hi) > f(lo) ? f(hi) : flo + 1;
     const float span = static_cast<float>(std::max(epochs - 1, 1));
     for (int c = 0; c < count; ++c) {
         const std::vector<float>& values = curves[c];
         for (std::size_t k = 1; k < values.size(); ++k) {
             const auto at = [&](std::size_t i) {
-                return ImVec2(a.x + (b.x - a.x) * std::min(static_cast<float>(i) / span, 1.0f), b.y - (b.y - a.y) * (f(values[i]) - flo) / (fhi - flo));
+                return ImVec2(a.x + (b.x - a.x) * std::min(static_cast<float>(i) / span, 1.0f),
+                              b.y - (b.y - a.y) * (f(values[i]) - flo) / (fhi - flo));
             };
             dl->AddLine(at(k - 1), at(k), colour, 1.0f);
         }
@@ -175,7 +201,8 @@ void command_text(const UiView& v, char* buf, std::size_t size) {
             std::snprintf(buf, size, "%s", v.gaits[g].c_str());
             return;
         }
-        used += static_cast<std::size_t>(std::snprintf(buf + used, size - used, "%s%s %.2f", used ? " + " : "", v.gaits[g].c_str(), w));
+        used += static_cast<std::size_t>(std::snprintf(buf + used, size - used, "%s%s %.2f",
+                                                       used ? " + " : "", v.gaits[g].c_str(), w));
     }
 }
 
@@ -183,7 +210,9 @@ void command_text(const UiView& v, char* buf, std::size_t size) {
 
 // Labels of input fields on the right, their fields as wide as the widest label leaves room for.
 void push_field_width(const char* widest_label) {
-    ImGui::PushItemWidth(std::max(60.0f, ImGui::GetContentRegionAvail().x - ImGui::CalcTextSize(widest_label).x - ImGui::GetStyle().ItemInnerSpacing.x));
+    ImGui::PushItemWidth(std::max(60.0f, ImGui::GetContentRegionAvail().x -
+                                             ImGui::CalcTextSize(widest_label).x -
+                                             ImGui::GetStyle().ItemInnerSpacing.x));
 }
 
 // Gait buttons (W and R for walk and run, 1-9 by position), the blend, the command in force,
@@ -196,17 +225,22 @@ void gait_panel(UiState& st, const UiView& v) {
     for (int g = 0; g < gaits; ++g) {
         const std::string& name = v.gaits[static_cast<std::size_t>(g)];
         const char* key = name == "walk" ? "W, " : name == "run" ? "R, " : "";
-        if (g < 9) std::snprintf(labels[g], sizeof labels[g], "%s (%s%d)", name.c_str(), key, g + 1);
-        else std::snprintf(labels[g], sizeof labels[g], "%s", name.c_str());
+        if (g < 9)
+            std::snprintf(labels[g], sizeof labels[g], "%s (%s%d)", name.c_str(), key, g + 1);
+        else
+            std::snprintf(labels[g], sizeof labels[g], "%s", name.c_str());
         widest = std::max(widest, wd::button_width(labels[g]));
     }
     const float spacing = ImGui::GetStyle().ItemSpacing.x, room = ImGui::GetContentRegionAvail().x;
-    const int per_row = std::clamp(static_cast<int>((room + spacing) / (widest + spacing)), 1, std::max(std::min(gaits, 3), 1));
-    const float width = (room - spacing * static_cast<float>(per_row - 1)) / static_cast<float>(per_row);
+    const int per_row = std::clamp(static_cast<int>((room + spacing) / (widest + spacing)), 1,
+                                   std::max(std::min(gaits, 3), 1));
+    const float width =
+        (room - spacing * static_cast<float>(per_row - 1)) / static_cast<float>(per_row);
     for (int g = 0; g < gaits; ++g) {
         if (g % per_row != 0) ImGui::SameLine();
         const bool chosen = st.command_target == GaitCommand::single(g);
-        if (chosen) ImGui::PushStyleColor(ImGuiCol_Button, ImGui::GetStyleColorVec4(ImGuiCol_ButtonActive));
+        if (chosen)
+            ImGui::PushStyleColor(ImGuiCol_Button, ImGui::GetStyleColorVec4(ImGuiCol_ButtonActive));
         if (wd::button(labels[g], ImVec2(width, 0))) st.command_target = GaitCommand::single(g);
         if (chosen) ImGui::PopStyleColor();
     }
@@ -216,20 +250,26 @@ void gait_panel(UiState& st, const UiView& v) {
         float w = static_cast<float>(st.command_target.weight[1]);
         wd::text(v.gaits[0].c_str());
         ImGui::SameLine();
-        ImGui::SetNextItemWidth(std::max(40.0f, ImGui::GetContentRegionAvail().x - ImGui::CalcTextSize(v.gaits[1].c_str()).x - spacing));
+        ImGui::SetNextItemWidth(std::max(40.0f, ImGui::GetContentRegionAvail().x -
+                                                    ImGui::CalcTextSize(v.gaits[1].c_str()).x -
+                                                    spacing));
         if (ImGui::SliderFloat("##blend", &w, 0.0f, 1.0f, "", ImGuiSliderFlags_NoInput)) {
             st.command_target.weight[0] = 1.0 - w;
             st.command_target.weight[1] = w;
         }
-        if (ImGui::IsItemHovered() || ImGui::IsItemActive()) ImGui::SetTooltip("%s %.2f, %s %.2f", v.gaits[0].c_str(), 1.0 - w, v.gaits[1].c_str(), w);
+        if (ImGui::IsItemHovered() || ImGui::IsItemActive())
+            ImGui::SetTooltip("%s %.2f, %s %.2f", v.gaits[0].c_str(), 1.0 - w, v.gaits[1].c_str(),
+                              w);
         ImGui::SameLine();
         wd::text(v.gaits[1].c_str());
     } else {
         // A weight per gait, renormalised when one changes.
         for (int g = 0; g < gaits; ++g) {
             float w = static_cast<float>(st.command_target.weight[static_cast<std::size_t>(g)]);
-            std::snprintf(label, sizeof label, "%s %.2f###weight%d", v.gaits[static_cast<std::size_t>(g)].c_str(), w, g);
-            const bool changed = ImGui::SliderFloat(label, &w, 0.0f, 1.0f, "", ImGuiSliderFlags_NoInput);
+            std::snprintf(label, sizeof label, "%s %.2f###weight%d",
+                          v.gaits[static_cast<std::size_t>(g)].c_str(), w, g);
+            const bool changed =
+                ImGui::SliderFloat(label, &w, 0.0f, 1.0f, "", ImGuiSliderFlags_NoInput);
             wd::audit_item(label);
             if (!changed) continue;
             double rest = 0;
@@ -244,11 +284,16 @@ void gait_panel(UiState& st, const UiView& v) {
     if (v.travels) {
         // Steering: the target heading (A/D or the arrow keys turn it), and the facing now.
         float h = st.heading;
-        wd::textf("heading %.0f, facing %.0f (A/D)", static_cast<double>(h), static_cast<double>(v.heading));
+        wd::textf("heading %.0f, facing %.0f (A/D)", static_cast<double>(h),
+                  static_cast<double>(v.heading));
         ImGui::SetNextItemWidth(std::max(40.0f, ImGui::GetContentRegionAvail().x));
-        if (ImGui::SliderFloat("##heading", &h, -180.0f, 180.0f, "", ImGuiSliderFlags_NoInput)) st.heading = h;
+        if (ImGui::SliderFloat("##heading", &h, -180.0f, 180.0f, "", ImGuiSliderFlags_NoInput))
+            st.heading = h;
         wd::audit_item("##heading");
-        if (ImGui::IsItemHovered()) ImGui::SetTooltip("target heading %.0f degrees; turning is edited at a bounded rate, not learned", static_cast<double>(h));
+        if (ImGui::IsItemHovered())
+            ImGui::SetTooltip(
+                "target heading %.0f degrees; turning is edited at a bounded rate, not learned",
+                static_cast<double>(h));
     }
     char text[160];
     command_text(v, text, sizeof text);
@@ -258,14 +303,19 @@ void gait_panel(UiState& st, const UiView& v) {
         const char* name = v.recognised[s] ? v.recognised[s] : "-";
         wd::flow(ImGui::CalcTextSize(name).x);
         wd::textf_coloured(vec4_of(v.colours[s], series_alpha(v, s)), "%s", name);
-        if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s; gait recogniser %s", v.labels[s].c_str(), v.recogniser_source[s] ? v.recogniser_source[s] : "");
+        if (ImGui::IsItemHovered())
+            ImGui::SetTooltip("%s; gait recogniser %s", v.labels[s].c_str(),
+                              v.recogniser_source[s] ? v.recogniser_source[s] : "");
     }
-    if (std::any_of(v.ground_speed.begin(), v.ground_speed.begin() + v.series, [](float f) { return f >= 0; })) {
+    if (std::any_of(v.ground_speed.begin(), v.ground_speed.begin() + v.series,
+                    [](float f) { return f >= 0; })) {
         wd::text("speed:");
         for (int s = 0; s < v.series; ++s) {
             const float f = v.ground_speed[static_cast<std::size_t>(s)];
-            if (f < 0) std::snprintf(label, sizeof label, "in place");
-            else std::snprintf(label, sizeof label, "%.2f m/s", f);
+            if (f < 0)
+                std::snprintf(label, sizeof label, "in place");
+            else
+                std::snprintf(label, sizeof label, "%.2f m/s", f);
             wd::flow(ImGui::CalcTextSize(label).x);
             wd::textf_coloured(vec4_of(v.colours[s], series_alpha(v, s)), "%s", label);
         }
@@ -278,10 +328,13 @@ void gait_panel(UiState& st, const UiView& v) {
     if (wd::button("step (.)")) st.step_once = true;
     push_field_width("scrub: 1000 back");
     std::snprintf(label, sizeof label, "speed %.1fx###speed", st.speed);
-    ImGui::SliderFloat(label, &st.speed, 0.1f, 4.0f, "", ImGuiSliderFlags_Logarithmic | ImGuiSliderFlags_NoInput);
+    ImGui::SliderFloat(label, &st.speed, 0.1f, 4.0f, "",
+                       ImGuiSliderFlags_Logarithmic | ImGuiSliderFlags_NoInput);
     wd::audit_item(label);
-    if (st.scrub == 0) std::snprintf(label, sizeof label, "scrub: live###scrub");
-    else std::snprintf(label, sizeof label, "scrub: %d back###scrub", st.scrub);
+    if (st.scrub == 0)
+        std::snprintf(label, sizeof label, "scrub: live###scrub");
+    else
+        std::snprintf(label, sizeof label, "scrub: %d back###scrub", st.scrub);
     ImGui::SliderInt(label, &st.scrub, 0, 1000, "", ImGuiSliderFlags_NoInput);
     wd::audit_item(label);
     ImGui::PopItemWidth();
@@ -295,21 +348,25 @@ void character_labels(const UiView& v, const Rect& view) {
     const auto room_for = [&](int s, int stride) {
         float room = view.width() - 8;
         for (int o = s % stride; o < v.series; o += stride)
-            if (o != s && std::abs(v.label_at[o][1] - v.label_at[s][1]) < 30) room = std::min(room, std::abs(v.label_at[o][0] - v.label_at[s][0]) - 12);
+            if (o != s && std::abs(v.label_at[o][1] - v.label_at[s][1]) < 30)
+                room = std::min(room, std::abs(v.label_at[o][0] - v.label_at[s][0]) - 12);
         return room;
     };
     bool crowded = false;
-    for (int s = 0; s < v.series; ++s) crowded |= ImGui::CalcTextSize(v.labels[s].c_str()).x > room_for(s, 1);
+    for (int s = 0; s < v.series; ++s)
+        crowded |= ImGui::CalcTextSize(v.labels[s].c_str()).x > room_for(s, 1);
     const int stride = crowded ? 2 : 1;
     for (int s = 0; s < v.series; ++s) {
         char label[96];
         wd::shorten(v.labels[s].c_str(), std::max(room_for(s, stride), 24.0f), label, sizeof label);
         const ImVec2 size = ImGui::CalcTextSize(label);
         const float raise = crowded && s % 2 == 1 ? size.y + 6 : 0.0f;
-        const float x = std::clamp(v.label_at[s][0] - size.x / 2, view.x0 + 4, std::max(view.x0 + 4, view.x1 - 4 - size.x));
+        const float x = std::clamp(v.label_at[s][0] - size.x / 2, view.x0 + 4,
+                                   std::max(view.x0 + 4, view.x1 - 4 - size.x));
         const float y = std::max(v.label_at[s][1] - raise, view.y0 + 2);
         const float alpha = series_alpha(v, s);
-        fg->AddRectFilled(ImVec2(x - 4, y - 2), ImVec2(x + size.x + 4, y + size.y + 2), colour_of(v.colours[s], 0.85f * alpha), 3.0f);
+        fg->AddRectFilled(ImVec2(x - 4, y - 2), ImVec2(x + size.x + 4, y + size.y + 2),
+                          colour_of(v.colours[s], 0.85f * alpha), 3.0f);
         fg->AddText(ImVec2(x, y), IM_COL32(255, 255, 255, static_cast<int>(255 * alpha)), label);
     }
 }
@@ -333,9 +390,12 @@ void model_panel(UiState& st, const UiView& v) {
         wd::shorten(id, ImGui::GetContentRegionAvail().x - radio, label, sizeof label);
         const float width = radio + ImGui::CalcTextSize(label, nullptr, true).x;
         if (i > 0 || st.side_by_side) wd::flow(width);
-        const ImVec4 colour = i < static_cast<int>(v.variant_colours.size()) ? vec4_of(v.variant_colours[static_cast<std::size_t>(i)]) : ImVec4(0, 0, 0, 1);
+        const ImVec4 colour = i < static_cast<int>(v.variant_colours.size())
+                                  ? vec4_of(v.variant_colours[static_cast<std::size_t>(i)])
+                                  : ImVec4(0, 0, 0, 1);
         wd::radio(label, chosen, i, &colour);
-        if (ImGui::IsItemHovered() && std::strcmp(label, id) != 0) ImGui::SetTooltip("%s", name.c_str());
+        if (ImGui::IsItemHovered() && std::strcmp(label, id) != 0)
+            ImGui::SetTooltip("%s", name.c_str());
     }
     wd::checkbox("side by side", &st.side_by_side);
     wd::checkbox("follow root", &st.follow_root);
@@ -343,7 +403,8 @@ void model_panel(UiState& st, const UiView& v) {
     wd::flow(wd::button_width("reset layout"));
     if (wd::button("reset layout")) st.reset_layout = true;
     wd::checkbox("plots", &st.show_plots);
-    wd::flow(ImGui::GetFrameHeight() + ImGui::CalcTextSize("joints").x + ImGui::GetStyle().ItemInnerSpacing.x);
+    wd::flow(ImGui::GetFrameHeight() + ImGui::CalcTextSize("joints").x +
+             ImGui::GetStyle().ItemInnerSpacing.x);
     wd::checkbox("joints", &st.show_joints);
     ImGui::SetNextItemWidth(-1);
     ImGui::InputText("##model", st.model_path.data(), st.model_path.size());
@@ -360,8 +421,10 @@ void training_panel(UiState& st, const UiView& v) {
     const char* variants[] = {"original", "R", "S", "R+S"};
     ImGui::Combo("variant", &st.train_variant, variants, 4);
     wd::audit_item("variant");
-    wd::audit_framed_text(variants[std::clamp(st.train_variant, 0, 3)], ImGui::CalcItemWidth() - ImGui::GetFrameHeight());
-    if (ImGui::InputInt("seed", &st.train_seed, 0)) st.train_seed = std::max(st.train_seed, 0);  // seeds are 0 and up
+    wd::audit_framed_text(variants[std::clamp(st.train_variant, 0, 3)],
+                          ImGui::CalcItemWidth() - ImGui::GetFrameHeight());
+    if (ImGui::InputInt("seed", &st.train_seed, 0))
+        st.train_seed = std::max(st.train_seed, 0);  // seeds are 0 and up
     wd::audit_item("seed");
     ImGui::InputInt("L1 epochs", &st.train_layer1_epochs, 0);
     wd::audit_item("L1 epochs");
@@ -379,9 +442,12 @@ void training_panel(UiState& st, const UiView& v) {
     wd::text(v.training_stage.empty() ? "idle" : v.training_stage.c_str());
     const float cw = ImGui::GetContentRegionAvail().x;
     const int parts = static_cast<int>(v.curve_part_recon.size());
-    curve_plot("RBM reconstruction error, per RBM", v.curve_part_recon.data(), parts, v.layer1_epochs, IM_COL32(46, 115, 190, 255), cw, 44);
-    curve_plot("RBM free energy, per RBM", v.curve_part_free_energy.data(), parts, v.layer1_epochs, IM_COL32(140, 97, 184, 255), cw, 44);
-    curve_plot("temporal layer prediction error", &v.curve_top_recon, 1, v.layer2_epochs, IM_COL32(204, 56, 51, 255), cw, 44);
+    curve_plot("RBM reconstruction error, per RBM", v.curve_part_recon.data(), parts,
+               v.layer1_epochs, IM_COL32(46, 115, 190, 255), cw, 44);
+    curve_plot("RBM free energy, per RBM", v.curve_part_free_energy.data(), parts, v.layer1_epochs,
+               IM_COL32(140, 97, 184, 255), cw, 44);
+    curve_plot("temporal layer prediction error", &v.curve_top_recon, 1, v.layer2_epochs,
+               IM_COL32(204, 56, 51, 255), cw, 44);
     wd::status(v.status[kTrainingPanel]);
 }
 
@@ -419,7 +485,8 @@ void stats_panel(UiState&, const UiView& v) {
 void plots_panel(UiState&, const UiView& v) {
     const float w = ImGui::GetContentRegionAvail().x;
     // As tall as the panel allows, down to a readable minimum (then the panel scrolls).
-    const float h = std::max(30.0f, (ImGui::GetContentRegionAvail().y - 4) / kPlotChannels - ImGui::GetStyle().ItemSpacing.y);
+    const float h = std::max(30.0f, (ImGui::GetContentRegionAvail().y - 4) / kPlotChannels -
+                                        ImGui::GetStyle().ItemSpacing.y);
     for (int c = 0; c < kPlotChannels; ++c) channel_plot(v, c, w, h);
 }
 
@@ -432,10 +499,14 @@ void hint_line(const Rect& r) {
     ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(6, 2));
     ImGui::PushStyleVar(ImGuiStyleVar_WindowBorderSize, 0.0f);
     ImGui::PushStyleVar(ImGuiStyleVar_WindowMinSize, ImVec2(8, 8));
-    constexpr ImGuiWindowFlags kFlags = ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings |
-                                        ImGuiWindowFlags_NoFocusOnAppearing | ImGuiWindowFlags_NoNav | ImGuiWindowFlags_NoBringToFrontOnFocus;
+    constexpr ImGuiWindowFlags kFlags =
+        ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings |
+        ImGuiWindowFlags_NoFocusOnAppearing | ImGuiWindowFlags_NoNav |
+        ImGuiWindowFlags_NoBringToFrontOnFocus;
     if (ImGui::Begin("##hint", nullptr, kFlags))
-        wd::text("drag: orbit, right drag: pan, wheel: zoom, Home: reset view, W/R: walk/run, A/D: turn");
+        wd::text(
+            "drag: orbit, right drag: pan, wheel: zoom, Home: reset view, W/R: walk/run, A/D: "
+            "turn");
     ImGui::End();
     ImGui::PopStyleVar(3);
 }
@@ -457,7 +528,9 @@ bool collapsed_always(const UiState&, const ImVec2&) { return true; }
 bool collapsed_when_short(const UiState&, const ImVec2& d) { return d.y < 640; }
 bool collapsed_unless_asked(const UiState& st, const ImVec2&) { return !st.show_training; }
 bool plots_shown(const UiState& st) { return st.show_plots; }
-bool collapsed_without_clip(const UiState& st, const ImVec2&) { return st.clip.clip_path[0] == '\0'; }
+bool collapsed_without_clip(const UiState& st, const ImVec2&) {
+    return st.clip.clip_path[0] == '\0';
+}
 
 // Each column stacks its panels in this order from the top.
 const PanelEntry kPanels[kPanelCount] = {
@@ -483,8 +556,10 @@ void audit_title(const char* title) {
     const ImVec2 pos = ImGui::GetWindowPos(), size = ImGui::GetWindowSize();
     const ImGuiStyle& style = ImGui::GetStyle();
     const float x = pos.x + style.FramePadding.x + ImGui::GetFontSize() + style.ItemInnerSpacing.x;
-    const Rect bar{pos.x, pos.y, pos.x + size.x - style.FramePadding.x, pos.y + ImGui::GetFrameHeight()};
-    const Rect text{x, pos.y, x + ImGui::CalcTextSize(title, nullptr, true).x, pos.y + ImGui::GetFrameHeight()};
+    const Rect bar{pos.x, pos.y, pos.x + size.x - style.FramePadding.x,
+                   pos.y + ImGui::GetFrameHeight()};
+    const Rect text{x, pos.y, x + ImGui::CalcTextSize(title, nullptr, true).x,
+                    pos.y + ImGui::GetFrameHeight()};
     UiAudit& audit = ui_audit();
     if (!audit.enabled || audit.text_count >= static_cast<int>(audit.texts.size())) return;
     UiTextRecord& r = audit.texts[static_cast<std::size_t>(audit.text_count++)];
@@ -505,8 +580,11 @@ void panel_window(int i, UiState& st, const UiView& v, const Rect& r, const ImVe
     if (existing && g.MovingWindow && g.MovingWindow->RootWindow == existing) p.floating = true;
     const bool moving = existing && g.MovingWindow && g.MovingWindow->RootWindow == existing;
     if (!moving) ImGui::SetNextWindowPos(ImVec2(r.x0, r.y0), ImGuiCond_Always);
-    const float height = p.floating ? std::min(p.wanted_height > 0 ? p.wanted_height : r.height(), display.y - 16) : r.height();
-    ImGui::SetNextWindowSize(ImVec2(r.width(), std::max(height, ImGui::GetFrameHeight())), ImGuiCond_Always);
+    const float height =
+        p.floating ? std::min(p.wanted_height > 0 ? p.wanted_height : r.height(), display.y - 16)
+                   : r.height();
+    ImGui::SetNextWindowSize(ImVec2(r.width(), std::max(height, ImGui::GetFrameHeight())),
+                             ImGuiCond_Always);
     ImGui::SetNextWindowCollapsed(p.collapsed, ImGuiCond_Always);
     ImGuiWindowFlags flags = ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoSavedSettings;
     // A transparent background is not drawn at all (the border still is).
@@ -517,7 +595,8 @@ void panel_window(int i, UiState& st, const UiView& v, const Rect& r, const ImVe
     audit_title(e.spec.name);
     if (open) {
         e.draw(st, v);
-        p.wanted_height = ImGui::GetCursorPosY() - ImGui::GetStyle().ItemSpacing.y + ImGui::GetStyle().WindowPadding.y;
+        p.wanted_height = ImGui::GetCursorPosY() - ImGui::GetStyle().ItemSpacing.y +
+                          ImGui::GetStyle().WindowPadding.y;
     }
     const ImVec2 pos = ImGui::GetWindowPos(), size = ImGui::GetWindowSize();
     p.rect = {pos.x, pos.y, pos.x + size.x, pos.y + size.y};
@@ -528,7 +607,8 @@ void panel_window(int i, UiState& st, const UiView& v, const Rect& r, const ImVe
 
 void ui_draw_overlay(const std::vector<OverlayRect>& rects, const std::vector<OverlayText>& texts) {
     ImDrawList* dl = ImGui::GetBackgroundDrawList();
-    for (const auto& r : rects) dl->AddRectFilled(ImVec2(r.x0, r.y0), ImVec2(r.x1, r.y1), colour_of(r.colour));
+    for (const auto& r : rects)
+        dl->AddRectFilled(ImVec2(r.x0, r.y0), ImVec2(r.x1, r.y1), colour_of(r.colour));
     for (const auto& t : texts) dl->AddText(ImVec2(t.x, t.y), colour_of(t.colour), t.text.c_str());
 }
 
@@ -562,10 +642,12 @@ bool ui_draw(UiState& st, const UiView& v) {
     layout_compute(in, specs, st.panels.data(), kPanelCount, layout);
     character_labels(v, layout.view);
     for (int i = 0; i < kPanelCount; ++i)
-        if (st.panels[static_cast<std::size_t>(i)].shown) panel_window(i, st, v, layout.panels[static_cast<std::size_t>(i)], display);
+        if (st.panels[static_cast<std::size_t>(i)].shown)
+            panel_window(i, st, v, layout.panels[static_cast<std::size_t>(i)], display);
     hint_line(layout.hint);
     const float w = std::max(display.x, 1.0f), h = std::max(display.y, 1.0f);
-    st.view_region = {layout.view.x0 / w, layout.view.y0 / h, layout.view.x1 / w, layout.view.y1 / h};
+    st.view_region = {layout.view.x0 / w, layout.view.y0 / h, layout.view.x1 / w,
+                      layout.view.y1 / h};
     return ImGui::GetIO().WantCaptureMouse;
 }
 

@@ -15,19 +15,30 @@
 namespace tdbn::viewer {
 
 // The panels, in the order of the layout's table (ui/panels.cpp); a new panel is a new entry.
-enum PanelId : int { kGaitPanel, kModelPanel, kExportPanel, kStatsPanel, kClipPanel, kTrainingPanel, kPlotsPanel, kPanelCount };
+enum PanelId : int {
+    kGaitPanel,
+    kModelPanel,
+    kExportPanel,
+    kStatsPanel,
+    kClipPanel,
+    kTrainingPanel,
+    kPlotsPanel,
+    kPanelCount
+};
 
 struct UiState {
-    GaitCommand command_target = GaitCommand::single(0);  // over the view's gaits; buttons and keys set one gait
+    GaitCommand command_target =
+        GaitCommand::single(0);  // over the view's gaits; buttons and keys set one gait
     bool paused = false;
     bool step_once = false;
-    float speed = 1.0f;           // 0.1x .. 4x
-    int scrub = 0;                // steps behind live (0: live)
-    int variant = 0;              // the character shown in single mode
+    float speed = 1.0f;  // 0.1x .. 4x
+    int scrub = 0;       // steps behind live (0: live)
+    int variant = 0;     // the character shown in single mode
     bool side_by_side = false;
-    int highlight = -1;           // side by side: the character in full colour, the others faded (-1: none)
+    int highlight = -1;  // side by side: the character in full colour, the others faded (-1: none)
     bool follow_root = true;
-    float heading = 0.0f;         // the heading the characters steer towards, degrees (+ left): A/D, arrows, the slider
+    float heading = 0.0f;  // the heading the characters steer towards, degrees (+ left): A/D,
+                           // arrows, the slider
     bool reset_camera = false;
     bool show_plots = true;
     bool screenshot = false;
@@ -48,7 +59,7 @@ struct UiState {
     ClipControls clip;  // the Clip panel (ui/clip_view.h)
     // Layout: each panel's state (collapsed, moved, measured), and a request to start afresh.
     std::array<PanelState, kPanelCount> panels{};
-    bool layout_ready = false;    // false: the panels get their default states on the next frame
+    bool layout_ready = false;  // false: the panels get their default states on the next frame
     bool reset_layout = false;
     // Written by ui_draw: where the 3-D view shows (the region the panels leave free), as
     // fractions of the display's width and height from the top left.
@@ -74,8 +85,8 @@ struct StatusLine {
 // What the panels show; filled by the app each frame into fixed-size storage.
 struct UiView {
     std::vector<std::string> gaits;  // the command's gaits, in order (the first character's)
-    GaitCommand command;          // command in force (after smoothing)
-    int step = 0;                 // model steps so far
+    GaitCommand command;             // command in force (after smoothing)
+    int step = 0;                    // model steps so far
     double step_rate = 40;
     double fps = 0, frame_ms = 0, step_us = 0;
     int series = 0;
@@ -85,20 +96,23 @@ struct UiView {
     std::array<const char*, kPlotChannels> channel_names{};
     // values[series][channel][k], k = 0 oldest .. kPlotSteps-1 newest (degrees)
     std::array<std::array<std::array<float, kPlotSteps>, kPlotChannels>, kMaxSeries> values{};
-    int valid_steps = 0;          // how many of the kPlotSteps are filled
+    int valid_steps = 0;  // how many of the kPlotSteps are filled
     // The command of each plotted step: the weight of each gait.
     std::array<std::array<float, kMaxGaits>, kPlotSteps> commands{};
     std::array<int, 16> markers{};  // positions (0..kPlotSteps-1) where a command change began
     int marker_count = 0;
-    std::array<std::array<float, 2>, kMaxSeries> label_at{};  // screen position of each label (pixels)
-    std::array<const char*, kMaxSeries> recognised{};  // the gait the recogniser names per series, or nullptr
+    std::array<std::array<float, 2>, kMaxSeries>
+        label_at{};  // screen position of each label (pixels)
+    std::array<const char*, kMaxSeries>
+        recognised{};  // the gait the recogniser names per series, or nullptr
     std::array<const char*, kMaxSeries> recogniser_source{};  // what each was fitted on
     std::array<float, kMaxSeries> ground_speed{};  // m/s over the last second; < 0: walks in place
-    float heading = 0.0f;         // the first shown character's facing now, degrees (+ left)
-    bool travels = false;         // some character travels (steering means something)
+    float heading = 0.0f;  // the first shown character's facing now, degrees (+ left)
+    bool travels = false;  // some character travels (steering means something)
     std::vector<std::string> variant_names;             // every character's label
     std::vector<std::array<float, 3>> variant_colours;  // and colour
-    float content_aspect = 0.5f;  // width over height of the shown characters, as the camera sees them
+    float content_aspect =
+        0.5f;  // width over height of the shown characters, as the camera sees them
     std::array<StatusLine, kPanelCount> status;  // per panel; errors also go to stderr
     // Training panel.
     bool training_running = false;
@@ -119,7 +133,7 @@ bool ui_draw(UiState& state, const UiView& view);
 
 // Text and plain rectangles at pixel positions over the scene (figures such as the contact sheet).
 struct OverlayText {
-    float x = 0, y = 0;             // top left, pixels from the top left of the image
+    float x = 0, y = 0;  // top left, pixels from the top left of the image
     std::string text;
     std::array<float, 3> colour{0.1f, 0.1f, 0.1f};
 };
@@ -132,16 +146,16 @@ void ui_draw_overlay(const std::vector<OverlayRect>& rects, const std::vector<Ov
 // ImGui context and the OpenGL3 backend, around the platform's own backend calls.
 void ui_create();
 bool ui_gl_init();
-void ui_new_frame();   // after the platform's new frame
+void ui_new_frame();  // after the platform's new frame
 // Without a platform backend (headless): display size and frame time set here.
 void ui_new_frame_headless(int width, int height, double dt);
-void ui_render();      // draws ImGui over the scene
+void ui_render();  // draws ImGui over the scene
 // ui_render in runs of draw lists, for the frame stages: those of the Plots panel and the others
 // apart, in ImGui's order (the same pixels); after each run, `after(plots, vertices, context)`.
 void ui_render_parts(void (*after)(bool plots, int vertices, void* context), void* context);
 // The GL name of ImGui's font atlas (made by the first ui_new_frame; 0 before).
 unsigned ui_font_texture();
 void ui_gl_shutdown();  // before the platform backend's shutdown
-void ui_destroy();     // last
+void ui_destroy();      // last
 
 }  // namespace tdbn::viewer

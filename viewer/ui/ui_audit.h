@@ -11,20 +11,20 @@ namespace tdbn::viewer {
 
 struct UiTextRecord {
     std::array<char, 32> window{};
-    std::array<char, 96> text{};   // its first 95 characters
-    Rect rect;                     // the text, or the item that holds it (pixels)
-    Rect visible;                  // where it shows whole: beyond this it is clipped
-    bool scrolls = false;          // the window scrolls vertically (out of view is not clipped)
+    std::array<char, 96> text{};  // its first 95 characters
+    Rect rect;                    // the text, or the item that holds it (pixels)
+    Rect visible;                 // where it shows whole: beyond this it is clipped
+    bool scrolls = false;         // the window scrolls vertically (out of view is not clipped)
 };
 
 struct UiAreaRecord {
     std::array<char, 32> name{};
-    Rect rect;                     // pixels
+    Rect rect;  // pixels
 };
 
 struct UiAudit {
     bool enabled = false;
-    bool overflow = false;         // more than fit were drawn
+    bool overflow = false;  // more than fit were drawn
     int text_count = 0, area_count = 0;
     std::array<UiTextRecord, 384> texts;
     std::array<UiAreaRecord, 32> areas;

@@ -1,10 +1,10 @@
 #include "ui/widgets.h"
 
+#include <imgui_internal.h>
+
 #include <cstdarg>
 #include <cstdio>
 #include <cstring>
-
-#include <imgui_internal.h>
 
 #include "ui/ui_audit.h"
 
@@ -69,11 +69,14 @@ const char* shorten(const char* label, float width, char* out, int size) {
     int lo = 0, hi = static_cast<int>(end - label);
     while (lo < hi) {
         const int mid = (lo + hi + 1) / 2;
-        if (ImGui::CalcTextSize(label, label + mid).x + dots <= width) lo = mid;
-        else hi = mid - 1;
+        if (ImGui::CalcTextSize(label, label + mid).x + dots <= width)
+            lo = mid;
+        else
+            hi = mid - 1;
     }
     lo = std::min(lo, size - 5 - static_cast<int>(hidden ? std::strlen(hidden) : 0));
-    std::snprintf(out, static_cast<std::size_t>(size), "%.*s...%s", std::max(lo, 0), label, hidden ? hidden : "");
+    std::snprintf(out, static_cast<std::size_t>(size), "%.*s...%s", std::max(lo, 0), label,
+                  hidden ? hidden : "");
     return out;
 }
 
@@ -114,7 +117,9 @@ bool flow(float width) {
     return true;
 }
 
-float button_width(const char* label) { return ImGui::CalcTextSize(label, nullptr, true).x + 2 * ImGui::GetStyle().FramePadding.x; }
+float button_width(const char* label) {
+    return ImGui::CalcTextSize(label, nullptr, true).x + 2 * ImGui::GetStyle().FramePadding.x;
+}
 
 bool button(const char* label, const ImVec2& size) {
     const bool pressed = ImGui::Button(label, size);
@@ -159,7 +164,9 @@ void audit_framed_text(const char* text, float frame_width) {
     const Rect item = last_item();
     const float pad = ImGui::GetStyle().FramePadding.x;
     const Rect frame{item.x0, item.y0, item.x0 + frame_width, item.y1};
-    record_text(text, {item.x0 + pad, item.y0, item.x0 + 2 * pad + ImGui::CalcTextSize(text).x, item.y1}, &frame);
+    record_text(text,
+                {item.x0 + pad, item.y0, item.x0 + 2 * pad + ImGui::CalcTextSize(text).x, item.y1},
+                &frame);
 }
 
 void audit_area(const char* name, ImVec2 a, ImVec2 b) {

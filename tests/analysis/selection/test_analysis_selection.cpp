@@ -46,7 +46,8 @@ Motion played_at(const Skeleton& s, const Motion& m, double speed) {
     return out;
 }
 
-void add_clip(std::vector<ScoredClip>& out, const GaitModel& model, const Motion& m, int join_frame, int first, int second) {
+void add_clip(std::vector<ScoredClip>& out, const GaitModel& model, const Motion& m, int join_frame,
+              int first, int second) {
     const ObservedClip obs = clip_observe_model_motion(model, m);
     ScoredClip c;
     const int step = model.network.top.frame_step;
@@ -61,7 +62,8 @@ void add_clip(std::vector<ScoredClip>& out, const GaitModel& model, const Motion
 }
 
 // Score (share right) and worst switch delay of one setting; 1e9 when a switch is missed.
-std::pair<double, double> score(const std::vector<ScoredClip>& clips, std::size_t k, double scale, double rho) {
+std::pair<double, double> score(const std::vector<ScoredClip>& clips, std::size_t k, double scale,
+                                double rho) {
     int right = 0, n = 0;
     double worst = 0;
     for (const ScoredClip& c : clips) {
@@ -94,8 +96,10 @@ TEST_CASE("the analysis defaults are the best setting on the training split, lea
     REQUIRE(walks.size() == runs.size());
     for (std::size_t i = 0; i < walks.size(); ++i) {
         GaitConfig cfg = reference;
-        cfg.data.gaits[0].clips.erase(cfg.data.gaits[0].clips.begin() + static_cast<std::ptrdiff_t>(i));
-        cfg.data.gaits[1].clips.erase(cfg.data.gaits[1].clips.begin() + static_cast<std::ptrdiff_t>(i));
+        cfg.data.gaits[0].clips.erase(cfg.data.gaits[0].clips.begin() +
+                                      static_cast<std::ptrdiff_t>(i));
+        cfg.data.gaits[1].clips.erase(cfg.data.gaits[1].clips.begin() +
+                                      static_cast<std::ptrdiff_t>(i));
         auto set = training_set_load(dir, cfg);
         REQUIRE(set.ok());
         auto model = gait_train(set.value(), cfg, Variant::kOriginal, 1, 2, {}, nullptr);
@@ -112,11 +116,14 @@ TEST_CASE("the analysis defaults are the best setting on the training split, lea
         REQUIRE(held.ok());
         const Skeleton& skel = set.value().skeleton;
         for (double speed : {0.9, 1.0, 1.1}) {
-            const Motion w = played_at(skel, held.value().motions[0], speed), r = played_at(skel, held.value().motions[1], speed);
+            const Motion w = played_at(skel, held.value().motions[0], speed),
+                         r = played_at(skel, held.value().motions[1], speed);
             add_clip(clips, model.value(), w, w.frame_count(), 0, 0);
             add_clip(clips, model.value(), r, r.frame_count(), 1, 1);
-            add_clip(clips, model.value(), motion_splice(w, w.frame_count() / 2, r), w.frame_count() / 2, 0, 1);
-            add_clip(clips, model.value(), motion_splice(r, r.frame_count() / 2, w), r.frame_count() / 2, 1, 0);
+            add_clip(clips, model.value(), motion_splice(w, w.frame_count() / 2, r),
+                     w.frame_count() / 2, 0, 1);
+            add_clip(clips, model.value(), motion_splice(r, r.frame_count() / 2, w),
+                     r.frame_count() / 2, 1, 0);
         }
     }
     const int ns = static_cast<int>(kScales.size()), nr = static_cast<int>(kSwitch.size());
@@ -124,15 +131,17 @@ TEST_CASE("the analysis defaults are the best setting on the training split, lea
     GaitAnalysisOptions chosen;
     for (std::size_t k = 0; k < kRollouts.size(); ++k) {
         std::vector<double> acc(static_cast<std::size_t>(ns * nr)), worst(acc.size());
-        std::printf("k = %d: share of steps right (* a switch detected more than 15 steps from the join)\n  scale \\ r",
-                    kRollouts[k]);
+        std::printf(
+            "k = %d: share of steps right (* a switch detected more than 15 steps from the join)\n "
+            " scale \\ r",
+            kRollouts[k]);
         for (double r : kSwitch) std::printf("  %7.0e", r);
         std::printf("\n");
         for (int a = 0; a < ns; ++a) {
             std::printf("  %9g", kScales[static_cast<std::size_t>(a)]);
             for (int b = 0; b < nr; ++b) {
-                const auto [share, delay] =
-                    score(clips, k, kScales[static_cast<std::size_t>(a)], kSwitch[static_cast<std::size_t>(b)]);
+                const auto [share, delay] = score(clips, k, kScales[static_cast<std::size_t>(a)],
+                                                  kSwitch[static_cast<std::size_t>(b)]);
                 acc[static_cast<std::size_t>(a * nr + b)] = share;
                 worst[static_cast<std::size_t>(a * nr + b)] = delay;
                 std::printf("  %.4f%s", share, delay > 15 ? "*" : " ");
@@ -144,7 +153,8 @@ TEST_CASE("the analysis defaults are the best setting on the training split, lea
                 if (worst[static_cast<std::size_t>(a * nr + b)] > 15) continue;
                 double sum = 0;
                 for (int da = -1; da <= 1; ++da)
-                    for (int db = -1; db <= 1; ++db) sum += acc[static_cast<std::size_t>((a + da) * nr + b + db)];
+                    for (int db = -1; db <= 1; ++db)
+                        sum += acc[static_cast<std::size_t>((a + da) * nr + b + db)];
                 if (sum / 9 > best + 1e-12) {
                     best = sum / 9;
                     chosen.rollout_steps = kRollouts[k];
@@ -153,8 +163,9 @@ TEST_CASE("the analysis defaults are the best setting on the training split, lea
                 }
             }
     }
-    std::printf("chosen: k = %d, evidence scale %g, switching probability %g (neighbourhood mean %.4f)\n", chosen.rollout_steps,
-                chosen.evidence_scale, chosen.switch_probability, best);
+    std::printf(
+        "chosen: k = %d, evidence scale %g, switching probability %g (neighbourhood mean %.4f)\n",
+        chosen.rollout_steps, chosen.evidence_scale, chosen.switch_probability, best);
     const GaitAnalysisOptions defaults;
     CHECK(defaults.rollout_steps == chosen.rollout_steps);
     CHECK(defaults.evidence_scale == chosen.evidence_scale);
