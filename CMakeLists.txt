@@ -52,6 +52,16 @@ endif()
 
 # Links the malloc-level allocation counter (support/allocation_counter.h) into `target`: calls to
 # the malloc family from the target's objects and static libraries go through the counter.
+# Precompiles the third-party and standard headers that nearly every source includes (Eigen's core,
+# nlohmann_json, the common standard headers) for `target`, plus any headers given after it.
+option(TDBN_PCH "Precompile the common third-party headers of each target" ON)
+function(tdbn_precompile_common_headers target)
+  if(TDBN_PCH)
+    target_precompile_headers(${target} PRIVATE <Eigen/Core> <nlohmann/json.hpp> <algorithm> <cmath>
+                              <cstdio> <filesystem> <string> <string_view> <vector> ${ARGN})
+  endif()
+endfunction()
+
 function(tdbn_count_allocations target)
   target_sources(${target} PRIVATE ${PROJECT_SOURCE_DIR}/tests/support/allocation_counter.cpp)
   target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
@@ -59,8 +69,11 @@ function(tdbn_count_allocations target)
     "LINKER:--wrap=malloc,--wrap=calloc,--wrap=realloc,--wrap=aligned_alloc,--wrap=posix_memalign")
 endfunction()
 
+# `apps`: the two tools alone (what scripts/run.sh builds), without the tests and benchmarks.
+add_custom_target(apps)
 add_subdirectory(engine)
 add_subdirectory(cli)
+add_dependencies(apps tdbn)
 
 if(TDBN_BUILD_VIEWER AND EXISTS "${PROJECT_SOURCE_DIR}/viewer/CMakeLists.txt")
   add_subdirectory(viewer)
@@ -78,7 +91,7 @@ if(TDBN_FUZZ)
   add_subdirectory(tests/fuzz)
 endif()
 
-find_program(CLANG_FORMAT NAMES clang-format clang-format-14)
+find_program(CLANG_FORMAT NAMES clang-format-14 clang-format)
 if(CLANG_FORMAT)
   file(GLOB_RECURSE TDBN_FORMAT_SOURCES CONFIGURE_DEPENDS
        ${PROJECT_SOURCE_DIR}/engine/*.cpp ${PROJECT_SOURCE_DIR}/engine/*.h

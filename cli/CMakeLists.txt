@@ -1,7 +1,7 @@
 # `tdbn`: the command-line tool (info, convert, train, generate, experiment).
 file(GLOB TDBN_CLI_SOURCES CONFIGURE_DEPENDS *.cpp report/*.cpp)
 add_executable(tdbn ${TDBN_CLI_SOURCES})
-target_link_libraries(tdbn PRIVATE tdbn::engine CLI11::CLI11)
+target_link_libraries(tdbn PRIVATE tdbn::lab CLI11::CLI11)
 # PNG figures: Debian's compiled stb (link it; never define the implementation macros).
 target_link_libraries(tdbn PRIVATE PkgConfig::STB)
 target_include_directories(tdbn PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -4,9 +4,23 @@ find_package(doctest REQUIRED)
 add_library(tdbn_test_main OBJECT test_main.cpp)
 target_link_libraries(tdbn_test_main PUBLIC doctest::doctest tdbn_options)
 
+# One precompiled header for every test executable (doctest, Eigen, nlohmann_json and the common
+# standard headers), built once by an empty object library and reused: a test source then parses
+# only its own code and the engine's headers. (test_main.cpp defines doctest's implementation
+# macro before including it, so it is compiled without.)
+if(TDBN_PCH)
+  file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/pch_host.cpp "// Builds the tests' precompiled header.\n")
+  add_library(tdbn_test_pch OBJECT ${CMAKE_CURRENT_BINARY_DIR}/pch_host.cpp)
+  target_link_libraries(tdbn_test_pch PRIVATE tdbn::lab doctest::doctest)
+  tdbn_precompile_common_headers(tdbn_test_pch <doctest/doctest.h>)
+endif()
+
 function(tdbn_add_test_executable name)
   add_executable(${name} ${ARGN} $<TARGET_OBJECTS:tdbn_test_main>)
-  target_link_libraries(${name} PRIVATE tdbn::engine doctest::doctest)
+  target_link_libraries(${name} PRIVATE tdbn::lab doctest::doctest)
+  if(TDBN_PCH)
+    target_precompile_headers(${name} REUSE_FROM tdbn_test_pch)
+  endif()
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE
     TDBN_TEST_FIXTURES="${CMAKE_CURRENT_SOURCE_DIR}/fixtures"
@@ -67,7 +81,7 @@ function(tdbn_link_closure target out)
   endwhile()
   set(${out} "${seen}" PARENT_SCOPE)
 endfunction()
-tdbn_link_closure(tdbn_engine TDBN_ENGINE_LINKS)
+tdbn_link_closure(tdbn_lab TDBN_ENGINE_LINKS)
 find_program(READELF readelf REQUIRED)
 string(REPLACE ";" "|" TDBN_ENGINE_LINKS_ARG "${TDBN_ENGINE_LINKS}")
 add_test(NAME engine_boundaries
@@ -78,7 +92,7 @@ add_test(NAME engine_boundaries
 # generation by check_generated_files. The shell tests read TDBN_CMU_DIR and TDBN_REQUIRE_DATA from
 # the environment as the doctest ones do (test_support.h).
 add_executable(check_generated_files cli/check_generated_files.cpp)
-target_link_libraries(check_generated_files PRIVATE tdbn::engine)
+target_link_libraries(check_generated_files PRIVATE tdbn::lab)
 target_include_directories(check_generated_files PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 add_test(NAME cli_smoke COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_smoke.sh $<TARGET_FILE:tdbn> ${CMAKE_CURRENT_SOURCE_DIR}/fixtures
                                    ${TDBN_CMU_DIR} $<TARGET_FILE:check_generated_files>)
@@ -181,8 +195,20 @@ add_test(NAME hostile_input COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/hostile_i
          ${CMAKE_CURRENT_SOURCE_DIR}/fixtures ${TDBN_CMU_DIR} ${TDBN_SANITIZED})
 set_tests_properties(hostile_input PROPERTIES TIMEOUT 300)
 add_executable(corrupt_models models/corrupt_models.cpp)
-target_link_libraries(corrupt_models PRIVATE tdbn::engine)
+target_link_libraries(corrupt_models PRIVATE tdbn::lab)
 target_include_directories(corrupt_models PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 add_test(NAME model_corruption COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/model_corruption.sh $<TARGET_FILE:tdbn> "${TDBN_VIEWER_FOR_TESTS}"
          $<TARGET_FILE:corrupt_models> ${PROJECT_SOURCE_DIR}/assets/models/original.tdbn ${TDBN_SANITIZED})
 set_tests_properties(model_corruption PROPERTIES TIMEOUT 300)
+
+# One format: every tracked C++ file as clang-format-14 formats it, no line over 100 characters
+# (scripts/setup.sh installs clang-format-14); and the check itself refuses what it should.
+find_program(TDBN_CLANG_FORMAT NAMES clang-format-14)
+if(TDBN_CLANG_FORMAT)
+  add_test(NAME format_check COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/format/check_format.sh
+                                     ${TDBN_CLANG_FORMAT} ${PROJECT_SOURCE_DIR})
+  add_test(NAME format_check_catches
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/format/check_format_catches.sh
+                   ${CMAKE_CURRENT_SOURCE_DIR}/format/check_format.sh ${TDBN_CLANG_FORMAT})
+  set_tests_properties(format_check format_check_catches PROPERTIES LABELS "no-sanitizer")
+endif()

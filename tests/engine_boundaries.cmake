@@ -8,6 +8,8 @@
 #   - an #include "..." leaves engine/ (a relative path with "..", or a folder that is not an
 #     engine module, such as a viewer header) or names a file that is not there;
 #   - a file of engine/models reaches, through its includes, anything outside core/ and models/;
+#   - a file of the runtime (core, mocap, features, models, gait, synthesis) reaches the lab
+#     (metrics, analysis, evaluation);
 #   - the engine target's link closure (ENGINE_LINKS, computed by tests/CMakeLists.txt) names a
 #     GL, EGL, GLFW, epoxy, GLEW, X11, OSMesa or ImGui library;
 #   - BINARY needs such a shared library (readelf -d).
@@ -66,32 +68,43 @@ foreach(src IN LISTS sources)
   set(includes_${id} "${quoted}")
 endforeach()
 
-# engine/models: everything it includes, directly or not, lies in core/ or models/.
-set(queue "")
-foreach(src IN LISTS sources)
-  if(src MATCHES "^models/")
-    list(APPEND queue "${src}|${src}")
-  endif()
-endforeach()
-set(visited "")
-while(queue)
-  list(POP_FRONT queue item)
-  string(REPLACE "|" ";" parts "${item}")
-  list(GET parts 0 file)
-  list(GET parts 1 chain)
-  if(file IN_LIST visited)
-    continue()
-  endif()
-  list(APPEND visited "${file}")
-  if(NOT file MATCHES "^(core|models)/")
-    list(APPEND problems "engine/models reaches ${file} (${chain}): models must know nothing of mocap or features")
-    continue()
-  endif()
-  string(MAKE_C_IDENTIFIER "${file}" id)
-  foreach(next IN LISTS includes_${id})
-    list(APPEND queue "${next}|${chain} -> ${next}")
+# Closures: every file of the modules matching `from` reaches, through its includes, only files of
+# the modules matching `allowed`; each breach is a problem naming the include chain and `why`.
+set(reached 0)
+macro(check_closure from allowed why)
+  set(queue "")
+  foreach(src IN LISTS sources)
+    if(src MATCHES "^(${from})/")
+      list(APPEND queue "${src}|${src}")
+    endif()
   endforeach()
-endwhile()
+  set(visited "")
+  while(queue)
+    list(POP_FRONT queue item)
+    string(REPLACE "|" ";" parts "${item}")
+    list(GET parts 0 file)
+    list(GET parts 1 chain)
+    if(file IN_LIST visited)
+      continue()
+    endif()
+    list(APPEND visited "${file}")
+    if(NOT file MATCHES "^(${allowed})/")
+      list(APPEND problems "engine/${chain}: ${why}")
+      continue()
+    endif()
+    string(MAKE_C_IDENTIFIER "${file}" id)
+    foreach(next IN LISTS includes_${id})
+      list(APPEND queue "${next}|${chain} -> ${next}")
+    endforeach()
+  endwhile()
+  list(LENGTH visited count)
+  math(EXPR reached "${reached} + ${count}")
+endmacro()
+# engine/models knows nothing of mocap or features.
+check_closure("models" "core|models" "models must know nothing of mocap or features")
+# The runtime library (core to synthesis) never reaches the lab (metrics, analysis, evaluation).
+check_closure("core|mocap|features|models|gait|synthesis" "core|mocap|features|models|gait|synthesis"
+              "the runtime (core, mocap, features, models, gait, synthesis) must not include the lab")
 
 # The engine target's link closure.
 string(REPLACE "|" ";" links "${ENGINE_LINKS}")
@@ -123,8 +136,7 @@ foreach(entry IN LISTS needed)
   endif()
 endforeach()
 
-list(LENGTH visited reached)
-message(STATUS "engine_boundaries: ${source_count} files, engine/models reaches ${reached} files, "
+message(STATUS "engine_boundaries: ${source_count} files, closures visit ${reached} files, "
                "${link_count} link items (${ENGINE_LINKS}), ${needed_count} shared libraries needed")
 if(problems)
   list(JOIN problems "\n  " text)

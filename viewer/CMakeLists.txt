@@ -28,8 +28,11 @@ add_library(tdbn_viewer STATIC ${TDBN_VIEWER_SOURCES})
 target_include_directories(tdbn_viewer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(tdbn_viewer PUBLIC
   TDBN_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets" TDBN_SHADERS_DIR="${PROJECT_SOURCE_DIR}/shaders")
-target_link_libraries(tdbn_viewer PUBLIC tdbn::engine tdbn_imgui_gl3 PkgConfig::GLFW3 PkgConfig::OSMESA PkgConfig::LIBPNG PkgConfig::IMGUI
+target_link_libraries(tdbn_viewer PUBLIC tdbn::lab tdbn_imgui_gl3 PkgConfig::GLFW3 PkgConfig::OSMESA PkgConfig::LIBPNG PkgConfig::IMGUI
                       PkgConfig::STB Freetype::Freetype glm::glm Threads::Threads)
+
+tdbn_precompile_common_headers(tdbn_viewer)
 
 add_executable(tdbn-viewer main.cpp)
 target_link_libraries(tdbn-viewer PRIVATE tdbn_viewer CLI11::CLI11)
+add_dependencies(apps tdbn-viewer)

@@ -3,9 +3,6 @@
 namespace tdbn {
 namespace {
 
-constexpr Variant kVariants[] = {Variant::kOriginal, Variant::kR, Variant::kS, Variant::kRS};
-constexpr const char* kVariantLabel[] = {"original", "R", "S", "R+S"};
-
 const RunResult* first_run(const ExperimentResults& r, Variant v) {
     for (const RunResult& run : r.runs)
         if (run.variant == v && !run.root_motion) return &run;
@@ -39,10 +36,10 @@ FigureData training_figure(const ExperimentResults& r, const std::string& file,
                            std::vector<double> (*left_curve)(const RunResult&),
                            std::vector<double> (*right_curve)(const RunResult&)) {
     for (int i = 0; i < 4; ++i)
-        if (const RunResult* run = first_run(r, kVariants[i])) {
+        if (const RunResult* run = first_run(r, kAllVariants[i])) {
             const auto a = left_curve(*run), b = right_curve(*run);
-            left.series.push_back({kVariantLabel[i], i, iota(a.size()), a});
-            right.series.push_back({kVariantLabel[i], i, iota(b.size()), b});
+            left.series.push_back({variant_label(kAllVariants[i]), i, iota(a.size()), a});
+            right.series.push_back({variant_label(kAllVariants[i]), i, iota(b.size()), b});
         }
     left.x = 0, left.y = 0, left.width = 700, left.height = 560;
     right.x = 700, right.y = 0, right.width = 700, right.height = 560;
@@ -63,13 +60,13 @@ FigureData transition_figure(const ExperimentResults& r, const std::string& chan
                     1000,
                     560};
     for (int i = 0; i < 4 && c >= 0; ++i)
-        if (const RunResult* run = first_run(r, kVariants[i])) {
+        if (const RunResult* run = first_run(r, kAllVariants[i])) {
             std::vector<double> x, y;
             for (int t = 50; t < 200 && t < run->forward_motion.frame_count(); ++t) {
                 x.push_back(t);
                 y.push_back(run->forward_motion.values(c, t));
             }
-            chart.series.push_back({kVariantLabel[i], i, x, y});
+            chart.series.push_back({variant_label(kAllVariants[i]), i, x, y});
         }
     return {"fig8_rhand_rz_transition.png",
             "Figure 8, " + channel + " around the " + r.gaits.names[0] + "-to-" + r.gaits.names[1] +
@@ -81,13 +78,14 @@ FigureData transition_figure(const ExperimentResults& r, const std::string& chan
 }
 
 FigureData channels_figure(const ExperimentResults& r, int i) {
-    const RunResult* run = first_run(r, kVariants[i]);
-    FigureData f{std::string("channels_") + variant_name(kVariants[i]) + ".png",
-                 std::string("The 11 channels, ") + kVariantLabel[i],
+    const RunResult* run = first_run(r, kAllVariants[i]);
+    FigureData f{std::string("channels_") + variant_name(kAllVariants[i]) + ".png",
+                 std::string("The 11 channels, ") + variant_label(kAllVariants[i]),
                  1500,
                  1150,
-                 std::string("Variant ") + kVariantLabel[i] + ", seed 1: " + r.forward_name() +
-                     " test, " + r.gaits.names[1] + " commanded over steps 100-199 (dashed lines)",
+                 std::string("Variant ") + variant_label(kAllVariants[i]) +
+                     ", seed 1: " + r.forward_name() + " test, " + r.gaits.names[1] +
+                     " commanded over steps 100-199 (dashed lines)",
                  {}};
     const auto channels = table1_channels();
     for (std::size_t k = 0; k < channels.size() && run; ++k) {
@@ -168,7 +166,7 @@ std::vector<FigureData> experiment_figures(const ExperimentResults& r) {
         [](const RunResult& x) { return top_curve(x, &EpochStats::recon_error); }));
     out.push_back(transition_figure(r, "rhand.RZ"));
     for (int i = 0; i < 4; ++i)
-        if (first_run(r, kVariants[i])) out.push_back(channels_figure(r, i));
+        if (first_run(r, kAllVariants[i])) out.push_back(channels_figure(r, i));
     return out;
 }
 

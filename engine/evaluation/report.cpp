@@ -13,9 +13,6 @@
 namespace tdbn {
 namespace {
 
-constexpr Variant kVariants[] = {Variant::kOriginal, Variant::kR, Variant::kS, Variant::kRS};
-constexpr const char* kVariantLabel[] = {"original", "R", "S", "R+S"};
-
 // The paper's Table 1 (method.md section 9), columns original / R / S / R+S; last row the mean.
 constexpr double kPaperTable1[12][4] = {
     {0.00597, 0.00797, 0.00866, 0.02491}, {0.01175, 0.01406, 0.01342, 0.01455},
@@ -118,7 +115,7 @@ void table1_paper_column_check(std::ostringstream& md, const Ctx& c) {
         int good = 0, n = 0, mean_out = 0;
         std::vector<int> out(channels.size(), 0);
         for (const RunResult& run : c.r.runs) {
-            if (run.variant != kVariants[i] || run.root_motion) continue;
+            if (run.variant != kAllVariants[i] || run.root_motion) continue;
             ++n;
             bool ok = std::abs(run.forward.mean_step_change_sd / kPaperTable1[channels.size()][i] -
                                1) <= 0.15;
@@ -128,7 +125,7 @@ void table1_paper_column_check(std::ostringstream& md, const Ctx& c) {
                     ++out[k], ok = false;
             good += ok;
         }
-        md << ' ' << kVariantLabel[i] << ' ' << good << " of " << n;
+        md << ' ' << variant_label(kAllVariants[i]) << ' ' << good << " of " << n;
         std::string misses = mean_out ? "mean out in " + std::to_string(mean_out) : "";
         for (std::size_t k = 0; k < channels.size(); ++k)
             if (out[k])
@@ -149,8 +146,8 @@ void table1(std::ostringstream& md, const Ctx& c) {
           "Smaller is smoother.\n\n";
     md << "| channel | training data |";
     for (int i = 0; i < 4; ++i)
-        md << (c.paper ? std::string(" paper ") + kVariantLabel[i] + " |" : "") << " ours "
-           << kVariantLabel[i] << " |";
+        md << (c.paper ? std::string(" paper ") + variant_label(kAllVariants[i]) + " |" : "")
+           << " ours " << variant_label(kAllVariants[i]) << " |";
     md << "\n|---|---|" << (c.paper ? "---|---|---|---|---|---|---|---|\n" : "---|---|---|---|\n");
     for (std::size_t k = 0; k <= channels.size(); ++k) {
         const bool mean_row = k == channels.size();
@@ -159,7 +156,7 @@ void table1(std::ostringstream& md, const Ctx& c) {
                                    : r.data.smoothness.step_change_sd[k])
            << " |";
         for (int i = 0; i < 4; ++i) {
-            const Stat s = c.stat_of(kVariants[i], [&](const RunResult& run) {
+            const Stat s = c.stat_of(kAllVariants[i], [&](const RunResult& run) {
                 return mean_row ? run.forward.mean_step_change_sd : run.forward.step_change_sd[k];
             });
             if (c.paper) md << ' ' << fmt("%.5f", kPaperTable1[k][i]) << " |";
@@ -188,7 +185,7 @@ void table1(std::ostringstream& md, const Ctx& c) {
            << " |";
         for (int i = 0; i < 4; ++i)
             md << ' '
-               << pm(c.stat_of(kVariants[i],
+               << pm(c.stat_of(kAllVariants[i],
                                [&](const RunResult& run) {
                                    return mean_row ? run.forward.mean_angle_sd
                                                    : run.forward.angle_sd[k];
@@ -199,17 +196,17 @@ void table1(std::ostringstream& md, const Ctx& c) {
     }
     md << "\nMirror test (" << r.mirror_name() << "), definition A, mean of the 11 channels:";
     for (int i = 0; i < 4; ++i)
-        md << ' ' << kVariantLabel[i] << ' '
-           << pm(c.stat("smoothness_" + r.mirror_name() + "_mean", kVariants[i]))
+        md << ' ' << variant_label(kAllVariants[i]) << ' '
+           << pm(c.stat("smoothness_" + r.mirror_name() + "_mean", kAllVariants[i]))
            << (i < 3 ? ";" : ".\n\n");
     md << "Differences from the original variant (definition A mean; difference of means against "
           "the larger SD over seeds):\n\n";
     const std::string mean_key = "smoothness_" + r.forward_name() + "_mean";
     const Stat base = c.stat(mean_key, Variant::kOriginal);
     for (int i = 1; i < 4; ++i) {
-        const Stat s = c.stat(mean_key, kVariants[i]);
+        const Stat s = c.stat(mean_key, kAllVariants[i]);
         const double diff = s.mean - base.mean, spread = std::max(s.sd, base.sd);
-        md << "- " << kVariantLabel[i] << ": " << fmt("%+.5f", diff) << " (spread "
+        md << "- " << variant_label(kAllVariants[i]) << ": " << fmt("%+.5f", diff) << " (spread "
            << fmt("%.5f", spread) << "): "
            << (std::abs(diff) > 2 * spread ? "larger than twice the spread"
                                            : "within twice the spread over seeds")
@@ -238,12 +235,12 @@ void responsiveness(std::ostringstream& md, const Ctx& c) {
     for (std::size_t k = 0; k < ts.size(); ++k) md << "---|";
     md << '\n';
     for (int i = 0; i < 4; ++i) {
-        md << "| " << kVariantLabel[i] << " |";
+        md << "| " << variant_label(kAllVariants[i]) << " |";
         for (const Transition& t : ts) {
             const std::string key = "steps_" + r.gaits.names[static_cast<std::size_t>(t.from)] +
                                     "_to_" + r.gaits.names[static_cast<std::size_t>(t.to)] +
                                     "_in_" + t.test;
-            const Stat s = c.stat(key, kVariants[i]);
+            const Stat s = c.stat(key, kAllVariants[i]);
             md << ' ' << pm(s, "%.1f")
                << (s.n < r.options.seeds
                        ? " (" + std::to_string(s.n) + " of " + std::to_string(r.options.seeds) + ")"
@@ -273,16 +270,16 @@ void stability(std::ostringstream& md, const Ctx& c) {
     for (int i = 0; i < 4; ++i) {
         int good = 0, n = 0;
         for (const RunResult& x : r.runs)
-            if (x.variant == kVariants[i] && !x.root_motion) {
+            if (x.variant == kAllVariants[i] && !x.root_motion) {
                 ++n;
                 good += x.stability.settled_min >= 0.5 && x.stability.settled_max <= 1.5;
             }
-        const Stat within = c.stat("cycles_within", kVariants[i]);
-        md << "| " << kVariantLabel[i] << " | "
-           << pm(c.stat("settled_cycle_min", kVariants[i]), "%.2fx") << " | "
-           << pm(c.stat("settled_cycle_max", kVariants[i]), "%.2fx") << " | " << good << " of " << n
-           << " | " << pm(c.stat("cycle_min", kVariants[i]), "%.2fx") << " | "
-           << pm(c.stat("cycle_max", kVariants[i]), "%.2fx") << " | "
+        const Stat within = c.stat("cycles_within", kAllVariants[i]);
+        md << "| " << variant_label(kAllVariants[i]) << " | "
+           << pm(c.stat("settled_cycle_min", kAllVariants[i]), "%.2fx") << " | "
+           << pm(c.stat("settled_cycle_max", kAllVariants[i]), "%.2fx") << " | " << good << " of "
+           << n << " | " << pm(c.stat("cycle_min", kAllVariants[i]), "%.2fx") << " | "
+           << pm(c.stat("cycle_max", kAllVariants[i]), "%.2fx") << " | "
            << fmt("%.1f%%", 100 * within.mean) << " ± " << fmt("%.1f%%", 100 * within.sd) << " |\n";
     }
 }
@@ -303,9 +300,9 @@ void foot_skating(std::ostringstream& md, const Ctx& c) {
     md << "| training data, in place | " << fmt("%.3f", r.data.skating_in_place.speed) << " | "
        << fmt("%.0f%%", 100 * r.data.skating_in_place.contact_fraction) << " |\n";
     for (int i = 0; i < 4; ++i) {
-        const Stat share = c.stat("foot_contact_share", kVariants[i]);
-        md << "| " << kVariantLabel[i] << " (in place) | "
-           << pm(c.stat("foot_skating_m_s", kVariants[i]), "%.3f") << " | "
+        const Stat share = c.stat("foot_contact_share", kAllVariants[i]);
+        md << "| " << variant_label(kAllVariants[i]) << " (in place) | "
+           << pm(c.stat("foot_skating_m_s", kAllVariants[i]), "%.3f") << " | "
            << fmt("%.0f%%", 100 * share.mean) << " ± " << fmt("%.0f%%", 100 * share.sd) << " |\n";
     }
 }
@@ -383,7 +380,8 @@ void on_the_ground(std::ostringstream& md, const Ctx& c) {
            << " |\n";
     };
     for (int i = 0; i < 4; ++i)
-        row(std::string(kVariantLabel[i]) + " (travel by the feet)", kVariants[i], false);
+        row(std::string(variant_label(kAllVariants[i])) + " (travel by the feet)", kAllVariants[i],
+            false);
     if (c.has_root_motion())
         row("original + root motion (travel by the model)", Variant::kOriginal, true);
 }
@@ -403,8 +401,8 @@ void held_out(std::ostringstream& md, const Ctx& c) {
            << list_files(r.config.data.gaits[static_cast<std::size_t>(g)].held_out);
     md << "), each under its own gait's command.\n\n| variant | MSE |\n|---|---|\n";
     for (int i = 0; i < 4; ++i)
-        md << "| " << kVariantLabel[i] << " | " << pm(c.stat("heldout_mse", kVariants[i]))
-           << " |\n";
+        md << "| " << variant_label(kAllVariants[i]) << " | "
+           << pm(c.stat("heldout_mse", kAllVariants[i])) << " |\n";
 }
 
 void analysis(std::ostringstream& md, const Ctx& c) {
@@ -441,12 +439,12 @@ void analysis(std::ostringstream& md, const Ctx& c) {
            << fmt("%.1f", n.delay_mean) << " | " << fmt("%.0f", n.delay_max) << " | " << n.missed
            << " of " << n.splices << " |\n";
         for (int i = 0; i < 4; ++i) {
-            Stat share = c.stat("recognition_heldout_share", kVariants[i]);
+            Stat share = c.stat("recognition_heldout_share", kAllVariants[i]);
             share.mean *= 100, share.sd *= 100;
-            md << "| model, " << kVariantLabel[i] << " | " << pm(share, "%.1f%%") << " | "
-               << pm(c.stat("switch_delay_mean_steps", kVariants[i]), "%.1f") << " | "
-               << pm(c.stat("switch_delay_max_steps", kVariants[i]), "%.1f") << " | "
-               << pm(c.stat("switches_missed", kVariants[i]), "%.1f") << " |\n";
+            md << "| model, " << variant_label(kAllVariants[i]) << " | " << pm(share, "%.1f%%")
+               << " | " << pm(c.stat("switch_delay_mean_steps", kAllVariants[i]), "%.1f") << " | "
+               << pm(c.stat("switch_delay_max_steps", kAllVariants[i]), "%.1f") << " | "
+               << pm(c.stat("switches_missed", kAllVariants[i]), "%.1f") << " |\n";
         }
     }
     md << "\nHesitation after a command change: the longest stretch in which a leg stops swinging "
@@ -457,8 +455,8 @@ void analysis(std::ostringstream& md, const Ctx& c) {
        << "-step stability run, against the longest in any training clip: " << d.hesitation_steps
        << " steps.\n\n| variant | longest still leg, steps |\n|---|---|\n";
     for (int i = 0; i < 4; ++i)
-        md << "| " << kVariantLabel[i] << " | "
-           << pm(c.stat("hesitation_steps", kVariants[i]), "%.1f") << " |\n";
+        md << "| " << variant_label(kAllVariants[i]) << " | "
+           << pm(c.stat("hesitation_steps", kAllVariants[i]), "%.1f") << " |\n";
 }
 
 void cost(std::ostringstream& md, const Ctx& c) {
@@ -472,7 +470,7 @@ void cost(std::ostringstream& md, const Ctx& c) {
           "loaded data and what the parent "
           "held at that moment; `bench_training` measures a lone training process.\n\n| stage |";
     for (int i = 0; i < 4; ++i)
-        md << " ours " << kVariantLabel[i] << " |" << (c.paper ? " paper |" : "");
+        md << " ours " << variant_label(kAllVariants[i]) << " |" << (c.paper ? " paper |" : "");
     md << "\n|---|" << (c.paper ? "---|---|---|---|---|---|---|---|\n" : "---|---|---|---|\n");
     const char* stages[] = {"layer 1 (RBMs), s",
                             "layer 2 (temporal), s",
@@ -483,7 +481,7 @@ void cost(std::ostringstream& md, const Ctx& c) {
     for (int k = 0; k < 6; ++k) {
         md << "| " << stages[k] << " |";
         for (int i = 0; i < 4; ++i) {
-            const Stat s = c.stat_of(kVariants[i], [k](const RunResult& x) {
+            const Stat s = c.stat_of(kAllVariants[i], [k](const RunResult& x) {
                 switch (k) {
                     case 0:
                         return x.layer1_seconds;

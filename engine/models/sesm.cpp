@@ -2,19 +2,21 @@
 
 namespace tdbn {
 
-const char* variant_name(Variant v) {
-    switch (v) {
-        case Variant::kOriginal:
-            return "original";
-        case Variant::kR:
-            return "r";
-        case Variant::kS:
-            return "s";
-        case Variant::kRS:
-            return "rs";
-    }
-    return "?";
-}
+namespace {
+
+// Each variant's option name and table label, indexed by the enum.
+struct VariantNames {
+    const char* name;
+    const char* label;
+};
+constexpr VariantNames kVariantNames[] = {
+    {"original", "original"}, {"r", "R"}, {"s", "S"}, {"rs", "R+S"}};
+
+}  // namespace
+
+const char* variant_name(Variant v) { return kVariantNames[static_cast<int>(v)].name; }
+
+const char* variant_label(Variant v) { return kVariantNames[static_cast<int>(v)].label; }
 
 bool variant_parse(const std::string& t, Variant& out) {
     if (t == "original" || t == "orig")

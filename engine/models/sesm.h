@@ -5,6 +5,7 @@
 //                update direction -alpha_s * dh/dz * dz/dtheta,
 //                dh/dz = 2 l(z) l'(z) / (1 + l(z)^2), l'(z) = g l(z) (1 - l(z)).
 
+#include <array>
 #include <string>
 
 #include "models/linear_algebra.h"
@@ -14,8 +15,14 @@ namespace tdbn {
 // The four variants of the paper.
 enum class Variant { kOriginal, kR, kS, kRS };
 
-// "original", "r", "s", "rs"
+// Every variant, in the paper's order (the columns of its tables).
+inline constexpr std::array<Variant, 4> kAllVariants = {Variant::kOriginal, Variant::kR,
+                                                        Variant::kS, Variant::kRS};
+
+// "original", "r", "s", "rs": the name in options and file names.
 const char* variant_name(Variant v);
+// "original", "R", "S", "R+S": the label in tables, figures and panels.
+const char* variant_label(Variant v);
 // Parses "original" | "r" | "s" | "rs" (also "R", "S", "R+S"); false if unknown.
 bool variant_parse(const std::string& text, Variant& out);
 
