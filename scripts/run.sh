@@ -8,8 +8,9 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 
 bash scripts/setup.sh
-cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release
-cmake --build build -j "$(nproc)"
+source scripts/build_env.sh
+cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release "${TDBN_CMAKE_LAUNCHER[@]}"
+cmake --build build -j "$(nproc)" --target apps   # the tools only: scripts/test.sh builds the rest
 
 if [ -n "${DISPLAY:-}" ] && [ -x build/viewer/tdbn-viewer ]; then
     echo "starting tdbn-viewer (W walk, R run, space pause, F12 screenshot, Esc quit)"

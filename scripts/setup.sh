@@ -4,11 +4,11 @@
 set -euo pipefail
 
 packages=(
-    build-essential cmake ninja-build pkg-config git
+    build-essential cmake ninja-build pkg-config git ccache
     libeigen3-dev nlohmann-json3-dev libcli11-dev doctest-dev libstb-dev
     libglfw3-dev libglm-dev libimgui-dev libfreetype-dev libosmesa6-dev libpng-dev libgl-dev
     xvfb xauth
-    clang-14 libclang-rt-14-dev
+    clang-14 libclang-rt-14-dev clang-format-14
 )
 
 missing=()
