@@ -30,8 +30,10 @@ pkg_check_modules(STB REQUIRED IMPORTED_TARGET GLOBAL stb)
 
 # Flags shared by every target of ours.
 add_library(tdbn_options INTERFACE)
+# GCC 12 warns falsely inside std::string's inlined copies (PR 105329, 105651), more often with the
+# precompiled headers' inlining: -Wrestrict, -Wstringop-overflow and -Warray-bounds are off for GCC.
 target_compile_options(tdbn_options INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wno-unused-parameter
-  $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)  # GCC 12 false positives in std::string (PR 105329)
+  $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict -Wno-stringop-overflow -Wno-array-bounds>)
 if(TDBN_WERROR)
   target_compile_options(tdbn_options INTERFACE -Werror)
 endif()

@@ -7,9 +7,8 @@ namespace tdbn {
 std::string motion_csv_format(const Skeleton& s, const Motion& m, const GaitVocabulary& gaits,
                               const std::vector<GaitCommand>& commands) {
     std::string out = "step,time_s";
-    // Appended piece by piece: GCC 12 warns falsely on `"," + std::string` (PR 105329).
-    for (const std::string& g : gaits.names) (out += ",command.") += g;
-    for (int c = 0; c < s.channel_count(); ++c) (out += ',') += s.channel_label(c);
+    for (const std::string& g : gaits.names) out += ",command." + g;
+    for (int c = 0; c < s.channel_count(); ++c) out += "," + s.channel_label(c);
     out += '\n';
     auto num = [&](double v) { append_shortest(out, v); };
     for (int f = 0; f < m.frame_count(); ++f) {
