@@ -7,6 +7,7 @@
 #include <filesystem>
 
 #include "commands.h"
+#include "core/atomic_file.h"
 #include "core/child_process.h"
 #include "data_options.h"
 #include "evaluation/figures.h"
@@ -19,6 +20,7 @@ namespace {
 
 struct ExperimentArgs {
     std::string config, viewer;
+    double viewer_timeout = 600;
     ExperimentOptions options;
     DataOptions data_options;
     bool force = false;
@@ -37,7 +39,8 @@ std::string find_viewer(const std::string& given) {
 
 // Figure 5 from the viewer's offscreen renderer, run as a separate program (the command line
 // links no GL), on the seed-1 models. Returns "" on success, else why not.
-std::string contact_sheet(const ExperimentResults& r, const std::string& viewer_option) {
+std::string contact_sheet(const ExperimentResults& r, const std::string& viewer_option,
+                          double time_limit_s) {
     namespace fs = std::filesystem;
     const std::string viewer = find_viewer(viewer_option);
     if (viewer.empty()) return "tdbn-viewer was not found beside tdbn (build it, or pass --viewer)";
@@ -51,10 +54,12 @@ std::string contact_sheet(const ExperimentResults& r, const std::string& viewer_
     std::vector<char*> argv;
     for (auto& a : args) argv.push_back(a.data());
     argv.push_back(nullptr);
-    const auto code = child_run([&] {
-        ::execv(argv[0], argv.data());
-        return 127;
-    });
+    const auto code = child_run(
+        [&] {
+            ::execv(argv[0], argv.data());
+            return 127;
+        },
+        time_limit_s);
     if (!code || code.value() != 0)
         return viewer + " failed (" + (code ? "see its message above" : code.error().message) + ")";
     return "";
@@ -64,16 +69,18 @@ int run(ExperimentArgs a) {
     auto cfg = config_with_options(a.config, a.data_options);
     if (!cfg) return report_error(cfg.error().message);
     const GaitConfig& config = cfg.value();
-    if (!a.force && std::filesystem::exists(a.options.out + "/report.md"))
-        return report_error(a.options.out +
-                            "/report.md: already exists (use --force to overwrite)");
+    if (auto st = output_folder_allowed(a.options.out); !st)
+        return report_error("--out " + st.error().message);
+    if (std::filesystem::is_directory(a.options.out))
+        if (auto st = output_allowed(a.options.out + "/report.md", a.force); !st)
+            return report_error(st.error().message);
     a.options.command_line = command_line();
     a.options.config_source = a.config;
     auto results = experiment_run(config, a.options);
     if (!results) return report_error(results.error().message);
     const ExperimentResults& r = results.value();
     std::vector<ReportFigure> figures;
-    const std::string sheet = contact_sheet(r, a.viewer);
+    const std::string sheet = contact_sheet(r, a.viewer, a.viewer_timeout);
     figures.push_back({"fig5_contact_sheet.png",
                        "Figure 5, snapshots across the transitions (seed 1 of each variant, drawn "
                        "by `tdbn-viewer --contact-sheet`; " +
@@ -117,6 +124,11 @@ void register_experiment(CLI::App& app, int& exit_code) {
     cmd->add_option("--out", a->options.out, "Output folder")->capture_default_str();
     cmd->add_option("--viewer", a->viewer,
                     "tdbn-viewer, for the contact sheet (default: found beside tdbn)");
+    cmd->add_option("--viewer-timeout", a->viewer_timeout,
+                    "Seconds the contact sheet's viewer may take; then it is stopped and the "
+                    "report is written without the sheet (1..86400)")
+        ->check(bounded(1, 86400))
+        ->capture_default_str();
     cmd->add_flag("--force", a->force, "Overwrite an existing report");
     cmd->add_flag("!--no-root-motion", a->options.root_motion,
                   "Leave out the root-motion extension runs");

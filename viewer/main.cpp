@@ -5,6 +5,7 @@
 #include <string>
 
 #include "app/run.h"
+#include "core/atomic_file.h"
 #include "core/bounded_number.h"
 #include "core/text_scanner.h"
 
@@ -41,8 +42,9 @@ int run(int argc, char** argv) {
                    "Heading script: target heading in degrees from a step, e.g. 0@0,90@150 "
                    "(turning is edited, not learned)");
     cli.add_option("--frames", o.frames,
-                   "Render this many frames (one model step each), then stop (0..1000000)")
-        ->check(bounded(0, kMaxFrames, true));
+                   "Render this many frames (one model step each), then stop (1..1000000; "
+                   "without it the window runs until closed, headless renders 300)")
+        ->check(bounded(1, kMaxFrames, true));
     cli.add_flag("--quit", o.quit, "Exit after --frames (the default when --frames is given)");
     cli.add_option("--speed", o.speed, "Playback speed 0.1 .. 4")->check(bounded(0.1, 4.0));
     cli.add_option("--blend-rate", o.blend_rate,
@@ -50,9 +52,11 @@ int run(int argc, char** argv) {
         ->check(bounded(0.001, 1.0));
     std::string size = "1280x720";
     cli.add_option("--size", size, "Window size WxH (64..4096 each)");
-    cli.add_option("--screenshot", o.screenshot, "Write a PNG of the last frame");
+    cli.add_option("--screenshot", o.screenshot,
+                   "Write a PNG of the last frame (an existing file only with --force)");
     cli.add_option("--frame-log", o.frame_log,
-                   "Write a CSV row per frame (step, command, channels)");
+                   "Write a CSV row per frame (step, command, channels; an existing file only "
+                   "with --force)");
     cli.add_flag("--benchmark", o.benchmark, "Print frame timing as JSON at exit");
     cli.add_flag("--no-plots", o.no_plots, "Start with the plot panel closed");
     cli.add_flag("--joints", o.joints, "Mark the joints over the bodies");
@@ -68,11 +72,14 @@ int run(int argc, char** argv) {
     cli.add_flag("--headless", o.headless, "Render offscreen (OSMesa, no display) into PNG frames");
     cli.add_option("--out", o.out,
                    "Headless: folder for frame_NNNNN.png (and frames.mp4 with ffmpeg)");
-    cli.add_flag("--force", o.force, "Headless: overwrite the frames already in --out");
+    cli.add_flag("--force", o.force,
+                 "Replace existing outputs: the frames in --out (all of them), --screenshot, "
+                 "--frame-log, --contact-sheet (regular files only)");
     cli.add_flag("--ui", o.ui, "Headless: draw the panels too");
     cli.add_flag("!--no-video", o.video, "Headless: no MP4 even when ffmpeg is installed");
     cli.add_option("--contact-sheet", o.contact_sheet,
-                   "Headless: write the walk/run transition contact sheet (PNG)");
+                   "Headless: write the walk/run transition contact sheet (PNG; an existing file "
+                   "only with --force)");
     cli.add_option("--threads", o.threads, "Headless: PNG encoder threads (1..16)")
         ->check(bounded(1, 16, true));
     cli.add_option("--assets", o.assets, "Folder with models/*.tdbn");
@@ -93,6 +100,18 @@ int run(int argc, char** argv) {
     o.width = std::stoi(size.substr(0, x));
     o.height = std::stoi(size.substr(x + 1));
     if (!o.contact_sheet.empty()) o.headless = true;
+    if (!o.clip_asf.empty() && o.clip.empty())
+        return error("--clip-asf " + o.clip_asf +
+                     ": given without --clip (it is the clip's skeleton)");
+    if (!o.export_dir.empty())
+        if (auto st = tdbn::output_folder_allowed(o.export_dir); !st)
+            return error("--export-dir " + st.error().message);
+    // Every output is checked before any model is loaded or frame rendered.
+    if (auto st = tdbn::outputs_allowed({o.screenshot, o.frame_log, o.contact_sheet}, o.force); !st)
+        return error(st.error().message);
+    if (o.headless && o.contact_sheet.empty())
+        if (auto st = tdbn::output_folder_allowed(o.out); !st)
+            return error("--out " + st.error().message);
     return o.headless ? tdbn::viewer::run_headless(o) : tdbn::viewer::run_window(o);
 }
 

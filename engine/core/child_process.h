@@ -12,7 +12,9 @@ namespace tdbn {
 // called child_run ends (PR_SET_PDEATHSIG), and exits at once when the parent was already gone
 // before that was set up. The child ends with body's return value as its exit code (an exception
 // escaping body is printed and gives 1). Returns that exit code, or an Error when the fork failed
-// or the child was killed by a signal. stdout and stderr are flushed before the fork.
-Result<int> child_run(const std::function<int()>& body);
+// or the child was killed by a signal. stdout and stderr are flushed before the fork. A child
+// still running after `time_limit_s` seconds is killed (SIGKILL), with the processes it started
+// (it runs in its own process group), and gives an Error saying so.
+Result<int> child_run(const std::function<int()>& body, double time_limit_s);
 
 }  // namespace tdbn

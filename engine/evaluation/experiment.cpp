@@ -22,6 +22,8 @@ namespace tdbn {
 namespace {
 
 constexpr int kTestSteps = 300, kFirstSwitch = 100, kSecondSwitch = 200;
+// Longest one training child may run (a day; the reference training takes minutes).
+constexpr double kTrainingTimeLimit = 86400;
 
 double peak_rss_mb() {
     rusage u{};
@@ -88,7 +90,8 @@ int train_child(const TrainingSet& set, const GaitConfig& cfg, Variant v, std::u
 Status train_in_child(const TrainingSet& set, const GaitConfig& cfg, Variant v, std::uint64_t seed,
                       int threads, const std::string& model_path, const std::string& json_path) {
     const auto code =
-        child_run([&] { return train_child(set, cfg, v, seed, threads, model_path, json_path); });
+        child_run([&] { return train_child(set, cfg, v, seed, threads, model_path, json_path); },
+                  kTrainingTimeLimit);
     if (!code || code.value() != 0)
         return Error{"training " + model_path + " failed (" +
                      (code ? "see the message above" : code.error().message) + ")"};

@@ -93,7 +93,7 @@ TEST_CASE("a FileTransaction writes every output or none") {
         REQUIRE(files.add(dir.path + "/a.txt", "A").ok());
         auto bad = files.add(dir.path + "/missing/b.txt", "B");
         REQUIRE(!bad.ok());
-        CHECK(contains(bad.error().message, dir.path + "/missing/b.txt: cannot open for writing"));
+        CHECK(contains(bad.error().message, dir.path + "/missing/b.txt: the folder " + dir.path + "/missing does not exist"));
         CHECK(!fs::exists(dir.path + "/a.txt"));  // nothing appears before commit
     }
     CHECK(dir.names().empty());  // the uncommitted temporary of a.txt is gone too
@@ -135,21 +135,41 @@ TEST_CASE(
 }
 
 TEST_CASE("child_run returns the child's exit code, and reports a signal or an exception") {
-    auto ok = child_run([] { return 0; });
+    auto ok = child_run([] { return 0; }, 60);
     REQUIRE(ok.ok());
     CHECK(ok.value() == 0);
-    auto three = child_run([] { return 3; });
+    auto three = child_run([] { return 3; }, 60);
     REQUIRE(three.ok());
     CHECK(three.value() == 3);
-    auto thrown = child_run([]() -> int { throw std::runtime_error("boom"); });
+    auto thrown = child_run([]() -> int { throw std::runtime_error("boom"); }, 60);
     REQUIRE(thrown.ok());
     CHECK(thrown.value() == 1);
-    auto killed = child_run([] {
-        ::raise(SIGKILL);
-        return 0;
-    });
+    auto killed = child_run(
+        [] {
+            ::raise(SIGKILL);
+            return 0;
+        },
+        60);
     REQUIRE(!killed.ok());
     CHECK(contains(killed.error().message, "killed by signal 9"));
+}
+
+TEST_CASE("child_run stops a child that passes its time limit, with a message") {
+    for (const double limit : {0.2, 0.5}) {
+        const auto start = std::chrono::steady_clock::now();
+        auto hung = child_run(
+            [] {
+                for (;;) ::pause();  // waits for ever, as a hung viewer would
+                return 0;
+            },
+            limit);
+        const double took =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        REQUIRE(!hung.ok());
+        CHECK(contains(hung.error().message, "did not finish within its time limit"));
+        CHECK(took >= limit);
+        CHECK(took < limit + 2);
+    }
 }
 
 TEST_CASE("a child started with child_run dies when its parent is killed") {
@@ -159,13 +179,15 @@ TEST_CASE("a child started with child_run dies when its parent is killed") {
     REQUIRE(parent >= 0);
     if (parent == 0) {
         // The parent: starts the child and waits for it; the test kills it meanwhile.
-        auto code = child_run([&] {
-            file_write_atomic(pid_file, std::to_string(::getpid())).ok();
-            std::this_thread::sleep_for(std::chrono::seconds(3));
-            file_write_atomic(late_file, "the child outlived its parent")
-                .ok();  // must never happen
-            return 0;
-        });
+        auto code = child_run(
+            [&] {
+                file_write_atomic(pid_file, std::to_string(::getpid())).ok();
+                std::this_thread::sleep_for(std::chrono::seconds(3));
+                file_write_atomic(late_file, "the child outlived its parent")
+                    .ok();  // must never happen
+                return 0;
+            },
+            60);
         ::_exit(code.ok() ? code.value() : 99);
     }
     pid_t child = 0;

@@ -8,6 +8,7 @@
 #include "capture/png_file.h"
 #include "capture/png_sequence.h"
 #include "capture/video_pipe.h"
+#include "core/atomic_file.h"
 #include "platform/offscreen.h"
 #include "render/gl_api.h"
 
@@ -56,12 +57,17 @@ int frames(ViewerOptions o) {
     std::string error;
     if (!app.init(o, error)) return fail(error);
     if (benchmark) app.stages().enable();
+    // The frames and the video are staged and replace an earlier run's as a whole.
+    FrameFolder folder;
+    if (auto st = folder.open(o.out, "frame", {"frames.mp4"}, o.force); !st)
+        return fail(st.error().message);
     PngSequence pngs;
-    if (!pngs.open(o.out, "frame", o.width, o.height, o.threads, error, o.force))
+    if (!pngs.open(folder.staging(), "frame", o.width, o.height, o.threads, error, true))
         return fail(error);
     VideoPipe video;
     if (o.video && ffmpeg_available() &&
-        !video.open(o.out + "/frames.mp4", o.width, o.height, app.view().step_rate, error))
+        !video.open(folder.staging() + "/frames.mp4", o.width, o.height, app.view().step_rate,
+                    error))
         return fail(error);
     const auto start = std::chrono::steady_clock::now();
     auto last = start;
@@ -88,6 +94,7 @@ int frames(ViewerOptions o) {
     if (!pngs_ok) return fail(error);
     if (!video.close(error)) return fail(error);
     if (!app.write_outputs(o.width, o.height, error)) return fail(error);
+    if (auto st = folder.commit(); !st) return fail(st.error().message);
     app.shutdown();
     if (benchmark) {
         std::printf(

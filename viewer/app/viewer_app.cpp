@@ -8,8 +8,10 @@
 #include <fstream>
 #include <glm/gtc/matrix_transform.hpp>
 #include <numbers>
+#include <sstream>
 
 #include "capture/png_file.h"
+#include "core/atomic_file.h"
 #include "synthesis/command_script.h"
 
 // [SECTION] helpers: labels, colours, the checks of files and folders the user names
@@ -802,15 +804,16 @@ bool ViewerApp::write_outputs(int w, int h, std::string& error) {
     if (!options_.screenshot.empty() && !save_screenshot(options_.screenshot, w, h, error))
         return false;
     if (!options_.frame_log.empty()) {
-        std::ofstream out(options_.frame_log);
-        if (!out) {
-            error = options_.frame_log + ": cannot write the frame log";
-            return false;
-        }
+        std::ostringstream out;
         out << "frame,step,command,root.RY,lfoot.RX,rfoot.RX\n";
         for (const auto& r : log_)
             out << r[0] << ',' << r[1] << ',' << r[2] << ',' << r[3] << ',' << r[4] << ',' << r[5]
                 << '\n';
+        // Checked against --force at start (viewer/main.cpp); written whole or not at all.
+        if (auto st = file_write_atomic(options_.frame_log, out.str(), true); !st) {
+            error = st.error().message;
+            return false;
+        }
     }
     if (options_.benchmark) {
         std::printf(
