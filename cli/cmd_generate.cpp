@@ -25,6 +25,7 @@ struct GenerateArgs {
     int steps = 300;
     double bvh_unit_m = 0.01;
     bool force = false;
+    const CLI::Option *commands_option = nullptr, *travel_option = nullptr;
 };
 
 // "step S, channel C" of the first value that is not finite, or "".
@@ -38,11 +39,15 @@ std::string first_non_finite(const Skeleton& s, const Motion& m) {
 }
 
 int run(const GenerateArgs& a) {
+    // Given empty is a mistake, not the default (as for --heading).
+    if (a.commands_option->count() > 0 && a.commands.empty())
+        return report_error("--commands: an empty script (leave the option out for the default)");
+    if (a.travel_option->count() > 0 && a.travel.empty())
+        return report_error("--travel: empty (feet, model or none)");
     if (a.out.empty() && a.amc.empty() && a.csv.empty())
         return report_error("nothing to write: give --out, --amc or --csv");
-    for (const std::string& p : {a.out, a.amc, a.csv})
-        if (!p.empty())
-            if (auto st = output_allowed(p, a.force); !st) return report_error(st.error().message);
+    if (auto st = outputs_allowed({a.out, a.amc, a.csv}, a.force); !st)
+        return report_error(st.error().message);
     auto model = gait_model_load(a.model);
     if (!model) return report_error(model.error().message);
     const GaitModel& m = model.value();
@@ -105,10 +110,11 @@ void register_generate(CLI::App& app, int& exit_code) {
     CLI::App* cmd =
         app.add_subcommand("generate", "Generate motion from a trained model and a command script");
     cmd->add_option("--model", a->model, "Trained model (.tdbn)")->required();
-    cmd->add_option("--commands", a->commands,
-                    "Command script of the model's gaits, e.g. walk@0,run@100,walk:0.5+run:0.5@200 "
-                    "(default: its first gait, the "
-                    "second from step 100, the first again from step 200)");
+    a->commands_option = cmd->add_option(
+        "--commands", a->commands,
+        "Command script of the model's gaits, e.g. walk@0,run@100,walk:0.5+run:0.5@200 "
+        "(default: its first gait, the "
+        "second from step 100, the first again from step 200)");
     cmd->add_option("--steps", a->steps, "Model steps to generate (1..100000)")
         ->check(bounded(1, kMaxSteps, true))
         ->capture_default_str();
@@ -118,7 +124,7 @@ void register_generate(CLI::App& app, int& exit_code) {
     cmd->add_option("--bvh-unit", a->bvh_unit_m,
                     "Metres per BVH unit (0.01: centimetres; 1e-6..1000)")
         ->check(bounded(kMinUnitMetres, kMaxUnitMetres));
-    cmd->add_option(
+    a->travel_option = cmd->add_option(
         "--travel", a->travel,
         "feet (in place models travel by their planted feet), model (root-motion channels) or none "
         "(default: model for root-motion models, feet otherwise)");

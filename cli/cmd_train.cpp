@@ -46,11 +46,12 @@ int run(const TrainArgs& a) {
     auto cfg = config_with_options(a.config, a.data_options);
     if (!cfg) return report_error(cfg.error().message);
     const GaitConfig& config = cfg.value();
-    if (auto st = output_allowed(a.out, a.force); !st) return report_error(st.error().message);
-    if (!a.log.empty())
-        if (auto st = output_allowed(a.log, a.force); !st) return report_error(st.error().message);
+    if (auto st = outputs_allowed({a.out, a.log}, a.force); !st)
+        return report_error(st.error().message);
     auto set = training_set_load(a.data, config);
     if (!set) return report_error(set.error().message);
+    if (auto st = training_names_utf8(a.data, config, set.value()); !st)
+        return report_error(st.error().message);
     for (const std::string& w : set.value().warnings) std::fprintf(stderr, "tdbn: %s\n", w.c_str());
     const bool tty = ::isatty(2);
     const int parts = static_cast<int>(config.parts.size());
@@ -88,10 +89,19 @@ int run(const TrainArgs& a) {
     TrainingCurves curves;
     auto model = gait_train(set.value(), config, variant, a.seed, a.threads, progress, &curves);
     if (!model) return report_error(model.error().message + " (no model written)");
+    // A model is written only when the model reader takes it back (every value in range and
+    // finite in its precision).
+    const std::string bytes = model_file_encode(gait_model_to_file(model.value()));
+    auto back = model_file_decode(bytes, a.out);
+    if (back) {
+        if (auto m = gait_model_from_file(back.value(), a.out); !m) back = m.error();
+    }
+    if (!back)
+        return report_error("the trained model would not load: " + back.error().message +
+                            " (no model written)");
     // The model and the log appear together or not at all.
     FileTransaction outputs(a.force);
-    if (auto st = outputs.add(a.out, model_file_encode(gait_model_to_file(model.value()))); !st)
-        return report_error(st.error().message);
+    if (auto st = outputs.add(a.out, bytes); !st) return report_error(st.error().message);
     if (!a.log.empty())
         if (auto st = outputs.add(a.log, curves_csv(curves, model.value().layout.part_names)); !st)
             return report_error(st.error().message + " (no model written)");

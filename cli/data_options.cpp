@@ -1,5 +1,7 @@
 #include "data_options.h"
 
+#include "core/text_scanner.h"
+
 namespace tdbn::cli {
 namespace {
 
@@ -73,6 +75,24 @@ Status DataOptions::apply(GaitConfig& config) const {
     if (!seed_clip.empty()) d.seed_clip = seed_clip;
     return gait_config_validate(
         config, "the data description (configuration and --gait/--held-out/--seed-clip options)");
+}
+
+Status training_names_utf8(const std::string& data_dir, const GaitConfig& config,
+                           const TrainingSet& set) {
+    if (!utf8_valid(data_dir))
+        return Error{"--data " + quote_token(data_dir) +
+                     ": the path is not valid UTF-8 (a model file stores it as text)"};
+    for (int j = 0; j < set.skeleton.joint_count(); ++j)
+        if (!utf8_valid(set.skeleton.joint_name(j)))
+            return Error{data_path(data_dir, config.data.skeleton) + ": joint name " +
+                         quote_token(set.skeleton.joint_name(j)) +
+                         " is not valid UTF-8 (a model file stores it as text)"};
+    for (const std::string& f : set.clips.files)
+        if (!utf8_valid(f))
+            return Error{quote_token(f) +
+                         ": the path is not valid UTF-8 (a model file stores it "
+                         "as text)"};
+    return Ok{};
 }
 
 Result<GaitConfig> config_with_options(const std::string& path, const DataOptions& options) {

@@ -47,6 +47,80 @@ Result<std::string> file_read_all(const std::string& path, std::size_t max_bytes
     return data;
 }
 
+FileLines::~FileLines() {
+    if (fd_ >= 0) ::close(fd_);
+}
+
+Status FileLines::open(const std::string& path) {
+    if (fd_ >= 0) ::close(fd_);
+    buffer_.clear();
+    last_.clear();
+    pos_ = line_ = 0;
+    eof_ = unread_ = false;
+    fd_ = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+    if (fd_ < 0) return Error{path + ": cannot open file for reading: " + std::strerror(errno)};
+    struct stat st {};
+    if (::fstat(fd_, &st) != 0)
+        return Error{path + ": cannot read the file's status: " + std::strerror(errno)};
+    if (S_ISDIR(st.st_mode)) return Error{path + ": is a folder, not a file"};
+    if (!S_ISREG(st.st_mode))
+        return Error{path + ": is not a regular file (a FIFO, socket or device)"};
+    size_ = static_cast<std::uint64_t>(st.st_size);
+    return Ok{};
+}
+
+bool FileLines::fill() {
+    constexpr std::size_t kBlock = 1 << 16, kMaxLine = 1 << 20;
+    if (eof_ || fd_ < 0) return false;
+    buffer_.erase(0, pos_);
+    pos_ = 0;
+    if (buffer_.size() > kMaxLine)
+        throw ParseFailure{line_ + 1,
+                           buffer_.find('\0') != std::string::npos
+                               ? "binary data (NUL byte) in a text file"
+                               : "a line longer than 1 MB (this is no motion text file)"};
+    const std::size_t old = buffer_.size();
+    buffer_.resize(old + kBlock);
+    ssize_t n = 0;
+    do n = ::read(fd_, buffer_.data() + old, kBlock);
+    while (n < 0 && errno == EINTR);
+    if (n < 0) throw ParseFailure{line_ + 1, std::string("read failed: ") + std::strerror(errno)};
+    buffer_.resize(old + static_cast<std::size_t>(n));
+    if (n == 0) eof_ = true;
+    return n > 0;
+}
+
+bool FileLines::next_line(std::string_view& line) {
+    if (unread_) {
+        unread_ = false;
+        ++line_;
+        line = last_;
+        return true;
+    }
+    std::size_t end = 0;
+    for (;;) {
+        end = buffer_.find('\n', pos_);
+        if (end != std::string::npos) break;
+        if (!fill()) {
+            if (pos_ >= buffer_.size()) return false;
+            if (!trim(std::string_view(buffer_).substr(pos_)).empty())
+                throw ParseFailure{line_ + 1,
+                                   "the last line has no line end (is the file cut short?)"};
+            end = buffer_.size();
+            break;
+        }
+    }
+    std::size_t stop = end;
+    if (stop > pos_ && buffer_[stop - 1] == '\r') --stop;
+    last_.assign(buffer_, pos_, stop - pos_);
+    pos_ = end + 1;
+    ++line_;
+    if (last_.find('\0') != std::string::npos)
+        throw ParseFailure{line_, "binary data (NUL byte) in a text file"};
+    line = last_;
+    return true;
+}
+
 bool TextScanner::next_line(std::string_view& line) {
     if (pos_ >= text_.size()) return false;
     last_start_ = pos_;
@@ -153,6 +227,36 @@ long parse_count(std::string_view token, std::size_t line, std::string_view what
         throw ParseFailure{line, std::string(what) + " " + std::to_string(value) +
                                      " is outside 0.." + std::to_string(max)};
     return value;
+}
+
+bool utf8_valid(std::string_view text) {
+    const auto* p = reinterpret_cast<const unsigned char*>(text.data());
+    const std::size_t n = text.size();
+    for (std::size_t i = 0; i < n;) {
+        const unsigned c = p[i];
+        std::size_t len = 0;
+        unsigned min = 0, code = 0;
+        if (c < 0x80) {
+            ++i;
+            continue;
+        } else if ((c & 0xE0) == 0xC0) {
+            len = 2, min = 0x80, code = c & 0x1F;
+        } else if ((c & 0xF0) == 0xE0) {
+            len = 3, min = 0x800, code = c & 0x0F;
+        } else if ((c & 0xF8) == 0xF0) {
+            len = 4, min = 0x10000, code = c & 0x07;
+        } else {
+            return false;
+        }
+        if (i + len > n) return false;
+        for (std::size_t k = 1; k < len; ++k) {
+            if ((p[i + k] & 0xC0) != 0x80) return false;
+            code = (code << 6) | (p[i + k] & 0x3F);
+        }
+        if (code < min || code > 0x10FFFF || (code >= 0xD800 && code <= 0xDFFF)) return false;
+        i += len;
+    }
+    return true;
 }
 
 }  // namespace tdbn

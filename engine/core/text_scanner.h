@@ -3,6 +3,7 @@
 // Handles LF and CRLF, tabs and runs of spaces; reports failures with a 1-based line number.
 
 #include <cstddef>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -48,6 +49,40 @@ class TextScanner {
     std::size_t line_ = 0;
 };
 
+// The lines of a regular file, read in blocks: a large file is never held whole, and a parser
+// that fails stops the reading at its first error. The interface of TextScanner; a NUL byte, a
+// line longer than 1 MB and a last line without a line end are each a ParseFailure at its line.
+// Not copyable.
+class FileLines {
+  public:
+    FileLines() = default;
+    FileLines(const FileLines&) = delete;
+    FileLines& operator=(const FileLines&) = delete;
+    ~FileLines();
+
+    // Opens `path`: a regular file only (a folder, FIFO or device is refused without blocking).
+    Status open(const std::string& path);
+    // The file's size in bytes when it was opened.
+    std::uint64_t size() const { return size_; }
+    // Next line (valid until the next call), or false at the end of the file.
+    bool next_line(std::string_view& line);
+    std::size_t line_number() const { return line_; }
+    // Puts the last line back so the next call returns it again.
+    void unread() {
+        unread_ = true;
+        --line_;
+    }
+
+  private:
+    bool fill();
+
+    int fd_ = -1;
+    std::uint64_t size_ = 0;
+    std::string buffer_, last_;
+    std::size_t pos_ = 0, line_ = 0;
+    bool eof_ = false, unread_ = false;
+};
+
 // Splits `line` at spaces and tabs into `out` (cleared first); no allocation when `out` has room.
 void split_fields(std::string_view line, std::vector<std::string_view>& out);
 
@@ -72,6 +107,9 @@ std::optional<Error> text_reject_binary(std::string_view text, const std::string
 // An Error "source:line: the last line has no line end" when `text` ends inside a line: a file
 // cut short (by a full disk or an interrupted copy) would otherwise read as a shorter whole.
 std::optional<Error> text_reject_unterminated(std::string_view text, const std::string& source);
+
+// True when `text` is well-formed UTF-8 (no stray, overlong or surrogate sequences).
+bool utf8_valid(std::string_view text);
 
 // Quotes a token for an error message, shortened and with control bytes escaped.
 std::string quote_token(std::string_view token);

@@ -1,6 +1,9 @@
 #include "gait/gait_config.h"
 
+#include <cmath>
+#include <map>
 #include <set>
+#include <type_traits>
 
 #include "core/text_scanner.h"
 
@@ -10,6 +13,12 @@ namespace {
 struct ConfigError {
     std::string what;
 };
+
+constexpr double kFloatMax = 3.4028234663852886e38;
+
+bool whole_int(double v) {
+    return std::isfinite(v) && v == std::floor(v) && v >= -2147483648.0 && v <= 2147483647.0;
+}
 
 // Reads keys of one JSON object, remembering which were used, so leftovers can be reported.
 class Section {
@@ -21,8 +30,26 @@ class Section {
     void get(const char* key, T& out) {
         used_.insert(key);
         if (!j_.contains(key)) return;
+        const nlohmann::json& v = j_.at(key);
+        if constexpr (std::is_same_v<T, int>) {
+            // 30.5 is not 30: a whole number, in the range of an int.
+            if (v.is_number() && !whole_int(v.get<double>()))
+                throw ConfigError{path_ + "." + key + " must be a whole number, not " +
+                                  quote_token(v.dump())};
+        } else if constexpr (std::is_same_v<T, std::vector<int>>) {
+            if (v.is_array())
+                for (const auto& e : v)
+                    if (e.is_number() && !whole_int(e.get<double>()))
+                        throw ConfigError{path_ + "." + key + " must list whole numbers, not " +
+                                          quote_token(e.dump())};
+        } else if constexpr (std::is_same_v<T, float>) {
+            // A value the model file could not hold (it stores floats) is refused here.
+            if (v.is_number() && !(std::fabs(v.get<double>()) <= kFloatMax))
+                throw ConfigError{path_ + "." + key + " must be a number within +-3.4e38, not " +
+                                  quote_token(v.dump())};
+        }
         try {
-            out = j_.at(key).get<T>();
+            out = v.get<T>();
         } catch (const nlohmann::json::exception&) {
             throw ConfigError{path_ + "." + key + " has the wrong type"};
         }
@@ -47,6 +74,11 @@ void require(bool ok, const std::string& what) {
     if (!ok) throw ConfigError{what};
 }
 
+// File and part names go into the model file (JSON): they must be UTF-8.
+void require_utf8(const std::string& text, const std::string& what) {
+    require(utf8_valid(text), what + " " + quote_token(text) + " is not valid UTF-8");
+}
+
 void read_schedule(Section& s, TrainingSchedule& t, const std::string& name) {
     s.get("epochs", t.epochs);
     s.get("batch_size", t.batch_size);
@@ -60,6 +92,9 @@ void read_schedule(Section& s, TrainingSchedule& t, const std::string& name) {
     s.get("temperature_initial", t.temperature_initial);
     s.get("temperature_factor", t.temperature_factor);
     s.get("temperature_every", t.temperature_every);
+}
+
+void check_schedule(const TrainingSchedule& t, const std::string& name) {
     require(t.epochs >= 0 && t.epochs <= 1000000, name + ".epochs must be in 0..1000000");
     require(t.batch_size >= 1 && t.batch_size <= 100000, name + ".batch_size must be in 1..100000");
     require(t.samples_per_epoch >= 0, name + ".samples_per_epoch must be >= 0");
@@ -72,7 +107,8 @@ void read_schedule(Section& s, TrainingSchedule& t, const std::string& name) {
     require(t.momentum_switch_epoch >= 0, name + ".momentum_switch_epoch must be >= 0");
     require(t.decay >= 0 && t.decay < 1, name + ".decay must be in [0, 1)");
     require(t.init_sd >= 0 && t.init_sd < 10, name + ".init_sd must be in [0, 10)");
-    require(t.temperature_initial > 0, name + ".temperature_initial must be positive");
+    require(t.temperature_initial > 0 && t.temperature_initial <= kMaxTemperature,
+            name + ".temperature_initial must be in (0, 1000]");
     require(t.temperature_factor > 0 && t.temperature_factor <= 1,
             name + ".temperature_factor must be in (0, 1]");
     require(t.temperature_every >= 1, name + ".temperature_every must be >= 1");
@@ -165,21 +201,89 @@ void check_data(const GaitConfig& c) {
     require(d.fps > 0 && d.fps <= 10000, "config.data.fps must be in (0, 10000]");
     if (auto st = gait_vocabulary_validate(d.vocabulary(), "config.data.gaits"); !st)
         throw ConfigError{st.error().message};
+    require_utf8(d.skeleton, "config.data.skeleton");
+    require_utf8(d.seed_clip, "config.data.seed_clip");
+    std::map<std::string, std::string> part_of;  // bone -> its body part
+    for (const BodyPart& p : c.parts) {
+        require_utf8(p.name, "config.features.parts[].name");
+        for (const std::string& b : p.bones) {
+            require_utf8(b, "config.features.parts[].bones");
+            const auto [it, fresh] = part_of.emplace(b, p.name);
+            require(fresh, "config.features.parts: bone " + quote_token(b) +
+                               " is listed in two body parts (" + quote_token(it->second) +
+                               " and " + quote_token(p.name) + ")");
+        }
+    }
+    // Each file is one clip of one gait: training or held out, never both, never twice.
+    std::map<std::string, std::string> owner;  // file -> "gait 'walk'" or "held-out of 'walk'"
     for (const GaitClips& g : d.gaits) {
         require(!g.clips.empty(),
                 "config.data.gaits: gait '" + g.name + "' lists no training clips");
-        for (const auto& list : {g.clips, g.held_out})
-            for (const std::string& f : list)
+        for (const auto* list : {&g.clips, &g.held_out})
+            for (const std::string& f : *list) {
                 require(!f.empty(),
                         "config.data.gaits: gait '" + g.name + "' lists an empty file name");
+                require_utf8(f, "config.data.gaits: a clip of gait '" + g.name + "'");
+                const std::string here = list == &g.clips
+                                             ? "the training clips of '" + g.name + "'"
+                                             : "the held-out clips of '" + g.name + "'";
+                const auto [it, fresh] = owner.emplace(f, here);
+                require(fresh, "config.data.gaits: clip " + quote_token(f) + " is listed in " +
+                                   it->second +
+                                   (it->second == here ? " twice" : " and in " + here) +
+                                   " (each clip belongs to one list, once)");
+            }
     }
     if (!d.seed_frames.empty()) {
         require(static_cast<int>(d.seed_frames.size()) == c.model.history,
                 "config.data.seed_frames must list layer2.history (" +
                     std::to_string(c.model.history) + ") frames");
-        for (int f : d.seed_frames)
+        for (std::size_t k = 0; k < d.seed_frames.size(); ++k) {
+            const int f = d.seed_frames[k];
             require(f >= 0 && f <= 100000000, "config.data.seed_frames must be in 0..100000000");
+            if (k > 0 && f <= d.seed_frames[k - 1])
+                throw ConfigError{
+                    "config.data.seed_frames must be in increasing order, oldest "
+                    "first (" +
+                    std::to_string(f) + " after " + std::to_string(d.seed_frames[k - 1]) + ")"};
+        }
     }
+}
+
+// The ranges of every number (the model reader's among them: gait/gait_config.h), for a
+// configuration however it was assembled.
+void check_ranges(const GaitConfig& c) {
+    const TdbnConfig& m = c.model;
+    require(c.sd_guard >= 0 && c.sd_guard <= kMaxSdGuard,
+            "config.features.sd_guard must be in 0..1e6");
+    require(m.hidden_per_part >= 1 && m.hidden_per_part <= 10000,
+            "config.layer1.hidden must be in 1..10000");
+    check_schedule(m.layer1, "config.layer1");
+    check_schedule(m.layer2, "config.layer2");
+    require(m.history >= 1 && m.history <= 64, "config.layer2.history must be in 1..64");
+    require(m.frame_step >= 1 && m.frame_step <= 1000,
+            "config.layer2.frame_step must be in 1..1000");
+    require(m.label_units >= 1 && m.label_units <= 1000,
+            "config.layer2.label_units must be in 1..1000");
+    require(m.free_hidden >= 1 && m.free_hidden <= 10000,
+            "config.layer2.free_hidden must be in 1..10000");
+    require(m.free_gibbs_steps >= 1 && m.free_gibbs_steps <= 1000,
+            "config.layer2.free_gibbs_steps must be in 1..1000");
+    require(m.feature_temperature >= kMinFeatureTemperature &&
+                m.feature_temperature <= kMaxFeatureTemperature,
+            "config.layer2.feature_temperature must be in 0.01..100");
+    require(m.alpha_r >= 0 && m.alpha_r < 1, "config.sesm.alpha_r must be in [0, 1)");
+    require(m.alpha_s >= 0 && m.alpha_s < 1, "config.sesm.alpha_s must be in [0, 1)");
+    require(m.sesm_gain > 0 && m.sesm_gain <= kMaxSesmGain, "config.sesm.gain must be in (0, 1e6]");
+    require(c.generation.temperature > 0 && c.generation.temperature <= kMaxTemperature,
+            "config.generation.temperature must be in (0, 1000]");
+}
+
+// Every rule of a configuration: what parsing checks, and what gait_config_validate checks.
+void check_all(const GaitConfig& c) {
+    check_ranges(c);
+    check_top_layer_size(c);
+    check_data(c);
 }
 
 GaitConfig parse(const nlohmann::json& j) {
@@ -206,7 +310,6 @@ GaitConfig parse(const nlohmann::json& j) {
             }
         }
         s.finish();
-        require(c.sd_guard >= 0, "config.features.sd_guard must be >= 0");
     }
     TdbnConfig& m = c.model;
     if (const auto* l1 = top.child("layer1")) {
@@ -214,8 +317,6 @@ GaitConfig parse(const nlohmann::json& j) {
         s.get("hidden", m.hidden_per_part);
         read_schedule(s, m.layer1, "config.layer1");
         s.finish();
-        require(m.hidden_per_part >= 1 && m.hidden_per_part <= 10000,
-                "config.layer1.hidden must be in 1..10000");
     }
     if (const auto* l2 = top.child("layer2")) {
         Section s(*l2, "config.layer2");
@@ -232,16 +333,6 @@ GaitConfig parse(const nlohmann::json& j) {
         s.get("feature_temperature", m.feature_temperature);
         read_schedule(s, m.layer2, "config.layer2");
         s.finish();
-        require(m.history >= 1 && m.history <= 64, "config.layer2.history must be in 1..64");
-        require(m.frame_step >= 1 && m.frame_step <= 1000,
-                "config.layer2.frame_step must be in 1..1000");
-        require(m.label_units >= 1 && m.label_units <= 1000,
-                "config.layer2.label_units must be in 1..1000");
-        require(m.free_hidden >= 1 && m.free_hidden <= 10000,
-                "config.layer2.free_hidden must be in 1..10000");
-        require(m.free_gibbs_steps >= 1 && m.free_gibbs_steps <= 1000,
-                "config.layer2.free_gibbs_steps must be in 1..1000");
-        require(m.feature_temperature > 0, "config.layer2.feature_temperature must be positive");
     }
     if (const auto* se = top.child("sesm")) {
         Section s(*se, "config.sesm");
@@ -249,9 +340,6 @@ GaitConfig parse(const nlohmann::json& j) {
         s.get("alpha_s", m.alpha_s);
         s.get("gain", m.sesm_gain);
         s.finish();
-        require(m.alpha_r >= 0 && m.alpha_r < 1, "config.sesm.alpha_r must be in [0, 1)");
-        require(m.alpha_s >= 0 && m.alpha_s < 1, "config.sesm.alpha_s must be in [0, 1)");
-        require(m.sesm_gain > 0, "config.sesm.gain must be positive");
     }
     if (const auto* g = top.child("generation")) {
         Section s(*g, "config.generation");
@@ -259,10 +347,8 @@ GaitConfig parse(const nlohmann::json& j) {
         s.get("seed_clip", c.data.seed_clip);  // earlier versions kept the seed here
         s.get("seed_frames", c.data.seed_frames);
         s.finish();
-        require(c.generation.temperature > 0, "config.generation.temperature must be positive");
     }
-    check_top_layer_size(c);
-    check_data(c);
+    check_all(c);
     top.finish();
     return c;
 }
@@ -279,8 +365,7 @@ Result<GaitConfig> gait_config_parse(const nlohmann::json& j, const std::string&
 
 Status gait_config_validate(const GaitConfig& c, const std::string& source) {
     try {
-        check_top_layer_size(c);
-        check_data(c);
+        check_all(c);
     } catch (const ConfigError& e) {
         return Error{source + ": " + e.what};
     }
@@ -309,16 +394,47 @@ const std::string& DataConfig::seed_clip_or_default() const {
 Result<GaitConfig> gait_config_load(const std::string& path) {
     auto text = file_read_all(path, 16u << 20);
     if (!text) return text.error();
+    return gait_config_parse_text(text.value(), path);
+}
+
+Result<GaitConfig> gait_config_parse_text(std::string_view t, const std::string& path) {
+    const auto line_at = [&](std::size_t byte) {
+        return std::to_string(1 +
+                              std::count(t.begin(), t.begin() + std::min(byte, t.size()), '\n'));
+    };
+    // A key given twice in one object would silently replace the first: refused, naming it.
+    std::vector<std::set<std::string>> keys;
+    std::string twice;
+    const auto on_event = [&](int, nlohmann::json::parse_event_t event, nlohmann::json& parsed) {
+        using E = nlohmann::json::parse_event_t;
+        if (event == E::object_start) keys.emplace_back();
+        if (event == E::object_end && !keys.empty()) keys.pop_back();
+        if (event == E::key && !keys.empty() &&
+            !keys.back().insert(parsed.get<std::string>()).second && twice.empty())
+            twice = parsed.get<std::string>();
+        return true;
+    };
     nlohmann::json j;
     try {
-        j = nlohmann::json::parse(text.value());
+        j = nlohmann::json::parse(t, on_event);
     } catch (const nlohmann::json::parse_error& e) {
-        const std::size_t byte = e.byte;
-        const std::string& t = text.value();
-        const std::size_t line =
-            1 + std::count(t.begin(), t.begin() + std::min(byte, t.size()), '\n');
-        return Error{path + ":" + std::to_string(line) + ": invalid JSON: " + e.what()};
+        return Error{path + ":" + line_at(e.byte) + ": invalid JSON: " + e.what()};
+    } catch (const nlohmann::json::out_of_range& e) {
+        // "number overflow parsing '1e400'": the line of the first such token.
+        const std::string what = e.what();
+        const std::size_t q = what.find('\'');
+        const std::string token = q == std::string::npos
+                                      ? std::string()
+                                      : what.substr(q + 1, what.find('\'', q + 1) - q - 1);
+        const std::size_t at = token.empty() ? std::string::npos : t.find(token);
+        return Error{path + (at == std::string::npos ? "" : ":" + line_at(at)) + ": the number " +
+                     quote_token(token) + " is beyond the range of a double"};
+    } catch (const nlohmann::json::exception& e) {
+        return Error{path + ": invalid JSON: " + e.what()};
     }
+    if (!twice.empty())
+        return Error{path + ": the key " + quote_token(twice) +
+                     " is given twice in one object (the second would replace the first)"};
     return gait_config_parse(j, path);
 }
 

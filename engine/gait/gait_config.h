@@ -10,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "core/result.h"
@@ -69,13 +70,24 @@ struct GaitConfig {
 // about 1 GB while training with their gradients and momenta.
 inline constexpr double kMaxTopLayerWeights = 67'108'864;
 
-// Parses a configuration; sections left out keep their reference defaults.
+// Ranges that the configuration and the model reader (gait/gait_model.cpp) share, so that every
+// configuration trained on gives a model that loads: feature temperature, sd guard (the
+// normaliser's), SESM gain, training and generation temperatures.
+inline constexpr double kMinFeatureTemperature = 0.01, kMaxFeatureTemperature = 100;
+inline constexpr double kMaxSdGuard = 1e6, kMaxSesmGain = 1e6, kMaxTemperature = 1000;
+
+// Parses a configuration; sections left out keep their reference defaults. Every number is
+// checked against its range (check the same as gait_config_validate).
 Result<GaitConfig> gait_config_parse(const nlohmann::json& j, const std::string& source);
 
-// Checks what parsing checks, for a configuration assembled in code or from command-line
-// options; `source` prefixes the message.
+// Checks everything parsing checks (one set of rules), for a configuration assembled in code or
+// from command-line options; `source` prefixes the message.
 Status gait_config_validate(const GaitConfig& config, const std::string& source);
+// Reads and parses a configuration file. Errors name the file and, for JSON errors, the line; a
+// key given twice in one object and a number beyond the range of a double are errors.
 Result<GaitConfig> gait_config_load(const std::string& path);
+// gait_config_load on text already read; `source` names it in messages.
+Result<GaitConfig> gait_config_parse_text(std::string_view text, const std::string& source);
 // Full JSON form (every key), as stored in model files.
 nlohmann::json gait_config_to_json(const GaitConfig& config);
 

@@ -52,9 +52,9 @@ void read_settings(const nlohmann::json& meta, GaitModel& m) {
     if (mode != "clamped" && mode != "free")
         bad_metadata("top_mode", mode, "neither \"clamped\" nor \"free\"");
     t.mode = mode == "free" ? TopLayerMode::kFree : TopLayerMode::kClamped;
-    m.network.feature_temperature =
-        static_cast<Real>(real_in(meta, "feature_temperature", 0.01, 100));
-    m.normaliser.guard = real_in(meta, "normaliser_guard", 0, 1e6);
+    m.network.feature_temperature = static_cast<Real>(
+        real_in(meta, "feature_temperature", kMinFeatureTemperature, kMaxFeatureTemperature));
+    m.normaliser.guard = real_in(meta, "normaliser_guard", 0, kMaxSdGuard);
     if (!(m.step_rate() >= kMinFps))
         bad_metadata("fps", meta.at("fps"),
                      "too low for frame_step " + std::to_string(t.frame_step) + " (under " +

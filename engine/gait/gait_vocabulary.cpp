@@ -1,8 +1,12 @@
 #include "gait/gait_vocabulary.h"
 
 #include <algorithm>
+#include <charconv>
 #include <cstdio>
 #include <set>
+#include <system_error>
+
+#include "core/text_scanner.h"
 
 namespace tdbn {
 
@@ -35,11 +39,14 @@ Status gait_vocabulary_validate(const GaitVocabulary& v, const std::string& wher
                        c == '_' || c == '-';
             });
         if (!plain)
+            return Error{where + ": gait name " + quote_token(name) +
+                         " must be 1 to 32 letters, digits, '_' or '-'"};
+        // Whatever a script could read as a number (12, 1e0, 0e0, nan, inf, -1) is no name.
+        double value = 0;
+        const auto [end, ec] = std::from_chars(name.data(), name.data() + name.size(), value);
+        if (end == name.data() + name.size() && ec != std::errc::invalid_argument)
             return Error{where + ": gait name '" + name +
-                         "' must be 1 to 32 letters, digits, '_' or '-'"};
-        if (name.find_first_not_of("0123456789") == std::string::npos)
-            return Error{where + ": gait name '" + name +
-                         "' is a number (it would read as a blend value)"};
+                         "' reads as a number (it would read as a blend value)"};
         if (!seen.insert(name).second)
             return Error{where + ": gait '" + name + "' is listed twice"};
     }

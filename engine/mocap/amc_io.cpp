@@ -4,6 +4,7 @@
 #include <charconv>
 #include <cmath>
 #include <numbers>
+#include <optional>
 #include <unordered_map>
 
 #include "core/atomic_file.h"
@@ -21,8 +22,12 @@ bool is_frame_number(std::string_view t) {
            std::all_of(t.begin(), t.end(), [](char c) { return c >= '0' && c <= '9'; });
 }
 
-Motion parse(std::string_view text, const Skeleton& s, const AmcReadOptions& opt) {
-    TextScanner scan(text);
+// Most degrees an angle and most units (the skeleton's length unit) a translation of a frame
+// may hold: beyond them a value cannot be motion (and its square overflows in the statistics).
+constexpr double kMaxAngleDegrees = 1e6, kMaxLength = 1e6;
+
+template <class Lines>
+Motion parse(Lines& scan, const Skeleton& s, const AmcReadOptions& opt) {
     std::unordered_map<std::string_view, int> joint_by_name;
     for (int j = 0; j < s.joint_count(); ++j)
         if (s.joint_channel_count(j) > 0) joint_by_name.emplace(s.joint_name(j), j);
@@ -109,10 +114,13 @@ Motion parse(std::string_view text, const Skeleton& s, const AmcReadOptions& opt
         double* out = values.data() + static_cast<std::size_t>(frames - 1) * nc + begin;
         for (int k = 0; k < count; ++k) {
             const double v = parse_finite(f[k + 1], ln, "a channel value");
-            out[k] = channel_is_rotation(s.channel(begin + k)) ? v * to_deg : v;
-            if (!std::isfinite(out[k]))
-                fail(ln, "bone '" + std::string(f[0]) + "' value " + quote_token(f[k + 1]) +
-                             " overflows in degrees");
+            const bool angle = channel_is_rotation(s.channel(begin + k));
+            out[k] = angle ? v * to_deg : v;
+            if (!(std::fabs(out[k]) <= (angle ? kMaxAngleDegrees : kMaxLength)))
+                fail(ln, "bone '" + std::string(f[0]) + "' channel " + s.channel_label(begin + k) +
+                             " value " + quote_token(f[k + 1]) +
+                             (angle ? " is beyond any angle of motion (at most 1e6 degrees)"
+                                    : " is beyond any length of motion (at most 1e6 units)"));
         }
     }
     close_frame(scan.line_number());
@@ -123,28 +131,41 @@ Motion parse(std::string_view text, const Skeleton& s, const AmcReadOptions& opt
     return m;
 }
 
-}  // namespace
+std::optional<Error> fps_problem(const AmcReadOptions& options, const std::string& source) {
+    if (options.fps >= kMinFps && options.fps <= kMaxFps) return std::nullopt;
+    return Error{source + ": frame rate " + short_number(options.fps) + " is outside " +
+                 short_number(kMinFps) + ".." + short_number(kMaxFps)};
+}
 
-Result<Motion> amc_parse(std::string_view text, const Skeleton& skeleton, const std::string& source,
-                         const AmcReadOptions& options) {
-    if (!(options.fps >= kMinFps && options.fps <= kMaxFps))
-        return Error{source + ": frame rate " + short_number(options.fps) + " is outside " +
-                     short_number(kMinFps) + ".." + short_number(kMaxFps)};
-    if (auto binary = text_reject_binary(text, source)) return *binary;
-    if (auto cut = text_reject_unterminated(text, source)) return *cut;
+template <class Lines>
+Result<Motion> parse_lines(Lines& lines, const Skeleton& skeleton, const std::string& source,
+                           const AmcReadOptions& options) {
     try {
-        return parse(text, skeleton, options);
+        return parse(lines, skeleton, options);
     } catch (const ParseFailure& f) {
         return Error{source + ":" + std::to_string(f.line) + ": " + f.what};
     }
 }
 
+}  // namespace
+
+Result<Motion> amc_parse(std::string_view text, const Skeleton& skeleton, const std::string& source,
+                         const AmcReadOptions& options) {
+    if (auto bad = fps_problem(options, source)) return *bad;
+    if (auto binary = text_reject_binary(text, source)) return *binary;
+    if (auto cut = text_reject_unterminated(text, source)) return *cut;
+    TextScanner lines(text);
+    return parse_lines(lines, skeleton, source, options);
+}
+
 Result<Motion> amc_read(const std::string& path, const Skeleton& skeleton,
                         const AmcReadOptions& options) {
-    auto text = file_read_all(path);
-    if (!text) return text.error();
-    if (text.value().empty()) return Error{path + ":1: empty file"};
-    return amc_parse(text.value(), skeleton, path, options);
+    // Streamed: a huge file is never held whole, and its first error ends the reading.
+    if (auto bad = fps_problem(options, path)) return *bad;
+    FileLines lines;
+    if (auto st = lines.open(path); !st) return st.error();
+    if (lines.size() == 0) return Error{path + ":1: empty file"};
+    return parse_lines(lines, skeleton, path, options);
 }
 
 std::string amc_format(const Skeleton& s, const Motion& m) {

@@ -189,9 +189,13 @@ class AsfParser {
             } else if (key == "position") {
                 if (f_.size() != 4) fail(ln, "root position needs 3 numbers");
                 root_position_ = parse_vec3(1, ln, "root position");
+                if (!(root_position_.cwiseAbs().maxCoeff() <= 1e6))
+                    fail(ln, "root position is beyond any length of motion (at most 1e6 units)");
             } else if (key == "orientation") {
                 if (f_.size() != 4) fail(ln, "root orientation needs 3 numbers");
                 root_orientation_ = parse_vec3(1, ln, "root orientation");
+                if (!(root_orientation_.cwiseAbs().maxCoeff() <= 1e6))
+                    fail(ln, "root orientation is beyond any angle (at most 1e6)");
                 root_orientation_line_ = ln;
             } else {
                 fail(ln, "unknown :root field " + quote_token(f_[0]));
@@ -251,6 +255,8 @@ class AsfParser {
             } else if (key == "axis") {
                 if (f_.size() != 5) fail(ln, "axis needs 3 angles and an order such as XYZ");
                 b.axis_angles = parse_vec3(1, ln, "axis");
+                if (!(b.axis_angles.cwiseAbs().maxCoeff() <= 1e6))
+                    fail(ln, "axis angle is beyond any angle (at most 1e6)");
                 b.axis_order = std::string(f_[4]);
                 axis_frame(Vec3::Zero(), b.axis_order, ln);
                 b.axis_angles = Vec3(angle_to_deg(b.axis_angles[0]), angle_to_deg(b.axis_angles[1]),

@@ -189,8 +189,17 @@ BvhData parse(std::string_view text, const std::string& source, const BvhReadOpt
             fail(scan.line_number(), "frame " + std::to_string(fr) + " has " +
                                          std::to_string(f.size()) + " values, the hierarchy has " +
                                          std::to_string(nc) + " channels");
-        for (int c = 0; c < nc; ++c)
-            out.motion.values(c, fr) = parse_finite(f[c], scan.line_number(), "a channel value");
+        for (int c = 0; c < nc; ++c) {
+            const double v = parse_finite(f[c], scan.line_number(), "a channel value");
+            // Beyond 1e6 degrees or units a value cannot be motion (issue 27, as in AMC).
+            const bool angle = channel_is_rotation(out.skeleton.channel(c));
+            if (!(std::fabs(v) <= 1e6))
+                fail(scan.line_number(),
+                     "channel " + out.skeleton.channel_label(c) + " value " + quote_token(f[c]) +
+                         (angle ? " is beyond any angle of motion (at most 1e6 degrees)"
+                                : " is beyond any length of motion (at most 1e6 units)"));
+            out.motion.values(c, fr) = v;
+        }
     }
     while (scan.next_line(line))
         if (!trim(line).empty())

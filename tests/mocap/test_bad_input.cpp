@@ -225,12 +225,21 @@ TEST_CASE("BVH: a last line without its line end and absurd frame rates are refu
                  "outside 0.01..10000");
 }
 
-TEST_CASE("AMC values that overflow in degrees, and frame rates out of range, are refused") {
+TEST_CASE("AMC values beyond any motion, and frame rates out of range, are refused") {
     const std::string t = read_fixture("tiny.amc");
     expect_error(
         parse_amc,
         replace_once(replace_once(t, ":DEGREES", ":RADIANS"), "thigh 90 0", "thigh 1e308 0"),
-        "bone 'thigh' value '1e308' overflows in degrees");
+        "bone 'thigh' channel thigh.RX value '1e308' is beyond any angle of motion");
+    // An angle beyond 1e6 degrees (also in radians), a length beyond 1e6 units.
+    expect_error(parse_amc, replace_once(t, "thigh 90 0", "thigh 90 1e40"),
+                 ":11: bone 'thigh' channel thigh.RZ value '1e40' is beyond any angle");
+    expect_error(parse_amc,
+                 replace_once(replace_once(t, ":DEGREES", ":RADIANS"), "thigh 90 0", "thigh 2e4 0"),
+                 "is beyond any angle of motion (at most 1e6 degrees)");
+    expect_error(parse_amc, replace_once(t, "root 1 2 3 0 90 0", "root 1 2 -1.5e6 0 90 0"),
+                 ":10: bone 'root' channel root.TZ value '-1.5e6' is beyond any length");
+    CHECK(amc_parse(replace_once(t, "thigh 90 0", "thigh 1e5 0"), tiny(), "ok").ok());
     for (double fps : {0.0, -1.0, 1e12, 1e308}) {
         auto r = amc_parse(t, tiny(), "bad", {.fps = fps});
         REQUIRE(!r.ok());
@@ -239,20 +248,17 @@ TEST_CASE("AMC values that overflow in degrees, and frame rates out of range, ar
 }
 
 TEST_CASE("conversions that overflow fail with a message instead of aborting or writing inf") {
-    // An ASF whose root sits at 1e308 units: readable, but not in centimetres.
+    // An ASF whose root sits at 1e308 units is refused where it is read (beyond any length).
     const std::string asf =
         replace_once(read_fixture("tiny.asf"), "position 0 0 0", "position 1e308 0 0");
     auto far = asf_parse(asf, "far.asf");
-    REQUIRE(far.ok());
-    const Motion m = amc_parse(read_fixture("tiny.amc"), far.value(), "tiny.amc").value();
-    auto bvh = bvh_from_acclaim(far.value(), m, 0.01);
-    REQUIRE(!bvh.ok());
-    CHECK(bvh.error().message ==
-          "the skeleton converted to BVH units: joint 'root' has a non-finite offset");
-    // A root translation of 1e308 units: finite in the AMC, infinite in centimetres.
-    const std::string amc =
-        replace_once(read_fixture("tiny.amc"), "root 1 2 3 0 90 0", "root 1e308 2 3 0 90 0");
-    const Motion wide = amc_parse(amc, tiny(), "wide.amc").value();
+    REQUIRE(!far.ok());
+    CHECK(far.error().message ==
+          "far.asf:13: root position is beyond any length of motion (at most 1e6 units)");
+    // A root translation of 1e308 units (made in code: the readers refuse it), infinite in
+    // centimetres: the conversion still says so.
+    Motion wide = amc_parse(read_fixture("tiny.amc"), tiny(), "tiny.amc").value();
+    wide.values(0, 1) = 1e308;
     auto wide_bvh = bvh_from_acclaim(tiny(), wide, 0.01);
     REQUIRE(!wide_bvh.ok());
     CHECK(wide_bvh.error().message.find(

@@ -1,0 +1,113 @@
+// One set of rules for a configuration (gait/gait_config.h): parsing and gait_config_validate
+// refuse the same values, with the model reader's ranges, before any training.
+#include <doctest/doctest.h>
+
+#include <functional>
+
+#include "gait/gait_config.h"
+
+using namespace tdbn;
+
+namespace {
+
+bool contains(const std::string& text, const std::string& part) {
+    return text.find(part) != std::string::npos;
+}
+
+struct Case {
+    const char* json;                      // the value as a configuration file gives it
+    std::function<void(GaitConfig&)> set;  // the same value assembled in code
+    const char* key;
+};
+
+}  // namespace
+
+TEST_CASE("parsing and gait_config_validate refuse the same out-of-range values") {
+    const std::vector<Case> cases = {
+        {R"({"generation": {"temperature": 2000}})",
+         [](GaitConfig& c) { c.generation.temperature = 2000; }, "config.generation.temperature"},
+        {R"({"layer2": {"feature_temperature": 200}})",
+         [](GaitConfig& c) { c.model.feature_temperature = 200; },
+         "config.layer2.feature_temperature"},
+        {R"({"layer2": {"feature_temperature": 0.001}})",
+         [](GaitConfig& c) { c.model.feature_temperature = 0.001f; },
+         "config.layer2.feature_temperature"},
+        {R"({"sesm": {"gain": 1e7}})", [](GaitConfig& c) { c.model.sesm_gain = 1e7f; },
+         "config.sesm.gain"},
+        {R"({"layer1": {"temperature_initial": 1e5}})",
+         [](GaitConfig& c) { c.model.layer1.temperature_initial = 1e5f; },
+         "config.layer1.temperature_initial"},
+        {R"({"features": {"sd_guard": 2e6}})", [](GaitConfig& c) { c.sd_guard = 2e6; },
+         "config.features.sd_guard"},
+        {R"({"layer1": {"hidden": 0}})", [](GaitConfig& c) { c.model.hidden_per_part = 0; },
+         "config.layer1.hidden"},
+        {R"({"layer2": {"learning_rate": 20}})",
+         [](GaitConfig& c) { c.model.layer2.learning_rate = 20; }, "config.layer2.learning_rate"},
+    };
+    for (const Case& k : cases) {
+        CAPTURE(k.json);
+        auto parsed = gait_config_parse(nlohmann::json::parse(k.json), "c.json");
+        REQUIRE(!parsed.ok());
+        CHECK(contains(parsed.error().message, k.key));
+        GaitConfig c;
+        k.set(c);
+        auto checked = gait_config_validate(c, "options");
+        REQUIRE(!checked.ok());
+        CHECK(contains(checked.error().message, k.key));
+    }
+    CHECK(gait_config_validate(GaitConfig{}, "defaults").ok());
+}
+
+TEST_CASE("numbers a model file cannot hold, and whole numbers with a fraction, are refused") {
+    for (const char* json :
+         {R"({"generation": {"temperature": 1e39}})", R"({"sesm": {"gain": 1e308}})",
+          R"({"sesm": {"alpha_r": -1e39}})", R"({"layer1": {"hidden": 30.5}})",
+          R"({"layer1": {"epochs": 1e10}})", R"({"generation": {"seed_frames": [0, 1.5, 3]}})"}) {
+        CAPTURE(json);
+        auto parsed = gait_config_parse(nlohmann::json::parse(json), "c.json");
+        CHECK(!parsed.ok());
+    }
+    auto whole = gait_config_parse(nlohmann::json::parse(R"({"layer1": {"hidden": 30.0}})"), "c");
+    CHECK(whole.ok());
+}
+
+TEST_CASE("a data description lists each clip once, seed frames in order, names in UTF-8") {
+    const auto refused = [](const std::function<void(GaitConfig&)>& change, const char* part) {
+        GaitConfig c;
+        change(c);
+        auto st = gait_config_validate(c, "options");
+        REQUIRE(!st.ok());
+        CHECK(contains(st.error().message, part));
+    };
+    refused([](GaitConfig& c) { c.data.gaits[1].clips.push_back(c.data.gaits[0].clips[0]); },
+            "and in the training clips of 'run'");
+    refused([](GaitConfig& c) { c.data.gaits[0].clips.push_back(c.data.gaits[0].clips[0]); },
+            "twice");
+    refused([](GaitConfig& c) { c.data.gaits[0].held_out.push_back(c.data.gaits[0].clips[1]); },
+            "held-out clips of 'walk'");
+    refused([](GaitConfig& c) { c.data.seed_frames = {0, 6, 3}; }, "increasing order");
+    refused([](GaitConfig& c) { c.data.seed_frames = {0, 3, 3}; }, "increasing order");
+    refused([](GaitConfig& c) { c.data.gaits[0].clips[0] = "w\xff.amc"; }, "not valid UTF-8");
+    refused([](GaitConfig& c) { c.data.skeleton = "\xfe.asf"; }, "not valid UTF-8");
+    for (const char* name : {"1e0", "0e0", "nan", "inf", "INF", "12", "1e999", "-5"}) {
+        CAPTURE(name);
+        refused([&](GaitConfig& c) { c.data.gaits[0].name = name; }, "reads as a number");
+    }
+    for (const char* name : {"info", "e1", "nan_walk", "run-2", "1-2"}) {
+        CAPTURE(name);
+        GaitConfig c;
+        c.data.gaits[0].name = name;
+        CHECK(gait_config_validate(c, "options").ok());
+    }
+}
+
+TEST_CASE("a bone in two body parts is an error naming the file and both parts") {
+    auto twice = gait_config_parse(nlohmann::json::parse(R"({"features": {"parts": [
+        {"name": "trunk", "bones": ["root", "lowerback"]},
+        {"name": "leg", "bones": ["root", "lfemur"]}]}})"),
+                                   "c.json");
+    REQUIRE(!twice.ok());
+    CHECK(twice.error().message ==
+          "c.json: config.features.parts: bone 'root' is listed in two body parts ('trunk' and "
+          "'leg')");
+}
