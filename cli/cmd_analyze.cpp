@@ -149,8 +149,8 @@ int run(const AnalyzeArgs& a) {
         return report_error("nothing to analyse: give --amc or --bvh clips");
     if (auto st = gait_analysis_options_validate(a.options); !st)
         return report_error(st.error().message);
-    if (!a.csv.empty() && !a.force && std::filesystem::exists(a.csv))
-        return report_error(a.csv + ": already exists (use --force to overwrite)");
+    if (!a.csv.empty())
+        if (auto st = output_allowed(a.csv, a.force); !st) return report_error(st.error().message);
     auto model = gait_model_load(a.model);
     if (!model) return report_error(model.error().message);
     const GaitModel& m = model.value();
@@ -163,13 +163,17 @@ int run(const AnalyzeArgs& a) {
     std::vector<std::string> files = a.amc;
     files.insert(files.end(), a.bvh.begin(), a.bvh.end());
     std::vector<AnalysedClip> clips;
+    double cost = 0;  // model steps computed so far, bounded by kMaxAnalysisModelSteps
     for (const std::string& file : files) {
         auto motion = clip_read(file, skeleton, a.fps);
         if (!motion)
-            return report_error(motion.error().message +
-                                (a.asf.empty() && clip_is_bvh(file)
-                                     ? " (give the clip's own skeleton with --asf)"
-                                     : ""));
+            return report_error(
+                motion.error().message +
+                (a.asf.empty() && clip_is_bvh(file) &&
+                         motion.error().message.find("cannot read its motion as skeleton") !=
+                             std::string::npos
+                     ? " (give the clip's own skeleton with --asf)"
+                     : ""));
         auto observed = clip_observe(m, skeleton, motion.value(), file);
         if (!observed) return report_error(observed.error().message);
         AnalysedClip c{file,
@@ -177,7 +181,22 @@ int run(const AnalyzeArgs& a) {
                        motion.value().fps,
                        std::move(observed).value(),
                        {}};
+        cost += gait_analysis_cost(c.observed.steps(), m.gaits.count(), a.options);
+        if (cost > kMaxAnalysisModelSteps)
+            return report_error(file + ": " + std::to_string(c.observed.steps()) + " steps x " +
+                                std::to_string(m.gaits.count()) + " gaits x --rollout " +
+                                std::to_string(a.options.rollout_steps) +
+                                (clips.empty() ? "" : ", with the clips before it,") +
+                                " would compute " + short_number(cost) +
+                                " model steps, more than the limit of " +
+                                short_number(kMaxAnalysisModelSteps) +
+                                " (give a smaller --rollout, fewer or shorter clips)");
         c.analysis = gait_analyse(m, c.observed, a.options);
+        if ((c.analysis.steps() > c.analysis.first_step &&
+             !std::isfinite(c.analysis.mean_prediction_error())) ||
+            !c.analysis.posterior.allFinite())
+            return report_error(file + ": the analysis gives a value that is not finite (the " +
+                                "clip's values are too large for the model)");
         for (const std::string& w : c.observed.warnings)
             std::fprintf(stderr, "tdbn: %s\n", w.c_str());
         clips.push_back(std::move(c));

@@ -34,6 +34,10 @@ Status gait_analysis_options_validate(const GaitAnalysisOptions& o) {
     return Ok{};
 }
 
+double gait_analysis_cost(int steps, int gaits, const GaitAnalysisOptions& o) {
+    return static_cast<double>(steps) * gaits * o.rollout_steps;
+}
+
 GaitAnalysis gait_analyse(const GaitModel& m, const ObservedClip& clip,
                           const GaitAnalysisOptions& o) {
     const int gaits = m.gaits.count();

@@ -57,6 +57,13 @@ struct GaitAnalysis {
 // the message names the option.
 Status gait_analysis_options_validate(const GaitAnalysisOptions& options);
 
+// Most model steps one analysis may compute (the clips' steps x gaits x rollout length): about
+// 30 s on one core.
+inline constexpr double kMaxAnalysisModelSteps = 2e7;
+
+// The model steps analysing `steps` steps of `gaits` gaits with `options` computes.
+double gait_analysis_cost(int steps, int gaits, const GaitAnalysisOptions& options);
+
 // Analyses an observed clip with the model's gaits, each under its own single-gait command.
 GaitAnalysis gait_analyse(const GaitModel& model, const ObservedClip& clip,
                           const GaitAnalysisOptions& options = {});
