@@ -40,12 +40,13 @@ std::string find_viewer(const std::string& given) {
 // Figure 5 from the viewer's offscreen renderer, run as a separate program (the command line
 // links no GL), on the seed-1 models. Returns "" on success, else why not.
 std::string contact_sheet(const ExperimentResults& r, const std::string& viewer_option,
-                          double time_limit_s) {
+                          double time_limit_s, bool force) {
     namespace fs = std::filesystem;
     const std::string viewer = find_viewer(viewer_option);
     if (viewer.empty()) return "tdbn-viewer was not found beside tdbn (build it, or pass --viewer)";
     const std::string& dir = r.options.out;
     std::vector<std::string> args{viewer, "--contact-sheet", dir + "/fig5_contact_sheet.png"};
+    if (force) args.push_back("--force");  // the sheet of an earlier run, as the report
     for (Variant v : {Variant::kOriginal, Variant::kR, Variant::kS, Variant::kRS}) {
         const std::string model = dir + "/models/" + variant_name(v) + "_seed1.tdbn";
         if (!fs::exists(model)) return model + " is missing";
@@ -80,7 +81,7 @@ int run(ExperimentArgs a) {
     if (!results) return report_error(results.error().message);
     const ExperimentResults& r = results.value();
     std::vector<ReportFigure> figures;
-    const std::string sheet = contact_sheet(r, a.viewer, a.viewer_timeout);
+    const std::string sheet = contact_sheet(r, a.viewer, a.viewer_timeout, a.force);
     figures.push_back({"fig5_contact_sheet.png",
                        "Figure 5, snapshots across the transitions (seed 1 of each variant, drawn "
                        "by `tdbn-viewer --contact-sheet`; " +

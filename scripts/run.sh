@@ -22,7 +22,7 @@ mkdir -p "$out"
 if [ -x build/viewer/tdbn-viewer ]; then
     ./build/viewer/tdbn-viewer --headless --side-by-side --ui --commands "walk@0,run@100,walk@200" --frames 300 \
         --size 1280x720 --out "$out/frames" --force
-    ./build/viewer/tdbn-viewer --contact-sheet "$out/contact_sheet.png"
+    ./build/viewer/tdbn-viewer --contact-sheet "$out/contact_sheet.png" --force
     echo "headless frames: $out/frames/frame_00000.png .. frame_00299.png; contact sheet: $out/contact_sheet.png"
 fi
 ./build/cli/tdbn generate --model assets/models/original.tdbn --commands "walk@0,run@100,walk@200" \
