@@ -1,5 +1,5 @@
 #!/bin/sh
-# Runs the four libFuzzer targets one after another, each in one process, for RUNS executions or
+# Runs the libFuzzer targets one after another, each in one process, for RUNS executions or
 # SECONDS seconds, whichever comes first, on a seed corpus of real files read in place: the
 # fixtures and tests/fuzz/corpus, the bundled models, and the CMU skeletons when the data is there
 # (never copied into the repository). New inputs go to WORK/<target> (outside the repository);
@@ -9,7 +9,7 @@ set -eu
 build="$1"; runs="${2:-1000000}"; seconds="${3:-600}"; work="${4:-/tmp/tdbn-fuzz}"
 src="$(cd "$(dirname "$0")/../.." && pwd)"
 cmu="${TDBN_CMU_DIR:-$src/../shared/data/cmu}"
-mkdir -p "$work/asf" "$work/amc" "$work/bvh" "$work/model" "$work/seed-asf"
+mkdir -p "$work/asf" "$work/amc" "$work/bvh" "$work/model" "$work/model_step" "$work/config" "$work/data" "$work/seed-asf"
 # The CMU skeletons as extra ASF seeds (symbolic links: the files stay where they are).
 for f in "$cmu"/*/*.asf; do [ -f "$f" ] && ln -sf "$f" "$work/seed-asf/"; done
 run() {  # target, seed folders...
@@ -22,5 +22,8 @@ run asf "$src/tests/fuzz/corpus/asf" "$src/tests/fixtures" "$work/seed-asf"
 run amc "$src/tests/fuzz/corpus/amc"
 run bvh "$src/tests/fuzz/corpus/bvh"
 run model "$src/assets/models" "$src/tests/fixtures"
+run model_step "$src/assets/models"
+run config "$src/configs" "$src/tests/fuzz/corpus/config"
+run data "$src/tests/fuzz/corpus/data"
 ls "$work"/*-crash-* "$work"/*-leak-* "$work"/*-timeout-* "$work"/*-oom-* 2> /dev/null && { echo "findings above"; exit 1; }
 echo "no findings"
