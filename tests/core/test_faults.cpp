@@ -93,7 +93,8 @@ TEST_CASE("a FileTransaction writes every output or none") {
         REQUIRE(files.add(dir.path + "/a.txt", "A").ok());
         auto bad = files.add(dir.path + "/missing/b.txt", "B");
         REQUIRE(!bad.ok());
-        CHECK(contains(bad.error().message, dir.path + "/missing/b.txt: the folder " + dir.path + "/missing does not exist"));
+        CHECK(contains(bad.error().message, dir.path + "/missing/b.txt: the folder " + dir.path +
+                                                "/missing does not exist"));
         CHECK(!fs::exists(dir.path + "/a.txt"));  // nothing appears before commit
     }
     CHECK(dir.names().empty());  // the uncommitted temporary of a.txt is gone too
