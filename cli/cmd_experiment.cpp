@@ -3,14 +3,18 @@
 // tdbn-viewer.
 #include <unistd.h>
 
+#include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 
 #include "commands.h"
 #include "core/child_process.h"
+#include "core/progress_line.h"
 #include "data_options.h"
 #include "evaluation/figures.h"
 #include "evaluation/report.h"
+#include "gait/training_progress.h"
 #include "option_checks.h"
 #include "report/figure_png.h"
 
@@ -21,7 +25,7 @@ struct ExperimentArgs {
     std::string config, viewer;
     ExperimentOptions options;
     DataOptions data_options;
-    bool force = false;
+    bool force = false, quiet = false;
 };
 
 // tdbn-viewer beside this program (or `given`), or empty.
@@ -69,6 +73,26 @@ int run(ExperimentArgs a) {
                             "/report.md: already exists (use --force to overwrite)");
     a.options.command_line = command_line();
     a.options.config_source = a.config;
+    // Each run trains in a child process with its own copy of these (as they are here).
+    ProgressLine line(::isatty(2) != 0);
+    TrainingReports reports(config.model, static_cast<int>(config.parts.size()));
+    const auto started = std::chrono::steady_clock::now();
+    if (!a.quiet)
+        a.options.progress = [&](const ExperimentProgress& p) {
+            auto report = reports.on_epoch(p.layer, p.unit, p.stats);
+            if (!report) return;
+            const double now =
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+            if (p.run > 0) {  // the runs so far at their mean pace
+                report->seconds_left =
+                    std::max(0.0, p.began / p.run * (p.runs - p.run) - (now - p.began));
+                report->left_of = "in the experiment";
+            }
+            report->stage = "run " + std::to_string(p.run + 1) + "/" + std::to_string(p.runs) +
+                            " " + p.name + "  " + report->stage;
+            std::fputs(line.update(*report, now).c_str(), stderr);
+            std::fflush(stderr);
+        };
     auto results = experiment_run(config, a.options);
     if (!results) return report_error(results.error().message);
     const ExperimentResults& r = results.value();
@@ -118,6 +142,7 @@ void register_experiment(CLI::App& app, int& exit_code) {
     cmd->add_option("--viewer", a->viewer,
                     "tdbn-viewer, for the contact sheet (default: found beside tdbn)");
     cmd->add_flag("--force", a->force, "Overwrite an existing report");
+    cmd->add_flag("--quiet", a->quiet, "No progress line");
     cmd->add_flag("!--no-root-motion", a->options.root_motion,
                   "Leave out the root-motion extension runs");
     cmd->callback([a, &exit_code] { exit_code = run(*a); });

@@ -1,6 +1,7 @@
 // `tdbn train`: train one TDBN variant on a data folder and write a .tdbn model.
 #include <unistd.h>
 
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -8,8 +9,10 @@
 
 #include "commands.h"
 #include "core/atomic_file.h"
+#include "core/progress_line.h"
 #include "data_options.h"
 #include "gait/gait_training.h"
+#include "gait/training_progress.h"
 #include "option_checks.h"
 
 namespace tdbn::cli {
@@ -52,41 +55,22 @@ int run(const TrainArgs& a) {
     auto set = training_set_load(a.data, config);
     if (!set) return report_error(set.error().message);
     for (const std::string& w : set.value().warnings) std::fprintf(stderr, "tdbn: %s\n", w.c_str());
-    const bool tty = ::isatty(2);
-    const int parts = static_cast<int>(config.parts.size());
-    std::vector<int> epoch_of(parts, -1);
-    std::vector<double> err_of(parts, 0.0);
-    int last_printed = -1;
+    ProgressLine line(::isatty(2) != 0);
+    TrainingReports reports(config.model, static_cast<int>(config.parts.size()));
+    const auto started = std::chrono::steady_clock::now();
     auto progress = [&](int layer, int unit, const EpochStats& s) {
-        if (a.quiet || unit < 0) return;
-        if (layer == 1) {
-            epoch_of[unit] = s.epoch;
-            err_of[unit] = s.recon_error;
-            int done = epoch_of[0];
-            for (int e : epoch_of) done = std::min(done, e);
-            const int total = config.model.layer1.epochs;
-            if (!tty && done / 20 == last_printed / 20 && done != total - 1) return;
-            if (done == last_printed) return;
-            last_printed = done;
-            const double eta = s.seconds / (done + 1) * (total - done - 1);
-            std::fprintf(stderr, "%slayer 1  epoch %3d/%d  recon", tty ? "\r" : "", done + 1,
-                         total);
-            for (int p = 0; p < parts; ++p)
-                std::fprintf(stderr, " %s %.4f", config.parts[p].name.c_str(), err_of[p]);
-            std::fprintf(stderr, "  ETA %.1f s%s", eta, (tty && done + 1 < total) ? "" : "\n");
-        } else {
-            const int total = config.model.layer2.epochs;
-            if (!tty && s.epoch % 10 != 9 && s.epoch != total - 1) return;
-            const double eta = s.seconds / (s.epoch + 1) * (total - s.epoch - 1);
-            std::fprintf(
-                stderr, "%slayer 2  epoch %3d/%d  prediction error %.5f  energy %.2f  ETA %.1f s%s",
-                tty ? "\r" : "", s.epoch + 1, total, s.recon_error, s.free_energy, eta,
-                (tty && s.epoch + 1 < total) ? "" : "\n");
-        }
+        if (a.quiet) return;
+        const auto report = reports.on_epoch(layer, unit, s);
+        if (!report) return;
+        const std::string text = line.update(
+            *report,
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count());
+        std::fputs(text.c_str(), stderr);
         std::fflush(stderr);
     };
     TrainingCurves curves;
     auto model = gait_train(set.value(), config, variant, a.seed, a.threads, progress, &curves);
+    std::fputs(line.finish().c_str(), stderr);
     if (!model) return report_error(model.error().message + " (no model written)");
     // The model and the log appear together or not at all.
     FileTransaction outputs(a.force);

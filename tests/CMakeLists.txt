@@ -112,6 +112,9 @@ if(NOT TDBN_SANITIZE)
 endif()
 add_test(NAME analyze_bad_input COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/analyze_bad_input.sh $<TARGET_FILE:tdbn> ${CMAKE_CURRENT_SOURCE_DIR}/fixtures ${TDBN_CMU_DIR})
 
+# `tdbn train`'s progress lines when stderr is not a terminal.
+add_test(NAME progress_lines COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/progress_lines.sh $<TARGET_FILE:tdbn> ${CMAKE_CURRENT_SOURCE_DIR}/fixtures ${TDBN_CMU_DIR})
+
 # `tdbn experiment` end to end on a shortened schedule.
 add_test(NAME experiment_smoke COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/experiment_smoke.sh $<TARGET_FILE:tdbn> ${CMAKE_CURRENT_SOURCE_DIR}/fixtures ${TDBN_CMU_DIR})
 

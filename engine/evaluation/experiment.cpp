@@ -49,13 +49,15 @@ EpochStats stats_from(const nlohmann::json& j) {
 
 // Child process: train, save the model, write the run's figures as JSON. Exit code 0 on success.
 int train_child(const TrainingSet& set, const GaitConfig& cfg, Variant v, std::uint64_t seed,
-                int threads, const std::string& model_path, const std::string& json_path) {
+                int threads, const std::string& model_path, const std::string& json_path,
+                const TrainingProgress& progress) {
     double rss_layer1 = 0;
     TrainingCurves curves;
     auto model = gait_train(
         set, cfg, v, seed, threads,
-        [&](int layer, int unit, const EpochStats&) {
+        [&](int layer, int unit, const EpochStats& st) {
             if (layer == 2 && unit < 0) rss_layer1 = peak_rss_mb();
+            if (progress) progress(layer, unit, st);
         },
         &curves);
     if (!model) {
@@ -86,24 +88,34 @@ int train_child(const TrainingSet& set, const GaitConfig& cfg, Variant v, std::u
 
 // Runs train_child in a child process, so its peak memory is its own; it dies with this process.
 Status train_in_child(const TrainingSet& set, const GaitConfig& cfg, Variant v, std::uint64_t seed,
-                      int threads, const std::string& model_path, const std::string& json_path) {
-    const auto code =
-        child_run([&] { return train_child(set, cfg, v, seed, threads, model_path, json_path); });
+                      int threads, const std::string& model_path, const std::string& json_path,
+                      const TrainingProgress& progress) {
+    const auto code = child_run(
+        [&] { return train_child(set, cfg, v, seed, threads, model_path, json_path, progress); });
     if (!code || code.value() != 0)
         return Error{"training " + model_path + " failed (" +
                      (code ? "see the message above" : code.error().message) + ")"};
     return Ok{};
 }
 
-// Trains one run in a child process and reads back its model and training figures.
+// Trains one run in a child process and reads back its model and training figures; the
+// training's epoch reports go to opt.progress as run `run` of `runs`, begun `began` seconds
+// into the experiment.
 Result<GaitModel> train_run(const TrainingSet& set, const GaitConfig& cfg,
-                            const ExperimentOptions& opt, RunResult& r) {
+                            const ExperimentOptions& opt, RunResult& r, int run, int runs,
+                            double began) {
     const std::string stem = std::string(variant_name(r.variant)) +
                              (r.root_motion ? "_root_motion" : "") + "_seed" +
                              std::to_string(r.seed);
     const std::string model_path = opt.out + "/models/" + stem + ".tdbn",
                       json_path = opt.out + "/models/" + stem + ".json";
-    if (auto st = train_in_child(set, cfg, r.variant, r.seed, opt.threads, model_path, json_path);
+    TrainingProgress progress;
+    if (opt.progress)
+        progress = [&](int layer, int unit, const EpochStats& st) {
+            opt.progress({run, runs, stem, began, layer, unit, st});
+        };
+    if (auto st = train_in_child(set, cfg, r.variant, r.seed, opt.threads, model_path, json_path,
+                                 progress);
         !st)
         return st.error();
     auto text = file_read_all(json_path);
@@ -317,6 +329,10 @@ void measure_on_ground(RunResult& r, const GaitModel& model, const Context& ctx)
     r.turn_error = std::abs(std::remainder(turned, 360.0) - 90.0);
 }
 
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
 void report_progress(const RunResult& r) {
     std::fprintf(stderr,
                  "%-8s%s seed %llu: train %.2f + %.2f s, smoothness %.4f, response %d/%d steps",
@@ -365,12 +381,14 @@ Result<ExperimentResults> experiment_run(const GaitConfig& cfg, const Experiment
     fs::create_directories(opt.out + "/models", ec);
     if (ec) return Error{opt.out + ": cannot create the output folder: " + ec.message()};
 
+    const int runs = opt.seeds * (opt.root_motion ? 5 : 4);
     for (Variant v : {Variant::kOriginal, Variant::kR, Variant::kS, Variant::kRS})
         for (int k = 0; k < opt.seeds; ++k) {
             RunResult r;
             r.variant = v;
             r.seed = static_cast<std::uint64_t>(k + 1);
-            auto model = train_run(set.value(), cfg, opt, r);
+            auto model = train_run(set.value(), cfg, opt, r, static_cast<int>(res.runs.size()),
+                                   runs, seconds_since(t0));
             if (!model) return model.error();
             measure_transitions(r, model.value(), ctx.value());
             measure_in_place(r, model.value(), ctx.value());
@@ -386,7 +404,8 @@ Result<ExperimentResults> experiment_run(const GaitConfig& cfg, const Experiment
             RunResult r;
             r.root_motion = true;
             r.seed = static_cast<std::uint64_t>(k + 1);
-            auto model = train_run(set.value(), travelling, opt, r);
+            auto model = train_run(set.value(), travelling, opt, r,
+                                   static_cast<int>(res.runs.size()), runs, seconds_since(t0));
             if (!model) return model.error();
             measure_transitions(r, model.value(), ctx.value());
             measure_travel(r, model.value(), ctx.value());

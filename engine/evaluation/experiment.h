@@ -11,6 +11,7 @@
 // training clips' own cadence (metrics/gait_cycles.h).
 
 #include <cstdint>
+#include <functional>
 #include <limits>
 #include <string>
 #include <vector>
@@ -24,6 +25,17 @@
 
 namespace tdbn {
 
+// Where an experiment is: run `run` (0-based) of `runs`, its name ("original_seed3"), begun
+// `began` seconds after the experiment began, and one epoch report of its training (the
+// arguments of a TrainingProgress call).
+struct ExperimentProgress {
+    int run = 0, runs = 0;
+    std::string name;
+    double began = 0;
+    int layer = 0, unit = 0;
+    EpochStats stats;
+};
+
 struct ExperimentOptions {
     std::string data, out;
     int seeds = 5;
@@ -33,6 +45,9 @@ struct ExperimentOptions {
     bool root_motion = true;    // also train the original variant with root motion
     std::string command_line;   // the exact command that ran, for the report
     std::string config_source;  // the configuration file, or empty for the built-in reference
+    // Called for every epoch report of every run's training (in the run's child process); may be
+    // empty.
+    std::function<void(const ExperimentProgress&)> progress;
 };
 
 // A command change in a test script and the steps until the generated motion was recognised as

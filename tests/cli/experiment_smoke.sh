@@ -14,6 +14,10 @@ out=$(mktemp -d); trap 'rm -rf "$out"' EXIT
 fail() { echo "FAIL: $*"; exit 1; }
 "$tdbn" experiment --config "$fixtures/quick.json" --data "$cmu/35" --seeds 1 --stability-steps 600 --out "$out/r" \
     > "$out/log.txt" 2>&1 || { cat "$out/log.txt"; fail "experiment exited non-zero"; }
+# Each run's training shows its progress (stderr is not a terminal here: plain lines), and after
+# the first run the time left in the whole experiment.
+grep -q "^run 1/5 original_seed1  layer 1 (5 RBMs)  epoch 20/20  recon error [0-9.]* (mean)$" "$out/log.txt" || fail "no progress line of run 1: $(head -20 "$out/log.txt")"
+grep -q "^run 5/5 original_root_motion_seed1  layer 2 (temporal)  epoch 1/5  prediction error [0-9.]*  ~.* left in the experiment$" "$out/log.txt" || fail "no progress line of run 5: $(cat "$out/log.txt")"
 for f in report.md summary.json runs.csv table1.csv fig6_rbm_training.png fig7_top_layer_training.png \
          fig8_rhand_rz_transition.png channels_original.png channels_rs.png curves/original_seed1.csv; do
     [ -s "$out/r/$f" ] || fail "missing $f"
