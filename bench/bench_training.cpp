@@ -3,7 +3,12 @@
 // time, CPU time (all threads), time per epoch, minor page faults (all of them, and those after the
 // stage's first epoch) and the allocator's heap (mallinfo2: bytes obtained from the system at the
 // stage's start, end and the most seen at an epoch's end). Each run is a child process with a fresh
-// heap, as a `tdbn train` is. Prints JSON.
+// heap, as a `tdbn train` is. Then, on the original variant of the reference split: the roofline
+// (the multiply-adds of the training's products, counted from the layer sizes and the schedule,
+// per CPU second of the training, over the rate of the same products measured with Eigen in the
+// same process: `roofline_ratio`), two threads over one (`thread_speedup`, medians of 3
+// alternating runs), and the scale (`scale`: fractions of the split's clips, named, with the
+// training frames, seconds per epoch and peak memory of each). Prints JSON.
 //   ./build/bench/bench_training [CMU_DIR] [THREADS] [VARIANT]   (VARIANT: original, r, s, rs;
 //   default all four)
 #include <malloc.h>
@@ -11,20 +16,35 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <vector>
 
 #include "gait/gait_training.h"
 #include "models/sesm.h"
+#include "training_products.h"
 
 using namespace tdbn;
 using Clock = std::chrono::steady_clock;
 
 namespace {
+
+// The 1, 5 and 15 minute load averages (/proc/loadavg) while this ran.
+std::string load_average() {
+    double l[3] = {-1, -1, -1};
+    if (FILE* f = std::fopen("/proc/loadavg", "r")) {
+        if (std::fscanf(f, "%lf %lf %lf", &l[0], &l[1], &l[2]) != 3) l[0] = -1;
+        std::fclose(f);
+    }
+    char text[64];
+    std::snprintf(text, sizeof text, "%.2f %.2f %.2f", l[0], l[1], l[2]);
+    return text;
+}
 
 double peak_rss_mb() {
     rusage u{};
@@ -132,9 +152,9 @@ double train_once(const std::string& dir, const GaitConfig& cfg, Variant variant
     return curves.layer2_seconds / std::max(l2.epochs, 1);
 }
 
-// Runs train_once in a child process, so each run starts with a fresh heap and its own peak RSS
-// (as a `tdbn train` does); returns its figure, or a negative number on failure.
-double train_in_child(const std::string& dir, const GaitConfig& cfg, Variant variant, int threads) {
+// Runs `job` in a child process, so each run starts with a fresh heap and its own peak RSS (as a
+// `tdbn train` does); returns its figure, or a negative number on failure.
+double in_child(const std::function<double()>& job) {
     int fds[2];
     if (pipe(fds) != 0) return -1;
     std::fflush(stdout);
@@ -142,7 +162,7 @@ double train_in_child(const std::string& dir, const GaitConfig& cfg, Variant var
     if (pid < 0) return -1;
     if (pid == 0) {
         close(fds[0]);
-        const double figure = train_once(dir, cfg, variant, threads);
+        const double figure = job();
         std::fflush(stdout);
         const bool sent =
             write(fds[1], &figure, sizeof figure) == static_cast<ssize_t>(sizeof figure);
@@ -155,6 +175,10 @@ double train_in_child(const std::string& dir, const GaitConfig& cfg, Variant var
     int status = 0;
     waitpid(pid, &status, 0);
     return WIFEXITED(status) && WEXITSTATUS(status) == 0 ? figure : -1;
+}
+
+double train_in_child(const std::string& dir, const GaitConfig& cfg, Variant variant, int threads) {
+    return in_child([&] { return train_once(dir, cfg, variant, threads); });
 }
 
 // Each of `variants` on one data set, as one JSON object; returns layer 2's seconds per epoch of
@@ -178,6 +202,158 @@ double run_data_set(const char* name, const std::string& dir, const GaitConfig& 
     }
     std::printf("      ]}%s\n", last ? "" : ",");
     return first_layer2_per_epoch;
+}
+
+// Training frames of each clip of `set` (the feature columns the layers train on).
+std::vector<int> clip_frames(const TrainingSet& set, const GaitModel& m) {
+    std::vector<int> frames;
+    for (const Motion& motion : set.clips.motions)
+        frames.push_back(static_cast<int>(features_from_motion(m.layout, motion).cols()));
+    return frames;
+}
+
+// CPU seconds of Eigen performing `mix`'s products one by one on this thread.
+double gemm_seconds(const bench::ProductMix& mix) {
+    double seconds = 0;
+    for (const bench::Product& p : mix.products())
+        seconds += p.count * bench::product_seconds(p, 0.02);
+    return seconds;
+}
+
+// Trains the original variant of `cfg` on `threads` threads and measures, on this thread, the
+// rate of the products it performs; prints one JSON object and returns the roofline ratio.
+double roofline_once(const std::string& dir, const GaitConfig& cfg, int threads) {
+    auto set = training_set_load(dir, cfg);
+    if (!set) return -1;
+    double cpu_layer2 = 0;
+    const double cpu0 = cpu_seconds();
+    const auto wall0 = Clock::now();
+    auto m = gait_train(
+        set.value(), cfg, Variant::kOriginal, 1, threads,
+        [&](int layer, int unit, const EpochStats&) {
+            if (layer == 2 && unit < 0) cpu_layer2 = cpu_seconds();
+        },
+        nullptr);
+    const double wall = std::chrono::duration<double>(Clock::now() - wall0).count();
+    const double cpu = cpu_seconds() - cpu0, cpu1 = cpu_layer2 - cpu0, cpu2 = cpu - cpu1;
+    if (!m) return -1;
+    const Tdbn& net = m.value().network;
+    const std::vector<int> frames = clip_frames(set.value(), m.value());
+    const bench::TrainingProducts products = bench::training_products(
+        net, cfg.model, frames, bench::row_ranges(net.top.visible_count(), threads));
+    const double gemm1 = gemm_seconds(products.layer1), gemm2 = gemm_seconds(products.layer2);
+    const double macs1 = products.layer1.multiply_adds(), macs2 = products.layer2.multiply_adds();
+    const double macs = macs1 + macs2;
+    const double train_gflops = 2e-9 * macs / cpu, gemm_gflops = 2e-9 * macs / (gemm1 + gemm2);
+    int total_frames = 0;
+    for (int f : frames) total_frames += f;
+    std::string parts;
+    for (int n : net.part_sizes) parts += (parts.empty() ? "" : ", ") + std::to_string(n);
+    std::printf(
+        "  \"roofline\": {\"data_set\": \"reference\", \"variant\": \"original\", \"threads\": %d, "
+        "\"frames\": %d, \"part_sizes\": [%s], \"hidden_per_part\": %d, \"temporal_inputs\": %d,\n"
+        "    \"multiply_adds\": %.6g, \"product_shapes\": %zu, \"train_cpu_seconds\": %.3f, "
+        "\"train_wall_seconds\": %.3f, \"gemm_cpu_seconds\": %.3f,\n"
+        "    \"layer1\": {\"multiply_adds\": %.6g, \"train_cpu_seconds\": %.3f, "
+        "\"gemm_cpu_seconds\": "
+        "%.3f, \"ratio\": %.4f},\n"
+        "    \"layer2\": {\"multiply_adds\": %.6g, \"train_cpu_seconds\": %.3f, "
+        "\"gemm_cpu_seconds\": "
+        "%.3f, \"ratio\": %.4f},\n"
+        "    \"note\": \"rates per CPU second: the training's multiply-adds (counted from the "
+        "layer "
+        "sizes and the schedule) over its CPU time (all threads); the same products timed one by "
+        "one with Eigen on one thread; ratio = gemm seconds over training seconds\"},\n"
+        "  \"train_gflops\": %.3f,\n  \"gemm_gflops\": %.3f,\n  \"roofline_ratio\": %.4f,\n",
+        threads, total_frames, parts.c_str(), net.rbms.front().hidden_count(),
+        net.top.conditioning_count(), macs,
+        products.layer1.products().size() + products.layer2.products().size(), cpu, wall,
+        gemm1 + gemm2, macs1, cpu1, gemm1, gemm1 / cpu1, macs2, cpu2, gemm2, gemm2 / cpu2,
+        train_gflops, gemm_gflops, train_gflops / gemm_gflops);
+    return train_gflops / gemm_gflops;
+}
+
+// Wall seconds of one training of the original variant (nothing printed), or negative.
+double train_seconds(const std::string& dir, const GaitConfig& cfg, int threads) {
+    auto set = training_set_load(dir, cfg);
+    if (!set) return -1;
+    const auto t0 = Clock::now();
+    auto m = gait_train(set.value(), cfg, Variant::kOriginal, 1, threads, nullptr, nullptr);
+    return m ? std::chrono::duration<double>(Clock::now() - t0).count() : -1;
+}
+
+double median(std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
+}
+
+// One thread and two, alternating, `rounds` each, each run in its own process; prints the
+// medians and returns their ratio.
+double thread_speedup(const std::string& dir, const GaitConfig& cfg, int rounds) {
+    std::vector<double> one, two;
+    for (int r = 0; r < rounds; ++r) {
+        one.push_back(in_child([&] { return train_seconds(dir, cfg, 1); }));
+        two.push_back(in_child([&] { return train_seconds(dir, cfg, 2); }));
+        if (one.back() < 0 || two.back() < 0) return -1;
+    }
+    const double ratio = median(one) / median(two);
+    std::printf(
+        "  \"threads_compared\": {\"data_set\": \"reference\", \"variant\": \"original\", "
+        "\"rounds\": %d, \"one_thread_median_seconds\": %.3f, \"two_threads_median_seconds\": "
+        "%.3f},\n  \"thread_speedup\": %.3f,\n",
+        rounds, median(one), median(two), ratio);
+    return ratio;
+}
+
+// The training of `cfg` (original variant, `threads`) as one entry of the scale array; returns
+// layer 1's seconds per epoch per training frame.
+double scale_once(const std::string& dir, const GaitConfig& cfg, int threads, double fraction,
+                  bool last) {
+    auto set = training_set_load(dir, cfg);
+    if (!set) return -1;
+    TrainingCurves curves;
+    auto m = gait_train(set.value(), cfg, Variant::kOriginal, 1, threads, nullptr, &curves);
+    if (!m) return -1;
+    int frames = 0;
+    for (int f : clip_frames(set.value(), m.value())) frames += f;
+    const double per_epoch = curves.layer1_seconds / cfg.model.layer1.epochs;
+    std::printf("    {\"fraction\": %.2f, \"clips\": [", fraction);
+    for (std::size_t i = 0; i < set.value().clips.files.size(); ++i)
+        std::printf("%s\"%s\"", i ? ", " : "", set.value().clips.files[i].c_str());
+    std::printf(
+        "], \"frames\": %d, \"seconds_per_epoch\": %.5f, \"layer2_seconds_per_epoch\": %.5f, "
+        "\"peak_mb\": %.1f}%s\n",
+        frames, per_epoch, curves.layer2_seconds / cfg.model.layer2.epochs, peak_rss_mb(),
+        last ? "" : ",");
+    return per_epoch / frames;
+}
+
+// The reference split's clips, the first `walks` walks and `runs` runs of each gait.
+GaitConfig clip_subset(const GaitConfig& reference, std::size_t walks, std::size_t runs) {
+    GaitConfig c = reference;
+    c.data.gaits[0].clips.resize(std::min(walks, c.data.gaits[0].clips.size()));
+    c.data.gaits[1].clips.resize(std::min(runs, c.data.gaits[1].clips.size()));
+    return c;
+}
+
+// Layer 1's time per epoch over growing fractions of the reference split's clips; prints the
+// array, and the ratio of the per-frame costs of the largest and the smallest (1: linear).
+bool scale(const std::string& dir, const GaitConfig& reference, int threads) {
+    const std::vector<std::pair<std::size_t, double>> subsets = {{1, 0.2}, {3, 0.6}, {5, 1.0}};
+    std::printf(
+        "  \"scale_data\": \"fractions of the reference split's clips (CMU subject 35), "
+        "original variant\",\n  \"scale\": [\n");
+    std::vector<double> per_frame;
+    for (std::size_t i = 0; i < subsets.size(); ++i) {
+        const auto [clips, fraction] = subsets[i];
+        const GaitConfig c = clip_subset(reference, clips, clips);
+        per_frame.push_back(in_child(
+            [&] { return scale_once(dir, c, threads, fraction, i + 1 == subsets.size()); }));
+        if (per_frame.back() < 0) return false;
+    }
+    std::printf("  ],\n  \"scale_per_frame_largest_over_smallest\": %.3f,\n",
+                per_frame.back() / per_frame.front());
+    return true;
 }
 
 }  // namespace
@@ -214,7 +390,11 @@ int main(int argc, char** argv) {
     const double per_epoch_small =
         per_epoch_reference < 0 ? -1 : run_data_set("small", dir, small, variants, threads, true);
     if (per_epoch_reference <= 0 || per_epoch_small < 0) return 1;
-    std::printf("  ],\n  \"layer2_seconds_per_epoch_small_over_reference\": %.3f\n}\n",
+    std::printf("  ],\n  \"layer2_seconds_per_epoch_small_over_reference\": %.3f,\n",
                 per_epoch_small / per_epoch_reference);
+    if (in_child([&] { return roofline_once(dir, reference, threads); }) < 0) return 1;
+    if (thread_speedup(dir, reference, 3) < 0) return 1;
+    if (!scale(dir, reference, threads)) return 1;
+    std::printf("  \"load_average\": \"%s\"\n}\n", load_average().c_str());
     return 0;
 }
