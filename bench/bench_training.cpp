@@ -306,26 +306,36 @@ double thread_speedup(const std::string& dir, const GaitConfig& cfg, int rounds)
 }
 
 // The training of `cfg` (original variant, `threads`) as one entry of the scale array; returns
-// layer 1's seconds per epoch per training frame.
+// layer 1's CPU seconds per epoch per training frame (CPU time: less disturbed than wall time
+// by other work on the machine).
 double scale_once(const std::string& dir, const GaitConfig& cfg, int threads, double fraction,
                   bool last) {
     auto set = training_set_load(dir, cfg);
     if (!set) return -1;
     TrainingCurves curves;
-    auto m = gait_train(set.value(), cfg, Variant::kOriginal, 1, threads, nullptr, &curves);
+    const double cpu0 = cpu_seconds();
+    double cpu1 = 0;
+    auto m = gait_train(
+        set.value(), cfg, Variant::kOriginal, 1, threads,
+        [&](int layer, int unit, const EpochStats&) {
+            if (layer == 2 && unit < 0) cpu1 = cpu_seconds();
+        },
+        &curves);
+    const double cpu2 = cpu_seconds();
     if (!m) return -1;
     int frames = 0;
     for (int f : clip_frames(set.value(), m.value())) frames += f;
-    const double per_epoch = curves.layer1_seconds / cfg.model.layer1.epochs;
+    const int e1 = cfg.model.layer1.epochs, e2 = cfg.model.layer2.epochs;
     std::printf("    {\"fraction\": %.2f, \"clips\": [", fraction);
     for (std::size_t i = 0; i < set.value().clips.files.size(); ++i)
         std::printf("%s\"%s\"", i ? ", " : "", set.value().clips.files[i].c_str());
     std::printf(
-        "], \"frames\": %d, \"seconds_per_epoch\": %.5f, \"layer2_seconds_per_epoch\": %.5f, "
+        "], \"frames\": %d, \"seconds_per_epoch\": %.5f, \"cpu_seconds_per_epoch\": %.5f, "
+        "\"layer2_seconds_per_epoch\": %.5f, \"layer2_cpu_seconds_per_epoch\": %.5f, "
         "\"peak_mb\": %.1f}%s\n",
-        frames, per_epoch, curves.layer2_seconds / cfg.model.layer2.epochs, peak_rss_mb(),
-        last ? "" : ",");
-    return per_epoch / frames;
+        frames, curves.layer1_seconds / e1, (cpu1 - cpu0) / e1, curves.layer2_seconds / e2,
+        (cpu2 - cpu1) / e2, peak_rss_mb(), last ? "" : ",");
+    return (cpu1 - cpu0) / e1 / frames;
 }
 
 // The reference split's clips, the first `walks` walks and `runs` runs of each gait.
@@ -337,7 +347,7 @@ GaitConfig clip_subset(const GaitConfig& reference, std::size_t walks, std::size
 }
 
 // Layer 1's time per epoch over growing fractions of the reference split's clips; prints the
-// array, and the ratio of the per-frame costs of the largest and the smallest (1: linear).
+// array, and the ratio of the per-frame CPU costs of the largest and the smallest (1: linear).
 bool scale(const std::string& dir, const GaitConfig& reference, int threads) {
     const std::vector<std::pair<std::size_t, double>> subsets = {{1, 0.2}, {3, 0.6}, {5, 1.0}};
     std::printf(
@@ -351,7 +361,7 @@ bool scale(const std::string& dir, const GaitConfig& reference, int threads) {
             [&] { return scale_once(dir, c, threads, fraction, i + 1 == subsets.size()); }));
         if (per_frame.back() < 0) return false;
     }
-    std::printf("  ],\n  \"scale_per_frame_largest_over_smallest\": %.3f,\n",
+    std::printf("  ],\n  \"scale_cpu_per_frame_largest_over_smallest\": %.3f,\n",
                 per_frame.back() / per_frame.front());
     return true;
 }
