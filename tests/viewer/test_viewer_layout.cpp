@@ -102,7 +102,7 @@ TEST_CASE(
             INFO("side by side");
             check_frame(h, width, height, 4);
         }
-        // A long message in a status line is shortened, not cut.
+        // A long message in a status line wraps onto as many lines as it needs, whole.
         h.app.state().open_model = true;
         set_text(h.app.state().model_path,
                  "/nonexistent/a/very/long/folder/name/that/does/not/fit/in/the/panel/model.tdbn");

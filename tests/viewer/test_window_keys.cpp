@@ -124,6 +124,7 @@ TEST_CASE(
         const std::string name = area.name.data();
         if (name.find("RBM") != std::string::npos || name.find("temporal") != std::string::npos)
             continue;  // training curves
+        if (name.rfind("label: ", 0) == 0 || name == "timeline slider") continue;  // not plots
         ++areas;
         const float x =
             area.rect.x0 + area.rect.width() * static_cast<float>(expected) / (kPlotSteps - 1);

@@ -30,6 +30,7 @@ void BackgroundTraining::run(TrainingRequest request) {
     GaitConfig config;
     config.model.layer1.epochs = request.layer1_epochs;
     config.model.layer2.epochs = request.layer2_epochs;
+    if (!request.skeleton.empty()) config.data.skeleton = request.skeleton;
     const int parts = static_cast<int>(config.parts.size());
     auto set = training_set_load(request.data, config);
     if (!set) {

@@ -15,7 +15,8 @@
 namespace tdbn::viewer {
 
 struct TrainingRequest {
-    std::string data;  // folder with the skeleton and the motions
+    std::string data;      // folder with the skeleton and the motions
+    std::string skeleton;  // its skeleton file (in `data` unless absolute); "": the default
     Variant variant = Variant::kOriginal;
     std::uint64_t seed = 1;
     int threads = 2;

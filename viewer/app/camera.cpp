@@ -4,6 +4,8 @@
 #include <cmath>
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "render/renderer.h"
+
 namespace tdbn::viewer {
 namespace {
 
@@ -127,8 +129,9 @@ glm::mat4 OrbitCamera::view_projection(int w, int h, glm::vec3& eye) const {
     const glm::vec3 centre = aim();
     eye = centre + static_cast<float>(distance()) * backwards(yaw_, pitch_);
     const glm::mat4 view = glm::lookAt(eye, centre, glm::vec3(0, 1, 0));
+    const float far = 4.0f * ground_reach(eye.y - floor_);  // the floor's edge is beyond it
     const glm::mat4 proj =
-        glm::perspective(glm::radians(kFieldOfView), region_aspect(region_, w, h), 0.05f, 200.0f);
+        glm::perspective(glm::radians(kFieldOfView), region_aspect(region_, w, h), 0.05f, far);
     glm::mat4 shift(1.0f);
     shift[0][0] = region_.x1 - region_.x0;
     shift[1][1] = region_.y1 - region_.y0;

@@ -57,10 +57,11 @@ void Simulation::step_all() {
 
 void Simulation::advance(double dt, const Playback& p) {
     const double step_dt = 1.0 / characters_.front()->model().step_rate();
+    const bool running = !p.paused && p.scrub == 0;
     if (p.per_frame) {
-        step_all();
+        if (running || p.step_once) step_all();
         accumulator_ = 0;
-    } else if (!p.paused && p.scrub == 0) {
+    } else if (running) {
         accumulator_ += dt * p.speed;
         for (int guard = 0; accumulator_ >= step_dt && guard < 8; ++guard) {
             step_all();

@@ -23,7 +23,7 @@ struct Playback {
     bool paused = false;
     bool step_once = false;
     int scrub = 0;           // steps behind live (0: live); no stepping while scrubbing
-    bool per_frame = false;  // one step per displayed frame (scripted captures)
+    bool per_frame = false;  // one step per displayed frame (scripted captures), unless paused
 };
 
 class Simulation {

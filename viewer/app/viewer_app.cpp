@@ -10,6 +10,7 @@
 #include <numbers>
 
 #include "capture/png_file.h"
+#include "features/root_motion.h"
 #include "synthesis/command_script.h"
 
 // [SECTION] helpers: labels, colours, the checks of files and folders the user names
@@ -27,7 +28,8 @@ constexpr std::array<float, 3> kColours[] = {
     {0.18f, 0.45f, 0.75f}, {0.80f, 0.22f, 0.20f}, {0.20f, 0.62f, 0.25f}, {0.55f, 0.38f, 0.72f},
     {0.90f, 0.55f, 0.10f}, {0.10f, 0.60f, 0.65f}, {0.45f, 0.45f, 0.45f}, {0.75f, 0.30f, 0.55f}};
 constexpr int kColourCount = 8;
-constexpr float kSpacing = 1.3f;  // metres between characters side by side
+constexpr float kStillMetresPerSecond = 0.2f;  // below this a travelling character stands still
+constexpr float kSpacing = 1.5f;  // metres between the lanes of characters side by side
 constexpr const char* kPlotNames[kPlotChannels] = {"root.RX",  "root.RY",  "root.RZ",  "lhand.RX",
                                                    "lhand.RZ", "rhand.RX", "rhand.RZ", "lfoot.RX",
                                                    "lfoot.RZ", "rfoot.RX", "rfoot.RZ"};
@@ -39,9 +41,13 @@ std::string model_label(const std::string& path) {
     return label;
 }
 
-glm::vec3 to_glm(const Vec3& p, float x_offset = 0.0f) {
-    return {static_cast<float>(p.x()) + x_offset, static_cast<float>(p.y()),
-            static_cast<float>(p.z())};
+glm::vec3 to_glm(const Vec3& p) {
+    return {static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z())};
+}
+
+// A label short enough for a crowded view: itself up to four characters, else its first four.
+std::string short_label(const std::string& label) {
+    return label.size() <= 4 ? label : label.substr(0, 4);
 }
 
 // Why `path` cannot be read as a model file, or "" when it can be tried.
@@ -67,8 +73,21 @@ std::string save_path_problem(const std::string& path) {
     return "";
 }
 
+// `path` when no file is there, else the first free <stem>-NNN<extension> beside it: a save
+// never overwrites a model.
+Result<std::string> unused_model_path(const std::string& path) {
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    if (!fs::exists(path, ec)) return path;
+    const fs::path p(path);
+    const std::string dir = p.parent_path().empty() ? "." : p.parent_path().string();
+    return numbered_path(dir, p.stem().string() + "-", p.extension().string());
+}
+
 // Why `dir` cannot be a training data folder, or "".
-std::string data_folder_problem(const std::string& dir) {
+// With a `skeleton` named (in the folder unless absolute) it must be there; with none, the
+// configuration's default is, or the message names the folder's own skeleton to give.
+std::string data_folder_problem(const std::string& dir, const std::string& skeleton = "") {
     namespace fs = std::filesystem;
     std::error_code ec;
     if (dir.empty()) return "no data folder given";
@@ -76,9 +95,31 @@ std::string data_folder_problem(const std::string& dir) {
     if (!fs::is_directory(dir, ec))
         return dir +
                " is a file: give the folder that holds the skeleton (.asf) and motions (.amc)";
+    std::string found;
     for (const auto& entry : fs::directory_iterator(dir, ec))
-        if (entry.path().extension() == ".asf") return "";
-    return dir + " holds no skeleton (.asf file)";
+        if (entry.path().extension() == ".asf") found = entry.path().filename().string();
+    if (found.empty()) return dir + " holds no skeleton (.asf file)";
+    const std::string wanted = skeleton.empty() ? DataConfig{}.skeleton : skeleton;
+    if (fs::exists(data_path(dir, wanted), ec)) return "";
+    if (!skeleton.empty()) return data_path(dir, wanted) + ": no such skeleton file";
+    return dir + " has no " + wanted + " (the default skeleton): give its skeleton, e.g. " + found +
+           ", in the skeleton field";
+}
+
+// The root's rotation channels at `step` (outermost first), with the heading taken out of the
+// others and put into the vertical one: the lean in the root's own heading frame, which an Euler
+// decomposition of the world rotation would swing through 180 degrees in a turn past 90.
+Vec3 root_angles_in_heading_frame(const RootChannels& r, const Character& c, int step) {
+    const Vec3 angles(c.history(step, r.rotation[0]), c.history(step, r.rotation[1]),
+                      c.history(step, r.rotation[2]));
+    const Mat3 world = r.axis * euler_to_matrix(r.euler_axes, angles) * r.axis.transpose();
+    const Vec3 forward = world.col(2);
+    const double heading = std::atan2(forward.x(), forward.z()) * 180.0 / std::numbers::pi;
+    const Mat3 lean = r.axis.transpose() * axis_rotation(1, -heading) * world * r.axis;
+    Vec3 out = euler_from_matrix(r.euler_axes, lean);
+    for (int k = 0; k < 3; ++k)
+        if (r.euler_axes[static_cast<std::size_t>(k)] == 1) out[k] += heading;
+    return out;
 }
 
 // True when the character's frame, joints and ground are all finite numbers.
@@ -201,9 +242,46 @@ bool ViewerApp::init(const ViewerOptions& o, std::string& error) {
 
 std::array<float, 3> ViewerApp::colour_of(int i) const { return kColours[i % kColourCount]; }
 
-float ViewerApp::offset_of(int i) const {
-    if (!state_.side_by_side) return 0.0f;
-    return (static_cast<float>(i) - 0.5f * static_cast<float>(simulation_.count() - 1)) * kSpacing;
+glm::vec3 ViewerApp::offset_of(int i) const {
+    return state_.side_by_side && i < static_cast<int>(placements_.size())
+               ? placements_[static_cast<std::size_t>(i)]
+               : glm::vec3(0.0f);
+}
+
+glm::vec3 ViewerApp::drawn_root(int i) const {
+    return to_glm(simulation_.character(i).positions()[0]) + offset_of(i);
+}
+
+// Side by side, the characters stand abreast in the group's own frame: each is drawn at the
+// group's centre plus its lane along the group's right (lanes kSpacing apart), whatever its own
+// travel and turns, so models that walk at different speeds or were added late stay in line.
+// The shift follows its target with a time constant of kPlacementSeconds (the body keeps its
+// sway), and jumps there when the group is first shown.
+void ViewerApp::place_characters(double dt) {
+    constexpr double kPlacementSeconds = 0.4;
+    const int n = simulation_.count();
+    const bool snap = !placed_ || static_cast<int>(placements_.size()) != n;
+    placements_.resize(static_cast<std::size_t>(n), glm::vec3(0.0f));
+    placed_ = state_.side_by_side;
+    if (!state_.side_by_side) return;
+    glm::vec2 centre(0.0f), facing(0.0f);
+    for (int i = 0; i < n; ++i) {
+        const Character& c = simulation_.character(i);
+        const glm::vec3 root = to_glm(c.positions()[0]);
+        centre += glm::vec2(root.x, root.z) / static_cast<float>(n);
+        const double a = (c.start_facing() + c.heading()) * std::numbers::pi / 180.0;
+        facing += glm::vec2(static_cast<float>(std::sin(a)), static_cast<float>(std::cos(a)));
+    }
+    const float a = std::atan2(facing.x, facing.y);
+    const glm::vec2 lane_axis(std::cos(a), -std::sin(a));  // the group's right; +x at facing 0
+    const float k = snap ? 1.0f : static_cast<float>(1.0 - std::exp(-dt / kPlacementSeconds));
+    for (int i = 0; i < n; ++i) {
+        const float lane = (static_cast<float>(i) - 0.5f * static_cast<float>(n - 1)) * kSpacing;
+        const glm::vec3 root = to_glm(simulation_.character(i).positions()[0]);
+        const glm::vec2 target = centre + lane * lane_axis - glm::vec2(root.x, root.z);
+        glm::vec3& p = placements_[static_cast<std::size_t>(i)];
+        p += k * (glm::vec3(target.x, 0.0f, target.y) - p);
+    }
 }
 
 void ViewerApp::add_character(GaitModel model, const std::string& label) {
@@ -218,6 +296,8 @@ void ViewerApp::add_character(GaitModel model, const std::string& label) {
     for (int k = 0; k < kPlotChannels; ++k)
         channels[static_cast<std::size_t>(k)] = c.model().skeleton.find_channel(kPlotNames[k]);
     plot_channels_.push_back(channels);
+    auto root = root_channels_find(c.model().skeleton);
+    plot_roots_.push_back(root ? std::optional<RootChannels>(root.value()) : std::nullopt);
 }
 
 std::string ViewerApp::default_data_dir(const ViewerOptions& o) {
@@ -246,14 +326,8 @@ void ViewerApp::apply_input(const InputState& in, bool ui_has_mouse) {
     if (in.step) state_.step_once = true;
     if (in.screenshot) state_.screenshot = true;
     if (in.reset_camera) state_.reset_camera = true;
-    // A left click (press and release without a drag) on the floor: walk there.
-    if (in.left && !left_was_down_ && !ui_has_mouse)
-        pressed_x_ = in.mouse_x, pressed_y_ = in.mouse_y, left_moved_ = false;
-    if (in.left && std::hypot(in.mouse_x - pressed_x_, in.mouse_y - pressed_y_) > 4)
-        left_moved_ = true;
-    if (!in.left && left_was_down_ && !left_moved_ && !ui_has_mouse)
-        if (auto p = floor_point(in.mouse_x, in.mouse_y)) goal_ = p;
-    left_was_down_ = in.left;
+    if (in.reset_layout) state_.reset_layout = true;
+    walk_to_click(in, ui_has_mouse);
     if (!ui_has_mouse && (in.left || in.right)) {
         if (dragging_) {
             const double dx = in.mouse_x - last_x_, dy = in.mouse_y - last_y_;
@@ -276,21 +350,43 @@ void ViewerApp::apply_input(const InputState& in, bool ui_has_mouse) {
     }
 }
 
+// A left click (press and release within a few pixels, over the view) on the floor: the shown
+// characters walk there. The press and release are those the platform saw between two polls,
+// or, without them (headless input), the button's state changing from one frame to the next.
+void ViewerApp::walk_to_click(const InputState& in, bool ui_has_mouse) {
+    const bool pressed = in.left_pressed || (in.left && !left_was_down_);
+    const bool released = in.left_released || (!in.left && left_was_down_);
+    if (pressed && !ui_has_mouse) {
+        pressed_x_ = in.left_pressed ? in.press_x : in.mouse_x;
+        pressed_y_ = in.left_pressed ? in.press_y : in.mouse_y;
+        left_moved_ = false, press_over_view_ = true;
+    } else if (pressed) {
+        press_over_view_ = false;
+    }
+    const double x = in.left_released ? in.release_x : in.mouse_x,
+                 y = in.left_released ? in.release_y : in.mouse_y;
+    if ((in.left || released) && std::hypot(x - pressed_x_, y - pressed_y_) > 4) left_moved_ = true;
+    if (released && press_over_view_ && !left_moved_ && !ui_has_mouse)
+        if (auto p = floor_point(x, y)) goal_ = p;
+    if (released) press_over_view_ = false;
+    left_was_down_ = in.left;
+}
+
 Bounds ViewerApp::shown_bounds() const {
     if (clip_player_.loaded()) return clip_player_.bounds(ground_);
     Bounds b{glm::vec3(1e9f), glm::vec3(-1e9f)};
     for (int i = 0; i < simulation_.count(); ++i) {
         if (!shown(i)) continue;
         const Character& c = simulation_.character(i);
-        const float x = offset_of(i);
+        const glm::vec3 x = offset_of(i);
         for (const Vec3& p : c.positions()) {
-            const glm::vec3 q = to_glm(p, x);
+            const glm::vec3 q = to_glm(p) + x;
             b.lo = glm::min(b.lo, q - glm::vec3(0.15f, 0.0f, 0.15f));
             b.hi = glm::max(
                 b.hi, q + glm::vec3(0.15f, 0.45f,
                                     0.15f));  // the head above its joint, the label above that
         }
-        const glm::vec3 root = to_glm(c.positions()[0], x);
+        const glm::vec3 root = to_glm(c.positions()[0]) + x;
         b.lo = glm::min(
             b.lo,
             root -
@@ -335,8 +431,9 @@ void ViewerApp::update(double dt, const InputState& in, bool ui_has_mouse, int w
     if (frame_ > 0) wall_seconds_ += dt;
     state_.variant = std::clamp(state_.variant, 0, simulation_.count() - 1);
     apply_input(in, ui_has_mouse);
-    steer(in);
+    steer(in, dt);
     handle_requests();
+    settle_timeline();
     simulation_.set_target(state_.command_target);
     simulation_.set_target_heading(state_.heading);
     Playback p;
@@ -353,6 +450,7 @@ void ViewerApp::update(double dt, const InputState& in, bool ui_has_mouse, int w
                  simulation_.step_seconds() - stepping_before);
     state_.heading = static_cast<float>(simulation_.target_heading());
     report_non_finite();
+    place_characters(dt);
     state_.step_once = false;
     state_.command_target = simulation_.target();
     update_clip(dt, p.per_frame);
@@ -376,6 +474,21 @@ void ViewerApp::update(double dt, const InputState& in, bool ui_has_mouse, int w
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     view_.fps = dt > 0 ? 0.9 * view_.fps + 0.1 / dt : view_.fps;
     view_.frame_ms = 0.9 * view_.frame_ms + 0.1 * dt * 1000.0;
+}
+
+// The timeline spans the recorded steps: scrubbed back, the clock stops (the view shows a
+// recorded step); play (space, or unticking pause) jumps back to live, where stepping goes on.
+void ViewerApp::settle_timeline() {
+    const int recorded = std::min(simulation_.steps(), kHistorySteps);
+    state_.scrub = std::clamp(state_.scrub, 0, std::max(recorded - 1, 0));
+    if (state_.scrub > 0 && !state_.paused) {
+        if (was_paused_)
+            state_.scrub = 0;  // play pressed while scrubbed back
+        else
+            state_.paused = true;  // scrubbing back stops the clock
+    }
+    was_paused_ = state_.paused;
+    view_.recorded_steps = recorded;
 }
 
 void ViewerApp::update_clip(double dt, bool per_frame) {
@@ -402,17 +515,23 @@ void ViewerApp::report_non_finite() {
         }
 }
 
-// A or Left turns the target heading left, D or Right right: a tap by 15 degrees; while held, it
-// stays 20 degrees ahead of the facing, so the body turns at its bounded rate and stops soon
-// after the key is let go. The Gait panel's slider sets it outright.
-void ViewerApp::steer(const InputState& in) {
+// A or Left turns the target heading left, D or Right right. A press turns it by kTap degrees;
+// a key held longer than kTapSeconds (a tap as people press it lasts 100-150 ms) then keeps it
+// kLead degrees ahead of the facing, so the body turns at its bounded rate and stops soon after
+// the key is let go. A clicked goal steers towards it until the keys take over. The Gait
+// panel's slider sets the heading outright.
+void ViewerApp::steer(const InputState& in, double dt) {
     constexpr float kTap = 15.0f, kLead = 20.0f;
+    constexpr double kTapSeconds = 0.25;
     constexpr double kArrived = 0.6;  // metres from a clicked goal at which the walk there ends
     const int shown_index = state_.side_by_side ? 0 : state_.variant;
     const Character& c = simulation_.character(shown_index);
     if (in.turn_held != 0 || in.turn_presses != 0) goal_.reset();  // the keys take over
     if (goal_) {
-        const glm::vec3 root = to_glm(c.positions()[0], offset_of(shown_index));
+        glm::vec3 root(0.0f);  // the group's centre side by side
+        for (int i = 0; i < simulation_.count(); ++i)
+            if (shown(i) && (state_.side_by_side || i == shown_index)) root += drawn_root(i);
+        root /= state_.side_by_side ? static_cast<float>(simulation_.count()) : 1.0f;
         const double dx = goal_->x - root.x, dz = goal_->y - root.z;
         if (std::hypot(dx, dz) < kArrived)
             goal_.reset();
@@ -420,10 +539,13 @@ void ViewerApp::steer(const InputState& in) {
             state_.heading = static_cast<float>(std::atan2(dx, dz) * 180.0 / std::numbers::pi -
                                                 c.start_facing());
     }
-    if (in.turn_held != 0)
-        state_.heading = static_cast<float>(c.heading()) + kLead * static_cast<float>(in.turn_held);
+    state_.heading += kTap * static_cast<float>(in.turn_presses);
+    if (in.turn_presses != 0 || in.turn_held == 0)
+        turn_held_seconds_ = 0;
     else
-        state_.heading += kTap * static_cast<float>(in.turn_presses);
+        turn_held_seconds_ += dt;
+    if (in.turn_held != 0 && turn_held_seconds_ > kTapSeconds)
+        state_.heading = static_cast<float>(c.heading()) + kLead * static_cast<float>(in.turn_held);
     state_.heading = static_cast<float>(std::remainder(static_cast<double>(state_.heading), 360.0));
 }
 
@@ -460,34 +582,65 @@ void ViewerApp::fill_view() {
 void ViewerApp::fill_series(int s, int i) {
     const Character& c = simulation_.character(i);
     const std::size_t k = static_cast<std::size_t>(s);
-    if (view_.labels[k] != c.label()) view_.labels[k] = c.label();
+    if (view_.labels[k] != c.label()) {
+        view_.labels[k] = c.label();
+        view_.short_labels[k] = short_label(c.label());
+    }
     view_.colours[k] = colour_of(i);
     view_.faded[k] = state_.highlight >= 0 && state_.highlight != i;
-    view_.recognised[k] =
-        c.recognised() >= 0
-            ? c.model().gaits.names[static_cast<std::size_t>(c.recognised())].c_str()
-            : nullptr;
     view_.recogniser_source[k] = c.recogniser_source().c_str();
     view_.ground_speed[k] =
         static_cast<float>(c.ground_speed(static_cast<int>(c.model().step_rate())));
+    // A travelling character that hardly moves is in none of the gaits (the recogniser names the
+    // nearest one whatever the motion).
+    const bool still =
+        c.travels() && view_.ground_speed[k] >= 0 && view_.ground_speed[k] < kStillMetresPerSecond;
+    view_.recognised[k] =
+        c.recognised() >= 0 && !still
+            ? c.model().gaits.names[static_cast<std::size_t>(c.recognised())].c_str()
+            : nullptr;
     if (s == 0) {
         view_.heading = static_cast<float>(std::remainder(c.heading(), 360.0));
         view_.travels = c.travels();
     }
     const int latest = c.step_count() - 1 - state_.scrub;
     view_.valid_steps = std::min(kPlotSteps, latest + 1);
+    if (const auto& root = plot_roots_[static_cast<std::size_t>(i)])
+        for (int j = kPlotSteps - view_.valid_steps; j < kPlotSteps; ++j)
+            root_scratch_[static_cast<std::size_t>(j)] =
+                root_angles_in_heading_frame(*root, c, latest - (kPlotSteps - 1 - j));
     for (int p = 0; p < kPlotChannels; ++p) {
         const int ch = plot_channels_[static_cast<std::size_t>(i)][static_cast<std::size_t>(p)];
+        auto& values = view_.values[k][static_cast<std::size_t>(p)];
+        // Angles unwrapped along the plot: the oldest plotted step within -180..180, each later
+        // one the nearest equivalent angle to the one before, so a turn past 180 degrees (or an
+        // Euler angle near +-180) draws a continuous line.
+        double previous = 0;
         for (int j = 0; j < kPlotSteps; ++j) {
             const int step = latest - (kPlotSteps - 1 - j);
-            // Angles wrapped to -180..180 (a travelling character's heading turns without bound).
-            view_.values[k][static_cast<std::size_t>(p)][static_cast<std::size_t>(j)] =
-                step >= 0 && ch >= 0
-                    ? static_cast<float>(std::remainder(c.history(step, ch), 360.0))
-                    : 0.0f;
+            if (step < 0 || ch < 0) {
+                values[static_cast<std::size_t>(j)] = 0.0f;
+                continue;
+            }
+            const double raw = root_value(i, c, j, step, ch);
+            previous = step == latest - (view_.valid_steps - 1)
+                           ? std::remainder(raw, 360.0)
+                           : previous + std::remainder(raw - previous, 360.0);
+            values[static_cast<std::size_t>(j)] = static_cast<float>(previous);
         }
     }
     if (s == 0) fill_commands(c, latest);
+}
+
+// Channel `ch` of character i at plotted step j (`step`), the root's rotations in its heading
+// frame (from root_scratch_, filled for the plotted steps).
+double ViewerApp::root_value(int i, const Character& c, int j, int step, int ch) const {
+    const auto& root = plot_roots_[static_cast<std::size_t>(i)];
+    if (root)
+        for (int k = 0; k < 3; ++k)
+            if (root->rotation[static_cast<std::size_t>(k)] == ch)
+                return root_scratch_[static_cast<std::size_t>(j)][k];
+    return c.history(step, ch);
 }
 
 // The command of each plotted step (in the first gaits' terms), and a marker where each change
@@ -525,19 +678,19 @@ void ViewerApp::render(int w, int h) {
     shadow_scratch_.clear();
     for (int i = 0; i < simulation_.count(); ++i)
         if (shown(i) && static_cast<int>(shadow_scratch_.size()) < kMaxSeries) {
-            const Vec3& root = simulation_.character(i).positions()[0];
-            shadow_scratch_.push_back(
-                {static_cast<float>(root.x()) + offset_of(i), static_cast<float>(root.z()), 0.45f});
+            const glm::vec3 root = drawn_root(i);
+            shadow_scratch_.push_back({root.x, root.z, 0.45f});
         }
     if (goal_)
         shadow_scratch_.push_back(
             {goal_->x, goal_->y, 0.15f});  // the clicked goal: a small dark spot
+    project_goal(vp, w, h);
     int s = 0;
     for (int i = 0; i < simulation_.count(); ++i) {
         if (!shown(i)) continue;
         const Character& c = simulation_.character(i);
         CharacterDraw d;
-        d.offset = glm::vec3(offset_of(i), 0.0f, 0.0f);
+        d.offset = offset_of(i);
         d.mesh = &(body_detail(i, vp, w, h) == BodyDetail::kCoarse
                        ? coarse_meshes_
                        : meshes_)[static_cast<std::size_t>(i)];
@@ -555,7 +708,7 @@ void ViewerApp::render(int w, int h) {
         glm::vec2 at;
         const glm::vec3 above(static_cast<float>(head.x()) + d.offset.x,
                               static_cast<float>(c.positions()[0].y()) + 0.95f,
-                              static_cast<float>(head.z()));
+                              static_cast<float>(head.z()) + d.offset.z);
         if (s < kMaxSeries && project_to_pixels(vp, above, w, h, at))
             view_.label_at[static_cast<std::size_t>(s)] = {at.x, at.y};
         ++s;
@@ -574,11 +727,29 @@ void ViewerApp::render(int w, int h) {
     renderer_.flush();
 }
 
+// The clicked goal's ring on the floor, in pixels, for the panels to draw over the scene.
+void ViewerApp::project_goal(const glm::mat4& vp, int w, int h) {
+    constexpr float kRadius = 0.3f;  // metres
+    view_.goal_points = 0;
+    if (!goal_) return;
+    const int n = static_cast<int>(view_.goal_ring.size());
+    for (int k = 0; k < n; ++k) {
+        const float a =
+            2.0f * std::numbers::pi_v<float> * static_cast<float>(k) / static_cast<float>(n);
+        const glm::vec3 p(goal_->x + kRadius * std::cos(a), ground_,
+                          goal_->y + kRadius * std::sin(a));
+        glm::vec2 at;
+        if (!project_to_pixels(vp, p, w, h, at)) {
+            view_.goal_points = 0;
+            return;
+        }
+        view_.goal_ring[static_cast<std::size_t>(view_.goal_points++)] = {at.x, at.y};
+    }
+}
+
 BodyDetail ViewerApp::body_detail(int i, const glm::mat4& vp, int w, int h) const {
     // The pelvis and a point 0.95 m above it: about half the body's height on the screen.
-    const Vec3& root = simulation_.character(i).positions()[0];
-    const glm::vec3 pelvis(static_cast<float>(root.x()) + offset_of(i),
-                           static_cast<float>(root.y()), static_cast<float>(root.z()));
+    const glm::vec3 pelvis = drawn_root(i);
     glm::vec2 low, high;
     const bool small = project_to_pixels(vp, pelvis, w, h, low) &&
                        project_to_pixels(vp, pelvis + glm::vec3(0.0f, 0.95f, 0.0f), w, h, high) &&
@@ -617,7 +788,7 @@ void ViewerApp::joint_pixels(int i, int w, int h, std::vector<glm::vec2>& out) c
     out.clear();
     for (const Vec3& p : simulation_.character(i).positions()) {
         glm::vec2 at;
-        project_to_pixels(vp, to_glm(p, offset_of(i)), w, h, at);
+        project_to_pixels(vp, to_glm(p) + offset_of(i), w, h, at);
         out.push_back(at);
     }
 }
@@ -684,10 +855,13 @@ void ViewerApp::handle_requests() {
         state_.save_model = false;
         const std::string path = state_.model_path.data();
         const Character& c = simulation_.character(state_.variant);
+        const Result<std::string> target = unused_model_path(path);
         if (const std::string problem = save_path_problem(path); !problem.empty())
             report(kModelPanel, problem, true);
-        else if (auto st = gait_model_save(path, c.model(), true))
-            report(kModelPanel, "saved " + c.label() + " as " + path, false);
+        else if (!target)
+            report(kModelPanel, target.error().message, true);
+        else if (auto st = gait_model_save(target.value(), c.model(), true))
+            report(kModelPanel, "saved " + c.label() + " as " + target.value(), false);
         else
             report(kModelPanel, st.error().message, true);
     }
@@ -695,11 +869,13 @@ void ViewerApp::handle_requests() {
         state_.start_training = false;
         TrainingRequest r;
         r.data = state_.data_path.data();
+        r.skeleton = state_.skeleton_path.data();
         r.variant = static_cast<Variant>(std::clamp(state_.train_variant, 0, 3));
-        r.seed = static_cast<std::uint64_t>(std::max(state_.train_seed, 0));
-        r.layer1_epochs = std::clamp(state_.train_layer1_epochs, 1, 5000);
-        r.layer2_epochs = std::clamp(state_.train_layer2_epochs, 1, 5000);
-        std::string error = data_folder_problem(r.data);
+        r.seed = state_.train_seed;
+        r.layer1_epochs = std::clamp(state_.train_layer1_epochs, 1, kMaxEpochs);
+        r.layer2_epochs = std::clamp(state_.train_layer2_epochs, 1, kMaxEpochs);
+        clear_training_view();  // the last run's outcome is not this one's
+        std::string error = data_folder_problem(r.data, r.skeleton);
         if (error.empty() && training_.start(r, error)) {
             view_.training_running = true;
             training_label_ =
@@ -735,7 +911,18 @@ void ViewerApp::handle_requests() {
         }
     }
     view_.recorded_frames = recorder_.frames();
-    view_.recorded_steps = std::min(simulation_.steps(), kHistorySteps);
+}
+
+void ViewerApp::clear_training_view() {
+    training_view_ = TrainingSnapshot{};
+    view_.training_fraction = 0;
+    view_.training_stage.clear();
+    view_.curve_rbm_recon.clear();
+    view_.curve_rbm_free_energy.clear();
+    view_.curve_top_recon.clear();
+    view_.curve_part_recon.clear();
+    view_.curve_part_free_energy.clear();
+    view_.status[kTrainingPanel] = StatusLine{};
 }
 
 void ViewerApp::poll_training() {
@@ -758,8 +945,11 @@ void ViewerApp::poll_training() {
     if (auto m = training_.take_model()) {
         add_character(std::move(*m), training_label_);  // the variant and seed it was started with
         state_.variant = simulation_.count() - 1;
+        const std::string& label = simulation_.character(state_.variant).label();
         report(kTrainingPanel,
-               "training done: now playing " + simulation_.character(state_.variant).label(),
+               clip_player_.loaded() ? "training done: " + label +
+                                           " added (the view shows the clip until it is closed)"
+                                     : "training done: now playing " + label,
                false);
     }
 }

@@ -19,6 +19,7 @@
 #include "app/frame_stages.h"
 #include "app/recorder.h"
 #include "app/simulation.h"
+#include "features/root_motion.h"
 #include "platform/window.h"
 #include "render/renderer.h"
 #include "ui/panels.h"
@@ -105,6 +106,10 @@ class ViewerApp {
     const OrbitCamera& camera() const { return camera_; }
     int character_count() const { return simulation_.count(); }
     const Character& character(int i) const { return simulation_.character(i); }
+    // Where character i's root is drawn (world, metres): side by side, in its lane of the group.
+    glm::vec3 drawn_root(int i) const;
+    // The clicked point on the floor the shown characters walk to (x, z), if any.
+    const std::optional<glm::vec2>& goal() const { return goal_; }
     // The camera of the last render for a width x height image: world positions (metres) to clip
     // space.
     glm::mat4 view_projection(int width, int height) const;
@@ -124,7 +129,10 @@ class ViewerApp {
     void fill_panels(int width, int height);
 
     void apply_input(const InputState& input, bool ui_has_mouse);
-    void steer(const InputState& input);
+    void walk_to_click(const InputState& input, bool ui_has_mouse);
+    // The keys and a clicked goal set the target heading; `dt` times a held key (a press up to
+    // kTapSeconds is a tap).
+    void steer(const InputState& input, double dt);
     // The point of the floor under pixel (x, y) of the last framed image, if the ray meets it.
     std::optional<glm::vec2> floor_point(double x, double y) const;
     // Frames the shown characters again when which are shown, the region or the image size has
@@ -133,7 +141,11 @@ class ViewerApp {
     // A box around the shown characters that holds them in any pose of their gait (their
     // joints, an envelope about each root, the head and the label above it).
     Bounds shown_bounds() const;
-    float offset_of(int i) const;
+    // Where character i is drawn relative to where it is (side by side: its lane in the group).
+    glm::vec3 offset_of(int i) const;
+    void place_characters(double dt);
+    void settle_timeline();
+    void project_goal(const glm::mat4& vp, int width, int height);
     std::array<float, 3> colour_of(int i) const;
     void fill_view();
     // The Clip panel's requests (app/clip_player.h) and the clip's clock; a clip opened or
@@ -141,9 +153,11 @@ class ViewerApp {
     void update_clip(double dt, bool per_frame);
     void report_non_finite();
     void fill_series(int series, int i);
+    double root_value(int i, const Character& c, int plotted, int step, int channel) const;
     void fill_commands(const Character& c, int latest);
     void handle_requests();
     void poll_training();
+    void clear_training_view();
     // A notice or an error for the status line of the panel where the action was; errors also
     // go to stderr.
     void report(PanelId panel, const std::string& message, bool is_error);
@@ -161,6 +175,8 @@ class ViewerApp {
     TrainingSnapshot training_view_;
     std::vector<GpuMesh> meshes_, coarse_meshes_, joint_meshes_;
     std::vector<std::array<int, kPlotChannels>> plot_channels_;  // per character
+    std::vector<std::optional<RootChannels>> plot_roots_;        // per character, if it has one
+    std::array<Vec3, kPlotSteps> root_scratch_{};  // the root's plotted angles, heading frame
     JointMarkers forced_markers_ = JointMarkers::kOff;
     UiState state_;
     UiView view_;
@@ -177,8 +193,12 @@ class ViewerApp {
     double last_x_ = 0, last_y_ = 0;
     bool dragging_ = false;
     double pressed_x_ = 0, pressed_y_ = 0;  // where the left button went down over the view
-    bool left_was_down_ = false, left_moved_ = false;
+    bool left_was_down_ = false, left_moved_ = false, press_over_view_ = false;
+    double turn_held_seconds_ = 0;   // how long the turn key now held has been down
+    bool was_paused_ = false;        // the clock was paused last frame
     std::optional<glm::vec2> goal_;  // a clicked point on the floor the characters walk to (x, z)
+    std::vector<glm::vec3> placements_;  // offset_of per character, side by side
+    bool placed_ = false;                // placements_ were set for the group last frame
     float ground_ = 0;
     bool non_finite_reported_ = false;  // a character's motion stopped being finite (said once)
     double frame_seconds_total_ = 0, wall_seconds_ = 0;

@@ -17,11 +17,25 @@ bool g_imgui = false;
 
 void on_scroll(GLFWwindow*, double, double dy) { g_scroll += dy; }
 
+void on_mouse_button(GLFWwindow* window, int button, int action, int) {
+    if (button != GLFW_MOUSE_BUTTON_LEFT) return;
+    double x = 0, y = 0;
+    glfwGetCursorPos(window, &x, &y);
+    if (action == GLFW_PRESS) {
+        g_keys.left_pressed = true, g_keys.press_x = x, g_keys.press_y = y;
+    } else if (action == GLFW_RELEASE) {
+        g_keys.left_released = true, g_keys.release_x = x, g_keys.release_y = y;
+    }
+}
+
+constexpr int kShortcutMods = GLFW_MOD_CONTROL | GLFW_MOD_ALT | GLFW_MOD_SUPER;
+
 // The viewer's keys act on their press, unless a panel has the keyboard (typing in a field).
 void on_key(GLFWwindow*, int key, int scancode, int action, int mods) {
     if (g_imgui) g_imgui_keys.push({key, scancode, action, mods});
     if (action != GLFW_PRESS) return;
     if (g_imgui && ImGui::GetIO().WantCaptureKeyboard) return;
+    if (mods & kShortcutMods) return;  // Ctrl+A and the like belong to the panels
     switch (key) {
         case GLFW_KEY_W:
             g_keys.gait_key = 'w';
@@ -40,6 +54,9 @@ void on_key(GLFWwindow*, int key, int scancode, int action, int mods) {
             break;
         case GLFW_KEY_HOME:
             g_keys.reset_camera = true;
+            break;
+        case GLFW_KEY_L:
+            g_keys.reset_layout = true;
             break;
         case GLFW_KEY_ESCAPE:
             g_keys.quit = true;
@@ -85,6 +102,7 @@ bool Window::open(int width, int height, const std::string& title, bool visible,
     glfwMakeContextCurrent(window_);
     glfwSwapInterval(0);
     glfwSetScrollCallback(window_, on_scroll);
+    glfwSetMouseButtonCallback(window_, on_mouse_button);
     glfwSetKeyCallback(window_, on_key);
     return true;
 }
@@ -112,11 +130,18 @@ void Window::poll(InputState& in) {
     in.reset_camera = g_keys.reset_camera;
     in.quit = g_keys.quit;
     in.turn_presses = g_keys.turn_presses;
-    const bool typing = g_imgui && ImGui::GetIO().WantCaptureKeyboard;
+    in.reset_layout = g_keys.reset_layout;
+    in.left_pressed = g_keys.left_pressed, in.left_released = g_keys.left_released;
+    in.press_x = g_keys.press_x, in.press_y = g_keys.press_y;
+    in.release_x = g_keys.release_x, in.release_y = g_keys.release_y;
     const auto down = [this](int key) { return glfwGetKey(window_, key) == GLFW_PRESS; };
-    in.turn_held = typing ? 0
-                          : (down(GLFW_KEY_A) || down(GLFW_KEY_LEFT) ? 1 : 0) -
-                                (down(GLFW_KEY_D) || down(GLFW_KEY_RIGHT) ? 1 : 0);
+    const bool typing = g_imgui && ImGui::GetIO().WantCaptureKeyboard;
+    const bool shortcut = down(GLFW_KEY_LEFT_CONTROL) || down(GLFW_KEY_RIGHT_CONTROL) ||
+                          down(GLFW_KEY_LEFT_ALT) || down(GLFW_KEY_RIGHT_ALT) ||
+                          down(GLFW_KEY_LEFT_SUPER) || down(GLFW_KEY_RIGHT_SUPER);
+    in.turn_held = typing || shortcut ? 0
+                                      : (down(GLFW_KEY_A) || down(GLFW_KEY_LEFT) ? 1 : 0) -
+                                            (down(GLFW_KEY_D) || down(GLFW_KEY_RIGHT) ? 1 : 0);
     g_keys = InputState{};
 }
 

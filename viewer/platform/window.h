@@ -17,8 +17,14 @@ struct InputState {
     char gait_key = 0;  // the last gait key pressed: 'w' (walk), 'r' (run), '1'..'9'; 0 none
     int pause = 0;      // presses of space (each toggles)
     bool step = false, screenshot = false, reset_camera = false, quit = false;
+    bool reset_layout = false;  // L
+    // Left button presses and releases since the last poll, where each happened (a click
+    // pressed and released between two polls is seen).
+    bool left_pressed = false, left_released = false;
+    double press_x = 0, press_y = 0, release_x = 0, release_y = 0;
     // Steering: presses of A or Left (+1 each) less presses of D or Right, and which way one is
-    // held now (+1 left, -1 right, 0).
+    // held now (+1 left, -1 right, 0). With Ctrl, Alt or Super held these keys do nothing (they
+    // are the panels' shortcuts, such as Ctrl+A).
     int turn_presses = 0, turn_held = 0;
 };
 

@@ -109,7 +109,7 @@ void Renderer::find_uniforms() {
              at(body_program_, "u_eye"),
              at(body_program_, "u_alpha")};
     ground_ = {at(ground_program_, "u_view_projection"), at(ground_program_, "u_ground_y"),
-               at(ground_program_, "u_eye")};
+               at(ground_program_, "u_eye"), at(ground_program_, "u_ground_scale")};
     joint_ = {at(joint_program_, "u_view_projection"), at(joint_program_, "u_skin"),
               at(joint_program_, "u_offset"),          at(joint_program_, "u_colour"),
               at(joint_program_, "u_point_size"),      at(joint_program_, "u_id_colours")};
@@ -249,6 +249,7 @@ void Renderer::draw_ground(float y, const std::vector<Shadow>& shadows,
     glUniformMatrix4fv(ground_.view_projection, 1, GL_FALSE, glm::value_ptr(view_projection_));
     glUniform1f(ground_.ground_y, y);
     glUniform3fv(ground_.eye, 1, glm::value_ptr(eye_));
+    glUniform1f(ground_.scale, ground_reach(eye_.y - y) / 50.0f);  // of the 100 m square
     glBindVertexArray(ground_vao_);
     if (visible.empty()) {
         glDrawArrays(GL_TRIANGLES, 0, 6);

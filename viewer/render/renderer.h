@@ -2,6 +2,7 @@
 // Draws the scene with OpenGL 3.3 core: skinned bodies and the ground. Knows GL, not GLFW or
 // ImGui. Shaders are read from files in `shader_dir` (shaders/ of the source tree).
 
+#include <algorithm>
 #include <array>
 #include <glm/glm.hpp>
 #include <string>
@@ -42,6 +43,11 @@ struct PixelRect {
 // left, x0 < x1, y0 < y1), as rectangles for the scissor, written into `out` (cleared first).
 void uncovered_rects(int width, int height, const std::vector<std::array<float, 4>>& covered,
                      std::vector<PixelRect>& out);
+
+// How far the ground reaches around the point under the eye (metres), for an eye `height` metres
+// above it: 50 m, further as the eye rises above 4 m, so that the floor meets the horizon
+// pulled back at any zoom. The camera's far plane is 4 times this.
+inline float ground_reach(float height) { return 50.0f * std::max(1.0f, height / 4.0f); }
 
 class Renderer {
   public:
@@ -87,7 +93,7 @@ class Renderer {
             alpha = -1;
     };
     struct GroundUniforms {
-        int view_projection = -1, ground_y = -1, eye = -1;
+        int view_projection = -1, ground_y = -1, eye = -1, scale = -1;
     };
     struct JointUniforms {
         int view_projection = -1, skin = -1, offset = -1, colour = -1, point_size = -1,

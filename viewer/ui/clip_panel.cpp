@@ -219,10 +219,10 @@ void clip_analysis(const ClipView& v) {
 void clip_panel(UiState& st, const UiView& view) {
     ClipControls& c = st.clip;
     const ClipView& v = view.clip;
+    wd::status(view.status[kClipPanel]);
     if (!v.loaded) {
         clip_files(c, v);
         wd::text("plays it with the model's prediction and analysis");
-        wd::status(view.status[kClipPanel]);
         return;
     }
     wd::textf("%s: %d frames at %.0f fps, %.2f s", v.name.c_str(), v.frames, v.fps, v.duration);
@@ -236,7 +236,6 @@ void clip_panel(UiState& st, const UiView& view) {
         clip_files(c, v);
         ImGui::TreePop();
     }
-    wd::status(view.status[kClipPanel]);
 }
 
 }  // namespace tdbn::viewer

@@ -12,6 +12,8 @@ void ui_create() {
     IMGUI_CHECKVERSION();
     ImGui::CreateContext();
     ImGui::GetIO().IniFilename = nullptr;  // no imgui.ini next to the user's files
+    // A panel moves by its title bar only: a drag on its labels and text does nothing.
+    ImGui::GetIO().ConfigWindowsMoveFromTitleBarOnly = true;
     ImGui::StyleColorsLight();
     ImGui::GetStyle().WindowRounding =
         0.0f;  // square: the renderer fills the panels' backgrounds as rectangles

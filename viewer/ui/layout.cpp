@@ -1,6 +1,7 @@
 #include "ui/layout.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace tdbn::viewer {
 namespace {
@@ -27,8 +28,8 @@ float expanded_height(const PanelState& s) {
 
 // Stacks one column's docked panels from the top; when they do not fit, the expanded ones give
 // up height in proportion to what they have above their minimum (and then scroll).
-void stack_column(const LayoutInput& in, Column column, float x0, float width,
-                  const PanelSpec* specs, const PanelState* states, int count, Layout& out) {
+void stack_column(const LayoutInput& in, Column column, const Rect& area, const PanelSpec* specs,
+                  const PanelState* states, int count, Layout& out) {
     float heights[kMaxPanels] = {};
     float total = 0, give = 0;
     int docked = 0, fill = -1;
@@ -46,7 +47,7 @@ void stack_column(const LayoutInput& in, Column column, float x0, float width,
         total += heights[i];
     }
     if (docked == 0) return;
-    const float room = in.height - in.margin * static_cast<float>(docked + 1);
+    const float room = area.height() - in.margin * static_cast<float>(docked + 1);
     if (total > room && give > 0) {
         const float k = std::min(1.0f, (total - room) / give);
         for (int i = 0; i < count; ++i)
@@ -59,10 +60,10 @@ void stack_column(const LayoutInput& in, Column column, float x0, float width,
                 total += heights[i];
     }
     if (fill >= 0) heights[fill] += std::max(room - total, 0.0f);
-    float y = in.margin;
+    float y = area.y0 + in.margin;
     for (int i = 0; i < count; ++i) {
         if (specs[i].column != column || !states[i].shown || states[i].floating) continue;
-        out.panels[static_cast<std::size_t>(i)] = {x0, y, x0 + width, y + heights[i]};
+        out.panels[static_cast<std::size_t>(i)] = {area.x0, y, area.x1, y + heights[i]};
         y += heights[i] + in.margin;
     }
 }
@@ -119,37 +120,76 @@ Rect view_region(const LayoutInput& in, const Rect* blocked, int n) {
     return between > 0 && between * 1.25f >= anywhere ? tall : any;
 }
 
-}  // namespace
-
-void layout_compute(const LayoutInput& in, const PanelSpec* specs, const PanelState* states,
-                    int count, Layout& out) {
-    count = std::min(count, kMaxPanels);
+// The rectangles the two columns of docked panels stack in, and the free area left for the
+// view and the floating panels: beside the columns, or above them in a tall window (where the
+// columns stand side by side under the view, which keeps the top of the window).
+void dock_areas(const LayoutInput& in, const PanelSpec* specs, const PanelState* states, int count,
+                Layout& out, Rect* columns, Rect& free) {
     bool used[2] = {false, false};
     for (int i = 0; i < count; ++i)
         if (states[i].shown && !states[i].floating) used[specs[i].column == Column::kRight] = true;
+    if (layout_is_tall(in)) {
+        const float top = std::round(in.height * kTallViewShare), m = in.margin;
+        const bool both = used[0] && used[1];
+        const float half = both ? 0.5f * (in.width - 3 * m) : in.width - 2 * m;
+        out.left_width = used[0] ? half : 0.0f;
+        out.right_width = used[1] ? half : 0.0f;
+        columns[0] = {m, top, m + out.left_width, in.height};
+        columns[1] = {in.width - m - out.right_width, top, in.width - m, in.height};
+        free = {0.0f, 0.0f, in.width, top - m};
+        return;
+    }
     column_widths(in, used[0], used[1], out.left_width, out.right_width);
-    stack_column(in, Column::kLeft, in.margin, out.left_width, specs, states, count, out);
-    stack_column(in, Column::kRight, in.width - in.margin - out.right_width, out.right_width, specs,
-                 states, count, out);
+    columns[0] = {in.margin, 0.0f, in.margin + out.left_width, in.height};
+    columns[1] = {in.width - in.margin - out.right_width, 0.0f, in.width - in.margin, in.height};
+    free = {used[0] ? columns[0].x1 + in.margin : 0.0f, 0.0f,
+            used[1] ? columns[1].x0 - in.margin : in.width, in.height};
+}
+
+}  // namespace
+
+bool layout_is_tall(const LayoutInput& in) { return in.height > kTallAspect * in.width; }
+
+void layout_compute(const LayoutInput& in, const PanelSpec* specs, const PanelState* given,
+                    int count, Layout& out) {
+    count = std::min(count, kMaxPanels);
+    PanelState states[kMaxPanels];
+    std::copy(given, given + count, states);
+    out.redocked = {};
+    Rect columns[2], free;
+    for (int pass = 0; pass < 2; ++pass) {
+        dock_areas(in, specs, states, count, out, columns, free);
+        // A floating panel stays in the free area, out of the columns' way; one that the free
+        // area cannot hold across docks again.
+        bool redocked = false;
+        for (int i = 0; i < count; ++i)
+            if (states[i].shown && states[i].floating && free.width() < kMinFloatingWidth)
+                states[i].floating = false, out.redocked[static_cast<std::size_t>(i)] = true,
+                redocked = true;
+        if (!redocked) break;
+    }
+    stack_column(in, Column::kLeft, columns[0], specs, states, count, out);
+    stack_column(in, Column::kRight, columns[1], specs, states, count, out);
     Rect blocked[kMaxPanels];
     int n = 0;
     for (int i = 0; i < count; ++i) {
         if (!states[i].shown) continue;
         Rect& r = out.panels[static_cast<std::size_t>(i)];
         if (states[i].floating) {
-            // Kept inside the display.
             const Rect& f = states[i].rect;
-            const float w = std::min(f.width(), in.width), h = std::min(f.height(), in.height);
-            const float x = std::clamp(f.x0, 0.0f, in.width - w),
-                        y = std::clamp(f.y0, 0.0f, in.height - h);
+            const float w = std::min(f.width(), free.width()),
+                        h = std::min(f.height(), free.height());
+            const float x = std::clamp(f.x0, free.x0, free.x1 - w),
+                        y = std::clamp(f.y0, free.y0, free.y1 - h);
             r = {x, y, x + w, y + h};
         }
         blocked[n++] = r;
     }
-    const Rect free = view_region(in, blocked, n);
-    const float hint = std::min(in.hint_height, 0.25f * free.height());
-    out.view = {free.x0, free.y0, free.x1, free.y1 - hint};
-    out.hint = {free.x0, free.y1 - hint, free.x1, free.y1};
+    out.floating_area = free;
+    const Rect view = view_region(in, blocked, n);
+    const float hint = std::min(in.hint_height, 0.25f * view.height());
+    out.view = {view.x0, view.y0, view.x1, view.y1 - hint};
+    out.hint = {view.x0, view.y1 - hint, view.x1, view.y1};
 }
 
 }  // namespace tdbn::viewer

@@ -1,11 +1,13 @@
 #pragma once
 // Where the panels go: one function of the display size and of each panel's state (shown,
 // collapsed, moved by the user, the height of its contents), recomputed every frame. Panels
-// stack in a left and a right column, at the top; a panel grows with its contents up to what
-// its column has left, then scrolls; one panel per column may fill the column's remaining
-// height. The 3-D view is the free rectangle that shows the characters largest; a one-line
-// hint runs along its bottom. Adding a panel is adding an entry to the caller's table. No
-// ImGui here, no allocation.
+// stack in a left and a right column, at the top; in a tall window the two columns stand side
+// by side under the 3-D view, which keeps the top kTallViewShare of the window. A panel grows
+// with its contents up to what its column has left, then scrolls; one panel per column may fill
+// the column's remaining height. A panel the user moved floats in the area the columns leave
+// free, so it never covers a docked panel. The 3-D view is the free rectangle that shows the
+// characters largest; a one-line hint runs along its bottom. Adding a panel is adding an entry to
+// the caller's table. No ImGui here, no allocation.
 
 #include <array>
 
@@ -41,6 +43,11 @@ struct PanelState {
 };
 
 inline constexpr int kMaxPanels = 12;
+// A window taller than kTallAspect times its width is tall: the panels go under the view.
+inline constexpr float kTallAspect = 1.25f;
+inline constexpr float kTallViewShare = 0.6f;
+// A floating panel narrower than this would not be usable: it docks again instead.
+inline constexpr float kMinFloatingWidth = 160.0f;
 
 struct LayoutInput {
     float width = 0, height = 0;  // the display
@@ -55,7 +62,13 @@ struct Layout {
     Rect view;                              // the 3-D view's region (above the hint)
     Rect hint;                              // the hint line
     float left_width = 0, right_width = 0;  // the columns
+    // Floating panels the free area cannot hold: laid out docked (the caller docks them).
+    std::array<bool, kMaxPanels> redocked{};
+    Rect floating_area;  // where floating panels are kept: what the columns leave free
 };
+
+// Whether the display is tall (the panels go under the view).
+bool layout_is_tall(const LayoutInput& in);
 
 // Fills `out` for `count` panels (count <= kMaxPanels).
 void layout_compute(const LayoutInput& in, const PanelSpec* specs, const PanelState* states,

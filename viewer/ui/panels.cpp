@@ -4,8 +4,11 @@
 #include <imgui_internal.h>  // FindWindowByName and MovingWindow: a panel the user drags floats
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 
 #include "ui/clip_panel.h"
@@ -215,6 +218,8 @@ void push_field_width(const char* widest_label) {
                                              ImGui::GetStyle().ItemInnerSpacing.x));
 }
 
+void timeline_slider(UiState& st, const UiView& v);
+
 // Gait buttons (W and R for walk and run, 1-9 by position), the blend, the command in force,
 // the recognised gait of each character, the timeline and the clock. No slider draws its value
 // under its handle: the value is in the label or on the command line.
@@ -253,7 +258,7 @@ void gait_panel(UiState& st, const UiView& v) {
         ImGui::SetNextItemWidth(std::max(40.0f, ImGui::GetContentRegionAvail().x -
                                                     ImGui::CalcTextSize(v.gaits[1].c_str()).x -
                                                     spacing));
-        if (ImGui::SliderFloat("##blend", &w, 0.0f, 1.0f, "", ImGuiSliderFlags_NoInput)) {
+        if (ImGui::SliderFloat("##blend", &w, 0.0f, 1.0f, "", ImGuiSliderFlags_AlwaysClamp)) {
             st.command_target.weight[0] = 1.0 - w;
             st.command_target.weight[1] = w;
         }
@@ -269,7 +274,7 @@ void gait_panel(UiState& st, const UiView& v) {
             std::snprintf(label, sizeof label, "%s %.2f###weight%d",
                           v.gaits[static_cast<std::size_t>(g)].c_str(), w, g);
             const bool changed =
-                ImGui::SliderFloat(label, &w, 0.0f, 1.0f, "", ImGuiSliderFlags_NoInput);
+                ImGui::SliderFloat(label, &w, 0.0f, 1.0f, "", ImGuiSliderFlags_AlwaysClamp);
             wd::audit_item(label);
             if (!changed) continue;
             double rest = 0;
@@ -284,10 +289,9 @@ void gait_panel(UiState& st, const UiView& v) {
     if (v.travels) {
         // Steering: the target heading (A/D or the arrow keys turn it), and the facing now.
         float h = st.heading;
-        wd::textf("heading %.0f, facing %.0f (A/D)", static_cast<double>(h),
-                  static_cast<double>(v.heading));
+        wd::textf("heading %ld, facing %ld (A/D)", std::lround(h), std::lround(v.heading));
         ImGui::SetNextItemWidth(std::max(40.0f, ImGui::GetContentRegionAvail().x));
-        if (ImGui::SliderFloat("##heading", &h, -180.0f, 180.0f, "", ImGuiSliderFlags_NoInput))
+        if (ImGui::SliderFloat("##heading", &h, -180.0f, 180.0f, "", ImGuiSliderFlags_AlwaysClamp))
             st.heading = h;
         wd::audit_item("##heading");
         if (ImGui::IsItemHovered())
@@ -300,7 +304,7 @@ void gait_panel(UiState& st, const UiView& v) {
     wd::textf("command: %s", text);
     wd::text("recognised:");
     for (int s = 0; s < v.series; ++s) {
-        const char* name = v.recognised[s] ? v.recognised[s] : "-";
+        const char* name = v.recognised[s] ? v.recognised[s] : "none";
         wd::flow(ImGui::CalcTextSize(name).x);
         wd::textf_coloured(vec4_of(v.colours[s], series_alpha(v, s)), "%s", name);
         if (ImGui::IsItemHovered())
@@ -326,23 +330,39 @@ void gait_panel(UiState& st, const UiView& v) {
     wd::checkbox("pause (space)", &st.paused);
     wd::flow(wd::button_width("step (.)"));
     if (wd::button("step (.)")) st.step_once = true;
-    push_field_width("scrub: 1000 back");
+    push_field_width("timeline: 4096 back");
     std::snprintf(label, sizeof label, "speed %.1fx###speed", st.speed);
     ImGui::SliderFloat(label, &st.speed, 0.1f, 4.0f, "",
-                       ImGuiSliderFlags_Logarithmic | ImGuiSliderFlags_NoInput);
+                       ImGuiSliderFlags_Logarithmic | ImGuiSliderFlags_AlwaysClamp);
     wd::audit_item(label);
-    if (st.scrub == 0)
-        std::snprintf(label, sizeof label, "scrub: live###scrub");
-    else
-        std::snprintf(label, sizeof label, "scrub: %d back###scrub", st.scrub);
-    ImGui::SliderInt(label, &st.scrub, 0, 1000, "", ImGuiSliderFlags_NoInput);
-    wd::audit_item(label);
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("Ctrl+click to type a speed");
+    timeline_slider(st, v);
     ImGui::PopItemWidth();
 }
 
+// The recorded steps, the oldest at the left end and live at the right (a step back is shown
+// paused; play jumps back to live).
+void timeline_slider(UiState& st, const UiView& v) {
+    char label[64];
+    if (st.scrub == 0)
+        std::snprintf(label, sizeof label, "timeline: live###timeline");
+    else
+        std::snprintf(label, sizeof label, "timeline: %d back###timeline", st.scrub);
+    const int last = std::max(v.recorded_steps - 1, 0);
+    int at = last - std::clamp(st.scrub, 0, last);
+    const float width = ImGui::CalcItemWidth();
+    if (ImGui::SliderInt(label, &at, 0, last, "", ImGuiSliderFlags_AlwaysClamp))
+        st.scrub = last - std::clamp(at, 0, last);
+    wd::audit_item(label);
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("%d steps recorded: left the oldest, right live", v.recorded_steps);
+    const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
+    wd::audit_area("timeline slider", a, ImVec2(a.x + width, b.y));
+}
+
 // Character labels over their heads, kept inside the 3-D view. When neighbours are too close
-// for whole labels, every other one moves up a line; any still too long is shortened (the
-// Model panel has them whole).
+// for whole labels, every other one moves up a line; any still too long gives way to its short
+// name (the Model panel has them whole).
 void character_labels(const UiView& v, const Rect& view) {
     ImDrawList* fg = ImGui::GetBackgroundDrawList();
     const auto room_for = [&](int s, int stride) {
@@ -357,8 +377,8 @@ void character_labels(const UiView& v, const Rect& view) {
         crowded |= ImGui::CalcTextSize(v.labels[s].c_str()).x > room_for(s, 1);
     const int stride = crowded ? 2 : 1;
     for (int s = 0; s < v.series; ++s) {
-        char label[96];
-        wd::shorten(v.labels[s].c_str(), std::max(room_for(s, stride), 24.0f), label, sizeof label);
+        const bool fits = ImGui::CalcTextSize(v.labels[s].c_str()).x <= room_for(s, stride);
+        const char* label = fits ? v.labels[s].c_str() : v.short_labels[s].c_str();
         const ImVec2 size = ImGui::CalcTextSize(label);
         const float raise = crowded && s % 2 == 1 ? size.y + 6 : 0.0f;
         const float x = std::clamp(v.label_at[s][0] - size.x / 2, view.x0 + 4,
@@ -368,12 +388,32 @@ void character_labels(const UiView& v, const Rect& view) {
         fg->AddRectFilled(ImVec2(x - 4, y - 2), ImVec2(x + size.x + 4, y + size.y + 2),
                           colour_of(v.colours[s], 0.85f * alpha), 3.0f);
         fg->AddText(ImVec2(x, y), IM_COL32(255, 255, 255, static_cast<int>(255 * alpha)), label);
+        char name[32];
+        std::snprintf(name, sizeof name, "label: %s", label);
+        wd::audit_area(name, ImVec2(x, y), ImVec2(x + size.x, y + size.y));
     }
+}
+
+// The clicked goal: a ring on the floor with a dot at its centre, under the panels.
+void goal_marker(const UiView& v) {
+    if (v.goal_points < 3) return;
+    ImDrawList* bg = ImGui::GetBackgroundDrawList();
+    ImVec2 points[std::tuple_size_v<decltype(v.goal_ring)>];
+    ImVec2 lo(1e9f, 1e9f), hi(-1e9f, -1e9f);
+    for (int k = 0; k < v.goal_points; ++k) {
+        points[k] = ImVec2(v.goal_ring[k][0], v.goal_ring[k][1]);
+        lo = ImVec2(std::min(lo.x, points[k].x), std::min(lo.y, points[k].y));
+        hi = ImVec2(std::max(hi.x, points[k].x), std::max(hi.y, points[k].y));
+    }
+    bg->AddPolyline(points, v.goal_points, kMarkerColour, ImDrawFlags_Closed, 3.0f);
+    bg->AddCircleFilled(ImVec2(0.5f * (lo.x + hi.x), 0.5f * (lo.y + hi.y)), 3.0f, kMarkerColour);
+    wd::audit_area("goal marker", lo, hi);
 }
 
 // The models (each name in its character's colour: single mode shows the chosen one; side by
 // side highlights it), the view's options, and opening and saving model files.
 void model_panel(UiState& st, const UiView& v) {
+    wd::status(v.status[kModelPanel]);
     const int models = static_cast<int>(v.variant_names.size());
     int* chosen = st.side_by_side ? &st.highlight : &st.variant;
     const float radio = ImGui::GetFrameHeight() + ImGui::GetStyle().ItemInnerSpacing.x;
@@ -411,27 +451,58 @@ void model_panel(UiState& st, const UiView& v) {
     if (wd::button("open")) st.open_model = true;
     wd::flow(wd::button_width("save shown"));
     if (wd::button("save shown")) st.save_model = true;
-    wd::status(v.status[kModelPanel]);
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("saves under the name above, or a new numbered one if it exists");
+}
+
+// Digits only (the seed field).
+int digits_only(ImGuiInputTextCallbackData* data) {
+    return data->EventChar >= '0' && data->EventChar <= '9' ? 0 : 1;
+}
+
+// The seed as typed, 0..2^64-1: more is clamped to the largest; shown clamped once the field is
+// left.
+void seed_field(UiState& st) {
+    const bool edited = ImGui::InputText("seed", st.seed_text.data(), st.seed_text.size(),
+                                         ImGuiInputTextFlags_CallbackCharFilter, digits_only);
+    wd::audit_item("seed");
+    if (edited) {
+        errno = 0;
+        const unsigned long long seed = std::strtoull(st.seed_text.data(), nullptr, 10);
+        st.train_seed = errno == ERANGE ? UINT64_MAX : static_cast<std::uint64_t>(seed);
+    }
+    if (!ImGui::IsItemActive())
+        std::snprintf(st.seed_text.data(), st.seed_text.size(), "%llu",
+                      static_cast<unsigned long long>(st.train_seed));
+}
+
+// An epochs field, clamped to 1..kMaxEpochs as it is typed (shown clamped once left).
+void epochs_field(const char* label, int* epochs, const char* tooltip) {
+    ImGui::InputInt(label, epochs, 0);
+    *epochs = std::clamp(*epochs, 1, kMaxEpochs);
+    wd::audit_item(label);
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s (1 to %d)", tooltip, kMaxEpochs);
 }
 
 void training_panel(UiState& st, const UiView& v) {
+    wd::status(v.status[kTrainingPanel]);
     push_field_width("L1 epochs");
     ImGui::InputText("data", st.data_path.data(), st.data_path.size());
     wd::audit_item("data");
+    ImGui::InputTextWithHint("skeleton", "35.asf (default)", st.skeleton_path.data(),
+                             st.skeleton_path.size());
+    wd::audit_item("skeleton");
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("the skeleton (.asf) in the data folder, or a path to one");
     const char* variants[] = {"original", "R", "S", "R+S"};
     ImGui::Combo("variant", &st.train_variant, variants, 4);
     wd::audit_item("variant");
     wd::audit_framed_text(variants[std::clamp(st.train_variant, 0, 3)],
                           ImGui::CalcItemWidth() - ImGui::GetFrameHeight());
-    if (ImGui::InputInt("seed", &st.train_seed, 0))
-        st.train_seed = std::max(st.train_seed, 0);  // seeds are 0 and up
-    wd::audit_item("seed");
-    ImGui::InputInt("L1 epochs", &st.train_layer1_epochs, 0);
-    wd::audit_item("L1 epochs");
-    if (ImGui::IsItemHovered()) ImGui::SetTooltip("epochs of layer 1: the five body-part RBMs");
-    ImGui::InputInt("L2 epochs", &st.train_layer2_epochs, 0);
-    wd::audit_item("L2 epochs");
-    if (ImGui::IsItemHovered()) ImGui::SetTooltip("epochs of layer 2: the temporal layer");
+    seed_field(st);
+    epochs_field("L1 epochs", &st.train_layer1_epochs,
+                 "epochs of layer 1: the five body-part RBMs");
+    epochs_field("L2 epochs", &st.train_layer2_epochs, "epochs of layer 2: the temporal layer");
     ImGui::PopItemWidth();
     if (v.training_running) ImGui::BeginDisabled();
     if (wd::button("start training")) st.start_training = true;
@@ -448,10 +519,10 @@ void training_panel(UiState& st, const UiView& v) {
                IM_COL32(140, 97, 184, 255), cw, 44);
     curve_plot("temporal layer prediction error", &v.curve_top_recon, 1, v.layer2_epochs,
                IM_COL32(204, 56, 51, 255), cw, 44);
-    wd::status(v.status[kTrainingPanel]);
 }
 
 void export_panel(UiState& st, const UiView& v) {
+    wd::status(v.status[kExportPanel]);
     push_field_width("folder");
     ImGui::InputText("folder", st.export_dir.data(), st.export_dir.size());
     wd::audit_item("folder");
@@ -474,10 +545,10 @@ void export_panel(UiState& st, const UiView& v) {
         wd::text(text);
     }
     if (wd::button("screenshot (F12)")) st.screenshot = true;
-    wd::status(v.status[kExportPanel]);
 }
 
 void stats_panel(UiState&, const UiView& v) {
+    wd::status(v.status[kStatsPanel]);
     wd::textf("%.0f fps, %.1f ms/frame", v.fps, v.frame_ms);
     wd::textf("model step %.1f us", v.step_us);
 }
@@ -506,7 +577,7 @@ void hint_line(const Rect& r) {
     if (ImGui::Begin("##hint", nullptr, kFlags))
         wd::text(
             "drag: orbit, right drag: pan, wheel: zoom, Home: reset view, W/R: walk/run, A/D: "
-            "turn");
+            "turn, click: walk there, L: reset layout");
     ImGui::End();
     ImGui::PopStyleVar(3);
 }
@@ -570,19 +641,29 @@ void audit_title(const char* title) {
     r.scrolls = false;
 }
 
+// A right click on a panel's title bar: the layout's menu (L resets the layout too).
+void layout_menu(UiState& st) {
+    if (!ImGui::BeginPopupContextItem("##layout")) return;
+    if (ImGui::MenuItem("reset layout", "L")) st.reset_layout = true;
+    wd::audit_item("menu: reset layout");
+    ImGui::EndPopup();
+}
+
 // Places panel i where the layout says (unless the user has moved it: then it floats, kept
 // inside the window), draws it, and keeps what the layout needs next frame.
-void panel_window(int i, UiState& st, const UiView& v, const Rect& r, const ImVec2& display) {
+void panel_window(int i, UiState& st, const UiView& v, const Layout& layout) {
     const PanelEntry& e = kPanels[i];
     PanelState& p = st.panels[static_cast<std::size_t>(i)];
+    const Rect& r = layout.panels[static_cast<std::size_t>(i)];
     const ImGuiContext& g = *ImGui::GetCurrentContext();
     ImGuiWindow* existing = ImGui::FindWindowByName(e.spec.name);
-    if (existing && g.MovingWindow && g.MovingWindow->RootWindow == existing) p.floating = true;
     const bool moving = existing && g.MovingWindow && g.MovingWindow->RootWindow == existing;
+    if (moving) p.floating = true;
+    if (layout.redocked[static_cast<std::size_t>(i)] && !moving) p.floating = false;
     if (!moving) ImGui::SetNextWindowPos(ImVec2(r.x0, r.y0), ImGuiCond_Always);
-    const float height =
-        p.floating ? std::min(p.wanted_height > 0 ? p.wanted_height : r.height(), display.y - 16)
-                   : r.height();
+    const float height = p.floating ? std::min(p.wanted_height > 0 ? p.wanted_height : r.height(),
+                                               layout.floating_area.height())
+                                    : r.height();
     ImGui::SetNextWindowSize(ImVec2(r.width(), std::max(height, ImGui::GetFrameHeight())),
                              ImGuiCond_Always);
     ImGui::SetNextWindowCollapsed(p.collapsed, ImGuiCond_Always);
@@ -593,6 +674,7 @@ void panel_window(int i, UiState& st, const UiView& v, const Rect& r, const ImVe
     if (st.panels_prefilled) ImGui::PopStyleColor();
     p.collapsed = ImGui::IsWindowCollapsed();
     audit_title(e.spec.name);
+    layout_menu(st);
     if (open) {
         e.draw(st, v);
         p.wanted_height = ImGui::GetCursorPosY() - ImGui::GetStyle().ItemSpacing.y +
@@ -641,9 +723,9 @@ bool ui_draw(UiState& st, const UiView& v) {
     Layout layout;
     layout_compute(in, specs, st.panels.data(), kPanelCount, layout);
     character_labels(v, layout.view);
+    goal_marker(v);
     for (int i = 0; i < kPanelCount; ++i)
-        if (st.panels[static_cast<std::size_t>(i)].shown)
-            panel_window(i, st, v, layout.panels[static_cast<std::size_t>(i)], display);
+        if (st.panels[static_cast<std::size_t>(i)].shown) panel_window(i, st, v, layout);
     hint_line(layout.hint);
     const float w = std::max(display.x, 1.0f), h = std::max(display.y, 1.0f);
     st.view_region = {layout.view.x0 / w, layout.view.y0 / h, layout.view.x1 / w,

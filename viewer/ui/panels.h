@@ -5,6 +5,7 @@
 // region they leave free, which ui_draw writes into UiState::view_region for the camera.
 
 #include <array>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -32,7 +33,7 @@ struct UiState {
     bool paused = false;
     bool step_once = false;
     float speed = 1.0f;  // 0.1x .. 4x
-    int scrub = 0;       // steps behind live (0: live)
+    int scrub = 0;       // steps behind live (0: live), below the recorded steps
     int variant = 0;     // the character shown in single mode
     bool side_by_side = false;
     int highlight = -1;  // side by side: the character in full colour, the others faded (-1: none)
@@ -46,9 +47,12 @@ struct UiState {
     // Model panel: open a .tdbn file, save the shown model.
     std::array<char, 512> model_path{};
     bool open_model = false, save_model = false;
-    // Training panel.
-    std::array<char, 512> data_path{};
-    int train_variant = 0, train_seed = 1, train_layer1_epochs = 200, train_layer2_epochs = 40;
+    // Training panel: the data folder and its skeleton ("": the configuration's), the variant,
+    // the seed (0..2^64-1, typed as text: digits only) and the epochs (1..kMaxEpochs).
+    std::array<char, 512> data_path{}, skeleton_path{};
+    int train_variant = 0, train_layer1_epochs = 200, train_layer2_epochs = 40;
+    std::uint64_t train_seed = 1;
+    std::array<char, 24> seed_text{'1'};
     bool start_training = false;
     bool show_training = false;  // the Training panel starts expanded
     // Export panel: the recorded steps as motion files; PNG frames while recording.
@@ -72,6 +76,7 @@ struct UiState {
     std::array<float, 3> panel_background{};
 };
 
+inline constexpr int kMaxEpochs = 5000;
 inline constexpr int kPlotChannels = 11;
 inline constexpr int kPlotSteps = 300;
 inline constexpr int kMaxSeries = 8;
@@ -91,6 +96,7 @@ struct UiView {
     double fps = 0, frame_ms = 0, step_us = 0;
     int series = 0;
     std::array<std::string, kMaxSeries> labels;
+    std::array<std::string, kMaxSeries> short_labels;  // for labels with little room
     std::array<std::array<float, 3>, kMaxSeries> colours{};
     std::array<bool, kMaxSeries> faded{};  // drawn faded (another is highlighted)
     std::array<const char*, kPlotChannels> channel_names{};
@@ -122,7 +128,10 @@ struct UiView {
     std::vector<float> curve_rbm_recon, curve_rbm_free_energy, curve_top_recon;
     std::vector<std::vector<float>> curve_part_recon, curve_part_free_energy;
     int layer1_epochs = 0, layer2_epochs = 0;  // of the run in progress
-    // Export panel.
+    // The clicked goal's ring on the floor (pixels), goal_points of them (0: no goal).
+    std::array<std::array<float, 2>, 24> goal_ring{};
+    int goal_points = 0;
+    // The timeline and the Export panel: steps recorded (the scrub slider's range), frames.
     int recorded_steps = 0, recorded_frames = 0;
     ClipView clip;  // the Clip panel
 };

@@ -147,7 +147,12 @@ bool radio(const char* label, int* value, int button_value, const ImVec4* colour
 
 void status(const StatusLine& line) {
     if (line.text.empty()) return;
-    text(line.text.c_str(), line.error ? &kErrorColour : &kNoticeColour);
+    ImGui::PushStyleColor(ImGuiCol_Text, line.error ? kErrorColour : kNoticeColour);
+    ImGui::PushTextWrapPos(0.0f);  // at the content area's right edge
+    ImGui::TextUnformatted(line.text.c_str());
+    ImGui::PopTextWrapPos();
+    ImGui::PopStyleColor();
+    record_text(line.text.c_str(), last_item());
 }
 
 void canvas_text(ImDrawList* list, ImVec2 at, ImU32 colour, const char* text, float max_x) {

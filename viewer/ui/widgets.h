@@ -23,7 +23,8 @@ bool checkbox(const char* label, bool* value);
 bool radio(const char* label, int* value, int button_value, const ImVec4* colour = nullptr);
 // `label` shortened into `out` (size bytes) so that it takes at most `width` pixels.
 const char* shorten(const char* label, float width, char* out, int size);
-// The panel's status line: an error in red, a notice in green; shortened, full in a tooltip.
+// The panel's status: an error in red, a notice in green, wrapped onto as many lines as it
+// needs (panels draw it at their top).
 void status(const StatusLine& line);
 // Text drawn on a canvas (plots) at `at`, shortened to end before `max_x`.
 void canvas_text(ImDrawList* list, ImVec2 at, ImU32 colour, const char* text, float max_x);
