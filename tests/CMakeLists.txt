@@ -163,6 +163,11 @@ if(TARGET tdbn-viewer AND X11_FOUND AND NOT TDBN_SANITIZE)
   if(TEST viewer_smoke)
     set_tests_properties(viewer_smoke PROPERTIES RESOURCE_LOCK xvfb)
   endif()
+  # The viewer as a person uses it (issue 28's tour): a real window driven by xdotool.
+  tdbn_add_test_executable(test_viewer_tour viewer/test_viewer_tour.cpp)
+  target_link_libraries(test_viewer_tour PRIVATE tdbn_viewer)
+  add_test(NAME test_viewer_tour COMMAND xvfb-run -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:test_viewer_tour>)
+  set_tests_properties(test_viewer_tour PROPERTIES LABELS "no-sanitizer" RESOURCE_LOCK xvfb TIMEOUT 300)
 endif()
 
 # Hostile input and faults through both tools (issue 14), and corrupted model files through
