@@ -12,6 +12,7 @@
 #include "analysis/gait_analysis.h"
 #include "commands.h"
 #include "core/atomic_file.h"
+#include "core/bundled_data.h"
 #include "mocap/asf_reader.h"
 #include "option_checks.h"
 
@@ -151,7 +152,9 @@ int run(const AnalyzeArgs& a) {
         return report_error(st.error().message);
     if (!a.csv.empty() && !a.force && std::filesystem::exists(a.csv))
         return report_error(a.csv + ": already exists (use --force to overwrite)");
-    auto model = gait_model_load(a.model);
+    auto path = model_path_resolve(a.model, TDBN_BUILD_TREE_MODELS_DIR);
+    if (!path) return report_error(path.error().message);
+    auto model = gait_model_load(path.value());
     if (!model) return report_error(model.error().message);
     const GaitModel& m = model.value();
     Skeleton skeleton = m.skeleton;
@@ -199,7 +202,10 @@ void register_analyze(CLI::App& app, int& exit_code) {
     CLI::App* cmd = app.add_subcommand(
         "analyze",
         "Recognise the gaits of captured clips with a trained model; prediction error per step");
-    cmd->add_option("--model", a->model, "Trained model (.tdbn)")->required();
+    cmd->add_option("--model", a->model,
+                    "Trained model (.tdbn), or a bundled model's name (original, r, s, rs, "
+                    "original_root_motion)")
+        ->required();
     cmd->add_option("--asf", a->asf,
                     "Skeleton of the clips (default: the model's own); another subject's is read "
                     "through the channels the model knows");

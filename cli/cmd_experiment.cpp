@@ -103,7 +103,7 @@ void register_experiment(CLI::App& app, int& exit_code) {
         "Configuration (JSON); default: the built-in reference values of configs/paper.json");
     cmd->add_option("--data", a->options.data, "Folder with the skeleton and motion files")
         ->required();
-    a->data_options.add_to(*cmd);
+    add_data_options(*cmd, a->data_options);
     cmd->add_option("--seeds", a->options.seeds, "Seeds per variant (1..100)")
         ->check(bounded(1, 100, true))
         ->capture_default_str();

@@ -1,18 +1,16 @@
 // `tdbn generate`: run a trained model under a command script; write BVH, AMC and/or CSV.
-#include <cmath>
 #include <cstdio>
 
 #include "commands.h"
 #include "core/atomic_file.h"
+#include "core/bundled_data.h"
 #include "metrics/foot_contact.h"
 #include "mocap/amc_io.h"
 #include "mocap/motion_convert.h"
 #include "option_checks.h"
-#include "synthesis/command_script.h"
-#include "synthesis/gait_generator.h"
-#include "synthesis/heading_script.h"
 #include "synthesis/locomotion.h"
 #include "synthesis/motion_csv.h"
+#include "synthesis/script_generation.h"
 
 namespace tdbn::cli {
 namespace {
@@ -27,49 +25,28 @@ struct GenerateArgs {
     bool force = false;
 };
 
-// "step S, channel C" of the first value that is not finite, or "".
-std::string first_non_finite(const Skeleton& s, const Motion& m) {
-    if (m.values.allFinite()) return "";
-    for (int f = 0; f < m.frame_count(); ++f)
-        for (int c = 0; c < m.channel_count(); ++c)
-            if (!std::isfinite(m.values(c, f)))
-                return "step " + std::to_string(f) + ", channel " + s.channel_label(c);
-    return "";
-}
-
 int run(const GenerateArgs& a) {
     if (a.out.empty() && a.amc.empty() && a.csv.empty())
         return report_error("nothing to write: give --out, --amc or --csv");
     for (const std::string& p : {a.out, a.amc, a.csv})
         if (!p.empty())
             if (auto st = output_allowed(p, a.force); !st) return report_error(st.error().message);
-    auto model = gait_model_load(a.model);
+    auto path = model_path_resolve(a.model, TDBN_BUILD_TREE_MODELS_DIR);
+    if (!path) return report_error(path.error().message);
+    auto model = gait_model_load(path.value());
     if (!model) return report_error(model.error().message);
     const GaitModel& m = model.value();
-    const std::string& g0 = m.gaits.names[0];
-    const std::string text =
-        a.commands.empty() ? g0 + "@0," + m.gaits.names[1] + "@100," + g0 + "@200" : a.commands;
-    auto script = command_script_parse(text, m.gaits);
-    if (!script) return report_error("--commands: " + script.error().message);
-    const std::vector<GaitCommand> commands = command_sequence(script.value(), a.steps);
-    auto heading_script = heading_script_parse(a.headings);
-    if (!heading_script) return report_error("--heading: " + heading_script.error().message);
-    LocomotionOptions walk;
-    walk.travel = travel_mode_default(m);
-    if (!a.travel.empty() && !travel_mode_parse(a.travel, walk.travel))
-        return report_error("--travel: unknown mode '" + a.travel + "' (feet, model or none)");
-    walk.foot_ik = !a.no_ik;
-    const Motion generated = generate_motion(m, commands);
-    if (const std::string bad = first_non_finite(m.skeleton, generated); !bad.empty())
-        return report_error(a.model + ": the model generates a value that is not finite (" + bad +
-                            "): its parameters are out of range (no output written)");
-    // --travel none --no-ik: the generator's own output, untouched.
-    auto placed =
-        walk.travel == TravelMode::kNone && !walk.foot_ik
-            ? Result<Motion>(generated)
-            : locomote(m, generated, heading_sequence(heading_script.value(), a.steps), walk);
-    if (!placed) return report_error(placed.error().message);
-    const Motion& motion = placed.value();
+    ScriptGenerationOptions options;
+    options.commands = a.commands;
+    options.headings = a.headings;
+    options.travel = a.travel;
+    options.foot_ik = !a.no_ik;
+    options.steps = a.steps;
+    auto generated = script_generate(m, options, a.model);
+    if (!generated) return report_error(generated.error().message);
+    const Motion& motion = generated.value().motion;
+    const std::vector<GaitCommand>& commands = generated.value().commands;
+    const LocomotionOptions& walk = generated.value().locomotion;
     // Every output goes to its temporary first; they appear together or not at all.
     FileTransaction outputs(a.force);
     if (!a.out.empty()) {
@@ -104,7 +81,10 @@ void register_generate(CLI::App& app, int& exit_code) {
     auto a = std::make_shared<GenerateArgs>();
     CLI::App* cmd =
         app.add_subcommand("generate", "Generate motion from a trained model and a command script");
-    cmd->add_option("--model", a->model, "Trained model (.tdbn)")->required();
+    cmd->add_option("--model", a->model,
+                    "Trained model (.tdbn), or a bundled model's name (original, r, s, rs, "
+                    "original_root_motion)")
+        ->required();
     cmd->add_option("--commands", a->commands,
                     "Command script of the model's gaits, e.g. walk@0,run@100,walk:0.5+run:0.5@200 "
                     "(default: its first gait, the "

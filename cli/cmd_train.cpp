@@ -119,7 +119,7 @@ void register_train(CLI::App& app, int& exit_code) {
     cmd->add_option("--threads", a->threads, "Worker threads (1..64)")
         ->check(bounded(1, 64, true))
         ->capture_default_str();
-    a->data_options.add_to(*cmd);
+    add_data_options(*cmd, a->data_options);
     cmd->add_flag("--force", a->force, "Overwrite existing outputs");
     cmd->add_flag("--quiet", a->quiet, "No progress lines");
     cmd->callback([a, &exit_code] { exit_code = run(*a); });

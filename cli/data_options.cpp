@@ -1,89 +1,22 @@
 #include "data_options.h"
 
 namespace tdbn::cli {
-namespace {
 
-// "NAME=A,B" -> NAME and {A, B}.
-Status split_gait(const std::string& option, const std::string& text, std::string& name,
-                  std::vector<std::string>& files) {
-    const std::size_t eq = text.find('=');
-    if (eq == std::string::npos || eq == 0 || eq + 1 == text.size())
-        return Error{option + " " + text + ": expected NAME=FILE[,FILE...], e.g. " + option +
-                     " walk=01.amc,02.amc"};
-    name = text.substr(0, eq);
-    files.clear();
-    std::size_t pos = eq + 1;
-    while (pos <= text.size()) {
-        std::size_t end = text.find(',', pos);
-        if (end == std::string::npos) end = text.size();
-        if (end == pos) return Error{option + " " + text + ": an empty file name"};
-        files.push_back(text.substr(pos, end - pos));
-        pos = end + 1;
-    }
-    return Ok{};
-}
-
-}  // namespace
-
-void DataOptions::add_to(CLI::App& cmd) {
-    cmd.add_option("--skeleton", skeleton,
+void add_data_options(CLI::App& cmd, DataOptions& options) {
+    cmd.add_option("--skeleton", options.skeleton,
                    "Skeleton (ASF), in --data unless absolute (default: the configuration's)");
-    cmd.add_option("--gait", gaits,
+    cmd.add_option("--gait", options.gaits,
                    "A gait and its training clips, NAME=A.amc,B.amc; repeat for each gait, in "
                    "control order")
         ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll)
         ->expected(1);
-    cmd.add_option("--held-out", held_out, "Held-out clips of a gait, NAME=C.amc,...; repeatable")
+    cmd.add_option("--held-out", options.held_out,
+                   "Held-out clips of a gait, NAME=C.amc,...; repeatable")
         ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll)
         ->expected(1);
     cmd.add_option(
-        "--seed-clip", seed_clip,
+        "--seed-clip", options.seed_clip,
         "Clip whose first frames seed generation (default: the first clip of the first gait)");
-}
-
-Status DataOptions::apply(GaitConfig& config) const {
-    DataConfig& d = config.data;
-    if (!skeleton.empty()) d.skeleton = skeleton;
-    if (!gaits.empty()) {
-        d.gaits.clear();
-        d.seed_clip.clear();
-        d.seed_frames.clear();
-        for (const std::string& g : gaits) {
-            GaitClips clips;
-            if (auto st = split_gait("--gait", g, clips.name, clips.clips); !st) return st;
-            for (const GaitClips& earlier : d.gaits)
-                if (earlier.name == clips.name)
-                    return Error{"--gait " + g + ": gait '" + clips.name + "' is given twice"};
-            d.gaits.push_back(std::move(clips));
-        }
-        if (d.gaits.size() < 2)
-            return Error{"--gait: give at least two gaits (e.g. --gait walk=... --gait run=...)"};
-    }
-    for (const std::string& h : held_out) {
-        std::string name;
-        std::vector<std::string> files;
-        if (auto st = split_gait("--held-out", h, name, files); !st) return st;
-        auto it = std::find_if(d.gaits.begin(), d.gaits.end(),
-                               [&](const GaitClips& g) { return g.name == name; });
-        if (it == d.gaits.end())
-            return Error{"--held-out " + h + ": no gait '" + name + "' (the gaits are " +
-                         d.vocabulary().listed() + ")"};
-        it->held_out = files;
-    }
-    if (!seed_clip.empty()) d.seed_clip = seed_clip;
-    return gait_config_validate(
-        config, "the data description (configuration and --gait/--held-out/--seed-clip options)");
-}
-
-Result<GaitConfig> config_with_options(const std::string& path, const DataOptions& options) {
-    GaitConfig config;
-    if (!path.empty()) {
-        auto loaded = gait_config_load(path);
-        if (!loaded) return loaded.error();
-        config = std::move(loaded).value();
-    }
-    if (auto st = options.apply(config); !st) return st.error();
-    return config;
 }
 
 }  // namespace tdbn::cli

@@ -1,30 +1,15 @@
 #pragma once
-// The data description on the command line, for `train` and `experiment`:
+// The data description on the command line, for `train` and `experiment` (gait/data_options.h):
 //   --skeleton FILE.asf  --gait NAME=A.amc,B.amc (repeatable, in control order)
 //   --held-out NAME=C.amc,...  --seed-clip FILE.amc
-// Names are relative to --data unless absolute. Giving --gait describes a new data set: the
-// configuration's gaits, held-out clips and seed clip are all replaced (the seed clip becomes
-// the first clip of the first gait unless --seed-clip says otherwise).
 
 #include <CLI/CLI.hpp>
-#include <string>
-#include <vector>
 
-#include "gait/gait_config.h"
+#include "gait/data_options.h"
 
 namespace tdbn::cli {
 
-struct DataOptions {
-    std::string skeleton, seed_clip;
-    std::vector<std::string> gaits, held_out;  // "NAME=A,B" each
-
-    // Adds the options to `command`.
-    void add_to(CLI::App& command);
-    // Applies the options given to `config`; errors name the option and what was wrong.
-    Status apply(GaitConfig& config) const;
-};
-
-// The configuration file at `path` (the built-in reference when empty) with `options` applied.
-Result<GaitConfig> config_with_options(const std::string& path, const DataOptions& options);
+// Adds the options to `command`, filling `options`.
+void add_data_options(CLI::App& command, DataOptions& options);
 
 }  // namespace tdbn::cli

@@ -1,0 +1,28 @@
+#pragma once
+// The data description as `tdbn train` and `tdbn experiment` take it on top of a configuration
+// (and the Python module's tdbn.train): a skeleton, gaits with their training clips ("NAME=A,B",
+// in control order), held-out clips of a gait and the seed clip. Names are relative to the data
+// folder unless absolute. Giving gaits describes a new data set: the configuration's gaits,
+// held-out clips and seed clip are all replaced (the seed clip becomes the first clip of the
+// first gait unless seed_clip says otherwise).
+
+#include <string>
+#include <vector>
+
+#include "gait/gait_config.h"
+
+namespace tdbn {
+
+struct DataOptions {
+    std::string skeleton, seed_clip;
+    std::vector<std::string> gaits, held_out;  // "NAME=A,B" each
+
+    // Applies the options given to `config`; errors name the option as the command line does
+    // (--skeleton, --gait, --held-out, --seed-clip) and what was wrong.
+    Status apply(GaitConfig& config) const;
+};
+
+// The configuration file at `path` (the built-in reference when empty) with `options` applied.
+Result<GaitConfig> config_with_options(const std::string& path, const DataOptions& options);
+
+}  // namespace tdbn

@@ -1,0 +1,58 @@
+#include "synthesis/script_generation.h"
+
+#include <cmath>
+
+#include "synthesis/command_script.h"
+#include "synthesis/gait_generator.h"
+#include "synthesis/heading_script.h"
+
+namespace tdbn {
+namespace {
+
+// "step S, channel C" of the first value that is not finite, or "".
+std::string first_non_finite(const Skeleton& s, const Motion& m) {
+    if (m.values.allFinite()) return "";
+    for (int f = 0; f < m.frame_count(); ++f)
+        for (int c = 0; c < m.channel_count(); ++c)
+            if (!std::isfinite(m.values(c, f)))
+                return "step " + std::to_string(f) + ", channel " + s.channel_label(c);
+    return "";
+}
+
+}  // namespace
+
+std::string script_generation_commands(const GaitModel& m, const ScriptGenerationOptions& o) {
+    if (!o.commands.empty()) return o.commands;
+    const std::string& g0 = m.gaits.names[0];
+    return g0 + "@0," + m.gaits.names[1] + "@100," + g0 + "@200";
+}
+
+Result<ScriptGeneration> script_generate(const GaitModel& m, const ScriptGenerationOptions& o,
+                                         const std::string& model_name) {
+    auto script = command_script_parse(script_generation_commands(m, o), m.gaits);
+    if (!script) return Error{"--commands: " + script.error().message};
+    ScriptGeneration out;
+    out.commands = command_sequence(script.value(), o.steps);
+    auto heading_script = heading_script_parse(o.headings);
+    if (!heading_script) return Error{"--heading: " + heading_script.error().message};
+    LocomotionOptions& walk = out.locomotion;
+    walk.travel = travel_mode_default(m);
+    if (!o.travel.empty() && !travel_mode_parse(o.travel, walk.travel))
+        return Error{"--travel: unknown mode '" + o.travel + "' (feet, model or none)"};
+    walk.foot_ik = o.foot_ik;
+    Motion generated = generate_motion(m, out.commands);
+    if (const std::string bad = first_non_finite(m.skeleton, generated); !bad.empty())
+        return Error{model_name + ": the model generates a value that is not finite (" + bad +
+                     "): its parameters are out of range (no output written)"};
+    // --travel none --no-ik: the generator's own output, untouched.
+    if (walk.travel == TravelMode::kNone && !walk.foot_ik) {
+        out.motion = std::move(generated);
+        return out;
+    }
+    auto placed = locomote(m, generated, heading_sequence(heading_script.value(), o.steps), walk);
+    if (!placed) return placed.error();
+    out.motion = std::move(placed).value();
+    return out;
+}
+
+}  // namespace tdbn
