@@ -1,11 +1,13 @@
 // tdbn-viewer: steer a trained TDBN live and watch the gait transitions.
 #include <CLI/CLI.hpp>
 #include <cstdio>
+#include <filesystem>
 #include <new>
 #include <string>
 
 #include "app/run.h"
 #include "core/bounded_number.h"
+#include "core/bundled_data.h"
 #include "core/text_scanner.h"
 
 namespace {
@@ -90,6 +92,19 @@ int run(int argc, char** argv) {
         !tdbn::bounded_number_problem(size.substr(x + 1), 64, kMaxSide, true).empty())
         return error("--size: " + tdbn::quote_token(size) +
                      " is not WxH with each side in 64..4096, e.g. 1280x720");
+    // Not given: beside an installed viewer (../share/tdbn), else in the checkout it was built
+    // from.
+    if (!cli.count("--assets")) {
+        auto models = tdbn::bundled_data_find("models", o.assets + "/models");
+        if (models) o.assets = std::filesystem::path(models.value()).parent_path().string();
+        if (!models && o.models.empty())
+            return error(models.error().message + " (or give --assets)");
+    }
+    if (!cli.count("--shaders")) {
+        auto shaders = tdbn::bundled_data_find("shaders", o.shaders);
+        if (!shaders) return error(shaders.error().message + " (or give --shaders)");
+        o.shaders = shaders.value();
+    }
     o.width = std::stoi(size.substr(0, x));
     o.height = std::stoi(size.substr(x + 1));
     if (!o.contact_sheet.empty()) o.headless = true;
