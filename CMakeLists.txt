@@ -79,6 +79,8 @@ if(TDBN_BUILD_VIEWER AND EXISTS "${PROJECT_SOURCE_DIR}/viewer/CMakeLists.txt")
   add_subdirectory(viewer)
 endif()
 
+include(cmake/install.cmake)
+
 if(TDBN_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

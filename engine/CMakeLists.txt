@@ -14,10 +14,16 @@ add_library(tdbn::runtime ALIAS tdbn_runtime)
 # roots, which round exactly as the scalar ones (the same numbers).
 set_source_files_properties(core/random.cpp PROPERTIES COMPILE_OPTIONS -fno-math-errno
                                                   SKIP_PRECOMPILE_HEADERS ON)
-target_include_directories(tdbn_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(tdbn_runtime PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
+                           $<INSTALL_INTERFACE:include/tdbn> $<INSTALL_INTERFACE:include>)
 # tdbn_options is public: users share inline Eigen code, so arch and sanitizer flags must match.
+# Installed (cmake/install.cmake), users get the -march the libraries were built with, not our
+# warning flags.
 target_link_libraries(tdbn_runtime PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json Threads::Threads
-                                          tdbn_options)
+                                          $<BUILD_INTERFACE:tdbn_options>)
+if(TDBN_ARCH)
+  target_compile_options(tdbn_runtime INTERFACE $<INSTALL_INTERFACE:-march=${TDBN_ARCH}>)
+endif()
 target_compile_definitions(tdbn_runtime PUBLIC EIGEN_MPL2_ONLY)
 
 add_library(tdbn_lab STATIC ${TDBN_LAB_SOURCES})

@@ -212,3 +212,12 @@ if(TDBN_CLANG_FORMAT)
                    ${CMAKE_CURRENT_SOURCE_DIR}/format/check_format.sh ${TDBN_CLANG_FORMAT})
   set_tests_properties(format_check format_check_catches PROPERTIES LABELS "no-sanitizer")
 endif()
+
+# The install into a temporary prefix, used from another folder; examples/embed built against it
+# (tests/install/install.sh). Not under the sanitizers: the prefix's libraries would need their
+# runtimes in every program built against them.
+if(TARGET tdbn-viewer AND NOT TDBN_SANITIZE AND NOT TDBN_FUZZ)
+  add_test(NAME install COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/install/install.sh ${PROJECT_BINARY_DIR}
+           ${PROJECT_SOURCE_DIR} ${CMAKE_COMMAND} ${CMAKE_CXX_COMPILER} ${TDBN_BUILD_PYTHON})
+  set_tests_properties(install PROPERTIES LABELS "no-sanitizer" TIMEOUT 600)
+endif()

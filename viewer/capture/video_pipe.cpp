@@ -7,7 +7,7 @@ namespace tdbn::viewer {
 namespace {
 
 // Single-quoted for the shell.
-std::string quoted(const std::string& s) {
+std::string shell_quoted(const std::string& s) {
     std::string q = "'";
     for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
     return q + "'";
@@ -35,7 +35,7 @@ bool VideoPipe::open(const std::string& path, int width, int height, double fps,
     const std::string command =
         "ffmpeg -loglevel error -y -f rawvideo -pix_fmt rgb24 -s " + std::string(size) +
         " -i - -vf 'pad=ceil(iw/2)*2:ceil(ih/2)*2' -pix_fmt yuv420p -movflags +faststart " +
-        quoted(temporary_);
+        shell_quoted(temporary_);
     pipe_ = popen(command.c_str(), "w");
     if (!pipe_) {
         error = path + ": cannot start ffmpeg";
