@@ -79,6 +79,35 @@ if(TDBN_BUILD_VIEWER AND EXISTS "${PROJECT_SOURCE_DIR}/viewer/CMakeLists.txt")
   add_subdirectory(viewer)
 endif()
 
+# The Python module (python/): Debian's pybind11 for /usr/bin/python3; not in the sanitizer or fuzz
+# builds (a Python process does not load the sanitizer runtimes).
+if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python_EXECUTABLE /usr/bin/python3)
+endif()
+find_package(Python 3 COMPONENTS Interpreter Development.Module QUIET)
+if(Python_FOUND)
+  set(PYBIND11_FINDPYTHON ON)
+  find_package(pybind11 2.6 CONFIG QUIET)
+endif()
+if(pybind11_FOUND AND NOT TDBN_SANITIZE AND NOT TDBN_FUZZ)
+  set(TDBN_PYTHON_DEFAULT ON)
+else()
+  set(TDBN_PYTHON_DEFAULT OFF)
+endif()
+option(TDBN_BUILD_PYTHON "Build the tdbn Python module (pybind11-dev, python3-dev)" ${TDBN_PYTHON_DEFAULT})
+if(TDBN_BUILD_PYTHON)
+  if(NOT pybind11_FOUND)
+    message(FATAL_ERROR "TDBN_BUILD_PYTHON needs pybind11-dev and python3-dev (run scripts/setup.sh)")
+  endif()
+  # The module is a shared object: the engine's static libraries go into it.
+  set_target_properties(tdbn_runtime tdbn_lab PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  # GCC 12 false positives in std::string's inlined copies when compiled position-independent
+  # (the family of PR 105329).
+  target_compile_options(tdbn_runtime PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-array-bounds>)
+  target_compile_options(tdbn_lab PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-array-bounds>)
+  add_subdirectory(python)
+endif()
+
 include(cmake/install.cmake)
 
 if(TDBN_BUILD_TESTS)

@@ -8,6 +8,7 @@ packages=(
     libeigen3-dev nlohmann-json3-dev libcli11-dev doctest-dev libstb-dev
     libglfw3-dev libglm-dev libimgui-dev libfreetype-dev libosmesa6-dev libpng-dev libgl-dev
     xvfb xauth
+    pybind11-dev python3-dev python3-numpy python3-pytest
     clang-14 libclang-rt-14-dev clang-format-14
 )
 

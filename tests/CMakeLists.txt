@@ -221,3 +221,10 @@ if(TARGET tdbn-viewer AND NOT TDBN_SANITIZE AND NOT TDBN_FUZZ)
            ${PROJECT_SOURCE_DIR} ${CMAKE_COMMAND} ${CMAKE_CXX_COMPILER} ${TDBN_BUILD_PYTHON})
   set_tests_properties(install PROPERTIES LABELS "no-sanitizer" TIMEOUT 600)
 endif()
+
+# The Python module against the tool (tests/python, pytest from python3-pytest).
+if(TARGET tdbn_python)
+  add_test(NAME python COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties(python PROPERTIES LABELS "no-sanitizer" TIMEOUT 300 ENVIRONMENT
+    "PYTHONPATH=$<TARGET_FILE_DIR:tdbn_python>;TDBN_CLI=$<TARGET_FILE:tdbn>;TDBN_SOURCE_DIR=${PROJECT_SOURCE_DIR};TDBN_CMU_DIR=${TDBN_CMU_DIR}")
+endif()
