@@ -220,3 +220,19 @@ if(TDBN_CLANG_FORMAT)
                    ${CMAKE_CURRENT_SOURCE_DIR}/format/check_format.sh ${TDBN_CLANG_FORMAT})
   set_tests_properties(format_check format_check_catches PROPERTIES LABELS "no-sanitizer")
 endif()
+
+# The install into a temporary prefix, used from another folder; examples/embed built against it
+# (tests/install/install.sh). Not under the sanitizers: the prefix's libraries would need their
+# runtimes in every program built against them.
+if(TARGET tdbn-viewer AND NOT TDBN_SANITIZE AND NOT TDBN_FUZZ)
+  add_test(NAME install COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/install/install.sh ${PROJECT_BINARY_DIR}
+           ${PROJECT_SOURCE_DIR} ${CMAKE_COMMAND} ${CMAKE_CXX_COMPILER} ${TDBN_BUILD_PYTHON})
+  set_tests_properties(install PROPERTIES LABELS "no-sanitizer" TIMEOUT 600)
+endif()
+
+# The Python module against the tool (tests/python, pytest from python3-pytest).
+if(TARGET tdbn_python)
+  add_test(NAME python COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties(python PROPERTIES LABELS "no-sanitizer" TIMEOUT 300 ENVIRONMENT
+    "PYTHONPATH=$<TARGET_FILE_DIR:tdbn_python>;TDBN_CLI=$<TARGET_FILE:tdbn>;TDBN_SOURCE_DIR=${PROJECT_SOURCE_DIR};TDBN_CMU_DIR=${TDBN_CMU_DIR}")
+endif()
