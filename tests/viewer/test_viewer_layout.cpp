@@ -395,6 +395,32 @@ TEST_CASE("the key queue hands a tap to a once-a-frame reader as down for a fram
     CHECK_FALSE(q.push({kR, 27, 0, 0}));
 }
 
+TEST_CASE("the key queue keeps Ctrl down through the frame its shortcut key goes down") {
+    KeyEventQueue q;
+    constexpr int kCtrl = 341, kA = 65;
+    bool down[512] = {}, ctrl_with_a = false;
+    const auto frame = [&] {
+        q.release_frame([&](const KeyEvent& e) {
+            down[e.key] = e.action != 0;
+            if (e.key == kA && e.action == 1) ctrl_with_a = down[kCtrl];
+        });
+    };
+    // Ctrl before one frame; A pressed and released and Ctrl released before the next.
+    REQUIRE(q.push({kCtrl, 37, 1, 0}));
+    frame();
+    REQUIRE(q.push({kA, 38, 1, 2}));
+    REQUIRE(q.push({kA, 38, 0, 2}));
+    REQUIRE(q.push({kCtrl, 37, 0, 0}));
+    frame();
+    CHECK(ctrl_with_a);
+    CHECK(down[kA]);
+    CHECK(down[kCtrl]);  // its release waits a frame
+    frame();
+    CHECK_FALSE(down[kA]);
+    CHECK_FALSE(down[kCtrl]);
+    CHECK(q.pending() == 0);
+}
+
 TEST_CASE("a character is drawn with the coarse body exactly when it is small on the screen") {
     // Without panels the camera frames the characters in the whole window: one character at
     // 1280x720 stands several hundred pixels tall, four side by side at 320x240 a few dozen.

@@ -298,6 +298,7 @@ void ViewerApp::add_character(GaitModel model, const std::string& label) {
     plot_channels_.push_back(channels);
     auto root = root_channels_find(c.model().skeleton);
     plot_roots_.push_back(root ? std::optional<RootChannels>(root.value()) : std::nullopt);
+    root_cache_.push_back({std::vector<int>(kHistorySteps, -1), std::vector<Vec3>(kHistorySteps)});
 }
 
 std::string ViewerApp::default_data_dir(const ViewerOptions& o) {
@@ -605,10 +606,18 @@ void ViewerApp::fill_series(int s, int i) {
     }
     const int latest = c.step_count() - 1 - state_.scrub;
     view_.valid_steps = std::min(kPlotSteps, latest + 1);
-    if (const auto& root = plot_roots_[static_cast<std::size_t>(i)])
-        for (int j = kPlotSteps - view_.valid_steps; j < kPlotSteps; ++j)
-            root_scratch_[static_cast<std::size_t>(j)] =
-                root_angles_in_heading_frame(*root, c, latest - (kPlotSteps - 1 - j));
+    if (const auto& root = plot_roots_[static_cast<std::size_t>(i)]) {
+        // Each step's angles once: a step's history does not change while it is recorded.
+        RootCache& cache = root_cache_[static_cast<std::size_t>(i)];
+        for (int j = kPlotSteps - view_.valid_steps; j < kPlotSteps; ++j) {
+            const int step = latest - (kPlotSteps - 1 - j);
+            const std::size_t slot = static_cast<std::size_t>(step % kHistorySteps);
+            if (cache.step[slot] != step)
+                cache.step[slot] = step,
+                cache.angles[slot] = root_angles_in_heading_frame(*root, c, step);
+            root_scratch_[static_cast<std::size_t>(j)] = cache.angles[slot];
+        }
+    }
     for (int p = 0; p < kPlotChannels; ++p) {
         const int ch = plot_channels_[static_cast<std::size_t>(i)][static_cast<std::size_t>(p)];
         auto& values = view_.values[k][static_cast<std::size_t>(p)];

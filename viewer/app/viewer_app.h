@@ -177,6 +177,11 @@ class ViewerApp {
     std::vector<std::array<int, kPlotChannels>> plot_channels_;  // per character
     std::vector<std::optional<RootChannels>> plot_roots_;        // per character, if it has one
     std::array<Vec3, kPlotSteps> root_scratch_{};  // the root's plotted angles, heading frame
+    struct RootCache {  // per character: the root's angles of each recorded step, by its slot
+        std::vector<int> step;  // the step a slot holds (-1: none)
+        std::vector<Vec3> angles;
+    };
+    std::vector<RootCache> root_cache_;
     JointMarkers forced_markers_ = JointMarkers::kOff;
     UiState state_;
     UiView view_;
