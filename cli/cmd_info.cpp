@@ -49,6 +49,15 @@ nlohmann::ordered_json skeleton_json(const Skeleton& s) {
         joints.push_back(jj);
     }
     j["joint_list"] = joints;
+    nlohmann::ordered_json rig = nlohmann::ordered_json::object();
+    nlohmann::ordered_json missing = nlohmann::ordered_json::array();
+    for (const Role r : roles_all())
+        if (s.rig().has(r))
+            rig[std::string(role_name(r))] = s.joint_name(s.rig().joint(r));
+        else
+            missing.push_back(std::string(role_name(r)));
+    j["rig"] = rig;
+    j["rig_missing"] = missing;
     return j;
 }
 
@@ -79,6 +88,16 @@ void print_text(const nlohmann::ordered_json& sk,
         sk["name"].get<std::string>().c_str(), sk["joints"].get<int>(), sk["joints"].get<int>() - 1,
         sk["dofs"].get<int>(), sk["rest_height_m"].get<double>(),
         sk["metres_per_unit"].get<double>());
+    std::printf("rig (joint of each role):\n");
+    for (const auto& [role, joint] : sk["rig"].items())
+        std::printf("  %-16s %s\n", role.c_str(), joint.get<std::string>().c_str());
+    if (!sk["rig_missing"].empty()) {
+        std::string missing;
+        for (const auto& r : sk["rig_missing"])
+            missing += (missing.empty() ? "" : ", ") + r.get<std::string>();
+        std::printf("  missing: %s (name them with \"rig\" in the data description)\n",
+                    missing.c_str());
+    }
     for (const auto& m : motions) {
         std::printf("%s: %d frames at %g fps, %.3f s\n", m["file"].get<std::string>().c_str(),
                     m["frames"].get<int>(), m["fps"].get<double>(), m["duration_s"].get<double>());

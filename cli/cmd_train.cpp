@@ -53,7 +53,8 @@ int run(const TrainArgs& a) {
     if (!set) return report_error(set.error().message);
     for (const std::string& w : set.value().warnings) std::fprintf(stderr, "tdbn: %s\n", w.c_str());
     const bool tty = ::isatty(2);
-    const int parts = static_cast<int>(config.parts.size());
+    const std::vector<BodyPart>& body_parts = set.value().parts;
+    const int parts = static_cast<int>(body_parts.size());
     std::vector<int> epoch_of(parts, -1);
     std::vector<double> err_of(parts, 0.0);
     int last_printed = -1;
@@ -72,7 +73,7 @@ int run(const TrainArgs& a) {
             std::fprintf(stderr, "%slayer 1  epoch %3d/%d  recon", tty ? "\r" : "", done + 1,
                          total);
             for (int p = 0; p < parts; ++p)
-                std::fprintf(stderr, " %s %.4f", config.parts[p].name.c_str(), err_of[p]);
+                std::fprintf(stderr, " %s %.4f", body_parts[p].name.c_str(), err_of[p]);
             std::fprintf(stderr, "  ETA %.1f s%s", eta, (tty && done + 1 < total) ? "" : "\n");
         } else {
             const int total = config.model.layer2.epochs;

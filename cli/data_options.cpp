@@ -36,6 +36,11 @@ void DataOptions::add_to(CLI::App& cmd) {
     cmd.add_option("--held-out", held_out, "Held-out clips of a gait, NAME=C.amc,...; repeatable")
         ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll)
         ->expected(1);
+    cmd.add_option("--rig", rig,
+                   "A joint role, ROLE=JOINT (e.g. left_ankle=Foot_L), over the roles found by "
+                   "name; repeatable (tdbn info shows the roles found)")
+        ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll)
+        ->expected(1);
     cmd.add_option(
         "--seed-clip", seed_clip,
         "Clip whose first frames seed generation (default: the first clip of the first gait)");
@@ -71,6 +76,17 @@ Status DataOptions::apply(GaitConfig& config) const {
         it->held_out = files;
     }
     if (!seed_clip.empty()) d.seed_clip = seed_clip;
+    for (const std::string& r : rig) {
+        const std::size_t eq = r.find('=');
+        if (eq == std::string::npos || eq == 0 || eq + 1 == r.size())
+            return Error{"--rig " + r + ": expected ROLE=JOINT, e.g. --rig left_ankle=Foot_L"};
+        const std::string role = r.substr(0, eq);
+        if (!role_parse(role))
+            return Error{"--rig " + r + ": unknown role '" + role +
+                         "' (roles: " + role_names_listed() + ")"};
+        std::erase_if(d.rig, [&](const RoleAssignment& a) { return a.role == role; });
+        d.rig.push_back({role, r.substr(eq + 1)});
+    }
     return gait_config_validate(
         config, "the data description (configuration and --gait/--held-out/--seed-clip options)");
 }

@@ -1,7 +1,7 @@
 #pragma once
 // The data description on the command line, for `train` and `experiment`:
 //   --skeleton FILE.asf  --gait NAME=A.amc,B.amc (repeatable, in control order)
-//   --held-out NAME=C.amc,...  --seed-clip FILE.amc
+//   --held-out NAME=C.amc,...  --seed-clip FILE.amc  --rig ROLE=JOINT (repeatable)
 // Names are relative to --data unless absolute. Giving --gait describes a new data set: the
 // configuration's gaits, held-out clips and seed clip are all replaced (the seed clip becomes
 // the first clip of the first gait unless --seed-clip says otherwise).
@@ -17,6 +17,7 @@ namespace tdbn::cli {
 struct DataOptions {
     std::string skeleton, seed_clip;
     std::vector<std::string> gaits, held_out;  // "NAME=A,B" each
+    std::vector<std::string> rig;              // "ROLE=JOINT" each, over the data's "rig"
 
     // Adds the options to `command`.
     void add_to(CLI::App& command);

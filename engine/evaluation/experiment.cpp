@@ -197,13 +197,14 @@ Result<Context> context_build(const TrainingSet& set, const ClipSet& held_out,
             d.skating.toe_lowest =
                 frames_total > 0 ? std::min(d.skating.toe_lowest, a.toe_lowest) : a.toe_lowest;
             frames_total += w;
-            auto sm = smoothness_measure(skel, m, table1_channels());
+            auto sm = smoothness_measure(skel, m, table1_channels(skel));
             if (!sm) return sm.error();
             smoothness.push_back(sm.value());
         }
     if (amp_n == 0)
         return Error{
-            "no strides found in the training data (are lfoot/rfoot/lfemur/rfemur RX there?)"};
+            "no strides found in the training data (are the ankles' and hips' flexion channels "
+            "there? tdbn info shows the rig)"};
     d.cycle_amplitude = amp_sum / amp_n;
     for (FootSkating* f : {&d.skating, &d.skating_in_place}) {
         f->speed /= frames_total;
@@ -237,8 +238,8 @@ void measure_transitions(RunResult& r, const GaitModel& model, const Context& ct
         generate_motion(model, switch_script(kTestSteps, 0, 1, kFirstSwitch, kSecondSwitch));
     const Motion mirror =
         generate_motion(model, switch_script(kTestSteps, 1, 0, kFirstSwitch, kSecondSwitch));
-    r.forward = smoothness_measure(skel, r.forward_motion, table1_channels()).value();
-    r.mirror = smoothness_measure(skel, mirror, table1_channels()).value();
+    r.forward = smoothness_measure(skel, r.forward_motion, table1_channels(skel)).value();
+    r.mirror = smoothness_measure(skel, mirror, table1_channels(skel)).value();
     const auto forward = gait_recognise(ctx.recogniser, r.forward_motion),
                backward = gait_recognise(ctx.recogniser, mirror);
     const auto add = [&](const std::string& test, const std::vector<int>& labels, int from, int to,
@@ -353,6 +354,7 @@ Result<ExperimentResults> experiment_run(const GaitConfig& cfg, const Experiment
     auto set = training_set_load(opt.data, cfg);
     if (!set) return set.error();
     res.skeleton = set.value().skeleton;
+    res.config.parts = set.value().parts;
     res.gaits = set.value().gaits;
     res.warnings = set.value().warnings;
     for (const std::string& w : res.warnings) std::fprintf(stderr, "tdbn: %s\n", w.c_str());

@@ -89,7 +89,7 @@ FigureData channels_figure(const ExperimentResults& r, int i) {
                  std::string("Variant ") + kVariantLabel[i] + ", seed 1: " + r.forward_name() +
                      " test, " + r.gaits.names[1] + " commanded over steps 100-199 (dashed lines)",
                  {}};
-    const auto channels = table1_channels();
+    const auto channels = table1_channels(r.skeleton);
     for (std::size_t k = 0; k < channels.size() && run; ++k) {
         const int c = r.skeleton.find_channel(channels[k]);
         std::vector<double> y;
@@ -166,7 +166,11 @@ std::vector<FigureData> experiment_figures(const ExperimentResults& r) {
          0},
         [](const RunResult& x) { return top_curve(x, &EpochStats::free_energy); },
         [](const RunResult& x) { return top_curve(x, &EpochStats::recon_error); }));
-    out.push_back(transition_figure(r, "rhand.RZ"));
+    // The right wrist's last channel (CMU rhand.RZ).
+    const int wrist = r.skeleton.rig().joint(Role::kRightWrist);
+    const bool has_wrist = wrist >= 0 && r.skeleton.joint_channel_count(wrist) > 0;
+    out.push_back(transition_figure(
+        r, has_wrist ? r.skeleton.channel_label(r.skeleton.channel_begin(wrist + 1) - 1) : ""));
     for (int i = 0; i < 4; ++i)
         if (first_run(r, kVariants[i])) out.push_back(channels_figure(r, i));
     return out;

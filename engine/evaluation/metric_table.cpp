@@ -226,7 +226,7 @@ nlohmann::json summary_json(const ExperimentResults& r, const std::vector<RunMet
     return {{"command", r.options.command_line},
             {"config", gait_config_to_json(r.config)},
             {"gaits", r.gaits.names},
-            {"channels", table1_channels()},
+            {"channels", table1_channels(r.skeleton)},
             {"seeds", r.options.seeds},
             {"threads", r.options.threads},
             {"total_seconds", r.total_seconds},

@@ -111,7 +111,7 @@ void header(std::ostringstream& md, const Ctx& c) {
 }
 
 void table1_paper_column_check(std::ostringstream& md, const Ctx& c) {
-    const auto channels = table1_channels();
+    const auto channels = table1_channels(c.r.skeleton);
     md << "Seeds that reproduce the paper's column of their variant (mean within 15%, every "
           "channel within 50%):";
     for (int i = 0; i < 4; ++i) {
@@ -140,7 +140,7 @@ void table1_paper_column_check(std::ostringstream& md, const Ctx& c) {
 
 void table1(std::ostringstream& md, const Ctx& c) {
     const ExperimentResults& r = c.r;
-    const auto channels = table1_channels();
+    const auto channels = table1_channels(r.skeleton);
     const std::string& b = r.gaits.names[1];
     md << "## Table 1: smoothness of the " << r.forward_name() << " test (300 steps, " << b
        << " commanded over steps 100-199)\n\n";

@@ -5,19 +5,65 @@
 
 namespace tdbn {
 
-std::vector<BodyPart> body_parts_reference() {
-    return {
-        {"trunk", {"root", "lowerback", "upperback", "thorax", "lowerneck", "upperneck", "head"}},
-        {"right_arm",
-         {"rclavicle", "rhumerus", "rradius", "rwrist", "rhand", "rfingers", "rthumb"}},
-        {"left_arm", {"lclavicle", "lhumerus", "lradius", "lwrist", "lhand", "lfingers", "lthumb"}},
-        {"right_leg", {"rfemur", "rtibia", "rfoot", "rtoes"}},
-        {"left_leg", {"lfemur", "ltibia", "lfoot", "ltoes"}},
-    };
+namespace {
+
+bool is_below(const Skeleton& s, int ancestor, int j) {
+    for (; j >= 0; j = s.parent(j))
+        if (j == ancestor) return true;
+    return false;
 }
 
-Result<FeatureLayout> feature_layout_build(const Skeleton& s, const std::vector<BodyPart>& parts,
+}  // namespace
+
+Result<std::vector<BodyPart>> body_parts_from_rig(const Skeleton& s) {
+    if (auto st = rig_require(s,
+                              {Role::kPelvis, Role::kChest, Role::kLeftShoulder,
+                               Role::kRightShoulder, Role::kLeftHip, Role::kRightHip},
+                              "the body parts");
+        !st)
+        return st.error();
+    const Rig& rig = s.rig();
+    // part[j]: 0 trunk, 1 right arm, 2 left arm, 3 right leg, 4 left leg.
+    std::vector<int> part(static_cast<std::size_t>(s.joint_count()), 0);
+    for (int side = 0; side < 2; ++side) {
+        const int arm = 2 - side, leg = 4 - side;
+        const int shoulder = rig.joint(sided(Role::kLeftShoulder, side)),
+                  hip = rig.joint(sided(Role::kLeftHip, side));
+        const std::vector<int> clavicle = rig_chain(s, rig.joint(Role::kChest), shoulder);
+        if (clavicle.empty())
+            return Error{"skeleton '" + s.name() + "': the chest (" +
+                         s.joint_name(rig.joint(Role::kChest)) + ") is not above the " +
+                         std::string(role_name(sided(Role::kLeftShoulder, side))) + " (" +
+                         s.joint_name(shoulder) + ")"};
+        for (std::size_t k = 1; k < clavicle.size(); ++k)
+            part[static_cast<std::size_t>(clavicle[k])] = arm;
+        for (int j = 0; j < s.joint_count(); ++j) {
+            if (is_below(s, shoulder, j)) part[static_cast<std::size_t>(j)] = arm;
+            if (is_below(s, hip, j)) part[static_cast<std::size_t>(j)] = leg;
+        }
+    }
+    part[static_cast<std::size_t>(rig.joint(Role::kPelvis))] = 0;
+    std::vector<BodyPart> out = {
+        {"trunk", {}}, {"right_arm", {}}, {"left_arm", {}}, {"right_leg", {}}, {"left_leg", {}}};
+    for (int j = 0; j < s.joint_count(); ++j)
+        if (s.joint_channel_count(j) > 0)
+            out[static_cast<std::size_t>(part[static_cast<std::size_t>(j)])].bones.push_back(
+                s.joint_name(j));
+    return out;
+}
+
+Result<std::vector<BodyPart>> body_parts_resolve(const Skeleton& s,
+                                                 const std::vector<BodyPart>& configured) {
+    if (!configured.empty()) return configured;
+    return body_parts_from_rig(s);
+}
+
+Result<FeatureLayout> feature_layout_build(const Skeleton& s,
+                                           const std::vector<BodyPart>& configured,
                                            bool root_motion, int span) {
+    auto resolved = body_parts_resolve(s, configured);
+    if (!resolved) return resolved.error();
+    const std::vector<BodyPart>& parts = resolved.value();
     FeatureLayout out;
     out.root_motion_span = std::max(1, span);
     if (root_motion) {
@@ -26,7 +72,6 @@ Result<FeatureLayout> feature_layout_build(const Skeleton& s, const std::vector<
         out.root = root.value();
     }
     std::set<std::string> used;
-    if (parts.empty()) return Error{"no body parts defined"};
     for (const BodyPart& part : parts) {
         int count = 0;
         for (const std::string& bone : part.bones) {

@@ -4,7 +4,7 @@
 // default), the root rotations RX RY RZ and every DOF of the part's bones, in ASF dof order,
 // in degrees. Root translation is not modelled (the reference model walks in place) unless the
 // layout asks for the root-motion channels of features/root_motion.h, which then follow the
-// root's rotations at the end of its part.
+// root's rotations at the end of its part. The default parts come from the skeleton's rig.
 
 #include <string>
 #include <vector>
@@ -21,8 +21,19 @@ struct BodyPart {
     std::vector<std::string> bones;  // "root" contributes its rotation channels only
 };
 
-// The five parts of method.md section 2 (59 DOF for CMU skeletons).
-std::vector<BodyPart> body_parts_reference();
+// The five parts of method.md section 2 from the skeleton's rig (59 DOF for CMU skeletons):
+// each leg the hip and every joint below it; each arm the shoulder, every joint below it and
+// the joints between the chest and it (the clavicle); the trunk every other joint, the pelvis
+// included. Joints in skeleton order, those without channels left out. Fails naming the roles
+// missing (pelvis, chest, shoulders, hips).
+Result<std::vector<BodyPart>> body_parts_from_rig(const Skeleton& skeleton);
+
+// How many parts body_parts_from_rig makes.
+inline constexpr int kRigBodyParts = 5;
+
+// `configured` when it lists parts, else body_parts_from_rig.
+Result<std::vector<BodyPart>> body_parts_resolve(const Skeleton& skeleton,
+                                                 const std::vector<BodyPart>& configured);
 
 // Marks a feature that is a root-motion channel rather than a skeleton channel.
 inline constexpr int kRootMotionFeature = -1;
@@ -39,9 +50,10 @@ struct FeatureLayout {
     bool has_root_motion() const { return root_motion_begin >= 0; }
 };
 
-// Builds the layout; fails when a bone is missing from the skeleton or listed in two parts, or
-// when `root_motion` is asked for and no part holds the root (or the root cannot carry it).
-// `span`: the model's frame step, for the root-motion differences (root_motion_from_motion).
+// Builds the layout (`parts` empty: body_parts_from_rig); fails when a bone is missing from the
+// skeleton or listed in two parts, or when `root_motion` is asked for and no part holds the root
+// (or the root cannot carry it). `span`: the model's frame step, for the root-motion differences
+// (root_motion_from_motion).
 Result<FeatureLayout> feature_layout_build(const Skeleton& skeleton,
                                            const std::vector<BodyPart>& parts,
                                            bool root_motion = false, int span = 1);

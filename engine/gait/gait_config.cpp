@@ -118,6 +118,18 @@ void read_gaits(const nlohmann::json& list, DataConfig& d) {
     }
 }
 
+// "rig": {"left_ankle": "Foot_L", ...}: roles named to joints (mocap/rig.h).
+void read_rig(const nlohmann::json& j, DataConfig& d) {
+    require(j.is_object(), "config.data.rig must be an object of role: joint name");
+    for (const auto& [role, joint] : j.items()) {
+        require(role_parse(role).has_value(), "config.data.rig: unknown role '" + role +
+                                                  "' (roles: " + role_names_listed() + ")");
+        require(joint.is_string() && !joint.get<std::string>().empty(),
+                "config.data.rig." + role + " must name a joint");
+        d.rig.push_back({role, joint.get<std::string>()});
+    }
+}
+
 // A data section describes a data set as a whole: what it leaves out is derived from it.
 void read_data(const nlohmann::json& j, DataConfig& d) {
     Section s(j, "config.data");
@@ -129,6 +141,7 @@ void read_data(const nlohmann::json& j, DataConfig& d) {
     s.get("fps", d.fps);
     s.get("seed_clip", d.seed_clip);
     s.get("seed_frames", d.seed_frames);
+    if (const auto* rig = s.child("rig")) read_rig(*rig, d);
     const bool two_gait_form = j.contains("walk") || j.contains("run") ||
                                j.contains("held_out_walk") || j.contains("held_out_run");
     if (const auto* gaits = s.child("gaits")) {
@@ -145,14 +158,15 @@ void read_data(const nlohmann::json& j, DataConfig& d) {
 // in free mode B and V beside it): each size is in range, their product must be too.
 void check_top_layer_size(const GaitConfig& c) {
     const TdbnConfig& m = c.model;
-    const double visible = static_cast<double>(c.parts.size()) * m.hidden_per_part;
+    const double parts = c.parts.empty() ? kRigBodyParts : static_cast<double>(c.parts.size());
+    const double visible = parts * m.hidden_per_part;
     const double past = visible * m.history;
     const double weights =
         visible * past +
         (m.top_mode == TopLayerMode::kFree ? m.free_hidden * (past + 2 * visible) : 0.0);
     require(weights <= kMaxTopLayerWeights,
             "config.layer1.hidden " + std::to_string(m.hidden_per_part) + " for " +
-                std::to_string(c.parts.size()) + " parts with config.layer2.history " +
+                short_number(parts) + " parts with config.layer2.history " +
                 std::to_string(m.history) + ": the temporal layer would hold " +
                 short_number(weights) + " weights, more than the limit of " +
                 std::to_string(static_cast<long long>(kMaxTopLayerWeights)));
@@ -191,8 +205,7 @@ GaitConfig parse(const nlohmann::json& j) {
         s.get("sd_guard", c.sd_guard);
         s.get("root_motion", c.root_motion);
         if (const auto* parts = s.child("parts")) {
-            require(parts->is_array() && !parts->empty(),
-                    "config.features.parts must be a non-empty array");
+            require(parts->is_array(), "config.features.parts must be an array");
             c.parts.clear();
             for (const auto& p : *parts) {
                 Section ps(p, "config.features.parts[]");
@@ -339,18 +352,24 @@ nlohmann::json gait_config_to_json(const GaitConfig& c) {
     nlohmann::json gaits = nlohmann::json::array();
     for (const GaitClips& g : c.data.gaits)
         gaits.push_back({{"name", g.name}, {"clips", g.clips}, {"held_out", g.held_out}});
-    return {
-        {"data",
-         {{"skeleton", c.data.skeleton},
-          {"fps", c.data.fps},
-          {"gaits", gaits},
-          {"seed_clip", c.data.seed_clip},
-          {"seed_frames", c.data.seed_frames}}},
-        {"features", {{"parts", parts}, {"sd_guard", c.sd_guard}, {"root_motion", c.root_motion}}},
-        {"layer1", l1},
-        {"layer2", l2},
-        {"sesm", {{"alpha_r", m.alpha_r}, {"alpha_s", m.alpha_s}, {"gain", m.sesm_gain}}},
-        {"generation", {{"temperature", c.generation.temperature}}}};
+    nlohmann::json data = {{"skeleton", c.data.skeleton},
+                           {"fps", c.data.fps},
+                           {"gaits", gaits},
+                           {"seed_clip", c.data.seed_clip},
+                           {"seed_frames", c.data.seed_frames}};
+    if (!c.data.rig.empty()) {
+        nlohmann::json rig = nlohmann::json::object();
+        for (const RoleAssignment& a : c.data.rig) rig[a.role] = a.joint;
+        data["rig"] = rig;
+    }
+    nlohmann::json features = {{"sd_guard", c.sd_guard}, {"root_motion", c.root_motion}};
+    if (!c.parts.empty()) features["parts"] = parts;
+    return {{"data", data},
+            {"features", features},
+            {"layer1", l1},
+            {"layer2", l2},
+            {"sesm", {{"alpha_r", m.alpha_r}, {"alpha_s", m.alpha_s}, {"gain", m.sesm_gain}}},
+            {"generation", {{"temperature", c.generation.temperature}}}};
 }
 
 }  // namespace tdbn

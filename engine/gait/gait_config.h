@@ -6,7 +6,8 @@
 // A "data" section describes a data set as a whole: what it leaves out takes the data-derived
 // default (no held-out clips, the first clip of the first gait as seed), never subject 35's files.
 // The two-gait form of earlier versions ("walk", "run", "held_out_walk", "held_out_run",
-// "generation.seed_clip", "generation.seed_frames") is still read.
+// "generation.seed_clip", "generation.seed_frames") is still read. "data.rig" names the joints
+// of roles the skeleton's names do not give (mocap/rig.h).
 
 #include <nlohmann/json.hpp>
 #include <string>
@@ -42,6 +43,8 @@ struct DataConfig {
     // Raw frames of the seed clip, oldest first (layer2.history of them); empty: 0, frame_step,
     // 2 frame_step, ...
     std::vector<int> seed_frames = {0, 3, 6};
+    // Roles named to joints ("rig": {"left_ankle": "Foot_L"}), over those found by name.
+    std::vector<RoleAssignment> rig;
 
     GaitVocabulary vocabulary() const;
     // The seed clip actually used (seed_clip, or the first clip of gait 0).
@@ -56,7 +59,8 @@ struct GenerationConfig {
 
 struct GaitConfig {
     DataConfig data;
-    std::vector<BodyPart> parts = body_parts_reference();
+    // Empty: the five parts of the skeleton's rig (body_parts_from_rig).
+    std::vector<BodyPart> parts;
     double sd_guard = 1e-6;
     // Extension (method.md section 2), off in the reproduction: root-motion channels appended to
     // the part holding the root, so the generated character travels.

@@ -127,10 +127,18 @@ nlohmann::json skeleton_to_json(const Skeleton& s) {
         if (j.end_site) jj["end_site"] = vec3_json(*j.end_site);
         joints.push_back(jj);
     }
-    return {{"name", d.name},
-            {"metres_per_unit", d.metres_per_unit},
-            {"convention", d.convention == EulerConvention::kFirstAppliedFirst ? "acclaim" : "bvh"},
-            {"joints", joints}};
+    nlohmann::json out = {
+        {"name", d.name},
+        {"metres_per_unit", d.metres_per_unit},
+        {"convention", d.convention == EulerConvention::kFirstAppliedFirst ? "acclaim" : "bvh"},
+        {"joints", joints}};
+    // Roles found by name are found again on loading; those the data description named are kept.
+    if (!d.rig.empty()) {
+        nlohmann::json rig = nlohmann::json::object();
+        for (const RoleAssignment& a : d.rig) rig[a.role] = a.joint;
+        out["rig"] = rig;
+    }
+    return out;
 }
 
 Result<Skeleton> skeleton_from_json(const nlohmann::json& j, const std::string& source) {
@@ -165,6 +173,9 @@ Result<Skeleton> skeleton_from_json(const nlohmann::json& j, const std::string& 
             if (jj.contains("end_site")) jd.end_site = vec3_from(jj.at("end_site"));
             d.joints.push_back(std::move(jd));
         }
+        if (j.contains("rig"))
+            for (const auto& [role, joint] : j.at("rig").items())
+                d.rig.push_back({role, joint.get<std::string>()});
     } catch (const nlohmann::json::exception& e) {
         return Error{source + ": skeleton metadata is malformed: " + e.what()};
     }
@@ -174,6 +185,8 @@ Result<Skeleton> skeleton_from_json(const nlohmann::json& j, const std::string& 
 ModelFileContents gait_model_to_file(const GaitModel& m) {
     ModelFileContents c;
     auto& meta = c.metadata;
+    // Format 3 only adds the skeleton's named roles: without them the file is format 2.
+    c.version = m.skeleton.rig().assigned.empty() ? 2 : kModelFormatVersion;
     meta["kind"] = "tdbn-gait";
     meta["variant"] = variant_name(m.variant);
     meta["gaits"] = m.gaits.names;

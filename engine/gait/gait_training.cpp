@@ -58,13 +58,21 @@ Result<TrainingSet> training_set_load(const std::string& dir, const GaitConfig& 
     auto skel = asf_read(data_path(dir, cfg.data.skeleton));
     if (!skel)
         return from_key(skel.error(), "the skeleton: config data.skeleton, option --skeleton");
-    set.skeleton = skel.value();
+    auto rigged = skeleton_with_rig(skel.value(), cfg.data.rig,
+                                    data_path(dir, cfg.data.skeleton) + " (config data.rig)");
+    if (!rigged) return rigged.error();
+    set.skeleton = std::move(rigged).value();
     for (int g = 0; g < set.gaits.count(); ++g)
         for (const std::string& f : cfg.data.gaits[static_cast<std::size_t>(g)].clips)
             if (auto st = clip_add(set.clips, dir, f, g, set.skeleton, cfg.data.fps,
                                    clips_key(cfg, g, "clips"));
                 !st)
                 return st.error();
+    // After the clips: a skeleton that does not fit them says so first.
+    auto parts = body_parts_resolve(set.skeleton, cfg.parts);
+    if (!parts)
+        return from_key(parts.error(), "the skeleton: config data.skeleton, option --skeleton");
+    set.parts = std::move(parts).value();
     for (int i = 0; i < set.clips.size(); ++i)
         if (std::string w =
                 motion_fit_warning(set.skeleton, set.clips.motions[static_cast<std::size_t>(i)],
@@ -102,7 +110,7 @@ Result<GaitModel> gait_train(const TrainingSet& set, const GaitConfig& cfg, Vari
                              std::uint64_t seed, int threads, const TrainingProgress& progress,
                              TrainingCurves* curves) {
     auto layout =
-        feature_layout_build(set.skeleton, cfg.parts, cfg.root_motion, cfg.model.frame_step);
+        feature_layout_build(set.skeleton, set.parts, cfg.root_motion, cfg.model.frame_step);
     if (!layout) return layout.error();
     if (auto st = gait_vocabulary_validate(set.gaits, "training set"); !st) return st.error();
     GaitModel m;
@@ -110,6 +118,7 @@ Result<GaitModel> gait_train(const TrainingSet& set, const GaitConfig& cfg, Vari
     m.layout = layout.value();
     m.gaits = set.gaits;
     m.config = cfg;
+    m.config.parts = set.parts;
     m.variant = variant;
     m.seed = seed;
     m.fps = cfg.data.fps;

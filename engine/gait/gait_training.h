@@ -24,7 +24,8 @@ struct ClipSet {
 };
 
 struct TrainingSet {
-    Skeleton skeleton;
+    Skeleton skeleton;            // with the data description's rig
+    std::vector<BodyPart> parts;  // the configuration's, or the rig's when it names none
     GaitVocabulary gaits;
     ClipSet clips;     // the training clips, gait by gait
     Motion seed_clip;  // its frames config.data.seed_frames seed the generator
@@ -36,7 +37,8 @@ struct TrainingSet {
 std::string data_path(const std::string& dir, const std::string& name);
 
 // Reads `config.data` from `dir`. Every error names the file and the configuration key (and
-// command-line option) it came from; clips that do not fit the skeleton become warnings.
+// command-line option) it came from; clips that do not fit the skeleton become warnings. Without
+// configured parts, a skeleton whose rig lacks the roles of the body parts is refused.
 Result<TrainingSet> training_set_load(const std::string& dir, const GaitConfig& config);
 
 // The held-out clips of every gait (config.data.gaits[].held_out), for `skeleton`; empty when

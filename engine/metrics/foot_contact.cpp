@@ -15,14 +15,14 @@ FootSkating foot_skating(const Skeleton& s, const Motion& motion, bool in_place,
     Motion m = motion;
     if (in_place)
         for (const Channel c : {Channel::kTx, Channel::kTz})
-            if (const int k = s.find_channel("root", c); k >= 0 && m.frame_count() > 0)
+            if (const int k = s.find_channel(s.joint_name(0), c); k >= 0 && m.frame_count() > 0)
                 m.values.row(k).setConstant(m.values(k, 0));
     const Eigen::MatrixXd p = fk_motion_points(s, m);
     double sum = 0;
     long contact = 0, frames = 0;
     std::vector<double> heights;
-    for (const char* toe : {"ltoes", "rtoes"}) {
-        const int j = s.find_joint(toe);
+    for (int side = 0; side < 2; ++side) {
+        const int j = s.rig().joint(sided(Role::kLeftToe, side));
         if (j < 0 || m.frame_count() < 2) continue;
         // Lowest height within a second either way: the ground level for this toe at this time,
         // which a change of gait (the body dips when running) does not shift.

@@ -34,8 +34,8 @@ double autocorrelation_period(const Eigen::VectorXd& signal) {
 double stride_period_steps(const Skeleton& s, const Motion& m) {
     double sum = 0;
     int n = 0;
-    for (const char* femur : {"lfemur.RX", "rfemur.RX"}) {
-        const int c = s.find_channel(femur);
+    for (int side = 0; side < 2; ++side) {
+        const int c = rig_flexion_channel(s, s.rig().joint(sided(Role::kLeftHip, side)));
         if (c < 0) return -1;
         const double p = autocorrelation_period(m.values.row(c).transpose());
         if (p > 0) sum += p, ++n;
@@ -80,8 +80,9 @@ std::vector<Cycle> cycle_amplitudes(const Motion& m, int channel, int cycle_chan
 std::vector<Cycle> stride_foot_amplitudes(const Skeleton& s, const Motion& m, int begin,
                                           int min_period) {
     std::vector<Cycle> out;
-    for (const auto& [foot, femur] : {std::pair{"lfoot", "lfemur"}, std::pair{"rfoot", "rfemur"}}) {
-        const int f = s.find_channel(foot, Channel::kRx), h = s.find_channel(femur, Channel::kRx);
+    for (int side = 0; side < 2; ++side) {
+        const int f = rig_flexion_channel(s, s.rig().joint(sided(Role::kLeftAnkle, side))),
+                  h = rig_flexion_channel(s, s.rig().joint(sided(Role::kLeftHip, side)));
         if (f < 0 || h < 0) return {};
         const auto a = cycle_amplitudes(m, f, h, min_period, begin);
         out.insert(out.end(), a.begin(), a.end());

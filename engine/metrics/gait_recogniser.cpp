@@ -17,13 +17,27 @@ Eigen::VectorXd window_feature(const GaitRecogniser& r, const Motion& m, int t) 
 
 }  // namespace
 
-std::vector<std::string> recogniser_channels_default() {
-    return {"lfemur.RX", "rfemur.RX", "ltibia.RX", "rtibia.RX", "lfoot.RX", "rfoot.RX"};
+std::vector<std::string> recogniser_channels_default(const Skeleton& s) {
+    std::vector<std::string> out;
+    for (Role r : {Role::kLeftHip, Role::kLeftKnee, Role::kLeftAnkle})
+        for (int side = 0; side < 2; ++side) {
+            const int c = rig_flexion_channel(s, s.rig().joint(sided(r, side)));
+            out.push_back(c < 0 ? std::string() : s.channel_label(c));
+        }
+    return out;
 }
 
 Result<GaitRecogniser> gait_recogniser_fit(const Skeleton& s,
                                            const std::vector<std::vector<Motion>>& per_gait,
-                                           int window, const std::vector<std::string>& channels) {
+                                           int window, const std::vector<std::string>& chosen) {
+    const std::vector<std::string> channels =
+        chosen.empty() ? recogniser_channels_default(s) : chosen;
+    if (auto st = rig_require(s,
+                              {Role::kLeftHip, Role::kRightHip, Role::kLeftKnee, Role::kRightKnee,
+                               Role::kLeftAnkle, Role::kRightAnkle},
+                              "the gait recogniser");
+        chosen.empty() && !st)
+        return st.error();
     GaitRecogniser r;
     if (window < 1) return Error{"recogniser window must be at least one step"};
     if (per_gait.size() < 2) return Error{"recogniser needs clips of at least two gaits"};

@@ -17,8 +17,10 @@
 
 namespace tdbn {
 
-// The leg channels the recogniser reads by default (CMU skeletons).
-std::vector<std::string> recogniser_channels_default();
+// The leg channels the recogniser reads by default: the flexion (rig_flexion_channel) of each
+// hip, knee and ankle, left then right ("lfemur.RX", "rfemur.RX", "ltibia.RX", ... for CMU
+// skeletons); a label is empty where the rig lacks the joint.
+std::vector<std::string> recogniser_channels_default(const Skeleton& skeleton);
 
 struct GaitRecogniser {
     std::vector<int> channels;               // skeleton channels of the feature
@@ -31,10 +33,11 @@ struct GaitRecogniser {
 
 // Fits on clips of each gait (motions_per_gait[g]: the clips of gait g, at the step rate).
 // Fails naming the gait when a gait has no clip longer than the window, or naming the channel
-// when the skeleton lacks one of `channels`.
-Result<GaitRecogniser> gait_recogniser_fit(
-    const Skeleton& skeleton, const std::vector<std::vector<Motion>>& motions_per_gait, int window,
-    const std::vector<std::string>& channels = recogniser_channels_default());
+// when the skeleton lacks one of `channels` (empty: recogniser_channels_default).
+Result<GaitRecogniser> gait_recogniser_fit(const Skeleton& skeleton,
+                                           const std::vector<std::vector<Motion>>& motions_per_gait,
+                                           int window,
+                                           const std::vector<std::string>& channels = {});
 
 // Per frame: -1 before the window is full, else the gait index.
 std::vector<int> gait_recognise(const GaitRecogniser& recogniser, const Motion& motion);

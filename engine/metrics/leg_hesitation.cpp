@@ -8,8 +8,8 @@ namespace tdbn {
 int longest_leg_hesitation(const Skeleton& s, const Motion& m, int window, double still_degrees) {
     int longest = 0;
     window = std::max(window, 1);
-    for (const char* label : {"lfemur.RX", "rfemur.RX"}) {
-        const int c = s.find_channel(label);
+    for (int side = 0; side < 2; ++side) {
+        const int c = rig_flexion_channel(s, s.rig().joint(sided(Role::kLeftHip, side)));
         if (c < 0) return -1;
         // covered[f]: frame f lies in a window where the foot is still.
         std::vector<char> covered(static_cast<std::size_t>(m.frame_count()), 0);

@@ -15,9 +15,16 @@ double sample_sd(const Eigen::ArrayXd& x) {
 
 }  // namespace
 
-std::vector<std::string> table1_channels() {
-    return {"root.RX",  "root.RY",  "root.RZ",  "lhand.RX", "lhand.RZ", "rhand.RX",
-            "rhand.RZ", "lfoot.RX", "lfoot.RZ", "rfoot.RX", "rfoot.RZ"};
+std::vector<std::string> table1_channels(const Skeleton& s) {
+    std::vector<std::string> out;
+    for (Role r : {Role::kPelvis, Role::kLeftWrist, Role::kRightWrist, Role::kLeftAnkle,
+                   Role::kRightAnkle}) {
+        const int j = s.rig().joint(r);
+        if (j < 0) continue;
+        for (int c = s.channel_begin(j); c < s.channel_begin(j + 1); ++c)
+            if (channel_is_rotation(s.channel(c))) out.push_back(s.channel_label(c));
+    }
+    return out;
 }
 
 Result<Smoothness> smoothness_measure(const Skeleton& s, const Motion& m,

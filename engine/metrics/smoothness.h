@@ -13,8 +13,10 @@
 
 namespace tdbn {
 
-// root RX RY RZ, lhand RX RZ, rhand RX RZ, lfoot RX RZ, rfoot RX RZ (the paper's Table 1).
-std::vector<std::string> table1_channels();
+// The paper's Table 1 channels: the rotations of the pelvis, the left and right wrists and the
+// left and right ankles, each in file order (root RX RY RZ, lhand RX RZ, rhand RX RZ, lfoot RX
+// RZ, rfoot RX RZ for CMU skeletons); roles the rig lacks are left out.
+std::vector<std::string> table1_channels(const Skeleton& skeleton);
 
 struct Smoothness {
     std::vector<std::string> channels;

@@ -44,6 +44,7 @@ SkeletonDesc Skeleton::describe() const {
     d.name = name_;
     d.metres_per_unit = metres_per_unit_;
     d.convention = convention_;
+    d.rig = rig_.assigned;
     for (int j = 0; j < joint_count(); ++j) {
         JointDesc jd;
         jd.name = names_[j];
@@ -130,7 +131,19 @@ Result<Skeleton> skeleton_build(const SkeletonDesc& desc, const std::string& sou
         s.has_end_site_.push_back(jd.end_site ? 1 : 0);
         s.channel_begin_.push_back(static_cast<int>(s.channels_.size()));
     }
+    auto rig = rig_resolve(s, desc.rig, source);
+    if (!rig) return rig.error();
+    s.rig_ = std::move(rig).value();
     return s;
+}
+
+Result<Skeleton> skeleton_with_rig(const Skeleton& skeleton,
+                                   const std::vector<RoleAssignment>& assigned,
+                                   const std::string& source) {
+    if (assigned.empty()) return skeleton;
+    SkeletonDesc d = skeleton.describe();
+    d.rig = assigned;
+    return skeleton_build(d, source);
 }
 
 }  // namespace tdbn

@@ -18,6 +18,7 @@
 
 #include "core/result.h"
 #include "core/rotation.h"
+#include "mocap/rig.h"
 
 namespace tdbn {
 
@@ -54,6 +55,7 @@ struct SkeletonDesc {
     std::vector<JointDesc> joints;
     double metres_per_unit = 1.0;  // CMU ASF `length 0.45`: 0.0254 / 0.45 = 0.05644 m
     EulerConvention convention = EulerConvention::kFirstAppliedFirst;
+    std::vector<RoleAssignment> rig;  // roles named by the data description (mocap/rig.h)
 };
 
 // Immutable, validated, flat skeleton. Cheap to copy (a few small vectors).
@@ -88,6 +90,8 @@ class Skeleton {
     int find_channel(std::string_view label) const;
     // The description this skeleton was built from (for writers and model files).
     SkeletonDesc describe() const;
+    // The joint of each role, found when the skeleton was built (mocap/rig.h).
+    const Rig& rig() const { return rig_; }
 
   private:
     friend Result<Skeleton> skeleton_build(const SkeletonDesc& desc, const std::string& source);
@@ -104,6 +108,7 @@ class Skeleton {
     std::vector<std::optional<ChannelLimit>> limits_;
     double metres_per_unit_ = 1.0;
     EulerConvention convention_ = EulerConvention::kFirstAppliedFirst;
+    Rig rig_;
 };
 
 // Upper bounds that keep absurd files from exhausting memory.
@@ -114,8 +119,14 @@ inline constexpr double kMinUnitMetres = 1e-6, kMaxUnitMetres = 1000.0;
 
 // Validates `desc` (one root first, parents precede children, unique non-empty names, at most one
 // channel of each kind per joint, finite numbers, orthonormal axes, a unit of kMinUnitMetres to
-// kMaxUnitMetres) and builds.
+// kMaxUnitMetres, roles that name known roles and joints) and builds, resolving the rig.
 // `source` prefixes error messages (usually the file path).
 Result<Skeleton> skeleton_build(const SkeletonDesc& desc, const std::string& source = "skeleton");
+
+// `skeleton` with the roles of `assigned` named over those it has (the data description's
+// "rig"); itself when `assigned` is empty.
+Result<Skeleton> skeleton_with_rig(const Skeleton& skeleton,
+                                   const std::vector<RoleAssignment>& assigned,
+                                   const std::string& source);
 
 }  // namespace tdbn

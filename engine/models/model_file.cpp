@@ -67,7 +67,7 @@ std::string model_file_encode(const ModelFileContents& c) {
     meta["tensors"] = table;
     const std::string json = meta.dump();
     std::string out(kMagic, 8);
-    put<std::uint32_t>(out, kModelFormatVersion);
+    put<std::uint32_t>(out, c.version);
     put<std::uint32_t>(out, 0);
     put<std::uint64_t>(out, json.size());
     out += json;
@@ -98,6 +98,7 @@ Result<ModelFileContents> model_file_decode(std::string_view b, const std::strin
     if (meta_len > kMaxMetadata || kHeader + meta_len > b.size() - 8)
         return fail("metadata length out of range");
     ModelFileContents c;
+    c.version = version;
     try {
         // Copying and printing JSON recurse: a deeper nesting could overflow the stack.
         c.metadata =

@@ -27,8 +27,9 @@
 namespace tdbn {
 
 // 2: gait models name their gaits (gait/gait_model.h); the bytes are laid out as in 1, which
-// is still read.
-inline constexpr std::uint32_t kModelFormatVersion = 2;
+// is still read. 3: gait models may keep the roles their data description named (the skeleton's
+// "rig"); laid out as 2. A writer gives the lowest version that describes its contents.
+inline constexpr std::uint32_t kModelFormatVersion = 3;
 
 struct NamedTensor {
     std::string name;
@@ -39,6 +40,7 @@ struct NamedTensor {
 struct ModelFileContents {
     nlohmann::json metadata = nlohmann::json::object();  // "tensors" is written by the encoder
     std::vector<NamedTensor> tensors;
+    std::uint32_t version = kModelFormatVersion;  // written in the header; read from it
 
     // The tensor called `name`, or nullptr.
     const NamedTensor* find(std::string_view name) const;

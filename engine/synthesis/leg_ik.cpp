@@ -1,17 +1,19 @@
 #include "synthesis/leg_ik.h"
 
 #include <Eigen/Dense>
+#include <algorithm>
 
 #include "mocap/forward_kinematics.h"
 
 namespace tdbn {
 namespace {
 
-// Forward kinematics of the chain femur .. toe from the femur's parent, into positions/rotations.
+// Forward kinematics of the chain hip .. toe from the hip's parent, into positions/rotations.
 void chain_fk(const Skeleton& s, const LegChain& leg, std::span<const double> frame,
               std::span<Vec3> p, std::span<Mat3> r) {
     const double unit = s.metres_per_unit();
-    for (int j : {leg.femur, leg.tibia, leg.foot, leg.toe}) {
+    for (int i = 0; i < leg.path_length; ++i) {
+        const int j = leg.path[static_cast<std::size_t>(i)];
         const std::size_t k = static_cast<std::size_t>(j),
                           q = static_cast<std::size_t>(s.parent(j));
         const Mat3& axis = s.axis(j);
@@ -77,7 +79,7 @@ Mat3 rotation_between(const Vec3& a, const Vec3& b) {
 // allow).
 void knee_for_reach(const Skeleton& s, const LegChain& leg, double reach, std::span<double> frame,
                     std::span<Vec3> p, std::span<Mat3> r) {
-    const int c = s.channel_begin(leg.tibia);
+    const int c = leg.knee_channel;
     const auto distance = [&](double angle) {
         frame[static_cast<std::size_t>(c)] = angle;
         chain_fk(s, leg, frame, p, r);
@@ -149,30 +151,39 @@ double polish(const Skeleton& s, const LegChain& leg, const Vec3& target, std::s
 }  // namespace
 
 Result<std::array<LegChain, 2>> leg_chains_find(const Skeleton& s) {
+    if (auto st = rig_require(s, roles_legs(), "leg IK (feet on the ground)"); !st)
+        return st.error();
     std::array<LegChain, 2> legs;
-    const char* sides[] = {"l", "r"};
     for (int k = 0; k < 2; ++k) {
         LegChain& leg = legs[static_cast<std::size_t>(k)];
-        const std::string side = sides[k];
-        leg.femur = s.find_joint(side + "femur");
-        leg.tibia = s.find_joint(side + "tibia");
-        leg.foot = s.find_joint(side + "foot");
-        leg.toe = s.find_joint(side + "toes");
-        for (const auto& [name, j] : {std::pair{"femur", leg.femur}, std::pair{"tibia", leg.tibia},
-                                      std::pair{"foot", leg.foot}, std::pair{"toes", leg.toe}})
-            if (j < 0)
-                return Error{"skeleton '" + s.name() + "' has no bone " + side + name +
-                             " (feet and leg IK need CMU leg names)"};
-        if (s.parent(leg.tibia) != leg.femur || s.parent(leg.foot) != leg.tibia ||
-            s.parent(leg.toe) != leg.foot)
-            return Error{"skeleton '" + s.name() + "': the " + side +
-                         " leg is not the chain femur, tibia, foot, toes"};
-        if (joint_euler(s, leg.femur).count != 3 || s.joint_channel_count(leg.tibia) != 1 ||
-            !channel_is_rotation(s.channel(s.channel_begin(leg.tibia))))
-            return Error{"skeleton '" + s.name() + "': leg IK needs three rotations on " + side +
-                         "femur and one on " + side + "tibia"};
-        leg.length_m =
-            (s.offset(leg.tibia).norm() + s.offset(leg.foot).norm()) * s.metres_per_unit();
+        const std::string side = k == 0 ? "left" : "right";
+        leg.femur = s.rig().joint(sided(Role::kLeftHip, k));
+        leg.tibia = s.rig().joint(sided(Role::kLeftKnee, k));
+        leg.foot = s.rig().joint(sided(Role::kLeftAnkle, k));
+        leg.toe = s.rig().joint(sided(Role::kLeftToe, k));
+        const std::vector<int> path = rig_chain(s, leg.femur, leg.toe);
+        const auto on_path = [&](int j) {
+            return std::find(path.begin(), path.end(), j) != path.end();
+        };
+        if (path.empty() || !on_path(leg.tibia) || !on_path(leg.foot) ||
+            static_cast<int>(path.size()) > kMaxLegJoints ||
+            std::find(path.begin(), path.end(), leg.tibia) >
+                std::find(path.begin(), path.end(), leg.foot))
+            return Error{"skeleton '" + s.name() + "': the " + side + " leg (" +
+                         s.joint_name(leg.femur) + ", " + s.joint_name(leg.tibia) + ", " +
+                         s.joint_name(leg.foot) + ", " + s.joint_name(leg.toe) +
+                         ") is not one chain hip, knee, ankle, toe of at most " +
+                         std::to_string(kMaxLegJoints) + " joints"};
+        leg.path_length = static_cast<int>(path.size());
+        std::copy(path.begin(), path.end(), leg.path.begin());
+        leg.knee_channel = rig_flexion_channel(s, leg.tibia);
+        if (joint_euler(s, leg.femur).count != 3 || leg.knee_channel < 0)
+            return Error{"skeleton '" + s.name() + "': leg IK needs three rotations on " +
+                         s.joint_name(leg.femur) + " and one on " + s.joint_name(leg.tibia)};
+        double length = 0;  // the bones from the hip to the ankle
+        for (std::size_t i = 1; i < path.size() && path[i - 1] != leg.foot; ++i)
+            length += s.offset(path[i]).norm();
+        leg.length_m = length * s.metres_per_unit();
     }
     return legs;
 }
@@ -202,10 +213,11 @@ double leg_ik_solve(const Skeleton& s, const LegChain& leg, const Vec3& toe_targ
     // The foot back to its orientation in the pose (as near as its channels allow), then polished.
     const JointEuler fe = joint_euler(s, leg.foot);
     if (fe.count == 3)
-        set_joint_rotation(
-            s, leg.foot,
-            s.axis(leg.foot).transpose() * r[tibia].transpose() * foot_world * s.axis(leg.foot),
-            frame);
+        set_joint_rotation(s, leg.foot,
+                           s.axis(leg.foot).transpose() *
+                               r[static_cast<std::size_t>(s.parent(leg.foot))].transpose() *
+                               foot_world * s.axis(leg.foot),
+                           frame);
     chain_fk(s, leg, frame, p, r);
     return polish(s, leg, toe_target, frame, p, r);
 }

@@ -1,11 +1,11 @@
 #pragma once
-// Leg inverse kinematics on a skeleton's own channels: the knee (tibia), the femur's rotations
+// Leg inverse kinematics on a skeleton's own channels: the knee, the hip's rotations
 // and the foot are adjusted, least change first, so that the toe joint reaches a target while
 // the foot keeps the orientation it has in the pose, the rest of the pose untouched:
 //   1. the ankle's target is the toe's target plus the pose's ankle-from-toe vector;
-//   2. the knee bends (a one-dimensional search on the tibia's channel, so a near-straight leg
+//   2. the knee bends (a one-dimensional search on its flexion channel, so a near-straight leg
 //      is no singularity) until hip and ankle are as far apart as hip and ankle target;
-//   3. the femur turns by the shortest arc that points the hip-to-ankle line at the target
+//   3. the hip turns by the shortest arc that points the hip-to-ankle line at the target
 //      (its channels from an Euler decomposition in the file's order, on the pose's branch);
 //   4. the foot turns back to its pose orientation, and its channels are polished by damped
 //      least squares so the toe lands on the target.
@@ -20,14 +20,22 @@
 
 namespace tdbn {
 
-// The joints of one leg, root side first (CMU names: lfemur, ltibia, lfoot, ltoes).
+// Most joints from a hip to its toe, both included (the rig's four and twist or helper joints).
+inline constexpr int kMaxLegJoints = 8;
+
+// The joints of one leg from the rig's roles (hip, knee, ankle, toe; CMU lfemur, ltibia, lfoot,
+// ltoes), and every joint between them, root side first.
 struct LegChain {
-    int femur = -1, tibia = -1, foot = -1, toe = -1;
-    double length_m = 0;  // hip to ankle, fully stretched
+    int femur = -1, tibia = -1, foot = -1, toe = -1;  // the hip, knee, ankle and toe joints
+    std::array<int, kMaxLegJoints> path{};            // hip .. toe
+    int path_length = 0;
+    int knee_channel = -1;  // the knee's flexion channel (rig_flexion_channel)
+    double length_m = 0;    // hip to ankle, fully stretched
 };
 
-// The left and right legs of a skeleton with CMU bone names; fails naming a missing bone, or a
-// femur without three rotation channels or a tibia without one.
+// The left and right legs of the skeleton's rig; fails naming a missing role, a leg whose joints
+// are not one chain hip .. knee .. ankle .. toe (of at most kMaxLegJoints), or a hip without
+// three rotation channels or a knee without one.
 Result<std::array<LegChain, 2>> leg_chains_find(const Skeleton& skeleton);
 
 // Moves the toe joint of `leg` to `toe_target` (world, metres). `positions` and `rotations`

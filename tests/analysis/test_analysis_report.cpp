@@ -18,14 +18,33 @@ using namespace tdbn;
 
 namespace {
 
+// The joints of the paper's Table-1 channels, with CMU names (the rig finds their roles).
+Skeleton table1_skeleton() {
+    SkeletonDesc d;
+    d.name = "table1";
+    const auto joint = [&](const char* name, std::vector<Channel> channels) {
+        JointDesc j;
+        j.name = name;
+        j.parent = d.joints.empty() ? -1 : 0;
+        j.channels = std::move(channels);
+        d.joints.push_back(j);
+    };
+    joint("root", {Channel::kRx, Channel::kRy, Channel::kRz});
+    for (const char* name : {"lhand", "rhand", "lfoot", "rfoot"})
+        joint(name, {Channel::kRx, Channel::kRz});
+    return skeleton_build(d).value();
+}
+
 // Results of the reference configuration with two original runs and one R run, figures known.
 ExperimentResults results(bool held_out) {
     ExperimentResults r;
     r.gaits = gait_vocabulary_reference();
+    r.skeleton = table1_skeleton();
     r.options.seeds = 2;
     r.data.stride_period = {45, 30};
     r.data.speed = {1.2, 2.5};
-    const std::size_t channels = table1_channels().size();
+    const std::size_t channels = table1_channels(r.skeleton).size();
+    REQUIRE(channels == 11);
     r.data.smoothness.step_change_sd.assign(channels, 0.01);
     r.data.smoothness.angle_sd.assign(channels, 0.1);
     r.data.hesitation_steps = 0;

@@ -67,6 +67,7 @@ ls "$tmp" | grep -q "tmp-" && fail "a temporary file was left behind"
 if [ -f "$cmu/35/35.asf" ]; then
     "$tdbn" info "$cmu/35/35.asf" "$cmu/35/35_01.amc" > "$tmp/35.txt" || fail "info on 35_01"
     grep -q "358 frames at 120 fps" "$tmp/35.txt" || fail "35_01 frames"
+    grep -q "left_ankle  *lfoot" "$tmp/35.txt" || fail "info shows the rig's roles"
     "$tdbn" convert --asf "$cmu/35/35.asf" --amc "$cmu/35/35_01.amc" --fps 30 --out "$tmp/35_01.bvh" > /dev/null || fail "convert 35_01"
     grep -q "Frames: 90" "$tmp/35_01.bvh" || fail "resampled frame count"
     # Training refuses a skeleton that does not match the motions, naming the file.

@@ -65,9 +65,10 @@ TEST_CASE("the body's shapes: a thigh thicker than an upper arm, a head, a trunk
                  upper_arm = thickness(b, humerus, humerus, radius);
     MESSAGE("thigh radius " << thigh << " m, upper arm " << upper_arm << " m");
     // The middle of the bone: halfway between the table's radii at its ends.
-    CHECK(thigh == doctest::Approx(0.5 * (body_shape("lfemur")->start_radius +
-                                          body_shape("lfemur")->end_radius))
-                       .epsilon(0.03));
+    const BoneShape* shape = body_shape(s, femur);
+    REQUIRE(shape != nullptr);
+    CHECK(shape->segment == BodySegment::kThigh);
+    CHECK(thigh == doctest::Approx(0.5 * (shape->start_radius + shape->end_radius)).epsilon(0.03));
     CHECK(upper_arm < 0.75 * thigh);
     // The head: a sphere of vertices moving with the head joint, about 21 cm across.
     const int head = s.find_joint("head");

@@ -30,7 +30,6 @@ void BackgroundTraining::run(TrainingRequest request) {
     GaitConfig config;
     config.model.layer1.epochs = request.layer1_epochs;
     config.model.layer2.epochs = request.layer2_epochs;
-    const int parts = static_cast<int>(config.parts.size());
     auto set = training_set_load(request.data, config);
     if (!set) {
         std::lock_guard lock(mutex_);
@@ -39,6 +38,7 @@ void BackgroundTraining::run(TrainingRequest request) {
         state_.error = set.error().message;
         return;
     }
+    const int parts = static_cast<int>(set.value().parts.size());
     {
         std::lock_guard lock(mutex_);
         parts_.assign(static_cast<std::size_t>(parts), {});

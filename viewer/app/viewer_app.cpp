@@ -8,8 +8,10 @@
 #include <fstream>
 #include <glm/gtc/matrix_transform.hpp>
 #include <numbers>
+#include <set>
 
 #include "capture/png_file.h"
+#include "metrics/smoothness.h"
 #include "synthesis/command_script.h"
 
 // [SECTION] helpers: labels, colours, the checks of files and folders the user names
@@ -28,9 +30,15 @@ constexpr std::array<float, 3> kColours[] = {
     {0.90f, 0.55f, 0.10f}, {0.10f, 0.60f, 0.65f}, {0.45f, 0.45f, 0.45f}, {0.75f, 0.30f, 0.55f}};
 constexpr int kColourCount = 8;
 constexpr float kSpacing = 1.3f;  // metres between characters side by side
-constexpr const char* kPlotNames[kPlotChannels] = {"root.RX",  "root.RY",  "root.RZ",  "lhand.RX",
-                                                   "lhand.RZ", "rhand.RX", "rhand.RZ", "lfoot.RX",
-                                                   "lfoot.RZ", "rfoot.RX", "rfoot.RZ"};
+// Channel k of the first kPlotChannels of the skeleton's Table-1 channels ("" past their end),
+// kept for the life of the program (the view holds the names as C strings).
+const char* plot_name(const Skeleton& s, int k) {
+    static std::set<std::string> names;
+    const std::vector<std::string> labels = table1_channels(s);
+    return names
+        .insert(k < static_cast<int>(labels.size()) ? labels[static_cast<std::size_t>(k)] : "")
+        .first->c_str();
+}
 
 // A model's label: its file name without the folder and the .tdbn extension.
 std::string model_label(const std::string& path) {
@@ -166,11 +174,12 @@ bool ViewerApp::init(const ViewerOptions& o, std::string& error) {
     state_.show_plots = !o.no_plots;
     state_.show_joints = o.joints;
     view_.gaits = simulation_.gaits().names;
-    for (int k = 0; k < kPlotChannels; ++k)
-        view_.channel_names[static_cast<std::size_t>(k)] = kPlotNames[k];
     const Skeleton& s = simulation_.character(0).model().skeleton;
-    log_channels_ = {s.find_channel("root.RY"), s.find_channel("lfoot.RX"),
-                     s.find_channel("rfoot.RX")};
+    for (int k = 0; k < kPlotChannels; ++k)
+        view_.channel_names[static_cast<std::size_t>(k)] = plot_name(s, k);
+    log_channels_ = {rig_heading_channel(s),
+                     rig_flexion_channel(s, s.rig().joint(Role::kLeftAnkle)),
+                     rig_flexion_channel(s, s.rig().joint(Role::kRightAnkle))};
     if (o.frames > 0) log_.reserve(static_cast<std::size_t>(o.frames));
     view_.step_rate = simulation_.character(0).model().step_rate();
     std::snprintf(state_.export_dir.data(), state_.export_dir.size(), "%s", o.export_dir.c_str());
@@ -216,7 +225,8 @@ void ViewerApp::add_character(GaitModel model, const std::string& label) {
     view_.variant_colours.push_back(colour_of(simulation_.count() - 1));
     std::array<int, kPlotChannels> channels{};
     for (int k = 0; k < kPlotChannels; ++k)
-        channels[static_cast<std::size_t>(k)] = c.model().skeleton.find_channel(kPlotNames[k]);
+        channels[static_cast<std::size_t>(k)] =
+            c.model().skeleton.find_channel(plot_name(c.model().skeleton, k));
     plot_channels_.push_back(channels);
 }
 

@@ -12,12 +12,39 @@ namespace {
 // Capsules between two joints of no one bone (their rest positions, i.e. the bones' starts),
 // moving rigidly with a third: the chest across the shoulders.
 struct Bridge {
-    const char *from, *to, *driver;
+    Role from, to, driver;
     double radius;
 };
 constexpr Bridge kBridges[] = {
-    {"lhumerus", "rhumerus", "thorax", 0.065},
+    {Role::kLeftShoulder, Role::kRightShoulder, Role::kChest, 0.065},
 };
+
+bool is_above(const Skeleton& s, int ancestor, int j) {
+    for (; j >= 0; j = s.parent(j))
+        if (j == ancestor) return true;
+    return false;
+}
+
+// Joint j lies strictly between the joints of roles a and b (a above b).
+bool between(const Skeleton& s, Role a, Role b, int j) {
+    const int ja = s.rig().joint(a), jb = s.rig().joint(b);
+    return ja >= 0 && jb >= 0 && j != ja && j != jb && is_above(s, ja, j) && is_above(s, j, jb);
+}
+
+// Joint j lies below the joint of role a.
+bool below(const Skeleton& s, Role a, int j) {
+    const int ja = s.rig().joint(a);
+    return ja >= 0 && j != ja && is_above(s, ja, j);
+}
+
+// Below the wrist: the branch of its first child is the fingers, the others thumbs.
+BodySegment hand_branch(const Skeleton& s, int wrist, int j) {
+    int child = j;
+    while (s.parent(child) != wrist) child = s.parent(child);
+    for (int k = wrist + 1; k < child; ++k)
+        if (s.parent(k) == wrist) return BodySegment::kThumb;
+    return BodySegment::kFingers;
+}
 
 double smoothstep(double a, double b, double x) {
     const double t = std::clamp((x - a) / (b - a), 0.0, 1.0);
@@ -235,16 +262,11 @@ void add_sphere(BodyMesh& mesh, const Vec3& centre, double r, int joint, BodyDet
     stitch(mesh, base, kStacks + 1, kAround);
 }
 
-bool ends_with(const std::string& name, const char* suffix) {
-    const std::size_t n = std::char_traits<char>::length(suffix);
-    return name.size() >= n && name.compare(name.size() - n, n, suffix) == 0;
-}
-
-// A segment of bone `name` from a to b (the trunk's bones are gathered into `trunk`).
-void add_bone(BodyMesh& mesh, std::vector<TrunkBone>& trunk, const std::string& name, const Vec3& a,
+// A segment of joint `driver`'s bone from a to b (the trunk's bones are gathered into `trunk`).
+void add_bone(BodyMesh& mesh, std::vector<TrunkBone>& trunk, const Skeleton& s, const Vec3& a,
               const Vec3& b, int driver, int parent_of_driver, int child, BodyDetail detail) {
     const double len = (b - a).norm();
-    const BoneShape* shape = body_shape(name);
+    const BoneShape* shape = body_shape(s, driver);
     if (shape && shape->kind == BoneShape::kTrunk) {
         trunk.push_back({a, b, shape->start_radius, shape->end_radius, shape->width, driver});
         return;
@@ -265,32 +287,70 @@ void add_bone(BodyMesh& mesh, std::vector<TrunkBone>& trunk, const std::string& 
 // trunk about 30 cm across and 20 deep (its segments alike, so that they join without seams),
 // a head of 21 cm.
 const std::vector<BoneShape>& body_shapes() {
+    using S = BodySegment;
     static const std::vector<BoneShape> shapes = {
-        {"hipjoint", 0.08, 0.072},
-        {"femur", 0.07, 0.048},
-        {"tibia", 0.048, 0.035},
-        {"foot", 0.035, 0.03},
-        {"toes", 0.028, 0.022},
-        {"lowerback", 0.095, 0.088, 1.6, BoneShape::kTrunk},
-        {"upperback", 0.088, 0.105, 1.5, BoneShape::kTrunk},
-        {"thorax", 0.105, 0.09, 1.55, BoneShape::kTrunk},
-        {"lowerneck", 0.05, 0.045},
-        {"upperneck", 0.045, 0.045},
-        {"head", 0.105, 0.105, 1.0, BoneShape::kSphere, 0.7},
-        {"clavicle", 0.05, 0.048},
-        {"humerus", 0.044, 0.037},
-        {"radius", 0.035, 0.028},
-        {"wrist", 0.028, 0.026},
-        {"hand", 0.03, 0.025},
-        {"fingers", 0.02, 0.016},
-        {"thumb", 0.016, 0.013},
+        {S::kHipJoint, 0.08, 0.072},
+        {S::kThigh, 0.07, 0.048},
+        {S::kShin, 0.048, 0.035},
+        {S::kFoot, 0.035, 0.03},
+        {S::kToes, 0.028, 0.022},
+        {S::kLowerBack, 0.095, 0.088, 1.6, BoneShape::kTrunk},
+        {S::kUpperBack, 0.088, 0.105, 1.5, BoneShape::kTrunk},
+        {S::kChest, 0.105, 0.09, 1.55, BoneShape::kTrunk},
+        {S::kLowerNeck, 0.05, 0.045},
+        {S::kUpperNeck, 0.045, 0.045},
+        {S::kHead, 0.105, 0.105, 1.0, BoneShape::kSphere, 0.7},
+        {S::kClavicle, 0.05, 0.048},
+        {S::kUpperArm, 0.044, 0.037},
+        {S::kForearm, 0.035, 0.028},
+        {S::kWrist, 0.028, 0.026},
+        {S::kHand, 0.03, 0.025},
+        {S::kFingers, 0.02, 0.016},
+        {S::kThumb, 0.016, 0.013},
     };
     return shapes;
 }
 
-const BoneShape* body_shape(const std::string& name) {
-    for (const BoneShape& s : body_shapes())
-        if (ends_with(name, s.bone)) return &s;
+BodySegment body_segment(const Skeleton& s, int j) {
+    using S = BodySegment;
+    const Rig& rig = s.rig();
+    static constexpr std::pair<Role, BodySegment> kOwn[] = {
+        {Role::kSpine, S::kLowerBack},       {Role::kChest, S::kChest},
+        {Role::kNeck, S::kLowerNeck},        {Role::kHead, S::kHead},
+        {Role::kLeftHip, S::kThigh},         {Role::kLeftKnee, S::kShin},
+        {Role::kLeftAnkle, S::kFoot},        {Role::kLeftToe, S::kToes},
+        {Role::kLeftShoulder, S::kUpperArm}, {Role::kLeftElbow, S::kForearm},
+        {Role::kLeftWrist, S::kHand}};
+    for (const auto& [role, segment] : kOwn)
+        for (int side = 0; side < 2; ++side)
+            if (const Role r = static_cast<int>(role) < 5 ? role : sided(role, side);
+                rig.joint(r) == j)
+                return segment;
+    if (rig.joint(Role::kPelvis) == j) return S::kNone;
+    if (between(s, Role::kPelvis, Role::kSpine, j)) return S::kLowerBack;
+    if (between(s, Role::kSpine, Role::kChest, j)) return S::kUpperBack;
+    if (between(s, Role::kChest, Role::kNeck, j)) return S::kLowerNeck;
+    if (between(s, Role::kNeck, Role::kHead, j)) return S::kUpperNeck;
+    for (int side = 0; side < 2; ++side) {
+        const auto at = [side](Role left) { return sided(left, side); };
+        if (between(s, Role::kPelvis, at(Role::kLeftHip), j)) return S::kHipJoint;
+        if (between(s, at(Role::kLeftHip), at(Role::kLeftKnee), j)) return S::kThigh;
+        if (between(s, at(Role::kLeftKnee), at(Role::kLeftAnkle), j)) return S::kShin;
+        if (between(s, at(Role::kLeftAnkle), at(Role::kLeftToe), j)) return S::kFoot;
+        if (below(s, at(Role::kLeftToe), j)) return S::kToes;
+        if (between(s, Role::kChest, at(Role::kLeftShoulder), j)) return S::kClavicle;
+        if (between(s, at(Role::kLeftShoulder), at(Role::kLeftElbow), j)) return S::kUpperArm;
+        if (between(s, at(Role::kLeftElbow), at(Role::kLeftWrist), j)) return S::kWrist;
+        if (below(s, at(Role::kLeftWrist), j))
+            return hand_branch(s, rig.joint(at(Role::kLeftWrist)), j);
+    }
+    return S::kNone;
+}
+
+const BoneShape* body_shape(const Skeleton& s, int joint) {
+    const BodySegment segment = body_segment(s, joint);
+    for (const BoneShape& shape : body_shapes())
+        if (shape.segment == segment) return &shape;
     return nullptr;
 }
 
@@ -311,7 +371,7 @@ BodyMesh body_mesh_build(const Skeleton& s, const std::vector<Vec3>& rest,
         for (int k = 1; k < j && !drawn; ++k)
             drawn = s.parent(k) == p && (rest[k] - rest[j]).norm() < 1e-4;
         if (drawn) continue;
-        add_bone(mesh, trunk, s.joint_name(p), rest[p], rest[j], p, s.parent(p),
+        add_bone(mesh, trunk, s, rest[p], rest[j], p, s.parent(p),
                  child_count[static_cast<std::size_t>(j)] > 0 ? j : -1, detail);
     }
     int e = 0;
@@ -319,14 +379,14 @@ BodyMesh body_mesh_build(const Skeleton& s, const std::vector<Vec3>& rest,
         if (!s.has_end_site(j)) continue;
         const Vec3& b = rest_ends[static_cast<std::size_t>(e++)];
         if ((b - rest[j]).norm() < 1e-3) continue;
-        add_bone(mesh, trunk, s.joint_name(j), rest[j], b, j, s.parent(j), -1, detail);
+        add_bone(mesh, trunk, s, rest[j], b, j, s.parent(j), -1, detail);
     }
     if (!trunk.empty())
         add_trunk(mesh, trunk, s.parent(trunk.front().joint),
                   detail);  // bones in skeleton order: from the pelvis up
     for (const Bridge& b : kBridges) {
-        const int from = s.find_joint(b.from), to = s.find_joint(b.to),
-                  driver = s.find_joint(b.driver);
+        const int from = s.rig().joint(b.from), to = s.rig().joint(b.to),
+                  driver = s.rig().joint(b.driver);
         if (from >= 0 && to >= 0 && driver >= 0 && (rest[to] - rest[from]).norm() > 1e-3)
             add_capsule(mesh, rest[from], rest[to], b.radius, b.radius, 1.0, driver, -1, -1,
                         detail);

@@ -5,7 +5,8 @@
 // sphere for the head, and a capsule across the shoulders. Built in the rest pose, every vertex
 // weighted to up to three joints so that the GPU can skin it (vertex' = sum w_k S_k vertex).
 // Near a joint the weights blend the two bones that meet there, so knees and elbows bend
-// smoothly. Bones the table does not name get a radius from their length. No GL here.
+// smoothly. What a bone is (a thigh, a clavicle...) comes from the skeleton's rig; bones the
+// table has no shape for get a radius from their length. No GL here.
 
 #include <cstdint>
 #include <vector>
@@ -26,24 +27,52 @@ struct BodyMesh {
     std::vector<std::uint32_t> indices;  // triangles
 };
 
+// What the bone of a joint (from the joint to its children) is, from the rig's roles: the joint
+// of a role, or one between two roles (CMU's lhipjoint between the pelvis and the hip, upperback
+// between the spine and the chest, lwrist between the elbow and the wrist), or below the wrist
+// (the first branch the fingers, the others thumbs) or the toe.
+enum class BodySegment {
+    kNone,
+    kHipJoint,
+    kThigh,
+    kShin,
+    kFoot,
+    kToes,
+    kLowerBack,
+    kUpperBack,
+    kChest,
+    kLowerNeck,
+    kUpperNeck,
+    kHead,
+    kClavicle,
+    kUpperArm,
+    kForearm,
+    kWrist,
+    kHand,
+    kFingers,
+    kThumb,
+};
+
+// The segment of joint `joint`'s bone.
+BodySegment body_segment(const Skeleton& skeleton, int joint);
+
 // A bone's shape: radii (metres) at its start and its end, `width` times wider across the body
 // (left to right) than front to back; or part of the trunk (one tube along all the trunk's
 // bones, bending smoothly where they meet); or a sphere (the head) of the start radius around a
-// point `at` of the way along the bone. Matched against the end of a bone's name, so "femur" is
-// CMU's lfemur and rfemur.
+// point `at` of the way along the bone.
 struct BoneShape {
     enum Kind { kCapsule, kTrunk, kSphere };
-    const char* bone;
+    BodySegment segment;
     double start_radius, end_radius;
     double width = 1.0;
     Kind kind = kCapsule;
     double at = 0.5;
 };
 
-// The table the body is built from (CMU's bone names).
+// The table the body is built from, one shape per segment.
 const std::vector<BoneShape>& body_shapes();
-// The shape of the bone named `name`, or nullptr when the table has none.
-const BoneShape* body_shape(const std::string& name);
+// The shape of joint `joint`'s bone, or nullptr when the table has none.
+const BoneShape* body_shape(const Skeleton& skeleton, int joint);
 
 // How finely the body is divided: full, or coarse (about a third of the triangles) for a body
 // drawn small, where software GL would spend its time setting up triangles of a few pixels.
