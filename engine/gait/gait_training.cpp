@@ -109,8 +109,10 @@ Result<ClipSet> held_out_load(const std::string& dir, const GaitConfig& cfg,
 Result<GaitModel> gait_train(const TrainingSet& set, const GaitConfig& cfg, Variant variant,
                              std::uint64_t seed, int threads, const TrainingProgress& progress,
                              TrainingCurves* curves) {
+    auto parts = body_parts_resolve(set.skeleton, cfg.parts);
+    if (!parts) return parts.error();
     auto layout =
-        feature_layout_build(set.skeleton, set.parts, cfg.root_motion, cfg.model.frame_step);
+        feature_layout_build(set.skeleton, parts.value(), cfg.root_motion, cfg.model.frame_step);
     if (!layout) return layout.error();
     if (auto st = gait_vocabulary_validate(set.gaits, "training set"); !st) return st.error();
     GaitModel m;
@@ -118,7 +120,7 @@ Result<GaitModel> gait_train(const TrainingSet& set, const GaitConfig& cfg, Vari
     m.layout = layout.value();
     m.gaits = set.gaits;
     m.config = cfg;
-    m.config.parts = set.parts;
+    m.config.parts = parts.value();
     m.variant = variant;
     m.seed = seed;
     m.fps = cfg.data.fps;

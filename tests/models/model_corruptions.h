@@ -76,7 +76,7 @@ inline std::vector<Corruption> model_bit_flips(const std::string& bytes, int cou
             reason = "not a .tdbn model (bad magic bytes)";
         else if (at < 12 && u32_at(b, 8) == 0)
             reason = "model format version 0 is invalid";
-        else if (at < 12)
+        else if (at < 12 && u32_at(b, 8) > kModelFormatVersion)
             reason = "model format version " + std::to_string(u32_at(b, 8)) +
                      " is newer than this build reads";
         char name[40];

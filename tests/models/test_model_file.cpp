@@ -240,7 +240,11 @@ TEST_CASE("configuration errors name the key") {
     // The shipped reference configuration parses and equals the built-in defaults.
     auto paper = gait_config_load(std::string(TDBN_SOURCE_DIR) + "/configs/paper.json");
     REQUIRE_MESSAGE(paper.ok(), (paper.ok() ? "" : paper.error().message));
-    CHECK(gait_config_to_json(paper.value()) == gait_config_to_json(GaitConfig{}));
+    // The defaults leave the body parts to the rig, which gives paper.json's on CMU skeletons
+    // (tests/mocap/test_rig.cpp).
+    nlohmann::json paper_json = gait_config_to_json(paper.value());
+    paper_json["features"].erase("parts");
+    CHECK(paper_json == gait_config_to_json(GaitConfig{}));
 }
 
 TEST_CASE("training that blows up stops with the layer and epoch, and the CLI writes no model") {
