@@ -92,11 +92,16 @@ void print_text(const nlohmann::ordered_json& sk,
     for (const auto& [role, joint] : sk["rig"].items())
         std::printf("  %-16s %s\n", role.c_str(), joint.get<std::string>().c_str());
     if (!sk["rig_missing"].empty()) {
-        std::string missing;
-        for (const auto& r : sk["rig_missing"])
-            missing += (missing.empty() ? "" : ", ") + r.get<std::string>();
-        std::printf("  missing: %s (name them with \"rig\" in the data description)\n",
-                    missing.c_str());
+        // In lines under 100 columns.
+        std::string line = "  missing:";
+        for (const auto& r : sk["rig_missing"]) {
+            if (line.size() + r.get<std::string>().size() > 90) {
+                std::printf("%s\n", line.c_str());
+                line = "   ";
+            }
+            line += " " + r.get<std::string>();
+        }
+        std::printf("%s\n  (name them with \"rig\" in the data description)\n", line.c_str());
     }
     for (const auto& m : motions) {
         std::printf("%s: %d frames at %g fps, %.3f s\n", m["file"].get<std::string>().c_str(),
