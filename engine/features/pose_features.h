@@ -18,7 +18,7 @@ namespace tdbn {
 
 struct BodyPart {
     std::string name;
-    std::vector<std::string> bones;  // "root" contributes its rotation channels only
+    std::vector<std::string> bones;  // the root joint contributes its rotation channels only
 };
 
 // The five parts of method.md section 2 from the skeleton's rig (59 DOF for CMU skeletons):

@@ -84,7 +84,7 @@ class Skeleton {
     EulerConvention convention() const { return convention_; }
     // Index of the joint called `name`, or -1.
     int find_joint(std::string_view name) const;
-    // Index of the channel `joint.channel` (e.g. "rhand", Channel::kRz), or -1.
+    // Index of the channel `joint.channel` (e.g. "Hand_R", Channel::kRz), or -1.
     int find_channel(std::string_view joint, Channel c) const;
     // Index of the channel labelled like channel_label ("rhand.RZ"), or -1.
     int find_channel(std::string_view label) const;
