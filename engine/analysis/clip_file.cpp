@@ -20,6 +20,16 @@ Result<Motion> clip_read(const std::string& path, const Skeleton& skeleton, doub
     if (!clip_is_bvh(path)) return amc_read(path, skeleton, {.fps = amc_fps});
     auto bvh = bvh_read(path, {.metres_per_unit = bvh_metres_per_unit});
     if (!bvh) return bvh.error();
+    // Legs on joints of other names are another rig: reading the clip would be retargeting.
+    const Skeleton& clip = bvh.value().skeleton;
+    for (const Role r : roles_legs()) {
+        const int a = skeleton.rig().joint(r), b = clip.rig().joint(r);
+        if (a >= 0 && b >= 0 && skeleton.joint_name(a) != clip.joint_name(b))
+            return Error{path + ": the clip is on another rig than skeleton '" + skeleton.name() +
+                         "' (its " + std::string(role_name(r)) + " is " + clip.joint_name(b) +
+                         ", the skeleton's " + skeleton.joint_name(a) +
+                         "): reading it would need retargeting, which tdbn does not do"};
+    }
     auto motion = acclaim_from_bvh(skeleton, bvh.value());
     if (!motion)
         return Error{path + ": cannot read its motion as skeleton '" + skeleton.name() +

@@ -42,6 +42,11 @@ check_error "tiny.amc: the clip lacks 50 channels the model needs: lfemur.RX" "$
 check_error "tiny.bvh: cannot read its motion as skeleton 'VICON' channels: BVH has no joint 'root'" "$tdbn" analyze --model "$model" --bvh "$fixtures/tiny.bvh"
 check_error "tiny.asf: not a .tdbn model" "$tdbn" analyze --model "$fixtures/tiny.asf" --amc "$tmp/g.amc"
 check_error "nothing to analyse" "$tdbn" analyze --model "$model"
+# A clip on another rig (Bandai Namco's names) is refused as such, not read joint by joint.
+bandai="$cmu/../bandai/dataset-2/dataset-2_walk_normal_001.bvh"
+if [ -f "$bandai" ]; then
+    check_error "the clip is on another rig than skeleton 'VICON' (its left_hip is UpperLeg_L, the skeleton's lfemur)" "$tdbn" analyze --model "$model" --bvh "$bandai"
+fi
 check_error "--rollout: the rollout length must be 1 to 1000 steps" "$tdbn" analyze --model "$model" --amc "$tmp/g.amc" --rollout 0
 check_error "--switch-probability: must be in \[0, 1)" "$tdbn" analyze --model "$model" --amc "$tmp/g.amc" --switch-probability 1
 check_error "none.amc" "$tdbn" analyze --model "$model" --amc "$tmp/g.amc" "$tmp/none.amc"
