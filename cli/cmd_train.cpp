@@ -57,7 +57,7 @@ int run(const TrainArgs& a) {
         return report_error(st.error().message);
     for (const std::string& w : set.value().warnings) std::fprintf(stderr, "tdbn: %s\n", w.c_str());
     ProgressLine line(::isatty(2) != 0);
-    TrainingReports reports(config.model, static_cast<int>(config.parts.size()));
+    TrainingReports reports(config.model, static_cast<int>(set.value().parts.size()));
     const auto started = std::chrono::steady_clock::now();
     auto progress = [&](int layer, int unit, const EpochStats& s) {
         if (a.quiet) return;

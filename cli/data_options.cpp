@@ -17,6 +17,11 @@ void add_data_options(CLI::App& cmd, DataOptions& options) {
     cmd.add_option(
         "--seed-clip", options.seed_clip,
         "Clip whose first frames seed generation (default: the first clip of the first gait)");
+    cmd.add_option("--rig", options.rig,
+                   "A joint role, ROLE=JOINT (e.g. left_ankle=Foot_L), over the roles found by "
+                   "name; repeatable (tdbn info shows the roles found)")
+        ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll)
+        ->expected(1);
 }
 
 }  // namespace tdbn::cli

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "core/text_scanner.h"
+#include "mocap/rig.h"
 
 namespace tdbn {
 namespace {
@@ -59,6 +60,17 @@ Status DataOptions::apply(GaitConfig& config) const {
         it->held_out = files;
     }
     if (!seed_clip.empty()) d.seed_clip = seed_clip;
+    for (const std::string& r : rig) {
+        const std::size_t eq = r.find('=');
+        if (eq == std::string::npos || eq == 0 || eq + 1 == r.size())
+            return Error{"--rig " + r + ": expected ROLE=JOINT, e.g. --rig left_ankle=Foot_L"};
+        const std::string role = r.substr(0, eq);
+        if (!role_parse(role))
+            return Error{"--rig " + r + ": unknown role '" + role +
+                         "' (roles: " + role_names_listed() + ")"};
+        std::erase_if(d.rig, [&](const RoleAssignment& a) { return a.role == role; });
+        d.rig.push_back({role, r.substr(eq + 1)});
+    }
     return gait_config_validate(
         config, "the data description (configuration and --gait/--held-out/--seed-clip options)");
 }

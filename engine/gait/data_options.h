@@ -17,9 +17,10 @@ namespace tdbn {
 struct DataOptions {
     std::string skeleton, seed_clip;
     std::vector<std::string> gaits, held_out;  // "NAME=A,B" each
+    std::vector<std::string> rig;              // "ROLE=JOINT" each, over the data's "rig"
 
     // Applies the options given to `config`; errors name the option as the command line does
-    // (--skeleton, --gait, --held-out, --seed-clip) and what was wrong.
+    // (--skeleton, --gait, --held-out, --seed-clip, --rig) and what was wrong.
     Status apply(GaitConfig& config) const;
 };
 
