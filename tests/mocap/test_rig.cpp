@@ -223,18 +223,21 @@ TEST_CASE("roles named in the data description win over detection, and bad names
     CHECK(bad_joint.error().message ==
           "x.bvh: rig: left_ankle names joint 'Ankle_L', which skeleton 'humanoid' lacks");
     // The data description's "rig" parses into roles, and an unknown role is named.
-    auto cfg = gait_config_parse(
-        nlohmann::json::parse(
-            R"({"data": {"gaits": [{"name": "walk", "clips": ["w.bvh"]}, {"name": "run", "clips": ["r.bvh"]}], "rig": {"left_ankle": "Foot_L"}}})"),
-        "c.json");
+    auto cfg = gait_config_parse(nlohmann::json::parse(
+                                     R"({"data": {"gaits": [{"name": "walk", "clips": ["w.bvh"]},
+                                   {"name": "run", "clips": ["r.bvh"]}],
+                         "rig": {"left_ankle": "Foot_L"}}})"),
+                                 "c.json");
     REQUIRE_MESSAGE(cfg.ok(), (cfg.ok() ? "" : cfg.error().message));
     REQUIRE(cfg.value().data.rig.size() == 1);
     CHECK(gait_config_to_json(cfg.value())["data"]["rig"]["left_ankle"] == "Foot_L");
     CHECK(cfg.value().data.rig[0].joint == "Foot_L");
-    auto bad_cfg = gait_config_parse(
-        nlohmann::json::parse(
-            R"({"data": {"gaits": [{"name": "walk", "clips": ["w.bvh"]}, {"name": "run", "clips": ["r.bvh"]}], "rig": {"ankle": "Foot_L"}}})"),
-        "c.json");
+    auto bad_cfg =
+        gait_config_parse(nlohmann::json::parse(
+                              R"({"data": {"gaits": [{"name": "walk", "clips": ["w.bvh"]},
+                                   {"name": "run", "clips": ["r.bvh"]}],
+                         "rig": {"ankle": "Foot_L"}}})"),
+                          "c.json");
     REQUIRE_FALSE(bad_cfg.ok());
     CHECK(bad_cfg.error().message.find("config.data.rig: unknown role 'ankle'") !=
           std::string::npos);
