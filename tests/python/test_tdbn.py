@@ -128,7 +128,8 @@ def test_bad_input_raises_the_tools_message(cli, tmp_path):
 def test_bvh_and_amc_read_into_arrays():
     bvh = tdbn.read_bvh(str(FIXTURES / "tiny.bvh"))
     assert bvh.values.shape == (2, 9)
-    assert bvh.channels[:3] == ["hips.TX", "hips.TY", "hips.TZ"] or len(bvh.channels) == 9
+    assert bvh.channels == ["hips.TX", "hips.TY", "hips.TZ", "hips.RZ", "hips.RX", "hips.RY",
+                            "knee.RZ", "knee.RX", "knee.RY"]
     assert bvh.fps == pytest.approx(30, rel=1e-4)
     assert bvh.values[1, 3] == 90.0 and bvh.values[0, 1] == 100.0
     amc = tdbn.read_amc(str(FIXTURES / "tiny.amc"), str(FIXTURES / "tiny.asf"), fps=120)
