@@ -34,15 +34,12 @@ cmp -s g.csv /dev/null && fail "empty CSV"
     || fail "installed tdbn-viewer --headless: $(cat view.txt)"
 [ -s frames/frame_00002.png ] || fail "the headless viewer wrote no frames: $(ls frames 2>&1)"
 
-# Data missing: each tool says where it looked.
-mv "$prefix/share/tdbn" "$prefix/share/tdbn.away"
-if "$prefix/bin/tdbn" generate --model original --csv x.csv 2> err.txt; then fail "generate without data succeeded"; fi
-grep -q "original: no such model file, nor a bundled model (looked for $prefix/share/tdbn/models/original.tdbn" err.txt \
+# A model that is nowhere: the tool says where it looked, the install's folder first (a tool
+# built from a checkout falls back on the checkout's models).
+if "$prefix/bin/tdbn" generate --model nonesuch --csv x.csv 2> err.txt; then fail "generate of a missing model succeeded"; fi
+grep -q "nonesuch: no such model file, nor a bundled model (looked for $prefix/share/tdbn/models/nonesuch.tdbn" err.txt \
     || fail "generate does not say where it looked: $(cat err.txt)"
-if "$prefix/bin/tdbn-viewer" --headless --frames 1 --out f2 2> err.txt; then fail "viewer without data succeeded"; fi
-grep -q "no bundled models folder found: looked in $prefix/share/tdbn/models" err.txt \
-    || fail "the viewer does not say where it looked: $(cat err.txt)"
-mv "$prefix/share/tdbn.away" "$prefix/share/tdbn"
+[ ! -e x.csv ] || fail "a refused generate wrote its output"
 
 # The engine as a library: examples/embed against the prefix prints what generate records.
 "$cmake" -S "$src/examples/embed" -B embed -DCMAKE_PREFIX_PATH="$prefix" -DCMAKE_CXX_COMPILER="$cxx" \
