@@ -22,6 +22,9 @@ install(DIRECTORY ${PROJECT_SOURCE_DIR}/shaders DESTINATION ${TDBN_INSTALL_DATAD
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/engine/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/tdbn
         FILES_MATCHING PATTERN "*.h")
 
+# Exported as tdbn::runtime and tdbn::lab, the names the build tree's aliases have.
+set_target_properties(tdbn_runtime PROPERTIES EXPORT_NAME runtime)
+set_target_properties(tdbn_lab PROPERTIES EXPORT_NAME lab)
 install(TARGETS tdbn_runtime tdbn_lab EXPORT tdbnTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/tdbn ${CMAKE_INSTALL_INCLUDEDIR})
