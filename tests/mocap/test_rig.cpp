@@ -1,7 +1,9 @@
 // The rig: joint roles found by name for each naming convention, given in the data description,
 // refused when missing; the body parts, leg chains and channels that follow from it.
 #include <doctest/doctest.h>
+#include <unistd.h>
 
+#include <filesystem>
 #include <map>
 
 #include "features/pose_features.h"
@@ -257,12 +259,23 @@ TEST_CASE("a skeleton without the roles is refused, naming what is missing and h
     CHECK(m.find("training") != std::string::npos);
     CHECK_FALSE(leg_chains_find(tiny.value()).ok());
     // Training with the rig's body parts refuses it, naming the roles and the option.
+    // (A clip belongs to one gait: the fixture's clip is copied under a second name.)
+    const std::filesystem::path dir =
+        std::filesystem::temp_directory_path() / ("tdbn-test-rig-" + std::to_string(::getpid()));
+    std::filesystem::create_directories(dir);
+    const std::filesystem::path fixtures(TDBN_TEST_FIXTURES);
+    std::filesystem::copy_file(fixtures / "tiny.asf", dir / "tiny.asf",
+                               std::filesystem::copy_options::overwrite_existing);
+    for (const char* name : {"walk.amc", "run.amc"})
+        std::filesystem::copy_file(fixtures / "tiny.amc", dir / name,
+                                   std::filesystem::copy_options::overwrite_existing);
     GaitConfig cfg;
     cfg.data.skeleton = "tiny.asf";
-    cfg.data.gaits = {{"walk", {"tiny.amc"}, {}}, {"run", {"tiny.amc"}, {}}};
+    cfg.data.gaits = {{"walk", {"walk.amc"}, {}}, {"run", {"run.amc"}, {}}};
     cfg.data.seed_clip.clear();
     cfg.data.seed_frames.clear();
-    auto set = training_set_load(std::string(TDBN_TEST_FIXTURES), cfg);
+    auto set = training_set_load(dir.string(), cfg);
+    std::filesystem::remove_all(dir);
     REQUIRE_FALSE(set.ok());
     const std::string& t = set.error().message;
     MESSAGE(t);
