@@ -394,10 +394,12 @@ void character_labels(const UiView& v, const Rect& view) {
     }
 }
 
-// The clicked goal: a ring on the floor with a dot at its centre, under the panels.
-void goal_marker(const UiView& v) {
+// The clicked goal: a ring on the floor with a dot at its centre, clipped to the 3-D view (the
+// docked panels' backgrounds may be filled by the renderer, so nothing under them would hide it).
+void goal_marker(const UiView& v, const Rect& view) {
     if (v.goal_points < 3) return;
     ImDrawList* bg = ImGui::GetBackgroundDrawList();
+    bg->PushClipRect(ImVec2(view.x0, view.y0), ImVec2(view.x1, view.y1), true);
     ImVec2 points[std::tuple_size_v<decltype(v.goal_ring)>];
     ImVec2 lo(1e9f, 1e9f), hi(-1e9f, -1e9f);
     for (int k = 0; k < v.goal_points; ++k) {
@@ -407,6 +409,7 @@ void goal_marker(const UiView& v) {
     }
     bg->AddPolyline(points, v.goal_points, kMarkerColour, ImDrawFlags_Closed, 3.0f);
     bg->AddCircleFilled(ImVec2(0.5f * (lo.x + hi.x), 0.5f * (lo.y + hi.y)), 3.0f, kMarkerColour);
+    bg->PopClipRect();
     wd::audit_area("goal marker", lo, hi);
 }
 
@@ -723,7 +726,7 @@ bool ui_draw(UiState& st, const UiView& v) {
     Layout layout;
     layout_compute(in, specs, st.panels.data(), kPanelCount, layout);
     character_labels(v, layout.view);
-    goal_marker(v);
+    goal_marker(v, layout.view);
     for (int i = 0; i < kPanelCount; ++i)
         if (st.panels[static_cast<std::size_t>(i)].shown) panel_window(i, st, v, layout);
     hint_line(layout.hint);
