@@ -17,10 +17,20 @@ bool g_imgui = false;
 
 void on_scroll(GLFWwindow*, double, double dy) { g_scroll += dy; }
 
+// The pointer as the events so far left it. glfwGetCursorPos asks the X server for where the
+// pointer is now, so a press and release read in one batch of events (a quick drag) would both get
+// the drag's end, and the drag would read as a click.
+double g_event_x = 0, g_event_y = 0;
+bool g_event_seen = false;
+
+void on_cursor(GLFWwindow*, double x, double y) {
+    g_event_x = x, g_event_y = y, g_event_seen = true;
+}
+
 void on_mouse_button(GLFWwindow* window, int button, int action, int) {
     if (button != GLFW_MOUSE_BUTTON_LEFT) return;
-    double x = 0, y = 0;
-    glfwGetCursorPos(window, &x, &y);
+    double x = g_event_x, y = g_event_y;
+    if (!g_event_seen) glfwGetCursorPos(window, &x, &y);
     if (action == GLFW_PRESS) {
         g_keys.left_pressed = true, g_keys.press_x = x, g_keys.press_y = y;
     } else if (action == GLFW_RELEASE) {
@@ -102,6 +112,7 @@ bool Window::open(int width, int height, const std::string& title, bool visible,
     glfwMakeContextCurrent(window_);
     glfwSwapInterval(0);
     glfwSetScrollCallback(window_, on_scroll);
+    glfwSetCursorPosCallback(window_, on_cursor);
     glfwSetMouseButtonCallback(window_, on_mouse_button);
     glfwSetKeyCallback(window_, on_key);
     return true;
