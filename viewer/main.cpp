@@ -4,12 +4,14 @@
 #include <filesystem>
 #include <new>
 #include <string>
+#include <vector>
 
 #include "app/run.h"
 #include "core/atomic_file.h"
 #include "core/bounded_number.h"
 #include "core/bundled_data.h"
 #include "core/text_scanner.h"
+#include "models/sesm.h"
 
 namespace {
 
@@ -35,7 +37,11 @@ int run(int argc, char** argv) {
     cli.add_option("--model", o.models,
                    "A .tdbn model instead of the bundled variants (repeat for several)");
     cli.add_option("--variant", o.variant, "Bundled variant to show: original, r, s, rs")
-        ->check(CLI::IsMember({"original", "r", "s", "rs"}));
+        ->check(CLI::IsMember([] {
+            std::vector<std::string> names;
+            for (tdbn::Variant v : tdbn::kAllVariants) names.push_back(tdbn::variant_name(v));
+            return names;
+        }()));
     cli.add_flag("--side-by-side", o.side_by_side,
                  "Drive all four variants with the same commands");
     cli.add_option("--commands", o.commands,

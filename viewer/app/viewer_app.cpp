@@ -15,6 +15,7 @@
 #include "core/atomic_file.h"
 #include "features/root_motion.h"
 #include "metrics/smoothness.h"
+#include "models/sesm.h"
 #include "synthesis/command_script.h"
 
 // [SECTION] helpers: labels, colours, the checks of files and folders the user names
@@ -26,8 +27,6 @@
 namespace tdbn::viewer {
 namespace {
 
-constexpr const char* kVariants[] = {"original", "r", "s", "rs"};
-constexpr const char* kVariantLabels[] = {"original", "R", "S", "R+S"};
 constexpr std::array<float, 3> kColours[] = {
     {0.18f, 0.45f, 0.75f}, {0.80f, 0.22f, 0.20f}, {0.20f, 0.62f, 0.25f}, {0.55f, 0.38f, 0.72f},
     {0.90f, 0.55f, 0.10f}, {0.10f, 0.60f, 0.65f}, {0.45f, 0.45f, 0.45f}, {0.75f, 0.30f, 0.55f}};
@@ -162,8 +161,9 @@ bool ViewerApp::init(const ViewerOptions& o, std::string& error) {
     if (!o.models.empty()) {
         for (const auto& m : o.models) sources.push_back({m, model_label(m)});
     } else {
-        for (int i = 0; i < 4; ++i)
-            sources.push_back({o.assets + "/models/" + kVariants[i] + ".tdbn", kVariantLabels[i]});
+        for (Variant v : kAllVariants)
+            sources.push_back(
+                {o.assets + "/models/" + variant_name(v) + ".tdbn", variant_label(v)});
     }
     if (!o.data.empty())
         if (const std::string problem = data_folder_problem(o.data); !problem.empty()) {
@@ -210,7 +210,7 @@ bool ViewerApp::init(const ViewerOptions& o, std::string& error) {
     state_.command_target = simulation_.target();
     ground_ = static_cast<float>(simulation_.character(0).ground_height());
     for (int i = 0; i < static_cast<int>(sources.size()); ++i)
-        if (o.models.empty() && o.variant == kVariants[i]) state_.variant = i;
+        if (o.models.empty() && o.variant == variant_name(kAllVariants[i])) state_.variant = i;
     state_.side_by_side = o.side_by_side && simulation_.count() > 1;
     camera_.set_floor(ground_);
     state_.speed = static_cast<float>(std::clamp(o.speed, 0.1, 4.0));

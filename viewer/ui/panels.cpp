@@ -4,6 +4,7 @@
 #include <imgui_internal.h>  // FindWindowByName and MovingWindow: a panel the user drags floats
 
 #include <algorithm>
+#include <array>
 #include <cerrno>
 #include <cmath>
 #include <cstdint>
@@ -11,6 +12,7 @@
 #include <cstdlib>
 #include <cstring>
 
+#include "models/sesm.h"
 #include "ui/clip_panel.h"
 #include "ui/ui_audit.h"
 #include "ui/widgets.h"
@@ -497,10 +499,15 @@ void training_panel(UiState& st, const UiView& v) {
     wd::audit_item("skeleton");
     if (ImGui::IsItemHovered())
         ImGui::SetTooltip("the skeleton (.asf) in the data folder, or a path to one");
-    const char* variants[] = {"original", "R", "S", "R+S"};
-    ImGui::Combo("variant", &st.train_variant, variants, 4);
+    static const std::array<const char*, kAllVariants.size()> variants = [] {
+        std::array<const char*, kAllVariants.size()> labels{};
+        for (std::size_t i = 0; i < labels.size(); ++i) labels[i] = variant_label(kAllVariants[i]);
+        return labels;
+    }();
+    const int last = static_cast<int>(variants.size()) - 1;
+    ImGui::Combo("variant", &st.train_variant, variants.data(), last + 1);
     wd::audit_item("variant");
-    wd::audit_framed_text(variants[std::clamp(st.train_variant, 0, 3)],
+    wd::audit_framed_text(variants[static_cast<std::size_t>(std::clamp(st.train_variant, 0, last))],
                           ImGui::CalcItemWidth() - ImGui::GetFrameHeight());
     seed_field(st);
     epochs_field("L1 epochs", &st.train_layer1_epochs,
