@@ -1,5 +1,7 @@
 #include "synthesis/command_script.h"
 
+#include <cstdint>
+
 #include "synthesis/step_script.h"
 
 namespace tdbn {
@@ -27,6 +29,8 @@ Result<GaitCommand> command_parse(std::string_view text, const GaitVocabulary& v
         return c;
     }
     double total = 0;
+    static_assert(kMaxGaits <= 32, "one bit per gait");
+    std::uint32_t named = 0;  // the gaits named so far, a bit each
     std::size_t pos = 0;
     while (pos <= text.size()) {
         std::size_t end = text.find('+', pos);
@@ -41,6 +45,10 @@ Result<GaitCommand> command_parse(std::string_view text, const GaitVocabulary& v
                          "' (a number such as " + std::string(name) + ":0.5)"};
         const int g = v.find(name);
         if (g < 0) return unknown(name.empty() ? term : name);
+        if (named & (std::uint32_t{1} << g))
+            return Error{"command script: gait '" + std::string(name) + "' is named twice in '" +
+                         std::string(text) + "' (give each gait of a blend once)"};
+        named |= std::uint32_t{1} << g;
         c.weight[static_cast<std::size_t>(g)] += w;
         total += w;
         pos = end + 1;

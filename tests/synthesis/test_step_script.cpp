@@ -61,6 +61,13 @@ TEST_CASE("command and heading scripts: the shared rules, then their own values"
     auto unknown = command_script_parse("walk@0,hop@10", v);
     REQUIRE_FALSE(unknown.ok());
     CHECK(unknown.error().message.find("unknown gait 'hop'") != std::string::npos);
+    // A blend names each gait once: a second weight of the same gait is refused, not summed.
+    for (const char* twice : {"walk:0.5+walk:0.5@0", "run+walk:0.2+run:0.3@0"}) {
+        auto r = command_script_parse(twice, v);
+        REQUIRE_FALSE(r.ok());
+        CHECK_MESSAGE(r.error().message.find("is named twice") != std::string::npos, twice);
+    }
+    CHECK(command_script_parse("walk:0.5+run:0.5@0", v).ok());
 
     auto headings = heading_script_parse("0@0, 90@150, -45.5@300");
     REQUIRE(headings.ok());
