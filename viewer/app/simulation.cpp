@@ -6,17 +6,10 @@
 
 namespace tdbn::viewer {
 
-void Simulation::add(GaitModel model, const std::string& label, const std::string& data_dir) {
-    // Characters trained on the same clips share one recogniser fitted on them.
-    const std::string key = data_dir + "\n" + gait_config_to_json(model.config)["data"].dump();
-    Result<ModelRecogniser> recogniser = Error{""};
-    for (const auto& [k, r] : fitted_)
-        if (k == key && r.recogniser.channels.size() > 0) recogniser = r;
-    if (!recogniser) {
-        recogniser = model_recogniser_fit(model, data_dir);
-        if (recogniser && recogniser.value().source.find("training clips in") != std::string::npos)
-            fitted_.push_back({key, recogniser.value()});
-    }
+void Simulation::add(GaitModel model, const std::string& label) {
+    // Showing a model reads nothing but the model: its recogniser is fitted on the model's own
+    // steady generation of each gait, never on training clips from a data folder.
+    Result<ModelRecogniser> recogniser = model_recogniser_fit(model, "");
     auto c = std::make_unique<Character>(std::move(model), label, capacity_, std::move(recogniser));
     c->set_target_heading(target_heading_);
     const GaitCommand own = gait_command_translate(

@@ -30,9 +30,9 @@ class Simulation {
   public:
     explicit Simulation(int history_capacity) : capacity_(history_capacity) {}
 
-    // Adds a character; its recogniser is fitted on the model's training clips when `data_dir`
-    // holds them. It catches up with the others' step count, so their histories line up.
-    void add(GaitModel model, const std::string& label, const std::string& data_dir);
+    // Adds a character, its recogniser fitted on the model's own steady gaits (nothing but the
+    // model is read). It catches up with the others' step count, so their histories line up.
+    void add(GaitModel model, const std::string& label);
     int count() const { return static_cast<int>(characters_.size()); }
     Character& character(int i) { return *characters_[static_cast<std::size_t>(i)]; }
     const Character& character(int i) const { return *characters_[static_cast<std::size_t>(i)]; }
@@ -77,8 +77,6 @@ class Simulation {
     double accumulator_ = 0;
     double step_seconds_ = 0;
     long steps_timed_ = 0;
-    // Recognisers fitted on training clips, shared by characters trained on the same data.
-    std::vector<std::pair<std::string, ModelRecogniser>> fitted_;
 };
 
 }  // namespace tdbn::viewer

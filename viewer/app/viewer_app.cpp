@@ -296,7 +296,7 @@ void ViewerApp::place_characters(double dt) {
 }
 
 void ViewerApp::add_character(GaitModel model, const std::string& label) {
-    simulation_.add(std::move(model), label, data_dir_);
+    simulation_.add(std::move(model), label);
     const Character& c = simulation_.character(simulation_.count() - 1);
     meshes_.push_back(renderer_.upload(c.mesh()));
     coarse_meshes_.push_back(renderer_.upload(c.coarse_mesh()));
