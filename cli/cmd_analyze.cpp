@@ -8,12 +8,12 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "analysis/clip_file.h"
 #include "analysis/gait_analysis.h"
 #include "commands.h"
 #include "core/atomic_file.h"
 #include "core/bundled_data.h"
 #include "mocap/asf_reader.h"
+#include "mocap/clip_file.h"
 #include "option_checks.h"
 
 namespace tdbn::cli {

@@ -55,16 +55,17 @@ int run(const GenerateArgs& a) {
     // Every output goes to its temporary first; they appear together or not at all.
     FileTransaction outputs(a.force);
     if (!a.out.empty()) {
-        auto bvh = bvh_from_acclaim(m.skeleton, motion, a.bvh_unit_m);
-        if (!bvh) return report_error(a.model + ": " + bvh.error().message);
-        auto bvh_text = bvh_format(bvh.value().skeleton, bvh.value().motion);
-        if (!bvh_text) return report_error(a.out + ": " + bvh_text.error().message);
+        auto bvh_text = motion_bvh_text(m.skeleton, motion, a.bvh_unit_m);
+        if (!bvh_text) return report_error(a.model + ": " + bvh_text.error().message);
         if (auto st = outputs.add(a.out, bvh_text.value()); !st)
             return report_error(st.error().message);
     }
-    if (!a.amc.empty())
-        if (auto st = outputs.add(a.amc, amc_format(m.skeleton, motion)); !st)
+    if (!a.amc.empty()) {
+        auto amc_text = motion_amc_text(m.skeleton, motion);
+        if (!amc_text) return report_error(a.amc + ": " + amc_text.error().message);
+        if (auto st = outputs.add(a.amc, amc_text.value()); !st)
             return report_error(st.error().message);
+    }
     if (!a.csv.empty())
         if (auto st = outputs.add(a.csv, motion_csv_format(m.skeleton, motion, m.gaits, commands));
             !st)

@@ -3,11 +3,13 @@
 namespace tdbn::cli {
 
 void add_data_options(CLI::App& cmd, DataOptions& options) {
-    cmd.add_option("--skeleton", options.skeleton,
-                   "Skeleton (ASF), in --data unless absolute (default: the configuration's)");
+    cmd.add_option(
+        "--skeleton", options.skeleton,
+        "Skeleton (ASF or BVH), in --data unless absolute (default: the configuration's; "
+        "with BVH clips, the first clip's)");
     cmd.add_option("--gait", options.gaits,
-                   "A gait and its training clips, NAME=A.amc,B.amc; repeat for each gait, in "
-                   "control order")
+                   "A gait and its training clips, NAME=A.amc,B.amc or NAME='walk_*.bvh' (globs "
+                   "allowed); repeat for each gait, in control order")
         ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll)
         ->expected(1);
     cmd.add_option("--held-out", options.held_out,
@@ -17,6 +19,11 @@ void add_data_options(CLI::App& cmd, DataOptions& options) {
     cmd.add_option(
         "--seed-clip", options.seed_clip,
         "Clip whose first frames seed generation (default: the first clip of the first gait)");
+    cmd.add_option("--bvh-unit", options.bvh_unit,
+                   "Metres per BVH length unit (default 0.01: centimetres)");
+    cmd.add_option("--angles", options.angles,
+                   "Angle features: euler (the paper's), relative (to each joint's mean rotation; "
+                   "no wrap) or auto (relative on BVH skeletons; the default)");
     cmd.add_option("--rig", options.rig,
                    "A joint role, ROLE=JOINT (e.g. left_ankle=Foot_L), over the roles found by "
                    "name; repeatable (tdbn info shows the roles found)")

@@ -11,7 +11,6 @@
 #include <string>
 #include <vector>
 
-#include "analysis/clip_file.h"
 #include "analysis/clip_observation.h"
 #include "analysis/gait_analysis.h"
 #include "core/atomic_file.h"
@@ -21,6 +20,7 @@
 #include "mocap/amc_io.h"
 #include "mocap/asf_reader.h"
 #include "mocap/bvh_io.h"
+#include "mocap/clip_file.h"
 #include "synthesis/command_script.h"
 #include "synthesis/gait_generator.h"
 #include "synthesis/heading_script.h"

@@ -19,7 +19,9 @@ std::vector<bool> needed_channels(const GaitModel& m) {
             if (!m.normaliser.is_constant(k))
                 needed[static_cast<std::size_t>(m.layout.channel[k])] = true;
         } else {
-            for (int c = m.skeleton.channel_begin(0); c < m.skeleton.channel_begin(1); ++c)
+            const int root = rig_root_joint(m.skeleton);
+            for (int c = m.skeleton.channel_begin(root); c < m.skeleton.channel_begin(root + 1);
+                 ++c)
                 needed[static_cast<std::size_t>(c)] = true;
         }
     }

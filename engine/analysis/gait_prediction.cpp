@@ -30,6 +30,11 @@ Motion predicted_frames(const GaitModel& m, const ObservedClip& clip,
             if (m.layout.channel[static_cast<std::size_t>(k)] != kRootMotionFeature)
                 out.values(m.layout.channel[static_cast<std::size_t>(k)],
                            steps[static_cast<std::size_t>(i)]) = features(k, i);
+    if (!m.layout.relative.empty())
+        for (int i = 0; i < n; ++i)
+            relative_angles_to_channels(m.layout,
+                                        {out.values.col(steps[static_cast<std::size_t>(i)]).data(),
+                                         static_cast<std::size_t>(out.values.rows())});
     return out;
 }
 

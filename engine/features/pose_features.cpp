@@ -1,5 +1,7 @@
 #include "features/pose_features.h"
 
+#include <Eigen/LU>
+#include <Eigen/SVD>
 #include <algorithm>
 #include <set>
 
@@ -11,6 +13,32 @@ bool is_below(const Skeleton& s, int ancestor, int j) {
     for (; j >= 0; j = s.parent(j))
         if (j == ancestor) return true;
     return false;
+}
+
+// Joint j's rotation channels, outermost first, and their axes; the number it has.
+int rotation_channels(const Skeleton& s, int j, std::array<int, 3>& channel,
+                      std::array<int, 3>& axes) {
+    std::array<int, 3> listed{};
+    int count = 0;
+    for (int c = s.channel_begin(j); c < s.channel_begin(j + 1); ++c)
+        if (channel_is_rotation(s.channel(c)) && count++ < 3) listed[count - 1] = c;
+    if (count != 3) return count;
+    // Acclaim: the first listed rotation is applied first (innermost); BVH: it is outermost.
+    const bool reverse = s.convention() == EulerConvention::kFirstAppliedFirst;
+    for (int k = 0; k < 3; ++k) {
+        channel[k] = listed[reverse ? 2 - k : k];
+        axes[k] = channel_axis(s.channel(channel[k]));
+    }
+    return count;
+}
+
+// The rotation a relative joint's channels give in `frame`, its heading removed for the root.
+Mat3 joint_rotation(const FeatureLayout& l, const RelativeJoint& r, std::span<const double> frame) {
+    const Vec3 angles(frame[r.channel[0]], frame[r.channel[1]], frame[r.channel[2]]);
+    const Mat3 m = euler_to_matrix(r.axes, angles);
+    if (!r.heading_free) return m;
+    const Mat3& c = l.root.axis;
+    return c.transpose() * axis_rotation(1, -root_heading(l.root, frame)) * c * m;
 }
 
 }  // namespace
@@ -45,8 +73,9 @@ Result<std::vector<BodyPart>> body_parts_from_rig(const Skeleton& s) {
     part[static_cast<std::size_t>(rig.joint(Role::kPelvis))] = 0;
     std::vector<BodyPart> out = {
         {"trunk", {}}, {"right_arm", {}}, {"left_arm", {}}, {"right_leg", {}}, {"left_leg", {}}};
+    const int root = rig_root_joint(s);
     for (int j = 0; j < s.joint_count(); ++j)
-        if (s.joint_channel_count(j) > 0)
+        if (s.joint_channel_count(j) > 0 && (j == root || !is_below(s, j, root)))
             out[static_cast<std::size_t>(part[static_cast<std::size_t>(j)])].bones.push_back(
                 s.joint_name(j));
     return out;
@@ -60,17 +89,17 @@ Result<std::vector<BodyPart>> body_parts_resolve(const Skeleton& s,
 
 Result<FeatureLayout> feature_layout_build(const Skeleton& s,
                                            const std::vector<BodyPart>& configured,
-                                           bool root_motion, int span) {
+                                           bool root_motion, int span, AngleEncoding angles) {
     auto resolved = body_parts_resolve(s, configured);
     if (!resolved) return resolved.error();
     const std::vector<BodyPart>& parts = resolved.value();
     FeatureLayout out;
     out.root_motion_span = std::max(1, span);
-    if (root_motion) {
-        auto root = root_channels_find(s);
-        if (!root) return root.error();
-        out.root = root.value();
-    }
+    out.angles = angles == AngleEncoding::kRelative ? angles : AngleEncoding::kEuler;
+    const int root_joint = rig_root_joint(s);
+    auto root = root_channels_find(s);
+    if (root_motion && !root) return root.error();
+    if (root) out.root = root.value();
     std::set<std::string> used;
     for (const BodyPart& part : parts) {
         int count = 0;
@@ -81,14 +110,23 @@ Result<FeatureLayout> feature_layout_build(const Skeleton& s,
                              "' is not in the skeleton"};
             if (!used.insert(bone).second)
                 return Error{"bone '" + bone + "' is listed in two body parts"};
+            RelativeJoint rel;
+            rel.joint = j;
+            const bool three = rotation_channels(s, j, rel.channel, rel.axes) == 3;
             for (int c = s.channel_begin(j); c < s.channel_begin(j + 1); ++c) {
-                if (j == 0 && !channel_is_rotation(s.channel(c))) continue;
+                if (!channel_is_rotation(s.channel(c))) continue;
+                for (int k = 0; k < 3; ++k)
+                    if (rel.channel[k] == c) rel.feature[k] = static_cast<int>(out.channel.size());
                 out.channel.push_back(c);
                 ++count;
             }
+            if (out.angles == AngleEncoding::kRelative && three) {
+                rel.heading_free = j == root_joint && root.ok();
+                out.relative.push_back(rel);
+            }
         }
-        const bool holds_root =
-            std::find(part.bones.begin(), part.bones.end(), s.joint_name(0)) != part.bones.end();
+        const bool holds_root = std::find(part.bones.begin(), part.bones.end(),
+                                          s.joint_name(root_joint)) != part.bones.end();
         if (root_motion && holds_root) {
             out.root_motion_begin = static_cast<int>(out.channel.size());
             out.channel.insert(out.channel.end(), kRootMotionChannels, kRootMotionFeature);
@@ -99,8 +137,8 @@ Result<FeatureLayout> feature_layout_build(const Skeleton& s,
         out.part_names.push_back(part.name);
     }
     if (root_motion && !out.has_root_motion())
-        return Error{"root motion is on, but no body part lists the root bone '" + s.joint_name(0) +
-                     "'"};
+        return Error{"root motion is on, but no body part lists the root bone '" +
+                     s.joint_name(root_joint) + "'"};
     return out;
 }
 
@@ -108,7 +146,7 @@ std::string feature_label(const Skeleton& s, const FeatureLayout& l, int k) {
     if (l.channel[k] != kRootMotionFeature) return s.channel_label(l.channel[k]);
     static const char* kNames[kRootMotionChannels] = {"forward_speed", "lateral_speed",
                                                       "heading_rate", "height"};
-    return s.joint_name(0) + "." + kNames[k - l.root_motion_begin];
+    return s.joint_name(rig_root_joint(s)) + "." + kNames[k - l.root_motion_begin];
 }
 
 Eigen::MatrixXd features_from_motion(const FeatureLayout& l, const Motion& m) {
@@ -118,7 +156,67 @@ Eigen::MatrixXd features_from_motion(const FeatureLayout& l, const Motion& m) {
     if (l.has_root_motion())
         f.middleRows(l.root_motion_begin, kRootMotionChannels) =
             root_motion_from_motion(l.root, m, l.root_motion_span);
+    for (const RelativeJoint& r : l.relative)
+        for (int t = 0; t < m.frame_count(); ++t) {
+            const Mat3 relative = r.reference.transpose() * joint_rotation(l, r, m.frame(t));
+            const Vec3 angles = euler_from_matrix(r.axes, relative);
+            for (int k = 0; k < 3; ++k) f(r.feature[k], t) = angles[k];
+        }
     return f;
+}
+
+void relative_references_fit(const FeatureLayout& l, const std::vector<Motion>& motions,
+                             Eigen::VectorXd& frame) {
+    for (const RelativeJoint& r : l.relative) {
+        Mat3 sum = Mat3::Zero();
+        for (const Motion& m : motions)
+            for (int t = 0; t < m.frame_count(); ++t) sum += joint_rotation(l, r, m.frame(t));
+        // The rotation nearest the mean matrix: U V^T, with a reflection turned into a rotation.
+        const Eigen::JacobiSVD<Mat3> svd(sum, Eigen::ComputeFullU | Eigen::ComputeFullV);
+        Mat3 u = svd.matrixU();
+        if ((u * svd.matrixV().transpose()).determinant() < 0) u.col(2) *= -1;
+        const Vec3 angles = euler_from_matrix(r.axes, u * svd.matrixV().transpose());
+        for (int k = 0; k < 3; ++k) frame[r.channel[k]] = angles[k];
+    }
+}
+
+void relative_references_set(FeatureLayout& l, std::span<const double> frame) {
+    for (RelativeJoint& r : l.relative) {
+        r.reference_angles = Vec3(frame[r.channel[0]], frame[r.channel[1]], frame[r.channel[2]]);
+        r.reference = euler_to_matrix(r.axes, r.reference_angles);
+    }
+}
+
+void relative_angles_to_channels(const FeatureLayout& l, std::span<double> frame) {
+    for (const RelativeJoint& r : l.relative) {
+        const Vec3 relative(frame[r.channel[0]], frame[r.channel[1]], frame[r.channel[2]]);
+        const Mat3 m = r.reference * euler_to_matrix(r.axes, relative);
+        const Vec3 angles = euler_nearest(euler_from_matrix(r.axes, m), r.reference_angles);
+        for (int k = 0; k < 3; ++k) frame[r.channel[k]] = angles[k];
+    }
+}
+
+std::string_view angle_encoding_name(AngleEncoding e) {
+    switch (e) {
+        case AngleEncoding::kEuler:
+            return "euler";
+        case AngleEncoding::kRelative:
+            return "relative";
+        default:
+            return "auto";
+    }
+}
+
+std::optional<AngleEncoding> angle_encoding_parse(std::string_view name) {
+    for (AngleEncoding e : {AngleEncoding::kAuto, AngleEncoding::kEuler, AngleEncoding::kRelative})
+        if (name == angle_encoding_name(e)) return e;
+    return std::nullopt;
+}
+
+AngleEncoding angle_encoding_resolve(AngleEncoding configured, const Skeleton& s) {
+    if (configured != AngleEncoding::kAuto) return configured;
+    return s.convention() == EulerConvention::kFirstOutermost ? AngleEncoding::kRelative
+                                                              : AngleEncoding::kEuler;
 }
 
 Eigen::MatrixXd Normaliser::encode(const Eigen::MatrixXd& raw) const {

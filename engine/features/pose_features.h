@@ -5,8 +5,18 @@
 // in degrees. Root translation is not modelled (the reference model walks in place) unless the
 // layout asks for the root-motion channels of features/root_motion.h, which then follow the
 // root's rotations at the end of its part. The default parts come from the skeleton's rig.
+// "The root" is the rig's root joint (rig_root_joint): joints above it are not modelled, and
+// translation channels are features of no joint (a BVH joint's position channels repeat its
+// offset; the root's place is root motion): all of them decode to the training mean.
+// Angles are the channels' own Euler angles (AngleEncoding::kEuler, the reference), or relative
+// to each joint's mean rotation (kRelative), for rigs whose Euler angles wrap or meet gimbal lock.
 
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "core/result.h"
@@ -35,6 +45,33 @@ inline constexpr int kRigBodyParts = 5;
 Result<std::vector<BodyPart>> body_parts_resolve(const Skeleton& skeleton,
                                                  const std::vector<BodyPart>& configured);
 
+// How the rotation features of a joint with three rotation channels hold its angles.
+enum class AngleEncoding : std::uint8_t {
+    kAuto,      // kRelative on a BVH skeleton, kEuler on an Acclaim one (angle_encoding_resolve)
+    kEuler,     // the channels' own Euler angles, in degrees: the paper's features
+    kRelative,  // the Euler angles (same order) of its rotation relative to a reference rotation,
+                // its mean over the training data; the root's heading is removed first. Near
+                // zero for any rest pose or axes, so no angle wraps or nears gimbal lock.
+};
+
+// "auto", "euler", "relative".
+std::string_view angle_encoding_name(AngleEncoding e);
+// The encoding called `name`, or nothing.
+std::optional<AngleEncoding> angle_encoding_parse(std::string_view name);
+// `configured`, with kAuto decided by the skeleton's kind.
+AngleEncoding angle_encoding_resolve(AngleEncoding configured, const Skeleton& skeleton);
+
+// A joint whose three rotation features are relative to a reference rotation (kRelative).
+struct RelativeJoint {
+    int joint = -1;
+    std::array<int, 3> channel{};          // the skeleton channel of each angle, outermost first
+    std::array<int, 3> axes{};             // their axes, as euler_to_matrix takes them
+    std::array<int, 3> feature{};          // the feature holding each angle
+    Mat3 reference = Mat3::Identity();     // the reference, in the joint's channel frame
+    Vec3 reference_angles = Vec3::Zero();  // its Euler angles (kept in the model's fill)
+    bool heading_free = false;             // the root: its heading about the vertical removed
+};
+
 // Marks a feature that is a root-motion channel rather than a skeleton channel.
 inline constexpr int kRootMotionFeature = -1;
 
@@ -46,6 +83,8 @@ struct FeatureLayout {
     int root_motion_begin = -1;  // first of the kRootMotionChannels root-motion features, or -1
     RootChannels root;           // where the root's channels are (used with root motion)
     int root_motion_span = 1;    // finite-difference span of the root-motion channels
+    AngleEncoding angles = AngleEncoding::kEuler;  // resolved: kEuler or kRelative
+    std::vector<RelativeJoint> relative;           // with kRelative, one per three-angle joint
     int feature_count() const { return static_cast<int>(channel.size()); }
     bool has_root_motion() const { return root_motion_begin >= 0; }
 };
@@ -53,10 +92,24 @@ struct FeatureLayout {
 // Builds the layout (`parts` empty: body_parts_from_rig); fails when a bone is missing from the
 // skeleton or listed in two parts, or when `root_motion` is asked for and no part holds the root
 // (or the root cannot carry it). `span`: the model's frame step, for the root-motion differences
-// (root_motion_from_motion).
+// (root_motion_from_motion). With kRelative the references are the identity until set.
 Result<FeatureLayout> feature_layout_build(const Skeleton& skeleton,
                                            const std::vector<BodyPart>& parts,
-                                           bool root_motion = false, int span = 1);
+                                           bool root_motion = false, int span = 1,
+                                           AngleEncoding angles = AngleEncoding::kEuler);
+
+// The mean rotation of each relative joint over every frame of `motions` (the rotation nearest
+// the average of their matrices), written as Euler angles into those joints' channels of
+// `frame`. Does nothing with kEuler.
+void relative_references_fit(const FeatureLayout& layout, const std::vector<Motion>& motions,
+                             Eigen::VectorXd& frame);
+
+// Takes each relative joint's reference from its channels in `frame` (the model's fill).
+void relative_references_set(FeatureLayout& layout, std::span<const double> frame);
+
+// In place: relative angles that a decoder wrote into their joints' channels, turned into the
+// channels' own Euler angles (the branch nearest the reference's). Allocates nothing.
+void relative_angles_to_channels(const FeatureLayout& layout, std::span<double> frame);
 
 // "lfemur.RX", or "root.forward_speed" etc. for the root-motion features.
 std::string feature_label(const Skeleton& skeleton, const FeatureLayout& layout, int feature);

@@ -23,10 +23,11 @@ double heading_of(const Mat3& world) {
 
 Result<RootChannels> root_channels_find(const Skeleton& s) {
     RootChannels r;
-    r.axis = s.axis(0);
+    const int root = rig_root_joint(s);
+    r.axis = s.axis(root);
     std::array<int, 3> rotations{};
     int count = 0;
-    for (int c = s.channel_begin(0); c < s.channel_begin(1); ++c) {
+    for (int c = s.channel_begin(root); c < s.channel_begin(root + 1); ++c) {
         switch (s.channel(c)) {
             case Channel::kTx:
                 r.tx = c;
@@ -44,7 +45,7 @@ Result<RootChannels> root_channels_find(const Skeleton& s) {
     }
     if (r.tx < 0 || r.ty < 0 || r.tz < 0)
         return Error{"root motion needs the root's TX, TY and TZ channels; skeleton '" + s.name() +
-                     "' lacks one"};
+                     "' lacks one on " + s.joint_name(root)};
     if (count != 3)
         return Error{"root motion needs exactly three root rotation channels; skeleton '" +
                      s.name() + "' has " + std::to_string(count)};

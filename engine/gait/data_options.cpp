@@ -2,7 +2,9 @@
 
 #include <algorithm>
 
+#include "core/bounded_number.h"
 #include "core/text_scanner.h"
+#include "mocap/clip_file.h"
 #include "mocap/rig.h"
 
 namespace tdbn {
@@ -47,6 +49,9 @@ Status DataOptions::apply(GaitConfig& config) const {
         }
         if (d.gaits.size() < 2)
             return Error{"--gait: give at least two gaits (e.g. --gait walk=... --gait run=...)"};
+        // BVH clips carry their skeleton: the first clip's, unless one is given.
+        const std::string& first = d.gaits.front().clips.front();
+        if (skeleton.empty() && clip_is_bvh(first)) d.skeleton = first;
     }
     for (const std::string& h : held_out) {
         std::string name;
@@ -70,6 +75,17 @@ Status DataOptions::apply(GaitConfig& config) const {
                          "' (roles: " + role_names_listed() + ")"};
         std::erase_if(d.rig, [&](const RoleAssignment& a) { return a.role == role; });
         d.rig.push_back({role, r.substr(eq + 1)});
+    }
+    if (!bvh_unit.empty()) {
+        if (std::string why = bounded_number_problem(bvh_unit, kMinUnitMetres, kMaxUnitMetres);
+            !why.empty())
+            return Error{"--bvh-unit " + bvh_unit + ": " + why + " (metres per BVH unit)"};
+        d.bvh_unit = std::stod(bvh_unit);
+    }
+    if (!angles.empty()) {
+        const auto e = angle_encoding_parse(angles);
+        if (!e) return Error{"--angles " + angles + ": expected auto, euler or relative"};
+        config.angles = *e;
     }
     return gait_config_validate(
         config, "the data description (configuration and --gait/--held-out/--seed-clip options)");

@@ -4,7 +4,8 @@
 // in control order), held-out clips of a gait and the seed clip. Names are relative to the data
 // folder unless absolute. Giving gaits describes a new data set: the configuration's gaits,
 // held-out clips and seed clip are all replaced (the seed clip becomes the first clip of the
-// first gait unless seed_clip says otherwise).
+// first gait unless seed_clip says otherwise). Clip names may be globs ("walk_*.bvh"); with BVH
+// clips and no skeleton given, the skeleton is the first clip's hierarchy.
 
 #include <string>
 #include <vector>
@@ -18,9 +19,12 @@ struct DataOptions {
     std::string skeleton, seed_clip;
     std::vector<std::string> gaits, held_out;  // "NAME=A,B" each
     std::vector<std::string> rig;              // "ROLE=JOINT" each, over the data's "rig"
+    std::string bvh_unit;                      // metres per BVH unit, as typed; empty: the config's
+    std::string angles;                        // "auto", "euler" or "relative"; empty: the config's
 
     // Applies the options given to `config`; errors name the option as the command line does
-    // (--skeleton, --gait, --held-out, --seed-clip, --rig) and what was wrong.
+    // (--skeleton, --gait, --held-out, --seed-clip, --rig, --bvh-unit, --angles) and what was
+    // wrong.
     Status apply(GaitConfig& config) const;
 };
 

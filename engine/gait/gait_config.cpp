@@ -175,6 +175,7 @@ void read_data(const nlohmann::json& j, DataConfig& d) {
     d.gaits.clear();
     s.get("skeleton", d.skeleton);
     s.get("fps", d.fps);
+    s.get("bvh_unit", d.bvh_unit);
     s.get("seed_clip", d.seed_clip);
     s.get("seed_frames", d.seed_frames);
     if (const auto* rig = s.child("rig")) read_rig(*rig, d);
@@ -270,6 +271,8 @@ void check_ranges(const GaitConfig& c) {
     const TdbnConfig& m = c.model;
     require(c.sd_guard >= 0 && c.sd_guard <= kMaxSdGuard,
             "config.features.sd_guard must be in 0..1e6");
+    require(c.data.bvh_unit >= kMinUnitMetres && c.data.bvh_unit <= kMaxUnitMetres,
+            "config.data.bvh_unit (metres per BVH length unit) must be in 1e-6..1000");
     require(m.hidden_per_part >= 1 && m.hidden_per_part <= 10000,
             "config.layer1.hidden must be in 1..10000");
     check_schedule(m.layer1, "config.layer1");
@@ -308,6 +311,14 @@ GaitConfig parse(const nlohmann::json& j) {
         Section s(*f, "config.features");
         s.get("sd_guard", c.sd_guard);
         s.get("root_motion", c.root_motion);
+        std::string angles(angle_encoding_name(c.angles));
+        s.get("angles", angles);
+        const auto encoding = angle_encoding_parse(angles);
+        require(encoding.has_value(),
+                "config.features.angles must be \"auto\", \"euler\" or "
+                "\"relative\", not " +
+                    quote_token(angles));
+        c.angles = *encoding;
         if (const auto* parts = s.child("parts")) {
             require(parts->is_array(), "config.features.parts must be an array");
             c.parts.clear();
@@ -473,6 +484,7 @@ nlohmann::json gait_config_to_json(const GaitConfig& c) {
                            {"gaits", gaits},
                            {"seed_clip", c.data.seed_clip},
                            {"seed_frames", c.data.seed_frames}};
+    if (c.data.bvh_unit != DataConfig{}.bvh_unit) data["bvh_unit"] = c.data.bvh_unit;
     if (!c.data.rig.empty()) {
         nlohmann::json rig = nlohmann::json::object();
         for (const RoleAssignment& a : c.data.rig) rig[a.role] = a.joint;
@@ -480,6 +492,7 @@ nlohmann::json gait_config_to_json(const GaitConfig& c) {
     }
     nlohmann::json features = {{"sd_guard", c.sd_guard}, {"root_motion", c.root_motion}};
     if (!c.parts.empty()) features["parts"] = parts;
+    if (c.angles != AngleEncoding::kAuto) features["angles"] = angle_encoding_name(c.angles);
     return {{"data", data},
             {"features", features},
             {"layer1", l1},

@@ -31,7 +31,8 @@ struct GaitClips {
 // The data description: which files, which gaits, where generation starts.
 struct DataConfig {
     std::string skeleton = "35.asf";
-    double fps = 120.0;
+    double fps = 120.0;  // the clips' rate for the model: AMC files are read at it, BVH resampled
+    double bvh_unit = 0.01;  // metres per BVH length unit (centimetres, as most BVH files)
     // In control order: gait 0 is the one all control units at 0 encode (gait/gait_vocabulary.h).
     std::vector<GaitClips> gaits = {
         {"walk",
@@ -66,6 +67,9 @@ struct GaitConfig {
     // Extension (method.md section 2), off in the reproduction: root-motion channels appended to
     // the part holding the root, so the generated character travels.
     bool root_motion = false;
+    // How rotation features hold angles (features/pose_features.h): by default the paper's Euler
+    // angles on Acclaim skeletons, angles relative to each joint's mean on BVH skeletons.
+    AngleEncoding angles = AngleEncoding::kAuto;
     TdbnConfig model;
     GenerationConfig generation;
 };

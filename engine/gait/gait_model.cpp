@@ -263,7 +263,8 @@ Result<GaitModel> gait_model_from_file(const ModelFileContents& c, const std::st
         if (!skel) return skel.error();
         m.skeleton = skel.value();
         auto layout = feature_layout_build(m.skeleton, m.config.parts, m.config.root_motion,
-                                           m.config.model.frame_step);
+                                           m.config.model.frame_step,
+                                           angle_encoding_resolve(m.config.angles, m.skeleton));
         if (!layout) return fail(layout.error().message);
         m.layout = layout.value();
         m.provenance = meta.value("provenance", nlohmann::json::object());
@@ -328,6 +329,7 @@ Result<GaitModel> gait_model_from_file(const ModelFileContents& c, const std::st
     if (const std::string bad = first_non_finite_tensor(m); !bad.empty())
         return fail("tensor " + bad +
                     " holds a value that is NaN, infinite or too large for its precision");
+    relative_references_set(m.layout, {m.fill.data(), static_cast<std::size_t>(m.fill.size())});
     return m;
 }
 

@@ -72,4 +72,13 @@ Eigen::MatrixXd fk_motion_points(const Skeleton& s, const Motion& motion) {
     return out;
 }
 
+std::vector<double> rest_frame(const Skeleton& s) {
+    std::vector<double> frame(static_cast<std::size_t>(s.channel_count()), 0.0);
+    for (int c = 0; c < s.channel_count(); ++c)
+        if (!channel_is_rotation(s.channel(c)))
+            frame[static_cast<std::size_t>(c)] =
+                s.offset(s.channel_joint(c))[channel_axis(s.channel(c))];
+    return frame;
+}
+
 }  // namespace tdbn

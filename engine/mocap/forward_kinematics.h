@@ -3,6 +3,7 @@
 // The kinematic model is stated in skeleton.h. Caller-owned outputs; nothing is allocated.
 
 #include <span>
+#include <vector>
 
 #include "mocap/motion.h"
 #include "mocap/skeleton.h"
@@ -21,6 +22,11 @@ void fk_end_sites(const Skeleton& skeleton, std::span<const Vec3> positions,
 
 // The joint's rotation M_j in its own axis frame, from its channel values (degrees).
 Mat3 joint_rotation(const Skeleton& skeleton, int joint, std::span<const double> frame);
+
+// The skeleton's rest frame: every rotation 0 and every translation channel its joint's offset
+// component (a BVH joint's position channels replace its offset: zeros would fold the body into a
+// point). Allocates the frame.
+std::vector<double> rest_frame(const Skeleton& skeleton);
 
 // Number of end sites of a skeleton.
 int end_site_count(const Skeleton& skeleton);

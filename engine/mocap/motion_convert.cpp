@@ -7,6 +7,7 @@
 #include <string>
 
 #include "core/text_scanner.h"
+#include "mocap/amc_io.h"
 #include "mocap/forward_kinematics.h"
 
 namespace tdbn {
@@ -235,6 +236,21 @@ Motion motion_resample(const Skeleton& s, const Motion& m, double fps) {
         }
     }
     return out;
+}
+
+Result<std::string> motion_bvh_text(const Skeleton& s, const Motion& motion,
+                                    double metres_per_unit_out) {
+    if (s.convention() == EulerConvention::kFirstOutermost) return bvh_format(s, motion);
+    auto bvh = bvh_from_acclaim(s, motion, metres_per_unit_out);
+    if (!bvh) return bvh.error();
+    return bvh_format(bvh.value().skeleton, bvh.value().motion);
+}
+
+Result<std::string> motion_amc_text(const Skeleton& s, const Motion& motion) {
+    if (s.convention() == EulerConvention::kFirstOutermost)
+        return Error{"AMC output needs an Acclaim (ASF) skeleton; skeleton '" + s.name() +
+                     "' was read from BVH: write BVH instead"};
+    return amc_format(s, motion);
 }
 
 }  // namespace tdbn

@@ -1,6 +1,8 @@
 #pragma once
 // Conversions between the Acclaim (ASF/AMC) and BVH kinds of skeleton, and frame-rate resampling.
 
+#include <string>
+
 #include "core/result.h"
 #include "mocap/bvh_io.h"
 #include "mocap/motion.h"
@@ -21,6 +23,15 @@ Result<BvhData> bvh_from_acclaim(const Skeleton& asf, const Motion& motion,
 // BVH counterpart, the rest poses differ by more than `tolerance_m` both ways, or a converted
 // value is not finite.
 Result<Motion> acclaim_from_bvh(const Skeleton& asf, const BvhData& bvh, double tolerance_m = 1e-3);
+
+// BVH text of `motion`: on a BVH skeleton in its own hierarchy, offsets, channel order and unit,
+// so that it plays on the rig it was read from; on an Acclaim one converted by bvh_from_acclaim
+// to `metres_per_unit_out`.
+Result<std::string> motion_bvh_text(const Skeleton& skeleton, const Motion& motion,
+                                    double metres_per_unit_out = 0.01);
+
+// AMC text of `motion`; fails on a BVH skeleton (an AMC file needs its ASF skeleton file).
+Result<std::string> motion_amc_text(const Skeleton& skeleton, const Motion& motion);
 
 // Frames motion_resample(motion, fps) gives, or an Error when `fps` is outside kMinFps..kMaxFps
 // or the result would hold more than kMaxResampledValues values: check this where a rate enters.

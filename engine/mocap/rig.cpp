@@ -243,4 +243,13 @@ std::string rig_describe(const Skeleton& s) {
     return out;
 }
 
+int rig_root_joint(const Skeleton& s) {
+    const int pelvis = s.rig().joint(Role::kPelvis);
+    if (pelvis <= 0) return 0;
+    int translations = 0;
+    for (int c = s.channel_begin(pelvis); c < s.channel_begin(pelvis + 1); ++c)
+        translations += channel_is_rotation(s.channel(c)) ? 0 : 1;
+    return translations == 3 ? pelvis : 0;
+}
+
 }  // namespace tdbn

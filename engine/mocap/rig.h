@@ -120,6 +120,11 @@ int rig_flexion_channel(const Skeleton& skeleton, int joint);
 // heading; CMU root.RY), or -1.
 int rig_heading_channel(const Skeleton& skeleton);
 
+// The joint that carries the body's place in the world: the pelvis when it has all three
+// translation channels (a BVH whose root is a static joint above the hips, as in the Bandai Namco
+// files), else the root, joint 0. Root motion, the root's features and the in-place pose use it.
+int rig_root_joint(const Skeleton& skeleton);
+
 // One line per role found, "  left_ankle  lfoot", and a line listing the missing ones.
 std::string rig_describe(const Skeleton& skeleton);
 

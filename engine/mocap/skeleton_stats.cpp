@@ -10,7 +10,8 @@ namespace tdbn {
 
 double skeleton_rest_height_m(const Skeleton& s) {
     Motion rest;
-    rest.values = Eigen::MatrixXd::Zero(s.channel_count(), 1);
+    const std::vector<double> frame = rest_frame(s);
+    rest.values = Eigen::Map<const Eigen::VectorXd>(frame.data(), s.channel_count());
     const Eigen::MatrixXd pts = fk_motion_points(s, rest);
     double lo = pts(1, 0), hi = pts(1, 0);
     for (Eigen::Index i = 1; i < pts.rows(); i += 3) {

@@ -33,6 +33,8 @@ void GaitGenerator::reset() {
         for (int k = 0; k < m.layout.feature_count(); ++k)
             if (m.layout.channel[k] != kRootMotionFeature)
                 frame_[m.layout.channel[k]] = m.seed_features(k, m.seed_features.cols() - 1);
+        relative_angles_to_channels(m.layout,
+                                    {frame_.data(), static_cast<std::size_t>(frame_.size())});
         root_.reset(
             0, 0,
             root_heading(m.layout.root, {frame_.data(), static_cast<std::size_t>(frame_.size())}));
@@ -69,6 +71,7 @@ void GaitGenerator::write_frame() {
         else
             root_motion[static_cast<std::size_t>(k - m.layout.root_motion_begin)] = value;
     }
+    relative_angles_to_channels(m.layout, {frame_.data(), static_cast<std::size_t>(frame_.size())});
     if (m.layout.has_root_motion())
         root_.apply(root_motion, 1.0 / m.step_rate(),
                     {frame_.data(), static_cast<std::size_t>(frame_.size())});

@@ -68,6 +68,7 @@ Result<Locomotion> Locomotion::create(const GaitModel& model, const LocomotionOp
     auto root = root_channels_find(model.skeleton);
     if (!root) return root.error();
     l.root_channels_ = root.value();
+    l.root_joint_ = static_cast<std::size_t>(rig_root_joint(model.skeleton));
     auto legs = leg_chains_find(model.skeleton);
     if (legs) {
         l.legs_ = legs.value();
@@ -129,7 +130,7 @@ void Locomotion::body_pose(std::span<const double> model_frame, std::span<double
 // the floor and is not swinging forward; it ends above contact_off or swinging. A new contact
 // locks the toe where the body is about to put it, on the floor.
 void Locomotion::update_contacts(double dt, const Vec3& predicted_root) {
-    const Vec3& body_root = positions_[0];
+    const Vec3& body_root = positions_[root_joint_];
     for (int k = 0; k < 2; ++k) {
         FootState& f = feet_[static_cast<std::size_t>(k)];
         const Vec3& toe =
@@ -164,7 +165,7 @@ void Locomotion::travel(double dt, const Vec3& predicted_root, double turned) {
     const Vec3 before = travel_root_;
     travel_root_.x() = predicted_root.x();
     travel_root_.z() = predicted_root.z();
-    const Vec3& body_root = positions_[0];
+    const Vec3& body_root = positions_[root_joint_];
     // A foot that has just touched down takes the body's weight over kWeightSteps steps: its
     // pose moves least like a planted foot's then.
     int planted = 0;
@@ -247,7 +248,8 @@ void Locomotion::place_vertically(double body_root_y, double model_root_y) {
         const LegChain& leg = legs_[static_cast<std::size_t>(k)];
         const Vec3 offset = positions_[static_cast<std::size_t>(leg.foot)] -
                             positions_[static_cast<std::size_t>(leg.toe)];
-        const Vec3 hip = root_ + (positions_[static_cast<std::size_t>(leg.femur)] - positions_[0]);
+        const Vec3 hip =
+            root_ + (positions_[static_cast<std::size_t>(leg.femur)] - positions_[root_joint_]);
         const Vec3 ankle =
             f.lock + offset;  // where the ankle would be, the foot's orientation kept
         const double reach = leg.length_m * 0.99,
@@ -348,7 +350,7 @@ void Locomotion::apply(std::span<const double> model_frame, double dt, std::span
             : model_heading_;
     const double turned = steer(dt);
     body_pose(model_frame, out);
-    const double body_root_y = positions_[0].y();
+    const double body_root_y = positions_[root_joint_].y();
     // Where the root would be without the feet: the model's displacement (turned by the steering)
     // or the velocity carried.
     Vec3 predicted(travel_root_.x(), root_.y(), travel_root_.z());

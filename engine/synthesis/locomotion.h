@@ -101,6 +101,7 @@ class Locomotion {
     const Skeleton* skeleton_ = nullptr;
     LocomotionOptions options_;
     RootChannels root_channels_;
+    std::size_t root_joint_ = 0;  // the joint that carries the body (rig_root_joint)
     std::array<LegChain, 2> legs_{};
     bool has_legs_ = false;
     double heading_ = 0, target_heading_ = 0;  // world facing and its target

@@ -18,8 +18,7 @@ Character::Character(GaitModel model, std::string label, int capacity,
     rest_.resize(nj);
     positions_.resize(nj);
     rotations_.resize(nj);
-    std::vector<double> zero(static_cast<std::size_t>(nc), 0.0);
-    fk_pose(s, zero, rest_, rotations_);
+    fk_pose(s, rest_frame(s), rest_, rotations_);
     std::vector<Vec3> ends(static_cast<std::size_t>(end_site_count(s)));
     fk_end_sites(s, rest_, rotations_, ends);
     mesh_ = body_mesh_build(s, rest_, ends);

@@ -4,10 +4,10 @@
 #include <cmath>
 #include <filesystem>
 
-#include "analysis/clip_file.h"
 #include "analysis/gait_prediction.h"
 #include "app/camera.h"
 #include "mocap/asf_reader.h"
+#include "mocap/clip_file.h"
 #include "mocap/forward_kinematics.h"
 
 namespace tdbn::viewer {
@@ -45,8 +45,7 @@ GpuMesh body_for(const Skeleton& s, Renderer& renderer, std::vector<Vec3>& rest,
     positions.resize(static_cast<std::size_t>(nj));
     rotations.resize(static_cast<std::size_t>(nj));
     skin.assign(static_cast<std::size_t>(16 * nj), 0.0f);
-    const std::vector<double> zero(static_cast<std::size_t>(s.channel_count()), 0.0);
-    fk_pose(s, zero, rest, rotations);
+    fk_pose(s, rest_frame(s), rest, rotations);
     std::vector<Vec3> ends(static_cast<std::size_t>(end_site_count(s)));
     fk_end_sites(s, rest, rotations, ends);
     return renderer.upload(body_mesh_build(s, rest, ends));

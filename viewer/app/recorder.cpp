@@ -67,13 +67,15 @@ Result<std::string> export_recorded(const std::vector<const Character*>& charact
         const Skeleton& skeleton = c->model().skeleton;
         Status st = Ok{};
         if (f.bvh) {
-            auto bvh = bvh_from_acclaim(skeleton, motion, 0.01);
-            auto text = bvh ? bvh_format(bvh.value().skeleton, bvh.value().motion)
-                            : Result<std::string>(bvh.error());
+            auto text = motion_bvh_text(skeleton, motion);
             st = text ? files.add(base + ".bvh", text.value())
                       : Status(Error{base + ".bvh: " + text.error().message});
         }
-        if (st && f.amc) st = files.add(base + ".amc", amc_format(skeleton, motion));
+        if (st && f.amc) {
+            auto text = motion_amc_text(skeleton, motion);
+            st = text ? files.add(base + ".amc", text.value())
+                      : Status(Error{base + ".amc: " + text.error().message});
+        }
         if (st && f.csv)
             st = files.add(base + ".csv",
                            motion_csv_format(skeleton, motion, c->model().gaits, commands));
