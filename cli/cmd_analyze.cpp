@@ -230,7 +230,8 @@ void register_analyze(CLI::App& app, int& exit_code) {
                     "through the channels the model knows");
     cmd->add_option("--amc", a->amc, "AMC clips (one or more)");
     cmd->add_option("--bvh", a->bvh,
-                    "BVH clips (one or more), converted to the --asf skeleton's channels");
+                    "BVH clips (one or more): on a BVH model's own hierarchy, or converted to the "
+                    "--asf skeleton's channels");
     cmd->add_option("--fps", a->fps, "Frame rate of the AMC clips (0.01..10000)")
         ->check(bounded(kMinFps, kMaxFps))
         ->capture_default_str();

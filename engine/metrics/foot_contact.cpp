@@ -15,7 +15,8 @@ FootSkating foot_skating(const Skeleton& s, const Motion& motion, bool in_place,
     Motion m = motion;
     if (in_place)
         for (const Channel c : {Channel::kTx, Channel::kTz})
-            if (const int k = s.find_channel(s.joint_name(0), c); k >= 0 && m.frame_count() > 0)
+            if (const int k = s.find_channel(s.joint_name(rig_root_joint(s)), c);
+                k >= 0 && m.frame_count() > 0)
                 m.values.row(k).setConstant(m.values(k, 0));
     const Eigen::MatrixXd p = fk_motion_points(s, m);
     double sum = 0;
@@ -59,8 +60,8 @@ FootSkating foot_skating(const Skeleton& s, const Motion& motion, bool in_place,
 }
 
 double ground_speed(const Skeleton& s, const Motion& m, int begin, int end) {
-    const int tx = s.find_channel(s.joint_name(0), Channel::kTx),
-              tz = s.find_channel(s.joint_name(0), Channel::kTz);
+    const int tx = s.find_channel(s.joint_name(rig_root_joint(s)), Channel::kTx),
+              tz = s.find_channel(s.joint_name(rig_root_joint(s)), Channel::kTz);
     end = std::min(end, m.frame_count() - 1);
     if (tx < 0 || tz < 0 || begin < 0 || end <= begin) return 0;
     const double d = std::hypot(m.values(tx, end) - m.values(tx, begin),
@@ -69,8 +70,8 @@ double ground_speed(const Skeleton& s, const Motion& m, int begin, int end) {
 }
 
 double ground_direction(const Skeleton& s, const Motion& m, int begin, int end) {
-    const int tx = s.find_channel(s.joint_name(0), Channel::kTx),
-              tz = s.find_channel(s.joint_name(0), Channel::kTz);
+    const int tx = s.find_channel(s.joint_name(rig_root_joint(s)), Channel::kTx),
+              tz = s.find_channel(s.joint_name(rig_root_joint(s)), Channel::kTz);
     end = std::min(end, m.frame_count() - 1);
     if (tx < 0 || tz < 0 || begin < 0 || end <= begin)
         return std::numeric_limits<double>::quiet_NaN();

@@ -15,6 +15,7 @@ Character::Character(GaitModel model, std::string label, int capacity,
       capacity_(capacity) {
     const Skeleton& s = model_->skeleton;
     const int nj = s.joint_count(), nc = s.channel_count();
+    root_joint_ = static_cast<std::size_t>(rig_root_joint(s));
     rest_.resize(nj);
     positions_.resize(nj);
     rotations_.resize(nj);

@@ -50,6 +50,8 @@ class Character {
     const BodyMesh& coarse_mesh() const { return coarse_mesh_; }
     const std::vector<float>& skin() const { return skin_; }
     const std::vector<Vec3>& positions() const { return positions_; }
+    // Where the body is: the rig's root joint (the pelvis of a BVH with a static root).
+    const Vec3& root_position() const { return positions_[root_joint_]; }
     // Rest-pose joint positions (every channel zero), metres.
     const std::vector<Vec3>& rest() const { return rest_; }
     int step_count() const { return steps_; }
@@ -78,6 +80,7 @@ class Character {
     std::string label_;
     BodyMesh mesh_, coarse_mesh_;
     std::vector<Vec3> rest_, positions_;
+    std::size_t root_joint_ = 0;  // rig_root_joint of the model's skeleton
     std::vector<Mat3> rotations_;
     std::vector<float> skin_;
     std::vector<double> previous_, current_, blended_;

@@ -78,11 +78,12 @@ bool ClipPlayer::open(const std::string& clip, const std::string& asf, const Gai
     capture_mesh_ = body_for(skeleton_, renderer, capture_rest_, capture_positions_,
                              capture_rotations_, capture_skin_);
     // The ghost walks beside the capture, across its path (or along x when it stays in place).
+    const std::size_t root = static_cast<std::size_t>(rig_root_joint(skeleton_));
     fk_pose(skeleton_, motion_.frame(0), capture_positions_, capture_rotations_);
-    const Vec3 start = capture_positions_[0];
+    const Vec3 start = capture_positions_[root];
     fk_pose(skeleton_, motion_.frame(motion_.frame_count() - 1), capture_positions_,
             capture_rotations_);
-    const Vec3 path = capture_positions_[0] - start;
+    const Vec3 path = capture_positions_[root] - start;
     const double travel = std::hypot(path.x(), path.z());
     aside_ = travel > 0.3 ? kAside * glm::vec3(static_cast<float>(-path.z() / travel), 0.0f,
                                                static_cast<float>(path.x() / travel))
@@ -228,10 +229,12 @@ void ClipPlayer::fill_static(ClipView& view) {
 void ClipPlayer::render(Renderer& renderer, const glm::mat4& vp, int width, int height,
                         float ground, bool ghost, UiView& view) {
     if (!loaded_) return;
-    const glm::vec3 ghost_root = to_glm(ghost_positions_[0]) + aside_;
+    const std::size_t root = static_cast<std::size_t>(rig_root_joint(skeleton_)),
+                      ghost_joint = static_cast<std::size_t>(rig_root_joint(model_->skeleton));
+    const glm::vec3 ghost_root = to_glm(ghost_positions_[ghost_joint]) + aside_;
     const std::array<Shadow, 2> shadows = {
-        Shadow{static_cast<float>(capture_positions_[0].x()),
-               static_cast<float>(capture_positions_[0].z()), 0.45f},
+        Shadow{static_cast<float>(capture_positions_[root].x()),
+               static_cast<float>(capture_positions_[root].z()), 0.45f},
         Shadow{ghost_root.x, ghost_root.z, 0.45f}};
     CharacterDraw capture;
     capture.mesh = &capture_mesh_;
@@ -253,16 +256,17 @@ void ClipPlayer::render(Renderer& renderer, const glm::mat4& vp, int width, int 
         renderer.draw_character(d);
     }
     // Labels above the heads (series 0 the capture, 1 the ghost).
-    const auto label_at = [&](const std::vector<Vec3>& p, const glm::vec3& offset, int series) {
+    const auto label_at = [&](const std::vector<Vec3>& p, std::size_t at_root,
+                              const glm::vec3& offset, int series) {
         glm::vec2 at;
         const glm::vec3 above(static_cast<float>(p.back().x()) + offset.x,
-                              static_cast<float>(p[0].y()) + 0.95f,
+                              static_cast<float>(p[at_root].y()) + 0.95f,
                               static_cast<float>(p.back().z()) + offset.z);
         if (project_to_pixels(vp, above, width, height, at))
             view.label_at[static_cast<std::size_t>(series)] = {at.x, at.y};
     };
-    label_at(capture_positions_, glm::vec3(0.0f), 0);
-    label_at(ghost_positions_, aside_, 1);
+    label_at(capture_positions_, root, glm::vec3(0.0f), 0);
+    label_at(ghost_positions_, ghost_joint, aside_, 1);
 }
 
 Bounds ClipPlayer::bounds(float ground) const {

@@ -260,7 +260,7 @@ glm::vec3 ViewerApp::offset_of(int i) const {
 }
 
 glm::vec3 ViewerApp::drawn_root(int i) const {
-    return to_glm(simulation_.character(i).positions()[0]) + offset_of(i);
+    return to_glm(simulation_.character(i).root_position()) + offset_of(i);
 }
 
 // Side by side, the characters stand abreast in the group's own frame: each is drawn at the
@@ -278,7 +278,7 @@ void ViewerApp::place_characters(double dt) {
     glm::vec2 centre(0.0f), facing(0.0f);
     for (int i = 0; i < n; ++i) {
         const Character& c = simulation_.character(i);
-        const glm::vec3 root = to_glm(c.positions()[0]);
+        const glm::vec3 root = to_glm(c.root_position());
         centre += glm::vec2(root.x, root.z) / static_cast<float>(n);
         const double a = (c.start_facing() + c.heading()) * std::numbers::pi / 180.0;
         facing += glm::vec2(static_cast<float>(std::sin(a)), static_cast<float>(std::cos(a)));
@@ -288,7 +288,7 @@ void ViewerApp::place_characters(double dt) {
     const float k = snap ? 1.0f : static_cast<float>(1.0 - std::exp(-dt / kPlacementSeconds));
     for (int i = 0; i < n; ++i) {
         const float lane = (static_cast<float>(i) - 0.5f * static_cast<float>(n - 1)) * kSpacing;
-        const glm::vec3 root = to_glm(simulation_.character(i).positions()[0]);
+        const glm::vec3 root = to_glm(simulation_.character(i).root_position());
         const glm::vec2 target = centre + lane * lane_axis - glm::vec2(root.x, root.z);
         glm::vec3& p = placements_[static_cast<std::size_t>(i)];
         p += k * (glm::vec3(target.x, 0.0f, target.y) - p);
@@ -399,7 +399,7 @@ Bounds ViewerApp::shown_bounds() const {
                 b.hi, q + glm::vec3(0.15f, 0.45f,
                                     0.15f));  // the head above its joint, the label above that
         }
-        const glm::vec3 root = to_glm(c.positions()[0]) + x;
+        const glm::vec3 root = to_glm(c.root_position()) + x;
         b.lo = glm::min(
             b.lo,
             root -
@@ -728,7 +728,7 @@ void ViewerApp::render(int w, int h) {
         const Vec3& head = c.positions().back();
         glm::vec2 at;
         const glm::vec3 above(static_cast<float>(head.x()) + d.offset.x,
-                              static_cast<float>(c.positions()[0].y()) + 0.95f,
+                              static_cast<float>(c.root_position().y()) + 0.95f,
                               static_cast<float>(head.z()) + d.offset.z);
         if (s < kMaxSeries && project_to_pixels(vp, above, w, h, at))
             view_.label_at[static_cast<std::size_t>(s)] = {at.x, at.y};
@@ -821,7 +821,7 @@ glm::mat4 ViewerApp::view_projection(int w, int h) const {
 
 void ViewerApp::render_tile(int i, int x, int y, int w, int h) {
     const Character& c = simulation_.character(i);
-    const Vec3& root = c.positions()[0];
+    const Vec3& root = c.root_position();
     const glm::vec3 centre(static_cast<float>(root.x()), static_cast<float>(root.y()) - 0.1f,
                            static_cast<float>(root.z()));
     const float yaw = 1.5708f, pitch = 0.12f, distance = 4.6f;

@@ -94,15 +94,21 @@ CapsuleDetail capsule_detail(double radius, BodyDetail detail) {
     return coarse ? CapsuleDetail{4, 1, 1} : CapsuleDetail{6, 2, 2};
 }
 
+// The body's left-right axis in the rest pose, and another for bones that lie along it.
+struct BodyAxes {
+    Vec3 lateral, other;
+};
+
 // A capsule from a (radius r0) to b (radius r1), `width` times wider along the body's left-right
-// axis (x in the rest pose) than across it; the position along the axis chooses the weights:
+// axis (axes.lateral) than across it; the position along the axis chooses the weights:
 // near b it blends into `child`'s bone, near a into `parent_of_driver`'s (-1: none).
 void add_capsule(BodyMesh& mesh, const Vec3& a, const Vec3& b, double r0, double r1, double width,
-                 int driver, int parent_of_driver, int child, BodyDetail body_detail) {
+                 int driver, int parent_of_driver, int child, BodyDetail body_detail,
+                 const BodyAxes& axes) {
     const Vec3 axis = b - a;
     const double len = axis.norm();
     const Vec3 d = axis / len;
-    const Vec3 helper = std::abs(d.x()) < 0.9 ? Vec3::UnitX() : Vec3::UnitY();
+    const Vec3 helper = std::abs(d.dot(axes.lateral)) < 0.9 ? axes.lateral : axes.other;
     const Vec3 u = (helper - helper.dot(d) * d).normalized(),
                v = d.cross(u);  // u: across the body when the bone is not
     // Thin bones (hands, fingers, toes: a few pixels across) get fewer vertices around and along:
@@ -158,7 +164,8 @@ struct TrunkBone {
 // fraction f along bone k moves with bone k, blended linearly towards the bone before it
 // (f < 1/2) or after it (f > 1/2), so the tube bends smoothly and shows no seam where they meet;
 // the bottom cap (the pelvis) moves with `below`, the first bone's parent (the root).
-void add_trunk(BodyMesh& mesh, const std::vector<TrunkBone>& bones, int below, BodyDetail detail) {
+void add_trunk(BodyMesh& mesh, const std::vector<TrunkBone>& bones, int below, BodyDetail detail,
+               const BodyAxes& axes) {
     const bool coarse = detail == BodyDetail::kCoarse;
     const int kAround = coarse ? 8 : 12, kPerBone = coarse ? 2 : 3, kCap = coarse ? 2 : 3;
     struct Ring {
@@ -229,8 +236,7 @@ void add_trunk(BodyMesh& mesh, const std::vector<TrunkBone>& bones, int below, B
     }
     const std::uint32_t base = static_cast<std::uint32_t>(mesh.vertices.size());
     for (const Ring& r : rings) {
-        const Vec3 u = (Vec3::UnitX() - Vec3::UnitX().dot(r.d) * r.d).normalized(),
-                   v = r.d.cross(u);
+        const Vec3 u = (axes.lateral - axes.lateral.dot(r.d) * r.d).normalized(), v = r.d.cross(u);
         const double radial_part = std::sqrt(std::max(0.0, 1.0 - r.axial * r.axial));
         for (int k = 0; k < kAround; ++k) {
             const double theta = 2 * std::numbers::pi * k / kAround;
@@ -264,7 +270,8 @@ void add_sphere(BodyMesh& mesh, const Vec3& centre, double r, int joint, BodyDet
 
 // A segment of joint `driver`'s bone from a to b (the trunk's bones are gathered into `trunk`).
 void add_bone(BodyMesh& mesh, std::vector<TrunkBone>& trunk, const Skeleton& s, const Vec3& a,
-              const Vec3& b, int driver, int parent_of_driver, int child, BodyDetail detail) {
+              const Vec3& b, int driver, int parent_of_driver, int child, BodyDetail detail,
+              const BodyAxes& axes) {
     const double len = (b - a).norm();
     const BoneShape* shape = body_shape(s, driver);
     if (shape && shape->kind == BoneShape::kTrunk) {
@@ -278,7 +285,19 @@ void add_bone(BodyMesh& mesh, std::vector<TrunkBone>& trunk, const Skeleton& s, 
     const double fallback = std::clamp(0.12 * len, 0.02, 0.06);
     add_capsule(mesh, a, b, shape ? shape->start_radius : fallback,
                 shape ? shape->end_radius : fallback, shape ? shape->width : 1.0, driver,
-                parent_of_driver, child, detail);
+                parent_of_driver, child, detail, axes);
+}
+
+// The rest pose's axis nearest the body's left-right line (from hip to hip; x when the rig has no
+// hips), and the next axis, for bones along it.
+BodyAxes body_axes(const Skeleton& s, const std::vector<Vec3>& rest) {
+    const int l = s.rig().joint(Role::kLeftHip), r = s.rig().joint(Role::kRightHip);
+    int k = 0;
+    if (l >= 0 && r >= 0)
+        (rest[static_cast<std::size_t>(l)] - rest[static_cast<std::size_t>(r)])
+            .cwiseAbs()
+            .maxCoeff(&k);
+    return {Vec3::Unit(k), Vec3::Unit((k + 1) % 3)};
 }
 
 }  // namespace
@@ -357,13 +376,19 @@ const BoneShape* body_shape(const Skeleton& s, int joint) {
 BodyMesh body_mesh_build(const Skeleton& s, const std::vector<Vec3>& rest,
                          const std::vector<Vec3>& rest_ends, BodyDetail detail) {
     BodyMesh mesh;
+    const BodyAxes axes = body_axes(s, rest);
     std::vector<TrunkBone> trunk;
     std::vector<int> child_count(static_cast<std::size_t>(s.joint_count()), 0);
     for (int j = 1; j < s.joint_count(); ++j) ++child_count[static_cast<std::size_t>(s.parent(j))];
     // Bone p runs from its joint to each child's: the segment p -> j moves with joint p; near j
     // it blends into j's own bone when j continues the chain, near p into p's parent's bone.
+    // Joints above the rig's root (a BVH's static root under the hips) carry no body.
+    std::vector<bool> above_root(static_cast<std::size_t>(s.joint_count()), false);
+    for (int j = s.parent(rig_root_joint(s)); j >= 0; j = s.parent(j))
+        above_root[static_cast<std::size_t>(j)] = true;
     for (int j = 1; j < s.joint_count(); ++j) {
         const int p = s.parent(j);
+        if (above_root[static_cast<std::size_t>(p)]) continue;
         if ((rest[j] - rest[p]).norm() < 1e-3)
             continue;        // e.g. root to the hip joints, which start at the root
         bool drawn = false;  // children that all start at the bone's end (thorax: the neck and both
@@ -372,24 +397,24 @@ BodyMesh body_mesh_build(const Skeleton& s, const std::vector<Vec3>& rest,
             drawn = s.parent(k) == p && (rest[k] - rest[j]).norm() < 1e-4;
         if (drawn) continue;
         add_bone(mesh, trunk, s, rest[p], rest[j], p, s.parent(p),
-                 child_count[static_cast<std::size_t>(j)] > 0 ? j : -1, detail);
+                 child_count[static_cast<std::size_t>(j)] > 0 ? j : -1, detail, axes);
     }
     int e = 0;
     for (int j = 0; j < s.joint_count(); ++j) {
         if (!s.has_end_site(j)) continue;
         const Vec3& b = rest_ends[static_cast<std::size_t>(e++)];
         if ((b - rest[j]).norm() < 1e-3) continue;
-        add_bone(mesh, trunk, s, rest[j], b, j, s.parent(j), -1, detail);
+        add_bone(mesh, trunk, s, rest[j], b, j, s.parent(j), -1, detail, axes);
     }
     if (!trunk.empty())
-        add_trunk(mesh, trunk, s.parent(trunk.front().joint),
-                  detail);  // bones in skeleton order: from the pelvis up
+        add_trunk(mesh, trunk, s.parent(trunk.front().joint), detail,
+                  axes);  // bones in skeleton order: from the pelvis up
     for (const Bridge& b : kBridges) {
         const int from = s.rig().joint(b.from), to = s.rig().joint(b.to),
                   driver = s.rig().joint(b.driver);
         if (from >= 0 && to >= 0 && driver >= 0 && (rest[to] - rest[from]).norm() > 1e-3)
-            add_capsule(mesh, rest[from], rest[to], b.radius, b.radius, 1.0, driver, -1, -1,
-                        detail);
+            add_capsule(mesh, rest[from], rest[to], b.radius, b.radius, 1.0, driver, -1, -1, detail,
+                        axes);
     }
     return mesh;
 }
