@@ -19,6 +19,8 @@ option(TDBN_BUILD_BENCH "Build the benchmarks (bench/)" ${TDBN_BUILD_TESTS})
 option(TDBN_BUILD_VIEWER "Build tdbn-viewer (GLFW, OpenGL, Dear ImGui, OSMesa)" ON)
 set(TDBN_ARCH "x86-64-v3" CACHE STRING "Value for -march (empty: compiler default). Models are byte-reproducible for one value.")
 set(TDBN_CMU_DIR "${PROJECT_SOURCE_DIR}/../shared/data/cmu" CACHE PATH "CMU data used by tests and benchmarks when present")
+set(TDBN_BANDAI_DIR "${PROJECT_SOURCE_DIR}/../shared/data/bandai" CACHE PATH
+    "Bandai Namco locomotion BVH used by tests and benchmarks when present")
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3 REQUIRED)

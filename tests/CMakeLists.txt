@@ -106,6 +106,10 @@ if(NOT TDBN_SANITIZE)
 endif()
 add_test(NAME data_description COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/data_description.sh $<TARGET_FILE:tdbn> ${CMAKE_CURRENT_SOURCE_DIR}/fixtures ${TDBN_CMU_DIR})
 set_tests_properties(data_description PROPERTIES LABELS "slow;no-sanitizer")
+# A BVH rig from the command line alone: the Bandai Namco walk and run of one style, by glob.
+add_test(NAME bandai_bvh COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/bandai_bvh.sh $<TARGET_FILE:tdbn>
+                                ${PROJECT_SOURCE_DIR}/configs ${TDBN_BANDAI_DIR})
+set_tests_properties(bandai_bvh PROPERTIES LABELS "slow;no-sanitizer")
 
 # Locomotion on the bundled models: travel, planted feet, steering, 10,000 random steps, and a
 # step that allocates nothing.

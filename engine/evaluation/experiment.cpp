@@ -12,6 +12,7 @@
 #include "core/atomic_file.h"
 #include "core/child_process.h"
 #include "core/text_scanner.h"
+#include "metrics/gait_cycles.h"
 #include "metrics/leg_hesitation.h"
 #include "metrics/prediction_error.h"
 #include "mocap/motion_convert.h"
@@ -288,6 +289,13 @@ void measure_in_place(RunResult& r, const GaitModel& model, const Context& ctx) 
     r.stability =
         stability_measure(*ctx.skeleton, cycled, cycling, ctx.data.cycle_amplitude, ctx.data.rules);
     r.hesitation_steps = longest_leg_hesitation(*ctx.skeleton, cycled);
+    // Cadence: each gait held alone from the seed, its stride period after the first 60 steps.
+    r.stride_period.clear();
+    for (int g = 0; g < ctx.gaits.count(); ++g) {
+        Motion held = generate_motion(model, std::vector<GaitCommand>(360, GaitCommand::single(g)));
+        held.values = held.values.rightCols(300).eval();
+        r.stride_period.push_back(stride_period_steps(*ctx.skeleton, held));
+    }
     if (ctx.held_out.size() > 0)
         if (auto e = heldout_prediction_error(model, ctx.held_out.motions, ctx.held_out.gait))
             r.heldout_error = e.value();

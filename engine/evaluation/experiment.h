@@ -78,6 +78,7 @@ struct RunResult {
     double heldout_error = kNotMeasured;
     RecognitionFigures recognition;  // the model's own analysis of the held-out clips (in place)
     double hesitation_steps = kNotMeasured;  // longest still leg in the stability run (in place)
+    std::vector<double> stride_period;  // per gait held alone (300 steps after 60), model steps
     // On the ground (synthesis/locomotion.h: the model's default travel, feet planted by IK):
     FootSkating ground_skating;        // the forward test placed on the ground
     std::vector<double> ground_speed;  // per gait of the forward test, m/s

@@ -79,6 +79,15 @@ std::vector<RunMetric> run_metrics(const ExperimentResults& r) {
             {"speed_" + r.gaits.names[g] + "_m_s", "m/s",
              "net ground speed while " + r.gaits.names[g] + " is commanded in " + fwd,
              [g](const RunResult& x) { return g < x.speed.size() ? x.speed[g] : kNotMeasured; }});
+    for (std::size_t g = 0; g < r.gaits.names.size(); ++g)
+        m.push_back({"stride_period_" + r.gaits.names[g] + "_steps", "steps",
+                     "stride period with " + r.gaits.names[g] +
+                         " held alone (300 steps after the first 60)",
+                     [g](const RunResult& x) {
+                         return g < x.stride_period.size() && x.stride_period[g] > 0
+                                    ? x.stride_period[g]
+                                    : kNotMeasured;
+                     }});
     m.push_back({"heading_drift_deg", "deg", "heading turned over " + fwd + " (root motion)",
                  [](const RunResult& x) { return x.heading_drift; }});
     const std::vector<RunMetric> ground = {

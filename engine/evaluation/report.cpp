@@ -255,7 +255,9 @@ void stability(std::ostringstream& md, const Ctx& c) {
     const ExperimentResults& r = c.r;
     md << "\n## Stability: " << r.options.stability_steps << " steps, the command cycling through "
        << r.gaits.listed() << " every " << r.options.stability_period << " steps\n\n";
-    md << "Amplitude of every lfoot/rfoot RX stride (cut at the femur RX peaks of the same leg) "
+    md << "Amplitude of every stride of each ankle's flexion angle (cut at the flexion peaks of "
+          "the "
+          "hip of the same leg) "
           "against the training data's mean ("
        << fmt("%.1f", r.data.cycle_amplitude)
        << " degrees). Settled strides begin at least one stride of the slowest gait ("
@@ -281,6 +283,32 @@ void stability(std::ostringstream& md, const Ctx& c) {
            << n << " | " << pm(c.stat("cycle_min", kAllVariants[i]), "%.2fx") << " | "
            << pm(c.stat("cycle_max", kAllVariants[i]), "%.2fx") << " | "
            << fmt("%.1f%%", 100 * within.mean) << " ± " << fmt("%.1f%%", 100 * within.sd) << " |\n";
+    }
+}
+
+// The stride period of each gait held alone against the data's (the cadence the model keeps).
+void cadence(std::ostringstream& md, const Ctx& c) {
+    const ExperimentResults& r = c.r;
+    md << "\n## Cadence: stride period per gait\n\nEach gait commanded alone for 360 steps from "
+          "the seed; the stride period (autocorrelation of the hips' flexion) over the last 300, "
+          "in steps at "
+       << fmt("%g", r.config.data.fps / r.config.model.frame_step)
+       << " Hz, against the training clips' median (ratio in "
+       << "brackets).\n\n| variant |";
+    for (const std::string& g : r.gaits.names) md << " " << g << " |";
+    md << "\n|---|";
+    for (std::size_t g = 0; g < r.gaits.names.size(); ++g) md << "---|";
+    md << "\n| training data |";
+    for (double p : r.data.stride_period) md << " " << fmt("%.1f", p) << " |";
+    md << "\n";
+    for (int i = 0; i < 4; ++i) {
+        md << "| " << variant_label(kAllVariants[i]) << " |";
+        for (std::size_t g = 0; g < r.gaits.names.size(); ++g) {
+            const Stat s = c.stat("stride_period_" + r.gaits.names[g] + "_steps", kAllVariants[i]);
+            md << " " << pm(s, "%.1f") << " (" << fmt("%.2fx", s.mean / r.data.stride_period[g])
+               << ") |";
+        }
+        md << "\n";
     }
 }
 
@@ -547,6 +575,7 @@ std::string experiment_report_markdown(const ExperimentResults& r,
     table1(md, c);
     responsiveness(md, c);
     stability(md, c);
+    cadence(md, c);
     foot_skating(md, c);
     root_motion(md, c);
     on_the_ground(md, c);
