@@ -271,9 +271,8 @@ void add_sphere(BodyMesh& mesh, const Vec3& centre, double r, int joint, BodyDet
 // A segment of joint `driver`'s bone from a to b (the trunk's bones are gathered into `trunk`).
 void add_bone(BodyMesh& mesh, std::vector<TrunkBone>& trunk, const Skeleton& s, const Vec3& a,
               const Vec3& b, int driver, int parent_of_driver, int child, BodyDetail detail,
-              const BodyAxes& axes) {
+              const BodyAxes& axes, const BoneShape* shape) {
     const double len = (b - a).norm();
-    const BoneShape* shape = body_shape(s, driver);
     if (shape && shape->kind == BoneShape::kTrunk) {
         trunk.push_back({a, b, shape->start_radius, shape->end_radius, shape->width, driver});
         return;
@@ -367,7 +366,10 @@ BodySegment body_segment(const Skeleton& s, int j) {
 }
 
 const BoneShape* body_shape(const Skeleton& s, int joint) {
-    const BodySegment segment = body_segment(s, joint);
+    return segment_shape(body_segment(s, joint));
+}
+
+const BoneShape* segment_shape(BodySegment segment) {
     for (const BoneShape& shape : body_shapes())
         if (shape.segment == segment) return &shape;
     return nullptr;
@@ -386,6 +388,12 @@ BodyMesh body_mesh_build(const Skeleton& s, const std::vector<Vec3>& rest,
     std::vector<bool> above_root(static_cast<std::size_t>(s.joint_count()), false);
     for (int j = s.parent(rig_root_joint(s)); j >= 0; j = s.parent(j))
         above_root[static_cast<std::size_t>(j)] = true;
+    const int pelvis = s.rig().joint(Role::kPelvis), spine = s.rig().joint(Role::kSpine);
+    // A bone blends into its parent's near its start, unless the parent carries no body.
+    const auto blend_parent = [&](int j) {
+        const int p = s.parent(j);
+        return p >= 0 && above_root[static_cast<std::size_t>(p)] ? -1 : p;
+    };
     for (int j = 1; j < s.joint_count(); ++j) {
         const int p = s.parent(j);
         if (above_root[static_cast<std::size_t>(p)]) continue;
@@ -396,18 +404,33 @@ BodyMesh body_mesh_build(const Skeleton& s, const std::vector<Vec3>& rest,
         for (int k = 1; k < j && !drawn; ++k)
             drawn = s.parent(k) == p && (rest[k] - rest[j]).norm() < 1e-4;
         if (drawn) continue;
-        add_bone(mesh, trunk, s, rest[p], rest[j], p, s.parent(p),
-                 child_count[static_cast<std::size_t>(j)] > 0 ? j : -1, detail, axes);
+        // The pelvis's bone up to the spine (a BVH's Hips -> Spine) is the lower back; its other
+        // bones (to the hips) are thin; ASF skeletons start both at the pelvis.
+        const bool lower_back = p == pelvis && (j == spine || rig_chain(s, j, spine).size() > 1);
+        add_bone(mesh, trunk, s, rest[p], rest[j], p, blend_parent(p),
+                 child_count[static_cast<std::size_t>(j)] > 0 ? j : -1, detail, axes,
+                 lower_back ? segment_shape(BodySegment::kLowerBack) : body_shape(s, p));
     }
     int e = 0;
     for (int j = 0; j < s.joint_count(); ++j) {
         if (!s.has_end_site(j)) continue;
         const Vec3& b = rest_ends[static_cast<std::size_t>(e++)];
-        if ((b - rest[j]).norm() < 1e-3) continue;
-        add_bone(mesh, trunk, s, rest[j], b, j, s.parent(j), -1, detail, axes);
+        if ((b - rest[j]).norm() < 1e-3) {
+            // A head whose end site is at its joint (Bandai's): a head's length on along the neck.
+            const int neck = s.parent(j);
+            const BoneShape* head = segment_shape(BodySegment::kHead);
+            if (j == s.rig().joint(Role::kHead) && neck >= 0 && head &&
+                (rest[j] - rest[neck]).norm() > 1e-3)
+                add_bone(mesh, trunk, s, rest[j],
+                         rest[j] + 0.12 * (rest[j] - rest[neck]).normalized(), j, neck, -1, detail,
+                         axes, head);
+            continue;
+        }
+        add_bone(mesh, trunk, s, rest[j], b, j, blend_parent(j), -1, detail, axes,
+                 body_shape(s, j));
     }
     if (!trunk.empty())
-        add_trunk(mesh, trunk, s.parent(trunk.front().joint), detail,
+        add_trunk(mesh, trunk, blend_parent(trunk.front().joint), detail,
                   axes);  // bones in skeleton order: from the pelvis up
     for (const Bridge& b : kBridges) {
         const int from = s.rig().joint(b.from), to = s.rig().joint(b.to),

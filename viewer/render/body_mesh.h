@@ -73,6 +73,8 @@ struct BoneShape {
 const std::vector<BoneShape>& body_shapes();
 // The shape of joint `joint`'s bone, or nullptr when the table has none.
 const BoneShape* body_shape(const Skeleton& skeleton, int joint);
+// The table's shape for `segment`, or nullptr.
+const BoneShape* segment_shape(BodySegment segment);
 
 // How finely the body is divided: full, or coarse (about a third of the triangles) for a body
 // drawn small, where software GL would spend its time setting up triangles of a few pixels.
