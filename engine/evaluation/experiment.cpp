@@ -188,8 +188,11 @@ Result<Context> context_build(const TrainingSet& set, const ClipSet& held_out,
         d.stride_period.push_back(median(periods));
     }
     d.rules = cadence_rules(d.stride_period);
-    auto recogniser = gait_recogniser_fit(skel, per_gait, d.rules.recogniser_window);
-    if (!recogniser) return recogniser.error();
+    auto recogniser =
+        gait_recogniser_fit(skel, per_gait, d.rules.recogniser_window, {}, ctx.gaits.names);
+    if (!recogniser)
+        return Error{recogniser.error().message +
+                     " (its training clips, config data.gaits[].clips, at the model's step rate)"};
     ctx.recogniser = recogniser.value();
     double amp_sum = 0, frames_total = 0;
     int amp_n = 0;

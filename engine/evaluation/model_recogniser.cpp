@@ -48,7 +48,8 @@ Result<ModelRecogniser> model_recogniser_fit(const GaitModel& m, const std::stri
         std::sort(p.begin(), p.end());
         periods.push_back(p.empty() ? -1 : p[p.size() / 2]);
     }
-    auto r = gait_recogniser_fit(m.skeleton, per_gait, cadence_rules(periods).recogniser_window);
+    auto r = gait_recogniser_fit(m.skeleton, per_gait, cadence_rules(periods).recogniser_window, {},
+                                 m.gaits.names);
     if (!r) return r.error();
     out.recogniser = std::move(r).value();
     return out;

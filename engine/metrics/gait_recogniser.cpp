@@ -29,7 +29,8 @@ std::vector<std::string> recogniser_channels_default(const Skeleton& s) {
 
 Result<GaitRecogniser> gait_recogniser_fit(const Skeleton& s,
                                            const std::vector<std::vector<Motion>>& per_gait,
-                                           int window, const std::vector<std::string>& chosen) {
+                                           int window, const std::vector<std::string>& chosen,
+                                           const std::vector<std::string>& gait_names) {
     const std::vector<std::string> channels =
         chosen.empty() ? recogniser_channels_default(s) : chosen;
     if (auto st = rig_require(s,
@@ -56,7 +57,8 @@ Result<GaitRecogniser> gait_recogniser_fit(const Skeleton& s,
             for (int t = window; t < m.frame_count(); ++t)
                 features[g].push_back(window_feature(r, m, t));
         if (features[g].empty())
-            return Error{"the gait recogniser needs a clip of gait " + std::to_string(g) +
+            return Error{"the gait recogniser needs a clip of gait " +
+                         (g < gait_names.size() ? "'" + gait_names[g] + "'" : std::to_string(g)) +
                          " longer than its window (" + std::to_string(window) + " steps)"};
     }
     Eigen::VectorXd var = Eigen::VectorXd::Zero(n);

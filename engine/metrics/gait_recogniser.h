@@ -32,12 +32,14 @@ struct GaitRecogniser {
 };
 
 // Fits on clips of each gait (motions_per_gait[g]: the clips of gait g, at the step rate).
-// Fails naming the gait when a gait has no clip longer than the window, or naming the channel
-// when the skeleton lacks one of `channels` (empty: recogniser_channels_default).
+// Fails naming the gait (by `gait_names[g]` when given, else its index) when a gait has no clip
+// longer than the window, or naming the channel when the skeleton lacks one of `channels`
+// (empty: recogniser_channels_default).
 Result<GaitRecogniser> gait_recogniser_fit(const Skeleton& skeleton,
                                            const std::vector<std::vector<Motion>>& motions_per_gait,
                                            int window,
-                                           const std::vector<std::string>& channels = {});
+                                           const std::vector<std::string>& channels = {},
+                                           const std::vector<std::string>& gait_names = {});
 
 // Per frame: -1 before the window is full, else the gait index.
 std::vector<int> gait_recognise(const GaitRecogniser& recogniser, const Motion& motion);
