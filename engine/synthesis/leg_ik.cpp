@@ -107,11 +107,19 @@ void knee_for_reach(const Skeleton& s, const LegChain& leg, double reach, std::s
     distance(angle);
 }
 
-// Turns the foot about the ankle, on its own channels, so the toe reaches `target` (damped least
-// squares; with the ankle in place the toe only moves on a sphere about it, which the foot's two
-// or three rotations cover).
-double polish(const Skeleton& s, const LegChain& leg, const Vec3& target, std::span<double> frame,
-              std::span<Vec3> p, std::span<Mat3> r) {
+// The point `offset` (metres, in the toe joint's frame) of the foot: the toe joint (zero) or the
+// toe tip.
+Vec3 foot_point(const LegChain& leg, const Vec3& offset, std::span<const Vec3> p,
+                std::span<const Mat3> r) {
+    const std::size_t toe = static_cast<std::size_t>(leg.toe);
+    return p[toe] + r[toe] * offset;
+}
+
+// Turns the foot about the ankle, on its own channels, so its point `offset` (foot_point)
+// reaches `target` (damped least squares; with the ankle in place the point only moves on a
+// sphere about it, which the foot's two or three rotations cover).
+double polish(const Skeleton& s, const LegChain& leg, const Vec3& target, const Vec3& offset,
+              std::span<double> frame, std::span<Vec3> p, std::span<Mat3> r) {
     constexpr int kMaxDofs = 6;
     std::array<int, kMaxDofs> channels{};
     int n = 0;
@@ -122,14 +130,14 @@ double polish(const Skeleton& s, const LegChain& leg, const Vec3& target, std::s
     for (int d = 0; d < n; ++d)
         pose[static_cast<std::size_t>(d)] =
             frame[static_cast<std::size_t>(channels[static_cast<std::size_t>(d)])];
-    Vec3 e = target - p[static_cast<std::size_t>(leg.toe)];
+    Vec3 e = target - foot_point(leg, offset, p, r);
     for (int iteration = 0; iteration < 8 && e.norm() > 1e-4; ++iteration) {
         for (int d = 0; d < n; ++d) {
             const std::size_t c = static_cast<std::size_t>(channels[static_cast<std::size_t>(d)]);
             const double saved = frame[c];
             frame[c] = saved + 0.25;
             chain_fk(s, leg, frame, p, r);
-            jacobian.col(d) = (p[static_cast<std::size_t>(leg.toe)] - (target - e)) / 0.25;
+            jacobian.col(d) = (foot_point(leg, offset, p, r) - (target - e)) / 0.25;
             frame[c] = saved;
         }
         const auto J = jacobian.leftCols(n);
@@ -143,9 +151,42 @@ double polish(const Skeleton& s, const LegChain& leg, const Vec3& target, std::s
                 pose[static_cast<std::size_t>(d)]);
         }
         chain_fk(s, leg, frame, p, r);
-        e = target - p[static_cast<std::size_t>(leg.toe)];
+        e = target - foot_point(leg, offset, p, r);
     }
     return e.norm();
+}
+
+// Bends the knee and swings the hip so the ankle reaches `ankle_target`, then turns the foot
+// back to the world orientation `foot_world` (as near as its channels allow).
+void place_ankle(const Skeleton& s, const LegChain& leg, const Vec3& ankle_target,
+                 const Mat3& foot_world, std::span<double> frame, std::span<Vec3> p,
+                 std::span<Mat3> r) {
+    const std::size_t femur = static_cast<std::size_t>(leg.femur),
+                      tibia = static_cast<std::size_t>(leg.tibia),
+                      foot = static_cast<std::size_t>(leg.foot);
+    const Vec3 hip = p[femur];
+    const double thigh = (p[tibia] - hip).norm(), shin = (p[foot] - p[tibia]).norm();
+    const double reach =
+        std::clamp((ankle_target - hip).norm(), std::abs(thigh - shin) + 1e-4, thigh + shin - 1e-4);
+    knee_for_reach(s, leg, reach, frame, p, r);
+
+    // Swing the femur so the hip-to-ankle line points at the ankle's target.
+    const Mat3 swing = rotation_between(p[foot] - hip, ankle_target - hip);
+    const Mat3& parent = r[static_cast<std::size_t>(s.parent(leg.femur))];
+    const Mat3& axis = s.axis(leg.femur);
+    set_joint_rotation(s, leg.femur,
+                       axis.transpose() * parent.transpose() * swing * r[femur] * axis, frame);
+    chain_fk(s, leg, frame, p, r);
+
+    // The foot back to its orientation in the pose (as near as its channels allow).
+    const JointEuler fe = joint_euler(s, leg.foot);
+    if (fe.count == 3)
+        set_joint_rotation(s, leg.foot,
+                           s.axis(leg.foot).transpose() *
+                               r[static_cast<std::size_t>(s.parent(leg.foot))].transpose() *
+                               foot_world * s.axis(leg.foot),
+                           frame);
+    chain_fk(s, leg, frame, p, r);
 }
 
 }  // namespace
@@ -177,6 +218,7 @@ Result<std::array<LegChain, 2>> leg_chains_find(const Skeleton& s) {
         leg.path_length = static_cast<int>(path.size());
         std::copy(path.begin(), path.end(), leg.path.begin());
         leg.knee_channel = rig_flexion_channel(s, leg.tibia);
+        leg.toe_channel = rig_flexion_channel(s, leg.toe);
         if (joint_euler(s, leg.femur).count != 3 || leg.knee_channel < 0)
             return Error{"skeleton '" + s.name() + "': leg IK needs three rotations on " +
                          s.joint_name(leg.femur) + " and one on " + s.joint_name(leg.tibia)};
@@ -184,42 +226,69 @@ Result<std::array<LegChain, 2>> leg_chains_find(const Skeleton& s) {
         for (std::size_t i = 1; i < path.size() && path[i - 1] != leg.foot; ++i)
             length += s.offset(path[i]).norm();
         leg.length_m = length * s.metres_per_unit();
+        int children = 0, child = -1;
+        for (int j = leg.toe + 1; j < s.joint_count(); ++j)
+            if (s.parent(j) == leg.toe) ++children, child = j;
+        leg.tip = s.has_end_site(leg.toe) ? s.end_site(leg.toe)
+                  : children == 1         ? s.offset(child)
+                                          : Vec3::Zero();
     }
     return legs;
 }
 
+Vec3 leg_toe_tip(const Skeleton& s, const LegChain& leg, std::span<const Vec3> p,
+                 std::span<const Mat3> r) {
+    return foot_point(leg, leg.tip * s.metres_per_unit(), p, r);
+}
+
 double leg_ik_solve(const Skeleton& s, const LegChain& leg, const Vec3& toe_target,
                     std::span<double> frame, std::span<Vec3> p, std::span<Mat3> r) {
-    const std::size_t femur = static_cast<std::size_t>(leg.femur),
-                      tibia = static_cast<std::size_t>(leg.tibia),
-                      foot = static_cast<std::size_t>(leg.foot),
+    const std::size_t foot = static_cast<std::size_t>(leg.foot),
                       toe = static_cast<std::size_t>(leg.toe);
     const Mat3 foot_world = r[foot];
-    const Vec3 ankle_target = toe_target + (p[foot] - p[toe]);
-    const Vec3 hip = p[femur];
-    const double thigh = (p[tibia] - hip).norm(), shin = (p[foot] - p[tibia]).norm();
-    const double reach =
-        std::clamp((ankle_target - hip).norm(), std::abs(thigh - shin) + 1e-4, thigh + shin - 1e-4);
-    knee_for_reach(s, leg, reach, frame, p, r);
+    place_ankle(s, leg, toe_target + (p[foot] - p[toe]), foot_world, frame, p, r);
+    return polish(s, leg, toe_target, Vec3::Zero(), frame, p, r);
+}
 
-    // Swing the femur so the hip-to-ankle line points at the ankle's target.
-    const Mat3 swing = rotation_between(p[foot] - hip, ankle_target - hip);
-    const Mat3& parent = r[static_cast<std::size_t>(s.parent(leg.femur))];
-    const Mat3& axis = s.axis(leg.femur);
-    set_joint_rotation(s, leg.femur,
-                       axis.transpose() * parent.transpose() * swing * r[femur] * axis, frame);
-    chain_fk(s, leg, frame, p, r);
+double leg_ik_solve_foot(const Skeleton& s, const LegChain& leg, const Vec3& ankle_target,
+                         const Vec3& point_target, std::span<double> frame, std::span<Vec3> p,
+                         std::span<Mat3> r, FootPoint point) {
+    const std::size_t foot = static_cast<std::size_t>(leg.foot);
+    const Vec3 offset =
+        point == FootPoint::kToeTip ? Vec3(leg.tip * s.metres_per_unit()) : Vec3(Vec3::Zero());
+    // The pose's foot turned by the shortest arc that points its ankle-to-point line at the
+    // targets': the start of the polish, so the foot keeps its roll.
+    const Vec3 from = foot_point(leg, offset, p, r);
+    const Mat3 foot_world = rotation_between(from - p[foot], point_target - ankle_target) * r[foot];
+    place_ankle(s, leg, ankle_target, foot_world, frame, p, r);
+    const double miss = polish(s, leg, point_target, offset, frame, p, r);
+    return std::max(miss, (p[foot] - ankle_target).norm());
+}
 
-    // The foot back to its orientation in the pose (as near as its channels allow), then polished.
-    const JointEuler fe = joint_euler(s, leg.foot);
-    if (fe.count == 3)
-        set_joint_rotation(s, leg.foot,
-                           s.axis(leg.foot).transpose() *
-                               r[static_cast<std::size_t>(s.parent(leg.foot))].transpose() *
-                               foot_world * s.axis(leg.foot),
-                           frame);
-    chain_fk(s, leg, frame, p, r);
-    return polish(s, leg, toe_target, frame, p, r);
+double leg_toe_lift(const Skeleton& s, const LegChain& leg, double floor_y, std::span<double> frame,
+                    std::span<Vec3> p, std::span<Mat3> r) {
+    const auto below = [&] { return floor_y - leg_toe_tip(s, leg, p, r).y(); };
+    const int c = leg.toe_channel;
+    if (c < 0 || below() <= 0) return std::max(0.0, below());
+    const std::size_t k = static_cast<std::size_t>(c);
+    const double pose = frame[k];
+    const auto height = [&](double angle) {
+        frame[k] = angle;
+        chain_fk(s, leg, frame, p, r);
+        return leg_toe_tip(s, leg, p, r).y();
+    };
+    double angle = pose;
+    for (int iteration = 0; iteration < 8; ++iteration) {
+        const double f = floor_y - height(angle);
+        if (f <= 1e-5) break;
+        const double slope = (height(angle + 0.5) - height(angle - 0.5)) / 1.0;
+        if (std::abs(slope) < 1e-6) break;
+        const double next = clamp_to_limit(s, c, angle + std::clamp(f / slope, -30.0, 30.0), pose);
+        if (next == angle) break;
+        angle = next;
+    }
+    height(angle);
+    return std::max(0.0, below());
 }
 
 }  // namespace tdbn

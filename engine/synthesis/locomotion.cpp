@@ -5,6 +5,7 @@
 #include <numbers>
 
 #include "mocap/forward_kinematics.h"
+#include "synthesis/gait_generator.h"
 
 namespace tdbn {
 namespace {
@@ -25,6 +26,19 @@ Vec3 to_heading_frame(const Vec3& v, double heading_degrees) {
 Vec3 rotate_about_y(const Vec3& v, double degrees) {
     const double a = degrees / kDeg, c = std::cos(a), s = std::sin(a);
     return {c * v.x() + s * v.z(), v.y(), -s * v.x() + c * v.z()};
+}
+
+// The toe tip of a foot lying flat with its ankle at `ankle` (heel height), `length` from the
+// ankle to the tip, pointing along the horizontal unit `forward`: on the floor (height 0).
+Vec3 flat_tip(const Vec3& ankle, const Vec3& forward, double length) {
+    const double drop = std::min(ankle.y(), length);
+    return ankle + forward * std::sqrt(length * length - drop * drop) - Vec3(0, drop, 0);
+}
+
+// The horizontal unit direction of `v`, or +z when it is vertical.
+Vec3 horizontal_direction(const Vec3& v) {
+    const Vec3 h(v.x(), 0, v.z());
+    return h.norm() > 1e-9 ? Vec3(h.normalized()) : Vec3(Vec3::UnitZ());
 }
 
 }  // namespace
@@ -75,6 +89,9 @@ Result<Locomotion> Locomotion::create(const GaitModel& model, const LocomotionOp
     } else if (options.foot_ik || options.travel == TravelMode::kFeet) {
         return legs.error();
     }
+    if (l.has_legs_)
+        l.heel_ = options.heel_height_m > 0 ? options.heel_height_m
+                                            : heel_height_from_stance(model, l.legs_);
     const int nj = model.skeleton.joint_count();
     l.positions_.resize(static_cast<std::size_t>(nj));
     l.rotations_.resize(static_cast<std::size_t>(nj));
@@ -125,38 +142,51 @@ void Locomotion::body_pose(std::span<const double> model_frame, std::span<double
     fk_pose(*skeleton_, out, positions_, rotations_);
 }
 
-// Contact starts when the toe, placed with last step's root height, comes within contact_on of
-// the floor and is not swinging forward; it ends above contact_off or swinging. A new contact
-// locks the toe where the body is about to put it, on the floor.
+// Contact starts when the foot, placed with last step's root height, comes within contact_on of
+// the floor (foot_clearance) and is not swinging forward; it ends above contact_off or swinging.
+// A new contact locks the ankle where the body is about to put it, heel down, and the foot's
+// direction.
 void Locomotion::update_contacts(double dt, const Vec3& predicted_root) {
     const Vec3& body_root = positions_[0];
     for (int k = 0; k < 2; ++k) {
         FootState& f = feet_[static_cast<std::size_t>(k)];
-        const Vec3& toe =
-            positions_[static_cast<std::size_t>(legs_[static_cast<std::size_t>(k)].toe)];
+        const LegChain& leg = legs_[static_cast<std::size_t>(k)];
+        const Vec3& toe = positions_[static_cast<std::size_t>(leg.toe)];
+        const Vec3& ankle = positions_[static_cast<std::size_t>(leg.foot)];
         const Vec3 local = to_heading_frame(toe - body_root, heading_);
         f.local_velocity = started_ ? Vec3((local - f.local) / dt) : Vec3::Zero();
         f.local = local;
-        const double above =
-                         predicted_root.y() + (toe.y() - body_root.y()) - options_.toe_clearance_m,
+        const double above = predicted_root.y() - body_root.y() + foot_clearance(leg),
                      forward = f.local_velocity.z();
         const bool was = f.contact;
         if (!f.contact)
             f.contact = above <= options_.contact_on_m && forward <= options_.swing_speed_m_s;
         else
             f.contact = above <= options_.contact_off_m && forward <= options_.swing_speed_m_s;
-        // In place the root does not travel, so a planted toe only keeps to the floor.
+        // In place the root does not travel, so a planted foot only keeps to the floor.
         f.planted_steps = f.contact && was ? f.planted_steps + 1 : 0;
         if (f.contact && (!was || options_.travel == TravelMode::kNone)) {
-            // Where the toe was drawn last (so it does not jump as it lands), taken along from
+            // Where the ankle was drawn last (so it does not jump as it lands), taken along from
             // the drawn root to the travelling one (the drawn root follows it a little behind),
             // or, in place and at the start, where the pose puts it.
             const Vec3 world = started_ && options_.travel != TravelMode::kNone
                                    ? Vec3(f.drawn + (travel_root_ - root_))
-                                   : Vec3(predicted_root + (toe - body_root));
-            f.lock = Vec3(world.x(), options_.toe_clearance_m, world.z());
+                                   : Vec3(predicted_root + (ankle - body_root));
+            f.lock = Vec3(world.x(), heel_, world.z());
+            f.toe_lock = f.lock + (toe - ankle);
+            f.forward =
+                horizontal_direction(leg_toe_tip(*skeleton_, leg, positions_, rotations_) - ankle);
         }
     }
+}
+
+// How far the posed foot of `leg` is above the floor, in the frame positions_ holds: the least of
+// the ankle's height less the heel height, the toe joint's and the toe tip's heights.
+double Locomotion::foot_clearance(const LegChain& leg) const {
+    const double ankle = positions_[static_cast<std::size_t>(leg.foot)].y() - heel_,
+                 toe = positions_[static_cast<std::size_t>(leg.toe)].y(),
+                 tip = leg_toe_tip(*skeleton_, leg, positions_, rotations_).y();
+    return std::min({ankle, toe, tip});
 }
 
 // Where the root goes on the ground this step.
@@ -174,7 +204,7 @@ void Locomotion::travel(double dt, const Vec3& predicted_root, double turned) {
         const FootState& f = feet_[static_cast<std::size_t>(k)];
         if (!f.contact) continue;
         const double w = std::min(1.0, (f.planted_steps + 1.0) / kWeightSteps);
-        sum += w * (f.lock -
+        sum += w * (f.toe_lock -
                     (positions_[static_cast<std::size_t>(legs_[static_cast<std::size_t>(k)].toe)] -
                      body_root));
         weights += w;
@@ -219,7 +249,7 @@ void Locomotion::travel(double dt, const Vec3& predicted_root, double turned) {
 }
 
 // Height of the root: the model's (root motion) or the pose's with the pelvis following the
-// planted feet onto the floor; lowered where a planted leg cannot reach its toe.
+// planted feet onto the floor; lowered where a planted leg cannot reach its ankle's lock.
 void Locomotion::place_vertically(double body_root_y, double model_root_y) {
     if (options_.travel == TravelMode::kModel) {
         root_.y() = model_root_y;
@@ -228,11 +258,8 @@ void Locomotion::place_vertically(double body_root_y, double model_root_y) {
         bool any = false;
         for (int k = 0; k < 2; ++k) {
             if (!feet_[static_cast<std::size_t>(k)].contact) continue;
-            const double toe_y =
-                positions_[static_cast<std::size_t>(legs_[static_cast<std::size_t>(k)].toe)].y() -
-                body_root_y;
-            const double p = options_.toe_clearance_m -
-                             toe_y;  // the root height that puts this toe on the floor
+            // The root height that puts this foot, as posed, on the floor by its lowest part.
+            const double p = body_root_y - foot_clearance(legs_[static_cast<std::size_t>(k)]);
             wanted = any ? std::min(wanted, p) : p;
             any = true;
         }
@@ -245,11 +272,8 @@ void Locomotion::place_vertically(double body_root_y, double model_root_y) {
         FootState& f = feet_[static_cast<std::size_t>(k)];
         if (!f.contact) continue;
         const LegChain& leg = legs_[static_cast<std::size_t>(k)];
-        const Vec3 offset = positions_[static_cast<std::size_t>(leg.foot)] -
-                            positions_[static_cast<std::size_t>(leg.toe)];
         const Vec3 hip = root_ + (positions_[static_cast<std::size_t>(leg.femur)] - positions_[0]);
-        const Vec3 ankle =
-            f.lock + offset;  // where the ankle would be, the foot's orientation kept
+        const Vec3& ankle = f.lock;
         const double reach = leg.length_m * 0.99,
                      dx = std::hypot(ankle.x() - hip.x(), ankle.z() - hip.z());
         const double lowering =
@@ -263,64 +287,114 @@ void Locomotion::place_vertically(double body_root_y, double model_root_y) {
     }
 }
 
-// Holds each planted toe at its lock by leg IK. A lifted toe peels off: it keeps its lock's
-// place on the ground until it has risen swing_clearance above the floor, then eases into its
-// pose over release_steps. A free toe that moves over the ground (swinging forward, or coming back
-// into its pose after the body left it behind) rises towards swing_clearance above the floor as
-// its speed exceeds swing_speed (mean-field strides drag the feet low through the swing): a foot
-// near the floor either stands or clears it. No toe goes under the floor.
+// Holds each planted foot at its lock, flat on the floor, by leg IK. A lifted foot peels off:
+// it keeps its lock's place on the ground until its pose is swing_clearance above the floor, then
+// eases into its pose over release_steps. A free foot that moves over the ground (swinging
+// forward, or coming back into its pose after the body left it behind) rises towards
+// swing_clearance above the floor as its speed exceeds swing_speed (mean-field strides drag the
+// feet low through the swing): a foot near the floor either stands or clears it. No part of a
+// foot goes under the floor.
 void Locomotion::plant_feet(std::span<double> out, double body_root_y, double dt) {
     const Vec3 shift = root_ - Vec3(0, body_root_y, 0);
     for (auto& p : positions_) p += shift;  // world positions
-    const double floor = options_.toe_clearance_m, clear = floor + options_.swing_clearance_m;
+    const double clear = options_.swing_clearance_m;
+    const Vec3 up = Vec3::UnitY();
     for (int k = 0; k < 2; ++k) {
         FootState& f = feet_[static_cast<std::size_t>(k)];
         const LegChain& leg = legs_[static_cast<std::size_t>(k)];
         const Vec3 toe = positions_[static_cast<std::size_t>(leg.toe)];
+        const Vec3 ankle = positions_[static_cast<std::size_t>(leg.foot)];
+        const Vec3 tip = leg_toe_tip(*skeleton_, leg, positions_, rotations_);
+        const double length = (tip - ankle).norm(), above = foot_clearance(leg);
         if (f.contact)
             f.hold = 1, f.left_behind = false;
-        else if (f.hold > 0 && (toe.y() > clear || f.left_behind))
+        else if (f.hold > 0 && (above > clear || f.left_behind))
             f.hold = std::max(0.0, f.hold - 1.0 / std::max(options_.release_steps, 1));
-        Vec3 target;
+        Vec3 ankle_target, tip_target;
+        // The ankle and tip targets of a releasing foot: from flat at its lock towards its pose,
+        // at least `lift` above the floor.
+        const auto releasing = [&](double lift) {
+            ankle_target = f.lock + (1 - f.hold) * (ankle - f.lock);
+            const Vec3 flat = flat_tip(f.lock, f.forward, length);
+            tip_target =
+                ankle_target +
+                (flat - f.lock + (1 - f.hold) * ((tip - ankle) - (flat - f.lock))).normalized() *
+                    length;
+            const double raise = std::max(
+                {0.0, heel_ + lift - ankle_target.y(), lift - tip_target.y(), lift - toe.y()});
+            ankle_target += raise * up;
+            tip_target += raise * up;
+        };
         if (f.contact) {
-            target = f.lock;
+            ankle_target = f.lock;
+            tip_target = flat_tip(f.lock, f.forward, length);
         } else if (f.hold > 0) {
             // A foot the body left behind comes off the floor at once (an early toe-off) rather
             // than slide after the body.
-            target = f.lock + (1 - f.hold) * (toe - f.lock);
-            target.y() = std::max(toe.y(), f.left_behind ? clear : floor);
-        } else if (const double lift = swing_lift(f, toe, dt); toe.y() < floor + lift) {
-            target = Vec3(toe.x(), floor + lift, toe.z());
+            releasing(f.left_behind ? clear : 0.0);
+        } else if (const double lift = swing_lift(f, toe, dt); above < lift) {
+            ankle_target = ankle + (lift - above) * up;
+            tip_target = tip + (lift - above) * up;
         } else {
-            f.drawn = toe;
+            f.drawn = ankle;
             continue;
         }
-        std::copy(out.begin(), out.end(), frame_.begin());
-        leg_ik_solve(*skeleton_, leg, target, frame_, positions_, rotations_);
-        // A held toe the leg cannot keep at its place (the body went on without it) lets go and
-        // comes up into its swing rather than slide along the floor.
-        if (f.hold > 0 &&
-            (positions_[static_cast<std::size_t>(leg.toe)] - target).norm() > kHoldSlip) {
+        solve_foot(leg, ankle_target, tip_target, out);
+        // A held foot the leg cannot keep at its place on the ground (the body went on without
+        // it) lets go and comes up into its swing rather than slide along the floor (a heel the
+        // leg cannot bring down stays planted, on its toes).
+        const Vec3 slip = positions_[static_cast<std::size_t>(leg.foot)] - ankle_target;
+        if (f.hold > 0 && std::hypot(slip.x(), slip.z()) > kHoldSlip) {
             f.contact = false;
             f.left_behind = true;
             f.hold = std::max(0.0, f.hold - 1.0 / std::max(options_.release_steps, 1));
-            target = f.lock + (1 - f.hold) * (toe - f.lock);
-            target.y() = std::max(toe.y(), clear);
-            std::copy(out.begin(), out.end(), frame_.begin());
-            fk_pose(*skeleton_, frame_, positions_, rotations_);
-            leg_ik_solve(*skeleton_, leg, target, frame_, positions_, rotations_);
-        }
-        // Out of reach, the leg stretches towards its target; it must not end under the floor.
-        if (positions_[static_cast<std::size_t>(leg.toe)].y() < floor - 0.005) {
-            std::copy(out.begin(), out.end(), frame_.begin());
-            fk_pose(*skeleton_, frame_, positions_,
-                    rotations_);  // `out` has the world root: world positions
-            leg_ik_solve(*skeleton_, leg, Vec3(toe.x(), std::max(toe.y(), floor), toe.z()), frame_,
-                         positions_, rotations_);
+            releasing(clear);
+            solve_foot(leg, ankle_target, tip_target, out);
         }
         for (std::size_t c = 0; c < frame_.size(); ++c) out[c] = frame_[c];
-        f.drawn = positions_[static_cast<std::size_t>(leg.toe)];
+        f.drawn = positions_[static_cast<std::size_t>(leg.foot)];
     }
+}
+
+// Solves the foot of `leg` onto `ankle` and `tip` (world, metres) from the frame `out` (with the
+// world root) into frame_, positions_ and rotations_. Where the leg cannot reach its ankle's
+// target, the tip is aimed again from where the ankle got, at the same height (the foot rolls
+// onto its toes); a toe joint under the floor is aimed at the floor instead, and a tip under it
+// bends the toe up (leg_toe_lift); where a part of the foot is still under the floor, the foot
+// is solved again that much higher. Returns the foot's height above the floor (foot_clearance).
+double Locomotion::solve_foot(const LegChain& leg, const Vec3& ankle, const Vec3& tip,
+                              std::span<const double> out) {
+    const std::size_t foot = static_cast<std::size_t>(leg.foot);
+    std::copy(out.begin(), out.end(), frame_.begin());
+    fk_pose(*skeleton_, frame_, positions_, rotations_);
+    leg_ik_solve_foot(*skeleton_, leg, ankle, tip, frame_, positions_, rotations_);
+    // From the ankle where it got to, `point` aimed at `target`'s height, as far out along the
+    // targets' direction as it is from the ankle.
+    const auto aim = [&](const Vec3& point, double height) {
+        const Vec3& reached = positions_[foot];
+        const double length = (point - reached).norm(),
+                     drop = std::clamp(reached.y() - height, -length, length);
+        return Vec3(reached +
+                    horizontal_direction(tip - ankle) * std::sqrt(length * length - drop * drop) -
+                    Vec3(0, drop, 0));
+    };
+    if ((positions_[foot] - ankle).norm() > 1e-3)
+        leg_ik_solve_foot(*skeleton_, leg, positions_[foot],
+                          aim(leg_toe_tip(*skeleton_, leg, positions_, rotations_), tip.y()),
+                          frame_, positions_, rotations_);
+    const Vec3& toe = positions_[static_cast<std::size_t>(leg.toe)];
+    if (toe.y() < 0)  // the foot pitched onto its toe joint: that on the floor instead
+        leg_ik_solve_foot(*skeleton_, leg, positions_[foot], aim(toe, 1e-4), frame_, positions_,
+                          rotations_, FootPoint::kToeJoint);
+    leg_toe_lift(*skeleton_, leg, 0.0, frame_, positions_, rotations_);
+    if (const double below = -foot_clearance(leg); below > 0) {
+        // From where it got to, that much higher (and a tenth of a millimetre).
+        const Vec3 raise = (below + 1e-4) * Vec3::UnitY();
+        const Vec3 a = positions_[foot] + raise,
+                   t = leg_toe_tip(*skeleton_, leg, positions_, rotations_) + raise;
+        leg_ik_solve_foot(*skeleton_, leg, a, t, frame_, positions_, rotations_);
+    }
+    return foot_clearance(leg);
 }
 
 // How far above the floor a free toe at `toe` (world) is kept: 0 when it is still over the
@@ -365,6 +439,51 @@ void Locomotion::apply(std::span<const double> model_frame, double dt, std::span
     out[static_cast<std::size_t>(root_channels_.tz)] = root_.z() / unit;
     if (options_.foot_ik && has_legs_) plant_feet(out, body_root_y, dt);
     started_ = true;
+}
+
+double heel_height_from_stance(const GaitModel& model, const std::array<LegChain, 2>& legs) {
+    const Skeleton& s = model.skeleton;
+    constexpr int kSettle = 20;        // steps from the seed before the gait is measured
+    constexpr double kContact = 0.03;  // metres above the toe's lowest: standing
+    const int window = std::max(1, static_cast<int>(std::lround(model.step_rate())));
+    std::vector<Vec3> p(static_cast<std::size_t>(s.joint_count()));
+    std::vector<Mat3> r(static_cast<std::size_t>(s.joint_count()));
+    std::vector<double> stance;
+    std::array<std::vector<double>, 2> ankle, toe;
+    GaitGenerator generator(model);
+    for (int g = 0; g < model.gaits.count(); ++g) {
+        generator.reset();
+        for (auto& v : ankle) v.clear();
+        for (auto& v : toe) v.clear();
+        for (int t = 0; t < kSettle + kStanceSteps; ++t) {
+            generator.step(GaitCommand::single(g));
+            if (t < kSettle) continue;
+            fk_pose(s, generator.frame(), p, r);
+            for (int k = 0; k < 2; ++k) {
+                const LegChain& leg = legs[static_cast<std::size_t>(k)];
+                ankle[static_cast<std::size_t>(k)].push_back(
+                    p[static_cast<std::size_t>(leg.foot)].y());
+                toe[static_cast<std::size_t>(k)].push_back(
+                    p[static_cast<std::size_t>(leg.toe)].y());
+            }
+        }
+        for (int k = 0; k < 2; ++k) {
+            const auto& y = toe[static_cast<std::size_t>(k)];
+            const int n = static_cast<int>(y.size());
+            for (int t = 0; t < n; ++t) {
+                const double lowest = *std::min_element(y.begin() + std::max(0, t - window),
+                                                        y.begin() + std::min(n, t + window + 1));
+                if (y[static_cast<std::size_t>(t)] <= lowest + kContact)
+                    stance.push_back(
+                        ankle[static_cast<std::size_t>(k)][static_cast<std::size_t>(t)]);
+            }
+        }
+    }
+    const double leg_length = 0.5 * (legs[0].length_m + legs[1].length_m);
+    if (stance.empty()) return 0.07 * leg_length;
+    const auto tenth = stance.begin() + static_cast<std::ptrdiff_t>(stance.size() / 10);
+    std::nth_element(stance.begin(), tenth, stance.end());
+    return std::clamp(*tenth, 0.03 * leg_length, 0.15 * leg_length);
 }
 
 Result<Motion> locomote(const GaitModel& model, const Motion& generated,

@@ -181,8 +181,9 @@ TEST_CASE(
         int found = 0;
         double worst = 0;
         for (int j = 0; j < n; ++j) {
-            // A later marker within a few pixels may cover this one (it is drawn on top).
-            bool covered = false;
+            // A later marker within a few pixels may cover this one (it is drawn on top), and the
+            // floor a marker within 2 cm of it (a planted foot's toe joint).
+            bool covered = joints[static_cast<std::size_t>(j)].y < 0.02;
             for (int k = j + 1; k < n; ++k)
                 covered |= std::abs(expected[k].x - expected[j].x) < 4 &&
                            std::abs(expected[k].y - expected[j].y) < 4;
