@@ -140,8 +140,8 @@ class Locomotion {
 // data's floor); over the frames in which a foot stands (its toe joint within 3 cm of the
 // lowest it reaches within a second either way, as metrics/foot_contact.h counts contact), the
 // tenth percentile of the ankle's height, both feet (the very lowest comes from the model's
-// gait transitions). Kept within 3% to 15% of the leg's length. Subject 35: 5.9-6.5 cm, the
-// data's own lowest ankle in stance 6.0 cm.
+// gait transitions). Kept within 3% to 15% of the leg's length. The bundled models: 5.4 cm
+// (root motion) to 6.9 cm; the data's own lowest ankle in stance: 6.0 cm.
 inline constexpr int kStanceSteps = 200;
 double heel_height_from_stance(const GaitModel& model, const std::array<LegChain, 2>& legs);
 

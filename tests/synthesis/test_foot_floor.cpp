@@ -10,6 +10,7 @@
 #include "metrics/foot_contact.h"
 #include "mocap/forward_kinematics.h"
 #include "mocap/motion_convert.h"
+#include "synthesis/locomotion.h"
 #include "synthesis/script_generation.h"
 #include "test_support.h"
 
@@ -115,6 +116,10 @@ TEST_CASE(
         FootHeights h;
         foot_heights_add(bvh.skeleton, bvh.motion, h);
         const FootSkating f = foot_skating(bvh.skeleton, bvh.motion, false);
+        auto walk = Locomotion::create(m, LocomotionOptions{});
+        REQUIRE(walk.ok());
+        std::printf("%-20s heel height from its stance %.1f cm\n", name,
+                    100 * walk.value().heel_height());
         std::printf(
             "%-20s lowest ankle %.1f cm, toe joint %.1f cm, toe tip %.1f cm; toe speed in contact "
             "%.3f m/s\n",
