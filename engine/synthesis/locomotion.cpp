@@ -14,7 +14,6 @@ constexpr double kDeg = 180.0 / std::numbers::pi;
 constexpr double kMaxLowering =
     0.05;  // metres the pelvis may drop so that a planted leg reaches its toe
 constexpr double kHoldSlip = 0.02;  // metres a held toe may miss its place before it lets go
-constexpr double kWeightSteps = 3;  // steps over which a foot that touched down takes the weight
 constexpr double kFollowForward = 0.5,
                  kFollowLateral = 0.25;  // shares of the gap to the feet's root closed per step
 
@@ -174,10 +173,15 @@ void Locomotion::update_contacts(double dt, const Vec3& predicted_root) {
                                    ? Vec3(f.drawn + (travel_root_ - root_))
                                    : Vec3(predicted_root + (ankle - body_root));
             f.lock = Vec3(world.x(), heel_, world.z());
-            f.toe_lock = f.lock + (toe - ankle);
             f.forward =
                 horizontal_direction(leg_toe_tip(*skeleton_, leg, positions_, rotations_) - ankle);
         }
+        // The root's ground motion this step were this toe planted: the opposite of its motion
+        // in the body's frame.
+        const Vec3 offset = toe - body_root;
+        f.carry = started_ ? Vec3(f.offset.x() - offset.x(), 0, f.offset.z() - offset.z())
+                           : Vec3(Vec3::Zero());
+        f.offset = offset;
     }
 }
 
@@ -195,26 +199,24 @@ void Locomotion::travel(double dt, const Vec3& predicted_root, double turned) {
     const Vec3 before = travel_root_;
     travel_root_.x() = predicted_root.x();
     travel_root_.z() = predicted_root.z();
-    const Vec3& body_root = positions_[root_joint_];
-    // A foot that has just touched down takes the body's weight over kWeightSteps steps: its
-    // pose moves least like a planted foot's then.
+    // The planted foot that moves back fastest in the body's frame carries the body. Where the
+    // two planted feet of a mean-field stride disagree, the other is a heel that has landed
+    // ahead, its toe still up and hardly moving back yet, or a toe about to push off behind:
+    // neither holds the body back (averaged with them, the in-place models walked at 0.83-0.89
+    // m/s once the whole foot was planted from the heel's touch-down).
     int planted = 0;
-    double weights = 0;
-    Vec3 sum = Vec3::Zero();
-    for (int k = 0; k < 2; ++k) {
-        const FootState& f = feet_[static_cast<std::size_t>(k)];
+    Vec3 carry = Vec3::Zero();
+    double fastest = 0;
+    for (const FootState& f : feet_) {
         if (!f.contact) continue;
-        const double w = std::min(1.0, (f.planted_steps + 1.0) / kWeightSteps);
-        sum += w * (f.toe_lock -
-                    (positions_[static_cast<std::size_t>(legs_[static_cast<std::size_t>(k)].toe)] -
-                     body_root));
-        weights += w;
+        const double forward = to_heading_frame(f.carry, heading_).z();
+        if (planted == 0 || forward > fastest) carry = f.carry, fastest = forward;
         ++planted;
     }
     if (planted > 0 && options_.travel == TravelMode::kFeet) {
-        // The root moves by the opposite of the planted feet's motion in the body's frame.
-        travel_root_.x() = sum.x() / weights;
-        travel_root_.z() = sum.z() / weights;
+        // The root moves by the opposite of that foot's motion in the body's frame.
+        travel_root_.x() = before.x() + carry.x();
+        travel_root_.z() = before.z() + carry.z();
     } else if (planted > 0 && options_.travel == TravelMode::kModel && turned != 0) {
         // The model carries the body; a turn pivots it about the planted foot.
         const Vec3 pivot = [&] {

@@ -5,8 +5,10 @@
 // Travel. kModel: a root-motion model travels by its own channels (the generator integrates
 //   them; here the step's displacement is turned by the steering). kFeet: an in-place model
 //   travels by its feet: while a foot is planted it stays where it touched down, so the root moves
-//   by the opposite of that foot's (its toe joint's) motion in the body's frame; with both feet in
-//   the air (a running flight) the body carries the velocity it had. kNone: in place.
+//   by the opposite of that foot's (its toe joint's) motion in the body's frame, of the planted
+//   foot that moves back fastest where two are down (a heel landing ahead, its toe still up,
+//   hardly moves back yet); with both feet in the air (a running flight) the body carries the
+//   velocity it had. kNone: in place.
 // Contact. Per foot, from the foot's height above the floor (its lowest part: the ankle less the
 //   heel height, the toe joint, the toe tip; the pose placed at the last step's root height) and
 //   its toe's speed in the body's frame (planted feet move back, swinging feet forward), with
@@ -65,7 +67,8 @@ struct FootState {
     double hold = 0;               // 1 while planted, easing to 0 after lift-off
     Vec3 lock = Vec3::Zero();      // world position (metres) where its ankle is held (heel down)
     Vec3 forward = Vec3::UnitZ();  // horizontal unit direction from the held ankle to the tip
-    Vec3 toe_lock = Vec3::Zero();  // where its toe joint touched down (the travel follows it)
+    Vec3 offset = Vec3::Zero();    // its toe joint from the root, world axes, metres
+    Vec3 carry = Vec3::Zero();     // the root's ground motion this step were that toe planted
     Vec3 local =
         Vec3::Zero();  // toe relative to the root in the heading frame (x lateral, z forward)
     Vec3 local_velocity = Vec3::Zero();  // its velocity, m/s

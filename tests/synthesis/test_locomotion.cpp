@@ -111,9 +111,9 @@ TEST_CASE(
             CHECK(std::abs(walk / data->walk_speed - 1) <= 0.15);
             CHECK(std::abs(run / data->run_speed - 1) <= 0.15);
         } else {
-            // The in-place models walk at 0.83-0.89 m/s since the whole foot is planted (1.04-1.05
-            // with the toe joint alone; the data: 1.25).
-            CHECK(std::abs(walk / data->walk_speed - 1) <= 0.35);
+            // The in-place models walk at 1.11 m/s (the data: 1.25), carried by the planted foot
+            // that moves back fastest (0.83-0.89 averaged with a landing heel's).
+            CHECK(std::abs(walk / data->walk_speed - 1) <= 0.20);
             CHECK(run > walk);
         }
     }
