@@ -51,6 +51,10 @@ tdbn_count_allocations(test_training_allocations)
 if(NOT TDBN_SANITIZE)
   tdbn_add_test(test_reference_training models/test_reference_training.cpp)
   set_tests_properties(test_reference_training PROPERTIES LABELS "slow;no-sanitizer")
+  # Trains a Bandai Namco model (configs/bandai.json) and checks its feet against the floor.
+  tdbn_add_test(test_bandai_feet synthesis/test_bandai_feet.cpp)
+  target_compile_definitions(test_bandai_feet PRIVATE TDBN_BANDAI_DIR_DEFAULT="${TDBN_BANDAI_DIR}")
+  set_tests_properties(test_bandai_feet PROPERTIES LABELS "slow;no-sanitizer")
 endif()
 
 # The engine depends on Eigen and nlohmann_json only, never on GL, GLFW or ImGui, by include or
@@ -114,6 +118,7 @@ set_tests_properties(bandai_bvh PROPERTIES LABELS "slow;no-sanitizer")
 # Locomotion on the bundled models: travel, planted feet, steering, 10,000 random steps, and a
 # step that allocates nothing.
 file(GLOB TDBN_TEST_SYNTHESIS CONFIGURE_DEPENDS synthesis/*.cpp)
+list(FILTER TDBN_TEST_SYNTHESIS EXCLUDE REGEX "test_bandai_feet")
 tdbn_add_test(test_synthesis ${TDBN_TEST_SYNTHESIS})
 tdbn_count_allocations(test_synthesis)
 
