@@ -53,8 +53,6 @@ int run(const TrainArgs& a) {
         return report_error(st.error().message);
     auto set = training_set_load(a.data, config);
     if (!set) return report_error(set.error().message);
-    if (auto st = training_names_utf8(a.data, config, set.value()); !st)
-        return report_error(st.error().message);
     for (const std::string& w : set.value().warnings) std::fprintf(stderr, "tdbn: %s\n", w.c_str());
     ProgressLine line(::isatty(2) != 0);
     TrainingReports reports(config.model, static_cast<int>(set.value().parts.size()));

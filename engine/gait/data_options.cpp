@@ -91,20 +91,6 @@ Status DataOptions::apply(GaitConfig& config) const {
         config, "the data description (configuration and --gait/--held-out/--seed-clip options)");
 }
 
-Status training_names_utf8(const std::string& data_dir, const GaitConfig& config,
-                           const TrainingSet& set) {
-    const char* why = ": the path is not valid UTF-8 (a model file stores it as text)";
-    if (!utf8_valid(data_dir)) return Error{"--data " + quote_token(data_dir) + why};
-    for (int j = 0; j < set.skeleton.joint_count(); ++j)
-        if (!utf8_valid(set.skeleton.joint_name(j)))
-            return Error{data_path(data_dir, config.data.skeleton) + ": joint name " +
-                         quote_token(set.skeleton.joint_name(j)) +
-                         " is not valid UTF-8 (a model file stores it as text)"};
-    for (const std::string& f : set.clips.files)
-        if (!utf8_valid(f)) return Error{quote_token(f) + why};
-    return Ok{};
-}
-
 Result<GaitConfig> config_with_options(const std::string& path, const DataOptions& options) {
     GaitConfig config;
     if (!path.empty()) {

@@ -28,11 +28,6 @@ struct DataOptions {
     Status apply(GaitConfig& config) const;
 };
 
-// Ok when the data folder's path, the skeleton's joint names and the clips' paths are UTF-8 (a
-// model file stores them as text); errors name the path or the skeleton file and the joint.
-Status training_names_utf8(const std::string& data_dir, const GaitConfig& config,
-                           const TrainingSet& set);
-
 // The configuration file at `path` (the built-in reference when empty) with `options` applied.
 Result<GaitConfig> config_with_options(const std::string& path, const DataOptions& options);
 

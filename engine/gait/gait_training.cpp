@@ -138,6 +138,21 @@ Result<std::string> skeleton_name(const std::string& dir, const GaitConfig& cfg)
     return files.value().front();
 }
 
+// Ok when the data folder's path, the skeleton's joint names and the clips' paths are UTF-8 (a
+// model file stores them as text); errors name the path or the skeleton file and the joint.
+Status names_utf8(const std::string& data_dir, const GaitConfig& config, const TrainingSet& set) {
+    const char* why = ": the path is not valid UTF-8 (a model file stores it as text)";
+    if (!utf8_valid(data_dir)) return Error{"--data " + quote_token(data_dir) + why};
+    for (int j = 0; j < set.skeleton.joint_count(); ++j)
+        if (!utf8_valid(set.skeleton.joint_name(j)))
+            return Error{data_path(data_dir, config.data.skeleton) + ": joint name " +
+                         quote_token(set.skeleton.joint_name(j)) +
+                         " is not valid UTF-8 (a model file stores it as text)"};
+    for (const std::string& f : set.clips.files)
+        if (!utf8_valid(f)) return Error{quote_token(f) + why};
+    return Ok{};
+}
+
 }  // namespace
 
 std::vector<Motion> ClipSet::of_gait(int g) const {
@@ -202,6 +217,7 @@ Result<TrainingSet> training_set_load(const std::string& dir, const GaitConfig& 
             return Error{data_path(dir, seed) + ": seed frame " + std::to_string(f) +
                          " is past its end (" + std::to_string(set.seed_clip.frame_count()) +
                          " frames; config data.seed_frames)"};
+    if (auto st = names_utf8(dir, cfg, set); !st) return st.error();
     return set;
 }
 

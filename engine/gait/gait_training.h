@@ -37,8 +37,9 @@ struct TrainingSet {
 std::string data_path(const std::string& dir, const std::string& name);
 
 // Reads `config.data` from `dir`. Every error names the file and the configuration key (and
-// command-line option) it came from; clips that do not fit the skeleton become warnings. Without
-// configured parts, a skeleton whose rig lacks the roles of the body parts is refused.
+// command-line option) it came from; clips that do not fit the skeleton become warnings; a data
+// folder, joint name or clip name that is not UTF-8 (a model stores them as text) is refused.
+// Without configured parts, a skeleton whose rig lacks the roles of the body parts is refused.
 Result<TrainingSet> training_set_load(const std::string& dir, const GaitConfig& config);
 
 // The held-out clips of every gait (config.data.gaits[].held_out), for `skeleton`; empty when
