@@ -12,9 +12,13 @@ packages=(
     clang-14 libclang-rt-14-dev clang-format-14
 )
 
+# One dpkg-query for all of them (one a package took 3 s on a loaded machine); a package dpkg does
+# not know is not printed, so it counts as missing.
+installed=$(dpkg-query -W -f='${Package} ${Status}\n' "${packages[@]}" 2>/dev/null |
+            awk '$NF == "installed" && $(NF - 1) == "ok" { sub(/:.*/, "", $1); print $1 }' || true)
 missing=()
 for p in "${packages[@]}"; do
-    if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed'; then
+    if ! grep -qxF "$p" <<< "$installed"; then
         missing+=("$p")
     fi
 done

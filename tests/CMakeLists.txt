@@ -241,3 +241,27 @@ if(TARGET tdbn_python)
   set_tests_properties(python PROPERTIES LABELS "no-sanitizer" TIMEOUT 300 ENVIRONMENT
     "PYTHONPATH=$<TARGET_FILE_DIR:tdbn_python>;TDBN_CLI=$<TARGET_FILE:tdbn>;TDBN_SOURCE_DIR=${PROJECT_SOURCE_DIR};TDBN_CMU_DIR=${TDBN_CMU_DIR}")
 endif()
+
+# The -j2 schedule: CTest starts the tests of highest COST first, and a fresh clone has no timings
+# of its own (Testing/Temporary/CTestCostData.txt), so the long tests are given theirs (seconds on
+# the 2-core machine, each pass its own: docs/performance.md). They start first and short tests end
+# the run, instead of `install` (declared last, the longest) starting last and running alone.
+# Arguments: pairs of a test and its COST in this pass; a test not in this pass is passed over.
+function(tdbn_test_costs)
+  while(ARGN)
+    list(POP_FRONT ARGN test cost)
+    if(TEST ${test})
+      set_tests_properties(${test} PROPERTIES COST ${cost})
+    endif()
+  endwhile()
+endfunction()
+if(TDBN_SANITIZE)
+  tdbn_test_costs(experiment_smoke 300 hostile_input 250 test_viewer_layout 170
+                  test_frame_capture 100 test_clip_player 100 model_corruption 60 test_metrics 25
+                  test_synthesis 25 headless_smoke 20 test_mocap 17 progress_lines 15)
+else()
+  tdbn_test_costs(install 300 test_analysis_selection 50 test_frame_capture 45 test_viewer_tour 40
+                  hostile_input 35 test_viewer_layout 25 test_clip_player 23 test_viewer_panels 22
+                  data_description 19 experiment_smoke 15 test_gait 13
+                  test_viewer_layout_training 13 viewer_smoke 11)
+endif()

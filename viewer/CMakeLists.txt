@@ -35,4 +35,9 @@ tdbn_precompile_common_headers(tdbn_viewer)
 
 add_executable(tdbn-viewer main.cpp)
 target_link_libraries(tdbn-viewer PRIVATE tdbn_viewer CLI11::CLI11)
+# The library's precompiled header (Eigen, nlohmann_json, the standard headers): main.cpp then
+# parses CLI11 and the viewer's headers alone.
+if(TDBN_PCH)
+  target_precompile_headers(tdbn-viewer REUSE_FROM tdbn_viewer)
+endif()
 add_dependencies(apps tdbn-viewer)
