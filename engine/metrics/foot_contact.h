@@ -14,8 +14,9 @@ namespace tdbn {
 // reference model drops root translation, so its feet are compared with the data walking in
 // place, where a planted foot moves back at the walking speed.
 // Over the same contact frames, the toe's height above the floor (height 0, as in CMU captures):
-// the toe joint's height less `toe_clearance`, its height above the sole when planted (the
-// locomotion's, synthesis/locomotion.h). Median, highest and lowest, metres.
+// the toe joint's height less `toe_clearance` (3 cm: where a CMU toe joint stands above the floor;
+// the locomotion's whole-foot IK puts the toe tip on the floor, the toe joint 0-3 cm above it).
+// Median, highest and lowest, metres.
 struct FootSkating {
     double speed = 0;             // m/s, over contact frames
     double contact_fraction = 0;  // share of frames with the toe in contact

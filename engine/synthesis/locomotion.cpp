@@ -13,7 +13,9 @@ namespace {
 constexpr double kDeg = 180.0 / std::numbers::pi;
 constexpr double kMaxLowering =
     0.05;  // metres the pelvis may drop so that a planted leg reaches its toe
-constexpr double kHoldSlip = 0.02;  // metres a held toe may miss its place before it lets go
+constexpr double kLoweringKept = 0.5;   // share of last step's lowering kept when none is needed
+constexpr double kReleaseReach = 0.05;  // metres a released foot's blend covers per step, at most
+constexpr double kHoldSlip = 0.02;      // metres a held toe may miss its place before it lets go
 constexpr double kFollowForward = 0.5,
                  kFollowLateral = 0.25;  // shares of the gap to the feet's root closed per step
 
@@ -113,7 +115,7 @@ void Locomotion::reset(std::span<const double> first) {
                 : Vec3(0, model_root_.y(), 0);  // the height is set by the first step
     travel_root_ = root_;
     velocity_.setZero();
-    pelvis_ = 0;
+    pelvis_ = lowered_ = 0;
     speed_ = 0;
     started_ = false;
     feet_ = {};
@@ -159,8 +161,14 @@ void Locomotion::update_contacts(double dt, const Vec3& predicted_root) {
         const double above = predicted_root.y() - body_root.y() + foot_clearance(leg),
                      forward = f.local_velocity.z();
         const bool was = f.contact;
+        // A foot the body left behind lands again only once it has come off the floor or swung
+        // forward: caught again where it was let go, it would be let go again, the contact (and
+        // with it the pelvis and the legs' IK) flickering from step to step.
+        if (f.parted && (above > options_.contact_off_m || forward > options_.swing_speed_m_s))
+            f.parted = false;
         if (!f.contact)
-            f.contact = above <= options_.contact_on_m && forward <= options_.swing_speed_m_s;
+            f.contact =
+                !f.parted && above <= options_.contact_on_m && forward <= options_.swing_speed_m_s;
         else
             f.contact = above <= options_.contact_off_m && forward <= options_.swing_speed_m_s;
         // In place the root does not travel, so a planted foot only keeps to the floor.
@@ -173,6 +181,7 @@ void Locomotion::update_contacts(double dt, const Vec3& predicted_root) {
                                    ? Vec3(f.drawn + (travel_root_ - root_))
                                    : Vec3(predicted_root + (ankle - body_root));
             f.lock = Vec3(world.x(), heel_, world.z());
+            if (!was) f.touch = started_ ? std::max(0.0, f.drawn.y() - heel_) : 0.0;
             f.forward =
                 horizontal_direction(leg_toe_tip(*skeleton_, leg, positions_, rotations_) - ankle);
         }
@@ -271,6 +280,10 @@ void Locomotion::place_vertically(double body_root_y, double model_root_y) {
         root_.y() = pelvis_;
     }
     if (!options_.foot_ik) return;
+    // The lowering comes back up over a few steps once no leg needs it (a stretched rear foot let
+    // go), rather than the pelvis jumping up in one step and every leg's IK with it.
+    double lowered = started_ ? kLoweringKept * lowered_ : 0.0;
+    const double root_y = root_.y();
     for (int k = 0; k < 2; ++k) {
         FootState& f = feet_[static_cast<std::size_t>(k)];
         if (!f.contact) continue;
@@ -285,10 +298,12 @@ void Locomotion::place_vertically(double body_root_y, double model_root_y) {
         // A foot the body has left too far behind (or beside) lets go; otherwise the pelvis
         // comes down so the leg reaches it.
         if (lowering > kMaxLowering)
-            f.contact = false, f.left_behind = true;
-        else if (lowering > 0)
-            root_.y() -= lowering;
+            f.contact = false, f.left_behind = f.parted = true;
+        else
+            lowered = std::max(lowered, lowering);
     }
+    lowered_ = lowered;
+    root_.y() = root_y - lowered;
 }
 
 // Holds each planted foot at its lock, flat on the floor, by leg IK. A lifted foot peels off:
@@ -310,28 +325,40 @@ void Locomotion::plant_feet(std::span<double> out, double body_root_y, double dt
         const Vec3 ankle = positions_[static_cast<std::size_t>(leg.foot)];
         const Vec3 tip = leg_toe_tip(*skeleton_, leg, positions_, rotations_);
         const double length = (tip - ankle).norm(), above = foot_clearance(leg);
+        // A released foot eases into its pose over release_steps steps, more where its pose has
+        // gone further from its place on the ground: it comes up into its swing at about
+        // kReleaseReach per step rather than snapping across.
+        const double gap = std::hypot(ankle.x() - f.lock.x(), ankle.z() - f.lock.z());
+        const double release = std::min(1.0 / std::max(options_.release_steps, 1),
+                                        kReleaseReach / std::max(gap, 1e-9));
         if (f.contact)
             f.hold = 1, f.left_behind = false;
         else if (f.hold > 0 && (above > clear || f.left_behind))
-            f.hold = std::max(0.0, f.hold - 1.0 / std::max(options_.release_steps, 1));
+            f.hold = std::max(0.0, f.hold - release);
         Vec3 ankle_target, tip_target;
         // The ankle and tip targets of a releasing foot: from flat at its lock towards its pose,
         // at least `lift` above the floor.
         const auto releasing = [&](double lift) {
-            ankle_target = f.lock + (1 - f.hold) * (ankle - f.lock);
+            const double w = 1 - f.hold;
+            ankle_target = f.lock + w * (ankle - f.lock);
             const Vec3 flat = flat_tip(f.lock, f.forward, length);
             tip_target =
                 ankle_target +
-                (flat - f.lock + (1 - f.hold) * ((tip - ankle) - (flat - f.lock))).normalized() *
-                    length;
+                (flat - f.lock + w * ((tip - ankle) - (flat - f.lock))).normalized() * length;
+            const double up_to = lift * w;  // the foot rises as it eases into its pose
             const double raise = std::max(
-                {0.0, heel_ + lift - ankle_target.y(), lift - tip_target.y(), lift - toe.y()});
+                {0.0, heel_ + up_to - ankle_target.y(), up_to - tip_target.y(), up_to - toe.y()});
             ankle_target += raise * up;
             tip_target += raise * up;
         };
         if (f.contact) {
-            ankle_target = f.lock;
-            tip_target = flat_tip(f.lock, f.forward, length);
+            // The ankle comes down over release_steps steps from the height it was drawn at as
+            // it touched down, rather than dropping onto its lock in one step.
+            const double w = static_cast<double>(f.planted_steps + 1) /
+                             (std::max(options_.release_steps, 1) + 1);
+            const Vec3 descent = (1 - std::min(w, 1.0)) * f.touch * up;
+            ankle_target = f.lock + descent;
+            tip_target = flat_tip(f.lock, f.forward, length) + descent;
         } else if (f.hold > 0) {
             // A foot the body left behind comes off the floor at once (an early toe-off) rather
             // than slide after the body.
@@ -350,8 +377,8 @@ void Locomotion::plant_feet(std::span<double> out, double body_root_y, double dt
         const Vec3 slip = positions_[static_cast<std::size_t>(leg.foot)] - ankle_target;
         if (f.hold > 0 && std::hypot(slip.x(), slip.z()) > kHoldSlip) {
             f.contact = false;
-            f.left_behind = true;
-            f.hold = std::max(0.0, f.hold - 1.0 / std::max(options_.release_steps, 1));
+            f.left_behind = f.parted = true;
+            f.hold = std::max(0.0, f.hold - release);
             releasing(clear);
             solve_foot(leg, ankle_target, tip_target, out);
         }

@@ -73,8 +73,10 @@ struct FootState {
         Vec3::Zero();  // toe relative to the root in the heading frame (x lateral, z forward)
     Vec3 local_velocity = Vec3::Zero();  // its velocity, m/s
     bool left_behind = false;            // the last contact ended because the leg could not reach
-    int planted_steps = 0;               // steps since the contact began
-    Vec3 drawn = Vec3::Zero();           // world position of the ankle as last drawn, metres
+    bool parted = false;    // left behind and not yet off the floor or swinging: it may not land
+    double touch = 0;       // how far above its lock its ankle was drawn as it touched down, metres
+    int planted_steps = 0;  // steps since the contact began
+    Vec3 drawn = Vec3::Zero();  // world position of the ankle as last drawn, metres
 };
 
 class Locomotion {
@@ -126,8 +128,9 @@ class Locomotion {
     Vec3 travel_root_ = Vec3::Zero();          // where the feet (or the model) put it on the ground
     Vec3 model_root_ = Vec3::Zero();           // the model's own root (root-motion models), metres
     Vec3 velocity_ = Vec3::Zero();             // ground velocity carried through flight, m/s
-    double pelvis_ = 0;  // root height from the planted feet (in place), metres
-    double heel_ = 0;    // the ankle's height above the floor with the heel down, metres
+    double pelvis_ = 0;   // root height from the planted feet (in place), metres
+    double lowered_ = 0;  // how far the root was lowered last step for a leg to reach, metres
+    double heel_ = 0;     // the ankle's height above the floor with the heel down, metres
     double speed_ = 0;
     double facing_reference_ = 0;  // the model's facing, smoothed (its sway removed)
     bool started_ = false;

@@ -26,14 +26,16 @@ data="$base --seed-clip stroll_b.amc"
 grep -q "gaits stroll and dash" "$tmp/train.txt" || fail "train does not name the gaits: $(cat "$tmp/train.txt")"
 "$tdbn" generate --model "$tmp/m.tdbn" --commands "stroll@0,dash@100,stroll@200" --steps 300 --csv "$tmp/g.csv" > /dev/null || fail "generate by the new gait names"
 head -1 "$tmp/g.csv" | grep -q "^step,time_s,command.stroll,command.dash," || fail "CSV header lacks the gait columns"
-# It strolls, dashes and strolls again: the femur swings faster (mean |step change| of
-# lfemur.RX) over steps 150-199 than over 50-99 and 250-299.
-col=$(head -1 "$tmp/g.csv" | tr ',' '\n' | grep -n '^lfemur.RX$' | cut -d: -f1)
+# It strolls, dashes and strolls again: the model's femur swings faster (mean |step change| of
+# lfemur.RX) over steps 150-199 than over 50-99 and 250-299. Read from the model's own poses
+# (--no-ik): planting the feet bends the legs too, and how smoothly is test_locomotion's to judge.
+"$tdbn" generate --model "$tmp/m.tdbn" --commands "stroll@0,dash@100,stroll@200" --steps 300 --no-ik --csv "$tmp/model.csv" > /dev/null || fail "generate --no-ik"
+col=$(head -1 "$tmp/model.csv" | tr ',' '\n' | grep -n '^lfemur.RX$' | cut -d: -f1)
 awk -F, -v c="$col" 'NR > 2 { s = NR - 2; d = $c - prev; if (d < 0) d = -d
         if (s >= 50 && s < 100) a += d; if (s >= 150 && s < 200) b += d; if (s >= 250 && s < 300) e += d }
     { prev = $c }
     END { printf "femur speed: stroll %.2f, dash %.2f, stroll %.2f deg/step\n", a / 50, b / 50, e / 50
-          exit !(b > 1.3 * a && b > 1.3 * e) }' "$tmp/g.csv" || fail "the model does not switch between stroll and dash on command"
+          exit !(b > 1.3 * a && b > 1.3 * e) }' "$tmp/model.csv" || fail "the model does not switch between stroll and dash on command"
 if "$tdbn" generate --model "$tmp/m.tdbn" --commands "walk@0" --out "$tmp/x.bvh" 2> "$tmp/err.txt"; then fail "walk accepted by a stroll/dash model"; fi
 grep -q "unknown gait 'walk' (this model knows stroll and dash)" "$tmp/err.txt" || fail "message: $(cat "$tmp/err.txt")"
 

@@ -64,17 +64,26 @@ grep -q "^| original + root motion | [0-9.]* ± [0-9.]* | [0-9.]* ± " "$out/r/r
 grep -q '"root_motion"' "$out/r/summary.json" || fail "root-motion figures in summary.json"
 # On the ground: every run placed by locomotion has its figures; the in-place runs, which travel
 # by their feet, skate no more than the data (the smoke's few epochs give a poor root-motion
-# model, whose planted feet the body outruns); every turn within 5 degrees of a quarter turn.
+# model, whose planted feet the body outruns); every turn of a model that walks (0.3 m/s or more:
+# the smoke's in-place models barely leave the spot, so their direction of travel is noise, and
+# test_locomotion turns the bundled ones) within 5 degrees of a quarter turn.
 grep -q "^## On the ground" "$out/r/report.md" || fail "on-the-ground section"
 python3 - "$out/r/summary.json" <<'PY' || fail "on-the-ground figures in summary.json"
 import json, sys
 s = json.load(open(sys.argv[1]))
 data = s["data"]["foot_skating_m_s"]
+walkers = 0
 for run in s["runs"]:
     assert run["ground_foot_skating_m_s"] is not None, run
     assert run["root_motion"] or run["ground_foot_skating_m_s"] <= data, run
-    assert run["turn_error_deg"] is not None and run["turn_error_deg"] <= 5, run
-    assert run["ground_toe_lowest_cm"] >= -1, run
+    assert run["turn_error_deg"] is not None, run
+    if run["ground_speed_walk_m_s"] >= 0.3:
+        walkers += 1
+        assert run["turn_error_deg"] <= 5, run
+    # Heights less the 3 cm a CMU toe joint stands above the floor: with the whole foot on the
+    # floor the toe tip touches it and the toe joint is 0-3 cm above, never under it.
+    assert run["ground_toe_lowest_cm"] >= -3, run
+assert walkers >= 1, "no run walks: the turn is not measured"
 PY
 [ -s "$out/r/models/original_root_motion_seed1.tdbn" ] || fail "missing the root-motion model"
 [ "$(wc -l < "$out/r/runs.csv")" -eq 6 ] || fail "runs.csv should have a header, 4 runs in place and 1 with root motion"

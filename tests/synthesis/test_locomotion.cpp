@@ -10,10 +10,12 @@
 #include "gait/gait_training.h"
 #include "metrics/foot_contact.h"
 #include "mocap/motion_convert.h"
+#include "mocap/rig.h"
 #include "support/allocation_counter.h"
 #include "synthesis/command_script.h"
 #include "synthesis/gait_generator.h"
 #include "synthesis/heading_script.h"
+#include "synthesis/leg_ik.h"
 #include "synthesis/locomotion.h"
 #include "test_support.h"
 
@@ -186,6 +188,48 @@ TEST_CASE(
     CHECK(fastest < 5.0);       // nor explode
     CHECK(f.toe_lowest >= -kToeClearance - 0.001);  // no toe joint under the floor
     CHECK(f.contact_fraction > 0.2);
+}
+
+// Mean |second difference| of frame channel `c` of `m` (degrees per step squared): how sharply
+// the channel changes pace from step to step.
+double mean_acceleration(const Motion& m, int c) {
+    double sum = 0;
+    for (int f = 1; f + 1 < m.frame_count(); ++f)
+        sum += std::abs(m.frame(f + 1)[static_cast<std::size_t>(c)] -
+                        2 * m.frame(f)[static_cast<std::size_t>(c)] +
+                        m.frame(f - 1)[static_cast<std::size_t>(c)]);
+    return sum / (m.frame_count() - 2);
+}
+
+TEST_CASE(
+    "planting the feet does not jolt the legs: hip and knee flexion as smooth as 2.5x the "
+    "model's") {
+    // Contacts that flicker, a pelvis that drops and springs back, a foot snapped up into its
+    // swing or dropped onto the floor in one step each show here as a leg angle's pace jumping.
+    for (const char* name : {"original", "rs", "original_root_motion"}) {
+        INFO("model " << std::string(name));
+        const GaitModel m = bundled(name);
+        const Motion model = generate_motion(m, walk_run_walk(m));
+        LocomotionOptions o;
+        o.travel = travel_mode_default(m);
+        auto out = locomote(m, model, {}, o);
+        REQUIRE(out.ok());
+        auto legs = leg_chains_find(m.skeleton);
+        REQUIRE(legs.ok());
+        for (const LegChain& leg : legs.value()) {
+            for (const int joint : {leg.femur, leg.tibia}) {
+                const int c = rig_flexion_channel(m.skeleton, joint);
+                REQUIRE(c >= 0);
+                const double posed = mean_acceleration(model, c),
+                             placed_by_ik = mean_acceleration(out.value(), c);
+                std::printf(
+                    "%-20s %-10s: mean |acceleration| %.2f deg/step^2 with the "
+                    "feet planted, %.2f as the model makes it\n",
+                    name, m.skeleton.channel_label(c).c_str(), placed_by_ik, posed);
+                CHECK(placed_by_ik <= 2.5 * posed);
+            }
+        }
+    }
 }
 
 TEST_CASE("a running locomotion step allocates nothing and repeats exactly") {
