@@ -8,9 +8,10 @@
 // per CPU second of the training, over the rate of the same products measured with Eigen in the
 // same process: `roofline_ratio`), two threads over one (`thread_speedup`, medians of 3
 // alternating runs), and the scale (`scale`: fractions of the split's clips, named, with the
-// training frames, seconds per epoch and peak memory of each). Prints JSON.
-//   ./build/bench/bench_training [CMU_DIR] [THREADS] [VARIANT]   (VARIANT: original, r, s, rs;
-//   default all four)
+// training frames, seconds per epoch and peak memory of each). The same three, where the Bandai
+// Namco data is found, on its dataset-2 (the object "dataset2"). Prints JSON.
+//   ./build/bench/bench_training [CMU_DIR] [THREADS] [VARIANT] [BANDAI_DIR]   (VARIANT: original,
+//   r, s, rs; default all four; BANDAI_DIR holds dataset-2/)
 #include <malloc.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
@@ -18,6 +19,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -25,6 +27,7 @@
 #include <string>
 #include <vector>
 
+#include "gait/gait_config.h"
 #include "gait/gait_training.h"
 #include "models/sesm.h"
 #include "training_products.h"
@@ -222,7 +225,8 @@ double gemm_seconds(const bench::ProductMix& mix) {
 
 // Trains the original variant of `cfg` on `threads` threads and measures, on this thread, the
 // rate of the products it performs; prints one JSON object and returns the roofline ratio.
-double roofline_once(const std::string& dir, const GaitConfig& cfg, int threads) {
+double roofline_once(const std::string& dir, const GaitConfig& cfg, int threads,
+                     const char* data_set) {
     auto set = training_set_load(dir, cfg);
     if (!set) return -1;
     double cpu_layer2 = 0;
@@ -250,7 +254,7 @@ double roofline_once(const std::string& dir, const GaitConfig& cfg, int threads)
     std::string parts;
     for (int n : net.part_sizes) parts += (parts.empty() ? "" : ", ") + std::to_string(n);
     std::printf(
-        "  \"roofline\": {\"data_set\": \"reference\", \"variant\": \"original\", \"threads\": %d, "
+        "  \"roofline\": {\"data_set\": \"%s\", \"variant\": \"original\", \"threads\": %d, "
         "\"frames\": %d, \"part_sizes\": [%s], \"hidden_per_part\": %d, \"temporal_inputs\": %d,\n"
         "    \"multiply_adds\": %.6g, \"product_shapes\": %zu, \"train_cpu_seconds\": %.3f, "
         "\"train_wall_seconds\": %.3f, \"gemm_cpu_seconds\": %.3f,\n"
@@ -265,7 +269,7 @@ double roofline_once(const std::string& dir, const GaitConfig& cfg, int threads)
         "sizes and the schedule) over its CPU time (all threads); the same products timed one by "
         "one with Eigen on one thread; ratio = gemm seconds over training seconds\"},\n"
         "  \"train_gflops\": %.3f,\n  \"gemm_gflops\": %.3f,\n  \"roofline_ratio\": %.4f,\n",
-        threads, total_frames, parts.c_str(), net.rbms.front().hidden_count(),
+        data_set, threads, total_frames, parts.c_str(), net.rbms.front().hidden_count(),
         net.top.conditioning_count(), macs,
         products.layer1.products().size() + products.layer2.products().size(), cpu, wall,
         gemm1 + gemm2, macs1, cpu1, gemm1, gemm1 / cpu1, macs2, cpu2, gemm2, gemm2 / cpu2,
@@ -289,7 +293,8 @@ double median(std::vector<double> v) {
 
 // One thread and two, alternating, `rounds` each, each run in its own process; prints the
 // medians and returns their ratio.
-double thread_speedup(const std::string& dir, const GaitConfig& cfg, int rounds) {
+double thread_speedup(const std::string& dir, const GaitConfig& cfg, int rounds,
+                      const char* data_set) {
     std::vector<double> one, two;
     for (int r = 0; r < rounds; ++r) {
         one.push_back(in_child([&] { return train_seconds(dir, cfg, 1); }));
@@ -298,10 +303,10 @@ double thread_speedup(const std::string& dir, const GaitConfig& cfg, int rounds)
     }
     const double ratio = median(one) / median(two);
     std::printf(
-        "  \"threads_compared\": {\"data_set\": \"reference\", \"variant\": \"original\", "
+        "  \"threads_compared\": {\"data_set\": \"%s\", \"variant\": \"original\", "
         "\"rounds\": %d, \"one_thread_median_seconds\": %.3f, \"two_threads_median_seconds\": "
         "%.3f},\n  \"thread_speedup\": %.3f,\n",
-        rounds, median(one), median(two), ratio);
+        data_set, rounds, median(one), median(two), ratio);
     return ratio;
 }
 
@@ -338,31 +343,67 @@ double scale_once(const std::string& dir, const GaitConfig& cfg, int threads, do
     return (cpu1 - cpu0) / e1 / frames;
 }
 
-// The reference split's clips, the first `walks` walks and `runs` runs of each gait.
-GaitConfig clip_subset(const GaitConfig& reference, std::size_t walks, std::size_t runs) {
-    GaitConfig c = reference;
-    c.data.gaits[0].clips.resize(std::min(walks, c.data.gaits[0].clips.size()));
-    c.data.gaits[1].clips.resize(std::min(runs, c.data.gaits[1].clips.size()));
+// `cfg` with each gait's clips cut to the first `fraction` of `set`'s (at least one), named one by
+// one (globs expanded, held-out clips already left out).
+GaitConfig clip_subset(const GaitConfig& cfg, const TrainingSet& set, double fraction) {
+    GaitConfig c = cfg;
+    for (std::size_t g = 0; g < c.data.gaits.size(); ++g) {
+        std::vector<std::string> files;
+        for (std::size_t i = 0; i < set.clips.files.size(); ++i)
+            if (set.clips.gait[i] == static_cast<int>(g)) files.push_back(set.clips.files[i]);
+        const auto keep = std::max<std::size_t>(
+            1, static_cast<std::size_t>(std::lround(fraction * static_cast<double>(files.size()))));
+        files.resize(std::min(keep, files.size()));
+        c.data.gaits[g].clips = files;
+    }
     return c;
 }
 
-// Layer 1's time per epoch over growing fractions of the reference split's clips; prints the
-// array, and the ratio of the per-frame CPU costs of the largest and the smallest (1: linear).
-bool scale(const std::string& dir, const GaitConfig& reference, int threads) {
-    const std::vector<std::pair<std::size_t, double>> subsets = {{1, 0.2}, {3, 0.6}, {5, 1.0}};
-    std::printf(
-        "  \"scale_data\": \"fractions of the reference split's clips (CMU subject 35), "
-        "original variant\",\n  \"scale\": [\n");
+// Layer 1's time per epoch over growing `fractions` of each gait's clips of `cfg`; prints the
+// array (`data`: what the clips are), and the ratio of the per-frame CPU costs of the largest
+// and the smallest (1: linear).
+bool scale(const std::string& dir, const GaitConfig& cfg, int threads,
+           const std::vector<double>& fractions, const char* data) {
+    auto set = training_set_load(dir, cfg);
+    if (!set) {
+        std::fprintf(stderr, "bench_training: %s\n", set.error().message.c_str());
+        return false;
+    }
+    std::printf("  \"scale_data\": \"%s, original variant\",\n  \"scale\": [\n", data);
     std::vector<double> per_frame;
-    for (std::size_t i = 0; i < subsets.size(); ++i) {
-        const auto [clips, fraction] = subsets[i];
-        const GaitConfig c = clip_subset(reference, clips, clips);
+    for (std::size_t i = 0; i < fractions.size(); ++i) {
+        const GaitConfig c = clip_subset(cfg, set.value(), fractions[i]);
         per_frame.push_back(in_child(
-            [&] { return scale_once(dir, c, threads, fraction, i + 1 == subsets.size()); }));
+            [&] { return scale_once(dir, c, threads, fractions[i], i + 1 == fractions.size()); }));
         if (per_frame.back() < 0) return false;
     }
     std::printf("  ],\n  \"scale_cpu_per_frame_largest_over_smallest\": %.3f,\n",
                 per_frame.back() / per_frame.front());
+    return true;
+}
+
+// The Bandai Namco dataset-2 (configs/bandai-dataset2.json: walk, run and the turns left and
+// right, every style) as the object "dataset2": the roofline, two threads over one and 10, 30
+// and 100 % of its clips, on a shortened schedule (every epoch does the same work, so the
+// per-epoch figures and the ratios are the full schedule's).
+bool dataset2(const std::string& dir, int threads) {
+    auto cfg = gait_config_load(std::string(TDBN_SOURCE_DIR) + "/configs/bandai-dataset2.json");
+    if (!cfg) {
+        std::fprintf(stderr, "bench_training: %s\n", cfg.error().message.c_str());
+        return false;
+    }
+    GaitConfig c = cfg.value();
+    c.model.layer1.epochs = 20;
+    c.model.layer2.epochs = 4;
+    std::printf("  \"dataset2\": {\n  \"data_dir\": \"%s\",\n  \"epochs\": [%d, %d],\n",
+                dir.c_str(), c.model.layer1.epochs, c.model.layer2.epochs);
+    if (in_child([&] { return roofline_once(dir, c, threads, "dataset-2"); }) < 0) return false;
+    if (thread_speedup(dir, c, 3, "dataset-2") < 0) return false;
+    if (!scale(dir, c, threads, {0.1, 0.3, 1.0},
+               "fractions of each gait's clips of the Bandai Namco dataset-2 "
+               "(configs/bandai-dataset2.json)"))
+        return false;
+    std::printf("  \"complete\": true\n  },\n");
     return true;
 }
 
@@ -402,9 +443,14 @@ int main(int argc, char** argv) {
     if (per_epoch_reference <= 0 || per_epoch_small < 0) return 1;
     std::printf("  ],\n  \"layer2_seconds_per_epoch_small_over_reference\": %.3f,\n",
                 per_epoch_small / per_epoch_reference);
-    if (in_child([&] { return roofline_once(dir, reference, threads); }) < 0) return 1;
-    if (thread_speedup(dir, reference, 3) < 0) return 1;
-    if (!scale(dir, reference, threads)) return 1;
+    if (in_child([&] { return roofline_once(dir, reference, threads, "reference"); }) < 0) return 1;
+    if (thread_speedup(dir, reference, 3, "reference") < 0) return 1;
+    if (!scale(dir, reference, threads, {0.2, 0.6, 1.0},
+               "fractions of the reference split's clips (CMU subject 35)"))
+        return 1;
+    const std::string bandai =
+        (argc > 4 ? std::string(argv[4]) : std::string(TDBN_BANDAI_DIR_DEFAULT)) + "/dataset-2";
+    if (std::filesystem::exists(bandai) && !dataset2(bandai, threads)) return 1;
     std::printf("  \"load_average\": \"%s\"\n}\n", load_average().c_str());
     return 0;
 }
