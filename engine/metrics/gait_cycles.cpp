@@ -29,6 +29,16 @@ double autocorrelation_period(const Eigen::VectorXd& signal) {
     return -1;
 }
 
+// Row `c` of `m` with each value moved by whole turns to within 180 degrees of the one before:
+// an Euler angle that swings about +-180 (Bandai's hips) jumps by 360 degrees as it wraps, which
+// the autocorrelation would read as a cycle of its own.
+Eigen::VectorXd unwrapped_degrees(const Motion& m, int c) {
+    Eigen::VectorXd x = m.values.row(c).transpose();
+    for (Eigen::Index t = 1; t < x.size(); ++t)
+        x[t] -= 360.0 * std::round((x[t] - x[t - 1]) / 360.0);
+    return x;
+}
+
 }  // namespace
 
 double stride_period_steps(const Skeleton& s, const Motion& m) {
@@ -37,7 +47,7 @@ double stride_period_steps(const Skeleton& s, const Motion& m) {
     for (int side = 0; side < 2; ++side) {
         const int c = rig_flexion_channel(s, s.rig().joint(sided(Role::kLeftHip, side)));
         if (c < 0) return -1;
-        const double p = autocorrelation_period(m.values.row(c).transpose());
+        const double p = autocorrelation_period(unwrapped_degrees(m, c));
         if (p > 0) sum += p, ++n;
     }
     return n ? sum / n : -1;

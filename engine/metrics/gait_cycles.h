@@ -12,7 +12,9 @@
 namespace tdbn {
 
 // The stride period (steps) of a clip: the first autocorrelation peak, past the first zero
-// crossing, of each femur RX angle, refined to a fraction of a step, averaged over both legs.
+// crossing, of each hip's flexion angle (rig_flexion_channel; unwrapped in time, so an Euler angle
+// near its +-180 wrap counts once per swing), refined to a fraction of a step, averaged over both
+// legs.
 // -1 when the clip is too short to show a full stride or lacks the femur channels.
 double stride_period_steps(const Skeleton& skeleton, const Motion& motion);
 

@@ -12,6 +12,7 @@
 #include "metrics/smoothness.h"
 #include "mocap/asf_reader.h"
 #include "mocap/motion_convert.h"
+#include "mocap/rig.h"
 #include "synthesis/gait_generator.h"
 #include "test_support.h"
 
@@ -69,6 +70,25 @@ TEST_CASE("cycle amplitudes and responsiveness on known signals") {
     CHECK(responsiveness_steps({0, 0, 1, 0, 1, 1, 1}, 0, 1, 3) == 4);
     CHECK(responsiveness_steps({0, 0, 1, 1}, 1, 1, 2) == 1);
     CHECK(responsiveness_steps({0, 0, 0}, 0, 1, 2) == -1);
+}
+
+TEST_CASE("stride period: one hip swinging about +-180 degrees counts as one stride, not two") {
+    auto dir = test::cmu_dir();
+    if (!dir) return;
+    auto s = asf_read(*dir + "/35/35.asf");
+    REQUIRE(s.ok());
+    const int left = rig_flexion_channel(s.value(), s.value().rig().joint(Role::kLeftHip));
+    const int right = rig_flexion_channel(s.value(), s.value().rig().joint(Role::kRightHip));
+    REQUIRE(left >= 0);
+    REQUIRE(right >= 0);
+    Motion m = sine_motion(s.value(), right, 20.0, 33.0, 300);
+    // The left hip the same swing about 185 degrees, as an Euler reader writes it: in (-180, 180]
+    // (wrapped, its autocorrelation peaks at 17 steps).
+    for (int t = 0; t < m.frame_count(); ++t) {
+        const double a = 185.0 + m.values(right, t);
+        m.values(left, t) = a > 180.0 ? a - 360.0 : a;
+    }
+    CHECK(stride_period_steps(s.value(), m) == doctest::Approx(33.0).epsilon(0.02));
 }
 
 TEST_CASE(
