@@ -131,7 +131,8 @@ std::vector<RunMetric> run_metrics(const ExperimentResults& r) {
              return x.recognition.splices ? x.recognition.missed : kNotMeasured;
          })},
         {"hesitation_steps", "steps",
-         "longest stretch with a thigh (femur RX) within 10 degrees over 20 steps, stability run",
+         "longest stretch with a hip's flexion (femur RX on CMU skeletons) within 10 degrees over "
+         "20 steps, stability run",
          [](const RunResult& x) { return x.hesitation_steps; }},
     };
     m.insert(m.end(), analysis.begin(), analysis.end());

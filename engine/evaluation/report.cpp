@@ -102,7 +102,7 @@ void header(std::ostringstream& md, const Ctx& c) {
        << " steps (1.05 strides of the fastest gait), strides count as settled "
        << r.data.rules.settle_steps
        << " steps (one stride of the slowest gait) after a command change, and strides are cut at "
-          "femur RX peaks at least "
+          "hip flexion peaks (femur RX on CMU skeletons) at least "
        << r.data.rules.min_stride_steps << " steps apart.\n\n";
     for (const std::string& w : r.warnings) md << "**Warning:** " << w << "\n\n";
 }
@@ -221,8 +221,8 @@ void responsiveness(std::ostringstream& md, const Ctx& c) {
     md << "\n## Responsiveness: steps from a command until the recogniser names the commanded gait "
           "for 10 steps in a row\n\n";
     md << "Recogniser: nearest centroid, one class per gait, on the mean absolute step-to-step "
-          "change of the femur, tibia and foot RX "
-          "angles over the last "
+          "change of the hip, knee and ankle flexion angles (femur, tibia and foot RX on CMU "
+          "skeletons) over the last "
        << r.data.rules.recogniser_window
        << " steps, fitted on the training clips at the model's rate; the count includes filling "
           "that "
@@ -476,7 +476,7 @@ void analysis(std::ostringstream& md, const Ctx& c) {
         }
     }
     md << "\nHesitation after a command change: the longest stretch in which a leg stops swinging "
-          "(its thigh, femur RX, within 10 "
+          "(its hip's flexion, femur RX on CMU skeletons, within 10 "
           "degrees over 20 steps; the foot is nearly still through a walk's stance, the thigh "
           "never) in the "
        << r.options.stability_steps
