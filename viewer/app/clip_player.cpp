@@ -36,10 +36,9 @@ glm::vec3 to_glm(const Vec3& p) {
     return {static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z())};
 }
 
-// Rest pose of a skeleton, its body mesh on the GPU, and pose buffers.
-GpuMesh body_for(const Skeleton& s, Renderer& renderer, std::vector<Vec3>& rest,
-                 std::vector<Vec3>& positions, std::vector<Mat3>& rotations,
-                 std::vector<float>& skin) {
+}  // namespace
+
+void ClipPlayer::Body::build(const Skeleton& s, Renderer& renderer) {
     const int nj = s.joint_count();
     rest.resize(static_cast<std::size_t>(nj));
     positions.resize(static_cast<std::size_t>(nj));
@@ -48,10 +47,13 @@ GpuMesh body_for(const Skeleton& s, Renderer& renderer, std::vector<Vec3>& rest,
     fk_pose(s, rest_frame(s), rest, rotations);
     std::vector<Vec3> ends(static_cast<std::size_t>(end_site_count(s)));
     fk_end_sites(s, rest, rotations, ends);
-    return renderer.upload(body_mesh_build(s, rest, ends));
+    mesh = renderer.upload(body_mesh_build(s, rest, ends));
 }
 
-}  // namespace
+void ClipPlayer::Body::pose(const Skeleton& s, std::span<const double> frame) {
+    fk_pose(s, frame, positions, rotations);
+    skin_matrices(positions, rotations, rest, skin.data());
+}
 
 bool ClipPlayer::open(const std::string& clip, const std::string& asf, const GaitModel& model,
                       const std::string& model_label, Renderer& renderer, std::string& error) {
@@ -75,15 +77,14 @@ bool ClipPlayer::open(const std::string& clip, const std::string& asf, const Gai
     asf_ = asf;
     skeleton_ = std::move(skeleton);
     motion_ = std::move(motion).value();
-    capture_mesh_ = body_for(skeleton_, renderer, capture_rest_, capture_positions_,
-                             capture_rotations_, capture_skin_);
+    capture_.build(skeleton_, renderer);
     // The ghost walks beside the capture, across its path (or along x when it stays in place).
     const std::size_t root = static_cast<std::size_t>(rig_root_joint(skeleton_));
-    fk_pose(skeleton_, motion_.frame(0), capture_positions_, capture_rotations_);
-    const Vec3 start = capture_positions_[root];
-    fk_pose(skeleton_, motion_.frame(motion_.frame_count() - 1), capture_positions_,
-            capture_rotations_);
-    const Vec3 path = capture_positions_[root] - start;
+    fk_pose(skeleton_, motion_.frame(0), capture_.positions, capture_.rotations);
+    const Vec3 start = capture_.positions[root];
+    fk_pose(skeleton_, motion_.frame(motion_.frame_count() - 1), capture_.positions,
+            capture_.rotations);
+    const Vec3 path = capture_.positions[root] - start;
     const double travel = std::hypot(path.x(), path.z());
     aside_ = travel > 0.3 ? kAside * glm::vec3(static_cast<float>(-path.z() / travel), 0.0f,
                                                static_cast<float>(path.x() / travel))
@@ -111,9 +112,8 @@ void ClipPlayer::adopt(const GaitModel& model, ObservedClip observed,
     observed_ = std::move(observed);
     analysis_ = gait_analyse(model, observed_, GaitAnalysisOptions{});
     predicted_ = predicted_frames(model, observed_, analysis_.gait);
-    renderer.release(ghost_mesh_);
-    ghost_mesh_ = body_for(model.skeleton, renderer, ghost_rest_, ghost_positions_,
-                           ghost_rotations_, ghost_skin_);
+    renderer.release(ghost_.mesh);
+    ghost_.build(model.skeleton, renderer);
     view_label_ = model_label;
     view_stale_ = true;
     step_ = std::min(step_, analysis_.steps() - 1);
@@ -146,18 +146,16 @@ ClipPlayer::Notice ClipPlayer::handle(ClipControls& c, const GaitModel& model,
 }
 
 void ClipPlayer::close(Renderer& renderer) {
-    renderer.release(capture_mesh_);
-    renderer.release(ghost_mesh_);
+    renderer.release(capture_.mesh);
+    renderer.release(ghost_.mesh);
     loaded_ = false;
     model_ = nullptr;
     view_stale_ = true;
 }
 
 void ClipPlayer::pose() {
-    fk_pose(skeleton_, motion_.frame(frame_), capture_positions_, capture_rotations_);
-    skin_matrices(capture_positions_, capture_rotations_, capture_rest_, capture_skin_.data());
-    fk_pose(model_->skeleton, predicted_.frame(step_), ghost_positions_, ghost_rotations_);
-    skin_matrices(ghost_positions_, ghost_rotations_, ghost_rest_, ghost_skin_.data());
+    capture_.pose(skeleton_, motion_.frame(frame_));
+    ghost_.pose(model_->skeleton, predicted_.frame(step_));
 }
 
 void ClipPlayer::update(double dt, double speed, bool paused, bool per_step, ClipControls& controls,
@@ -231,26 +229,17 @@ void ClipPlayer::render(Renderer& renderer, const glm::mat4& vp, int width, int 
     if (!loaded_) return;
     const std::size_t root = static_cast<std::size_t>(rig_root_joint(skeleton_)),
                       ghost_joint = static_cast<std::size_t>(rig_root_joint(model_->skeleton));
-    const glm::vec3 ghost_root = to_glm(ghost_positions_[ghost_joint]) + aside_;
+    const glm::vec3 ghost_root = to_glm(ghost_.positions[ghost_joint]) + aside_;
     const std::array<Shadow, 2> shadows = {
-        Shadow{static_cast<float>(capture_positions_[root].x()),
-               static_cast<float>(capture_positions_[root].z()), 0.45f},
+        Shadow{static_cast<float>(capture_.positions[root].x()),
+               static_cast<float>(capture_.positions[root].z()), 0.45f},
         Shadow{ghost_root.x, ghost_root.z, 0.45f}};
-    CharacterDraw capture;
-    capture.mesh = &capture_mesh_;
-    capture.skin = capture_skin_.data();
-    capture.joint_count = skeleton_.joint_count();
-    capture.colour = glm::vec3(kCaptureColour[0], kCaptureColour[1], kCaptureColour[2]);
-    renderer.draw_character(capture);
+    renderer.draw_character(body_draw(capture_.mesh, capture_.skin, kCaptureColour));
     shadow_scratch_.assign(shadows.begin(), shadows.begin() + (ghost ? 2 : 1));
     renderer.draw_ground(ground, shadow_scratch_);
     const int gait = std::max(analysis_.gait[static_cast<std::size_t>(step_)], 0) % 4;
     if (ghost) {
-        CharacterDraw d;
-        d.mesh = &ghost_mesh_;
-        d.skin = ghost_skin_.data();
-        d.joint_count = model_->skeleton.joint_count();
-        d.colour = glm::vec3(kGaitColours[gait][0], kGaitColours[gait][1], kGaitColours[gait][2]);
+        CharacterDraw d = body_draw(ghost_.mesh, ghost_.skin, kGaitColours[gait]);
         d.offset = aside_;
         d.alpha = kGhostAlpha;
         renderer.draw_character(d);
@@ -265,8 +254,8 @@ void ClipPlayer::render(Renderer& renderer, const glm::mat4& vp, int width, int 
         if (project_to_pixels(vp, above, width, height, at))
             view.label_at[static_cast<std::size_t>(series)] = {at.x, at.y};
     };
-    label_at(capture_positions_, root, glm::vec3(0.0f), 0);
-    label_at(ghost_positions_, ghost_joint, aside_, 1);
+    label_at(capture_.positions, root, glm::vec3(0.0f), 0);
+    label_at(ghost_.positions, ghost_joint, aside_, 1);
 }
 
 Bounds ClipPlayer::bounds(float ground) const {
@@ -285,8 +274,8 @@ Bounds ClipPlayer::bounds(float ground) const {
     };
     if (!loaded_)
         return Bounds{glm::vec3(-0.5f, ground, -0.5f), glm::vec3(0.5f, ground + 1.8f, 0.5f)};
-    add(capture_positions_, glm::vec3(0.0f));
-    add(ghost_positions_, aside_);
+    add(capture_.positions, glm::vec3(0.0f));
+    add(ghost_.positions, aside_);
     b.lo.y = std::min(b.lo.y, ground);
     return b;
 }

@@ -10,6 +10,7 @@
 // steps (the panel says which). Playing allocates nothing (tests/viewer/test_clip_player.cpp).
 
 #include <glm/glm.hpp>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -60,6 +61,18 @@ class ClipPlayer {
     void fill_plots(UiView& view) const;
 
   private:
+    // A body on its skeleton: its mesh on the GPU, its rest pose, and its pose's buffers.
+    struct Body {
+        GpuMesh mesh;
+        std::vector<Vec3> rest, positions;
+        std::vector<Mat3> rotations;
+        std::vector<float> skin;
+        // Sizes the buffers for `skeleton`, poses it at rest and uploads its mesh.
+        void build(const Skeleton& skeleton, Renderer& renderer);
+        // Poses it at `frame` (a frame of `skeleton`'s channels), skin matrices included.
+        void pose(const Skeleton& skeleton, std::span<const double> frame);
+    };
+
     // Takes `observed` (the clip through `model`) and analyses it.
     void adopt(const GaitModel& model, ObservedClip observed, const std::string& model_label,
                Renderer& renderer);
@@ -74,11 +87,8 @@ class ClipPlayer {
     Motion motion_;                       // at its own rate, on its own skeleton
     ObservedClip observed_;
     GaitAnalysis analysis_;
-    Motion predicted_;  // the model's skeleton, one frame per model step
-    GpuMesh capture_mesh_, ghost_mesh_;
-    std::vector<Vec3> capture_rest_, ghost_rest_, capture_positions_, ghost_positions_;
-    std::vector<Mat3> capture_rotations_, ghost_rotations_;
-    std::vector<float> capture_skin_, ghost_skin_;
+    Motion predicted_;      // the model's skeleton, one frame per model step
+    Body capture_, ghost_;  // the clip on its skeleton; the prediction on the model's
     std::vector<Shadow> shadow_scratch_ = std::vector<Shadow>(2);
     std::string view_label_;
     bool view_stale_ = true;             // the view's per-clip fields need filling

@@ -8,7 +8,6 @@
 #include <fstream>
 #include <glm/gtc/matrix_transform.hpp>
 #include <numbers>
-#include <set>
 #include <sstream>
 
 #include "capture/png_file.h"
@@ -31,17 +30,7 @@ constexpr std::array<float, 3> kColours[] = {
     {0.18f, 0.45f, 0.75f}, {0.80f, 0.22f, 0.20f}, {0.20f, 0.62f, 0.25f}, {0.55f, 0.38f, 0.72f},
     {0.90f, 0.55f, 0.10f}, {0.10f, 0.60f, 0.65f}, {0.45f, 0.45f, 0.45f}, {0.75f, 0.30f, 0.55f}};
 constexpr int kColourCount = 8;
-constexpr float kStillMetresPerSecond = 0.2f;  // below this a travelling character stands still
 constexpr float kSpacing = 1.5f;  // metres between the lanes of characters side by side
-// Channel k of the first kPlotChannels of the skeleton's Table-1 channels ("" past their end),
-// kept for the life of the program (the view holds the names as C strings).
-const char* plot_name(const Skeleton& s, int k) {
-    static std::set<std::string> names;
-    const std::vector<std::string> labels = table1_channels(s);
-    return names
-        .insert(k < static_cast<int>(labels.size()) ? labels[static_cast<std::size_t>(k)] : "")
-        .first->c_str();
-}
 
 // A model's label: its file name without the folder and the .tdbn extension.
 std::string model_label(const std::string& path) {
@@ -52,11 +41,6 @@ std::string model_label(const std::string& path) {
 
 glm::vec3 to_glm(const Vec3& p) {
     return {static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z())};
-}
-
-// A label short enough for a crowded view: itself up to four characters, else its first four.
-std::string short_label(const std::string& label) {
-    return label.size() <= 4 ? label : label.substr(0, 4);
 }
 
 // Why `path` cannot be read as a model file, or "" when it can be tried.
@@ -113,22 +97,6 @@ std::string data_folder_problem(const std::string& dir, const std::string& skele
     if (!skeleton.empty()) return data_path(dir, wanted) + ": no such skeleton file";
     return dir + " has no " + wanted + " (the default skeleton): give its skeleton, e.g. " + found +
            ", in the skeleton field";
-}
-
-// The root's rotation channels at `step` (outermost first), with the heading taken out of the
-// others and put into the vertical one: the lean in the root's own heading frame, which an Euler
-// decomposition of the world rotation would swing through 180 degrees in a turn past 90.
-Vec3 root_angles_in_heading_frame(const RootChannels& r, const Character& c, int step) {
-    const Vec3 angles(c.history(step, r.rotation[0]), c.history(step, r.rotation[1]),
-                      c.history(step, r.rotation[2]));
-    const Mat3 world = r.axis * euler_to_matrix(r.euler_axes, angles) * r.axis.transpose();
-    const Vec3 forward = world.col(2);
-    const double heading = std::atan2(forward.x(), forward.z()) * 180.0 / std::numbers::pi;
-    const Mat3 lean = r.axis.transpose() * axis_rotation(1, -heading) * world * r.axis;
-    Vec3 out = euler_from_matrix(r.euler_axes, lean);
-    for (int k = 0; k < 3; ++k)
-        if (r.euler_axes[static_cast<std::size_t>(k)] == 1) out[k] += heading;
-    return out;
 }
 
 // True when the character's frame, joints and ground are all finite numbers.
@@ -219,7 +187,7 @@ bool ViewerApp::init(const ViewerOptions& o, std::string& error) {
     view_.gaits = simulation_.gaits().names;
     const Skeleton& s = simulation_.character(0).model().skeleton;
     for (int k = 0; k < kPlotChannels; ++k)
-        view_.channel_names[static_cast<std::size_t>(k)] = plot_name(s, k);
+        view_.channel_names[static_cast<std::size_t>(k)] = plot_channel_name(s, k);
     log_channels_ = {rig_heading_channel(s),
                      rig_flexion_channel(s, s.rig().joint(Role::kLeftAnkle)),
                      rig_flexion_channel(s, s.rig().joint(Role::kRightAnkle))};
@@ -250,8 +218,6 @@ bool ViewerApp::init(const ViewerOptions& o, std::string& error) {
     std::snprintf(state_.data_path.data(), state_.data_path.size(), "%s", data_dir_.c_str());
     return true;
 }
-
-std::array<float, 3> ViewerApp::colour_of(int i) const { return kColours[i % kColourCount]; }
 
 glm::vec3 ViewerApp::offset_of(int i) const {
     return state_.side_by_side && i < static_cast<int>(placements_.size())
@@ -298,19 +264,9 @@ void ViewerApp::place_characters(double dt) {
 void ViewerApp::add_character(GaitModel model, const std::string& label) {
     simulation_.add(std::move(model), label);
     const Character& c = simulation_.character(simulation_.count() - 1);
-    meshes_.push_back(renderer_.upload(c.mesh()));
-    coarse_meshes_.push_back(renderer_.upload(c.coarse_mesh()));
-    joint_meshes_.push_back(renderer_.upload_joints(c.rest()));
+    slots_.emplace_back(c, kColours[(simulation_.count() - 1) % kColourCount], renderer_);
     view_.variant_names.push_back(label);
-    view_.variant_colours.push_back(colour_of(simulation_.count() - 1));
-    std::array<int, kPlotChannels> channels{};
-    for (int k = 0; k < kPlotChannels; ++k)
-        channels[static_cast<std::size_t>(k)] =
-            c.model().skeleton.find_channel(plot_name(c.model().skeleton, k));
-    plot_channels_.push_back(channels);
-    auto root = root_channels_find(c.model().skeleton);
-    plot_roots_.push_back(root ? std::optional<RootChannels>(root.value()) : std::nullopt);
-    root_cache_.push_back({std::vector<int>(kHistorySteps, -1), std::vector<Vec3>(kHistorySteps)});
+    view_.variant_colours.push_back(slots_.back().colour());
 }
 
 std::string ViewerApp::default_data_dir(const ViewerOptions& o) {
@@ -585,106 +541,12 @@ void ViewerApp::fill_view() {
     view_.step_us = simulation_.step_microseconds();
     view_.series = 0;
     for (int i = 0; i < simulation_.count() && view_.series < kMaxSeries; ++i)
-        if (shown(i)) fill_series(view_.series++, i);
+        if (shown(i))
+            slots_[static_cast<std::size_t>(i)].fill_series(
+                view_, view_.series++, state_.highlight >= 0 && state_.highlight != i, state_.scrub,
+                simulation_.gaits());
     clip_player_.fill_plots(
         view_);  // with a clip open, the plots show it and the model's prediction
-}
-
-// One character's line in the panels: label, colour, recognised gait, speed, plotted channels;
-// the first shown also gives the command timeline.
-void ViewerApp::fill_series(int s, int i) {
-    const Character& c = simulation_.character(i);
-    const std::size_t k = static_cast<std::size_t>(s);
-    if (view_.labels[k] != c.label()) {
-        view_.labels[k] = c.label();
-        view_.short_labels[k] = short_label(c.label());
-    }
-    view_.colours[k] = colour_of(i);
-    view_.faded[k] = state_.highlight >= 0 && state_.highlight != i;
-    view_.recogniser_source[k] = c.recogniser_source().c_str();
-    view_.ground_speed[k] =
-        static_cast<float>(c.ground_speed(static_cast<int>(c.model().step_rate())));
-    // A travelling character that hardly moves is in none of the gaits (the recogniser names the
-    // nearest one whatever the motion).
-    const bool still =
-        c.travels() && view_.ground_speed[k] >= 0 && view_.ground_speed[k] < kStillMetresPerSecond;
-    view_.recognised[k] =
-        c.recognised() >= 0 && !still
-            ? c.model().gaits.names[static_cast<std::size_t>(c.recognised())].c_str()
-            : nullptr;
-    if (s == 0) {
-        view_.heading = static_cast<float>(std::remainder(c.heading(), 360.0));
-        view_.travels = c.travels();
-    }
-    const int latest = c.step_count() - 1 - state_.scrub;
-    view_.valid_steps = std::min(kPlotSteps, latest + 1);
-    if (const auto& root = plot_roots_[static_cast<std::size_t>(i)]) {
-        // Each step's angles once: a step's history does not change while it is recorded.
-        RootCache& cache = root_cache_[static_cast<std::size_t>(i)];
-        for (int j = kPlotSteps - view_.valid_steps; j < kPlotSteps; ++j) {
-            const int step = latest - (kPlotSteps - 1 - j);
-            const std::size_t slot = static_cast<std::size_t>(step % kHistorySteps);
-            if (cache.step[slot] != step)
-                cache.step[slot] = step,
-                cache.angles[slot] = root_angles_in_heading_frame(*root, c, step);
-            root_scratch_[static_cast<std::size_t>(j)] = cache.angles[slot];
-        }
-    }
-    for (int p = 0; p < kPlotChannels; ++p) {
-        const int ch = plot_channels_[static_cast<std::size_t>(i)][static_cast<std::size_t>(p)];
-        auto& values = view_.values[k][static_cast<std::size_t>(p)];
-        // Angles unwrapped along the plot: the oldest plotted step within -180..180, each later
-        // one the nearest equivalent angle to the one before, so a turn past 180 degrees (or an
-        // Euler angle near +-180) draws a continuous line.
-        double previous = 0;
-        for (int j = 0; j < kPlotSteps; ++j) {
-            const int step = latest - (kPlotSteps - 1 - j);
-            if (step < 0 || ch < 0) {
-                values[static_cast<std::size_t>(j)] = 0.0f;
-                continue;
-            }
-            const double raw = root_value(i, c, j, step, ch);
-            previous = step == latest - (view_.valid_steps - 1)
-                           ? std::remainder(raw, 360.0)
-                           : previous + std::remainder(raw - previous, 360.0);
-            values[static_cast<std::size_t>(j)] = static_cast<float>(previous);
-        }
-    }
-    if (s == 0) fill_commands(c, latest);
-}
-
-// Channel `ch` of character i at plotted step j (`step`), the root's rotations in its heading
-// frame (from root_scratch_, filled for the plotted steps).
-double ViewerApp::root_value(int i, const Character& c, int j, int step, int ch) const {
-    const auto& root = plot_roots_[static_cast<std::size_t>(i)];
-    if (root)
-        for (int k = 0; k < 3; ++k)
-            if (root->rotation[static_cast<std::size_t>(k)] == ch)
-                return root_scratch_[static_cast<std::size_t>(j)][k];
-    return c.history(step, ch);
-}
-
-// The command of each plotted step (in the first gaits' terms), and a marker where each change
-// of command began, whatever made it (script, keys, buttons): the first step that differs from
-// the one before, after a step that did not.
-void ViewerApp::fill_commands(const Character& c, int latest) {
-    const GaitVocabulary& gaits = simulation_.gaits();
-    const auto command = [&](int step) {
-        return gait_command_translate(c.command_history(step), c.model().gaits, gaits);
-    };
-    view_.marker_count = 0;
-    for (int j = 0; j < kPlotSteps; ++j) {
-        const int step = latest - (kPlotSteps - 1 - j);
-        const GaitCommand cmd = step >= 0 ? command(step) : GaitCommand{};
-        for (int g = 0; g < kMaxGaits; ++g)
-            view_.commands[static_cast<std::size_t>(j)][static_cast<std::size_t>(g)] =
-                static_cast<float>(cmd.weight[static_cast<std::size_t>(g)]);
-        const bool changed = step >= 1 && !(command(step) == command(step - 1));
-        const bool steady_before = step < 2 || command(step - 1) == command(step - 2);
-        if (j > 0 && changed && steady_before &&
-            view_.marker_count < static_cast<int>(view_.markers.size()))
-            view_.markers[static_cast<std::size_t>(view_.marker_count++)] = j;
-    }
 }
 
 void ViewerApp::render(int w, int h) {
@@ -710,20 +572,13 @@ void ViewerApp::render(int w, int h) {
     for (int i = 0; i < simulation_.count(); ++i) {
         if (!shown(i)) continue;
         const Character& c = simulation_.character(i);
-        CharacterDraw d;
-        d.offset = offset_of(i);
-        d.mesh = &(body_detail(i, vp, w, h) == BodyDetail::kCoarse
-                       ? coarse_meshes_
-                       : meshes_)[static_cast<std::size_t>(i)];
-        d.skin = c.skin().data();
-        d.joint_count = c.model().skeleton.joint_count();
-        const auto colour = colour_of(i);
-        d.colour = glm::vec3(colour[0], colour[1], colour[2]);
+        const CharacterSlot& slot = slots_[static_cast<std::size_t>(i)];
+        CharacterDraw d = slot.draw(body_detail(i, vp, w, h), offset_of(i));
         // Side by side, a highlighted character keeps its colour and the others fade to grey.
         if (state_.highlight >= 0 && state_.highlight != i)
             d.colour = glm::mix(d.colour, glm::vec3(0.78f, 0.79f, 0.81f), 0.7f);
         renderer_.draw_character(d);
-        renderer_.draw_joints(d, joint_meshes_[static_cast<std::size_t>(i)], markers());
+        renderer_.draw_joints(d, slot.joint_markers(), markers());
         // Label position: above the head, projected to pixels (top-left origin).
         const Vec3& head = c.positions().back();
         glm::vec2 at;
@@ -834,14 +689,10 @@ void ViewerApp::render_tile(int i, int x, int y, int w, int h) {
                          100.0f) *
         glm::lookAt(eye, centre, glm::vec3(0, 1, 0));
     renderer_.begin_tile(x, y, w, h, vp, eye);
-    CharacterDraw d;
-    d.mesh = &meshes_[static_cast<std::size_t>(i)];
-    d.skin = c.skin().data();
-    d.joint_count = c.model().skeleton.joint_count();
-    const auto colour = colour_of(i);
-    d.colour = glm::vec3(colour[0], colour[1], colour[2]);
+    const CharacterSlot& slot = slots_[static_cast<std::size_t>(i)];
+    const CharacterDraw d = slot.draw(BodyDetail::kFull, glm::vec3(0.0f));
     renderer_.draw_character(d);
-    renderer_.draw_joints(d, joint_meshes_[static_cast<std::size_t>(i)], markers());
+    renderer_.draw_joints(d, slot.joint_markers(), markers());
     shadow_scratch_.assign(
         1, Shadow{static_cast<float>(root.x()), static_cast<float>(root.z()), 0.45f});
     renderer_.draw_ground(ground_, shadow_scratch_);
@@ -1041,9 +892,7 @@ bool ViewerApp::write_outputs(int w, int h, std::string& error) {
 void ViewerApp::shutdown() {
     if (recorder_.recording()) (void)recorder_.set_recording(false, "");
     clip_player_.close(renderer_);
-    for (auto& m : meshes_) renderer_.release(m);
-    for (auto& m : coarse_meshes_) renderer_.release(m);
-    for (auto& m : joint_meshes_) renderer_.release(m);
+    for (CharacterSlot& slot : slots_) slot.release(renderer_);
     renderer_.shutdown();
 }
 

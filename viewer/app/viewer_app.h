@@ -15,6 +15,7 @@
 #include "app/background_training.h"
 #include "app/camera.h"
 #include "app/character.h"
+#include "app/character_slot.h"
 #include "app/clip_player.h"
 #include "app/frame_stages.h"
 #include "app/recorder.h"
@@ -146,15 +147,11 @@ class ViewerApp {
     void place_characters(double dt);
     void settle_timeline();
     void project_goal(const glm::mat4& vp, int width, int height);
-    std::array<float, 3> colour_of(int i) const;
     void fill_view();
     // The Clip panel's requests (app/clip_player.h) and the clip's clock; a clip opened or
     // closed is framed afresh.
     void update_clip(double dt, bool per_frame);
     void report_non_finite();
-    void fill_series(int series, int i);
-    double root_value(int i, const Character& c, int plotted, int step, int channel) const;
-    void fill_commands(const Character& c, int latest);
     void handle_requests();
     void poll_training();
     void clear_training_view();
@@ -173,15 +170,7 @@ class ViewerApp {
     std::string training_label_;  // the name of the model being trained, from its request
     ClipPlayer clip_player_;
     TrainingSnapshot training_view_;
-    std::vector<GpuMesh> meshes_, coarse_meshes_, joint_meshes_;
-    std::vector<std::array<int, kPlotChannels>> plot_channels_;  // per character
-    std::vector<std::optional<RootChannels>> plot_roots_;        // per character, if it has one
-    std::array<Vec3, kPlotSteps> root_scratch_{};  // the root's plotted angles, heading frame
-    struct RootCache {  // per character: the root's angles of each recorded step, by its slot
-        std::vector<int> step;  // the step a slot holds (-1: none)
-        std::vector<Vec3> angles;
-    };
-    std::vector<RootCache> root_cache_;
+    std::vector<CharacterSlot> slots_;  // one per character of the simulation, in its order
     JointMarkers forced_markers_ = JointMarkers::kOff;
     UiState state_;
     UiView view_;

@@ -30,6 +30,17 @@ struct CharacterDraw {
     float alpha = 1.0f;  // below 1: translucent, blended over what is drawn before it
 };
 
+// A body to draw opaque where it is: `mesh` skinned by `skin` (16 floats per joint), in `colour`.
+inline CharacterDraw body_draw(const GpuMesh& mesh, const std::vector<float>& skin,
+                               const std::array<float, 3>& colour) {
+    CharacterDraw d;
+    d.mesh = &mesh;
+    d.skin = skin.data();
+    d.joint_count = static_cast<int>(skin.size() / 16);
+    d.colour = glm::vec3(colour[0], colour[1], colour[2]);
+    return d;
+}
+
 struct Shadow {
     float x, z, radius;
 };
