@@ -32,10 +32,6 @@ std::string file_problem(const std::string& path, const char* what) {
     return "";
 }
 
-glm::vec3 to_glm(const Vec3& p) {
-    return {static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z())};
-}
-
 }  // namespace
 
 void ClipPlayer::Body::build(const Skeleton& s, Renderer& renderer) {

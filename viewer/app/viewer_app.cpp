@@ -30,17 +30,12 @@ constexpr std::array<float, 3> kColours[] = {
     {0.18f, 0.45f, 0.75f}, {0.80f, 0.22f, 0.20f}, {0.20f, 0.62f, 0.25f}, {0.55f, 0.38f, 0.72f},
     {0.90f, 0.55f, 0.10f}, {0.10f, 0.60f, 0.65f}, {0.45f, 0.45f, 0.45f}, {0.75f, 0.30f, 0.55f}};
 constexpr int kColourCount = 8;
-constexpr float kSpacing = 1.5f;  // metres between the lanes of characters side by side
 
 // A model's label: its file name without the folder and the .tdbn extension.
 std::string model_label(const std::string& path) {
     std::string label = path.substr(path.find_last_of('/') + 1);
     if (label.size() > 5 && label.ends_with(".tdbn")) label.resize(label.size() - 5);
     return label;
-}
-
-glm::vec3 to_glm(const Vec3& p) {
-    return {static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z())};
 }
 
 // Why `path` cannot be read as a model file, or "" when it can be tried.
@@ -106,13 +101,6 @@ bool finite_character(const Character& c) {
            std::all_of(c.positions().begin(), c.positions().end(),
                        [](const Vec3& p) { return p.allFinite(); }) &&
            std::isfinite(c.ground_height());
-}
-
-// Two regions the same to within a few pixels (the layout settles over a frame or two).
-bool near(const ViewRegion& a, const ViewRegion& b) {
-    constexpr float kTolerance = 0.004f;
-    return std::abs(a.x0 - b.x0) < kTolerance && std::abs(a.y0 - b.y0) < kTolerance &&
-           std::abs(a.x1 - b.x1) < kTolerance && std::abs(a.y1 - b.y1) < kTolerance;
 }
 
 }  // namespace
@@ -219,46 +207,10 @@ bool ViewerApp::init(const ViewerOptions& o, std::string& error) {
     return true;
 }
 
-glm::vec3 ViewerApp::offset_of(int i) const {
-    return state_.side_by_side && i < static_cast<int>(placements_.size())
-               ? placements_[static_cast<std::size_t>(i)]
-               : glm::vec3(0.0f);
-}
+glm::vec3 ViewerApp::offset_of(int i) const { return lanes_.offset(i, state_.side_by_side); }
 
 glm::vec3 ViewerApp::drawn_root(int i) const {
     return to_glm(simulation_.character(i).root_position()) + offset_of(i);
-}
-
-// Side by side, the characters stand abreast in the group's own frame: each is drawn at the
-// group's centre plus its lane along the group's right (lanes kSpacing apart), whatever its own
-// travel and turns, so models that walk at different speeds or were added late stay in line.
-// The shift follows its target with a time constant of kPlacementSeconds (the body keeps its
-// sway), and jumps there when the group is first shown.
-void ViewerApp::place_characters(double dt) {
-    constexpr double kPlacementSeconds = 0.4;
-    const int n = simulation_.count();
-    const bool snap = !placed_ || static_cast<int>(placements_.size()) != n;
-    placements_.resize(static_cast<std::size_t>(n), glm::vec3(0.0f));
-    placed_ = state_.side_by_side;
-    if (!state_.side_by_side) return;
-    glm::vec2 centre(0.0f), facing(0.0f);
-    for (int i = 0; i < n; ++i) {
-        const Character& c = simulation_.character(i);
-        const glm::vec3 root = to_glm(c.root_position());
-        centre += glm::vec2(root.x, root.z) / static_cast<float>(n);
-        const double a = (c.start_facing() + c.heading()) * std::numbers::pi / 180.0;
-        facing += glm::vec2(static_cast<float>(std::sin(a)), static_cast<float>(std::cos(a)));
-    }
-    const float a = std::atan2(facing.x, facing.y);
-    const glm::vec2 lane_axis(std::cos(a), -std::sin(a));  // the group's right; +x at facing 0
-    const float k = snap ? 1.0f : static_cast<float>(1.0 - std::exp(-dt / kPlacementSeconds));
-    for (int i = 0; i < n; ++i) {
-        const float lane = (static_cast<float>(i) - 0.5f * static_cast<float>(n - 1)) * kSpacing;
-        const glm::vec3 root = to_glm(simulation_.character(i).root_position());
-        const glm::vec2 target = centre + lane * lane_axis - glm::vec2(root.x, root.z);
-        glm::vec3& p = placements_[static_cast<std::size_t>(i)];
-        p += k * (glm::vec3(target.x, 0.0f, target.y) - p);
-    }
 }
 
 void ViewerApp::add_character(GaitModel model, const std::string& label) {
@@ -296,49 +248,12 @@ void ViewerApp::apply_input(const InputState& in, bool ui_has_mouse) {
     if (in.screenshot) state_.screenshot = true;
     if (in.reset_camera) state_.reset_camera = true;
     if (in.reset_layout) state_.reset_layout = true;
-    walk_to_click(in, ui_has_mouse);
-    if (!ui_has_mouse && (in.left || in.right)) {
-        if (dragging_) {
-            const double dx = in.mouse_x - last_x_, dy = in.mouse_y - last_y_;
-            if (in.left)
-                camera_.orbit(dx, dy);
-            else
-                camera_.pan(dx, dy);
-        }
-        dragging_ = true;
-    } else {
-        dragging_ = false;
-    }
-    last_x_ = in.mouse_x;
-    last_y_ = in.mouse_y;
-    if (!ui_has_mouse && in.scroll != 0) camera_.zoom(in.scroll);
+    // A left click on the floor: the shown characters walk there.
+    if (const auto p = camera_.apply_mouse(in, ui_has_mouse)) steering_.set_goal(*p);
     if (state_.reset_camera) {
         camera_.reset();
-        reframe_ = true;
         state_.reset_camera = false;
     }
-}
-
-// A left click (press and release within a few pixels, over the view) on the floor: the shown
-// characters walk there. The press and release are those the platform saw between two polls,
-// or, without them (headless input), the button's state changing from one frame to the next.
-void ViewerApp::walk_to_click(const InputState& in, bool ui_has_mouse) {
-    const bool pressed = in.left_pressed || (in.left && !left_was_down_);
-    const bool released = in.left_released || (!in.left && left_was_down_);
-    if (pressed && !ui_has_mouse) {
-        pressed_x_ = in.left_pressed ? in.press_x : in.mouse_x;
-        pressed_y_ = in.left_pressed ? in.press_y : in.mouse_y;
-        left_moved_ = false, press_over_view_ = true;
-    } else if (pressed) {
-        press_over_view_ = false;
-    }
-    const double x = in.left_released ? in.release_x : in.mouse_x,
-                 y = in.left_released ? in.release_y : in.mouse_y;
-    if ((in.left || released) && std::hypot(x - pressed_x_, y - pressed_y_) > 4) left_moved_ = true;
-    if (released && press_over_view_ && !left_moved_ && !ui_has_mouse)
-        if (auto p = floor_point(x, y)) goal_ = p;
-    if (released) press_over_view_ = false;
-    left_was_down_ = in.left;
 }
 
 Bounds ViewerApp::shown_bounds() const {
@@ -380,19 +295,8 @@ void ViewerApp::frame_characters(double dt, int w, int h) {
     now.width = w;
     now.height = h;
     now.region = {r.x0, r.y0, r.x1, r.y1};
-    const bool changed = now.side_by_side != framed_.side_by_side ||
-                         now.variant != framed_.variant || now.count != framed_.count ||
-                         now.width != framed_.width || now.height != framed_.height ||
-                         !near(now.region, framed_.region);
-    if (changed || reframe_) {
-        camera_.frame(box, now.region, w, h, framed_.count == 0);
-        framed_ = now;
-        reframe_ = false;
-    } else if (state_.follow_root) {
-        camera_.follow(box, w, h);
-    }
-    camera_.update(dt);
-    view_.content_aspect = camera_.apparent_aspect(box);
+    camera_.frame(box, now, state_.follow_root, dt);
+    view_.content_aspect = camera_.camera().apparent_aspect(box);
 }
 
 void ViewerApp::update(double dt, const InputState& in, bool ui_has_mouse, int width, int height) {
@@ -419,7 +323,7 @@ void ViewerApp::update(double dt, const InputState& in, bool ui_has_mouse, int w
                  simulation_.step_seconds() - stepping_before);
     state_.heading = static_cast<float>(simulation_.target_heading());
     report_non_finite();
-    place_characters(dt);
+    lanes_.place(simulation_, state_.side_by_side, dt);
     state_.step_once = false;
     state_.command_target = simulation_.target();
     update_clip(dt, p.per_frame);
@@ -465,7 +369,7 @@ void ViewerApp::update_clip(double dt, bool per_frame) {
     const auto notice = clip_player_.handle(state_.clip, c.model(), c.label(), renderer_);
     if (!notice.message.empty()) {
         report(kClipPanel, notice.message, notice.error);
-        reframe_ = reframe_ || !notice.error;
+        if (!notice.error) camera_.reframe();
     }
     clip_player_.update(dt, state_.speed, state_.paused, per_frame, state_.clip, view_.clip);
 }
@@ -484,55 +388,18 @@ void ViewerApp::report_non_finite() {
         }
 }
 
-// A or Left turns the target heading left, D or Right right. A press turns it by kTap degrees;
-// a key held longer than kTapSeconds (a tap as people press it lasts 100-150 ms) then keeps it
-// kLead degrees ahead of the facing, so the body turns at its bounded rate and stops soon after
-// the key is let go. A clicked goal steers towards it until the keys take over. The Gait
-// panel's slider sets the heading outright.
+// The keys and a clicked goal steer the shown characters (the group side by side, led by the
+// first).
 void ViewerApp::steer(const InputState& in, double dt) {
-    constexpr float kTap = 15.0f, kLead = 20.0f;
-    constexpr double kTapSeconds = 0.25;
-    constexpr double kArrived = 0.6;  // metres from a clicked goal at which the walk there ends
     const int shown_index = state_.side_by_side ? 0 : state_.variant;
     const Character& c = simulation_.character(shown_index);
-    if (in.turn_held != 0 || in.turn_presses != 0) goal_.reset();  // the keys take over
-    if (goal_) {
-        glm::vec3 root(0.0f);  // the group's centre side by side
+    Walker w{glm::vec3(0.0f), c.start_facing(), c.heading()};
+    if (steering_.goal()) {
         for (int i = 0; i < simulation_.count(); ++i)
-            if (shown(i) && (state_.side_by_side || i == shown_index)) root += drawn_root(i);
-        root /= state_.side_by_side ? static_cast<float>(simulation_.count()) : 1.0f;
-        const double dx = goal_->x - root.x, dz = goal_->y - root.z;
-        if (std::hypot(dx, dz) < kArrived)
-            goal_.reset();
-        else
-            state_.heading = static_cast<float>(std::atan2(dx, dz) * 180.0 / std::numbers::pi -
-                                                c.start_facing());
+            if (shown(i) && (state_.side_by_side || i == shown_index)) w.centre += drawn_root(i);
+        w.centre /= state_.side_by_side ? static_cast<float>(simulation_.count()) : 1.0f;
     }
-    state_.heading += kTap * static_cast<float>(in.turn_presses);
-    if (in.turn_presses != 0 || in.turn_held == 0)
-        turn_held_seconds_ = 0;
-    else
-        turn_held_seconds_ += dt;
-    if (in.turn_held != 0 && turn_held_seconds_ > kTapSeconds)
-        state_.heading = static_cast<float>(c.heading()) + kLead * static_cast<float>(in.turn_held);
-    state_.heading = static_cast<float>(std::remainder(static_cast<double>(state_.heading), 360.0));
-}
-
-std::optional<glm::vec2> ViewerApp::floor_point(double x, double y) const {
-    const int w = framed_.width, h = framed_.height;
-    if (w <= 0 || h <= 0) return std::nullopt;
-    const glm::mat4 inverse = glm::inverse(view_projection(w, h));
-    const float nx = static_cast<float>(2.0 * x / w - 1.0),
-                ny = static_cast<float>(1.0 - 2.0 * y / h);
-    glm::vec4 near_point = inverse * glm::vec4(nx, ny, -1.0f, 1.0f),
-              far_point = inverse * glm::vec4(nx, ny, 1.0f, 1.0f);
-    const glm::vec3 a = glm::vec3(near_point) / near_point.w,
-                    b = glm::vec3(far_point) / far_point.w;
-    if (!(std::abs(b.y - a.y) > 1e-6f)) return std::nullopt;
-    const float t = (ground_ - a.y) / (b.y - a.y);
-    if (!(t > 0.0f && t < 1.0f)) return std::nullopt;  // the floor is not under this pixel
-    const glm::vec3 p = a + t * (b - a);
-    return glm::vec2(p.x, p.z);
+    state_.heading = steering_.steer(in, dt, state_.heading, w);
 }
 
 void ViewerApp::fill_view() {
@@ -551,7 +418,7 @@ void ViewerApp::fill_view() {
 
 void ViewerApp::render(int w, int h) {
     glm::vec3 eye;
-    const glm::mat4 vp = camera_.view_projection(w, h, eye);
+    const glm::mat4 vp = camera_.camera().view_projection(w, h, eye);
     renderer_.begin(w, h, vp, eye);
     if (clip_player_.loaded()) {
         clip_player_.render(renderer_, vp, w, h, ground_, state_.clip.show_ghost, view_);
@@ -564,9 +431,9 @@ void ViewerApp::render(int w, int h) {
             const glm::vec3 root = drawn_root(i);
             shadow_scratch_.push_back({root.x, root.z, 0.45f});
         }
-    if (goal_)
+    if (const auto& goal = steering_.goal())
         shadow_scratch_.push_back(
-            {goal_->x, goal_->y, 0.15f});  // the clicked goal: a small dark spot
+            {goal->x, goal->y, 0.15f});  // the clicked goal: a small dark spot
     project_goal(vp, w, h);
     int s = 0;
     for (int i = 0; i < simulation_.count(); ++i) {
@@ -607,13 +474,14 @@ void ViewerApp::render(int w, int h) {
 void ViewerApp::project_goal(const glm::mat4& vp, int w, int h) {
     constexpr float kRadius = 0.3f;  // metres
     view_.goal_points = 0;
-    if (!goal_) return;
+    const auto& goal = steering_.goal();
+    if (!goal) return;
     const int n = static_cast<int>(view_.goal_ring.size());
     for (int k = 0; k < n; ++k) {
         const float a =
             2.0f * std::numbers::pi_v<float> * static_cast<float>(k) / static_cast<float>(n);
-        const glm::vec3 p(goal_->x + kRadius * std::cos(a), ground_,
-                          goal_->y + kRadius * std::sin(a));
+        const glm::vec3 p(goal->x + kRadius * std::cos(a), ground_,
+                          goal->y + kRadius * std::sin(a));
         glm::vec2 at;
         if (!project_to_pixels(vp, p, w, h, at)) {
             view_.goal_points = 0;
@@ -660,7 +528,7 @@ void ViewerApp::joint_pixels(int w, int h, std::vector<glm::vec2>& out) const {
 
 void ViewerApp::joint_pixels(int i, int w, int h, std::vector<glm::vec2>& out) const {
     glm::vec3 eye;
-    const glm::mat4 vp = camera_.view_projection(w, h, eye);
+    const glm::mat4 vp = camera_.camera().view_projection(w, h, eye);
     out.clear();
     for (const Vec3& p : simulation_.character(i).positions()) {
         glm::vec2 at;
@@ -669,10 +537,7 @@ void ViewerApp::joint_pixels(int i, int w, int h, std::vector<glm::vec2>& out) c
     }
 }
 
-glm::mat4 ViewerApp::view_projection(int w, int h) const {
-    glm::vec3 eye;
-    return camera_.view_projection(w, h, eye);
-}
+glm::mat4 ViewerApp::view_projection(int w, int h) const { return camera_.view_projection(w, h); }
 
 void ViewerApp::render_tile(int i, int x, int y, int w, int h) {
     const Character& c = simulation_.character(i);

@@ -14,12 +14,15 @@
 
 #include "app/background_training.h"
 #include "app/camera.h"
+#include "app/camera_controller.h"
 #include "app/character.h"
 #include "app/character_slot.h"
 #include "app/clip_player.h"
 #include "app/frame_stages.h"
+#include "app/lanes.h"
 #include "app/recorder.h"
 #include "app/simulation.h"
+#include "app/steering.h"
 #include "features/root_motion.h"
 #include "platform/window.h"
 #include "render/renderer.h"
@@ -104,13 +107,13 @@ class ViewerApp {
     void joint_pixels(int i, int width, int height, std::vector<glm::vec2>& out) const;
     // Whether character i is drawn: all side by side, else the chosen one.
     bool shown(int i) const { return state_.side_by_side || i == state_.variant; }
-    const OrbitCamera& camera() const { return camera_; }
+    const OrbitCamera& camera() const { return camera_.camera(); }
     int character_count() const { return simulation_.count(); }
     const Character& character(int i) const { return simulation_.character(i); }
     // Where character i's root is drawn (world, metres): side by side, in its lane of the group.
     glm::vec3 drawn_root(int i) const;
     // The clicked point on the floor the shown characters walk to (x, z), if any.
-    const std::optional<glm::vec2>& goal() const { return goal_; }
+    const std::optional<glm::vec2>& goal() const { return steering_.goal(); }
     // The camera of the last render for a width x height image: world positions (metres) to clip
     // space.
     glm::mat4 view_projection(int width, int height) const;
@@ -130,12 +133,8 @@ class ViewerApp {
     void fill_panels(int width, int height);
 
     void apply_input(const InputState& input, bool ui_has_mouse);
-    void walk_to_click(const InputState& input, bool ui_has_mouse);
-    // The keys and a clicked goal set the target heading; `dt` times a held key (a press up to
-    // kTapSeconds is a tap).
+    // The keys and a clicked goal set the target heading (app/steering.h).
     void steer(const InputState& input, double dt);
-    // The point of the floor under pixel (x, y) of the last framed image, if the ray meets it.
-    std::optional<glm::vec2> floor_point(double x, double y) const;
     // Frames the shown characters again when which are shown, the region or the image size has
     // changed (or the camera was reset); otherwise follows them.
     void frame_characters(double dt, int width, int height);
@@ -144,7 +143,6 @@ class ViewerApp {
     Bounds shown_bounds() const;
     // Where character i is drawn relative to where it is (side by side: its lane in the group).
     glm::vec3 offset_of(int i) const;
-    void place_characters(double dt);
     void settle_timeline();
     void project_goal(const glm::mat4& vp, int width, int height);
     void fill_view();
@@ -164,7 +162,9 @@ class ViewerApp {
     ViewerOptions options_;
     Renderer renderer_;
     Simulation simulation_;
-    OrbitCamera camera_;
+    CameraController camera_;
+    Lanes lanes_;
+    Steering steering_;
     FrameRecorder recorder_;
     BackgroundTraining training_;
     std::string training_label_;  // the name of the model being trained, from its request
@@ -176,23 +176,7 @@ class ViewerApp {
     UiView view_;
     std::string data_dir_;
     int frame_ = 0;
-    // What the camera last framed: which characters, into which region of which image.
-    struct Framing {
-        bool side_by_side = false;
-        int variant = -1, count = 0, width = 0, height = 0;
-        ViewRegion region;
-    };
-    Framing framed_;
-    bool reframe_ = true;
-    double last_x_ = 0, last_y_ = 0;
-    bool dragging_ = false;
-    double pressed_x_ = 0, pressed_y_ = 0;  // where the left button went down over the view
-    bool left_was_down_ = false, left_moved_ = false, press_over_view_ = false;
-    double turn_held_seconds_ = 0;   // how long the turn key now held has been down
-    bool was_paused_ = false;        // the clock was paused last frame
-    std::optional<glm::vec2> goal_;  // a clicked point on the floor the characters walk to (x, z)
-    std::vector<glm::vec3> placements_;  // offset_of per character, side by side
-    bool placed_ = false;                // placements_ were set for the group last frame
+    bool was_paused_ = false;  // the clock was paused last frame
     float ground_ = 0;
     bool non_finite_reported_ = false;  // a character's motion stopped being finite (said once)
     double frame_seconds_total_ = 0, wall_seconds_ = 0;

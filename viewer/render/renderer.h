@@ -30,6 +30,11 @@ struct CharacterDraw {
     float alpha = 1.0f;  // below 1: translucent, blended over what is drawn before it
 };
 
+// An engine vector (metres) as the renderer takes it.
+inline glm::vec3 to_glm(const Vec3& p) {
+    return {static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z())};
+}
+
 // A body to draw opaque where it is: `mesh` skinned by `skin` (16 floats per joint), in `colour`.
 inline CharacterDraw body_draw(const GpuMesh& mesh, const std::vector<float>& skin,
                                const std::array<float, 3>& colour) {
