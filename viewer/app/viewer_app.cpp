@@ -10,6 +10,7 @@
 #include <numbers>
 #include <sstream>
 
+#include "app/user_paths.h"
 #include "capture/png_file.h"
 #include "core/atomic_file.h"
 #include "features/root_motion.h"
@@ -30,69 +31,6 @@ constexpr std::array<float, 3> kColours[] = {
     {0.18f, 0.45f, 0.75f}, {0.80f, 0.22f, 0.20f}, {0.20f, 0.62f, 0.25f}, {0.55f, 0.38f, 0.72f},
     {0.90f, 0.55f, 0.10f}, {0.10f, 0.60f, 0.65f}, {0.45f, 0.45f, 0.45f}, {0.75f, 0.30f, 0.55f}};
 constexpr int kColourCount = 8;
-
-// A model's label: its file name without the folder and the .tdbn extension.
-std::string model_label(const std::string& path) {
-    std::string label = path.substr(path.find_last_of('/') + 1);
-    if (label.size() > 5 && label.ends_with(".tdbn")) label.resize(label.size() - 5);
-    return label;
-}
-
-// Why `path` cannot be read as a model file, or "" when it can be tried.
-std::string model_file_problem(const std::string& path) {
-    namespace fs = std::filesystem;
-    std::error_code ec;
-    if (path.empty()) return "no model file given";
-    const fs::file_status status = fs::status(path, ec);
-    if (!fs::exists(status)) return path + ": no such file";
-    if (fs::is_directory(status)) return path + " is a folder, not a model file (.tdbn)";
-    return "";
-}
-
-// Why a model cannot be saved as `path`, or "".
-std::string save_path_problem(const std::string& path) {
-    namespace fs = std::filesystem;
-    std::error_code ec;
-    if (path.empty()) return "no file name given to save the model as";
-    if (fs::is_directory(path, ec)) return path + " is a folder: give a file name (.tdbn)";
-    const fs::path parent = fs::path(path).parent_path();
-    if (!parent.empty() && !fs::is_directory(parent, ec))
-        return path + ": the folder " + parent.string() + " does not exist";
-    return "";
-}
-
-// `path` when no file is there, else the first free <stem>-NNN<extension> beside it: a save
-// never overwrites a model.
-Result<std::string> unused_model_path(const std::string& path) {
-    namespace fs = std::filesystem;
-    std::error_code ec;
-    if (!fs::exists(path, ec)) return path;
-    const fs::path p(path);
-    const std::string dir = p.parent_path().empty() ? "." : p.parent_path().string();
-    return numbered_path(dir, p.stem().string() + "-", p.extension().string());
-}
-
-// Why `dir` cannot be a training data folder, or "".
-// With a `skeleton` named (in the folder unless absolute) it must be there; with none, the
-// configuration's default is, or the message names the folder's own skeleton to give.
-std::string data_folder_problem(const std::string& dir, const std::string& skeleton = "") {
-    namespace fs = std::filesystem;
-    std::error_code ec;
-    if (dir.empty()) return "no data folder given";
-    if (!fs::exists(dir, ec)) return dir + ": no such folder";
-    if (!fs::is_directory(dir, ec))
-        return dir +
-               " is a file: give the folder that holds the skeleton (.asf) and motions (.amc)";
-    std::string found;
-    for (const auto& entry : fs::directory_iterator(dir, ec))
-        if (entry.path().extension() == ".asf") found = entry.path().filename().string();
-    if (found.empty()) return dir + " holds no skeleton (.asf file)";
-    const std::string wanted = skeleton.empty() ? DataConfig{}.skeleton : skeleton;
-    if (fs::exists(data_path(dir, wanted), ec)) return "";
-    if (!skeleton.empty()) return data_path(dir, wanted) + ": no such skeleton file";
-    return dir + " has no " + wanted + " (the default skeleton): give its skeleton, e.g. " + found +
-           ", in the skeleton field";
-}
 
 // True when the character's frame, joints and ground are all finite numbers.
 bool finite_character(const Character& c) {
@@ -127,7 +65,7 @@ bool ViewerApp::init(const ViewerOptions& o, std::string& error) {
             return false;
         }
     if (!renderer_.init(o.shaders, error)) return false;
-    data_dir_ = default_data_dir(o);
+    const std::string data_dir = o.data.empty() ? default_data_dir(o.assets) : o.data;
     for (const auto& [path, label] : sources) {
         if (const std::string problem = model_file_problem(path); !problem.empty()) {
             error = problem;
@@ -200,10 +138,10 @@ bool ViewerApp::init(const ViewerOptions& o, std::string& error) {
             error = "--clip: " + error;
             return false;
         }
-        report(kClipPanel, "playing " + o.clip + ", analysed by " + c.label(), false);
+        report(view_, kClipPanel, "playing " + o.clip + ", analysed by " + c.label(), false);
     }
     std::snprintf(state_.model_path.data(), state_.model_path.size(), "%s", "trained.tdbn");
-    std::snprintf(state_.data_path.data(), state_.data_path.size(), "%s", data_dir_.c_str());
+    std::snprintf(state_.data_path.data(), state_.data_path.size(), "%s", data_dir.c_str());
     return true;
 }
 
@@ -219,16 +157,6 @@ void ViewerApp::add_character(GaitModel model, const std::string& label) {
     slots_.emplace_back(c, kColours[(simulation_.count() - 1) % kColourCount], renderer_);
     view_.variant_names.push_back(label);
     view_.variant_colours.push_back(slots_.back().colour());
-}
-
-std::string ViewerApp::default_data_dir(const ViewerOptions& o) {
-    if (!o.data.empty()) return o.data;
-    for (const std::string& d :
-         {std::string("data/cmu/35"), o.assets + "/../data/cmu/35",
-          o.assets + "/../../shared/data/cmu/35", std::string("../shared/data/cmu/35")})
-        if (std::filesystem::exists(d + "/35.asf"))
-            return std::filesystem::path(d).lexically_normal().string();
-    return "data/cmu/35";
 }
 
 // [SECTION] a frame ----------------------------------------------------------------------------
@@ -368,7 +296,7 @@ void ViewerApp::update_clip(double dt, bool per_frame) {
     const Character& c = simulation_.character(state_.variant);
     const auto notice = clip_player_.handle(state_.clip, c.model(), c.label(), renderer_);
     if (!notice.message.empty()) {
-        report(kClipPanel, notice.message, notice.error);
+        report(view_, kClipPanel, notice.message, notice.error);
         if (!notice.error) camera_.reframe();
     }
     clip_player_.update(dt, state_.speed, state_.paused, per_frame, state_.clip, view_.clip);
@@ -379,7 +307,7 @@ void ViewerApp::report_non_finite() {
     if (non_finite_reported_) return;
     for (int i = 0; i < simulation_.count(); ++i)
         if (const Character& c = simulation_.character(i); !finite_character(c)) {
-            report(kStatsPanel,
+            report(view_, kStatsPanel,
                    c.label() + ": the model generated a value that is not finite at step " +
                        std::to_string(c.step_count()) + "; its motion is meaningless from here",
                    true);
@@ -565,164 +493,20 @@ void ViewerApp::render_tile(int i, int x, int y, int w, int h) {
 
 // [SECTION] the panels' requests ---------------------------------------------------------------
 
-void ViewerApp::report(PanelId panel, const std::string& message, bool is_error) {
-    StatusLine& line = view_.status[static_cast<std::size_t>(panel)];
-    line.text = message;
-    line.error = is_error;
-    if (is_error) std::fprintf(stderr, "tdbn-viewer: error: %s\n", message.c_str());
-}
-
-// The panels' buttons: open and save models, train, export, record. Each outcome goes to the
-// status line of its panel (errors also to stderr); none stops the viewer.
 void ViewerApp::handle_requests() {
-    if (state_.open_model) {
-        state_.open_model = false;
-        const std::string path = state_.model_path.data();
-        if (const std::string problem = model_file_problem(path); !problem.empty()) {
-            report(kModelPanel, problem, true);
-        } else if (auto m = gait_model_load(path)) {
-            add_character(std::move(m).value(), model_label(path));
-            state_.variant = simulation_.count() - 1;
-            report(kModelPanel, "opened " + path, false);
-        } else {
-            report(kModelPanel, m.error().message, true);
-        }
-    }
-    if (state_.save_model) {
-        state_.save_model = false;
-        const std::string path = state_.model_path.data();
-        const Character& c = simulation_.character(state_.variant);
-        const Result<std::string> target = unused_model_path(path);
-        if (const std::string problem = save_path_problem(path); !problem.empty())
-            report(kModelPanel, problem, true);
-        else if (!target)
-            report(kModelPanel, target.error().message, true);
-        else if (auto st = gait_model_save(target.value(), c.model(), true))
-            report(kModelPanel, "saved " + c.label() + " as " + target.value(), false);
-        else
-            report(kModelPanel, st.error().message, true);
-    }
-    if (state_.start_training) {
-        state_.start_training = false;
-        TrainingRequest r;
-        r.data = state_.data_path.data();
-        r.skeleton = state_.skeleton_path.data();
-        r.variant = static_cast<Variant>(std::clamp(state_.train_variant, 0, 3));
-        r.seed = state_.train_seed;
-        r.layer1_epochs = std::clamp(state_.train_layer1_epochs, 1, kMaxEpochs);
-        r.layer2_epochs = std::clamp(state_.train_layer2_epochs, 1, kMaxEpochs);
-        clear_training_view();  // the last run's outcome is not this one's
-        std::string error = data_folder_problem(r.data, r.skeleton);
-        if (error.empty() && training_.start(r, error)) {
-            view_.training_running = true;
-            training_label_ =
-                "trained " + std::string(variant_name(r.variant)) + " s" + std::to_string(r.seed);
-            report(kTrainingPanel,
-                   "training " + std::string(variant_name(r.variant)) + ", seed " +
-                       std::to_string(r.seed) + " on " + r.data,
-                   false);
-        } else {
-            report(kTrainingPanel, error, true);
-        }
-    }
-    if (view_.training_running) poll_training();
-    if (state_.export_motion) {
-        state_.export_motion = false;
-        std::vector<const Character*> shown_characters;
-        for (int i = 0; i < simulation_.count(); ++i)
-            if (shown(i)) shown_characters.push_back(&simulation_.character(i));
-        auto notice = export_recorded(shown_characters, state_.export_dir.data(),
-                                      {state_.export_bvh, state_.export_amc, state_.export_csv});
-        if (notice)
-            report(kExportPanel, notice.value(), false);
-        else
-            report(kExportPanel, notice.error().message, true);
-    }
-    if (state_.record_frames != recorder_.recording()) {
-        auto notice = recorder_.set_recording(state_.record_frames, state_.export_dir.data());
-        if (!notice) {
-            report(kExportPanel, notice.error().message, true);
-            state_.record_frames = recorder_.recording();
-        } else if (!notice.value().empty()) {
-            report(kExportPanel, notice.value(), false);
-        }
-    }
-    view_.recorded_frames = recorder_.frames();
+    const std::function<void(GaitModel, const std::string&)> add =
+        [this](GaitModel m, const std::string& label) { add_character(std::move(m), label); };
+    requests_.handle({state_, view_, simulation_, add, clip_player_.loaded()});
 }
 
-void ViewerApp::clear_training_view() {
-    training_view_ = TrainingSnapshot{};
-    view_.training_fraction = 0;
-    view_.training_stage.clear();
-    view_.curve_rbm_recon.clear();
-    view_.curve_rbm_free_energy.clear();
-    view_.curve_top_recon.clear();
-    view_.curve_part_recon.clear();
-    view_.curve_part_free_energy.clear();
-    view_.status[kTrainingPanel] = StatusLine{};
-}
-
-void ViewerApp::poll_training() {
-    training_.snapshot(training_view_);
-    view_.training_fraction = training_view_.fraction;
-    view_.training_stage = training_view_.stage;
-    view_.curve_rbm_recon = training_view_.rbm_recon;
-    view_.curve_rbm_free_energy = training_view_.rbm_free_energy;
-    view_.curve_top_recon = training_view_.top_recon;
-    view_.curve_part_recon = training_view_.part_recon;
-    view_.curve_part_free_energy = training_view_.part_free_energy;
-    view_.layer1_epochs = training_view_.layer1_epochs;
-    view_.layer2_epochs = training_view_.layer2_epochs;
-    if (!training_view_.finished) return;
-    view_.training_running = false;
-    if (!training_view_.error.empty()) {
-        view_.training_stage = "failed";
-        report(kTrainingPanel, training_view_.error, true);
-    }
-    if (auto m = training_.take_model()) {
-        add_character(std::move(*m), training_label_);  // the variant and seed it was started with
-        state_.variant = simulation_.count() - 1;
-        const std::string& label = simulation_.character(state_.variant).label();
-        report(kTrainingPanel,
-               clip_player_.loaded() ? "training done: " + label +
-                                           " added (the view shows the clip until it is closed)"
-                                     : "training done: now playing " + label,
-               false);
-    }
-}
-
-// Screenshots (F12 or the Export panel's button) go into the export folder, a new numbered
-// file each.
-void ViewerApp::after_frame(int w, int h) {
-    if (state_.screenshot) {
-        state_.screenshot = false;
-        auto path = numbered_path(state_.export_dir.data(), "screenshot-", ".png");
-        std::string error;
-        if (!path)
-            report(kExportPanel, path.error().message, true);
-        else if (save_screenshot(path.value(), w, h, error))
-            report(kExportPanel, "saved " + path.value(), false);
-        else
-            report(kExportPanel, error, true);
-    }
-    const std::string stopped =
-        recorder_.capture(w, h, [this](int width, int height, std::vector<unsigned char>& rgb) {
-            renderer_.read_pixels(width, height, rgb);
-        });
-    if (!stopped.empty()) {
-        state_.record_frames = false;  // the next update closes the sequence
-        report(kExportPanel, stopped, stopped.rfind("recording stopped", 0) != 0);
-    }
-}
+void ViewerApp::after_frame(int w, int h) { requests_.after_frame(state_, view_, renderer_, w, h); }
 
 // [SECTION] outputs at exit --------------------------------------------------------------------
 
 bool ViewerApp::finished() const { return options_.frames > 0 && frame_ >= options_.frames; }
 
 bool ViewerApp::save_screenshot(const std::string& path, int w, int h, std::string& error) {
-    std::vector<unsigned char> rgb;
-    renderer_.read_pixels(w, h, rgb);
-    return png_write_rgb(path, w, h, rgb.data(), error);
+    return viewer::save_screenshot(renderer_, path, w, h, error);
 }
 
 bool ViewerApp::write_outputs(int w, int h, std::string& error) {
@@ -755,7 +539,7 @@ bool ViewerApp::write_outputs(int w, int h, std::string& error) {
 }
 
 void ViewerApp::shutdown() {
-    if (recorder_.recording()) (void)recorder_.set_recording(false, "");
+    requests_.shutdown();
     clip_player_.close(renderer_);
     for (CharacterSlot& slot : slots_) slot.release(renderer_);
     renderer_.shutdown();

@@ -20,6 +20,7 @@
 #include "app/clip_player.h"
 #include "app/frame_stages.h"
 #include "app/lanes.h"
+#include "app/panel_requests.h"
 #include "app/recorder.h"
 #include "app/simulation.h"
 #include "app/steering.h"
@@ -150,13 +151,8 @@ class ViewerApp {
     // closed is framed afresh.
     void update_clip(double dt, bool per_frame);
     void report_non_finite();
+    // The panels' requests (app/panel_requests.h), acting on this app.
     void handle_requests();
-    void poll_training();
-    void clear_training_view();
-    // A notice or an error for the status line of the panel where the action was; errors also
-    // go to stderr.
-    void report(PanelId panel, const std::string& message, bool is_error);
-    static std::string default_data_dir(const ViewerOptions& o);
     JointMarkers markers() const;
 
     ViewerOptions options_;
@@ -165,16 +161,12 @@ class ViewerApp {
     CameraController camera_;
     Lanes lanes_;
     Steering steering_;
-    FrameRecorder recorder_;
-    BackgroundTraining training_;
-    std::string training_label_;  // the name of the model being trained, from its request
+    PanelRequests requests_;
     ClipPlayer clip_player_;
-    TrainingSnapshot training_view_;
     std::vector<CharacterSlot> slots_;  // one per character of the simulation, in its order
     JointMarkers forced_markers_ = JointMarkers::kOff;
     UiState state_;
     UiView view_;
-    std::string data_dir_;
     int frame_ = 0;
     bool was_paused_ = false;  // the clock was paused last frame
     float ground_ = 0;
