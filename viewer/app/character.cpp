@@ -149,4 +149,12 @@ const GaitCommand& Character::command_history(int step) const {
     return commands_[static_cast<std::size_t>(((step % capacity_) + capacity_) % capacity_)];
 }
 
+bool Character::finite() const {
+    return std::all_of(current_.begin(), current_.end(),
+                       [](double v) { return std::isfinite(v); }) &&
+           std::all_of(positions_.begin(), positions_.end(),
+                       [](const Vec3& p) { return p.allFinite(); }) &&
+           std::isfinite(ground_);
+}
+
 }  // namespace tdbn::viewer

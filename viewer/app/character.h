@@ -70,6 +70,8 @@ class Character {
     // it), else the lowest point of the body over the seed motion.
     double ground_height() const { return ground_; }
     const std::vector<double>& frame() const { return current_; }
+    // Whether its frame, joints and ground are all finite numbers.
+    bool finite() const;
     // The recorded steps (the last history_capacity at most) as a motion at the model's rate,
     // as drawn (placed on the ground), and the command of each step.
     Motion recorded(std::vector<GaitCommand>& commands) const;

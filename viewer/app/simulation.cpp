@@ -77,4 +77,15 @@ double Simulation::step_microseconds() const {
     return steps_timed_ ? step_seconds_ / static_cast<double>(steps_timed_) * 1e6 : 0;
 }
 
+std::string Simulation::non_finite_notice() {
+    if (non_finite_said_) return "";
+    for (const auto& c : characters_)
+        if (!c->finite()) {
+            non_finite_said_ = true;
+            return c->label() + ": the model generated a value that is not finite at step " +
+                   std::to_string(c->step_count()) + "; its motion is meaningless from here";
+        }
+    return "";
+}
+
 }  // namespace tdbn::viewer

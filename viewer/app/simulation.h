@@ -63,6 +63,9 @@ class Simulation {
     double step_microseconds() const;
     // Wall time of all the model steps timed so far, seconds.
     double step_seconds() const { return step_seconds_; }
+    // The first time a character's motion is found not finite (Character::finite): a notice
+    // naming it and the step; "" before and after.
+    std::string non_finite_notice();
 
   private:
     void step_all();
@@ -77,6 +80,7 @@ class Simulation {
     double accumulator_ = 0;
     double step_seconds_ = 0;
     long steps_timed_ = 0;
+    bool non_finite_said_ = false;
 };
 
 }  // namespace tdbn::viewer

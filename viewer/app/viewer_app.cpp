@@ -32,15 +32,6 @@ constexpr std::array<float, 3> kColours[] = {
     {0.90f, 0.55f, 0.10f}, {0.10f, 0.60f, 0.65f}, {0.45f, 0.45f, 0.45f}, {0.75f, 0.30f, 0.55f}};
 constexpr int kColourCount = 8;
 
-// True when the character's frame, joints and ground are all finite numbers.
-bool finite_character(const Character& c) {
-    const auto& f = c.frame();
-    return std::all_of(f.begin(), f.end(), [](double v) { return std::isfinite(v); }) &&
-           std::all_of(c.positions().begin(), c.positions().end(),
-                       [](const Vec3& p) { return p.allFinite(); }) &&
-           std::isfinite(c.ground_height());
-}
-
 }  // namespace
 
 // [SECTION] set-up and characters ------------------------------------------------------------
@@ -48,9 +39,18 @@ bool finite_character(const Character& c) {
 bool ViewerApp::init(const ViewerOptions& o, std::string& error) {
     options_ = o;
     if (o.benchmark) stages_.enable();
-    covered_scratch_.reserve(kPanelCount);
-    visible_scratch_.reserve(4 * kPanelCount *
-                             kPanelCount);  // at most (2 n + 1) strips of n + 1 spans
+    if (!o.data.empty())
+        if (const std::string problem = data_folder_problem(o.data); !problem.empty()) {
+            error = "--data " + problem;
+            return false;
+        }
+    if (!renderer_.init(o.shaders, error) || !load_characters(o, error) || !load_scripts(o, error))
+        return false;
+    set_up_panels(o);
+    return start_panels(o, error);
+}
+
+bool ViewerApp::load_characters(const ViewerOptions& o, std::string& error) {
     std::vector<std::pair<std::string, std::string>> sources;  // path, label
     if (!o.models.empty()) {
         for (const auto& m : o.models) sources.push_back({m, model_label(m)});
@@ -59,13 +59,6 @@ bool ViewerApp::init(const ViewerOptions& o, std::string& error) {
             sources.push_back(
                 {o.assets + "/models/" + variant_name(v) + ".tdbn", variant_label(v)});
     }
-    if (!o.data.empty())
-        if (const std::string problem = data_folder_problem(o.data); !problem.empty()) {
-            error = "--data " + problem;
-            return false;
-        }
-    if (!renderer_.init(o.shaders, error)) return false;
-    const std::string data_dir = o.data.empty() ? default_data_dir(o.assets) : o.data;
     for (const auto& [path, label] : sources) {
         if (const std::string problem = model_file_problem(path); !problem.empty()) {
             error = problem;
@@ -77,13 +70,17 @@ bool ViewerApp::init(const ViewerOptions& o, std::string& error) {
             return false;
         }
         add_character(std::move(m).value(), label);
-        if (!finite_character(simulation_.character(simulation_.count() - 1))) {
+        if (!simulation_.character(simulation_.count() - 1).finite()) {
             error = path +
                     ": the model generates values that are not finite (its parameters are out of "
                     "range)";
             return false;
         }
     }
+    return true;
+}
+
+bool ViewerApp::load_scripts(const ViewerOptions& o, std::string& error) {
     if (!o.commands.empty()) {
         auto script = command_script_parse(o.commands, simulation_.gaits());
         if (!script) {
@@ -101,10 +98,15 @@ bool ViewerApp::init(const ViewerOptions& o, std::string& error) {
         simulation_.set_heading_script(script.value());
     }
     simulation_.set_blend_rate(o.blend_rate);
+    return true;
+}
+
+void ViewerApp::set_up_panels(const ViewerOptions& o) {
     state_.command_target = simulation_.target();
     ground_ = static_cast<float>(simulation_.character(0).ground_height());
-    for (int i = 0; i < static_cast<int>(sources.size()); ++i)
-        if (o.models.empty() && o.variant == variant_name(kAllVariants[i])) state_.variant = i;
+    if (o.models.empty())
+        for (int i = 0; i < static_cast<int>(kAllVariants.size()); ++i)
+            if (o.variant == variant_name(kAllVariants[i])) state_.variant = i;
     state_.side_by_side = o.side_by_side && simulation_.count() > 1;
     camera_.set_floor(ground_);
     state_.speed = static_cast<float>(std::clamp(o.speed, 0.1, 4.0));
@@ -114,12 +116,15 @@ bool ViewerApp::init(const ViewerOptions& o, std::string& error) {
     const Skeleton& s = simulation_.character(0).model().skeleton;
     for (int k = 0; k < kPlotChannels; ++k)
         view_.channel_names[static_cast<std::size_t>(k)] = plot_channel_name(s, k);
-    log_channels_ = {rig_heading_channel(s),
-                     rig_flexion_channel(s, s.rig().joint(Role::kLeftAnkle)),
-                     rig_flexion_channel(s, s.rig().joint(Role::kRightAnkle))};
-    if (o.frames > 0) log_.reserve(static_cast<std::size_t>(o.frames));
+    frame_log_.start(s, o.frames);
     view_.step_rate = simulation_.character(0).model().step_rate();
     std::snprintf(state_.export_dir.data(), state_.export_dir.size(), "%s", o.export_dir.c_str());
+    const std::string data_dir = o.data.empty() ? default_data_dir(o.assets) : o.data;
+    std::snprintf(state_.model_path.data(), state_.model_path.size(), "%s", "trained.tdbn");
+    std::snprintf(state_.data_path.data(), state_.data_path.size(), "%s", data_dir.c_str());
+}
+
+bool ViewerApp::start_panels(const ViewerOptions& o, std::string& error) {
     if (!o.train.empty()) {
         Variant v;
         if (!variant_parse(o.train, v)) {
@@ -132,16 +137,13 @@ bool ViewerApp::init(const ViewerOptions& o, std::string& error) {
     std::snprintf(state_.clip.clip_path.data(), state_.clip.clip_path.size(), "%s", o.clip.c_str());
     std::snprintf(state_.clip.asf_path.data(), state_.clip.asf_path.size(), "%s",
                   o.clip_asf.c_str());
-    if (!o.clip.empty()) {
-        const Character& c = simulation_.character(state_.variant);
-        if (!clip_player_.open(o.clip, o.clip_asf, c.model(), c.label(), renderer_, error)) {
-            error = "--clip: " + error;
-            return false;
-        }
-        report(view_, kClipPanel, "playing " + o.clip + ", analysed by " + c.label(), false);
+    if (o.clip.empty()) return true;
+    const Character& c = simulation_.character(state_.variant);
+    if (!clip_player_.open(o.clip, o.clip_asf, c.model(), c.label(), renderer_, error)) {
+        error = "--clip: " + error;
+        return false;
     }
-    std::snprintf(state_.model_path.data(), state_.model_path.size(), "%s", "trained.tdbn");
-    std::snprintf(state_.data_path.data(), state_.data_path.size(), "%s", data_dir.c_str());
+    report(view_, kClipPanel, "playing " + o.clip + ", analysed by " + c.label(), false);
     return true;
 }
 
@@ -229,12 +231,34 @@ void ViewerApp::frame_characters(double dt, int w, int h) {
 
 void ViewerApp::update(double dt, const InputState& in, bool ui_has_mouse, int width, int height) {
     const auto t0 = std::chrono::steady_clock::now();
-    if (frame_ > 0) wall_seconds_ += dt;
+    frame_log_.begin_frame(dt);
     state_.variant = std::clamp(state_.variant, 0, simulation_.count() - 1);
     apply_input(in, ui_has_mouse);
     steer(in, dt);
     handle_requests();
     settle_timeline();
+    advance(dt);
+    if (const std::string notice = simulation_.non_finite_notice(); !notice.empty())
+        report(view_, kStatsPanel, notice, true);
+    lanes_.place(simulation_, state_.side_by_side, dt);
+    state_.step_once = false;
+    state_.command_target = simulation_.target();
+    update_clip(dt, options_.frames > 0);
+    state_.highlight =
+        state_.side_by_side ? std::clamp(state_.highlight, -1, simulation_.count() - 1) : -1;
+    frame_characters(dt, width, height);
+    if (options_.frames > 0)
+        frame_log_.record(simulation_.steps(), simulation_.command().weight[1],
+                          simulation_.character(0).frame());
+    fill_view();
+    stages_.lap(FrameStage::kUpdate);
+    frame_log_.end_frame(
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    view_.fps = dt > 0 ? 0.9 * view_.fps + 0.1 / dt : view_.fps;
+    view_.frame_ms = 0.9 * view_.frame_ms + 0.1 * dt * 1000.0;
+}
+
+void ViewerApp::advance(double dt) {
     simulation_.set_target(state_.command_target);
     simulation_.set_target_heading(state_.heading);
     Playback p;
@@ -250,31 +274,6 @@ void ViewerApp::update(double dt, const InputState& in, bool ui_has_mouse, int w
     stages_.move(FrameStage::kPosing, FrameStage::kModelSteps,
                  simulation_.step_seconds() - stepping_before);
     state_.heading = static_cast<float>(simulation_.target_heading());
-    report_non_finite();
-    lanes_.place(simulation_, state_.side_by_side, dt);
-    state_.step_once = false;
-    state_.command_target = simulation_.target();
-    update_clip(dt, p.per_frame);
-    state_.highlight =
-        state_.side_by_side ? std::clamp(state_.highlight, -1, simulation_.count() - 1) : -1;
-    frame_characters(dt, width, height);
-    if (options_.frames > 0) {
-        const auto& f = simulation_.character(0).frame();
-        const auto channel = [&](int k) {
-            return log_channels_[static_cast<std::size_t>(k)] >= 0
-                       ? f[static_cast<std::size_t>(log_channels_[static_cast<std::size_t>(k)])]
-                       : 0.0;
-        };
-        log_.push_back({static_cast<double>(frame_), static_cast<double>(simulation_.steps()),
-                        simulation_.command().weight[1], channel(0), channel(1), channel(2)});
-    }
-    fill_view();
-    stages_.lap(FrameStage::kUpdate);
-    ++frame_;
-    frame_seconds_total_ +=
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    view_.fps = dt > 0 ? 0.9 * view_.fps + 0.1 / dt : view_.fps;
-    view_.frame_ms = 0.9 * view_.frame_ms + 0.1 * dt * 1000.0;
 }
 
 // The timeline spans the recorded steps: scrubbed back, the clock stops (the view shows a
@@ -300,20 +299,6 @@ void ViewerApp::update_clip(double dt, bool per_frame) {
         if (!notice.error) camera_.reframe();
     }
     clip_player_.update(dt, state_.speed, state_.paused, per_frame, state_.clip, view_.clip);
-}
-
-// Says once when a character's motion stops being finite numbers.
-void ViewerApp::report_non_finite() {
-    if (non_finite_reported_) return;
-    for (int i = 0; i < simulation_.count(); ++i)
-        if (const Character& c = simulation_.character(i); !finite_character(c)) {
-            report(view_, kStatsPanel,
-                   c.label() + ": the model generated a value that is not finite at step " +
-                       std::to_string(c.step_count()) + "; its motion is meaningless from here",
-                   true);
-            non_finite_reported_ = true;
-            return;
-        }
 }
 
 // The keys and a clicked goal steer the shown characters (the group side by side, led by the
@@ -350,19 +335,30 @@ void ViewerApp::render(int w, int h) {
     renderer_.begin(w, h, vp, eye);
     if (clip_player_.loaded()) {
         clip_player_.render(renderer_, vp, w, h, ground_, state_.clip.show_ghost, view_);
-        fill_panels(w, h);
+        scene_.fill_panels(renderer_, state_, w, h);
         return;
     }
-    shadow_scratch_.clear();
+    gather_shadows();
+    project_goal(vp, w, h);
+    draw_characters(vp, w, h);
+    scene_.draw_ground(renderer_, state_, ground_, w, h);
+    scene_.fill_panels(renderer_, state_, w, h);
+    renderer_.flush();
+}
+
+void ViewerApp::gather_shadows() {
+    std::vector<Shadow>& shadows = scene_.shadows();
+    shadows.clear();
     for (int i = 0; i < simulation_.count(); ++i)
-        if (shown(i) && static_cast<int>(shadow_scratch_.size()) < kMaxSeries) {
+        if (shown(i) && static_cast<int>(shadows.size()) < kMaxSeries) {
             const glm::vec3 root = drawn_root(i);
-            shadow_scratch_.push_back({root.x, root.z, 0.45f});
+            shadows.push_back({root.x, root.z, 0.45f});
         }
     if (const auto& goal = steering_.goal())
-        shadow_scratch_.push_back(
-            {goal->x, goal->y, 0.15f});  // the clicked goal: a small dark spot
-    project_goal(vp, w, h);
+        shadows.push_back({goal->x, goal->y, 0.15f});  // the clicked goal: a small dark spot
+}
+
+void ViewerApp::draw_characters(const glm::mat4& vp, int w, int h) {
     int s = 0;
     for (int i = 0; i < simulation_.count(); ++i) {
         if (!shown(i)) continue;
@@ -373,7 +369,7 @@ void ViewerApp::render(int w, int h) {
         if (state_.highlight >= 0 && state_.highlight != i)
             d.colour = glm::mix(d.colour, glm::vec3(0.78f, 0.79f, 0.81f), 0.7f);
         renderer_.draw_character(d);
-        renderer_.draw_joints(d, slot.joint_markers(), markers());
+        renderer_.draw_joints(d, slot.joint_markers(), scene_.joint_markers(state_));
         // Label position: above the head, projected to pixels (top-left origin).
         const Vec3& head = c.positions().back();
         glm::vec2 at;
@@ -384,18 +380,6 @@ void ViewerApp::render(int w, int h) {
             view_.label_at[static_cast<std::size_t>(s)] = {at.x, at.y};
         ++s;
     }
-    // The ground last: the depth test then skips its fragments behind the bodies. Not under the
-    // expanded panels once the UI is laid out (they are opaque).
-    covered_scratch_.clear();
-    if (state_.layout_ready)
-        for (const PanelState& p : state_.panels)
-            if (p.shown && !p.collapsed && p.rect.width() > 16 && p.rect.height() > 16)
-                covered_scratch_.push_back({p.rect.x0, p.rect.y0, p.rect.x1, p.rect.y1});
-    uncovered_rects(w, h, covered_scratch_, visible_scratch_);
-    if (covered_scratch_.empty()) visible_scratch_.clear();
-    renderer_.draw_ground(ground_, shadow_scratch_, visible_scratch_);
-    fill_panels(w, h);
-    renderer_.flush();
 }
 
 // The clicked goal's ring on the floor, in pixels, for the panels to draw over the scene.
@@ -427,27 +411,6 @@ BodyDetail ViewerApp::body_detail(int i, const glm::mat4& vp, int w, int h) cons
                        project_to_pixels(vp, pelvis + glm::vec3(0.0f, 0.95f, 0.0f), w, h, high) &&
                        glm::distance(low, high) < kCoarseBelowPixels / 2;
     return small ? BodyDetail::kCoarse : BodyDetail::kFull;
-}
-
-void ViewerApp::fill_panels(int w, int h) {
-    if (!state_.layout_ready || !state_.panels_prefilled) return;
-    panel_rects_.clear();
-    const auto pixel = [](float v, int hi) {
-        return std::clamp(static_cast<int>(std::lround(v)), 0, hi);
-    };
-    for (const PanelState& p : state_.panels)
-        if (p.shown && !p.collapsed) {
-            const int x0 = pixel(p.rect.x0, w), x1 = pixel(p.rect.x1, w), y0 = pixel(p.rect.y0, h),
-                      y1 = pixel(p.rect.y1, h);
-            if (x1 > x0 && y1 > y0) panel_rects_.push_back({x0, h - y1, x1 - x0, y1 - y0});
-        }
-    const auto& c = state_.panel_background;
-    renderer_.fill_rects(panel_rects_, glm::vec3(c[0], c[1], c[2]));
-}
-
-JointMarkers ViewerApp::markers() const {
-    if (forced_markers_ != JointMarkers::kOff) return forced_markers_;
-    return state_.show_joints ? JointMarkers::kDots : JointMarkers::kOff;
 }
 
 void ViewerApp::joint_pixels(int w, int h, std::vector<glm::vec2>& out) const {
@@ -485,10 +448,10 @@ void ViewerApp::render_tile(int i, int x, int y, int w, int h) {
     const CharacterSlot& slot = slots_[static_cast<std::size_t>(i)];
     const CharacterDraw d = slot.draw(BodyDetail::kFull, glm::vec3(0.0f));
     renderer_.draw_character(d);
-    renderer_.draw_joints(d, slot.joint_markers(), markers());
-    shadow_scratch_.assign(
+    renderer_.draw_joints(d, slot.joint_markers(), scene_.joint_markers(state_));
+    scene_.shadows().assign(
         1, Shadow{static_cast<float>(root.x()), static_cast<float>(root.z()), 0.45f});
-    renderer_.draw_ground(ground_, shadow_scratch_);
+    renderer_.draw_ground(ground_, scene_.shadows());
 }
 
 // [SECTION] the panels' requests ---------------------------------------------------------------
@@ -503,7 +466,9 @@ void ViewerApp::after_frame(int w, int h) { requests_.after_frame(state_, view_,
 
 // [SECTION] outputs at exit --------------------------------------------------------------------
 
-bool ViewerApp::finished() const { return options_.frames > 0 && frame_ >= options_.frames; }
+bool ViewerApp::finished() const {
+    return options_.frames > 0 && frame_log_.frames() >= options_.frames;
+}
 
 bool ViewerApp::save_screenshot(const std::string& path, int w, int h, std::string& error) {
     return viewer::save_screenshot(renderer_, path, w, h, error);
@@ -512,29 +477,11 @@ bool ViewerApp::save_screenshot(const std::string& path, int w, int h, std::stri
 bool ViewerApp::write_outputs(int w, int h, std::string& error) {
     if (!options_.screenshot.empty() && !save_screenshot(options_.screenshot, w, h, error))
         return false;
-    if (!options_.frame_log.empty()) {
-        std::ostringstream out;
-        out << "frame,step,command,root.RY,lfoot.RX,rfoot.RX\n";
-        for (const auto& r : log_)
-            out << r[0] << ',' << r[1] << ',' << r[2] << ',' << r[3] << ',' << r[4] << ',' << r[5]
-                << '\n';
-        // Checked against --force at start (viewer/main.cpp); written whole or not at all.
-        if (auto st = file_write_atomic(options_.frame_log, out.str(), true); !st) {
-            error = st.error().message;
-            return false;
-        }
-    }
-    if (options_.benchmark) {
-        std::printf(
-            "{\n  \"benchmark\": \"viewer\",\n  \"frames\": %d,\n  \"characters\": %d,\n  "
-            "\"size\": \"%dx%d\",\n"
-            "  \"mean_update_ms\": %.3f,\n  \"mean_fps\": %.1f,\n  \"model_step_us\": %.2f",
-            frame_, state_.side_by_side ? simulation_.count() : 1, w, h,
-            frame_ ? frame_seconds_total_ / frame_ * 1000.0 : 0.0,
-            wall_seconds_ > 0 ? (frame_ - 1) / wall_seconds_ : 0.0, view_.step_us);
-        stages_.print_json(stdout, "  ");
-        std::printf("\n}\n");
-    }
+    if (!options_.frame_log.empty() && !frame_log_.write_csv(options_.frame_log, error))
+        return false;
+    if (options_.benchmark)
+        frame_log_.print_benchmark(state_.side_by_side ? simulation_.count() : 1, w, h,
+                                   view_.step_us, stages_);
     return true;
 }
 

@@ -18,10 +18,12 @@
 #include "app/character.h"
 #include "app/character_slot.h"
 #include "app/clip_player.h"
+#include "app/frame_log.h"
 #include "app/frame_stages.h"
 #include "app/lanes.h"
 #include "app/panel_requests.h"
 #include "app/recorder.h"
+#include "app/scene_pass.h"
 #include "app/simulation.h"
 #include "app/steering.h"
 #include "features/root_motion.h"
@@ -100,7 +102,7 @@ class ViewerApp {
     }
 
     // For image tests and the contact sheet.
-    void set_joint_markers(JointMarkers mode) { forced_markers_ = mode; }
+    void set_joint_markers(JointMarkers mode) { scene_.force_joint_markers(mode); }
     // Where FK puts each joint of the shown (single mode) character in a width x height image:
     // pixel coordinates from the top left, as the camera of the last render projects them.
     void joint_pixels(int width, int height, std::vector<glm::vec2>& out) const;
@@ -129,13 +131,20 @@ class ViewerApp {
 
   private:
     static constexpr int kHistorySteps = 4096;
-    // After the scene: the expanded panels' rectangles in their background colour, when the
-    // panels leave it to the renderer (UiState::panels_prefilled).
-    void fill_panels(int width, int height);
+    // Set-up: the characters of `o` (the bundled variants or the models named), then the
+    // scripts; false with `error` set.
+    bool load_characters(const ViewerOptions& o, std::string& error);
+    bool load_scripts(const ViewerOptions& o, std::string& error);
+    // The panels' first state and figures from `o` and the first character.
+    void set_up_panels(const ViewerOptions& o);
+    // The Training and Clip panels' start (--train, --clip); false with `error` set.
+    bool start_panels(const ViewerOptions& o, std::string& error);
 
     void apply_input(const InputState& input, bool ui_has_mouse);
     // The keys and a clicked goal set the target heading (app/steering.h).
     void steer(const InputState& input, double dt);
+    // The clock and the simulation for this frame (timed as the model's stages).
+    void advance(double dt);
     // Frames the shown characters again when which are shown, the region or the image size has
     // changed (or the camera was reset); otherwise follows them.
     void frame_characters(double dt, int width, int height);
@@ -145,43 +154,36 @@ class ViewerApp {
     // Where character i is drawn relative to where it is (side by side: its lane in the group).
     glm::vec3 offset_of(int i) const;
     void settle_timeline();
-    void project_goal(const glm::mat4& vp, int width, int height);
     void fill_view();
     // The Clip panel's requests (app/clip_player.h) and the clip's clock; a clip opened or
     // closed is framed afresh.
     void update_clip(double dt, bool per_frame);
-    void report_non_finite();
     // The panels' requests (app/panel_requests.h), acting on this app.
     void handle_requests();
-    JointMarkers markers() const;
+    // The shown characters' shadows and the clicked goal's spot, for the ground.
+    void gather_shadows();
+    // The clicked goal's ring on the floor, in pixels, for the panels to draw over the scene.
+    void project_goal(const glm::mat4& vp, int width, int height);
+    // The shown characters' bodies, joint markers and label positions.
+    void draw_characters(const glm::mat4& vp, int width, int height);
 
     ViewerOptions options_;
     Renderer renderer_;
     Simulation simulation_;
-    CameraController camera_;
-    Lanes lanes_;
-    Steering steering_;
-    PanelRequests requests_;
-    ClipPlayer clip_player_;
     std::vector<CharacterSlot> slots_;  // one per character of the simulation, in its order
-    JointMarkers forced_markers_ = JointMarkers::kOff;
+    Lanes lanes_;
+    CameraController camera_;
+    Steering steering_;
+    ClipPlayer clip_player_;
+    PanelRequests requests_;
     UiState state_;
     UiView view_;
-    int frame_ = 0;
-    bool was_paused_ = false;  // the clock was paused last frame
-    float ground_ = 0;
-    bool non_finite_reported_ = false;  // a character's motion stopped being finite (said once)
-    double frame_seconds_total_ = 0, wall_seconds_ = 0;
-    std::vector<std::array<double, 6>>
-        log_;  // frame, step, command (weight of gait 1), root.RY, lfoot.RX, rfoot.RX
-    std::array<int, 3> log_channels_{};
-    std::vector<Shadow> shadow_scratch_ =
-        std::vector<Shadow>(kMaxSeries + 1);  // a shadow per shown character, and the goal
+    ScenePass scene_;
+    FrameLog frame_log_;
     FrameStages stages_;
-    unsigned ui_texture_ = 0;
-    std::vector<std::array<float, 4>> covered_scratch_;  // the opaque panels, for the ground
-    std::vector<PixelRect> visible_scratch_;
-    std::vector<PixelRect> panel_rects_;  // the expanded panels, filled with their background
+    float ground_ = 0;         // the floor's height, metres (the first character's)
+    bool was_paused_ = false;  // the clock was paused last frame
+    unsigned ui_texture_ = 0;  // the panels' font atlas, once filtered
 };
 
 }  // namespace tdbn::viewer
