@@ -50,31 +50,7 @@ void BackgroundTraining::run(TrainingRequest request) {
     const auto progress = [&](int layer, int unit, const EpochStats& s) {
         std::lock_guard lock(mutex_);
         if (layer == 1 && unit >= 0 && unit < parts) {
-            auto& curve = parts_[static_cast<std::size_t>(unit)];
-            curve.push_back(s);
-            state_.part_recon[static_cast<std::size_t>(unit)].push_back(
-                static_cast<float>(s.recon_error));
-            state_.part_free_energy[static_cast<std::size_t>(unit)].push_back(
-                static_cast<float>(s.free_energy));
-            // The mean at this epoch over the RBMs that have reached it (each RBM's epochs come
-            // in order, so the curve grows by one at most).
-            const std::size_t e = curve.size() - 1;
-            double recon = 0, fe = 0, done = 0;
-            int reached = 0;
-            for (const auto& c : parts_) {
-                done += static_cast<double>(c.size());
-                if (c.size() <= e) continue;
-                recon += c[e].recon_error;
-                fe += c[e].free_energy;
-                ++reached;
-            }
-            if (state_.rbm_recon.size() <= e) {
-                state_.rbm_recon.resize(e + 1);
-                state_.rbm_free_energy.resize(e + 1);
-            }
-            state_.rbm_recon[e] = static_cast<float>(recon / reached);
-            state_.rbm_free_energy[e] = static_cast<float>(fe / reached);
-            state_.fraction = 0.6 * done / (static_cast<double>(parts) * request.layer1_epochs);
+            record_rbm_epoch(unit, s, parts, request.layer1_epochs);
         } else if (layer == 2 && unit < 0) {
             state_.stage = "layer 2: the temporal layer";
         } else if (layer == 2) {
@@ -96,6 +72,34 @@ void BackgroundTraining::run(TrainingRequest request) {
     state_.stage = std::string("trained ") + variant_name(request.variant) + ", seed " +
                    std::to_string(request.seed);
     model_ = std::move(model).value();
+}
+
+void BackgroundTraining::record_rbm_epoch(int unit, const EpochStats& s, int parts,
+                                          int layer1_epochs) {
+    auto& curve = parts_[static_cast<std::size_t>(unit)];
+    curve.push_back(s);
+    state_.part_recon[static_cast<std::size_t>(unit)].push_back(static_cast<float>(s.recon_error));
+    state_.part_free_energy[static_cast<std::size_t>(unit)].push_back(
+        static_cast<float>(s.free_energy));
+    // The mean at this epoch over the RBMs that have reached it (each RBM's epochs come in order,
+    // so the curve grows by one at most).
+    const std::size_t e = curve.size() - 1;
+    double recon = 0, fe = 0, done = 0;
+    int reached = 0;
+    for (const auto& c : parts_) {
+        done += static_cast<double>(c.size());
+        if (c.size() <= e) continue;
+        recon += c[e].recon_error;
+        fe += c[e].free_energy;
+        ++reached;
+    }
+    if (state_.rbm_recon.size() <= e) {
+        state_.rbm_recon.resize(e + 1);
+        state_.rbm_free_energy.resize(e + 1);
+    }
+    state_.rbm_recon[e] = static_cast<float>(recon / reached);
+    state_.rbm_free_energy[e] = static_cast<float>(fe / reached);
+    state_.fraction = 0.6 * done / (static_cast<double>(parts) * layer1_epochs);
 }
 
 void BackgroundTraining::snapshot(TrainingSnapshot& out) const {

@@ -51,6 +51,9 @@ class BackgroundTraining {
 
   private:
     void run(TrainingRequest request);
+    // An epoch of RBM `unit` of layer 1 (of `parts`): its curves and the mean over the RBMs that
+    // have reached that epoch. The caller holds the mutex.
+    void record_rbm_epoch(int unit, const EpochStats& stats, int parts, int layer1_epochs);
 
     mutable std::mutex mutex_;
     TrainingSnapshot state_;

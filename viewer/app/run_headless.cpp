@@ -49,6 +49,23 @@ int contact_sheet(ViewerOptions o) {
     return 0;
 }
 
+// The headless capture's benchmark JSON on stdout: `written` frames in `seconds`, rendering (and
+// reading back) each in `render_ms`, and the app's stages.
+void print_benchmark(ViewerApp& app, const ViewerOptions& o, int written, double seconds,
+                     double render_ms) {
+    std::printf(
+        "{\n  \"benchmark\": \"headless_capture\",\n  \"frames\": %d,\n  \"size\": "
+        "\"%dx%d\",\n  \"ui\": %s,\n"
+        "  \"characters\": %d,\n  \"encoder_threads\": %d,\n  \"seconds\": %.3f,\n  "
+        "\"fps_written\": %.1f,\n"
+        "  \"render_ms_per_frame\": %.3f",
+        written, o.width, o.height, o.ui ? "true" : "false",
+        o.side_by_side ? app.character_count() : 1, o.threads, seconds, written / seconds,
+        render_ms);
+    app.stages().print_json(stdout, "  ");
+    std::printf("\n}\n");
+}
+
 int frames(ViewerOptions o) {
     if (o.frames <= 0) o.frames = 300;
     const bool benchmark = o.benchmark;
@@ -96,19 +113,8 @@ int frames(ViewerOptions o) {
     if (!app.write_outputs(o.width, o.height, error)) return fail(error);
     if (auto st = folder.commit(); !st) return fail(st.error().message);
     app.shutdown();
-    if (benchmark) {
-        std::printf(
-            "{\n  \"benchmark\": \"headless_capture\",\n  \"frames\": %d,\n  \"size\": "
-            "\"%dx%d\",\n  \"ui\": %s,\n"
-            "  \"characters\": %d,\n  \"encoder_threads\": %d,\n  \"seconds\": %.3f,\n  "
-            "\"fps_written\": %.1f,\n"
-            "  \"render_ms_per_frame\": %.3f",
-            pngs.written(), o.width, o.height, o.ui ? "true" : "false",
-            o.side_by_side ? app.character_count() : 1, o.threads, seconds,
-            pngs.written() / seconds, render_seconds / o.frames * 1000.0);
-        app.stages().print_json(stdout, "  ");
-        std::printf("\n}\n");
-    }
+    if (benchmark)
+        print_benchmark(app, o, pngs.written(), seconds, render_seconds / o.frames * 1000.0);
     std::fprintf(stderr, "tdbn-viewer: %d frames written to %s/frame_*.png%s\n", pngs.written(),
                  o.out.c_str(),
                  video.is_open() || (o.video && ffmpeg_available()) ? " and frames.mp4" : "");
