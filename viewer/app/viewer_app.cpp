@@ -4,24 +4,16 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
-#include <fstream>
 #include <glm/gtc/matrix_transform.hpp>
 #include <numbers>
-#include <sstream>
 
 #include "app/user_paths.h"
-#include "capture/png_file.h"
-#include "core/atomic_file.h"
-#include "features/root_motion.h"
-#include "metrics/smoothness.h"
 #include "models/sesm.h"
 #include "synthesis/command_script.h"
 
-// [SECTION] helpers: labels, colours, the checks of files and folders the user names
 // [SECTION] set-up and characters
 // [SECTION] a frame: input, the camera's framing, the simulation, the panels' view, rendering
-// [SECTION] the panels' requests: models, training, export, recording, screenshots
+// [SECTION] the panels' requests (app/panel_requests.h)
 // [SECTION] outputs at exit
 
 namespace tdbn::viewer {

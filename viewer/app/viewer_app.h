@@ -1,18 +1,19 @@
 #pragma once
 // The viewer application: the glue between the UI state and the engine. It owns the
-// simulation (characters and their clock, app/simulation.h), the camera (app/camera.h), the
-// recorder (app/recorder.h), background training, and the renderer's resources; each frame it
-// applies input and the panels' state, advances the simulation, and fills the panels' view.
+// simulation (characters and their clock, app/simulation.h) and each character's slot in the
+// scene (app/character_slot.h), the camera and its mouse (app/camera_controller.h), the steering
+// (app/steering.h), the clip player, the panels' request handlers (app/panel_requests.h), the
+// scene's passes (app/scene_pass.h), the frame log (app/frame_log.h) and the renderer; each frame
+// it applies input and the panels' state, advances the simulation, and fills the panels' view.
 // Knows neither GLFW nor ImGui (the loops in app/run.cpp and app/frame.cpp do).
 
 #include <array>
+#include <functional>
 #include <glm/glm.hpp>
-#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
-#include "app/background_training.h"
 #include "app/camera.h"
 #include "app/camera_controller.h"
 #include "app/character.h"
@@ -22,11 +23,9 @@
 #include "app/frame_stages.h"
 #include "app/lanes.h"
 #include "app/panel_requests.h"
-#include "app/recorder.h"
 #include "app/scene_pass.h"
 #include "app/simulation.h"
 #include "app/steering.h"
-#include "features/root_motion.h"
 #include "platform/window.h"
 #include "render/renderer.h"
 #include "ui/panels.h"
