@@ -4,24 +4,16 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
-#include <fstream>
 #include <glm/gtc/matrix_transform.hpp>
 #include <numbers>
-#include <set>
-#include <sstream>
 
-#include "capture/png_file.h"
-#include "core/atomic_file.h"
-#include "features/root_motion.h"
-#include "metrics/smoothness.h"
+#include "app/user_paths.h"
 #include "models/sesm.h"
 #include "synthesis/command_script.h"
 
-// [SECTION] helpers: labels, colours, the checks of files and folders the user names
 // [SECTION] set-up and characters
 // [SECTION] a frame: input, the camera's framing, the simulation, the panels' view, rendering
-// [SECTION] the panels' requests: models, training, export, recording, screenshots
+// [SECTION] the panels' requests (app/panel_requests.h)
 // [SECTION] outputs at exit
 
 namespace tdbn::viewer {
@@ -31,121 +23,6 @@ constexpr std::array<float, 3> kColours[] = {
     {0.18f, 0.45f, 0.75f}, {0.80f, 0.22f, 0.20f}, {0.20f, 0.62f, 0.25f}, {0.55f, 0.38f, 0.72f},
     {0.90f, 0.55f, 0.10f}, {0.10f, 0.60f, 0.65f}, {0.45f, 0.45f, 0.45f}, {0.75f, 0.30f, 0.55f}};
 constexpr int kColourCount = 8;
-constexpr float kStillMetresPerSecond = 0.2f;  // below this a travelling character stands still
-constexpr float kSpacing = 1.5f;  // metres between the lanes of characters side by side
-// Channel k of the first kPlotChannels of the skeleton's Table-1 channels ("" past their end),
-// kept for the life of the program (the view holds the names as C strings).
-const char* plot_name(const Skeleton& s, int k) {
-    static std::set<std::string> names;
-    const std::vector<std::string> labels = table1_channels(s);
-    return names
-        .insert(k < static_cast<int>(labels.size()) ? labels[static_cast<std::size_t>(k)] : "")
-        .first->c_str();
-}
-
-// A model's label: its file name without the folder and the .tdbn extension.
-std::string model_label(const std::string& path) {
-    std::string label = path.substr(path.find_last_of('/') + 1);
-    if (label.size() > 5 && label.ends_with(".tdbn")) label.resize(label.size() - 5);
-    return label;
-}
-
-glm::vec3 to_glm(const Vec3& p) {
-    return {static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z())};
-}
-
-// A label short enough for a crowded view: itself up to four characters, else its first four.
-std::string short_label(const std::string& label) {
-    return label.size() <= 4 ? label : label.substr(0, 4);
-}
-
-// Why `path` cannot be read as a model file, or "" when it can be tried.
-std::string model_file_problem(const std::string& path) {
-    namespace fs = std::filesystem;
-    std::error_code ec;
-    if (path.empty()) return "no model file given";
-    const fs::file_status status = fs::status(path, ec);
-    if (!fs::exists(status)) return path + ": no such file";
-    if (fs::is_directory(status)) return path + " is a folder, not a model file (.tdbn)";
-    return "";
-}
-
-// Why a model cannot be saved as `path`, or "".
-std::string save_path_problem(const std::string& path) {
-    namespace fs = std::filesystem;
-    std::error_code ec;
-    if (path.empty()) return "no file name given to save the model as";
-    if (fs::is_directory(path, ec)) return path + " is a folder: give a file name (.tdbn)";
-    const fs::path parent = fs::path(path).parent_path();
-    if (!parent.empty() && !fs::is_directory(parent, ec))
-        return path + ": the folder " + parent.string() + " does not exist";
-    return "";
-}
-
-// `path` when no file is there, else the first free <stem>-NNN<extension> beside it: a save
-// never overwrites a model.
-Result<std::string> unused_model_path(const std::string& path) {
-    namespace fs = std::filesystem;
-    std::error_code ec;
-    if (!fs::exists(path, ec)) return path;
-    const fs::path p(path);
-    const std::string dir = p.parent_path().empty() ? "." : p.parent_path().string();
-    return numbered_path(dir, p.stem().string() + "-", p.extension().string());
-}
-
-// Why `dir` cannot be a training data folder, or "".
-// With a `skeleton` named (in the folder unless absolute) it must be there; with none, the
-// configuration's default is, or the message names the folder's own skeleton to give.
-std::string data_folder_problem(const std::string& dir, const std::string& skeleton = "") {
-    namespace fs = std::filesystem;
-    std::error_code ec;
-    if (dir.empty()) return "no data folder given";
-    if (!fs::exists(dir, ec)) return dir + ": no such folder";
-    if (!fs::is_directory(dir, ec))
-        return dir +
-               " is a file: give the folder that holds the skeleton (.asf) and motions (.amc)";
-    std::string found;
-    for (const auto& entry : fs::directory_iterator(dir, ec))
-        if (entry.path().extension() == ".asf") found = entry.path().filename().string();
-    if (found.empty()) return dir + " holds no skeleton (.asf file)";
-    const std::string wanted = skeleton.empty() ? DataConfig{}.skeleton : skeleton;
-    if (fs::exists(data_path(dir, wanted), ec)) return "";
-    if (!skeleton.empty()) return data_path(dir, wanted) + ": no such skeleton file";
-    return dir + " has no " + wanted + " (the default skeleton): give its skeleton, e.g. " + found +
-           ", in the skeleton field";
-}
-
-// The root's rotation channels at `step` (outermost first), with the heading taken out of the
-// others and put into the vertical one: the lean in the root's own heading frame, which an Euler
-// decomposition of the world rotation would swing through 180 degrees in a turn past 90.
-Vec3 root_angles_in_heading_frame(const RootChannels& r, const Character& c, int step) {
-    const Vec3 angles(c.history(step, r.rotation[0]), c.history(step, r.rotation[1]),
-                      c.history(step, r.rotation[2]));
-    const Mat3 world = r.axis * euler_to_matrix(r.euler_axes, angles) * r.axis.transpose();
-    const Vec3 forward = world.col(2);
-    const double heading = std::atan2(forward.x(), forward.z()) * 180.0 / std::numbers::pi;
-    const Mat3 lean = r.axis.transpose() * axis_rotation(1, -heading) * world * r.axis;
-    Vec3 out = euler_from_matrix(r.euler_axes, lean);
-    for (int k = 0; k < 3; ++k)
-        if (r.euler_axes[static_cast<std::size_t>(k)] == 1) out[k] += heading;
-    return out;
-}
-
-// True when the character's frame, joints and ground are all finite numbers.
-bool finite_character(const Character& c) {
-    const auto& f = c.frame();
-    return std::all_of(f.begin(), f.end(), [](double v) { return std::isfinite(v); }) &&
-           std::all_of(c.positions().begin(), c.positions().end(),
-                       [](const Vec3& p) { return p.allFinite(); }) &&
-           std::isfinite(c.ground_height());
-}
-
-// Two regions the same to within a few pixels (the layout settles over a frame or two).
-bool near(const ViewRegion& a, const ViewRegion& b) {
-    constexpr float kTolerance = 0.004f;
-    return std::abs(a.x0 - b.x0) < kTolerance && std::abs(a.y0 - b.y0) < kTolerance &&
-           std::abs(a.x1 - b.x1) < kTolerance && std::abs(a.y1 - b.y1) < kTolerance;
-}
 
 }  // namespace
 
@@ -154,9 +31,18 @@ bool near(const ViewRegion& a, const ViewRegion& b) {
 bool ViewerApp::init(const ViewerOptions& o, std::string& error) {
     options_ = o;
     if (o.benchmark) stages_.enable();
-    covered_scratch_.reserve(kPanelCount);
-    visible_scratch_.reserve(4 * kPanelCount *
-                             kPanelCount);  // at most (2 n + 1) strips of n + 1 spans
+    if (!o.data.empty())
+        if (const std::string problem = data_folder_problem(o.data); !problem.empty()) {
+            error = "--data " + problem;
+            return false;
+        }
+    if (!renderer_.init(o.shaders, error) || !load_characters(o, error) || !load_scripts(o, error))
+        return false;
+    set_up_panels(o);
+    return start_panels(o, error);
+}
+
+bool ViewerApp::load_characters(const ViewerOptions& o, std::string& error) {
     std::vector<std::pair<std::string, std::string>> sources;  // path, label
     if (!o.models.empty()) {
         for (const auto& m : o.models) sources.push_back({m, model_label(m)});
@@ -165,13 +51,6 @@ bool ViewerApp::init(const ViewerOptions& o, std::string& error) {
             sources.push_back(
                 {o.assets + "/models/" + variant_name(v) + ".tdbn", variant_label(v)});
     }
-    if (!o.data.empty())
-        if (const std::string problem = data_folder_problem(o.data); !problem.empty()) {
-            error = "--data " + problem;
-            return false;
-        }
-    if (!renderer_.init(o.shaders, error)) return false;
-    data_dir_ = default_data_dir(o);
     for (const auto& [path, label] : sources) {
         if (const std::string problem = model_file_problem(path); !problem.empty()) {
             error = problem;
@@ -183,13 +62,17 @@ bool ViewerApp::init(const ViewerOptions& o, std::string& error) {
             return false;
         }
         add_character(std::move(m).value(), label);
-        if (!finite_character(simulation_.character(simulation_.count() - 1))) {
+        if (!simulation_.character(simulation_.count() - 1).finite()) {
             error = path +
                     ": the model generates values that are not finite (its parameters are out of "
                     "range)";
             return false;
         }
     }
+    return true;
+}
+
+bool ViewerApp::load_scripts(const ViewerOptions& o, std::string& error) {
     if (!o.commands.empty()) {
         auto script = command_script_parse(o.commands, simulation_.gaits());
         if (!script) {
@@ -207,10 +90,15 @@ bool ViewerApp::init(const ViewerOptions& o, std::string& error) {
         simulation_.set_heading_script(script.value());
     }
     simulation_.set_blend_rate(o.blend_rate);
+    return true;
+}
+
+void ViewerApp::set_up_panels(const ViewerOptions& o) {
     state_.command_target = simulation_.target();
     ground_ = static_cast<float>(simulation_.character(0).ground_height());
-    for (int i = 0; i < static_cast<int>(sources.size()); ++i)
-        if (o.models.empty() && o.variant == variant_name(kAllVariants[i])) state_.variant = i;
+    if (o.models.empty())
+        for (int i = 0; i < static_cast<int>(kAllVariants.size()); ++i)
+            if (o.variant == variant_name(kAllVariants[i])) state_.variant = i;
     state_.side_by_side = o.side_by_side && simulation_.count() > 1;
     camera_.set_floor(ground_);
     state_.speed = static_cast<float>(std::clamp(o.speed, 0.1, 4.0));
@@ -219,13 +107,16 @@ bool ViewerApp::init(const ViewerOptions& o, std::string& error) {
     view_.gaits = simulation_.gaits().names;
     const Skeleton& s = simulation_.character(0).model().skeleton;
     for (int k = 0; k < kPlotChannels; ++k)
-        view_.channel_names[static_cast<std::size_t>(k)] = plot_name(s, k);
-    log_channels_ = {rig_heading_channel(s),
-                     rig_flexion_channel(s, s.rig().joint(Role::kLeftAnkle)),
-                     rig_flexion_channel(s, s.rig().joint(Role::kRightAnkle))};
-    if (o.frames > 0) log_.reserve(static_cast<std::size_t>(o.frames));
+        view_.channel_names[static_cast<std::size_t>(k)] = plot_channel_name(s, k);
+    frame_log_.start(s, o.frames);
     view_.step_rate = simulation_.character(0).model().step_rate();
     std::snprintf(state_.export_dir.data(), state_.export_dir.size(), "%s", o.export_dir.c_str());
+    const std::string data_dir = o.data.empty() ? default_data_dir(o.assets) : o.data;
+    std::snprintf(state_.model_path.data(), state_.model_path.size(), "%s", "trained.tdbn");
+    std::snprintf(state_.data_path.data(), state_.data_path.size(), "%s", data_dir.c_str());
+}
+
+bool ViewerApp::start_panels(const ViewerOptions& o, std::string& error) {
     if (!o.train.empty()) {
         Variant v;
         if (!variant_parse(o.train, v)) {
@@ -238,89 +129,28 @@ bool ViewerApp::init(const ViewerOptions& o, std::string& error) {
     std::snprintf(state_.clip.clip_path.data(), state_.clip.clip_path.size(), "%s", o.clip.c_str());
     std::snprintf(state_.clip.asf_path.data(), state_.clip.asf_path.size(), "%s",
                   o.clip_asf.c_str());
-    if (!o.clip.empty()) {
-        const Character& c = simulation_.character(state_.variant);
-        if (!clip_player_.open(o.clip, o.clip_asf, c.model(), c.label(), renderer_, error)) {
-            error = "--clip: " + error;
-            return false;
-        }
-        report(kClipPanel, "playing " + o.clip + ", analysed by " + c.label(), false);
+    if (o.clip.empty()) return true;
+    const Character& c = simulation_.character(state_.variant);
+    if (!clip_player_.open(o.clip, o.clip_asf, c.model(), c.label(), renderer_, error)) {
+        error = "--clip: " + error;
+        return false;
     }
-    std::snprintf(state_.model_path.data(), state_.model_path.size(), "%s", "trained.tdbn");
-    std::snprintf(state_.data_path.data(), state_.data_path.size(), "%s", data_dir_.c_str());
+    report(view_, kClipPanel, "playing " + o.clip + ", analysed by " + c.label(), false);
     return true;
 }
 
-std::array<float, 3> ViewerApp::colour_of(int i) const { return kColours[i % kColourCount]; }
-
-glm::vec3 ViewerApp::offset_of(int i) const {
-    return state_.side_by_side && i < static_cast<int>(placements_.size())
-               ? placements_[static_cast<std::size_t>(i)]
-               : glm::vec3(0.0f);
-}
+glm::vec3 ViewerApp::offset_of(int i) const { return lanes_.offset(i, state_.side_by_side); }
 
 glm::vec3 ViewerApp::drawn_root(int i) const {
     return to_glm(simulation_.character(i).root_position()) + offset_of(i);
 }
 
-// Side by side, the characters stand abreast in the group's own frame: each is drawn at the
-// group's centre plus its lane along the group's right (lanes kSpacing apart), whatever its own
-// travel and turns, so models that walk at different speeds or were added late stay in line.
-// The shift follows its target with a time constant of kPlacementSeconds (the body keeps its
-// sway), and jumps there when the group is first shown.
-void ViewerApp::place_characters(double dt) {
-    constexpr double kPlacementSeconds = 0.4;
-    const int n = simulation_.count();
-    const bool snap = !placed_ || static_cast<int>(placements_.size()) != n;
-    placements_.resize(static_cast<std::size_t>(n), glm::vec3(0.0f));
-    placed_ = state_.side_by_side;
-    if (!state_.side_by_side) return;
-    glm::vec2 centre(0.0f), facing(0.0f);
-    for (int i = 0; i < n; ++i) {
-        const Character& c = simulation_.character(i);
-        const glm::vec3 root = to_glm(c.root_position());
-        centre += glm::vec2(root.x, root.z) / static_cast<float>(n);
-        const double a = (c.start_facing() + c.heading()) * std::numbers::pi / 180.0;
-        facing += glm::vec2(static_cast<float>(std::sin(a)), static_cast<float>(std::cos(a)));
-    }
-    const float a = std::atan2(facing.x, facing.y);
-    const glm::vec2 lane_axis(std::cos(a), -std::sin(a));  // the group's right; +x at facing 0
-    const float k = snap ? 1.0f : static_cast<float>(1.0 - std::exp(-dt / kPlacementSeconds));
-    for (int i = 0; i < n; ++i) {
-        const float lane = (static_cast<float>(i) - 0.5f * static_cast<float>(n - 1)) * kSpacing;
-        const glm::vec3 root = to_glm(simulation_.character(i).root_position());
-        const glm::vec2 target = centre + lane * lane_axis - glm::vec2(root.x, root.z);
-        glm::vec3& p = placements_[static_cast<std::size_t>(i)];
-        p += k * (glm::vec3(target.x, 0.0f, target.y) - p);
-    }
-}
-
 void ViewerApp::add_character(GaitModel model, const std::string& label) {
     simulation_.add(std::move(model), label);
     const Character& c = simulation_.character(simulation_.count() - 1);
-    meshes_.push_back(renderer_.upload(c.mesh()));
-    coarse_meshes_.push_back(renderer_.upload(c.coarse_mesh()));
-    joint_meshes_.push_back(renderer_.upload_joints(c.rest()));
+    slots_.emplace_back(c, kColours[(simulation_.count() - 1) % kColourCount], renderer_);
     view_.variant_names.push_back(label);
-    view_.variant_colours.push_back(colour_of(simulation_.count() - 1));
-    std::array<int, kPlotChannels> channels{};
-    for (int k = 0; k < kPlotChannels; ++k)
-        channels[static_cast<std::size_t>(k)] =
-            c.model().skeleton.find_channel(plot_name(c.model().skeleton, k));
-    plot_channels_.push_back(channels);
-    auto root = root_channels_find(c.model().skeleton);
-    plot_roots_.push_back(root ? std::optional<RootChannels>(root.value()) : std::nullopt);
-    root_cache_.push_back({std::vector<int>(kHistorySteps, -1), std::vector<Vec3>(kHistorySteps)});
-}
-
-std::string ViewerApp::default_data_dir(const ViewerOptions& o) {
-    if (!o.data.empty()) return o.data;
-    for (const std::string& d :
-         {std::string("data/cmu/35"), o.assets + "/../data/cmu/35",
-          o.assets + "/../../shared/data/cmu/35", std::string("../shared/data/cmu/35")})
-        if (std::filesystem::exists(d + "/35.asf"))
-            return std::filesystem::path(d).lexically_normal().string();
-    return "data/cmu/35";
+    view_.variant_colours.push_back(slots_.back().colour());
 }
 
 // [SECTION] a frame ----------------------------------------------------------------------------
@@ -340,49 +170,12 @@ void ViewerApp::apply_input(const InputState& in, bool ui_has_mouse) {
     if (in.screenshot) state_.screenshot = true;
     if (in.reset_camera) state_.reset_camera = true;
     if (in.reset_layout) state_.reset_layout = true;
-    walk_to_click(in, ui_has_mouse);
-    if (!ui_has_mouse && (in.left || in.right)) {
-        if (dragging_) {
-            const double dx = in.mouse_x - last_x_, dy = in.mouse_y - last_y_;
-            if (in.left)
-                camera_.orbit(dx, dy);
-            else
-                camera_.pan(dx, dy);
-        }
-        dragging_ = true;
-    } else {
-        dragging_ = false;
-    }
-    last_x_ = in.mouse_x;
-    last_y_ = in.mouse_y;
-    if (!ui_has_mouse && in.scroll != 0) camera_.zoom(in.scroll);
+    // A left click on the floor: the shown characters walk there.
+    if (const auto p = camera_.apply_mouse(in, ui_has_mouse)) steering_.set_goal(*p);
     if (state_.reset_camera) {
         camera_.reset();
-        reframe_ = true;
         state_.reset_camera = false;
     }
-}
-
-// A left click (press and release within a few pixels, over the view) on the floor: the shown
-// characters walk there. The press and release are those the platform saw between two polls,
-// or, without them (headless input), the button's state changing from one frame to the next.
-void ViewerApp::walk_to_click(const InputState& in, bool ui_has_mouse) {
-    const bool pressed = in.left_pressed || (in.left && !left_was_down_);
-    const bool released = in.left_released || (!in.left && left_was_down_);
-    if (pressed && !ui_has_mouse) {
-        pressed_x_ = in.left_pressed ? in.press_x : in.mouse_x;
-        pressed_y_ = in.left_pressed ? in.press_y : in.mouse_y;
-        left_moved_ = false, press_over_view_ = true;
-    } else if (pressed) {
-        press_over_view_ = false;
-    }
-    const double x = in.left_released ? in.release_x : in.mouse_x,
-                 y = in.left_released ? in.release_y : in.mouse_y;
-    if ((in.left || released) && std::hypot(x - pressed_x_, y - pressed_y_) > 4) left_moved_ = true;
-    if (released && press_over_view_ && !left_moved_ && !ui_has_mouse)
-        if (auto p = floor_point(x, y)) goal_ = p;
-    if (released) press_over_view_ = false;
-    left_was_down_ = in.left;
 }
 
 Bounds ViewerApp::shown_bounds() const {
@@ -424,29 +217,40 @@ void ViewerApp::frame_characters(double dt, int w, int h) {
     now.width = w;
     now.height = h;
     now.region = {r.x0, r.y0, r.x1, r.y1};
-    const bool changed = now.side_by_side != framed_.side_by_side ||
-                         now.variant != framed_.variant || now.count != framed_.count ||
-                         now.width != framed_.width || now.height != framed_.height ||
-                         !near(now.region, framed_.region);
-    if (changed || reframe_) {
-        camera_.frame(box, now.region, w, h, framed_.count == 0);
-        framed_ = now;
-        reframe_ = false;
-    } else if (state_.follow_root) {
-        camera_.follow(box, w, h);
-    }
-    camera_.update(dt);
-    view_.content_aspect = camera_.apparent_aspect(box);
+    camera_.frame(box, now, state_.follow_root, dt);
+    view_.content_aspect = camera_.camera().apparent_aspect(box);
 }
 
 void ViewerApp::update(double dt, const InputState& in, bool ui_has_mouse, int width, int height) {
     const auto t0 = std::chrono::steady_clock::now();
-    if (frame_ > 0) wall_seconds_ += dt;
+    frame_log_.begin_frame(dt);
     state_.variant = std::clamp(state_.variant, 0, simulation_.count() - 1);
     apply_input(in, ui_has_mouse);
     steer(in, dt);
     handle_requests();
     settle_timeline();
+    advance(dt);
+    if (const std::string notice = simulation_.non_finite_notice(); !notice.empty())
+        report(view_, kStatsPanel, notice, true);
+    lanes_.place(simulation_, state_.side_by_side, dt);
+    state_.step_once = false;
+    state_.command_target = simulation_.target();
+    update_clip(dt, options_.frames > 0);
+    state_.highlight =
+        state_.side_by_side ? std::clamp(state_.highlight, -1, simulation_.count() - 1) : -1;
+    frame_characters(dt, width, height);
+    if (options_.frames > 0)
+        frame_log_.record(simulation_.steps(), simulation_.command().weight[1],
+                          simulation_.character(0).frame());
+    fill_view();
+    stages_.lap(FrameStage::kUpdate);
+    frame_log_.end_frame(
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    view_.fps = dt > 0 ? 0.9 * view_.fps + 0.1 / dt : view_.fps;
+    view_.frame_ms = 0.9 * view_.frame_ms + 0.1 * dt * 1000.0;
+}
+
+void ViewerApp::advance(double dt) {
     simulation_.set_target(state_.command_target);
     simulation_.set_target_heading(state_.heading);
     Playback p;
@@ -462,31 +266,6 @@ void ViewerApp::update(double dt, const InputState& in, bool ui_has_mouse, int w
     stages_.move(FrameStage::kPosing, FrameStage::kModelSteps,
                  simulation_.step_seconds() - stepping_before);
     state_.heading = static_cast<float>(simulation_.target_heading());
-    report_non_finite();
-    place_characters(dt);
-    state_.step_once = false;
-    state_.command_target = simulation_.target();
-    update_clip(dt, p.per_frame);
-    state_.highlight =
-        state_.side_by_side ? std::clamp(state_.highlight, -1, simulation_.count() - 1) : -1;
-    frame_characters(dt, width, height);
-    if (options_.frames > 0) {
-        const auto& f = simulation_.character(0).frame();
-        const auto channel = [&](int k) {
-            return log_channels_[static_cast<std::size_t>(k)] >= 0
-                       ? f[static_cast<std::size_t>(log_channels_[static_cast<std::size_t>(k)])]
-                       : 0.0;
-        };
-        log_.push_back({static_cast<double>(frame_), static_cast<double>(simulation_.steps()),
-                        simulation_.command().weight[1], channel(0), channel(1), channel(2)});
-    }
-    fill_view();
-    stages_.lap(FrameStage::kUpdate);
-    ++frame_;
-    frame_seconds_total_ +=
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    view_.fps = dt > 0 ? 0.9 * view_.fps + 0.1 / dt : view_.fps;
-    view_.frame_ms = 0.9 * view_.frame_ms + 0.1 * dt * 1000.0;
 }
 
 // The timeline spans the recorded steps: scrubbed back, the clock stops (the view shows a
@@ -508,75 +287,24 @@ void ViewerApp::update_clip(double dt, bool per_frame) {
     const Character& c = simulation_.character(state_.variant);
     const auto notice = clip_player_.handle(state_.clip, c.model(), c.label(), renderer_);
     if (!notice.message.empty()) {
-        report(kClipPanel, notice.message, notice.error);
-        reframe_ = reframe_ || !notice.error;
+        report(view_, kClipPanel, notice.message, notice.error);
+        if (!notice.error) camera_.reframe();
     }
     clip_player_.update(dt, state_.speed, state_.paused, per_frame, state_.clip, view_.clip);
 }
 
-// Says once when a character's motion stops being finite numbers.
-void ViewerApp::report_non_finite() {
-    if (non_finite_reported_) return;
-    for (int i = 0; i < simulation_.count(); ++i)
-        if (const Character& c = simulation_.character(i); !finite_character(c)) {
-            report(kStatsPanel,
-                   c.label() + ": the model generated a value that is not finite at step " +
-                       std::to_string(c.step_count()) + "; its motion is meaningless from here",
-                   true);
-            non_finite_reported_ = true;
-            return;
-        }
-}
-
-// A or Left turns the target heading left, D or Right right. A press turns it by kTap degrees;
-// a key held longer than kTapSeconds (a tap as people press it lasts 100-150 ms) then keeps it
-// kLead degrees ahead of the facing, so the body turns at its bounded rate and stops soon after
-// the key is let go. A clicked goal steers towards it until the keys take over. The Gait
-// panel's slider sets the heading outright.
+// The keys and a clicked goal steer the shown characters (the group side by side, led by the
+// first).
 void ViewerApp::steer(const InputState& in, double dt) {
-    constexpr float kTap = 15.0f, kLead = 20.0f;
-    constexpr double kTapSeconds = 0.25;
-    constexpr double kArrived = 0.6;  // metres from a clicked goal at which the walk there ends
     const int shown_index = state_.side_by_side ? 0 : state_.variant;
     const Character& c = simulation_.character(shown_index);
-    if (in.turn_held != 0 || in.turn_presses != 0) goal_.reset();  // the keys take over
-    if (goal_) {
-        glm::vec3 root(0.0f);  // the group's centre side by side
+    Walker w{glm::vec3(0.0f), c.start_facing(), c.heading()};
+    if (steering_.goal()) {
         for (int i = 0; i < simulation_.count(); ++i)
-            if (shown(i) && (state_.side_by_side || i == shown_index)) root += drawn_root(i);
-        root /= state_.side_by_side ? static_cast<float>(simulation_.count()) : 1.0f;
-        const double dx = goal_->x - root.x, dz = goal_->y - root.z;
-        if (std::hypot(dx, dz) < kArrived)
-            goal_.reset();
-        else
-            state_.heading = static_cast<float>(std::atan2(dx, dz) * 180.0 / std::numbers::pi -
-                                                c.start_facing());
+            if (shown(i) && (state_.side_by_side || i == shown_index)) w.centre += drawn_root(i);
+        w.centre /= state_.side_by_side ? static_cast<float>(simulation_.count()) : 1.0f;
     }
-    state_.heading += kTap * static_cast<float>(in.turn_presses);
-    if (in.turn_presses != 0 || in.turn_held == 0)
-        turn_held_seconds_ = 0;
-    else
-        turn_held_seconds_ += dt;
-    if (in.turn_held != 0 && turn_held_seconds_ > kTapSeconds)
-        state_.heading = static_cast<float>(c.heading()) + kLead * static_cast<float>(in.turn_held);
-    state_.heading = static_cast<float>(std::remainder(static_cast<double>(state_.heading), 360.0));
-}
-
-std::optional<glm::vec2> ViewerApp::floor_point(double x, double y) const {
-    const int w = framed_.width, h = framed_.height;
-    if (w <= 0 || h <= 0) return std::nullopt;
-    const glm::mat4 inverse = glm::inverse(view_projection(w, h));
-    const float nx = static_cast<float>(2.0 * x / w - 1.0),
-                ny = static_cast<float>(1.0 - 2.0 * y / h);
-    glm::vec4 near_point = inverse * glm::vec4(nx, ny, -1.0f, 1.0f),
-              far_point = inverse * glm::vec4(nx, ny, 1.0f, 1.0f);
-    const glm::vec3 a = glm::vec3(near_point) / near_point.w,
-                    b = glm::vec3(far_point) / far_point.w;
-    if (!(std::abs(b.y - a.y) > 1e-6f)) return std::nullopt;
-    const float t = (ground_ - a.y) / (b.y - a.y);
-    if (!(t > 0.0f && t < 1.0f)) return std::nullopt;  // the floor is not under this pixel
-    const glm::vec3 p = a + t * (b - a);
-    return glm::vec2(p.x, p.z);
+    state_.heading = steering_.steer(in, dt, state_.heading, w);
 }
 
 void ViewerApp::fill_view() {
@@ -585,145 +313,55 @@ void ViewerApp::fill_view() {
     view_.step_us = simulation_.step_microseconds();
     view_.series = 0;
     for (int i = 0; i < simulation_.count() && view_.series < kMaxSeries; ++i)
-        if (shown(i)) fill_series(view_.series++, i);
+        if (shown(i))
+            slots_[static_cast<std::size_t>(i)].fill_series(
+                view_, view_.series++, state_.highlight >= 0 && state_.highlight != i, state_.scrub,
+                simulation_.gaits());
     clip_player_.fill_plots(
         view_);  // with a clip open, the plots show it and the model's prediction
 }
 
-// One character's line in the panels: label, colour, recognised gait, speed, plotted channels;
-// the first shown also gives the command timeline.
-void ViewerApp::fill_series(int s, int i) {
-    const Character& c = simulation_.character(i);
-    const std::size_t k = static_cast<std::size_t>(s);
-    if (view_.labels[k] != c.label()) {
-        view_.labels[k] = c.label();
-        view_.short_labels[k] = short_label(c.label());
-    }
-    view_.colours[k] = colour_of(i);
-    view_.faded[k] = state_.highlight >= 0 && state_.highlight != i;
-    view_.recogniser_source[k] = c.recogniser_source().c_str();
-    view_.ground_speed[k] =
-        static_cast<float>(c.ground_speed(static_cast<int>(c.model().step_rate())));
-    // A travelling character that hardly moves is in none of the gaits (the recogniser names the
-    // nearest one whatever the motion).
-    const bool still =
-        c.travels() && view_.ground_speed[k] >= 0 && view_.ground_speed[k] < kStillMetresPerSecond;
-    view_.recognised[k] =
-        c.recognised() >= 0 && !still
-            ? c.model().gaits.names[static_cast<std::size_t>(c.recognised())].c_str()
-            : nullptr;
-    if (s == 0) {
-        view_.heading = static_cast<float>(std::remainder(c.heading(), 360.0));
-        view_.travels = c.travels();
-    }
-    const int latest = c.step_count() - 1 - state_.scrub;
-    view_.valid_steps = std::min(kPlotSteps, latest + 1);
-    if (const auto& root = plot_roots_[static_cast<std::size_t>(i)]) {
-        // Each step's angles once: a step's history does not change while it is recorded.
-        RootCache& cache = root_cache_[static_cast<std::size_t>(i)];
-        for (int j = kPlotSteps - view_.valid_steps; j < kPlotSteps; ++j) {
-            const int step = latest - (kPlotSteps - 1 - j);
-            const std::size_t slot = static_cast<std::size_t>(step % kHistorySteps);
-            if (cache.step[slot] != step)
-                cache.step[slot] = step,
-                cache.angles[slot] = root_angles_in_heading_frame(*root, c, step);
-            root_scratch_[static_cast<std::size_t>(j)] = cache.angles[slot];
-        }
-    }
-    for (int p = 0; p < kPlotChannels; ++p) {
-        const int ch = plot_channels_[static_cast<std::size_t>(i)][static_cast<std::size_t>(p)];
-        auto& values = view_.values[k][static_cast<std::size_t>(p)];
-        // Angles unwrapped along the plot: the oldest plotted step within -180..180, each later
-        // one the nearest equivalent angle to the one before, so a turn past 180 degrees (or an
-        // Euler angle near +-180) draws a continuous line.
-        double previous = 0;
-        for (int j = 0; j < kPlotSteps; ++j) {
-            const int step = latest - (kPlotSteps - 1 - j);
-            if (step < 0 || ch < 0) {
-                values[static_cast<std::size_t>(j)] = 0.0f;
-                continue;
-            }
-            const double raw = root_value(i, c, j, step, ch);
-            previous = step == latest - (view_.valid_steps - 1)
-                           ? std::remainder(raw, 360.0)
-                           : previous + std::remainder(raw - previous, 360.0);
-            values[static_cast<std::size_t>(j)] = static_cast<float>(previous);
-        }
-    }
-    if (s == 0) fill_commands(c, latest);
-}
-
-// Channel `ch` of character i at plotted step j (`step`), the root's rotations in its heading
-// frame (from root_scratch_, filled for the plotted steps).
-double ViewerApp::root_value(int i, const Character& c, int j, int step, int ch) const {
-    const auto& root = plot_roots_[static_cast<std::size_t>(i)];
-    if (root)
-        for (int k = 0; k < 3; ++k)
-            if (root->rotation[static_cast<std::size_t>(k)] == ch)
-                return root_scratch_[static_cast<std::size_t>(j)][k];
-    return c.history(step, ch);
-}
-
-// The command of each plotted step (in the first gaits' terms), and a marker where each change
-// of command began, whatever made it (script, keys, buttons): the first step that differs from
-// the one before, after a step that did not.
-void ViewerApp::fill_commands(const Character& c, int latest) {
-    const GaitVocabulary& gaits = simulation_.gaits();
-    const auto command = [&](int step) {
-        return gait_command_translate(c.command_history(step), c.model().gaits, gaits);
-    };
-    view_.marker_count = 0;
-    for (int j = 0; j < kPlotSteps; ++j) {
-        const int step = latest - (kPlotSteps - 1 - j);
-        const GaitCommand cmd = step >= 0 ? command(step) : GaitCommand{};
-        for (int g = 0; g < kMaxGaits; ++g)
-            view_.commands[static_cast<std::size_t>(j)][static_cast<std::size_t>(g)] =
-                static_cast<float>(cmd.weight[static_cast<std::size_t>(g)]);
-        const bool changed = step >= 1 && !(command(step) == command(step - 1));
-        const bool steady_before = step < 2 || command(step - 1) == command(step - 2);
-        if (j > 0 && changed && steady_before &&
-            view_.marker_count < static_cast<int>(view_.markers.size()))
-            view_.markers[static_cast<std::size_t>(view_.marker_count++)] = j;
-    }
-}
-
 void ViewerApp::render(int w, int h) {
     glm::vec3 eye;
-    const glm::mat4 vp = camera_.view_projection(w, h, eye);
+    const glm::mat4 vp = camera_.camera().view_projection(w, h, eye);
     renderer_.begin(w, h, vp, eye);
     if (clip_player_.loaded()) {
         clip_player_.render(renderer_, vp, w, h, ground_, state_.clip.show_ghost, view_);
-        fill_panels(w, h);
+        scene_.fill_panels(renderer_, state_, w, h);
         return;
     }
-    shadow_scratch_.clear();
-    for (int i = 0; i < simulation_.count(); ++i)
-        if (shown(i) && static_cast<int>(shadow_scratch_.size()) < kMaxSeries) {
-            const glm::vec3 root = drawn_root(i);
-            shadow_scratch_.push_back({root.x, root.z, 0.45f});
-        }
-    if (goal_)
-        shadow_scratch_.push_back(
-            {goal_->x, goal_->y, 0.15f});  // the clicked goal: a small dark spot
+    gather_shadows();
     project_goal(vp, w, h);
+    draw_characters(vp, w, h);
+    scene_.draw_ground(renderer_, state_, ground_, w, h);
+    scene_.fill_panels(renderer_, state_, w, h);
+    renderer_.flush();
+}
+
+void ViewerApp::gather_shadows() {
+    std::vector<Shadow>& shadows = scene_.shadows();
+    shadows.clear();
+    for (int i = 0; i < simulation_.count(); ++i)
+        if (shown(i) && static_cast<int>(shadows.size()) < kMaxSeries) {
+            const glm::vec3 root = drawn_root(i);
+            shadows.push_back({root.x, root.z, 0.45f});
+        }
+    if (const auto& goal = steering_.goal())
+        shadows.push_back({goal->x, goal->y, 0.15f});  // the clicked goal: a small dark spot
+}
+
+void ViewerApp::draw_characters(const glm::mat4& vp, int w, int h) {
     int s = 0;
     for (int i = 0; i < simulation_.count(); ++i) {
         if (!shown(i)) continue;
         const Character& c = simulation_.character(i);
-        CharacterDraw d;
-        d.offset = offset_of(i);
-        d.mesh = &(body_detail(i, vp, w, h) == BodyDetail::kCoarse
-                       ? coarse_meshes_
-                       : meshes_)[static_cast<std::size_t>(i)];
-        d.skin = c.skin().data();
-        d.joint_count = c.model().skeleton.joint_count();
-        const auto colour = colour_of(i);
-        d.colour = glm::vec3(colour[0], colour[1], colour[2]);
+        const CharacterSlot& slot = slots_[static_cast<std::size_t>(i)];
+        CharacterDraw d = slot.draw(body_detail(i, vp, w, h), offset_of(i));
         // Side by side, a highlighted character keeps its colour and the others fade to grey.
         if (state_.highlight >= 0 && state_.highlight != i)
             d.colour = glm::mix(d.colour, glm::vec3(0.78f, 0.79f, 0.81f), 0.7f);
         renderer_.draw_character(d);
-        renderer_.draw_joints(d, joint_meshes_[static_cast<std::size_t>(i)], markers());
+        renderer_.draw_joints(d, slot.joint_markers(), scene_.joint_markers(state_));
         // Label position: above the head, projected to pixels (top-left origin).
         const Vec3& head = c.positions().back();
         glm::vec2 at;
@@ -734,31 +372,20 @@ void ViewerApp::render(int w, int h) {
             view_.label_at[static_cast<std::size_t>(s)] = {at.x, at.y};
         ++s;
     }
-    // The ground last: the depth test then skips its fragments behind the bodies. Not under the
-    // expanded panels once the UI is laid out (they are opaque).
-    covered_scratch_.clear();
-    if (state_.layout_ready)
-        for (const PanelState& p : state_.panels)
-            if (p.shown && !p.collapsed && p.rect.width() > 16 && p.rect.height() > 16)
-                covered_scratch_.push_back({p.rect.x0, p.rect.y0, p.rect.x1, p.rect.y1});
-    uncovered_rects(w, h, covered_scratch_, visible_scratch_);
-    if (covered_scratch_.empty()) visible_scratch_.clear();
-    renderer_.draw_ground(ground_, shadow_scratch_, visible_scratch_);
-    fill_panels(w, h);
-    renderer_.flush();
 }
 
 // The clicked goal's ring on the floor, in pixels, for the panels to draw over the scene.
 void ViewerApp::project_goal(const glm::mat4& vp, int w, int h) {
     constexpr float kRadius = 0.3f;  // metres
     view_.goal_points = 0;
-    if (!goal_) return;
+    const auto& goal = steering_.goal();
+    if (!goal) return;
     const int n = static_cast<int>(view_.goal_ring.size());
     for (int k = 0; k < n; ++k) {
         const float a =
             2.0f * std::numbers::pi_v<float> * static_cast<float>(k) / static_cast<float>(n);
-        const glm::vec3 p(goal_->x + kRadius * std::cos(a), ground_,
-                          goal_->y + kRadius * std::sin(a));
+        const glm::vec3 p(goal->x + kRadius * std::cos(a), ground_,
+                          goal->y + kRadius * std::sin(a));
         glm::vec2 at;
         if (!project_to_pixels(vp, p, w, h, at)) {
             view_.goal_points = 0;
@@ -778,34 +405,13 @@ BodyDetail ViewerApp::body_detail(int i, const glm::mat4& vp, int w, int h) cons
     return small ? BodyDetail::kCoarse : BodyDetail::kFull;
 }
 
-void ViewerApp::fill_panels(int w, int h) {
-    if (!state_.layout_ready || !state_.panels_prefilled) return;
-    panel_rects_.clear();
-    const auto pixel = [](float v, int hi) {
-        return std::clamp(static_cast<int>(std::lround(v)), 0, hi);
-    };
-    for (const PanelState& p : state_.panels)
-        if (p.shown && !p.collapsed) {
-            const int x0 = pixel(p.rect.x0, w), x1 = pixel(p.rect.x1, w), y0 = pixel(p.rect.y0, h),
-                      y1 = pixel(p.rect.y1, h);
-            if (x1 > x0 && y1 > y0) panel_rects_.push_back({x0, h - y1, x1 - x0, y1 - y0});
-        }
-    const auto& c = state_.panel_background;
-    renderer_.fill_rects(panel_rects_, glm::vec3(c[0], c[1], c[2]));
-}
-
-JointMarkers ViewerApp::markers() const {
-    if (forced_markers_ != JointMarkers::kOff) return forced_markers_;
-    return state_.show_joints ? JointMarkers::kDots : JointMarkers::kOff;
-}
-
 void ViewerApp::joint_pixels(int w, int h, std::vector<glm::vec2>& out) const {
     joint_pixels(state_.side_by_side ? 0 : state_.variant, w, h, out);
 }
 
 void ViewerApp::joint_pixels(int i, int w, int h, std::vector<glm::vec2>& out) const {
     glm::vec3 eye;
-    const glm::mat4 vp = camera_.view_projection(w, h, eye);
+    const glm::mat4 vp = camera_.camera().view_projection(w, h, eye);
     out.clear();
     for (const Vec3& p : simulation_.character(i).positions()) {
         glm::vec2 at;
@@ -814,10 +420,7 @@ void ViewerApp::joint_pixels(int i, int w, int h, std::vector<glm::vec2>& out) c
     }
 }
 
-glm::mat4 ViewerApp::view_projection(int w, int h) const {
-    glm::vec3 eye;
-    return camera_.view_projection(w, h, eye);
-}
+glm::mat4 ViewerApp::view_projection(int w, int h) const { return camera_.view_projection(w, h); }
 
 void ViewerApp::render_tile(int i, int x, int y, int w, int h) {
     const Character& c = simulation_.character(i);
@@ -834,216 +437,50 @@ void ViewerApp::render_tile(int i, int x, int y, int w, int h) {
                          100.0f) *
         glm::lookAt(eye, centre, glm::vec3(0, 1, 0));
     renderer_.begin_tile(x, y, w, h, vp, eye);
-    CharacterDraw d;
-    d.mesh = &meshes_[static_cast<std::size_t>(i)];
-    d.skin = c.skin().data();
-    d.joint_count = c.model().skeleton.joint_count();
-    const auto colour = colour_of(i);
-    d.colour = glm::vec3(colour[0], colour[1], colour[2]);
+    const CharacterSlot& slot = slots_[static_cast<std::size_t>(i)];
+    const CharacterDraw d = slot.draw(BodyDetail::kFull, glm::vec3(0.0f));
     renderer_.draw_character(d);
-    renderer_.draw_joints(d, joint_meshes_[static_cast<std::size_t>(i)], markers());
-    shadow_scratch_.assign(
+    renderer_.draw_joints(d, slot.joint_markers(), scene_.joint_markers(state_));
+    scene_.shadows().assign(
         1, Shadow{static_cast<float>(root.x()), static_cast<float>(root.z()), 0.45f});
-    renderer_.draw_ground(ground_, shadow_scratch_);
+    renderer_.draw_ground(ground_, scene_.shadows());
 }
 
 // [SECTION] the panels' requests ---------------------------------------------------------------
 
-void ViewerApp::report(PanelId panel, const std::string& message, bool is_error) {
-    StatusLine& line = view_.status[static_cast<std::size_t>(panel)];
-    line.text = message;
-    line.error = is_error;
-    if (is_error) std::fprintf(stderr, "tdbn-viewer: error: %s\n", message.c_str());
-}
-
-// The panels' buttons: open and save models, train, export, record. Each outcome goes to the
-// status line of its panel (errors also to stderr); none stops the viewer.
 void ViewerApp::handle_requests() {
-    if (state_.open_model) {
-        state_.open_model = false;
-        const std::string path = state_.model_path.data();
-        if (const std::string problem = model_file_problem(path); !problem.empty()) {
-            report(kModelPanel, problem, true);
-        } else if (auto m = gait_model_load(path)) {
-            add_character(std::move(m).value(), model_label(path));
-            state_.variant = simulation_.count() - 1;
-            report(kModelPanel, "opened " + path, false);
-        } else {
-            report(kModelPanel, m.error().message, true);
-        }
-    }
-    if (state_.save_model) {
-        state_.save_model = false;
-        const std::string path = state_.model_path.data();
-        const Character& c = simulation_.character(state_.variant);
-        const Result<std::string> target = unused_model_path(path);
-        if (const std::string problem = save_path_problem(path); !problem.empty())
-            report(kModelPanel, problem, true);
-        else if (!target)
-            report(kModelPanel, target.error().message, true);
-        else if (auto st = gait_model_save(target.value(), c.model(), true))
-            report(kModelPanel, "saved " + c.label() + " as " + target.value(), false);
-        else
-            report(kModelPanel, st.error().message, true);
-    }
-    if (state_.start_training) {
-        state_.start_training = false;
-        TrainingRequest r;
-        r.data = state_.data_path.data();
-        r.skeleton = state_.skeleton_path.data();
-        r.variant = static_cast<Variant>(std::clamp(state_.train_variant, 0, 3));
-        r.seed = state_.train_seed;
-        r.layer1_epochs = std::clamp(state_.train_layer1_epochs, 1, kMaxEpochs);
-        r.layer2_epochs = std::clamp(state_.train_layer2_epochs, 1, kMaxEpochs);
-        clear_training_view();  // the last run's outcome is not this one's
-        std::string error = data_folder_problem(r.data, r.skeleton);
-        if (error.empty() && training_.start(r, error)) {
-            view_.training_running = true;
-            training_label_ =
-                "trained " + std::string(variant_name(r.variant)) + " s" + std::to_string(r.seed);
-            report(kTrainingPanel,
-                   "training " + std::string(variant_name(r.variant)) + ", seed " +
-                       std::to_string(r.seed) + " on " + r.data,
-                   false);
-        } else {
-            report(kTrainingPanel, error, true);
-        }
-    }
-    if (view_.training_running) poll_training();
-    if (state_.export_motion) {
-        state_.export_motion = false;
-        std::vector<const Character*> shown_characters;
-        for (int i = 0; i < simulation_.count(); ++i)
-            if (shown(i)) shown_characters.push_back(&simulation_.character(i));
-        auto notice = export_recorded(shown_characters, state_.export_dir.data(),
-                                      {state_.export_bvh, state_.export_amc, state_.export_csv});
-        if (notice)
-            report(kExportPanel, notice.value(), false);
-        else
-            report(kExportPanel, notice.error().message, true);
-    }
-    if (state_.record_frames != recorder_.recording()) {
-        auto notice = recorder_.set_recording(state_.record_frames, state_.export_dir.data());
-        if (!notice) {
-            report(kExportPanel, notice.error().message, true);
-            state_.record_frames = recorder_.recording();
-        } else if (!notice.value().empty()) {
-            report(kExportPanel, notice.value(), false);
-        }
-    }
-    view_.recorded_frames = recorder_.frames();
+    const std::function<void(GaitModel, const std::string&)> add =
+        [this](GaitModel m, const std::string& label) { add_character(std::move(m), label); };
+    requests_.handle({state_, view_, simulation_, add, clip_player_.loaded()});
 }
 
-void ViewerApp::clear_training_view() {
-    training_view_ = TrainingSnapshot{};
-    view_.training_fraction = 0;
-    view_.training_stage.clear();
-    view_.curve_rbm_recon.clear();
-    view_.curve_rbm_free_energy.clear();
-    view_.curve_top_recon.clear();
-    view_.curve_part_recon.clear();
-    view_.curve_part_free_energy.clear();
-    view_.status[kTrainingPanel] = StatusLine{};
-}
-
-void ViewerApp::poll_training() {
-    training_.snapshot(training_view_);
-    view_.training_fraction = training_view_.fraction;
-    view_.training_stage = training_view_.stage;
-    view_.curve_rbm_recon = training_view_.rbm_recon;
-    view_.curve_rbm_free_energy = training_view_.rbm_free_energy;
-    view_.curve_top_recon = training_view_.top_recon;
-    view_.curve_part_recon = training_view_.part_recon;
-    view_.curve_part_free_energy = training_view_.part_free_energy;
-    view_.layer1_epochs = training_view_.layer1_epochs;
-    view_.layer2_epochs = training_view_.layer2_epochs;
-    if (!training_view_.finished) return;
-    view_.training_running = false;
-    if (!training_view_.error.empty()) {
-        view_.training_stage = "failed";
-        report(kTrainingPanel, training_view_.error, true);
-    }
-    if (auto m = training_.take_model()) {
-        add_character(std::move(*m), training_label_);  // the variant and seed it was started with
-        state_.variant = simulation_.count() - 1;
-        const std::string& label = simulation_.character(state_.variant).label();
-        report(kTrainingPanel,
-               clip_player_.loaded() ? "training done: " + label +
-                                           " added (the view shows the clip until it is closed)"
-                                     : "training done: now playing " + label,
-               false);
-    }
-}
-
-// Screenshots (F12 or the Export panel's button) go into the export folder, a new numbered
-// file each.
-void ViewerApp::after_frame(int w, int h) {
-    if (state_.screenshot) {
-        state_.screenshot = false;
-        auto path = numbered_path(state_.export_dir.data(), "screenshot-", ".png");
-        std::string error;
-        if (!path)
-            report(kExportPanel, path.error().message, true);
-        else if (save_screenshot(path.value(), w, h, error))
-            report(kExportPanel, "saved " + path.value(), false);
-        else
-            report(kExportPanel, error, true);
-    }
-    const std::string stopped =
-        recorder_.capture(w, h, [this](int width, int height, std::vector<unsigned char>& rgb) {
-            renderer_.read_pixels(width, height, rgb);
-        });
-    if (!stopped.empty()) {
-        state_.record_frames = false;  // the next update closes the sequence
-        report(kExportPanel, stopped, stopped.rfind("recording stopped", 0) != 0);
-    }
-}
+void ViewerApp::after_frame(int w, int h) { requests_.after_frame(state_, view_, renderer_, w, h); }
 
 // [SECTION] outputs at exit --------------------------------------------------------------------
 
-bool ViewerApp::finished() const { return options_.frames > 0 && frame_ >= options_.frames; }
+bool ViewerApp::finished() const {
+    return options_.frames > 0 && frame_log_.frames() >= options_.frames;
+}
 
 bool ViewerApp::save_screenshot(const std::string& path, int w, int h, std::string& error) {
-    std::vector<unsigned char> rgb;
-    renderer_.read_pixels(w, h, rgb);
-    return png_write_rgb(path, w, h, rgb.data(), error);
+    return viewer::save_screenshot(renderer_, path, w, h, error);
 }
 
 bool ViewerApp::write_outputs(int w, int h, std::string& error) {
     if (!options_.screenshot.empty() && !save_screenshot(options_.screenshot, w, h, error))
         return false;
-    if (!options_.frame_log.empty()) {
-        std::ostringstream out;
-        out << "frame,step,command,root.RY,lfoot.RX,rfoot.RX\n";
-        for (const auto& r : log_)
-            out << r[0] << ',' << r[1] << ',' << r[2] << ',' << r[3] << ',' << r[4] << ',' << r[5]
-                << '\n';
-        // Checked against --force at start (viewer/main.cpp); written whole or not at all.
-        if (auto st = file_write_atomic(options_.frame_log, out.str(), true); !st) {
-            error = st.error().message;
-            return false;
-        }
-    }
-    if (options_.benchmark) {
-        std::printf(
-            "{\n  \"benchmark\": \"viewer\",\n  \"frames\": %d,\n  \"characters\": %d,\n  "
-            "\"size\": \"%dx%d\",\n"
-            "  \"mean_update_ms\": %.3f,\n  \"mean_fps\": %.1f,\n  \"model_step_us\": %.2f",
-            frame_, state_.side_by_side ? simulation_.count() : 1, w, h,
-            frame_ ? frame_seconds_total_ / frame_ * 1000.0 : 0.0,
-            wall_seconds_ > 0 ? (frame_ - 1) / wall_seconds_ : 0.0, view_.step_us);
-        stages_.print_json(stdout, "  ");
-        std::printf("\n}\n");
-    }
+    if (!options_.frame_log.empty() && !frame_log_.write_csv(options_.frame_log, error))
+        return false;
+    if (options_.benchmark)
+        frame_log_.print_benchmark(state_.side_by_side ? simulation_.count() : 1, w, h,
+                                   view_.step_us, stages_);
     return true;
 }
 
 void ViewerApp::shutdown() {
-    if (recorder_.recording()) (void)recorder_.set_recording(false, "");
+    requests_.shutdown();
     clip_player_.close(renderer_);
-    for (auto& m : meshes_) renderer_.release(m);
-    for (auto& m : coarse_meshes_) renderer_.release(m);
-    for (auto& m : joint_meshes_) renderer_.release(m);
+    for (CharacterSlot& slot : slots_) slot.release(renderer_);
     renderer_.shutdown();
 }
 

@@ -1,25 +1,31 @@
 #pragma once
 // The viewer application: the glue between the UI state and the engine. It owns the
-// simulation (characters and their clock, app/simulation.h), the camera (app/camera.h), the
-// recorder (app/recorder.h), background training, and the renderer's resources; each frame it
-// applies input and the panels' state, advances the simulation, and fills the panels' view.
+// simulation (characters and their clock, app/simulation.h) and each character's slot in the
+// scene (app/character_slot.h), the camera and its mouse (app/camera_controller.h), the steering
+// (app/steering.h), the clip player, the panels' request handlers (app/panel_requests.h), the
+// scene's passes (app/scene_pass.h), the frame log (app/frame_log.h) and the renderer; each frame
+// it applies input and the panels' state, advances the simulation, and fills the panels' view.
 // Knows neither GLFW nor ImGui (the loops in app/run.cpp and app/frame.cpp do).
 
 #include <array>
+#include <functional>
 #include <glm/glm.hpp>
-#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
-#include "app/background_training.h"
 #include "app/camera.h"
+#include "app/camera_controller.h"
 #include "app/character.h"
+#include "app/character_slot.h"
 #include "app/clip_player.h"
+#include "app/frame_log.h"
 #include "app/frame_stages.h"
-#include "app/recorder.h"
+#include "app/lanes.h"
+#include "app/panel_requests.h"
+#include "app/scene_pass.h"
 #include "app/simulation.h"
-#include "features/root_motion.h"
+#include "app/steering.h"
 #include "platform/window.h"
 #include "render/renderer.h"
 #include "ui/panels.h"
@@ -95,7 +101,7 @@ class ViewerApp {
     }
 
     // For image tests and the contact sheet.
-    void set_joint_markers(JointMarkers mode) { forced_markers_ = mode; }
+    void set_joint_markers(JointMarkers mode) { scene_.force_joint_markers(mode); }
     // Where FK puts each joint of the shown (single mode) character in a width x height image:
     // pixel coordinates from the top left, as the camera of the last render projects them.
     void joint_pixels(int width, int height, std::vector<glm::vec2>& out) const;
@@ -103,13 +109,13 @@ class ViewerApp {
     void joint_pixels(int i, int width, int height, std::vector<glm::vec2>& out) const;
     // Whether character i is drawn: all side by side, else the chosen one.
     bool shown(int i) const { return state_.side_by_side || i == state_.variant; }
-    const OrbitCamera& camera() const { return camera_; }
+    const OrbitCamera& camera() const { return camera_.camera(); }
     int character_count() const { return simulation_.count(); }
     const Character& character(int i) const { return simulation_.character(i); }
     // Where character i's root is drawn (world, metres): side by side, in its lane of the group.
     glm::vec3 drawn_root(int i) const;
     // The clicked point on the floor the shown characters walk to (x, z), if any.
-    const std::optional<glm::vec2>& goal() const { return goal_; }
+    const std::optional<glm::vec2>& goal() const { return steering_.goal(); }
     // The camera of the last render for a width x height image: world positions (metres) to clip
     // space.
     glm::mat4 view_projection(int width, int height) const;
@@ -124,17 +130,20 @@ class ViewerApp {
 
   private:
     static constexpr int kHistorySteps = 4096;
-    // After the scene: the expanded panels' rectangles in their background colour, when the
-    // panels leave it to the renderer (UiState::panels_prefilled).
-    void fill_panels(int width, int height);
+    // Set-up: the characters of `o` (the bundled variants or the models named), then the
+    // scripts; false with `error` set.
+    bool load_characters(const ViewerOptions& o, std::string& error);
+    bool load_scripts(const ViewerOptions& o, std::string& error);
+    // The panels' first state and figures from `o` and the first character.
+    void set_up_panels(const ViewerOptions& o);
+    // The Training and Clip panels' start (--train, --clip); false with `error` set.
+    bool start_panels(const ViewerOptions& o, std::string& error);
 
     void apply_input(const InputState& input, bool ui_has_mouse);
-    void walk_to_click(const InputState& input, bool ui_has_mouse);
-    // The keys and a clicked goal set the target heading; `dt` times a held key (a press up to
-    // kTapSeconds is a tap).
+    // The keys and a clicked goal set the target heading (app/steering.h).
     void steer(const InputState& input, double dt);
-    // The point of the floor under pixel (x, y) of the last framed image, if the ray meets it.
-    std::optional<glm::vec2> floor_point(double x, double y) const;
+    // The clock and the simulation for this frame (timed as the model's stages).
+    void advance(double dt);
     // Frames the shown characters again when which are shown, the region or the image size has
     // changed (or the camera was reset); otherwise follows them.
     void frame_characters(double dt, int width, int height);
@@ -143,80 +152,37 @@ class ViewerApp {
     Bounds shown_bounds() const;
     // Where character i is drawn relative to where it is (side by side: its lane in the group).
     glm::vec3 offset_of(int i) const;
-    void place_characters(double dt);
     void settle_timeline();
-    void project_goal(const glm::mat4& vp, int width, int height);
-    std::array<float, 3> colour_of(int i) const;
     void fill_view();
     // The Clip panel's requests (app/clip_player.h) and the clip's clock; a clip opened or
     // closed is framed afresh.
     void update_clip(double dt, bool per_frame);
-    void report_non_finite();
-    void fill_series(int series, int i);
-    double root_value(int i, const Character& c, int plotted, int step, int channel) const;
-    void fill_commands(const Character& c, int latest);
+    // The panels' requests (app/panel_requests.h), acting on this app.
     void handle_requests();
-    void poll_training();
-    void clear_training_view();
-    // A notice or an error for the status line of the panel where the action was; errors also
-    // go to stderr.
-    void report(PanelId panel, const std::string& message, bool is_error);
-    static std::string default_data_dir(const ViewerOptions& o);
-    JointMarkers markers() const;
+    // The shown characters' shadows and the clicked goal's spot, for the ground.
+    void gather_shadows();
+    // The clicked goal's ring on the floor, in pixels, for the panels to draw over the scene.
+    void project_goal(const glm::mat4& vp, int width, int height);
+    // The shown characters' bodies, joint markers and label positions.
+    void draw_characters(const glm::mat4& vp, int width, int height);
 
     ViewerOptions options_;
     Renderer renderer_;
     Simulation simulation_;
-    OrbitCamera camera_;
-    FrameRecorder recorder_;
-    BackgroundTraining training_;
-    std::string training_label_;  // the name of the model being trained, from its request
+    std::vector<CharacterSlot> slots_;  // one per character of the simulation, in its order
+    Lanes lanes_;
+    CameraController camera_;
+    Steering steering_;
     ClipPlayer clip_player_;
-    TrainingSnapshot training_view_;
-    std::vector<GpuMesh> meshes_, coarse_meshes_, joint_meshes_;
-    std::vector<std::array<int, kPlotChannels>> plot_channels_;  // per character
-    std::vector<std::optional<RootChannels>> plot_roots_;        // per character, if it has one
-    std::array<Vec3, kPlotSteps> root_scratch_{};  // the root's plotted angles, heading frame
-    struct RootCache {  // per character: the root's angles of each recorded step, by its slot
-        std::vector<int> step;  // the step a slot holds (-1: none)
-        std::vector<Vec3> angles;
-    };
-    std::vector<RootCache> root_cache_;
-    JointMarkers forced_markers_ = JointMarkers::kOff;
+    PanelRequests requests_;
     UiState state_;
     UiView view_;
-    std::string data_dir_;
-    int frame_ = 0;
-    // What the camera last framed: which characters, into which region of which image.
-    struct Framing {
-        bool side_by_side = false;
-        int variant = -1, count = 0, width = 0, height = 0;
-        ViewRegion region;
-    };
-    Framing framed_;
-    bool reframe_ = true;
-    double last_x_ = 0, last_y_ = 0;
-    bool dragging_ = false;
-    double pressed_x_ = 0, pressed_y_ = 0;  // where the left button went down over the view
-    bool left_was_down_ = false, left_moved_ = false, press_over_view_ = false;
-    double turn_held_seconds_ = 0;   // how long the turn key now held has been down
-    bool was_paused_ = false;        // the clock was paused last frame
-    std::optional<glm::vec2> goal_;  // a clicked point on the floor the characters walk to (x, z)
-    std::vector<glm::vec3> placements_;  // offset_of per character, side by side
-    bool placed_ = false;                // placements_ were set for the group last frame
-    float ground_ = 0;
-    bool non_finite_reported_ = false;  // a character's motion stopped being finite (said once)
-    double frame_seconds_total_ = 0, wall_seconds_ = 0;
-    std::vector<std::array<double, 6>>
-        log_;  // frame, step, command (weight of gait 1), root.RY, lfoot.RX, rfoot.RX
-    std::array<int, 3> log_channels_{};
-    std::vector<Shadow> shadow_scratch_ =
-        std::vector<Shadow>(kMaxSeries + 1);  // a shadow per shown character, and the goal
+    ScenePass scene_;
+    FrameLog frame_log_;
     FrameStages stages_;
-    unsigned ui_texture_ = 0;
-    std::vector<std::array<float, 4>> covered_scratch_;  // the opaque panels, for the ground
-    std::vector<PixelRect> visible_scratch_;
-    std::vector<PixelRect> panel_rects_;  // the expanded panels, filled with their background
+    float ground_ = 0;         // the floor's height, metres (the first character's)
+    bool was_paused_ = false;  // the clock was paused last frame
+    unsigned ui_texture_ = 0;  // the panels' font atlas, once filtered
 };
 
 }  // namespace tdbn::viewer
