@@ -7,6 +7,7 @@
 #include <imgui.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
@@ -79,6 +80,14 @@ struct Tour {
     }
     void frames(int n) {
         for (int k = 0; k < n; ++k) step();
+    }
+    // Draws frames for at least `seconds` of wall time (the viewer's clock): what settles with a
+    // time constant settles by then however fast the frames come.
+    void seconds(double seconds) {
+        const auto start = std::chrono::steady_clock::now();
+        do step();
+        while (std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() <
+               seconds);
     }
     // Runs `xdotool ARGS` (with $W for the window) in the background and draws until it is done.
     void xdo(std::string args) {
@@ -312,6 +321,11 @@ TEST_CASE("a tour of the viewer in a real window, as a person uses it") {
     }
     {
         INFO("7. a click on the floor walks the character there, the goal marked");
+        // Paused for the click, so the camera that follows the character holds still between
+        // the pixel chosen here and xdotool's click, however long xdotool takes.
+        t.xdo("key space");
+        REQUIRE(st.paused);
+        t.seconds(1.0);
         glm::vec3 root = t.app.drawn_root(0);
         // A pixel of the floor beside the character's feet, in the 3-D view (not under a
         // panel), and the floor's point under it.
@@ -321,8 +335,12 @@ TEST_CASE("a tour of the viewer in a real window, as a person uses it") {
         REQUIRE(project_to_pixels(vp, glm::vec3(root.x, 0.0f, root.z), t.frame.width,
                                   t.frame.height, feet));
         const Rect& r = st.view_region;
-        const glm::vec2 px(feet.x + (feet.x < 0.5f * (r.x0 + r.x1) * w ? 160.0f : -160.0f),
-                           std::min(feet.y + 60.0f, r.y1 * h - 40.0f));
+        // About 2 m away: far enough that the walk there outlasts the click's own frames (it
+        // ends 0.6 m short of the goal).
+        const glm::vec2 px(
+            std::clamp(feet.x + (feet.x < 0.5f * (r.x0 + r.x1) * w ? 280.0f : -280.0f),
+                       r.x0 * w + 40.0f, r.x1 * w - 40.0f),
+            std::min(feet.y + 60.0f, r.y1 * h - 40.0f));
         const glm::mat4 inverse = glm::inverse(vp);
         const auto unproject = [&](float z) {
             const glm::vec4 p = inverse * glm::vec4(2 * px.x / w - 1, 1 - 2 * px.y / h, z, 1);
@@ -336,12 +354,13 @@ TEST_CASE("a tour of the viewer in a real window, as a person uses it") {
         INFO("clicked at " << px.x << ", " << px.y << " in the view "
                            << ui_checks::describe(st.view_region));
         REQUIRE(t.app.goal().has_value());
-        // Within what the camera, following the walking character, moves over the click's frames.
         const glm::vec2 target = *t.app.goal();
         CHECK(std::hypot(target.x - goal.x, target.y - goal.z) < 0.3);
         CHECK(v.goal_points > 0);
         CHECK(find_area("goal marker").has_value());
         t.shot("7_goal");
+        t.xdo("key space");  // and on
+        REQUIRE_FALSE(st.paused);
         for (int k = 0; k < 600 && t.app.goal(); ++k) t.step();
         root = t.app.drawn_root(0);
         CHECK_FALSE(t.app.goal().has_value());
@@ -357,31 +376,44 @@ TEST_CASE("a tour of the viewer in a real window, as a person uses it") {
         t.xdo("key r");
         t.frames(60);
         turn_left(t, 90);
+        // The lanes follow the group's turn and ease in what is left with a time constant of
+        // 0.4 s (app/lanes.h): 2.5 s after the turn keys the lag of the turn itself is gone.
         t.frames(60);
-        t.shot("5_side_by_side");
+        t.seconds(2.5);
         const int n = t.app.character_count();
         REQUIRE(n == 4);
-        glm::vec2 centre(0.0f), facing(0.0f);
-        for (int i = 0; i < n; ++i) {
-            const glm::vec3 r = t.app.drawn_root(i);
-            centre += glm::vec2(r.x, r.z) / float(n);
-            const double a = (t.app.character(i).start_facing() + t.app.character(i).heading()) *
-                             std::numbers::pi / 180.0;
-            facing += glm::vec2(float(std::sin(a)), float(std::cos(a)));
+        // Where each stands in the group's frame (along its heading, across it), the mean over
+        // 60 frames: each body keeps its own stride's sway (a running pelvis moves 0.2-0.3 m each
+        // way along the heading), the lanes place the strides' centres.
+        std::vector<double> along(static_cast<std::size_t>(n), 0.0), across(along);
+        constexpr int kFrames = 60;
+        for (int f = 0; f < kFrames; ++f) {
+            t.step();
+            glm::vec2 centre(0.0f), facing(0.0f);
+            for (int i = 0; i < n; ++i) {
+                const glm::vec3 r = t.app.drawn_root(i);
+                centre += glm::vec2(r.x, r.z) / float(n);
+                const double a =
+                    (t.app.character(i).start_facing() + t.app.character(i).heading()) *
+                    std::numbers::pi / 180.0;
+                facing += glm::vec2(float(std::sin(a)), float(std::cos(a)));
+            }
+            facing = glm::normalize(facing);
+            const glm::vec2 lanes(facing.y, -facing.x);  // the lanes' axis (+x at facing 0)
+            for (int i = 0; i < n; ++i) {
+                const glm::vec3 r = t.app.drawn_root(i);
+                const glm::vec2 d = glm::vec2(r.x, r.z) - centre;
+                along[static_cast<std::size_t>(i)] += glm::dot(d, facing) / kFrames;
+                across[static_cast<std::size_t>(i)] += glm::dot(d, lanes) / kFrames;
+            }
         }
-        facing = glm::normalize(facing);
-        const glm::vec2 lanes(facing.y, -facing.x);  // the lanes' axis (+x at facing 0)
-        float lo = 1e9f, hi = -1e9f;
-        std::vector<float> across;
-        for (int i = 0; i < n; ++i) {
-            const glm::vec3 r = t.app.drawn_root(i);
-            const glm::vec2 d = glm::vec2(r.x, r.z) - centre;
-            lo = std::min(lo, glm::dot(d, facing)), hi = std::max(hi, glm::dot(d, facing));
-            across.push_back(glm::dot(d, lanes));
-        }
-        CHECK(hi - lo < 0.75f);  // abreast: within half a lane along the group's heading
-        for (int i = 1; i < n; ++i) CHECK(across[i] - across[i - 1] > 1.2f);  // lanes apart
-        for (int k = 0; k < 8; ++k) t.xdo("click 5");                         // pulled back
+        const auto [lo, hi] = std::minmax_element(along.begin(), along.end());
+        MESSAGE("side by side: along the heading " << *lo << " .. " << *hi << " m");
+        CHECK(*hi - *lo < 0.75);  // abreast: within half a lane along the group's heading
+        for (std::size_t i = 1; i < across.size(); ++i)
+            CHECK(across[i] - across[i - 1] > 1.2);  // lanes apart
+        t.shot("5_side_by_side");
+        for (int k = 0; k < 8; ++k) t.xdo("click 5");  // pulled back
         t.shot("5_pulled_back");
         t.xdo("key Home key w");
     }
