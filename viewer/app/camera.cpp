@@ -4,9 +4,32 @@
 #include <cmath>
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "mocap/rig.h"
 #include "render/renderer.h"
 
 namespace tdbn::viewer {
+
+void bounds_add_body(Bounds& box, const Skeleton& skeleton, const std::vector<Vec3>& positions,
+                     const glm::vec3& offset) {
+    const int root = rig_root_joint(skeleton);
+    // Whether joint j is above the root (walks the few joints above it; allocates nothing).
+    const auto above_root = [&](int j) {
+        for (int a = skeleton.parent(root); a >= 0; a = skeleton.parent(a))
+            if (a == j) return true;
+        return false;
+    };
+    for (std::size_t j = 0; j < positions.size(); ++j) {
+        if (above_root(static_cast<int>(j))) continue;
+        const glm::vec3 q = to_glm(positions[j]) + offset;
+        box.lo = glm::min(box.lo, q - glm::vec3(0.15f, 0.0f, 0.15f));
+        box.hi = glm::max(box.hi, q + glm::vec3(0.15f, 0.45f, 0.15f));  // the head, the label
+    }
+    if (static_cast<std::size_t>(root) >= positions.size()) return;
+    // The stride and the arm swing (a running foot reaches about 0.45 m from the root).
+    const glm::vec3 r = to_glm(positions[static_cast<std::size_t>(root)]) + offset;
+    box.lo = glm::min(box.lo, r - glm::vec3(0.4f, 0.0f, 0.5f));
+    box.hi = glm::max(box.hi, r + glm::vec3(0.4f, 0.0f, 0.5f));
+}
 namespace {
 
 constexpr float kFieldOfView = 40.0f;  // degrees, vertical, over the region's height

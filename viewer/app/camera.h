@@ -7,6 +7,10 @@
 // within a few sizes of the scene, so the view never goes under the ground or loses the scene.
 
 #include <glm/glm.hpp>
+#include <vector>
+
+#include "core/rotation.h"
+#include "mocap/skeleton.h"
 
 namespace tdbn::viewer {
 
@@ -21,6 +25,13 @@ struct Bounds {
     glm::vec3 lo{0.0f}, hi{0.0f};
     glm::vec3 centre() const { return 0.5f * (lo + hi); }
 };
+
+// Grows `box` to hold a body of `skeleton` posed at `positions` (world metres) and moved by
+// `offset`: the joints from the rig's root down (a BVH's static root above the hips, left where
+// it is while the body travels, is no part of it), with room above each for the head and the
+// label, and about the root for the stride and the arm swing.
+void bounds_add_body(Bounds& box, const Skeleton& skeleton, const std::vector<Vec3>& positions,
+                     const glm::vec3& offset);
 
 class OrbitCamera {
   public:

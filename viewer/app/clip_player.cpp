@@ -256,22 +256,10 @@ void ClipPlayer::render(Renderer& renderer, const glm::mat4& vp, int width, int 
 
 Bounds ClipPlayer::bounds(float ground) const {
     Bounds b{glm::vec3(1e9f), glm::vec3(-1e9f)};
-    const auto add = [&](const std::vector<Vec3>& joints, const glm::vec3& offset) {
-        for (const Vec3& p : joints) {
-            const glm::vec3 q = to_glm(p) + offset;
-            b.lo = glm::min(b.lo, q - glm::vec3(0.15f, 0.0f, 0.15f));
-            b.hi = glm::max(
-                b.hi, q + glm::vec3(0.15f, 0.45f,
-                                    0.15f));  // the head above its joint, the label above that
-        }
-        const glm::vec3 root = to_glm(joints[0]) + offset;
-        b.lo = glm::min(b.lo, root - glm::vec3(0.4f, 0.0f, 0.5f));  // the stride and the arm swing
-        b.hi = glm::max(b.hi, root + glm::vec3(0.4f, 0.0f, 0.5f));
-    };
     if (!loaded_)
         return Bounds{glm::vec3(-0.5f, ground, -0.5f), glm::vec3(0.5f, ground + 1.8f, 0.5f)};
-    add(capture_.positions, glm::vec3(0.0f));
-    add(ghost_.positions, aside_);
+    bounds_add_body(b, skeleton_, capture_.positions, glm::vec3(0.0f));
+    bounds_add_body(b, model_->skeleton, ghost_.positions, aside_);
     b.lo.y = std::min(b.lo.y, ground);
     return b;
 }

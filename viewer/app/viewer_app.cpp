@@ -184,21 +184,7 @@ Bounds ViewerApp::shown_bounds() const {
     for (int i = 0; i < simulation_.count(); ++i) {
         if (!shown(i)) continue;
         const Character& c = simulation_.character(i);
-        const glm::vec3 x = offset_of(i);
-        for (const Vec3& p : c.positions()) {
-            const glm::vec3 q = to_glm(p) + x;
-            b.lo = glm::min(b.lo, q - glm::vec3(0.15f, 0.0f, 0.15f));
-            b.hi = glm::max(
-                b.hi, q + glm::vec3(0.15f, 0.45f,
-                                    0.15f));  // the head above its joint, the label above that
-        }
-        const glm::vec3 root = to_glm(c.root_position()) + x;
-        b.lo = glm::min(
-            b.lo,
-            root -
-                glm::vec3(0.4f, 0.0f,
-                          0.5f));  // the stride and the arm swing (a running foot reaches ~0.45 m)
-        b.hi = glm::max(b.hi, root + glm::vec3(0.4f, 0.0f, 0.5f));
+        bounds_add_body(b, c.model().skeleton, c.positions(), offset_of(i));
     }
     b.lo.y = std::min(b.lo.y, ground_);
     return b;
