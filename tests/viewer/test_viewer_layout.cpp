@@ -11,6 +11,7 @@
 #include <string>
 
 #include "app/camera.h"
+#include "mocap/bvh_io.h"
 #include "platform/key_events.h"
 #include "test_support.h"
 #include "ui/widgets.h"
@@ -148,6 +149,35 @@ TEST_CASE("the text check sees text that runs out of its window") {
     REQUIRE(clipped.size() == 1);
     CHECK(clipped[0].find("narrow") != std::string::npos);
     ui_audit().enabled = false;
+}
+
+TEST_CASE("the camera frames a body from the rig's root down, not a BVH's static root") {
+    // A static root above the hips (as in the Bandai Namco files): the body has walked 7 m away
+    // from it; what the camera frames is the body alone.
+    const std::string text =
+        "HIERARCHY\nROOT Root\n{\n  OFFSET 0 0 0\n  CHANNELS 3 Zrotation Xrotation Yrotation\n"
+        "  JOINT Hips\n  {\n    OFFSET 0 90 0\n"
+        "    CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation\n"
+        "    JOINT Spine\n    {\n      OFFSET 0 10 0\n      CHANNELS 3 Zrotation Xrotation "
+        "Yrotation\n      End Site\n      {\n        OFFSET 0 10 0\n      }\n    }\n  }\n}\n"
+        "MOTION\nFrames: 1\nFrame Time: 0.033333\n0 0 0 0 90 0 0 0 0 0 0 0\n";
+    auto bvh = tdbn::bvh_parse(text, "static_root.bvh");
+    REQUIRE(bvh.ok());
+    const tdbn::Skeleton& s = bvh.value().skeleton;
+    REQUIRE(s.joint_count() == 3);
+    using tdbn::Vec3;
+    const std::vector<Vec3> positions = {Vec3(0, 0, 0), Vec3(5, 0.9, 5), Vec3(5, 1.0, 5)};
+    Bounds box{glm::vec3(1e9f), glm::vec3(-1e9f)};
+    bounds_add_body(box, s, positions, glm::vec3(0.0f));
+    CHECK(box.lo.x > 4.0f);  // the static root at the origin is not in the box
+    CHECK(box.lo.z > 4.0f);
+    CHECK(box.hi.x == doctest::Approx(5.4f));   // the stride's room about the hips
+    CHECK(box.hi.y == doctest::Approx(1.45f));  // the head's and label's room above the spine
+    // On a skeleton whose root is the pelvis every joint counts.
+    Bounds all{glm::vec3(1e9f), glm::vec3(-1e9f)};
+    bounds_add_body(all, s, {Vec3(5, 0.9, 5), Vec3(5, 0.9, 5), Vec3(5, 1.0, 5)},
+                    glm::vec3(0.0f, 0.0f, 1.0f));
+    CHECK(all.lo.z == doctest::Approx(5.5f));
 }
 
 TEST_CASE("the camera stays above the floor and within the scene, and frames what it is given") {
