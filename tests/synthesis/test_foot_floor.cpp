@@ -10,27 +10,18 @@
 #include "metrics/foot_contact.h"
 #include "mocap/forward_kinematics.h"
 #include "mocap/motion_convert.h"
+#include "support/bundled_models.h"
 #include "support/foot_floor.h"
 #include "synthesis/locomotion.h"
 #include "synthesis/script_generation.h"
 #include "test_support.h"
 
 using namespace tdbn;
+using tdbn::test::bundled_model;
 using tdbn::test::foot_heights_add;
 using tdbn::test::FootHeights;
 using tdbn::test::generated_bvh;
-
-namespace {
-
-constexpr const char* kModels[] = {"original", "r", "s", "rs", "original_root_motion"};
-
-GaitModel bundled(const std::string& name) {
-    auto m = gait_model_load(std::string(TDBN_SOURCE_DIR) + "/assets/models/" + name + ".tdbn");
-    REQUIRE_MESSAGE(m.ok(), (m.ok() ? "" : m.error().message));
-    return std::move(m).value();
-}
-
-}  // namespace
+using tdbn::test::kBundledModels;
 
 TEST_CASE(
     "feet on the floor: every bundled model's walk-run-walk BVH keeps toe tips on the floor, "
@@ -55,9 +46,9 @@ TEST_CASE(
         "toe tip %.1f cm; toe speed in contact %.3f m/s\n",
         set.value().clips.size(), 100 * data.ankle, 100 * data.ankle_stance, 100 * data.toe,
         100 * data.tip, skating);
-    for (const char* name : kModels) {
+    for (const char* name : kBundledModels) {
         INFO("model " << std::string(name));
-        const GaitModel m = bundled(name);
+        const GaitModel m = bundled_model(name);
         const BvhData bvh = generated_bvh(m, name);
         FootHeights h;
         foot_heights_add(bvh.skeleton, bvh.motion, h);

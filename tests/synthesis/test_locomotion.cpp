@@ -12,6 +12,7 @@
 #include "mocap/motion_convert.h"
 #include "mocap/rig.h"
 #include "support/allocation_counter.h"
+#include "support/bundled_models.h"
 #include "synthesis/command_script.h"
 #include "synthesis/gait_generator.h"
 #include "synthesis/heading_script.h"
@@ -20,16 +21,10 @@
 #include "test_support.h"
 
 using namespace tdbn;
+using tdbn::test::bundled_model;
+using tdbn::test::kBundledModels;
 
 namespace {
-
-constexpr const char* kModels[] = {"original", "r", "s", "rs", "original_root_motion"};
-
-GaitModel bundled(const std::string& name) {
-    auto m = gait_model_load(std::string(TDBN_SOURCE_DIR) + "/assets/models/" + name + ".tdbn");
-    REQUIRE_MESSAGE(m.ok(), (m.ok() ? "" : m.error().message));
-    return std::move(m).value();
-}
 
 // The model's motion under `commands`, placed on the ground by locomotion with the model's
 // default travel and the feet planted, steering to `headings` (degrees per step).
@@ -87,9 +82,9 @@ TEST_CASE(
     if (!data) return;
     std::printf("data: toe speed in contact %.3f m/s, walking %.2f m/s, running %.2f m/s\n",
                 data->skating, data->walk_speed, data->run_speed);
-    for (const char* name : kModels) {
+    for (const char* name : kBundledModels) {
         INFO("model " << std::string(name));
-        const GaitModel m = bundled(name);
+        const GaitModel m = bundled_model(name);
         const Motion motion = placed(m, walk_run_walk(m), {});
         const FootSkating f = foot_skating(m.skeleton, motion, false);
         const double walk = 0.5 * (ground_speed(m.skeleton, motion, 50, 100) +
@@ -128,7 +123,7 @@ TEST_CASE(
     if (!data) return;
     for (const char* name : {"original", "original_root_motion"}) {
         INFO("model " << std::string(name));
-        const GaitModel m = bundled(name);
+        const GaitModel m = bundled_model(name);
         auto headings = heading_script_parse("0@0,90@150");
         REQUIRE(headings.ok());
         const Motion motion = placed(m, std::vector<GaitCommand>(400, GaitCommand::single(0)),
@@ -147,7 +142,7 @@ TEST_CASE(
 TEST_CASE(
     "10,000 steps of random commands and turns: on the floor, travelling, the gait neither dying "
     "out nor exploding") {
-    const GaitModel m = bundled("original");
+    const GaitModel m = bundled_model("original");
     Rng rng(7);
     std::vector<GaitCommand> commands(10000);
     std::vector<double> headings(10000);
@@ -208,7 +203,7 @@ TEST_CASE(
     // swing or dropped onto the floor in one step each show here as a leg angle's pace jumping.
     for (const char* name : {"original", "rs", "original_root_motion"}) {
         INFO("model " << std::string(name));
-        const GaitModel m = bundled(name);
+        const GaitModel m = bundled_model(name);
         const Motion model = generate_motion(m, walk_run_walk(m));
         LocomotionOptions o;
         o.travel = travel_mode_default(m);
@@ -233,7 +228,7 @@ TEST_CASE(
 }
 
 TEST_CASE("a running locomotion step allocates nothing and repeats exactly") {
-    const GaitModel m = bundled("original");
+    const GaitModel m = bundled_model("original");
     const Motion generated = generate_motion(m, walk_run_walk(m));
     for (TravelMode mode : {TravelMode::kFeet, TravelMode::kNone}) {
         LocomotionOptions o;
@@ -265,7 +260,7 @@ TEST_CASE("a running locomotion step allocates nothing and repeats exactly") {
 TEST_CASE(
     "--travel none without IK is the generator's motion; a model without a translating root is "
     "refused") {
-    const GaitModel m = bundled("original");
+    const GaitModel m = bundled_model("original");
     const Motion generated = generate_motion(m, walk_run_walk(m));
     LocomotionOptions o;
     o.travel = TravelMode::kNone;
