@@ -51,25 +51,41 @@ std::string percent(double share) {
     return buf;
 }
 
+// "walk 80.0 %, run 20.0 %"
+void print_shares(const GaitVocabulary& names, const std::vector<double>& shares) {
+    for (int g = 0; g < names.count(); ++g)
+        std::printf("%s %s %s", g ? "," : "", names.names[static_cast<std::size_t>(g)].c_str(),
+                    percent(shares[static_cast<std::size_t>(g)]).c_str());
+}
+
+void print_switches(const GaitVocabulary& names, const std::vector<GaitSwitch>& switches,
+                    double step_rate) {
+    if (switches.empty()) std::printf(" none");
+    for (const GaitSwitch& s : switches)
+        std::printf(" step %d (%.2f s) %s -> %s;", s.step, s.step / step_rate,
+                    names.names[static_cast<std::size_t>(s.from)].c_str(),
+                    names.names[static_cast<std::size_t>(s.to)].c_str());
+}
+
 void print_text(const AnalyzeArgs& a, const GaitModel& m, const std::vector<AnalysedClip>& clips) {
-    std::printf("model %s (%s, seed %llu; gaits %s)\nmeasure: %s\n", a.model.c_str(),
+    std::printf("model %s (%s, seed %llu; gaits %s%s%s)\nmeasure: %s\n", a.model.c_str(),
                 variant_name(m.variant), static_cast<unsigned long long>(m.seed),
-                m.gaits.listed().c_str(), measure_text(a.options).c_str());
+                m.gaits.listed().c_str(), m.styles.count() ? "; styles " : "",
+                m.styles.listed().c_str(), measure_text(a.options).c_str());
     for (const AnalysedClip& c : clips) {
         const GaitAnalysis& r = c.analysis;
         std::printf("%s: %d frames at %g fps, %d model steps at %g Hz\n  recognised (steps %d-%d):",
                     c.file.c_str(), c.frames, c.fps, r.steps(), r.step_rate, r.first_step,
                     r.steps() - 1);
-        const std::vector<double> shares = r.gait_shares();
-        for (int g = 0; g < m.gaits.count(); ++g)
-            std::printf("%s %s %s", g ? "," : "",
-                        m.gaits.names[static_cast<std::size_t>(g)].c_str(),
-                        percent(shares[static_cast<std::size_t>(g)]).c_str());
-        std::printf("\n  switches:%s", r.switches.empty() ? " none" : "");
-        for (const GaitSwitch& s : r.switches)
-            std::printf(" step %d (%.2f s) %s -> %s;", s.step, s.step / r.step_rate,
-                        m.gaits.names[static_cast<std::size_t>(s.from)].c_str(),
-                        m.gaits.names[static_cast<std::size_t>(s.to)].c_str());
+        print_shares(m.gaits, r.gait_shares());
+        std::printf("\n  switches:");
+        print_switches(m.gaits, r.switches, r.step_rate);
+        if (m.styles.count()) {
+            std::printf("\n  style:");
+            print_shares(m.styles, r.style_shares());
+            std::printf("\n  style switches:");
+            print_switches(m.styles, r.style_switches, r.step_rate);
+        }
         std::printf("\n  mean prediction error: %.5f (one step, under the recognised gait)\n",
                     r.mean_prediction_error());
     }
@@ -79,12 +95,31 @@ nlohmann::ordered_json json_number(double v) {
     return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(nullptr);
 }
 
+nlohmann::ordered_json shares_json(const GaitVocabulary& names, const std::vector<double>& s) {
+    nlohmann::ordered_json shares = nlohmann::ordered_json::object();
+    for (int g = 0; g < names.count(); ++g)
+        shares[names.names[static_cast<std::size_t>(g)]] = s[static_cast<std::size_t>(g)];
+    return shares;
+}
+
+nlohmann::ordered_json switches_json(const GaitVocabulary& names,
+                                     const std::vector<GaitSwitch>& switches, double step_rate) {
+    nlohmann::ordered_json out = nlohmann::ordered_json::array();
+    for (const GaitSwitch& w : switches)
+        out.push_back({{"step", w.step},
+                       {"time_s", w.step / step_rate},
+                       {"from", names.names[static_cast<std::size_t>(w.from)]},
+                       {"to", names.names[static_cast<std::size_t>(w.to)]}});
+    return out;
+}
+
 nlohmann::ordered_json analysis_json(const AnalyzeArgs& a, const GaitModel& m,
                                      const std::vector<AnalysedClip>& clips) {
     nlohmann::ordered_json out;
     out["model"] = a.model;
     out["variant"] = variant_name(m.variant);
     out["gaits"] = m.gaits.names;
+    if (m.styles.count()) out["styles"] = m.styles.names;
     out["options"] = {{"rollout_steps", a.options.rollout_steps},
                       {"evidence_scale", a.options.evidence_scale},
                       {"switch_probability", a.options.switch_probability},
@@ -99,18 +134,12 @@ nlohmann::ordered_json analysis_json(const AnalyzeArgs& a, const GaitModel& m,
         j["steps"] = r.steps();
         j["step_rate"] = r.step_rate;
         j["first_step"] = r.first_step;
-        nlohmann::ordered_json shares = nlohmann::ordered_json::object();
-        const std::vector<double> s = r.gait_shares();
-        for (int g = 0; g < m.gaits.count(); ++g)
-            shares[m.gaits.names[static_cast<std::size_t>(g)]] = s[static_cast<std::size_t>(g)];
-        j["share"] = shares;
-        nlohmann::ordered_json switches = nlohmann::ordered_json::array();
-        for (const GaitSwitch& w : r.switches)
-            switches.push_back({{"step", w.step},
-                                {"time_s", w.step / r.step_rate},
-                                {"from", m.gaits.names[static_cast<std::size_t>(w.from)]},
-                                {"to", m.gaits.names[static_cast<std::size_t>(w.to)]}});
-        j["switches"] = switches;
+        j["share"] = shares_json(m.gaits, r.gait_shares());
+        j["switches"] = switches_json(m.gaits, r.switches, r.step_rate);
+        if (m.styles.count()) {
+            j["style_share"] = shares_json(m.styles, r.style_shares());
+            j["style_switches"] = switches_json(m.styles, r.style_switches, r.step_rate);
+        }
         j["mean_prediction_error"] = json_number(r.mean_prediction_error());
         j["warnings"] = c.observed.warnings;
         list.push_back(j);
@@ -126,7 +155,8 @@ std::string analysis_csv(const GaitModel& m, const std::vector<AnalysedClip>& cl
     const bool several = clips.size() > 1;
     out << (several ? "clip," : "") << "step,time_s";
     for (const std::string& g : m.gaits.names) out << ",posterior." << g;
-    out << ",gait,prediction_error\n";
+    for (const std::string& k : m.styles.names) out << ",posterior." << k;
+    out << ",gait" << (m.styles.count() ? ",style" : "") << ",prediction_error\n";
     for (const AnalysedClip& c : clips) {
         const GaitAnalysis& r = c.analysis;
         for (int s = 0; s < r.steps(); ++s) {
@@ -137,7 +167,16 @@ std::string analysis_csv(const GaitModel& m, const std::vector<AnalysedClip>& cl
                 out << ',';
                 if (g >= 0) out << r.posterior(k, s);
             }
+            for (int k = 0; k < m.styles.count(); ++k) {
+                out << ',';
+                if (g >= 0) out << r.style_posterior(k, s);
+            }
             out << ',' << (g >= 0 ? m.gaits.names[static_cast<std::size_t>(g)] : "") << ',';
+            if (m.styles.count())
+                out << (g >= 0 ? m.styles.names[static_cast<std::size_t>(
+                                     r.style[static_cast<std::size_t>(s)])]
+                               : "")
+                    << ',';
             if (g >= 0) out << r.prediction_error[static_cast<std::size_t>(s)];
             out << '\n';
         }
@@ -184,7 +223,7 @@ int run(const AnalyzeArgs& a) {
                        motion.value().fps,
                        std::move(observed).value(),
                        {}};
-        cost += gait_analysis_cost(c.observed.steps(), m.gaits.count(), a.options);
+        cost += gait_analysis_cost(c.observed.steps(), gait_analysis_hypotheses(m), a.options);
         if (cost > kMaxAnalysisModelSteps)
             return report_error(file + ": " + std::to_string(c.observed.steps()) + " steps x " +
                                 std::to_string(m.gaits.count()) + " gaits x --rollout " +

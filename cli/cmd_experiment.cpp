@@ -71,7 +71,7 @@ std::string contact_sheet(const ExperimentResults& r, const std::string& viewer_
 }
 
 int run(ExperimentArgs a) {
-    auto cfg = config_with_options(a.config, a.data_options);
+    auto cfg = config_with_options(a.config, a.data_options, a.options.data);
     if (!cfg) return report_error(cfg.error().message);
     const GaitConfig& config = cfg.value();
     if (auto st = output_folder_allowed(a.options.out); !st)

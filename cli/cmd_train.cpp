@@ -46,7 +46,7 @@ int run(const TrainArgs& a) {
     Variant variant = Variant::kOriginal;
     if (!variant_parse(a.variant, variant))
         return report_error("unknown variant '" + a.variant + "' (original, r, s, rs)");
-    auto cfg = config_with_options(a.config, a.data_options);
+    auto cfg = config_with_options(a.config, a.data_options, a.data);
     if (!cfg) return report_error(cfg.error().message);
     const GaitConfig& config = cfg.value();
     if (auto st = outputs_allowed({a.out, a.log}, a.force); !st)
@@ -88,9 +88,13 @@ int run(const TrainArgs& a) {
         if (auto st = outputs.add(a.log, curves_csv(curves, model.value().layout.part_names)); !st)
             return report_error(st.error().message + " (no model written)");
     if (auto st = outputs.commit(); !st) return report_error(st.error().message);
-    std::printf("wrote %s: variant %s, seed %llu, gaits %s, layer 1 %.2f s, layer 2 %.2f s\n",
-                a.out.c_str(), variant_name(variant), static_cast<unsigned long long>(a.seed),
-                set.value().gaits.listed().c_str(), curves.layer1_seconds, curves.layer2_seconds);
+    const GaitVocabulary& styles = set.value().styles;
+    std::printf(
+        "wrote %s: variant %s, seed %llu, gaits %s%s%s, %d clips, layer 1 %.2f s, layer 2 %.2f s\n",
+        a.out.c_str(), variant_name(variant), static_cast<unsigned long long>(a.seed),
+        set.value().gaits.listed().c_str(), styles.count() ? ", styles " : "",
+        styles.listed().c_str(), set.value().clips.size(), curves.layer1_seconds,
+        curves.layer2_seconds);
     return 0;
 }
 

@@ -13,7 +13,18 @@ void add_data_options(CLI::App& cmd, DataOptions& options) {
         ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll)
         ->expected(1);
     cmd.add_option("--held-out", options.held_out,
-                   "Held-out clips of a gait, NAME=C.amc,...; repeatable")
+                   "Held-out clips of a gait, NAME=C.amc,..., or a label pattern such as "
+                   "'dataset-2_{gait}_{style}_00[12].bvh' (each clip held out of the gait its "
+                   "name gives); repeatable")
+        ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll)
+        ->expected(1);
+    cmd.add_option("--labels", options.labels,
+                   "Clips labelled by name, e.g. 'dataset-2_{gait}_{style}_*.bvh': the gaits "
+                   "and styles (sorted, unless --gait/--style list them) and their clips are "
+                   "read from --data");
+    cmd.add_option("--style", options.styles,
+                   "The styles, in control order (default with --labels: those the file names "
+                   "give, sorted); repeatable")
         ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll)
         ->expected(1);
     cmd.add_option(

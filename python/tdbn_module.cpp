@@ -91,7 +91,7 @@ struct Command {
 };
 
 Command command_parse(const GaitModel& m, const std::string& text) {
-    auto script = command_script_parse(text + "@0", m.gaits);
+    auto script = command_script_parse(text + "@0", m.gaits, m.styles);
     if (!script) throw TdbnError("command: " + script.error().message);
     return {command_at(script.value(), 0), text};
 }
@@ -187,7 +187,7 @@ Model train(const std::string& data, const std::vector<std::pair<std::string, py
     for (const auto& [name, files] : gaits)
         options.gaits.push_back(gait_option(name, files.cast<std::vector<std::string>>()));
     for (const auto& [name, files] : held_out) options.held_out.push_back(gait_option(name, files));
-    const GaitConfig config = value_or_raise(config_with_options(config_path, options));
+    const GaitConfig config = value_or_raise(config_with_options(config_path, options, data));
     const TrainingSet set = value_or_raise(training_set_load(data, config));
     for (const std::string& w : set.warnings) PyErr_WarnEx(PyExc_UserWarning, w.c_str(), 1);
     GaitModel model;

@@ -114,6 +114,10 @@ set_tests_properties(data_description PROPERTIES LABELS "slow;no-sanitizer")
 add_test(NAME bandai_bvh COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/bandai_bvh.sh $<TARGET_FILE:tdbn>
                                 ${PROJECT_SOURCE_DIR}/configs ${TDBN_BANDAI_DIR})
 set_tests_properties(bandai_bvh PROPERTIES LABELS "slow;no-sanitizer")
+# Gaits and styles by file name (--labels): the Bandai walk and run in two styles.
+add_test(NAME bandai_styles COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/bandai_styles.sh
+                                   $<TARGET_FILE:tdbn> ${TDBN_BANDAI_DIR})
+set_tests_properties(bandai_styles PROPERTIES LABELS "slow;no-sanitizer")
 
 # Locomotion on the bundled models: travel, planted feet, steering, 10,000 random steps, and a
 # step that allocates nothing.
@@ -271,6 +275,6 @@ if(TDBN_SANITIZE)
 else()
   tdbn_test_costs(install 300 test_analysis_selection 50 test_frame_capture 45 test_viewer_tour 40
                   hostile_input 35 test_viewer_layout 25 test_clip_player 23 test_viewer_panels 22
-                  data_description 19 experiment_smoke 15 test_gait 13
+                  data_description 19 experiment_smoke 15 bandai_styles 14 test_gait 13
                   test_viewer_layout_training 13 viewer_smoke 11)
 endif()

@@ -8,6 +8,8 @@
 //      forward pass of a switching prior (analysis/switching_filter.h) into a posterior,
 //   4. the recognised gait per step (the posterior's largest), the switch points (where it
 //      changes), and the novelty score: the one-step prediction error under the recognised gait.
+// A model with styles is analysed over every pair of gait and style (g, k) (hypothesis
+// g * styles + k) as one switching state; the gait and the style posteriors are its marginals.
 // Latency: the posterior of step s needs the clip up to step s + k - 1, so a live display trails
 // the clip by k - 1 steps ((k - 1) / 40 s at the reference rate).
 // The defaults were chosen on the reference training split alone, leaving one walk and one run
@@ -40,15 +42,20 @@ struct GaitAnalysis {
     int first_step = 3;     // the first step with evidence (the model's history)
     int latency_steps = 0;  // k - 1
     GaitEvidence evidence;
-    Eigen::MatrixXd posterior;  // gaits x steps (uniform before first_step)
-    std::vector<int> gait;      // per step; -1 before first_step
+    Eigen::MatrixXd posterior;        // gaits x steps (uniform before first_step)
+    Eigen::MatrixXd style_posterior;  // styles x steps; no rows without styles
+    std::vector<int> gait;            // per step; -1 before first_step
+    std::vector<int> style;           // per step; -1 before first_step, 0 without styles
     std::vector<double>
         prediction_error;  // per step, under the recognised gait; NaN before first_step
     std::vector<GaitSwitch> switches;
+    std::vector<GaitSwitch> style_switches;  // the same on the style axis (from/to: styles)
 
     int steps() const { return static_cast<int>(gait.size()); }
     // Share of the steps from first_step on recognised as each gait.
     std::vector<double> gait_shares() const;
+    // The same for each style (empty without styles).
+    std::vector<double> style_shares() const;
     // Mean prediction error over the steps that have one.
     double mean_prediction_error() const;
 };
@@ -61,10 +68,14 @@ Status gait_analysis_options_validate(const GaitAnalysisOptions& options);
 // 30 s on one core.
 inline constexpr double kMaxAnalysisModelSteps = 2e7;
 
-// The model steps analysing `steps` steps of `gaits` gaits with `options` computes.
-double gait_analysis_cost(int steps, int gaits, const GaitAnalysisOptions& options);
+// The model steps analysing `steps` steps of `hypotheses` commands (gaits, or gaits x styles)
+// with `options` computes.
+double gait_analysis_cost(int steps, int hypotheses, const GaitAnalysisOptions& options);
 
-// Analyses an observed clip with the model's gaits, each under its own single-gait command.
+// The commands gait_analyse tries for `model`: its gaits, or every gait with every style.
+int gait_analysis_hypotheses(const GaitModel& model);
+
+// Analyses an observed clip with the model's gaits (and styles), each under its own command.
 GaitAnalysis gait_analyse(const GaitModel& model, const ObservedClip& clip,
                           const GaitAnalysisOptions& options = {});
 
@@ -72,5 +83,8 @@ GaitAnalysis gait_analyse(const GaitModel& model, const ObservedClip& clip,
 // not counted), as a share; the figure the tests and the report give.
 double gait_analysis_accuracy(const GaitAnalysis& analysis, const std::vector<int>& truth,
                               int begin);
+// The same for the recognised style.
+double style_analysis_accuracy(const GaitAnalysis& analysis, const std::vector<int>& truth,
+                               int begin);
 
 }  // namespace tdbn

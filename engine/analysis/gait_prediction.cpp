@@ -2,8 +2,8 @@
 
 namespace tdbn {
 
-Motion predicted_frames(const GaitModel& m, const ObservedClip& clip,
-                        const std::vector<int>& gait) {
+Motion predicted_frames(const GaitModel& m, const ObservedClip& clip, const std::vector<int>& gait,
+                        const std::vector<int>& style) {
     Motion out = clip.frames;
     const TopLayer& top = m.network.top;
     const int nv = top.visible_count(), history = top.history;
@@ -18,8 +18,8 @@ Motion predicted_frames(const GaitModel& m, const ObservedClip& clip,
         const int s = steps[static_cast<std::size_t>(i)];
         for (int h = 0; h < history; ++h)
             x.block(h * nv, i, nv, 1) = clip.hidden.col(s - history + h);
-        gait_command_controls(GaitCommand::single(gait[static_cast<std::size_t>(s)]),
-                              m.gaits.count(), u);
+        const std::size_t k = static_cast<std::size_t>(s);
+        m.command_controls(GaitCommand::single(gait[k], k < style.size() ? style[k] : 0), u);
         controls.row(i) = u.transpose();
     }
     const Mat q =

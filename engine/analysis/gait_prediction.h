@@ -16,8 +16,9 @@
 namespace tdbn {
 
 // One frame per model step (clip.frames' layout and rate); `gait[s]`: the command of step s
-// (e.g. the recognised gait, analysis/gait_analysis.h), -1 for none.
+// (e.g. the recognised gait, analysis/gait_analysis.h), -1 for none; `style[s]` its style (0 when
+// not given).
 Motion predicted_frames(const GaitModel& model, const ObservedClip& clip,
-                        const std::vector<int>& gait);
+                        const std::vector<int>& gait, const std::vector<int>& style = {});
 
 }  // namespace tdbn

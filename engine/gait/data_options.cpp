@@ -4,6 +4,7 @@
 
 #include "core/bounded_number.h"
 #include "core/text_scanner.h"
+#include "gait/clip_labels.h"
 #include "mocap/clip_file.h"
 #include "mocap/rig.h"
 
@@ -30,6 +31,14 @@ Status split_gait(const std::string& option, const std::string& text, std::strin
     return Ok{};
 }
 
+// The label pattern as a plain glob: every clip it labels ("P_{gait}_*.bvh" -> "P_*_*.bvh").
+std::string label_glob(std::string pattern) {
+    for (const char* p : {"{gait}", "{style}"})
+        if (const std::size_t at = pattern.find(p); at != std::string::npos)
+            pattern.replace(at, std::string(p).size(), "*");
+    return pattern;
+}
+
 }  // namespace
 
 Status DataOptions::apply(GaitConfig& config) const {
@@ -41,7 +50,10 @@ Status DataOptions::apply(GaitConfig& config) const {
         d.seed_frames.clear();
         for (const std::string& g : gaits) {
             GaitClips clips;
-            if (auto st = split_gait("--gait", g, clips.name, clips.clips); !st) return st;
+            if (!labels.empty() && g.find('=') == std::string::npos)
+                clips.name = g;  // its clips come from the labels
+            else if (auto st = split_gait("--gait", g, clips.name, clips.clips); !st)
+                return st;
             for (const GaitClips& earlier : d.gaits)
                 if (earlier.name == clips.name)
                     return Error{"--gait " + g + ": gait '" + clips.name + "' is given twice"};
@@ -50,10 +62,27 @@ Status DataOptions::apply(GaitConfig& config) const {
         if (d.gaits.size() < 2)
             return Error{"--gait: give at least two gaits (e.g. --gait walk=... --gait run=...)"};
         // BVH clips carry their skeleton: the first clip's, unless one is given.
-        const std::string& first = d.gaits.front().clips.front();
+        const std::string first =
+            d.gaits.front().clips.empty() ? label_glob(labels) : d.gaits.front().clips.front();
         if (skeleton.empty() && clip_is_bvh(first)) d.skeleton = first;
     }
+    if (!labels.empty()) {
+        d.labels = labels;
+        if (gaits.empty()) {  // a new data set, read by its labels
+            d.gaits.clear();
+            d.seed_clip.clear();
+            d.seed_frames.clear();
+            d.held_out_labels.clear();
+            d.styles.clear();
+            if (skeleton.empty()) d.skeleton = label_glob(labels);
+        }
+    }
+    if (!styles.empty()) d.styles = styles;
     for (const std::string& h : held_out) {
+        if (h.find("{gait}") != std::string::npos) {
+            d.held_out_labels.push_back(h);
+            continue;
+        }
         std::string name;
         std::vector<std::string> files;
         if (auto st = split_gait("--held-out", h, name, files); !st) return st;
@@ -91,7 +120,8 @@ Status DataOptions::apply(GaitConfig& config) const {
         config, "the data description (configuration and --gait/--held-out/--seed-clip options)");
 }
 
-Result<GaitConfig> config_with_options(const std::string& path, const DataOptions& options) {
+Result<GaitConfig> config_with_options(const std::string& path, const DataOptions& options,
+                                       const std::string& data_dir) {
     GaitConfig config;
     if (!path.empty()) {
         auto loaded = gait_config_load(path);
@@ -99,6 +129,12 @@ Result<GaitConfig> config_with_options(const std::string& path, const DataOption
         config = std::move(loaded).value();
     }
     if (auto st = options.apply(config); !st) return st.error();
+    if (config.data.labels.empty()) return config;
+    if (auto st = data_labels_expand(data_dir, config.data); !st) return st.error();
+    if (auto st = gait_config_validate(
+            config, "the data description (its labels read from " + data_dir + ")");
+        !st)
+        return st.error();
     return config;
 }
 

@@ -17,18 +17,23 @@ namespace tdbn {
 
 struct DataOptions {
     std::string skeleton, seed_clip;
-    std::vector<std::string> gaits, held_out;  // "NAME=A,B" each
+    std::vector<std::string> gaits, held_out;  // "NAME=A,B" each; held_out also "P_{gait}_*.bvh"
+    std::string labels;                        // "P_{gait}_{style}_*.bvh" (gait/clip_labels.h)
+    std::vector<std::string> styles;           // the style vocabulary, in control order
     std::vector<std::string> rig;              // "ROLE=JOINT" each, over the data's "rig"
     std::string bvh_unit;                      // metres per BVH unit, as typed; empty: the config's
     std::string angles;                        // "auto", "euler" or "relative"; empty: the config's
 
     // Applies the options given to `config`; errors name the option as the command line does
-    // (--skeleton, --gait, --held-out, --seed-clip, --rig, --bvh-unit, --angles) and what was
-    // wrong.
+    // (--skeleton, --gait, --held-out, --seed-clip, --rig, --bvh-unit, --angles, --labels,
+    // --style) and what was wrong. Giving labels without gaits describes a new data set, as
+    // giving gaits does.
     Status apply(GaitConfig& config) const;
 };
 
-// The configuration file at `path` (the built-in reference when empty) with `options` applied.
-Result<GaitConfig> config_with_options(const std::string& path, const DataOptions& options);
+// The configuration file at `path` (the built-in reference when empty) with `options` applied
+// and its labels, if any, read from the data folder `data_dir` (gait/clip_labels.h).
+Result<GaitConfig> config_with_options(const std::string& path, const DataOptions& options,
+                                       const std::string& data_dir);
 
 }  // namespace tdbn

@@ -179,13 +179,16 @@ void read_data(const nlohmann::json& j, DataConfig& d) {
     s.get("seed_clip", d.seed_clip);
     s.get("seed_frames", d.seed_frames);
     if (const auto* rig = s.child("rig")) read_rig(*rig, d);
+    s.get("labels", d.labels);
+    s.get("styles", d.styles);
+    s.get("held_out", d.held_out_labels);
     const bool two_gait_form = j.contains("walk") || j.contains("run") ||
                                j.contains("held_out_walk") || j.contains("held_out_run");
     if (const auto* gaits = s.child("gaits")) {
         require(!two_gait_form,
                 "config.data: give either \"gaits\" or the older \"walk\"/\"run\" lists, not both");
         read_gaits(*gaits, d);
-    } else {
+    } else if (d.labels.empty()) {
         read_two_gait_data(s, d);
     }
     s.finish();
@@ -209,12 +212,52 @@ void check_top_layer_size(const GaitConfig& c) {
                 std::to_string(static_cast<long long>(kMaxTopLayerWeights)));
 }
 
+std::size_t occurrences(const std::string& text, const std::string& part) {
+    std::size_t n = 0;
+    for (std::size_t at = text.find(part); at != std::string::npos; at = text.find(part, at + 1))
+        ++n;
+    return n;
+}
+
+// A label pattern holds {gait} once and {style} at most once; styles need {style}.
+void check_labels(const DataConfig& d) {
+    const std::string key = "config.data.labels (option --labels)";
+    if (d.labels.empty()) {
+        require(d.held_out_labels.empty(),
+                "config.data.held_out: label patterns need config.data.labels (option --labels)");
+        require(d.styles.empty(),
+                "config.data.styles: a clip's style comes from its name: give config.data.labels "
+                "(option --labels) with {style}");
+        return;
+    }
+    require_utf8(d.labels, key);
+    require(occurrences(d.labels, "{gait}") == 1 && occurrences(d.labels, "{style}") <= 1,
+            key + " " + quote_token(d.labels) +
+                " must hold {gait} once and {style} at most once, e.g. "
+                "\"dataset-2_{gait}_{style}_*.bvh\"");
+    require(d.styles.empty() || occurrences(d.labels, "{style}") == 1,
+            key + " " + quote_token(d.labels) + " has no {style} to read config.data.styles by");
+    for (const std::string& h : d.held_out_labels) {
+        require_utf8(h, "config.data.held_out");
+        require(occurrences(h, "{gait}") == 1 && occurrences(h, "{style}") <= 1,
+                "config.data.held_out (option --held-out) " + quote_token(h) +
+                    ": a label pattern holds {gait} once and {style} at most once");
+    }
+}
+
 // The rules every configuration keeps, however it was assembled.
 void check_data(const GaitConfig& c) {
     const DataConfig& d = c.data;
     require(!d.skeleton.empty(), "config.data.skeleton names no file");
     require(d.fps > 0 && d.fps <= 10000, "config.data.fps must be in (0, 10000]");
+    check_labels(d);
+    // With labels, the gaits may still be read from the data folder (gait/clip_labels.h).
+    if (!d.labels.empty() && d.gaits.empty()) return;
     if (auto st = gait_vocabulary_validate(d.vocabulary(), "config.data.gaits"); !st)
+        throw ConfigError{st.error().message};
+    if (auto st =
+            style_vocabulary_validate(d.style_vocabulary(), d.vocabulary(), "config.data.styles");
+        !st)
         throw ConfigError{st.error().message};
     require_utf8(d.skeleton, "config.data.skeleton");
     require_utf8(d.seed_clip, "config.data.seed_clip");
@@ -232,7 +275,7 @@ void check_data(const GaitConfig& c) {
     // Each file is one clip of one gait: training or held out, never both, never twice.
     std::map<std::string, std::string> owner;  // file -> "gait 'walk'" or "held-out of 'walk'"
     for (const GaitClips& g : d.gaits) {
-        require(!g.clips.empty(),
+        require(!g.clips.empty() || !d.labels.empty(),
                 "config.data.gaits: gait '" + g.name + "' lists no training clips");
         for (const auto* list : {&g.clips, &g.held_out})
             for (const std::string& f : *list) {
@@ -485,6 +528,9 @@ nlohmann::json gait_config_to_json(const GaitConfig& c) {
                            {"seed_clip", c.data.seed_clip},
                            {"seed_frames", c.data.seed_frames}};
     if (c.data.bvh_unit != DataConfig{}.bvh_unit) data["bvh_unit"] = c.data.bvh_unit;
+    if (!c.data.labels.empty()) data["labels"] = c.data.labels;
+    if (!c.data.styles.empty()) data["styles"] = c.data.styles;
+    if (!c.data.held_out_labels.empty()) data["held_out"] = c.data.held_out_labels;
     if (!c.data.rig.empty()) {
         nlohmann::json rig = nlohmann::json::object();
         for (const RoleAssignment& a : c.data.rig) rig[a.role] = a.joint;

@@ -47,8 +47,18 @@ struct DataConfig {
     std::vector<int> seed_frames = {0, 3, 6};
     // Roles named to joints ("rig": {"left_ankle": "Foot_L"}), over those found by name.
     std::vector<RoleAssignment> rig;
+    // A file-name pattern that labels clips ("dataset-2_{gait}_{style}_*.bvh", gait/clip_labels.h):
+    // gaits listed without clips, and gaits and styles not listed, are read from the data folder
+    // by it. Empty: clips are listed gait by gait.
+    std::string labels;
+    // The styles, in control order (style 0 is all style channels at 0); empty: no style axis.
+    std::vector<std::string> styles;
+    // Held-out clips as label patterns ("dataset-2_{gait}_{style}_00[12].bvh"), each clip held out
+    // of the gait its name gives.
+    std::vector<std::string> held_out_labels;
 
     GaitVocabulary vocabulary() const;
+    GaitVocabulary style_vocabulary() const { return {styles}; }
     // The seed clip actually used (seed_clip, or the first clip of gait 0).
     const std::string& seed_clip_or_default() const;
     // The seed frames actually used for a model of `history` steps `frame_step` raw frames apart.

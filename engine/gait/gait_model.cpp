@@ -185,11 +185,13 @@ Result<Skeleton> skeleton_from_json(const nlohmann::json& j, const std::string& 
 ModelFileContents gait_model_to_file(const GaitModel& m) {
     ModelFileContents c;
     auto& meta = c.metadata;
-    // Format 3 only adds the skeleton's named roles: without them the file is format 2.
-    c.version = m.skeleton.rig().assigned.empty() ? 2 : kModelFormatVersion;
+    // Format 3 only adds the skeleton's named roles, 4 the styles: without them the file is
+    // format 2.
+    c.version = m.styles.count() > 0 ? 4 : m.skeleton.rig().assigned.empty() ? 2 : 3;
     meta["kind"] = "tdbn-gait";
     meta["variant"] = variant_name(m.variant);
     meta["gaits"] = m.gaits.names;
+    if (m.styles.count() > 0) meta["styles"] = m.styles.names;
     meta["seed"] = m.seed;
     meta["config"] = gait_config_to_json(m.config);
     meta["skeleton"] = skeleton_to_json(m.skeleton);
@@ -259,6 +261,11 @@ Result<GaitModel> gait_model_from_file(const ModelFileContents& c, const std::st
             return fail("metadata gaits (" + m.gaits.listed() +
                         ") disagree with its configuration's (" +
                         m.config.data.vocabulary().listed() + ")");
+        m.styles = GaitVocabulary{meta.value("styles", std::vector<std::string>{})};
+        if (auto st = style_vocabulary_validate(m.styles, m.gaits, src + ": metadata styles"); !st)
+            return st.error();
+        if (m.styles.names != m.config.data.styles)
+            return fail("metadata styles disagree with its configuration's");
         auto skel = skeleton_from_json(meta.at("skeleton"), src);
         if (!skel) return skel.error();
         m.skeleton = skel.value();
@@ -269,7 +276,7 @@ Result<GaitModel> gait_model_from_file(const ModelFileContents& c, const std::st
         m.layout = layout.value();
         m.provenance = meta.value("provenance", nlohmann::json::object());
         read_settings(meta, m);
-        m.network.top.control_channels = m.gaits.count() - 1;
+        m.network.top.control_channels = m.control_count();
     } catch (const nlohmann::json::exception& e) {
         return fail(std::string("metadata is incomplete: ") + e.what());
     } catch (const BadMetadata& e) {

@@ -8,10 +8,12 @@
 //   decode.fill                  a full skeleton frame for unmodelled channels (f64)
 //   seed.features                raw features of the seed clip's history frames (f64)
 // and metadata keys: "kind" = "tdbn-gait", "variant", "seed", "gaits" (names in control order;
-// format 2 on, format 1 files are the paper's walk and run), "config" (full), "skeleton",
+// format 2 on, format 1 files are the paper's walk and run), "styles" (when the model has a
+// style axis: names in control order after the gaits'), "config" (full), "skeleton",
 // "parts", "provenance" ({"threads", "training_files": [{file, gait, frames, sha256}]}), "fps",
 // "frame_step", "top_mode", "label_units" (per control channel), "history",
-// "feature_temperature", "created_by". top.W has label_units * (gaits - 1) columns.
+// "feature_temperature", "created_by". top.W has label_units * (gaits - 1 + styles - 1) columns
+// (styles - 1 only with styles).
 
 #include <nlohmann/json.hpp>
 #include <string>
@@ -31,7 +33,8 @@ struct GaitModel {
     Eigen::VectorXd fill;           // skeleton channel values for unmodelled channels
     Eigen::MatrixXd seed_features;  // feature_count x history: raw seed frames, oldest first
     Tdbn network;
-    GaitVocabulary gaits;  // in control order (gait/gait_vocabulary.h)
+    GaitVocabulary gaits;   // in control order (gait/gait_vocabulary.h)
+    GaitVocabulary styles;  // in control order after the gaits'; empty: no style axis
     GaitConfig config;
     Variant variant = Variant::kOriginal;
     std::uint64_t seed = 0;
@@ -39,6 +42,12 @@ struct GaitModel {
     nlohmann::json provenance = nlohmann::json::object();  // training files, threads, ...
 
     double step_rate() const { return fps / network.top.frame_step; }
+    // The temporal layer's control channels: the gaits', then the styles'.
+    int control_count() const { return command_control_count(gaits.count(), styles.count()); }
+    // The control values of `command` (control_count of them) into `controls`; no allocation.
+    void command_controls(const GaitCommand& command, Vec& controls) const {
+        tdbn::command_controls(command, gaits.count(), styles.count(), controls);
+    }
 };
 
 ModelFileContents gait_model_to_file(const GaitModel& model);

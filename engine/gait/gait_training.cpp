@@ -8,6 +8,7 @@
 
 #include "core/sha256.h"
 #include "core/text_scanner.h"
+#include "gait/clip_labels.h"
 #include "mocap/clip_file.h"
 #include "mocap/motion_convert.h"
 #include "mocap/skeleton_stats.h"
@@ -34,6 +35,8 @@ Result<Motion> clip_at_rate(std::string_view bytes, const std::string& path,
 Status clip_add(ClipSet& out, const std::string& dir, const std::string& file, int gait,
                 const Skeleton& skeleton, const DataConfig& data, const std::string& key) {
     const std::string path = data_path(dir, file);
+    auto style = clip_style(data, file);
+    if (!style) return style.error();
     auto bytes = file_read_all(path);
     if (!bytes) return from_key(bytes.error(), key);
     auto m = clip_at_rate(bytes.value(), path, skeleton, data);
@@ -42,6 +45,7 @@ Status clip_add(ClipSet& out, const std::string& dir, const std::string& file, i
     out.files.push_back(file);
     out.sha256.push_back(sha256_hex(bytes.value()));
     out.gait.push_back(gait);
+    out.style.push_back(style.value());
     return Ok{};
 }
 
@@ -170,8 +174,14 @@ std::string data_path(const std::string& dir, const std::string& name) {
 
 Result<TrainingSet> training_set_load(const std::string& dir, const GaitConfig& cfg) {
     if (auto st = gait_config_validate(cfg, "configuration"); !st) return st.error();
+    for (const GaitClips& g : cfg.data.gaits)
+        if (g.clips.empty() || cfg.data.gaits.size() < 2)
+            return Error{"config data.labels " + quote_token(cfg.data.labels) +
+                         ": the gaits and clips it gives were not read from the data folder "
+                         "(gait/clip_labels.h: data_labels_expand)"};
     TrainingSet set;
     set.gaits = cfg.data.vocabulary();
+    set.styles = cfg.data.style_vocabulary();
     auto skeleton_file = skeleton_name(dir, cfg);
     if (!skeleton_file) return skeleton_file.error();
     const std::string skeleton_path = data_path(dir, skeleton_file.value());
@@ -245,10 +255,15 @@ Result<GaitModel> gait_train(const TrainingSet& set, const GaitConfig& cfg, Vari
                              angle_encoding_resolve(cfg.angles, set.skeleton));
     if (!layout) return layout.error();
     if (auto st = gait_vocabulary_validate(set.gaits, "training set"); !st) return st.error();
+    if (auto st = style_vocabulary_validate(set.styles, set.gaits, "training set"); !st)
+        return st.error();
+    if (set.styles.count() > 0 && set.clips.style.size() != set.clips.motions.size())
+        return Error{"training set: a style for every clip is needed"};
     GaitModel m;
     m.skeleton = set.skeleton;
     m.layout = layout.value();
     m.gaits = set.gaits;
+    m.styles = set.styles;
     m.config = cfg;
     m.config.parts = parts.value();
     m.variant = variant;
@@ -287,9 +302,10 @@ Result<GaitModel> gait_train(const TrainingSet& set, const GaitConfig& cfg, Vari
 
     TdbnTrainingData data;
     data.part_sizes = m.layout.part_sizes;
-    Vec controls(m.gaits.count() - 1);
+    Vec controls(m.control_count());
     for (std::size_t i = 0; i < raw.size(); ++i) {
-        gait_command_controls(GaitCommand::single(clips.gait[i]), m.gaits.count(), controls);
+        m.command_controls(GaitCommand::single(clips.gait[i], clips.style_of(static_cast<int>(i))),
+                           controls);
         data.sequences.push_back({m.normaliser.encode(raw[i]).cast<Real>(), controls});
     }
     auto net =
@@ -303,6 +319,8 @@ Result<GaitModel> gait_train(const TrainingSet& set, const GaitConfig& cfg, Vari
                          {"gait", m.gaits.names[static_cast<std::size_t>(clips.gait[k])]},
                          {"frames", clips.motions[k].frame_count()},
                          {"sha256", clips.sha256[k]}});
+        if (m.styles.count() > 0)
+            files.back()["style"] = m.styles.names[static_cast<std::size_t>(clips.style_of(i))];
     }
     m.provenance["training_files"] = files;
     m.provenance["threads"] = threads;

@@ -17,8 +17,11 @@ struct ClipSet {
     std::vector<std::string> files;   // as named in the config
     std::vector<std::string> sha256;  // of each file's bytes
     std::vector<int> gait;            // index into the vocabulary, per clip
+    std::vector<int> style;           // index into the styles, per clip; may be empty without
 
     int size() const { return static_cast<int>(motions.size()); }
+    // The style of clip `i` (0 when no styles are given).
+    int style_of(int i) const { return style.empty() ? 0 : style[static_cast<std::size_t>(i)]; }
     // The clips of gait `g`.
     std::vector<Motion> of_gait(int g) const;
 };
@@ -27,8 +30,9 @@ struct TrainingSet {
     Skeleton skeleton;            // with the data description's rig
     std::vector<BodyPart> parts;  // the configuration's, or the rig's when it names none
     GaitVocabulary gaits;
-    ClipSet clips;     // the training clips, gait by gait
-    Motion seed_clip;  // its frames config.data.seed_frames seed the generator
+    GaitVocabulary styles;  // empty: no style axis
+    ClipSet clips;          // the training clips, gait by gait
+    Motion seed_clip;       // its frames config.data.seed_frames seed the generator
     std::vector<std::string>
         warnings;  // clips that do not fit the skeleton (mocap/skeleton_stats.h)
 };

@@ -3,13 +3,15 @@
 namespace tdbn {
 
 Result<double> heldout_prediction_error(const GaitModel& model, const std::vector<Motion>& motions,
-                                        const std::vector<int>& gaits) {
+                                        const std::vector<int>& gaits,
+                                        const std::vector<int>& styles) {
     std::vector<LabelledSequence> seqs;
-    Vec controls(model.gaits.count() - 1);
+    Vec controls(model.control_count());
     for (std::size_t i = 0; i < motions.size(); ++i) {
         const Mat z =
             model.normaliser.encode(features_from_motion(model.layout, motions[i])).cast<Real>();
-        gait_command_controls(GaitCommand::single(gaits[i]), model.gaits.count(), controls);
+        model.command_controls(GaitCommand::single(gaits[i], i < styles.size() ? styles[i] : 0),
+                               controls);
         seqs.push_back(
             {tdbn_encode(model.network, z, model.network.feature_temperature), controls});
     }

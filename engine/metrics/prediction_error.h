@@ -8,9 +8,10 @@
 
 namespace tdbn {
 
-// `motions` at the training rate; `gaits[i]` the gait index of motion i. Fails when no clip is
-// longer than the model's history span.
+// `motions` at the training rate; `gaits[i]` the gait index of motion i and `styles[i]` its style
+// (style 0 when not given). Fails when no clip is longer than the model's history span.
 Result<double> heldout_prediction_error(const GaitModel& model, const std::vector<Motion>& motions,
-                                        const std::vector<int>& gaits);
+                                        const std::vector<int>& gaits,
+                                        const std::vector<int>& styles = {});
 
 }  // namespace tdbn

@@ -7,11 +7,14 @@
 namespace tdbn {
 namespace {
 
-// "walk", "walk:0.25+run:0.75", "walk+run", or (two gaits) "0.5".
-Result<GaitCommand> command_parse(std::string_view text, const GaitVocabulary& v) {
+// "walk", "walk:0.25+run:0.75", "walk+run", "walk+exhausted", or (two gaits) "0.5".
+Result<GaitCommand> command_parse(std::string_view text, const GaitVocabulary& v,
+                                  const GaitVocabulary& styles) {
     const auto unknown = [&](std::string_view name) {
-        return Error{"command script: unknown gait '" + std::string(name) + "' (this model knows " +
-                     v.listed() + ")"};
+        return Error{std::string("command script: unknown gait") +
+                     (styles.count() ? " or style '" : " '") + std::string(name) +
+                     "' (this model knows " + v.listed() +
+                     (styles.count() ? " and the styles " + styles.listed() : "") + ")"};
     };
     GaitCommand c;
     double number = 0;
@@ -28,9 +31,9 @@ Result<GaitCommand> command_parse(std::string_view text, const GaitVocabulary& v
         c.weight[1] = number;
         return c;
     }
-    double total = 0;
-    static_assert(kMaxGaits <= 32, "one bit per gait");
-    std::uint32_t named = 0;  // the gaits named so far, a bit each
+    double total = 0, style_total = 0;
+    static_assert(kMaxGaits + kMaxStyles <= 32, "one bit per gait and style");
+    std::uint32_t named = 0;  // the gaits and styles named so far, a bit each
     std::size_t pos = 0;
     while (pos <= text.size()) {
         std::size_t end = text.find('+', pos);
@@ -43,31 +46,41 @@ Result<GaitCommand> command_parse(std::string_view text, const GaitVocabulary& v
             (!script_number(term.substr(colon + 1), w) || !(w >= 0.0 && w <= 1e6)))
             return Error{"command script: bad weight in '" + std::string(term) +
                          "' (a number such as " + std::string(name) + ":0.5)"};
-        const int g = v.find(name);
-        if (g < 0) return unknown(name.empty() ? term : name);
-        if (named & (std::uint32_t{1} << g))
-            return Error{"command script: gait '" + std::string(name) + "' is named twice in '" +
-                         std::string(text) + "' (give each gait of a blend once)"};
-        named |= std::uint32_t{1} << g;
-        c.weight[static_cast<std::size_t>(g)] += w;
-        total += w;
+        const int g = v.find(name), k = styles.find(name);
+        if (g < 0 && k < 0) return unknown(name.empty() ? term : name);
+        const int bit = g >= 0 ? g : kMaxGaits + k;
+        if (named & (std::uint32_t{1} << bit))
+            return Error{"command script: '" + std::string(name) + "' is named twice in '" +
+                         std::string(text) + "' (give each gait and style of a blend once)"};
+        named |= std::uint32_t{1} << bit;
+        if (g >= 0)
+            c.weight[static_cast<std::size_t>(g)] += w, total += w;
+        else
+            c.style[static_cast<std::size_t>(k)] += w, style_total += w;
         pos = end + 1;
     }
     if (!(total > 0))
-        return Error{"command script: the weights of '" + std::string(text) + "' sum to zero"};
+        return Error{"command script: '" + std::string(text) +
+                     "' gives no gait a weight (name one of " + v.listed() + ")"};
+    if (named >> kMaxGaits && !(style_total > 0))
+        return Error{"command script: the style weights of '" + std::string(text) +
+                     "' sum to zero"};
     for (double& w : c.weight) w /= total;
+    if (style_total > 0)
+        for (double& w : c.style) w /= style_total;
     return c;
 }
 
 }  // namespace
 
 Result<std::vector<CommandChange>> command_script_parse(const std::string& text,
-                                                        const GaitVocabulary& v) {
+                                                        const GaitVocabulary& v,
+                                                        const GaitVocabulary& styles) {
     auto items = step_script_split(text, "command script");
     if (!items) return items.error();
     std::vector<CommandChange> out;
     for (const StepScriptItem& item : items.value()) {
-        auto command = command_parse(item.value, v);
+        auto command = command_parse(item.value, v, styles);
         if (!command) return command.error();
         out.push_back(CommandChange{item.step, command.value()});
     }

@@ -46,7 +46,7 @@ void GaitGenerator::step(const GaitCommand& command) {
     const GaitModel& m = *model_;
     const TopLayer& top = m.network.top;
     const int nh = m.network.hidden_count();
-    gait_command_controls(command, m.gaits.count(), controls_);
+    m.command_controls(command, controls_);
     top_layer_predict_into(top, history_, controls_, temperature_, scratch_, p_);
     // Shift the history one step (oldest out) and append p_t.
     const int keep = (top.history - 1) * nh;

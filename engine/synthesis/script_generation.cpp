@@ -29,7 +29,7 @@ std::string script_generation_commands(const GaitModel& m, const ScriptGeneratio
 
 Result<ScriptGeneration> script_generate(const GaitModel& m, const ScriptGenerationOptions& o,
                                          const std::string& model_name) {
-    auto script = command_script_parse(script_generation_commands(m, o), m.gaits);
+    auto script = command_script_parse(script_generation_commands(m, o), m.gaits, m.styles);
     if (!script) return Error{"--commands: " + script.error().message};
     ScriptGeneration out;
     out.commands = command_sequence(script.value(), o.steps);

@@ -8,117 +8,24 @@
 #include <cstdio>
 #include <numbers>
 
-#include "core/random.h"
 #include "gait/gait_training.h"
 #include "metrics/gait_cycles.h"
 #include "metrics/gait_recogniser.h"
 #include "mocap/motion_convert.h"
+#include "support/synthetic_body.h"
 #include "synthesis/command_script.h"
 #include "synthesis/gait_generator.h"
 
 using namespace tdbn;
+using tdbn::test::GaitShape;
+using tdbn::test::synthetic_body;
+using tdbn::test::synthetic_clip;
 
 namespace {
 
-constexpr double kPi = std::numbers::pi;
-
-// A root, a spine, two arms and two legs (femur, tibia, foot, toes), CMU names, Acclaim
-// convention: the five body parts of the reference model, smaller.
-Skeleton body() {
-    SkeletonDesc d;
-    d.name = "synthetic body";
-    d.metres_per_unit = 0.0254 / 0.45;
-    d.convention = EulerConvention::kFirstAppliedFirst;
-    const auto joint = [&](const std::string& name, int parent, Vec3 offset,
-                           std::vector<Channel> channels) {
-        JointDesc j;
-        j.name = name;
-        j.parent = parent;
-        j.offset = offset;
-        j.channels = std::move(channels);
-        d.joints.push_back(j);
-        return static_cast<int>(d.joints.size()) - 1;
-    };
-    const std::vector<Channel> rx = {Channel::kRx}, rxz = {Channel::kRx, Channel::kRz};
-    joint("root", -1, Vec3::Zero(),
-          {Channel::kTx, Channel::kTy, Channel::kTz, Channel::kRx, Channel::kRy, Channel::kRz});
-    const int back =
-        joint("lowerback", 0, Vec3::Zero(), {Channel::kRx, Channel::kRy, Channel::kRz});
-    const int neck = joint("lowerneck", back, Vec3(0, 8, 0), rxz);
-    d.joints[static_cast<std::size_t>(neck)].end_site = Vec3(0, 3, 0);
-    for (const std::string side : {"l", "r"}) {
-        const double x = side == "l" ? 1.0 : -1.0;
-        const int humerus = joint(side + "humerus", back, Vec3(3 * x, 7, 0), rxz);
-        const int radius = joint(side + "radius", humerus, Vec3(0, -5, 0), rx);
-        d.joints[static_cast<std::size_t>(radius)].end_site = Vec3(0, -4.5, 0);
-        const int femur = joint(side + "femur", 0, Vec3(1.5 * x, 0, 0),
-                                {Channel::kRx, Channel::kRy, Channel::kRz});
-        const int tibia = joint(side + "tibia", femur, Vec3(0, -7.5, 0), rx);
-        const int foot = joint(side + "foot", tibia, Vec3(0, -7.5, 0), rxz);
-        const int toes = joint(side + "toes", foot, Vec3(0, -0.6, 2.4), {});
-        d.joints[static_cast<std::size_t>(toes)].end_site = Vec3(0, 0, 1.0);
-    }
-    return skeleton_build(d, "synthetic").value();
-}
-
-// A gait: its stride (model steps), the femur's swing, and its posture: the trunk's forward lean,
-// the knee's bend in stance and its flexion in swing, the elbows' bend, all growing with speed as
-// in captured walks and runs.
-struct GaitShape {
-    const char* name;
-    double period_steps, swing, lean, knee, knee_flexion, elbow;  // degrees but the period
-};
 constexpr GaitShape kGaits[] = {{"stroll", 48, 20, 2, 5, 55, 10},
                                 {"jog", 32, 32, 8, 20, 80, 60},
                                 {"sprint", 22, 45, 15, 35, 100, 90}};
-
-// `frames` raw frames (120 fps, 3 per model step) of a gait, starting at `phase`: each joint a
-// periodic waveform of the stride phase with its own harmonics and offsets, the legs and arms in
-// antiphase. Like captured gaits, strides vary: cadence by about 5 % and amplitude by about 8 %
-// from stride to stride, and every angle carries a little noise. (Perfect waveforms would let
-// three steps of history give away the cadence, so that a model could learn to ignore its command.)
-Motion clip(const Skeleton& s, const GaitShape& g, int frames, double phase, std::uint64_t seed) {
-    Rng rng(seed);
-    Motion m;
-    m.fps = 120;
-    m.values.setZero(s.channel_count(), frames);
-    const auto set = [&](const std::string& label, int f, double v) {
-        m.values(s.find_channel(label), f) = v + 0.3 * rng.normal();
-    };
-    double a = phase, rate = 1.0, k = 1.0;
-    for (int f = 0; f < frames; ++f) {
-        const double before = a;
-        a += 2 * kPi * rate / (3 * g.period_steps);
-        if (std::floor(a / (2 * kPi)) != std::floor(before / (2 * kPi))) {  // a new stride
-            rate = 1.0 + 0.05 * rng.normal();
-            k = 1.0 + 0.08 * rng.normal();
-        }
-        set("root.TY", f, 15.5 + 0.3 * std::sin(2 * a));
-        set("root.RX", f, g.lean + 1.5 * std::sin(2 * a));
-        set("root.RY", f, 4 * k * std::sin(a));
-        set("root.RZ", f, 2 * k * std::sin(a + 0.7));
-        set("lowerback.RX", f, 0.5 * g.lean + std::sin(2 * a + 0.3));
-        set("lowerback.RY", f, -3 * k * std::sin(a));
-        set("lowerback.RZ", f, std::sin(a + 1.2));
-        set("lowerneck.RX", f, -0.3 * g.lean + 0.8 * std::sin(2 * a + 1));
-        set("lowerneck.RZ", f, 0.5 * std::sin(a));
-        for (const std::string side : {"l", "r"}) {
-            const double p = side == "l" ? a : a + kPi;
-            set(side + "femur.RX", f, k * g.swing * (std::sin(p) + 0.15 * std::sin(2 * p + 0.5)));
-            set(side + "femur.RY", f, 2 * std::sin(p + 0.4));
-            set(side + "femur.RZ", f, (side == "l" ? 1 : -1) * (3 + 2 * std::sin(2 * p)));
-            set(side + "tibia.RX", f,
-                g.knee + 0.5 * k * g.knee_flexion * (1 - std::cos(p + 1)) + 4 * std::sin(2 * p));
-            set(side + "foot.RX", f,
-                k * (0.4 * g.swing * std::sin(p - 1) + 0.2 * g.swing * std::sin(2 * p)));
-            set(side + "foot.RZ", f, 3 * std::sin(p + 2));
-            set(side + "humerus.RX", f, -0.8 * k * g.swing * std::sin(p + 0.2));
-            set(side + "humerus.RZ", f, (side == "l" ? 1 : -1) * (8 + 0.2 * g.elbow));
-            set(side + "radius.RX", f, g.elbow + 0.3 * k * g.swing * (1 + std::sin(p + 0.5)));
-        }
-    }
-    return m;
-}
 
 GaitConfig three_gait_config() {
     GaitConfig c;
@@ -142,8 +49,8 @@ TrainingSet three_gait_set(const Skeleton& s) {
     set.gaits = three_gait_config().data.vocabulary();
     for (int g = 0; g < 3; ++g)
         for (int k = 0; k < 2; ++k) {
-            set.clips.motions.push_back(clip(s, kGaits[g], 900, 1.3 * k + 0.4 * g,
-                                             static_cast<std::uint64_t>(10 * g + k + 1)));
+            set.clips.motions.push_back(synthetic_clip(s, kGaits[g], 900, 1.3 * k + 0.4 * g,
+                                                       static_cast<std::uint64_t>(10 * g + k + 1)));
             set.clips.files.push_back(three_gait_config()
                                           .data.gaits[static_cast<std::size_t>(g)]
                                           .clips[static_cast<std::size_t>(k)]);
@@ -173,7 +80,7 @@ double swing(const Skeleton& s, const Motion& m) {
 TEST_CASE(
     "three gaits: each generated on command with its own cadence, a blend between two, all three "
     "recognised") {
-    const Skeleton s = body();
+    const Skeleton s = synthetic_body();
     const GaitConfig cfg = three_gait_config();
     const TrainingSet set = three_gait_set(s);
     auto model = gait_train(set, cfg, Variant::kOriginal, 1, 2, nullptr, nullptr);
@@ -207,9 +114,10 @@ TEST_CASE(
     // On fresh clips of each gait (other seeds), the recogniser's three classes are right.
     for (int g = 0; g < 3; ++g) {
         int right = 0, total = 0;
-        for (int label : gait_recognise(
-                 recogniser.value(),
-                 motion_resample(s, clip(s, kGaits[g], 600, 0.7, 100 + g), m.step_rate())))
+        for (int label :
+             gait_recognise(recogniser.value(),
+                            motion_resample(s, synthetic_clip(s, kGaits[g], 600, 0.7, 100 + g),
+                                            m.step_rate())))
             if (label >= 0) ++total, right += label == g;
         REQUIRE(total > 0);
         CHECK(right >= total * 98 / 100);

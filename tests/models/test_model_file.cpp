@@ -123,7 +123,7 @@ TEST_CASE("truncated, corrupted and future-version model files are refused, each
     auto r = model_file_decode(future, "future.tdbn");
     REQUIRE(!r.ok());
     CHECK(r.error().message ==
-          "future.tdbn: model format version 9 is newer than this build reads (3); update tdbn");
+          "future.tdbn: model format version 9 is newer than this build reads (4); update tdbn");
 }
 
 TEST_CASE("the checksum is what refuses an edited tensor: with it recomputed, the edit loads") {
