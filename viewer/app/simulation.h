@@ -38,6 +38,8 @@ class Simulation {
     const Character& character(int i) const { return *characters_[static_cast<std::size_t>(i)]; }
     // The gaits commands are given in: the first character's.
     const GaitVocabulary& gaits() const { return characters_.front()->model().gaits; }
+    // The first character's styles (empty when its model has none).
+    const GaitVocabulary& styles() const { return characters_.front()->model().styles; }
 
     // A script that sets the command at given steps (empty: none, the target rules).
     void set_script(std::vector<CommandChange> script);

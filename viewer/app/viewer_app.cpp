@@ -74,7 +74,7 @@ bool ViewerApp::load_characters(const ViewerOptions& o, std::string& error) {
 
 bool ViewerApp::load_scripts(const ViewerOptions& o, std::string& error) {
     if (!o.commands.empty()) {
-        auto script = command_script_parse(o.commands, simulation_.gaits());
+        auto script = command_script_parse(o.commands, simulation_.gaits(), simulation_.styles());
         if (!script) {
             error = "--commands: " + script.error().message;
             return false;
@@ -105,6 +105,7 @@ void ViewerApp::set_up_panels(const ViewerOptions& o) {
     state_.show_plots = !o.no_plots;
     state_.show_joints = o.joints;
     view_.gaits = simulation_.gaits().names;
+    view_.styles = simulation_.styles().names;
     const Skeleton& s = simulation_.character(0).model().skeleton;
     for (int k = 0; k < kPlotChannels; ++k)
         view_.channel_names[static_cast<std::size_t>(k)] = plot_channel_name(s, k);
@@ -159,12 +160,16 @@ void ViewerApp::add_character(GaitModel model, const std::string& label) {
 // right drag pans, the wheel zooms) unless the panels have it.
 void ViewerApp::apply_input(const InputState& in, bool ui_has_mouse) {
     const GaitVocabulary& gaits = simulation_.gaits();
+    // A gait key changes the gait and keeps the style; a style key (Shift + digit) the reverse.
     const auto choose = [&](int g) {
-        if (g >= 0 && g < gaits.count()) state_.command_target = GaitCommand::single(g);
+        if (g >= 0 && g < gaits.count())
+            state_.command_target.weight = GaitCommand::single(g).weight;
     };
     if (in.gait_key == 'w') choose(gaits.find("walk") >= 0 ? gaits.find("walk") : 0);
     if (in.gait_key == 'r') choose(gaits.find("run") >= 0 ? gaits.find("run") : 1);
     if (in.gait_key >= '1' && in.gait_key <= '9') choose(in.gait_key - '1');
+    if (const int k = in.style_key - '1'; in.style_key && k < simulation_.styles().count())
+        state_.command_target.style = GaitCommand::single(0, k).style;
     if (in.pause % 2) state_.paused = !state_.paused;
     if (in.step) state_.step_once = true;
     if (in.screenshot) state_.screenshot = true;

@@ -80,8 +80,10 @@ void on_key(GLFWwindow*, int key, int scancode, int action, int mods) {
             --g_keys.turn_presses;
             break;
         default:
-            if (key >= GLFW_KEY_1 && key <= GLFW_KEY_9)
-                g_keys.gait_key = static_cast<char>('1' + key - GLFW_KEY_1);
+            if (key >= GLFW_KEY_1 && key <= GLFW_KEY_9) {
+                const char digit = static_cast<char>('1' + key - GLFW_KEY_1);
+                (mods & GLFW_MOD_SHIFT ? g_keys.style_key : g_keys.gait_key) = digit;
+            }
             break;
     }
 }
@@ -135,6 +137,7 @@ void Window::poll(InputState& in) {
     in.scroll = g_scroll;
     g_scroll = 0;
     in.gait_key = g_keys.gait_key;
+    in.style_key = g_keys.style_key;
     in.pause = g_keys.pause;
     in.step = g_keys.step;
     in.screenshot = g_keys.screenshot;

@@ -14,8 +14,9 @@ struct InputState {
     bool left = false, right = false, middle = false;
     double scroll = 0;
     // Keys pressed since the last poll, from key events (a tap between two polls is seen).
-    char gait_key = 0;  // the last gait key pressed: 'w' (walk), 'r' (run), '1'..'9'; 0 none
-    int pause = 0;      // presses of space (each toggles)
+    char gait_key = 0;   // the last gait key pressed: 'w' (walk), 'r' (run), '1'..'9'; 0 none
+    char style_key = 0;  // the last style key pressed: Shift + '1'..'9'; 0 none
+    int pause = 0;       // presses of space (each toggles)
     bool step = false, screenshot = false, reset_camera = false, quit = false;
     bool reset_layout = false;  // L
     // Left button presses and releases since the last poll, where each happened (a click

@@ -195,7 +195,8 @@ void curve_plot(const char* title, const std::vector<float>* curves, int count, 
     ImGui::Dummy(ImVec2(width, height + 2));
 }
 
-// "walk", or "walk 0.25 + run 0.75", into `buf` (no allocation). A blend names every gait in it.
+// "walk", or "walk 0.25 + run 0.75", into `buf` (no allocation). A blend names every gait in it;
+// a model with styles adds the style with the most weight ("walk + exhausted").
 void command_text(const UiView& v, char* buf, std::size_t size) {
     buf[0] = '\0';
     std::size_t used = 0;
@@ -203,12 +204,15 @@ void command_text(const UiView& v, char* buf, std::size_t size) {
         const double w = v.command.weight[g];
         if (w <= 0) continue;
         if (w >= 1) {
-            std::snprintf(buf, size, "%s", v.gaits[g].c_str());
-            return;
+            used = static_cast<std::size_t>(std::snprintf(buf, size, "%s", v.gaits[g].c_str()));
+            break;
         }
         used += static_cast<std::size_t>(std::snprintf(buf + used, size - used, "%s%s %.2f",
                                                        used ? " + " : "", v.gaits[g].c_str(), w));
     }
+    const std::size_t style = static_cast<std::size_t>(v.command.dominant_style());
+    if (style < v.styles.size() && used < size)
+        std::snprintf(buf + used, size - used, " + %s", v.styles[style].c_str());
 }
 
 // [SECTION] panels ---------------------------------------------------------------------------
@@ -221,6 +225,28 @@ void push_field_width(const char* widest_label) {
 }
 
 void timeline_slider(UiState& st, const UiView& v);
+
+// A row of style buttons (Shift + 1-9 by position), when the model has styles: each sets the
+// style and keeps the gait.
+void style_buttons(UiState& st, const UiView& v) {
+    const int styles = std::min(static_cast<int>(v.styles.size()), kMaxStyles);
+    if (styles == 0) return;
+    wd::text("style");
+    for (int k = 0; k < styles; ++k) {
+        char label[48];
+        const std::string& name = v.styles[static_cast<std::size_t>(k)];
+        if (k < 9)
+            std::snprintf(label, sizeof label, "%s (S-%d)", name.c_str(), k + 1);
+        else
+            std::snprintf(label, sizeof label, "%s", name.c_str());
+        if (k > 0) wd::flow(wd::button_width(label));
+        const bool chosen = st.command_target.dominant_style() == k;
+        if (chosen)
+            ImGui::PushStyleColor(ImGuiCol_Button, ImGui::GetStyleColorVec4(ImGuiCol_ButtonActive));
+        if (wd::button(label)) st.command_target.style = GaitCommand::single(0, k).style;
+        if (chosen) ImGui::PopStyleColor();
+    }
+}
 
 // Gait buttons (W and R for walk and run, 1-9 by position), the blend, the command in force,
 // the recognised gait of each character, the timeline and the clock. No slider draws its value
@@ -245,12 +271,14 @@ void gait_panel(UiState& st, const UiView& v) {
         (room - spacing * static_cast<float>(per_row - 1)) / static_cast<float>(per_row);
     for (int g = 0; g < gaits; ++g) {
         if (g % per_row != 0) ImGui::SameLine();
-        const bool chosen = st.command_target == GaitCommand::single(g);
+        const bool chosen = st.command_target.weight == GaitCommand::single(g).weight;
         if (chosen)
             ImGui::PushStyleColor(ImGuiCol_Button, ImGui::GetStyleColorVec4(ImGuiCol_ButtonActive));
-        if (wd::button(labels[g], ImVec2(width, 0))) st.command_target = GaitCommand::single(g);
+        if (wd::button(labels[g], ImVec2(width, 0)))
+            st.command_target.weight = GaitCommand::single(g).weight;
         if (chosen) ImGui::PopStyleColor();
     }
+    style_buttons(st, v);
     char label[96];
     if (gaits == 2) {
         // One slider between the two gaits (the weight of the second), their names at its ends.

@@ -29,7 +29,7 @@ enum PanelId : int {
 
 struct UiState {
     GaitCommand command_target =
-        GaitCommand::single(0);  // over the view's gaits; buttons and keys set one gait
+        GaitCommand::single(0);  // over the view's gaits and styles; buttons and keys set one
     bool paused = false;
     bool step_once = false;
     float speed = 1.0f;  // 0.1x .. 4x
@@ -89,9 +89,10 @@ struct StatusLine {
 
 // What the panels show; filled by the app each frame into fixed-size storage.
 struct UiView {
-    std::vector<std::string> gaits;  // the command's gaits, in order (the first character's)
-    GaitCommand command;             // command in force (after smoothing)
-    int step = 0;                    // model steps so far
+    std::vector<std::string> gaits;   // the command's gaits, in order (the first character's)
+    std::vector<std::string> styles;  // its styles, in order; empty when its model has none
+    GaitCommand command;              // command in force (after smoothing)
+    int step = 0;                     // model steps so far
     double step_rate = 40;
     double fps = 0, frame_ms = 0, step_us = 0;
     int series = 0;
