@@ -19,6 +19,7 @@ struct GenerateArgs {
     std::string model, commands, out, amc,
         csv;                               // commands: empty = the model's first two gaits, 0-1-0
     std::string travel, headings = "0@0";  // travel: empty = the model's default
+    std::string turns;
     bool no_ik = false;
     int steps = 300;
     double bvh_unit_m = 0.01;
@@ -44,6 +45,7 @@ int run(const GenerateArgs& a) {
     ScriptGenerationOptions options;
     options.commands = a.commands;
     options.headings = a.headings;
+    options.turns = a.turns;
     options.travel = a.travel;
     options.foot_ik = !a.no_ik;
     options.steps = a.steps;
@@ -114,6 +116,10 @@ void register_generate(CLI::App& app, int& exit_code) {
            "Heading script: target heading in degrees from the given step, e.g. 0@0,90@150 "
            "(turning is edited, at a bounded rate, not learned)")
         ->capture_default_str();
+    cmd->add_option(
+        "--turn", a->turns,
+        "Turn-rate script of a model with a learned turn: degrees per second from the "
+        "given step, e.g. 0@0,45@100 (the model turns itself; --heading is then unused)");
     cmd->add_flag("--no-ik", a->no_ik, "Do not plant the feet (no leg IK)");
     cmd->add_flag("--force", a->force, "Overwrite existing outputs");
     cmd->callback([a, &exit_code] { exit_code = run(*a); });

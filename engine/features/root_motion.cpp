@@ -120,4 +120,18 @@ Vec3 root_turn_to_heading(const RootChannels& root, double heading_degrees, std:
     return out;
 }
 
+Eigen::RowVectorXd turn_rate_smoothed(const Eigen::RowVectorXd& rate, double fps, double seconds) {
+    const Eigen::Index n = rate.size();
+    const Eigen::Index half = std::max<Eigen::Index>(0, std::lround(0.5 * seconds * fps));
+    Eigen::RowVectorXd sums(n + 1);
+    sums[0] = 0;
+    for (Eigen::Index i = 0; i < n; ++i) sums[i + 1] = sums[i] + rate[i];
+    Eigen::RowVectorXd out(n);
+    for (Eigen::Index i = 0; i < n; ++i) {
+        const Eigen::Index a = std::max<Eigen::Index>(0, i - half), b = std::min(n, i + half + 1);
+        out[i] = (sums[b] - sums[a]) / static_cast<double>(b - a);
+    }
+    return out;
+}
+
 }  // namespace tdbn

@@ -49,6 +49,12 @@ Vec3 root_turn_to_heading(const RootChannels& root, double heading_degrees, std:
 // span-th frame telescopes to the captured path (raw mocap yaw is too noisy for span 1).
 Eigen::MatrixXd root_motion_from_motion(const RootChannels& root, const Motion& motion, int span);
 
+// The turn a motion makes at each frame: `heading_rate` (channel 2 above, one value per frame)
+// averaged over `seconds` centred on the frame (shorter at the ends), at `fps` frames per second,
+// so the sway of each step averages out.
+Eigen::RowVectorXd turn_rate_smoothed(const Eigen::RowVectorXd& heading_rate, double fps,
+                                      double seconds);
+
 // Places the root of successive frames from their root-motion channels. Allocates nothing.
 class RootIntegrator {
   public:

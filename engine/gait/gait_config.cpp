@@ -312,6 +312,9 @@ void check_data(const GaitConfig& c) {
 // configuration however it was assembled.
 void check_ranges(const GaitConfig& c) {
     const TdbnConfig& m = c.model;
+    require(!c.turn_input || c.root_motion,
+            "config.features.turn_input needs config.features.root_motion (the heading rate it is "
+            "learned from is a root-motion channel)");
     require(c.sd_guard >= 0 && c.sd_guard <= kMaxSdGuard,
             "config.features.sd_guard must be in 0..1e6");
     require(c.data.bvh_unit >= kMinUnitMetres && c.data.bvh_unit <= kMaxUnitMetres,
@@ -354,6 +357,7 @@ GaitConfig parse(const nlohmann::json& j) {
         Section s(*f, "config.features");
         s.get("sd_guard", c.sd_guard);
         s.get("root_motion", c.root_motion);
+        s.get("turn_input", c.turn_input);
         std::string angles(angle_encoding_name(c.angles));
         s.get("angles", angles);
         const auto encoding = angle_encoding_parse(angles);
@@ -537,6 +541,7 @@ nlohmann::json gait_config_to_json(const GaitConfig& c) {
         data["rig"] = rig;
     }
     nlohmann::json features = {{"sd_guard", c.sd_guard}, {"root_motion", c.root_motion}};
+    if (c.turn_input) features["turn_input"] = true;
     if (!c.parts.empty()) features["parts"] = parts;
     if (c.angles != AngleEncoding::kAuto) features["angles"] = angle_encoding_name(c.angles);
     return {{"data", data},

@@ -77,6 +77,10 @@ struct GaitConfig {
     // Extension (method.md section 2), off in the reproduction: root-motion channels appended to
     // the part holding the root, so the generated character travels.
     bool root_motion = false;
+    // Extension, off in the reproduction: a learned turn. The root's heading rate, smoothed over
+    // a second, is a control channel after the gaits' and styles' (GaitCommand::turn_rate), so the
+    // model is steered by asking it to turn. Needs root_motion (the heading rate is modelled).
+    bool turn_input = false;
     // How rotation features hold angles (features/pose_features.h): by default the paper's Euler
     // angles on Acclaim skeletons, angles relative to each joint's mean on BVH skeletons.
     AngleEncoding angles = AngleEncoding::kAuto;

@@ -182,12 +182,29 @@ Result<Skeleton> skeleton_from_json(const nlohmann::json& j, const std::string& 
     return skeleton_build(d, source);
 }
 
+Mat GaitModel::clip_controls(const GaitCommand& command, const Eigen::MatrixXd& raw) const {
+    if (!config.turn_input || !layout.has_root_motion()) return {};
+    const Eigen::RowVectorXd turn =
+        turn_rate_smoothed(raw.row(layout.root_motion_begin + 2), fps, kTurnSmoothingSeconds);
+    Mat out(control_count(), raw.cols());
+    Vec u(control_count());
+    GaitCommand c = command;
+    for (Eigen::Index f = 0; f < raw.cols(); ++f) {
+        c.turn_rate = turn[f];
+        command_controls(c, u);
+        out.col(f) = u;
+    }
+    return out;
+}
+
 ModelFileContents gait_model_to_file(const GaitModel& m) {
     ModelFileContents c;
     auto& meta = c.metadata;
     // Format 3 only adds the skeleton's named roles, 4 the styles: without them the file is
     // format 2.
-    c.version = m.styles.count() > 0 ? 4 : m.skeleton.rig().assigned.empty() ? 2 : 3;
+    c.version = m.styles.count() > 0 || m.config.turn_input ? 4
+                : m.skeleton.rig().assigned.empty()         ? 2
+                                                            : 3;
     meta["kind"] = "tdbn-gait";
     meta["variant"] = variant_name(m.variant);
     meta["gaits"] = m.gaits.names;

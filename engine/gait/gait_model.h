@@ -26,6 +26,10 @@
 
 namespace tdbn {
 
+// The span over which a clip's heading rate is averaged into the turn a model with a learned turn
+// is conditioned on (seconds; about a stride, so the sway of each step averages out).
+inline constexpr double kTurnSmoothingSeconds = 1.0;
+
 struct GaitModel {
     Skeleton skeleton;
     FeatureLayout layout;
@@ -43,11 +47,18 @@ struct GaitModel {
 
     double step_rate() const { return fps / network.top.frame_step; }
     // The temporal layer's control channels: the gaits', then the styles'.
-    int control_count() const { return command_control_count(gaits.count(), styles.count()); }
+    int control_count() const {
+        return command_control_count(gaits.count(), styles.count(), config.turn_input);
+    }
     // The control values of `command` (control_count of them) into `controls`; no allocation.
     void command_controls(const GaitCommand& command, Vec& controls) const {
-        tdbn::command_controls(command, gaits.count(), styles.count(), controls);
+        tdbn::command_controls(command, gaits.count(), styles.count(), controls, config.turn_input);
     }
+    // With a learned turn, the controls of every frame of a clip under `command` whose raw
+    // features (layout order, a column per frame at fps) are `raw`: the turn the clip makes at
+    // each frame (its heading rate over kTurnSmoothingSeconds) in place of the command's.
+    // Empty without one (the command's controls hold for every frame).
+    Mat clip_controls(const GaitCommand& command, const Eigen::MatrixXd& raw) const;
 };
 
 ModelFileContents gait_model_to_file(const GaitModel& model);

@@ -304,9 +304,11 @@ Result<GaitModel> gait_train(const TrainingSet& set, const GaitConfig& cfg, Vari
     data.part_sizes = m.layout.part_sizes;
     Vec controls(m.control_count());
     for (std::size_t i = 0; i < raw.size(); ++i) {
-        m.command_controls(GaitCommand::single(clips.gait[i], clips.style_of(static_cast<int>(i))),
-                           controls);
-        data.sequences.push_back({m.normaliser.encode(raw[i]).cast<Real>(), controls});
+        const GaitCommand clip_command =
+            GaitCommand::single(clips.gait[i], clips.style_of(static_cast<int>(i)));
+        m.command_controls(clip_command, controls);
+        data.sequences.push_back({m.normaliser.encode(raw[i]).cast<Real>(), controls,
+                                  m.clip_controls(clip_command, raw[i])});
     }
     auto net =
         tdbn_train(data, cfg.model, variant, seed, threads, progress, curves, m.layout.part_names);

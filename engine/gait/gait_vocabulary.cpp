@@ -98,6 +98,7 @@ GaitCommand gait_command_blend(const GaitCommand& a, const GaitCommand& b, doubl
         c.weight[g] = (1.0 - t) * a.weight[g] + t * b.weight[g];
     for (std::size_t k = 0; k < c.style.size(); ++k)
         c.style[k] = (1.0 - t) * a.style[k] + t * b.style[k];
+    c.turn_rate = (1.0 - t) * a.turn_rate + t * b.turn_rate;
     return c;
 }
 
@@ -106,14 +107,18 @@ void gait_command_controls(const GaitCommand& c, int gait_count, Vec& controls) 
         controls[g - 1] = static_cast<Real>(c.weight[static_cast<std::size_t>(g)]);
 }
 
-int command_control_count(int gait_count, int style_count) {
-    return gait_count - 1 + (style_count > 0 ? style_count - 1 : 0);
+int command_control_count(int gait_count, int style_count, bool turn) {
+    return gait_count - 1 + (style_count > 0 ? style_count - 1 : 0) + (turn ? 1 : 0);
 }
 
-void command_controls(const GaitCommand& c, int gait_count, int style_count, Vec& controls) {
+void command_controls(const GaitCommand& c, int gait_count, int style_count, Vec& controls,
+                      bool turn) {
     gait_command_controls(c, gait_count, controls);
     for (int k = 1; k < style_count; ++k)
         controls[gait_count - 2 + k] = static_cast<Real>(c.style[static_cast<std::size_t>(k)]);
+    if (turn)
+        controls[command_control_count(gait_count, style_count)] =
+            static_cast<Real>(c.turn_rate / kTurnInputScale);
 }
 
 GaitCommand gait_command_translate(const GaitCommand& c, const GaitVocabulary& from,
@@ -128,6 +133,7 @@ GaitCommand gait_command_translate(const GaitCommand& c, const GaitVocabulary& f
         total += c.weight[static_cast<std::size_t>(g)];
     }
     out.style = c.style;
+    out.turn_rate = c.turn_rate;
     if (!(total > 0))
         out.weight = GaitCommand::single(0).weight;
     else

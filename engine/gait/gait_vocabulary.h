@@ -21,6 +21,9 @@ namespace tdbn {
 
 inline constexpr int kMaxGaits = 16;
 inline constexpr int kMaxStyles = 16;
+// Degrees per second of turn for a turn control of 1 (models with a learned turn): about the
+// turns of the Bandai Namco walks (95 % of their steps turn at most 50 degrees per second).
+inline constexpr double kTurnInputScale = 45.0;
 
 struct GaitVocabulary {
     std::vector<std::string> names;
@@ -48,6 +51,9 @@ struct GaitCommand {
     std::array<double, kMaxGaits> weight{};
     // Over the model's styles; all zero (as `single` leaves it) is its first style.
     std::array<double, kMaxStyles> style{};
+    // Heading rate asked of a model with a learned turn, degrees per second (positive: the
+    // heading grows, as the root-motion heading rate; features/root_motion.h).
+    double turn_rate = 0;
 
     // All weight on one gait (and, when given, on one style).
     static GaitCommand single(int gait, int style_index = 0);
@@ -56,7 +62,7 @@ struct GaitCommand {
     // The style with the largest weight (0 when none has any).
     int dominant_style() const;
     bool operator==(const GaitCommand& other) const {
-        return weight == other.weight && style == other.style;
+        return weight == other.weight && style == other.style && turn_rate == other.turn_rate;
     }
 };
 
@@ -67,13 +73,15 @@ GaitCommand gait_command_blend(const GaitCommand& a, const GaitCommand& b, doubl
 // 1 .. gait_count - 1, written into `controls` (gait_count - 1 entries). Allocates nothing.
 void gait_command_controls(const GaitCommand& command, int gait_count, Vec& controls);
 
-// Control channels of a model of `gait_count` gaits and `style_count` styles (0: none).
-int command_control_count(int gait_count, int style_count);
+// Control channels of a model of `gait_count` gaits and `style_count` styles (0: none), with a
+// learned turn when `turn`.
+int command_control_count(int gait_count, int style_count, bool turn = false);
 
 // The temporal layer's control values for `command`: the gait channels (gait_command_controls),
-// then, with styles, the weights of styles 1 .. style_count - 1. `controls` holds
-// command_control_count entries. Allocates nothing.
-void command_controls(const GaitCommand& command, int gait_count, int style_count, Vec& controls);
+// then, with styles, the weights of styles 1 .. style_count - 1, then, with `turn`, the turn rate
+// over kTurnInputScale. `controls` holds command_control_count entries. Allocates nothing.
+void command_controls(const GaitCommand& command, int gait_count, int style_count, Vec& controls,
+                      bool turn = false);
 
 // `command` over `from` as a command over `to`, gait by gait by name; weight on gaits `to` does
 // not know is dropped and the rest renormalised (all on `to`'s first gait if nothing is left).

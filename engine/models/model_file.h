@@ -28,7 +28,8 @@ namespace tdbn {
 
 // 2: gait models name their gaits (gait/gait_model.h); the bytes are laid out as in 1, which
 // is still read. 3: gait models may keep the roles their data description named (the skeleton's
-// "rig"); laid out as 2. 4: gait models may have a style axis ("styles"); laid out as 2.
+// "rig"); laid out as 2. 4: gait models may have a style axis ("styles") and a learned turn (config
+// features.turn_input); laid out as 2.
 // A writer gives the lowest version that describes its contents.
 inline constexpr std::uint32_t kModelFormatVersion = 4;
 

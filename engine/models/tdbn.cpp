@@ -64,6 +64,9 @@ Result<Tdbn> tdbn_train(const TdbnTrainingData& data, const TdbnConfig& cfg, Var
         if (s.frames.rows() != nf) return Error{"training sequence has the wrong feature count"};
         if (s.control.size() != controls || controls < 1)
             return Error{"training sequences disagree on their control channels"};
+        if (s.control_frames.size() &&
+            (s.control_frames.rows() != controls || s.control_frames.cols() != s.frames.cols()))
+            return Error{"training sequence has per-frame controls of the wrong shape"};
     }
     auto part_label = [&](int p) {
         return p < static_cast<int>(part_names.size()) ? part_names[p]
@@ -195,7 +198,8 @@ Result<Tdbn> tdbn_train(const TdbnTrainingData& data, const TdbnConfig& cfg, Var
     // Layer 2 on the hidden probabilities at the feature temperature.
     std::vector<LabelledSequence> top_seqs;
     for (const auto& s : data.sequences)
-        top_seqs.push_back({tdbn_encode(model, s.frames, cfg.feature_temperature), s.control});
+        top_seqs.push_back(
+            {tdbn_encode(model, s.frames, cfg.feature_temperature), s.control, s.control_frames});
     Rng rng(seed, kTopLayerStream);
     model.top = top_layer_create(cfg.top_mode, model.hidden_count(), cfg.history, cfg.frame_step,
                                  cfg.label_units, static_cast<int>(controls), cfg.free_hidden,

@@ -202,7 +202,7 @@ void window_fill(const std::vector<LabelledSequence>& seqs, int history, int ste
         for (int h = 0; h < history; ++h) out.x.block(h * nv, k, nv, 1) = f.col(t + h * step);
         out.v.col(k) = f.col(t + history * step);
         out.start.col(k) = f.col(t + (history - 1) * step);
-        out.controls.row(k) = seqs[s].control.transpose();
+        out.controls.row(k) = seqs[s].control_at(t + history * step).transpose();
     }
 }
 
@@ -439,7 +439,7 @@ void fill_rows(const std::vector<LabelledSequence>& seqs, int history, int step,
         const Mat& f = seqs[s].frames;
         for (int h = 0; h < history; ++h) x.block(h * nv, k, nv, 1) = f.col(t + h * step);
         v.col(k) = f.col(t + history * step).segment(row, rows);
-        u.row(k) = seqs[s].control.transpose();
+        u.row(k) = seqs[s].control_at(t + history * step).transpose();
     }
 }
 

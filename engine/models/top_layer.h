@@ -28,6 +28,16 @@ namespace tdbn {
 struct LabelledSequence {
     Mat frames;
     Vec control;
+    // Controls that change frame by frame (control_channels x frames, e.g. a turn rate read from
+    // the data); empty: `control` for every frame. A window takes the controls of the frame it
+    // predicts.
+    Mat control_frames;
+
+    // The controls of the window that predicts frame `t`.
+    Eigen::Ref<const Vec> control_at(int t) const {
+        if (control_frames.size()) return control_frames.col(t);
+        return control;
+    }
 };
 
 enum class TopLayerMode { kClamped, kFree };

@@ -124,6 +124,7 @@ void Locomotion::reset(std::span<const double> first) {
 // Moves the steering offset towards the target at the turn rate of the current speed. Returns
 // the angle turned this step.
 double Locomotion::steer(double dt) {
+    if (!options_.edit_turn) return 0;
     const double walk = options_.walk_speed_m_s, run = options_.run_speed_m_s;
     const double t = std::clamp((speed_ - walk) / std::max(run - walk, 1e-6), 0.0, 1.0);
     const double rate =

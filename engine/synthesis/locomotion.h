@@ -27,7 +27,8 @@
 // Steering. A target heading (degrees, world, about +y) that the travel direction approaches
 //   at a bounded turn rate (turn_rate_walk at walking speed, turn_rate_run at running speed,
 //   between them in proportion); the body turns about its planted foot, so the feet stay put.
-//   Turning is edited, not learned: the training clips go straight.
+//   This turning is edited, not learned. A model with a learned turn (GaitCommand::turn_rate)
+//   turns itself; with edit_turn off its heading is left as it generates it.
 // Deterministic; a step allocates nothing.
 
 #include <array>
@@ -57,7 +58,8 @@ struct LocomotionOptions {
     double swing_speed_m_s = 0.6;      // or when the toe swings forward faster than this
     double swing_clearance_m = 0.035;  // a swinging foot stays this far above the floor
     int release_steps = 4;             // steps over which a released foot returns to its pose
-    double turn_rate_walk = 90, turn_rate_run = 60;    // degrees per second
+    double turn_rate_walk = 90, turn_rate_run = 60;  // degrees per second
+    bool edit_turn = true;  // false: the model's own heading alone (a learned turn), no steering
     double walk_speed_m_s = 1.3, run_speed_m_s = 3.0;  // speeds at which those turn rates apply
 };
 

@@ -33,6 +33,22 @@ Result<ScriptGeneration> script_generate(const GaitModel& m, const ScriptGenerat
     if (!script) return Error{"--commands: " + script.error().message};
     ScriptGeneration out;
     out.commands = command_sequence(script.value(), o.steps);
+    if (!o.turns.empty()) {
+        if (!m.config.turn_input)
+            return Error{
+                "--turn: this model has no learned turn (train it with "
+                "features.turn_input); steer it with --heading"};
+        auto turns = heading_script_parse(o.turns);
+        if (!turns) return Error{"--turn: " + turns.error().message};
+        for (const HeadingChange& t : turns.value())
+            if (!(std::fabs(t.degrees) <= kMaxTurnRate))
+                return Error{"--turn: " + std::to_string(t.degrees) +
+                             " degrees per second at step " + std::to_string(t.step) +
+                             " is beyond +-360"};
+        const std::vector<double> rate = heading_sequence(turns.value(), o.steps);
+        for (int s = 0; s < o.steps; ++s)
+            out.commands[static_cast<std::size_t>(s)].turn_rate = rate[static_cast<std::size_t>(s)];
+    }
     auto heading_script = heading_script_parse(o.headings);
     if (!heading_script) return Error{"--heading: " + heading_script.error().message};
     LocomotionOptions& walk = out.locomotion;
@@ -40,6 +56,7 @@ Result<ScriptGeneration> script_generate(const GaitModel& m, const ScriptGenerat
     if (!o.travel.empty() && !travel_mode_parse(o.travel, walk.travel))
         return Error{"--travel: unknown mode '" + o.travel + "' (feet, model or none)"};
     walk.foot_ik = o.foot_ik;
+    walk.edit_turn = o.turns.empty();
     Motion generated = generate_motion(m, out.commands);
     if (const std::string bad = first_non_finite(m.skeleton, generated); !bad.empty())
         return Error{model_name + ": the model generates a value that is not finite (" + bad +

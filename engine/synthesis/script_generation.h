@@ -11,11 +11,18 @@
 
 namespace tdbn {
 
+// The largest turn rate a script may ask, degrees per second.
+inline constexpr double kMaxTurnRate = 360;
+
 struct ScriptGenerationOptions {
     std::string commands;          // empty: the model's first gait, the second from step 100,
                                    // the first again from step 200
     std::string headings = "0@0";  // heading script (synthesis/heading_script.h)
-    std::string travel;            // "feet", "model", "none"; empty: travel_mode_default
+    // Turn-rate script of a model with a learned turn: degrees per second from a step, e.g.
+    // "0@0,45@100" (the syntax of a heading script; |rate| <= kMaxTurnRate). Given, the model
+    // turns itself and the heading script is not used; empty: no turn asked (0).
+    std::string turns;
+    std::string travel;  // "feet", "model", "none"; empty: travel_mode_default
     bool foot_ik = true;
     int steps = 300;
 };

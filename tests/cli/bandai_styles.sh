@@ -64,5 +64,7 @@ refused "for the gaits walk and run and the styles tired" \
     --style tired --style sleepy --out "$tmp/x.tdbn"
 refused "unknown gait or style 'tired'" \
     "$tdbn" generate --model "$tmp/m.tdbn" --commands walk+tired@0 --out "$tmp/x.bvh"
+refused "--turn: this model has no learned turn" \
+    "$tdbn" generate --model "$tmp/m.tdbn" --turn 30@0 --out "$tmp/x.bvh"
 [ -e "$tmp/x.tdbn" ] || [ -e "$tmp/x.bvh" ] && fail "a refused command wrote its output"
 echo "bandai_styles: passed"

@@ -9,6 +9,7 @@
 #include <fstream>
 
 #include "analysis/gait_analysis.h"
+#include "evaluation/turn_response.h"
 #include "gait/clip_labels.h"
 #include "gait/gait_training.h"
 #include "metrics/gait_cycles.h"
@@ -281,4 +282,83 @@ TEST_CASE("two gaits in two styles: each style generated on command and recognis
             CHECK(a.style_posterior.rows() == 2);
             CHECK(a.style_shares()[static_cast<std::size_t>(k)] == doctest::Approx(style_right));
         }
+}
+
+namespace {
+
+// A clip of `shape` that walks forward and turns at `rate(t)` degrees per second (t in seconds):
+// the root's yaw grows by the rate, the root travels along its heading.
+template <class Rate>
+Motion turning_clip(const Skeleton& s, const GaitShape& shape, int frames, std::uint64_t seed,
+                    Rate rate) {
+    Motion m = synthetic_clip(s, shape, frames, 0.3, seed);
+    const int ry = s.find_channel("root.RY"), tx = s.find_channel("root.TX"),
+              tz = s.find_channel("root.TZ");
+    double yaw = 0, x = 0, z = 0;
+    const double dt = 1.0 / m.fps, speed = 20.0;  // skeleton units per second
+    for (int f = 0; f < frames; ++f) {
+        yaw += rate(f * dt) * dt;
+        const double h = yaw * tdbn::test::kPi / 180;
+        x += speed * std::sin(h) * dt, z += speed * std::cos(h) * dt;
+        m.values(ry, f) += yaw;
+        m.values(tx, f) = x, m.values(tz, f) = z;
+    }
+    return m;
+}
+
+}  // namespace
+
+TEST_CASE(
+    "a learned turn: a synthetic data set turning at known rates, steered by the turn input") {
+    const Skeleton s = synthetic_body();
+    StyledSet data = styled_set(s);
+    GaitConfig& c = data.config;
+    c.data.styles.clear();
+    c.data.labels.clear();
+    c.root_motion = true;
+    c.turn_input = true;
+    REQUIRE(gait_config_validate(c, "test").ok());
+    TrainingSet& set = data.set;
+    set.styles = {};
+    set.clips = {};
+    // Each gait: straight, turning left and right at 40 degrees per second, and a clip that goes
+    // straight for 3 s and then turns (so a clip teaches both, frame by frame).
+    const auto add = [&](int g, std::uint64_t seed, auto rate) {
+        set.clips.motions.push_back(turning_clip(s, kCalm[g], 1200, seed, rate));
+        set.clips.files.push_back("turn_" + std::to_string(seed) + ".amc");
+        set.clips.sha256.push_back("synthetic");
+        set.clips.gait.push_back(g);
+    };
+    for (int g = 0; g < 2; ++g) {
+        const std::uint64_t base = 10 * static_cast<std::uint64_t>(g);
+        add(g, base + 1, [](double) { return 0.0; });
+        add(g, base + 2, [](double) { return 40.0; });
+        add(g, base + 3, [](double) { return -40.0; });
+        add(g, base + 4, [](double t) { return t < 3 ? 0.0 : 40.0; });
+        add(g, base + 5, [](double t) { return t < 3 ? 0.0 : -40.0; });
+    }
+    set.seed_clip = set.clips.motions[0];
+    auto model = gait_train(set, c, Variant::kOriginal, 1, 2, nullptr, nullptr);
+    REQUIRE_MESSAGE(model.ok(), (model.ok() ? "" : model.error().message));
+    const GaitModel& m = model.value();
+    CHECK(m.network.top.control_channels == 2);  // one gait channel, the turn
+    CHECK(gait_model_to_file(m).version == 4);
+
+    // The data's turns, as the model reads them, and its answer to being asked them.
+    const TurnRange range = turn_range(m, set.clips.of_gait(0));
+    CHECK(range.p05 == doctest::Approx(-40).epsilon(0.1));
+    CHECK(range.p95 == doctest::Approx(40).epsilon(0.1));
+    for (int g = 0; g < 2; ++g) {
+        auto trials = turn_response(m, GaitCommand::single(g), {-40, -20, 0, 20, 40}, 120, 400);
+        REQUIRE(trials.ok());
+        const std::vector<TurnTrial>& t = trials.value();
+        std::printf("%s asked -40, -20, 0, 20, 40 deg/s turns %.1f, %.1f, %.1f, %.1f, %.1f\n",
+                    kCalm[g].name, t[0].achieved, t[1].achieved, t[2].achieved, t[3].achieved,
+                    t[4].achieved);
+        // The answer rises with the command, step by step, across the data's range. (It does
+        // not yet follow it: the history, which holds the heading rate of the steps before,
+        // outweighs the input, so the rates asked are not met; docs/styles_and_turns.md.)
+        for (std::size_t k = 1; k < t.size(); ++k) CHECK(t[k].achieved > t[k - 1].achieved);
+        CHECK(t.back().achieved - t.front().achieved > 10);
+    }
 }

@@ -161,8 +161,9 @@ TEST_CASE(
     TdbnTrainingData data;
     data.part_sizes = {9, 5, 5};
     for (int s = 0; s < 2; ++s)
-        data.sequences.push_back(
-            {random_mat(19, 150 + 40 * s, 1.0, data_rng), Vec::Constant(1, static_cast<Real>(s))});
+        data.sequences.push_back({random_mat(19, 150 + 40 * s, 1.0, data_rng),
+                                  Vec::Constant(1, static_cast<Real>(s)),
+                                  {}});
     TdbnConfig cfg;
     cfg.hidden_per_part = 8;
     cfg.layer1 = short_schedule(5, 0);

@@ -1,0 +1,32 @@
+#pragma once
+// How a model with a learned turn (GaitCommand::turn_rate) answers the turn it is asked, against
+// the turns its data makes. The achieved rate is read from the generator's own root: its heading
+// (features/root_motion.h) over the settled steps, so no steering or foot planting is involved.
+
+#include <vector>
+
+#include "gait/gait_model.h"
+#include "mocap/motion.h"
+
+namespace tdbn {
+
+struct TurnTrial {
+    double commanded = 0;  // degrees per second
+    double achieved = 0;   // mean heading rate over the settled steps, degrees per second
+    double speed = 0;      // mean ground speed of the root over them, metres per second
+};
+
+// The range of turns `clips` make (at the model's rate and skeleton): quantiles of their heading
+// rate smoothed as the model's turn input is (kTurnSmoothingSeconds), degrees per second.
+struct TurnRange {
+    double p05 = 0, p50 = 0, p95 = 0, largest = 0;  // largest: of |rate|
+};
+TurnRange turn_range(const GaitModel& model, const std::vector<Motion>& clips);
+
+// Runs the model under `command` with each turn rate in `rates` for `settle + steps` steps and
+// measures the last `steps`. Needs root motion (fails otherwise).
+Result<std::vector<TurnTrial>> turn_response(const GaitModel& model, GaitCommand command,
+                                             const std::vector<double>& rates, int settle,
+                                             int steps);
+
+}  // namespace tdbn
