@@ -50,11 +50,7 @@ StyledSet styled_set(const Skeleton& s) {
     c.data.styles = {"calm", "big"};
     c.data.labels = "{gait}_{style}_*.amc";
     c.data.seed_clip.clear();
-    c.parts = {{"trunk", {"root", "lowerback", "lowerneck"}},
-               {"right_arm", {"rhumerus", "rradius"}},
-               {"left_arm", {"lhumerus", "lradius"}},
-               {"right_leg", {"rfemur", "rtibia", "rfoot"}},
-               {"left_leg", {"lfemur", "ltibia", "lfoot"}}};
+    c.parts = tdbn::test::synthetic_parts();
     TrainingSet& set = out.set;
     set.skeleton = s;
     set.gaits = c.data.vocabulary();

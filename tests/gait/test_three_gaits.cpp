@@ -35,11 +35,7 @@ GaitConfig three_gait_config() {
         c.data.gaits.push_back(
             {g.name, {std::string(g.name) + "_a.amc", std::string(g.name) + "_b.amc"}, {}});
     c.data.seed_clip.clear();
-    c.parts = {{"trunk", {"root", "lowerback", "lowerneck"}},
-               {"right_arm", {"rhumerus", "rradius"}},
-               {"left_arm", {"lhumerus", "lradius"}},
-               {"right_leg", {"rfemur", "rtibia", "rfoot"}},
-               {"left_leg", {"lfemur", "ltibia", "lfoot"}}};
+    c.parts = tdbn::test::synthetic_parts();
     return c;
 }
 

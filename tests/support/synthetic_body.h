@@ -8,6 +8,7 @@
 #include <string>
 
 #include "core/random.h"
+#include "features/pose_features.h"
 #include "mocap/motion.h"
 #include "mocap/skeleton.h"
 
@@ -108,6 +109,15 @@ inline Motion synthetic_clip(const Skeleton& s, const GaitShape& g, int frames, 
         }
     }
     return m;
+}
+
+// The five body parts of the reference model on the synthetic body.
+inline std::vector<BodyPart> synthetic_parts() {
+    return {{"trunk", {"root", "lowerback", "lowerneck"}},
+            {"right_arm", {"rhumerus", "rradius"}},
+            {"left_arm", {"lhumerus", "lradius"}},
+            {"right_leg", {"rfemur", "rtibia", "rfoot"}},
+            {"left_leg", {"lfemur", "ltibia", "lfoot"}}};
 }
 
 }  // namespace tdbn::test
