@@ -32,9 +32,9 @@ std::string name_group(const GaitVocabulary& names) {
 }
 
 // The glob as a regular expression whose groups are the placeholders, in order; `order` gets
-// 'g' or 's' for each group.
-std::regex pattern_regex(const std::string& pattern, const GaitVocabulary& gaits,
-                         const GaitVocabulary& styles, std::string& order) {
+// 'g' or 's' for each group. Nothing when the glob is not one (a class such as [z-a]).
+std::optional<std::regex> pattern_regex(const std::string& pattern, const GaitVocabulary& gaits,
+                                        const GaitVocabulary& styles, std::string& order) {
     std::string re;
     for (std::size_t i = 0; i < pattern.size(); ++i) {
         const char c = pattern[i];
@@ -46,19 +46,25 @@ std::regex pattern_regex(const std::string& pattern, const GaitVocabulary& gaits
             re += "[^/]*";
         } else if (c == '?') {
             re += "[^/]";
-        } else if (c == '[' && pattern.find(']', i + 1) != std::string::npos) {
-            const std::size_t end = pattern.find(']', i + 2);
+        } else if (c == '[' && i + 2 < pattern.size() &&
+                   pattern.find(']', i + 2) != std::string::npos) {
+            const std::size_t end = pattern.find(']', i + 2);  // a ']' first is in the class
             std::string set = pattern.substr(i + 1, end - i - 1);
             if (!set.empty() && set[0] == '!') set[0] = '^';
             re += "[";
-            for (char s : set) re += s == '\\' ? std::string("\\\\") : std::string(1, s);
+            for (char s : set)
+                re += s == '\\' || s == ']' ? std::string("\\") + s : std::string(1, s);
             re += "]";
             i = end;
         } else {
             re += regex_escaped(c);
         }
     }
-    return std::regex(re);
+    try {
+        return std::regex(re);
+    } catch (const std::regex_error&) {
+        return std::nullopt;
+    }
 }
 
 // The files of the pattern's folder (relative to `dir`, as the configuration names them).
@@ -93,6 +99,10 @@ Result<std::vector<LabelledFile>> labelled_files(const std::string& dir, const s
                                                  const GaitVocabulary& gaits,
                                                  const GaitVocabulary& styles,
                                                  const std::string& key) {
+    std::string order;
+    if (!pattern_regex(pattern, gaits, styles, order))
+        return Error{"label pattern " + quote_token(pattern) + " is not a valid glob (" + key +
+                     ")"};
     auto files = folder_files(dir, pattern, key);
     if (!files) return files.error();
     std::vector<LabelledFile> out;
@@ -117,9 +127,9 @@ std::vector<std::string> sorted_names(const std::vector<LabelledFile>& files, bo
 std::optional<ClipLabel> clip_label(const std::string& pattern, const std::string& file,
                                     const GaitVocabulary& gaits, const GaitVocabulary& styles) {
     std::string order;
-    const std::regex re = pattern_regex(pattern, gaits, styles, order);
+    const std::optional<std::regex> re = pattern_regex(pattern, gaits, styles, order);
     std::smatch m;
-    if (!std::regex_match(file, m, re)) return std::nullopt;
+    if (!re || !std::regex_match(file, m, *re)) return std::nullopt;
     ClipLabel label;
     for (std::size_t k = 0; k < order.size(); ++k)
         (order[k] == 'g' ? label.gait : label.style) = m[k + 1].str();

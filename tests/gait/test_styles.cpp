@@ -118,6 +118,11 @@ TEST_CASE("a label pattern reads the gait and the style from a file name") {
     CHECK(classed->gait == "run");
     CHECK(classed->style.empty());
     CHECK_FALSE(clip_label("sub/{gait}-[0-9][0-9].amc", "sub/run-7a.amc", none, none));
+    // Brackets that make no class are characters; a class that is no class matches nothing.
+    REQUIRE(clip_label("{gait}[].amc", "run[].amc", none, none).has_value());
+    CHECK(clip_label("{gait}[].amc", "run[].amc", none, none)->gait == "run");
+    CHECK(clip_label("{gait}_[]a].amc", "run_].amc", none, none)->gait == "run");
+    CHECK_FALSE(clip_label("{gait}_[z-a].amc", "run_b.amc", none, none));
 }
 
 TEST_CASE("labels read gaits, styles, training and held-out clips from a data folder") {
@@ -160,6 +165,12 @@ TEST_CASE("labels read gaits, styles, training and held-out clips from a data fo
     REQUIRE_FALSE(st.ok());
     CHECK(st.error().message.find("t_{gait}_*.bvh") != std::string::npos);
     CHECK(st.error().message.find("--labels") != std::string::npos);
+    DataConfig broken;
+    broken.gaits.clear();
+    broken.labels = "s_{gait}_[z-a]*.bvh";
+    auto invalid = data_labels_expand(dir, broken);
+    REQUIRE_FALSE(invalid.ok());
+    CHECK(invalid.error().message.find("is not a valid glob") != std::string::npos);
     DataConfig missing;
     missing.gaits = {{"walk", {}, {}}, {"hop", {}, {}}};
     missing.labels = "s_{gait}_{style}_*.bvh";
