@@ -2,8 +2,9 @@
 # Set-up, build, and the main job: with a display, tdbn-viewer with the bundled models; without
 # one, the headless demo: the viewer renders offscreen (OSMesa) the four bundled variants walking,
 # running and walking again (300 steps at 40 Hz) as PNG frames (and an MP4 when ffmpeg is
-# installed), plus the transition contact sheet, and the command line writes the same motion as
-# BVH (opens in Blender), AMC and CSV. Everything goes under results/demo/.
+# installed), plus the transition contact sheet, the same for the bundled model of gaits and styles
+# (walk normal, walk exhausted, run active), and the command line writes the motion as BVH (opens
+# in Blender), AMC and CSV. Everything goes under results/demo/.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -25,6 +26,13 @@ if [ -x build/viewer/tdbn-viewer ]; then
         --size 1280x720 --out "$out/frames" --force
     ./build/viewer/tdbn-viewer --contact-sheet "$out/contact_sheet.png" --force
     echo "headless frames: $out/frames/frame_00000.png .. frame_00299.png; contact sheet: $out/contact_sheet.png"
+    # The bundled model of gaits and styles (Bandai Namco dataset-2): walk normal, walk exhausted,
+    # run active.
+    styles=(--model assets/models/bandai_styles.tdbn --commands "walk+normal@0,walk+exhausted@100,run+active@200")
+    ./build/viewer/tdbn-viewer --headless --ui "${styles[@]}" --frames 300 --size 1280x720 \
+        --out "$out/styles_frames" --force
+    ./build/viewer/tdbn-viewer --contact-sheet "$out/styles_contact_sheet.png" "${styles[@]}" --force
+    echo "gaits and styles: $out/styles_frames/; contact sheet: $out/styles_contact_sheet.png"
 fi
 ./build/cli/tdbn generate --model assets/models/original.tdbn --commands "walk@0,run@100,walk@200" \
     --steps 300 --out "$out/walk_run_walk.bvh" --amc "$out/walk_run_walk.amc" --csv "$out/walk_run_walk.csv" --force

@@ -106,6 +106,7 @@ file(GLOB TDBN_TEST_GAIT CONFIGURE_DEPENDS gait/*.cpp)
 # Trains a full model on the reference schedule: Release pass only.
 if(NOT TDBN_SANITIZE)
   tdbn_add_test(test_gait ${TDBN_TEST_GAIT})
+  target_compile_definitions(test_gait PRIVATE TDBN_BANDAI_DIR_DEFAULT="${TDBN_BANDAI_DIR}")
   set_tests_properties(test_gait PROPERTIES LABELS "slow;no-sanitizer")
 endif()
 add_test(NAME data_description COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/data_description.sh $<TARGET_FILE:tdbn> ${CMAKE_CURRENT_SOURCE_DIR}/fixtures ${TDBN_CMU_DIR})

@@ -4,11 +4,14 @@
 // to move in each style on command and told apart, gait and style, by the analysis.
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 
 #include "analysis/gait_analysis.h"
+#include "core/sha256.h"
 #include "evaluation/turn_response.h"
 #include "gait/clip_labels.h"
 #include "gait/gait_training.h"
@@ -367,5 +370,39 @@ TEST_CASE(
         // outweighs the input, so the rates asked are not met; docs/styles_and_turns.md.)
         for (std::size_t k = 1; k < t.size(); ++k) CHECK(t[k].achieved > t[k - 1].achieved);
         CHECK(t.back().achieved - t.front().achieved > 10);
+    }
+}
+
+TEST_CASE("the bundled model of gaits and styles is the one configs/bandai-styles.json trains") {
+    auto loaded =
+        gait_model_load(std::string(TDBN_SOURCE_DIR) + "/assets/models/bandai_styles.tdbn");
+    REQUIRE_MESSAGE(loaded.ok(), (loaded.ok() ? "" : loaded.error().message));
+    const GaitModel& m = loaded.value();
+    CHECK(m.gaits.names == std::vector<std::string>{"walk", "run"});
+    CHECK(m.styles.names == std::vector<std::string>{"normal", "active", "exhausted", "youthful"});
+    CHECK(m.seed == 1);
+    CHECK(m.provenance.at("threads") == 2);
+    // Its configuration is the repository's, key for key.
+    auto config = gait_config_load(std::string(TDBN_SOURCE_DIR) + "/configs/bandai-styles.json");
+    REQUIRE(config.ok());
+    CHECK(gait_config_to_json(m.config)["layer1"] == gait_config_to_json(config.value())["layer1"]);
+    CHECK(gait_config_to_json(m.config)["layer2"] == gait_config_to_json(config.value())["layer2"]);
+    CHECK(m.config.data.labels == config.value().data.labels);
+    CHECK(m.config.turn_input);
+    // Trained on the data as it is: every file it names has the bytes it recorded (when the data
+    // is here), and none of the held-out clips is among them.
+    const nlohmann::json& files = m.provenance.at("training_files");
+    CHECK(files.size() == 574);
+    const char* env = std::getenv("TDBN_BANDAI_DIR");
+    const std::string dir = std::string(env ? env : TDBN_BANDAI_DIR_DEFAULT) + "/dataset-2";
+    if (!std::filesystem::exists(dir + "/dataset-2_walk_normal_001.bvh")) return;
+    for (const nlohmann::json& f : files) {
+        const std::string name = f.at("file").get<std::string>();
+        std::ifstream in(dir + "/" + name, std::ios::binary);
+        const std::string bytes((std::istreambuf_iterator<char>(in)), {});
+        CAPTURE(name);
+        CHECK(sha256_hex(bytes) == f.at("sha256").get<std::string>());
+        for (const GaitClips& g : config.value().data.gaits)
+            CHECK(std::find(g.held_out.begin(), g.held_out.end(), name) == g.held_out.end());
     }
 }
