@@ -249,7 +249,8 @@ Result<Context> context_build(const TrainingSet& set, const ClipSet& held_out,
     return ctx;
 }
 
-// The bifurcation tests, both ways, and a switch to every further gait and back.
+// The bifurcation tests, both ways, and a switch between every further pair of gaits, each way
+// (every ordered pair of gaits is measured once).
 void measure_transitions(RunResult& r, const GaitModel& model, const Context& ctx) {
     const Skeleton& skel = *ctx.skeleton;
     const std::string a = ctx.gaits.names[0], b = ctx.gaits.names[1];
@@ -269,14 +270,20 @@ void measure_transitions(RunResult& r, const GaitModel& model, const Context& ct
     add(a + "-" + b + "-" + a, forward, 1, 0, kSecondSwitch);
     add(b + "-" + a + "-" + b, backward, 1, 0, kFirstSwitch);
     add(b + "-" + a + "-" + b, backward, 0, 1, kSecondSwitch);
-    for (int g = 2; g < ctx.gaits.count(); ++g) {
-        const std::string test = a + "-" + ctx.gaits.names[static_cast<std::size_t>(g)] + "-" + a;
-        const auto labels = gait_recognise(
-            ctx.recogniser,
-            generate_motion(model, switch_script(kTestSteps, 0, g, kFirstSwitch, kSecondSwitch)));
-        add(test, labels, 0, g, kFirstSwitch);
-        add(test, labels, g, 0, kSecondSwitch);
-    }
+    // Every further pair, each way: g-h-g for g < h (the first two gaits' pair is done above).
+    const auto& names = ctx.gaits.names;
+    for (int g = 0; g < ctx.gaits.count(); ++g)
+        for (int h = g + 1; h < ctx.gaits.count(); ++h) {
+            if (g == 0 && h == 1) continue;
+            const std::string test = names[static_cast<std::size_t>(g)] + "-" +
+                                     names[static_cast<std::size_t>(h)] + "-" +
+                                     names[static_cast<std::size_t>(g)];
+            const auto labels = gait_recognise(
+                ctx.recogniser, generate_motion(model, switch_script(kTestSteps, g, h, kFirstSwitch,
+                                                                     kSecondSwitch)));
+            add(test, labels, g, h, kFirstSwitch);
+            add(test, labels, h, g, kSecondSwitch);
+        }
 }
 
 // In place: stability under commands cycling through every gait, foot skating against the data

@@ -2,8 +2,8 @@
 // The paper's evaluation (method.md section 8) on any described data set, over several seeds.
 // For every variant and seed a model is trained in a child process (so its peak memory is its
 // own), then generated from: the bifurcation test between the first two gaits both ways (the
-// paper's walk-run-walk and run-walk-run), a switch from the first gait to each other gait and
-// back, the long stability run cycling through every gait, foot skating, and the one-step
+// paper's walk-run-walk and run-walk-run), a switch between every further pair of gaits and
+// back (so every ordered pair of gaits is a transition), the long stability run cycling through every gait, foot skating, and the one-step
 // prediction error and the model's own recognition of the held-out clips (when the data names
 // any), and the longest hesitation of a leg in the stability run. With `root_motion`, the
 // original variant is trained again with root-motion channels (the extension), per seed.
