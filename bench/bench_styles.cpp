@@ -1,0 +1,92 @@
+// Benchmark of a model of gaits and styles (issue 24): for every gait and style, the stride period
+// and the path speed of the generated motion (400 steps under that command alone, the first 100
+// left out, placed by the model's default travel) against the training clips of that cell. Path
+// speed: the root's horizontal distance along its path per second (turning clips count what they
+// walk). Prints JSON.
+//   ./build/bench/bench_styles MODEL.tdbn DATA_DIR
+#include <cmath>
+#include <cstdio>
+
+#include "gait/gait_training.h"
+#include "metrics/gait_cycles.h"
+#include "mocap/motion_convert.h"
+#include "mocap/rig.h"
+#include "synthesis/script_generation.h"
+
+using namespace tdbn;
+
+namespace {
+
+// Metres per second along the root's path, frames `begin` on.
+double path_speed(const Skeleton& s, const Motion& m, int begin) {
+    const int root = rig_root_joint(s);
+    int tx = -1, tz = -1;
+    for (int c = s.channel_begin(root); c < s.channel_begin(root + 1); ++c) {
+        if (s.channel(c) == Channel::kTx) tx = c;
+        if (s.channel(c) == Channel::kTz) tz = c;
+    }
+    if (tx < 0 || tz < 0 || m.frame_count() - begin < 2) return 0;
+    double path = 0;
+    for (int f = begin + 1; f < m.frame_count(); ++f)
+        path += std::hypot(m.values(tx, f) - m.values(tx, f - 1),
+                           m.values(tz, f) - m.values(tz, f - 1));
+    return path * s.metres_per_unit() * m.fps / (m.frame_count() - 1 - begin);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    if (argc < 3) {
+        std::fprintf(stderr, "usage: bench_styles MODEL.tdbn DATA_DIR\n");
+        return 1;
+    }
+    auto model = gait_model_load(argv[1]);
+    if (!model) return std::fprintf(stderr, "bench_styles: %s\n", model.error().message.c_str()), 1;
+    const GaitModel& m = model.value();
+    auto set = training_set_load(argv[2], m.config);
+    if (!set) return std::fprintf(stderr, "bench_styles: %s\n", set.error().message.c_str()), 1;
+    const ClipSet& clips = set.value().clips;
+    const int styles = std::max(m.styles.count(), 1);
+    std::printf("{\n  \"model\": \"%s\",\n  \"cells\": [", argv[1]);
+    int within = 0, cells = 0;
+    for (int g = 0; g < m.gaits.count(); ++g)
+        for (int k = 0; k < styles; ++k) {
+            double period = 0, speed = 0;
+            int n = 0;
+            for (int i = 0; i < clips.size(); ++i) {
+                if (clips.gait[static_cast<std::size_t>(i)] != g || clips.style_of(i) != k)
+                    continue;
+                const Motion at_rate = motion_resample(
+                    m.skeleton, clips.motions[static_cast<std::size_t>(i)], m.step_rate());
+                period += stride_period_steps(m.skeleton, at_rate);
+                speed += path_speed(m.skeleton, at_rate, 0);
+                ++n;
+            }
+            if (n == 0) continue;
+            ScriptGenerationOptions o;
+            o.commands =
+                m.gaits.names[static_cast<std::size_t>(g)] +
+                (m.styles.count() ? "+" + m.styles.names[static_cast<std::size_t>(k)] : "") + "@0";
+            o.steps = 400;
+            auto generated = script_generate(m, o, argv[1]);
+            if (!generated)
+                return std::fprintf(stderr, "bench_styles: %s\n",
+                                    generated.error().message.c_str()),
+                       1;
+            Motion tail = generated.value().motion;
+            tail.values = Eigen::MatrixXd(tail.values.rightCols(300));
+            const double gen_period = stride_period_steps(m.skeleton, tail),
+                         gen_speed = path_speed(m.skeleton, tail, 0);
+            const double pr = gen_period / (period / n), sr = gen_speed / (speed / n);
+            const bool ok = std::fabs(pr - 1) <= 0.15 && std::fabs(sr - 1) <= 0.15;
+            within += ok, ++cells;
+            std::printf(
+                "%s\n    {\"command\": \"%s\", \"clips\": %d, \"data_stride_steps\": %.1f, "
+                "\"stride_steps\": %.1f, \"stride_ratio\": %.2f, \"data_speed_m_s\": %.2f, "
+                "\"speed_m_s\": %.2f, \"speed_ratio\": %.2f, \"within_15_percent\": %s}",
+                cells > 1 ? "," : "", o.commands.c_str(), n, period / n, gen_period, pr, speed / n,
+                gen_speed, sr, ok ? "true" : "false");
+        }
+    std::printf("\n  ],\n  \"cells_within_15_percent\": %d,\n  \"cells\": %d\n}\n", within, cells);
+    return 0;
+}
