@@ -3,9 +3,10 @@
 // For every variant and seed a model is trained in a child process (so its peak memory is its
 // own), then generated from: the bifurcation test between the first two gaits both ways (the
 // paper's walk-run-walk and run-walk-run), a switch between every further pair of gaits and
-// back (so every ordered pair of gaits is a transition), the long stability run cycling through every gait, foot skating, and the one-step
-// prediction error and the model's own recognition of the held-out clips (when the data names
-// any), and the longest hesitation of a leg in the stability run. With `root_motion`, the
+// back (so every ordered pair of gaits is a transition), the long stability run cycling
+// through every gait, foot skating, and the one-step prediction error and the model's own
+// recognition of the held-out clips (when the data names any), and the longest hesitation of a
+// leg in the stability run. With `root_motion`, the
 // original variant is trained again with root-motion channels (the extension), per seed.
 // Every rule that depends on the data (recogniser window, settled strides) comes from the
 // training clips' own cadence (metrics/gait_cycles.h).

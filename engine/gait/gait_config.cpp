@@ -224,10 +224,11 @@ void check_labels(const DataConfig& d) {
     const std::string key = "config.data.labels (option --labels)";
     if (d.labels.empty()) {
         require(d.held_out_labels.empty(),
-                "config.data.held_out: label patterns need config.data.labels (option --labels)");
+                "config.data.held_out (option --held-out with {gait}): label patterns need "
+                "config.data.labels (option --labels)");
         require(d.styles.empty(),
-                "config.data.styles: a clip's style comes from its name: give config.data.labels "
-                "(option --labels) with {style}");
+                "config.data.styles (option --style): a clip's style comes from its name: give "
+                "config.data.labels (option --labels) with {style}");
         return;
     }
     require_utf8(d.labels, key);

@@ -62,6 +62,9 @@ refused "must hold {gait} once" \
 refused "for the gaits walk and run and the styles tired" \
     "$tdbn" train --data "$d" --labels 'dataset-2_{gait}_{style}_00*.bvh' --gait walk --gait run \
     --style tired --style sleepy --out "$tmp/x.tdbn"
+refused "config.data.styles (option --style): a clip's style comes from its name" \
+    "$tdbn" train --data "$d" --gait walk='dataset-2_walk_normal_00*.bvh' \
+    --gait run='dataset-2_run_normal_00*.bvh' --style normal --style exhausted --out "$tmp/x.tdbn"
 refused "unknown gait or style 'tired'" \
     "$tdbn" generate --model "$tmp/m.tdbn" --commands walk+tired@0 --out "$tmp/x.bvh"
 refused "--turn: this model has no learned turn" \
