@@ -33,7 +33,7 @@ struct WindowedViewer {
     std::string error;
     bool ok = false;
 
-    WindowedViewer() {
+    explicit WindowedViewer(std::vector<std::string> models = {}) {
         ok = window.open(kWidth, kHeight, "tdbn-viewer key test", true, error) &&
              tdbn::gl::gl_load(&Window::proc_address).empty();
         if (!ok) return;
@@ -42,6 +42,7 @@ struct WindowedViewer {
         ui_gl_init();
         ViewerOptions o;
         o.frames = 100000;  // one model step a frame
+        o.models = std::move(models);
         ok = app.init(o, error);
         last = window.time();
     }
@@ -176,4 +177,25 @@ TEST_CASE(
     REQUIRE(x11_send_tap(v.window.handle(), "Right"));
     v.step();
     CHECK(v.app.state().heading == doctest::Approx(0.0).epsilon(0.01));
+}
+
+TEST_CASE("Shift and a digit choose a style and keep the gait; a gait key keeps the style") {
+    WindowedViewer v({std::string(TDBN_SOURCE_DIR) + "/assets/models/bandai_styles.tdbn"});
+    REQUIRE_MESSAGE(v.ok, v.error);
+    for (int k = 0; k < 5; ++k) v.step();
+    REQUIRE(v.app.view().styles.size() == 4);
+    CHECK(v.app.state().command_target == GaitCommand::single(0, 0));
+    REQUIRE(x11_send_tap(v.window.handle(), "3", true));  // Shift+3: the third style
+    v.step();
+    CHECK(v.app.state().command_target == GaitCommand::single(0, 2));
+    REQUIRE(x11_send_tap(v.window.handle(), "2"));  // 2: the second gait, the style kept
+    v.step();
+    CHECK(v.app.state().command_target == GaitCommand::single(1, 2));
+    REQUIRE(x11_send_tap(v.window.handle(), "1", true));
+    v.step();
+    CHECK(v.app.state().command_target == GaitCommand::single(1, 0));
+    // A style number the model does not have changes nothing.
+    REQUIRE(x11_send_tap(v.window.handle(), "9", true));
+    v.step();
+    CHECK(v.app.state().command_target == GaitCommand::single(1, 0));
 }

@@ -5,7 +5,7 @@
 // From glfw3native.h, which would also want the Xrandr headers.
 extern "C" ::Window glfwGetX11Window(GLFWwindow* window);
 
-bool x11_send_tap(GLFWwindow* window, const char* keysym) {
+bool x11_send_tap(GLFWwindow* window, const char* keysym, bool shift) {
     Display* display = XOpenDisplay(nullptr);  // a connection of its own, like another client's
     if (!display) return false;
     static Time time = 1000;
@@ -18,6 +18,7 @@ bool x11_send_tap(GLFWwindow* window, const char* keysym) {
     e.x = e.y = e.x_root = e.y_root = 10;
     e.keycode = XKeysymToKeycode(display, XStringToKeysym(keysym));
     e.same_screen = True;
+    e.state = shift ? ShiftMask : 0;
     e.type = KeyPress;
     e.time = time++;
     bool ok = XSendEvent(display, target, True, KeyPressMask, reinterpret_cast<XEvent*>(&e)) != 0;

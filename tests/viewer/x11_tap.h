@@ -6,5 +6,6 @@
 struct GLFWwindow;
 
 // Sends a press and then a release of the key named `keysym` (X's names: "w", "r", "space") to
-// the window, and waits until the X server has queued both for it. False without a display.
-bool x11_send_tap(GLFWwindow* window, const char* keysym);
+// the window, with Shift held when `shift`, and waits until the X server has queued both for it.
+// False without a display.
+bool x11_send_tap(GLFWwindow* window, const char* keysym, bool shift = false);
