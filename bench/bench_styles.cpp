@@ -7,10 +7,10 @@
 #include <cmath>
 #include <cstdio>
 
+#include "features/root_motion.h"
 #include "gait/gait_training.h"
 #include "metrics/gait_cycles.h"
 #include "mocap/motion_convert.h"
-#include "mocap/rig.h"
 #include "synthesis/script_generation.h"
 
 using namespace tdbn;
@@ -19,13 +19,9 @@ namespace {
 
 // Metres per second along the root's path, frames `begin` on.
 double path_speed(const Skeleton& s, const Motion& m, int begin) {
-    const int root = rig_root_joint(s);
-    int tx = -1, tz = -1;
-    for (int c = s.channel_begin(root); c < s.channel_begin(root + 1); ++c) {
-        if (s.channel(c) == Channel::kTx) tx = c;
-        if (s.channel(c) == Channel::kTz) tz = c;
-    }
-    if (tx < 0 || tz < 0 || m.frame_count() - begin < 2) return 0;
+    auto root = root_channels_find(s);
+    if (!root || m.frame_count() - begin < 2) return 0;
+    const int tx = root.value().tx, tz = root.value().tz;
     double path = 0;
     for (int f = begin + 1; f < m.frame_count(); ++f)
         path += std::hypot(m.values(tx, f) - m.values(tx, f - 1),

@@ -8,14 +8,13 @@ Result<double> heldout_prediction_error(const GaitModel& model, const std::vecto
     std::vector<LabelledSequence> seqs;
     Vec controls(model.control_count());
     for (std::size_t i = 0; i < motions.size(); ++i) {
-        const Mat z =
-            model.normaliser.encode(features_from_motion(model.layout, motions[i])).cast<Real>();
+        const Eigen::MatrixXd raw = features_from_motion(model.layout, motions[i]);
+        const Mat z = model.normaliser.encode(raw).cast<Real>();
         const GaitCommand command =
             GaitCommand::single(gaits[i], i < styles.size() ? styles[i] : 0);
         model.command_controls(command, controls);
-        seqs.push_back(
-            {tdbn_encode(model.network, z, model.network.feature_temperature), controls,
-             model.clip_controls(command, features_from_motion(model.layout, motions[i]))});
+        seqs.push_back({tdbn_encode(model.network, z, model.network.feature_temperature), controls,
+                        model.clip_controls(command, raw)});
     }
     const TopLayer& top = model.network.top;
     const auto windows = window_all(seqs, top.history, top.frame_step);
