@@ -30,9 +30,10 @@ int main(int argc, char** argv) {
     for (int g = 0; g < m.gaits.count(); ++g) {
         const TurnRange r = turn_range(m, set.value().clips.of_gait(g));
         std::printf(
-            "%s\n    \"%s\": {\"p05\": %.1f, \"p50\": %.1f, \"p95\": %.1f, \"largest\": %.1f}",
+            "%s\n    \"%s\": {\"p05\": %.1f, \"p50\": %.1f, \"p95\": %.1f, \"largest\": %.1f, "
+            "\"turning_share\": %.3f, \"turning_skating_m_s\": %.3f}",
             g ? "," : "", m.gaits.names[static_cast<std::size_t>(g)].c_str(), r.p05, r.p50, r.p95,
-            r.largest);
+            r.largest, r.turning_share, r.turning_skating);
     }
     std::printf("\n  },\n  \"response\": [");
     const std::vector<double> rates = {-120, -90, -60, -30, 0, 30, 60, 90, 120};
@@ -48,10 +49,11 @@ int main(int argc, char** argv) {
             for (const TurnTrial& t : trials.value()) {
                 std::printf(
                     "%s\n    {\"gait\": \"%s\", \"style\": \"%s\", \"commanded\": %.0f, "
-                    "\"achieved\": %.1f, \"speed_m_s\": %.2f}",
+                    "\"achieved\": %.1f, \"wobble\": %.1f, \"speed_m_s\": %.2f, "
+                    "\"skating_m_s\": %.3f, \"placed_skating_m_s\": %.3f}",
                     first ? "" : ",", m.gaits.names[static_cast<std::size_t>(g)].c_str(),
                     m.styles.count() ? m.styles.names[static_cast<std::size_t>(k)].c_str() : "",
-                    t.commanded, t.achieved, t.speed);
+                    t.commanded, t.achieved, t.wobble, t.speed, t.skating, t.placed_skating);
                 first = false;
             }
         }

@@ -106,13 +106,18 @@ class Generator {
         if (!travel.empty() && !travel_mode_parse(travel, walk.travel))
             throw TdbnError("--travel: unknown mode '" + travel + "' (feet, model or none)");
         walk.foot_ik = foot_ik;
+        walk.edit_turn = !model_->config.turn_input;
         if (walk.travel != TravelMode::kNone || walk.foot_ik)
             locomotion_ = value_or_raise(Locomotion::create(*model_, walk));
     }
 
     // Advances one step under `command`; `heading` (degrees from the first step's facing) steers.
+    // A model with a learned turn turns by its turn input, towards the heading.
     Array step(const Command& c, std::optional<double> heading) {
-        generator_.step(c.command);
+        GaitCommand command = c.command;
+        if (model_->config.turn_input && locomotion_ && generator_.step_count() > 0)
+            command.turn_rate = locomotion_->learned_turn_rate();
+        generator_.step(command);
         const std::span<const double> in = generator_.frame();
         Array frame(static_cast<py::ssize_t>(in.size()));
         double* out = frame.mutable_data();

@@ -27,6 +27,8 @@ void GaitGenerator::reset() {
     for (int k = 0; k < m.network.top.history; ++k) history_.segment(k * nh, nh) = hidden.col(k);
     p_ = hidden.col(hidden.cols() - 1);
     steps_ = 0;
+    turn_.reset();
+    heading_rate_ = 0;
     frame_ = m.fill;
     if (m.layout.has_root_motion()) {
         // Start over the origin, facing where the last seed frame faces.
@@ -46,7 +48,13 @@ void GaitGenerator::step(const GaitCommand& command) {
     const GaitModel& m = *model_;
     const TopLayer& top = m.network.top;
     const int nh = m.network.hidden_count();
-    m.command_controls(command, controls_);
+    if (m.config.turn_input) {
+        GaitCommand fed = command;
+        fed.turn_rate = turn_.input(command.turn_rate);
+        m.command_controls(fed, controls_);
+    } else {
+        m.command_controls(command, controls_);
+    }
     top_layer_predict_into(top, history_, controls_, temperature_, scratch_, p_);
     // Shift the history one step (oldest out) and append p_t.
     const int keep = (top.history - 1) * nh;
@@ -54,6 +62,7 @@ void GaitGenerator::step(const GaitCommand& command) {
     history_.tail(nh) = p_;
     tdbn_decode_into(m.network, p_, features_);
     write_frame();
+    if (m.config.turn_input) turn_.update(command.turn_rate, heading_rate_, 1.0 / m.step_rate());
     ++steps_;
 }
 
@@ -72,6 +81,7 @@ void GaitGenerator::write_frame() {
             root_motion[static_cast<std::size_t>(k - m.layout.root_motion_begin)] = value;
     }
     relative_angles_to_channels(m.layout, {frame_.data(), static_cast<std::size_t>(frame_.size())});
+    heading_rate_ = root_motion[2];
     if (m.layout.has_root_motion())
         root_.apply(root_motion, 1.0 / m.step_rate(),
                     {frame_.data(), static_cast<std::size_t>(frame_.size())});

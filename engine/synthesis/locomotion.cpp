@@ -123,12 +123,21 @@ void Locomotion::reset(std::span<const double> first) {
 
 // Moves the steering offset towards the target at the turn rate of the current speed. Returns
 // the angle turned this step.
-double Locomotion::steer(double dt) {
-    if (!options_.edit_turn) return 0;
+double Locomotion::turn_rate_bound() const {
     const double walk = options_.walk_speed_m_s, run = options_.run_speed_m_s;
     const double t = std::clamp((speed_ - walk) / std::max(run - walk, 1e-6), 0.0, 1.0);
-    const double rate =
-        options_.turn_rate_walk + t * (options_.turn_rate_run - options_.turn_rate_walk);
+    return options_.turn_rate_walk + t * (options_.turn_rate_run - options_.turn_rate_walk);
+}
+
+double Locomotion::learned_turn_rate() const {
+    const double error = angle_unwrap_near(target_heading_, heading_) - heading_;
+    const double bound = turn_rate_bound();
+    return std::clamp(kLearnedTurnGain * error, -bound, bound);
+}
+
+double Locomotion::steer(double dt) {
+    if (!options_.edit_turn) return 0;
+    const double rate = turn_rate_bound();
     const double wanted = angle_unwrap_near(target_heading_ - facing_reference_, offset_);
     const double turn = std::clamp(wanted - offset_, -rate * dt, rate * dt);
     offset_ += turn;

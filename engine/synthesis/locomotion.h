@@ -28,7 +28,8 @@
 //   at a bounded turn rate (turn_rate_walk at walking speed, turn_rate_run at running speed,
 //   between them in proportion); the body turns about its planted foot, so the feet stay put.
 //   This turning is edited, not learned. A model with a learned turn (GaitCommand::turn_rate)
-//   turns itself; with edit_turn off its heading is left as it generates it.
+//   turns itself: with edit_turn off its heading is left as it generates it, and
+//   learned_turn_rate is the turn to ask of it (its caller puts it in the next command).
 // Deterministic; a step allocates nothing.
 
 #include <array>
@@ -42,6 +43,10 @@
 namespace tdbn {
 
 enum class TravelMode { kNone, kModel, kFeet };
+
+// Turn asked of a learned turn per degree of heading error, per second: a quarter turn asks 180
+// degrees per second (then the bound), 10 degrees off ask 20.
+inline constexpr double kLearnedTurnGain = 2.0;
 
 // "none", "model", "feet"; false if unknown.
 bool travel_mode_parse(const std::string& text, TravelMode& out);
@@ -98,6 +103,10 @@ class Locomotion {
 
     double heading() const { return heading_; }  // the body's facing, degrees
     double target_heading() const { return target_heading_; }
+    // The turn rate to ask of a model with a learned turn so that it approaches the target
+    // heading: kLearnedTurnGain per second of the heading error, within the steering's bound at
+    // the current speed (turn_rate_walk .. turn_rate_run), degrees per second.
+    double learned_turn_rate() const;
     const Vec3& root() const { return root_; }  // world, metres
     const std::array<FootState, 2>& feet() const { return feet_; }
     double speed() const { return speed_; }  // ground speed, m/s, smoothed
@@ -107,6 +116,7 @@ class Locomotion {
   private:
     Locomotion() = default;
     double steer(double dt);
+    double turn_rate_bound() const;
     void body_pose(std::span<const double> model_frame, std::span<double> out);
     void update_contacts(double dt, const Vec3& predicted_root);
     void travel(double dt, const Vec3& predicted_root, double turned);

@@ -19,8 +19,9 @@ struct ScriptGenerationOptions {
                                    // the first again from step 200
     std::string headings = "0@0";  // heading script (synthesis/heading_script.h)
     // Turn-rate script of a model with a learned turn: degrees per second from a step, e.g.
-    // "0@0,45@100" (the syntax of a heading script; |rate| <= kMaxTurnRate). Given, the model
-    // turns itself and the heading script is not used; empty: no turn asked (0).
+    // "0@0,45@100" (the syntax of a heading script; |rate| <= kMaxTurnRate). Given, the heading
+    // script is not used; empty: the model is steered along the heading script by its learned
+    // turn (Locomotion::learned_turn_rate). A model without one is turned by the locomotion.
     std::string turns;
     std::string travel;  // "feet", "model", "none"; empty: travel_mode_default
     bool foot_ik = true;

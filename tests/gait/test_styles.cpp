@@ -359,17 +359,20 @@ TEST_CASE(
     CHECK(range.p05 == doctest::Approx(-40).epsilon(0.1));
     CHECK(range.p95 == doctest::Approx(40).epsilon(0.1));
     for (int g = 0; g < 2; ++g) {
-        auto trials = turn_response(m, GaitCommand::single(g), {-40, -20, 0, 20, 40}, 120, 400);
+        auto trials = turn_response(m, GaitCommand::single(g), {-40, -20, 0, 20, 40}, 300, 600);
         REQUIRE(trials.ok());
         const std::vector<TurnTrial>& t = trials.value();
         std::printf("%s asked -40, -20, 0, 20, 40 deg/s turns %.1f, %.1f, %.1f, %.1f, %.1f\n",
                     kCalm[g].name, t[0].achieved, t[1].achieved, t[2].achieved, t[3].achieved,
                     t[4].achieved);
-        // The answer rises with the command, step by step, across the data's range. (It does
-        // not yet follow it: the history, which holds the heading rate of the steps before,
-        // outweighs the input, so the rates asked are not met; docs/styles_and_turns.md.)
+        // The answer rises with the command across the data's range and, the generator's turn
+        // servo feeding the input (synthesis/turn_servo.h), meets it within 20 % or 8 deg/s.
         for (std::size_t k = 1; k < t.size(); ++k) CHECK(t[k].achieved > t[k - 1].achieved);
-        CHECK(t.back().achieved - t.front().achieved > 10);
+        for (const TurnTrial& trial : t) {
+            CAPTURE(trial.commanded);
+            CHECK(std::fabs(trial.achieved - trial.commanded) <=
+                  std::max(8.0, 0.2 * std::fabs(trial.commanded)));
+        }
     }
 }
 

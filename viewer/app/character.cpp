@@ -51,6 +51,7 @@ Character::Character(GaitModel model, std::string label, int capacity,
     generator_.reset();
     LocomotionOptions walking;
     walking.travel = travel_mode_default(*model_);
+    walking.edit_turn = !model_->config.turn_input;
     if (auto l = Locomotion::create(*model_, walking)) {
         locomotion_ = std::move(l).value();
         ground_ = 0.0;
@@ -60,8 +61,11 @@ Character::Character(GaitModel model, std::string label, int capacity,
     pose(1.0);
 }
 
-void Character::step(const GaitCommand& command) {
+void Character::step(const GaitCommand& asked) {
     std::copy(current_.begin(), current_.end(), previous_.begin());
+    GaitCommand command = asked;
+    if (model_->config.turn_input && locomotion_ && steps_ > 0)
+        command.turn_rate = locomotion_->learned_turn_rate();
     generator_.step(command);
     const auto f = generator_.frame();
     if (locomotion_) {

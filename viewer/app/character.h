@@ -27,7 +27,9 @@ class Character {
     Character& operator=(const Character&) = delete;
 
     // One model step under `command` (over this model's gaits), placed on the ground by the
-    // character's locomotion (travel, steering, planted feet) when its skeleton allows.
+    // character's locomotion (travel, steering, planted feet) when its skeleton allows. A model
+    // with a learned turn is steered by its turn input (Locomotion::learned_turn_rate), which
+    // replaces the command's turn rate; the history keeps the command as fed.
     void step(const GaitCommand& command);
     // The heading (degrees about +y from the start's facing) the character steers towards.
     void set_target_heading(double degrees);
