@@ -1,5 +1,6 @@
 #include "gait/gait_config.h"
 
+#include <cctype>
 #include <cmath>
 #include <map>
 #include <set>
@@ -469,21 +470,41 @@ Result<GaitConfig> gait_config_load(const std::string& path) {
     return gait_config_parse_text(text.value(), path);
 }
 
+// Byte offset of the `index`-th key (from 1) of JSON text `t`: the strings followed by ':'.
+static std::size_t json_key_offset(std::string_view t, std::size_t index) {
+    std::size_t seen = 0;
+    for (std::size_t i = 0; i < t.size(); ++i) {
+        if (t[i] != '"') continue;
+        const std::size_t open = i;
+        for (++i; i < t.size() && t[i] != '"'; ++i)
+            if (t[i] == '\\') ++i;
+        std::size_t next = i + 1;
+        while (next < t.size() && std::isspace(static_cast<unsigned char>(t[next]))) ++next;
+        if (next < t.size() && t[next] == ':' && ++seen == index) return open;
+    }
+    return t.size();
+}
+
 Result<GaitConfig> gait_config_parse_text(std::string_view t, const std::string& path) {
     const auto line_at = [&](std::size_t byte) {
         return std::to_string(1 +
                               std::count(t.begin(), t.begin() + std::min(byte, t.size()), '\n'));
     };
-    // A key given twice in one object would silently replace the first: refused, naming it.
+    // A key given twice in one object would silently replace the first: refused, naming it and
+    // the line of its second use (the how-manyth key of the text it is).
     std::vector<std::set<std::string>> keys;
     std::string twice;
+    std::size_t key_count = 0, twice_index = 0;
     const auto on_event = [&](int, nlohmann::json::parse_event_t event, nlohmann::json& parsed) {
         using E = nlohmann::json::parse_event_t;
         if (event == E::object_start) keys.emplace_back();
         if (event == E::object_end && !keys.empty()) keys.pop_back();
+        if (event == E::key) ++key_count;
         if (event == E::key && !keys.empty() &&
-            !keys.back().insert(parsed.get<std::string>()).second && twice.empty())
+            !keys.back().insert(parsed.get<std::string>()).second && twice.empty()) {
             twice = parsed.get<std::string>();
+            twice_index = key_count;
+        }
         return true;
     };
     nlohmann::json j;
@@ -505,7 +526,8 @@ Result<GaitConfig> gait_config_parse_text(std::string_view t, const std::string&
         return Error{path + ": invalid JSON: " + e.what()};
     }
     if (!twice.empty())
-        return Error{path + ": the key " + quote_token(twice) +
+        return Error{path + ":" + line_at(json_key_offset(t, twice_index)) + ": the key " +
+                     quote_token(twice) +
                      " is given twice in one object (the second would replace the first)"};
     return gait_config_parse(j, path);
 }

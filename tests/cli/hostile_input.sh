@@ -197,7 +197,7 @@ done
 sed 's/"hidden": 4/"hidden": 1e400/' "$tmp/tiny.json" > "$tmp/huge.json"
 refused "huge.json:3: the number '1e400' is beyond the range of a double" "$tdbn" train --quiet --config "$tmp/huge.json" --data "$tmp/data" --out "$out/m.tdbn"
 sed 's/"layer1": {"hidden": 4, "epochs": 2},/"layer1": {"hidden": 4, "epochs": 2}, "layer1": {"hidden": 5},/' "$tmp/tiny.json" > "$tmp/twice.json"
-refused "twice.json: the key 'layer1' is given twice in one object" "$tdbn" train --quiet --config "$tmp/twice.json" --data "$tmp/data" --out "$out/m.tdbn"
+refused "twice.json:3: the key 'layer1' is given twice in one object" "$tdbn" train --quiet --config "$tmp/twice.json" --data "$tmp/data" --out "$out/m.tdbn"
 bad=$(printf 'w\377.amc')
 cp "$tmp/data/walk.amc" "$tmp/data/$bad"
 refused "is not valid UTF-8" "$tdbn" train --quiet --data "$tmp/data" --skeleton tiny.asf --gait "walk=$bad" --gait run=run.amc --out "$out/m.tdbn"

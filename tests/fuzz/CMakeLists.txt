@@ -12,7 +12,3 @@ foreach(target asf amc bvh model model_step config data)
   target_compile_definitions(fuzz_${target} PRIVATE TDBN_TEST_FIXTURES="${PROJECT_SOURCE_DIR}/tests/fixtures")
   target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
 endforeach()
-# The data description's options live in the command line's sources.
-target_sources(fuzz_data PRIVATE ${PROJECT_SOURCE_DIR}/cli/data_options.cpp)
-target_include_directories(fuzz_data PRIVATE ${PROJECT_SOURCE_DIR}/cli)
-target_link_libraries(fuzz_data PRIVATE CLI11::CLI11)

@@ -111,3 +111,22 @@ TEST_CASE("a bone in two body parts is an error naming the file and both parts")
           "c.json: config.features.parts: bone 'root' is listed in two body parts ('trunk' and "
           "'leg')");
 }
+
+TEST_CASE("a key given twice in one object is refused with the line of its second use") {
+    const auto message = [](const std::string& text) {
+        auto c = gait_config_parse_text(text, "twice.json");
+        REQUIRE_FALSE(c.ok());
+        return c.error().message;
+    };
+    // The same key in two objects is no repeat; a key's name inside a string value is no key.
+    CHECK(
+        gait_config_parse_text("{\"layer1\": {\"epochs\": 2},\n \"layer2\": {\"epochs\": 2}}", "a")
+            .ok());
+    CHECK(
+        message("{\"layer1\": {\"epochs\": 2},\n \"layer2\": {\"epochs\": 2},\n \"layer1\": {}}") ==
+        "twice.json:3: the key 'layer1' is given twice in one object (the second would replace "
+        "the first)");
+    CHECK(message("{\"data\": {\"fps\": 30, \"skeleton\": \"x \\\"fps\\\": 2.asf\",\n\n"
+                  "  \"fps\": 40}}")
+              .rfind("twice.json:3: the key 'fps'", 0) == 0);
+}
