@@ -36,6 +36,8 @@ class GaitGenerator {
     // Ground position (skeleton units) and heading (degrees) of the root; 0 without root motion.
     const RootIntegrator& root() const { return root_; }
     const GaitModel& model() const { return *model_; }
+    // The servo of a learned turn (its smoothed heading rate is the turn the model makes).
+    const TurnServo& turn_servo() const { return turn_; }
 
   private:
     void write_frame();

@@ -196,3 +196,35 @@ TEST_CASE("a click on the floor walks the character there; the keys take over ag
     MESSAGE("nearest approach to the clicked point: " << nearest << " m");
     CHECK(nearest < 0.7);
 }
+
+TEST_CASE("the style model: a style blend on the timeline, and A/D's heading turned by the model") {
+    ViewerOptions o = Headless::options("", true);
+    o.models = {std::string(TDBN_SOURCE_DIR) + "/assets/models/bandai_styles.tdbn"};
+    Headless h(o, true, 640, 480);
+    REQUIRE_MESSAGE(h.ok, h.error);
+    h.run_to(60);
+    const UiView& v = h.app.view();
+    REQUIRE(v.styles.size() == 4);
+    CHECK(v.learned_turn);
+    // The blend the style sliders make: normal 0.5, exhausted 0.5.
+    UiState& st = h.app.state();
+    st.command_target.style = {};
+    st.command_target.style[0] = 0.5;
+    st.command_target.style[2] = 0.5;
+    h.run_to(140);
+    const auto& latest = v.style_commands[kPlotSteps - 1];
+    CHECK(latest[0] == doctest::Approx(0.5));
+    CHECK(latest[1] == doctest::Approx(0.0));
+    CHECK(latest[2] == doctest::Approx(0.5));
+    CHECK(v.style_commands[kPlotSteps - 100][0] == doctest::Approx(1.0));  // before: normal
+    // A heading of 90 degrees: the model is asked to turn (the locomotion does not turn it) and
+    // faces it within 15 degrees three seconds later.
+    st.heading = 90;
+    h.frame();
+    h.frame();
+    CHECK(v.turn_asked > 30);
+    h.run_to(140 + 90);
+    CHECK(std::fabs(v.heading - 90) < 15);
+    CHECK(h.app.character(0).command_history(h.app.character(0).step_count() - 1).turn_rate ==
+          doctest::Approx(v.turn_asked));
+}

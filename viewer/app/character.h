@@ -35,6 +35,8 @@ class Character {
     void set_target_heading(double degrees);
     // Its facing now (degrees, same frame), and whether it travels at all.
     double heading() const;
+    // The heading rate its model generates, smoothed (degrees per second; a learned turn's).
+    double turning() const { return generator_.turn_servo().achieved(); }
     // The facing it started with (world degrees about +y): heading() is relative to it.
     double start_facing() const { return facing_; }
     bool travels() const {

@@ -97,6 +97,10 @@ void CharacterSlot::fill_series(UiView& view, int s, bool faded, int scrub,
     if (s == 0) {
         view.heading = static_cast<float>(std::remainder(c.heading(), 360.0));
         view.travels = c.travels();
+        view.learned_turn = c.model().config.turn_input && c.travels();
+        if (c.step_count() > 0)
+            view.turn_asked = static_cast<float>(c.command_history(c.step_count() - 1).turn_rate);
+        view.turning = static_cast<float>(c.turning());
     }
     const int latest = c.step_count() - 1 - scrub;
     view.valid_steps = std::min(kPlotSteps, latest + 1);
@@ -150,6 +154,22 @@ double CharacterSlot::plotted_value(int j, int step, int ch) const {
     return character_->history(step, ch);
 }
 
+namespace {
+
+// The weight of each of `styles` styles in `c`: style 0 has what the others leave.
+void fill_style_weights(std::array<float, kMaxStyles>& out, const GaitCommand& c, int styles) {
+    out.fill(0.0f);
+    if (styles <= 0) return;
+    double rest = 1;
+    for (int k = 1; k < styles; ++k) {
+        out[static_cast<std::size_t>(k)] = static_cast<float>(c.style[static_cast<std::size_t>(k)]);
+        rest -= c.style[static_cast<std::size_t>(k)];
+    }
+    out[0] = static_cast<float>(std::max(rest, 0.0));
+}
+
+}  // namespace
+
 // The command of each plotted step (in the first gaits' terms), and a marker where each change
 // of command began, whatever made it (script, keys, buttons): the first step that differs from
 // the one before, after a step that did not.
@@ -165,6 +185,8 @@ void CharacterSlot::fill_commands(UiView& view, const GaitVocabulary& gaits, int
         for (int g = 0; g < kMaxGaits; ++g)
             view.commands[static_cast<std::size_t>(j)][static_cast<std::size_t>(g)] =
                 static_cast<float>(cmd.weight[static_cast<std::size_t>(g)]);
+        fill_style_weights(view.style_commands[static_cast<std::size_t>(j)], cmd,
+                           c.model().styles.count());
         const bool changed = step >= 1 && !(command(step) == command(step - 1));
         const bool steady_before = step < 2 || command(step - 1) == command(step - 2);
         if (j > 0 && changed && steady_before &&

@@ -112,26 +112,27 @@ ImU32 gait_colour(int g) {
     return kColours[g % 6 == 0 && g > 0 ? 1 + (g / 6) % 5 : g % 6];
 }
 
-// The command over the plotted steps: a strip stacking each gait's weight from the bottom (the
-// first gait white, so with two gaits it reads walk at the bottom, run at the top), with the
-// starts of command changes marked, as on the channel plots.
-void command_timeline(const UiView& v, float width, float height) {
-    ImDrawList* dl = ImGui::GetWindowDrawList();
-    const ImVec2 p0 = ImGui::GetCursorScreenPos();
-    const ImVec2 a(p0.x + 30, p0.y), b(p0.x + width, p0.y + height);
+// One axis of the command over the plotted steps, in [a, b]: each step's `count` weights of
+// `rows` stacked from the bottom (the first white: with two gaits it reads walk at the bottom,
+// run at the top), the first and last names at the left, the starts of command changes marked.
+template <std::size_t N>
+void weight_strip(ImDrawList* dl, const UiView& v,
+                  const std::array<std::array<float, N>, kPlotSteps>& rows,
+                  const std::vector<std::string>& names, ImVec2 p0, ImVec2 a, ImVec2 b) {
     dl->AddRectFilled(a, b, IM_COL32(255, 255, 255, 255));
-    const int first = kPlotSteps - v.valid_steps, gaits = static_cast<int>(v.gaits.size());
+    const int first = kPlotSteps - v.valid_steps;
+    const int count = std::min(static_cast<int>(names.size()), static_cast<int>(N));
     const auto X = [&](int k) {
         return a.x + (b.x - a.x) * static_cast<float>(k) / (kPlotSteps - 1);
     };
-    // One rectangle per run of equal commands and gait (axis-aligned rectangles are not
-    // anti-aliased, so no seams).
+    // One rectangle per run of equal weights (axis-aligned rectangles are not anti-aliased, so
+    // no seams).
     for (int k = std::max(first, 0); k < kPlotSteps;) {
         int end = k + 1;
-        while (end < kPlotSteps && v.commands[end] == v.commands[k]) ++end;
-        float below = v.commands[k][0];
-        for (int g = 1; g < gaits; ++g) {
-            const float w = v.commands[k][static_cast<std::size_t>(g)];
+        while (end < kPlotSteps && rows[end] == rows[k]) ++end;
+        float below = rows[k][0];
+        for (int g = 1; g < count; ++g) {
+            const float w = rows[k][static_cast<std::size_t>(g)];
             if (w > 0)
                 dl->AddRectFilled(
                     ImVec2(X(k), b.y - (b.y - a.y) * (below + w)),
@@ -143,14 +144,40 @@ void command_timeline(const UiView& v, float width, float height) {
     }
     for (int m = 0; m < v.marker_count; ++m) marker_line(dl, X(v.markers[m]), a.y, b.y);
     dl->AddRect(a, b, IM_COL32(120, 120, 120, 255));
-    if (gaits >= 2) {
-        wd::canvas_text(dl, ImVec2(p0.x, a.y - 2), IM_COL32(60, 60, 60, 255),
-                        v.gaits.back().c_str(), a.x - 1);
-        wd::canvas_text(dl, ImVec2(p0.x, b.y - 12), IM_COL32(60, 60, 60, 255),
-                        v.gaits.front().c_str(), a.x - 1);
+    if (count < 2) return;
+    const ImU32 ink = IM_COL32(60, 60, 60, 255);
+    if (b.y - a.y >= 24) {
+        wd::canvas_text(dl, ImVec2(p0.x, a.y - 2), ink, names.back().c_str(), a.x - 1);
+        wd::canvas_text(dl, ImVec2(p0.x, b.y - 12), ink, names.front().c_str(), a.x - 1);
+    } else {
+        // Too low for two names: the axis named inside, over the first weight's white.
+        wd::canvas_text(dl, ImVec2(a.x + 3, a.y), IM_COL32(120, 120, 120, 255), "style", b.x - 1);
     }
+}
+
+// The command over the plotted steps: the gaits' strip and, under it when the model has styles,
+// the styles' (as the channel plots, the starts of command changes marked).
+void command_timeline(const UiView& v, float width, float height) {
+    ImDrawList* dl = ImGui::GetWindowDrawList();
+    const ImVec2 p0 = ImGui::GetCursorScreenPos();
+    const ImVec2 a(p0.x + 30, p0.y), b(p0.x + width, p0.y + height);
+    weight_strip(dl, v, v.commands, v.gaits, p0, a, b);
     wd::audit_area("timeline", a, b);
-    ImGui::Dummy(ImVec2(width, height));
+    float drawn = height;
+    if (!v.styles.empty()) {
+        const float gap = 2, strip = 14;
+        const ImVec2 sa(a.x, b.y + gap), sb(b.x, b.y + gap + strip);
+        weight_strip(dl, v, v.style_commands, v.styles, ImVec2(p0.x, sa.y), sa, sb);
+        wd::audit_area("style timeline", sa, sb);
+        if (ImGui::IsMouseHoveringRect(sa, sb)) {
+            std::string names = "styles, stacked from the bottom: ";
+            for (std::size_t k = 0; k < v.styles.size(); ++k)
+                names += (k ? ", " : "") + v.styles[k];
+            ImGui::SetTooltip("%s", names.c_str());
+        }
+        drawn += gap + strip;
+    }
+    ImGui::Dummy(ImVec2(width, drawn));
 }
 
 // Per-epoch curves over the run's epochs (so they grow left to right as it trains), one line
@@ -210,9 +237,20 @@ void command_text(const UiView& v, char* buf, std::size_t size) {
         used += static_cast<std::size_t>(std::snprintf(buf + used, size - used, "%s%s %.2f",
                                                        used ? " + " : "", v.gaits[g].c_str(), w));
     }
+    if (v.styles.empty() || used >= size) return;
+    // The styles: the one in force, or each of a blend with its weight (style 0 has the rest).
+    double rest = 1;
+    for (std::size_t k = 1; k < v.styles.size(); ++k) rest -= v.command.style[k];
+    const auto weight = [&](std::size_t k) { return k ? v.command.style[k] : std::max(rest, 0.0); };
     const std::size_t style = static_cast<std::size_t>(v.command.dominant_style());
-    if (style < v.styles.size() && used < size)
+    if (style < v.styles.size() && weight(style) >= 0.995) {
         std::snprintf(buf + used, size - used, " + %s", v.styles[style].c_str());
+        return;
+    }
+    for (std::size_t k = 0; k < v.styles.size() && used < size; ++k)
+        if (weight(k) > 0.005)
+            used += static_cast<std::size_t>(std::snprintf(buf + used, size - used, " + %s %.2f",
+                                                           v.styles[k].c_str(), weight(k)));
 }
 
 // [SECTION] panels ---------------------------------------------------------------------------
@@ -246,6 +284,59 @@ void style_buttons(UiState& st, const UiView& v) {
         if (wd::button(label)) st.command_target.style = GaitCommand::single(0, k).style;
         if (chosen) ImGui::PopStyleColor();
     }
+}
+
+// A weight slider per name ("walk 0.25"); when one changes the others are rescaled so that the
+// `count` weights sum to 1 (and true is returned). `id` keeps the sliders of two axes apart.
+bool weight_sliders(double* weights, const std::vector<std::string>& names, int count,
+                    const char* id) {
+    bool any = false;
+    char label[96];
+    float widest = 0;
+    for (int g = 0; g < count; ++g)
+        widest = std::max(
+            widest, ImGui::CalcTextSize((names[static_cast<std::size_t>(g)] + " 0.00").c_str()).x);
+    ImGui::PushItemWidth(std::max(
+        40.0f, ImGui::GetContentRegionAvail().x - widest - ImGui::GetStyle().ItemInnerSpacing.x));
+    for (int g = 0; g < count; ++g) {
+        float w = static_cast<float>(weights[g]);
+        std::snprintf(label, sizeof label, "%s %.2f###%s%d",
+                      names[static_cast<std::size_t>(g)].c_str(), static_cast<double>(w), id, g);
+        const bool changed =
+            ImGui::SliderFloat(label, &w, 0.0f, 1.0f, "", ImGuiSliderFlags_AlwaysClamp);
+        wd::audit_item(label);
+        if (!changed) continue;
+        any = true;
+        double rest = 0;
+        for (int k = 0; k < count; ++k)
+            if (k != g) rest += weights[k];
+        for (int k = 0; k < count; ++k)
+            weights[k] = k == g     ? w
+                         : rest > 0 ? weights[k] * (1.0 - w) / rest
+                                    : (1.0 - w) / (count - 1);
+    }
+    ImGui::PopItemWidth();
+    return any;
+}
+
+// The style blend, a weight per style (style 0 has what the others leave), when the model has
+// styles: open at first, folded by a click on its title.
+void style_blend(UiState& st, const UiView& v) {
+    const int styles = std::min(static_cast<int>(v.styles.size()), kMaxStyles);
+    if (styles < 2) return;
+    ImGui::SetNextItemOpen(true, ImGuiCond_Once);
+    if (!ImGui::TreeNode("style blend")) return;
+    std::array<double, kMaxStyles> w{};
+    double rest = 1;
+    for (int k = 1; k < styles; ++k) {
+        w[static_cast<std::size_t>(k)] = st.command_target.style[static_cast<std::size_t>(k)];
+        rest -= w[static_cast<std::size_t>(k)];
+    }
+    w[0] = std::max(rest, 0.0);
+    if (weight_sliders(w.data(), v.styles, styles, "style"))
+        for (int k = 0; k < styles; ++k)
+            st.command_target.style[static_cast<std::size_t>(k)] = w[static_cast<std::size_t>(k)];
+    ImGui::TreePop();
 }
 
 // Gait buttons (W and R for walk and run, 1-9 by position), the blend, the command in force,
@@ -298,36 +389,27 @@ void gait_panel(UiState& st, const UiView& v) {
         ImGui::SameLine();
         wd::text(v.gaits[1].c_str());
     } else {
-        // A weight per gait, renormalised when one changes.
-        for (int g = 0; g < gaits; ++g) {
-            float w = static_cast<float>(st.command_target.weight[static_cast<std::size_t>(g)]);
-            std::snprintf(label, sizeof label, "%s %.2f###weight%d",
-                          v.gaits[static_cast<std::size_t>(g)].c_str(), w, g);
-            const bool changed =
-                ImGui::SliderFloat(label, &w, 0.0f, 1.0f, "", ImGuiSliderFlags_AlwaysClamp);
-            wd::audit_item(label);
-            if (!changed) continue;
-            double rest = 0;
-            for (int k = 0; k < gaits; ++k)
-                if (k != g) rest += st.command_target.weight[static_cast<std::size_t>(k)];
-            for (int k = 0; k < gaits; ++k) {
-                double& wk = st.command_target.weight[static_cast<std::size_t>(k)];
-                wk = k == g ? w : rest > 0 ? wk * (1.0 - w) / rest : (1.0 - w) / (gaits - 1);
-            }
-        }
+        weight_sliders(st.command_target.weight.data(), v.gaits, gaits, "weight");
     }
+    style_blend(st, v);
     if (v.travels) {
         // Steering: the target heading (A/D or the arrow keys turn it), and the facing now.
         float h = st.heading;
         wd::textf("heading %ld, facing %ld (A/D)", std::lround(h), std::lround(v.heading));
+        if (v.learned_turn)
+            wd::textf("turn asked %+ld, turning %+ld deg/s", std::lround(v.turn_asked),
+                      std::lround(v.turning));
         ImGui::SetNextItemWidth(std::max(40.0f, ImGui::GetContentRegionAvail().x));
         if (ImGui::SliderFloat("##heading", &h, -180.0f, 180.0f, "", ImGuiSliderFlags_AlwaysClamp))
             st.heading = h;
         wd::audit_item("##heading");
         if (ImGui::IsItemHovered())
-            ImGui::SetTooltip(
-                "target heading %.0f degrees; turning is edited at a bounded rate, not learned",
-                static_cast<double>(h));
+            ImGui::SetTooltip(v.learned_turn
+                                  ? "target heading %.0f degrees; the model turns by its learned "
+                                    "turn input, asked the turn towards it"
+                                  : "target heading %.0f degrees; turning is edited at a bounded "
+                                    "rate, not learned",
+                              static_cast<double>(h));
     }
     char text[160];
     command_text(v, text, sizeof text);

@@ -104,8 +104,10 @@ struct UiView {
     // values[series][channel][k], k = 0 oldest .. kPlotSteps-1 newest (degrees)
     std::array<std::array<std::array<float, kPlotSteps>, kPlotChannels>, kMaxSeries> values{};
     int valid_steps = 0;  // how many of the kPlotSteps are filled
-    // The command of each plotted step: the weight of each gait.
+    // The command of each plotted step: the weight of each gait, and of each style (style 0 has
+    // what the others leave).
     std::array<std::array<float, kMaxGaits>, kPlotSteps> commands{};
+    std::array<std::array<float, kMaxStyles>, kPlotSteps> style_commands{};
     std::array<int, 16> markers{};  // positions (0..kPlotSteps-1) where a command change began
     int marker_count = 0;
     std::array<std::array<float, 2>, kMaxSeries>
@@ -116,6 +118,10 @@ struct UiView {
     std::array<float, kMaxSeries> ground_speed{};  // m/s over the last second; < 0: walks in place
     float heading = 0.0f;  // the first shown character's facing now, degrees (+ left)
     bool travels = false;  // some character travels (steering means something)
+    // The first shown character turns by its model's learned turn input: the turn it asks of the
+    // model now and the turn the model makes (degrees per second, smoothed).
+    bool learned_turn = false;
+    float turn_asked = 0.0f, turning = 0.0f;
     std::vector<std::string> variant_names;             // every character's label
     std::vector<std::array<float, 3>> variant_colours;  // and colour
     float content_aspect =
