@@ -248,6 +248,9 @@ Result<ClipSet> held_out_load(const std::string& dir, const GaitConfig& cfg,
 Result<GaitModel> gait_train(const TrainingSet& set, const GaitConfig& cfg, Variant variant,
                              std::uint64_t seed, int threads, const TrainingProgress& progress,
                              TrainingCurves* curves) {
+    // What the model file's reader will check, before any training (so no model is written
+    // that no tool can load).
+    if (auto st = gait_config_validate(cfg, "configuration"); !st) return st.error();
     auto parts = body_parts_resolve(set.skeleton, cfg.parts);
     if (!parts) return parts.error();
     auto layout =

@@ -12,3 +12,8 @@ foreach(target asf amc bvh model model_step config data)
   target_compile_definitions(fuzz_${target} PRIVATE TDBN_TEST_FIXTURES="${PROJECT_SOURCE_DIR}/tests/fixtures")
   target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
 endforeach()
+# Small models of every kind for fuzz_model's seed corpus (run_all.sh writes them to its work
+# folder): the bundled models alone run at tens of inputs a second.
+add_executable(make_seed_models make_seed_models.cpp)
+target_link_libraries(make_seed_models PRIVATE tdbn::lab)
+target_include_directories(make_seed_models PRIVATE ${PROJECT_SOURCE_DIR}/tests)

@@ -409,3 +409,12 @@ TEST_CASE("the bundled model of gaits and styles is the one configs/bandai-style
             CHECK(std::find(g.held_out.begin(), g.held_out.end(), name) == g.held_out.end());
     }
 }
+
+TEST_CASE("gait_train refuses what the model reader would: styles with no labels to read them") {
+    const Skeleton s = synthetic_body();
+    StyledSet data = styled_set(s);
+    data.config.data.labels.clear();
+    auto model = gait_train(data.set, data.config, Variant::kOriginal, 1, 1, nullptr, nullptr);
+    REQUIRE_FALSE(model.ok());
+    CHECK(model.error().message.find("config.data.labels") != std::string::npos);
+}
