@@ -139,6 +139,7 @@ TEST_CASE("the text check sees text that runs out of its window") {
     ImGui::SetNextWindowPos(ImVec2(10, 10));
     ImGui::SetNextWindowSize(ImVec2(120, 80));
     ImGui::Begin("narrow");
+    widgets::audit_window("narrow");
     const char* long_line = "a line far too long for a window of a hundred and twenty pixels";
     ImGui::TextUnformatted(long_line);
     widgets::audit_item(long_line);

@@ -40,6 +40,7 @@ struct PanelState {
     bool floating = false;    // moved by the user: stays where it was put, kept inside the window
     Rect rect;                // floating: where it is, as last drawn
     float wanted_height = 0;  // its contents' height, expanded, as last drawn (0: not known yet)
+    bool held = false;        // the left button went down on its title bar and is still down
 };
 
 inline constexpr int kMaxPanels = 12;

@@ -1,7 +1,6 @@
 #include "ui/panels.h"
 
 #include <imgui.h>
-#include <imgui_internal.h>  // FindWindowByName and MovingWindow: a panel the user drags floats
 
 #include <algorithm>
 #include <array>
@@ -694,7 +693,9 @@ void hint_line(const Rect& r) {
         ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings |
         ImGuiWindowFlags_NoFocusOnAppearing | ImGuiWindowFlags_NoNav |
         ImGuiWindowFlags_NoBringToFrontOnFocus;
-    if (ImGui::Begin("##hint", nullptr, kFlags))
+    const bool open = ImGui::Begin("##hint", nullptr, kFlags);
+    wd::audit_window("##hint");
+    if (open)
         wd::text(
             "drag: orbit, right drag: pan, wheel: zoom, Home: reset view, W/R: walk/run, A/D: "
             "turn, click: walk there, L: reset layout");
@@ -769,15 +770,27 @@ void layout_menu(UiState& st) {
     ImGui::EndPopup();
 }
 
+// Whether the user drags panel `p` by its title bar (ImGui moves it then, not the layout): the
+// left button went down on the bar where the panel was last drawn (right of the collapse arrow)
+// and has moved since.
+bool title_dragged(PanelState& p) {
+    if (!ImGui::IsMouseDown(ImGuiMouseButton_Left)) p.held = false;
+    if (ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
+        const ImVec2 at = ImGui::GetIO().MousePos;
+        const float bar = ImGui::GetFrameHeight();
+        p.held = p.shown && at.x >= p.rect.x0 + bar && at.x < p.rect.x1 && at.y >= p.rect.y0 &&
+                 at.y < p.rect.y0 + bar;
+    }
+    return p.held && ImGui::IsMouseDragging(ImGuiMouseButton_Left);
+}
+
 // Places panel i where the layout says (unless the user has moved it: then it floats, kept
 // inside the window), draws it, and keeps what the layout needs next frame.
 void panel_window(int i, UiState& st, const UiView& v, const Layout& layout) {
     const PanelEntry& e = kPanels[i];
     PanelState& p = st.panels[static_cast<std::size_t>(i)];
     const Rect& r = layout.panels[static_cast<std::size_t>(i)];
-    const ImGuiContext& g = *ImGui::GetCurrentContext();
-    ImGuiWindow* existing = ImGui::FindWindowByName(e.spec.name);
-    const bool moving = existing && g.MovingWindow && g.MovingWindow->RootWindow == existing;
+    const bool moving = p.held && ImGui::IsMouseDragging(ImGuiMouseButton_Left);
     if (moving) p.floating = true;
     if (layout.redocked[static_cast<std::size_t>(i)] && !moving) p.floating = false;
     if (!moving) ImGui::SetNextWindowPos(ImVec2(r.x0, r.y0), ImGuiCond_Always);
@@ -793,6 +806,7 @@ void panel_window(int i, UiState& st, const UiView& v, const Layout& layout) {
     const bool open = ImGui::Begin(e.spec.name, nullptr, flags);
     if (st.panels_prefilled) ImGui::PopStyleColor();
     p.collapsed = ImGui::IsWindowCollapsed();
+    wd::audit_window(e.spec.name);
     audit_title(e.spec.name);
     layout_menu(st);
     if (open) {
@@ -825,9 +839,10 @@ bool ui_draw(UiState& st, const UiView& v) {
         st.reset_layout = false;
     }
     PanelSpec specs[kPanelCount];
-    const ImGuiContext& g = *ImGui::GetCurrentContext();
     const ImVec4 background = ImGui::GetStyleColorVec4(ImGuiCol_WindowBg);
-    st.panels_prefilled = g.MovingWindow == nullptr && background.w >= 1.0f;
+    st.panels_prefilled = background.w >= 1.0f;
+    for (int i = 0; i < kPanelCount; ++i)
+        if (title_dragged(st.panels[static_cast<std::size_t>(i)])) st.panels_prefilled = false;
     st.panel_background = {background.x, background.y, background.z};
     for (int i = 0; i < kPanelCount; ++i) {
         specs[i] = kPanels[i].spec;

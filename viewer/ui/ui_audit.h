@@ -24,7 +24,8 @@ struct UiAreaRecord {
 
 struct UiAudit {
     bool enabled = false;
-    bool overflow = false;  // more than fit were drawn
+    std::array<char, 32> window{};  // the window being drawn (audit_window), named in records
+    bool overflow = false;          // more than fit were drawn
     int text_count = 0, area_count = 0;
     std::array<UiTextRecord, 384> texts;
     std::array<UiAreaRecord, 32> areas;

@@ -1,7 +1,5 @@
 #include "ui/widgets.h"
 
-#include <imgui_internal.h>
-
 #include <cstdarg>
 #include <cstdio>
 #include <cstring>
@@ -20,11 +18,15 @@ namespace {
 
 const ImVec4 kErrorColour(0.78f, 0.08f, 0.08f, 1.0f), kNoticeColour(0.10f, 0.42f, 0.16f, 1.0f);
 
-// The current window's content area (where text shows whole) and whether it scrolls.
+// The current window's content area (where text shows whole: across, its content region; down,
+// its clip rectangle, below the title bar) and whether it scrolls.
 Rect visible_rect(bool& scrolls) {
-    const ImGuiWindow* w = ImGui::GetCurrentWindowRead();
-    scrolls = w->ScrollbarY;  // the user can scroll to what is out of view
-    return {w->WorkRect.Min.x, w->InnerClipRect.Min.y, w->WorkRect.Max.x, w->InnerClipRect.Max.y};
+    scrolls = ImGui::GetScrollMaxY() > 0;  // the user can scroll to what is out of view
+    const ImVec2 pos = ImGui::GetWindowPos(), lo = ImGui::GetWindowContentRegionMin(),
+                 hi = ImGui::GetWindowContentRegionMax();
+    const ImDrawList* dl = ImGui::GetWindowDrawList();
+    const ImVec2 clip_lo = dl->GetClipRectMin(), clip_hi = dl->GetClipRectMax();
+    return {pos.x + lo.x, clip_lo.y, pos.x + hi.x, clip_hi.y};
 }
 
 void record_text(const char* text, const Rect& rect, const Rect* within = nullptr) {
@@ -35,7 +37,7 @@ void record_text(const char* text, const Rect& rect, const Rect* within = nullpt
         return;
     }
     UiTextRecord& r = audit.texts[static_cast<std::size_t>(audit.text_count++)];
-    std::snprintf(r.window.data(), r.window.size(), "%s", ImGui::GetCurrentWindowRead()->Name);
+    r.window = audit.window;
     std::snprintf(r.text.data(), r.text.size(), "%s", text);
     r.rect = rect;
     r.visible = visible_rect(r.scrolls);
@@ -161,6 +163,10 @@ void canvas_text(ImDrawList* list, ImVec2 at, ImU32 colour, const char* text, fl
     list->AddText(at, colour, shown);
     const ImVec2 size = ImGui::CalcTextSize(shown);
     record_text(text, {at.x, at.y, at.x + size.x, at.y + size.y});
+}
+
+void audit_window(const char* name) {
+    std::snprintf(ui_audit().window.data(), ui_audit().window.size(), "%s", name);
 }
 
 void audit_item(const char* text) { record_text(text, last_item()); }
