@@ -1,20 +1,17 @@
 #pragma once
-// The clip player: a captured clip (an AMC with its ASF, or a BVH) played on its own skeleton at
-// its own rate, analysed by a gait model with the model itself (engine/analysis): the posterior of
-// each gait per model step, the recognised gait, the one-step prediction error, and the model's
-// one-step prediction of every step (analysis/gait_prediction.h) drawn as a translucent ghost
-// beside the captured body, so one sees where the model disagrees with the data. The analysis
-// is computed for the whole clip when it is opened (bench_analysis: a minute of clip observed and
-// analysed in about 0.2 s on one core); with the default one-step evidence the posterior of a
-// step uses the clip up to that step only, and a longer rollout would trail the clip by k - 1
-// steps (the panel says which). Playing allocates nothing (tests/viewer/test_clip_player.cpp).
+// The clip player: an analysed clip (app/analysed_clip.h) played on its own skeleton at its own
+// rate, with the model's one-step prediction of every step drawn as a translucent ghost beside
+// the captured body, so one sees where the model disagrees with the data; its clock, the two
+// bodies on the GPU, the plots and the Clip panel's requests. A longer rollout than the default
+// would trail the clip by k - 1 steps (the panel says which). Playing allocates nothing
+// (tests/viewer/test_clip_player.cpp).
 
 #include <glm/glm.hpp>
 #include <span>
 #include <string>
 #include <vector>
 
-#include "analysis/gait_analysis.h"
+#include "app/analysed_clip.h"
 #include "app/camera.h"
 #include "render/renderer.h"
 #include "ui/panels.h"
@@ -33,7 +30,7 @@ class ClipPlayer {
     bool loaded() const { return loaded_; }
     // The model whose analysis is shown; analyse() redoes it for another (false, and the old
     // analysis kept, when the clip lacks a channel that model needs).
-    const GaitModel* model() const { return model_; }
+    const GaitModel* model() const { return loaded_ ? clip_.model : nullptr; }
     bool analyse(const GaitModel& model, const std::string& model_label, Renderer& renderer);
 
     // The panel's requests (open or close a clip) and, when `model` is not the one whose
@@ -73,22 +70,14 @@ class ClipPlayer {
         void pose(const Skeleton& skeleton, std::span<const double> frame);
     };
 
-    // Takes `observed` (the clip through `model`) and analyses it.
-    void adopt(const GaitModel& model, ObservedClip observed, const std::string& model_label,
-               Renderer& renderer);
-    void fill_static(ClipView& view);
+    // Shows the clip's (new) analysis: the ghost's body on its model's skeleton, labelled.
+    void adopt(const std::string& model_label, Renderer& renderer);
     void pose();
 
     bool loaded_ = false;
-    std::string file_, asf_;
-    const GaitModel* model_ = nullptr;
+    AnalysedClip clip_;
     const GaitModel* refused_ = nullptr;  // a model that cannot analyse the clip (already reported)
-    Skeleton skeleton_;                   // the clip's own
-    Motion motion_;                       // at its own rate, on its own skeleton
-    ObservedClip observed_;
-    GaitAnalysis analysis_;
-    Motion predicted_;      // the model's skeleton, one frame per model step
-    Body capture_, ghost_;  // the clip on its skeleton; the prediction on the model's
+    Body capture_, ghost_;                // the clip on its skeleton; the prediction on the model's
     std::vector<Shadow> shadow_scratch_ = std::vector<Shadow>(2);
     std::string view_label_;
     bool view_stale_ = true;             // the view's per-clip fields need filling
