@@ -7,29 +7,13 @@
 #include <cmath>
 #include <cstdio>
 
-#include "features/root_motion.h"
+#include "evaluation/style_figures.h"
 #include "gait/gait_training.h"
 #include "metrics/gait_cycles.h"
 #include "mocap/motion_convert.h"
 #include "synthesis/script_generation.h"
 
 using namespace tdbn;
-
-namespace {
-
-// Metres per second along the root's path, frames `begin` on.
-double path_speed(const Skeleton& s, const Motion& m, int begin) {
-    auto root = root_channels_find(s);
-    if (!root || m.frame_count() - begin < 2) return 0;
-    const int tx = root.value().tx, tz = root.value().tz;
-    double path = 0;
-    for (int f = begin + 1; f < m.frame_count(); ++f)
-        path += std::hypot(m.values(tx, f) - m.values(tx, f - 1),
-                           m.values(tz, f) - m.values(tz, f - 1));
-    return path * s.metres_per_unit() * m.fps / (m.frame_count() - 1 - begin);
-}
-
-}  // namespace
 
 int main(int argc, char** argv) {
     if (argc < 3) {

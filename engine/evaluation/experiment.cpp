@@ -161,7 +161,7 @@ double median(std::vector<double> v) {
 // What every run is measured against: the recogniser and the data's own figures.
 struct Context {
     const Skeleton* skeleton = nullptr;
-    GaitVocabulary gaits;
+    GaitVocabulary gaits, styles;
     GaitRecogniser recogniser;
     DataReference data;
     ClipSet held_out;
@@ -246,6 +246,13 @@ Result<Context> context_build(const TrainingSet& set, const ClipSet& held_out,
     for (const Motion& m : held_out.motions) d.held_out_frames += m.frame_count();
     d.centroid_recognition =
         centroid_recognition_figures(ctx.recogniser, skel, held_out, step_rate);
+    if (style_figures_apply(cfg)) {
+        d.cells =
+            style_cells_of_data(skel, set.clips, set.gaits.count(), set.styles.count(), step_rate);
+        ctx.styles = set.styles;
+        if (auto root = root_channels_find(skel); root && cfg.turn_input)
+            d.turns = turn_range(skel, root.value(), cfg.model.frame_step, set.clips.of_gait(0));
+    }
     return ctx;
 }
 
@@ -351,6 +358,12 @@ void measure_on_ground(RunResult& r, const GaitModel& model, const Context& ctx)
     r.turn_error = std::abs(std::remainder(turned, 360.0) - 90.0);
 }
 
+// With styles or a learned turn: cell by cell, the confusion matrices and the turn response.
+void measure_styles(RunResult& r, const GaitModel& model, const Context& ctx) {
+    if (!style_figures_apply(model.config)) return;
+    r.styles = style_figures(model, ctx.data.cells, ctx.held_out);
+}
+
 double seconds_since(std::chrono::steady_clock::time_point t0) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
@@ -393,6 +406,7 @@ Result<ExperimentResults> experiment_run(const GaitConfig& cfg, const Experiment
     res.skeleton = set.value().skeleton;
     res.config.parts = set.value().parts;
     res.gaits = set.value().gaits;
+    res.styles = set.value().styles;
     res.warnings = set.value().warnings;
     for (const std::string& w : res.warnings) std::fprintf(stderr, "tdbn: %s\n", w.c_str());
     auto held_out = held_out_load(opt.data, cfg, res.skeleton);
@@ -416,6 +430,7 @@ Result<ExperimentResults> experiment_run(const GaitConfig& cfg, const Experiment
             measure_transitions(r, model.value(), ctx.value());
             measure_in_place(r, model.value(), ctx.value());
             measure_on_ground(r, model.value(), ctx.value());
+            measure_styles(r, model.value(), ctx.value());
             report_progress(r);
             res.runs.push_back(std::move(r));
         }
@@ -433,6 +448,7 @@ Result<ExperimentResults> experiment_run(const GaitConfig& cfg, const Experiment
             measure_transitions(r, model.value(), ctx.value());
             measure_travel(r, model.value(), ctx.value());
             measure_on_ground(r, model.value(), ctx.value());
+            measure_styles(r, model.value(), ctx.value());
             report_progress(r);
             res.runs.push_back(std::move(r));
         }

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "evaluation/analysis_figures.h"
+#include "evaluation/style_figures.h"
 #include "gait/gait_training.h"
 #include "metrics/foot_contact.h"
 #include "metrics/gait_cycles.h"
@@ -84,6 +85,9 @@ struct RunResult {
     FootSkating ground_skating;        // the forward test placed on the ground
     std::vector<double> ground_speed;  // per gait of the forward test, m/s
     double turn_error = kNotMeasured;  // |travel direction turned - 90| deg, scripted quarter turn
+    // With styles or a learned turn (style_figures_apply): per cell, the confusion matrices, the
+    // turn response.
+    StyleFigures styles;
     Motion forward_motion;
 };
 
@@ -100,12 +104,16 @@ struct DataReference {
     RecognitionFigures
         centroid_recognition;  // the nearest-centroid recogniser on the held-out clips
     int hesitation_steps = 0;  // longest still leg in any training clip
+    // With styles or a learned turn: each gait and style's clips, stride and path speed, and the
+    // turns the clips of the first gait make.
+    std::vector<StyleCell> cells;
+    TurnRange turns;
 };
 
 struct ExperimentResults {
     GaitConfig config;
     ExperimentOptions options;
-    GaitVocabulary gaits;
+    GaitVocabulary gaits, styles;
     Skeleton skeleton;
     std::vector<std::string> warnings;  // e.g. clips that do not fit the skeleton
     DataReference data;

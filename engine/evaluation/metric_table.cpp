@@ -14,9 +14,82 @@ std::string transition_key(const Transition& t, const GaitVocabulary& v) {
 
 double measured(int steps) { return steps < 0 ? kNotMeasured : steps; }
 
+// "30", "-60": a turn rate in a column's name.
+std::string fmt_rate(double rate) { return std::to_string(static_cast<int>(std::lround(rate))); }
+
 // A number as JSON: null when not measured.
 nlohmann::json json_number(double v) {
     return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
+}
+
+// With styles or a learned turn: per cell (gait_style) its generated stride, speed and the
+// shares read right; the diagonal of each confusion matrix; the turn response.
+void style_metrics(const ExperimentResults& r, std::vector<RunMetric>& m) {
+    for (std::size_t k = 0; k < r.data.cells.size(); ++k) {
+        const StyleCell& c = r.data.cells[k];
+        const std::string cell =
+            r.gaits.names[static_cast<std::size_t>(c.gait)] +
+            (r.styles.count() ? "_" + r.styles.names[static_cast<std::size_t>(c.style)] : "");
+        const auto of = [k](double StyleCell::*field) {
+            return [k, field](const RunResult& x) {
+                return k < x.styles.cells.size() ? x.styles.cells[k].*field : kNotMeasured;
+            };
+        };
+        m.push_back({"cell_" + cell + "_stride_steps", "steps",
+                     "stride period generated under " + cell + " alone (300 steps after 100)",
+                     of(&StyleCell::stride)});
+        m.push_back({"cell_" + cell + "_speed_m_s", "m/s",
+                     "path speed generated under " + cell + ", on the ground",
+                     of(&StyleCell::speed)});
+        m.push_back({"cell_" + cell + "_gait_share", "share",
+                     "of those steps, read as the commanded gait by the model's analysis",
+                     of(&StyleCell::gait_share)});
+        m.push_back({"cell_" + cell + "_style_share", "share",
+                     "of those steps, read as the commanded style", of(&StyleCell::style_share)});
+    }
+    const auto diagonal = [](Confusion StyleFigures::*matrix) {
+        return [matrix](const RunResult& x) {
+            const Confusion& c = x.styles.*matrix;
+            double right = 0, steps = 0;
+            for (std::size_t t = 0; t < c.share.size(); ++t)
+                if (c.steps[t] > 0) right += c.share[t][t] * c.steps[t], steps += c.steps[t];
+            return steps > 0 ? right / steps : kNotMeasured;
+        };
+    };
+    if (!r.data.cells.empty()) {
+        m.push_back({"heldout_gait_share", "share",
+                     "held-out steps whose gait the model's analysis reads right (after 10 per "
+                     "clip)",
+                     diagonal(&StyleFigures::heldout_gait)});
+        m.push_back({"generated_gait_share", "share",
+                     "generated steps of every cell read as the commanded gait",
+                     diagonal(&StyleFigures::generated_gait)});
+    }
+    if (r.styles.count() > 0) {
+        m.push_back({"heldout_style_share", "share",
+                     "held-out steps whose style the model's analysis reads right",
+                     diagonal(&StyleFigures::heldout_style)});
+        m.push_back({"generated_style_share", "share",
+                     "generated steps of every cell read as the commanded style",
+                     diagonal(&StyleFigures::generated_style)});
+    }
+    if (!r.config.turn_input) return;
+    for (std::size_t k = 0; k < kExperimentTurnRates.size(); ++k) {
+        const std::string rate = fmt_rate(kExperimentTurnRates[k]);
+        const auto trial = [k](double TurnTrial::*field) {
+            return [k, field](const RunResult& x) {
+                return k < x.styles.turns.size() ? x.styles.turns[k].*field : kNotMeasured;
+            };
+        };
+        m.push_back({"turn_" + rate + "_achieved_deg_s", "deg/s",
+                     "heading rate generated when " + rate +
+                         " deg/s is asked (first gait and "
+                         "style, 600 steps after 150)",
+                     trial(&TurnTrial::achieved)});
+        m.push_back({"turn_" + rate + "_placed_skating_m_s", "m/s",
+                     "toe speed in contact over those steps, on the ground",
+                     trial(&TurnTrial::placed_skating)});
+    }
 }
 
 }  // namespace
@@ -136,6 +209,7 @@ std::vector<RunMetric> run_metrics(const ExperimentResults& r) {
          [](const RunResult& x) { return x.hesitation_steps; }},
     };
     m.insert(m.end(), analysis.begin(), analysis.end());
+    style_metrics(r, m);
     return m;
 }
 

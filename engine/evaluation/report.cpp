@@ -414,6 +414,95 @@ void on_the_ground(std::ostringstream& md, const Ctx& c) {
         row("original + root motion (travel by the model)", Variant::kOriginal, true);
 }
 
+// The share of confusion matrix `c` at [truth][read], or NaN.
+double confusion_at(const Confusion& c, std::size_t truth, std::size_t read) {
+    return truth < c.share.size() && read < c.share[truth].size() ? c.share[truth][read]
+                                                                  : kNotMeasured;
+}
+
+// A confusion matrix of the original variant (mean over its seeds): rows the truth, columns
+// what the model's analysis reads.
+void confusion_table(std::ostringstream& md, const Ctx& c, const char* title,
+                     const GaitVocabulary& names, Confusion StyleFigures::*matrix) {
+    md << "\n" << title << "\n\n| truth \\ read |";
+    for (const std::string& n : names.names) md << ' ' << n << " |";
+    md << "\n|---|";
+    for (int k = 0; k < names.count(); ++k) md << "---|";
+    md << '\n';
+    for (std::size_t t = 0; t < names.names.size(); ++t) {
+        md << "| " << names.names[t] << " |";
+        for (std::size_t k = 0; k < names.names.size(); ++k)
+            md << ' '
+               << fmt("%.0f%%", 100 * c.stat_of(Variant::kOriginal,
+                                                [&](const RunResult& x) {
+                                                    return confusion_at(x.styles.*matrix, t, k);
+                                                })
+                                          .mean)
+               << " |";
+        md << '\n';
+    }
+}
+
+void styles_and_turns(std::ostringstream& md, const Ctx& c) {
+    const ExperimentResults& r = c.r;
+    if (r.data.cells.empty()) return;
+    const bool styled = r.styles.count() > 0;
+    md << "\n## Gaits" << (styled ? ", styles" : "") << (r.config.turn_input ? " and turns" : "")
+       << " (extension, not in the paper)\n\nEach gait" << (styled ? " in each style" : "")
+       << " commanded alone for 400 steps, the first 100 left out, placed on the ground by the "
+          "model's default travel: its stride period and path speed against the training clips "
+          "of that cell, and the share of the steps that the model's own analysis (`tdbn "
+          "analyze`) reads as the commanded gait and style. Mean ± SD over seeds.\n\n"
+          "| cell | clips | data stride | data m/s |";
+    for (int i = 0; i < 4; ++i) md << ' ' << variant_label(kAllVariants[i]) << " stride, m/s |";
+    md << " original: gait, style read |\n|---|---|---|---|---|---|---|---|---|\n";
+    for (const StyleCell& cell : r.data.cells) {
+        const std::string name =
+            r.gaits.names[static_cast<std::size_t>(cell.gait)] +
+            (styled ? "_" + r.styles.names[static_cast<std::size_t>(cell.style)] : "");
+        md << "| " << name << " | " << cell.clips << " | " << fmt("%.1f", cell.data_stride) << " | "
+           << fmt("%.2f", cell.data_speed) << " |";
+        for (int i = 0; i < 4; ++i)
+            md << ' ' << pm(c.stat("cell_" + name + "_stride_steps", kAllVariants[i]), "%.1f")
+               << ", " << pm(c.stat("cell_" + name + "_speed_m_s", kAllVariants[i]), "%.2f")
+               << " |";
+        md << ' '
+           << fmt("%.0f%%", 100 * c.stat("cell_" + name + "_gait_share", Variant::kOriginal).mean)
+           << ", "
+           << fmt("%.0f%%", 100 * c.stat("cell_" + name + "_style_share", Variant::kOriginal).mean)
+           << " |\n";
+    }
+    md << "\nConfusion matrices of the original variant (mean over seeds; rows sum to 100 %). "
+          "Held-out: every step after the first 10 of each held-out clip. Generated: the steps "
+          "above.\n";
+    confusion_table(md, c, "Gait, held-out clips:", r.gaits, &StyleFigures::heldout_gait);
+    confusion_table(md, c, "Gait, generated:", r.gaits, &StyleFigures::generated_gait);
+    if (styled) {
+        confusion_table(md, c, "Style, held-out clips:", r.styles, &StyleFigures::heldout_style);
+        confusion_table(md, c, "Style, generated:", r.styles, &StyleFigures::generated_style);
+    }
+    if (!r.config.turn_input) return;
+    const TurnRange& t = r.data.turns;
+    md << "\n### Turn response\n\nThe first gait" << (styled ? " in the first style" : "")
+       << " asked a steady turn rate for 750 steps; the heading rate generated over the last 600 "
+          "(the generator's turn servo feeding the learned input, `engine/synthesis/"
+          "turn_servo.h`), and the toe speed in contact on the ground over them. The data's "
+       << r.gaits.names[0] << " clips turn at " << fmt("%.0f", t.p05) << ".." << fmt("%.0f", t.p95)
+       << " deg/s (5th-95th percentile of the one-second rate; the sharpest "
+       << fmt("%.0f", t.largest) << "), and slide their toes at " << fmt("%.3f", t.turning_skating)
+       << " m/s over their turning stretches (" << fmt("%.0f%%", 100 * t.turning_share)
+       << " of their frames).\n\n| asked, deg/s |";
+    for (int i = 0; i < 4; ++i) md << ' ' << variant_label(kAllVariants[i]) << " |";
+    md << " original: toe speed, m/s |\n|---|---|---|---|---|---|\n";
+    for (double rate : kExperimentTurnRates) {
+        const std::string key = "turn_" + std::to_string(static_cast<int>(std::lround(rate)));
+        md << "| " << fmt("%.0f", rate) << " |";
+        for (int i = 0; i < 4; ++i)
+            md << ' ' << pm(c.stat(key + "_achieved_deg_s", kAllVariants[i]), "%.1f") << " |";
+        md << ' ' << pm(c.stat(key + "_placed_skating_m_s", Variant::kOriginal), "%.2f") << " |\n";
+    }
+}
+
 void held_out(std::ostringstream& md, const Ctx& c) {
     const ExperimentResults& r = c.r;
     md << "\n## Held-out one-step prediction error\n\n";
@@ -579,6 +668,7 @@ std::string experiment_report_markdown(const ExperimentResults& r,
     foot_skating(md, c);
     root_motion(md, c);
     on_the_ground(md, c);
+    styles_and_turns(md, c);
     held_out(md, c);
     analysis(md, c);
     cost(md, c);

@@ -52,14 +52,18 @@ double deviation(const std::vector<double>& values) {
 }  // namespace
 
 TurnRange turn_range(const GaitModel& m, const std::vector<Motion>& clips) {
+    return turn_range(m.skeleton, m.layout.root, m.network.top.frame_step, clips);
+}
+
+TurnRange turn_range(const Skeleton& skeleton, const RootChannels& root, int span,
+                     const std::vector<Motion>& clips) {
     std::vector<double> all;
     double weighted = 0, turning = 0;
     for (const Motion& c : clips) {
-        const Eigen::MatrixXd rm =
-            root_motion_from_motion(m.layout.root, c, m.network.top.frame_step);
+        const Eigen::MatrixXd rm = root_motion_from_motion(root, c, span);
         const Eigen::RowVectorXd turn = turn_rate_smoothed(rm.row(2), c.fps, kTurnSmoothingSeconds);
         all.insert(all.end(), turn.data(), turn.data() + turn.size());
-        turning_skating_add(m.skeleton, c, turn, weighted, turning);
+        turning_skating_add(skeleton, c, turn, weighted, turning);
     }
     TurnRange r;
     if (turning > 0) {

@@ -34,6 +34,10 @@ struct TurnRange {
 inline constexpr double kTurningRate =
     20;  // degrees per second: a turn, not a straight line's sway
 TurnRange turn_range(const GaitModel& model, const std::vector<Motion>& clips);
+// The same for clips of `skeleton` whose root motion is taken over `span` frames (the model's
+// frame step).
+TurnRange turn_range(const Skeleton& skeleton, const RootChannels& root, int span,
+                     const std::vector<Motion>& clips);
 
 // Runs the model under `command` with each turn rate in `rates` for `settle + steps` steps and
 // measures the last `steps`. Needs root motion and the rig's leg roles (fails otherwise).

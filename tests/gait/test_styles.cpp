@@ -12,6 +12,7 @@
 
 #include "analysis/gait_analysis.h"
 #include "core/sha256.h"
+#include "evaluation/style_figures.h"
 #include "evaluation/turn_response.h"
 #include "gait/clip_labels.h"
 #include "gait/gait_training.h"
@@ -292,6 +293,38 @@ TEST_CASE("two gaits in two styles: each style generated on command and recognis
             CHECK(a.style_posterior.rows() == 2);
             CHECK(a.style_shares()[static_cast<std::size_t>(k)] == doctest::Approx(style_right));
         }
+
+    // The experiment's figures (evaluation/style_figures.h): a cell per gait and style with the
+    // data's stride, the generated motion read right on both axes (the diagonal of the generated
+    // confusion matrices), and held-out clips read as above.
+    const std::vector<StyleCell> cells =
+        style_cells_of_data(s, data.set.clips, 2, 2, m.step_rate());
+    REQUIRE(cells.size() == 4);
+    ClipSet held_out;
+    for (int g = 0; g < 2; ++g)
+        for (int k = 0; k < 2; ++k) {
+            held_out.motions.push_back(synthetic_clip(s, shape(g, k), 900, 0.9, 1000 + 10 * g + k));
+            held_out.gait.push_back(g);
+            held_out.style.push_back(k);
+        }
+    const StyleFigures f = style_figures(m, cells, held_out);
+    REQUIRE(f.cells.size() == 4);
+    for (const StyleCell& cell : f.cells) {
+        CAPTURE(cell.gait);
+        CAPTURE(cell.style);
+        CHECK(cell.clips == 2);
+        CHECK(cell.data_stride == doctest::Approx(kCalm[cell.gait].period_steps).epsilon(0.15));
+        CHECK(cell.gait_share >= 0.9);
+        CHECK(cell.style_share >= 0.9);
+        CHECK(f.generated_style.share[static_cast<std::size_t>(cell.style)]
+                                     [static_cast<std::size_t>(cell.style)] >= 0.9);
+    }
+    for (std::size_t t = 0; t < 2; ++t) {
+        CHECK(f.heldout_gait.share[t][t] >= 0.9);
+        CHECK(f.heldout_style.share[t][t] >= 0.9);
+        CHECK(f.heldout_style.share[t][0] + f.heldout_style.share[t][1] == doctest::Approx(1.0));
+    }
+    CHECK(f.turns.empty());  // no learned turn
 }
 
 namespace {
@@ -374,6 +407,12 @@ TEST_CASE(
                   std::max(8.0, 0.2 * std::fabs(trial.commanded)));
         }
     }
+    // The experiment asks the first gait the same way, at its own rates.
+    const StyleFigures f =
+        style_figures(m, style_cells_of_data(s, set.clips, 2, 0, m.step_rate()), ClipSet{});
+    REQUIRE(f.turns.size() == kExperimentTurnRates.size());
+    CHECK(f.turns[3].commanded == 0);
+    CHECK(f.turns.front().achieved < f.turns.back().achieved);
 }
 
 TEST_CASE("the bundled model of gaits and styles is the one configs/bandai-styles.json trains") {
