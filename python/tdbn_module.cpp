@@ -169,26 +169,24 @@ py::tuple generate(const Model& m, const std::string& commands, int steps,
     return py::make_tuple(frames_by_channels(run.motion.values), channel_names(m.model->skeleton));
 }
 
-// "NAME=A,B" as the command line takes it.
+// "NAME=A,B" as the command line takes it; "NAME" alone without files (its clips by --labels).
 std::string gait_option(const std::string& name, const std::vector<std::string>& files) {
+    if (files.empty()) return name;
     std::string text = name + "=";
     for (std::size_t i = 0; i < files.size(); ++i) text += (i ? "," : "") + files[i];
     return text;
 }
 
+// `options` holds the data description but the gaits and held-out clips, given here by name.
 Model train(const std::string& data, const std::vector<std::pair<std::string, py::object>>& gaits,
             const std::string& variant_text, std::uint64_t seed, int threads,
-            const std::string& config_path, const std::string& skeleton,
-            const std::map<std::string, std::vector<std::string>>& held_out,
-            const std::string& seed_clip) {
+            const std::string& config_path, DataOptions options,
+            const std::map<std::string, std::vector<std::string>>& held_out) {
     Variant variant = Variant::kOriginal;
     if (!variant_parse(variant_text, variant))
         throw TdbnError("unknown variant '" + variant_text + "' (original, r, s, rs)");
     if (threads < 1 || threads > 64)
         throw TdbnError("--threads: " + std::to_string(threads) + " is not in 1..64");
-    DataOptions options;
-    options.skeleton = skeleton;
-    options.seed_clip = seed_clip;
     for (const auto& [name, files] : gaits)
         options.gaits.push_back(gait_option(name, files.cast<std::vector<std::string>>()));
     for (const auto& [name, files] : held_out) options.held_out.push_back(gait_option(name, files));
@@ -267,6 +265,9 @@ PYBIND11_MODULE(tdbn, mod) {
 
     py::class_<Model>(mod, "Model", "A trained gait model (.tdbn)")
         .def_property_readonly("gaits", [](const Model& m) { return m.model->gaits.names; })
+        .def_property_readonly("styles", [](const Model& m) { return m.model->styles.names; })
+        .def_property_readonly("learned_turn",
+                               [](const Model& m) { return m.model->config.turn_input; })
         .def_property_readonly("variant",
                                [](const Model& m) { return variant_name(m.model->variant); })
         .def_property_readonly("seed", [](const Model& m) { return m.model->seed; })
@@ -319,20 +320,31 @@ PYBIND11_MODULE(tdbn, mod) {
         [](const std::string& data, const py::dict& gaits, const std::string& variant,
            std::uint64_t seed, int threads, const std::string& config, const std::string& skeleton,
            const std::map<std::string, std::vector<std::string>>& held_out,
-           const std::string& seed_clip) {
+           const std::string& seed_clip, const std::string& labels,
+           const std::vector<std::string>& styles, const py::dict& rig) {
             std::vector<std::pair<std::string, py::object>> ordered;  // dicts keep their order
             for (auto item : gaits)
                 ordered.emplace_back(item.first.cast<std::string>(),
                                      py::reinterpret_borrow<py::object>(item.second));
-            return train(data, ordered, variant, seed, threads, config, skeleton, held_out,
-                         seed_clip);
+            DataOptions options;
+            options.skeleton = skeleton;
+            options.seed_clip = seed_clip;
+            options.labels = labels;
+            options.styles = styles;
+            for (auto item : rig)
+                options.rig.push_back(item.first.cast<std::string>() + "=" +
+                                      item.second.cast<std::string>());
+            return train(data, ordered, variant, seed, threads, config, std::move(options),
+                         held_out);
         },
         py::arg("data"), py::arg("gaits") = py::dict(), py::arg("variant") = "original",
         py::arg("seed") = 1, py::arg("threads") = 2, py::arg("config") = "",
         py::arg("skeleton") = "",
         py::arg("held_out") = std::map<std::string, std::vector<std::string>>{},
-        py::arg("seed_clip") = "",
-        "Trains as `tdbn train` does with the same options; gaits in control order");
+        py::arg("seed_clip") = "", py::arg("labels") = "",
+        py::arg("styles") = std::vector<std::string>{}, py::arg("rig") = py::dict(),
+        "Trains as `tdbn train` does with the same options (--labels, --style, --rig ROLE=JOINT "
+        "as a dict); gaits in control order");
     mod.def(
         "analyze",
         [](const Model& m, const std::string& clip, const std::string& asf, double fps, int rollout,

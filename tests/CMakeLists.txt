@@ -253,7 +253,7 @@ endif()
 if(TARGET tdbn_python)
   add_test(NAME python COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
   set_tests_properties(python PROPERTIES LABELS "no-sanitizer" TIMEOUT 300 ENVIRONMENT
-    "PYTHONPATH=$<TARGET_FILE_DIR:tdbn_python>;TDBN_CLI=$<TARGET_FILE:tdbn>;TDBN_SOURCE_DIR=${PROJECT_SOURCE_DIR};TDBN_CMU_DIR=${TDBN_CMU_DIR}")
+    "PYTHONPATH=$<TARGET_FILE_DIR:tdbn_python>;TDBN_CLI=$<TARGET_FILE:tdbn>;TDBN_SOURCE_DIR=${PROJECT_SOURCE_DIR};TDBN_CMU_DIR=${TDBN_CMU_DIR};TDBN_BANDAI_DIR=${TDBN_BANDAI_DIR}")
 endif()
 
 # The -j2 schedule: CTest starts the tests of highest COST first, and a fresh clone has no timings

@@ -1,6 +1,7 @@
 """Shared set-up of the Python module's tests: the module from the build (PYTHONPATH), the `tdbn`
 tool to compare against (TDBN_CLI), the source folder (TDBN_SOURCE_DIR) and the CMU data
-(TDBN_CMU_DIR; missing data skips, or fails with TDBN_REQUIRE_DATA=1). ctest sets them all."""
+(TDBN_CMU_DIR) and the Bandai Namco data (TDBN_BANDAI_DIR; missing data skips, or fails with
+TDBN_REQUIRE_DATA=1). ctest sets them all."""
 import csv
 import os
 import pathlib
@@ -34,6 +35,17 @@ def cmu():
         if os.environ.get("TDBN_REQUIRE_DATA") == "1":
             pytest.fail(f"CMU data not found in {d} (TDBN_REQUIRE_DATA=1)")
         pytest.skip(f"CMU data not found in {d}")
+    return d
+
+
+@pytest.fixture(scope="session")
+def bandai():
+    """The Bandai Namco data folder (dataset-2 in bandai/dataset-2)."""
+    d = pathlib.Path(os.environ.get("TDBN_BANDAI_DIR", SOURCE.parent / "shared" / "data" / "bandai"))
+    if not (d / "dataset-2" / "dataset-2_walk_normal_001.bvh").is_file():
+        if os.environ.get("TDBN_REQUIRE_DATA") == "1":
+            pytest.fail(f"Bandai data not found in {d} (TDBN_REQUIRE_DATA=1)")
+        pytest.skip(f"Bandai data not found in {d}")
     return d
 
 

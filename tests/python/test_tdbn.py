@@ -103,6 +103,26 @@ def test_training_gives_the_cli_model_byte_for_byte(cli, cmu, tmp_path):
         m.save(str(tmp_path / "py.tdbn"))
 
 
+def test_training_by_labels_styles_and_rig_gives_the_cli_model(cli, bandai, tmp_path):
+    config = tmp_path / "short.json"
+    config.write_text(json.dumps({"layer1": {"epochs": 2}, "layer2": {"epochs": 2}}))
+    data = bandai / "dataset-2"
+    labels = "dataset-2_{gait}_{style}_00[12].bvh"
+    done = cli("train", "--config", config, "--data", data, "--labels", labels, "--gait", "walk",
+               "--gait", "run", "--style", "normal", "--style", "exhausted",
+               "--rig", "left_ankle=Foot_L", "--out", tmp_path / "cli.tdbn", "--quiet")
+    assert done.returncode == 0, done.stderr
+    m = tdbn.train(data=str(data), gaits={"walk": [], "run": []}, config=str(config),
+                   labels=labels, styles=["normal", "exhausted"], rig={"left_ankle": "Foot_L"})
+    assert (m.gaits, m.styles, m.learned_turn) == (["walk", "run"], ["normal", "exhausted"], False)
+    m.save(str(tmp_path / "py.tdbn"))
+    assert (tmp_path / "py.tdbn").read_bytes() == (tmp_path / "cli.tdbn").read_bytes()
+    with pytest.raises(tdbn.Error, match="Foot_X"):
+        tdbn.train(data=str(data), gaits={"walk": [], "run": []}, config=str(config),
+                   labels=labels, rig={"left_ankle": "Foot_X"})
+    assert tdbn.load(str(MODELS / "bandai_styles.tdbn")).learned_turn
+
+
 def test_bad_input_raises_the_tools_message(cli, tmp_path):
     bad = tmp_path / "bad.tdbn"
     bad.write_bytes(b"not a model at all\n")
