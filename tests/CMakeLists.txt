@@ -165,6 +165,7 @@ if(TARGET tdbn_viewer)
   if(NOT TDBN_SANITIZE)
     tdbn_add_test(test_viewer_panels viewer/test_viewer_panels.cpp)
     target_link_libraries(test_viewer_panels PRIVATE tdbn_viewer)
+    target_compile_definitions(test_viewer_panels PRIVATE TDBN_BANDAI_DIR_DEFAULT="${TDBN_BANDAI_DIR}")
     set_tests_properties(test_viewer_panels PROPERTIES LABELS "no-sanitizer")
   endif()
   # The layout at three window sizes, the camera's bounds, exports, errors, the key queue and the

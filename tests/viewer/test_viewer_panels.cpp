@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <filesystem>
+#include <fstream>
 
 #include "support/exported_motion.h"
 #include "synthesis/gait_generator.h"
@@ -227,4 +228,47 @@ TEST_CASE("the style model: a style blend on the timeline, and A/D's heading tur
     CHECK(std::fabs(v.heading - 90) < 15);
     CHECK(h.app.character(0).command_history(h.app.character(0).step_count() - 1).turn_rate ==
           doctest::Approx(v.turn_asked));
+}
+
+TEST_CASE("the Training panel trains BVH clips by a configuration's labels and styles") {
+    const std::string bandai = std::string(TDBN_BANDAI_DIR_DEFAULT) + "/dataset-2";
+    if (!fs::exists(bandai + "/dataset-2_walk_normal_001.bvh")) {
+        REQUIRE_MESSAGE(!tdbn::test::data_required(), "Bandai data not found in " << bandai);
+        MESSAGE("Bandai data not found; skipped");
+        return;
+    }
+    const fs::path dir = fresh_dir("bvh_config");
+    fs::create_directories(dir);
+    const std::string config = (dir / "two_styles.json").string();
+    std::ofstream(config) << R"({"data": {"labels": "dataset-2_{gait}_{style}_00[12].bvh",
+        "skeleton": "dataset-2_walk_normal_001.bvh", "fps": 30,
+        "gaits": [{"name": "walk"}, {"name": "run"}], "styles": ["normal", "exhausted"]},
+        "layer2": {"frame_step": 1}})";
+    Headless h("", true);
+    REQUIRE_MESSAGE(h.ok, h.error);
+    UiState& st = h.app.state();
+    // A configuration that is not there is named before anything runs.
+    set_text(st.data_path, bandai);
+    set_text(st.config_path, (dir / "missing.json").string());
+    st.start_training = true;
+    h.frame();
+    CHECK(h.app.view().status[kTrainingPanel].text.find("missing.json: no such configuration") !=
+          std::string::npos);
+    set_text(st.config_path, config);
+    st.train_layer1_epochs = 2;
+    st.train_layer2_epochs = 2;
+    st.start_training = true;
+    const int before = h.app.character_count();
+    const auto start = std::chrono::steady_clock::now();
+    h.frame();
+    while (h.app.view().training_running &&
+           std::chrono::steady_clock::now() - start < std::chrono::seconds(120))
+        h.frame();
+    INFO(h.app.view().status[kTrainingPanel].text);
+    REQUIRE(h.app.character_count() == before + 1);
+    const tdbn::GaitModel& m = h.app.character(before).model();
+    CHECK(m.styles.names == std::vector<std::string>{"normal", "exhausted"});
+    CHECK(m.gaits.names == std::vector<std::string>{"walk", "run"});
+    CHECK(m.config.model.layer1.epochs == 2);
+    fs::remove_all(dir);
 }

@@ -27,18 +27,15 @@ bool BackgroundTraining::start(const TrainingRequest& request, std::string& erro
 }
 
 void BackgroundTraining::run(TrainingRequest request) {
-    GaitConfig config;
+    DataOptions options;
+    options.skeleton = request.skeleton;
+    auto made = config_with_options(request.config, options, request.data);
+    if (!made) return fail(made.error().message);
+    GaitConfig config = std::move(made).value();
     config.model.layer1.epochs = request.layer1_epochs;
     config.model.layer2.epochs = request.layer2_epochs;
-    if (!request.skeleton.empty()) config.data.skeleton = request.skeleton;
     auto set = training_set_load(request.data, config);
-    if (!set) {
-        std::lock_guard lock(mutex_);
-        state_.running = false;
-        state_.finished = true;
-        state_.error = set.error().message;
-        return;
-    }
+    if (!set) return fail(set.error().message);
     const int parts = static_cast<int>(set.value().parts.size());
     {
         std::lock_guard lock(mutex_);
@@ -61,17 +58,21 @@ void BackgroundTraining::run(TrainingRequest request) {
     };
     auto model = gait_train(set.value(), config, request.variant, request.seed, request.threads,
                             progress, nullptr);
+    if (!model) return fail(model.error().message);
     std::lock_guard lock(mutex_);
     state_.running = false;
     state_.finished = true;
-    if (!model) {
-        state_.error = model.error().message;
-        return;
-    }
     state_.fraction = 1;
     state_.stage = std::string("trained ") + variant_name(request.variant) + ", seed " +
                    std::to_string(request.seed);
     model_ = std::move(model).value();
+}
+
+void BackgroundTraining::fail(const std::string& error) {
+    std::lock_guard lock(mutex_);
+    state_.running = false;
+    state_.finished = true;
+    state_.error = error;
 }
 
 void BackgroundTraining::record_rbm_epoch(int unit, const EpochStats& s, int parts,

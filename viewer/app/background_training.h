@@ -10,6 +10,7 @@
 #include <thread>
 #include <vector>
 
+#include "gait/data_options.h"
 #include "gait/gait_training.h"
 
 namespace tdbn::viewer {
@@ -17,6 +18,9 @@ namespace tdbn::viewer {
 struct TrainingRequest {
     std::string data;      // folder with the skeleton and the motions
     std::string skeleton;  // its skeleton file (in `data` unless absolute); "": the default
+    // A configuration file (configs/*.json: its data description, e.g. BVH clips by labels and
+    // styles, and its schedule); "": the reference. The epochs below replace its own.
+    std::string config;
     Variant variant = Variant::kOriginal;
     std::uint64_t seed = 1;
     int threads = 2;
@@ -51,6 +55,8 @@ class BackgroundTraining {
 
   private:
     void run(TrainingRequest request);
+    // Ends the run with `error`.
+    void fail(const std::string& error);
     // An epoch of RBM `unit` of layer 1 (of `parts`): its curves and the mean over the RBMs that
     // have reached that epoch. The caller holds the mutex.
     void record_rbm_epoch(int unit, const EpochStats& stats, int parts, int layer1_epochs);

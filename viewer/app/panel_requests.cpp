@@ -74,12 +74,13 @@ void PanelRequests::start_training(const PanelContext& c) {
     TrainingRequest r;
     r.data = st.data_path.data();
     r.skeleton = st.skeleton_path.data();
+    r.config = st.config_path.data();
     r.variant = static_cast<Variant>(std::clamp(st.train_variant, 0, 3));
     r.seed = st.train_seed;
     r.layer1_epochs = std::clamp(st.train_layer1_epochs, 1, kMaxEpochs);
     r.layer2_epochs = std::clamp(st.train_layer2_epochs, 1, kMaxEpochs);
     clear_training_view(c.view);  // the last run's outcome is not this one's
-    std::string error = data_folder_problem(r.data, r.skeleton);
+    std::string error = data_folder_problem(r.data, r.skeleton, r.config);
     if (error.empty() && training_.start(r, error)) {
         c.view.training_running = true;
         training_label_ =

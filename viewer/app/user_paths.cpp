@@ -44,14 +44,19 @@ Result<std::string> unused_model_path(const std::string& path) {
     return numbered_path(dir, p.stem().string() + "-", p.extension().string());
 }
 
-std::string data_folder_problem(const std::string& dir, const std::string& skeleton) {
+std::string data_folder_problem(const std::string& dir, const std::string& skeleton,
+                                const std::string& config) {
     namespace fs = std::filesystem;
     std::error_code ec;
     if (dir.empty()) return "no data folder given";
     if (!fs::exists(dir, ec)) return dir + ": no such folder";
     if (!fs::is_directory(dir, ec))
-        return dir +
-               " is a file: give the folder that holds the skeleton (.asf) and motions (.amc)";
+        return dir + " is a file: give the folder that holds the skeleton and the motions";
+    if (!config.empty()) {
+        if (!fs::exists(config, ec)) return config + ": no such configuration file";
+        if (fs::is_directory(config, ec)) return config + " is a folder, not a configuration file";
+        return "";
+    }
     std::string found;
     for (const auto& entry : fs::directory_iterator(dir, ec))
         if (entry.path().extension() == ".asf") found = entry.path().filename().string();

@@ -20,7 +20,10 @@ Result<std::string> unused_model_path(const std::string& path);
 // Why `dir` cannot be a training data folder, or "". With a `skeleton` named (in the folder
 // unless absolute) it must be there; with none, the configuration's default is, or the message
 // names the folder's own skeleton to give.
-std::string data_folder_problem(const std::string& dir, const std::string& skeleton = "");
+// With a configuration file `config` (which names its own skeleton and clips) only the folder and
+// the file are checked.
+std::string data_folder_problem(const std::string& dir, const std::string& skeleton = "",
+                                const std::string& config = "");
 // The CMU subject 35 folder where one is found (the working folder's data/, beside `assets`, or
 // the shared data), else "data/cmu/35".
 std::string default_data_dir(const std::string& assets);

@@ -608,6 +608,13 @@ void training_panel(UiState& st, const UiView& v) {
     wd::audit_item("skeleton");
     if (ImGui::IsItemHovered())
         ImGui::SetTooltip("the skeleton (.asf) in the data folder, or a path to one");
+    ImGui::InputTextWithHint("config", "the reference (default)", st.config_path.data(),
+                             st.config_path.size());
+    wd::audit_item("config");
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip(
+            "a configuration file, e.g. configs/bandai-styles.json: its data description (BVH "
+            "clips, labels, styles) and schedule; the epochs below replace its own");
     static const std::array<const char*, kAllVariants.size()> variants = [] {
         std::array<const char*, kAllVariants.size()> labels{};
         for (std::size_t i = 0; i < labels.size(); ++i) labels[i] = variant_label(kAllVariants[i]);

@@ -49,7 +49,9 @@ struct UiState {
     bool open_model = false, save_model = false;
     // Training panel: the data folder and its skeleton ("": the configuration's), the variant,
     // the seed (0..2^64-1, typed as text: digits only) and the epochs (1..kMaxEpochs).
-    std::array<char, 512> data_path{}, skeleton_path{};
+    // A configuration file ("": the reference) gives the data description (BVH clips by labels,
+    // styles) and the schedule; the epochs fields replace its own.
+    std::array<char, 512> data_path{}, skeleton_path{}, config_path{};
     int train_variant = 0, train_layer1_epochs = 200, train_layer2_epochs = 40;
     std::uint64_t train_seed = 1;
     std::array<char, 24> seed_text{'1'};
