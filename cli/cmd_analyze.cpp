@@ -1,6 +1,7 @@
 // `tdbn analyze`: which of a trained model's gaits captured clips show, step by step, by the
 // model itself (engine/analysis/gait_analysis.h); per clip the share of steps of each gait, the
 // switch points and the mean one-step prediction error; optionally a CSV row per model step.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -86,6 +87,12 @@ void print_text(const AnalyzeArgs& a, const GaitModel& m, const std::vector<Anal
             std::printf("\n  style switches:");
             print_switches(m.styles, r.style_switches, r.step_rate);
         }
+        if (!c.observed.turn_rate.empty()) {
+            const auto [lo, hi] =
+                std::minmax_element(c.observed.turn_rate.begin(), c.observed.turn_rate.end());
+            std::printf("\n  turn (the model's turn input, read from the clip): %.0f to %.0f deg/s",
+                        *lo, *hi);
+        }
         std::printf("\n  mean prediction error: %.5f (one step, under the recognised gait)\n",
                     r.mean_prediction_error());
     }
@@ -141,6 +148,7 @@ nlohmann::ordered_json analysis_json(const AnalyzeArgs& a, const GaitModel& m,
             j["style_switches"] = switches_json(m.styles, r.style_switches, r.step_rate);
         }
         j["mean_prediction_error"] = json_number(r.mean_prediction_error());
+        if (!c.observed.turn_rate.empty()) j["turn_rate_deg_s"] = c.observed.turn_rate;
         j["warnings"] = c.observed.warnings;
         list.push_back(j);
     }
@@ -156,7 +164,9 @@ std::string analysis_csv(const GaitModel& m, const std::vector<AnalysedClip>& cl
     out << (several ? "clip," : "") << "step,time_s";
     for (const std::string& g : m.gaits.names) out << ",posterior." << g;
     for (const std::string& k : m.styles.names) out << ",posterior." << k;
-    out << ",gait" << (m.styles.count() ? ",style" : "") << ",prediction_error\n";
+    const bool turn = m.config.turn_input && m.layout.has_root_motion();
+    out << ",gait" << (m.styles.count() ? ",style" : "") << ",prediction_error"
+        << (turn ? ",turn_rate_deg_s" : "") << '\n';
     for (const AnalysedClip& c : clips) {
         const GaitAnalysis& r = c.analysis;
         for (int s = 0; s < r.steps(); ++s) {
@@ -178,6 +188,11 @@ std::string analysis_csv(const GaitModel& m, const std::vector<AnalysedClip>& cl
                                : "")
                     << ',';
             if (g >= 0) out << r.prediction_error[static_cast<std::size_t>(s)];
+            if (turn) {
+                out << ',';
+                if (static_cast<std::size_t>(s) < c.observed.turn_rate.size())
+                    out << c.observed.turn_rate[static_cast<std::size_t>(s)];
+            }
             out << '\n';
         }
     }

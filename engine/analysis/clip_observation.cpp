@@ -124,9 +124,18 @@ ObservedClip clip_observe_model_motion(const GaitModel& m, const Motion& motion)
     out.step_rate = m.step_rate();
     out.frames = Motion{every_step(motion.values, step), out.step_rate};
     // Root-motion features difference neighbouring frames, so they need every frame.
-    const Eigen::MatrixXd raw = m.layout.has_root_motion()
-                                    ? every_step(features_from_motion(m.layout, motion), step)
-                                    : features_from_motion(m.layout, out.frames);
+    Eigen::MatrixXd raw;
+    if (m.layout.has_root_motion()) {
+        const Eigen::MatrixXd all = features_from_motion(m.layout, motion);
+        raw = every_step(all, step);
+        if (m.config.turn_input) {
+            const Eigen::RowVectorXd turn = turn_rate_smoothed(
+                all.row(m.layout.root_motion_begin + 2), m.fps, kTurnSmoothingSeconds);
+            for (Eigen::Index f = 0; f < turn.size(); f += step) out.turn_rate.push_back(turn[f]);
+        }
+    } else {
+        raw = features_from_motion(m.layout, out.frames);
+    }
     out.hidden = tdbn_encode(m.network, m.normaliser.encode(raw).cast<Real>(),
                              m.network.feature_temperature);
     return out;

@@ -20,6 +20,9 @@ struct ObservedClip {
     Mat hidden;             // hidden_count x steps: o_0, o_1, ... one column per model step
     Motion frames;          // the observed frames on the model's skeleton, one per model step
     double step_rate = 40;  // model steps per second
+    // A learned turn's input read from the clip: its heading rate per model step, smoothed as
+    // training smooths it (kTurnSmoothingSeconds), degrees per second; empty without one.
+    std::vector<double> turn_rate;
     std::vector<std::string>
         warnings;  // the skeleton differs from the model's, the motion does not fit it
 

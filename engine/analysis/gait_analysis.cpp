@@ -74,6 +74,19 @@ int gait_analysis_hypotheses(const GaitModel& m) {
     return m.gaits.count() * std::max(m.styles.count(), 1);
 }
 
+Mat clip_turn_controls(const GaitModel& m, const ObservedClip& clip) {
+    if (clip.turn_rate.empty()) return {};
+    Mat out(m.control_count(), static_cast<Eigen::Index>(clip.turn_rate.size()));
+    Vec u(m.control_count());
+    GaitCommand turn;  // no weight on any gait or style: the turn's channel alone
+    for (std::size_t s = 0; s < clip.turn_rate.size(); ++s) {
+        turn.turn_rate = clip.turn_rate[s];
+        m.command_controls(turn, u);
+        out.col(static_cast<Eigen::Index>(s)) = u;
+    }
+    return out;
+}
+
 GaitAnalysis gait_analyse(const GaitModel& m, const ObservedClip& clip,
                           const GaitAnalysisOptions& o) {
     const int gaits = m.gaits.count(), styles = std::max(m.styles.count(), 1);
@@ -88,8 +101,9 @@ GaitAnalysis gait_analyse(const GaitModel& m, const ObservedClip& clip,
     a.step_rate = clip.step_rate;
     a.first_step = m.network.top.history;
     a.latency_steps = o.rollout_steps - 1;
-    a.evidence = gait_evidence(m.network.top, clip.hidden, controls,
-                               m.config.generation.temperature, o.rollout_steps);
+    a.evidence =
+        gait_evidence(m.network.top, clip.hidden, controls, m.config.generation.temperature,
+                      o.rollout_steps, clip_turn_controls(m, clip));
     const Eigen::MatrixXd joint =
         switching_filter(-o.evidence_scale * a.evidence.rollout_error, o.switch_probability);
     const int steps = clip.steps();

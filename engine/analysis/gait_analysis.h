@@ -75,6 +75,11 @@ double gait_analysis_cost(int steps, int hypotheses, const GaitAnalysisOptions& 
 // The commands gait_analyse tries for `model`: its gaits, or every gait with every style.
 int gait_analysis_hypotheses(const GaitModel& model);
 
+// The control values the clip itself gives each step (control_count x steps): a learned turn's
+// input from the clip's own heading rate (ObservedClip::turn_rate), every other channel 0, to be
+// added to each hypothesis's; empty when the clip has none.
+Mat clip_turn_controls(const GaitModel& model, const ObservedClip& clip);
+
 // Analyses an observed clip with the model's gaits (and styles), each under its own command.
 GaitAnalysis gait_analyse(const GaitModel& model, const ObservedClip& clip,
                           const GaitAnalysisOptions& options = {});

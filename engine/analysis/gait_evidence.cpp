@@ -13,7 +13,7 @@ constexpr int kBlockSteps = 256;
 }  // namespace
 
 GaitEvidence gait_evidence(const TopLayer& top, const Mat& observed, const Mat& controls,
-                           Real temperature, int rollout_steps) {
+                           Real temperature, int rollout_steps, const Mat& step_controls) {
     const int history = top.history, nv = top.visible_count();
     const int steps = static_cast<int>(observed.cols()), gaits = static_cast<int>(controls.cols());
     GaitEvidence e;
@@ -36,6 +36,7 @@ GaitEvidence gait_evidence(const TopLayer& top, const Mat& observed, const Mat& 
                 for (int h = 0; h < history; ++h)
                     state.block(h * nv, col, nv, 1) = observed.col(s0 + i - history + h);
                 u.row(col) = controls.col(g).transpose();
+                if (step_controls.size()) u.row(col) += step_controls.col(s0 + i).transpose();
             }
         sum.setZero(cols);
         count.setZero(cols);

@@ -1,5 +1,7 @@
 #include "analysis/gait_prediction.h"
 
+#include "analysis/gait_analysis.h"
+
 namespace tdbn {
 
 Motion predicted_frames(const GaitModel& m, const ObservedClip& clip, const std::vector<int>& gait,
@@ -14,6 +16,7 @@ Motion predicted_frames(const GaitModel& m, const ObservedClip& clip, const std:
     const int n = static_cast<int>(steps.size());
     Mat x(history * nv, n), controls(n, top.control_channels);
     Vec u(top.control_channels);
+    const Mat turn = clip_turn_controls(m, clip);
     for (int i = 0; i < n; ++i) {
         const int s = steps[static_cast<std::size_t>(i)];
         for (int h = 0; h < history; ++h)
@@ -21,6 +24,7 @@ Motion predicted_frames(const GaitModel& m, const ObservedClip& clip, const std:
         const std::size_t k = static_cast<std::size_t>(s);
         m.command_controls(GaitCommand::single(gait[k], k < style.size() ? style[k] : 0), u);
         controls.row(i) = u.transpose();
+        if (turn.size()) controls.row(i) += turn.col(s).transpose();
     }
     const Mat q =
         top_layer_predict(top, x, controls, m.config.generation.temperature, x.bottomRows(nv));

@@ -70,4 +70,15 @@ refused "unknown gait or style 'tired'" \
 refused "--turn: this model has no learned turn" \
     "$tdbn" generate --model "$tmp/m.tdbn" --turn 30@0 --out "$tmp/x.bvh"
 [ -e "$tmp/x.tdbn" ] || [ -e "$tmp/x.bvh" ] && fail "a refused command wrote its output"
+
+# A model with a learned turn reads a clip's own turn as its input: analyze says the range and
+# writes it per step; the turn-left clip turns left (a positive heading rate) by 40 deg/s or more.
+styles="$(dirname "$0")/../../assets/models/bandai_styles.tdbn"
+"$tdbn" analyze --model "$styles" --bvh "$d/dataset-2_walk-turn-left_normal_034.bvh" \
+    --csv "$tmp/turn.csv" > "$tmp/turn.txt" 2>&1 || { cat "$tmp/turn.txt"; fail "analyze a turn"; }
+grep -q "turn (the model's turn input, read from the clip)" "$tmp/turn.txt" \
+    || fail "analyze does not give the clip's turn: $(cat "$tmp/turn.txt")"
+most=$(awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == "turn_rate_deg_s") c = i; next }
+    c && $c > m { m = $c } END { printf "%d", m }' "$tmp/turn.csv")
+[ "$most" -ge 40 ] || fail "the turn-left clip's turn read as at most $most deg/s"
 echo "bandai_styles: passed"

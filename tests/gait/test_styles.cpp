@@ -407,6 +407,18 @@ TEST_CASE(
                   std::max(8.0, 0.2 * std::fabs(trial.commanded)));
         }
     }
+    // The analysis reads a clip's own turn as the model's turn input (ObservedClip::turn_rate): a
+    // fresh clip turning at 40 deg/s is predicted better with it than with the input at 0.
+    const Motion turning = turning_clip(s, kCalm[0], 900, 77, [](double) { return 40.0; });
+    ObservedClip seen = clip_observe_model_motion(m, turning);
+    REQUIRE(static_cast<int>(seen.turn_rate.size()) == seen.steps());
+    CHECK(seen.turn_rate[seen.turn_rate.size() / 2] == doctest::Approx(40).epsilon(0.1));
+    const double with_turn = gait_analyse(m, seen).mean_prediction_error();
+    seen.turn_rate.clear();
+    const double without_turn = gait_analyse(m, seen).mean_prediction_error();
+    std::printf("a 40 deg/s turn analysed: prediction error %.5f with its turn, %.5f without\n",
+                with_turn, without_turn);
+    CHECK(with_turn < without_turn);
     // The experiment asks the first gait the same way, at its own rates.
     const StyleFigures f =
         style_figures(m, style_cells_of_data(s, set.clips, 2, 0, m.step_rate()), ClipSet{});
