@@ -180,6 +180,7 @@ if(TARGET tdbn_viewer)
   tdbn_add_test(test_clip_player viewer/test_clip_player.cpp)
   tdbn_count_allocations(test_clip_player)
   target_link_libraries(test_clip_player PRIVATE tdbn_viewer)
+  target_compile_definitions(test_clip_player PRIVATE TDBN_BANDAI_DIR_DEFAULT="${TDBN_BANDAI_DIR}")
 endif()
 
 # Keys through the platform's path in a real window under Xvfb: X events, GLFW's callback, the

@@ -419,3 +419,37 @@ TEST_CASE(
     CHECK(refused.error.find("empty.amc:2: no frames") != std::string::npos);
     fs::remove_all(dir);
 }
+
+TEST_CASE("the style model on a Bandai turn: the Clip panel names the style and the clip's turn") {
+    const std::string dir = std::string(TDBN_BANDAI_DIR_DEFAULT) + "/dataset-2";
+    const std::string clip = dir + "/dataset-2_walk-turn-left_exhausted_039.bvh";
+    if (!fs::exists(clip)) {
+        REQUIRE_MESSAGE(!tdbn::test::data_required(), "Bandai data not found in " << dir);
+        MESSAGE("Bandai data not found; skipped");
+        return;
+    }
+    ViewerOptions o = clip_options(clip);
+    o.models = {std::string(TDBN_SOURCE_DIR) + "/assets/models/bandai_styles.tdbn"};
+    Headless h(o, true, kW, kH);
+    REQUIRE_MESSAGE(h.ok, h.error);
+    const ClipView& v = h.app.view().clip;
+    h.frame();
+    REQUIRE(v.loaded);
+    CHECK(v.styles.size() == 4);
+    CHECK(v.learned_turn);
+    // Through the clip: the style read as exhausted on most steps, the turn left at its height.
+    int exhausted = 0, steps = 0;
+    float most_left = 0;
+    for (int f = 0; f < 90; ++f) {
+        h.frame();
+        if (v.style < 0) continue;
+        ++steps;
+        exhausted += v.styles[static_cast<std::size_t>(v.style)] == "exhausted";
+        most_left = std::max(most_left, v.turn_rate);
+    }
+    MESSAGE(exhausted << " of " << steps << " steps read as exhausted; the turn up to " << most_left
+                      << " deg/s");
+    CHECK(steps > 40);
+    CHECK(exhausted > 0.8 * steps);
+    CHECK(most_left > 40);
+}

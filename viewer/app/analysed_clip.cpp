@@ -79,6 +79,8 @@ void clip_view_fill(const AnalysedClip* clip, const std::string& model_label, Cl
     view.name = clip->file.substr(clip->file.find_last_of('/') + 1);
     view.model_label = model_label;
     view.gaits = m.gaits.names;
+    view.styles = m.styles.names;
+    view.learned_turn = !clip->observed.turn_rate.empty();
     view.warnings = clip->observed.warnings;
     view.frames = clip->motion.frame_count();
     view.fps = clip->motion.fps;

@@ -139,6 +139,14 @@ void ClipPlayer::update(double dt, double speed, bool paused, bool per_step, Cli
     for (int g = 0; g < static_cast<int>(clip_.analysis.posterior.rows()) && g < kMaxGaits; ++g)
         view.posterior[static_cast<std::size_t>(g)] =
             static_cast<float>(clip_.analysis.posterior(g, step_));
+    const GaitAnalysis& a = clip_.analysis;
+    view.style = a.style_posterior.rows() ? a.style[static_cast<std::size_t>(step_)] : -1;
+    view.style_posterior =
+        view.style >= 0 ? static_cast<float>(a.style_posterior(view.style, step_)) : 0.0f;
+    const auto& turn = clip_.observed.turn_rate;
+    view.turn_rate = static_cast<std::size_t>(step_) < turn.size()
+                         ? static_cast<float>(turn[static_cast<std::size_t>(step_)])
+                         : 0.0f;
     const double error = clip_.analysis.prediction_error[static_cast<std::size_t>(step_)];
     view.error = std::isfinite(error) ? static_cast<float>(error) : 0.0f;
 }

@@ -206,10 +206,18 @@ void clip_analysis(const ClipView& v) {
         std::snprintf(text + used, sizeof text - static_cast<std::size_t>(used), ", ...");
     wd::flow(ImGui::CalcTextSize(text).x);
     wd::text(text);
-    if (v.gait >= 0)
+    if (v.gait >= 0 && v.style >= 0 && static_cast<std::size_t>(v.style) < v.styles.size())
+        wd::textf("recognised: %s + %s (style %.0f%%)",
+                  v.gaits[static_cast<std::size_t>(v.gait)].c_str(),
+                  v.styles[static_cast<std::size_t>(v.style)].c_str(),
+                  100.0 * static_cast<double>(v.style_posterior));
+    else if (v.gait >= 0)
         wd::textf("recognised: %s", v.gaits[static_cast<std::size_t>(v.gait)].c_str());
     else
         wd::text("recognised: - (the model's history)");
+    if (v.learned_turn)
+        wd::textf("turn (the model's input, from the clip): %+.0f deg/s",
+                  static_cast<double>(v.turn_rate));
     wd::textf("novelty (prediction error) %.4f, clip mean %.4f", v.error, v.mean_error);
     novelty_plot(v, w, 26);
 }

@@ -25,6 +25,8 @@ struct ClipView {
     std::string name, model_label;      // the clip's file, the analysing model
     std::vector<std::string> warnings;  // e.g. the skeleton differs from the model's
     std::vector<std::string> gaits;     // the analysing model's
+    std::vector<std::string> styles;    // its styles (empty: none)
+    bool learned_turn = false;          // it has a learned turn: the clip's turn is its input
     std::array<std::array<float, 3>, kMaxGaits>
         gait_colours{};  // the bar's, the timeline's and the ghost's
     int frames = 0, steps = 0, first_step = 3;
@@ -34,7 +36,10 @@ struct ClipView {
     double time = 0;
     int frame = 0, step = 0;
     std::array<float, kMaxGaits> posterior{};  // at the current step
-    int gait = -1;  // recognised at the current step; -1 before the first step with evidence
+    int gait = -1;   // recognised at the current step; -1 before the first step with evidence
+    int style = -1;  // the same on the style axis (with styles)
+    float style_posterior = 0;  // of that style, at the current step
+    float turn_rate = 0;        // the clip's turn at the step, degrees per second (learned_turn)
     float error = 0, mean_error = 0,
           max_error = 0;  // one-step prediction error (novelty): at the step, over the clip
     std::vector<std::array<float, kMaxGaits>>
