@@ -27,26 +27,28 @@ def cli():
     return run
 
 
+def data_folder(variable, default, probe, name):
+    """The folder `variable` names (else `default`) when it holds `probe`; else a skip, or a failure
+    with TDBN_REQUIRE_DATA=1."""
+    d = pathlib.Path(os.environ.get(variable, default))
+    if not (d / probe).is_file():
+        if os.environ.get("TDBN_REQUIRE_DATA") == "1":
+            pytest.fail(f"{name} data not found in {d} (TDBN_REQUIRE_DATA=1)")
+        pytest.skip(f"{name} data not found in {d}")
+    return d
+
+
 @pytest.fixture(scope="session")
 def cmu():
     """The CMU data folder (subject 35 in cmu/35)."""
-    d = pathlib.Path(os.environ.get("TDBN_CMU_DIR", SOURCE.parent / "shared" / "data" / "cmu"))
-    if not (d / "35" / "35.asf").is_file():
-        if os.environ.get("TDBN_REQUIRE_DATA") == "1":
-            pytest.fail(f"CMU data not found in {d} (TDBN_REQUIRE_DATA=1)")
-        pytest.skip(f"CMU data not found in {d}")
-    return d
+    return data_folder("TDBN_CMU_DIR", SOURCE.parent / "shared" / "data" / "cmu", "35/35.asf", "CMU")
 
 
 @pytest.fixture(scope="session")
 def bandai():
     """The Bandai Namco data folder (dataset-2 in bandai/dataset-2)."""
-    d = pathlib.Path(os.environ.get("TDBN_BANDAI_DIR", SOURCE.parent / "shared" / "data" / "bandai"))
-    if not (d / "dataset-2" / "dataset-2_walk_normal_001.bvh").is_file():
-        if os.environ.get("TDBN_REQUIRE_DATA") == "1":
-            pytest.fail(f"Bandai data not found in {d} (TDBN_REQUIRE_DATA=1)")
-        pytest.skip(f"Bandai data not found in {d}")
-    return d
+    return data_folder("TDBN_BANDAI_DIR", SOURCE.parent / "shared" / "data" / "bandai",
+                       "dataset-2/dataset-2_walk_normal_001.bvh", "Bandai")
 
 
 def read_csv(path):
