@@ -114,7 +114,7 @@ void register_generate(CLI::App& app, int& exit_code) {
     cmd->add_option(
            "--heading", a->headings,
            "Heading script: target heading in degrees from the given step, e.g. 0@0,90@150 "
-           "(turning is edited, at a bounded rate, not learned)")
+           "(edited at a bounded rate; a model with a learned turn is asked the turn)")
         ->capture_default_str();
     cmd->add_option(
         "--turn", a->turns,

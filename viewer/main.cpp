@@ -48,7 +48,7 @@ int run(int argc, char** argv) {
                    "Command script, e.g. walk@0,run@100,walk@200 (model steps)");
     cli.add_option("--heading", o.headings,
                    "Heading script: target heading in degrees from a step, e.g. 0@0,90@150 "
-                   "(turning is edited, not learned)");
+                   "(edited at a bounded rate; a model with a learned turn is asked the turn)");
     cli.add_option("--frames", o.frames,
                    "Render this many frames (one model step each), then stop (1..1000000; "
                    "without it the window runs until closed, headless renders 300)")

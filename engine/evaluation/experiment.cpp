@@ -18,6 +18,7 @@
 #include "mocap/motion_convert.h"
 #include "synthesis/gait_generator.h"
 #include "synthesis/locomotion.h"
+#include "synthesis/script_generation.h"
 
 namespace tdbn {
 namespace {
@@ -339,6 +340,7 @@ void measure_on_ground(RunResult& r, const GaitModel& model, const Context& ctx)
     const Skeleton& skel = *ctx.skeleton;
     LocomotionOptions o;
     o.travel = travel_mode_default(model);
+    o.edit_turn = !model.config.turn_input;  // a learned turn is asked, never edited
     auto placed = locomote(model, r.forward_motion, {}, o);
     if (!placed) return;
     const Motion& m = placed.value();
@@ -349,9 +351,23 @@ void measure_on_ground(RunResult& r, const GaitModel& model, const Context& ctx)
     constexpr int kTurnSteps = 400, kTurnAt = 150;
     std::vector<double> heading(kTurnSteps, 0.0);
     for (int t = kTurnAt; t < kTurnSteps; ++t) heading[static_cast<std::size_t>(t)] = 90.0;
-    auto turn = locomote(
-        model, generate_motion(model, std::vector<GaitCommand>(kTurnSteps, GaitCommand::single(0))),
-        heading, o);
+    Result<Motion> turn = Error{"not generated"};
+    if (model.config.turn_input) {
+        // Asked of the model as `tdbn generate --heading` asks it (the locomotion steers only
+        // models without a learned turn).
+        ScriptGenerationOptions script;
+        script.commands = model.gaits.names[0] + "@0";
+        script.headings = "0@0,90@" + std::to_string(kTurnAt);
+        script.steps = kTurnSteps;
+        auto made = script_generate(model, script, "the model");
+        if (!made) return;
+        turn = std::move(made.value().motion);
+    } else {
+        turn = locomote(
+            model,
+            generate_motion(model, std::vector<GaitCommand>(kTurnSteps, GaitCommand::single(0))),
+            heading, o);
+    }
     if (!turn) return;
     const double turned = ground_direction(skel, turn.value(), kTurnSteps - 50, kTurnSteps - 1) -
                           ground_direction(skel, turn.value(), 0, 49);

@@ -386,8 +386,12 @@ void on_the_ground(std::ostringstream& md, const Ctx& c) {
        << a << ") and 150-200 (" << b << "). Turn: " << a
        << " for 400 steps with the target heading 90 degrees from step 150; the error of the "
           "travel direction's "
-          "turn (last 50 steps against the first 50) from 90 degrees. Turning is edited at a "
-          "bounded rate, not learned.\n\n| | toe speed "
+          "turn (last 50 steps against the first 50) from 90 degrees. "
+       << (r.config.turn_input
+               ? "The models have a learned turn: they are asked the turn towards the heading "
+                 "(synthesis/turn_servo.h), the locomotion does not rotate them."
+               : "Turning is edited at a bounded rate, not learned.")
+       << "\n\n| | toe speed "
           "in contact, m/s | toe median, cm | toe highest, cm | toe lowest, cm | "
        << a << " speed, m/s | " << b
        << " speed, m/s | turn error, deg |\n|---|---|---|---|---|---|---|---|\n";

@@ -105,7 +105,12 @@ StyleFigures style_figures(const GaitModel& m, const std::vector<StyleCell>& dat
         o.commands = cell_command(m, c);
         o.steps = kCellSteps;
         auto made = script_generate(m, o, "the model");
-        if (!made) continue;
+        if (!made) {  // not finite: the cell is kept (its columns by index), unmeasured
+            c.stride = c.speed = c.gait_share = c.style_share =
+                std::numeric_limits<double>::quiet_NaN();
+            out.cells.push_back(c);
+            continue;
+        }
         Motion tail = made.value().motion;
         tail.values = Eigen::MatrixXd(tail.values.rightCols(kCellSteps - kCellSkipped));
         c.stride = stride_period_steps(m.skeleton, tail);

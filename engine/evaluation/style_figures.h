@@ -28,7 +28,7 @@ struct StyleCell {
 };
 
 struct StyleFigures {
-    std::vector<StyleCell> cells;
+    std::vector<StyleCell> cells;  // one per data cell, in its order (NaN where not measured)
     Confusion heldout_gait, heldout_style, generated_gait, generated_style;
     std::vector<TurnTrial>
         turns;  // first gait and style, asked kExperimentTurnRates (learned turn)

@@ -2,9 +2,9 @@
 // Steering a model with a learned turn (GaitCommand::turn_rate) to the heading rate it is asked.
 // The model's answer to its turn input is strongly non-linear: its past holds its own heading
 // rate, so a small input tips it into a turn well beyond the one asked, or none at all. The servo
-// reads the heading rate the model generates (smoothed over about the input's own window,
-// kTurnSmoothingSeconds) and feeds the model the asked rate corrected by a proportional and an
-// integral term of the error, within the range the input was trained on. The turn itself stays
+// reads the heading rate the model generates (a moving average with the time constant
+// smoothing_seconds) and feeds the model the asked rate corrected by a proportional and an
+// integral term of the error, within +-limit. The turn itself stays
 // the model's: the root is never rotated by hand. Deterministic; allocates nothing.
 
 namespace tdbn {

@@ -11,6 +11,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <string>
 #include <string_view>
@@ -20,11 +21,16 @@
 
 namespace {
 
-// A folder, made once, of empty files named as the Bandai Namco clips are (and two that are not).
+// The folder's name (plain storage: still there when the exit handler removes the folder).
+char g_folder[] = "/tmp/tdbn-fuzz-labels-XXXXXX";
+
+// A folder, made once and removed at exit, of empty files named as the Bandai Namco clips are
+// (and two that are not).
 const std::string& label_folder() {
     static const std::string dir = [] {
-        char name[] = "/tmp/tdbn-fuzz-labels-XXXXXX";
+        char* name = g_folder;
         if (!mkdtemp(name)) std::abort();
+        std::atexit([] { std::filesystem::remove_all(g_folder); });
         for (const char* f : {"dataset-2_walk_normal_001.bvh", "dataset-2_walk_active_002.bvh",
                               "dataset-2_run_normal_001.bvh", "dataset-2_run_exhausted_003.bvh",
                               "dataset-2_walk-turn-left_youthful_004.bvh",

@@ -4,6 +4,7 @@
 // with root motion and a learned turn. A few kilobytes each, so the fuzzer runs thousands of them
 // a second where the bundled models (300 KB) run tens.
 //   make_seed_models OUT_DIR
+#include <algorithm>
 #include <cstdio>
 #include <string>
 
@@ -77,15 +78,15 @@ int main(int argc, char** argv) {
     const Skeleton s = test::synthetic_body();
     GaitConfig two;
     const TrainingSet two_set = seed_set(s, two, 2, 0);
-    GaitConfig free;
-    free.model.top_mode = TopLayerMode::kFree;
-    const TrainingSet free_set = seed_set(s, free, 3, 0);
+    GaitConfig free_layer;
+    free_layer.model.top_mode = TopLayerMode::kFree;
+    const TrainingSet free_set = seed_set(s, free_layer, 3, 0);
     GaitConfig styled;
     styled.root_motion = true;
     styled.turn_input = true;
     const TrainingSet styled_set = seed_set(s, styled, 2, 2);
     return write(dir + "/two_gaits.tdbn", two_set, two) &&
-                   write(dir + "/three_gaits_free.tdbn", free_set, free) &&
+                   write(dir + "/three_gaits_free.tdbn", free_set, free_layer) &&
                    write(dir + "/styles_turn.tdbn", styled_set, styled)
                ? 0
                : 1;

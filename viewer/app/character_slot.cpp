@@ -175,8 +175,12 @@ void fill_style_weights(std::array<float, kMaxStyles>& out, const GaitCommand& c
 // the one before, after a step that did not.
 void CharacterSlot::fill_commands(UiView& view, const GaitVocabulary& gaits, int latest) const {
     const Character& c = *character_;
+    // The turn a learned turn asks changes every step: a change of command is one of gait or
+    // style.
     const auto command = [&](int step) {
-        return gait_command_translate(c.command_history(step), c.model().gaits, gaits);
+        GaitCommand out = gait_command_translate(c.command_history(step), c.model().gaits, gaits);
+        out.turn_rate = 0;
+        return out;
     };
     view.marker_count = 0;
     for (int j = 0; j < kPlotSteps; ++j) {

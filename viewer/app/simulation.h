@@ -46,7 +46,8 @@ class Simulation {
     void set_target(const GaitCommand& target) { target_ = target; }
     void set_blend_rate(double rate) { blend_rate_ = rate; }
     // The heading every character steers towards (degrees about +y from its starting facing;
-    // positive turns left). Turning is edited at a bounded rate (synthesis/locomotion.h).
+    // positive turns left). Turning is edited at a bounded rate (synthesis/locomotion.h); a model
+    // with a learned turn is asked the turn instead (Locomotion::learned_turn_rate).
     void set_target_heading(double degrees);
     // A script that sets the target heading at given steps (empty: none, the keys and slider rule).
     void set_heading_script(std::vector<HeadingChange> script) {

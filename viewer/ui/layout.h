@@ -41,6 +41,7 @@ struct PanelState {
     Rect rect;                // floating: where it is, as last drawn
     float wanted_height = 0;  // its contents' height, expanded, as last drawn (0: not known yet)
     bool held = false;        // the left button went down on its title bar and is still down
+    bool hovered = false;     // the mouse was over it (not over a window above it), last drawn
 };
 
 inline constexpr int kMaxPanels = 12;

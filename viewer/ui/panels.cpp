@@ -293,8 +293,9 @@ bool weight_sliders(double* weights, const std::vector<std::string>& names, int 
     char label[96];
     float widest = 0;
     for (int g = 0; g < count; ++g)
-        widest = std::max(
-            widest, ImGui::CalcTextSize((names[static_cast<std::size_t>(g)] + " 0.00").c_str()).x);
+        widest =
+            std::max(widest, ImGui::CalcTextSize(names[static_cast<std::size_t>(g)].c_str()).x);
+    widest += ImGui::CalcTextSize(" 0.00").x;
     ImGui::PushItemWidth(std::max(
         40.0f, ImGui::GetContentRegionAvail().x - widest - ImGui::GetStyle().ItemInnerSpacing.x));
     for (int g = 0; g < count; ++g) {
@@ -785,8 +786,8 @@ bool title_dragged(PanelState& p) {
     if (ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
         const ImVec2 at = ImGui::GetIO().MousePos;
         const float bar = ImGui::GetFrameHeight();
-        p.held = p.shown && at.x >= p.rect.x0 + bar && at.x < p.rect.x1 && at.y >= p.rect.y0 &&
-                 at.y < p.rect.y0 + bar;
+        p.held = p.shown && p.hovered && at.x >= p.rect.x0 + bar && at.x < p.rect.x1 &&
+                 at.y >= p.rect.y0 && at.y < p.rect.y0 + bar;
     }
     return p.held && ImGui::IsMouseDragging(ImGuiMouseButton_Left);
 }
@@ -813,6 +814,8 @@ void panel_window(int i, UiState& st, const UiView& v, const Layout& layout) {
     const bool open = ImGui::Begin(e.spec.name, nullptr, flags);
     if (st.panels_prefilled) ImGui::PopStyleColor();
     p.collapsed = ImGui::IsWindowCollapsed();
+    // Hovered over the windows above it and not behind a popup: a press here is this panel's.
+    p.hovered = ImGui::IsWindowHovered(ImGuiHoveredFlags_RootAndChildWindows);
     wd::audit_window(e.spec.name);
     audit_title(e.spec.name);
     layout_menu(st);
@@ -839,6 +842,7 @@ bool ui_draw(UiState& st, const UiView& v) {
     UiAudit& audit = ui_audit();
     audit.text_count = audit.area_count = 0;
     audit.overflow = false;
+    audit.window = {};
     const ImVec2 display = ImGui::GetIO().DisplaySize;
     if (!st.layout_ready || st.reset_layout) {
         layout_defaults(st, display);
