@@ -94,14 +94,11 @@ Result<std::vector<TurnTrial>> turn_response(const GaitModel& m, GaitCommand com
         const Motion motion = generate_motion(
             m, std::vector<GaitCommand>(static_cast<std::size_t>(settle + steps), command));
         double heading = 0, first = 0, path = 0;
-        Eigen::RowVectorXd rate(steps);
         for (int s = settle; s < settle + steps; ++s) {
             const auto frame = motion.values.col(s);
             const double h =
                 root_heading(root, {frame.data(), static_cast<std::size_t>(frame.size())});
-            const double unwrapped = s == settle ? h : angle_unwrap_near(h, heading);
-            rate[s - settle] = s == settle ? 0 : (unwrapped - heading) * m.step_rate();
-            heading = unwrapped;
+            heading = s == settle ? h : angle_unwrap_near(h, heading);
             if (s == settle) first = heading;
             if (s > settle) {
                 const auto before = motion.values.col(s - 1);
@@ -109,11 +106,11 @@ Result<std::vector<TurnTrial>> turn_response(const GaitModel& m, GaitCommand com
                     std::hypot(frame[root.tx] - before[root.tx], frame[root.tz] - before[root.tz]);
             }
         }
-        rate[0] = rate[1];
-        const Eigen::RowVectorXd smooth =
-            turn_rate_smoothed(rate, m.step_rate(), kTurnSmoothingSeconds);
         const double seconds = (steps - 1) * dt;
         const Motion settled = motion_slice(motion, settle, settle + steps);
+        // The heading rate of the settled steps as the data's is read (root motion, channel 2).
+        const Eigen::RowVectorXd smooth = turn_rate_smoothed(
+            root_motion_from_motion(root, settled, 1).row(2), m.step_rate(), kTurnSmoothingSeconds);
         LocomotionOptions o;
         o.travel = TravelMode::kModel;
         o.edit_turn = false;

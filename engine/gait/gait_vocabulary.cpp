@@ -121,6 +121,13 @@ void command_controls(const GaitCommand& c, int gait_count, int style_count, Vec
             static_cast<Real>(c.turn_rate / kTurnInputScale);
 }
 
+double command_style_weight(const GaitCommand& c, int k, int styles) {
+    if (k > 0) return c.style[static_cast<std::size_t>(k)];
+    double rest = 1;
+    for (int j = 1; j < styles; ++j) rest -= c.style[static_cast<std::size_t>(j)];
+    return std::max(rest, 0.0);
+}
+
 GaitCommand gait_command_translate(const GaitCommand& c, const GaitVocabulary& from,
                                    const GaitVocabulary& to) {
     if (from.names == to.names) return c;
@@ -160,10 +167,8 @@ std::string gait_command_text(const GaitCommand& c, const GaitVocabulary& v,
     std::string out = gait_command_text(c, v);
     if (styles.count() == 0) return out;
     GaitCommand as_gaits;  // the style weights, read as a command over the styles
-    std::copy(c.style.begin(), c.style.end(), as_gaits.weight.begin());
-    double total = 0;
-    for (int k = 1; k < styles.count(); ++k) total += c.style[static_cast<std::size_t>(k)];
-    as_gaits.weight[0] = std::max(0.0, 1.0 - total);
+    for (int k = 0; k < styles.count(); ++k)
+        as_gaits.weight[static_cast<std::size_t>(k)] = command_style_weight(c, k, styles.count());
     return out + " + " + gait_command_text(as_gaits, styles);
 }
 

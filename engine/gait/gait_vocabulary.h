@@ -66,6 +66,10 @@ struct GaitCommand {
     }
 };
 
+// The weight of style `k` of `styles` in `c`: its own for k > 0; style 0 has what the others
+// leave (so a command with no style weights is all style 0).
+double command_style_weight(const GaitCommand& c, int k, int styles);
+
 // (1 - t) a + t b, on both axes.
 GaitCommand gait_command_blend(const GaitCommand& a, const GaitCommand& b, double t);
 

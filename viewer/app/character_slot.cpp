@@ -159,13 +159,8 @@ namespace {
 // The weight of each of `styles` styles in `c`: style 0 has what the others leave.
 void fill_style_weights(std::array<float, kMaxStyles>& out, const GaitCommand& c, int styles) {
     out.fill(0.0f);
-    if (styles <= 0) return;
-    double rest = 1;
-    for (int k = 1; k < styles; ++k) {
-        out[static_cast<std::size_t>(k)] = static_cast<float>(c.style[static_cast<std::size_t>(k)]);
-        rest -= c.style[static_cast<std::size_t>(k)];
-    }
-    out[0] = static_cast<float>(std::max(rest, 0.0));
+    for (int k = 0; k < styles; ++k)
+        out[static_cast<std::size_t>(k)] = static_cast<float>(command_style_weight(c, k, styles));
 }
 
 }  // namespace

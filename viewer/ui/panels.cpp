@@ -238,9 +238,10 @@ void command_text(const UiView& v, char* buf, std::size_t size) {
     }
     if (v.styles.empty() || used >= size) return;
     // The styles: the one in force, or each of a blend with its weight (style 0 has the rest).
-    double rest = 1;
-    for (std::size_t k = 1; k < v.styles.size(); ++k) rest -= v.command.style[k];
-    const auto weight = [&](std::size_t k) { return k ? v.command.style[k] : std::max(rest, 0.0); };
+    const auto weight = [&](std::size_t k) {
+        return command_style_weight(v.command, static_cast<int>(k),
+                                    static_cast<int>(v.styles.size()));
+    };
     const std::size_t style = static_cast<std::size_t>(v.command.dominant_style());
     if (style < v.styles.size() && weight(style) >= 0.995) {
         std::snprintf(buf + used, size - used, " + %s", v.styles[style].c_str());
@@ -327,12 +328,8 @@ void style_blend(UiState& st, const UiView& v) {
     ImGui::SetNextItemOpen(true, ImGuiCond_Once);
     if (!ImGui::TreeNode("style blend")) return;
     std::array<double, kMaxStyles> w{};
-    double rest = 1;
-    for (int k = 1; k < styles; ++k) {
-        w[static_cast<std::size_t>(k)] = st.command_target.style[static_cast<std::size_t>(k)];
-        rest -= w[static_cast<std::size_t>(k)];
-    }
-    w[0] = std::max(rest, 0.0);
+    for (int k = 0; k < styles; ++k)
+        w[static_cast<std::size_t>(k)] = command_style_weight(st.command_target, k, styles);
     if (weight_sliders(w.data(), v.styles, styles, "style"))
         for (int k = 0; k < styles; ++k)
             st.command_target.style[static_cast<std::size_t>(k)] = w[static_cast<std::size_t>(k)];
