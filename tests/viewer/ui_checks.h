@@ -1,13 +1,11 @@
 #pragma once
-// Checks of a drawn viewer frame, from ImGui's own window list and the app's projected joints:
+// Checks of a drawn viewer frame, from ImGui's draw data and the app's projected joints:
 // panel rectangles, the characters' screen boxes, and text the panels drew outside the part of
 // their window where it shows whole (ui/ui_audit.h).
 
 #include <imgui.h>
-#include <imgui_internal.h>
 
 #include <algorithm>
-#include <cstring>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -24,16 +22,37 @@ struct NamedRect {
     Rect rect;
 };
 
-// Every window ImGui drew in the last frame (panels, the hint line), from its own list.
+// Every window drawn in the last frame (panels, the hint line), read from what reached the screen:
+// each window's draw list in ImGui's draw data, its extent the union over its draw commands of
+// the vertices drawn, cut to the command's clip rectangle. Child windows (inside their parent),
+// tooltips, and the background and foreground lists (the overlay) are left out.
 inline std::vector<NamedRect> drawn_windows() {
     std::vector<NamedRect> out;
-    const ImGuiContext& g = *ImGui::GetCurrentContext();
-    for (const ImGuiWindow* w : g.Windows) {
-        if (w->LastFrameActive != g.FrameCount) continue;
-        if (w->Hidden || std::strncmp(w->Name, "Debug##", 7) == 0 ||
-            (w->Flags & ImGuiWindowFlags_Tooltip))
+    const ImDrawData* data = ImGui::GetDrawData();
+    if (data == nullptr) return out;
+    for (int l = 0; l < data->CmdListsCount; ++l) {
+        const ImDrawList& list = *data->CmdLists[l];
+        const std::string name = list._OwnerName != nullptr ? list._OwnerName : "";
+        if (name.find('/') != std::string::npos || name.rfind("##Tooltip", 0) == 0 ||
+            name == "##Background" || name == "##Foreground" || name.rfind("Debug##", 0) == 0)
             continue;
-        out.push_back({w->Name, {w->Pos.x, w->Pos.y, w->Pos.x + w->Size.x, w->Pos.y + w->Size.y}});
+        Rect box{1e9f, 1e9f, -1e9f, -1e9f};
+        for (const ImDrawCmd& cmd : list.CmdBuffer) {
+            if (cmd.UserCallback != nullptr || cmd.ElemCount == 0) continue;
+            Rect drawn{1e9f, 1e9f, -1e9f, -1e9f};
+            for (unsigned i = 0; i < cmd.ElemCount; ++i) {
+                const ImDrawIdx index = list.IdxBuffer[static_cast<int>(cmd.IdxOffset + i)];
+                const ImVec2 p = list.VtxBuffer[static_cast<int>(cmd.VtxOffset + index)].pos;
+                drawn = {std::min(drawn.x0, p.x), std::min(drawn.y0, p.y), std::max(drawn.x1, p.x),
+                         std::max(drawn.y1, p.y)};
+            }
+            drawn = {std::max(drawn.x0, cmd.ClipRect.x), std::max(drawn.y0, cmd.ClipRect.y),
+                     std::min(drawn.x1, cmd.ClipRect.z), std::min(drawn.y1, cmd.ClipRect.w)};
+            if (drawn.x1 <= drawn.x0 || drawn.y1 <= drawn.y0) continue;
+            box = {std::min(box.x0, drawn.x0), std::min(box.y0, drawn.y0),
+                   std::max(box.x1, drawn.x1), std::max(box.y1, drawn.y1)};
+        }
+        if (box.x1 > box.x0) out.push_back({name, box});
     }
     return out;
 }
