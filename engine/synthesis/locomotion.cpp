@@ -29,11 +29,18 @@ Vec3 rotate_about_y(const Vec3& v, double degrees) {
     return {c * v.x() + s * v.z(), v.y(), -s * v.x() + c * v.z()};
 }
 
+// The other side of a right triangle with hypotenuse `hypotenuse` and a side `side` (|side| at
+// most the hypotenuse): never the square root of a difference rounded below zero (with FMA
+// contraction, h * h - s * s for s == h can be -1e-18, and its root NaN).
+double other_side(double hypotenuse, double side) {
+    return std::sqrt(std::max(0.0, hypotenuse * hypotenuse - side * side));
+}
+
 // The toe tip of a foot lying flat with its ankle at `ankle` (heel height), `length` from the
 // ankle to the tip, pointing along the horizontal unit `forward`: on the floor (height 0).
 Vec3 flat_tip(const Vec3& ankle, const Vec3& forward, double length) {
     const double drop = std::min(ankle.y(), length);
-    return ankle + forward * std::sqrt(length * length - drop * drop) - Vec3(0, drop, 0);
+    return ankle + forward * other_side(length, drop) - Vec3(0, drop, 0);
 }
 
 // The horizontal unit direction of `v`, or +z when it is vertical.
@@ -303,8 +310,7 @@ void Locomotion::place_vertically(double body_root_y, double model_root_y) {
         const Vec3& ankle = f.lock;
         const double reach = leg.length_m * 0.99,
                      dx = std::hypot(ankle.x() - hip.x(), ankle.z() - hip.z());
-        const double lowering =
-            dx < reach ? hip.y() - (ankle.y() + std::sqrt(reach * reach - dx * dx)) : 1e9;
+        const double lowering = dx < reach ? hip.y() - (ankle.y() + other_side(reach, dx)) : 1e9;
         // A foot the body has left too far behind (or beside) lets go; otherwise the pelvis
         // comes down so the leg reaches it.
         if (lowering > kMaxLowering)
@@ -415,8 +421,7 @@ double Locomotion::solve_foot(const LegChain& leg, const Vec3& ankle, const Vec3
         const Vec3& reached = positions_[foot];
         const double length = (point - reached).norm(),
                      drop = std::clamp(reached.y() - height, -length, length);
-        return Vec3(reached +
-                    horizontal_direction(tip - ankle) * std::sqrt(length * length - drop * drop) -
+        return Vec3(reached + horizontal_direction(tip - ankle) * other_side(length, drop) -
                     Vec3(0, drop, 0));
     };
     if ((positions_[foot] - ankle).norm() > 1e-3)

@@ -5,6 +5,7 @@
 #include <doctest/doctest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <vector>
@@ -60,8 +61,22 @@ TEST_CASE("a learned turn: 10,000 steps of left and right turns on the bundled s
     const auto joint = [&](Role r) { return static_cast<std::size_t>(s.rig().joint(r)); };
     std::vector<double> height(kSteps);
     std::vector<double> heading(kSteps);
+    // And no foot turns over: neither foot's world rotation changes by more than 90 degrees from
+    // one step to the next (a stride pitches a foot by 40 at the most).
+    std::array<Mat3, 2> foot_before;
+    double foot_turn = 0;
     for (int t = 0; t < kSteps; ++t) {
         fk_pose(s, motion.frame(t), at, turned);
+        for (int side = 0; side < 2; ++side) {
+            const Mat3& now = turned[joint(side == 0 ? Role::kLeftAnkle : Role::kRightAnkle)];
+            if (t > 0) {
+                const Mat3 d = foot_before[static_cast<std::size_t>(side)].transpose() * now;
+                foot_turn =
+                    std::max(foot_turn, std::acos(std::clamp((d.trace() - 1) / 2, -1.0, 1.0)) *
+                                            180 / 3.141592653589793);
+            }
+            foot_before[static_cast<std::size_t>(side)] = now;
+        }
         const double foot =
             std::min(at[joint(Role::kLeftAnkle)].y(), at[joint(Role::kRightAnkle)].y());
         height[static_cast<std::size_t>(t)] = at[joint(Role::kPelvis)].y() - foot;
@@ -75,6 +90,8 @@ TEST_CASE("a learned turn: 10,000 steps of left and right turns on the bundled s
     const auto [low, high] = std::minmax_element(height.begin(), height.end());
     std::printf("pelvis above the lower ankle: median %.2f m, lowest %.2f, highest %.2f\n", median,
                 *low, *high);
+    std::printf("largest turn of a foot in one step: %.1f degrees\n", foot_turn);
+    CHECK(foot_turn <= 90);
     CHECK(*low >= 0.7 * median);
     CHECK(*high <= 1.15 * median);
 
