@@ -57,16 +57,24 @@ int main(int argc, char** argv) {
             tail.values = Eigen::MatrixXd(tail.values.rightCols(300));
             const double gen_period = stride_period_steps(m.skeleton, tail),
                          gen_speed = path_speed(m.skeleton, tail, 0);
+            // No stride found (a body that stands still) has no period: null, and not within.
+            const bool strides = gen_period > 0;
             const double pr = gen_period / (period / n), sr = gen_speed / (speed / n);
-            const bool ok = std::fabs(pr - 1) <= 0.15 && std::fabs(sr - 1) <= 0.15;
+            const bool ok = strides && std::fabs(pr - 1) <= 0.15 && std::fabs(sr - 1) <= 0.15;
             within += ok, ++cells;
+            char stride[64] = "null", ratio[64] = "null";
+            if (strides) {
+                std::snprintf(stride, sizeof stride, "%.1f", gen_period);
+                std::snprintf(ratio, sizeof ratio, "%.2f", pr);
+            }
             std::printf(
                 "%s\n    {\"command\": \"%s\", \"clips\": %d, \"data_stride_steps\": %.1f, "
-                "\"stride_steps\": %.1f, \"stride_ratio\": %.2f, \"data_speed_m_s\": %.2f, "
+                "\"stride_steps\": %s, \"stride_ratio\": %s, \"data_speed_m_s\": %.2f, "
                 "\"speed_m_s\": %.2f, \"speed_ratio\": %.2f, \"within_15_percent\": %s}",
-                cells > 1 ? "," : "", o.commands.c_str(), n, period / n, gen_period, pr, speed / n,
+                cells > 1 ? "," : "", o.commands.c_str(), n, period / n, stride, ratio, speed / n,
                 gen_speed, sr, ok ? "true" : "false");
         }
-    std::printf("\n  ],\n  \"cells_within_15_percent\": %d,\n  \"cells\": %d\n}\n", within, cells);
+    std::printf("\n  ],\n  \"cells_within_15_percent\": %d,\n  \"cell_count\": %d\n}\n", within,
+                cells);
     return 0;
 }
