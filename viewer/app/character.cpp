@@ -33,9 +33,15 @@ Character::Character(GaitModel model, std::string label, int capacity,
     commands_.assign(static_cast<std::size_t>(capacity_), GaitCommand::single(0));
     if (recogniser) {
         recogniser_ = std::move(recogniser.value().recogniser);
-        recogniser_source_ = recogniser.value().source;
+        recogniser_source_ = "the gait recogniser, " + recogniser.value().source;
     } else {
         recogniser_source_ = recogniser.error().message;
+    }
+    if (model_->styles.count() > 0 && capacity_ >= LiveAnalysis::kWindow) {
+        live_ = std::make_unique<LiveAnalysis>(*model_);
+        recogniser_source_ = "the model's own analysis of its last " +
+                             std::to_string(LiveAnalysis::kWindow) + " steps, every " +
+                             std::to_string(LiveAnalysis::kEvery) + " steps (gait and style)";
     }
     // Ground: the lowest point reached while walking from the seed (then start afresh).
     double low = 1e9;
@@ -86,6 +92,7 @@ void Character::step(const GaitCommand& asked) {
     commands_[slot] = command;
     ++steps_;
     const int t = steps_ - 1;
+    if (live_) live_->offer(t, history_, capacity_, static_cast<int>(nc));
     const auto value = [this, nc](int channel, int at) {
         const std::size_t s = static_cast<std::size_t>(((at % capacity_) + capacity_) % capacity_);
         return model_history_[s * nc + static_cast<std::size_t>(channel)];

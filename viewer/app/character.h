@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "app/live_analysis.h"
 #include "evaluation/model_recogniser.h"
 #include "gait/gait_model.h"
 #include "render/body_mesh.h"
@@ -63,8 +64,11 @@ class Character {
     double history(int step, int channel) const;
     const GaitCommand& command_history(int step) const;
     // The gait the recogniser names in the latest steps, or -1 before its window is full (or
-    // when it could not be fitted); and what it was fitted on.
-    int recognised() const { return recognised_; }
+    // when it could not be fitted); and what it was fitted on. A model with styles is read by its
+    // own analysis instead (app/live_analysis.h), which also names the style.
+    int recognised() const { return live_ ? live_->gait() : recognised_; }
+    // The style that analysis names, or -1 (before its first answer, or a model without styles).
+    int recognised_style() const { return live_ ? live_->style() : -1; }
     const std::string& recogniser_source() const { return recogniser_source_; }
     int history_capacity() const { return capacity_; }
     // Ground speed of the root over the last `steps` steps (m/s), or -1 for a character that
@@ -99,6 +103,7 @@ class Character {
     std::optional<GaitRecogniser> recogniser_;
     std::string recogniser_source_;
     int recognised_ = -1;
+    std::unique_ptr<LiveAnalysis> live_;  // for a model with styles; reads *model_
     int capacity_;
     int steps_ = 0;
     double ground_ = 0.0;

@@ -94,6 +94,10 @@ void CharacterSlot::fill_series(UiView& view, int s, bool faded, int scrub,
         c.recognised() >= 0 && !still
             ? c.model().gaits.names[static_cast<std::size_t>(c.recognised())].c_str()
             : nullptr;
+    view.recognised_style[k] =
+        view.recognised[k] && c.recognised_style() >= 0
+            ? c.model().styles.names[static_cast<std::size_t>(c.recognised_style())].c_str()
+            : nullptr;
     if (s == 0) {
         view.heading = static_cast<float>(std::remainder(c.heading(), 360.0));
         view.travels = c.travels();

@@ -413,11 +413,14 @@ void gait_panel(UiState& st, const UiView& v) {
     wd::textf("command: %s", text);
     wd::text("recognised:");
     for (int s = 0; s < v.series; ++s) {
-        const char* name = v.recognised[s] ? v.recognised[s] : "none";
+        char name[96];
+        std::snprintf(name, sizeof name, "%s%s%s", v.recognised[s] ? v.recognised[s] : "none",
+                      v.recognised_style[s] ? " + " : "",
+                      v.recognised_style[s] ? v.recognised_style[s] : "");
         wd::flow(ImGui::CalcTextSize(name).x);
         wd::textf_coloured(vec4_of(v.colours[s], series_alpha(v, s)), "%s", name);
         if (ImGui::IsItemHovered())
-            ImGui::SetTooltip("%s; gait recogniser %s", v.labels[s].c_str(),
+            ImGui::SetTooltip("%s; named by %s", v.labels[s].c_str(),
                               v.recogniser_source[s] ? v.recogniser_source[s] : "");
     }
     if (std::any_of(v.ground_speed.begin(), v.ground_speed.begin() + v.series,

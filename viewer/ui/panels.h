@@ -116,6 +116,7 @@ struct UiView {
         label_at{};  // screen position of each label (pixels)
     std::array<const char*, kMaxSeries>
         recognised{};  // the gait the recogniser names per series, or nullptr
+    std::array<const char*, kMaxSeries> recognised_style{};   // and the style, or nullptr
     std::array<const char*, kMaxSeries> recogniser_source{};  // what each was fitted on
     std::array<float, kMaxSeries> ground_speed{};  // m/s over the last second; < 0: walks in place
     float heading = 0.0f;  // the first shown character's facing now, degrees (+ left)
