@@ -42,6 +42,13 @@ GaitEvidence gait_evidence(const TopLayer& top, const Mat& observed, const Mat& 
         count.setZero(cols);
         const int horizon = std::min(e.rollout_steps, steps - s0);
         for (int j = 0; j < horizon; ++j) {
+            // Rollout step j of the start step s is step s + j of the clip: its own inputs.
+            if (j > 0 && step_controls.size())
+                for (int i = 0; i < n; ++i)
+                    for (int g = 0; g < gaits; ++g)
+                        u.row(i * gaits + g) =
+                            (controls.col(g) + step_controls.col(std::min(s0 + i + j, steps - 1)))
+                                .transpose();
             prediction = top_layer_predict(top, state, u, temperature, state.bottomRows(nv));
             for (int i = 0; i < n && s0 + i + j < steps; ++i)
                 for (int g = 0; g < gaits; ++g) {

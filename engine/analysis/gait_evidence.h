@@ -42,8 +42,9 @@ struct GaitEvidence {
 // `observed`: hidden_count x steps (analysis/clip_observation.h); `controls`: control_channels
 // x gaits, the control values of each gait's command; `temperature`: the generation
 // temperature. `rollout_steps` >= 1 (1: the one-step error alone). `step_controls`
-// (control_channels x steps, or empty) is added to every gait's controls at each start step:
-// inputs read from the clip itself, such as a learned turn's.
+// (control_channels x steps, or empty) is added to every gait's controls at each step of every
+// rollout (the column of the clip's step that the rollout step predicts): inputs read from the
+// clip itself, such as a learned turn's.
 GaitEvidence gait_evidence(const TopLayer& top, const Mat& observed, const Mat& controls,
                            Real temperature, int rollout_steps, const Mat& step_controls = {});
 
