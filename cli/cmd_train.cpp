@@ -13,7 +13,9 @@
 #include "data_options.h"
 #include "gait/gait_training.h"
 #include "gait/training_progress.h"
+#include "metrics/gait_cycles.h"
 #include "option_checks.h"
+#include "synthesis/gait_generator.h"
 
 namespace tdbn::cli {
 namespace {
@@ -40,6 +42,26 @@ std::string curves_csv(const TrainingCurves& c, const std::vector<std::string>& 
         for (const auto& s : c.rbm[p]) row(1, part_names[p], s);
     for (const auto& s : c.top) row(2, "top", s);
     return out.str();
+}
+
+// The commands (each gait, with each style) under which the model's own generation stands still:
+// no stride in steps 100..399 of that command alone from the seed, a cycle the training did not
+// find. Named as command scripts name them.
+std::vector<std::string> still_commands(const GaitModel& m) {
+    std::vector<std::string> out;
+    for (int g = 0; g < m.gaits.count(); ++g)
+        for (int k = 0; k < std::max(m.styles.count(), 1); ++k) {
+            const Motion all =
+                generate_motion(m, std::vector<GaitCommand>(400, GaitCommand::single(g, k)));
+            Motion tail;
+            tail.fps = all.fps;
+            tail.values = all.values.rightCols(300);
+            if (stride_period_steps(m.skeleton, tail) <= 0)
+                out.push_back(
+                    m.gaits.names[static_cast<std::size_t>(g)] +
+                    (m.styles.count() ? "+" + m.styles.names[static_cast<std::size_t>(k)] : ""));
+        }
+    return out;
 }
 
 int run(const TrainArgs& a) {
@@ -95,6 +117,12 @@ int run(const TrainArgs& a) {
         set.value().gaits.listed().c_str(), styles.count() ? ", styles " : "",
         styles.listed().c_str(), set.value().clips.size(), curves.layer1_seconds,
         curves.layer2_seconds);
+    for (const std::string& c : still_commands(model.value()))
+        std::fprintf(stderr,
+                     "tdbn: warning: under '%s' the model stands still (its generation shows "
+                     "no stride in 300 steps); another --seed or a longer schedule may find "
+                     "its cycle\n",
+                     c.c_str());
     return 0;
 }
 

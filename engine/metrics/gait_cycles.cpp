@@ -47,7 +47,10 @@ double stride_period_steps(const Skeleton& s, const Motion& m) {
     for (int side = 0; side < 2; ++side) {
         const int c = rig_flexion_channel(s, s.rig().joint(sided(Role::kLeftHip, side)));
         if (c < 0) return -1;
-        const double p = autocorrelation_period(unwrapped_degrees(m, c));
+        const Eigen::VectorXd flexion = unwrapped_degrees(m, c);
+        if (flexion.size() == 0 || flexion.maxCoeff() - flexion.minCoeff() < kMinStrideSwingDegrees)
+            continue;
+        const double p = autocorrelation_period(flexion);
         if (p > 0) sum += p, ++n;
     }
     return n ? sum / n : -1;

@@ -15,8 +15,11 @@ namespace tdbn {
 // crossing, of each hip's flexion angle (rig_flexion_channel; unwrapped in time, so an Euler angle
 // near its +-180 wrap counts once per swing), refined to a fraction of a step, averaged over both
 // legs.
-// -1 when the clip is too short to show a full stride or lacks the femur channels.
+// -1 when the clip is too short to show a full stride or lacks the femur channels, and when
+// neither hip swings through kMinStrideSwingDegrees (a body standing still: the autocorrelation of
+// a residual tremor of hundredths of a degree has peaks too).
 double stride_period_steps(const Skeleton& skeleton, const Motion& motion);
+inline constexpr double kMinStrideSwingDegrees = 2.0;
 
 // Rules of the evaluation that depend on the data's cadence, from the stride period of each
 // gait (the median over its clips). Strides vary by about 5 % within a gait (subject 35's runs:
