@@ -15,9 +15,11 @@ if(TDBN_PCH)
   tdbn_precompile_common_headers(tdbn_test_pch <doctest/doctest.h>)
 endif()
 
-function(tdbn_add_test_executable name)
+# A test executable linking `library` (tdbn::runtime for the runtime's modules, tdbn::lab for the
+# lab's and the integration suites; the viewer's add tdbn_viewer).
+function(tdbn_add_test_executable name library)
   add_executable(${name} ${ARGN} $<TARGET_OBJECTS:tdbn_test_main>)
-  target_link_libraries(${name} PRIVATE tdbn::lab doctest::doctest)
+  target_link_libraries(${name} PRIVATE ${library} doctest::doctest)
   if(TDBN_PCH)
     target_precompile_headers(${name} REUSE_FROM tdbn_test_pch)
   endif()
@@ -25,36 +27,73 @@ function(tdbn_add_test_executable name)
   target_compile_definitions(${name} PRIVATE
     TDBN_TEST_FIXTURES="${CMAKE_CURRENT_SOURCE_DIR}/fixtures"
     TDBN_CMU_DIR_DEFAULT="${TDBN_CMU_DIR}"
+    TDBN_BANDAI_DIR_DEFAULT="${TDBN_BANDAI_DIR}"
     TDBN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endfunction()
 
-function(tdbn_add_test name)
-  tdbn_add_test_executable(${name} ${ARGN})
+function(tdbn_add_test name library)
+  tdbn_add_test_executable(${name} ${library} ${ARGN})
   add_test(NAME ${name} COMMAND ${name})
 endfunction()
 
+# One executable per engine module: tests/<module>/test_<header>.cpp (tests/README.md).
 file(GLOB TDBN_TEST_CORE CONFIGURE_DEPENDS core/*.cpp)
+tdbn_add_test(test_core tdbn::lab ${TDBN_TEST_CORE})
 file(GLOB TDBN_TEST_MOCAP CONFIGURE_DEPENDS mocap/*.cpp)
-tdbn_add_test(test_core ${TDBN_TEST_CORE})
-tdbn_add_test(test_mocap ${TDBN_TEST_MOCAP})
+tdbn_add_test(test_mocap tdbn::lab ${TDBN_TEST_MOCAP})
+file(GLOB TDBN_TEST_FEATURES CONFIGURE_DEPENDS features/*.cpp)
+tdbn_add_test(test_features tdbn::lab ${TDBN_TEST_FEATURES})
 
 file(GLOB TDBN_TEST_MODELS CONFIGURE_DEPENDS models/test_*.cpp)
-list(FILTER TDBN_TEST_MODELS EXCLUDE REGEX "test_reference_training|test_training_allocations")
-tdbn_add_test(test_models ${TDBN_TEST_MODELS})
-tdbn_count_allocations(test_models)
+list(FILTER TDBN_TEST_MODELS EXCLUDE REGEX "test_training_allocations")
+tdbn_add_test(test_models tdbn::lab ${TDBN_TEST_MODELS})
 # No heap allocation inside a training epoch after the first, in its own process.
-tdbn_add_test(test_training_allocations models/test_training_allocations.cpp)
+tdbn_add_test(test_training_allocations tdbn::lab models/test_training_allocations.cpp)
 tdbn_count_allocations(test_training_allocations)
+
+# Configuration, labels, model files and training on small synthetic data, in both passes.
+file(GLOB TDBN_TEST_GAIT CONFIGURE_DEPENDS gait/test_*.cpp)
+list(FILTER TDBN_TEST_GAIT EXCLUDE REGEX "test_reference_training")
+tdbn_add_test(test_gait tdbn::lab ${TDBN_TEST_GAIT})
+tdbn_count_allocations(test_gait)
+
+# Locomotion on the bundled models: travel, steering, 10,000 random steps, and a step that
+# allocates nothing.
+file(GLOB TDBN_TEST_SYNTHESIS CONFIGURE_DEPENDS synthesis/*.cpp)
+tdbn_add_test(test_synthesis tdbn::lab ${TDBN_TEST_SYNTHESIS})
+tdbn_count_allocations(test_synthesis)
+
+file(GLOB TDBN_TEST_METRICS CONFIGURE_DEPENDS metrics/*.cpp)
+tdbn_add_test(test_metrics tdbn::lab ${TDBN_TEST_METRICS})
+# Gait analysis with the model itself (engine/analysis).
+file(GLOB TDBN_TEST_ANALYSIS CONFIGURE_DEPENDS analysis/*.cpp)
+tdbn_add_test(test_analysis tdbn::lab ${TDBN_TEST_ANALYSIS})
+file(GLOB TDBN_TEST_EVALUATION CONFIGURE_DEPENDS evaluation/*.cpp)
+tdbn_add_test(test_evaluation tdbn::lab ${TDBN_TEST_EVALUATION})
+
+# The runtime judged with the lab's measures (foot contact, the recogniser, the analysis): links
+# both. tests/integration/training/ trains full models on synthetic data sets (about 10x slower
+# under the sanitizers): Release pass only.
+file(GLOB TDBN_TEST_INTEGRATION CONFIGURE_DEPENDS integration/test_*.cpp)
+list(FILTER TDBN_TEST_INTEGRATION EXCLUDE REGEX "test_bandai_feet")
+tdbn_add_test(test_integration tdbn::lab ${TDBN_TEST_INTEGRATION})
+
 # Full-size training on the reference split: a quality and reproducibility check, not a memory
 # check, and ~10x slower under the sanitizers, so the sanitizer build leaves it out (as it leaves
 # out every test labelled no-sanitizer that has an executable of its own: not built, not run).
 if(NOT TDBN_SANITIZE)
-  tdbn_add_test(test_reference_training models/test_reference_training.cpp)
+  tdbn_add_test(test_reference_training tdbn::lab gait/test_reference_training.cpp)
   set_tests_properties(test_reference_training PROPERTIES LABELS "slow;no-sanitizer")
+  # Models of two and three gaits, of styles and of a learned turn, trained on synthetic clips.
+  file(GLOB TDBN_TEST_INTEGRATION_TRAINING CONFIGURE_DEPENDS integration/training/test_*.cpp)
+  tdbn_add_test(test_integration_training tdbn::lab ${TDBN_TEST_INTEGRATION_TRAINING})
+  set_tests_properties(test_integration_training PROPERTIES LABELS "slow;no-sanitizer")
   # Trains a Bandai Namco model (configs/bandai.json) and checks its feet against the floor.
-  tdbn_add_test(test_bandai_feet synthesis/test_bandai_feet.cpp)
-  target_compile_definitions(test_bandai_feet PRIVATE TDBN_BANDAI_DIR_DEFAULT="${TDBN_BANDAI_DIR}")
+  tdbn_add_test(test_bandai_feet tdbn::lab integration/test_bandai_feet.cpp)
   set_tests_properties(test_bandai_feet PROPERTIES LABELS "slow;no-sanitizer")
+  # How the analysis defaults were chosen (trains five models on the reference schedule).
+  tdbn_add_test(test_analysis_selection tdbn::lab analysis/selection/test_analysis_selection.cpp)
+  set_tests_properties(test_analysis_selection PROPERTIES LABELS "slow;no-sanitizer")
 endif()
 
 # The engine depends on Eigen and nlohmann_json only, never on GL, GLFW or ImGui, by include or
@@ -101,14 +140,6 @@ target_include_directories(check_generated_files PRIVATE ${CMAKE_CURRENT_SOURCE_
 add_test(NAME cli_smoke COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_smoke.sh $<TARGET_FILE:tdbn> ${CMAKE_CURRENT_SOURCE_DIR}/fixtures
                                    ${TDBN_CMU_DIR} $<TARGET_FILE:check_generated_files>)
 
-# Any set of gaits, any data description.
-file(GLOB TDBN_TEST_GAIT CONFIGURE_DEPENDS gait/*.cpp)
-# Trains a full model on the reference schedule: Release pass only.
-if(NOT TDBN_SANITIZE)
-  tdbn_add_test(test_gait ${TDBN_TEST_GAIT})
-  target_compile_definitions(test_gait PRIVATE TDBN_BANDAI_DIR_DEFAULT="${TDBN_BANDAI_DIR}")
-  set_tests_properties(test_gait PROPERTIES LABELS "slow;no-sanitizer")
-endif()
 add_test(NAME data_description COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/data_description.sh $<TARGET_FILE:tdbn> ${CMAKE_CURRENT_SOURCE_DIR}/fixtures ${TDBN_CMU_DIR})
 set_tests_properties(data_description PROPERTIES LABELS "slow;no-sanitizer")
 # A BVH rig from the command line alone: the Bandai Namco walk and run of one style, by glob.
@@ -120,24 +151,6 @@ add_test(NAME bandai_styles COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/bandai_st
                                    $<TARGET_FILE:tdbn> ${TDBN_BANDAI_DIR})
 set_tests_properties(bandai_styles PROPERTIES LABELS "slow;no-sanitizer")
 
-# Locomotion on the bundled models: travel, planted feet, steering, 10,000 random steps, and a
-# step that allocates nothing.
-file(GLOB TDBN_TEST_SYNTHESIS CONFIGURE_DEPENDS synthesis/*.cpp)
-list(FILTER TDBN_TEST_SYNTHESIS EXCLUDE REGEX "test_bandai_feet")
-tdbn_add_test(test_synthesis ${TDBN_TEST_SYNTHESIS})
-tdbn_count_allocations(test_synthesis)
-
-file(GLOB TDBN_TEST_METRICS CONFIGURE_DEPENDS metrics/*.cpp)
-tdbn_add_test(test_metrics ${TDBN_TEST_METRICS})
-
-# Gait analysis with the model itself (engine/analysis), and how its defaults were chosen
-# (trains five models on the reference schedule: Release pass only).
-file(GLOB TDBN_TEST_ANALYSIS CONFIGURE_DEPENDS analysis/*.cpp)
-tdbn_add_test(test_analysis ${TDBN_TEST_ANALYSIS})
-if(NOT TDBN_SANITIZE)
-  tdbn_add_test(test_analysis_selection analysis/selection/test_analysis_selection.cpp)
-  set_tests_properties(test_analysis_selection PROPERTIES LABELS "slow;no-sanitizer")
-endif()
 add_test(NAME analyze_bad_input COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/analyze_bad_input.sh $<TARGET_FILE:tdbn> ${CMAKE_CURRENT_SOURCE_DIR}/fixtures ${TDBN_CMU_DIR})
 
 # `tdbn train`'s progress lines when stderr is not a terminal.
@@ -159,28 +172,23 @@ endif()
 # the GL driver's own allocations with tests/lsan.supp). The panel tests train a full model, about
 # 10x slower under ASan, so they run in the Release pass only.
 if(TARGET tdbn_viewer)
-  tdbn_add_test(test_frame_capture viewer/test_frame_capture.cpp)
+  tdbn_add_test(test_frame_capture tdbn_viewer viewer/render/test_renderer.cpp)
   tdbn_count_allocations(test_frame_capture)
-  target_link_libraries(test_frame_capture PRIVATE tdbn_viewer)
   if(NOT TDBN_SANITIZE)
-    tdbn_add_test(test_viewer_panels viewer/test_viewer_panels.cpp)
-    target_link_libraries(test_viewer_panels PRIVATE tdbn_viewer)
-    target_compile_definitions(test_viewer_panels PRIVATE TDBN_BANDAI_DIR_DEFAULT="${TDBN_BANDAI_DIR}")
+    tdbn_add_test(test_viewer_panels tdbn_viewer viewer/ui/test_panels.cpp)
     set_tests_properties(test_viewer_panels PROPERTIES LABELS "no-sanitizer")
   endif()
   # The layout at three window sizes, the camera's bounds, exports, errors, the key queue and the
   # body's shapes, in both passes; the live training curves (a full training) in the Release pass only.
-  tdbn_add_test_executable(test_viewer_layout viewer/test_viewer_layout.cpp viewer/test_body_mesh.cpp)
-  target_link_libraries(test_viewer_layout PRIVATE tdbn_viewer)
+  tdbn_add_test_executable(test_viewer_layout tdbn_viewer viewer/ui/test_layout.cpp
+                           viewer/render/test_body_mesh.cpp)
   add_test(NAME test_viewer_layout COMMAND test_viewer_layout "--test-case-exclude=*training curves*")
   add_test(NAME test_viewer_layout_training COMMAND test_viewer_layout "--test-case=*training curves*")
   set_tests_properties(test_viewer_layout_training PROPERTIES LABELS "no-sanitizer")
   # The clip player: captured clips analysed by the bundled model, played headless with the
   # panels (the ghost, the posterior bar, the timeline, bad files); both passes.
-  tdbn_add_test(test_clip_player viewer/test_clip_player.cpp)
+  tdbn_add_test(test_clip_player tdbn_viewer viewer/app/test_clip_player.cpp)
   tdbn_count_allocations(test_clip_player)
-  target_link_libraries(test_clip_player PRIVATE tdbn_viewer)
-  target_compile_definitions(test_clip_player PRIVATE TDBN_BANDAI_DIR_DEFAULT="${TDBN_BANDAI_DIR}")
 endif()
 
 # Keys through the platform's path in a real window under Xvfb: X events, GLFW's callback, the
@@ -188,8 +196,8 @@ endif()
 find_package(PkgConfig QUIET)
 pkg_check_modules(X11 IMPORTED_TARGET x11)
 if(TARGET tdbn-viewer AND X11_FOUND AND NOT TDBN_SANITIZE)
-  tdbn_add_test_executable(test_window_keys viewer/test_window_keys.cpp viewer/x11_tap.cpp)
-  target_link_libraries(test_window_keys PRIVATE tdbn_viewer PkgConfig::X11)
+  tdbn_add_test_executable(test_window_keys tdbn_viewer viewer/test_window_keys.cpp viewer/x11_tap.cpp)
+  target_link_libraries(test_window_keys PRIVATE PkgConfig::X11)
   add_test(NAME test_window_keys COMMAND xvfb-run -a -s "-screen 0 1280x720x24" $<TARGET_FILE:test_window_keys>)
   # One Xvfb at a time: xvfb-run -a can race for the same display number.
   set_tests_properties(test_window_keys PROPERTIES LABELS "no-sanitizer" RESOURCE_LOCK xvfb)
@@ -199,8 +207,7 @@ if(TARGET tdbn-viewer AND X11_FOUND AND NOT TDBN_SANITIZE)
   # The viewer as a person uses it (issue 28's tour): a real window driven by xdotool.
   find_program(TDBN_XDOTOOL xdotool)
   if(TDBN_XDOTOOL)
-    tdbn_add_test_executable(test_viewer_tour viewer/test_viewer_tour.cpp)
-    target_link_libraries(test_viewer_tour PRIVATE tdbn_viewer)
+    tdbn_add_test_executable(test_viewer_tour tdbn_viewer viewer/test_viewer_tour.cpp)
     add_test(NAME test_viewer_tour COMMAND xvfb-run -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:test_viewer_tour>)
     set_tests_properties(test_viewer_tour PROPERTIES LABELS "no-sanitizer" RESOURCE_LOCK xvfb TIMEOUT 300)
   else()

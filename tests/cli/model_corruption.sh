@@ -1,5 +1,5 @@
 #!/bin/sh
-# Corrupted model files (tests/models/model_corruptions.h: truncations at a stride, seeded bit
+# Corrupted model files (tests/support/model_corruptions.h: truncations at a stride, seeded bit
 # flips, metadata, header and tensor edits with the checksum recomputed) through
 # `tdbn generate` and `tdbn-viewer --headless`: each refused with exit status 1 (no signal),
 # within 10 s and (outside the sanitizer build) 1 GB of address space, with a message naming the

@@ -8,7 +8,7 @@
 
 #include "core/atomic_file.h"
 #include "core/text_scanner.h"
-#include "model_corruptions.h"
+#include "support/model_corruptions.h"
 
 int main(int argc, char** argv) {
     if (argc != 5) {

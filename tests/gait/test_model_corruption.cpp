@@ -5,7 +5,7 @@
 #include "core/text_scanner.h"
 #include "gait/gait_model.h"
 #include "mocap/motion_convert.h"
-#include "model_corruptions.h"
+#include "support/model_corruptions.h"
 #include "synthesis/gait_generator.h"
 
 using namespace tdbn;

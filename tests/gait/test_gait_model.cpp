@@ -12,8 +12,8 @@
 #include "core/text_scanner.h"
 #include "gait/gait_training.h"
 #include "mocap/asf_reader.h"
-#include "model_corruptions.h"
 #include "support/allocation_counter.h"
+#include "support/model_corruptions.h"
 #include "synthesis/gait_generator.h"
 #include "test_support.h"
 
