@@ -55,7 +55,6 @@ tdbn_count_allocations(test_training_allocations)
 file(GLOB TDBN_TEST_GAIT CONFIGURE_DEPENDS gait/test_*.cpp)
 list(FILTER TDBN_TEST_GAIT EXCLUDE REGEX "test_reference_training")
 tdbn_add_test(test_gait tdbn::lab ${TDBN_TEST_GAIT})
-tdbn_count_allocations(test_gait)
 
 # Locomotion on the bundled models: travel, steering, 10,000 random steps, and a step that
 # allocates nothing.
@@ -172,7 +171,8 @@ endif()
 # the GL driver's own allocations with tests/lsan.supp). The panel tests train a full model, about
 # 10x slower under ASan, so they run in the Release pass only.
 if(TARGET tdbn_viewer)
-  tdbn_add_test(test_frame_capture tdbn_viewer viewer/render/test_renderer.cpp)
+  tdbn_add_test(test_frame_capture tdbn_viewer viewer/render/test_renderer.cpp
+                viewer/app/test_frame.cpp)
   tdbn_count_allocations(test_frame_capture)
   if(NOT TDBN_SANITIZE)
     tdbn_add_test(test_viewer_panels tdbn_viewer viewer/ui/test_panels.cpp)
@@ -181,7 +181,8 @@ if(TARGET tdbn_viewer)
   # The layout at three window sizes, the camera's bounds, exports, errors, the key queue and the
   # body's shapes, in both passes; the live training curves (a full training) in the Release pass only.
   tdbn_add_test_executable(test_viewer_layout tdbn_viewer viewer/ui/test_layout.cpp
-                           viewer/render/test_body_mesh.cpp)
+                           viewer/render/test_body_mesh.cpp viewer/app/test_camera.cpp
+                           viewer/platform/test_key_events.cpp)
   add_test(NAME test_viewer_layout COMMAND test_viewer_layout "--test-case-exclude=*training curves*")
   add_test(NAME test_viewer_layout_training COMMAND test_viewer_layout "--test-case=*training curves*")
   set_tests_properties(test_viewer_layout_training PROPERTIES LABELS "no-sanitizer")

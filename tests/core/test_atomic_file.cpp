@@ -1,9 +1,10 @@
 // The output rules (core/atomic_file.h): regular files only, --force replaces a regular file and
-// nothing else, folders checked before the work, frame folders replaced as a whole; and the
-// streamed line reader (core/text_scanner.h) stopping at the first bad line.
+// nothing else, folders checked before the work, frame folders replaced as a whole; files written
+// whole or not at all, together or not at all, and the temporaries of killed processes.
 #include <doctest/doctest.h>
 #include <sys/stat.h>
 #include <sys/sysmacros.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <filesystem>
@@ -11,26 +12,29 @@
 
 #include "core/atomic_file.h"
 #include "core/text_scanner.h"
+#include "support/scratch_dir.h"
 
 using namespace tdbn;
+using tdbn::test::contains;
+using tdbn::test::ScratchDir;
 namespace fs = std::filesystem;
 
 namespace {
 
-struct Scratch {
-    std::string path;
-    Scratch() : path((fs::temp_directory_path() / ("tdbn_rules_" + std::to_string(::getpid())))) {
-        fs::remove_all(path);
-        fs::create_directories(path);
-    }
-    ~Scratch() { fs::remove_all(path); }
+// The scratch folder of the output rules.
+struct Scratch : ScratchDir {
+    Scratch() : ScratchDir("rules") {}
 };
 
-bool contains(const std::string& text, const std::string& part) {
-    return text.find(part) != std::string::npos;
-}
-
 void write(const std::string& path, const std::string& text) { std::ofstream(path) << text; }
+
+// A pid that no process has: a child that has exited and been reaped.
+pid_t dead_pid() {
+    const pid_t pid = ::fork();
+    if (pid == 0) ::_exit(0);
+    ::waitpid(pid, nullptr, 0);
+    return pid;
+}
 
 }  // namespace
 
@@ -141,54 +145,69 @@ TEST_CASE("a frame folder is replaced as a whole, or left as it was") {
     CHECK(entries == 3);  // two frames and the notes: no staging folder left
 }
 
-TEST_CASE("FileLines streams a file and stops at its first bad line") {
-    Scratch dir;
-    const std::string path = dir.path + "/t.txt";
-    write(path, "one\r\ntwo\n\nfour\n");
-    FileLines lines;
-    REQUIRE(lines.open(path).ok());
-    std::string_view line;
-    std::vector<std::string> got;
-    while (lines.next_line(line)) got.emplace_back(line);
-    CHECK(got == std::vector<std::string>{"one", "two", "", "four"});
-    // unread gives the last line again, with its number.
-    write(path, "a\nb\n");
-    REQUIRE(lines.open(path).ok());
-    REQUIRE(lines.next_line(line));
-    lines.unread();
-    REQUIRE(lines.next_line(line));
-    CHECK(line == "a");
-    CHECK(lines.line_number() == 1);
-    const auto failure = [&](const std::string& text) -> ParseFailure {
-        write(path, text);
-        REQUIRE(lines.open(path).ok());
-        try {
-            while (lines.next_line(line)) {
-            }
-        } catch (const ParseFailure& f) {
-            return f;
-        }
-        return ParseFailure{0, ""};
-    };
-    std::string nul = "a\nb\n";
-    nul += std::string(1, '\0') + "c\n";
-    const ParseFailure binary = failure(nul);
-    CHECK(binary.line == 3);
-    CHECK(contains(binary.what, "NUL byte"));
-    const ParseFailure cut = failure("a\nb");
-    CHECK(cut.line == 2);
-    CHECK(contains(cut.what, "no line end"));
-    const ParseFailure long_line = failure(std::string(3 << 20, 'x'));
-    CHECK(contains(long_line.what, "longer than 1 MB"));
-    CHECK(!lines.open(dir.path).ok());
+TEST_CASE("a FileTransaction writes every output or none") {
+    ScratchDir dir("transaction");
+    {
+        FileTransaction files;
+        REQUIRE(files.add(dir.path + "/a.txt", "A").ok());
+        auto bad = files.add(dir.path + "/missing/b.txt", "B");
+        REQUIRE(!bad.ok());
+        CHECK(contains(bad.error().message, dir.path + "/missing/b.txt: the folder " + dir.path +
+                                                "/missing does not exist"));
+        CHECK(!fs::exists(dir.path + "/a.txt"));  // nothing appears before commit
+    }
+    CHECK(dir.names().empty());  // the uncommitted temporary of a.txt is gone too
+    {
+        FileTransaction files;
+        REQUIRE(files.add(dir.path + "/a.txt", "A").ok());
+        REQUIRE(files.add(dir.path + "/b.txt", "B").ok());
+        REQUIRE(files.commit().ok());
+    }
+    CHECK(dir.names() == std::vector<std::string>{"a.txt", "b.txt"});
+    CHECK(file_read_all(dir.path + "/b.txt").value() == "B");
+    FileTransaction keep(/*overwrite=*/false);
+    auto exists = keep.add(dir.path + "/a.txt", "again");
+    REQUIRE(!exists.ok());
+    CHECK(exists.error().message == dir.path + "/a.txt: already exists (use --force to overwrite)");
+    fs::create_directory(dir.path + "/folder");
+    auto folder = file_write_atomic(dir.path + "/folder", "x");
+    REQUIRE(!folder.ok());
+    CHECK(folder.error().message == dir.path + "/folder: is a folder, not a file");
+    FileTransaction twice;
+    REQUIRE(twice.add(dir.path + "/c.txt", "1").ok());
+    CHECK(!twice.add(dir.path + "/c.txt", "2").ok());
 }
 
-TEST_CASE("utf8_valid tells UTF-8 from stray bytes") {
-    CHECK(utf8_valid("walk"));
-    CHECK(utf8_valid("k\xc3\xa4nguru \xe2\x82\xac \xf0\x9f\x98\x80"));
-    CHECK(!utf8_valid("w\xff.amc"));
-    CHECK(!utf8_valid("\xc3"));              // cut short
-    CHECK(!utf8_valid("\xc0\xaf"));          // overlong
-    CHECK(!utf8_valid("\xed\xa0\x80"));      // a surrogate
-    CHECK(!utf8_valid("\xf4\x90\x80\x80"));  // beyond U+10FFFF
+TEST_CASE(
+    "temporaries of killed processes are removed when the path is written again; live ones stay") {
+    ScratchDir dir("stale");
+    const std::string out = dir.path + "/m.tdbn";
+    const std::string stale = out + ".tmp-" + std::to_string(dead_pid());
+    const std::string live = out + ".tmp-" + std::to_string(::getppid());
+    const std::string other = dir.path + "/other.tdbn.tmp-" + std::to_string(dead_pid());
+    for (const auto& p : {stale, live, other}) REQUIRE(file_write_atomic(p, "half a model").ok());
+    REQUIRE(file_write_atomic(out, "model").ok());
+    CHECK(!fs::exists(stale));
+    CHECK(fs::exists(live));
+    CHECK(fs::exists(other));  // another output's temporaries are left to it
+    CHECK(!fs::exists(temporary_path(out)));
+    CHECK(file_read_all(out).value() == "model");
+}
+
+TEST_CASE("file_write_atomic replaces whole files and refuses to overwrite without permission") {
+    const std::string dir =
+        std::filesystem::temp_directory_path() / ("tdbn_atomic_" + std::to_string(::getpid()));
+    std::filesystem::create_directories(dir);
+    const std::string path = dir + "/out.txt";
+    REQUIRE(file_write_atomic(path, "first").ok());
+    CHECK(!file_write_atomic(path, "second", /*overwrite=*/false).ok());
+    CHECK(file_read_all(path).value() == "first");
+    REQUIRE(file_write_atomic(path, "second").ok());
+    CHECK(file_read_all(path).value() == "second");
+    // A folder that does not exist: an error, and nothing is left behind.
+    CHECK(!file_write_atomic(dir + "/missing/out.txt", "x").ok());
+    std::size_t n = 0;
+    for ([[maybe_unused]] auto& e : std::filesystem::directory_iterator(dir)) ++n;
+    CHECK(n == 1);
+    std::filesystem::remove_all(dir);
 }

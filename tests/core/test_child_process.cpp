@@ -1,9 +1,7 @@
-// Faults around files and processes: inputs that are not regular files, outputs that appear
-// together or not at all, temporaries of killed processes, children that die with their parent,
-// and option values out of their limits.
+// Children and their faults (core/child_process.h): the exit code, a signal or an exception, a
+// time limit, and a child that dies with its parent.
 #include <doctest/doctest.h>
 #include <signal.h>
-#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -13,45 +11,16 @@
 #include <thread>
 
 #include "core/atomic_file.h"
-#include "core/bounded_number.h"
 #include "core/child_process.h"
 #include "core/text_scanner.h"
+#include "support/scratch_dir.h"
 
 using namespace tdbn;
+using tdbn::test::contains;
+using tdbn::test::ScratchDir;
 namespace fs = std::filesystem;
 
 namespace {
-
-// A fresh folder under the temporary directory, removed at the end of the test.
-struct ScratchDir {
-    std::string path;
-    explicit ScratchDir(const std::string& name)
-        : path((fs::temp_directory_path() / ("tdbn_" + name + "_" + std::to_string(::getpid())))
-                   .string()) {
-        fs::remove_all(path);
-        fs::create_directories(path);
-    }
-    ~ScratchDir() { fs::remove_all(path); }
-    std::vector<std::string> names() const {
-        std::vector<std::string> out;
-        for (const auto& e : fs::directory_iterator(path))
-            out.push_back(e.path().filename().string());
-        std::sort(out.begin(), out.end());
-        return out;
-    }
-};
-
-bool contains(const std::string& text, const std::string& part) {
-    return text.find(part) != std::string::npos;
-}
-
-// A pid that no process has: a child that has exited and been reaped.
-pid_t dead_pid() {
-    const pid_t pid = ::fork();
-    if (pid == 0) ::_exit(0);
-    ::waitpid(pid, nullptr, 0);
-    return pid;
-}
 
 // True while `pid` is a live process (not gone, not a zombie).
 bool running(pid_t pid) {
@@ -64,76 +33,6 @@ bool running(pid_t pid) {
 }
 
 }  // namespace
-
-TEST_CASE("file_read_all refuses a folder and a FIFO at once, naming the path") {
-    ScratchDir dir("read");
-    auto folder = file_read_all(dir.path);
-    REQUIRE(!folder.ok());
-    CHECK(folder.error().message == dir.path + ": is a folder, not a file");
-    const std::string fifo = dir.path + "/pipe";
-    REQUIRE(::mkfifo(fifo.c_str(), 0600) == 0);
-    ::alarm(10);  // opening a FIFO without O_NONBLOCK would wait for a writer forever
-    auto piped = file_read_all(fifo);
-    ::alarm(0);
-    REQUIRE(!piped.ok());
-    CHECK(piped.error().message == fifo + ": is not a regular file (a FIFO, socket or device)");
-    auto device = file_read_all("/dev/zero");
-    REQUIRE(!device.ok());
-    CHECK(contains(device.error().message, "is not a regular file"));
-    auto missing = file_read_all(dir.path + "/none.txt");
-    REQUIRE(!missing.ok());
-    CHECK(missing.error().message ==
-          dir.path + "/none.txt: cannot open file for reading: No such file or directory");
-}
-
-TEST_CASE("a FileTransaction writes every output or none") {
-    ScratchDir dir("transaction");
-    {
-        FileTransaction files;
-        REQUIRE(files.add(dir.path + "/a.txt", "A").ok());
-        auto bad = files.add(dir.path + "/missing/b.txt", "B");
-        REQUIRE(!bad.ok());
-        CHECK(contains(bad.error().message, dir.path + "/missing/b.txt: the folder " + dir.path +
-                                                "/missing does not exist"));
-        CHECK(!fs::exists(dir.path + "/a.txt"));  // nothing appears before commit
-    }
-    CHECK(dir.names().empty());  // the uncommitted temporary of a.txt is gone too
-    {
-        FileTransaction files;
-        REQUIRE(files.add(dir.path + "/a.txt", "A").ok());
-        REQUIRE(files.add(dir.path + "/b.txt", "B").ok());
-        REQUIRE(files.commit().ok());
-    }
-    CHECK(dir.names() == std::vector<std::string>{"a.txt", "b.txt"});
-    CHECK(file_read_all(dir.path + "/b.txt").value() == "B");
-    FileTransaction keep(/*overwrite=*/false);
-    auto exists = keep.add(dir.path + "/a.txt", "again");
-    REQUIRE(!exists.ok());
-    CHECK(exists.error().message == dir.path + "/a.txt: already exists (use --force to overwrite)");
-    fs::create_directory(dir.path + "/folder");
-    auto folder = file_write_atomic(dir.path + "/folder", "x");
-    REQUIRE(!folder.ok());
-    CHECK(folder.error().message == dir.path + "/folder: is a folder, not a file");
-    FileTransaction twice;
-    REQUIRE(twice.add(dir.path + "/c.txt", "1").ok());
-    CHECK(!twice.add(dir.path + "/c.txt", "2").ok());
-}
-
-TEST_CASE(
-    "temporaries of killed processes are removed when the path is written again; live ones stay") {
-    ScratchDir dir("stale");
-    const std::string out = dir.path + "/m.tdbn";
-    const std::string stale = out + ".tmp-" + std::to_string(dead_pid());
-    const std::string live = out + ".tmp-" + std::to_string(::getppid());
-    const std::string other = dir.path + "/other.tdbn.tmp-" + std::to_string(dead_pid());
-    for (const auto& p : {stale, live, other}) REQUIRE(file_write_atomic(p, "half a model").ok());
-    REQUIRE(file_write_atomic(out, "model").ok());
-    CHECK(!fs::exists(stale));
-    CHECK(fs::exists(live));
-    CHECK(fs::exists(other));  // another output's temporaries are left to it
-    CHECK(!fs::exists(temporary_path(out)));
-    CHECK(file_read_all(out).value() == "model");
-}
 
 TEST_CASE("child_run returns the child's exit code, and reports a signal or an exception") {
     auto ok = child_run([] { return 0; }, 60);
@@ -209,22 +108,4 @@ TEST_CASE("a child started with child_run dies when its parent is killed") {
     std::this_thread::sleep_for(std::chrono::milliseconds(2000));  // past the child's 3 s
     CHECK(!fs::exists(late_file));
     if (!gone) ::kill(child, SIGKILL);
-}
-
-TEST_CASE("option values: not a number, out of the limits, or fine, each with a short message") {
-    CHECK(bounded_number_problem("abc", 1, 100000, true) == "'abc' is not a whole number");
-    CHECK(bounded_number_problem("1e3", 1, 100000, true) == "'1e3' is not a whole number");
-    CHECK(bounded_number_problem("10000000", 1, 100000, true) ==
-          "10000000 is more than the limit of 100000");
-    CHECK(bounded_number_problem("0", 1, 100000, true) == "0 is less than the minimum of 1");
-    CHECK(bounded_number_problem("300", 1, 100000, true).empty());
-    CHECK(bounded_number_problem("1e12", 0.01, 10000) == "1e+12 is more than the limit of 10000");
-    CHECK(bounded_number_problem("1e308", 0.01, 10000) == "1e+308 is more than the limit of 10000");
-    CHECK(bounded_number_problem("1e999", 0.01, 10000) ==
-          "'1e999' is out of range (limits 0.01 .. 10000)");
-    CHECK(bounded_number_problem("1e-310", 1e-6, 1000) ==
-          "1e-310 is less than the minimum of 1e-06");
-    CHECK(bounded_number_problem("nan", 1e-6, 1000) == "'nan' is not a finite number");
-    CHECK(bounded_number_problem("0.01", 1e-6, 1000).empty());
-    CHECK(bounded_number_problem("", 1e-6, 1000) == "'' is not a number");
 }

@@ -1,6 +1,5 @@
-// The experiment's analysis figures: the section of report.md and the columns of the metric table,
-// on results filled by hand (so the figures are known), and the spliced-clip figures of a
-// recogniser on clips with a known answer.
+// The experiment's report (evaluation/report.h): the analysis section of report.md and the
+// columns of the metric table, on results filled by hand (so the figures are known).
 #include <doctest/doctest.h>
 
 #include <cmath>
@@ -10,7 +9,6 @@
 #include "evaluation/metric_table.h"
 #include "evaluation/report.h"
 #include "gait/gait_model.h"
-#include "metrics/leg_hesitation.h"
 #include "mocap/asf_reader.h"
 #include "test_support.h"
 
@@ -98,62 +96,4 @@ TEST_CASE("report: without held-out clips the analysis section says none") {
           std::string::npos);
     CHECK(s.find("nearest centroid") == std::string::npos);
     CHECK(std::isnan(run_metric(run_metrics(r), "switches_missed").of(r.runs[0])));
-}
-
-TEST_CASE(
-    "analysis figures: a recogniser that names each clip's gait from its start switches at the "
-    "join") {
-    const Skeleton s = asf_read(test::fixture("tiny.asf")).value();
-    // Two clips of 60 frames at 120 fps whose thigh RX is the gait: 0 for the first, 40 for the
-    // second.
-    ClipSet clips;
-    for (int g = 0; g < 2; ++g) {
-        Motion m;
-        m.values = Eigen::MatrixXd::Zero(s.channel_count(), 60);
-        m.values.row(s.find_channel("thigh", Channel::kRx)).setConstant(40.0 * g);
-        clips.motions.push_back(m);
-        clips.gait.push_back(g);
-        clips.files.push_back("clip" + std::to_string(g));
-    }
-    // A nearest-centroid recogniser on thigh RX with a 1-step window: the step-to-step change is
-    // 0 inside a clip, so it names gait 0 (centroid 0) everywhere except at a jump.
-    GaitRecogniser rec;
-    rec.channels = {s.find_channel("thigh", Channel::kRx)};
-    rec.window = 1;
-    rec.centroids = {Eigen::VectorXd::Constant(1, 0.0), Eigen::VectorXd::Constant(1, 40.0)};
-    rec.scale = Eigen::VectorXd::Ones(1);
-    const RecognitionFigures f = centroid_recognition_figures(rec, s, clips, 40.0);
-    // Clip 1 is named gait 0 at every step: half the steps (clip 0's) are right.
-    CHECK(f.accuracy == doctest::Approx(0.5));
-    // Spliced both ways at frame 30 (step 10): the jump of 40 degrees is named gait 1 at step 10,
-    // and the next step gait 0 again: the 0 -> 1 splice switches into 1 at the join, the 1 -> 0
-    // splice into 0 one step after it.
-    CHECK(f.splices == 2);
-    CHECK(f.missed == 0);
-    CHECK(f.delay_max == 1);
-    CHECK(f.delay_mean == doctest::Approx(0.5));
-}
-
-TEST_CASE("leg hesitation: the longest stretch of a still foot") {
-    const Skeleton s =
-        gait_model_load(std::string(TDBN_SOURCE_DIR) + "/assets/models/original.tdbn")
-            .value()
-            .skeleton;
-    CHECK(longest_leg_hesitation(asf_read(test::fixture("tiny.asf")).value(), Motion{}) ==
-          -1);  // no femurs
-    // Both thighs swing 30 degrees every 5 steps; the left one rests at 0 over steps 200-249, the
-    // right one over steps 400-429.
-    Motion m;
-    m.values = Eigen::MatrixXd::Zero(s.channel_count(), 600);
-    const int l = s.find_channel("lfemur.RX"), r = s.find_channel("rfemur.RX");
-    for (int t = 0; t < 600; ++t) m.values(l, t) = m.values(r, t) = (t / 5) % 2 ? 30.0 : 0.0;
-    m.values.row(l).segment(195, 5).setConstant(30.0);
-    m.values.row(l).segment(200, 50).setZero();
-    m.values.row(l).segment(250, 5).setConstant(30.0);
-    m.values.row(r).segment(395, 5).setConstant(30.0);
-    m.values.row(r).segment(400, 30).setZero();
-    m.values.row(r).segment(430, 5).setConstant(30.0);
-    CHECK(longest_leg_hesitation(s, m) == 50);
-    CHECK(longest_leg_hesitation(s, m, 60) == 0);          // no still stretch is 60 steps long
-    CHECK(longest_leg_hesitation(s, m, 20, 40.0) == 600);  // every swing is under 40 degrees
 }

@@ -5,6 +5,7 @@
 #include <functional>
 
 #include "gait/gait_config.h"
+#include "test_support.h"
 
 using namespace tdbn;
 
@@ -129,4 +130,45 @@ TEST_CASE("a key given twice in one object is refused with the line of its secon
     CHECK(message("{\"data\": {\"fps\": 30, \"skeleton\": \"x \\\"fps\\\": 2.asf\",\n\n"
                   "  \"fps\": 40}}")
               .rfind("twice.json:3: the key 'fps'", 0) == 0);
+}
+
+TEST_CASE("configuration errors name the key") {
+    auto unknown =
+        gait_config_parse(nlohmann::json::parse(R"({"layer1": {"epochz": 3}})"), "c.json");
+    REQUIRE(!unknown.ok());
+    CHECK(unknown.error().message == "c.json: unknown key config.layer1.epochz");
+    auto bad_lr =
+        gait_config_parse(nlohmann::json::parse(R"({"layer2": {"learning_rate": -1}})"), "c.json");
+    REQUIRE(!bad_lr.ok());
+    CHECK(bad_lr.error().message.find("config.layer2.learning_rate") != std::string::npos);
+    auto bad_type =
+        gait_config_parse(nlohmann::json::parse(R"({"sesm": {"alpha_r": "big"}})"), "c.json");
+    REQUIRE(!bad_type.ok());
+    CHECK(bad_type.error().message.find("wrong type") != std::string::npos);
+    auto seeds = gait_config_parse(
+        nlohmann::json::parse(R"({"generation": {"seed_frames": [0, 3]}})"), "c.json");
+    CHECK(!seeds.ok());
+    // Sizes each in range whose product is not: 5 parts of 2000 hidden units with a history of 10
+    // would make a temporal layer of 1e9 weights (4 GB); 300 units with a history of 13 are 2.9e7.
+    auto big = gait_config_parse(
+        nlohmann::json::parse(R"({"layer1": {"hidden": 2000}, "layer2": {"history": 10}})"),
+        "c.json");
+    REQUIRE(!big.ok());
+    CHECK(big.error().message ==
+          "c.json: config.layer1.hidden 2000 for 5 parts with config.layer2.history 10: the "
+          "temporal layer would hold 1e+09 weights, "
+          "more than the limit of 67108864");
+    auto under = gait_config_parse(
+        nlohmann::json::parse(R"({"layer1": {"hidden": 300}, "layer2": {"history": 13},
+        "generation": {"seed_frames": [0, 3, 6, 9, 12, 15, 18, 21, 24, 27, 30, 33, 36]}})"),
+        "c.json");
+    CHECK_MESSAGE(under.ok(), (under.ok() ? "" : under.error().message));
+    // The shipped reference configuration parses and equals the built-in defaults.
+    auto paper = gait_config_load(std::string(TDBN_SOURCE_DIR) + "/configs/paper.json");
+    REQUIRE_MESSAGE(paper.ok(), (paper.ok() ? "" : paper.error().message));
+    // The defaults leave the body parts to the rig, which gives paper.json's on CMU skeletons
+    // (tests/mocap/test_rig.cpp).
+    nlohmann::json paper_json = gait_config_to_json(paper.value());
+    paper_json["features"].erase("parts");
+    CHECK(paper_json == gait_config_to_json(GaitConfig{}));
 }

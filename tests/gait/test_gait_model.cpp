@@ -1,4 +1,7 @@
-// Model files, configuration and determinism on a small synthetic gait model.
+// Model files (gait/gait_model.h): saved and loaded intact, refused when truncated, corrupted or
+// of a future version, the checksum, the version-1 fixture; the bundled model corrupted every way
+// of model_corruptions.h, each refused at the stage and for the reason given there; and the
+// bundled model of gaits and styles against the configuration that trains it.
 #include <doctest/doctest.h>
 #include <unistd.h>
 
@@ -7,51 +10,63 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 
 #include "core/atomic_file.h"
+#include "core/sha256.h"
 #include "core/text_scanner.h"
+#include "gait/gait_model.h"
 #include "gait/gait_training.h"
-#include "mocap/asf_reader.h"
-#include "support/allocation_counter.h"
+#include "mocap/motion_convert.h"
 #include "support/model_corruptions.h"
+#include "support/small_model.h"
 #include "synthesis/gait_generator.h"
 #include "test_support.h"
 
 using namespace tdbn;
+using tdbn::test::small_config;
+using tdbn::test::small_set;
 
 namespace {
 
-GaitConfig small_config() {
-    GaitConfig c;
-    c.parts = {{"trunk", {"root", "spine"}}, {"leg", {"hip", "thigh", "shin"}}};
-    c.model.hidden_per_part = 4;
-    c.model.layer1.epochs = 3;
-    c.model.layer2.epochs = 2;
-    c.model.label_units = 3;
-    c.model.frame_step = 1;
-    c.data.seed_frames = {0, 1, 2};
-    return c;
+std::string bundled() {
+    return file_read_all(std::string(TDBN_SOURCE_DIR) + "/assets/models/original.tdbn").value();
 }
 
-// Two synthetic "gaits" on the tiny skeleton: slow and fast sinusoids.
-TrainingSet small_set() {
-    TrainingSet set;
-    set.skeleton = asf_read(test::fixture("tiny.asf")).value();
-    set.gaits = gait_vocabulary_reference();
-    for (int g = 0; g < 2; ++g) {
-        Motion m;
-        m.fps = 120;
-        m.values.setZero(set.skeleton.channel_count(), 40);
-        for (int f = 0; f < 40; ++f)
-            for (int c = 3; c < set.skeleton.channel_count(); ++c)
-                m.values(c, f) = 20.0 * std::sin((g + 1) * 0.3 * f + c);
-        set.clips.motions.push_back(m);
-        set.clips.files.push_back(g ? "fast.amc" : "slow.amc");
-        set.clips.sha256.push_back("0");
-        set.clips.gait.push_back(g);
+// The error of reading `bytes` as a model, or "" when it loads.
+std::string load_error(const std::string& bytes, const std::string& source,
+                       Result<GaitModel>* model = nullptr) {
+    auto contents = model_file_decode(bytes, source);
+    if (!contents) return contents.error().message;
+    auto m = gait_model_from_file(contents.value(), source);
+    if (!m) return m.error().message;
+    if (model) *model = std::move(m);
+    return "";
+}
+
+void check_refused(const test::Corruption& c) {
+    CAPTURE(c.name);
+    const std::string source = c.name + ".tdbn";
+    Result<GaitModel> model = Error{""};
+    const std::string error = load_error(c.bytes, source, &model);
+    if (c.stage == "load") {
+        REQUIRE_MESSAGE(!error.empty(), "a corrupted model loaded");
+        CHECK(error.rfind(source + ": ", 0) == 0);
+        CHECK_MESSAGE(error.find(c.reason) != std::string::npos,
+                      error << " does not say " << c.reason);
+        return;
     }
-    set.seed_clip = set.clips.motions[0];
-    return set;
+    REQUIRE_MESSAGE(error.empty(), error);
+    const Motion motion =
+        generate_motion(model.value(), std::vector<GaitCommand>(5, GaitCommand::single(0)));
+    if (c.stage == "generate") {
+        CHECK(!motion.values.allFinite());
+        return;
+    }
+    REQUIRE(motion.values.allFinite());
+    auto bvh = bvh_from_acclaim(model.value().skeleton, motion, 0.01);
+    REQUIRE(!bvh.ok());
+    CHECK_MESSAGE(bvh.error().message.find(c.reason) != std::string::npos, bvh.error().message);
 }
 
 }  // namespace
@@ -77,18 +92,6 @@ TEST_CASE("a model saves and loads with every tensor and setting intact") {
     CHECK(b.config.model.layer1.epochs == 3);
     // Saving the loaded model gives the same bytes.
     CHECK(model_file_encode(gait_model_to_file(b)) == bytes);
-}
-
-TEST_CASE("the same seed and thread count give a byte-identical model; another seed does not") {
-    const GaitConfig cfg = small_config();
-    const TrainingSet set = small_set();
-    const auto enc = [&](std::uint64_t seed, int threads) {
-        return model_file_encode(gait_model_to_file(
-            gait_train(set, cfg, Variant::kOriginal, seed, threads, nullptr, nullptr).value()));
-    };
-    const std::string a = enc(3, 2);
-    CHECK(enc(3, 2) == a);
-    CHECK(enc(4, 2) != a);
 }
 
 TEST_CASE("truncated, corrupted and future-version model files are refused, each for its reason") {
@@ -206,90 +209,69 @@ TEST_CASE("the version-1 model fixture keeps loading and generates the motion st
     CHECK(rows == 10);
 }
 
-TEST_CASE("configuration errors name the key") {
-    auto unknown =
-        gait_config_parse(nlohmann::json::parse(R"({"layer1": {"epochz": 3}})"), "c.json");
-    REQUIRE(!unknown.ok());
-    CHECK(unknown.error().message == "c.json: unknown key config.layer1.epochz");
-    auto bad_lr =
-        gait_config_parse(nlohmann::json::parse(R"({"layer2": {"learning_rate": -1}})"), "c.json");
-    REQUIRE(!bad_lr.ok());
-    CHECK(bad_lr.error().message.find("config.layer2.learning_rate") != std::string::npos);
-    auto bad_type =
-        gait_config_parse(nlohmann::json::parse(R"({"sesm": {"alpha_r": "big"}})"), "c.json");
-    REQUIRE(!bad_type.ok());
-    CHECK(bad_type.error().message.find("wrong type") != std::string::npos);
-    auto seeds = gait_config_parse(
-        nlohmann::json::parse(R"({"generation": {"seed_frames": [0, 3]}})"), "c.json");
-    CHECK(!seeds.ok());
-    // Sizes each in range whose product is not: 5 parts of 2000 hidden units with a history of 10
-    // would make a temporal layer of 1e9 weights (4 GB); 300 units with a history of 13 are 2.9e7.
-    auto big = gait_config_parse(
-        nlohmann::json::parse(R"({"layer1": {"hidden": 2000}, "layer2": {"history": 10}})"),
-        "c.json");
-    REQUIRE(!big.ok());
-    CHECK(big.error().message ==
-          "c.json: config.layer1.hidden 2000 for 5 parts with config.layer2.history 10: the "
-          "temporal layer would hold 1e+09 weights, "
-          "more than the limit of 67108864");
-    auto under = gait_config_parse(
-        nlohmann::json::parse(R"({"layer1": {"hidden": 300}, "layer2": {"history": 13},
-        "generation": {"seed_frames": [0, 3, 6, 9, 12, 15, 18, 21, 24, 27, 30, 33, 36]}})"),
-        "c.json");
-    CHECK_MESSAGE(under.ok(), (under.ok() ? "" : under.error().message));
-    // The shipped reference configuration parses and equals the built-in defaults.
-    auto paper = gait_config_load(std::string(TDBN_SOURCE_DIR) + "/configs/paper.json");
-    REQUIRE_MESSAGE(paper.ok(), (paper.ok() ? "" : paper.error().message));
-    // The defaults leave the body parts to the rig, which gives paper.json's on CMU skeletons
-    // (tests/mocap/test_rig.cpp).
-    nlohmann::json paper_json = gait_config_to_json(paper.value());
-    paper_json["features"].erase("parts");
-    CHECK(paper_json == gait_config_to_json(GaitConfig{}));
+TEST_CASE("the untouched bundled model loads and generates finite motion") {
+    Result<GaitModel> model = Error{""};
+    REQUIRE(load_error(bundled(), "original.tdbn", &model).empty());
+    const Motion motion =
+        generate_motion(model.value(), std::vector<GaitCommand>(40, GaitCommand::single(1)));
+    CHECK(motion.values.allFinite());
+    CHECK(bvh_from_acclaim(model.value().skeleton, motion, 0.01).ok());
 }
 
-TEST_CASE("training that blows up stops with the layer and epoch, and the CLI writes no model") {
-    GaitConfig cfg = small_config();
-    cfg.model.layer1.learning_rate = 9.0f;
-    cfg.model.layer1.epochs = 50;
-    cfg.model.layer1.init_sd = 5.0f;
-    auto m = gait_train(small_set(), cfg, Variant::kOriginal, 1, 1, nullptr, nullptr);
-    REQUIRE(!m.ok());
-    CHECK(m.error().message.find("layer 1 RBM") != std::string::npos);
-    CHECK(m.error().message.find("at epoch") != std::string::npos);
+TEST_CASE("every truncation of a model file at a stride is refused, for its reason") {
+    const auto cuts = test::model_truncations(bundled(), 997);
+    CHECK(cuts.size() > 300);
+    for (const auto& c : cuts) check_refused(c);
+}
+
+TEST_CASE("seeded bit flips are refused by the checksum, or by the magic and version before it") {
+    const auto flips = test::model_bit_flips(bundled(), 400, 20240614);
+    int by_checksum = 0;
+    for (const auto& c : flips) {
+        check_refused(c);
+        by_checksum += c.reason.rfind("checksum", 0) == 0;
+    }
+    CHECK(by_checksum > 250);  // most flips land past the header: only the checksum can see them
 }
 
 TEST_CASE(
-    "a clamped generator step allocates nothing and is deterministic, with and without root "
-    "motion") {
-    for (const bool root_motion : {false, true}) {
-        CAPTURE(root_motion);
-        GaitConfig cfg = small_config();
-        cfg.root_motion = root_motion;
-        auto m = gait_train(small_set(), cfg, Variant::kOriginal, 2, 1, nullptr, nullptr).value();
-        CHECK(m.layout.has_root_motion() == root_motion);
-        CHECK(m.layout.feature_count() == 3 + 3 + 3 + (root_motion ? kRootMotionChannels : 0));
-        // The layout comes back from the saved configuration.
-        auto back = gait_model_from_file(
-            model_file_decode(model_file_encode(gait_model_to_file(m)), "mem").value(), "mem");
-        REQUIRE(back.ok());
-        CHECK(back.value().layout.has_root_motion() == root_motion);
-        GaitGenerator a(m), b(m);
-        a.step(GaitCommand::single(0));
-        b.step(GaitCommand::single(0));
-        {
-            const long probe = allocation_count();
-            std::vector<int> v(10);  // the counter sees allocations
-            CHECK(allocation_count() > probe);
-        }
-        const long before = allocation_count();
-        for (int s = 1; s < 30; ++s) a.step(GaitCommand::single(s % 2));
-        CHECK(allocation_count() == before);
-        for (int s = 1; s < 30; ++s) b.step(GaitCommand::single(s % 2));
-        CHECK(std::equal(a.frame().begin(), a.frame().end(), b.frame().begin()));
-        a.reset();
-        b.reset();
-        a.step(GaitCommand::single(1));
-        b.step(GaitCommand::single(1));
-        CHECK(std::equal(a.frame().begin(), a.frame().end(), b.frame().begin()));
+    "metadata, header and tensor edits with the checksum recomputed are refused, naming the "
+    "value") {
+    const auto edits = test::model_edits(bundled());
+    CHECK(edits.size() >= 30);
+    for (const auto& c : edits) check_refused(c);
+}
+
+TEST_CASE("the bundled model of gaits and styles is the one configs/bandai-styles.json trains") {
+    auto loaded =
+        gait_model_load(std::string(TDBN_SOURCE_DIR) + "/assets/models/bandai_styles.tdbn");
+    REQUIRE_MESSAGE(loaded.ok(), (loaded.ok() ? "" : loaded.error().message));
+    const GaitModel& m = loaded.value();
+    CHECK(m.gaits.names == std::vector<std::string>{"walk", "run"});
+    CHECK(m.styles.names == std::vector<std::string>{"normal", "active", "exhausted", "youthful"});
+    CHECK(m.seed == 1);
+    CHECK(m.provenance.at("threads") == 2);
+    // Its configuration is the repository's, key for key.
+    auto config = gait_config_load(std::string(TDBN_SOURCE_DIR) + "/configs/bandai-styles.json");
+    REQUIRE(config.ok());
+    CHECK(gait_config_to_json(m.config)["layer1"] == gait_config_to_json(config.value())["layer1"]);
+    CHECK(gait_config_to_json(m.config)["layer2"] == gait_config_to_json(config.value())["layer2"]);
+    CHECK(m.config.data.labels == config.value().data.labels);
+    CHECK(m.config.turn_input);
+    // Trained on the data as it is: every file it names has the bytes it recorded (when the data
+    // is here), and none of the held-out clips is among them.
+    const nlohmann::json& files = m.provenance.at("training_files");
+    CHECK(files.size() == 574);
+    const char* env = std::getenv("TDBN_BANDAI_DIR");
+    const std::string dir = std::string(env ? env : TDBN_BANDAI_DIR_DEFAULT) + "/dataset-2";
+    if (!std::filesystem::exists(dir + "/dataset-2_walk_normal_001.bvh")) return;
+    for (const nlohmann::json& f : files) {
+        const std::string name = f.at("file").get<std::string>();
+        std::ifstream in(dir + "/" + name, std::ios::binary);
+        const std::string bytes((std::istreambuf_iterator<char>(in)), {});
+        CAPTURE(name);
+        CHECK(sha256_hex(bytes) == f.at("sha256").get<std::string>());
+        for (const GaitClips& g : config.value().data.gaits)
+            CHECK(std::find(g.held_out.begin(), g.held_out.end(), name) == g.held_out.end());
     }
 }

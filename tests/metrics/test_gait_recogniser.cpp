@@ -1,4 +1,5 @@
-// Metrics on synthetic signals with known answers, and on real data and bundled models.
+// The gait recogniser (metrics/gait_recogniser.h) on the CMU data, and the bundled models judged
+// by it and the experiment's measures: steering, stability, walk-run-walk, travel and skating.
 #include <doctest/doctest.h>
 
 #include <cmath>
@@ -17,79 +18,6 @@
 #include "test_support.h"
 
 using namespace tdbn;
-
-namespace {
-Skeleton tiny() { return asf_read(test::fixture("tiny.asf")).value(); }
-
-// A motion whose channel `c` is amplitude * sin(2 pi t / period) degrees.
-Motion sine_motion(const Skeleton& s, int c, double amplitude, double period, int frames) {
-    Motion m;
-    m.fps = 40;
-    m.values.setZero(s.channel_count(), frames);
-    for (int t = 0; t < frames; ++t)
-        m.values(c, t) = amplitude * std::sin(2 * std::numbers::pi * t / period);
-    return m;
-}
-}  // namespace
-
-TEST_CASE("smoothness: SD of per-step change and SD of the angle, in radians") {
-    const Skeleton s = tiny();
-    const int c = s.find_channel("spine", Channel::kRx);
-    const Motion m = sine_motion(s, c, 10.0, 40.0, 4000);
-    auto r = smoothness_measure(s, m, {"spine.RX", "spine.RY"});
-    REQUIRE(r.ok());
-    const double a = 10.0 * std::numbers::pi / 180.0;
-    // SD of a sine is A / sqrt(2); its per-step change is a sine of amplitude 2 A sin(pi / 40).
-    CHECK(r.value().angle_sd[0] == doctest::Approx(a / std::sqrt(2.0)).epsilon(1e-3));
-    CHECK(r.value().step_change_sd[0] ==
-          doctest::Approx(2 * a * std::sin(std::numbers::pi / 40) / std::sqrt(2.0)).epsilon(1e-3));
-    CHECK(r.value().step_change_sd[1] == 0.0);
-    CHECK(r.value().mean_step_change_sd == doctest::Approx(r.value().step_change_sd[0] / 2));
-    CHECK(!smoothness_measure(s, m, {"spine.RW"}).ok());
-}
-
-TEST_CASE("cycle amplitudes and responsiveness on known signals") {
-    const Skeleton s = tiny();
-    const int c = s.find_channel("spine", Channel::kRx);
-    const Motion m = sine_motion(s, c, 15.0, 45.0, 460);
-    const auto amps = cycle_amplitudes(m, c, c, 20);
-    REQUIRE(amps.size() == 9);
-    for (const Cycle& a : amps) {
-        CHECK(a.amplitude == doctest::Approx(30.0).epsilon(0.01));
-        CHECK(a.end - a.begin == 45);
-    }
-    // A second, smaller hump per cycle splits cycles when segmenting on the channel itself, not
-    // when segmenting on a clean reference channel of the same period.
-    Motion humped = m;
-    const int ref = s.find_channel("spine", Channel::kRy);
-    for (int t = 0; t < humped.frame_count(); ++t) {
-        humped.values(c, t) += 8.0 * std::sin(4 * std::numbers::pi * t / 45.0 + 1.0);
-        humped.values(ref, t) = std::sin(2 * std::numbers::pi * t / 45.0);
-    }
-    CHECK(cycle_amplitudes(humped, c, ref, 20).size() == 9);
-    CHECK(responsiveness_steps({0, 0, 1, 0, 1, 1, 1}, 0, 1, 3) == 4);
-    CHECK(responsiveness_steps({0, 0, 1, 1}, 1, 1, 2) == 1);
-    CHECK(responsiveness_steps({0, 0, 0}, 0, 1, 2) == -1);
-}
-
-TEST_CASE("stride period: one hip swinging about +-180 degrees counts as one stride, not two") {
-    auto dir = test::cmu_dir();
-    if (!dir) return;
-    auto s = asf_read(*dir + "/35/35.asf");
-    REQUIRE(s.ok());
-    const int left = rig_flexion_channel(s.value(), s.value().rig().joint(Role::kLeftHip));
-    const int right = rig_flexion_channel(s.value(), s.value().rig().joint(Role::kRightHip));
-    REQUIRE(left >= 0);
-    REQUIRE(right >= 0);
-    Motion m = sine_motion(s.value(), right, 20.0, 33.0, 300);
-    // The left hip the same swing about 185 degrees, as an Euler reader writes it: in (-180, 180]
-    // (wrapped, its autocorrelation peaks at 17 steps).
-    for (int t = 0; t < m.frame_count(); ++t) {
-        const double a = 185.0 + m.values(right, t);
-        m.values(left, t) = a > 180.0 ? a - 360.0 : a;
-    }
-    CHECK(stride_period_steps(s.value(), m) == doctest::Approx(33.0).epsilon(0.02));
-}
 
 TEST_CASE(
     "CMU data: the recogniser names every held-out walk and run frame; bundled models steer and "

@@ -1,26 +1,19 @@
-// ASF, AMC and BVH readers and writers on hand-written fixtures with hand-computed answers.
+// The ASF reader (mocap/asf_reader.h) on the hand-written fixture, cut and corrupted; units, binary
+// garbage and missing files through every reader.
 #include <doctest/doctest.h>
 
-#include "core/text_scanner.h"
-#include "mocap/amc_io.h"
+#include <algorithm>
+#include <filesystem>
+#include <random>
+#include <utility>
+
 #include "mocap/asf_reader.h"
-#include "mocap/bvh_io.h"
-#include "mocap/forward_kinematics.h"
-#include "mocap/motion_convert.h"
+#include "support/mocap_fixtures.h"
 #include "test_support.h"
 
 using namespace tdbn;
-
-namespace {
-Skeleton tiny_skeleton() {
-    auto s = asf_read(test::fixture("tiny.asf"));
-    REQUIRE_MESSAGE(s.ok(), (s.ok() ? "" : s.error().message));
-    return s.value();
-}
-Vec3 point(const Eigen::MatrixXd& pts, int index, int frame) {
-    return pts.block<3, 1>(3 * index, frame);
-}
-}  // namespace
+using namespace tdbn::test;
+namespace fs = std::filesystem;
 
 TEST_CASE("ASF fixture: joints in depth-first order, offsets, axes, DOFs, limits, units") {
     const Skeleton s = tiny_skeleton();
@@ -59,105 +52,93 @@ TEST_CASE("ASF with CRLF line endings parses the same") {
     CHECK(s.value().joint_count() == 5);
 }
 
-TEST_CASE("AMC fixture and forward kinematics agree with hand-computed positions") {
-    const Skeleton s = tiny_skeleton();
-    auto m = amc_read(test::fixture("tiny.amc"), s);
-    REQUIRE_MESSAGE(m.ok(), (m.ok() ? "" : m.error().message));
-    REQUIRE(m.value().frame_count() == 3);
-    CHECK(m.value().fps == 120.0);
-    const Eigen::MatrixXd pts = fk_motion_points(s, m.value());
-    const double u = s.metres_per_unit();
-    // Points: joints root hip thigh shin spine, then end sites of shin and spine.
-    CHECK(point(pts, 0, 0).isApprox(Vec3(1, 2, 3) * u));
-    CHECK(point(pts, 2, 0).isApprox(Vec3(2, 2, 3) * u));
-    CHECK(point(pts, 3, 0).isApprox(Vec3(2, -2, 3) * u));
-    CHECK(point(pts, 5, 0).isApprox(Vec3(2, -6, 3) * u));
-    CHECK(point(pts, 6, 0).isApprox(Vec3(1, 4, 3) * u));
-    // Frame 2: root RY 90, thigh RX 90 about its local x, which the axis frame turns into world y.
-    CHECK(point(pts, 2, 1).isApprox(Vec3(1, 2, 2) * u, 1e-12));
-    CHECK(point(pts, 3, 1).isApprox(Vec3(1, -2, 2) * u, 1e-12));
-    CHECK(point(pts, 5, 1).isApprox(Vec3(1, -6, 2) * u, 1e-12));
-    // Frame 3: shin RX 90 swings the foot forward; spine RZ 90 tips it to -x. Bones out of order.
-    CHECK(point(pts, 5, 2).isApprox(Vec3(1, -4, -4) * u, 1e-12));
-    CHECK(point(pts, 6, 2).isApprox(Vec3(-2, 0, 0) * u, 1e-12));
+TEST_CASE("ASF cut at every byte: accepted only when complete, otherwise a located error") {
+    const std::string full = read_fixture("tiny.asf");
+    const std::size_t hierarchy_end = full.rfind("end");
+    for (std::size_t n = 0; n < full.size(); ++n) {
+        auto r = asf_parse(full.substr(0, n), "cut.asf");
+        if (n < hierarchy_end) {
+            REQUIRE_MESSAGE(!r.ok(), "accepted an ASF cut at byte " << n);
+            check_error_format(r.error(), "cut.asf");
+        }
+    }
 }
 
-TEST_CASE("AMC write then parse gives the same values exactly") {
-    const Skeleton s = tiny_skeleton();
-    const Motion m = amc_read(test::fixture("tiny.amc"), s).value();
-    auto again = amc_parse(amc_format(s, m), s, "again.amc");
-    REQUIRE(again.ok());
-    CHECK(again.value().values == m.values);
+TEST_CASE("ASF corrupted tokens") {
+    const std::string t = read_fixture("tiny.asf");
+    expect_error(parse_asf, "", "missing :root");
+    expect_error(parse_asf, replace_once(t, "length 4", "length four"),
+                 "expected a number for length, found 'four'");
+    expect_error(parse_asf, replace_once(t, "length 4", "length nan"), "not finite");
+    expect_error(parse_asf, replace_once(t, "length 4", "length 1e300"), "absurd");
+    expect_error(parse_asf, replace_once(t, "direction 0 1 0", "direction 0 1"),
+                 "direction needs 3 numbers");
+    expect_error(parse_asf, replace_once(t, "dof rx ry rz", "dof rx rw rz"), "unknown dof 'rw'");
+    expect_error(parse_asf, replace_once(t, "dof rx ry rz", "dof rx rx"), "listed twice");
+    expect_error(parse_asf, replace_once(t, "name spine", "name shin"), "duplicate bone 'shin'");
+    expect_error(parse_asf, replace_once(t, "thigh shin", "thigh shn"), "unknown bone 'shn'");
+    expect_error(parse_asf, replace_once(t, "root hip spine", "root spine\n    shin hip"), "cycle");
+    expect_error(parse_asf, replace_once(t, "hip thigh", "hip thigh\n    spine thigh"),
+                 "two parents");
+    expect_error(parse_asf, replace_once(t, "       (-70.0 70.0)\n", ""), "limit");
+    expect_error(parse_asf, replace_once(t, "angle deg", "angle grad"), "angle unit");
+    expect_error(parse_asf, replace_once(t, "length 0.5", "length -2"),
+                 "length unit must be positive");
+    expect_error(parse_asf, replace_once(t, "axis 0 0 90  XYZ", "axis 0 0 90 XYY"),
+                 "not a permutation");
+    expect_error(parse_asf, t.substr(0, t.find(":hierarchy")), "missing :hierarchy");
+    expect_error(parse_asf,
+                 replace_once(t, "  begin\n     id 1", "  begin\n     id 1\n     colour red"),
+                 "unknown bone field 'colour'");
+    expect_error(parse_asf, replace_once(t, "    thigh shin\n", ""),
+                 "'shin' does not appear in :hierarchy");
 }
 
-TEST_CASE("AMC in radians is converted to degrees") {
-    const Skeleton s = tiny_skeleton();
-    const std::string text =
-        ":RADIANS\n1\nroot 0 0 0 3.14159265358979 0 0\nthigh 0 0\nshin 1.5707963267949\nspine 0 0 "
-        "0\n";
-    auto m = amc_parse(text, s, "rad.amc");
-    REQUIRE(m.ok());
-    CHECK(m.value().values(3, 0) == doctest::Approx(180.0));
-    CHECK(m.value().values(s.channel_begin(3), 0) == doctest::Approx(90.0));
-    CHECK(m.value().values(0, 0) == 0.0);  // translations are not scaled
+TEST_CASE(
+    "a length unit outside a micrometre to a kilometre is refused wherever a skeleton is read") {
+    const std::string t = read_fixture("tiny.asf");
+    // ASF `length L` is 0.0254 / L metres per unit.
+    for (const auto& [length, metres] :
+         {std::pair{"1e-300", "2.54e+298"}, std::pair{"1e300", "2.54e-302"},
+          std::pair{"1e-5", "2540"}}) {
+        auto r =
+            asf_parse(replace_once(t, "length 0.5", std::string("length ") + length), "units.asf");
+        REQUIRE_MESSAGE(!r.ok(), "accepted length " << length);
+        CHECK(r.error().message ==
+              std::string("units.asf: a length unit of ") + metres + " m is outside 1e-06..1000 m");
+    }
+    CHECK(asf_parse(replace_once(t, "length 0.5", "length 3e-5"), "units.asf").ok());  // 847 m
+    const std::string bvh = read_fixture("tiny.bvh");
+    for (double unit : {1e-310, 1e-7, 1e4}) {
+        auto r = bvh_parse(bvh, "units.bvh", {.metres_per_unit = unit});
+        REQUIRE_MESSAGE(!r.ok(), "accepted a BVH unit of " << unit);
+        CHECK_MESSAGE(r.error().message.find("m is outside 1e-06..1000 m") != std::string::npos,
+                      r.error().message);
+    }
+    CHECK(bvh_parse(bvh, "units.bvh", {.metres_per_unit = 1e-6}).ok());
 }
 
-TEST_CASE("BVH fixture: channel order outermost first, position channels replace the offset") {
-    auto b = bvh_read(test::fixture("tiny.bvh"));
-    REQUIRE_MESSAGE(b.ok(), (b.ok() ? "" : b.error().message));
-    const BvhData& d = b.value();
-    CHECK(d.skeleton.joint_count() == 2);
-    CHECK(d.motion.frame_count() == 2);
-    CHECK(d.motion.fps == doctest::Approx(30.0).epsilon(1e-4));
-    const Eigen::MatrixXd pts = fk_motion_points(d.skeleton, d.motion);
-    CHECK(point(pts, 1, 0).isApprox(Vec3(0, 0.9, 0)));
-    CHECK(point(pts, 2, 0).isApprox(Vec3(0, 0.8, 0)));
-    CHECK(point(pts, 1, 1).isApprox(Vec3(0.1, 1.0, 0), 1e-12));
-    CHECK(point(pts, 2, 1).isApprox(Vec3(0.1, 1.1, 0), 1e-12));
+TEST_CASE("binary garbage is refused by every parser without crashing") {
+    std::mt19937 rng(1234);
+    for (int trial = 0; trial < 200; ++trial) {
+        std::string junk(1 + rng() % 400, '\0');
+        for (char& c : junk) c = static_cast<char>(rng() & 0xff);
+        if (trial % 2) junk.erase(std::remove(junk.begin(), junk.end(), '\0'), junk.end());
+        auto a = asf_parse(junk, "junk");
+        auto m = amc_parse(junk, tiny(), "junk");
+        auto b = bvh_parse(junk, "junk");
+        CHECK(!a.ok());
+        CHECK(!b.ok());
+        if (!a.ok()) check_error_format(a.error(), "junk");
+        if (!m.ok()) check_error_format(m.error(), "junk");
+        if (!b.ok()) check_error_format(b.error(), "junk");
+    }
 }
 
-TEST_CASE("ASF/AMC -> BVH -> reload and -> AMC again keep the joint positions") {
-    const Skeleton s = tiny_skeleton();
-    const Motion m = amc_read(test::fixture("tiny.amc"), s).value();
-    const BvhData bvh = bvh_from_acclaim(s, m, 0.01).value();
-    auto text = bvh_format(bvh.skeleton, bvh.motion);
-    REQUIRE(text.ok());
-    auto reloaded = bvh_parse(text.value(), "round.bvh", {.metres_per_unit = 0.01});
-    REQUIRE_MESSAGE(reloaded.ok(), (reloaded.ok() ? "" : reloaded.error().message));
-    const Eigen::MatrixXd a = fk_motion_points(s, m);
-    const Eigen::MatrixXd b = fk_motion_points(reloaded.value().skeleton, reloaded.value().motion);
-    REQUIRE(a.rows() == b.rows());
-    CHECK((a - b).cwiseAbs().maxCoeff() < 1e-9);
-    auto back = acclaim_from_bvh(s, reloaded.value());
-    REQUIRE_MESSAGE(back.ok(), (back.ok() ? "" : back.error().message));
-    CHECK((fk_motion_points(s, back.value()) - a).cwiseAbs().maxCoeff() < 1e-9);
-    CHECK((back.value().values - m.values).cwiseAbs().maxCoeff() < 1e-7);
-}
-
-TEST_CASE("BVH import refuses a skeleton that does not match") {
-    const Skeleton s = tiny_skeleton();
-    auto b = bvh_read(test::fixture("tiny.bvh"));
-    REQUIRE(b.ok());
-    auto m = acclaim_from_bvh(s, b.value());
-    REQUIRE(!m.ok());
-    CHECK(m.error().message.find("no joint 'root'") != std::string::npos);
-}
-
-TEST_CASE("resampling 120 -> 40 fps keeps every third frame; 120 -> 240 interpolates") {
-    const Skeleton s = tiny_skeleton();
-    Motion m;
-    m.fps = 120.0;
-    m.values.resize(s.channel_count(), 10);
-    for (int f = 0; f < 10; ++f) m.values.col(f).setConstant(f * 1.0);
-    const Motion down = motion_resample(s, m, 40.0);
-    REQUIRE(down.frame_count() == 4);
-    CHECK(down.fps == 40.0);
-    CHECK(down.values(5, 3) == doctest::Approx(9.0));
-    const Motion up = motion_resample(s, m, 240.0);
-    REQUIRE(up.frame_count() == 19);
-    CHECK(up.values(4, 1) == doctest::Approx(0.5));
-    // Rotations interpolate the short way round 180.
-    m.values(4, 0) = 179.0;
-    m.values(4, 1) = -179.0;
-    CHECK(motion_resample(s, m, 240.0).values(4, 1) == doctest::Approx(180.0));
+TEST_CASE("missing files are reported by path") {
+    auto a = asf_read("/nonexistent/x.asf");
+    REQUIRE(!a.ok());
+    CHECK(a.error().message.find("/nonexistent/x.asf") != std::string::npos);
+    CHECK(!amc_read("/nonexistent/x.amc", tiny()).ok());
+    CHECK(!bvh_read("/nonexistent/x.bvh").ok());
 }

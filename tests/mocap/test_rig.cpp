@@ -10,15 +10,15 @@
 #include "gait/gait_config.h"
 #include "gait/gait_model.h"
 #include "gait/gait_training.h"
-#include "metrics/gait_recogniser.h"
-#include "metrics/smoothness.h"
 #include "mocap/asf_reader.h"
 #include "mocap/bvh_io.h"
 #include "mocap/forward_kinematics.h"
+#include "support/rig_roles.h"
 #include "synthesis/leg_ik.h"
 #include "test_support.h"
 
 using namespace tdbn;
+using tdbn::test::roles_of;
 
 namespace {
 
@@ -135,14 +135,6 @@ const std::map<std::string, std::string> kUnderscore = {{"pelvis", "pelvis"},
                                                         {"kneeR", "r_knee"},
                                                         {"ankleR", "r_ankle"},
                                                         {"toeR", "r_toe"}};
-
-// The joint name of every role, keyed by role name ("" where missing).
-std::map<std::string, std::string> roles_of(const Skeleton& s) {
-    std::map<std::string, std::string> out;
-    for (Role r : roles_all())
-        out[std::string(role_name(r))] = s.rig().has(r) ? s.joint_name(s.rig().joint(r)) : "";
-    return out;
-}
 
 // What every convention's humanoid must resolve to, in its own names.
 void check_humanoid_roles(const std::map<std::string, std::string>& names, const Skeleton& s,
@@ -309,43 +301,6 @@ TEST_CASE("an extra joint in the leg chain: the legs keep it, leg IK moves the t
     CHECK(miss < 1e-3);
     fk_pose(s, frame, p, r);
     CHECK((p[static_cast<std::size_t>(left.toe)] - target).norm() < 1e-3);
-}
-
-TEST_CASE(
-    "CMU skeletons: the rig gives today's body parts, Table-1, recogniser and plot channels") {
-    auto dir = test::cmu_dir();
-    if (!dir) return;
-    auto asf = asf_read(*dir + "/35/35.asf");
-    REQUIRE(asf.ok());
-    const Skeleton& s = asf.value();
-    const auto roles = roles_of(s);
-    CHECK(roles.at("pelvis") == "root");
-    CHECK(roles.at("chest") == "thorax");
-    CHECK(roles.at("left_hip") == "lfemur");
-    CHECK(roles.at("left_toe") == "ltoes");
-    CHECK(roles.at("left_wrist") == "lhand");
-    CHECK(roles.at("right_elbow") == "rradius");
-    auto cfg = gait_config_load(std::string(TDBN_SOURCE_DIR) + "/configs/paper.json");
-    REQUIRE(cfg.ok());
-    auto parts = body_parts_from_rig(s);
-    REQUIRE(parts.ok());
-    REQUIRE(parts.value().size() == cfg.value().parts.size());
-    for (std::size_t p = 0; p < parts.value().size(); ++p) {
-        CHECK(parts.value()[p].name == cfg.value().parts[p].name);
-        CHECK(parts.value()[p].bones == cfg.value().parts[p].bones);
-    }
-    CHECK(table1_channels(s) == std::vector<std::string>{"root.RX", "root.RY", "root.RZ",
-                                                         "lhand.RX", "lhand.RZ", "rhand.RX",
-                                                         "rhand.RZ", "lfoot.RX", "lfoot.RZ",
-                                                         "rfoot.RX", "rfoot.RZ"});
-    CHECK(recogniser_channels_default(s) == std::vector<std::string>{"lfemur.RX", "rfemur.RX",
-                                                                     "ltibia.RX", "rtibia.RX",
-                                                                     "lfoot.RX", "rfoot.RX"});
-    CHECK(s.channel_label(rig_heading_channel(s)) == "root.RY");
-    // The CMU BVH conversion has the same names.
-    auto bvh = bvh_read(*dir + "/16/16_15.bvh");
-    REQUIRE(bvh.ok());
-    CHECK(roles_of(bvh.value().skeleton) == roles_of(asf_read(*dir + "/16/16.asf").value()));
 }
 
 TEST_CASE("Bandai Namco files: every role found") {

@@ -20,4 +20,10 @@ inline GaitModel bundled_model(const std::string& name) {
     return std::move(m).value();
 }
 
+// The bundled original model, loaded once.
+inline const GaitModel& bundled_original() {
+    static const GaitModel m = bundled_model("original");
+    return m;
+}
+
 }  // namespace tdbn::test

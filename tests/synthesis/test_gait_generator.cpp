@@ -6,10 +6,14 @@
 #include <Eigen/Core>
 
 #include "core/random.h"
+#include "gait/gait_training.h"
 #include "support/allocation_counter.h"
+#include "support/small_model.h"
 #include "synthesis/gait_generator.h"
 
 using namespace tdbn;
+using tdbn::test::small_config;
+using tdbn::test::small_set;
 
 namespace {
 
@@ -99,4 +103,40 @@ TEST_CASE("the free top layer's generator step equals top_layer_predict on the s
     CHECK(worst < 1e-5);
     // The prediction is not trivially the history: the free layer moves it.
     CHECK((g.hidden() - seed.col(t.history - 1)).cwiseAbs().maxCoeff() > 1e-3);
+}
+
+TEST_CASE(
+    "a clamped generator step allocates nothing and is deterministic, with and without root "
+    "motion") {
+    for (const bool root_motion : {false, true}) {
+        CAPTURE(root_motion);
+        GaitConfig cfg = small_config();
+        cfg.root_motion = root_motion;
+        auto m = gait_train(small_set(), cfg, Variant::kOriginal, 2, 1, nullptr, nullptr).value();
+        CHECK(m.layout.has_root_motion() == root_motion);
+        CHECK(m.layout.feature_count() == 3 + 3 + 3 + (root_motion ? kRootMotionChannels : 0));
+        // The layout comes back from the saved configuration.
+        auto back = gait_model_from_file(
+            model_file_decode(model_file_encode(gait_model_to_file(m)), "mem").value(), "mem");
+        REQUIRE(back.ok());
+        CHECK(back.value().layout.has_root_motion() == root_motion);
+        GaitGenerator a(m), b(m);
+        a.step(GaitCommand::single(0));
+        b.step(GaitCommand::single(0));
+        {
+            const long probe = allocation_count();
+            std::vector<int> v(10);  // the counter sees allocations
+            CHECK(allocation_count() > probe);
+        }
+        const long before = allocation_count();
+        for (int s = 1; s < 30; ++s) a.step(GaitCommand::single(s % 2));
+        CHECK(allocation_count() == before);
+        for (int s = 1; s < 30; ++s) b.step(GaitCommand::single(s % 2));
+        CHECK(std::equal(a.frame().begin(), a.frame().end(), b.frame().begin()));
+        a.reset();
+        b.reset();
+        a.step(GaitCommand::single(1));
+        b.step(GaitCommand::single(1));
+        CHECK(std::equal(a.frame().begin(), a.frame().end(), b.frame().begin()));
+    }
 }

@@ -3,8 +3,12 @@
 // by frame as tdbn-viewer --headless does.
 
 #include <imgui.h>
+#include <unistd.h>
 
+#include <array>
+#include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -20,6 +24,20 @@ namespace {
 using namespace tdbn::viewer;
 
 constexpr int kWidth = 320, kHeight = 240;
+
+// A text field of the panels' state set as a user would type it.
+template <std::size_t N>
+void set_text(std::array<char, N>& field, const std::string& text) {
+    std::snprintf(field.data(), N, "%s", text.c_str());
+}
+
+// A path under the temporary directory, of this process, with nothing there yet.
+inline std::filesystem::path fresh_dir(const std::string& name) {
+    const std::filesystem::path d = std::filesystem::temp_directory_path() /
+                                    ("tdbn_viewer_test_" + name + "_" + std::to_string(::getpid()));
+    std::filesystem::remove_all(d);
+    return d;
+}
 
 // Dear ImGui's heap use, counted like operator new's.
 long g_imgui_allocations = 0;

@@ -24,7 +24,7 @@ namespace {
 
 constexpr int kW = 1280, kH = 720;
 
-fs::path fresh_dir(const std::string& name) {
+fs::path made_dir(const std::string& name) {
     const fs::path d =
         fs::temp_directory_path() / ("tdbn_clip_player_" + name + "_" + std::to_string(::getpid()));
     fs::remove_all(d);
@@ -39,11 +39,6 @@ ViewerOptions clip_options(const std::string& clip, const std::string& asf = "")
     o.clip = clip;
     o.clip_asf = asf;
     return o;
-}
-
-template <std::size_t N>
-void set_text(std::array<char, N>& field, const std::string& text) {
-    std::snprintf(field.data(), N, "%s", text.c_str());
 }
 
 // Opens `clip` (on `asf`) through the Clip panel's fields and button, and draws two frames (the
@@ -255,7 +250,7 @@ TEST_CASE(
     const auto cmu = tdbn::test::cmu_dir();
     if (!cmu) return;
     ui_audit().enabled = true;
-    const fs::path dir = fresh_dir("splice");
+    const fs::path dir = made_dir("splice");
     Headless h(Headless::options("", true), true, kW, kH);
     REQUIRE_MESSAGE(h.ok, h.error);
     h.app.state().layout_ready = true;  // every panel expanded, the Clip panel too
@@ -354,7 +349,7 @@ TEST_CASE(
     "kept; --clip refused") {
     const auto cmu = tdbn::test::cmu_dir();
     if (!cmu) return;
-    const fs::path dir = fresh_dir("bad");
+    const fs::path dir = made_dir("bad");
     const std::string walk = *cmu + "/35/35_06.amc";
     {  // the viewer playing a walk, given bad files in its Clip panel
         Headless h(clip_options(walk), true, kW, kH);

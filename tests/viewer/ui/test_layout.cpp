@@ -1,8 +1,7 @@
 // The viewer as a user finds it, headless: panels that leave the characters free at three window
-// sizes with every panel open, single and side by side; no clipped text; a camera that stays
-// above the floor and near the scene; blends named as blends; a highlighted variant side by
-// side; numbered exports and screenshots; clear errors for folders and missing files; training
-// curves from the first epoch.
+// sizes with every panel open, single and side by side; no clipped text; blends named as blends; a
+// highlighted variant side by side; numbered exports and screenshots; clear errors for folders and
+// missing files; training curves from the first epoch.
 #include <doctest/doctest.h>
 
 #include <chrono>
@@ -10,9 +9,6 @@
 #include <fstream>
 #include <string>
 
-#include "app/camera.h"
-#include "mocap/bvh_io.h"
-#include "platform/key_events.h"
 #include "test_support.h"
 #include "ui/widgets.h"
 #include "viewer/headless_app.h"
@@ -21,18 +17,6 @@
 namespace fs = std::filesystem;
 
 namespace {
-
-template <std::size_t N>
-void set_text(std::array<char, N>& field, const std::string& text) {
-    std::snprintf(field.data(), N, "%s", text.c_str());
-}
-
-fs::path fresh_dir(const std::string& name) {
-    const fs::path d =
-        fs::temp_directory_path() / ("tdbn_layout_test_" + name + "_" + std::to_string(::getpid()));
-    fs::remove_all(d);
-    return d;
-}
 
 // Every panel expanded (and shown), as a user who opened them all would have it.
 void open_every_panel(UiState& st) {
@@ -150,72 +134,6 @@ TEST_CASE("the text check sees text that runs out of its window") {
     REQUIRE(clipped.size() == 1);
     CHECK(clipped[0].find("narrow") != std::string::npos);
     ui_audit().enabled = false;
-}
-
-TEST_CASE("the camera frames a body from the rig's root down, not a BVH's static root") {
-    // A static root above the hips (as in the Bandai Namco files): the body has walked 7 m away
-    // from it; what the camera frames is the body alone.
-    const std::string text =
-        "HIERARCHY\nROOT Root\n{\n  OFFSET 0 0 0\n  CHANNELS 3 Zrotation Xrotation Yrotation\n"
-        "  JOINT Hips\n  {\n    OFFSET 0 90 0\n"
-        "    CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation\n"
-        "    JOINT Spine\n    {\n      OFFSET 0 10 0\n      CHANNELS 3 Zrotation Xrotation "
-        "Yrotation\n      End Site\n      {\n        OFFSET 0 10 0\n      }\n    }\n  }\n}\n"
-        "MOTION\nFrames: 1\nFrame Time: 0.033333\n0 0 0 0 90 0 0 0 0 0 0 0\n";
-    auto bvh = tdbn::bvh_parse(text, "static_root.bvh");
-    REQUIRE(bvh.ok());
-    const tdbn::Skeleton& s = bvh.value().skeleton;
-    REQUIRE(s.joint_count() == 3);
-    using tdbn::Vec3;
-    const std::vector<Vec3> positions = {Vec3(0, 0, 0), Vec3(5, 0.9, 5), Vec3(5, 1.0, 5)};
-    Bounds box{glm::vec3(1e9f), glm::vec3(-1e9f)};
-    bounds_add_body(box, s, positions, glm::vec3(0.0f));
-    CHECK(box.lo.x > 4.0f);  // the static root at the origin is not in the box
-    CHECK(box.lo.z > 4.0f);
-    CHECK(box.hi.x == doctest::Approx(5.4f));   // the stride's room about the hips
-    CHECK(box.hi.y == doctest::Approx(1.45f));  // the head's and label's room above the spine
-    // On a skeleton whose root is the pelvis every joint counts.
-    Bounds all{glm::vec3(1e9f), glm::vec3(-1e9f)};
-    bounds_add_body(all, s, {Vec3(5, 0.9, 5), Vec3(5, 0.9, 5), Vec3(5, 1.0, 5)},
-                    glm::vec3(0.0f, 0.0f, 1.0f));
-    CHECK(all.lo.z == doctest::Approx(5.5f));
-}
-
-TEST_CASE("the camera stays above the floor and within the scene, and frames what it is given") {
-    OrbitCamera camera;
-    camera.set_floor(0.0f);
-    const Bounds box{{-2.0f, 0.0f, -0.6f}, {2.0f, 2.0f, 0.6f}};
-    const ViewRegion region{0.25f, 0.0f, 0.75f, 1.0f};
-    camera.frame(box, region, 1280, 720, true);
-    // Every corner of the box projects inside the region.
-    glm::vec3 eye;
-    const glm::mat4 vp = camera.view_projection(1280, 720, eye);
-    for (int c = 0; c < 8; ++c) {
-        const glm::vec3 p((c & 1) ? box.hi.x : box.lo.x, (c & 2) ? box.hi.y : box.lo.y,
-                          (c & 4) ? box.hi.z : box.lo.z);
-        glm::vec2 at;
-        REQUIRE(project_to_pixels(vp, p, 1280, 720, at));
-        CHECK(at.x >= 0.25f * 1280 - 0.5f);
-        CHECK(at.x <= 0.75f * 1280 + 0.5f);
-        CHECK(at.y >= -0.5f);
-        CHECK(at.y <= 720.5f);
-    }
-    const double framed = camera.distance();
-    camera.orbit(0, -1e5);  // drag far down
-    CHECK(camera.pitch() == doctest::Approx(OrbitCamera::kMinPitch));
-    camera.view_projection(1280, 720, eye);
-    CHECK(eye.y > 0.2f);
-    camera.zoom(-500);  // far out
-    CHECK(camera.distance() <= OrbitCamera::kMaxZoom * framed + 1e-6);
-    camera.zoom(1000);  // far in
-    CHECK(camera.distance() >= OrbitCamera::kMinZoom * framed - 1e-6);
-    camera.pan(1e6, 1e6);  // far away and down
-    CHECK(glm::length(glm::vec2(camera.aim().x, camera.aim().z) -
-                      glm::vec2(box.centre().x, box.centre().z)) <=
-          0.5f * glm::length(box.hi - box.lo) + 1e-3f);
-    CHECK(camera.aim().y >= 0.2f - 1e-4f);
-    camera.view_projection(1280, 720, eye);
-    CHECK(eye.y > 0.2f);
 }
 
 TEST_CASE("a blend of 0.50 names both gaits, and no slider shows a value under its handle") {
@@ -394,62 +312,6 @@ TEST_CASE("the training curves show from the first epoch of the first RBM") {
     while (h.app.view().training_running &&
            std::chrono::steady_clock::now() - start < std::chrono::seconds(120))
         h.frame();
-}
-
-TEST_CASE("the key queue hands a tap to a once-a-frame reader as down for a frame, then up") {
-    KeyEventQueue q;
-    constexpr int kW = 87, kR = 82;
-    bool down[512] = {};
-    const auto frame = [&] {
-        q.release_frame([&](const KeyEvent& e) { down[e.key] = e.action != 0; });
-    };
-    // A press and its release between two frames, and a second key tapped with it.
-    REQUIRE(q.push({kW, 25, 1, 0}));
-    REQUIRE(q.push({kR, 27, 1, 0}));
-    REQUIRE(q.push({kW, 25, 0, 0}));
-    REQUIRE(q.push({kR, 27, 0, 0}));
-    frame();
-    CHECK(down[kW]);
-    CHECK(down[kR]);
-    CHECK(q.pending() == 2);
-    frame();
-    CHECK_FALSE(down[kW]);
-    CHECK_FALSE(down[kR]);
-    CHECK(q.pending() == 0);
-    // Repeats do not hold a change back; a full queue drops the newest.
-    REQUIRE(q.push({kW, 25, 1, 0}));
-    REQUIRE(q.push({kW, 25, 2, 0}));
-    frame();
-    CHECK(q.pending() == 1);  // the repeat after the press waits with it
-    frame();
-    for (int i = 0; i < KeyEventQueue::kCapacity; ++i) REQUIRE(q.push({kR, 27, 2, 0}));
-    CHECK_FALSE(q.push({kR, 27, 0, 0}));
-}
-
-TEST_CASE("the key queue keeps Ctrl down through the frame its shortcut key goes down") {
-    KeyEventQueue q;
-    constexpr int kCtrl = 341, kA = 65;
-    bool down[512] = {}, ctrl_with_a = false;
-    const auto frame = [&] {
-        q.release_frame([&](const KeyEvent& e) {
-            down[e.key] = e.action != 0;
-            if (e.key == kA && e.action == 1) ctrl_with_a = down[kCtrl];
-        });
-    };
-    // Ctrl before one frame; A pressed and released and Ctrl released before the next.
-    REQUIRE(q.push({kCtrl, 37, 1, 0}));
-    frame();
-    REQUIRE(q.push({kA, 38, 1, 2}));
-    REQUIRE(q.push({kA, 38, 0, 2}));
-    REQUIRE(q.push({kCtrl, 37, 0, 0}));
-    frame();
-    CHECK(ctrl_with_a);
-    CHECK(down[kA]);
-    CHECK(down[kCtrl]);  // its release waits a frame
-    frame();
-    CHECK_FALSE(down[kA]);
-    CHECK_FALSE(down[kCtrl]);
-    CHECK(q.pending() == 0);
 }
 
 TEST_CASE("a character is drawn with the coarse body exactly when it is small on the screen") {

@@ -14,22 +14,6 @@
 
 namespace fs = std::filesystem;
 
-namespace {
-
-template <std::size_t N>
-void set_text(std::array<char, N>& field, const std::string& text) {
-    std::snprintf(field.data(), N, "%s", text.c_str());
-}
-
-fs::path fresh_dir(const std::string& name) {
-    const fs::path d =
-        fs::temp_directory_path() / ("tdbn_viewer_test_" + name + "_" + std::to_string(::getpid()));
-    fs::remove_all(d);
-    return d;
-}
-
-}  // namespace
-
 TEST_CASE(
     "the Gait panel's recognised gait follows walk, run, walk on the bundled original model") {
     Headless h("walk@0,run@100,walk@200", true);
