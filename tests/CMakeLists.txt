@@ -38,28 +38,28 @@ endfunction()
 
 # One executable per engine module: tests/<module>/test_<header>.cpp (tests/README.md).
 file(GLOB TDBN_TEST_CORE CONFIGURE_DEPENDS core/*.cpp)
-tdbn_add_test(test_core tdbn::lab ${TDBN_TEST_CORE})
+tdbn_add_test(test_core tdbn::runtime ${TDBN_TEST_CORE})
 file(GLOB TDBN_TEST_MOCAP CONFIGURE_DEPENDS mocap/*.cpp)
-tdbn_add_test(test_mocap tdbn::lab ${TDBN_TEST_MOCAP})
+tdbn_add_test(test_mocap tdbn::runtime ${TDBN_TEST_MOCAP})
 file(GLOB TDBN_TEST_FEATURES CONFIGURE_DEPENDS features/*.cpp)
-tdbn_add_test(test_features tdbn::lab ${TDBN_TEST_FEATURES})
+tdbn_add_test(test_features tdbn::runtime ${TDBN_TEST_FEATURES})
 
 file(GLOB TDBN_TEST_MODELS CONFIGURE_DEPENDS models/test_*.cpp)
 list(FILTER TDBN_TEST_MODELS EXCLUDE REGEX "test_training_allocations")
-tdbn_add_test(test_models tdbn::lab ${TDBN_TEST_MODELS})
+tdbn_add_test(test_models tdbn::runtime ${TDBN_TEST_MODELS})
 # No heap allocation inside a training epoch after the first, in its own process.
-tdbn_add_test(test_training_allocations tdbn::lab models/test_training_allocations.cpp)
+tdbn_add_test(test_training_allocations tdbn::runtime models/test_training_allocations.cpp)
 tdbn_count_allocations(test_training_allocations)
 
 # Configuration, labels, model files and training on small synthetic data, in both passes.
 file(GLOB TDBN_TEST_GAIT CONFIGURE_DEPENDS gait/test_*.cpp)
 list(FILTER TDBN_TEST_GAIT EXCLUDE REGEX "test_reference_training")
-tdbn_add_test(test_gait tdbn::lab ${TDBN_TEST_GAIT})
+tdbn_add_test(test_gait tdbn::runtime ${TDBN_TEST_GAIT})
 
 # Locomotion on the bundled models: travel, steering, 10,000 random steps, and a step that
 # allocates nothing.
 file(GLOB TDBN_TEST_SYNTHESIS CONFIGURE_DEPENDS synthesis/*.cpp)
-tdbn_add_test(test_synthesis tdbn::lab ${TDBN_TEST_SYNTHESIS})
+tdbn_add_test(test_synthesis tdbn::runtime ${TDBN_TEST_SYNTHESIS})
 tdbn_count_allocations(test_synthesis)
 
 file(GLOB TDBN_TEST_METRICS CONFIGURE_DEPENDS metrics/*.cpp)
@@ -81,7 +81,7 @@ tdbn_add_test(test_integration tdbn::lab ${TDBN_TEST_INTEGRATION})
 # check, and ~10x slower under the sanitizers, so the sanitizer build leaves it out (as it leaves
 # out every test labelled no-sanitizer that has an executable of its own: not built, not run).
 if(NOT TDBN_SANITIZE)
-  tdbn_add_test(test_reference_training tdbn::lab gait/test_reference_training.cpp)
+  tdbn_add_test(test_reference_training tdbn::runtime gait/test_reference_training.cpp)
   set_tests_properties(test_reference_training PROPERTIES LABELS "slow;no-sanitizer")
   # Models of two and three gaits, of styles and of a learned turn, trained on synthetic clips.
   file(GLOB TDBN_TEST_INTEGRATION_TRAINING CONFIGURE_DEPENDS integration/training/test_*.cpp)
@@ -96,7 +96,8 @@ if(NOT TDBN_SANITIZE)
 endif()
 
 # The engine depends on Eigen and nlohmann_json only, never on GL, GLFW or ImGui, by include or
-# by link, and engine/models knows nothing of mocap or features (engine_boundaries.cmake).
+# by link, and engine/models knows nothing of mocap or features; the runtime modules' tests include
+# no lab header, and tests/models only core and models (engine_boundaries.cmake).
 # The link closure of the engine target: every library and target it brings, transitively.
 function(tdbn_link_closure target out)
   set(queue ${target})
@@ -128,13 +129,14 @@ find_program(READELF readelf REQUIRED)
 string(REPLACE ";" "|" TDBN_ENGINE_LINKS_ARG "${TDBN_ENGINE_LINKS}")
 add_test(NAME engine_boundaries
          COMMAND ${CMAKE_COMMAND} -DENGINE_DIR=${PROJECT_SOURCE_DIR}/engine "-DENGINE_LINKS=${TDBN_ENGINE_LINKS_ARG}"
-                 -DBINARY=$<TARGET_FILE:test_core> -DREADELF=${READELF} -P ${CMAKE_CURRENT_SOURCE_DIR}/engine_boundaries.cmake)
+                 -DBINARY=$<TARGET_FILE:test_core> -DREADELF=${READELF} -DTESTS_DIR=${CMAKE_CURRENT_SOURCE_DIR}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/engine_boundaries.cmake)
 
 # The command-line tool on real and bad input; its generated files are compared with the engine's
 # generation by check_generated_files. The shell tests read TDBN_CMU_DIR and TDBN_REQUIRE_DATA from
 # the environment as the doctest ones do (test_support.h).
 add_executable(check_generated_files cli/check_generated_files.cpp)
-target_link_libraries(check_generated_files PRIVATE tdbn::lab)
+target_link_libraries(check_generated_files PRIVATE tdbn::runtime)
 target_include_directories(check_generated_files PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 add_test(NAME cli_smoke COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_smoke.sh $<TARGET_FILE:tdbn> ${CMAKE_CURRENT_SOURCE_DIR}/fixtures
                                    ${TDBN_CMU_DIR} $<TARGET_FILE:check_generated_files>)
@@ -232,7 +234,7 @@ add_test(NAME hostile_input COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/hostile_i
          ${CMAKE_CURRENT_SOURCE_DIR}/fixtures ${TDBN_CMU_DIR} ${TDBN_SANITIZED})
 set_tests_properties(hostile_input PROPERTIES TIMEOUT 300)
 add_executable(corrupt_models models/corrupt_models.cpp)
-target_link_libraries(corrupt_models PRIVATE tdbn::lab)
+target_link_libraries(corrupt_models PRIVATE tdbn::runtime)
 target_include_directories(corrupt_models PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 add_test(NAME model_corruption COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/model_corruption.sh $<TARGET_FILE:tdbn> "${TDBN_VIEWER_FOR_TESTS}"
          $<TARGET_FILE:corrupt_models> ${PROJECT_SOURCE_DIR}/assets/models/original.tdbn ${TDBN_SANITIZED})
@@ -286,6 +288,6 @@ if(TDBN_SANITIZE)
 else()
   tdbn_test_costs(install 300 test_analysis_selection 50 test_frame_capture 45 test_viewer_tour 40
                   hostile_input 35 test_viewer_layout 25 test_clip_player 23 test_viewer_panels 22
-                  data_description 19 experiment_smoke 15 bandai_styles 14 test_gait 13
+                  data_description 19 experiment_smoke 15 bandai_styles 14 test_integration_training 13
                   test_viewer_layout_training 13 viewer_smoke 11)
 endif()

@@ -1,7 +1,7 @@
 # The engine's dependency boundaries (README: the engine depends on Eigen and nlohmann_json only;
 # engine/models knows nothing of motion capture). Run by CTest as
 #   cmake -DENGINE_DIR=<engine/> -DENGINE_LINKS=<a|b|...> -DBINARY=<a test linking only the engine>
-#         -DREADELF=<readelf> -P engine_boundaries.cmake
+#         -DREADELF=<readelf> [-DTESTS_DIR=<tests/>] -P engine_boundaries.cmake
 # and fails, naming the file and line or the library, when
 #   - an #include <...> in engine/ is not the C++ or POSIX library, Eigen or nlohmann_json, or names
 #     a GL, EGL, GLFW, epoxy, glad, GLM, X11, OSMesa, ImGui or stb header;
@@ -12,7 +12,10 @@
 #     (metrics, analysis, evaluation);
 #   - the engine target's link closure (ENGINE_LINKS, computed by tests/CMakeLists.txt) names a
 #     GL, EGL, GLFW, epoxy, GLEW, X11, OSMesa or ImGui library;
-#   - BINARY needs such a shared library (readelf -d).
+#   - BINARY needs such a shared library (readelf -d);
+#   - a test file of a runtime module (tests/core, mocap, features, models, gait, synthesis) reaches,
+#     through its quoted includes and those of tests/support, a lab header, or one of tests/models
+#     reaches anything outside engine/core and engine/models (the rules above, for the tests).
 cmake_minimum_required(VERSION 3.25)
 
 set(modules core mocap features models gait synthesis metrics analysis evaluation)
@@ -106,6 +109,93 @@ check_closure("models" "core|models" "models must know nothing of mocap or featu
 check_closure("core|mocap|features|models|gait|synthesis" "core|mocap|features|models|gait|synthesis"
               "the runtime (core, mocap, features, models, gait, synthesis) must not include the lab")
 
+# The tests of the runtime's modules follow the runtime's rules: their quoted includes, resolved
+# beside the file, then in tests/, then in engine/, and followed through tests/support and the
+# engine, reach no lab header; those of tests/models reach only engine/core and engine/models.
+set(test_files 0)
+if(DEFINED TESTS_DIR)
+  file(GLOB_RECURSE test_sources RELATIVE "${TESTS_DIR}" "${TESTS_DIR}/*")
+  list(FILTER test_sources INCLUDE REGEX "\\.(h|cpp)$")
+  foreach(src IN LISTS test_sources)
+    file(STRINGS "${TESTS_DIR}/${src}" lines)
+    get_filename_component(dir "${src}" DIRECTORY)
+    set(line_number 0)
+    set(quoted "")
+    foreach(line IN LISTS lines)
+      math(EXPR line_number "${line_number} + 1")
+      if(NOT line MATCHES "^[ \t]*#[ \t]*include[ \t]*\"([^\"]*)\"")
+        continue()
+      endif()
+      set(path "${CMAKE_MATCH_1}")
+      string(REGEX MATCH "^[^/]*" first "${path}")
+      if(NOT dir STREQUAL "" AND EXISTS "${TESTS_DIR}/${dir}/${path}")
+        set(node "T:${dir}/${path}")
+      elseif(EXISTS "${TESTS_DIR}/${path}")
+        set(node "T:${path}")
+      elseif(first IN_LIST modules AND EXISTS "${ENGINE_DIR}/${path}")
+        set(node "E:${path}")
+      else()
+        continue()  # a viewer or system header: not the engine's rules
+      endif()
+      list(APPEND quoted "${node}>${line_number}>${path}")
+    endforeach()
+    string(MAKE_C_IDENTIFIER "${src}" id)
+    set(test_includes_${id} "${quoted}")
+  endforeach()
+  foreach(src IN LISTS test_sources)
+    if(NOT src MATCHES "^(core|mocap|features|models|gait|synthesis)/")
+      continue()
+    endif()
+    math(EXPR test_files "${test_files} + 1")
+    if(src MATCHES "^models/")
+      set(allowed "core|models")
+      set(why "tests/models may reach only engine/core and engine/models")
+    else()
+      set(allowed "core|mocap|features|models|gait|synthesis")
+      set(why "a runtime module's test must not include the lab (metrics, analysis, evaluation)")
+    endif()
+    # Queue items: node|where (the file's own include line)|chain.
+    string(MAKE_C_IDENTIFIER "${src}" id)
+    set(queue "")
+    foreach(entry IN LISTS test_includes_${id})
+      string(REPLACE ">" ";" e "${entry}")
+      list(GET e 0 node)
+      list(GET e 1 at)
+      list(GET e 2 path)
+      string(REGEX REPLACE "^[TE]:" "" shown "${node}")
+      list(APPEND queue "${node}|tests/${src}:${at}: #include \"${path}\"|${shown}")
+    endforeach()
+    set(visited "")
+    while(queue)
+      list(POP_FRONT queue item)
+      string(REPLACE "|" ";" parts "${item}")
+      list(GET parts 0 node)
+      list(GET parts 1 where)
+      list(GET parts 2 chain)
+      if(node IN_LIST visited)
+        continue()
+      endif()
+      list(APPEND visited "${node}")
+      string(REGEX REPLACE "^[TE]:" "" file "${node}")
+      string(MAKE_C_IDENTIFIER "${file}" fid)
+      if(node MATCHES "^T:")
+        foreach(entry IN LISTS test_includes_${fid})
+          string(REPLACE ">" ";" e "${entry}")
+          list(GET e 0 next)
+          string(REGEX REPLACE "^[TE]:" "" shown "${next}")
+          list(APPEND queue "${next}|${where}|${chain} -> ${shown}")
+        endforeach()
+      elseif(NOT file MATCHES "^(${allowed})/")
+        list(APPEND problems "${where} reaches engine/${file} (${chain}): ${why}")
+      else()
+        foreach(next IN LISTS includes_${fid})
+          list(APPEND queue "E:${next}|${where}|${chain} -> ${next}")
+        endforeach()
+      endif()
+    endwhile()
+  endforeach()
+endif()
+
 # The engine target's link closure.
 string(REPLACE "|" ";" links "${ENGINE_LINKS}")
 list(LENGTH links link_count)
@@ -137,6 +227,7 @@ foreach(entry IN LISTS needed)
 endforeach()
 
 message(STATUS "engine_boundaries: ${source_count} files, closures visit ${reached} files, "
+               "${test_files} runtime test files checked, "
                "${link_count} link items (${ENGINE_LINKS}), ${needed_count} shared libraries needed")
 if(problems)
   list(JOIN problems "\n  " text)
