@@ -1,7 +1,8 @@
-// Steering by a learned turn (issue 24): the bundled style model, which turns by its own turn
-// input, walks a heading script of left and right turns for 10,000 steps as `tdbn generate`
-// places it: it stays on its feet, reaches every heading asked, keeps walking, and every turn it
-// makes is asked of the model (the locomotion never rotates it).
+// Steering by a learned turn (issue 24) through script generation (synthesis/script_generation.h):
+// the bundled style model, which turns by its own turn input, walks a heading script of left and
+// right turns for 10,000 steps as `tdbn generate` places it: it stays on its feet, reaches every
+// heading asked, keeps walking, and every turn it makes is asked of the model (the locomotion never
+// rotates it).
 #include <doctest/doctest.h>
 
 #include <algorithm>
