@@ -66,7 +66,8 @@ grep -q '"root_motion"' "$out/r/summary.json" || fail "root-motion figures in su
 # by their feet, skate no more than the data (the smoke's few epochs give a poor root-motion
 # model, whose planted feet the body outruns); every turn of a model that walks (0.3 m/s or more:
 # the smoke's in-place models barely leave the spot, so their direction of travel is noise, and
-# tests/integration/test_locomotion_feet.cpp turns the bundled ones) within 5 degrees of a quarter turn.
+# tests/integration/test_locomotion_feet.cpp turns the bundled ones) within 5 degrees of a quarter
+# turn.
 grep -q "^## On the ground" "$out/r/report.md" || fail "on-the-ground section"
 python3 - "$out/r/summary.json" <<'PY' || fail "on-the-ground figures in summary.json"
 import json, sys
