@@ -19,6 +19,7 @@ grep -q "left_ankle *Foot_L" "$tmp/info.txt" || fail "info does not show the rig
 
 "$tdbn" train --config "$configs/bandai.json" --data "$d" --out "$tmp/m.tdbn" --quiet \
     > "$tmp/train.txt" 2>&1 || { cat "$tmp/train.txt"; fail "train on the Bandai clips"; }
+if grep -q "stands still" "$tmp/train.txt"; then fail "the model stands still: $(cat "$tmp/train.txt")"; fi
 
 # Held-out clips: recognised as their gait on at least 95 % of the steps after the first 10.
 for clip in walk_normal_023 walk_normal_024 run_normal_051 run_normal_052; do

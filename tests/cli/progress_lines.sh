@@ -31,4 +31,10 @@ awk '/^layer 1/ { split($6, e, "/"); if (seen2 || e[1] + 0 <= last1) bad = 1; la
      END { exit bad || !seen2 }' "$tmp/err.txt" || fail "progress lines out of order: $(cat "$tmp/err.txt")"
 train --quiet > /dev/null 2> "$tmp/quiet.txt" || fail "train --quiet"
 if grep -q "epoch" "$tmp/quiet.txt"; then fail "--quiet printed progress: $(cat "$tmp/quiet.txt")"; fi
+# Twenty and five epochs find no cycle: the model stands still under both gaits, and says so
+# (warnings are not progress: --quiet keeps them).
+for gait in walk run; do
+    grep -q "^tdbn: warning: under '$gait' the model stands still" "$tmp/quiet.txt" ||
+        fail "no warning that $gait stands still: $(cat "$tmp/quiet.txt")"
+done
 echo "progress_lines: ok"

@@ -167,7 +167,7 @@ TEST_CASE("configuration errors name the key") {
     auto paper = gait_config_load(std::string(TDBN_SOURCE_DIR) + "/configs/paper.json");
     REQUIRE_MESSAGE(paper.ok(), (paper.ok() ? "" : paper.error().message));
     // The defaults leave the body parts to the rig, which gives paper.json's on CMU skeletons
-    // (tests/mocap/test_rig.cpp).
+    // (tests/integration/test_rig_channels.cpp).
     nlohmann::json paper_json = gait_config_to_json(paper.value());
     paper_json["features"].erase("parts");
     CHECK(paper_json == gait_config_to_json(GaitConfig{}));

@@ -59,3 +59,21 @@ TEST_CASE("stride period: one hip swinging about +-180 degrees counts as one str
     }
     CHECK(stride_period_steps(s.value(), m) == doctest::Approx(33.0).epsilon(0.02));
 }
+
+TEST_CASE("stride period: hips that tremble but do not swing (a body standing still) have none") {
+    auto dir = test::cmu_dir();
+    if (!dir) return;
+    auto s = asf_read(*dir + "/35/35.asf");
+    REQUIRE(s.ok());
+    const int left = rig_flexion_channel(s.value(), s.value().rig().joint(Role::kLeftHip));
+    const int right = rig_flexion_channel(s.value(), s.value().rig().joint(Role::kRightHip));
+    const auto both = [&](double amplitude) {
+        Motion m = sine_motion(s.value(), right, amplitude, 33.0, 300);
+        m.values.row(left) = -m.values.row(right);
+        return stride_period_steps(s.value(), m);
+    };
+    CHECK(both(0.02) == -1);  // the autocorrelation alone would find 33 steps here
+    CHECK(both(0.9) == -1);   // 1.8 degrees from end to end: below kMinStrideSwingDegrees
+    CHECK(both(1.5) == doctest::Approx(33.0).epsilon(0.02));
+    CHECK(both(20.0) == doctest::Approx(33.0).epsilon(0.02));
+}

@@ -4,7 +4,7 @@
 // the captured body, so one sees where the model disagrees with the data; its clock, the two
 // bodies on the GPU, the plots and the Clip panel's requests. A longer rollout than the default
 // would trail the clip by k - 1 steps (the panel says which). Playing allocates nothing
-// (tests/viewer/test_clip_player.cpp).
+// (tests/viewer/app/test_clip_player.cpp).
 
 #include <glm/glm.hpp>
 #include <span>
