@@ -64,8 +64,8 @@ struct GaitAnalysis {
 // the message names the option.
 Status gait_analysis_options_validate(const GaitAnalysisOptions& options);
 
-// Most model steps one analysis may compute (the clips' steps x gaits x rollout length): about
-// 30 s on one core.
+// Most model steps one analysis may compute (the clips' steps x gaits x rollout length): a bound
+// on the time and memory one request can take.
 inline constexpr double kMaxAnalysisModelSteps = 2e7;
 
 // The model steps analysing `steps` steps of `hypotheses` commands (gaits, or gaits x styles)

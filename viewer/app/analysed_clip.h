@@ -2,10 +2,9 @@
 // A captured clip (an AMC with its ASF, or a BVH) read on its own skeleton and analysed by a gait
 // model with the model itself (engine/analysis): the posterior of each gait per model step, the
 // recognised gait, the one-step prediction error, and the model's one-step prediction of every
-// step (analysis/gait_prediction.h). Computed for the whole clip at once (bench_analysis: a
-// minute of clip observed and analysed in about 0.2 s on one core); with the default one-step
-// evidence a step's posterior uses the clip up to that step only. No drawing: the clip player
-// (app/clip_player.h) shows it.
+// step (analysis/gait_prediction.h). Computed for the whole clip at once (bench_analysis times
+// it); with the default one-step evidence a step's posterior uses the clip up to that step only. No
+// drawing: the clip player (app/clip_player.h) shows it.
 
 #include <string>
 

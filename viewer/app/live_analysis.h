@@ -2,7 +2,7 @@
 // The gait and the style a model's own analysis (analysis/gait_analysis.h) names in a character's
 // latest steps: for a model with styles, which the leg-motion recogniser cannot tell apart.
 // Every kEvery steps the last kWindow steps, as drawn, are analysed on a worker thread, so the
-// answer trails the motion by kEvery steps and the analysis's time (a few milliseconds). The
+// answer trails the motion by kEvery steps and the time the analysis takes. The
 // character's step only copies frames into a buffer sized here, and passes its turn while the
 // worker is still busy with the last one.
 
