@@ -44,9 +44,9 @@ std::string curves_csv(const TrainingCurves& c, const std::vector<std::string>& 
     return out.str();
 }
 
-// The commands (each gait, with each style) under which the model's own generation stands still:
-// no stride in steps 100..399 of that command alone from the seed, a cycle the training did not
-// find. Named as command scripts name them.
+// The commands (each gait, with each style) under which the model's own generation stands still
+// (no stride in steps 100..399 of that command alone from the seed: a cycle the training did not
+// find) or is not finite, each named as command scripts name it with what is wrong.
 std::vector<std::string> still_commands(const GaitModel& m) {
     std::vector<std::string> out;
     for (int g = 0; g < m.gaits.count(); ++g)
@@ -56,10 +56,15 @@ std::vector<std::string> still_commands(const GaitModel& m) {
             Motion tail;
             tail.fps = all.fps;
             tail.values = all.values.rightCols(300);
-            if (stride_period_steps(m.skeleton, tail) <= 0)
-                out.push_back(
-                    m.gaits.names[static_cast<std::size_t>(g)] +
-                    (m.styles.count() ? "+" + m.styles.names[static_cast<std::size_t>(k)] : ""));
+            const std::string name =
+                "'" + m.gaits.names[static_cast<std::size_t>(g)] +
+                (m.styles.count() ? "+" + m.styles.names[static_cast<std::size_t>(k)] : "") + "'";
+            if (!tail.values.allFinite())
+                out.push_back("under " + name + " the model's generation is not finite");
+            else if (stride_period_steps(m.skeleton, tail) <= 0)
+                out.push_back("under " + name +
+                              " the model stands still (its generation shows no stride in 300 "
+                              "steps); another --seed or a longer schedule may find its cycle");
         }
     return out;
 }
@@ -117,12 +122,8 @@ int run(const TrainArgs& a) {
         set.value().gaits.listed().c_str(), styles.count() ? ", styles " : "",
         styles.listed().c_str(), set.value().clips.size(), curves.layer1_seconds,
         curves.layer2_seconds);
-    for (const std::string& c : still_commands(model.value()))
-        std::fprintf(stderr,
-                     "tdbn: warning: under '%s' the model stands still (its generation shows "
-                     "no stride in 300 steps); another --seed or a longer schedule may find "
-                     "its cycle\n",
-                     c.c_str());
+    for (const std::string& w : still_commands(model.value()))
+        std::fprintf(stderr, "tdbn: warning: %s\n", w.c_str());
     return 0;
 }
 

@@ -78,17 +78,20 @@ std::vector<StyleCell> style_cells_of_data(const Skeleton& s, const ClipSet& tra
         for (int k = 0; k < std::max(styles, 1); ++k) {
             StyleCell c;
             c.gait = g, c.style = k;
+            int strided = 0;  // clips with a stride (not too short, hips swinging)
             for (int i = 0; i < training.size(); ++i) {
                 if (training.gait[static_cast<std::size_t>(i)] != g || training.style_of(i) != k)
                     continue;
                 const Motion at_rate =
                     motion_resample(s, training.motions[static_cast<std::size_t>(i)], step_rate);
-                c.data_stride += stride_period_steps(s, at_rate);
+                if (const double p = stride_period_steps(s, at_rate); p > 0)
+                    c.data_stride += p, ++strided;
                 c.data_speed += path_speed(s, at_rate, 0);
                 ++c.clips;
             }
             if (c.clips == 0) continue;
-            c.data_stride /= c.clips, c.data_speed /= c.clips;
+            c.data_stride = strided ? c.data_stride / strided : -1;
+            c.data_speed /= c.clips;
             cells.push_back(c);
         }
     return cells;

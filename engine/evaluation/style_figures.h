@@ -22,7 +22,8 @@ struct Confusion {
 struct StyleCell {
     int gait = 0, style = 0;
     int clips = 0;                           // training clips of the cell
-    double data_stride = 0, data_speed = 0;  // theirs: stride period (model steps), path m/s
+    double data_stride = 0, data_speed = 0;  // theirs: mean stride period over the clips with
+                                             // one (model steps; -1: none), path m/s
     double stride = 0, speed = 0;  // generated, 300 steps after 100, placed (stride NaN: none)
     double gait_share = 0, style_share = 0;  // of those steps, read as the commanded gait / style
 };

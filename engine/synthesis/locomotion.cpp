@@ -33,7 +33,8 @@ Vec3 rotate_about_y(const Vec3& v, double degrees) {
 // most the hypotenuse): never the square root of a difference rounded below zero (with FMA
 // contraction, h * h - s * s for s == h can be -1e-18, and its root NaN).
 double other_side(double hypotenuse, double side) {
-    return std::sqrt(std::max(0.0, hypotenuse * hypotenuse - side * side));
+    const double d = hypotenuse * hypotenuse - side * side;
+    return std::sqrt(d < 0 ? 0.0 : d);  // NaN stays NaN
 }
 
 // The toe tip of a foot lying flat with its ankle at `ankle` (heel height), `length` from the

@@ -74,17 +74,6 @@ std::optional<DataFigures> data_figures() {
 
 }  // namespace
 
-// Mean |second difference| of frame channel `c` of `m` (degrees per step squared): how sharply
-// the channel changes pace from step to step.
-double mean_acceleration(const Motion& m, int c) {
-    double sum = 0;
-    for (int f = 1; f + 1 < m.frame_count(); ++f)
-        sum += std::abs(m.frame(f + 1)[static_cast<std::size_t>(c)] -
-                        2 * m.frame(f)[static_cast<std::size_t>(c)] +
-                        m.frame(f - 1)[static_cast<std::size_t>(c)]);
-    return sum / (m.frame_count() - 2);
-}
-
 TEST_CASE(
     "every bundled model walks, runs and walks on the ground: no more skating than the data, toes "
     "on the floor") {

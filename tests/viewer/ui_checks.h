@@ -1,7 +1,7 @@
 #pragma once
-// Checks of a drawn viewer frame, from ImGui's draw data and the app's projected joints:
-// panel rectangles, the characters' screen boxes, and text the panels drew outside the part of
-// their window where it shows whole (ui/ui_audit.h).
+// Checks of a drawn viewer frame, from ImGui's draw data, the panels' records (ui/ui_audit.h) and
+// the app's projected joints: panel rectangles, the characters' screen boxes, and text the panels
+// drew outside the part of their window where it shows whole.
 
 #include <imgui.h>
 
@@ -22,37 +22,34 @@ struct NamedRect {
     Rect rect;
 };
 
-// Every window drawn in the last frame (panels, the hint line), read from what reached the screen:
-// each window's draw list in ImGui's draw data, its extent the union over its draw commands of
-// the vertices drawn, cut to the command's clip rectangle. Child windows (inside their parent),
+// Every window drawn in the last frame (panels, the hint line): each window that has a draw list
+// in ImGui's draw data, with the rectangle ImGui put it at as the panels recorded it (ui_audit:
+// on screen or not). A window drawn without that record gets the extent of the vertices it drew
+// (uncut, so a window off the screen still shows as such). Child windows (inside their parent),
 // tooltips, and the background and foreground lists (the overlay) are left out.
 inline std::vector<NamedRect> drawn_windows() {
     std::vector<NamedRect> out;
     const ImDrawData* data = ImGui::GetDrawData();
     if (data == nullptr) return out;
+    const tdbn::viewer::UiAudit& audit = tdbn::viewer::ui_audit();
     for (int l = 0; l < data->CmdListsCount; ++l) {
         const ImDrawList& list = *data->CmdLists[l];
         const std::string name = list._OwnerName != nullptr ? list._OwnerName : "";
         if (name.find('/') != std::string::npos || name.rfind("##Tooltip", 0) == 0 ||
             name == "##Background" || name == "##Foreground" || name.rfind("Debug##", 0) == 0)
             continue;
-        Rect box{1e9f, 1e9f, -1e9f, -1e9f};
-        for (const ImDrawCmd& cmd : list.CmdBuffer) {
-            if (cmd.UserCallback != nullptr || cmd.ElemCount == 0) continue;
-            Rect drawn{1e9f, 1e9f, -1e9f, -1e9f};
-            for (unsigned i = 0; i < cmd.ElemCount; ++i) {
-                const ImDrawIdx index = list.IdxBuffer[static_cast<int>(cmd.IdxOffset + i)];
-                const ImVec2 p = list.VtxBuffer[static_cast<int>(cmd.VtxOffset + index)].pos;
-                drawn = {std::min(drawn.x0, p.x), std::min(drawn.y0, p.y), std::max(drawn.x1, p.x),
-                         std::max(drawn.y1, p.y)};
+        bool recorded = false;
+        for (int w = 0; w < audit.window_count && !recorded; ++w)
+            if (name == audit.windows[static_cast<std::size_t>(w)].name.data()) {
+                out.push_back({name, audit.windows[static_cast<std::size_t>(w)].rect});
+                recorded = true;
             }
-            drawn = {std::max(drawn.x0, cmd.ClipRect.x), std::max(drawn.y0, cmd.ClipRect.y),
-                     std::min(drawn.x1, cmd.ClipRect.z), std::min(drawn.y1, cmd.ClipRect.w)};
-            if (drawn.x1 <= drawn.x0 || drawn.y1 <= drawn.y0) continue;
-            box = {std::min(box.x0, drawn.x0), std::min(box.y0, drawn.y0),
-                   std::max(box.x1, drawn.x1), std::max(box.y1, drawn.y1)};
-        }
-        if (box.x1 > box.x0) out.push_back({name, box});
+        if (recorded || list.VtxBuffer.Size == 0) continue;
+        Rect box{1e9f, 1e9f, -1e9f, -1e9f};
+        for (const ImDrawVert& v : list.VtxBuffer)
+            box = {std::min(box.x0, v.pos.x), std::min(box.y0, v.pos.y), std::max(box.x1, v.pos.x),
+                   std::max(box.y1, v.pos.y)};
+        out.push_back({name, box});
     }
     return out;
 }

@@ -35,9 +35,9 @@ Character::Character(GaitModel model, std::string label, int capacity,
         recogniser_ = std::move(recogniser.value().recogniser);
         recogniser_source_ = "the gait recogniser, " + recogniser.value().source;
     } else {
-        recogniser_source_ = recogniser.error().message;
+        recogniser_source_ = "no gait recogniser: " + recogniser.error().message;
     }
-    if (model_->styles.count() > 0 && capacity_ >= LiveAnalysis::kWindow) {
+    if (LiveAnalysis::suits(*model_, capacity_)) {
         live_ = std::make_unique<LiveAnalysis>(*model_);
         recogniser_source_ = "the model's own analysis of its last " +
                              std::to_string(LiveAnalysis::kWindow) + " steps, every " +
@@ -97,9 +97,10 @@ void Character::step(const GaitCommand& asked) {
         const std::size_t s = static_cast<std::size_t>(((at % capacity_) + capacity_) % capacity_);
         return model_history_[s * nc + static_cast<std::size_t>(channel)];
     };
-    recognised_ = recogniser_ && t >= recogniser_->window && recogniser_->window < capacity_
-                      ? gait_recognise_at(*recogniser_, value, t)
-                      : -1;
+    recognised_ =
+        !live_ && recogniser_ && t >= recogniser_->window && recogniser_->window < capacity_
+            ? gait_recognise_at(*recogniser_, value, t)
+            : -1;
 }
 
 void Character::pose(double alpha) {

@@ -66,9 +66,13 @@ class Character {
     // The gait the recogniser names in the latest steps, or -1 before its window is full (or
     // when it could not be fitted); and what it was fitted on. A model with styles is read by its
     // own analysis instead (app/live_analysis.h), which also names the style.
-    int recognised() const { return live_ ? live_->gait() : recognised_; }
+    int recognised() const { return live_ ? live_->answer().gait : recognised_; }
     // The style that analysis names, or -1 (before its first answer, or a model without styles).
-    int recognised_style() const { return live_ ? live_->style() : -1; }
+    int recognised_style() const { return live_ ? live_->answer().style : -1; }
+    // The analysis's latest answer whole (step, gait, style); an empty one without it.
+    LiveAnalysis::Answer analysed() const {
+        return live_ ? live_->answer() : LiveAnalysis::Answer{};
+    }
     const std::string& recogniser_source() const { return recogniser_source_; }
     int history_capacity() const { return capacity_; }
     // Ground speed of the root over the last `steps` steps (m/s), or -1 for a character that

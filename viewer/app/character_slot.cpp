@@ -90,14 +90,16 @@ void CharacterSlot::fill_series(UiView& view, int s, bool faded, int scrub,
     // nearest one whatever the motion).
     const bool still =
         c.travels() && view.ground_speed[k] >= 0 && view.ground_speed[k] < kStillMetresPerSecond;
-    view.recognised[k] =
-        c.recognised() >= 0 && !still
-            ? c.model().gaits.names[static_cast<std::size_t>(c.recognised())].c_str()
-            : nullptr;
-    view.recognised_style[k] =
-        view.recognised[k] && c.recognised_style() >= 0
-            ? c.model().styles.names[static_cast<std::size_t>(c.recognised_style())].c_str()
-            : nullptr;
+    // One answer of the live analysis, read whole (a gait and a style it named together).
+    const LiveAnalysis::Answer named = c.analysed();
+    const int gait = named.step >= 0 ? named.gait : c.recognised();
+    const int style = named.step >= 0 ? named.style : -1;
+    view.recognised[k] = gait >= 0 && !still
+                             ? c.model().gaits.names[static_cast<std::size_t>(gait)].c_str()
+                             : nullptr;
+    view.recognised_style[k] = view.recognised[k] && style >= 0
+                                   ? c.model().styles.names[static_cast<std::size_t>(style)].c_str()
+                                   : nullptr;
     if (s == 0) {
         view.heading = static_cast<float>(std::remainder(c.heading(), 360.0));
         view.travels = c.travels();

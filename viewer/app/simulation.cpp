@@ -8,8 +8,12 @@ namespace tdbn::viewer {
 
 void Simulation::add(GaitModel model, const std::string& label) {
     // Showing a model reads nothing but the model: its recogniser is fitted on the model's own
-    // steady generation of each gait, never on training clips from a data folder.
-    Result<ModelRecogniser> recogniser = model_recogniser_fit(model, "");
+    // steady generation of each gait, never on training clips from a data folder; a model its
+    // own analysis names (app/live_analysis.h) needs none.
+    Result<ModelRecogniser> recogniser =
+        LiveAnalysis::suits(model, capacity_)
+            ? Result<ModelRecogniser>(Error{"its own analysis names its gait"})
+            : model_recogniser_fit(model, "");
     auto c = std::make_unique<Character>(std::move(model), label, capacity_, std::move(recogniser));
     c->set_target_heading(target_heading_);
     const GaitCommand own = gait_command_translate(

@@ -420,7 +420,7 @@ void gait_panel(UiState& st, const UiView& v) {
         wd::flow(ImGui::CalcTextSize(name).x);
         wd::textf_coloured(vec4_of(v.colours[s], series_alpha(v, s)), "%s", name);
         if (ImGui::IsItemHovered())
-            ImGui::SetTooltip("%s; named by %s", v.labels[s].c_str(),
+            ImGui::SetTooltip("%s; %s", v.labels[s].c_str(),
                               v.recogniser_source[s] ? v.recogniser_source[s] : "");
     }
     if (std::any_of(v.ground_speed.begin(), v.ground_speed.begin() + v.series,
@@ -840,7 +840,7 @@ void ui_draw_overlay(const std::vector<OverlayRect>& rects, const std::vector<Ov
 
 bool ui_draw(UiState& st, const UiView& v) {
     UiAudit& audit = ui_audit();
-    audit.text_count = audit.area_count = 0;
+    audit.text_count = audit.area_count = audit.window_count = 0;
     audit.overflow = false;
     audit.window = {};
     const ImVec2 display = ImGui::GetIO().DisplaySize;

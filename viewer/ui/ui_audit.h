@@ -1,7 +1,8 @@
 #pragma once
 // What the panels drew in the last frame, for tests: each piece of text with its rectangle and
-// the part of its window in which it shows whole, and the named drawing areas (plots, the
-// timeline). Off unless enabled; fixed storage, cleared by ui_draw at the start of a frame.
+// the part of its window in which it shows whole, the named drawing areas (plots, the timeline),
+// and each window's rectangle. Off unless enabled; fixed storage, cleared by ui_draw at the start
+// of a frame.
 
 #include <array>
 
@@ -22,13 +23,19 @@ struct UiAreaRecord {
     Rect rect;  // pixels
 };
 
+struct UiWindowRecord {
+    std::array<char, 32> name{};
+    Rect rect;  // where ImGui puts the window (pixels), title bar included; off screen too
+};
+
 struct UiAudit {
     bool enabled = false;
     std::array<char, 32> window{};  // the window being drawn (audit_window), named in records
     bool overflow = false;          // more than fit were drawn
-    int text_count = 0, area_count = 0;
+    int text_count = 0, area_count = 0, window_count = 0;
     std::array<UiTextRecord, 384> texts;
     std::array<UiAreaRecord, 32> areas;
+    std::array<UiWindowRecord, 24> windows;
 };
 
 UiAudit& ui_audit();

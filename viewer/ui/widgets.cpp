@@ -166,7 +166,17 @@ void canvas_text(ImDrawList* list, ImVec2 at, ImU32 colour, const char* text, fl
 }
 
 void audit_window(const char* name) {
-    std::snprintf(ui_audit().window.data(), ui_audit().window.size(), "%s", name);
+    UiAudit& audit = ui_audit();
+    std::snprintf(audit.window.data(), audit.window.size(), "%s", name);
+    if (!audit.enabled) return;
+    if (audit.window_count >= static_cast<int>(audit.windows.size())) {
+        audit.overflow = true;
+        return;
+    }
+    UiWindowRecord& w = audit.windows[static_cast<std::size_t>(audit.window_count++)];
+    std::snprintf(w.name.data(), w.name.size(), "%s", name);
+    const ImVec2 pos = ImGui::GetWindowPos(), size = ImGui::GetWindowSize();
+    w.rect = {pos.x, pos.y, pos.x + size.x, pos.y + size.y};
 }
 
 void audit_item(const char* text) { record_text(text, last_item()); }

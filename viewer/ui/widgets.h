@@ -28,7 +28,8 @@ const char* shorten(const char* label, float width, char* out, int size);
 void status(const StatusLine& line);
 // Text drawn on a canvas (plots) at `at`, shortened to end before `max_x`.
 void canvas_text(ImDrawList* list, ImVec2 at, ImU32 colour, const char* text, float max_x);
-// Names the window that the next records are drawn in (after its ImGui::Begin).
+// Names the window that the next records are drawn in (after its ImGui::Begin) and records where
+// ImGui puts it.
 void audit_window(const char* name);
 // Records the last item as holding `text` (for items drawn without these helpers).
 void audit_item(const char* text);

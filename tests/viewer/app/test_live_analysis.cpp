@@ -1,6 +1,7 @@
 // The live analysis of a character (app/live_analysis.h): the bundled style model's own analysis
-// names the gait and the style of what the character does, off the drawing thread, only every
-// kEvery steps once kWindow steps are there; a model of gaits alone keeps the leg recogniser.
+// names the gait and the style of what the character does, off the drawing thread, for windows
+// that end every kEvery steps once kWindow steps are there; a model of gaits alone keeps the leg
+// recogniser.
 #include <doctest/doctest.h>
 
 #include <chrono>
@@ -17,13 +18,8 @@ using namespace tdbn::viewer;
 
 namespace {
 
-// Waits (up to 20 s: the sanitizer build is slow) until the analysis has answered for `step`.
-bool answered(const LiveAnalysis& live, int step) {
-    const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(20);
-    while (live.step() < step && std::chrono::steady_clock::now() < until)
-        std::this_thread::sleep_for(std::chrono::milliseconds(5));
-    return live.step() >= step;
-}
+using Clock = std::chrono::steady_clock;
+constexpr auto kPatience = std::chrono::seconds(30);  // the sanitizer build is slow
 
 GaitCommand command(const GaitModel& m, const std::string& text) {
     auto script = command_script_parse(text + "@0", m.gaits, m.styles);
@@ -31,11 +27,23 @@ GaitCommand command(const GaitModel& m, const std::string& text) {
     return command_at(script.value(), 0);
 }
 
+// Steps `c` under `cmd` (a step every 2 ms, so the worker is free for some boundaries) until its
+// answer is of a window wholly after step `from`; false if none came.
+bool named_after(Character& c, const GaitCommand& cmd, int from) {
+    const auto until = Clock::now() + kPatience;
+    while (c.analysed().step < from + LiveAnalysis::kWindow - 1 && Clock::now() < until) {
+        c.step(cmd);
+        std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    }
+    return c.analysed().step >= from + LiveAnalysis::kWindow - 1;
+}
+
 }  // namespace
 
 TEST_CASE("the style model's character is named by its own analysis: gait and style") {
     GaitModel m = test::bundled_model("bandai_styles");
     REQUIRE(m.styles.count() == 4);
+    REQUIRE(LiveAnalysis::suits(m, 300));
     const GaitCommand walk_exhausted = command(m, "walk+exhausted");
     const GaitCommand run_youthful = command(m, "run+youthful");
     const int exhausted = 2, youthful = 3;
@@ -43,58 +51,65 @@ TEST_CASE("the style model's character is named by its own analysis: gait and st
     CHECK(c.recogniser_source().find("own analysis") != std::string::npos);
     CHECK(c.recognised() == -1);
     CHECK(c.recognised_style() == -1);
-    // Nothing is analysed before the window is full: after its first steps there is no answer.
-    for (int t = 1; t < LiveAnalysis::kWindow - 1; ++t) c.step(walk_exhausted);
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));
-    CHECK(c.recognised_style() == -1);
-    for (int t = 0; t < 150; ++t) c.step(walk_exhausted);
-    const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(20);
-    while (c.recognised_style() < 0 && std::chrono::steady_clock::now() < until)
-        std::this_thread::sleep_for(std::chrono::milliseconds(5));
-    CHECK(c.recognised() == 0);
+    // After 100 steps of each (past the start from the seed, and past the change).
+    REQUIRE(named_after(c, walk_exhausted, 100));
+    CHECK(c.analysed().gait == 0);
+    CHECK(c.analysed().style == exhausted);
     CHECK(c.recognised_style() == exhausted);
-    // Another cell, once the window holds nothing else: 200 steps on, then the answer for a
-    // window wholly of it (the worker may have passed over a turn while busy).
-    for (int t = 0; t < 200; ++t) c.step(run_youthful);
-    std::this_thread::sleep_for(std::chrono::milliseconds(200));
-    for (int t = 0; t < LiveAnalysis::kEvery; ++t) c.step(run_youthful);
-    const auto again = std::chrono::steady_clock::now() + std::chrono::seconds(20);
-    while (c.recognised_style() != youthful && std::chrono::steady_clock::now() < again)
-        std::this_thread::sleep_for(std::chrono::milliseconds(5));
-    CHECK(c.recognised() == 1);
-    CHECK(c.recognised_style() == youthful);
+    const int change = c.step_count();
+    REQUIRE(named_after(c, run_youthful, change + 100));
+    CHECK(c.analysed().gait == 1);
+    CHECK(c.analysed().style == youthful);
 }
 
-TEST_CASE("a live analysis answers only every kEvery steps, for the window that ends there") {
+TEST_CASE("a live analysis takes the window that ends every kEvery steps, once it is full") {
     const GaitModel m = test::bundled_model("bandai_styles");
     const int channels = m.skeleton.channel_count(), capacity = 100;
-    // A ring of the model's fill frames: a body standing still.
+    // Step t's channel k holds t * 1000 + k: the window shows which slots it was read from.
     std::vector<double> ring(static_cast<std::size_t>(capacity * channels));
+    const auto fill = [&](int last) {
+        for (int t = last - capacity + 1; t <= last; ++t)
+            for (int k = 0; k < channels; ++k)
+                ring[static_cast<std::size_t>((t % capacity) * channels + k)] = t * 1000.0 + k;
+    };
+    fill(257);
+    Eigen::MatrixXd window(channels, LiveAnalysis::kWindow);
+    LiveAnalysis::copy_window(257, ring, capacity, window);
+    CHECK(window(0, 0) == (257 - LiveAnalysis::kWindow + 1) * 1000.0);
+    CHECK(window(channels - 1, LiveAnalysis::kWindow - 1) == 257 * 1000.0 + channels - 1);
+    CHECK(window(3, 42) == (257 - LiveAnalysis::kWindow + 1 + 42) * 1000.0 + 3);
+
+    LiveAnalysis live(m);
+    CHECK(live.answer().step == -1);
+    // Refused: before the window is full, off a boundary, a ring of another shape.
+    CHECK_FALSE(live.offer(LiveAnalysis::kEvery - 1, ring, capacity, channels));
+    CHECK_FALSE(live.offer(LiveAnalysis::kWindow - 2, ring, capacity, channels));
+    CHECK_FALSE(live.offer(LiveAnalysis::kWindow + 2, ring, capacity, channels));
+    CHECK_FALSE(live.offer(LiveAnalysis::kWindow - 1, ring, capacity, channels - 1));
+    CHECK_FALSE(live.offer(LiveAnalysis::kWindow - 1, ring, LiveAnalysis::kWindow - 1, channels));
+    // A body standing still (the model's fill frames) at a boundary: taken, and answered for it.
     for (int t = 0; t < capacity; ++t)
         for (int k = 0; k < channels; ++k)
             ring[static_cast<std::size_t>(t * channels + k)] = m.fill[k];
-    LiveAnalysis live(m);
-    for (int step = 0; step < LiveAnalysis::kWindow - 1; ++step)
-        live.offer(step, ring, capacity, channels);
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));
-    CHECK(live.step() == -1);                                             // the window never filled
-    live.offer(LiveAnalysis::kWindow - 1 + 3, ring, capacity, channels);  // not on a boundary
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));
-    CHECK(live.step() == -1);
-    const int step = 2 * LiveAnalysis::kEvery * 3 - 1;  // (step + 1) a multiple of kEvery
-    live.offer(step, ring, capacity, channels);
-    REQUIRE(answered(live, step));
-    CHECK(live.step() == step);
-    CHECK(live.gait() >= 0);
-    CHECK(live.gait() < m.gaits.count());
-    CHECK(live.style() >= 0);
-    CHECK(live.style() < m.styles.count());
+    const int step = 2 * LiveAnalysis::kWindow - 1;
+    REQUIRE(live.offer(step, ring, capacity, channels));
+    const auto until = Clock::now() + kPatience;
+    while (live.answer().step < step && Clock::now() < until)
+        std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    const LiveAnalysis::Answer a = live.answer();
+    CHECK(a.step == step);
+    CHECK(a.gait >= 0);
+    CHECK(a.gait < m.gaits.count());
+    CHECK(a.style >= 0);
+    CHECK(a.style < m.styles.count());
 }
 
 TEST_CASE("a model of gaits alone keeps its leg recogniser") {
     GaitModel m = test::bundled_model("original");
+    CHECK_FALSE(LiveAnalysis::suits(m, 300));
     Character c(std::move(m), "original", 300, Result<ModelRecogniser>(Error{"not fitted"}));
-    CHECK(c.recogniser_source() == "not fitted");
+    CHECK(c.recogniser_source() == "no gait recogniser: not fitted");
     for (int t = 0; t < 100; ++t) c.step(GaitCommand::single(0));
+    CHECK(c.analysed().step == -1);
     CHECK(c.recognised_style() == -1);
 }
