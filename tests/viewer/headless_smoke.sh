@@ -16,6 +16,15 @@ if command -v ffprobe > /dev/null; then
     [ "$(ffprobe -v error -count_frames -show_entries stream=nb_read_frames -of csv=p=0 "$out/f/frames.mp4")" = 20 ] \
         || fail "frames.mp4 should hold 20 frames"
 fi
+# The same frames on every run: a frame is a model step, and so is its clock (the command's blend,
+# the camera's follow), whatever the frame took to render.
+for run in 1 2; do
+    "$viewer" --headless --frames 30 --commands "walk@0,run@5" --size 160x120 --out "$out/same$run" \
+        > "$out/log" 2>&1 || { cat "$out/log"; fail "headless run $run exited non-zero"; }
+done
+for f in "$out/same1"/frame_*.png; do
+    cmp -s "$f" "$out/same2/$(basename "$f")" || fail "$(basename "$f") differs between two runs"
+done
 "$viewer" --contact-sheet "$out/sheet.png" > "$out/log" 2>&1 || { cat "$out/log"; fail "contact sheet failed"; }
 [ -s "$out/sheet.png" ] || fail "no contact sheet"
 # Bad input: a missing model, an unwritable folder.

@@ -69,6 +69,10 @@ class Character {
     int recognised() const { return live_ ? live_->answer().gait : recognised_; }
     // The style that analysis names, or -1 (before its first answer, or a model without styles).
     int recognised_style() const { return live_ ? live_->answer().style : -1; }
+    // Waits until the live analysis has answered every window offered (at once without one).
+    void wait_for_analysis() {
+        if (live_) live_->wait_idle();
+    }
     // The analysis's latest answer whole (step, gait, style); an empty one without it.
     LiveAnalysis::Answer analysed() const {
         return live_ ? live_->answer() : LiveAnalysis::Answer{};

@@ -66,6 +66,11 @@ bool LiveAnalysis::offer(int step, const std::vector<double>& ring, int capacity
     return true;
 }
 
+void LiveAnalysis::wait_idle() {
+    std::unique_lock lock(mutex_);
+    idle_.wait(lock, [this] { return !pending_ || stop_; });
+}
+
 void LiveAnalysis::run() {
     Motion window;
     window.fps = model_.step_rate();
@@ -83,6 +88,7 @@ void LiveAnalysis::run() {
                       std::memory_order_release);
         lock.lock();
         pending_ = false;
+        idle_.notify_all();
     }
 }
 

@@ -41,6 +41,9 @@ class LiveAnalysis {
     // it did (false also while the worker is busy, or for a ring of another shape).
     bool offer(int step, const std::vector<double>& ring, int capacity, int channels);
 
+    // Waits until the worker has answered the window it was last handed.
+    void wait_idle();
+
     // One answer: the step it is of, and the gait and the style named there.
     struct Answer {
         int step = -1, gait = -1, style = -1;  // -1 before the first
@@ -58,7 +61,7 @@ class LiveAnalysis {
 
     const GaitModel& model_;
     std::mutex mutex_;
-    std::condition_variable wake_;
+    std::condition_variable wake_, idle_;
     bool pending_ = false, stop_ = false;  // under mutex_
     Eigen::MatrixXd input_;                // channels x kWindow, under mutex_
     int input_step_ = -1;                  // the step input_ ends at, under mutex_

@@ -87,14 +87,14 @@ int frames(ViewerOptions o) {
                     error))
         return fail(error);
     const auto start = std::chrono::steady_clock::now();
-    auto last = start;
     double render_seconds = 0;
     app.stages().start();
+    // A frame is a model step, and so is its clock: the command's blend, the camera's follow and
+    // the clip's playhead move by one step's time whatever the frame took to render, and the
+    // frames are the same on every run.
+    const double dt = 1.0 / app.view().step_rate;
     for (int f = 0; !app.finished() && !pngs.failed(); ++f) {
         const auto now = std::chrono::steady_clock::now();
-        const double dt =
-            f == 0 ? 1.0 / app.view().step_rate : std::chrono::duration<double>(now - last).count();
-        last = now;
         headless_frame(app, o.width, o.height, dt, o.ui);
         std::vector<unsigned char>& rgb = pngs.acquire();
         app.read_pixels(o.width, o.height, rgb);

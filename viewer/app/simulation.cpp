@@ -58,6 +58,9 @@ void Simulation::advance(double dt, const Playback& p) {
     if (p.per_frame) {
         if (running || p.step_once) step_all();
         accumulator_ = 0;
+        // A scripted capture is the same on every run: each analysis of a window is done before
+        // the frame shows it (and none is passed over).
+        for (auto& c : characters_) c->wait_for_analysis();
     } else if (running) {
         accumulator_ += dt * p.speed;
         for (int guard = 0; accumulator_ >= step_dt && guard < 8; ++guard) {
