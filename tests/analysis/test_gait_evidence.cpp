@@ -39,7 +39,7 @@ Mat gait_controls(const GaitModel& m) {
 TEST_CASE("gait evidence: the batched rollouts are the generator's one-sample rollouts") {
     const GaitModel& m = bundled_original();
     const TopLayer& top = m.network.top;
-    const int nv = top.visible_count(), steps = 40, k = 6;
+    const int nv = top.visible_count(), steps = 300, k = 6;
     Rng rng(7);
     Mat observed(nv, steps);
     for (Eigen::Index i = 0; i < observed.size(); ++i)
@@ -57,7 +57,8 @@ TEST_CASE("gait evidence: the batched rollouts are the generator's one-sample ro
         CHECK(std::isnan(e.rollout_error(0, top.history - 1)));
         TopLayerScratch scratch = top_layer_scratch(top);
         Vec x(top.conditioning_count()), p(nv), u(controls.rows());
-        for (int s : {top.history, 17, steps - 3, steps - 1})
+        // Start steps 3..258 are the first block of 256, 259 on the second.
+        for (int s : {top.history, 17, 258, 259, 260, steps - 3, steps - 1})
             for (int g = 0; g < m.gaits.count(); ++g) {
                 for (int h = 0; h < top.history; ++h)
                     x.segment(h * nv, nv) = observed.col(s - top.history + h);
