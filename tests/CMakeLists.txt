@@ -20,6 +20,13 @@ endif()
 function(tdbn_add_test_executable name library)
   add_executable(${name} ${ARGN} $<TARGET_OBJECTS:tdbn_test_main>)
   target_link_libraries(${name} PRIVATE ${library} doctest::doctest)
+  # A module's test sources compile as one translation unit (CMake's unity build): the headers
+  # each of them includes are parsed once per executable instead of once per file.
+  set_target_properties(${name} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
+  # Apart: the malloc wrappers (their own rules on allocation functions) and the X11 key taps
+  # (Xlib's Window is not the viewer's).
+  set_source_files_properties(${PROJECT_SOURCE_DIR}/tests/support/allocation_counter.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/viewer/x11_tap.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
   if(TDBN_PCH)
     target_precompile_headers(${name} REUSE_FROM tdbn_test_pch)
   endif()

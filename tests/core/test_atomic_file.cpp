@@ -17,16 +17,12 @@
 using namespace tdbn;
 using tdbn::test::contains;
 using tdbn::test::ScratchDir;
+using tdbn::test::write_text;
 namespace fs = std::filesystem;
 
 namespace {
 
-// The scratch folder of the output rules.
-struct Scratch : ScratchDir {
-    Scratch() : ScratchDir("rules") {}
-};
-
-void write(const std::string& path, const std::string& text) { std::ofstream(path) << text; }
+using Scratch = tdbn::test::RulesScratch;
 
 // A pid that no process has: a child that has exited and been reaped.
 pid_t dead_pid() {
@@ -71,7 +67,7 @@ TEST_CASE("an output that is not a regular file is refused with and without over
     }
     // A regular file: only with overwrite; through a symbolic link too.
     const std::string file = dir.path + "/file";
-    write(file, "old");
+    write_text(file, "old");
     fs::create_symlink(file, dir.path + "/to_file");
     CHECK(!output_allowed(file, false).ok());
     CHECK(output_allowed(file, true).ok());
@@ -84,7 +80,7 @@ TEST_CASE("an output's folder is checked: missing, or not a folder") {
     auto missing = output_allowed(dir.path + "/none/x.csv", true);
     REQUIRE(!missing.ok());
     CHECK(contains(missing.error().message, "the folder " + dir.path + "/none does not exist"));
-    write(dir.path + "/file", "x");
+    write_text(dir.path + "/file", "x");
     auto not_folder = output_allowed(dir.path + "/file/x.csv", true);
     REQUIRE(!not_folder.ok());
     CHECK(contains(not_folder.error().message, "is not a folder"));
@@ -102,7 +98,7 @@ TEST_CASE("a frame folder is replaced as a whole, or left as it was") {
     const std::string frames = dir.path + "/frames";
     const auto stage = [&](FrameFolder& f, int n) {
         for (int i = 0; i < n; ++i)
-            write(f.staging() + "/frame_0000" + std::to_string(i) + ".png", std::to_string(n));
+            write_text(f.staging() + "/frame_0000" + std::to_string(i) + ".png", std::to_string(n));
     };
     const auto count = [&] {
         int n = 0;
@@ -113,11 +109,11 @@ TEST_CASE("a frame folder is replaced as a whole, or left as it was") {
         FrameFolder f;
         REQUIRE(f.open(frames, "frame", {"frames.mp4"}, false).ok());
         stage(f, 6);
-        write(f.staging() + "/frames.mp4", "video");
+        write_text(f.staging() + "/frames.mp4", "video");
         REQUIRE(f.commit().ok());
     }
     CHECK(count() == 6);
-    write(frames + "/notes.txt", "mine");
+    write_text(frames + "/notes.txt", "mine");
     {
         FrameFolder f;
         auto refused = f.open(frames, "frame", {"frames.mp4"}, false);

@@ -11,15 +11,11 @@
 using namespace tdbn;
 using tdbn::test::contains;
 using tdbn::test::ScratchDir;
+using tdbn::test::write_text;
 
 namespace {
 
-// The scratch folder of the output rules.
-struct Scratch : ScratchDir {
-    Scratch() : ScratchDir("rules") {}
-};
-
-void write(const std::string& path, const std::string& text) { std::ofstream(path) << text; }
+using Scratch = tdbn::test::RulesScratch;
 
 }  // namespace
 
@@ -64,7 +60,7 @@ TEST_CASE("parse_finite rejects garbage, NaN and infinity") {
 TEST_CASE("FileLines streams a file and stops at its first bad line") {
     Scratch dir;
     const std::string path = dir.path + "/t.txt";
-    write(path, "one\r\ntwo\n\nfour\n");
+    write_text(path, "one\r\ntwo\n\nfour\n");
     FileLines lines;
     REQUIRE(lines.open(path).ok());
     std::string_view line;
@@ -72,7 +68,7 @@ TEST_CASE("FileLines streams a file and stops at its first bad line") {
     while (lines.next_line(line)) got.emplace_back(line);
     CHECK(got == std::vector<std::string>{"one", "two", "", "four"});
     // unread gives the last line again, with its number.
-    write(path, "a\nb\n");
+    write_text(path, "a\nb\n");
     REQUIRE(lines.open(path).ok());
     REQUIRE(lines.next_line(line));
     lines.unread();
@@ -80,7 +76,7 @@ TEST_CASE("FileLines streams a file and stops at its first bad line") {
     CHECK(line == "a");
     CHECK(lines.line_number() == 1);
     const auto failure = [&](const std::string& text) -> ParseFailure {
-        write(path, text);
+        write_text(path, text);
         REQUIRE(lines.open(path).ok());
         try {
             while (lines.next_line(line)) {

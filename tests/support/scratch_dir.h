@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -31,6 +32,16 @@ struct ScratchDir {
         return out;
     }
 };
+
+// The scratch folder of the output rules (tests/core).
+struct RulesScratch : ScratchDir {
+    RulesScratch() : ScratchDir("rules") {}
+};
+
+// Writes `text` to `path` as it is.
+inline void write_text(const std::string& path, const std::string& text) {
+    std::ofstream(path) << text;
+}
 
 inline bool contains(const std::string& text, const std::string& part) {
     return text.find(part) != std::string::npos;

@@ -120,4 +120,10 @@ inline std::vector<BodyPart> synthetic_parts() {
             {"left_leg", {"lfemur", "ltibia", "lfoot"}}};
 }
 
+// The left hip's swing in `m` (degrees, end to end) on the synthetic body.
+inline double hip_swing(const Skeleton& s, const Motion& m) {
+    const auto row = m.values.row(s.find_channel("lfemur.RX"));
+    return row.maxCoeff() - row.minCoeff();
+}
+
 }  // namespace tdbn::test

@@ -22,15 +22,11 @@
 using namespace tdbn;
 using namespace tdbn::test;
 using tdbn::test::GaitShape;
+using tdbn::test::hip_swing;
 using tdbn::test::synthetic_body;
 using tdbn::test::synthetic_clip;
 
 namespace {
-
-double swing(const Skeleton& s, const Motion& m) {
-    const auto row = m.values.row(s.find_channel("lfemur.RX"));
-    return row.maxCoeff() - row.minCoeff();
-}
 
 double mean_elbow(const Skeleton& s, const Motion& m) {
     return m.values.row(s.find_channel("lradius.RX")).mean();
@@ -64,7 +60,7 @@ TEST_CASE("two gaits in two styles: each style generated on command and recognis
             const Motion all =
                 generate_motion(m, std::vector<GaitCommand>(400, GaitCommand::single(g, k)));
             const Motion tail{all.values.rightCols(300), all.fps};
-            amplitude[k] = swing(s, tail);
+            amplitude[k] = hip_swing(s, tail);
             period[k] = stride_period_steps(s, tail);
             elbow[k] = mean_elbow(s, tail);
             data_elbow[k] =

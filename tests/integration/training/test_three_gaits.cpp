@@ -18,6 +18,7 @@
 
 using namespace tdbn;
 using tdbn::test::GaitShape;
+using tdbn::test::hip_swing;
 using tdbn::test::synthetic_body;
 using tdbn::test::synthetic_clip;
 
@@ -64,11 +65,6 @@ Motion steady(const GaitModel& m, const GaitCommand& c) {
     tail.fps = all.fps;
     tail.values = all.values.rightCols(300);
     return tail;
-}
-
-double swing(const Skeleton& s, const Motion& m) {
-    const auto row = m.values.row(s.find_channel("lfemur.RX"));
-    return row.maxCoeff() - row.minCoeff();
 }
 
 }  // namespace
@@ -126,7 +122,7 @@ TEST_CASE(
     for (int g = 0; g < 3; ++g) {
         const Motion motion = steady(m, GaitCommand::single(g));
         period[static_cast<std::size_t>(g)] = stride_period_steps(s, motion);
-        amplitude[static_cast<std::size_t>(g)] = swing(s, motion);
+        amplitude[static_cast<std::size_t>(g)] = hip_swing(s, motion);
         std::array<int, 3> votes{};
         int total = 0;
         for (int label : gait_recognise(recogniser.value(), motion))
@@ -149,7 +145,7 @@ TEST_CASE(
     auto script = command_script_parse("stroll:0.5+jog:0.5@0", m.gaits);
     REQUIRE(script.ok());
     const Motion blend = steady(m, script.value().front().command);
-    const double blend_period = stride_period_steps(s, blend), blend_swing = swing(s, blend);
+    const double blend_period = stride_period_steps(s, blend), blend_swing = hip_swing(s, blend);
     std::printf("stroll:0.5+jog:0.5: stride %.1f steps, femur swing %.1f deg\n", blend_period,
                 blend_swing);
     CHECK(blend_period > period[1]);
