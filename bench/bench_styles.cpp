@@ -37,10 +37,7 @@ int main(int argc, char** argv) {
     int within = 0;
     for (const StyleCell& d : data) {
         ScriptGenerationOptions o;
-        o.commands =
-            m.gaits.names[static_cast<std::size_t>(d.gait)] +
-            (m.styles.count() ? "+" + m.styles.names[static_cast<std::size_t>(d.style)] : "") +
-            "@0";
+        o.commands = style_cell_name(m, d.gait, d.style) + "@0";
         o.steps = 400;
         auto generated = script_generate(m, o, argv[1]);
         if (!generated)

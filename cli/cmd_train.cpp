@@ -11,6 +11,7 @@
 #include "core/atomic_file.h"
 #include "core/progress_line.h"
 #include "data_options.h"
+#include "evaluation/style_figures.h"
 #include "gait/gait_training.h"
 #include "gait/training_progress.h"
 #include "metrics/gait_cycles.h"
@@ -56,9 +57,7 @@ std::vector<std::string> still_commands(const GaitModel& m) {
             Motion tail;
             tail.fps = all.fps;
             tail.values = all.values.rightCols(300);
-            const std::string name =
-                "'" + m.gaits.names[static_cast<std::size_t>(g)] +
-                (m.styles.count() ? "+" + m.styles.names[static_cast<std::size_t>(k)] : "") + "'";
+            const std::string name = "'" + style_cell_name(m, g, k) + "'";
             if (!tail.values.allFinite())
                 out.push_back("under " + name + " the model's generation is not finite");
             else if (stride_period_steps(m.skeleton, tail) <= 0)

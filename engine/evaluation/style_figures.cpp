@@ -50,11 +50,15 @@ GaitAnalysis analyse(const GaitModel& m, const Motion& motion) {
 }
 
 std::string cell_command(const GaitModel& m, const StyleCell& c) {
-    return m.gaits.names[static_cast<std::size_t>(c.gait)] +
-           (m.styles.count() ? "+" + m.styles.names[static_cast<std::size_t>(c.style)] : "") + "@0";
+    return style_cell_name(m, c.gait, c.style) + "@0";
 }
 
 }  // namespace
+
+std::string style_cell_name(const GaitModel& m, int gait, int style) {
+    return m.gaits.names[static_cast<std::size_t>(gait)] +
+           (m.styles.count() ? "+" + m.styles.names[static_cast<std::size_t>(style)] : "");
+}
 
 bool style_figures_apply(const GaitConfig& config) {
     return !config.data.styles.empty() || config.turn_input;

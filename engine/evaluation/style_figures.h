@@ -38,6 +38,10 @@ struct StyleFigures {
 // The turn rates the experiment asks, degrees per second (the 0, 30, 60, 90, mirrored).
 inline const std::vector<double> kExperimentTurnRates = {-90, -60, -30, 0, 30, 60, 90};
 
+// Gait `gait` in style `style` as command scripts name it: "walk+exhausted", or "walk" for a
+// model without styles.
+std::string style_cell_name(const GaitModel& model, int gait, int style);
+
 // Whether the experiment measures these figures for `config`: it has styles or a learned turn.
 bool style_figures_apply(const GaitConfig& config);
 
