@@ -63,7 +63,12 @@ std::vector<std::string> still_commands(const GaitModel& m) {
             else if (stride_period_steps(m.skeleton, tail) <= 0)
                 out.push_back("under " + name +
                               " the model stands still (its generation shows no stride in 300 "
-                              "steps); another --seed or a longer schedule may find its cycle");
+                              "steps); another --seed may find its cycle" +
+                              (m.config.model.layer2.samples_per_epoch == 0
+                                   ? std::string(", and on data larger than the paper's fewer "
+                                                 "temporal-layer updates "
+                                                 "(layer2.samples_per_epoch 2884, docs/data.md)")
+                                   : std::string()));
         }
     return out;
 }
