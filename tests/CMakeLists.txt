@@ -191,7 +191,8 @@ if(TARGET tdbn_viewer)
   # body's shapes, in both passes; the live training curves (a full training) in the Release pass only.
   tdbn_add_test_executable(test_viewer_layout tdbn_viewer viewer/ui/test_layout.cpp
                            viewer/render/test_body_mesh.cpp viewer/app/test_camera.cpp
-                           viewer/platform/test_key_events.cpp viewer/app/test_live_analysis.cpp)
+                           viewer/platform/test_key_events.cpp viewer/app/test_live_analysis.cpp
+                           viewer/app/test_contact_sheet.cpp)
   add_test(NAME test_viewer_layout COMMAND test_viewer_layout "--test-case-exclude=*training curves*")
   add_test(NAME test_viewer_layout_training COMMAND test_viewer_layout "--test-case=*training curves*")
   set_tests_properties(test_viewer_layout_training PROPERTIES LABELS "no-sanitizer")

@@ -1,6 +1,8 @@
 #include "app/contact_sheet.h"
 
 #include <algorithm>
+#include <cstdlib>
+#include <string>
 
 #include "ui/panels.h"
 
@@ -10,6 +12,35 @@ int ContactSheetLayout::width() const {
     return label_width + tile_width * static_cast<int>(steps.size()) + gap;
 }
 int ContactSheetLayout::height(int rows) const { return header_height + rows * tile_height; }
+
+namespace {
+
+// The command of `script` ("walk@0,run+active@100") in force at `step`, as written there.
+std::string command_in_force(const std::string& script, int step) {
+    std::string found;
+    for (std::size_t begin = 0; begin <= script.size();) {
+        const std::size_t end = std::min(script.find(',', begin), script.size());
+        const std::string item = script.substr(begin, end - begin);
+        const std::size_t at = item.rfind('@');
+        if (at != std::string::npos && std::atoi(item.c_str() + at + 1) <= step)
+            found = item.substr(0, at);
+        begin = end + 1;
+    }
+    return found;
+}
+
+// "walk -> run (run commanded from step 100)".
+std::string strip_title(const std::string& script, int step) {
+    const std::string to = command_in_force(script, step);
+    return command_in_force(script, step - 1) + " -> " + to + " (" + to + " commanded from step " +
+           std::to_string(step) + ")";
+}
+
+}  // namespace
+
+std::array<std::string, 2> contact_sheet_titles(const ContactSheetLayout& l) {
+    return {strip_title(l.script, l.switch_step), strip_title(l.script, l.switch_back_step)};
+}
 
 void contact_sheet_render(ViewerApp& app, const ContactSheetLayout& l,
                           std::vector<unsigned char>& rgb) {
@@ -37,6 +68,7 @@ void contact_sheet_render(ViewerApp& app, const ContactSheetLayout& l,
         {0, 0, static_cast<float>(w), static_cast<float>(l.header_height), white},
         {0, 0, static_cast<float>(l.label_width), static_cast<float>(h), white}};
     std::vector<OverlayText> texts;
+    const std::array<std::string, 2> titles = contact_sheet_titles(l);
     for (std::size_t k = 0; k < l.steps.size(); ++k) {
         const float x = static_cast<float>(column_x[k]);
         if (k > 0 && l.steps[k] >= middle && l.steps[k - 1] < middle)
@@ -45,16 +77,13 @@ void contact_sheet_render(ViewerApp& app, const ContactSheetLayout& l,
         texts.push_back(
             {x + 8, 24, "step " + std::to_string(l.steps[k]), switched ? accent : grey});
     }
-    texts.push_back(
-        {static_cast<float>(column_x.front()) + 4, 4,
-         "walk -> run (run commanded from step " + std::to_string(l.switch_step) + ")"});
+    texts.push_back({static_cast<float>(column_x.front()) + 4, 4, titles[0]});
     const auto second =
         std::find_if(l.steps.begin(), l.steps.end(), [&](int s) { return s >= middle; });
     if (second != l.steps.end())
         texts.push_back(
             {static_cast<float>(column_x[static_cast<std::size_t>(second - l.steps.begin())]) + 4,
-             4,
-             "run -> walk (walk commanded from step " + std::to_string(l.switch_back_step) + ")"});
+             4, titles[1]});
     for (int r = 0; r < rows; ++r) {
         const float y =
             static_cast<float>(l.header_height + r * l.tile_height + l.tile_height / 2 - 8);

@@ -2,6 +2,7 @@
 // The paper's Figure 5 as one image: for every loaded variant (a row), skeleton snapshots at
 // chosen steps of a walk-run-walk command script (columns), each seen from the side.
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -15,9 +16,16 @@ struct ContactSheetLayout {
     int label_width = 80, header_height = 44;
     int gap = 16;  // between the walk-to-run and the run-to-walk strips
     int switch_step = 100, switch_back_step = 200;
+    // The command script the sheet shows ("walk@0,run@100,walk@200"): the strips' titles name the
+    // commands it changes between at the two switch steps.
+    std::string script = "walk@0,run@100,walk@200";
     int width() const;
     int height(int rows) const;
 };
+
+// The titles of the sheet's two strips, from its script and switch steps: "walk -> run (run
+// commanded from step 100)" and "run -> walk (walk commanded from step 200)".
+std::array<std::string, 2> contact_sheet_titles(const ContactSheetLayout& layout);
 
 // Steps `app` (all variants side by side, driven by its command script) through the layout's
 // steps and draws the sheet into the current framebuffer (layout.width() x layout.height(rows)),

@@ -33,6 +33,7 @@ int contact_sheet(ViewerOptions o) {
         o.commands = g.names[0] + "@0," + g.names[1] + "@" + std::to_string(layout.switch_step) +
                      "," + g.names[0] + "@" + std::to_string(layout.switch_back_step);
     }
+    layout.script = o.commands;
     o.frames = layout.steps.back() + 1;
     ViewerApp app;
     std::string error;
