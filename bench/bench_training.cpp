@@ -384,8 +384,8 @@ bool scale(const std::string& dir, const GaitConfig& cfg, int threads,
 
 // The Bandai Namco dataset-2 (configs/bandai-dataset2.json: walk, run and the turns left and
 // right, every style) as the object "dataset2": the roofline, two threads over one and 10, 30
-// and 100 % of its clips, on a shortened schedule (every epoch does the same work, so the
-// per-epoch figures and the ratios are the full schedule's).
+// and 100 % of its clips, on a shortened schedule with every frame an epoch (every epoch does
+// the same work, so the per-epoch figures and the ratios are those of the paper's schedule).
 bool dataset2(const std::string& dir, int threads) {
     auto cfg = gait_config_load(std::string(TDBN_SOURCE_DIR) + "/configs/bandai-dataset2.json");
     if (!cfg) {
@@ -395,8 +395,13 @@ bool dataset2(const std::string& dir, int threads) {
     GaitConfig c = cfg.value();
     c.model.layer1.epochs = 20;
     c.model.layer2.epochs = 4;
-    std::printf("  \"dataset2\": {\n  \"data_dir\": \"%s\",\n  \"epochs\": [%d, %d],\n",
-                dir.c_str(), c.model.layer1.epochs, c.model.layer2.epochs);
+    // Every frame an epoch, as the paper's schedule: the cost of the code in the data's size (the
+    // configuration's 2,884 windows an epoch would hold layer 2's epoch constant).
+    c.model.layer2.samples_per_epoch = 0;
+    std::printf(
+        "  \"dataset2\": {\n  \"data_dir\": \"%s\",\n  \"epochs\": [%d, %d],\n"
+        "  \"layer2_samples_per_epoch\": \"every frame\",\n",
+        dir.c_str(), c.model.layer1.epochs, c.model.layer2.epochs);
     if (in_child([&] { return roofline_once(dir, c, threads, "dataset-2"); }) < 0) return false;
     if (thread_speedup(dir, c, 3, "dataset-2") < 0) return false;
     if (!scale(dir, c, threads, {0.1, 0.3, 1.0},
