@@ -396,7 +396,7 @@ bool dataset2(const std::string& dir, int threads) {
     c.model.layer1.epochs = 20;
     c.model.layer2.epochs = 4;
     // Every frame an epoch, as the paper's schedule: the cost of the code in the data's size (the
-    // configuration's 2,884 windows an epoch would hold layer 2's epoch constant).
+    // configuration's 2,884 windows an epoch would hold layer 2's training windows constant).
     c.model.layer2.samples_per_epoch = 0;
     std::printf(
         "  \"dataset2\": {\n  \"data_dir\": \"%s\",\n  \"epochs\": [%d, %d],\n"

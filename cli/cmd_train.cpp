@@ -45,6 +45,22 @@ std::string curves_csv(const TrainingCurves& c, const std::vector<std::string>& 
     return out.str();
 }
 
+// What to try when a model stands still: another seed, and, where its temporal layer made far
+// more updates than the paper's (an epoch of every frame on much more data), fewer.
+std::string still_advice(const GaitModel& m) {
+    long frames = 0;
+    for (const nlohmann::json& f : m.provenance.value("training_files", nlohmann::json::array()))
+        frames += f.value("frames", 0L);
+    const double ratio = layer2_updates_over_reference(m.config.model.layer2, frames);
+    if (ratio < 2) return "another --seed may find its cycle";
+    char times[32];
+    std::snprintf(times, sizeof times, "%.1f", ratio);
+    return "another --seed may find its cycle; its temporal layer made " + std::string(times) +
+           " times the paper's updates, and \"layer2\": {\"samples_per_epoch\": " +
+           std::to_string(kReferenceTrainingFrames) +
+           "} in the --config file keeps the paper's (docs/data.md)";
+}
+
 // The commands (each gait, with each style) under which the model's own generation stands still
 // (no stride in steps 100..399 of that command alone from the seed: a cycle the training did not
 // find) or is not finite, each named as command scripts name it with what is wrong.
@@ -63,12 +79,8 @@ std::vector<std::string> still_commands(const GaitModel& m) {
             else if (stride_period_steps(m.skeleton, tail) <= 0)
                 out.push_back("under " + name +
                               " the model stands still (its generation shows no stride in 300 "
-                              "steps); another --seed may find its cycle" +
-                              (m.config.model.layer2.samples_per_epoch == 0
-                                   ? std::string(", and on data larger than the paper's fewer "
-                                                 "temporal-layer updates "
-                                                 "(layer2.samples_per_epoch 2884, docs/data.md)")
-                                   : std::string()));
+                              "steps); " +
+                              still_advice(m));
         }
     return out;
 }

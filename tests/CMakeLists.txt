@@ -187,8 +187,8 @@ if(TARGET tdbn_viewer)
     tdbn_add_test(test_viewer_panels tdbn_viewer viewer/ui/test_panels.cpp)
     set_tests_properties(test_viewer_panels PROPERTIES LABELS "no-sanitizer")
   endif()
-  # The layout at three window sizes, the camera's bounds, exports, errors, the key queue and the
-  # body's shapes, in both passes; the live training curves (a full training) in the Release pass only.
+  # The layout at three window sizes, the camera's bounds, exports, errors, the key queue, the
+  # body's shapes and the contact sheet's titles, in both passes; the live training curves (a full training) in the Release pass only.
   tdbn_add_test_executable(test_viewer_layout tdbn_viewer viewer/ui/test_layout.cpp
                            viewer/render/test_body_mesh.cpp viewer/app/test_camera.cpp
                            viewer/platform/test_key_events.cpp viewer/app/test_live_analysis.cpp

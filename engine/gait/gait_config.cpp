@@ -98,7 +98,8 @@ void read_schedule(Section& s, TrainingSchedule& t, const std::string& name) {
 void check_schedule(const TrainingSchedule& t, const std::string& name) {
     require(t.epochs >= 0 && t.epochs <= 1000000, name + ".epochs must be in 0..1000000");
     require(t.batch_size >= 1 && t.batch_size <= 100000, name + ".batch_size must be in 1..100000");
-    require(t.samples_per_epoch >= 0, name + ".samples_per_epoch must be >= 0");
+    require(t.samples_per_epoch >= 0 && t.samples_per_epoch <= 10000000,
+            name + ".samples_per_epoch must be in 0..10000000");
     require(t.learning_rate > 0 && t.learning_rate < 10,
             name + ".learning_rate must be in (0, 10)");
     require(t.momentum_initial >= 0 && t.momentum_initial < 1,
@@ -427,6 +428,11 @@ GaitConfig parse(const nlohmann::json& j) {
 }
 
 }  // namespace
+
+double layer2_updates_over_reference(const TrainingSchedule& layer2, long frames) {
+    const double windows = layer2.samples_per_epoch > 0 ? layer2.samples_per_epoch : frames;
+    return windows / kReferenceTrainingFrames;
+}
 
 Result<GaitConfig> gait_config_parse(const nlohmann::json& j, const std::string& source) {
     try {

@@ -88,6 +88,15 @@ struct GaitConfig {
     GenerationConfig generation;
 };
 
+// The reference split's training frames (the ten clips of subject 35): the windows of the
+// paper's temporal-layer epoch, every frame an epoch.
+inline constexpr int kReferenceTrainingFrames = 2884;
+
+// How many times the paper's temporal-layer updates `layer2` makes on `frames` training frames:
+// its windows per epoch (every frame when samples_per_epoch is 0) over the reference's. Far
+// above 1, the mean-field generation can settle into a pose (docs/data.md).
+double layer2_updates_over_reference(const TrainingSchedule& layer2, long frames);
+
 // Most weights the temporal layer may hold (the reference model's has 67,500): 256 MB as floats,
 // about 1 GB while training with their gradients and momenta.
 inline constexpr double kMaxTopLayerWeights = 67'108'864;

@@ -30,15 +30,16 @@ awk '/^layer 1/ { split($6, e, "/"); if (seen2 || e[1] + 0 <= last1) bad = 1; la
      /^layer 2/ { split($5, e, "/"); if (e[1] + 0 <= last2) bad = 1; last2 = e[1] + 0; seen2 = 1 }
      END { exit bad || !seen2 }' "$tmp/err.txt" || fail "progress lines out of order: $(cat "$tmp/err.txt")"
 train --quiet > /dev/null 2> "$tmp/quiet.txt" || fail "train --quiet"
-if grep -q "^layer [12] .* epoch " "$tmp/quiet.txt"; then fail "--quiet printed progress: $(cat "$tmp/quiet.txt")"; fi
+if grep -v "^tdbn: warning: " "$tmp/quiet.txt" | grep -q "epoch"; then fail "--quiet printed progress: $(cat "$tmp/quiet.txt")"; fi
 # Twenty and five epochs find no cycle: the model stands still under both gaits, and says so
 # (warnings are not progress: --quiet keeps them).
 for gait in walk run; do
     grep -q "^tdbn: warning: under '$gait' the model stands still" "$tmp/quiet.txt" ||
         fail "no warning that $gait stands still: $(cat "$tmp/quiet.txt")"
 done
-# Its temporal layer took every frame an epoch (samples_per_epoch 0): the warning says what
-# fewer updates would be.
-grep -q "the model stands still.*layer2.samples_per_epoch 2884" "$tmp/quiet.txt" ||
-    fail "the warning does not name layer2.samples_per_epoch: $(cat "$tmp/quiet.txt")"
+# On 525 frames, fewer than the reference split's, its temporal layer made fewer updates than the
+# paper's: the warning does not suggest fewer.
+if grep -q "samples_per_epoch" "$tmp/quiet.txt"; then
+    fail "the warning suggests fewer updates on small data: $(cat "$tmp/quiet.txt")"
+fi
 echo "progress_lines: ok"

@@ -44,6 +44,9 @@ TEST_CASE("parsing and gait_config_validate refuse the same out-of-range values"
          "config.layer1.hidden"},
         {R"({"layer2": {"learning_rate": 20}})",
          [](GaitConfig& c) { c.model.layer2.learning_rate = 20; }, "config.layer2.learning_rate"},
+        {R"({"layer2": {"samples_per_epoch": 10000001}})",
+         [](GaitConfig& c) { c.model.layer2.samples_per_epoch = 10000001; },
+         "config.layer2.samples_per_epoch"},
     };
     for (const Case& k : cases) {
         CAPTURE(k.json);
@@ -57,6 +60,28 @@ TEST_CASE("parsing and gait_config_validate refuse the same out-of-range values"
         CHECK(contains(checked.error().message, k.key));
     }
     CHECK(gait_config_validate(GaitConfig{}, "defaults").ok());
+}
+
+TEST_CASE("the temporal layer's updates are counted against the reference split's") {
+    TrainingSchedule every_frame;  // samples_per_epoch 0: an epoch of every training frame
+    CHECK(layer2_updates_over_reference(every_frame, kReferenceTrainingFrames) == 1.0);
+    CHECK(layer2_updates_over_reference(every_frame, 525) < 0.2);
+    CHECK(layer2_updates_over_reference(every_frame, 81287) ==
+          doctest::Approx(28.19).epsilon(1e-3));
+    TrainingSchedule fixed;
+    fixed.samples_per_epoch = kReferenceTrainingFrames;
+    CHECK(layer2_updates_over_reference(fixed, 81287) == 1.0);
+    // The Bandai configurations keep the paper's count; the reference takes every frame.
+    for (const char* name : {"bandai.json", "bandai-styles.json", "bandai-dataset1.json",
+                             "bandai-dataset2.json", "bandai-dataset2-styles.json"}) {
+        auto c = gait_config_load(std::string(TDBN_SOURCE_DIR) + "/configs/" + name);
+        REQUIRE(c.ok());
+        CAPTURE(name);
+        CHECK(c.value().model.layer2.samples_per_epoch == kReferenceTrainingFrames);
+    }
+    auto paper = gait_config_load(std::string(TDBN_SOURCE_DIR) + "/configs/paper.json");
+    REQUIRE(paper.ok());
+    CHECK(paper.value().model.layer2.samples_per_epoch == 0);
 }
 
 TEST_CASE("numbers a model file cannot hold, and whole numbers with a fraction, are refused") {

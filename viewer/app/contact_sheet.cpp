@@ -1,9 +1,9 @@
 #include "app/contact_sheet.h"
 
 #include <algorithm>
-#include <cstdlib>
 #include <string>
 
+#include "synthesis/step_script.h"
 #include "ui/panels.h"
 
 namespace tdbn::viewer {
@@ -15,25 +15,23 @@ int ContactSheetLayout::height(int rows) const { return header_height + rows * t
 
 namespace {
 
-// The command of `script` ("walk@0,run+active@100") in force at `step`, as written there.
+// The command of `script` in force at `step`, as written there; empty before its first item or
+// where it does not split into items.
 std::string command_in_force(const std::string& script, int step) {
+    auto items = step_script_split(script, "command script");
     std::string found;
-    for (std::size_t begin = 0; begin <= script.size();) {
-        const std::size_t end = std::min(script.find(',', begin), script.size());
-        const std::string item = script.substr(begin, end - begin);
-        const std::size_t at = item.rfind('@');
-        if (at != std::string::npos && std::atoi(item.c_str() + at + 1) <= step)
-            found = item.substr(0, at);
-        begin = end + 1;
-    }
+    if (items)
+        for (const StepScriptItem& item : items.value())
+            if (item.step <= step) found = std::string(item.value);
     return found;
 }
 
-// "walk -> run (run commanded from step 100)".
+// "walk -> run (run commanded from step 100)", or "walk (no change at step 100)".
 std::string strip_title(const std::string& script, int step) {
-    const std::string to = command_in_force(script, step);
-    return command_in_force(script, step - 1) + " -> " + to + " (" + to + " commanded from step " +
-           std::to_string(step) + ")";
+    const std::string from = command_in_force(script, step - 1),
+                      to = command_in_force(script, step);
+    if (from == to) return to + " (no change at step " + std::to_string(step) + ")";
+    return from + " -> " + to + " (" + to + " commanded from step " + std::to_string(step) + ")";
 }
 
 }  // namespace

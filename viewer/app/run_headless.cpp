@@ -20,7 +20,8 @@ int fail(const std::string& message) {
     return 1;
 }
 
-// The sheet: the four variants side by side through walk-run-walk, snapshots at fixed steps.
+// The sheet: the loaded models side by side through the command script (walk-run-walk by
+// default), snapshots at fixed steps.
 int contact_sheet(ViewerOptions o) {
     ContactSheetLayout layout;
     o.side_by_side = true;
