@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <optional>
 
 #include "metrics/gait_cycles.h"
 #include "metrics/gait_recogniser.h"
@@ -16,6 +17,26 @@
 using namespace tdbn;
 using tdbn::test::sine_motion;
 using tdbn::test::tiny;
+
+namespace {
+
+// Subject 35's skeleton and the flexion channels of its hips; nothing without the CMU data.
+struct Subject35Hips {
+    Skeleton skeleton;
+    int left = -1, right = -1;
+};
+std::optional<Subject35Hips> subject35_hips() {
+    auto dir = test::cmu_dir();
+    if (!dir) return std::nullopt;
+    auto s = asf_read(*dir + "/35/35.asf");
+    REQUIRE(s.ok());
+    Subject35Hips h{s.value()};
+    h.left = rig_flexion_channel(h.skeleton, h.skeleton.rig().joint(Role::kLeftHip));
+    h.right = rig_flexion_channel(h.skeleton, h.skeleton.rig().joint(Role::kRightHip));
+    return h;
+}
+
+}  // namespace
 
 TEST_CASE("cycle amplitudes and responsiveness on known signals") {
     const Skeleton s = tiny();
@@ -42,35 +63,31 @@ TEST_CASE("cycle amplitudes and responsiveness on known signals") {
 }
 
 TEST_CASE("stride period: one hip swinging about +-180 degrees counts as one stride, not two") {
-    auto dir = test::cmu_dir();
-    if (!dir) return;
-    auto s = asf_read(*dir + "/35/35.asf");
-    REQUIRE(s.ok());
-    const int left = rig_flexion_channel(s.value(), s.value().rig().joint(Role::kLeftHip));
-    const int right = rig_flexion_channel(s.value(), s.value().rig().joint(Role::kRightHip));
+    const auto hips = subject35_hips();
+    if (!hips) return;
+    const Skeleton& sk = hips->skeleton;
+    const int left = hips->left, right = hips->right;
     REQUIRE(left >= 0);
     REQUIRE(right >= 0);
-    Motion m = sine_motion(s.value(), right, 20.0, 33.0, 300);
+    Motion m = sine_motion(sk, right, 20.0, 33.0, 300);
     // The left hip the same swing about 185 degrees, as an Euler reader writes it: in (-180, 180]
     // (wrapped, its autocorrelation peaks at 17 steps).
     for (int t = 0; t < m.frame_count(); ++t) {
         const double a = 185.0 + m.values(right, t);
         m.values(left, t) = a > 180.0 ? a - 360.0 : a;
     }
-    CHECK(stride_period_steps(s.value(), m) == doctest::Approx(33.0).epsilon(0.02));
+    CHECK(stride_period_steps(sk, m) == doctest::Approx(33.0).epsilon(0.02));
 }
 
 TEST_CASE("stride period: hips that tremble but do not swing (a body standing still) have none") {
-    auto dir = test::cmu_dir();
-    if (!dir) return;
-    auto s = asf_read(*dir + "/35/35.asf");
-    REQUIRE(s.ok());
-    const int left = rig_flexion_channel(s.value(), s.value().rig().joint(Role::kLeftHip));
-    const int right = rig_flexion_channel(s.value(), s.value().rig().joint(Role::kRightHip));
+    const auto hips = subject35_hips();
+    if (!hips) return;
+    const Skeleton& sk = hips->skeleton;
+    const int left = hips->left, right = hips->right;
     const auto both = [&](double amplitude) {
-        Motion m = sine_motion(s.value(), right, amplitude, 33.0, 300);
+        Motion m = sine_motion(sk, right, amplitude, 33.0, 300);
         m.values.row(left) = -m.values.row(right);
-        return stride_period_steps(s.value(), m);
+        return stride_period_steps(sk, m);
     };
     CHECK(both(0.02) == -1);  // the autocorrelation alone would find 33 steps here
     CHECK(both(0.9) == -1);   // 1.8 degrees from end to end: below kMinStrideSwingDegrees

@@ -11,6 +11,22 @@
 using namespace tdbn;
 using tdbn::test::random_mat;
 
+namespace {
+
+// T/5 times the logistic log-likelihood sum v log p + (1-v) log(1-p), p = sigmoid(z / T), of the
+// five-sample batches below: the quantity whose gradient the clamped update direction is.
+double clamped_loglik(const Mat& z, const Mat& v, Real t) {
+    double s = 0;
+    for (Eigen::Index i = 0; i < z.size(); ++i) {
+        const double p = 1.0 / (1.0 + std::exp(-static_cast<double>(z.data()[i]) / t));
+        const double target = v.data()[i];
+        s += target * std::log(p) + (1 - target) * std::log(1 - p);
+    }
+    return s * t / 5.0;
+}
+
+}  // namespace
+
 TEST_CASE("clamped top-layer update equals the logistic-regression gradient") {
     Rng rng(23);
     TopLayer l = top_layer_create(TopLayerMode::kClamped, 4, 2, 1, 3, 1, 0, 0.3f, rng);
@@ -26,13 +42,7 @@ TEST_CASE("clamped top-layer update equals the logistic-regression gradient") {
         Mat z = m.A * b.x;
         z.colwise() += m.b;
         z += m.W.rowwise().sum() * b.controls.col(0).transpose();
-        double s = 0;
-        for (Eigen::Index i = 0; i < z.size(); ++i) {
-            const double p = 1.0 / (1.0 + std::exp(-static_cast<double>(z.data()[i]) / t));
-            const double v = b.v.data()[i];
-            s += v * std::log(p) + (1 - v) * std::log(1 - p);
-        }
-        return s * t / 5.0;
+        return clamped_loglik(z, b.v, t);
     };
     const Real h = 1e-2f;
     for (int i = 0; i < 4; ++i)
@@ -74,13 +84,7 @@ TEST_CASE("two control channels: each group of label units learns its own channe
             for (int j = 0; j < 6; ++j) y(j, k) = b.controls(k, j / 3);
         Mat z = m.A * b.x + m.W * y;
         z.colwise() += m.b;
-        double s = 0;
-        for (Eigen::Index i = 0; i < z.size(); ++i) {
-            const double p = 1.0 / (1.0 + std::exp(-static_cast<double>(z.data()[i]) / t));
-            const double v = b.v.data()[i];
-            s += v * std::log(p) + (1 - v) * std::log(1 - p);
-        }
-        return s * t / 5.0;
+        return clamped_loglik(z, b.v, t);
     };
     const Real h = 1e-2f;
     for (int i = 0; i < 4; ++i)
