@@ -9,7 +9,8 @@
 // same process: `roofline_ratio`), two threads over one (`thread_speedup`, medians of 3
 // alternating runs), and the scale (`scale`: fractions of the split's clips, named, with the
 // training frames, seconds per epoch and peak memory of each). The same three, where the Bandai
-// Namco data is found, on its dataset-2 (the object "dataset2"). Prints JSON.
+// Namco data is found, on its dataset-2 (the object "dataset2"). Every training monitors its
+// figures as `tdbn train` does without --log (every tenth epoch and the last). Prints JSON.
 //   ./build/bench/bench_training [CMU_DIR] [THREADS] [VARIANT] [BANDAI_DIR]   (VARIANT: original,
 //   r, s, rs; default all four; BANDAI_DIR holds dataset-2/)
 #include <malloc.h>
@@ -29,11 +30,15 @@
 
 #include "gait/gait_config.h"
 #include "gait/gait_training.h"
+#include "gait/training_progress.h"
 #include "models/sesm.h"
 #include "training_products.h"
 
 using namespace tdbn;
 using Clock = std::chrono::steady_clock;
+
+// Every training here monitors as `tdbn train` does without --log.
+constexpr MonitorEpochs kTrainMonitor{kProgressMonitorEvery};
 
 namespace {
 
@@ -113,7 +118,7 @@ double train_once(const std::string& dir, const GaitConfig& cfg, Variant variant
         std::fprintf(stderr, "bench_training: %s\n", set.error().message.c_str());
         return -1;
     }
-    const int parts = static_cast<int>(cfg.parts.size());
+    const int parts = static_cast<int>(set.value().parts.size());
     Stage l1, l2;
     l1.epochs = cfg.model.layer1.epochs;
     l2.epochs = cfg.model.layer2.epochs;
@@ -136,7 +141,7 @@ double train_once(const std::string& dir, const GaitConfig& cfg, Variant variant
     const double rss_loaded = peak_rss_mb();
     l1.begin = Probe::now();
     l1.heap_peak = l1.begin.heap;
-    auto m = gait_train(set.value(), cfg, variant, 1, threads, progress, &curves);
+    auto m = gait_train(set.value(), cfg, variant, 1, threads, progress, &curves, kTrainMonitor);
     if (!m) {
         std::fprintf(stderr, "bench_training: %s\n", m.error().message.c_str());
         return -1;
@@ -237,14 +242,14 @@ double roofline_once(const std::string& dir, const GaitConfig& cfg, int threads,
         [&](int layer, int unit, const EpochStats&) {
             if (layer == 2 && unit < 0) cpu_layer2 = cpu_seconds();
         },
-        nullptr);
+        nullptr, kTrainMonitor);
     const double wall = std::chrono::duration<double>(Clock::now() - wall0).count();
     const double cpu = cpu_seconds() - cpu0, cpu1 = cpu_layer2 - cpu0, cpu2 = cpu - cpu1;
     if (!m) return -1;
     const Tdbn& net = m.value().network;
     const std::vector<int> frames = clip_frames(set.value(), m.value());
     const bench::TrainingProducts products = bench::training_products(
-        net, cfg.model, frames, bench::row_ranges(net.top.visible_count(), threads));
+        net, cfg.model, frames, bench::row_ranges(net.top.visible_count(), threads), kTrainMonitor);
     const double gemm1 = gemm_seconds(products.layer1), gemm2 = gemm_seconds(products.layer2);
     const double macs1 = products.layer1.multiply_adds(), macs2 = products.layer2.multiply_adds();
     const double macs = macs1 + macs2;
@@ -266,8 +271,10 @@ double roofline_once(const std::string& dir, const GaitConfig& cfg, int threads,
         "%.3f, \"ratio\": %.4f},\n"
         "    \"note\": \"rates per CPU second: the training's multiply-adds (counted from the "
         "layer "
-        "sizes and the schedule) over its CPU time (all threads); the same products timed one by "
-        "one with Eigen on one thread; ratio = gemm seconds over training seconds\"},\n"
+        "sizes and the schedule, monitoring every tenth epoch and the last as tdbn train does) "
+        "over "
+        "its CPU time (all threads); the same products timed one by one with Eigen on one thread; "
+        "ratio = gemm seconds over training seconds\"},\n"
         "  \"train_gflops\": %.3f,\n  \"gemm_gflops\": %.3f,\n  \"roofline_ratio\": %.4f,\n",
         data_set, threads, total_frames, parts.c_str(), net.rbms.front().hidden_count(),
         net.top.conditioning_count(), macs,
@@ -282,7 +289,8 @@ double train_seconds(const std::string& dir, const GaitConfig& cfg, int threads)
     auto set = training_set_load(dir, cfg);
     if (!set) return -1;
     const auto t0 = Clock::now();
-    auto m = gait_train(set.value(), cfg, Variant::kOriginal, 1, threads, nullptr, nullptr);
+    auto m = gait_train(set.value(), cfg, Variant::kOriginal, 1, threads, nullptr, nullptr,
+                        kTrainMonitor);
     return m ? std::chrono::duration<double>(Clock::now() - t0).count() : -1;
 }
 
@@ -325,7 +333,7 @@ double scale_once(const std::string& dir, const GaitConfig& cfg, int threads, do
         [&](int layer, int unit, const EpochStats&) {
             if (layer == 2 && unit < 0) cpu1 = cpu_seconds();
         },
-        &curves);
+        &curves, kTrainMonitor);
     const double cpu2 = cpu_seconds();
     if (!m) return -1;
     int frames = 0;

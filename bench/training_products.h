@@ -93,13 +93,14 @@ inline std::vector<std::pair<int, double>> batches(int per_epoch, int batch) {
 // (rows each; see row_ranges). Layer 1 per batch of n: W'v0, W h0, W'v1, W h1, W'v2 and the two
 // statistics v h' (method.md section 3); monitoring per chunk of 256 columns: W'v and W p. Layer 2
 // per batch: A x and (v - p) x', and per control channel the rank-1 terms; monitoring per chunk of
-// 64 windows: A x. Layer 2's input is encoded once (W'v per part).
+// 64 windows: A x, at the epochs `monitor` names. Layer 2's input is encoded once (W'v per part).
 struct TrainingProducts {
     ProductMix layer1, layer2;  // layer 1 with the encoding of layer 2's input
 };
 inline TrainingProducts training_products(const Tdbn& model, const TdbnConfig& cfg,
                                           const std::vector<int>& frames,
-                                          const std::vector<int>& row_ranges) {
+                                          const std::vector<int>& row_ranges,
+                                          MonitorEpochs monitor = {}) {
     TrainingProducts out;
     ProductMix& mix = out.layer1;
     int total = 0, windows = 0;
@@ -111,6 +112,12 @@ inline TrainingProducts training_products(const Tdbn& model, const TdbnConfig& c
     const int p1 = cfg.layer1.samples_per_epoch > 0 ? cfg.layer1.samples_per_epoch : total;
     const int p2 = cfg.layer2.samples_per_epoch > 0 ? cfg.layer2.samples_per_epoch : total;
     const double e1 = cfg.layer1.epochs, e2 = cfg.layer2.epochs;
+    auto monitored = [&](int epochs) {
+        double n = 0;
+        for (int e = 0; e < epochs; ++e) n += monitor.at(e, epochs) ? 1 : 0;
+        return n;
+    };
+    const double m1 = monitored(cfg.layer1.epochs), m2 = monitored(cfg.layer2.epochs);
     for (const Rbm& r : model.rbms) {
         const int nv = r.visible_count(), nh = r.hidden_count();
         for (const auto& [n, count] : batches(p1, cfg.layer1.batch_size)) {
@@ -119,8 +126,8 @@ inline TrainingProducts training_products(const Tdbn& model, const TdbnConfig& c
             mix.add(Form::kABt, nv, n, nh, 2 * count * e1);
         }
         for (const auto& [n, count] : batches(total, static_cast<int>(kRbmEvalChunk))) {
-            mix.add(Form::kAtB, nh, nv, n, count * e1);
-            mix.add(Form::kAB, nv, nh, n, count * e1);
+            mix.add(Form::kAtB, nh, nv, n, count * m1);
+            mix.add(Form::kAB, nv, nh, n, count * m1);
         }
         for (int f : frames) mix.add(Form::kAtB, nh, nv, f, 1);
     }
@@ -135,8 +142,8 @@ inline TrainingProducts training_products(const Tdbn& model, const TdbnConfig& c
             top.add(Form::kAB, rows, n, 1, channels * count * e2);   // e u_g
         }
     for (const auto& [n, count] : batches(windows, 64)) {
-        add_by_row_blocks(top, t.visible_count(), hx, n, count * e2);
-        top.add(Form::kABt, t.visible_count(), 1, n, channels * count * e2);
+        add_by_row_blocks(top, t.visible_count(), hx, n, count * m2);
+        top.add(Form::kABt, t.visible_count(), 1, n, channels * count * m2);
     }
     return out;
 }

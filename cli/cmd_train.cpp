@@ -111,7 +111,11 @@ int run(const TrainArgs& a) {
         std::fflush(stderr);
     };
     TrainingCurves curves;
-    auto model = gait_train(set.value(), config, variant, a.seed, a.threads, progress, &curves);
+    // The monitoring figures (a fifth of the arithmetic on the reference split) every epoch for
+    // --log's curves; otherwise every tenth and the last, which is what the progress line shows.
+    const MonitorEpochs monitor{a.log.empty() ? kProgressMonitorEvery : 1};
+    auto model =
+        gait_train(set.value(), config, variant, a.seed, a.threads, progress, &curves, monitor);
     std::fputs(line.finish().c_str(), stderr);
     if (!model) return report_error(model.error().message + " (no model written)");
     // A model is written only when the model reader takes it back (every value in range and

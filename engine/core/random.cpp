@@ -18,6 +18,11 @@ Rng::Rng(std::uint64_t seed, std::uint64_t stream) {
     for (auto& s : s_) s = splitmix64(x);
 }
 
+DrawBound::DrawBound(std::uint64_t bound)
+    : n(std::max<std::uint64_t>(bound, 1)),  // 0 (an empty range) would divide by zero: draw 0
+      limit(~std::uint64_t(0) - (~std::uint64_t(0) % n)),
+      reciprocal(~std::uint64_t(0) / n) {}
+
 std::uint64_t Rng::below(std::uint64_t n) {
     const std::uint64_t limit = ~std::uint64_t(0) - (~std::uint64_t(0) % n);
     std::uint64_t r;

@@ -7,6 +7,17 @@
 
 namespace tdbn {
 
+__extension__ typedef unsigned __int128 Wide;  // GCC and Clang: the high half of 64 x 64 bits
+
+// A bound n > 0 for Rng::below with what its draws need worked out once: the rejection limit and
+// a reciprocal that replaces the division of every draw (the same numbers as below(n)). A bound
+// of 0 is taken as 1.
+struct DrawBound {
+    DrawBound() : DrawBound(1) {}
+    explicit DrawBound(std::uint64_t n);
+    std::uint64_t n, limit, reciprocal;
+};
+
 class Rng {
   public:
     // Stream `stream` of seed `seed`: different streams are independent for parallel workers.
@@ -36,6 +47,17 @@ class Rng {
     }
     // Uniform integer in [0, n), n > 0, without modulo bias.
     std::uint64_t below(std::uint64_t n);
+    // The same number as below(bound.n), and the same state afterwards, without a division.
+    std::uint64_t below(const DrawBound& bound) {
+        std::uint64_t r;
+        do r = next_u64();
+        while (r >= bound.limit);
+        // q is floor(r / n) or at most two less (reciprocal = floor((2^64 - 1) / n)).
+        const auto q = static_cast<std::uint64_t>((static_cast<Wide>(r) * bound.reciprocal) >> 64);
+        std::uint64_t rest = r - q * bound.n;
+        while (rest >= bound.n) rest -= bound.n;
+        return rest;
+    }
     // Standard normal.
     double normal();
     // The next n values of normal(), into out: the same numbers, and the same state afterwards, as

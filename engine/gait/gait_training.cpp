@@ -247,7 +247,7 @@ Result<ClipSet> held_out_load(const std::string& dir, const GaitConfig& cfg,
 
 Result<GaitModel> gait_train(const TrainingSet& set, const GaitConfig& cfg, Variant variant,
                              std::uint64_t seed, int threads, const TrainingProgress& progress,
-                             TrainingCurves* curves) {
+                             TrainingCurves* curves, MonitorEpochs monitor) {
     // What the model file's reader will check, before any training (so no model is written
     // that no tool can load).
     if (auto st = gait_config_validate(cfg, "configuration"); !st) return st.error();
@@ -313,8 +313,8 @@ Result<GaitModel> gait_train(const TrainingSet& set, const GaitConfig& cfg, Vari
         data.sequences.push_back({m.normaliser.encode(raw[i]).cast<Real>(), controls,
                                   m.clip_controls(clip_command, raw[i])});
     }
-    auto net =
-        tdbn_train(data, cfg.model, variant, seed, threads, progress, curves, m.layout.part_names);
+    auto net = tdbn_train(data, cfg.model, variant, seed, threads, progress, curves,
+                          m.layout.part_names, monitor);
     if (!net) return net.error();
     m.network = std::move(net).value();
     nlohmann::json files = nlohmann::json::array();

@@ -52,8 +52,9 @@ Result<ClipSet> held_out_load(const std::string& dir, const GaitConfig& config,
                               const Skeleton& skeleton);
 
 // Trains one variant. `threads` workers; the same seed and threads give a byte-identical model.
+// `monitor`: the epochs whose monitoring figures are computed (models/rbm.h; every one by default).
 Result<GaitModel> gait_train(const TrainingSet& set, const GaitConfig& config, Variant variant,
                              std::uint64_t seed, int threads, const TrainingProgress& progress,
-                             TrainingCurves* curves);
+                             TrainingCurves* curves, MonitorEpochs monitor = {});
 
 }  // namespace tdbn

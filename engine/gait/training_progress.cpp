@@ -17,7 +17,7 @@ std::optional<ProgressReport> TrainingReports::on_epoch(int layer, int unit, con
     if (layer == 1) {
         if (unit < 0 || unit >= static_cast<int>(epoch_of_.size())) return std::nullopt;
         epoch_of_[static_cast<std::size_t>(unit)] = s.epoch + 1;
-        error_of_[static_cast<std::size_t>(unit)] = s.recon_error;
+        if (s.monitored) error_of_[static_cast<std::size_t>(unit)] = s.recon_error;
         const int done = *std::min_element(epoch_of_.begin(), epoch_of_.end());
         if (done <= reported_) return std::nullopt;
         reported_ = done;
@@ -30,10 +30,11 @@ std::optional<ProgressReport> TrainingReports::on_epoch(int layer, int unit, con
         r.left_of = "in layer 1";
     } else {
         if (unit < 0) return std::nullopt;
+        if (s.monitored) layer2_error_ = s.recon_error;
         r.stage = "layer 2 (temporal)";
         r.step = s.epoch + 1;
         r.total = layer2_epochs_;
-        std::snprintf(figures, sizeof figures, "prediction error %.5f", s.recon_error);
+        std::snprintf(figures, sizeof figures, "prediction error %.5f", layer2_error_);
         r.left_of = "in layer 2";
     }
     r.figures = figures;

@@ -2,7 +2,7 @@
 // A training's epoch reports (models/tdbn.h's TrainingProgress calls) as progress reports
 // (core/progress_line.h): layer 1 once every RBM has finished an epoch, with the mean of their
 // reconstruction errors; layer 2 at every epoch, with its prediction error; each with the time
-// left in its layer.
+// left in its layer. An epoch without monitoring figures shows the last ones computed.
 
 #include <optional>
 #include <vector>
@@ -11,6 +11,10 @@
 #include "models/tdbn.h"
 
 namespace tdbn {
+
+// The monitoring cadence of a training that only a progress line reads (`tdbn train` without
+// --log): every tenth epoch and the last (MonitorEpochs, models/rbm.h).
+constexpr int kProgressMonitorEvery = 10;
 
 class TrainingReports {
   public:
@@ -25,6 +29,7 @@ class TrainingReports {
     std::vector<int> epoch_of_;  // per RBM: epochs finished
     std::vector<double> error_of_;
     int reported_ = 0;  // layer 1: epochs reported
+    double layer2_error_ = 0;
 };
 
 }  // namespace tdbn

@@ -164,6 +164,14 @@ EpochStats rbm_evaluate(const Rbm& r, const Mat& data, Real t, const SesmTerms& 
     return rbm_eval_stats(r, data, chunks, t, k);
 }
 
+EpochStats unmonitored_epoch() {
+    EpochStats st;
+    st.free_energy = st.recon_error = st.sparsity = st.regulariser = st.objective =
+        std::numeric_limits<double>::quiet_NaN();
+    st.monitored = false;
+    return st;
+}
+
 bool epoch_report(EpochStats st, bool finite, int epoch, Real t,
                   std::chrono::steady_clock::time_point start, const EpochCallback& on_epoch) {
     st.epoch = epoch;
@@ -175,9 +183,14 @@ bool epoch_report(EpochStats st, bool finite, int epoch, Real t,
     return finite && go_on;
 }
 
+SegmentSampler::SegmentSampler(std::vector<int> begin, const std::vector<int>& length)
+    : begin_(std::move(begin)), segments_(begin_.size()) {
+    for (int n : length) length_.emplace_back(static_cast<std::uint64_t>(n));
+}
+
 int SegmentSampler::draw(Rng& rng) const {
-    const std::size_t seg = static_cast<std::size_t>(rng.below(begin.size()));
-    return begin[seg] + static_cast<int>(rng.below(static_cast<std::uint64_t>(length[seg])));
+    const std::size_t seg = static_cast<std::size_t>(rng.below(segments_));
+    return begin_[seg] + static_cast<int>(rng.below(length_[seg]));
 }
 
 RbmTrainer::RbmTrainer(Rbm& rbm, const Mat& data, const SegmentSampler& sampler,

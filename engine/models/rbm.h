@@ -75,7 +75,21 @@ struct EpochStats {
     double regulariser = 0;  // alpha_r * sum W^2
     double objective = 0;    // recon_error + sparsity + regulariser
     double seconds = 0;      // elapsed since training began
+    bool monitored = true;   // false: the figures above were not computed (NaN) at this epoch
 };
+
+// The epochs whose monitoring figures (the free energy, errors and SESM terms over all the
+// training data) are computed: epoch 0, every `every`-th after it and the last. Monitoring changes
+// no parameter; it is a fifth of training's arithmetic on the reference split.
+struct MonitorEpochs {
+    int every = 1;  // 1: every epoch (what curves and figures need)
+    bool at(int epoch, int epochs) const {
+        return every <= 1 || epoch % every == 0 || epoch == epochs - 1;
+    }
+};
+
+// An epoch's report when `MonitorEpochs` skips it: NaN figures, `monitored` false.
+EpochStats unmonitored_epoch();
 
 // Evaluates the monitoring figures of `rbm` on `data`; the SESM terms use `constants` (always
 // the configured alphas, so variants are comparable).
@@ -119,9 +133,16 @@ bool epoch_report(EpochStats st, bool finite, int epoch, Real temperature,
                   std::chrono::steady_clock::time_point start, const EpochCallback& on_epoch);
 
 // Draws training samples: a segment (file) uniformly, then a column in it uniformly.
-struct SegmentSampler {
-    std::vector<int> begin, length;  // column ranges of the data matrix
+class SegmentSampler {
+  public:
+    // Segments start at the columns `begin` and have `length` columns each (both > 0 in number).
+    SegmentSampler(std::vector<int> begin, const std::vector<int>& length);
     int draw(Rng& rng) const;
+
+  private:
+    std::vector<int> begin_;
+    std::vector<DrawBound> length_;
+    DrawBound segments_;
 };
 
 // One RBM's training with the reference scheme, epoch by epoch, so that several RBMs can share

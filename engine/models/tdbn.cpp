@@ -3,7 +3,12 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <condition_variable>
+#include <exception>
+#include <mutex>
 #include <numeric>
+#include <system_error>
+#include <thread>
 
 namespace tdbn {
 
@@ -55,7 +60,8 @@ constexpr std::uint64_t kTopLayerStream = 100;
 
 Result<Tdbn> tdbn_train(const TdbnTrainingData& data, const TdbnConfig& cfg, Variant variant,
                         std::uint64_t seed, int threads, const TrainingProgress& progress,
-                        TrainingCurves* curves, const std::vector<std::string>& part_names) {
+                        TrainingCurves* curves, const std::vector<std::string>& part_names,
+                        MonitorEpochs monitor) {
     if (data.sequences.empty()) return Error{"no training sequences"};
     const int parts = static_cast<int>(data.part_sizes.size());
     const int nf = std::accumulate(data.part_sizes.begin(), data.part_sizes.end(), 0);
@@ -79,13 +85,14 @@ Result<Tdbn> tdbn_train(const TdbnTrainingData& data, const TdbnConfig& cfg, Var
     int total = 0;
     for (const auto& s : data.sequences) total += static_cast<int>(s.frames.cols());
     Mat all(nf, total);
-    SegmentSampler sampler;
+    std::vector<int> begin, length;
     for (int col = 0; const auto& s : data.sequences) {
         all.middleCols(col, s.frames.cols()) = s.frames;
-        sampler.begin.push_back(col);
-        sampler.length.push_back(static_cast<int>(s.frames.cols()));
+        begin.push_back(col);
+        length.push_back(static_cast<int>(s.frames.cols()));
         col += static_cast<int>(s.frames.cols());
     }
+    const SegmentSampler sampler(std::move(begin), length);
 
     Tdbn model;
     model.part_sizes = data.part_sizes;
@@ -97,11 +104,10 @@ Result<Tdbn> tdbn_train(const TdbnTrainingData& data, const TdbnConfig& cfg, Var
     }
     std::vector<std::string> failures(parts);
     const auto t0 = std::chrono::steady_clock::now();
-    // Layer 1: the RBMs train in lock step, epoch by epoch. Iteration i holds a task per RBM
-    // training epoch i and a task per chunk of monitoring data evaluating epoch i - 1 (on a copy of
-    // the parameters); threads take the tasks in turn, largest first, so all stay busy to the end
-    // of each iteration. Each RBM draws from its own random stream and its monitoring sums are
-    // added in chunk order, so neither the order of tasks nor the thread count changes a bit.
+    // Layer 1: each RBM trains its epochs in order on its own random stream, and the epochs that
+    // `monitor` names are evaluated on the same thread before the RBM's next epoch (chunk sums
+    // added in chunk order). Threads take the next epoch of the RBM furthest behind that no thread
+    // holds, so all stay busy to the end; which thread takes which epoch changes no bit.
     std::vector<Rng> rngs;
     std::vector<Mat> part_data;
     std::vector<RbmTrainer> trainers;
@@ -116,80 +122,99 @@ Result<Tdbn> tdbn_train(const TdbnTrainingData& data, const TdbnConfig& cfg, Var
         trainers.emplace_back(model.rbms[p], part_data.back(), sampler, cfg.layer1, sesm,
                               rngs.back());
     }
-    // Largest parts first.
-    std::vector<int> order(parts);
-    std::iota(order.begin(), order.end(), 0);
-    std::stable_sort(order.begin(), order.end(),
-                     [&](int a, int b) { return data.part_sizes[a] > data.part_sizes[b]; });
-    struct Task {
-        int part, chunk;  // chunk < 0: train
-    };
-    std::vector<Task> tasks;
-    std::vector<std::vector<RbmEvalSums>> sums(static_cast<std::size_t>(parts));
-    std::size_t max_tasks = 0;
-    for (int p = 0; p < parts; ++p) {
-        sums[p].resize(static_cast<std::size_t>(trainers[p].eval_chunks()));
-        max_tasks += 1 + sums[p].size();
-    }
-    tasks.reserve(max_tasks);
-    std::vector<char> alive(parts, 1), finite(parts, 1);
     const int epochs = cfg.layer1.epochs;
-    // The tasks of iteration i: train epoch i, evaluate epoch i - 1, of every RBM still training.
-    auto plan = [&](int i) {
-        tasks.clear();
-        for (int p : order)
-            if (alive[p] && i < epochs) tasks.push_back({p, -1});
-        for (int p : order)
-            if (alive[p] && i >= 1)
-                for (int c = 0; c < static_cast<int>(sums[p].size()); ++c) tasks.push_back({p, c});
-    };
-    const int workers =
-        std::clamp(threads, 1, static_cast<int>(std::max<std::size_t>(max_tasks, 1)));
+    const int workers = std::clamp(threads, 1, std::max(parts, 1));
+    // Every thread's buffers for every RBM, sized before training (nothing is allocated later).
     std::vector<std::vector<RbmEvalScratch>> scratch(static_cast<std::size_t>(workers),
                                                      std::vector<RbmEvalScratch>(parts));
-    std::atomic<std::size_t> next_task{0};
-    auto work = [&](int w, int i) {
-        if (i == 0)  // chunks go to whichever thread is free: each sizes its buffers first
-            for (int p = 0; p < parts; ++p) trainers[p].size_scratch(constants.gain, scratch[w][p]);
-        for (std::size_t k; (k = next_task.fetch_add(1)) < tasks.size();) {
-            const Task& t = tasks[k];
-            if (t.chunk < 0)
-                finite[t.part] = trainers[t.part].train_epoch(i);
-            else
-                sums[t.part][t.chunk] = trainers[t.part].evaluate_chunk(
-                    i - 1, t.chunk, constants.gain, scratch[w][t.part]);
-        }
+    for (auto& of_worker : scratch)
+        for (int p = 0; p < parts; ++p) trainers[p].size_scratch(constants.gain, of_worker[p]);
+    std::vector<std::vector<RbmEvalSums>> sums(static_cast<std::size_t>(parts));
+    for (int p = 0; p < parts; ++p)
+        sums[p].resize(static_cast<std::size_t>(trainers[p].eval_chunks()));
+
+    struct Chain {
+        int next = 0;  // the next epoch to train
+        bool held = false, stopped = false;
     };
-    std::vector<EpochCallback> report;
+    std::vector<Chain> chains(static_cast<std::size_t>(parts));
+    std::mutex mutex;  // guards `chains`, `failures` and the reports
+    std::condition_variable released;
+    std::exception_ptr error;
+    // The RBM to train next (furthest behind, then the larger), -1 when none is free now, -2
+    // when every RBM is done. Called with `mutex` held.
+    auto take = [&]() {
+        if (error) return -2;
+        int best = -1;
+        bool any_left = false;
+        for (int p = 0; p < parts; ++p) {
+            const Chain& c = chains[p];
+            if (c.stopped || c.next >= epochs) continue;
+            any_left = true;
+            if (c.held) continue;
+            if (best < 0 || c.next < chains[best].next ||
+                (c.next == chains[best].next && data.part_sizes[p] > data.part_sizes[best]))
+                best = p;
+        }
+        return best >= 0 ? best : any_left ? -1 : -2;
+    };
+    std::vector<EpochCallback> report;  // made once: a callback made per epoch would allocate
     for (int p = 0; p < parts; ++p)
         report.emplace_back([&, p](const EpochStats& st) {
             if (curves) curves->rbm[p].push_back(st);
             if (progress) progress(1, p, st);
             return true;
         });
-    // After iteration i, in part order: report epoch i - 1, then stop an RBM whose epoch i failed.
-    auto between = [&](int i) {
-        for (int p = 0; p < parts; ++p) {
-            if (!alive[p]) continue;
-            if (i >= 1) {
-                const int e = i - 1;
-                const Real t = cfg.layer1.temperature(e);
-                epoch_report(trainers[p].epoch_stats(e, sums[p], constants), true, e, t, t0,
-                             report[p]);
-            }
-            if (i < epochs && !finite[p]) {
-                epoch_report(EpochStats{}, false, i, cfg.layer1.temperature(i), t0, report[p]);
-                failures[p] = "layer 1 RBM '" + part_label(p) + "' produced NaN or Inf at epoch " +
-                              std::to_string(i);
-                alive[p] = 0;
-            }
+    // Trains epoch `e` of RBM `p` (and monitors it), then reports it.
+    auto train_one = [&](int w, int p, int e) {
+        const bool finite = trainers[p].train_epoch(e);
+        EpochStats st = unmonitored_epoch();
+        if (finite && monitor.at(e, epochs)) {
+            for (int c = 0; c < trainers[p].eval_chunks(); ++c)
+                sums[p][static_cast<std::size_t>(c)] =
+                    trainers[p].evaluate_chunk(e, c, constants.gain, scratch[w][p]);
+            st = trainers[p].epoch_stats(e, sums[p], constants);
         }
-        plan(i + 1);
-        next_task = 0;
-        return std::any_of(alive.begin(), alive.end(), [](char a) { return a != 0; });
+        std::lock_guard lock(mutex);
+        epoch_report(st, finite, e, cfg.layer1.temperature(e), t0, report[p]);
+        if (!finite) {
+            failures[p] = "layer 1 RBM '" + part_label(p) + "' produced NaN or Inf at epoch " +
+                          std::to_string(e);
+            chains[p].stopped = true;
+        }
     };
-    plan(0);
-    run_in_lock_step(workers, epochs + 1, work, between);
+    auto work = [&](int w) {
+        std::unique_lock lock(mutex);
+        for (int p; (p = take()) != -2;) {
+            if (p < 0) {
+                released.wait(lock);
+                continue;
+            }
+            Chain& c = chains[p];
+            c.held = true;
+            lock.unlock();
+            try {
+                train_one(w, p, c.next);
+            } catch (...) {
+                std::lock_guard hold(mutex);
+                if (!error) error = std::current_exception();
+            }
+            lock.lock();
+            c.held = false;
+            ++c.next;
+            released.notify_all();
+        }
+    };
+    {
+        std::vector<std::jthread> helpers;
+        try {
+            for (int w = 1; w < workers; ++w) helpers.emplace_back(work, w);
+        } catch (const std::system_error&) {
+            // Fewer threads than asked: the ones there are take every epoch.
+        }
+        work(0);
+    }
+    if (error) std::rethrow_exception(error);
     const auto t1 = std::chrono::steady_clock::now();
     for (const auto& f : failures)
         if (!f.empty()) return Error{f};
@@ -211,8 +236,8 @@ Result<Tdbn> tdbn_train(const TdbnTrainingData& data, const TdbnConfig& cfg, Var
                      [&](const auto& s) { return s.frames.cols() > span + 1; }))
         return Error{"no training sequence is longer than " + std::to_string(span + 1) +
                      " frames (the history span)"};
-    const bool ok = top_layer_train(model.top, top_seqs, cfg.layer2, sesm, constants, rng, threads,
-                                    [&](const EpochStats& st) {
+    const bool ok = top_layer_train(model.top, top_seqs, cfg.layer2, sesm, constants, monitor, rng,
+                                    threads, [&](const EpochStats& st) {
                                         last_epoch = st.epoch;
                                         if (curves) curves->top.push_back(st);
                                         if (progress) progress(2, 0, st);

@@ -67,11 +67,13 @@ using TrainingProgress = std::function<void(int layer, int unit, const EpochStat
 
 // Trains both layers with the reference scheme; same seed and thread count give the same
 // parameters bit for bit (each RBM and the top layer draw from their own random stream, so in
-// fact any thread count gives the same result). Fails with a message naming the layer and epoch
-// when training produces NaN or Inf.
+// fact any thread count gives the same result). `monitor` names the epochs whose figures are
+// computed (the others are reported with `monitored` false); it changes no parameter. Fails with
+// a message naming the layer and epoch when training produces NaN or Inf.
 Result<Tdbn> tdbn_train(const TdbnTrainingData& data, const TdbnConfig& config, Variant variant,
                         std::uint64_t seed, int threads, const TrainingProgress& progress,
-                        TrainingCurves* curves, const std::vector<std::string>& part_names = {});
+                        TrainingCurves* curves, const std::vector<std::string>& part_names = {},
+                        MonitorEpochs monitor = {});
 
 // Layer-1 hidden probabilities (hidden_count x n) of normalised features (feature_count x n).
 Mat tdbn_encode(const Tdbn& model, const Mat& features, Real temperature);

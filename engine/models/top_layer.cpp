@@ -415,12 +415,19 @@ struct WindowDraws {
     const std::vector<LabelledSequence>* seqs = nullptr;
     std::vector<int> usable;  // sequences longer than the history span
     int span = 0;
+    std::vector<DrawBound> starts;  // per usable sequence: its window starts
+    DrawBound sequences;
+    // Works out the bounds of the draws, once `usable` is filled.
+    void prepare() {
+        sequences = DrawBound(usable.size());
+        for (int seq : usable)
+            starts.emplace_back(static_cast<std::uint64_t>((*seqs)[seq].frames.cols() - span - 1));
+    }
     // Appends `n` draws to `picks`, in the order of the reference scheme.
     void draw(Rng& rng, int n, std::vector<std::pair<int, int>>& picks) const {
         for (int k = 0; k < n; ++k) {
-            const int seq = usable[rng.below(usable.size())];
-            const int limit = static_cast<int>((*seqs)[seq].frames.cols()) - span - 1;
-            picks.emplace_back(seq, static_cast<int>(rng.below(static_cast<std::uint64_t>(limit))));
+            const std::size_t u = static_cast<std::size_t>(rng.below(sequences));
+            picks.emplace_back(usable[u], static_cast<int>(rng.below(starts[u])));
         }
     }
 };
@@ -548,15 +555,17 @@ struct FreeTrainer {
 
 bool top_layer_train(TopLayer& l, const std::vector<LabelledSequence>& seqs,
                      const TrainingSchedule& s, const SesmTerms& sesm, const SesmTerms& monitor,
-                     Rng& rng, int threads, const EpochCallback& on_epoch) {
+                     MonitorEpochs monitored, Rng& rng, int threads,
+                     const EpochCallback& on_epoch) {
     const auto start = std::chrono::steady_clock::now();
-    WindowDraws draws{&seqs, {}, l.history * l.frame_step};
+    WindowDraws draws{&seqs, {}, l.history * l.frame_step, {}, {}};
     int total_frames = 0;
     for (int i = 0; i < static_cast<int>(seqs.size()); ++i) {
         total_frames += static_cast<int>(seqs[i].frames.cols());
         if (seqs[i].frames.cols() > draws.span + 1) draws.usable.push_back(i);
     }
     if (draws.usable.empty() || s.epochs < 1) return !draws.usable.empty();
+    draws.prepare();
     const int per_epoch = s.samples_per_epoch > 0 ? s.samples_per_epoch : total_frames;
     const bool clamped = l.mode == TopLayerMode::kClamped;
 
@@ -600,6 +609,7 @@ bool top_layer_train(TopLayer& l, const std::vector<LabelledSequence>& seqs,
         return evaluate_chunk(snap, t, monitor.gain, es);
     };
     auto evaluate = [&](int p, int epoch) {
+        if (!monitored.at(epoch, s.epochs)) return;
         for (int c; (c = next_chunk[epoch % 2].fetch_add(1)) < chunks;)
             chunk_sums[epoch % 2][static_cast<std::size_t>(c)] =
                 evaluate_one(p, snapshots[epoch % 2], c, s.temperature(epoch));
@@ -642,9 +652,11 @@ bool top_layer_train(TopLayer& l, const std::vector<LabelledSequence>& seqs,
                                                                [](char f) { return f != 0; });
         if (i >= 1) {
             const int e = i - 1;
-            const bool go_on = epoch_report(eval_stats(snapshots[e % 2], chunk_sums[e % 2],
-                                                       window_count, s.temperature(e), monitor),
-                                            true, e, s.temperature(e), start, on_epoch);
+            const EpochStats st = monitored.at(e, s.epochs)
+                                      ? eval_stats(snapshots[e % 2], chunk_sums[e % 2],
+                                                   window_count, s.temperature(e), monitor)
+                                      : unmonitored_epoch();
+            const bool go_on = epoch_report(st, true, e, s.temperature(e), start, on_epoch);
             if (!go_on && epoch_finite) return ok = false;
         }
         if (!epoch_finite) {

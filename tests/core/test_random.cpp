@@ -22,3 +22,29 @@ TEST_CASE("Rng::normals gives the numbers of as many normal() calls, and the sam
         CHECK(block.next_u64() == one.next_u64());
     }
 }
+
+TEST_CASE("Rng::below with a DrawBound gives below(n)'s numbers, and the same state after") {
+    const std::uint64_t top = ~std::uint64_t(0);
+    std::vector<std::uint64_t> bounds = {1,           2,        3,
+                                         7,           10,       2884,
+                                         81287,       1u << 31, (1ull << 32) + 1,
+                                         top / 3 + 1, top / 2,  top / 2 + 1,
+                                         top / 2 + 2, top - 1,  top};
+    Rng pick(9);
+    for (int i = 0; i < 40; ++i) bounds.push_back(1 + pick.below(top >> (pick.next_u64() % 64)));
+    for (const std::uint64_t n : bounds) {
+        CAPTURE(n);
+        const DrawBound bound(n);
+        Rng plain(31, 2), fast(31, 2);
+        for (int k = 0; k < 2000; ++k) {
+            const std::uint64_t want = plain.below(n), got = fast.below(bound);
+            CHECK(got < n);
+            if (got != want) {
+                CHECK(got == want);
+                break;
+            }
+        }
+        CHECK(fast.next_u64() == plain.next_u64());
+    }
+    CHECK(DrawBound(0).n == 1);  // an empty range would divide by zero
+}

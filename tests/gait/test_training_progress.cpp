@@ -38,3 +38,26 @@ TEST_CASE("TrainingReports: layer 1 when every RBM has finished the epoch, then 
     CHECK(top->figures == "prediction error 0.01250");
     CHECK(top->seconds_left == 0.0);
 }
+
+TEST_CASE("TrainingReports: an epoch without monitoring figures shows the last ones computed") {
+    TdbnConfig cfg;
+    cfg.layer1.epochs = 3;
+    cfg.layer2.epochs = 3;
+    TrainingReports reports(cfg, 1);
+    EpochStats s;
+    s.recon_error = 0.25;
+    REQUIRE(reports.on_epoch(1, 0, s));
+    EpochStats skipped = unmonitored_epoch();
+    skipped.epoch = 1;
+    const auto layer1 = reports.on_epoch(1, 0, skipped);
+    REQUIRE(layer1);
+    CHECK(layer1->step == 2);
+    CHECK(layer1->figures == "recon error 0.2500 (mean)");
+    s.recon_error = 0.03;
+    REQUIRE(reports.on_epoch(2, 0, s));
+    skipped.epoch = 2;
+    const auto layer2 = reports.on_epoch(2, 0, skipped);
+    REQUIRE(layer2);
+    CHECK(layer2->step == 3);
+    CHECK(layer2->figures == "prediction error 0.03000");
+}

@@ -3,7 +3,9 @@
 // the thread count, bit for bit (the row ranges and the monitoring chunks shared among threads).
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <vector>
 
 #include "models/rbm.h"
@@ -108,7 +110,7 @@ TEST_CASE("temporal-layer training allocates nothing after its first epoch, on a
             EpochCounts counts;
             // 250 samples: a shorter last batch; 228 windows: full monitoring chunks and a shorter
             // one.
-            REQUIRE(top_layer_train(l, seqs, short_schedule(epochs, 250), kBoth, kBoth, rng,
+            REQUIRE(top_layer_train(l, seqs, short_schedule(epochs, 250), kBoth, kBoth, {}, rng,
                                     threads, [&](const EpochStats& st) {
                                         counts.note(st.epoch);
                                         return true;
@@ -132,7 +134,7 @@ TEST_CASE("temporal-layer parameters and figures do not depend on the thread cou
             TopLayer l = top_layer_create(mode, 150, 3, 3, 15, 1, 15, 0.01f, rng);
             l.gibbs_steps = 2;
             std::vector<EpochStats> stats;
-            REQUIRE(top_layer_train(l, seqs, short_schedule(3, 130), kBoth, kBoth, rng, threads,
+            REQUIRE(top_layer_train(l, seqs, short_schedule(3, 130), kBoth, kBoth, {}, rng, threads,
                                     [&](const EpochStats& st) {
                                         stats.push_back(st);
                                         return true;
@@ -172,7 +174,9 @@ TEST_CASE(
     Tdbn first;
     for (const int threads : {1, 2, 3}) {
         CAPTURE(threads);
-        // Layer 1 reports every RBM's epoch e after iteration e + 1, all on the calling thread.
+        // Layer 1's reports come from the threads, serialised, each RBM's in epoch order; an RBM
+        // may start an epoch while another finishes its first, so the baseline is the last first
+        // epoch's report (the counter only grows).
         std::array<std::array<long, 8>, 3> layer1{};
         EpochCounts layer2;
         auto progress = [&](int layer, int unit, const EpochStats& st) {
@@ -183,7 +187,8 @@ TEST_CASE(
         };
         auto net = tdbn_train(data, cfg, Variant::kRS, 1, threads, progress, nullptr);
         REQUIRE(net);
-        for (std::size_t p = 0; p < 3; ++p) CHECK(layer1[p][4] - layer1[0][0] == 0);
+        const long first_epochs = std::max({layer1[0][0], layer1[1][0], layer1[2][0]});
+        for (std::size_t p = 0; p < 3; ++p) CHECK(layer1[p][4] - first_epochs == 0);
         CHECK(layer2.seen == 4);
         CHECK(layer2.after_first(4) == 0);
         const Tdbn& m = net.value();
@@ -200,4 +205,49 @@ TEST_CASE(
         CHECK(same(m.top.W, first.top.W));
         CHECK(same(m.top.b, first.top.b));
     }
+}
+
+TEST_CASE("monitoring fewer epochs changes no parameter and no figure of the epochs it keeps") {
+    Rng data_rng(5);
+    TdbnTrainingData data;
+    data.part_sizes = {7, 4};
+    for (int s = 0; s < 2; ++s)
+        data.sequences.push_back({random_mat(11, 120 + 30 * s, 1.0, data_rng),
+                                  Vec::Constant(1, static_cast<Real>(s)),
+                                  {}});
+    TdbnConfig cfg;
+    cfg.hidden_per_part = 6;
+    cfg.layer1 = short_schedule(7, 0);
+    cfg.layer2 = short_schedule(5, 0);
+    cfg.label_units = 3;
+    TrainingCurves all, sparse;
+    const auto every = tdbn_train(data, cfg, Variant::kRS, 3, 2, nullptr, &all, {}, {1});
+    const auto third = tdbn_train(data, cfg, Variant::kRS, 3, 2, nullptr, &sparse, {}, {3});
+    REQUIRE(every);
+    REQUIRE(third);
+    for (std::size_t p = 0; p < 2; ++p) {
+        CHECK(same(every.value().rbms[p].W, third.value().rbms[p].W));
+        CHECK(same(every.value().rbms[p].c, third.value().rbms[p].c));
+    }
+    CHECK(same(every.value().top.A, third.value().top.A));
+    CHECK(same(every.value().top.b, third.value().top.b));
+    // Epochs 0, 3 and the last (6; layer 2: 0, 3, 4) keep their figures, bit for bit.
+    auto check_curve = [](const std::vector<EpochStats>& full, const std::vector<EpochStats>& kept,
+                          const std::vector<int>& monitored) {
+        REQUIRE(kept.size() == full.size());
+        for (std::size_t e = 0; e < kept.size(); ++e) {
+            CAPTURE(e);
+            CHECK(kept[e].epoch == static_cast<int>(e));
+            const bool on = std::find(monitored.begin(), monitored.end(), static_cast<int>(e)) !=
+                            monitored.end();
+            CHECK(kept[e].monitored == on);
+            CHECK(full[e].monitored);
+            if (on)
+                CHECK(same_stats(kept[e], full[e]));
+            else
+                CHECK((std::isnan(kept[e].recon_error) && std::isnan(kept[e].free_energy)));
+        }
+    };
+    for (std::size_t p = 0; p < 2; ++p) check_curve(all.rbm[p], sparse.rbm[p], {0, 3, 6});
+    check_curve(all.top, sparse.top, {0, 3, 4});
 }
