@@ -7,9 +7,9 @@
 // (the multiply-adds of the training's products, counted from the layer sizes and the schedule,
 // per CPU second of the training, over the rate of the same products measured with Eigen in the
 // same process: `roofline_ratio`), two threads over one (`thread_speedup`, medians of 3
-// alternating runs), and the scale (`scale`: fractions of the split's clips, named, with the
-// training frames, seconds per epoch and peak memory of each). The same three, where the Bandai
-// Namco data is found, on its dataset-2 (the object "dataset2"). Every training monitors its
+// alternating runs), and the scale (`scale`: fractions of each gait's frames in whole clips, named,
+// with the training frames, seconds per epoch and peak memory of each). The same three, where the
+// Bandai Namco data is found, on its dataset-2 (the object "dataset2"). Every training monitors its
 // figures as `tdbn train` does without --log (every tenth epoch and the last). Prints JSON.
 //   ./build/bench/bench_training [CMU_DIR] [THREADS] [VARIANT] [BANDAI_DIR]   (VARIANT: original,
 //   r, s, rs; default all four; BANDAI_DIR holds dataset-2/)
@@ -19,6 +19,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -161,28 +162,37 @@ double train_once(const std::string& dir, const GaitConfig& cfg, Variant variant
 }
 
 // Runs `job` in a child process, so each run starts with a fresh heap and its own peak RSS (as a
-// `tdbn train` does); returns its figure, or a negative number on failure.
-double in_child(const std::function<double()>& job) {
+// `tdbn train` does); returns its figures, the first negative on failure.
+template <std::size_t N>
+std::array<double, N> figures_in_child(const std::function<std::array<double, N>()>& job) {
+    std::array<double, N> figures{};
+    figures[0] = -1;
     int fds[2];
-    if (pipe(fds) != 0) return -1;
+    if (pipe(fds) != 0) return figures;
     std::fflush(stdout);
     const pid_t pid = fork();
-    if (pid < 0) return -1;
+    if (pid < 0) return figures;
     if (pid == 0) {
         close(fds[0]);
-        const double figure = job();
+        const std::array<double, N> made = job();
         std::fflush(stdout);
         const bool sent =
-            write(fds[1], &figure, sizeof figure) == static_cast<ssize_t>(sizeof figure);
-        _exit(sent && figure >= 0 ? 0 : 1);
+            write(fds[1], made.data(), sizeof made) == static_cast<ssize_t>(sizeof made);
+        _exit(sent && made[0] >= 0 ? 0 : 1);
     }
     close(fds[1]);
-    double figure = -1;
-    if (read(fds[0], &figure, sizeof figure) != static_cast<ssize_t>(sizeof figure)) figure = -1;
+    if (read(fds[0], figures.data(), sizeof figures) != static_cast<ssize_t>(sizeof figures))
+        figures[0] = -1;
     close(fds[0]);
     int status = 0;
     waitpid(pid, &status, 0);
-    return WIFEXITED(status) && WEXITSTATUS(status) == 0 ? figure : -1;
+    if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) figures[0] = -1;
+    return figures;
+}
+
+// One figure of `job`, run in a child process (figures_in_child).
+double in_child(const std::function<double()>& job) {
+    return figures_in_child<1>([&] { return std::array<double, 1>{job()}; })[0];
 }
 
 double train_in_child(const std::string& dir, const GaitConfig& cfg, Variant variant, int threads) {
@@ -318,13 +328,18 @@ double thread_speedup(const std::string& dir, const GaitConfig& cfg, int rounds,
     return ratio;
 }
 
+// Figures of one entry of the scale array.
+struct ScalePoint {
+    double cpu_per_frame;  // layer 1's CPU seconds per epoch per training frame
+    double frames, seconds_per_epoch, peak_mb;
+};
+
 // The training of `cfg` (original variant, `threads`) as one entry of the scale array; returns
-// layer 1's CPU seconds per epoch per training frame (CPU time: less disturbed than wall time
-// by other work on the machine).
-double scale_once(const std::string& dir, const GaitConfig& cfg, int threads, double fraction,
-                  bool last) {
+// its figures (cpu_per_frame negative on failure).
+std::array<double, 4> scale_once(const std::string& dir, const GaitConfig& cfg, int threads,
+                                 double fraction, bool last) {
     auto set = training_set_load(dir, cfg);
-    if (!set) return -1;
+    if (!set) return {-1, 0, 0, 0};
     TrainingCurves curves;
     const double cpu0 = cpu_seconds();
     double cpu1 = 0;
@@ -335,7 +350,7 @@ double scale_once(const std::string& dir, const GaitConfig& cfg, int threads, do
         },
         &curves, kTrainMonitor);
     const double cpu2 = cpu_seconds();
-    if (!m) return -1;
+    if (!m) return {-1, 0, 0, 0};
     int frames = 0;
     for (int f : clip_frames(set.value(), m.value())) frames += f;
     const int e1 = cfg.model.layer1.epochs, e2 = cfg.model.layer2.epochs;
@@ -348,28 +363,40 @@ double scale_once(const std::string& dir, const GaitConfig& cfg, int threads, do
         "\"peak_mb\": %.1f}%s\n",
         frames, curves.layer1_seconds / e1, (cpu1 - cpu0) / e1, curves.layer2_seconds / e2,
         (cpu2 - cpu1) / e2, peak_rss_mb(), last ? "" : ",");
-    return (cpu1 - cpu0) / e1 / frames;
+    return {(cpu1 - cpu0) / e1 / frames, static_cast<double>(frames), curves.layer1_seconds / e1,
+            peak_rss_mb()};
 }
 
-// `cfg` with each gait's clips cut to the first `fraction` of `set`'s (at least one), named one by
-// one (globs expanded, held-out clips already left out).
+// `cfg` with each gait's clips cut to its first clips that hold nearest `fraction` of its frames
+// (at least one clip), named one by one (globs expanded, held-out clips already left out).
 GaitConfig clip_subset(const GaitConfig& cfg, const TrainingSet& set, double fraction) {
     GaitConfig c = cfg;
     for (std::size_t g = 0; g < c.data.gaits.size(); ++g) {
-        std::vector<std::string> files;
+        std::vector<std::size_t> of_gait;
+        double total = 0;
         for (std::size_t i = 0; i < set.clips.files.size(); ++i)
-            if (set.clips.gait[i] == static_cast<int>(g)) files.push_back(set.clips.files[i]);
-        const auto keep = std::max<std::size_t>(
-            1, static_cast<std::size_t>(std::lround(fraction * static_cast<double>(files.size()))));
-        files.resize(std::min(keep, files.size()));
+            if (set.clips.gait[i] == static_cast<int>(g)) {
+                of_gait.push_back(i);
+                total += set.clips.motions[i].frame_count();
+            }
+        const double target = fraction * total;
+        std::vector<std::string> files;
+        double kept = 0;
+        for (std::size_t i : of_gait) {
+            const double with = kept + set.clips.motions[i].frame_count();
+            if (!files.empty() && std::abs(with - target) >= std::abs(kept - target)) break;
+            files.push_back(set.clips.files[i]);
+            kept = with;
+        }
         c.data.gaits[g].clips = files;
     }
     return c;
 }
 
-// Layer 1's time per epoch over growing `fractions` of each gait's clips of `cfg`; prints the
-// array (`data`: what the clips are), and the ratio of the per-frame CPU costs of the largest
-// and the smallest (1: linear).
+// Layer 1's time per epoch over growing `fractions` of each gait's frames of `cfg` (whole clips);
+// prints the array (`data`: what the clips are), the ratio of the per-frame CPU costs of the
+// largest and the smallest, the largest's time per epoch over the smallest's scaled by the frames,
+// and the largest's peak memory over the line through the two smallest (each 1: linear).
 bool scale(const std::string& dir, const GaitConfig& cfg, int threads,
            const std::vector<double>& fractions, const char* data) {
     auto set = training_set_load(dir, cfg);
@@ -378,15 +405,26 @@ bool scale(const std::string& dir, const GaitConfig& cfg, int threads,
         return false;
     }
     std::printf("  \"scale_data\": \"%s, original variant\",\n  \"scale\": [\n", data);
-    std::vector<double> per_frame;
+    std::vector<ScalePoint> points;
     for (std::size_t i = 0; i < fractions.size(); ++i) {
         const GaitConfig c = clip_subset(cfg, set.value(), fractions[i]);
-        per_frame.push_back(in_child(
-            [&] { return scale_once(dir, c, threads, fractions[i], i + 1 == fractions.size()); }));
-        if (per_frame.back() < 0) return false;
+        const auto f = figures_in_child<4>(
+            [&] { return scale_once(dir, c, threads, fractions[i], i + 1 == fractions.size()); });
+        if (f[0] < 0) return false;
+        points.push_back({f[0], f[1], f[2], f[3]});
     }
-    std::printf("  ],\n  \"scale_cpu_per_frame_largest_over_smallest\": %.3f,\n",
-                per_frame.back() / per_frame.front());
+    const ScalePoint &small = points.front(), &large = points.back();
+    const ScalePoint& next = points.size() > 2 ? points[1] : large;
+    const double slope = next.frames > small.frames
+                             ? (next.peak_mb - small.peak_mb) / (next.frames - small.frames)
+                             : 0.0;
+    std::printf(
+        "  ],\n  \"scale_cpu_per_frame_largest_over_smallest\": %.3f,\n"
+        "  \"scale_seconds_per_epoch_over_linear\": %.3f,\n"
+        "  \"scale_peak_mb_over_linear\": %.3f,\n",
+        large.cpu_per_frame / small.cpu_per_frame,
+        large.seconds_per_epoch / (small.seconds_per_epoch * large.frames / small.frames),
+        large.peak_mb / (small.peak_mb + slope * (large.frames - small.frames)));
     return true;
 }
 
@@ -413,7 +451,7 @@ bool dataset2(const std::string& dir, int threads) {
     if (in_child([&] { return roofline_once(dir, c, threads, "dataset-2"); }) < 0) return false;
     if (thread_speedup(dir, c, 3, "dataset-2") < 0) return false;
     if (!scale(dir, c, threads, {0.1, 0.3, 1.0},
-               "fractions of each gait's clips of the Bandai Namco dataset-2 "
+               "fractions of each gait's frames (whole clips) of the Bandai Namco dataset-2 "
                "(configs/bandai-dataset2.json)"))
         return false;
     std::printf("  \"complete\": true\n  },\n");
@@ -458,8 +496,9 @@ int main(int argc, char** argv) {
                 per_epoch_small / per_epoch_reference);
     if (in_child([&] { return roofline_once(dir, reference, threads, "reference"); }) < 0) return 1;
     if (thread_speedup(dir, reference, 3, "reference") < 0) return 1;
-    if (!scale(dir, reference, threads, {0.2, 0.6, 1.0},
-               "fractions of the reference split's clips (CMU subject 35)"))
+    if (!scale(
+            dir, reference, threads, {0.2, 0.6, 1.0},
+            "fractions of each gait's frames of the reference split (whole clips; CMU subject 35)"))
         return 1;
     const std::string bandai =
         (argc > 4 ? std::string(argv[4]) : std::string(TDBN_BANDAI_DIR_DEFAULT)) + "/dataset-2";

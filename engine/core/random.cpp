@@ -66,13 +66,17 @@ void Rng::normals(double* out, std::size_t n) {
     double f[kBlock];
     while (i < n) {
         const std::size_t pairs = std::min(kBlock, (n - i + 1) / 2);
-        for (std::size_t k = 0; k < pairs; ++k) {
-            PolarPoint& q = p[k];
-            do {
+        // As many candidates as points still wanted, each kept if inside the disc: no branch per
+        // candidate, and the block is full exactly at an accepted candidate, so the draws are
+        // those of the loop in normal().
+        for (std::size_t got = 0; got < pairs;) {
+            for (std::size_t k = pairs - got; k > 0; --k) {
+                PolarPoint& q = p[got];
                 q.u = 2.0 * uniform() - 1.0;
                 q.v = 2.0 * uniform() - 1.0;
                 q.s = q.u * q.u + q.v * q.v;
-            } while (q.s >= 1.0 || q.s == 0.0);
+                got += static_cast<std::size_t>((q.s < 1.0) & (q.s != 0.0));
+            }
         }
         for (std::size_t k = 0; k < pairs; ++k) f[k] = std::log(p[k].s);
         for (std::size_t k = 0; k < pairs; ++k) f[k] = std::sqrt(-2.0 * f[k] / p[k].s);

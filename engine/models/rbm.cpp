@@ -204,7 +204,23 @@ RbmTrainer::RbmTrainer(Rbm& rbm, const Mat& data, const SegmentSampler& sampler,
       vW_(Mat::Zero(rbm.W.rows(), rbm.W.cols())),
       vb_(Vec::Zero(rbm.b.size())),
       vc_(Vec::Zero(rbm.c.size())),
-      copies_{rbm, rbm} {}
+      copies_{rbm, rbm} {
+    picks_.reserve(static_cast<std::size_t>(std::max(schedule.batch_size, 1)));
+}
+
+void RbmTrainer::gather_batch(int n, Mat& batch) {
+    // The draws first, then the columns, fetched ahead: the frames are scattered over data that
+    // outgrows the caches, so each column's load would otherwise wait on memory in turn.
+    picks_.resize(static_cast<std::size_t>(n));
+    for (int& pick : picks_) pick = sampler_.draw(rng_);
+    const Eigen::Index bytes = data_.rows() * static_cast<Eigen::Index>(sizeof(Real));
+    for (int pick : picks_) {
+        const char* column = reinterpret_cast<const char*>(data_.col(pick).data());
+        for (Eigen::Index at = 0; at < bytes; at += 64) __builtin_prefetch(column + at);
+        __builtin_prefetch(column + bytes - 1);
+    }
+    for (int k = 0; k < n; ++k) batch.col(k) = data_.col(picks_[static_cast<std::size_t>(k)]);
+}
 
 bool RbmTrainer::train_epoch(int epoch) {
     const TrainingSchedule& s = schedule_;
@@ -216,7 +232,7 @@ bool RbmTrainer::train_epoch(int epoch) {
         const int n = std::min(s.batch_size, per_epoch - done);
         BatchBuffers& b = n == s.batch_size ? full_ : tail_;
         b.batch.resize(data_.rows(), n);
-        for (int k = 0; k < n; ++k) b.batch.col(k) = data_.col(sampler_.draw(rng_));
+        gather_batch(n, b.batch);
         rbm_cd_direction(rbm_, b.batch, t, sesm_, rng_, b.work, g_);
         sgd_apply(rbm_.W, vW_, g_.dW, s, m);
         sgd_apply(rbm_.b, vb_, g_.db, s, m);

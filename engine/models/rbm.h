@@ -170,6 +170,8 @@ class RbmTrainer {
 
   private:
     const Rbm& copy_after(int epoch) const { return copies_[epoch % 2]; }
+    // `n` frames drawn by the sampler, in draw order, as the columns of `batch`.
+    void gather_batch(int n, Mat& batch);
 
     Rbm& rbm_;
     const Mat& data_;
@@ -185,7 +187,8 @@ class RbmTrainer {
         RbmWorkspace work;
     } full_, tail_;
     RbmGradient g_;
-    Rbm copies_[2];  // parameters after the even and the odd epochs
+    std::vector<int> picks_;  // the batch's frames, drawn before it is gathered
+    Rbm copies_[2];           // parameters after the even and the odd epochs
 };
 
 // Trains `rbm` in place on the columns of `data` with the reference scheme. Returns false when
