@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <set>
 
+#include "core/parallel.h"
+
 namespace tdbn {
 
 namespace {
@@ -166,8 +168,9 @@ Eigen::MatrixXd features_from_motion(const FeatureLayout& l, const Motion& m) {
 }
 
 void relative_references_fit(const FeatureLayout& l, const std::vector<Motion>& motions,
-                             Eigen::VectorXd& frame) {
-    for (const RelativeJoint& r : l.relative) {
+                             Eigen::VectorXd& frame, int threads) {
+    parallel_for(static_cast<int>(l.relative.size()), threads, [&](int joint) {
+        const RelativeJoint& r = l.relative[static_cast<std::size_t>(joint)];
         Mat3 sum = Mat3::Zero();
         for (const Motion& m : motions)
             for (int t = 0; t < m.frame_count(); ++t) sum += joint_rotation(l, r, m.frame(t));
@@ -176,8 +179,8 @@ void relative_references_fit(const FeatureLayout& l, const std::vector<Motion>& 
         Mat3 u = svd.matrixU();
         if ((u * svd.matrixV().transpose()).determinant() < 0) u.col(2) *= -1;
         const Vec3 angles = euler_from_matrix(r.axes, u * svd.matrixV().transpose());
-        for (int k = 0; k < 3; ++k) frame[r.channel[k]] = angles[k];
-    }
+        for (int k = 0; k < 3; ++k) frame[r.channel[k]] = angles[k];  // this joint's own channels
+    });
 }
 
 void relative_references_set(FeatureLayout& l, std::span<const double> frame) {

@@ -100,9 +100,10 @@ Result<FeatureLayout> feature_layout_build(const Skeleton& skeleton,
 
 // The mean rotation of each relative joint over every frame of `motions` (the rotation nearest
 // the average of their matrices), written as Euler angles into those joints' channels of
-// `frame`. Does nothing with kEuler.
+// `frame`. Does nothing with kEuler. The joints are fitted on up to `threads` threads (the same
+// numbers for any count).
 void relative_references_fit(const FeatureLayout& layout, const std::vector<Motion>& motions,
-                             Eigen::VectorXd& frame);
+                             Eigen::VectorXd& frame, int threads = 1);
 
 // Takes each relative joint's reference from its channels in `frame` (the model's fill).
 void relative_references_set(FeatureLayout& layout, std::span<const double> frame);

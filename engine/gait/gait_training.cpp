@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <set>
 
+#include "core/parallel.h"
 #include "core/sha256.h"
 #include "core/text_scanner.h"
 #include "gait/clip_labels.h"
@@ -287,10 +288,11 @@ Result<GaitModel> gait_train(const TrainingSet& set, const GaitConfig& cfg, Vari
         const Channel ch = set.skeleton.channel(c);
         if (ch == Channel::kTx || ch == Channel::kTz) m.fill[c] = 0.0;
     }
-    relative_references_fit(m.layout, clips.motions, m.fill);
+    relative_references_fit(m.layout, clips.motions, m.fill, threads);
     relative_references_set(m.layout, {m.fill.data(), static_cast<std::size_t>(m.fill.size())});
-    std::vector<Eigen::MatrixXd> raw;
-    for (const auto& motion : clips.motions) raw.push_back(features_from_motion(m.layout, motion));
+    std::vector<Eigen::MatrixXd> raw(clips.motions.size());
+    parallel_for(clips.size(), threads,
+                 [&](int i) { raw[i] = features_from_motion(m.layout, clips.motions[i]); });
     m.normaliser = normaliser_fit(raw, cfg.sd_guard);
     const Eigen::MatrixXd seed_all = features_from_motion(m.layout, set.seed_clip);
     const std::vector<int> seed_frames =
@@ -305,14 +307,14 @@ Result<GaitModel> gait_train(const TrainingSet& set, const GaitConfig& cfg, Vari
 
     TdbnTrainingData data;
     data.part_sizes = m.layout.part_sizes;
-    Vec controls(m.control_count());
-    for (std::size_t i = 0; i < raw.size(); ++i) {
-        const GaitCommand clip_command =
-            GaitCommand::single(clips.gait[i], clips.style_of(static_cast<int>(i)));
+    data.sequences.resize(raw.size());
+    parallel_for(clips.size(), threads, [&](int i) {
+        const GaitCommand clip_command = GaitCommand::single(clips.gait[i], clips.style_of(i));
+        Vec controls(m.control_count());
         m.command_controls(clip_command, controls);
-        data.sequences.push_back({m.normaliser.encode(raw[i]).cast<Real>(), controls,
-                                  m.clip_controls(clip_command, raw[i])});
-    }
+        data.sequences[i] = {m.normaliser.encode(raw[i]).cast<Real>(), controls,
+                             m.clip_controls(clip_command, raw[i])};
+    });
     auto net = tdbn_train(data, cfg.model, variant, seed, threads, progress, curves,
                           m.layout.part_names, monitor);
     if (!net) return net.error();
