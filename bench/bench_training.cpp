@@ -328,6 +328,21 @@ double thread_speedup(const std::string& dir, const GaitConfig& cfg, int rounds,
     return ratio;
 }
 
+// How many of `epochs` epochs are monitored as `tdbn train` monitors them.
+int monitored_count(int epochs) {
+    int n = 0;
+    for (int e = 0; e < epochs; ++e) n += kTrainMonitor.at(e, epochs) ? 1 : 0;
+    return n;
+}
+
+// `x` with three decimals, or null when it is not a finite number (JSON has no NaN).
+std::string json_number(double x) {
+    if (!std::isfinite(x)) return "null";
+    char text[32];
+    std::snprintf(text, sizeof text, "%.3f", x);
+    return text;
+}
+
 // Figures of one entry of the scale array.
 struct ScalePoint {
     double cpu_per_frame;  // layer 1's CPU seconds per epoch per training frame
@@ -399,39 +414,52 @@ GaitConfig clip_subset(const GaitConfig& cfg, const TrainingSet& set, double fra
 // and the largest's peak memory over the line through the two smallest (each 1: linear).
 bool scale(const std::string& dir, const GaitConfig& cfg, int threads,
            const std::vector<double>& fractions, const char* data) {
-    auto set = training_set_load(dir, cfg);
-    if (!set) {
-        std::fprintf(stderr, "bench_training: %s\n", set.error().message.c_str());
-        return false;
+    std::vector<GaitConfig> subsets;
+    {
+        auto set = training_set_load(dir, cfg);
+        if (!set) {
+            std::fprintf(stderr, "bench_training: %s\n", set.error().message.c_str());
+            return false;
+        }
+        for (double f : fractions) subsets.push_back(clip_subset(cfg, set.value(), f));
     }
+    // The children start from this process's memory: without the clips (loaded again in each).
+    malloc_trim(0);
     std::printf("  \"scale_data\": \"%s, original variant\",\n  \"scale\": [\n", data);
     std::vector<ScalePoint> points;
     for (std::size_t i = 0; i < fractions.size(); ++i) {
-        const GaitConfig c = clip_subset(cfg, set.value(), fractions[i]);
+        const GaitConfig& c = subsets[i];
         const auto f = figures_in_child<4>(
             [&] { return scale_once(dir, c, threads, fractions[i], i + 1 == fractions.size()); });
         if (f[0] < 0) return false;
         points.push_back({f[0], f[1], f[2], f[3]});
     }
-    const ScalePoint &small = points.front(), &large = points.back();
-    const ScalePoint& next = points.size() > 2 ? points[1] : large;
-    const double slope = next.frames > small.frames
-                             ? (next.peak_mb - small.peak_mb) / (next.frames - small.frames)
-                             : 0.0;
+    const ScalePoint &small = points.front(), &next = points[points.size() / 2],
+                     &large = points.back();
+    // The checks need three sizes (the line through the two smaller ones, then the largest).
+    const bool three =
+        points.size() >= 3 && small.frames < next.frames && next.frames < large.frames;
+    const double slope = three ? (next.peak_mb - small.peak_mb) / (next.frames - small.frames) : 0;
+    std::printf("  ],\n  \"scale_cpu_per_frame_largest_over_smallest\": %s,\n",
+                json_number(large.cpu_per_frame / small.cpu_per_frame).c_str());
     std::printf(
-        "  ],\n  \"scale_cpu_per_frame_largest_over_smallest\": %.3f,\n"
-        "  \"scale_seconds_per_epoch_over_linear\": %.3f,\n"
-        "  \"scale_peak_mb_over_linear\": %.3f,\n",
-        large.cpu_per_frame / small.cpu_per_frame,
-        large.seconds_per_epoch / (small.seconds_per_epoch * large.frames / small.frames),
-        large.peak_mb / (small.peak_mb + slope * (large.frames - small.frames)));
+        "  \"scale_seconds_per_epoch_over_linear\": %s,\n  \"scale_peak_mb_over_linear\": %s,\n",
+        json_number(three ? large.seconds_per_epoch /
+                                (small.seconds_per_epoch * large.frames / small.frames)
+                          : NAN)
+            .c_str(),
+        json_number(three ? large.peak_mb / (small.peak_mb + slope * (large.frames - small.frames))
+                          : NAN)
+            .c_str());
     return true;
 }
 
 // The Bandai Namco dataset-2 (configs/bandai-dataset2.json: walk, run and the turns left and
 // right, every style) as the object "dataset2": the roofline, two threads over one and 10, 30
-// and 100 % of its clips, on a shortened schedule with every frame an epoch (every epoch does
-// the same work, so the per-epoch figures and the ratios are those of the paper's schedule).
+// and 100 % of its frames, on a shortened schedule with every frame an epoch. Training epochs do
+// the same work, but the monitored share of the epochs is larger than in the paper's schedule
+// (printed as "monitored_epochs"): the per-epoch figures include more monitoring than a
+// `tdbn train` of 200 and 40 epochs (21 and 5 monitored), the same at every fraction.
 bool dataset2(const std::string& dir, int threads) {
     auto cfg = gait_config_load(std::string(TDBN_SOURCE_DIR) + "/configs/bandai-dataset2.json");
     if (!cfg) {
@@ -446,8 +474,9 @@ bool dataset2(const std::string& dir, int threads) {
     c.model.layer2.samples_per_epoch = 0;
     std::printf(
         "  \"dataset2\": {\n  \"data_dir\": \"%s\",\n  \"epochs\": [%d, %d],\n"
-        "  \"layer2_samples_per_epoch\": \"every frame\",\n",
-        dir.c_str(), c.model.layer1.epochs, c.model.layer2.epochs);
+        "  \"layer2_samples_per_epoch\": \"every frame\",\n  \"monitored_epochs\": [%d, %d],\n",
+        dir.c_str(), c.model.layer1.epochs, c.model.layer2.epochs,
+        monitored_count(c.model.layer1.epochs), monitored_count(c.model.layer2.epochs));
     if (in_child([&] { return roofline_once(dir, c, threads, "dataset-2"); }) < 0) return false;
     if (thread_speedup(dir, c, 3, "dataset-2") < 0) return false;
     if (!scale(dir, c, threads, {0.1, 0.3, 1.0},

@@ -7,11 +7,11 @@
 
 namespace tdbn {
 
-__extension__ typedef unsigned __int128 Wide;  // GCC and Clang: the high half of 64 x 64 bits
+__extension__ typedef unsigned __int128 UInt128;  // GCC and Clang: the high half of 64 x 64 bits
 
-// A bound n > 0 for Rng::below with what its draws need worked out once: the rejection limit and
-// a reciprocal that replaces the division of every draw (the same numbers as below(n)). A bound
-// of 0 is taken as 1.
+// A bound n for Rng::below with what its draws need worked out once: the rejection limit and a
+// reciprocal that replaces the division of every draw (the same numbers as below(n)). Callers
+// pass n > 0 (an empty range has nothing to draw); 0 is taken as 1 rather than divide by zero.
 struct DrawBound {
     DrawBound() : DrawBound(1) {}
     explicit DrawBound(std::uint64_t n);
@@ -53,7 +53,8 @@ class Rng {
         do r = next_u64();
         while (r >= bound.limit);
         // q is floor(r / n) or at most two less (reciprocal = floor((2^64 - 1) / n)).
-        const auto q = static_cast<std::uint64_t>((static_cast<Wide>(r) * bound.reciprocal) >> 64);
+        const auto q =
+            static_cast<std::uint64_t>((static_cast<UInt128>(r) * bound.reciprocal) >> 64);
         std::uint64_t rest = r - q * bound.n;
         while (rest >= bound.n) rest -= bound.n;
         return rest;

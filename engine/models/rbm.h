@@ -135,7 +135,8 @@ bool epoch_report(EpochStats st, bool finite, int epoch, Real temperature,
 // Draws training samples: a segment (file) uniformly, then a column in it uniformly.
 class SegmentSampler {
   public:
-    // Segments start at the columns `begin` and have `length` columns each (both > 0 in number).
+    // Segment i starts at column begin[i] and has length[i] > 0 columns; the two lists are of
+    // the same size, at least one.
     SegmentSampler(std::vector<int> begin, const std::vector<int>& length);
     int draw(Rng& rng) const;
 

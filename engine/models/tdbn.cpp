@@ -68,6 +68,7 @@ Result<Tdbn> tdbn_train(const TdbnTrainingData& data, const TdbnConfig& cfg, Var
     const Eigen::Index controls = data.sequences.front().control.size();
     for (const auto& s : data.sequences) {
         if (s.frames.rows() != nf) return Error{"training sequence has the wrong feature count"};
+        if (s.frames.cols() < 1) return Error{"training sequence has no frames"};
         if (s.control.size() != controls || controls < 1)
             return Error{"training sequences disagree on their control channels"};
         if (s.control_frames.size() &&
@@ -169,6 +170,7 @@ Result<Tdbn> tdbn_train(const TdbnTrainingData& data, const TdbnConfig& cfg, Var
     auto train_one = [&](int w, int p, int e) {
         const bool finite = trainers[p].train_epoch(e);
         EpochStats st = unmonitored_epoch();
+        st.monitored = !finite;  // a failed epoch shows its NaN figures, not the last good ones
         if (finite && monitor.at(e, epochs)) {
             for (int c = 0; c < trainers[p].eval_chunks(); ++c)
                 sums[p][static_cast<std::size_t>(c)] =

@@ -555,7 +555,7 @@ struct FreeTrainer {
 
 bool top_layer_train(TopLayer& l, const std::vector<LabelledSequence>& seqs,
                      const TrainingSchedule& s, const SesmTerms& sesm, const SesmTerms& monitor,
-                     MonitorEpochs monitored, Rng& rng, int threads,
+                     MonitorEpochs monitor_epochs, Rng& rng, int threads,
                      const EpochCallback& on_epoch) {
     const auto start = std::chrono::steady_clock::now();
     WindowDraws draws{&seqs, {}, l.history * l.frame_step, {}, {}};
@@ -609,7 +609,7 @@ bool top_layer_train(TopLayer& l, const std::vector<LabelledSequence>& seqs,
         return evaluate_chunk(snap, t, monitor.gain, es);
     };
     auto evaluate = [&](int p, int epoch) {
-        if (!monitored.at(epoch, s.epochs)) return;
+        if (!monitor_epochs.at(epoch, s.epochs)) return;
         for (int c; (c = next_chunk[epoch % 2].fetch_add(1)) < chunks;)
             chunk_sums[epoch % 2][static_cast<std::size_t>(c)] =
                 evaluate_one(p, snapshots[epoch % 2], c, s.temperature(epoch));
@@ -652,7 +652,7 @@ bool top_layer_train(TopLayer& l, const std::vector<LabelledSequence>& seqs,
                                                                [](char f) { return f != 0; });
         if (i >= 1) {
             const int e = i - 1;
-            const EpochStats st = monitored.at(e, s.epochs)
+            const EpochStats st = monitor_epochs.at(e, s.epochs)
                                       ? eval_stats(snapshots[e % 2], chunk_sums[e % 2],
                                                    window_count, s.temperature(e), monitor)
                                       : unmonitored_epoch();

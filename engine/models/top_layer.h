@@ -114,14 +114,14 @@ EpochStats top_layer_evaluate(const TopLayer& layer, const WindowBatch& batch, R
 // Trains in place with the reference scheme. With threads > 1 the calling thread and threads - 1
 // workers (started once) share the work: clamped, each trains a range of the visible rows (rows
 // are independent logistic regressions on the same batches); free, the calling thread trains.
-// Each epoch's monitoring (of the epochs `monitored` names) runs during the next epoch, in chunks
-// taken by whichever thread is free, and `on_epoch` is called on the calling thread once it is
-// done (in epoch order; unmonitored epochs with NaN figures). The parameters
-// and figures do not depend on `threads`, bit for bit. After the first epoch nothing is allocated.
-// False when parameters became non-finite or the callback stopped.
+// Each epoch's monitoring (of the epochs `monitor_epochs` names) runs during the next epoch, in
+// chunks taken by whichever thread is free, and `on_epoch` is called on the calling thread once it
+// is done (in epoch order; unmonitored epochs with NaN figures). The parameters and figures do not
+// depend on `threads`, bit for bit. After the first epoch nothing is allocated. False when
+// parameters became non-finite or the callback stopped.
 bool top_layer_train(TopLayer& layer, const std::vector<LabelledSequence>& seqs,
                      const TrainingSchedule& schedule, const SesmTerms& sesm,
-                     const SesmTerms& monitor_constants, MonitorEpochs monitored, Rng& rng,
+                     const SesmTerms& monitor_constants, MonitorEpochs monitor_epochs, Rng& rng,
                      int threads, const EpochCallback& on_epoch);
 
 // Direction of one clamped update on a batch (exposed for the gradient tests).

@@ -251,3 +251,19 @@ TEST_CASE("monitoring fewer epochs changes no parameter and no figure of the epo
     for (std::size_t p = 0; p < 2; ++p) check_curve(all.rbm[p], sparse.rbm[p], {0, 3, 6});
     check_curve(all.top, sparse.top, {0, 3, 4});
 }
+
+TEST_CASE("TDBN training refuses a sequence without frames, before drawing from it") {
+    Rng data_rng(7);
+    TdbnTrainingData data;
+    data.part_sizes = {4, 3};
+    data.sequences.push_back({random_mat(7, 60, 1.0, data_rng), Vec::Constant(1, 0), {}});
+    data.sequences.push_back({Mat(7, 0), Vec::Constant(1, 1), {}});
+    TdbnConfig cfg;
+    cfg.hidden_per_part = 4;
+    cfg.layer1 = short_schedule(2, 0);
+    cfg.layer2 = short_schedule(2, 0);
+    cfg.label_units = 2;
+    const auto m = tdbn_train(data, cfg, Variant::kOriginal, 1, 2, nullptr, nullptr);
+    REQUIRE_FALSE(m);
+    CHECK(m.error().message == "training sequence has no frames");
+}
