@@ -50,6 +50,22 @@ std::vector<LabelledSequence> probability_sequences(int visible, int channels, R
 }
 
 // A short schedule whose epochs end with a shorter batch.
+// Two sequences of random features for parts of `part_sizes` (lengths `length` and
+// `length + grow`) with the controls 0 and 1.
+TdbnTrainingData random_training_data(std::vector<int> part_sizes, int length, int grow,
+                                      std::uint64_t seed) {
+    Rng rng(seed);
+    TdbnTrainingData data;
+    int features = 0;
+    for (int n : part_sizes) features += n;
+    data.part_sizes = std::move(part_sizes);
+    for (int s = 0; s < 2; ++s)
+        data.sequences.push_back({random_mat(features, length + grow * s, 1.0, rng),
+                                  Vec::Constant(1, static_cast<Real>(s)),
+                                  {}});
+    return data;
+}
+
 TrainingSchedule short_schedule(int epochs, int samples) {
     TrainingSchedule s;
     s.epochs = epochs;
@@ -159,13 +175,7 @@ TEST_CASE("temporal-layer parameters and figures do not depend on the thread cou
 
 TEST_CASE(
     "TDBN training allocates nothing after each layer's first epoch, and threads change no bit") {
-    Rng data_rng(11);
-    TdbnTrainingData data;
-    data.part_sizes = {9, 5, 5};
-    for (int s = 0; s < 2; ++s)
-        data.sequences.push_back({random_mat(19, 150 + 40 * s, 1.0, data_rng),
-                                  Vec::Constant(1, static_cast<Real>(s)),
-                                  {}});
+    const TdbnTrainingData data = random_training_data({9, 5, 5}, 150, 40, 11);
     TdbnConfig cfg;
     cfg.hidden_per_part = 8;
     cfg.layer1 = short_schedule(5, 0);
@@ -208,13 +218,7 @@ TEST_CASE(
 }
 
 TEST_CASE("monitoring fewer epochs changes no parameter and no figure of the epochs it keeps") {
-    Rng data_rng(5);
-    TdbnTrainingData data;
-    data.part_sizes = {7, 4};
-    for (int s = 0; s < 2; ++s)
-        data.sequences.push_back({random_mat(11, 120 + 30 * s, 1.0, data_rng),
-                                  Vec::Constant(1, static_cast<Real>(s)),
-                                  {}});
+    const TdbnTrainingData data = random_training_data({7, 4}, 120, 30, 5);
     TdbnConfig cfg;
     cfg.hidden_per_part = 6;
     cfg.layer1 = short_schedule(7, 0);
@@ -253,11 +257,8 @@ TEST_CASE("monitoring fewer epochs changes no parameter and no figure of the epo
 }
 
 TEST_CASE("TDBN training refuses a sequence without frames, before drawing from it") {
-    Rng data_rng(7);
-    TdbnTrainingData data;
-    data.part_sizes = {4, 3};
-    data.sequences.push_back({random_mat(7, 60, 1.0, data_rng), Vec::Constant(1, 0), {}});
-    data.sequences.push_back({Mat(7, 0), Vec::Constant(1, 1), {}});
+    TdbnTrainingData data = random_training_data({4, 3}, 60, 0, 7);
+    data.sequences[1].frames.resize(7, 0);
     TdbnConfig cfg;
     cfg.hidden_per_part = 4;
     cfg.layer1 = short_schedule(2, 0);
