@@ -19,14 +19,15 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <functional>
+#include <optional>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "gait/gait_config.h"
@@ -162,37 +163,41 @@ double train_once(const std::string& dir, const GaitConfig& cfg, Variant variant
 }
 
 // Runs `job` in a child process, so each run starts with a fresh heap and its own peak RSS (as a
-// `tdbn train` does); returns its figures, the first negative on failure.
-template <std::size_t N>
-std::array<double, N> figures_in_child(const std::function<std::array<double, N>()>& job) {
-    std::array<double, N> figures{};
-    figures[0] = -1;
+// `tdbn train` does); returns its result (plain data, sent through a pipe), none on failure.
+template <class T>
+std::optional<T> result_in_child(const std::function<std::optional<T>()>& job) {
+    static_assert(std::is_trivially_copyable_v<T>);
     int fds[2];
-    if (pipe(fds) != 0) return figures;
+    if (pipe(fds) != 0) return std::nullopt;
     std::fflush(stdout);
     const pid_t pid = fork();
-    if (pid < 0) return figures;
+    if (pid < 0) return std::nullopt;
     if (pid == 0) {
         close(fds[0]);
-        const std::array<double, N> made = job();
+        const std::optional<T> made = job();
         std::fflush(stdout);
         const bool sent =
-            write(fds[1], made.data(), sizeof made) == static_cast<ssize_t>(sizeof made);
-        _exit(sent && made[0] >= 0 ? 0 : 1);
+            made && write(fds[1], &*made, sizeof(T)) == static_cast<ssize_t>(sizeof(T));
+        _exit(sent ? 0 : 1);
     }
     close(fds[1]);
-    if (read(fds[0], figures.data(), sizeof figures) != static_cast<ssize_t>(sizeof figures))
-        figures[0] = -1;
+    T result;
+    const bool received = read(fds[0], &result, sizeof(T)) == static_cast<ssize_t>(sizeof(T));
     close(fds[0]);
     int status = 0;
     waitpid(pid, &status, 0);
-    if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) figures[0] = -1;
-    return figures;
+    if (!received || !WIFEXITED(status) || WEXITSTATUS(status) != 0) return std::nullopt;
+    return result;
 }
 
-// One figure of `job`, run in a child process (figures_in_child).
+// The figure of `job` (negative on failure), run in a child process.
 double in_child(const std::function<double()>& job) {
-    return figures_in_child<1>([&] { return std::array<double, 1>{job()}; })[0];
+    return result_in_child<double>([&]() -> std::optional<double> {
+               const double figure = job();
+               if (figure < 0) return std::nullopt;
+               return figure;
+           })
+        .value_or(-1);
 }
 
 double train_in_child(const std::string& dir, const GaitConfig& cfg, Variant variant, int threads) {
@@ -350,11 +355,11 @@ struct ScalePoint {
 };
 
 // The training of `cfg` (original variant, `threads`) as one entry of the scale array; returns
-// its figures (cpu_per_frame negative on failure).
-std::array<double, 4> scale_once(const std::string& dir, const GaitConfig& cfg, int threads,
-                                 double fraction, bool last) {
+// its figures, none on failure.
+std::optional<ScalePoint> scale_once(const std::string& dir, const GaitConfig& cfg, int threads,
+                                     double fraction, bool last) {
     auto set = training_set_load(dir, cfg);
-    if (!set) return {-1, 0, 0, 0};
+    if (!set) return std::nullopt;
     TrainingCurves curves;
     const double cpu0 = cpu_seconds();
     double cpu1 = 0;
@@ -365,7 +370,7 @@ std::array<double, 4> scale_once(const std::string& dir, const GaitConfig& cfg, 
         },
         &curves, kTrainMonitor);
     const double cpu2 = cpu_seconds();
-    if (!m) return {-1, 0, 0, 0};
+    if (!m) return std::nullopt;
     int frames = 0;
     for (int f : clip_frames(set.value(), m.value())) frames += f;
     const int e1 = cfg.model.layer1.epochs, e2 = cfg.model.layer2.epochs;
@@ -378,8 +383,8 @@ std::array<double, 4> scale_once(const std::string& dir, const GaitConfig& cfg, 
         "\"peak_mb\": %.1f}%s\n",
         frames, curves.layer1_seconds / e1, (cpu1 - cpu0) / e1, curves.layer2_seconds / e2,
         (cpu2 - cpu1) / e2, peak_rss_mb(), last ? "" : ",");
-    return {(cpu1 - cpu0) / e1 / frames, static_cast<double>(frames), curves.layer1_seconds / e1,
-            peak_rss_mb()};
+    return ScalePoint{(cpu1 - cpu0) / e1 / frames, static_cast<double>(frames),
+                      curves.layer1_seconds / e1, peak_rss_mb()};
 }
 
 // `cfg` with each gait's clips cut to its first clips that hold nearest `fraction` of its frames
@@ -429,10 +434,10 @@ bool scale(const std::string& dir, const GaitConfig& cfg, int threads,
     std::vector<ScalePoint> points;
     for (std::size_t i = 0; i < fractions.size(); ++i) {
         const GaitConfig& c = subsets[i];
-        const auto f = figures_in_child<4>(
+        const auto point = result_in_child<ScalePoint>(
             [&] { return scale_once(dir, c, threads, fractions[i], i + 1 == fractions.size()); });
-        if (f[0] < 0) return false;
-        points.push_back({f[0], f[1], f[2], f[3]});
+        if (!point) return false;
+        points.push_back(*point);
     }
     const ScalePoint &small = points.front(), &next = points[points.size() / 2],
                      &large = points.back();
